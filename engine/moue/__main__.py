@@ -1,0 +1,3 @@
+from moue.cli import main
+
+raise SystemExit(main())

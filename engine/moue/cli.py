@@ -1,0 +1,92 @@
+"""The `moue` command line. Every user-facing failure is a located message and a non-zero exit code:
+1 = invalid input or knowledge base, 2 = usage or I/O error. No tracebacks for bad input."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from moue import __version__
+from moue.errors import MoueError
+
+EPILOG = "Docs: README.md, rules/README.md (the rule language), docs/errors.md (error codes)."
+
+
+def _kb_arg(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--kb", metavar="KB_DIR", type=Path, default=None,
+                   help="knowledge base folder (default: the one shipped with moue)")
+
+
+def _lip_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--lang", default="it", help="language id (default: it)")
+    p.add_argument("--fps", type=float, default=25.0, help="frames per second (default: 25)")
+    p.add_argument("--emotion", default=None, help="emotion for the lips: a pure emotion or a named blend")
+    p.add_argument("--tension", default=None, help="tension degree: strong | normal | light")
+    p.add_argument("--articulation", default=None, help="articulation degree: hyper | medium | hypo")
+    p.add_argument("--rate", type=float, default=None, help="speech rate in phones/s (default: measured)")
+    _kb_arg(p)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    ap = argparse.ArgumentParser(prog="moue", description="APML / text / timed phonemes -> expressive MPEG-4 "
+                                 "FAP timeline, from a YAML knowledge base (Bevacqua & Pelachaud 2004).",
+                                 epilog=EPILOG)
+    ap.add_argument("--version", action="version", version=f"moue {__version__}")
+    sub = ap.add_subparsers(dest="command", metavar="COMMAND")
+
+    p = sub.add_parser("validate", help="check a knowledge base: syntax, schemas, references, lints")
+    p.add_argument("kb_dir", nargs="?", type=Path, default=None, metavar="KB_DIR")
+    p.add_argument("--format", choices=("text", "json"), default="text")
+
+    p = sub.add_parser("schemas", help="write schemas/*.schema.json from the models (or --check them)")
+    p.add_argument("--check", action="store_true", help="exit 1 when the files are stale")
+    p.add_argument("--dir", type=Path, default=None, help="output folder (default: KB's schemas/)")
+
+    kb = sub.add_parser("kb", help="knowledge-base tools (import, derive, scaffold)")
+    kbs = kb.add_subparsers(dest="kb_command", metavar="KB_COMMAND")
+    p = kbs.add_parser("import-greta", help="convert Greta's LipData.xml into a viseme table")
+    p.add_argument("lipdata", type=Path)
+    p.add_argument("-o", "--out", type=Path, required=True, help="output folder (e.g. visemes/it)")
+    p.add_argument("--lang", default="it")
+    p.add_argument("--emotion", default="neutral")
+    _kb_arg(p)
+    p = kbs.add_parser("import-greta-actions", help="convert Greta's aulibrary.xml into actions.yaml")
+    p.add_argument("aulibrary", type=Path)
+    p.add_argument("-o", "--out", type=Path, required=True, help="output file")
+
+    p = sub.add_parser("curves", help="the 7 labial curves of timed phonemes, per frame")
+    p.add_argument("timing", type=Path, help="timed phonemes (TSV: SYMBOL<TAB>START<TAB>END)")
+    p.add_argument("--format", choices=("csv", "json"), default="csv")
+    p.add_argument("-o", "--out", type=Path, default=None, help="output file (default: stdout)")
+    _lip_args(p)
+
+    p = sub.add_parser("explain", help="which passes and rules produced a frame's value")
+    p.add_argument("timing", type=Path)
+    p.add_argument("--at", type=float, required=True, metavar="TIME", help="time in seconds")
+    p.add_argument("--param", default=None, help="one lip parameter (default: all)")
+    _lip_args(p)
+    return ap
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = build_parser()
+    args = ap.parse_args(argv)
+    if args.command is None:
+        ap.print_help()
+        return 2
+    try:
+        from moue import commands
+        return commands.dispatch(args)
+    except MoueError as exc:
+        for p in exc.problems:
+            print(p.render(), file=sys.stderr)
+        return exc.exit_code
+    except BrokenPipeError:
+        return 0
+    except KeyboardInterrupt:
+        return 130
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

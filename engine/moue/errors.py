@@ -1,0 +1,91 @@
+"""Problems (located errors and warnings) and the catalogue of their codes.
+
+Error text is an API: tests pin it, tools parse it. Every problem renders as
+``PATH:LINE:COL: CODE message`` (one line), sorted by file and line. The codes are documented in
+docs/errors.md; a test checks that the catalogue and the document agree.
+"""
+
+from __future__ import annotations
+
+import difflib
+from dataclasses import dataclass, field
+from typing import Iterable
+
+# code -> (severity, one-line meaning). KB* = knowledge base, IN* = user input, W* = lint warnings.
+CATALOGUE: dict[str, tuple[str, str]] = {
+    "KB001": ("error", "YAML syntax error"),
+    "KB002": ("error", "duplicate key in a mapping"),
+    "KB003": ("error", "a file the knowledge base names is missing or unreadable"),
+    "KB010": ("error", "unknown key (not in the file's schema)"),
+    "KB011": ("error", "required key missing"),
+    "KB012": ("error", "value of the wrong type or out of its allowed range"),
+    "KB020": ("error", "unknown phoneme"),
+    "KB021": ("error", "unknown phoneme class"),
+    "KB022": ("error", "unknown lip parameter"),
+    "KB023": ("error", "unknown FAP"),
+    "KB024": ("error", "unknown pass, or passes in an order whose inputs are not produced earlier"),
+    "KB025": ("error", "unknown emotion"),
+    "KB026": ("error", "unknown expression or action unit"),
+    "KB027": ("error", "viseme table does not cover a phoneme and declares no fallback"),
+    "KB028": ("error", "emotion matrix malformed (shape, range, or recorded emotion without 1 in its own row)"),
+    "KB029": ("error", "inconsistent definition (e.g. a class member or symbol defined twice)"),
+    "KB030": ("error", "unknown language"),
+    "W101": ("warning", "phoneme class defined but never used"),
+    "W102": ("warning", "duplicate rule id"),
+    "W103": ("warning", "rule shadowed by an earlier rule with the same conditions"),
+    "W104": ("warning", "viseme or context missing from a table; the declared fallback is used"),
+    "W105": ("warning", "phoneme has no viseme of its own in an emotion table; neutral is used"),
+    "IN001": ("error", "input file unreadable or empty"),
+    "IN002": ("error", "malformed line or value in a timing file"),
+    "IN003": ("error", "unknown phoneme symbol in the input"),
+    "IN004": ("error", "overlapping, negative or empty time interval"),
+    "IN005": ("error", "text cannot be converted to phonemes (character outside the alphabet)"),
+    "IN006": ("error", "APML document malformed, unsafe or not valid"),
+    "IN007": ("error", "bad attribute value in an APML tag"),
+    "IN008": ("error", "requested tier missing from a TextGrid"),
+    "IN009": ("error", "external tool failed (Festival)"),
+    "IN010": ("error", "bad command-line value (unknown emotion, qualifier, format, ...)"),
+}
+
+
+@dataclass(frozen=True, order=True)
+class Problem:
+    """One located problem. Ordering = file, line, column (the order they are printed in)."""
+
+    path: str
+    line: int
+    col: int
+    code: str
+    message: str = field(compare=True)
+
+    @property
+    def severity(self) -> str:
+        return CATALOGUE.get(self.code, ("error", ""))[0]
+
+    def render(self) -> str:
+        return f"{self.path}:{self.line}:{self.col}: {self.code} {self.message}"
+
+    def as_dict(self) -> dict:
+        return {"path": self.path, "line": self.line, "col": self.col, "code": self.code,
+                "severity": self.severity, "message": self.message}
+
+
+class MoueError(Exception):
+    """A user-facing error: one or more located problems. The CLI prints them and exits 1."""
+
+    def __init__(self, problems: Iterable[Problem] | Problem, exit_code: int = 1):
+        if isinstance(problems, Problem):
+            problems = [problems]
+        self.problems = sorted(problems)
+        self.exit_code = exit_code
+        super().__init__("\n".join(p.render() for p in self.problems))
+
+
+def did_you_mean(name: str, options: Iterable[str]) -> str:
+    """`` did you mean 'X'?`` when a close option exists, else an empty string."""
+    close = difflib.get_close_matches(str(name), [str(o) for o in options], n=1, cutoff=0.6)
+    return f"; did you mean '{close[0]}'?" if close else ""
+
+
+def input_error(path: str, line: int, col: int, code: str, message: str) -> MoueError:
+    return MoueError(Problem(str(path), line, col, code, message))

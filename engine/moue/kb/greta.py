@@ -1,0 +1,122 @@
+"""``moue kb import-greta``: convert Greta's LipData.xml into a moue viseme table (neutral.yaml).
+
+LipData.xml (isir/greta, bin/BehaviorRealizer/LipModel/) stores, for each vowel, its target in each
+consonant context (apex, middle, apextime) and for each consonant its target in each vowel context
+(apex, apextime). Parameters are renamed to the paper's names (§6): ULO->ULH, LLO->LLH, ULP->UP,
+LLP->LP. Symbols are renamed through the language's ``symbols.yaml`` alphabet ``greta`` (e.g. SS->S)
+and symbols outside the language's inventory are dropped (and listed in the header).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from lxml import etree
+
+from moue.errors import MoueError, Problem
+from moue.kb.symbols import PAUSE, LangSymbols
+
+PARAM_NAMES = {"ULO": "ULH", "LLO": "LLH", "JAW": "JAW", "LW": "LW", "ULP": "UP", "LLP": "LP", "CR": "CR"}
+ORDER = ("ULH", "LLH", "JAW", "LW", "UP", "LP", "CR")
+
+
+def _safe_parse(path: Path):
+    parser = etree.XMLParser(resolve_entities=False, no_network=True, load_dtd=False, huge_tree=False)
+    try:
+        return etree.parse(str(path), parser)
+    except OSError as exc:
+        raise MoueError(Problem(str(path), 1, 1, "IN001", f"cannot read file: {exc}"), exit_code=2) from None
+    except etree.XMLSyntaxError as exc:
+        line, col = exc.position
+        raise MoueError(Problem(str(path), line, col, "IN006", f"malformed XML: {exc.msg}")) from None
+
+
+def _num(el, attr, path):
+    try:
+        return float(el.get(attr))
+    except (TypeError, ValueError):
+        raise MoueError(Problem(str(path), el.sourceline or 1, 1, "IN002",
+                                f"<{el.tag} name='{el.get('name')}'> has no numeric '{attr}'")) from None
+
+
+def _fmt(x: float) -> str:
+    s = f"{x:.6g}"
+    return s if any(c in s for c in ".e") else s + ".0"
+
+
+def import_greta(xml_path: Path, lang_kb, out_dir: Path, emotion: str = "neutral") -> tuple[Path, list[str]]:
+    """Write ``out_dir/<emotion>.yaml``; return its path and the dropped symbols."""
+    tree = _safe_parse(xml_path)
+    sym = LangSymbols.of(lang_kb.manifest)
+    rename: dict[str, str] = {}
+    if lang_kb.symbols and "greta" in lang_kb.symbols.alphabets:
+        rename = {k: v for k, v in lang_kb.symbols.alphabets["greta"].map.items() if isinstance(v, str)}
+
+    def name(raw: str) -> str | None:
+        if raw == "pause":
+            return PAUSE
+        s = rename.get(raw, raw)
+        return s if sym.parse(s) is not None else None
+
+    dropped: set[str] = set()
+    sections: dict[str, dict] = {"vowels": {}, "consonants": {}}
+    for kind, inner in (("vowel", "consonant"), ("consonant", "vowel")):
+        for el in tree.getroot().findall(kind):
+            s = name(el.get("name"))
+            if s == PAUSE:
+                continue  # the rest position (all zeros) is implicit in moue
+            if s is None or sym.type_of(sym.parse(s)[0]) != kind:
+                dropped.add(el.get("name"))
+                continue
+            entry = sections[kind + "s"].setdefault(s, {})
+            for ctx_el in el.findall(inner):
+                ctx = name(ctx_el.get("name"))
+                if ctx is None:
+                    dropped.add(ctx_el.get("name"))
+                    continue
+                if ctx != PAUSE:
+                    ctx = sym.parse(ctx)[0]
+                targets = {}
+                for t in ctx_el.findall("target"):
+                    p = PARAM_NAMES.get(t.get("name"))
+                    if p is None:
+                        raise MoueError(Problem(str(xml_path), t.sourceline or 1, 1, "IN002",
+                                                f"unknown parameter '{t.get('name')}'"))
+                    values = {"apex": _num(t, "apex", xml_path)}
+                    if kind == "vowel":
+                        values["middle"] = _num(t, "middle", xml_path)
+                    values["time"] = _num(t, "apextime", xml_path)
+                    targets[p] = values
+                entry[ctx] = targets
+    out_dir.mkdir(parents=True, exist_ok=True)
+    out = out_dir / f"{emotion}.yaml"
+    lines = [
+        "# yaml-language-server: $schema=../../schemas/visemes.schema.json",
+        f"# Viseme targets ({emotion}), imported from {xml_path.name} by `moue kb import-greta`.",
+        "# Do not edit by hand: re-run the importer (see README). Values in mm, times as segment fractions.",
+        f"# Dropped (not in the '{lang_kb.id}' inventory): {', '.join(sorted(dropped)) or 'none'}.",
+        "provenance:",
+        "  kind: measured",
+        "  source: \"Greta LipData.xml (isir/greta bin/BehaviorRealizer/LipModel/LipData.xml): targets from ELITE "
+        "optoelectronic recordings of Italian 'VCV triphones (Padova; Magno Caldognetto et al.), the data of "
+        "Bevacqua & Pelachaud 2004 (paper §6)\"",
+        "  rule: \"moue kb import-greta LipData.xml --lang " + lang_kb.id + "; parameters renamed ULO->ULH LLO->LLH "
+        "ULP->UP LLP->LP; symbols renamed by symbols.yaml alphabet 'greta'\"",
+        "  notes: \"Greta project, LGPL-3.0 / GPL-3.0; keep this attribution with any values derived from it.\"",
+        f"language: \"{lang_kb.id}\"",
+        f"emotion: {emotion}",
+    ]
+    for section in ("vowels", "consonants"):
+        lines.append(f"{section}:")
+        for s in sorted(sections[section]):
+            lines.append(f"  \"{s}\":")
+            for ctx in sorted(sections[section][s]):
+                lines.append(f"    \"{ctx}\":")
+                for p in ORDER:
+                    v = sections[section][s][ctx][p]
+                    inner = ", ".join(f"{k}: {_fmt(x)}" for k, x in v.items())
+                    lines.append(f"      {p}: {{{inner}}}")
+    tmp = out.with_suffix(".yaml.tmp")
+    tmp.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    tmp.replace(out)
+    return out, sorted(dropped)

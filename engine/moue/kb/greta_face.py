@@ -1,0 +1,72 @@
+"""``moue kb import-greta-actions``: Greta's aulibrary.xml (action units as FAP sets) -> actions.yaml."""
+
+from __future__ import annotations
+
+from collections import Counter
+from pathlib import Path
+
+from moue import faps
+from moue.errors import MoueError, Problem
+from moue.kb.greta import _safe_parse
+
+
+def region_of(numbers: list[int]) -> str:
+    def reg(n: int) -> str:
+        if 31 <= n <= 38:
+            return "brows"
+        if 19 <= n <= 30:
+            return "eyes"
+        if n in (3, 14, 15):
+            return "jaw"
+        if 4 <= n <= 18 or 51 <= n <= 60:
+            return "mouth"
+        if 39 <= n <= 42:
+            return "cheeks"
+        if 61 <= n <= 64:
+            return "nose"
+        return "head"
+    counts = Counter(reg(n) for n in numbers)
+    return counts.most_common(1)[0][0] if counts else "head"
+
+
+def import_actions(xml_path: Path, out: Path) -> Path:
+    tree = _safe_parse(xml_path)
+    lines = ["# yaml-language-server: $schema=../schemas/actions.schema.json",
+             f"# FACS action units as MPEG-4 FAP sets, imported from {xml_path.name} by",
+             "# `moue kb import-greta-actions` (do not edit by hand; re-run the importer).",
+             "provenance:",
+             "  kind: published",
+             "  source: \"Greta aulibrary.xml (isir/greta bin/BehaviorRealizer/BehaviorLexicon/, commit 48345c53)\"",
+             "  rule: \"FAP numbers written as MPEG-4 names (formats.md §4); region = the face region of most of "
+             "the action's FAPs\"",
+             "  notes: \"Greta project, LGPL-3.0 / GPL-3.0; keep this attribution.\"",
+             "actions:"]
+    decls = tree.getroot().findall("actiondeclaration")
+
+    def key(el):
+        name = el.get("name")
+        digits = "".join(ch for ch in name if ch.isdigit())
+        return (int(digits) if digits else 0, name)
+
+    for el in sorted(decls, key=key):
+        values: dict[int, int] = {}
+        for f in el.findall("fap"):
+            try:
+                num, val = int(f.get("num")), int(round(float(f.get("value"))))
+            except (TypeError, ValueError):
+                raise MoueError(Problem(str(xml_path), f.sourceline or 1, 1, "IN002",
+                                        "fap needs integer 'num' and numeric 'value'")) from None
+            if faps.resolve(num) is None:
+                raise MoueError(Problem(str(xml_path), f.sourceline or 1, 1, "IN002", f"unknown FAP {num}"))
+            values[num] = val
+        if not values:
+            continue
+        inner = ", ".join(f"{faps.resolve(n).name}: {v}" for n, v in sorted(values.items()))
+        lines.append(f"  {el.get('name')}:")
+        lines.append(f"    region: {region_of(list(values))}")
+        lines.append(f"    faps: {{{inner}}}")
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = out.with_suffix(".tmp")
+    tmp.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    tmp.replace(out)
+    return out

@@ -1,0 +1,116 @@
+"""Models of the face tables: action units, the expression library, the APML mapping, the FAP mapping."""
+
+from __future__ import annotations
+
+from typing import Literal, Optional, Union
+
+from pydantic import Field
+
+from moue.kb.model_base import Match, Param, Provenanced, Strict
+
+FapRef = Union[int, str]
+"""A FAP by number (3-68) or by canonical MPEG-4 name (open_jaw, raise_l_cornerlip, ...)."""
+
+
+class Action(Strict):
+    """A facial action (a FACS action unit) as a set of FAP values at full intensity."""
+
+    faps: dict[str, int]
+    """FAP name -> value in FAPU at intensity 1."""
+    region: Literal["brows", "eyes", "mouth", "cheeks", "nose", "head", "jaw"]
+    """The face region the action moves (used by the display thresholds of paper §4)."""
+    comment: Optional[str] = None
+
+
+class Actions(Provenanced):
+    """Action units -> FAPs (expressions/actions.yaml)."""
+
+    actions: dict[str, Action]
+
+
+class Expression(Strict):
+    """A meaning's facial expression: weighted actions and/or direct FAPs, with its temporal defaults (§3-5)."""
+
+    actions: dict[str, float] = {}
+    """action unit -> intensity (FACS weight, 0-1)."""
+    faps: dict[str, int] = {}
+    """Direct FAP values (FAPU) added to the actions."""
+    onset: Optional[float] = Field(default=None, ge=0)
+    """Default onset time (s); falls back to the library default."""
+    offset: Optional[float] = Field(default=None, ge=0)
+    """Default offset time (s)."""
+    thresholds: dict[str, float] = {}
+    """action unit or region -> minimum intensity at which it is displayed (paper §4: a lightly felt
+    emotion shows only some movements)."""
+    emotion: Optional[str] = None
+    """The lip emotion this expression hands to the lip model (for affects)."""
+    source: str
+    """Where the expression comes from."""
+    comment: Optional[str] = None
+
+
+class Library(Provenanced):
+    """The expression library (expressions/library.yaml): meaning -> expression."""
+
+    default_onset: float = Field(ge=0)
+    """Onset constant (s) of the previous APML (paper §5), used when an expression gives none."""
+    default_offset: float = Field(ge=0)
+    """Offset constant (s)."""
+    expressions: dict[str, Expression]
+
+
+class ApmlMeaning(Strict):
+    """Which meaning an APML tag (with an attribute value) selects."""
+
+    tag: str
+    """APML element name."""
+    attribute: Optional[str] = None
+    """Attribute that selects the meaning; null: the tag itself has the meaning."""
+    values: dict[str, Optional[str]] = {}
+    """attribute value -> meaning (null: no facial signal). Empty with `attribute` set: the value itself
+    names the meaning (affect="joy" -> joy)."""
+    meaning: Optional[str] = None
+    """The meaning when `attribute` is null."""
+
+
+class Apml(Provenanced):
+    """APML vocabulary -> meanings (expressions/apml.yaml)."""
+
+    meanings: list[ApmlMeaning]
+
+
+class LipFap(Strict):
+    """One labial parameter driving FAPs: FAP value = gain x parameter (mm)."""
+
+    param: Param
+    faps: list[FapRef]
+    gain: float
+    """FAPU per mm; the sign follows the MPEG-4 direction of the FAP."""
+
+
+Policy = Literal["lips", "expression", "add", "max"]
+
+
+class Priority(Strict):
+    """Speech-over-expression priority of the segments that match (0 = expression only, 1 = speech only)."""
+
+    when: Match
+    value: float = Field(ge=0, le=1)
+
+
+class Face(Provenanced):
+    """Lip parameters -> FAPs, and how lips and expressions compose (expressions/face.yaml)."""
+
+    lips: list[LipFap]
+    """The lip FAP mapping (paper §6: the 7 parameters drive the MPEG-4 lip and jaw FAPs)."""
+    overlap: Literal["max", "add", "last"] = "max"
+    """How overlapping expressions combine on one FAP: max (largest magnitude), add, last (innermost tag)."""
+    mouth: dict[str, Policy] = {}
+    """FAP name -> how an expression's value combines with the lip model's: lips (the expression is
+    attenuated by the speech priority, so speech wins), expression, add, max. FAPs not listed: `default`."""
+    priority: list[Priority] = []
+    """Speech priority per segment, first match wins (pauses and unmatched segments: 0); interpolated
+    between segment centres."""
+    default: Policy = "add"
+    closure_classes: list[str] = []
+    """Phoneme classes whose segments force the lips policy on every lip FAP (closures are never lost)."""

@@ -1,0 +1,50 @@
+"""JSON Schemas generated from the models (lesson L15): one per KB file kind, in schemas/.
+
+The schemas are what editors use (yaml-language-server, via `# yaml-language-server: $schema=` lines
+and .vscode/settings.json); a test validates every shipped KB file against them with `jsonschema`,
+so the editor's view and moue's view agree. `moue schemas --check` fails when they are stale.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from moue import __version__
+
+SCHEMA_VERSION = "1"
+
+
+def schema_of(kind: str) -> dict:
+    from moue.kb.load import KINDS
+    schema = KINDS[kind].model_json_schema(by_alias=True)
+    return {"$schema": "https://json-schema.org/draft/2020-12/schema",
+            "$id": f"https://moue.invalid/schemas/v{SCHEMA_VERSION}/{kind}.schema.json",
+            "x-moue-version": __version__.split(".")[0] + "." + __version__.split(".")[1], **schema}
+
+
+def rendered() -> dict[str, str]:
+    from moue.kb.load import KINDS
+    return {f"{k}.schema.json": json.dumps(schema_of(k), indent=2, sort_keys=True, ensure_ascii=False) + "\n"
+            for k in KINDS}
+
+
+def write_schemas(out: Path) -> list[Path]:
+    out.mkdir(parents=True, exist_ok=True)
+    paths = []
+    for name, text in rendered().items():
+        path = out / name
+        tmp = path.with_suffix(".tmp")
+        tmp.write_text(text, encoding="utf-8")
+        tmp.replace(path)
+        paths.append(path)
+    return paths
+
+
+def check_schemas(out: Path) -> list[str]:
+    stale = []
+    for name, text in rendered().items():
+        path = out / name
+        if not path.is_file() or path.read_text(encoding="utf-8") != text:
+            stale.append(name)
+    return stale

@@ -1,0 +1,107 @@
+"""Model of the built-in speech model (rules/<lang>/speech.yaml): grapheme-to-phoneme rewrite rules,
+stress, an exception lexicon and a rule-based duration model (the embedded default timing source)."""
+
+from __future__ import annotations
+
+from typing import Literal, Optional
+
+from pydantic import Field, field_validator
+
+from moue.kb.model_base import Match, Provenanced, Strict
+
+
+class G2PRule(Strict):
+    """A rewrite rule: letters `in` become phones `out` when the contexts match (ordered, first match wins).
+
+    Contexts are sequences of items; an item is a letter, a class name from `letter_classes`, or '#'
+    (word boundary). `before` is matched right-aligned just before the letters, `after` just after them."""
+
+    id: str
+    """Unique rule id (shown in traces)."""
+    in_: str = Field(alias="in", min_length=1)
+    """The letters matched."""
+    out: list[str]
+    """The phones produced (phone-set symbols without stress mark); [] = silent."""
+    before: list[str] = []
+    """Left context."""
+    after: list[str] = []
+    """Right context."""
+    stressed: bool = False
+    """The vowel produced carries the word's stress (written accents)."""
+    comment: Optional[str] = None
+    source: Optional[str] = None
+
+    @field_validator("out", mode="before")
+    @classmethod
+    def _split(cls, v):
+        return v.split() if isinstance(v, str) else v
+
+
+class StressModel(Strict):
+    """Where the word stress goes when no rule or lexicon entry says."""
+
+    default: Literal["penultimate", "final", "initial"] = "penultimate"
+    """Position of the stressed vowel counted in vowels."""
+    monosyllables: bool = True
+    """Monosyllables are stressed (Festival Italian: la -> l a1)."""
+    quality: dict[str, str] = {}
+    """vowel -> vowel used when it is stressed by the default rule (e.g. e -> e close)."""
+
+
+class DurWhen(Match):
+    """Condition of a duration factor (all given keys must hold)."""
+
+    phrase_final: Optional[bool] = None
+    """In the last syllable before a pause or the end."""
+    word_final: Optional[bool] = None
+    """The last phone of its word."""
+    closed_syllable: Optional[bool] = None
+    """A vowel followed by two consonants before the next vowel."""
+    geminate: Optional[bool] = None
+    """One half of two identical consecutive consonants."""
+    before_geminate: Optional[bool] = None
+    """A vowel followed by a geminate."""
+
+
+class DurationFactor(Strict):
+    """A multiplicative factor on the compressible part of a duration (Klatt's PRCNT)."""
+
+    id: str
+    when: DurWhen
+    factor: float = Field(gt=0)
+    source: Optional[str] = None
+
+
+class Durations(Strict):
+    """Klatt-style durations: DUR = (INH - MIN) * PRCNT + MIN, PRCNT = product of the matching factors."""
+
+    inherent: dict[str, float]
+    """Phone (with stress mark) -> inherent duration (ms)."""
+    minimum_ratio: float = Field(gt=0, le=1)
+    """MIN = ratio x INH (Klatt: about 0.45 for vowels)."""
+    factors: list[DurationFactor]
+    pauses: dict[str, float]
+    """Punctuation -> pause (ms)."""
+    initial_pause: float = Field(ge=0)
+    """Silence before the first word (ms)."""
+    final_pause: float = Field(ge=0)
+    """Silence after the last word (ms)."""
+    source: str
+
+
+class Speech(Provenanced):
+    """The built-in text -> timed phonemes model of a language."""
+
+    alphabet: str
+    """Every letter the rules understand (lower case); other letters are transliterated or rejected."""
+    transliterate: dict[str, str] = {}
+    """Letters rewritten before the rules when that is safe (e.g. ä -> a)."""
+    letter_classes: dict[str, list[str]]
+    """Named letter classes for rule contexts (e.g. V: vowels, FRONT: e i)."""
+    glides: dict[str, str] = {}
+    """Vowel -> glide it becomes when unstressed and followed by a vowel (i -> j, u -> w)."""
+    rules: list[G2PRule]
+    stress: StressModel
+    lexicon: dict[str, str] = {}
+    """word -> phones with stress marks, separated by spaces (exceptions to the rules)."""
+    durations: Durations

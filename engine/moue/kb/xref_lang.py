@@ -1,0 +1,193 @@
+"""Cross-references and lints inside one language: manifest, coarticulation, groups, rules, tables."""
+
+from __future__ import annotations
+
+from moue.errors import did_you_mean
+from moue.kb.model_base import RECORDED_EMOTIONS
+from moue.kb.symbols import PAUSE, LangSymbols
+
+
+def check_language(ck, lang: str) -> None:
+    lk = ck.kb.languages[lang]
+    m = lk.manifest
+    mp = lk.manifest_path
+    sym = LangSymbols.of(m)
+    for cname, members in m.classes.items():
+        for i, s in enumerate(members):
+            ck.phoneme(mp, ("classes", cname, i), s, lang)
+    if "neutral" not in m.files.visemes:
+        ck.add(mp, ("files", "visemes"), "KB027", "files.visemes must name a 'neutral' table")
+    for emo in m.files.visemes:
+        if emo not in RECORDED_EMOTIONS:
+            ck.add(mp, ("files", "visemes", emo), "KB025", f"unknown recorded emotion '{emo}'"
+                   + did_you_mean(emo, RECORDED_EMOTIONS), key=True)
+    if lk.coarticulation:
+        _coarticulation(ck, lang, lk.files["coarticulation"], lk.coarticulation, sym)
+    if lk.consonant_groups:
+        path = lk.files["consonant_groups"]
+        for i, _ in enumerate(lk.consonant_groups.groups):
+            ck.match(path, ("groups", i, "consonants"), ck.raw(path, ("groups", i, "consonants")), lang)
+    if lk.correlation:
+        path = lk.files["correlation"]
+        for i, rule in enumerate(lk.correlation.rules):
+            ck.when_list(path, ("rules", i, "when"), lang)
+            for k in (rule.fap_gain or {}):
+                ck.fap(path, ("rules", i, "fap_gain", k), k)
+    if lk.speech:
+        from moue.kb.xref_speech import check_speech
+        check_speech(ck, lang, lk.files["speech"], lk.speech, sym)
+    if lk.symbols:
+        path = lk.files["symbols"]
+        for alpha, amap in lk.symbols.alphabets.items():
+            for k, v in amap.map.items():
+                for j, s in enumerate(v if isinstance(v, list) else [v]):
+                    if sym.parse(s) is None:
+                        loc = ("alphabets", alpha, "map", k) + ((j,) if isinstance(v, list) else ())
+                        ck.add(path, loc, "KB020", f"'{k}' maps to unknown phone '{s}'"
+                               + did_you_mean(s, sym.spoken))
+    for emo, table in lk.visemes.items():
+        _visemes(ck, lang, lk.viseme_paths[emo], emo, table, sym, fallbacks_of(lk, table))
+    for k, v in m.viseme_fallbacks.items():
+        for value, key in ((k, True), (v, False)):
+            if value not in set(sym.spoken) | {PAUSE}:
+                ck.add(mp, ("viseme_fallbacks", k), "KB020", f"unknown symbol '{value}' in viseme_fallbacks"
+                       + did_you_mean(value, sym.spoken), key=key)
+
+
+def _coarticulation(ck, lang, path, co, sym: LangSymbols) -> None:
+    seen: set[str] = set()
+    for i, level in enumerate(co.hierarchy):
+        for j, v in enumerate(level):
+            if v not in sym.vowels:
+                ck.add(path, ("hierarchy", i, j), "KB020", f"'{v}' is not a vowel of '{lang}'"
+                       + did_you_mean(v, sym.vowels))
+            seen.add(v)
+    for v in sym.vowels:
+        if v not in seen:
+            ck.add(path, ("hierarchy",), "KB020", f"vowel '{v}' is missing from the hierarchy")
+    for v in co.characterises:
+        if v not in sym.vowels:
+            ck.add(path, ("characterises", v), "KB020", f"'{v}' is not a vowel of '{lang}'"
+                   + did_you_mean(v, sym.vowels), key=True)
+    if not co.both_characterise:
+        ck.add(path, ("both_characterise",), "KB012", "both_characterise needs at least one degree")
+
+
+def fallbacks_of(lk, table) -> dict[str, str]:
+    """The fallbacks in force for a table: the manifest's, extended by the table's own."""
+    return {**lk.manifest.viseme_fallbacks, **table.fallbacks}
+
+
+def resolve(table, kind: str, symbol: str, sym: LangSymbols, fallbacks: dict, seen=None):
+    """The symbol whose entries stand for ``symbol`` in a table section, following fallbacks; or None."""
+    section = table.vowels if kind == "vowel" else table.consonants
+    seen = seen or set()
+    if symbol in section:
+        return symbol
+    if symbol in seen:
+        return None
+    seen.add(symbol)
+    if symbol in fallbacks:
+        return resolve(table, kind, fallbacks[symbol], sym, fallbacks, seen)
+    base = sym.parse(symbol)
+    if base and base[1] and base[0] in section:
+        return base[0]
+    return None
+
+
+def resolve_context(entry: dict, ctx: str, fallbacks: dict, seen=None):
+    seen = seen or set()
+    if ctx in entry:
+        return ctx
+    if ctx in seen or ctx not in fallbacks:
+        return None
+    seen.add(ctx)
+    return resolve_context(entry, fallbacks[ctx], fallbacks, seen)
+
+
+def _visemes(ck, lang, path, emo, table, sym: LangSymbols, fallbacks: dict) -> None:
+    if table.language != lang:
+        ck.add(path, ("language",), "KB030", f"table is for language '{table.language}', named by '{lang}'")
+    if table.emotion != emo:
+        ck.add(path, ("emotion",), "KB025", f"table says emotion '{table.emotion}' but the manifest "
+               f"names it as '{emo}'")
+    known = set(sym.spoken) | {PAUSE}
+    for k, v in table.fallbacks.items():
+        for value, key in ((k, True), (v, False)):
+            if value not in known:
+                ck.add(path, ("fallbacks", k), "KB020", f"unknown symbol '{value}' in fallbacks"
+                       + did_you_mean(value, known), key=key)
+    for kind, section, ctx_ok in (("vowel", table.vowels, set(sym.consonants) | {PAUSE}),
+                                  ("consonant", table.consonants, set(sym.vowels) | {PAUSE})):
+        for s, contexts in section.items():
+            parsed = sym.parse(s)
+            if parsed is None or sym.type_of(parsed[0]) != kind:
+                ck.add(path, (kind + "s", s), "KB020", f"'{s}' is not a {kind} of '{lang}'"
+                       + did_you_mean(s, known), key=True)
+            for c in contexts:
+                if c not in ctx_ok:
+                    ck.add(path, (kind + "s", s, c), "KB020", f"context '{c}' of '{s}' is not a "
+                           f"{'consonant or pause' if kind == 'vowel' else 'vowel or pause'}"
+                           + did_you_mean(c, ctx_ok), key=True)
+    # Coverage: every spoken symbol resolves to an entry, and each entry covers every context.
+    for s, (base, stressed) in sym.spoken.items():
+        if base == PAUSE:
+            continue
+        kind = sym.type_of(base)
+        if resolve(table, kind, s, sym, fallbacks) is None:
+            ck.add(path, (kind + "s",), "KB027", f"no {kind} targets for '{s}' and no fallback declared")
+    for kind, section, contexts in (("vowel", table.vowels, sym.consonants + [PAUSE]),
+                                    ("consonant", table.consonants, sym.vowels + [PAUSE])):
+        for s, entry in section.items():
+            for c in contexts:
+                if c == PAUSE and kind == "consonant":
+                    continue  # a consonant next to a pause takes the other flank's vowel context
+                if resolve_context(entry, c, fallbacks) is None:
+                    ck.add(path, (kind + "s", s), "KB027", f"'{s}' has no targets in context '{c}' "
+                           "and no fallback declared")
+
+
+def lint_language(ck, lang: str) -> None:
+    lk = ck.kb.languages[lang]
+    ids: dict[str, tuple[str, tuple]] = {}
+    rule_sets = []
+    if lk.correlation:
+        rule_sets.append((lk.files["correlation"], "rules", lk.correlation.rules))
+    if lk.consonant_groups:
+        rule_sets.append((lk.files["consonant_groups"], "groups", lk.consonant_groups.groups))
+    if lk.speech:
+        rule_sets.append((lk.files["speech"], "rules", lk.speech.rules))
+    for path, key, rules in rule_sets:
+        for i, rule in enumerate(rules):
+            if rule.id in ids:
+                first = ck.kb.origin(*ids[rule.id])
+                ck.add(path, (key, i, "id"), "W102", f"duplicate rule id '{rule.id}' (first at {first})")
+            else:
+                ids[rule.id] = (path, (key, i, "id"))
+    if lk.speech:
+        path = lk.files["speech"]
+        seen: dict[tuple, int] = {}
+        for i, r in enumerate(lk.speech.rules):
+            sig = (r.in_, tuple(r.before), tuple(r.after))
+            bare = (r.in_, (), ())
+            if sig in seen or bare in seen:
+                j = seen.get(sig, seen.get(bare))
+                ck.add(path, ("rules", i), "W103", f"rule '{r.id}' is shadowed by rule "
+                       f"'{lk.speech.rules[j].id}' (same letters, and its contexts match whenever this one's do)")
+            else:
+                seen[sig] = i
+    sym = LangSymbols.of(lk.manifest)
+    for emo, table in lk.visemes.items():
+        used = []
+        fb = fallbacks_of(lk, table)
+        for s in sym.spoken:
+            base = sym.parse(s)[0]
+            if base == PAUSE:
+                continue
+            kind = sym.type_of(base)
+            section = table.vowels if kind == "vowel" else table.consonants
+            if s not in section and s in fb:
+                used.append(f"{s}->{resolve(table, kind, s, sym, fb)}")
+        if used:
+            ck.add(lk.viseme_paths[emo], ("vowels",), "W104", f"{len(used)} symbols have no targets of "
+                   f"their own and use a declared fallback: {', '.join(used)}", key=True)

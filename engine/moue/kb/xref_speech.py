@@ -1,0 +1,49 @@
+"""Cross-references of a built-in speech model: letters, classes, phones, lexicon, durations."""
+
+from __future__ import annotations
+
+from moue.errors import did_you_mean
+from moue.kb.symbols import LangSymbols
+
+
+def check_speech(ck, lang: str, path: str, sp, sym: LangSymbols) -> None:
+    letters = set(sp.alphabet)
+    items = letters | set(sp.letter_classes) | {"#"}
+    for cname, members in sp.letter_classes.items():
+        for i, ch in enumerate(members):
+            if ch not in letters:
+                ck.add(path, ("letter_classes", cname, i), "KB020", f"'{ch}' is not in the alphabet")
+    for k, v in sp.transliterate.items():
+        if any(ch not in letters for ch in v):
+            ck.add(path, ("transliterate", k), "KB020", f"transliteration of '{k}' uses letters outside the alphabet")
+    for k, v in sp.glides.items():
+        for s in (k, v):
+            if s not in sym.inventory:
+                ck.add(path, ("glides", k), "KB020", f"unknown phoneme '{s}'" + did_you_mean(s, sym.inventory))
+    for i, rule in enumerate(sp.rules):
+        for ch in rule.in_:
+            if ch not in letters:
+                ck.add(path, ("rules", i, "in"), "KB020", f"rule '{rule.id}': letter '{ch}' is not in the alphabet")
+        for j, ph in enumerate(rule.out):
+            if ph not in sym.inventory:
+                ck.add(path, ("rules", i, "out"), "KB020", f"rule '{rule.id}': unknown phoneme '{ph}'"
+                       + did_you_mean(ph, sym.inventory))
+        for side in ("before", "after"):
+            for j, item in enumerate(getattr(rule, side)):
+                if item not in items:
+                    ck.add(path, ("rules", i, side, j), "KB021", f"rule '{rule.id}': '{item}' is neither a "
+                           "letter nor a letter class" + did_you_mean(item, sp.letter_classes))
+    for word, phones in sp.lexicon.items():
+        for ph in phones.split():
+            if sym.parse(ph) is None:
+                ck.add(path, ("lexicon", word), "KB020", f"lexicon entry '{word}': unknown phone '{ph}'"
+                       + did_you_mean(ph, sym.spoken))
+    for ph in sp.durations.inherent:
+        if sym.parse(ph) is None:
+            ck.add(path, ("durations", "inherent", ph), "KB020", f"unknown phone '{ph}'"
+                   + did_you_mean(ph, sym.spoken), key=True)
+    for s, (base, stressed) in sym.spoken.items():
+        if base != "pause" and s not in sp.durations.inherent:
+            ck.add(path, ("durations", "inherent"), "KB020", f"no inherent duration for phone '{s}'")
+    for i, f in enumerate(sp.durations.factors):
+        ck.match(path, ("durations", "factors", i, "when"), ck.raw(path, ("durations", "factors", i, "when")), lang)

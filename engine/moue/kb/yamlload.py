@@ -1,0 +1,143 @@
+"""Strict YAML loading with source positions.
+
+- Duplicate keys are errors (KB002), not "last one wins" as in PyYAML's safe_load.
+- YAML 1.1 surprises are not applied: ``no``, ``on``, ``yes``, ``off`` stay strings (only
+  ``true``/``false`` are booleans, as in YAML 1.2), ``2004-01-01`` stays a string.
+- Every value keeps its position: :class:`Positions` maps a path (tuple of keys and list indices)
+  to the 1-based (line, column) of the value, and of the key for mapping entries.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from moue.errors import MoueError, Problem
+
+
+class _StrictResolver(yaml.resolver.BaseResolver):
+    pass
+
+
+# Copy SafeLoader's implicit resolvers without bool (YAML 1.1 yes/no/on/off) and timestamp.
+_StrictResolver.yaml_implicit_resolvers = {}
+for _first, _resolvers in yaml.resolver.Resolver.yaml_implicit_resolvers.items():
+    kept = [(tag, rx) for tag, rx in _resolvers
+            if tag not in ("tag:yaml.org,2002:bool", "tag:yaml.org,2002:timestamp")]
+    if kept:
+        _StrictResolver.yaml_implicit_resolvers[_first] = kept
+_StrictResolver.add_implicit_resolver(
+    "tag:yaml.org,2002:bool", re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$"), list("tTfF"))
+
+
+class _StrictLoader(yaml.reader.Reader, yaml.scanner.Scanner, yaml.parser.Parser,
+                    yaml.composer.Composer, yaml.constructor.SafeConstructor, _StrictResolver):
+    def __init__(self, stream):
+        yaml.reader.Reader.__init__(self, stream)
+        yaml.scanner.Scanner.__init__(self)
+        yaml.parser.Parser.__init__(self)
+        yaml.composer.Composer.__init__(self)
+        yaml.constructor.SafeConstructor.__init__(self)
+        _StrictResolver.__init__(self)
+
+
+@dataclass
+class Positions:
+    """Source positions of a loaded document, keyed by path."""
+
+    path: str
+    values: dict[tuple, tuple[int, int]] = field(default_factory=dict)
+    keys: dict[tuple, tuple[int, int]] = field(default_factory=dict)
+
+    def value(self, loc: tuple) -> tuple[int, int]:
+        """Position of the value at ``loc``, or of its nearest ancestor."""
+        loc = tuple(loc)
+        while loc and loc not in self.values:
+            loc = loc[:-1]
+        return self.values.get(loc, (1, 1))
+
+    def key(self, loc: tuple) -> tuple[int, int]:
+        """Position of the key of the mapping entry at ``loc`` (falls back to the value)."""
+        loc = tuple(loc)
+        return self.keys.get(loc) or self.value(loc)
+
+
+@dataclass
+class Document:
+    """A loaded YAML file: plain data (dicts, lists, scalars) plus positions."""
+
+    path: str
+    data: Any
+    pos: Positions
+    text: str
+
+
+def _mark(node) -> tuple[int, int]:
+    return node.start_mark.line + 1, node.start_mark.column + 1
+
+
+def load_text(text: str, path: str) -> Document:
+    """Parse ``text`` strictly; raise :class:`MoueError` (KB001/KB002) with every problem found."""
+    pos = Positions(path)
+    loader = _StrictLoader(text)
+    try:
+        node = loader.get_single_node()
+    except yaml.MarkedYAMLError as exc:
+        mark = exc.problem_mark or exc.context_mark
+        line, col = (mark.line + 1, mark.column + 1) if mark else (1, 1)
+        msg = exc.problem or str(exc)
+        if exc.context:
+            msg = f"{exc.context}: {msg}"
+        raise MoueError(Problem(path, line, col, "KB001", f"YAML syntax error: {msg}")) from None
+    except yaml.YAMLError as exc:  # reader errors (bad characters)
+        raise MoueError(Problem(path, 1, 1, "KB001", f"YAML syntax error: {exc}")) from None
+    finally:
+        loader.dispose()
+    problems: list[Problem] = []
+
+    def build(n, loc: tuple):
+        pos.values[loc] = _mark(n)
+        if isinstance(n, yaml.MappingNode):
+            out: dict = {}
+            for knode, vnode in n.value:
+                if not isinstance(knode, yaml.ScalarNode):
+                    problems.append(Problem(path, *_mark(knode), "KB001", "a mapping key must be a plain scalar"))
+                    continue
+                key = loader.construct_object(knode)
+                if knode.tag == "tag:yaml.org,2002:merge":
+                    problems.append(Problem(path, *_mark(knode), "KB001", "merge keys ('<<') are not supported"))
+                    continue
+                if not isinstance(key, str):
+                    key = knode.value  # 1: / true: as keys stay the text the user wrote
+                if key in out:
+                    first = pos.keys[loc + (key,)]
+                    problems.append(Problem(path, *_mark(knode), "KB002",
+                                            f"duplicate key '{key}' (first defined at line {first[0]})"))
+                    continue
+                pos.keys[loc + (key,)] = _mark(knode)
+                out[key] = build(vnode, loc + (key,))
+            return out
+        if isinstance(n, yaml.SequenceNode):
+            return [build(item, loc + (i,)) for i, item in enumerate(n.value)]
+        return loader.construct_object(n)
+
+    data = build(node, ()) if node is not None else None
+    if problems:
+        raise MoueError(problems)
+    return Document(path, data, pos, text)
+
+
+def load_file(path: Path, display: str | None = None) -> Document:
+    """Read and parse a YAML file; an unreadable file is KB003."""
+    shown = display or str(path)
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise MoueError(Problem(shown, 1, 1, "KB003", "file not found")) from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise MoueError(Problem(shown, 1, 1, "KB003", f"cannot read file: {exc}")) from None
+    return load_text(text, shown)

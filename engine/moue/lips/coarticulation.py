@@ -1,0 +1,147 @@
+"""Passes `consonant_coarticulation` (paper §8, eq. 1) and `vowel_coarticulation` (paper §8).
+
+The logistic function f(t) = a / (1 + e^(-b t)) + c, with a and c chosen so that it runs from 0 to 1
+on t in [0, 1] (paper §8: "the constants a and c force the function to be defined between 0 and 1 both
+on the abscissa and on the ordinate"); b is the slope of the degree of influence. With
+s(x) = 1 / (1 + e^-x): a = 1 / (s(b) - 1/2), c = -a/2. Greta's carry-over form
+a/(1 + e^(-b(t-1))) + c' equals rising(1 - t) (checked algebraically; tests check it numerically).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from moue.kb.model_base import PARAMS
+from moue.lips.compiled import NP
+from moue.lips.state import APEX, OFFSET, ONSET, LipState
+
+
+def rising(t: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Normalised logistic: 0 at t=0, 1 at t=1, concave for b > 0 (fast early rise)."""
+    b = np.asarray(b, float)
+    a = 1.0 / (1.0 / (1.0 + np.exp(-b)) - 0.5)
+    return a / (1.0 + np.exp(-b * t)) - a / 2.0
+
+
+def coefficient(t: np.ndarray, slope: np.ndarray, first_dominates: np.ndarray) -> np.ndarray:
+    """k of eq. 1: weight of the first context. slope 0 = linear (1 - t).
+
+    First dominant (carry-over): k = rising(1 - t), stays near 1 then drops late.
+    Second dominant (anticipation): k = 1 - rising(t), drops early."""
+    t = np.clip(t, 0.0, 1.0)
+    safe = np.where(slope > 0, slope, 1.0)
+    carry = rising(1.0 - t, safe)
+    antic = 1.0 - rising(t, safe)
+    return np.where(slope > 0, np.where(first_dominates, carry, antic), 1.0 - t)
+
+
+def init_keypoints(st: LipState) -> None:
+    """Key point slots and times from the targets' apex times (idempotent)."""
+    if st.kp_t is not None:
+        return
+    n = st.n
+    dur = (st.end - st.start)[:, None]
+    frac = 0.5 * (st.targets[:, 0, :, 2] + st.targets[:, 1, :, 2])       # (n, NP)
+    apex = st.start[:, None] + frac * dur
+    st.kp_t = np.empty((n, 3, NP))
+    st.kp_t[:, APEX] = apex
+    st.kp_t[:, ONSET] = 0.5 * (st.start[:, None] + apex)
+    st.kp_t[:, OFFSET] = 0.5 * (apex + st.end[:, None])
+    st.kp_v = np.zeros((n, 3, NP))
+    st.kp_ok = np.zeros((n, 3), bool)
+    st.kp_ok[:, APEX] = True
+    st.kp_ok[st.is_vowel, ONSET] = True
+    st.kp_ok[st.is_vowel, OFFSET] = True
+    st.kp_g = np.ones((n, 3, 0))
+
+
+def _slopes(st: LipState) -> dict:
+    return {"linear": 0.0, **st.lang.lk.coarticulation.slopes}
+
+
+def _edge_time(st, idx, default):
+    """Apex time (per parameter) of the context segment idx, or default where idx == -1."""
+    t = st.kp_t[np.maximum(idx, 0), APEX]
+    return np.where((idx >= 0)[:, None], t, default[:, None])
+
+
+def logistic_v1(st: LipState, params: dict) -> LipState:
+    """Consonants of V1 C1..Cn V2: target = k * V1CiV1 + (1 - k) * V2CiV2 (eq. 1)."""
+    init_keypoints(st)
+    c = np.flatnonzero(st.is_consonant)
+    if not len(c):
+        return st
+    lang, co = st.lang, st.lang.lk.coarticulation
+    slopes = _slopes(st)
+    i1, i2 = st.left[c], st.right[c]
+    b1 = np.where(i1 >= 0, st.base[np.maximum(i1, 0)], 0)
+    b2 = np.where(i2 >= 0, st.base[np.maximum(i2, 0)], 0)
+    t1 = _edge_time(st, i1, st.start[c])
+    t2 = _edge_time(st, i2, st.end[c])
+    tc = st.kp_t[c, APEX]
+    t = (tc - t1) / np.maximum(t2 - t1, 1e-9)
+    ch1, ch2 = lang.characterises[b1], lang.characterises[b2]          # (nc, NP)
+    r1, r2 = lang.rank[b1][:, None], lang.rank[b2][:, None]
+    gap = np.abs(r1 - r2).astype(int)
+    both = np.array([slopes[d] for d in co.both_characterise])
+    both_slope = both[np.minimum(gap, len(both) - 1)]
+    one = slopes[co.one_characterises]
+    none = slopes[co.none_characterises]
+    slope = np.where(ch1 & ch2, both_slope, np.where(ch1 | ch2, one, none))
+    first = np.where(ch1 & ch2, r1 <= r2, np.where(ch1 | ch2, ch1, True))
+    k = coefficient(t, slope, first)
+    tg = st.targets[c]
+    st.kp_v[c, APEX] = k * tg[:, 0, :, 0] + (1.0 - k) * tg[:, 1, :, 0]
+    if st.trace is not None:
+        st.trace.event("consonant_coarticulation", "logistic", st.lang.lk.files["coarticulation"], c, "all",
+                       {"t": t, "k": k, "slope": slope, "first": first, "V1": i1, "V2": i2})
+    st.record("consonant_coarticulation")
+    return st
+
+
+def group_slopes(st: LipState) -> np.ndarray:
+    """(n_bases, NP): slope with which each consonant acts on each vowel parameter (0 = not at all)."""
+    lang = st.lang
+    out = np.zeros((len(lang.bases), NP))
+    decided = np.zeros((len(lang.bases), NP), bool)
+    slopes = _slopes(st)
+    all_b = np.arange(len(lang.bases))
+    for g in lang.lk.consonant_groups.groups:
+        members = lang.match_mask(g.consonants, all_b, np.zeros(len(all_b), bool))
+        for p in g.parameters:
+            pi = PARAMS.index(p)
+            sel = members & ~decided[:, pi]
+            out[sel, pi] = slopes[g.degree]
+            decided[sel, pi] = True
+    return out
+
+
+def consonant_groups_v1(st: LipState, params: dict) -> LipState:
+    """Vowels between C1 and C2: on each parameter, blend the targets in C1's and C2's contexts with
+    the logistic of the group that acts on it (paper §8: 'in a very similar way')."""
+    init_keypoints(st)
+    v = np.flatnonzero(st.is_vowel)
+    if not len(v):
+        return st
+    acts = group_slopes(st)
+    il, ir = st.left[v], st.right[v]
+    bl = np.where(il >= 0, st.base[np.maximum(il, 0)], 0)
+    br = np.where(ir >= 0, st.base[np.maximum(ir, 0)], 0)
+    sl, sr = acts[bl], acts[br]                                       # (nv, NP)
+    tl = _edge_time(st, il, st.start[v])
+    tr = _edge_time(st, ir, st.end[v])
+    slope = np.where((sl > 0) & (sr > 0), 0.0, np.maximum(sl, sr))
+    first = sl > 0
+    tg = st.targets[v]
+    ks = []
+    for slot, col in ((ONSET, 1), (APEX, 0), (OFFSET, 1)):
+        t = (st.kp_t[v, slot] - tl) / np.maximum(tr - tl, 1e-9)
+        k = coefficient(t, slope, first)
+        st.kp_v[v, slot] = k * tg[:, 0, :, col] + (1.0 - k) * tg[:, 1, :, col]
+        ks.append(k)
+    if st.trace is not None:
+        groups = st.lang.lk.files["consonant_groups"]
+        st.trace.event("vowel_coarticulation", "consonant groups", groups, v, "all",
+                       {"k": np.stack(ks, axis=1), "slope": slope, "first": first, "C1": il, "C2": ir})
+    st.record("vowel_coarticulation")
+    return st

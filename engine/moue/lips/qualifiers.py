@@ -1,0 +1,37 @@
+"""Pass `qualifiers` (paper §7.1): tension degree and articulation degree.
+
+Tension scales muscular strain: lip compression (negative ULH/LLH, as in a bilabial closure) and lip
+stretching (positive LW). Articulation scales every target's distance from the rest position (hypo:
+targets may not reach their apex). Degrees come from rules/qualifiers.yaml, per segment.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from moue.kb.model_base import PARAMS
+from moue.lips.state import LipState
+
+ULH, LLH, LW = PARAMS.index("ULH"), PARAMS.index("LLH"), PARAMS.index("LW")
+
+
+def tension_articulation_v1(st: LipState, params: dict) -> LipState:
+    q = st.lang.kb.qualifiers
+    tnames, anames = list(q.tension), list(q.articulation)
+    comp = np.array([q.tension[t].compression for t in tnames])[st.tension]     # (n,)
+    stretch = np.array([q.tension[t].stretching for t in tnames])[st.tension]
+    amp = np.array([q.articulation[a].amplitude for a in anames])[st.articulation]
+    if np.all(comp == 1) and np.all(stretch == 1) and np.all(amp == 1):
+        return st
+    t = st.targets
+    vals = t[..., :2]                                    # apex, middle: (n, 2, NP, 2)
+    vals *= amp[:, None, None, None]
+    for p in (ULH, LLH):
+        x = vals[:, :, p, :]
+        vals[:, :, p, :] = np.where(x < 0, x * comp[:, None, None], x)
+    x = vals[:, :, LW, :]
+    vals[:, :, LW, :] = np.where(x > 0, x * stretch[:, None, None], x)
+    if st.trace is not None:
+        st.trace.event("qualifiers", "tension/articulation", "rules/qualifiers.yaml", np.arange(st.n), "all",
+                       {"compression": comp, "stretching": stretch, "amplitude": amp})
+    return st

@@ -1,0 +1,79 @@
+"""Run the lip model on an Utterance: build the per-segment state, then the declared passes."""
+
+from __future__ import annotations
+
+from typing import Optional, Sequence
+
+import numpy as np
+
+from moue.errors import MoueError, Problem, did_you_mean
+from moue.kb.model_base import PARAMS
+from moue.lips.compiled import compiled
+from moue.lips.registry import run_passes
+from moue.lips.state import LipState, Trace
+from moue.utterance import Utterance
+
+
+def emotion_weights(kb, name: str, where: str = "--emotion") -> dict[str, np.ndarray]:
+    """Recorded emotion -> (7,) weights of a named emotion (columns normalised to sum 1, paper §7)."""
+    emos = kb.emotions.emotions
+    if name not in emos:
+        raise MoueError(Problem(where, 1, 1, "IN010", f"unknown emotion '{name}'"
+                                + did_you_mean(name, emos) + f"; available: {', '.join(emos)}"))
+    m = emos[name].matrix
+    rows = {r: np.array([getattr(m[r], p) for p in PARAMS], float) for r in kb.emotions.recorded}
+    total = sum(rows.values())
+    return {r: w / total for r, w in rows.items() if w.any()}
+
+
+def qualifier_index(kb, kind: str, value: Optional[str], where: str) -> Optional[int]:
+    table = kb.qualifiers.tension if kind == "tension" else kb.qualifiers.articulation
+    if value is None:
+        return None
+    if value not in table:
+        raise MoueError(Problem(where, 1, 1, "IN010", f"unknown {kind} degree '{value}'"
+                                + did_you_mean(value, table) + f"; available: {', '.join(table)}"))
+    return list(table).index(value)
+
+
+def build_state(kb, utt: Utterance, *, emotion: str = "neutral", emotions: Optional[Sequence[str]] = None,
+                tension: Optional[str] = None, articulation: Optional[str] = None, fps: float = 25.0,
+                rate: Optional[float] = None, trace: bool = False) -> LipState:
+    """emotion: for every segment; emotions: one name per segment (overrides)."""
+    lang = compiled(kb, utt.lang)
+    n = len(utt.phones)
+    index = lang.index
+    base = np.fromiter((index[p.base] for p in utt.phones), np.int64, n)
+    stressed = np.fromiter((p.stressed for p in utt.phones), bool, n)
+    names = list(emotions) if emotions is not None else [emotion] * n
+    weights: dict[str, np.ndarray] = {}
+    distinct = {e: emotion_weights(kb, e) for e in dict.fromkeys(names)}
+    recorded = sorted({r for w in distinct.values() for r in w}, key=kb.emotions.recorded.index)
+    for r in recorded:
+        weights[r] = np.zeros((n, len(PARAMS)))
+    if len(distinct) == 1:
+        for r, w in next(iter(distinct.values())).items():
+            weights[r][:] = w
+    else:
+        for i, e in enumerate(names):
+            for r, w in distinct[e].items():
+                weights[r][i] = w
+    q = kb.qualifiers
+    t_default = qualifier_index(kb, "tension", tension, "--tension")
+    a_default = qualifier_index(kb, "articulation", articulation, "--articulation")
+    tens = np.empty(n, np.int64)
+    arts = np.empty(n, np.int64)
+    for e in distinct:
+        sel = np.array([x == e for x in names]) if len(distinct) > 1 else np.ones(n, bool)
+        emo = kb.emotions.emotions[e]
+        tens[sel] = t_default if t_default is not None else list(q.tension).index(emo.tension or q.default_tension)
+        arts[sel] = a_default if a_default is not None else list(q.articulation).index(
+            emo.articulation or q.default_articulation)
+    return LipState(lang=lang, base=base, stressed=stressed, start=utt.starts.copy(), end=utt.ends.copy(),
+                    emotion_weights=weights, tension=tens, articulation=arts, fps=fps, rate=rate,
+                    trace=Trace() if trace else None)
+
+
+def run_lips(kb, utt: Utterance, **kw) -> LipState:
+    st = build_state(kb, utt, **kw)
+    return run_passes(kb, st)

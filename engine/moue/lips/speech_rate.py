@@ -1,0 +1,37 @@
+"""Pass `speech_rate` (paper §8.1): at a fast rate targets are pulled toward the rest position; at a
+slow rate lips fully reach them. The rate is measured (phones per second of speech, pauses excluded)
+or given, against the language's normal rate; the scaling curve is rules/qualifiers.yaml."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from moue.lips.state import LipState
+
+
+def measured_rate(st: LipState) -> float:
+    speech = ~st.is_pause
+    total = float(np.sum((st.end - st.start)[speech]))
+    return float(speech.sum()) / total if total > 0 else 0.0
+
+
+def factor_for(curve, ratio: float) -> float:
+    xs = [p.ratio for p in curve.points]
+    ys = [p.factor for p in curve.points]
+    return float(np.interp(ratio, xs, ys))
+
+
+def undershoot_v1(st: LipState, params: dict) -> LipState:
+    curve = st.lang.kb.qualifiers.speech_rate
+    rate = st.rate if st.rate is not None else measured_rate(st)
+    ratio = rate / st.lang.lk.manifest.speech_rate.normal
+    f = factor_for(curve, ratio)
+    st.rate_used = (rate, ratio, f)
+    if f != 1.0:
+        keep = st.lang.match_mask(curve.keep, st.base, st.stressed)
+        st.kp_v[~keep] *= f
+    if st.trace is not None:
+        st.trace.event("speech_rate", "undershoot", "rules/qualifiers.yaml", np.arange(st.n), "all",
+                       {"rate": rate, "ratio": ratio, "factor": f})
+    st.record("speech_rate")
+    return st

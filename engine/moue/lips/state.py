@@ -1,0 +1,106 @@
+"""The arrays that flow through the lip passes (one row per segment, vectorised with numpy).
+
+Key points: each segment has 3 slots (onset-side middle, apex, offset-side middle; paper §6). Vowels use
+all three; consonants and pauses only the apex slot. Times and values are per parameter, because the
+measured apex time differs per parameter.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, Optional
+
+import numpy as np
+
+from moue.lips.compiled import NP, CONSONANT_CODE, PAUSE_CODE, VOWEL_CODE, CompiledLanguage
+
+ONSET, APEX, OFFSET = 0, 1, 2
+
+
+@dataclass
+class Trace:
+    """What the passes did, recorded when explain asks (same code path as a normal run)."""
+
+    snapshots: list[tuple[str, np.ndarray]] = field(default_factory=list)    # (pass, kp_v copy)
+    events: list[dict] = field(default_factory=list)                        # rule applications
+
+    def event(self, pass_name: str, rule: str, origin: str, segs: np.ndarray, params, detail: Any = None):
+        self.events.append({"pass": pass_name, "rule": rule, "origin": origin, "segs": segs,
+                            "params": params, "detail": detail})
+
+
+@dataclass
+class LipState:
+    lang: CompiledLanguage
+    base: np.ndarray            # (n,) base index (0 = pause)
+    stressed: np.ndarray        # (n,) bool
+    start: np.ndarray           # (n,) s
+    end: np.ndarray             # (n,) s
+    emotion_weights: dict[str, np.ndarray]   # recorded emotion -> (n, NP) weights (columns sum to 1)
+    tension: np.ndarray         # (n,) index into qualifier names
+    articulation: np.ndarray
+    fps: float = 25.0
+    rate: Optional[float] = None          # given speech rate (phones/s); None: measured
+    trace: Optional[Trace] = None
+    # produced by passes
+    left: Optional[np.ndarray] = None      # (n,) context segment index (-1 none)
+    right: Optional[np.ndarray] = None
+    targets: Optional[np.ndarray] = None   # (n, 2 sides, NP, 3: apex, middle, time)
+    kp_t: Optional[np.ndarray] = None      # (n, 3, NP) key point times
+    kp_v: Optional[np.ndarray] = None      # (n, 3, NP) key point values
+    kp_ok: Optional[np.ndarray] = None     # (n, 3) slot used
+    gain_faps: list[int] = field(default_factory=list)   # FAP numbers with gain channels
+    kp_g: Optional[np.ndarray] = None      # (n, 3, G) gains
+    frames: Optional[np.ndarray] = None    # (F,) frame times
+    curves: Optional[np.ndarray] = None    # (F, NP)
+    gains: Optional[np.ndarray] = None     # (F, G)
+    faps: Optional[np.ndarray] = None      # (F, 68) float FAPU
+    targets_by_emotion: dict = field(default_factory=dict)   # recorded emotion -> targets
+    rate_used: Optional[tuple] = None      # (phones/s, ratio to normal, factor)
+    lip_faps: list = field(default_factory=list)             # FAP numbers the lips drive
+
+    @property
+    def n(self) -> int:
+        return len(self.base)
+
+    @property
+    def code(self) -> np.ndarray:
+        return self.lang.type_code[self.base]
+
+    @property
+    def is_vowel(self) -> np.ndarray:
+        return self.code == VOWEL_CODE
+
+    @property
+    def is_consonant(self) -> np.ndarray:
+        return self.code == CONSONANT_CODE
+
+    @property
+    def is_pause(self) -> np.ndarray:
+        return self.code == PAUSE_CODE
+
+    @property
+    def duration(self) -> float:
+        return float(self.end[-1]) if self.n else 0.0
+
+    def record(self, pass_name: str) -> None:
+        if self.trace is not None and self.kp_v is not None:
+            self.trace.snapshots.append((pass_name, self.kp_v.copy()))
+
+
+def prev_index(mask: np.ndarray) -> np.ndarray:
+    """For each position, the index of the nearest earlier position where mask is true (-1 if none)."""
+    n = len(mask)
+    idx = np.where(mask, np.arange(n), -1)
+    acc = np.maximum.accumulate(idx)
+    out = np.empty(n, dtype=np.int64)
+    out[0] = -1
+    out[1:] = acc[:-1]
+    return out
+
+
+def next_index(mask: np.ndarray) -> np.ndarray:
+    """For each position, the index of the nearest later position where mask is true (-1 if none)."""
+    rev = prev_index(mask[::-1])[::-1]
+    n = len(mask)
+    return np.where(rev >= 0, n - 1 - rev, -1)

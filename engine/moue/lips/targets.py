@@ -1,0 +1,80 @@
+"""Pass `targets` (paper §6): the target points of each viseme in its context.
+
+Vowels take their targets in the context of the nearest non-vowel on each side (consonant or pause);
+consonants in the context of the flanking vowels, V1 and V2 of paper §8 (a pause counts as a context:
+when the table has no pause context, the consonant takes the other flank's vowel, and with pauses on
+both sides the vowel of the weakest level of the hierarchy).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from moue.errors import MoueError, Problem
+from moue.lips.compiled import NP
+from moue.lips.state import LipState, next_index, prev_index
+
+
+def contexts(st: LipState) -> tuple[np.ndarray, np.ndarray]:
+    """Context segment index on each side (-1 = utterance edge, read as a pause)."""
+    vowel = st.is_vowel
+    non_vowel = ~vowel
+    v_or_p = vowel | st.is_pause
+    left = np.where(vowel, prev_index(non_vowel), prev_index(v_or_p))
+    right = np.where(vowel, next_index(non_vowel), next_index(v_or_p))
+    return left, right
+
+
+def lookup_v1(st: LipState, params: dict) -> LipState:
+    st.left, st.right = contexts(st)
+    lang = st.lang
+    ctx_l = np.where(st.left >= 0, st.base[np.maximum(st.left, 0)], 0)
+    ctx_r = np.where(st.right >= 0, st.base[np.maximum(st.right, 0)], 0)
+    weakest = _weakest_vowel(lang)
+    st.targets_by_emotion = {}
+    for emo, w in st.emotion_weights.items():
+        table = lang.table(emo)
+        if table is None:
+            raise MoueError(Problem(lang.lk.manifest_path, 1, 1, "KB025",
+                                    f"language '{lang.id}' has no viseme table for the recorded emotion '{emo}'; "
+                                    f"add files.visemes.{emo} (or run `moue kb derive-emotions`)"))
+        st.targets_by_emotion[emo] = _targets(st, table, ctx_l, ctx_r, weakest)
+    st.targets = st.targets_by_emotion.get("neutral", next(iter(st.targets_by_emotion.values())))
+    if st.trace is not None:
+        st.trace.event("targets", "table", lang.lk.viseme_paths.get("neutral", ""), np.arange(st.n), "all",
+                       {"ctx_l": ctx_l, "ctx_r": ctx_r})
+    return st
+
+
+def _weakest_vowel(lang) -> int:
+    levels = lang.lk.coarticulation.hierarchy
+    return lang.index[levels[-1][0]]
+
+
+def _targets(st, table, ctx_l, ctx_r, weakest) -> np.ndarray:
+    n = st.n
+    out = np.zeros((n, 2, NP, 3))
+    v = st.is_vowel
+    if v.any():
+        b, s = st.base[v], st.stressed[v].astype(int)
+        out[v, 0] = table.vowel[b, s, ctx_l[v]]
+        out[v, 1] = table.vowel[b, s, ctx_r[v]]
+    c = st.is_consonant
+    if c.any():
+        b = st.base[c]
+        t1 = table.consonant[b, ctx_l[c]]
+        t2 = table.consonant[b, ctx_r[c]]
+        miss1 = np.isnan(t1[:, 0, 0])
+        miss2 = np.isnan(t2[:, 0, 0])
+        t1 = np.where(miss1[:, None, None], t2, t1)
+        t2 = np.where(miss2[:, None, None], t1, t2)
+        both = np.isnan(t1[:, 0, 0])
+        if both.any():
+            t1[both] = t2[both] = table.consonant[b[both], weakest]
+        for side, tt in ((0, t1), (1, t2)):
+            out[c, side, :, 0] = tt[..., 0]
+            out[c, side, :, 1] = tt[..., 0]
+            out[c, side, :, 2] = tt[..., 1]
+    p = st.is_pause
+    out[p, :, :, 2] = 0.5
+    return out

@@ -1,0 +1,55 @@
+"""The Utterance: timed phonemes with stress and words, the input of the lip and face passes.
+
+Every timing source (the built-in rules, Festival, TextGrid, .pho, .lab, TSV) produces one.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from functools import cached_property
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class Phone:
+    symbol: str          # as written in the phone set (a1, #)
+    base: str            # inventory symbol, or "pause"
+    stressed: bool
+    start: float         # seconds
+    end: float
+    word: int = -1       # index into Utterance.words, -1 for pauses
+    line: int = 0        # source line (1-based) when read from a file
+
+
+@dataclass(frozen=True)
+class Word:
+    text: str
+    char_start: int      # span in the input text (for APML tag spans)
+    char_end: int
+    first_phone: int
+    last_phone: int      # inclusive
+
+
+@dataclass
+class Utterance:
+    lang: str
+    phones: list[Phone]
+    words: list[Word] = field(default_factory=list)
+    text: str = ""
+    source: str = "<input>"
+
+    @property
+    def duration(self) -> float:
+        return self.phones[-1].end if self.phones else 0.0
+
+    @cached_property
+    def starts(self) -> np.ndarray:
+        return np.fromiter((p.start for p in self.phones), float, len(self.phones))
+
+    @cached_property
+    def ends(self) -> np.ndarray:
+        return np.fromiter((p.end for p in self.phones), float, len(self.phones))
+
+    def tsv(self) -> str:
+        return "".join(f"{p.symbol}\t{p.start:.4f}\t{p.end:.4f}\n" for p in self.phones)

@@ -1,0 +1,133 @@
+# yaml-language-server: $schema=../schemas/library.schema.json
+# The expression library (paper §5): meaning -> facial expression (action units with FACS weights, or
+# direct FAPs), with onset/offset defaults (§3) and display thresholds (§4). Action lists copied from
+# Greta's facelibrary.xml (isir/greta, LGPL-3.0/GPL-3.0); timing defaults are proposed values within
+# the published ranges of phonetics.md §6.2 (no per-emotion millisecond values are published).
+provenance:
+  kind: published
+  source: "Greta facelibrary.xml (isir/greta bin/BehaviorRealizer/BehaviorLexicon/, commit 48345c53): actions and intensities; timing and thresholds: phonetics.md §6"
+  notes: "onset/offset/thresholds are proposed defaults [phonetics.md §6.2: 'Millisecond onset/offset values per emotion: not found']"
+default_onset: 0.2
+default_offset: 0.3
+expressions:
+  joy:
+    actions: {AU6: 1, AU12: 1}
+    onset: 0.4
+    offset: 0.75
+    thresholds: {AU6: 0.5}
+    emotion: joy
+    source: "Greta facelibrary.xml 'joy'; onset 300-500 ms, offset 500-1000 ms; a slight smile shows in the lower face only (phonetics.md §6.1-6.2)"
+  sadness:
+    actions: {AU1: 1, AU4: 1, AU15: 1}
+    onset: 0.75
+    offset: 1.5
+    thresholds: {AU15: 0.5}
+    emotion: sadness
+    source: "Greta facelibrary.xml 'sadness'; slow onset, long offset (paper §3; phonetics.md §6.2); low-intensity sadness shows in the brows alone (§6.1)"
+  anger:
+    actions: {AU4: 0.8, AU5: 0.3, AU7: 0.3, AU23: 1}
+    onset: 0.4
+    offset: 0.5
+    thresholds: {AU23: 0.5}
+    emotion: anger
+    source: "Greta facelibrary.xml 'anger'; onset 300-500 ms (phonetics.md §6.2); pressed lips alone are ambiguous (§6.1)"
+  fear:
+    actions: {AU1: 1, AU2: 1, AU4: 1, AU5: 1, AU20: 0.3, AU26: 1}
+    onset: 0.25
+    offset: 0.5
+    thresholds: {brows: 0.7, eyes: 0.7}
+    emotion: fear
+    source: "Greta facelibrary.xml 'fear'; onset 200-300 ms; paper §4: mild fear shows only around the mouth, extreme fear eyes and mouth"
+  surprise:
+    actions: {AU1: 1, AU2: 1, AU5: 1, AU26: 1}
+    onset: 0.15
+    offset: 0.5
+    thresholds: {AU26: 0.5}
+    emotion: surprise
+    source: "Greta facelibrary.xml 'surprise'; onset 100-200 ms, offset 500 ms (phonetics.md §6.2); brows+eyes only = questioning (§6.1)"
+  disgust:
+    actions: {AU6: 0.6, AU15: 1, AU16: 1}
+    onset: 0.35
+    offset: 0.5
+    thresholds: {AU6: 0.5}
+    emotion: disgust
+    source: "Greta facelibrary.xml 'disgust'; onset 300-400 ms; disgust can appear in the mouth alone (phonetics.md §6.1-6.2)"
+    comment: "AU9 dropped: aulibrary.xml declares no FAPs for it"
+  relief:
+    actions: {AU43: 0.25, AU25: 0.3, AU26: 0.25, AU12: 0.4}
+    source: "Greta facelibrary.xml 'relief'"
+  sorry-for:
+    actions: {AU1: 0.5}
+    source: "Greta facelibrary.xml 'sorry-for'"
+  happy-for:
+    actions: {AU6: 0.36, AU12: 0.38}
+    emotion: mild-joy
+    source: "Greta facelibrary.xml 'happy-for'"
+  gloating:
+    actions: {AU7: 0.15, AU12: 0.59}
+    source: "Greta facelibrary.xml 'gloating'"
+  hate:
+    actions: {AU4: 1, AU5: 0.6, AU7: 0.6, AU15: 0.6}
+    emotion: anger
+    source: "Greta facelibrary.xml 'hate'"
+  envy:
+    actions: {AU7: 0.33, AU15: 0.15, AU20: 0.28}
+    source: "Greta facelibrary.xml 'envy'"
+  embarrassment:
+    actions: {AU18: 1, AU39: 0.6}
+    source: "Greta facelibrary.xml 'embarrassment'"
+  disappointment:
+    actions: {AU15: 0.6, AU2: 0.3}
+    emotion: mild-sadness
+    source: "Greta facelibrary.xml 'disappointment'"
+  pride:
+    actions: {AU6: 0.8, AU12: 0.43}
+    source: "Greta facelibrary.xml 'Pride'"
+  liking:
+    actions: {AU12: 0.8}
+    source: "Greta facelibrary.xml 'Liking'"
+  disliking:
+    actions: {AU4: 0.3, AU5: 0.5, AU7: 0.5, AU23: 0.5}
+    source: "Greta facelibrary.xml 'Disliking'"
+  despair:
+    actions: {AU1: 0.5, AU4: 0.5, AU15: 0.5}
+    emotion: sadness
+    source: "Greta facelibrary.xml 'despair'"
+  greet:
+    actions: {AU6: 0.8, AU12: 0.4}
+    source: "Greta facelibrary.xml 'greet'"
+  suggest:
+    actions: {AU2: 0.6, AU55: 0.6}
+    source: "Greta facelibrary.xml 'suggest'"
+  agree:
+    actions: {AU5: 0.6}
+    source: "Greta facelibrary.xml 'agree'"
+  disagree:
+    actions: {AU4: 0.56}
+    source: "Greta facelibrary.xml 'disagree'"
+  propose:
+    actions: {AU2: 0.6}
+    source: "Greta facelibrary.xml 'propose'"
+  praise:
+    actions: {AU1: 0.3, AU12: 0.41}
+    source: "Greta facelibrary.xml 'praise'"
+  warn:
+    actions: {AU4: 0.5, AU55: 0.5}
+    source: "Greta facelibrary.xml 'warn'"
+  incite:
+    actions: {AU12: 0.59, AU35: 0.43}
+    source: "Greta facelibrary.xml 'incite'"
+  certain:
+    actions: {AU2: 0.8}
+    source: "Greta facelibrary.xml 'certain'"
+  uncertain:
+    actions: {AU1: 0.5, AU12: 0.2, AU6: 0.2, AU17: 0.4, AU20: 0.7}
+    source: "Greta facelibrary.xml 'uncertain'"
+  emphasis:
+    actions: {AU1: 0.3, AU2: 0.3}
+    onset: 0.1
+    offset: 0.15
+    source: "Greta facelibrary.xml 'Hstar'; Greta expression Hstar (pitch accent); short onset/offset proposed"
+  question:
+    actions: {AU1: 0.4, AU2: 0.4}
+    source: "proposed: raised brows mark a question (Ekman & Friesen: brows+eyes = 'questioning', phonetics.md §6.1); no Greta entry"

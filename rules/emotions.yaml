@@ -1,0 +1,150 @@
+# yaml-language-server: $schema=../schemas/emotions.schema.json
+# Emotion model (paper §7): each emotion is a 7x7 matrix, rows = the seven recorded emotions, columns =
+# the lip parameters; a value is the dependence of that parameter on that recorded emotion. A target is
+# the per-parameter interpolation among the emotion tables with a non-zero weight (columns are
+# normalised to sum 1). A recorded emotion has 1 in its own row.
+provenance:
+  kind: published
+  source: "paper §7 and Table 1 (mild-joy); pure emotions by definition (§7: 'the seven emotions have all 1 in the row corresponding to the emotion itself')"
+recorded: [neutral, joy, surprise, fear, anger, disgust, sadness]
+emotions:
+  neutral:
+    matrix:
+      neutral:  {ULH: 1, LLH: 1, JAW: 1, LW: 1, UP: 1, LP: 1, CR: 1}
+      joy:      {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      surprise: {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      fear:     {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      anger:    {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      disgust:  {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      sadness:  {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+  joy:
+    matrix:
+      neutral:  {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      joy:      {ULH: 1, LLH: 1, JAW: 1, LW: 1, UP: 1, LP: 1, CR: 1}
+      surprise: {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      fear:     {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      anger:    {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      disgust:  {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      sadness:  {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+  surprise:
+    matrix:
+      neutral:  {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      joy:      {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      surprise: {ULH: 1, LLH: 1, JAW: 1, LW: 1, UP: 1, LP: 1, CR: 1}
+      fear:     {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      anger:    {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      disgust:  {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      sadness:  {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+  fear:
+    tension: strong
+    matrix:
+      neutral:  {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      joy:      {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      surprise: {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      fear:     {ULH: 1, LLH: 1, JAW: 1, LW: 1, UP: 1, LP: 1, CR: 1}
+      anger:    {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      disgust:  {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      sadness:  {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+  anger:
+    tension: strong
+    matrix:
+      neutral:  {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      joy:      {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      surprise: {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      fear:     {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      anger:    {ULH: 1, LLH: 1, JAW: 1, LW: 1, UP: 1, LP: 1, CR: 1}
+      disgust:  {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      sadness:  {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+  disgust:
+    matrix:
+      neutral:  {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      joy:      {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      surprise: {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      fear:     {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      anger:    {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      disgust:  {ULH: 1, LLH: 1, JAW: 1, LW: 1, UP: 1, LP: 1, CR: 1}
+      sadness:  {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+  sadness:
+    articulation: hypo
+    matrix:
+      neutral:  {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      joy:      {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      surprise: {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      fear:     {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      anger:    {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      disgust:  {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      sadness:  {ULH: 1, LLH: 1, JAW: 1, LW: 1, UP: 1, LP: 1, CR: 1}
+  mild-joy:
+    comment: "Paper Table 1, exactly: lip opening from joy, width/protrusion/corners mostly from joy"
+    source: "paper §7, Table 1"
+    matrix:
+      neutral:  {ULH: 0, LLH: 0, JAW: 0, LW: 0.2, UP: 0.1, LP: 0.1, CR: 0.2}
+      joy:      {ULH: 1, LLH: 1, JAW: 1, LW: 0.8, UP: 0.9, LP: 0.9, CR: 0.8}
+      surprise: {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      fear:     {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      anger:    {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      disgust:  {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      sadness:  {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+  mild-sadness:
+    comment: "half way between neutral and sadness on every parameter (derived by the rule of Table 1, uniform weight 0.5)"
+    source: "paper §7 (matrix form); weights proposed"
+    matrix:
+      neutral:  {ULH: 0.5, LLH: 0.5, JAW: 0.5, LW: 0.5, UP: 0.5, LP: 0.5, CR: 0.5}
+      joy:      {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      surprise: {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      fear:     {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      anger:    {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      disgust:  {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      sadness:  {ULH: 0.5, LLH: 0.5, JAW: 0.5, LW: 0.5, UP: 0.5, LP: 0.5, CR: 0.5}
+  mild-anger:
+    comment: "half way between neutral and anger on every parameter (derived by the rule of Table 1, uniform weight 0.5)"
+    source: "paper §7 (matrix form); weights proposed"
+    matrix:
+      neutral:  {ULH: 0.5, LLH: 0.5, JAW: 0.5, LW: 0.5, UP: 0.5, LP: 0.5, CR: 0.5}
+      joy:      {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      surprise: {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      fear:     {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      anger:    {ULH: 0.5, LLH: 0.5, JAW: 0.5, LW: 0.5, UP: 0.5, LP: 0.5, CR: 0.5}
+      disgust:  {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      sadness:  {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+  mild-fear:
+    comment: "half way between neutral and fear on every parameter (derived by the rule of Table 1, uniform weight 0.5)"
+    source: "paper §7 (matrix form); weights proposed"
+    matrix:
+      neutral:  {ULH: 0.5, LLH: 0.5, JAW: 0.5, LW: 0.5, UP: 0.5, LP: 0.5, CR: 0.5}
+      joy:      {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      surprise: {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      fear:     {ULH: 0.5, LLH: 0.5, JAW: 0.5, LW: 0.5, UP: 0.5, LP: 0.5, CR: 0.5}
+      anger:    {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      disgust:  {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      sadness:  {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+  mild-surprise:
+    comment: "half way between neutral and surprise on every parameter (derived by the rule of Table 1, uniform weight 0.5)"
+    source: "paper §7 (matrix form); weights proposed"
+    matrix:
+      neutral:  {ULH: 0.5, LLH: 0.5, JAW: 0.5, LW: 0.5, UP: 0.5, LP: 0.5, CR: 0.5}
+      joy:      {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      surprise: {ULH: 0.5, LLH: 0.5, JAW: 0.5, LW: 0.5, UP: 0.5, LP: 0.5, CR: 0.5}
+      fear:     {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      anger:    {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      disgust:  {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      sadness:  {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+  mild-disgust:
+    comment: "half way between neutral and disgust on every parameter (derived by the rule of Table 1, uniform weight 0.5)"
+    source: "paper §7 (matrix form); weights proposed"
+    matrix:
+      neutral:  {ULH: 0.5, LLH: 0.5, JAW: 0.5, LW: 0.5, UP: 0.5, LP: 0.5, CR: 0.5}
+      joy:      {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      surprise: {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      fear:     {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      anger:    {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+      disgust:  {ULH: 0.5, LLH: 0.5, JAW: 0.5, LW: 0.5, UP: 0.5, LP: 0.5, CR: 0.5}
+      sadness:  {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
+# An APML affect with an intensity picks a blend: the first entry whose bound is >= the intensity.
+intensity_blends:
+  joy: [{up_to: 0.6, emotion: mild-joy}, {up_to: 10.0, emotion: joy}]
+  sadness: [{up_to: 0.6, emotion: mild-sadness}, {up_to: 10.0, emotion: sadness}]
+  anger: [{up_to: 0.6, emotion: mild-anger}, {up_to: 10.0, emotion: anger}]
+  fear: [{up_to: 0.6, emotion: mild-fear}, {up_to: 10.0, emotion: fear}]
+  surprise: [{up_to: 0.6, emotion: mild-surprise}, {up_to: 10.0, emotion: surprise}]
+  disgust: [{up_to: 0.6, emotion: mild-disgust}, {up_to: 10.0, emotion: disgust}]

@@ -1,0 +1,114 @@
+# yaml-language-server: $schema=../../schemas/speech.schema.json
+# The built-in Italian text -> timed phonemes model (the embedded default timing source): ordered
+# grapheme-to-phoneme rewrite rules with contexts (first matching rule wins at each position), word
+# stress, a small exception lexicon, and a Klatt-style duration model. Output symbols are Festival's
+# Italian SAMPA (a1 = stressed a, # = pause), so it is interchangeable with `--speech festival`.
+provenance:
+  kind: published
+  source: "G2P: standard orthography and Festival festlex-ifd italian_lts.scm (GRAF.IT rules 19.90-21.73), as tabled in phonetics.md §3.2-3.3; durations: festlex-ifd ifd_diph_ds_dur.scm means (the model of voice_lp_diphone), phonetics.md §4.2; pauses as observed from Festival (formats.md §1.5)"
+  rule: "intervocalic s stays s (Festival's lexicon has casa, cosa, mese with s); E/O and antepenultimate stress come from the lexicon"
+alphabet: "abcdefghijklmnopqrstuvwxyzàèéìíîòóùú'"
+transliterate: {ä: a, ë: e, ï: i, ö: o, ü: u, â: a, ê: e, ô: o, û: u, ç: c, ñ: gn}
+letter_classes:
+  V: [a, e, i, o, u, à, è, é, ì, í, î, ò, ó, ù, ú]
+  FRONT: [e, i, è, é, ì, í, î]
+  BACK: [a, o, u, à, ò, ó, ù, ú]
+  C: [b, c, d, f, g, h, j, k, l, m, n, p, q, r, s, t, v, w, x, y, z]
+  VOICED: [b, d, g, l, m, n, r, v]
+  VELAR: [c, g, k, q]
+  LABIODENTAL: [f, v]
+# An unaccented i/u becomes a glide when a vowel follows it (left to right, before stress is counted):
+# piano p j a1 n o, uomo w O1 m o (phonetics.md §3.2; italian_lts 21.70-21.73).
+glides: {i: j, u: w}
+rules:
+  # written accents: stressed vowels (è open, é close; ò open, ó close)
+  - {id: it.g2p.a_acc, in: "à", out: a, stressed: true}
+  - {id: it.g2p.e_grave, in: "è", out: E, stressed: true}
+  - {id: it.g2p.e_acute, in: "é", out: e, stressed: true}
+  - {id: it.g2p.i_acc, in: "ì", out: i, stressed: true}
+  - {id: it.g2p.i_acute, in: "í", out: i, stressed: true}
+  - {id: it.g2p.i_circ, in: "î", out: i, stressed: true}
+  - {id: it.g2p.o_grave, in: "ò", out: O, stressed: true}
+  - {id: it.g2p.o_acute, in: "ó", out: o, stressed: true}
+  - {id: it.g2p.u_acc, in: "ù", out: u, stressed: true}
+  - {id: it.g2p.u_acute, in: "ú", out: u, stressed: true}
+  # sc, c, g before front vowels; ci/gi + back vowel (the i is silent)
+  - {id: it.g2p.sch, in: sch, out: s k, after: [FRONT], source: "phonetics.md §3.2 (schema)"}
+  - {id: it.g2p.sci_v, in: sci, out: S, after: [V], source: "italian_lts 20.40"}
+  - {id: it.g2p.sc_front_vv, in: sc, out: S S, before: [V], after: [FRONT], source: "pesce p e1 S S e (Festival)"}
+  - {id: it.g2p.sc_front, in: sc, out: S, after: [FRONT], source: "italian_lts 20.45"}
+  - {id: it.g2p.cci_v, in: cci, out: tS tS, after: [V]}
+  - {id: it.g2p.cc_front, in: cc, out: tS tS, after: [FRONT]}
+  - {id: it.g2p.cch, in: cch, out: k k}
+  - {id: it.g2p.ci_v, in: ci, out: tS, after: [V], source: "italian_lts 20.70 (ci+V)"}
+  - {id: it.g2p.c_front, in: c, out: tS, after: [FRONT]}
+  - {id: it.g2p.ch, in: ch, out: k}
+  - {id: it.g2p.cqu, in: cq, out: k k}
+  - {id: it.g2p.qu, in: qu, out: k w, source: "italian_lts 19.90"}
+  - {id: it.g2p.c, in: c, out: k}
+  - {id: it.g2p.ggi_v, in: ggi, out: dZ dZ, after: [V]}
+  - {id: it.g2p.gg_front, in: gg, out: dZ dZ, after: [FRONT], source: "leggere l e dZ dZ E1 r e (Festival)"}
+  - {id: it.g2p.ggh, in: ggh, out: g g}
+  - {id: it.g2p.gn_vv, in: gn, out: J J, before: [V], source: "legna l e1 J J a (Festival)"}
+  - {id: it.g2p.gn, in: gn, out: J, source: "italian_lts 20.27"}
+  - {id: it.g2p.gli_v_vv, in: gli, out: L L, before: [V], after: [V], source: "figlio f i1 L L o (Festival)"}
+  - {id: it.g2p.gli_v, in: gli, out: L, after: [V]}
+  - {id: it.g2p.gli, in: gl, out: L, after: [i], source: "italian_lts 20.15-20.23 (gli)"}
+  - {id: it.g2p.gi_v, in: gi, out: dZ, after: [V]}
+  - {id: it.g2p.g_front, in: g, out: dZ, after: [FRONT]}
+  - {id: it.g2p.gh, in: gh, out: g}
+  - {id: it.g2p.g, in: g, out: g}
+  - {id: it.g2p.h, in: h, out: [], comment: "h is silent"}
+  # z: zz and z before i+V are double ts; initial z before a vowel is dz (zero) except before i (zia)
+  - {id: it.g2p.zz, in: zz, out: ts ts}
+  - {id: it.g2p.zi_v, in: z, out: ts ts, before: [V], after: [i, V], source: "italian_lts 21.05-21.35 (V z i V)"}
+  - {id: it.g2p.z_vv, in: z, out: dz dz, before: [V], after: [V], source: "italian_lts (V z V -> dz dz)"}
+  - {id: it.g2p.z_init_i, in: z, out: ts, before: ["#"], after: [i]}
+  - {id: it.g2p.z_init_u, in: z, out: ts, before: ["#"], after: [u]}
+  - {id: it.g2p.z_init, in: z, out: dz, before: ["#"], after: [V]}
+  - {id: it.g2p.z, in: z, out: ts}
+  # s voicing before voiced consonants
+  - {id: it.g2p.s_voiced, in: s, out: z, after: [VOICED], source: "phonetics.md §3.2 (sbaglio, smalto)"}
+  - {id: it.g2p.s, in: s, out: s}
+  # n before velars and labiodentals
+  - {id: it.g2p.n_velar, in: n, out: ng, after: [VELAR], source: "italian_lts 20.92-21.00"}
+  - {id: it.g2p.n_labiodental, in: n, out: nf, after: [LABIODENTAL]}
+  - {id: it.g2p.x, in: x, out: k s}
+  - {id: it.g2p.y, in: y, out: i}
+  - {id: it.g2p.k, in: k, out: k}
+  - {id: it.g2p.j, in: j, out: j}
+  - {id: it.g2p.w, in: w, out: w}
+  - {id: it.g2p.b, in: b, out: b}
+  - {id: it.g2p.d, in: d, out: d}
+  - {id: it.g2p.f, in: f, out: f}
+  - {id: it.g2p.l, in: l, out: l}
+  - {id: it.g2p.m, in: m, out: m}
+  - {id: it.g2p.n, in: n, out: n}
+  - {id: it.g2p.p, in: p, out: p}
+  - {id: it.g2p.r, in: r, out: r}
+  - {id: it.g2p.t, in: t, out: t}
+  - {id: it.g2p.v, in: v, out: v}
+  - {id: it.g2p.q, in: q, out: k}
+  - {id: it.g2p.a, in: a, out: a}
+  - {id: it.g2p.e, in: e, out: e}
+  - {id: it.g2p.i, in: i, out: i}
+  - {id: it.g2p.o, in: o, out: o}
+  - {id: it.g2p.u, in: u, out: u}
+stress:
+  default: penultimate
+  monosyllables: true
+  quality: {}
+lexicon: {}
+durations:
+  source: "inherent = mean phone durations of festlex-ifd ifd_diph_ds_dur.scm (phonetics.md §4.2); MIN = 0.45 INH (Klatt, phonetics.md §4.1); pauses as Festival inserts them (formats.md §1.5, observed: 0.3 s initial and after a comma, 0.4 s at a full stop and at the end)"
+  inherent: {a: 64, a1: 102, e: 63, e1: 65, E: 63, E1: 83, i: 60, i1: 69, o: 67, o1: 81, O: 67, O1: 101,
+             u: 61, u1: 87, j: 53, w: 39, p: 78, t: 80, k: 87, b: 66, d: 69, g: 66, f: 88, s: 81, S: 80,
+             v: 55, z: 74, Z: 74, ts: 74, tS: 101, dz: 74, dZ: 92, m: 54, n: 53, J: 46, nf: 48, ng: 72,
+             l: 44, L: 43, r: 42}
+  minimum_ratio: 0.45
+  factors:
+    - {id: it.dur.phrase_final_vowel, when: {type: vowel, phrase_final: true}, factor: 1.2,
+       source: "clause-final lengthening (Klatt 140%, phonetics.md §4.1), reduced because the means already include final tokens"}
+  pauses: {",": 300, ";": 300, ":": 300, ".": 400, "!": 400, "?": 400}
+  initial_pause: 300
+  final_pause: 400
