@@ -135,7 +135,7 @@ def _stage_parse(root: Path) -> tuple[dict[str, Document], dict[str, str], list[
 
     def parse(rel: str, kind: str) -> Optional[Document]:
         try:
-            doc = load_file(root / rel, rel)
+            doc = load_file(root / rel, rel, collect=problems)
         except MoueError as exc:
             problems.extend(exc.problems)
             return None

@@ -104,8 +104,10 @@ def _dotted(path: tuple) -> str:
     return ".".join(str(p) for p in path) or "(top level)"
 
 
-def validate_doc(doc: Document, model: type[BaseModel]):
-    """Validate a document against its model: (model instance or None, problems)."""
+def validate_doc(doc: Document, model: type[BaseModel], prefix: tuple = ()):
+    """Validate a document against its model: (model instance or None, problems).
+
+    ``prefix``: where the document sits in its file, for the dotted paths of messages."""
     try:
         return model.model_validate(doc.data), []
     except ValidationError as exc:
@@ -113,7 +115,12 @@ def validate_doc(doc: Document, model: type[BaseModel]):
     problems: dict[tuple, Problem] = {}
     unmatched: dict[tuple, list[str]] = {}
     for err in errors:
-        path, ok, labels = _walk(tuple(err["loc"]), doc.data)
+        loc = tuple(err["loc"])
+        if err["type"] == "missing":  # the last part is the missing field's name, never a union label
+            path, ok, labels = _walk(loc[:-1], doc.data)
+            path = path + (loc[-1],)
+        else:
+            path, ok, labels = _walk(loc, doc.data)
         if not ok:
             unmatched.setdefault(path, []).append(labels[-1])
             continue
@@ -121,18 +128,18 @@ def validate_doc(doc: Document, model: type[BaseModel]):
         if kind == "extra_forbidden":
             key = path[-1]
             line, col = doc.pos.key(path)
-            where = _dotted(path[:-1])
+            where = _dotted(prefix + path[:-1])
             msg = f"unknown key '{key}' in {where}" + did_you_mean(key, _fields_at(model, path[:-1]))
             code = "KB010"
         elif kind == "missing":
             line, col = doc.pos.value(path[:-1])
-            msg = f"missing required key '{path[-1]}' in {_dotted(path[:-1])}"
+            msg = f"missing required key '{path[-1]}' in {_dotted(prefix + path[:-1])}"
             code = "KB011"
         else:
             line, col = doc.pos.value(path)
             got = err.get("input")
             shown = f", got {got!r}" if not isinstance(got, (dict, list)) else ""
-            msg = f"{_dotted(path)}: {err['msg']}{shown}"
+            msg = f"{_dotted(prefix + path)}: {err['msg']}{shown}"
             code = "KB012"
         problems.setdefault((path, code), Problem(doc.path, line, col, code, msg))
     covered = {p for p, _ in problems}
@@ -142,5 +149,5 @@ def validate_doc(doc: Document, model: type[BaseModel]):
         line, col = doc.pos.value(path)
         kinds = " or ".join(sorted(set(labels)))
         problems[(path, "KB012")] = Problem(doc.path, line, col, "KB012",
-                                            f"{_dotted(path)}: expected {kinds}")
+                                            f"{_dotted(prefix + path)}: expected {kinds}")
     return None, sorted(problems.values())

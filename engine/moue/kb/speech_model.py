@@ -3,9 +3,9 @@ stress, an exception lexicon and a rule-based duration model (the embedded defau
 
 from __future__ import annotations
 
-from typing import Literal, Optional
+from typing import Literal, Optional, Union
 
-from pydantic import Field, field_validator
+from pydantic import Field
 
 from moue.kb.model_base import Match, Provenanced, Strict
 
@@ -20,8 +20,9 @@ class G2PRule(Strict):
     """Unique rule id (shown in traces)."""
     in_: str = Field(alias="in", min_length=1)
     """The letters matched."""
-    out: list[str]
-    """The phones produced (phone-set symbols without stress mark); [] = silent."""
+    out: Union[str, list[str]]
+    """The phones produced (phone-set symbols without stress mark), separated by spaces or as a list;
+    [] = silent."""
     before: list[str] = []
     """Left context."""
     after: list[str] = []
@@ -31,10 +32,9 @@ class G2PRule(Strict):
     comment: Optional[str] = None
     source: Optional[str] = None
 
-    @field_validator("out", mode="before")
-    @classmethod
-    def _split(cls, v):
-        return v.split() if isinstance(v, str) else v
+    @property
+    def phones(self) -> list[str]:
+        return self.out.split() if isinstance(self.out, str) else list(self.out)
 
 
 class StressModel(Strict):

@@ -24,7 +24,7 @@ def check_speech(ck, lang: str, path: str, sp, sym: LangSymbols) -> None:
         for ch in rule.in_:
             if ch not in letters:
                 ck.add(path, ("rules", i, "in"), "KB020", f"rule '{rule.id}': letter '{ch}' is not in the alphabet")
-        for j, ph in enumerate(rule.out):
+        for j, ph in enumerate(rule.phones):
             if ph not in sym.inventory:
                 ck.add(path, ("rules", i, "out"), "KB020", f"rule '{rule.id}': unknown phoneme '{ph}'"
                        + did_you_mean(ph, sym.inventory))

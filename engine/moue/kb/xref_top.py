@@ -20,7 +20,8 @@ def check_top(ck) -> None:
     for key, table in (("default_tension", q.tension), ("default_articulation", q.articulation)):
         value = getattr(q, key)
         if value not in table:
-            ck.add(QUAL, (key,), "KB012", f"'{value}' is not defined" + did_you_mean(value, table))
+            ck.add(QUAL, (key,), "KB012", f"{key}: '{value}' is not one of the degrees defined above "
+                   f"({', '.join(table)})" + did_you_mean(value, table))
     for lang in kb.languages:
         ck.match(QUAL, ("speech_rate", "keep"), ck.raw(QUAL, ("speech_rate", "keep")), lang)
         for i, c in enumerate(kb.face.closure_classes):

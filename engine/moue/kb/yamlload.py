@@ -34,6 +34,25 @@ _StrictResolver.add_implicit_resolver(
     "tag:yaml.org,2002:bool", re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$"), list("tTfF"))
 
 
+_RESOLVED: dict[str, str] = {}
+_base_resolve = _StrictResolver.resolve
+
+
+def _cached_resolve(self, kind, value, implicit):
+    """Plain scalars resolve by their text alone (no path resolvers here): memoise it."""
+    if kind is yaml.ScalarNode and implicit[0]:
+        tag = _RESOLVED.get(value)
+        if tag is None:
+            tag = _base_resolve(self, kind, value, implicit)
+            if len(_RESOLVED) < 200_000:
+                _RESOLVED[value] = tag
+        return tag
+    return _base_resolve(self, kind, value, implicit)
+
+
+_StrictResolver.resolve = _cached_resolve
+
+
 class _StrictLoader(yaml.reader.Reader, yaml.scanner.Scanner, yaml.parser.Parser,
                     yaml.composer.Composer, yaml.constructor.SafeConstructor, _StrictResolver):
     def __init__(self, stream):
@@ -43,6 +62,20 @@ class _StrictLoader(yaml.reader.Reader, yaml.scanner.Scanner, yaml.parser.Parser
         yaml.composer.Composer.__init__(self)
         yaml.constructor.SafeConstructor.__init__(self)
         _StrictResolver.__init__(self)
+
+
+try:  # libyaml's C parser is ~15x faster; the strict resolver and constructor are the same
+    from yaml._yaml import CParser as _CParser
+
+    class _CStrictLoader(_CParser, yaml.constructor.SafeConstructor, _StrictResolver):
+        def __init__(self, stream):
+            _CParser.__init__(self, stream)
+            yaml.constructor.SafeConstructor.__init__(self)
+            _StrictResolver.__init__(self)
+
+    _Loader = _CStrictLoader
+except ImportError:  # pragma: no cover - PyYAML built without libyaml
+    _Loader = _StrictLoader
 
 
 @dataclass
@@ -80,10 +113,36 @@ def _mark(node) -> tuple[int, int]:
     return node.start_mark.line + 1, node.start_mark.column + 1
 
 
-def load_text(text: str, path: str) -> Document:
-    """Parse ``text`` strictly; raise :class:`MoueError` (KB001/KB002) with every problem found."""
+_STR, _INT, _FLOAT = "tag:yaml.org,2002:str", "tag:yaml.org,2002:int", "tag:yaml.org,2002:float"
+_BOOL, _NULL = "tag:yaml.org,2002:bool", "tag:yaml.org,2002:null"
+
+
+def _scalar(loader, n):
+    """Fast path for the common scalar tags; the SafeConstructor for the rest (0x1F, .inf, ...)."""
+    tag, value = n.tag, n.value
+    if tag == _STR:
+        return value
+    try:
+        if tag == _FLOAT:
+            return float(value)
+        if tag == _INT:
+            return int(value)
+    except ValueError:
+        pass
+    if tag == _BOOL:
+        return value.lower() == "true"
+    if tag == _NULL:
+        return None
+    return loader.construct_object(n)
+
+
+def load_text(text: str, path: str, collect: list | None = None) -> Document:
+    """Parse ``text`` strictly; raise :class:`MoueError` (KB001/KB002) with every problem found.
+
+    With ``collect``, problems that leave a usable document (duplicate keys: the first value is kept)
+    are appended to it instead, and the document is returned."""
     pos = Positions(path)
-    loader = _StrictLoader(text)
+    loader = _Loader(text)
     try:
         node = loader.get_single_node()
     except yaml.MarkedYAMLError as exc:
@@ -107,7 +166,7 @@ def load_text(text: str, path: str) -> Document:
                 if not isinstance(knode, yaml.ScalarNode):
                     problems.append(Problem(path, *_mark(knode), "KB001", "a mapping key must be a plain scalar"))
                     continue
-                key = loader.construct_object(knode)
+                key = _scalar(loader, knode)
                 if knode.tag == "tag:yaml.org,2002:merge":
                     problems.append(Problem(path, *_mark(knode), "KB001", "merge keys ('<<') are not supported"))
                     continue
@@ -123,15 +182,17 @@ def load_text(text: str, path: str) -> Document:
             return out
         if isinstance(n, yaml.SequenceNode):
             return [build(item, loc + (i,)) for i, item in enumerate(n.value)]
-        return loader.construct_object(n)
+        return _scalar(loader, n)
 
     data = build(node, ()) if node is not None else None
-    if problems:
+    if problems and collect is None:
         raise MoueError(problems)
+    if collect is not None:
+        collect.extend(problems)
     return Document(path, data, pos, text)
 
 
-def load_file(path: Path, display: str | None = None) -> Document:
+def load_file(path: Path, display: str | None = None, collect: list | None = None) -> Document:
     """Read and parse a YAML file; an unreadable file is KB003."""
     shown = display or str(path)
     try:
@@ -140,4 +201,4 @@ def load_file(path: Path, display: str | None = None) -> Document:
         raise MoueError(Problem(shown, 1, 1, "KB003", "file not found")) from None
     except (OSError, UnicodeDecodeError) as exc:
         raise MoueError(Problem(shown, 1, 1, "KB003", f"cannot read file: {exc}")) from None
-    return load_text(text, shown)
+    return load_text(text, shown, collect)

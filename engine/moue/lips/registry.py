@@ -84,7 +84,7 @@ def check_pipeline(kb) -> list[Problem]:
         m = methods[spec.method]
         raw = doc.data["passes"][i].get("params", {})
         sub = Document(PIPE, raw, _SubPositions(doc.pos, loc + ("params",)), doc.text)
-        _, errs = validate_doc(sub, m.params)
+        _, errs = validate_doc(sub, m.params, loc + ("params",))
         problems.extend(errs)
         line, col = doc.pos.value(loc + ("pass",))
         for r in m.reads:

@@ -1,0 +1,36 @@
+"""Atomic output: write to a temporary file beside the target, then rename. A failure leaves no file."""
+
+from __future__ import annotations
+
+import os
+import sys
+import tempfile
+from pathlib import Path
+from typing import Optional
+
+from moue.errors import MoueError, Problem
+
+
+def write_output(out: Optional[Path], data: str | bytes) -> None:
+    """Write to ``out`` atomically, or to stdout when out is None or '-'."""
+    if out is None or str(out) == "-":
+        if isinstance(data, bytes):
+            sys.stdout.buffer.write(data)
+        else:
+            sys.stdout.write(data)
+        return
+    out = Path(out)
+    try:
+        fd, tmp = tempfile.mkstemp(prefix=f".{out.name}.", suffix=".tmp", dir=out.parent or ".")
+    except OSError as exc:
+        raise MoueError(Problem(str(out), 1, 1, "IN001", f"cannot write: {exc.strerror}"), exit_code=2) from None
+    try:
+        with os.fdopen(fd, "wb") as fh:
+            fh.write(data.encode("utf-8") if isinstance(data, str) else data)
+        os.replace(tmp, out)
+    except BaseException:
+        try:
+            os.unlink(tmp)
+        except OSError:
+            pass
+        raise

@@ -1,0 +1,114 @@
+"""`moue explain`: for one frame (and parameter), the chain of passes and rules that produced the value.
+
+It reads the Trace recorded by the normal run (same code path, recording on: lesson L13), so what it
+says is what the run did.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from moue.errors import MoueError, Problem, did_you_mean
+from moue.kb.model_base import PARAMS
+from moue.lips.state import APEX, OFFSET, ONSET
+
+SLOT_NAMES = {ONSET: "onset key point", APEX: "apex", OFFSET: "offset key point"}
+
+
+def _seg_label(utt, st, s: int) -> str:
+    p = utt.phones[s]
+    where = f"{utt.source}:{p.line}" if p.line else utt.source
+    return f"segment {s + 1} '{p.symbol}' [{p.start:.4f}, {p.end:.4f}] s ({where})"
+
+
+def _target_origin(kb, st, s: int, side: int) -> str:
+    lang = st.lang
+    table = lang.table("neutral")
+    ctx_seg = (st.left if side == 0 else st.right)[s]
+    ctx = st.base[ctx_seg] if ctx_seg >= 0 else 0
+    if st.is_vowel[s]:
+        key = table.vowel_keys.get((st.base[s], int(st.stressed[s]), ctx))
+        section = "vowels"
+    else:
+        key = table.consonant_keys.get((st.base[s], ctx))
+        section = "consonants"
+    if key is None:
+        return f"{table.path} (context '{lang.bases[ctx]}' taken from the other flank)"
+    return f"'{key[0]}' in context '{key[1]}' @ {kb.origin(table.path, (section, key[0], key[1]))}"
+
+
+def _keypoint_chain(kb, st, s: int, slot: int, pi: int) -> list[str]:
+    lines = []
+    tr = st.trace
+    t = st.targets[s]
+    col = 0 if slot == APEX else 1
+    if st.is_pause[s]:
+        lines.append("      targets: pause = rest position (0)")
+    else:
+        lines.append(f"      targets: left context {t[0, pi, col]:.4f}, right context {t[1, pi, col]:.4f} "
+                     f"({'apex' if col == 0 else 'middle'} values)")
+        for side in (0, 1):
+            lines.append(f"        {'left ' if side == 0 else 'right'}: {_target_origin(kb, st, s, side)}")
+    for ev in tr.events:
+        segs = ev["segs"]
+        if ev["pass"] in ("targets", "interpolation"):
+            continue
+        idx = np.flatnonzero(segs == s)
+        if not len(idx):
+            continue
+        j = int(idx[0])
+        d = ev["detail"]
+        if ev["pass"] == "emotion_blend":
+            ws = ", ".join(f"{r} {w[s, pi]:.2f}" for r, w in d.items() if w[s, pi] > 0)
+            lines.append(f"      emotion_blend: weights {ws} @ {ev['origin']}")
+        elif ev["pass"] == "qualifiers":
+            lines.append(f"      qualifiers: compression x{d['compression'][s]:.2f}, stretching "
+                         f"x{d['stretching'][s]:.2f}, amplitude x{d['amplitude'][s]:.2f} @ {ev['origin']}")
+        elif ev["pass"] == "consonant_coarticulation":
+            slope, k = d["slope"][j, pi], d["k"][j, pi]
+            how = "linear" if slope == 0 else f"logistic b={slope:g}, {'V1' if d['first'][j, pi] else 'V2'} dominant"
+            lines.append(f"      consonant_coarticulation (eq. 1): t={d['t'][j, pi]:.3f}, k={k:.3f} ({how}) "
+                         f"@ {ev['origin']}")
+        elif ev["pass"] == "vowel_coarticulation":
+            slope = d["slope"][j, pi]
+            how = "linear" if slope == 0 else f"logistic b={slope:g} from the {'left' if d['first'][j, pi] else 'right'} consonant's group"
+            lines.append(f"      vowel_coarticulation: k={d['k'][j, slot, pi]:.3f} ({how}) @ {ev['origin']}")
+        elif ev["pass"] == "correlation":
+            if ev["params"] == "faps" or PARAMS[pi] in ev["params"]:
+                lines.append(f"      correlation: rule {ev['rule']} @ {ev['origin']}")
+        elif ev["pass"] == "speech_rate":
+            lines.append(f"      speech_rate: {d['rate']:.2f} phones/s = {d['ratio']:.2f} x normal, factor "
+                         f"{d['factor']:.3f} @ {ev['origin']}")
+    chain = " -> ".join(f"{name} {snap[s, slot, pi]:.4f}" for name, snap in tr.snapshots)
+    lines.append(f"      values after each pass: {chain}")
+    return lines
+
+
+def explain(kb, utt, st, at: float, param: str | None) -> str:
+    if param is not None and param not in PARAMS:
+        raise MoueError(Problem("--param", 1, 1, "IN010", f"unknown lip parameter '{param}'"
+                                + did_you_mean(param, PARAMS) + f"; available: {', '.join(PARAMS)}"))
+    f = int(np.clip(round(at * st.fps), 0, len(st.frames) - 1))
+    t = st.frames[f]
+    seg = int(np.clip(np.searchsorted(st.end, t, side="right"), 0, st.n - 1))
+    out = [f"frame {f} at {t:.4f} s (fps {st.fps:g}); inside {_seg_label(utt, st, seg)}"]
+    params = [param] if param else list(PARAMS)
+    fixed = next((ev["detail"]["closures_fixed"] for ev in st.trace.events if ev["pass"] == "interpolation"), [])
+    for p in params:
+        pi = PARAMS.index(p)
+        out.append(f"{p} = {st.curves[f, pi]:.4f} mm")
+        ok = st.kp_ok.ravel()
+        times = st.kp_t[:, :, pi].ravel()
+        order = np.flatnonzero(ok)
+        k = np.searchsorted(times[order], t, side="right")
+        around = [order[i] for i in (k - 1, k) if 0 <= i < len(order)]
+        if seg in fixed and p in ("ULH", "LLH"):
+            out.append("  interpolation: closure kept: this frame takes the bilabial's closed key point "
+                       "(pipeline interpolation.params.closures)")
+        out.append(f"  interpolation (hermite) between {len(around)} key point(s) @ {kb.origin('rules/pipeline.yaml', ('passes',))}:")
+        for flat in around:
+            s, slot = divmod(int(flat), 3)
+            out.append(f"    {SLOT_NAMES[slot]} of {_seg_label(utt, st, s)} at {times[flat]:.4f} s = "
+                       f"{st.kp_v[s, slot, pi]:.4f}")
+            out.extend(_keypoint_chain(kb, st, s, slot, pi))
+    return "\n".join(out)

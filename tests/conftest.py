@@ -1,0 +1,53 @@
+"""Shared fixtures: the shipped KB (loaded once), a writable copy of it, and a CLI runner."""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from moue.cli import main
+from moue.kb.load import default_kb_dir, load_kb
+
+ROOT = Path(__file__).resolve().parent.parent
+DATA = ROOT / "tests" / "data"
+EXAMPLES = ROOT / "examples"
+
+
+@pytest.fixture(scope="session")
+def kb():
+    return load_kb()
+
+
+@pytest.fixture
+def kb_copy(tmp_path):
+    """A copy of the shipped KB in a temporary folder (rules/, expressions/, visemes/, schemas/)."""
+    src = default_kb_dir()
+    dst = tmp_path / "kb"
+    for d in ("rules", "expressions", "visemes", "schemas"):
+        shutil.copytree(src / d, dst / d)
+    return dst
+
+
+class Result:
+    def __init__(self, code, out, err):
+        self.code, self.out, self.err = code, out, err
+
+
+@pytest.fixture
+def run(capsys):
+    """Run the moue CLI in-process: run('validate', ...) -> Result(code, stdout, stderr)."""
+    def _run(*args):
+        code = main([str(a) for a in args])
+        captured = capsys.readouterr()
+        return Result(code, captured.out, captured.err)
+    return _run
+
+
+def run_subprocess(*args, cwd=None, timeout=120):
+    proc = subprocess.run([sys.executable, "-m", "moue", *map(str, args)], capture_output=True, text=True,
+                          cwd=cwd, timeout=timeout)
+    return Result(proc.returncode, proc.stdout, proc.stderr)
