@@ -20,9 +20,9 @@ def read_text(path: Path) -> str:
     try:
         data = Path(path).read_bytes()
     except FileNotFoundError:
-        raise MoueError(Problem(str(path), 1, 1, "IN001", "file not found"), exit_code=2) from None
+        raise MoueError(Problem(str(path), 1, 1, "IN001", "file not found")) from None
     except OSError as exc:
-        raise MoueError(Problem(str(path), 1, 1, "IN001", f"cannot read file: {exc.strerror}"), exit_code=2) from None
+        raise MoueError(Problem(str(path), 1, 1, "IN001", f"cannot read file: {exc.strerror}")) from None
     for enc in ("utf-8", "utf-16") if data[:2] in (b"\xff\xfe", b"\xfe\xff") else ("utf-8", "latin-1"):
         try:
             return data.decode(enc).lstrip("\ufeff")

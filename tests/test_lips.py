@@ -1,0 +1,214 @@
+"""The lip model: each pass against hand-computed values, and properties over random utterances."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as hs
+
+from conftest import EXAMPLES
+from moue.kb.model_base import PARAMS
+from moue.kb.symbols import LangSymbols
+from moue.lips.coarticulation import coefficient, rising
+from moue.lips.interpolation import frame_times
+from moue.lips.run import run_lips
+from moue.lips.state import APEX
+from moue.utterance import Phone, Utterance
+
+P = {p: i for i, p in enumerate(PARAMS)}
+
+
+def utt_of(kb, spec, lang="it"):
+    """spec: [(symbol, duration)] -> Utterance starting at 0."""
+    sym = LangSymbols.of(kb.language(lang).manifest)
+    t, phones = 0.0, []
+    for s, d in spec:
+        base, stressed = sym.parse(s)
+        phones.append(Phone(s, base, stressed, t, t + d))
+        t += d
+    return Utterance(lang, phones)
+
+
+# -- the logistic function (paper §8) --------------------------------------------------------------
+def test_logistic_runs_from_0_to_1_and_is_concave():
+    t = np.linspace(0, 1, 101)
+    for b in (2.5, 3.5, 4.5):
+        y = rising(t, b)
+        assert y[0] == pytest.approx(0, abs=1e-12) and y[-1] == pytest.approx(1, abs=1e-12)
+        assert np.all(np.diff(y) > 0) and np.all(np.diff(y, 2) < 0)
+    # a steeper slope (strong) rises faster: more influence early
+    assert rising(np.array(0.2), 4.5) > rising(np.array(0.2), 3.5) > rising(np.array(0.2), 2.5) > 0.2
+
+
+def test_logistic_constants_are_the_papers_form():
+    b, t = 4.5, np.linspace(0, 1, 11)
+    c = (1 + math.exp(-b)) / (math.exp(-b) - 1)   # Greta CalculationCoarticulation.java, phonetics.md §2.1
+    a = -2 * c
+    assert np.allclose(rising(t, b), a / (1 + np.exp(-b * t)) + c)
+    c2 = (math.exp(b) + 1) / (math.exp(b) - 1)    # carry-over form
+    assert np.allclose(a / (1 + np.exp(-b * t)) + c, rising(t, b))
+    assert np.allclose(-2 * c2 / (1 + np.exp(-b * (t - 1))) + c2, rising(1 - t, b))
+
+
+def test_coefficient_directions():
+    t = np.array([0.25])
+    assert coefficient(t, np.array([0.0]), np.array([True]))[0] == pytest.approx(0.75)       # linear
+    carry = coefficient(t, np.array([4.5]), np.array([True]))[0]
+    antic = coefficient(t, np.array([4.5]), np.array([False]))[0]
+    assert carry > 0.75 > antic                     # V1 dominant keeps k high; V2 dominant drops it
+
+
+# -- eq. 1 and Fig. 7: /'ostra/, UP -------------------------------------------------------------------
+def test_ostra_up_follows_equation_1(kb):
+    utt = utt_of(kb, [("#", 0.2), ("m", 0.06), ("o1", 0.1), ("s", 0.08), ("t", 0.085), ("r", 0.04),
+                      ("a", 0.07), ("#", 0.3)])
+    st = run_lips(kb, utt)
+    table = kb.language("it").visemes["neutral"]
+    up = P["UP"]
+    o1_apex = st.kp_t[2, APEX, up]
+    a_apex = st.kp_t[6, APEX, up]
+    ks = []
+    for i, c in ((3, "s"), (4, "t"), (5, "r")):
+        cv1 = table.consonants[c]["o"].UP.apex
+        cv2 = table.consonants[c]["a"].UP.apex
+        t = (st.kp_t[i, APEX, up] - o1_apex) / (a_apex - o1_apex)
+        k = rising(np.array(1 - t), 4.5)        # /'o/ dominates UP strongly (carry-over)
+        ks.append(float(k))
+        assert st.targets[i, 0, up, 0] == cv1 and st.targets[i, 1, up, 0] == cv2
+        # speech rate scales every non-bilabial target by the same factor
+        f = st.rate_used[2]
+        assert st.kp_v[i, APEX, up] == pytest.approx(f * (k * cv1 + (1 - k) * cv2), rel=1e-9)
+    assert ks[0] > ks[1] > ks[2] and ks[0] > 0.9     # the influence of /'o/ decays over s t r
+    # the protrusion of /o/ is carried into /s/ and /t/: more than their values in /a/ context
+    assert st.kp_v[3, APEX, up] > table.consonants["s"]["a"].UP.apex
+
+
+# -- correlation: compression ------------------------------------------------------------------------
+def test_bilabial_closure_and_compression(kb):
+    utt = utt_of(kb, [("#", 0.2), ("a1", 0.12), ("b", 0.07), ("a", 0.08), ("#", 0.3)])
+    st = run_lips(kb, utt)
+    assert st.kp_v[2, APEX, P["ULH"]] <= 0 and st.kp_v[2, APEX, P["LLH"]] <= 0
+    # compression: outer upper-lip FAPs (51, 55, 56) get a x3 gain at the bilabial (Greta G2)
+    g = st.gain_faps.index(51)
+    assert st.kp_g[2, APEX, g] == pytest.approx(3.0)
+    f = int(round(st.kp_t[2, APEX, P["ULH"]] * st.fps))
+    outer = st.faps[f, 50]
+    inner = st.faps[f, 3]
+    assert outer > 0 and inner > 0 and outer > inner    # the outer contour is pressed further down
+
+
+def test_vowel_next_to_bilabial_blends_its_contexts(kb):
+    # /'aba/: a1 between pause (left) and b (right); the bilabial group acts on ULH with a mild slope
+    utt = utt_of(kb, [("#", 0.3), ("a1", 0.115), ("b", 0.066), ("a", 0.064), ("#", 0.4)])
+    st = run_lips(kb, utt, rate=kb.language("it").manifest.speech_rate.normal)  # rate factor 1
+    table = kb.language("it").visemes["neutral"]
+    ulh = P["ULH"]
+    tl = st.kp_t[0, APEX, ulh]
+    tr = st.kp_t[2, APEX, ulh]
+    t = (st.kp_t[1, APEX, ulh] - tl) / (tr - tl)
+    k = 1 - rising(np.array(t), 3.5)     # the right consonant's group (bilabial, mild) anticipates
+    expected = k * table.vowels["a1"]["pause"].ULH.apex + (1 - k) * table.vowels["a1"]["b"].ULH.apex
+    assert st.kp_v[1, APEX, ulh] == pytest.approx(float(expected), rel=1e-9)
+
+
+def test_curves_start_and_end_at_rest_and_frame_count(kb):
+    utt = utt_of(kb, [("m", 0.07), ("a1", 0.12), ("m", 0.05), ("m", 0.05), ("a", 0.07)])
+    st = run_lips(kb, utt, fps=25)
+    assert len(st.frames) == math.ceil(utt.duration * 25) + 1
+    assert np.all(st.curves[0] == 0) and np.all(st.curves[-1] == 0)
+
+
+def test_speech_rate_pulls_toward_rest_but_keeps_closure(kb):
+    spec = [("#", 0.2), ("a1", 0.12), ("m", 0.07), ("a", 0.08), ("#", 0.3)]
+    slow = run_lips(kb, utt_of(kb, spec), rate=10.0)
+    fast = run_lips(kb, utt_of(kb, spec), rate=30.0)
+    assert fast.rate_used[2] < 1.0 == slow.rate_used[2]
+    assert fast.kp_v[1, APEX, P["JAW"]] < slow.kp_v[1, APEX, P["JAW"]]
+    assert fast.kp_v[2, APEX, P["ULH"]] == slow.kp_v[2, APEX, P["ULH"]] <= 0
+
+
+# -- properties ---------------------------------------------------------------------------------------
+SYMBOLS = ["a", "a1", "e", "E1", "i1", "o", "O1", "u", "u1", "p", "b", "m", "f", "v", "t", "d", "s", "z",
+           "S", "tS", "dZ", "ts", "k", "g", "n", "J", "L", "l", "r", "j", "w", "nf", "ng", "#"]
+
+
+@settings(max_examples=60, deadline=None)
+@given(hs.lists(hs.tuples(hs.sampled_from(SYMBOLS), hs.floats(0.02, 0.25)), min_size=1, max_size=30),
+       hs.sampled_from([25.0, 30.0, 60.0]))
+def test_properties_over_random_utterances(kb, spec, fps):
+    utt = utt_of(kb, spec)
+    st = run_lips(kb, utt, fps=fps)
+    again = run_lips(kb, utt, fps=fps)
+    assert np.array_equal(st.curves, again.curves) and np.array_equal(st.faps, again.faps)   # deterministic
+    assert len(st.frames) == math.ceil(utt.duration * fps - 1e-9) + 1
+    assert np.all(np.isfinite(st.curves)) and np.all(np.isfinite(st.faps))
+    assert np.all(np.abs(st.curves) < 40) and np.all(np.abs(st.faps) < 4096)               # declared ranges
+    assert st.curves[:, P["JAW"]].min() >= -1e-9                                            # JAW >= 0
+    opening = st.curves[:, P["ULH"]] + st.curves[:, P["LLH"]]
+    for i, ph in enumerate(utt.phones):                                                     # closures kept
+        if ph.base in ("p", "b", "m"):
+            frames = np.flatnonzero((st.frames >= ph.start - 1e-9) & (st.frames < ph.end - 1e-9))
+            if len(frames):
+                assert opening[frames].min() <= 0, (i, ph)
+
+
+# -- the commands --------------------------------------------------------------------------------------
+def test_curves_csv_and_json(run, tmp_path):
+    r = run("curves", EXAMPLES / "mamma.tsv")
+    assert r.code == 0
+    lines = r.out.splitlines()
+    assert lines[0] == "time,ULH,LLH,JAW,LW,UP,LP,CR" and len(lines) == 1 + math.ceil(1.0639 * 25) + 1
+    out = tmp_path / "c.json"
+    assert run("curves", EXAMPLES / "mamma.tsv", "--format", "json", "-o", out, "--fps", "50").code == 0
+    doc = json.loads(out.read_text())
+    assert doc["fps"] == 50 and doc["frames"] == len(doc["time"]) == len(doc["curves"]["ULH"])
+
+
+def test_explain_names_passes_rules_and_positions(run):
+    r = run("explain", EXAMPLES / "mamma.tsv", "--at", "0.52", "--param", "LLH")
+    assert r.code == 0
+    assert "inside segment 4 'm'" in r.out
+    assert "correlation: rule it.corr.bilabial_closure @ rules/it/correlation.yaml:9" in r.out
+    assert "'m' in context 'a' @ visemes/it/neutral.yaml:" in r.out
+    value = float(r.out.splitlines()[1].split("=")[1].split()[0])
+    curves = run("curves", EXAMPLES / "mamma.tsv").out.splitlines()
+    row = next(line for line in curves if line.startswith("0.5200,"))
+    assert value == pytest.approx(float(row.split(",")[2]), abs=1e-4)   # explain = the normal run
+
+
+BAD = {
+    "unknown.tsv": ("#\t0\t0.3\nmx\t0.3\t0.4\n", "unknown.tsv:2:1: IN003 interval 2 at 0.3 s: unknown phoneme 'mx' "
+                    "for language 'it'; did you mean 'm'?"),
+    "overlap.tsv": ("a\t0\t0.3\nm\t0.2\t0.4\n", "overlap.tsv:2:1: IN004 interval 2: starts at 0.2 s, before the "
+                    "previous interval ends (0.3 s)"),
+    "negative.tsv": ("a\t-0.1\t0.3\n", "negative.tsv:1:1: IN004 interval 1: negative time (-0.1, 0.3)"),
+    "empty.tsv": ("\n\n", "empty.tsv:1:1: IN001 no phonemes in the input"),
+    "fields.tsv": ("a 0 0.3\n", "fields.tsv:1:1: IN002 expected SYMBOL<TAB>START<TAB>END, got 1 field(s): 'a 0 0.3'"),
+    "number.tsv": ("a\tzero\t0.3\n", "number.tsv:1:3: IN002 start and end must be numbers (seconds), got 'zero' and '0.3'"),
+}
+
+
+@pytest.mark.parametrize("name", sorted(BAD))
+def test_bad_timing_input_is_located_and_writes_nothing(name, run, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    text, expected = BAD[name]
+    (tmp_path / name).write_text(text)
+    r = run("curves", name, "-o", "out.csv")
+    assert r.code == 1 and r.err.strip() == expected
+    assert not (tmp_path / "out.csv").exists()
+
+
+def test_unreadable_file(run, tmp_path):
+    r = run("curves", tmp_path / "nope.tsv")
+    assert r.code == 1 and r.err.strip() == f"{tmp_path}/nope.tsv:1:1: IN001 file not found"
+
+
+def test_unknown_emotion_and_qualifier(run):
+    r = run("curves", EXAMPLES / "aba.tsv", "--emotion", "mild-jy")
+    assert r.code == 1 and "IN010 unknown emotion 'mild-jy'; did you mean 'mild-joy'?" in r.err
+    r = run("curves", EXAMPLES / "aba.tsv", "--tension", "strng")
+    assert r.code == 1 and "IN010 unknown tension degree 'strng'; did you mean 'strong'?" in r.err
