@@ -47,12 +47,19 @@ def when_mask(st: LipState, when) -> np.ndarray:
     return m
 
 
+def gain_channels(rules) -> list[int]:
+    """The FAP numbers that some rule gives a gain (one gain curve each), in order of appearance."""
+    out: list[int] = []
+    for rule in rules:
+        for ref in rule.fap_gain or {}:
+            num = faps.resolve(ref).number
+            if num not in out:
+                out.append(num)
+    return out
+
+
 def gain_channel(st: LipState, fap_ref) -> int:
-    num = faps.resolve(fap_ref).number
-    if num not in st.gain_faps:
-        st.gain_faps.append(num)
-        st.kp_g = np.concatenate([st.kp_g, np.ones(st.kp_g.shape[:2] + (1,))], axis=2)
-    return st.gain_faps.index(num)
+    return st.gain_faps.index(faps.resolve(fap_ref).number)
 
 
 def apply_rule(st: LipState, rule, mask: np.ndarray) -> None:
@@ -77,6 +84,8 @@ def apply_rule(st: LipState, rule, mask: np.ndarray) -> None:
 def rules_v1(st: LipState, params: dict) -> LipState:
     lk = st.lang.lk
     path = lk.files["correlation"]
+    st.gain_faps = gain_channels(lk.correlation.rules)
+    st.kp_g = np.ones(st.kp_ok.shape + (len(st.gain_faps),))
     for i, rule in enumerate(lk.correlation.rules):
         whens = rule.when if isinstance(rule.when, list) else [rule.when]
         mask = np.zeros(st.kp_ok.shape, bool)

@@ -18,13 +18,17 @@ def lip_faps(face) -> list[int]:
 
 def linear_v1(st: LipState, params: dict) -> LipState:
     face = st.lang.kb.face
-    out = np.zeros((len(st.frames), faps.N_FAPS))
+    used = lip_faps(face)
+    weights = np.zeros((len(PARAMS), len(used)))          # mm -> FAPU, one column per driven FAP
     for lf in face.lips:
-        col = st.curves[:, PARAMS.index(lf.param)] * lf.gain
         for ref in lf.faps:
-            out[:, faps.resolve(ref).number - 1] += col
+            weights[PARAMS.index(lf.param), used.index(faps.resolve(ref).number)] += lf.gain
+    lips = st.curves @ weights
     for g, num in enumerate(st.gain_faps):
-        out[:, num - 1] *= st.gains[:, g]
+        if num in used:
+            lips[:, used.index(num)] *= st.gains[:, g]
+    out = np.zeros((len(st.frames), faps.N_FAPS), np.float32)   # FAPU; written as integers
+    out[:, np.array(used) - 1] = lips
     st.faps = out
-    st.lip_faps = lip_faps(face)
+    st.lip_faps = used
     return st

@@ -75,8 +75,19 @@ def hermite_v1(st: LipState, params: dict) -> LipState:
     G = st.kp_g.shape[2]
     gains = np.ones((len(tf), G))
     if G:
-        x, y = _points(st.kp_t[:, :, ULH].ravel()[ok], st.kp_g.reshape(-1, G)[ok] - 1.0, st.duration)
-        gains = 1.0 + hermite(x, y, tangents(x, y, kind), tf)
+        # FAPs that always get the same gain share one curve (e.g. 51, 55, 56): interpolate each once
+        flat = st.kp_g.reshape(-1, G)[ok]
+        times = st.kp_t[:, :, ULH].ravel()[ok]
+        done: dict[bytes, int] = {}
+        for g in range(G):
+            col = np.ascontiguousarray(flat[:, g])
+            key = col.tobytes()
+            if key in done:
+                gains[:, g] = gains[:, done[key]]
+                continue
+            x, y = _points(times, col - 1.0, st.duration)
+            gains[:, g] = 1.0 + hermite(x, y, tangents(x, y, kind), tf)
+            done[key] = g
     st.frames, st.curves, st.gains = tf, curves, gains
     fixed = keep_closures(st, params.get("closures", []))
     if st.trace is not None:
