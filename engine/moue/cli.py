@@ -28,6 +28,17 @@ def _lip_args(p: argparse.ArgumentParser) -> None:
     _kb_arg(p)
 
 
+def _timing_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--speech", choices=("builtin", "festival"), default="builtin",
+                   help="timing source for text (default: builtin; festival runs the real synthesiser)")
+    p.add_argument("--timing", type=Path, default=None, metavar="FILE",
+                   help="timed phonemes from a file: TSV, Praat .TextGrid, MBROLA .pho, HTK or xlabel .lab")
+    p.add_argument("--tier", default=None, help="TextGrid tier (default: phones/phonemes/segments)")
+    p.add_argument("--alphabet", default=None, help="symbols of the timing file are in this alphabet of "
+                   "the language's symbols.yaml (ipa, sampa, ...)")
+    p.add_argument("--wav", type=Path, default=None, help="with --speech festival: write the audio here")
+
+
 def build_parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="moue", description="APML / text / timed phonemes -> expressive MPEG-4 "
                                  "FAP timeline, from a YAML knowledge base (Bevacqua & Pelachaud 2004).",
@@ -55,14 +66,27 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("aulibrary", type=Path)
     p.add_argument("-o", "--out", type=Path, required=True, help="output file")
 
+    p = sub.add_parser("phonemes", help="timed phonemes of a text (built-in model or Festival) or a timing file")
+    p.add_argument("text", nargs="?", default=None, help="the text to speak")
+    p.add_argument("--file", type=Path, default=None, help="read the text from a file (UTF-8)")
+    _timing_args(p)
+    p.add_argument("--format", choices=("tsv", "json", "textgrid"), default="tsv")
+    p.add_argument("-o", "--out", type=Path, default=None, help="output file (default: stdout)")
+    p.add_argument("--lang", default="it", help="language id (default: it)")
+    _kb_arg(p)
+
     p = sub.add_parser("curves", help="the 7 labial curves of timed phonemes, per frame")
-    p.add_argument("timing", type=Path, help="timed phonemes (TSV: SYMBOL<TAB>START<TAB>END)")
+    p.add_argument("timing", type=Path, help="timed phonemes (TSV: SYMBOL<TAB>START<TAB>END, .TextGrid, .pho, .lab)")
+    p.add_argument("--tier", default=None)
+    p.add_argument("--alphabet", default=None)
     p.add_argument("--format", choices=("csv", "json"), default="csv")
     p.add_argument("-o", "--out", type=Path, default=None, help="output file (default: stdout)")
     _lip_args(p)
 
     p = sub.add_parser("explain", help="which passes and rules produced a frame's value")
     p.add_argument("timing", type=Path)
+    p.add_argument("--tier", default=None)
+    p.add_argument("--alphabet", default=None)
     p.add_argument("--at", type=float, required=True, metavar="TIME", help="time in seconds")
     p.add_argument("--param", default=None, help="one lip parameter (default: all)")
     _lip_args(p)

@@ -96,7 +96,7 @@ def _run_lips(args, trace=False):
     from moue.lips.run import run_lips
     from moue.speech.timing import read_timing
     kb = load(args)
-    utt = read_timing(kb, args.timing, args.lang)
+    utt = read_timing(kb, args.timing, args.lang, args.tier, args.alphabet)
     st = run_lips(kb, utt, emotion=args.emotion or "neutral", tension=args.tension,
                   articulation=args.articulation, fps=args.fps, rate=args.rate, trace=trace)
     return kb, utt, st
@@ -113,4 +113,46 @@ def cmd_explain(args) -> int:
     from moue.lips.explain import explain
     kb, utt, st = _run_lips(args, trace=True)
     print(explain(kb, utt, st, args.at, args.param))
+    return 0
+
+
+def utterance_from_args(kb, args, text: str | None, path: str):
+    """The Utterance of a command: --timing FILE, or text through the chosen speech backend."""
+    from moue.speech.timing import read_timing
+    lk = kb.language(args.lang)
+    if args.timing is not None:
+        return read_timing(kb, args.timing, args.lang, args.tier, args.alphabet)
+    if text is None:
+        raise MoueError(Problem("moue", 1, 1, "IN010", "give a text, --file FILE or --timing FILE"), exit_code=2)
+    if args.speech == "festival":
+        from moue.speech.festival import festival_utterance
+        return festival_utterance(lk, text, path, args.wav)
+    if args.wav is not None:
+        raise MoueError(Problem("--wav", 1, 1, "IN010", "--wav needs --speech festival (the built-in model "
+                                "gives timing only, no audio)"), exit_code=2)
+    from moue.speech.builtin import text_to_utterance
+    return text_to_utterance(lk, text, path)
+
+
+def cmd_phonemes(args) -> int:
+    from moue.io.atomic import write_output
+    from moue.speech.timing import read_text
+    kb = load(args)
+    text, path = args.text, "<text>"
+    if args.file is not None:
+        text, path = read_text(args.file), str(args.file)
+    utt = utterance_from_args(kb, args, text, path)
+    if args.format == "tsv":
+        data = utt.tsv()
+    elif args.format == "json":
+        data = json.dumps({"language": utt.lang, "text": utt.text,
+                           "phones": [{"symbol": p.symbol, "start": round(p.start, 4), "end": round(p.end, 4),
+                                       "stressed": p.stressed, "word": p.word} for p in utt.phones],
+                           "words": [{"text": w.text, "chars": [w.char_start, w.char_end],
+                                      "phones": [w.first_phone, w.last_phone]} for w in utt.words]},
+                          indent=1, ensure_ascii=False) + "\n"
+    else:
+        from moue.speech.readers import write_textgrid
+        data = write_textgrid(utt, args.out)
+    write_output(args.out, data)
     return 0

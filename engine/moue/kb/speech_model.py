@@ -44,8 +44,26 @@ class StressModel(Strict):
     """Position of the stressed vowel counted in vowels."""
     monosyllables: bool = True
     """Monosyllables are stressed (Festival Italian: la -> l a1)."""
-    quality: dict[str, str] = {}
-    """vowel -> vowel used when it is stressed by the default rule (e.g. e -> e close)."""
+    quality: list["QualityRule"] = []
+    """Rules for the quality of a vowel stressed by the default rule (first match wins), e.g. a
+    stressed e in a closed syllable is open: festa f E1 s t a."""
+
+
+class QualityRule(Strict):
+    """Change the quality of the default-stressed vowel."""
+
+    id: str
+    vowel: str
+    """The stressed vowel as the rewrite rules produced it (e)."""
+    becomes: str
+    """Its quality (E)."""
+    closed_syllable: Optional[bool] = None
+    """Only when two consonants follow it (true) or not (false)."""
+    after: list[str] = []
+    """Only right after one of these phones (w: uo -> w O1)."""
+    ending: Optional[str] = None
+    """Only in words with this spelling ending."""
+    source: Optional[str] = None
 
 
 class DurWhen(Match):
@@ -105,3 +123,6 @@ class Speech(Provenanced):
     lexicon: dict[str, str] = {}
     """word -> phones with stress marks, separated by spaces (exceptions to the rules)."""
     durations: Durations
+
+
+StressModel.model_rebuild()

@@ -1,0 +1,96 @@
+"""Agreement of the built-in Italian model with Festival's Italian (voice_lp_diphone), word by word.
+
+    python bench/speech_agreement.py [WORDS.txt]   (default: tests/data/it_words_heldout.txt)
+    python bench/speech_agreement.py --lexicon tests/data/it_words.txt   (print lexicon entries)
+
+Prints: share of words with an identical phoneme string, share with the stress on the same phone,
+mean absolute duration difference per phone (ms, over words with identical strings, pauses excluded),
+and the built-in model's throughput (phonemes per second). --lexicon prints the YAML lexicon entries
+(Festival's phones) of the words where the rules differ from Festival.
+"""
+
+from __future__ import annotations
+
+import argparse
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+from moue.kb.load import load_kb
+from moue.speech.builtin import text_to_utterance
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def festival_words(words: list[str]) -> dict[str, list[tuple[str, float]]]:
+    with tempfile.TemporaryDirectory() as tmp:
+        out = Path(tmp) / "w.tsv"
+        lines = ["(voice_lp_diphone)", f'(set! fd (fopen "{out}" "w"))']
+        for w in words:
+            lines.append(f'(set! u (SynthText "{w}"))')
+            lines.append(f'(format fd "WORD\\t{w}\\n")')
+            lines.append('(mapcar (lambda (s) (format fd "%s\\t%.4f\\n" (item.name s) (item.feat s "segment_duration"))) '
+                         "(utt.relation.items u 'Segment))")
+        lines.append("(fclose fd)")
+        job = Path(tmp) / "job.scm"
+        job.write_bytes("\n".join(lines).encode("latin-1"))
+        subprocess.run(["festival", "-b", str(job)], check=True, capture_output=True)
+        res: dict[str, list] = {}
+        cur = None
+        for line in out.read_text(encoding="latin-1").splitlines():
+            f = line.split("\t")
+            if f[0] == "WORD":
+                cur = res.setdefault(f[1], [])
+            elif f[0] != "#":
+                cur.append((f[0], float(f[1]) * 1000))
+        return res
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("words", nargs="?", type=Path, default=ROOT / "tests/data/it_words_heldout.txt")
+    ap.add_argument("--lexicon", action="store_true")
+    args = ap.parse_args()
+    words = [w.strip() for w in args.words.read_text(encoding="utf-8").splitlines() if w.strip()]
+    lk = load_kb().language("it")
+    fest = festival_words(words)
+    same = stress = 0
+    diffs: list[float] = []
+    mismatches = []
+    for w in words:
+        utt = text_to_utterance(lk, w)
+        ours = [(p.symbol, (p.end - p.start) * 1000) for p in utt.phones if p.base != "pause"]
+        theirs = fest[w]
+        a, b = [s for s, _ in ours], [s for s, _ in theirs]
+        if a == b:
+            same += 1
+            diffs += [abs(x - y) for (_, x), (_, y) in zip(ours, theirs)]
+        else:
+            mismatches.append((w, " ".join(a), " ".join(b)))
+        sa = [i for i, s in enumerate(a) if s.endswith("1")]
+        sb = [i for i, s in enumerate(b) if s.endswith("1")]
+        stress += sa == sb
+    if args.lexicon:
+        for w, _, theirs in mismatches:
+            print(f"  {w}: {theirs}")
+        return
+    n = len(words)
+    print(f"{n} words from {args.words.name}")
+    print(f"identical phoneme strings: {same}/{n} = {100 * same / n:.1f}%")
+    print(f"identical stress position: {stress}/{n} = {100 * stress / n:.1f}%")
+    print(f"duration MAE per phone (identical strings, pauses excluded): {sum(diffs) / max(len(diffs), 1):.1f} ms "
+          f"over {len(diffs)} phones")
+    text = " ".join(words * 20)
+    t0 = time.perf_counter()
+    utt = text_to_utterance(lk, text)
+    dt = time.perf_counter() - t0
+    print(f"built-in throughput: {len(utt.phones) / dt:,.0f} phonemes/s ({len(utt.phones)} phonemes, "
+          f"{utt.duration / 60:.1f} min of speech in {dt * 1000:.0f} ms)")
+    for w, a, b in mismatches[:40]:
+        print(f"  {w}: moue '{a}' festival '{b}'", file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,160 @@
+"""The embedded default timing source: text -> words -> phones (g2p.py) -> durations (Klatt-style).
+
+Durations follow DUR = (INH - MIN) * PRCNT + MIN (Klatt 1976; phonetics.md §4.1) with inherent
+durations and factors from rules/<lang>/speech.yaml; pauses at the start, at punctuation and at the
+end, as Festival inserts them.
+"""
+
+from __future__ import annotations
+
+import re
+from moue.errors import MoueError, Problem
+from moue.kb.symbols import LangSymbols
+from moue.speech.g2p import G2P
+from moue.utterance import Phone, Utterance, Word
+
+TOKEN = re.compile(r"[^\W\d_]+|\d+|[^\w\s]", re.UNICODE)
+_G2P: dict[int, G2P] = {}
+
+
+def g2p_for(lk) -> G2P:
+    if lk.speech is None:
+        raise MoueError(Problem(lk.manifest_path, 1, 1, "KB003", f"language '{lk.id}' has no built-in speech "
+                                "model (files.speech); use --speech festival or --timing FILE"))
+    key = id(lk.speech)
+    if key not in _G2P:
+        _G2P[key] = G2P(lk)
+    return _G2P[key]
+
+
+def tokens(text: str, g2p: G2P, path: str):
+    """(kind, value, start, end): kind word | pause | skip; digits are an error (write them out)."""
+    norm = g2p.normalise(text, path)
+    pauses = g2p.sp.durations.pauses
+    for m in TOKEN.finditer(norm):
+        tok, a, b = m.group(), m.start(), m.end()
+        if tok.isdigit():
+            line = text.count("\n", 0, a) + 1
+            col = a - (text.rfind("\n", 0, a) + 1) + 1
+            raise MoueError(Problem(path, line, col, "IN005", f"digits '{tok}' are not read by the built-in "
+                                    "model; write the number in words"))
+        if tok[0].isalpha():
+            yield "word", tok, a, b
+        elif tok in pauses:
+            yield "pause", tok, a, b
+
+
+def text_to_utterance(lk, text: str, path: str = "<text>", stretch: float = 1.0) -> Utterance:
+    """Timed phonemes of a text with the built-in model."""
+    g2p = g2p_for(lk)
+    sym = LangSymbols.of(lk.manifest)
+    dur = lk.speech.durations
+    words: list[Word] = []
+    seq: list[tuple[str, int]] = [(sym.pause, -1)]       # (symbol, word index); pauses: -1
+    pause_len = [dur.initial_pause]
+    for kind, tok, a, b in tokens(text, g2p, path):
+        if kind == "pause":
+            if seq[-1][1] == -1:
+                pause_len[-1] = max(pause_len[-1], dur.pauses[tok])
+            else:
+                seq.append((sym.pause, -1))
+                pause_len.append(dur.pauses[tok])
+            continue
+        try:
+            phones = g2p.word(tok)
+        except ValueError as exc:
+            line = text.count("\n", 0, a) + 1
+            raise MoueError(Problem(path, line, a - (text.rfind("\n", 0, a) + 1) + 1, "IN005", str(exc))) from None
+        first = len(seq)
+        for ph in phones:
+            seq.append((ph, len(words)))
+            pause_len.append(0.0)
+        if len(seq) > first:
+            words.append(Word(text[a:b], a, b, first, len(seq) - 1))
+    if not words:
+        raise MoueError(Problem(path, 1, 1, "IN001", "no words to speak in the text"))
+    if seq[-1][1] == -1:
+        pause_len[-1] = max(pause_len[-1], dur.final_pause)
+    else:
+        seq.append((sym.pause, -1))
+        pause_len.append(dur.final_pause)
+    ms = durations(lk, [s for s, _ in seq], [w for _, w in seq], pause_len)
+    out, t = [], 0.0
+    for (s, w), d in zip(seq, ms):
+        base, stressed = sym.parse(s)
+        end = t + d * stretch / 1000.0
+        out.append(Phone(s, base, stressed, t, end, w))
+        t = end
+    return Utterance(lk.id, out, words, text, path)
+
+
+_FEATURES = ("phrase_final", "word_final", "closed_syllable", "geminate", "before_geminate")
+
+
+def durations(lk, symbols: list[str], word_of: list[int], pause_len: list[float]) -> list[float]:
+    """Milliseconds per phone (pauses: their given length)."""
+    sym = LangSymbols.of(lk.manifest)
+    dur = lk.speech.durations
+    parsed = [sym.parse(s) for s in symbols]
+    n = len(symbols)
+    is_v = [b != "pause" and sym.type_of(b) == "vowel" for b, _ in parsed]
+    is_p = [b == "pause" for b, _ in parsed]
+    # phrase-final: the last vowel before each pause, and what follows it
+    final = [False] * n
+    seen_vowel = False
+    for i in range(n - 1, -1, -1):
+        if is_p[i]:
+            seen_vowel = False
+        elif not seen_vowel:
+            final[i] = True
+            seen_vowel = is_v[i]
+    static: dict[str, tuple] = {}      # symbol -> (INH, MIN, [(factor, {feature: wanted})])
+    out = []
+    for i, s in enumerate(symbols):
+        if is_p[i]:
+            out.append(pause_len[i])
+            continue
+        if s not in static:
+            base, stressed = parsed[i]
+            inh = dur.inherent[s]
+            applicable = [(f.factor, {k: getattr(f.when, k) for k in _FEATURES if getattr(f.when, k) is not None})
+                          for f in dur.factors if _holds(lk, sym, f.when, base, stressed)]
+            static[s] = (inh, dur.minimum_ratio * inh, applicable)
+        inh, lo, applicable = static[s]
+        pct = 1.0
+        for factor, wanted in applicable:
+            if all(_feature(k, i, symbols, word_of, is_v, is_p, final) == v for k, v in wanted.items()):
+                pct *= factor
+        out.append((inh - lo) * pct + lo)
+    return out
+
+
+def _feature(name, i, symbols, word_of, is_v, is_p, final) -> bool:
+    n = len(symbols)
+    if name == "phrase_final":
+        return final[i]
+    if name == "word_final":
+        return i + 1 >= n or word_of[i + 1] != word_of[i]
+    if name == "closed_syllable":
+        return (is_v[i] and i + 2 < n and not (is_v[i + 1] or is_p[i + 1] or is_v[i + 2] or is_p[i + 2])
+                and word_of[i + 2] == word_of[i])
+    if name == "geminate":
+        return not is_v[i] and ((i + 1 < n and symbols[i + 1] == symbols[i]) or (i > 0 and symbols[i - 1] == symbols[i]))
+    return is_v[i] and i + 2 < n and symbols[i + 1] == symbols[i + 2] and not is_v[i + 1]   # before_geminate
+
+
+def _holds(lk, sym, when, base, stressed) -> bool:
+    """The static part of a condition (phoneme, class, type, stress, not)."""
+    if when.phoneme is not None and base not in (when.phoneme if isinstance(when.phoneme, list) else [when.phoneme]):
+        return False
+    if when.class_ is not None:
+        names = when.class_ if isinstance(when.class_, list) else [when.class_]
+        if not any(base in lk.manifest.classes.get(c, ()) for c in names):
+            return False
+    if when.type is not None and sym.type_of(base) != when.type:
+        return False
+    if when.stressed is not None and stressed != when.stressed:
+        return False
+    if when.not_ is not None and _holds(lk, sym, when.not_, base, stressed):
+        return False
+    return True

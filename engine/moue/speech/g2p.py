@@ -1,0 +1,142 @@
+"""The built-in grapheme-to-phoneme converter: ordered rewrite rules from rules/<lang>/speech.yaml.
+
+At each position the first rule whose letters and contexts match wins (rules apply as written, so
+earlier rules may bleed later ones: epitran's convention). Then unaccented glide vowels followed by a
+vowel become glides, and the word stress is placed (written accent > lexicon > default position).
+"""
+
+from __future__ import annotations
+
+import unicodedata
+from dataclasses import dataclass
+
+from moue.errors import MoueError, Problem
+from moue.kb.symbols import LangSymbols
+
+
+@dataclass(frozen=True)
+class _Rule:
+    id: str
+    letters: str
+    phones: tuple[str, ...]
+    before: tuple[str, ...]
+    after: tuple[str, ...]
+    stressed: bool
+
+
+class G2P:
+    def __init__(self, lk):
+        self.lk = lk
+        self.sp = lk.speech
+        self.sym = LangSymbols.of(lk.manifest)
+        self.classes = {k: frozenset(v) for k, v in self.sp.letter_classes.items()}
+        self.alphabet = frozenset(self.sp.alphabet)
+        self.by_first: dict[str, list[_Rule]] = {}
+        for r in self.sp.rules:
+            rule = _Rule(r.id, r.in_, tuple(r.phones), tuple(r.before), tuple(r.after), r.stressed)
+            self.by_first.setdefault(r.in_[0], []).append(rule)
+        self.lexicon = {w: p.split() for w, p in self.sp.lexicon.items()}
+        self.vowels = set(self.sym.vowels)
+        self._cache: dict[str, list[str]] = {}
+
+    # -- letters -------------------------------------------------------------------------------------
+    def normalise(self, text: str, path: str = "<text>") -> str:
+        """Lower case, NFC, safe transliterations; any other letter outside the alphabet is an error."""
+        text = unicodedata.normalize("NFC", text)
+        out = []
+        for i, ch in enumerate(text):
+            low = ch.lower()
+            if low in self.alphabet or not ch.isalpha():
+                out.append(low)
+            elif low in self.sp.transliterate:
+                out.append(self.sp.transliterate[low])
+            else:
+                line = text.count("\n", 0, i) + 1
+                col = i - (text.rfind("\n", 0, i) + 1) + 1
+                raise MoueError(Problem(path, line, col, "IN005", f"character '{ch}' (U+{ord(ch):04X}) is "
+                                        f"outside the '{self.lk.id}' alphabet and has no safe transliteration"))
+        return "".join(out)
+
+    def _item(self, item: str, ch: str | None) -> bool:
+        if item == "#":
+            return ch is None
+        if ch is None:
+            return False
+        cls = self.classes.get(item)
+        return ch in cls if cls is not None else ch == item
+
+    def _context(self, word: str, start: int, items: tuple[str, ...], step: int) -> bool:
+        j = start
+        for item in (reversed(items) if step < 0 else items):
+            ch = word[j] if 0 <= j < len(word) else None
+            if not self._item(item, ch):
+                return False
+            if ch is None:
+                return True
+            j += step
+        return True
+
+    # -- words ---------------------------------------------------------------------------------------
+    def word(self, word: str) -> list[str]:
+        """Phone-set symbols (with stress mark) of one lower-case word."""
+        if word in self._cache:
+            return self._cache[word]
+        if word in self.lexicon:
+            out = list(self.lexicon[word])
+        else:
+            out = self._rules(word)
+        if len(self._cache) < 100_000:
+            self._cache[word] = out
+        return out
+
+    def _rules(self, word: str) -> list[str]:
+        phones: list[tuple[str, bool, bool]] = []      # (phone, accent-stressed, from a vowel letter)
+        i = 0
+        while i < len(word):
+            for r in self.by_first.get(word[i], ()):
+                if (word.startswith(r.letters, i) and self._context(word, i - 1, r.before, -1)
+                        and self._context(word, i + len(r.letters), r.after, +1)):
+                    for ph in r.phones:
+                        phones.append((ph, r.stressed and ph in self.vowels, ph in self.vowels))
+                    i += len(r.letters)
+                    break
+            else:
+                raise ValueError(f"no rule for letter '{word[i]}' in '{word}'")
+        # glides: an unaccented glide vowel followed by a vowel
+        glides = self.sp.glides
+        for k in range(len(phones) - 1):
+            ph, acc, vow = phones[k]
+            if ph in glides and not acc and phones[k + 1][0] in self.vowels:
+                phones[k] = (glides[ph], False, False)
+        nuclei = [k for k, (ph, _, _) in enumerate(phones) if ph in self.vowels]
+        stressed = [k for k, (_, acc, _) in enumerate(phones) if acc]
+        target = stressed[0] if stressed else self._default_stress(nuclei)
+        out = [ph for ph, _, _ in phones]
+        if target is not None:
+            ph = out[target] if stressed else self._quality(word, out, target)
+            out[target] = self.sym.write(ph, True)
+        return out
+
+    def _default_stress(self, nuclei: list[int]) -> int | None:
+        st = self.sp.stress
+        if not nuclei:
+            return None
+        if len(nuclei) == 1:
+            return nuclei[0] if st.monosyllables else None
+        return {"penultimate": nuclei[-2], "final": nuclei[-1], "initial": nuclei[0]}[st.default]
+
+    def _quality(self, word: str, phones: list[str], k: int) -> str:
+        """Quality of a vowel stressed by the default rule (first matching quality rule)."""
+        ph = phones[k]
+        closed = (k + 2 < len(phones) and phones[k + 1] not in self.vowels and phones[k + 2] not in self.vowels)
+        for q in self.sp.stress.quality:
+            if q.vowel != ph:
+                continue
+            if q.closed_syllable is not None and q.closed_syllable != closed:
+                continue
+            if q.after and (k == 0 or phones[k - 1] not in q.after):
+                continue
+            if q.ending is not None and not word.endswith(q.ending):
+                continue
+            return q.becomes
+        return ph

@@ -1,0 +1,225 @@
+"""Speech timing: the built-in model (golden cases), the real Festival, and timing-file readers."""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import wave
+
+import pytest
+
+from conftest import DATA, run_subprocess
+from moue.errors import MoueError
+from moue.speech.builtin import text_to_utterance
+from moue.speech.festival import festival_utterance
+from moue.speech.timing import read_timing
+
+needs_festival = pytest.mark.skipif(shutil.which("festival") is None and not os.environ.get("CI"),
+                                    reason="festival not installed (CI installs it)")
+
+
+@pytest.fixture(scope="module")
+def it(kb):
+    return kb.language("it")
+
+
+# -- built-in model -----------------------------------------------------------------------------
+def test_g2p_golden_cases(it):
+    """Every case of tests/data/it_g2p_cases.tsv, reported all at once."""
+    mismatches, n = [], 0
+    for line in (DATA / "it_g2p_cases.tsv").read_text(encoding="utf-8").splitlines():
+        if not line or line.startswith("#"):
+            continue
+        word, expected = line.split("\t")
+        got = " ".join(p.symbol for p in text_to_utterance(it, word).phones if p.base != "pause")
+        n += 1
+        if got != expected:
+            mismatches.append(f"it_g2p_cases.tsv: {word}: expected '{expected}', got '{got}'")
+    assert n > 150 and mismatches == []
+
+
+@pytest.mark.parametrize("word,phones", [
+    ("cena", "tS e1 n a"), ("chi", "k i"), ("ghiro", "g i1 r o"), ("legna", "l e1 J J a"),
+    ("figlio", "f i1 L L o"), ("gli", "L i1"), ("pizza", "p i1 ts ts a"), ("ciao", "tS a1 o"),
+    ("quando", "k w a1 n d o"), ("acqua", "a1 k k w a"), ("banca", "b a1 ng k a"), ("anfora", "a1 nf f o r a"),
+    ("caffè", "k a f f E1"), ("città", "tS i t t a1"), ("perché", "p e r k e1"), ("però", "p e r O1"),
+    ("sbaglio", "z b a1 L L o"), ("piano", "p j a1 n o"), ("uomo", "w O1 m o"), ("azione", "a ts ts j o1 n e"),
+])
+def test_phonetics_table_examples(it, word, phones):
+    assert " ".join(p.symbol for p in text_to_utterance(it, word).phones if p.base != "pause") == phones
+
+
+def test_sentence_words_pauses_and_spans(it):
+    text = "La mamma, mostra. Il gatto!"
+    utt = text_to_utterance(it, text)
+    assert " ".join(p.symbol for p in utt.phones) == "# l a1 m a1 m m a # m o1 s t r a # i1 l g a1 t t o #"
+    assert [text[w.char_start:w.char_end] for w in utt.words] == ["La", "mamma", "mostra", "Il", "gatto"]
+    pauses = [round(p.end - p.start, 3) for p in utt.phones if p.base == "pause"]
+    assert pauses == [0.3, 0.3, 0.4, 0.4]
+    assert all(b.start == a.end for a, b in zip(utt.phones, utt.phones[1:]))
+    m = utt.words[1]
+    assert [utt.phones[i].symbol for i in range(m.first_phone, m.last_phone + 1)] == ["m", "a1", "m", "m", "a"]
+
+
+def test_durations_follow_the_klatt_formula(it):
+    utt = text_to_utterance(it, "pane")
+    d = {p.symbol: round((p.end - p.start) * 1000, 3) for p in utt.phones if p.base != "pause"}
+    inh = it.speech.durations.inherent
+    assert d["p"] == inh["p"] and d["a1"] == inh["a1"]
+    lo = 0.45 * inh["e"]
+    assert d["e"] == pytest.approx((inh["e"] - lo) * 1.2 + lo)   # phrase-final vowel x1.2
+
+
+@pytest.mark.parametrize("text,expected", [
+    ("", "<text>:1:1: IN001 no words to speak in the text"),
+    ("  ... !", "<text>:1:1: IN001 no words to speak in the text"),
+    ("ciao 42 gatti", "<text>:1:6: IN005 digits '42' are not read by the built-in model; write the number in words"),
+    ("ciao\nmondo ж", "<text>:2:7: IN005 character 'ж' (U+0436) is outside the 'it' alphabet and has no safe transliteration"),
+])
+def test_bad_text(it, text, expected):
+    with pytest.raises(MoueError) as exc:
+        text_to_utterance(it, text)
+    assert [p.render() for p in exc.value.problems] == [expected]
+
+
+def test_transliteration_is_applied(it):
+    assert [p.symbol for p in text_to_utterance(it, "Müller").phones][1:3] == ["m", "u1"]
+
+
+# -- Festival ------------------------------------------------------------------------------------
+@needs_festival
+def test_festival_italian_segments_words_and_wav(it, tmp_path):
+    wav = tmp_path / "out.wav"
+    utt = festival_utterance(it, "la mamma mostra", wav=wav)
+    assert " ".join(p.symbol for p in utt.phones) == "# l a1 m a1 m m a m o1 s t r a #"
+    assert [(round(p.start, 4), round(p.end, 4)) for p in utt.phones[:3]] == [(0.0, 0.3), (0.3, 0.3481), (0.3481, 0.4244)]
+    assert [w.text for w in utt.words] == ["la", "mamma", "mostra"]
+    assert [utt.phones[i].symbol for i in range(utt.words[2].first_phone, utt.words[2].last_phone + 1)] == \
+        ["m", "o1", "s", "t", "r", "a"]
+    with wave.open(str(wav)) as w:
+        assert w.getframerate() == 16000 and w.getnchannels() == 1
+        assert abs(w.getnframes() / 16000 - utt.duration) < 0.1
+
+
+@needs_festival
+def test_festival_latin1_and_punctuation(it):
+    utt = festival_utterance(it, "Perché sì, città.")
+    syms = [p.symbol for p in utt.phones]
+    assert syms[:6] == ["#", "p", "e", "r", "k", "e1"] and "a1" in syms and syms.count("#") >= 3
+
+
+@needs_festival
+def test_builtin_and_festival_are_interchangeable(kb, run, tmp_path):
+    out = tmp_path / "f.tsv"
+    assert run("phonemes", "la mamma", "--speech", "festival", "-o", out).code == 0
+    assert run("curves", out).code == 0
+
+
+def test_festival_missing_names_the_packages(tmp_path):
+    env_path = tmp_path / "bin"
+    env_path.mkdir()
+    import subprocess
+    import sys
+    proc = subprocess.run([sys.executable, "-m", "moue", "phonemes", "ciao", "--speech", "festival"],
+                          capture_output=True, text=True, env={"PATH": str(env_path)})
+    assert proc.returncode == 1
+    assert proc.stderr.strip() == ("--speech festival:1:1: IN009 Festival is not installed; install the Debian "
+                                   "packages: apt-get install festival festvox-italp16k")
+
+
+# -- readers -------------------------------------------------------------------------------------
+def _utt_symbols(utt):
+    return [(p.symbol, round(p.start, 4), round(p.end, 4)) for p in utt.phones]
+
+
+@pytest.mark.parametrize("fmt", ["long_textgrid", "short_textgrid"])
+def test_textgrid_written_by_praatio_reads_back(kb, tmp_path, fmt):
+    from praatio import textgrid
+    from praatio.data_classes.interval_tier import IntervalTier
+    tg = textgrid.Textgrid()
+    tg.addTier(IntervalTier("words", [(0.3, 0.7883, "mamma")], 0, 1.0))
+    tg.addTier(IntervalTier("phones", [(0.3, 0.4, "m"), (0.4, 0.5, "a1"), (0.5, 0.6, "m"), (0.6, 0.7, "a")], 0, 1.0))
+    path = tmp_path / "x.TextGrid"
+    tg.save(str(path), format=fmt, includeBlankSpaces=True)
+    utt = read_timing(kb, path, "it")
+    assert _utt_symbols(utt) == [("#", 0.0, 0.3), ("m", 0.3, 0.4), ("a1", 0.4, 0.5), ("m", 0.5, 0.6), ("a", 0.6, 0.7)]
+
+
+def test_textgrid_export_round_trip(kb, run, tmp_path):
+    out = tmp_path / "m.TextGrid"
+    assert run("phonemes", "la mamma", "--format", "textgrid", "-o", out).code == 0
+    assert 'name = "phones"' in out.read_text() and 'name = "words"' in out.read_text()
+    r = run("phonemes", "--timing", out)
+    assert r.out == run("phonemes", "la mamma").out
+
+
+def test_textgrid_tier_errors(kb, tmp_path):
+    from praatio import textgrid
+    from praatio.data_classes.interval_tier import IntervalTier
+    tg = textgrid.Textgrid()
+    tg.addTier(IntervalTier("segs", [(0.0, 0.1, "m"), (0.1, 0.2, "qq")], 0, 0.2))
+    path = tmp_path / "t.TextGrid"
+    tg.save(str(path), format="long_textgrid", includeBlankSpaces=True)
+    with pytest.raises(MoueError) as exc:
+        read_timing(kb, path, "it")
+    assert exc.value.problems[0].render() == (f"{path}:1:1: IN008 no tier named phones/phonemes/phone; tiers: "
+                                              "segs; choose one with --tier")
+    with pytest.raises(MoueError) as exc:
+        read_timing(kb, path, "it", tier="seg")
+    assert exc.value.problems[0].message == "no tier 'seg'; tiers: segs; did you mean 'segs'?"
+    with pytest.raises(MoueError) as exc:
+        read_timing(kb, path, "it", tier="segs")
+    assert exc.value.problems[0].message == ("tier 'segs', interval 2 at 0.1 s: unknown phoneme 'qq' for "
+                                             "language 'it'")
+
+
+def test_pho_reader(kb, tmp_path):
+    path = tmp_path / "x.pho"
+    path.write_text("; MBROLA\n_ 300\nm 71\na1 115 0 110 50 120\n\nm 51\na 73\n_ 400\n")
+    assert _utt_symbols(read_timing(kb, path, "it")) == [
+        ("#", 0.0, 0.3), ("m", 0.3, 0.371), ("a1", 0.371, 0.486), ("m", 0.486, 0.537), ("a", 0.537, 0.61),
+        ("#", 0.61, 1.01)]
+
+
+def test_htk_and_xlabel_lab(kb, tmp_path):
+    htk = tmp_path / "h.lab"
+    htk.write_text("0 3000000 #\n3000000 3481000 l\n3481000 4244000 a1\n")
+    assert _utt_symbols(read_timing(kb, htk, "it")) == [("#", 0.0, 0.3), ("l", 0.3, 0.3481), ("a1", 0.3481, 0.4244)]
+    xl = tmp_path / "x.lab"
+    xl.write_text("separator ;\nnfields 1\n#\n0.3000 100 #\n0.3481 100 l\n0.4244 100 a1\n")
+    assert _utt_symbols(read_timing(kb, xl, "it")) == [("#", 0.0, 0.3), ("l", 0.3, 0.3481), ("a1", 0.3481, 0.4244)]
+
+
+def test_alphabet_mapping(kb, tmp_path):
+    path = tmp_path / "ipa.tsv"
+    path.write_text("ʎ\t0\t0.1\nˈa\t0.1\t0.2\n")
+    assert [p.symbol for p in read_timing(kb, path, "it", alphabet="ipa").phones] == ["L", "a1"]
+    with pytest.raises(MoueError) as exc:
+        read_timing(kb, path, "it", alphabet="ipaa")
+    assert exc.value.problems[0].message == "language 'it' has no alphabet 'ipaa'; did you mean 'ipa'?"
+
+
+def test_bad_lab_and_pho_lines(kb, tmp_path):
+    p = tmp_path / "b.lab"
+    p.write_text("0 3000000 #\n3000000 x l\n")
+    with pytest.raises(MoueError) as exc:
+        read_timing(kb, p, "it")
+    assert exc.value.problems[0].render() == f"{p}:2:1: IN002 expected HTK 'START END LABEL' (100 ns units), got '3000000 x l'"
+    p = tmp_path / "b.pho"
+    p.write_text("a 10\nb\n")
+    with pytest.raises(MoueError) as exc:
+        read_timing(kb, p, "it")
+    assert exc.value.problems[0].line == 2
+
+
+def test_phonemes_json_output(run):
+    r = run("phonemes", "la mamma", "--format", "json")
+    doc = json.loads(r.out)
+    assert doc["words"][1] == {"text": "mamma", "chars": [3, 8], "phones": [3, 7]}
+    assert doc["phones"][2] == {"symbol": "a1", "start": 0.344, "end": 0.446, "stressed": True, "word": 0}
+
+
+def test_wav_without_festival_is_a_usage_error(run):
+    r = run("phonemes", "ciao", "--wav", "x.wav")
+    assert r.code == 2 and "IN010 --wav needs --speech festival" in r.err
