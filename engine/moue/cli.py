@@ -62,6 +62,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--lang", default="it")
     p.add_argument("--emotion", default="neutral")
     _kb_arg(p)
+    p = kbs.add_parser("derive-emotions", help="derive the emotional viseme tables from neutral (rules/derive-emotions.yaml)")
+    p.add_argument("--lang", default="it")
+    p.add_argument("-o", "--out", type=Path, default=None, help="output folder (default: the folder of the neutral table)")
+    p.add_argument("--emotion", action="append", default=None, help="only this emotion (repeatable)")
+    _kb_arg(p)
     p = kbs.add_parser("import-greta-actions", help="convert Greta's aulibrary.xml into actions.yaml")
     p.add_argument("aulibrary", type=Path)
     p.add_argument("-o", "--out", type=Path, required=True, help="output file")
@@ -74,6 +79,15 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("-o", "--out", type=Path, default=None, help="output file (default: stdout)")
     p.add_argument("--lang", default="it", help="language id (default: it)")
     _kb_arg(p)
+
+    p = sub.add_parser("animate", help="APML, text or timed phonemes -> MPEG-4 FAP timeline (.fap, JSON, CSV)")
+    p.add_argument("input", nargs="?", type=Path, default=None,
+                   help="an APML document (or a plain-text file ending in .txt)")
+    p.add_argument("--text", default=None, help="animate this plain text instead of a document")
+    p.add_argument("-o", "--out", type=Path, required=True, help="output file; its extension picks the format")
+    p.add_argument("--format", choices=("fap", "json", "csv"), default=None)
+    _timing_args(p)
+    _lip_args(p)
 
     p = sub.add_parser("curves", help="the 7 labial curves of timed phonemes, per frame")
     p.add_argument("timing", type=Path, help="timed phonemes (TSV: SYMBOL<TAB>START<TAB>END, .TextGrid, .pho, .lab)")

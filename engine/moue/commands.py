@@ -81,6 +81,19 @@ def cmd_kb_import_greta(args) -> int:
     return 0
 
 
+def cmd_kb_derive_emotions(args) -> int:
+    from moue.kb.derive import derive
+    from moue.kb.load import default_kb_dir, load_manifest_only
+    root = args.kb or default_kb_dir()
+    out = args.out
+    if out is None:
+        lk = load_manifest_only(root, args.lang)
+        out = (root / "rules" / args.lang / lk.manifest.files.visemes["neutral"]).resolve().parent
+    for path in derive(root, args.lang, out, args.emotion):
+        print(f"{path}: written")
+    return 0
+
+
 def cmd_kb_import_greta_actions(args) -> int:
     from moue.kb.greta_face import import_actions
     print(f"{import_actions(args.aulibrary, args.out)}: written")
@@ -154,5 +167,55 @@ def cmd_phonemes(args) -> int:
     else:
         from moue.speech.readers import write_textgrid
         data = write_textgrid(utt, args.out)
+    write_output(args.out, data)
+    return 0
+
+
+FORMATS = {".fap": "fap", ".json": "json", ".csv": "csv"}
+
+
+def cmd_animate(args) -> int:
+    from moue.animate import animate
+    from moue.io.atomic import write_output
+    from moue.io.fapfile import write_fap
+    from moue.io.timeline import timeline_csv, timeline_json
+    from moue.speech.timing import read_text
+
+    fmt = args.format or FORMATS.get(args.out.suffix.lower())
+    if fmt is None:
+        raise MoueError(Problem(str(args.out), 1, 1, "IN010", f"cannot tell the format from '{args.out.suffix}'; "
+                                "use .fap, .json or .csv, or --format"), exit_code=2)
+    kb = load(args)
+    doc, text, path = None, args.text, "<text>"
+    if args.input is not None and args.text is not None:
+        raise MoueError(Problem("moue animate", 1, 1, "IN010", "give either INPUT or --text, not both"), exit_code=2)
+    if args.input is not None:
+        if args.timing is not None:
+            raise MoueError(Problem("moue animate", 1, 1, "IN010", "--timing gives lips only: leave out INPUT"),
+                            exit_code=2)
+        path = str(args.input)
+        if args.input.suffix.lower() == ".txt":
+            text = read_text(args.input)
+        else:
+            from moue.apml.parse import parse_apml
+            doc = parse_apml(args.input)
+            text = doc.text
+    wav_path, args.wav = args.wav, (args.wav if args.speech == "festival" and args.timing is None else args.wav)
+    utt = utterance_from_args(kb, args, text, path)
+    added = []
+    if doc is not None:
+        from moue.apml.timing import apply_doc_pauses
+        utt, added = apply_doc_pauses(utt, doc, kb.language(args.lang))
+    if wav_path is not None and added:
+        from moue.apml.timing import silence_into_wav
+        write_output(wav_path, silence_into_wav(wav_path.read_bytes(), added))
+    result = animate(kb, utt, doc, fps=args.fps, emotion=args.emotion, tension=args.tension,
+                     articulation=args.articulation, rate=args.rate, source=path)
+    if fmt == "fap":
+        data = write_fap(result.values, result.used, args.fps, args.out.stem)
+    elif fmt == "json":
+        data = timeline_json(result)
+    else:
+        data = timeline_csv(result)
     write_output(args.out, data)
     return 0

@@ -59,7 +59,13 @@ files:
   speech: speech.yaml
   symbols: symbols.yaml
   visemes:
-    neutral: ../../visemes/it/neutral.yaml
+    neutral: ../../visemes/it/neutral.yaml      # measured (Greta LipData.xml)
+    joy: ../../visemes/it/joy.yaml              # derived: moue kb derive-emotions
+    surprise: ../../visemes/it/surprise.yaml
+    fear: ../../visemes/it/fear.yaml
+    anger: ../../visemes/it/anger.yaml
+    disgust: ../../visemes/it/disgust.yaml
+    sadness: ../../visemes/it/sadness.yaml
 festival:
   voice: voice_lp_diphone
   encoding: latin-1

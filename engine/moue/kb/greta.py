@@ -15,11 +15,9 @@ from lxml import etree
 
 from moue.errors import MoueError, Problem
 from moue.kb.symbols import PAUSE, LangSymbols
+from moue.kb.tablewriter import write_table
 
 PARAM_NAMES = {"ULO": "ULH", "LLO": "LLH", "JAW": "JAW", "LW": "LW", "ULP": "UP", "LLP": "LP", "CR": "CR"}
-ORDER = ("ULH", "LLH", "JAW", "LW", "UP", "LP", "CR")
-
-
 def _safe_parse(path: Path):
     parser = etree.XMLParser(resolve_entities=False, no_network=True, load_dtd=False, huge_tree=False)
     try:
@@ -37,11 +35,6 @@ def _num(el, attr, path):
     except (TypeError, ValueError):
         raise MoueError(Problem(str(path), el.sourceline or 1, 1, "IN002",
                                 f"<{el.tag} name='{el.get('name')}'> has no numeric '{attr}'")) from None
-
-
-def _fmt(x: float) -> str:
-    s = f"{x:.6g}"
-    return s if any(c in s for c in ".e") else s + ".0"
 
 
 def import_greta(xml_path: Path, lang_kb, out_dir: Path, emotion: str = "neutral") -> tuple[Path, list[str]]:
@@ -88,10 +81,7 @@ def import_greta(xml_path: Path, lang_kb, out_dir: Path, emotion: str = "neutral
                     values["time"] = _num(t, "apextime", xml_path)
                     targets[p] = values
                 entry[ctx] = targets
-    out_dir.mkdir(parents=True, exist_ok=True)
-    out = out_dir / f"{emotion}.yaml"
-    lines = [
-        "# yaml-language-server: $schema=../../schemas/visemes.schema.json",
+    header = [
         f"# Viseme targets ({emotion}), imported from {xml_path.name} by `moue kb import-greta`.",
         "# Do not edit by hand: re-run the importer (see README). Values in mm, times as segment fractions.",
         f"# Dropped (not in the '{lang_kb.id}' inventory): {', '.join(sorted(dropped)) or 'none'}.",
@@ -103,20 +93,6 @@ def import_greta(xml_path: Path, lang_kb, out_dir: Path, emotion: str = "neutral
         "  rule: \"moue kb import-greta LipData.xml --lang " + lang_kb.id + "; parameters renamed ULO->ULH LLO->LLH "
         "ULP->UP LLP->LP; symbols renamed by symbols.yaml alphabet 'greta'\"",
         "  notes: \"Greta project, LGPL-3.0 / GPL-3.0; keep this attribution with any values derived from it.\"",
-        f"language: \"{lang_kb.id}\"",
-        f"emotion: {emotion}",
     ]
-    for section in ("vowels", "consonants"):
-        lines.append(f"{section}:")
-        for s in sorted(sections[section]):
-            lines.append(f"  \"{s}\":")
-            for ctx in sorted(sections[section][s]):
-                lines.append(f"    \"{ctx}\":")
-                for p in ORDER:
-                    v = sections[section][s][ctx][p]
-                    inner = ", ".join(f"{k}: {_fmt(x)}" for k, x in v.items())
-                    lines.append(f"      {p}: {{{inner}}}")
-    tmp = out.with_suffix(".yaml.tmp")
-    tmp.write_text("\n".join(lines) + "\n", encoding="utf-8")
-    tmp.replace(out)
+    out = write_table(out_dir / f"{emotion}.yaml", header, lang_kb.id, emotion, sections)
     return out, sorted(dropped)

@@ -38,6 +38,7 @@ KINDS: dict[str, type[BaseModel]] = {
     "library": F.Library,
     "apml": F.Apml,
     "face": F.Face,
+    "derivation": V.Derivation,
 }
 
 TOP_FILES: dict[str, str] = {
@@ -48,6 +49,7 @@ TOP_FILES: dict[str, str] = {
     "expressions/library.yaml": "library",
     "expressions/apml.yaml": "apml",
     "expressions/face.yaml": "face",
+    "rules/derive-emotions.yaml": "derivation",
 }
 
 LANGUAGE_FILE_KINDS = {"coarticulation": "coarticulation", "consonant_groups": "consonant-groups",

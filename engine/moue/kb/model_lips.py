@@ -182,3 +182,35 @@ class Pipeline(Strict):
     comment: Optional[str] = None
 
 Emotions.model_rebuild()
+
+
+class Change(Strict):
+    """How one parameter changes: value -> value x scale + add (apex and middle values)."""
+
+    scale: float = 1.0
+    add: float = 0.0
+    positive_only: bool = False
+    """Only change positive values (openings), so that closures (negative ULH/LLH) are kept."""
+
+
+class DerivationRule(Strict):
+    """A transform from the neutral table toward a recorded emotion, grounded in a cited finding."""
+
+    id: str
+    when: Optional[Match] = None
+    """Segments it applies to (default: every vowel and consonant)."""
+    params: dict[str, Change]
+    """Parameter (ULH ... CR) -> change."""
+    finding: str
+    """The published finding this rule encodes (direction) and where the magnitude comes from."""
+
+
+class EmotionDerivation(Strict):
+    rules: list[DerivationRule]
+
+
+class Derivation(Provenanced):
+    """Rules that derive emotional viseme tables from the neutral one (rules/derive-emotions.yaml), for
+    languages without measured emotional tables (paper §6: the per-emotion ELITE tables are not public)."""
+
+    emotions: dict[str, EmotionDerivation]

@@ -177,8 +177,10 @@ def lint_language(ck, lang: str) -> None:
             else:
                 seen[sig] = i
     sym = LangSymbols.of(lk.manifest)
+    mfb = lk.manifest.viseme_fallbacks
+    by_manifest: list[str] = []
     for emo, table in lk.visemes.items():
-        used = []
+        own = []
         fb = fallbacks_of(lk, table)
         for s in sym.spoken:
             base = sym.parse(s)[0]
@@ -187,7 +189,14 @@ def lint_language(ck, lang: str) -> None:
             kind = sym.type_of(base)
             section = table.vowels if kind == "vowel" else table.consonants
             if s not in section and s in fb:
-                used.append(f"{s}->{resolve(table, kind, s, sym, fb)}")
-        if used:
-            ck.add(lk.viseme_paths[emo], ("vowels",), "W104", f"{len(used)} symbols have no targets of "
-                   f"their own and use a declared fallback: {', '.join(used)}", key=True)
+                item = f"{s}->{resolve(table, kind, s, sym, fb)}"
+                if s in table.fallbacks:
+                    own.append(item)
+                elif item not in by_manifest:
+                    by_manifest.append(item)
+        if own:
+            ck.add(lk.viseme_paths[emo], ("fallbacks",), "W104", f"{len(own)} symbols have no targets of their "
+                   f"own in this table and use its fallbacks: {', '.join(own)}", key=True)
+    if by_manifest and mfb:
+        ck.add(lk.manifest_path, ("viseme_fallbacks",), "W104", f"{len(by_manifest)} symbols have no viseme targets "
+               f"of their own and use these fallbacks: {', '.join(by_manifest)}", key=True)

@@ -27,6 +27,29 @@ def check_top(ck) -> None:
         for i, c in enumerate(kb.face.closure_classes):
             ck.klass("expressions/face.yaml", ("closure_classes", i), c, lang)
     _face(ck)
+    _derivation(ck)
+
+
+def _derivation(ck) -> None:
+    from moue.kb.model_base import PARAMS
+    DER = "rules/derive-emotions.yaml"
+    kb = ck.kb
+    der = kb.models.get(DER)
+    if der is None:
+        return
+    for emo, spec in der.emotions.items():
+        if emo not in kb.emotions.recorded:
+            ck.add(DER, ("emotions", emo), "KB025", f"unknown recorded emotion '{emo}'"
+                   + did_you_mean(emo, kb.emotions.recorded), key=True)
+        for i, rule in enumerate(spec.rules):
+            for p in rule.params:
+                if p not in PARAMS:
+                    ck.add(DER, ("emotions", emo, "rules", i, "params", p), "KB022", f"unknown lip parameter "
+                           f"'{p}'" + did_you_mean(p, PARAMS), key=True)
+            if rule.when is not None:
+                for lang in kb.languages:
+                    ck.match(DER, ("emotions", emo, "rules", i, "when"),
+                             ck.raw(DER, ("emotions", emo, "rules", i, "when")), lang)
 
 
 def _emotions(ck) -> None:

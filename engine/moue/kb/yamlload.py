@@ -9,7 +9,11 @@
 
 from __future__ import annotations
 
+import hashlib
+import marshal
+import os
 import re
+import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -85,9 +89,16 @@ class Positions:
     path: str
     values: dict[tuple, tuple[int, int]] = field(default_factory=dict)
     keys: dict[tuple, tuple[int, int]] = field(default_factory=dict)
+    _blob: bytes | None = None       # positions from the parse cache, decoded on first use
+
+    def _decode(self) -> None:
+        if self._blob is not None:
+            self.values, self.keys = marshal.loads(self._blob)
+            self._blob = None
 
     def value(self, loc: tuple) -> tuple[int, int]:
         """Position of the value at ``loc``, or of its nearest ancestor."""
+        self._decode()
         loc = tuple(loc)
         while loc and loc not in self.values:
             loc = loc[:-1]
@@ -95,6 +106,7 @@ class Positions:
 
     def key(self, loc: tuple) -> tuple[int, int]:
         """Position of the key of the mapping entry at ``loc`` (falls back to the value)."""
+        self._decode()
         loc = tuple(loc)
         return self.keys.get(loc) or self.value(loc)
 
@@ -192,13 +204,69 @@ def load_text(text: str, path: str, collect: list | None = None) -> Document:
     return Document(path, data, pos, text)
 
 
+# Parse cache: a file's plain data and positions depend only on its bytes, so they are cached by content
+# hash (marshal: plain data only, nothing executable), in memory and in MOUE_CACHE_DIR (default
+# ~/.cache/moue; set it to "" to disable). Validation always runs on the cached data.
+CACHE_VERSION = b"moue-yaml-1"
+_MEMORY: dict[str, tuple[bytes, bytes]] = {}
+
+
+def _cache_dir() -> Path | None:
+    env = os.environ.get("MOUE_CACHE_DIR")
+    if env == "":
+        return None
+    return Path(env) if env else Path.home() / ".cache" / "moue" / "yaml"
+
+
+def _cached(key: str):
+    if key in _MEMORY:
+        return _MEMORY[key]
+    d = _cache_dir()
+    if d is None:
+        return None
+    try:
+        blob = (d / key).read_bytes()
+        data_blob, pos_blob = marshal.loads(blob)
+    except (OSError, ValueError, EOFError, TypeError):
+        return None
+    _MEMORY[key] = (data_blob, pos_blob)
+    return data_blob, pos_blob
+
+
+def _store(key: str, doc: Document) -> None:
+    entry = (marshal.dumps(doc.data), marshal.dumps((doc.pos.values, doc.pos.keys)))
+    _MEMORY[key] = entry
+    d = _cache_dir()
+    if d is None:
+        return
+    try:
+        d.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=d, prefix=".tmp-")
+        with os.fdopen(fd, "wb") as fh:
+            fh.write(marshal.dumps(entry))
+        os.replace(tmp, d / key)
+    except OSError:
+        pass  # a read-only home: no disk cache
+
+
 def load_file(path: Path, display: str | None = None, collect: list | None = None) -> Document:
     """Read and parse a YAML file; an unreadable file is KB003."""
     shown = display or str(path)
     try:
-        text = Path(path).read_text(encoding="utf-8")
+        raw = Path(path).read_bytes()
+        text = raw.decode("utf-8")
     except FileNotFoundError:
         raise MoueError(Problem(shown, 1, 1, "KB003", "file not found")) from None
     except (OSError, UnicodeDecodeError) as exc:
         raise MoueError(Problem(shown, 1, 1, "KB003", f"cannot read file: {exc}")) from None
-    return load_text(text, shown, collect)
+    key = hashlib.sha256(CACHE_VERSION + raw).hexdigest()
+    hit = _cached(key)
+    if hit is not None:
+        return Document(shown, marshal.loads(hit[0]), Positions(shown, _blob=hit[1]), text)
+    problems: list[Problem] = []
+    doc = load_text(text, shown, problems if collect is not None else None)
+    if problems:
+        collect.extend(problems)
+    else:
+        _store(key, doc)
+    return doc

@@ -1,0 +1,104 @@
+"""Tag spans to time (paper §5: "the time of the speech embedded in the tag") and <pause>/<boundary>.
+
+A tag's time span runs from the start of the first word inside it to the end of the last one. An
+empty tag, or a tag with no word, sits at the word boundary where it occurs (zero length).
+`<pause sec="S"/>` makes the silence at that point at least S seconds (a pause is inserted, and the
+rest of the utterance shifted, when there is none); `<boundary/>` makes it at least the language's
+minor-phrase pause (the ',' pause of the built-in model, else 0.3 s).
+"""
+
+from __future__ import annotations
+
+import bisect
+from dataclasses import replace
+from moue.utterance import Phone, Utterance, Word
+
+
+def boundary_time(utt: Utterance, pos: int) -> tuple[float, int]:
+    """(time, index of the first phone after it) of the word boundary at text position pos."""
+    before = [w for w in utt.words if w.first_phone >= 0 and w.char_end <= pos]
+    if not before:
+        first = next((w for w in utt.words if w.first_phone >= 0), None)
+        i = first.first_phone if first else 0
+        return utt.phones[i].start, i
+    w = before[-1]
+    i = w.last_phone + 1
+    return utt.phones[w.last_phone].end, i
+
+
+def insert_pauses(utt: Utterance, events: list[tuple[int, float]]) -> tuple[Utterance, list[tuple[float, float]]]:
+    """Make the silence at each (text position, seconds) at least that long. Returns the new utterance
+    and the (time, seconds) of silence added (for the audio)."""
+    added: list[tuple[float, float]] = []
+    phones, words = list(utt.phones), list(utt.words)
+    pause = next((p.symbol for p in phones if p.base == "pause"), "#")
+    for pos, sec in sorted(events):
+        t, i = boundary_time(Utterance(utt.lang, phones, words), pos)
+        if i < len(phones) and phones[i].base == "pause":
+            j = i                                   # the pause after the boundary grows
+        elif i > 0 and phones[i - 1].base == "pause":
+            j = i - 1                               # the pause before it grows
+        else:
+            j = None                                # a new pause at the boundary
+        extra = sec - ((phones[j].end - phones[j].start) if j is not None else 0.0)
+        if extra <= 1e-9:
+            continue
+        first_shifted = j + 1 if j is not None else i
+        if j is not None:
+            at = phones[j].end
+            phones[j] = replace(phones[j], end=phones[j].end + extra)
+        else:
+            at = t
+            phones.insert(i, Phone(pause, "pause", False, t, t, -1))
+            phones[i] = replace(phones[i], end=t + extra)
+            first_shifted = i + 1
+            words = [Word(w.text, w.char_start, w.char_end, w.first_phone + (w.first_phone >= i),
+                          w.last_phone + (w.last_phone >= i)) for w in words]
+        for k in range(first_shifted, len(phones)):
+            phones[k] = replace(phones[k], start=phones[k].start + extra, end=phones[k].end + extra)
+        added.append((at, extra))
+    return Utterance(utt.lang, phones, words, utt.text, utt.source), added
+
+
+def tag_time(utt: Utterance, char_start: int, char_end: int) -> tuple[float, float]:
+    """Start and end time of the speech inside a character span."""
+    inside = [w for w in utt.words if w.first_phone >= 0 and w.char_start < char_end and w.char_end > char_start]
+    if not inside:
+        t, _ = boundary_time(utt, char_start)
+        return t, t
+    return utt.phones[inside[0].first_phone].start, utt.phones[inside[-1].last_phone].end
+
+
+def phone_index_at(utt: Utterance, t: float) -> int:
+    return min(bisect.bisect_right([p.start for p in utt.phones], t) - 1, len(utt.phones) - 1)
+
+
+def minor_pause(lk) -> float:
+    sp = lk.speech
+    if sp is not None and "," in sp.durations.pauses:
+        return sp.durations.pauses[","] / 1000.0
+    return 0.3
+
+
+def apply_doc_pauses(utt: Utterance, doc, lk) -> tuple[Utterance, list]:
+    events = list(doc.pauses) + [(p, minor_pause(lk)) for p in doc.boundaries]
+    return insert_pauses(utt, events) if events else (utt, [])
+
+
+def silence_into_wav(wav_bytes: bytes, added: list[tuple[float, float]]) -> bytes:
+    """Insert silence into RIFF PCM audio at the given (time, seconds), latest first."""
+    import io
+    import wave
+    with wave.open(io.BytesIO(wav_bytes)) as w:
+        params = w.getparams()
+        frames = w.readframes(w.getnframes())
+    width = params.sampwidth * params.nchannels
+    for at, sec in sorted(added, reverse=True):
+        k = int(round(at * params.framerate)) * width
+        frames = frames[:k] + b"\x00" * (int(round(sec * params.framerate)) * width) + frames[k:]
+    out = io.BytesIO()
+    with wave.open(out, "wb") as w:
+        w.setparams(params)
+        w.writeframes(frames)
+    return out.getvalue()
+

@@ -1,0 +1,163 @@
+"""The facial-expression model (paper §3-5): meanings -> expressions with onset/apex/offset and intensity.
+
+Temporal course, in frames at the animation's fps (paper §5):
+- default: the expression starts at the tag's start and lasts the tag's speech time T; onset and
+  offset are the library constants (per expression, else the library default); apex = rest;
+- delay="P%": the start is delayed by P% of T;
+- duration="P%": the total length is P% of T; the apex absorbs the change, onset and offset stay;
+- onset="N" / offset="N": N animation frames (0 = the default constant);
+- intensity="F": every FAP of the expression is multiplied by F.
+Rounding: start = round(tag start x fps + P% x T x fps); length = round(T x fps x duration);
+onset/offset in seconds are rounded to frames, at least 1 frame when non-zero. Too short: when
+onset + offset exceed the length, both shrink in proportion (rounded, onset first) and the apex is 0.
+Envelope: linear rise over the onset, 1 over the apex, linear fall over the offset (paper Fig. 1).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from moue import faps
+from moue.errors import MoueError, Problem, did_you_mean
+
+
+@dataclass
+class Instance:
+    meaning: str
+    tag: str
+    line: int
+    start: int            # frame
+    onset: int            # frames
+    apex: int
+    offset: int
+    intensity: float
+    values: dict[int, float] = field(default_factory=dict)   # FAP number -> FAPU at full envelope
+    emotion: str | None = None
+    depth: int = 0
+
+    @property
+    def end(self) -> int:
+        return self.start + self.onset + self.apex + self.offset
+
+    def envelope(self) -> np.ndarray:
+        """Weights of the frames start .. end (inclusive of the last offset frame, which is 0)."""
+        rise = np.arange(1, self.onset + 1) / self.onset if self.onset else np.zeros(0)
+        fall = 1.0 - np.arange(1, self.offset + 1) / self.offset if self.offset else np.zeros(0)
+        return np.concatenate([[0.0] if self.onset else [], rise, np.ones(self.apex), fall])
+
+    def as_dict(self, fps: float) -> dict:
+        return {"meaning": self.meaning, "tag": self.tag, "line": self.line, "start_frame": self.start,
+                "onset_frames": self.onset, "apex_frames": self.apex, "offset_frames": self.offset,
+                "start": round(self.start / fps, 4), "end": round(self.end / fps, 4),
+                "intensity": self.intensity, "emotion": self.emotion}
+
+
+def meanings_of(kb, tag, path: str) -> list[str]:
+    """The library meanings an APML tag selects (expressions/apml.yaml)."""
+    out = []
+    for m in kb.apml.meanings:
+        if m.tag != tag.name:
+            continue
+        if m.attribute is None:
+            if m.meaning:
+                out.append(m.meaning)
+            continue
+        value = tag.attrs.get(m.attribute)
+        if value is None:
+            continue
+        if m.values:
+            meaning = m.values.get(value)
+        else:
+            meaning = value
+            if meaning not in kb.library.expressions:
+                raise MoueError(Problem(path, tag.line, 1, "IN007", f"<{tag.name} {m.attribute}=\"{value}\">: "
+                                        "no such expression in the library"
+                                        + did_you_mean(value, kb.library.expressions)))
+        if meaning:
+            out.append(meaning)
+    return out
+
+
+def timing(T: float, start: float, ex, lib, expr: dict, fps: float) -> tuple[int, int, int, int]:
+    """(start frame, onset, apex, offset) of an expression over a tag (see the module docstring)."""
+    delay = expr.get("delay", 0.0)
+    duration = expr.get("duration", 1.0)
+    start_f = int(round((start + delay * T) * fps))
+    total = int(round(T * duration * fps))
+
+    def frames(key, default_s):
+        n = expr.get(key, 0)
+        if n:
+            return n
+        return max(1, int(round(default_s * fps))) if default_s > 0 else 0
+
+    on = frames("onset", ex.onset if ex.onset is not None else lib.default_onset)
+    off = frames("offset", ex.offset if ex.offset is not None else lib.default_offset)
+    if on + off > total:
+        s = on + off
+        on = int(round(total * on / s)) if s else 0
+        off = total - on
+    return start_f, on, total - on - off, off
+
+
+def fap_values(kb, ex, intensity: float) -> dict[int, float]:
+    """FAP values of an expression at an intensity, with the display thresholds of paper §4."""
+    out: dict[int, float] = {}
+    actions = kb.actions.actions
+    for au, weight in ex.actions.items():
+        act = actions[au]
+        thr = ex.thresholds.get(au, ex.thresholds.get(act.region, 0.0))
+        if intensity < thr:
+            continue            # too lightly felt: this movement is not displayed
+        for name, v in act.faps.items():
+            num = faps.resolve(name).number
+            out[num] = out.get(num, 0.0) + v * weight * intensity
+    for name, v in ex.faps.items():
+        num = faps.resolve(name).number
+        out[num] = out.get(num, 0.0) + v * intensity
+    return out
+
+
+def instantiate(kb, doc, utt, fps: float) -> list[Instance]:
+    from moue.apml.timing import tag_time
+
+    lib = kb.library
+    out: list[Instance] = []
+    for tag in doc.tags:
+        for meaning in meanings_of(kb, tag, doc.path):
+            ex = lib.expressions[meaning]
+            t0, t1 = tag_time(utt, tag.char_start, tag.char_end)
+            intensity = tag.expressivity.get("intensity", 1.0)
+            start, on, apex, off = timing(t1 - t0, t0, ex, lib, tag.expressivity, fps)
+            if on + apex + off == 0:
+                continue
+            inst = Instance(meaning, tag.name, tag.line, start, on, apex, off, intensity,
+                            fap_values(kb, ex, intensity), ex.emotion, tag.depth)
+            out.append(inst)
+    return out
+
+
+def render(instances: list[Instance], n_frames: int, policy: str) -> tuple[np.ndarray, set[int]]:
+    """(frames x 68) expression FAPs; overlapping expressions combine by `policy` (max | add | last)."""
+    out = np.zeros((n_frames, faps.N_FAPS))
+    used: set[int] = set()
+    ordered = sorted(instances, key=lambda i: (i.depth, i.start)) if policy == "last" else instances
+    for inst in ordered:
+        env = inst.envelope()
+        a, b = inst.start, min(inst.start + len(env), n_frames)
+        if b <= a or a >= n_frames:
+            continue
+        env = env[: b - a]
+        for num, v in inst.values.items():
+            col = out[a:b, num - 1]
+            x = env * v
+            if policy == "add":
+                col += x
+            elif policy == "last":
+                col[:] = np.where(env > 0, x, col)
+            else:
+                col[:] = np.where(np.abs(x) > np.abs(col), x, col)
+            used.add(num)
+    return out, used

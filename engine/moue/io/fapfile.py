@@ -1,0 +1,82 @@
+"""The MPEG-4 FAP text format (Xface FAPFile, formats.md §5): writer and reader.
+
+    2.1 NAME FPS NFRAMES
+    <68 mask ints: 1 = FAP present; entry i is FAP i+1>
+    <frame number> <the masked FAPs' values, integers in FAPU, in FAP order>
+    ... (mask + data line per frame)
+
+The reader accepts '#' comments, 68- or 69-entry masks (Greta writes 69) and both conventions for the
+high-level FAPs 1 and 2 (4 and 6 values, or Greta's single value), by comparing counts.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from moue.errors import MoueError, Problem
+
+
+@dataclass
+class FapStream:
+    name: str
+    fps: float
+    values: np.ndarray        # (frames, 68) int
+    mask: np.ndarray          # (frames, 68) bool
+
+
+def write_fap(values: np.ndarray, used: list[int], fps: float, name: str = "moue") -> str:
+    ints = np.rint(values).astype(np.int64)
+    mask = np.zeros(68, int)
+    mask[np.array(used, int) - 1] = 1
+    mask_line = " ".join(map(str, mask))
+    cols = np.array(used, int) - 1
+    fps_text = f"{fps:g}"
+    out = [f"# moue FAP stream: {len(ints)} frames at {fps_text} fps, FAPs {','.join(map(str, used))}",
+           f"2.1 {name.replace(' ', '_') or 'moue'} {fps_text} {len(ints)}"]
+    for f, row in enumerate(ints[:, cols]):
+        out.append(mask_line)
+        out.append(f"{f} " + " ".join(map(str, row)))
+    return "\n".join(out) + "\n"
+
+
+def read_fap(text: str, path: str = "<fap>") -> FapStream:
+    lines = [(n, l.split()) for n, l in enumerate(text.splitlines(), 1) if l.strip() and not l.lstrip().startswith("#")]
+    if not lines:
+        raise MoueError(Problem(path, 1, 1, "IN001", "empty FAP file"))
+    n0, head = lines[0]
+    try:
+        name, fps, nframes = head[1], float(head[2]), int(head[3])
+    except (IndexError, ValueError):
+        raise MoueError(Problem(path, n0, 1, "IN002", "expected the header 'VERSION NAME FPS NFRAMES'")) from None
+    values = np.zeros((nframes, 68), np.int64)
+    mask = np.zeros((nframes, 68), bool)
+    body = lines[1:]
+    if len(body) < 2 * nframes:
+        raise MoueError(Problem(path, n0, 1, "IN002", f"header says {nframes} frames, the file has {len(body) // 2}"))
+    for f in range(nframes):
+        (nm, m), (nd, d) = body[2 * f], body[2 * f + 1]
+        if len(m) not in (68, 69) or any(x not in ("0", "1") for x in m):
+            raise MoueError(Problem(path, nm, 1, "IN002", f"a mask line has 68 (or 69) entries of 0/1, got {len(m)}"))
+        bits = np.array([x == "1" for x in m[:68]])
+        try:
+            nums = [int(float(x)) for x in d]
+        except ValueError:
+            raise MoueError(Problem(path, nd, 1, "IN002", "FAP values must be integers")) from None
+        data = nums[1:]
+        present = np.flatnonzero(bits)
+        wide = sum(4 if i == 0 else 6 if i == 1 else 1 for i in present)
+        if len(data) == wide:
+            sizes = [4 if i == 0 else 6 if i == 1 else 1 for i in present]
+        elif len(data) == len(present):
+            sizes = [1] * len(present)
+        else:
+            raise MoueError(Problem(path, nd, 1, "IN002", f"frame {f}: the mask selects {len(present)} FAPs but the "
+                                    f"line has {len(data)} values"))
+        k = 0
+        for i, size in zip(present, sizes):
+            values[f, i] = data[k]
+            k += size
+        mask[f] = bits
+    return FapStream(name, fps, values, mask)

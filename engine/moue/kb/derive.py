@@ -1,0 +1,97 @@
+"""``moue kb derive-emotions``: derive emotional viseme tables from a language's neutral table by the
+rules of rules/derive-emotions.yaml. Each written value carries the ids of the rules that changed it."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from moue.errors import MoueError
+from moue.kb.load import load_manifest_only
+from moue.kb.model_lips import Derivation, VisemeTable
+from moue.kb.schema_errors import validate_doc
+from moue.kb.symbols import LangSymbols
+from moue.kb.tablewriter import ORDER, write_table
+from moue.kb.yamlload import load_file
+
+
+def _load(root: Path, rel: str, model):
+    doc = load_file(root / rel, rel)
+    m, errs = validate_doc(doc, model)
+    if errs:
+        raise MoueError(errs)
+    return m
+
+
+def _matches(when, symbol: str, sym: LangSymbols, classes: dict) -> bool:
+    if when is None:
+        return True
+    base, stressed = sym.parse(symbol)
+    ok = True
+    if when.phoneme is not None:
+        ok &= base in (when.phoneme if isinstance(when.phoneme, list) else [when.phoneme])
+    if when.class_ is not None:
+        names = when.class_ if isinstance(when.class_, list) else [when.class_]
+        ok &= any(base in classes.get(c, ()) for c in names)
+    if when.type is not None:
+        ok &= sym.type_of(base) == when.type
+    if when.stressed is not None:
+        ok &= stressed == when.stressed
+    if when.not_ is not None:
+        ok &= not _matches(when.not_, symbol, sym, classes)
+    return ok
+
+
+def derive(root: Path, lang: str, out_dir: Path, only: list[str] | None = None) -> list[Path]:
+    from moue.kb.load import default_kb_dir
+    root = Path(root) if root is not None else default_kb_dir()
+    lk = load_manifest_only(root, lang)
+    sym = LangSymbols.of(lk.manifest)
+    neutral_rel = (Path("rules") / lang / lk.manifest.files.visemes["neutral"]).as_posix()
+    neutral_path = (root / neutral_rel).resolve().relative_to(root.resolve()).as_posix()
+    neutral: VisemeTable = _load(root, neutral_path, VisemeTable)
+    derivation: Derivation = _load(root, "rules/derive-emotions.yaml", Derivation)
+    written = []
+    for emotion, spec in derivation.emotions.items():
+        if only and emotion not in only:
+            continue
+        sections: dict = {"vowels": {}, "consonants": {}}
+        for section in ("vowels", "consonants"):
+            for s, contexts in getattr(neutral, section).items():
+                rules = [r for r in spec.rules if _matches(r.when, s, sym, lk.manifest.classes)]
+                entry = sections[section].setdefault(s, {})
+                for ctx, targets in contexts.items():
+                    out = {}
+                    for p in ORDER:
+                        t = getattr(targets, p)
+                        values = {"apex": t.apex}
+                        if section == "vowels":
+                            values["middle"] = t.middle
+                        ids = []
+                        for r in rules:
+                            ch = r.params.get(p)
+                            if ch is None:
+                                continue
+                            for k in list(values):
+                                x = values[k]
+                                if ch.positive_only and x <= 0:
+                                    continue
+                                values[k] = x * ch.scale + ch.add
+                            ids.append(r.id)
+                        values["time"] = t.time
+                        if ids:
+                            values["rule"] = "\"" + ",".join(ids) + "\""
+                        out[p] = values
+                    entry[ctx] = out
+        header = [
+            f"# Viseme targets ({emotion}), DERIVED from {Path(neutral_path).name} by `moue kb derive-emotions`",
+            "# with the rules of rules/derive-emotions.yaml (each value names the rules that changed it).",
+            "# Do not edit by hand: edit the rules and re-run. A measured table can replace this file.",
+            "provenance:",
+            "  kind: derived",
+            f"  source: \"{neutral_path} (measured, Greta LipData.xml) transformed by rules/derive-emotions.yaml\"",
+            f"  rule: \"moue kb derive-emotions --lang {lang}: rules " + ", ".join(r.id for r in spec.rules) + "\"",
+            "  notes: \"Directions from published findings (phonetics.md §1.2); magnitudes proposed. Greta data: "
+            "LGPL-3.0 / GPL-3.0, keep the attribution.\"",
+        ]
+        written.append(write_table(out_dir / f"{emotion}.yaml", header, lang, emotion, sections, neutral.fallbacks))
+    return written
