@@ -108,7 +108,7 @@ def test_json_schema_rejects_what_moue_rejects():
 def test_vscode_maps_kb_folders_to_schemas():
     settings = json.loads((ROOT / ".vscode" / "settings.json").read_text())
     mapped = {Path(k).name: v for k, v in settings["yaml.schemas"].items()}
-    assert set(mapped) == {f"{k}.schema.json" for k in KINDS}
+    assert set(mapped) == {f"{k}.schema.json" for k in KINDS}     # (timeline.schema.json is for outputs)
 
 
 def test_error_codes_are_documented():

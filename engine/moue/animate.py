@@ -40,7 +40,7 @@ def lip_emotions(kb, utt: Utterance, doc, default: str) -> Optional[list[str]]:
     ends = np.array([p.end for p in utt.phones])
     changed = False
     for tag in sorted(doc.tags, key=lambda t: t.depth):
-        for meaning in meanings_of(kb, tag, doc.path):
+        for meaning in meanings_of(kb, tag, doc.path, doc):
             emo = kb.library.expressions[meaning].emotion
             if emo is None:
                 continue

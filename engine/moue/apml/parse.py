@@ -41,6 +41,10 @@ class ApmlDoc:
     tags: list[Tag]
     pauses: list[tuple[int, float]]       # (char position, seconds) from <pause sec=..>
     boundaries: list[int]                 # char positions of <boundary/>
+    lines: list[str] = field(default_factory=list)   # source lines, for columns in later messages
+
+    def col(self, line: int, needle: str) -> int:
+        return _col(self.lines, line, needle)
 
 
 def _col(lines: list[str], line: int, needle: str) -> int:
@@ -72,7 +76,7 @@ def parse_apml(path: Path | str, data: Optional[bytes] = None) -> ApmlDoc:
         root = etree.fromstring(data, parser)
     except etree.XMLSyntaxError as exc:
         line, col = exc.position
-        msg = exc.msg
+        msg = re.sub(r", line \d+, column \d+$", "", exc.msg)
         if "entity" in msg.lower() or "Entity" in msg:
             msg = f"{msg} (entities are not allowed in APML)"
         raise MoueError(Problem(shown, line or 1, col or 1, "IN006", f"malformed XML: {msg}")) from None
@@ -87,7 +91,7 @@ def parse_apml(path: Path | str, data: Optional[bytes] = None) -> ApmlDoc:
     lines = data.decode("utf-8", "replace").splitlines()
     if root.tag != "apml":
         raise MoueError(Problem(shown, root.sourceline or 1, 1, "IN006", f"the root element must be <apml>, not <{root.tag}>"))
-    doc = ApmlDoc(shown, "", [], [], [])
+    doc = ApmlDoc(shown, "", [], [], [], lines)
     problems: list[Problem] = []
     parts: list[str] = []
     pos = 0

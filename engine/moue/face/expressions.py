@@ -7,14 +7,15 @@ Temporal course, in frames at the animation's fps (paper §5):
 - duration="P%": the total length is P% of T; the apex absorbs the change, onset and offset stay;
 - onset="N" / offset="N": N animation frames (0 = the default constant);
 - intensity="F": every FAP of the expression is multiplied by F.
-Rounding: start = round(tag start x fps + P% x T x fps); length = round(T x fps x duration);
-onset/offset in seconds are rounded to frames, at least 1 frame when non-zero. Too short: when
+Rounding (half up, never to even): start = round((tag start + P% x T) x fps); length = round(T x
+duration x fps); onset/offset given in seconds are rounded to frames, at least 1 frame when non-zero. Too short: when
 onset + offset exceed the length, both shrink in proportion (rounded, onset first) and the apex is 0.
 Envelope: linear rise over the onset, 1 over the apex, linear fall over the offset (paper Fig. 1).
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -54,7 +55,7 @@ class Instance:
                 "intensity": self.intensity, "emotion": self.emotion}
 
 
-def meanings_of(kb, tag, path: str) -> list[str]:
+def meanings_of(kb, tag, path: str, doc=None) -> list[str]:
     """The library meanings an APML tag selects (expressions/apml.yaml)."""
     out = []
     for m in kb.apml.meanings:
@@ -72,7 +73,8 @@ def meanings_of(kb, tag, path: str) -> list[str]:
         else:
             meaning = value
             if meaning not in kb.library.expressions:
-                raise MoueError(Problem(path, tag.line, 1, "IN007", f"<{tag.name} {m.attribute}=\"{value}\">: "
+                col = doc.col(tag.line, f"{m.attribute}=") if doc is not None else 1
+                raise MoueError(Problem(path, tag.line, col, "IN007", f"<{tag.name} {m.attribute}=\"{value}\">: "
                                         "no such expression in the library"
                                         + did_you_mean(value, kb.library.expressions)))
         if meaning:
@@ -80,24 +82,29 @@ def meanings_of(kb, tag, path: str) -> list[str]:
     return out
 
 
+def frames_of(seconds: float, fps: float) -> int:
+    """Seconds to frames, rounding half up (deterministic; Python's round() would round half to even)."""
+    return int(math.floor(seconds * fps + 0.5 + 1e-9))
+
+
 def timing(T: float, start: float, ex, lib, expr: dict, fps: float) -> tuple[int, int, int, int]:
     """(start frame, onset, apex, offset) of an expression over a tag (see the module docstring)."""
     delay = expr.get("delay", 0.0)
     duration = expr.get("duration", 1.0)
-    start_f = int(round((start + delay * T) * fps))
-    total = int(round(T * duration * fps))
+    start_f = frames_of(start + delay * T, fps)
+    total = frames_of(T * duration, fps)
 
     def frames(key, default_s):
         n = expr.get(key, 0)
         if n:
             return n
-        return max(1, int(round(default_s * fps))) if default_s > 0 else 0
+        return max(1, frames_of(default_s, fps)) if default_s > 0 else 0
 
     on = frames("onset", ex.onset if ex.onset is not None else lib.default_onset)
     off = frames("offset", ex.offset if ex.offset is not None else lib.default_offset)
     if on + off > total:
         s = on + off
-        on = int(round(total * on / s)) if s else 0
+        on = frames_of(total * on / s, 1.0) if s else 0
         off = total - on
     return start_f, on, total - on - off, off
 
@@ -126,7 +133,7 @@ def instantiate(kb, doc, utt, fps: float) -> list[Instance]:
     lib = kb.library
     out: list[Instance] = []
     for tag in doc.tags:
-        for meaning in meanings_of(kb, tag, doc.path):
+        for meaning in meanings_of(kb, tag, doc.path, doc):
             ex = lib.expressions[meaning]
             t0, t1 = tag_time(utt, tag.char_start, tag.char_end)
             intensity = tag.expressivity.get("intensity", 1.0)

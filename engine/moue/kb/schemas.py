@@ -15,18 +15,23 @@ from moue import __version__
 SCHEMA_VERSION = "1"
 
 
-def schema_of(kind: str) -> dict:
+def _models() -> dict:
+    """KB file kinds, plus the output timeline (schemas/timeline.schema.json)."""
+    from moue.io.timeline import Timeline
     from moue.kb.load import KINDS
-    schema = KINDS[kind].model_json_schema(by_alias=True)
+    return {**KINDS, "timeline": Timeline}
+
+
+def schema_of(kind: str) -> dict:
+    schema = _models()[kind].model_json_schema(by_alias=True)
     return {"$schema": "https://json-schema.org/draft/2020-12/schema",
             "$id": f"https://moue.invalid/schemas/v{SCHEMA_VERSION}/{kind}.schema.json",
             "x-moue-version": __version__.split(".")[0] + "." + __version__.split(".")[1], **schema}
 
 
 def rendered() -> dict[str, str]:
-    from moue.kb.load import KINDS
     return {f"{k}.schema.json": json.dumps(schema_of(k), indent=2, sort_keys=True, ensure_ascii=False) + "\n"
-            for k in KINDS}
+            for k in _models()}
 
 
 def write_schemas(out: Path) -> list[Path]:

@@ -1,0 +1,274 @@
+"""APML, the expression model (paper §3-5), composition, `moue animate`, writers and hostile input."""
+
+from __future__ import annotations
+
+import json
+import time
+
+import jsonschema
+import numpy as np
+import pytest
+
+from conftest import EXAMPLES, ROOT
+from moue.animate import animate
+from moue.apml.parse import parse_apml
+from moue.apml.timing import apply_doc_pauses, tag_time
+from moue.errors import MoueError
+from moue.face.expressions import timing
+from moue.io.fapfile import read_fap, write_fap
+from moue.kb.model_base import PARAMS
+from moue.speech.builtin import text_to_utterance
+
+ANGER = ('<apml><performative type="inform"><theme belief-relation="gen-spec" affect="anger" delay="40%" '
+         'duration="40%" onset="4" offset="4" intensity="1.5">la mamma mostra il quadro nuovo</theme>'
+         '</performative></apml>')
+
+
+def run_doc(kb, tmp_path, xml: str, **kw):
+    path = tmp_path / "doc.apml"
+    path.write_text(xml, encoding="utf-8")
+    doc = parse_apml(path)
+    lk = kb.language("it")
+    utt, _ = apply_doc_pauses(text_to_utterance(lk, doc.text, str(path)), doc, lk)
+    return doc, utt, animate(kb, utt, doc, **kw)
+
+
+# -- temporal course (paper §5) -------------------------------------------------------------------
+def test_paper_example_frame_exact(kb, tmp_path):
+    doc, utt, res = run_doc(kb, tmp_path, ANGER)
+    tag = next(t for t in doc.tags if t.name == "theme")
+    t0, t1 = tag_time(utt, tag.char_start, tag.char_end)
+    T = t1 - t0
+    (inst,) = [i for i in res.instances if i.meaning == "anger"]
+    start = int(np.floor((t0 + 0.4 * T) * 25 + 0.5))
+    total = int(np.floor(0.4 * T * 25 + 0.5))
+    assert (inst.start, inst.onset, inst.offset, inst.apex) == (start, 4, 4, total - 8)
+    assert inst.intensity == 1.5
+    # FAP 31 (raise_l_i_eyebrow) is moved by AU4 only: 0.8 x -195 FAPU x intensity 1.5 at the apex
+    full = 0.8 * -195 * 1.5
+    brow = res.values[:, 30]
+    assert brow[start] == 0 and brow[start - 1] == 0
+    assert brow[start + 2] == pytest.approx(full / 2)
+    assert np.allclose(brow[start + 4: start + 4 + inst.apex + 1], full)
+    assert brow[start + total - 2] == pytest.approx(full / 2)
+    assert brow[start + total] == 0 and brow[start + total + 1] == 0
+
+
+def test_timing_rules_by_hand(kb):
+    lib = kb.library
+    anger = lib.expressions["anger"]
+    # the paper's attributes over a 2.0 s tag starting at 0.4 s, 25 fps
+    assert timing(2.0, 0.4, anger, lib, {"delay": 0.4, "duration": 0.4, "onset": 4, "offset": 4}, 25) == (30, 4, 12, 4)
+    # defaults: start at the tag, length T, library onset 0.4 s = 10 frames, offset 0.5 s = 13 frames (half up)
+    assert timing(2.0, 0.4, anger, lib, {}, 25) == (10, 10, 27, 13)
+    # duration changes only the apex
+    assert timing(2.0, 0.4, anger, lib, {"duration": 0.5}, 25) == (10, 10, 2, 13)
+    # too short: onset and offset shrink in proportion, apex 0
+    assert timing(0.4, 0.0, anger, lib, {}, 25) == (0, 4, 0, 6)
+    # onset 0 means the default constant
+    assert timing(2.0, 0.4, anger, lib, {"onset": 0}, 25) == (10, 10, 27, 13)
+
+
+def test_joy_onset_shorter_sadness_offset_longer(kb):
+    lib = kb.library
+    assert timing(3, 0, lib.expressions["joy"], lib, {}, 25)[1] < timing(3, 0, lib.expressions["sadness"], lib, {}, 25)[1]
+    assert timing(3, 0, lib.expressions["sadness"], lib, {}, 25)[3] > timing(3, 0, lib.expressions["joy"], lib, {}, 25)[3]
+
+
+# -- intensity and visibility (paper §4) ----------------------------------------------------------
+def _regions(kb, res):
+    brows = [n for n in range(31, 39) if np.any(res.values[:, n - 1] != 0)]
+    eyes = [n for n in range(19, 31) if np.any(res.values[:, n - 1] != 0)]
+    return brows, eyes
+
+
+def test_mild_fear_shows_only_around_the_mouth(kb, tmp_path):
+    _, _, mild = run_doc(kb, tmp_path, '<apml><rheme affect="fear" intensity="0.4">la mamma mostra</rheme></apml>')
+    _, _, extreme = run_doc(kb, tmp_path, '<apml><rheme affect="fear" intensity="1.2">la mamma mostra</rheme></apml>')
+    assert _regions(kb, mild) == ([], [])
+    brows, eyes = _regions(kb, extreme)
+    assert brows and eyes
+    # mouth corners: stretched in both (AU20), more at the higher intensity
+    assert 0 < np.abs(mild.values[:, 52]).max() < np.abs(extreme.values[:, 52]).max()
+
+
+def test_intensity_multiplies_every_fap(kb, tmp_path):
+    _, _, one = run_doc(kb, tmp_path, '<apml><theme affect="surprise">la mamma</theme></apml>')
+    _, _, more = run_doc(kb, tmp_path, '<apml><theme affect="surprise" intensity="1.5">la mamma</theme></apml>')
+    assert np.allclose(more.values[:, 30], 1.5 * one.values[:, 30])
+
+
+# -- composition -----------------------------------------------------------------------------------
+def test_bilabial_inside_a_strong_smile_still_closes(kb, tmp_path):
+    _, utt, res = run_doc(kb, tmp_path, '<apml><rheme affect="joy" intensity="2">la mamma ama papà</rheme></apml>')
+    ulh, llh = PARAMS.index("ULH"), PARAMS.index("LLH")
+    lips = res.lips
+    checked = 0
+    for p in utt.phones:
+        if p.base in ("m", "p", "b"):
+            frames = np.flatnonzero((lips.frames >= p.start) & (lips.frames < p.end))
+            if len(frames):
+                # lips own the vertical lip FAPs there: the output equals the lip model, closed
+                assert np.allclose(res.values[frames, 3], lips.faps[frames, 3])
+                assert np.allclose(res.values[frames, 4], lips.faps[frames, 4])
+                assert (lips.curves[frames, ulh] + lips.curves[frames, llh]).min() <= 0
+                checked += 1
+    assert checked >= 4
+    # the smile shows in the corners meanwhile
+    assert res.values[:, 11].max() > 100
+
+
+def test_affect_sets_the_lip_emotion(kb, tmp_path):
+    _, utt, res = run_doc(kb, tmp_path, '<apml><theme>la mamma</theme><rheme affect="joy">ama papà</rheme></apml>')
+    st = res.lips
+    j = st.emotion_weights["joy"][:, 0]
+    first_word_phone = utt.words[0].first_phone
+    assert j[first_word_phone] == 0 and j[utt.words[2].first_phone] == 1
+
+
+def test_pause_inserts_silence(kb, tmp_path):
+    _, utt, _ = run_doc(kb, tmp_path, '<apml><theme>la mamma<pause sec="1.5"/> mostra</theme></apml>')
+    pauses = [p for p in utt.phones if p.base == "pause"]
+    assert any(abs((p.end - p.start) - 1.5) < 1e-9 for p in pauses)
+
+
+# -- writers ----------------------------------------------------------------------------------------
+def test_fap_file_round_trip(run, tmp_path):
+    out = tmp_path / "x.fap"
+    assert run("animate", EXAMPLES / "anger.apml", "-o", out).code == 0
+    text = out.read_text()
+    header = [l for l in text.splitlines() if not l.startswith("#")][0].split()
+    stream = read_fap(text)
+    assert header[0] == "2.1" and float(header[2]) == 25 and int(header[3]) == len(stream.values)
+    used = sorted(np.flatnonzero(stream.mask[0]) + 1)
+    again = write_fap(stream.values.astype(float), used, 25, stream.name)
+    assert read_fap(again).values.tolist() == stream.values.tolist()
+    assert again.splitlines()[1:] == text.splitlines()[1:]
+
+
+def test_fap_reader_accepts_greta_files():
+    mask = "0 0 1 1 1 1 1 1 1 1 1 1 1 0 0 1 1 " + "0 " * 23 + "1 1 " + "0 " * 8 + "1 " * 13 + "0 0 0 0 0 0"
+    assert len(mask.split()) == 69
+    data = "0 73 -43 -362 52 52 -43 -43 -362 -362 0 0 -3 -6 36 36 -34 -120 52 52 -34 -34 -120 -120 0 0 2 2 0"
+    s = read_fap(f"# a comment\n2.1 AU_Interpolation_2.fap 25 1\n{mask}\n{data}\n")
+    assert s.values[0, 2] == 73 and s.values[0, 3] == -43 and s.values[0, 62] == 0 and s.mask[0].sum() == 28
+    one = "0 " * 68
+    s = read_fap("2.1 w 25 1\n" + "1" + one[1:] + "\n0 0\n")      # Greta: FAP 1 with a single value
+    assert s.values[0, 0] == 0
+
+
+def test_json_timeline_matches_its_schema(run, tmp_path):
+    out = tmp_path / "x.json"
+    assert run("animate", EXAMPLES / "anger.apml", "-o", out).code == 0
+    doc = json.loads(out.read_text())
+    schema = json.loads((ROOT / "schemas" / "timeline.schema.json").read_text())
+    jsonschema.validate(doc, schema)
+    assert doc["frames"] == len(doc["values"]) and len(doc["values"][0]) == len(doc["faps"])
+    assert {e["meaning"] for e in doc["expressions"]} == {"anger", "joy", "emphasis"}
+
+
+def test_csv_and_format_from_extension(run, tmp_path):
+    out = tmp_path / "x.csv"
+    assert run("animate", "--text", "la mamma", "-o", out).code == 0
+    lines = out.read_text().splitlines()
+    assert lines[0].startswith("frame,time,open_jaw,lower_t_midlip,")
+    r = run("animate", "--text", "la mamma", "-o", tmp_path / "x.bin")
+    assert r.code == 2 and "cannot tell the format from '.bin'" in r.err
+
+
+def test_timing_only_gives_lips_and_neutral_face(run, tmp_path):
+    out = tmp_path / "x.json"
+    assert run("animate", "--timing", EXAMPLES / "mamma.tsv", "-o", out).code == 0
+    doc = json.loads(out.read_text())
+    assert doc["expressions"] == [] and max(doc["faps"]) <= 60
+
+
+def test_output_is_deterministic(run, tmp_path):
+    (tmp_path / "1").mkdir()
+    (tmp_path / "2").mkdir()
+    for d in ("1", "2"):
+        for ext in ("fap", "json", "csv"):
+            assert run("animate", EXAMPLES / "anger.apml", "-o", tmp_path / d / f"x.{ext}").code == 0
+    for ext in ("fap", "json", "csv"):
+        assert (tmp_path / "1" / f"x.{ext}").read_bytes() == (tmp_path / "2" / f"x.{ext}").read_bytes()
+
+
+# -- bad and hostile input ---------------------------------------------------------------------------
+BAD = [
+    ('<apml><theme delay="140%">ciao</theme></apml>',
+     'doc.apml:1:14: IN007 <theme delay="140%">: a delay is a percentage of the tag\'s speech time, 0% to 100%'),
+    ('<apml><theme onset="-3">ciao</theme></apml>',
+     'doc.apml:1:14: IN007 <theme onset="-3">: must be a whole number of animation frames >= 0 (0 = the default constant)'),
+    ('<apml><theme intensity="abc">ciao</theme></apml>',
+     'doc.apml:1:14: IN007 <theme intensity="abc">: must be a number between 0 and 10 (1 = the library\'s expression)'),
+    ('<apml><them>ciao</them></apml>', "doc.apml:1:7: IN006 unknown tag <them>; did you mean 'theme'?"),
+    ('<apml>\n<theme afect="joy">ciao</theme></apml>',
+     "doc.apml:2:8: IN007 <theme> has no attribute 'afect'; did you mean 'affect'?"),
+    ('<apml><theme affect="jy">ciao</theme></apml>',
+     'doc.apml:1:14: IN007 <theme affect="jy">: no such expression in the library; did you mean \'joy\'?'),
+    ('<apml><performative type="shout">ciao</performative></apml>',
+     'doc.apml:1:21: IN007 <performative type="shout">: not one of greet, question, inform, paraphrase, suggest, '
+     'implore, order, propose, warn, approve, praise, recognize, disagree, agree, criticize, accept, advice, confirm, '
+     'incite, refuse, ask, request, announce, beg'),
+    ('<apml><theme>ciao</theme>', "doc.apml:1:26: IN006 malformed XML: Premature end of data in tag apml line 1"),
+    ('<apml><pause sec="x"/>ciao</apml>',
+     'doc.apml:1:14: IN007 <pause sec="x">: sec must be a number of seconds between 0 and 60'),
+]
+
+
+@pytest.mark.parametrize("xml,expected", BAD, ids=[b[1].split(" ", 2)[1] + str(i) for i, b in enumerate(BAD)])
+def test_bad_apml_is_located_and_writes_nothing(xml, expected, run, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "doc.apml").write_text(xml)
+    (tmp_path / "keep.fap").write_text("previous output\n")
+    r = run("animate", "doc.apml", "-o", "keep.fap")
+    assert r.code == 1 and r.err.strip() == expected
+    assert (tmp_path / "keep.fap").read_text() == "previous output\n"
+    assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".keep")] == []
+
+
+SECRET = "/etc/hostname"
+HOSTILE = {
+    "xxe_file": f'<?xml version="1.0"?><!DOCTYPE apml [<!ENTITY x SYSTEM "file://{SECRET}">]><apml><theme>&x;</theme></apml>',
+    "xxe_url": '<?xml version="1.0"?><!DOCTYPE apml [<!ENTITY x SYSTEM "http://127.0.0.1:9/x">]><apml>&x;</apml>',
+    "billion_laughs": ('<?xml version="1.0"?><!DOCTYPE apml [<!ENTITY a "ha"><!ENTITY b "&a;&a;&a;&a;&a;&a;&a;&a;">'
+                       '<!ENTITY c "&b;&b;&b;&b;&b;&b;&b;&b;"><!ENTITY d "&c;&c;&c;&c;&c;&c;&c;&c;">]><apml>&d;</apml>'),
+    "external_dtd": '<?xml version="1.0"?><!DOCTYPE apml SYSTEM "http://127.0.0.1:9/apml.dtd"><apml><theme>ciao</theme></apml>',
+    "deep": "<apml>" + "<theme>" * 100_000 + "ciao" + "</theme>" * 100_000 + "</apml>",
+}
+
+
+@pytest.mark.parametrize("name", sorted(HOSTILE))
+def test_hostile_apml_is_refused_quickly(name, run, tmp_path):
+    path = tmp_path / f"{name}.apml"
+    path.write_text(HOSTILE[name])
+    out = tmp_path / "out.fap"
+    t0 = time.perf_counter()
+    r = run("animate", path, "-o", out)
+    elapsed = time.perf_counter() - t0
+    assert elapsed < 1.0
+    if name == "external_dtd":      # the DOCTYPE is ignored, never fetched: a normal document
+        assert r.code == 0
+        return
+    assert r.code == 1 and "IN006" in r.err and not out.exists()
+    assert open(SECRET).read().strip() not in r.err
+
+
+def test_huge_document_is_refused_before_reading(run, tmp_path):
+    path = tmp_path / "huge.apml"
+    with open(path, "wb") as fh:
+        fh.write(b"<apml><theme>")
+        fh.seek(100 * 2**20)
+        fh.write(b"</theme></apml>")
+    t0 = time.perf_counter()
+    r = run("animate", path, "-o", tmp_path / "o.fap")
+    assert time.perf_counter() - t0 < 1.0
+    assert r.code == 1 and r.err.strip() == f"{path}:1:1: IN006 document is 100 MB; moue reads APML documents up to 8 MB"
+
+
+def test_hostile_errors_are_refusals(tmp_path):
+    p = tmp_path / "x.apml"
+    p.write_text(HOSTILE["billion_laughs"])
+    with pytest.raises(MoueError) as exc:
+        parse_apml(p)
+    assert "not allowed" in exc.value.problems[0].message or "amplification" in exc.value.problems[0].message
