@@ -36,8 +36,7 @@ def lip_emotions(kb, utt: Utterance, doc, default: str) -> Optional[list[str]]:
     if doc is None:
         return None
     names = [default] * len(utt.phones)
-    starts = np.array([p.start for p in utt.phones])
-    ends = np.array([p.end for p in utt.phones])
+    starts = utt.starts
     changed = False
     for tag in sorted(doc.tags, key=lambda t: t.depth):
         for meaning in meanings_of(kb, tag, doc.path, doc):
@@ -50,8 +49,10 @@ def lip_emotions(kb, utt: Utterance, doc, default: str) -> Optional[list[str]]:
                 emo = next((s.emotion for s in steps if x <= s.up_to), emo)
             emotion_weights(kb, emo, f"{doc.path}:{tag.line}")
             t0, t1 = tag_time(utt, tag.char_start, tag.char_end)
-            for i in np.flatnonzero((starts < t1 - 1e-9) & (ends > t0 + 1e-9)):
-                names[i] = emo
+            a = int(np.searchsorted(starts, t0 - 1e-9, side="left"))
+            b = int(np.searchsorted(starts, t1 - 1e-9, side="left"))
+            if b > a:
+                names[a:b] = [emo] * (b - a)
                 changed = True
     return names if changed else None
 

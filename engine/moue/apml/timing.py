@@ -60,13 +60,34 @@ def insert_pauses(utt: Utterance, events: list[tuple[int, float]]) -> tuple[Utte
     return Utterance(utt.lang, phones, words, utt.text, utt.source), added
 
 
+class WordIndex:
+    """The spoken words of an utterance sorted by text position, for fast span lookups."""
+
+    def __init__(self, utt: Utterance):
+        self.words = [w for w in utt.words if w.first_phone >= 0]
+        self.starts = [w.char_start for w in self.words]
+        self.ends = [w.char_end for w in self.words]
+        self.utt = utt
+
+    def time(self, char_start: int, char_end: int) -> tuple[float, float]:
+        i = bisect.bisect_right(self.ends, char_start)        # first word ending after the span starts
+        j = bisect.bisect_left(self.starts, char_end) - 1     # last word starting before it ends
+        if i > j:
+            t, _ = boundary_time(self.utt, char_start)
+            return t, t
+        return self.utt.phones[self.words[i].first_phone].start, self.utt.phones[self.words[j].last_phone].end
+
+
+_INDEX: dict[int, WordIndex] = {}
+
+
 def tag_time(utt: Utterance, char_start: int, char_end: int) -> tuple[float, float]:
     """Start and end time of the speech inside a character span."""
-    inside = [w for w in utt.words if w.first_phone >= 0 and w.char_start < char_end and w.char_end > char_start]
-    if not inside:
-        t, _ = boundary_time(utt, char_start)
-        return t, t
-    return utt.phones[inside[0].first_phone].start, utt.phones[inside[-1].last_phone].end
+    index = _INDEX.get(id(utt))
+    if index is None or index.utt is not utt:
+        _INDEX.clear()
+        index = _INDEX[id(utt)] = WordIndex(utt)
+    return index.time(char_start, char_end)
 
 
 def phone_index_at(utt: Utterance, t: float) -> int:

@@ -27,8 +27,13 @@ def priority_curve(st, face) -> np.ndarray:
     closing = np.zeros(st.n, bool)
     for c in face.closure_classes:
         closing |= lang.classes[c][st.base]
-    for s in np.flatnonzero(closing):
-        curve[(st.frames >= st.start[s] - 1e-9) & (st.frames < st.end[s] - 1e-9)] = 1.0
+    segs = np.flatnonzero(closing)
+    lo = np.searchsorted(st.frames, st.start[segs] - 1e-9, side="left")
+    hi = np.searchsorted(st.frames, st.end[segs] - 1e-9, side="left")
+    inside = np.zeros(len(st.frames) + 1, np.int64)     # +1 at each closure start, -1 after its end
+    np.add.at(inside, lo, 1)
+    np.add.at(inside, hi, -1)
+    curve[np.cumsum(inside)[:-1] > 0] = 1.0
     return curve
 
 

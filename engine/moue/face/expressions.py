@@ -132,6 +132,7 @@ def instantiate(kb, doc, utt, fps: float) -> list[Instance]:
 
     lib = kb.library
     out: list[Instance] = []
+    values_cache: dict[tuple[str, float], dict[int, float]] = {}
     for tag in doc.tags:
         for meaning in meanings_of(kb, tag, doc.path, doc):
             ex = lib.expressions[meaning]
@@ -140,8 +141,11 @@ def instantiate(kb, doc, utt, fps: float) -> list[Instance]:
             start, on, apex, off = timing(t1 - t0, t0, ex, lib, tag.expressivity, fps)
             if on + apex + off == 0:
                 continue
+            key = (meaning, intensity)
+            if key not in values_cache:
+                values_cache[key] = fap_values(kb, ex, intensity)
             inst = Instance(meaning, tag.name, tag.line, start, on, apex, off, intensity,
-                            fap_values(kb, ex, intensity), ex.emotion, tag.depth)
+                            values_cache[key], ex.emotion, tag.depth)
             out.append(inst)
     return out
 
@@ -157,14 +161,17 @@ def render(instances: list[Instance], n_frames: int, policy: str) -> tuple[np.nd
         if b <= a or a >= n_frames:
             continue
         env = env[: b - a]
-        for num, v in inst.values.items():
-            col = out[a:b, num - 1]
-            x = env * v
-            if policy == "add":
-                col += x
-            elif policy == "last":
-                col[:] = np.where(env > 0, x, col)
-            else:
-                col[:] = np.where(np.abs(x) > np.abs(col), x, col)
-            used.add(num)
+        if not inst.values:
+            continue
+        cols = np.array(list(inst.values)) - 1
+        block = env[:, None] * np.array(list(inst.values.values()))[None, :]
+        cur = out[a:b, cols]
+        if policy == "add":
+            cur = cur + block
+        elif policy == "last":
+            cur = np.where(env[:, None] > 0, block, cur)
+        else:
+            cur = np.where(np.abs(block) > np.abs(cur), block, cur)
+        out[a:b, cols] = cur
+        used.update(inst.values)
     return out, used

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from moue.errors import MoueError, Problem
+from moue.io.fastfmt import int_rows
 
 
 @dataclass
@@ -33,12 +34,10 @@ def write_fap(values: np.ndarray, used: list[int], fps: float, name: str = "moue
     mask_line = " ".join(map(str, mask))
     cols = np.array(used, int) - 1
     fps_text = f"{fps:g}"
-    out = [f"# moue FAP stream: {len(ints)} frames at {fps_text} fps, FAPs {','.join(map(str, used))}",
-           f"2.1 {name.replace(' ', '_') or 'moue'} {fps_text} {len(ints)}"]
-    for f, row in enumerate(ints[:, cols]):
-        out.append(mask_line)
-        out.append(f"{f} " + " ".join(map(str, row)))
-    return "\n".join(out) + "\n"
+    head = (f"# moue FAP stream: {len(ints)} frames at {fps_text} fps, FAPs {','.join(map(str, used))}\n"
+            f"2.1 {name.replace(' ', '_') or 'moue'} {fps_text} {len(ints)}\n")
+    table = np.column_stack([np.arange(len(ints)), ints[:, cols]])
+    return head + int_rows(table, " ", (mask_line + "\n").encode()).decode("ascii")
 
 
 def read_fap(text: str, path: str = "<fap>") -> FapStream:

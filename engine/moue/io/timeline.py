@@ -8,6 +8,7 @@ from typing import Literal, Optional
 import numpy as np
 
 from moue import faps
+from moue.io.fastfmt import int_rows
 from moue.kb.model_base import Strict
 
 
@@ -67,5 +68,6 @@ def timeline_csv(result) -> str:
     cols = np.array(result.used) - 1
     ints = np.rint(result.values[:, cols]).astype(int)
     head = "frame,time," + ",".join(faps.BY_NUMBER[n].name for n in result.used)
-    rows = [f"{f},{f / result.fps:.4f}," + ",".join(map(str, r)) for f, r in enumerate(ints.tolist())]
-    return head + "\n" + "\n".join(rows) + "\n"
+    times = [f"{f / result.fps:.4f}" for f in range(len(ints))]
+    rows = int_rows(ints, ",").decode("ascii").splitlines()
+    return head + "\n" + "".join(f"{f},{t},{r}\n" for f, (t, r) in enumerate(zip(times, rows)))

@@ -14,8 +14,14 @@ from moue.lips.state import LipState, Trace
 from moue.utterance import Utterance
 
 
+_WEIGHTS: dict[tuple[int, str], dict[str, np.ndarray]] = {}
+
+
 def emotion_weights(kb, name: str, where: str = "--emotion") -> dict[str, np.ndarray]:
     """Recorded emotion -> (7,) weights of a named emotion (columns normalised to sum 1, paper §7)."""
+    key = (id(kb.emotions), name)
+    if key in _WEIGHTS:
+        return _WEIGHTS[key]
     emos = kb.emotions.emotions
     if name not in emos:
         raise MoueError(Problem(where, 1, 1, "IN010", f"unknown emotion '{name}'"
@@ -23,7 +29,8 @@ def emotion_weights(kb, name: str, where: str = "--emotion") -> dict[str, np.nda
     m = emos[name].matrix
     rows = {r: np.array([getattr(m[r], p) for p in PARAMS], float) for r in kb.emotions.recorded}
     total = sum(rows.values())
-    return {r: w / total for r, w in rows.items() if w.any()}
+    _WEIGHTS[key] = {r: w / total for r, w in rows.items() if w.any()}
+    return _WEIGHTS[key]
 
 
 def qualifier_index(kb, kind: str, value: Optional[str], where: str) -> Optional[int]:
@@ -51,24 +58,21 @@ def build_state(kb, utt: Utterance, *, emotion: str = "neutral", emotions: Optio
     recorded = sorted({r for w in distinct.values() for r in w}, key=kb.emotions.recorded.index)
     for r in recorded:
         weights[r] = np.zeros((n, len(PARAMS)))
-    if len(distinct) == 1:
-        for r, w in next(iter(distinct.values())).items():
-            weights[r][:] = w
-    else:
-        for i, e in enumerate(names):
-            for r, w in distinct[e].items():
-                weights[r][i] = w
+    order0 = list(distinct)
+    idx = np.fromiter((order0.index(x) for x in names), np.int64, n) if len(order0) > 1 else np.zeros(n, np.int64)
+    for r in recorded:
+        table = np.array([distinct[e].get(r, np.zeros(len(PARAMS))) for e in order0])   # (E, NP)
+        weights[r] = table[idx]
     q = kb.qualifiers
     t_default = qualifier_index(kb, "tension", tension, "--tension")
     a_default = qualifier_index(kb, "articulation", articulation, "--articulation")
-    tens = np.empty(n, np.int64)
-    arts = np.empty(n, np.int64)
-    for e in distinct:
-        sel = np.array([x == e for x in names]) if len(distinct) > 1 else np.ones(n, bool)
-        emo = kb.emotions.emotions[e]
-        tens[sel] = t_default if t_default is not None else list(q.tension).index(emo.tension or q.default_tension)
-        arts[sel] = a_default if a_default is not None else list(q.articulation).index(
-            emo.articulation or q.default_articulation)
+    order = list(distinct)
+    which = np.fromiter((order.index(x) for x in names), np.int64, n) if len(order) > 1 else np.zeros(n, np.int64)
+    t_of = np.array([t_default if t_default is not None else list(q.tension).index(
+        kb.emotions.emotions[e].tension or q.default_tension) for e in order])
+    a_of = np.array([a_default if a_default is not None else list(q.articulation).index(
+        kb.emotions.emotions[e].articulation or q.default_articulation) for e in order])
+    tens, arts = t_of[which], a_of[which]
     return LipState(lang=lang, base=base, stressed=stressed, start=utt.starts.copy(), end=utt.ends.copy(),
                     emotion_weights=weights, tension=tens, articulation=arts, fps=fps, rate=rate,
                     trace=Trace() if trace else None)
