@@ -14,6 +14,9 @@ articulation:
   hyper:  {amplitude: 1.15}
   medium: {amplitude: 1.0}
   hypo:   {amplitude: 0.75}
+# An emotion change inside an utterance ramps over 0.25 s (within the 200-500 ms emotion onsets of
+# phonetics.md §6.2) instead of jumping at a segment boundary.
+emotion_transition: 0.25
 default_tension: normal
 default_articulation: medium
 speech_rate:

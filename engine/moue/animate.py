@@ -29,16 +29,29 @@ class Result:
     wav: Optional[bytes] = None
 
 
-def lip_emotions(kb, utt: Utterance, doc, default: str) -> Optional[list[str]]:
-    """Per phone, the emotion handed to the lip model: that of the innermost tag with an affect."""
+def lip_controls(kb, utt: Utterance, doc, default: str):
+    """Per phone, what the lip model gets from the innermost enclosing tag: the emotion of its affect
+    (an intensity picks a blend through emotions.yaml intensity_blends) and the tension= and
+    articulation= qualifiers (paper §7.1). Each is None when no tag sets it."""
     from moue.apml.timing import tag_time
     from moue.face.expressions import meanings_of
     if doc is None:
-        return None
-    names = [default] * len(utt.phones)
+        return None, None, None
+    n = len(utt.phones)
+    emotions, tensions, articulations = [default] * n, [None] * n, [None] * n
+    set_e = set_t = set_a = False
     starts = utt.starts
-    changed = False
     for tag in sorted(doc.tags, key=lambda t: t.depth):
+        t0, t1 = tag_time(utt, tag.char_start, tag.char_end)
+        a = int(np.searchsorted(starts, t0 - 1e-9, side="left"))
+        b = int(np.searchsorted(starts, t1 - 1e-9, side="left"))
+        if b <= a:
+            continue
+        for key, target in (("tension", tensions), ("articulation", articulations)):
+            if key in tag.expressivity:
+                target[a:b] = [tag.expressivity[key]] * (b - a)
+                set_t |= key == "tension"
+                set_a |= key == "articulation"
         for meaning in meanings_of(kb, tag, doc.path, doc):
             emo = kb.library.expressions[meaning].emotion
             if emo is None:
@@ -48,22 +61,18 @@ def lip_emotions(kb, utt: Utterance, doc, default: str) -> Optional[list[str]]:
                 x = tag.expressivity["intensity"]
                 emo = next((s.emotion for s in steps if x <= s.up_to), emo)
             emotion_weights(kb, emo, f"{doc.path}:{tag.line}")
-            t0, t1 = tag_time(utt, tag.char_start, tag.char_end)
-            a = int(np.searchsorted(starts, t0 - 1e-9, side="left"))
-            b = int(np.searchsorted(starts, t1 - 1e-9, side="left"))
-            if b > a:
-                names[a:b] = [emo] * (b - a)
-                changed = True
-    return names if changed else None
+            emotions[a:b] = [emo] * (b - a)
+            set_e = True
+    return (emotions if set_e else None, tensions if set_t else None, articulations if set_a else None)
 
 
 def animate(kb, utt: Utterance, doc=None, *, fps: float = 25.0, emotion: Optional[str] = None,
             tension: Optional[str] = None, articulation: Optional[str] = None, rate: Optional[float] = None,
             source: str = "") -> Result:
     default = emotion or "neutral"
-    per_phone = lip_emotions(kb, utt, doc, default)
-    st = run_lips(kb, utt, emotion=default, emotions=per_phone, tension=tension, articulation=articulation,
-                  fps=fps, rate=rate)
+    emotions, tensions, articulations = lip_controls(kb, utt, doc, default)
+    st = run_lips(kb, utt, emotion=default, emotions=emotions, tension=tension, articulation=articulation,
+                  fps=fps, rate=rate, tensions=tensions, articulations=articulations)
     instances = instantiate(kb, doc, utt, fps) if doc is not None else []
     expr, used_expr = render(instances, len(st.frames), kb.face.overlap)
     values, used = compose(kb, st, expr, used_expr)

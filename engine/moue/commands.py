@@ -219,3 +219,24 @@ def cmd_animate(args) -> int:
         data = timeline_csv(result)
     write_output(args.out, data)
     return 0
+
+
+def cmd_plot(args) -> int:
+    from moue.io.atomic import write_output
+    from moue.io.plot import plot_runs
+    from moue.kb.model_base import PARAMS
+    from moue.lips.run import run_lips
+    from moue.speech.timing import read_timing
+    if args.out.suffix.lower() not in (".png", ".svg"):
+        raise MoueError(Problem(str(args.out), 1, 1, "IN010", "the plot is written as .png or .svg"), exit_code=2)
+    if args.param != "opening" and args.param not in PARAMS:
+        raise MoueError(Problem("--param", 1, 1, "IN010", f"unknown parameter '{args.param}'; use opening or one "
+                                f"of {', '.join(PARAMS)}"), exit_code=2)
+    kb = load(args)
+    utt = read_timing(kb, args.timing, args.lang, args.tier, args.alphabet)
+    runs = []
+    for emo in [e.strip() for e in args.emotions.split(",") if e.strip()]:
+        runs.append((emo, run_lips(kb, utt, emotion=emo, tension=args.tension, articulation=args.articulation,
+                                   fps=args.fps, rate=args.rate)))
+    write_output(args.out, plot_runs(utt, runs, args.param, args.out, args.title))
+    return 0

@@ -45,37 +45,59 @@ def qualifier_index(kb, kind: str, value: Optional[str], where: str) -> Optional
 
 def build_state(kb, utt: Utterance, *, emotion: str = "neutral", emotions: Optional[Sequence[str]] = None,
                 tension: Optional[str] = None, articulation: Optional[str] = None, fps: float = 25.0,
-                rate: Optional[float] = None, trace: bool = False) -> LipState:
-    """emotion: for every segment; emotions: one name per segment (overrides)."""
+                rate: Optional[float] = None, trace: bool = False,
+                tensions: Optional[Sequence[Optional[str]]] = None,
+                articulations: Optional[Sequence[Optional[str]]] = None) -> LipState:
+    """emotion: for every segment; emotions: one name per segment (overrides). tension/articulation: for
+    every segment (else each emotion's default); tensions/articulations: per segment, None = default."""
     lang = compiled(kb, utt.lang)
     n = len(utt.phones)
     index = lang.index
     base = np.fromiter((index[p.base] for p in utt.phones), np.int64, n)
     stressed = np.fromiter((p.stressed for p in utt.phones), bool, n)
     names = list(emotions) if emotions is not None else [emotion] * n
-    weights: dict[str, np.ndarray] = {}
     distinct = {e: emotion_weights(kb, e) for e in dict.fromkeys(names)}
+    order = list(distinct)
+    which = np.fromiter((order.index(x) for x in names), np.int64, n) if len(order) > 1 else np.zeros(n, np.int64)
     recorded = sorted({r for w in distinct.values() for r in w}, key=kb.emotions.recorded.index)
+    weights: dict[str, np.ndarray] = {}
     for r in recorded:
-        weights[r] = np.zeros((n, len(PARAMS)))
-    order0 = list(distinct)
-    idx = np.fromiter((order0.index(x) for x in names), np.int64, n) if len(order0) > 1 else np.zeros(n, np.int64)
-    for r in recorded:
-        table = np.array([distinct[e].get(r, np.zeros(len(PARAMS))) for e in order0])   # (E, NP)
-        weights[r] = table[idx]
+        table = np.array([distinct[e].get(r, np.zeros(len(PARAMS))) for e in order])   # (E, NP)
+        weights[r] = table[which]
+    if len(order) > 1:
+        weights = smooth_weights(weights, utt.starts, utt.ends, kb.qualifiers.emotion_transition)
     q = kb.qualifiers
     t_default = qualifier_index(kb, "tension", tension, "--tension")
     a_default = qualifier_index(kb, "articulation", articulation, "--articulation")
-    order = list(distinct)
-    which = np.fromiter((order.index(x) for x in names), np.int64, n) if len(order) > 1 else np.zeros(n, np.int64)
     t_of = np.array([t_default if t_default is not None else list(q.tension).index(
         kb.emotions.emotions[e].tension or q.default_tension) for e in order])
     a_of = np.array([a_default if a_default is not None else list(q.articulation).index(
         kb.emotions.emotions[e].articulation or q.default_articulation) for e in order])
     tens, arts = t_of[which], a_of[which]
+    for given, arr, kind in ((tensions, tens, "tension"), (articulations, arts, "articulation")):
+        if given is not None:
+            for i, value in enumerate(given):
+                if value is not None:
+                    arr[i] = qualifier_index(kb, kind, value, f"{kind}=")
     return LipState(lang=lang, base=base, stressed=stressed, start=utt.starts.copy(), end=utt.ends.copy(),
                     emotion_weights=weights, tension=tens, articulation=arts, fps=fps, rate=rate,
                     trace=Trace() if trace else None)
+
+
+def smooth_weights(weights: dict[str, np.ndarray], starts, ends, seconds: float) -> dict[str, np.ndarray]:
+    """A change of emotion is a ramp, not a step: each segment takes the mean weights of the segments
+    whose centres lie within +-seconds/2 of its centre (paper §7 weights, rules/qualifiers.yaml
+    emotion_transition). Columns still sum to 1."""
+    if seconds <= 0:
+        return weights
+    centres = 0.5 * (np.asarray(starts) + np.asarray(ends))
+    lo = np.searchsorted(centres, centres - seconds / 2, side="left")
+    hi = np.searchsorted(centres, centres + seconds / 2, side="right")
+    out = {}
+    for r, w in weights.items():
+        c = np.vstack([np.zeros((1, w.shape[1])), np.cumsum(w, axis=0)])
+        out[r] = (c[hi] - c[lo]) / (hi - lo)[:, None]
+    return out
 
 
 def run_lips(kb, utt: Utterance, **kw) -> LipState:

@@ -1,0 +1,48 @@
+"""`moue plot`: lip-opening curves (ULH + LLH) of one or more runs on one figure, with the phoneme
+boundaries as vertical lines, like the paper's Fig. 8 (/'aba/ joy vs neutral) and Fig. 9 (/mamma/
+disgust vs neutral). PNG or SVG, rendered headless (matplotlib's Agg backend)."""
+
+from __future__ import annotations
+
+import io
+from pathlib import Path
+
+import numpy as np
+
+from moue.kb.model_base import PARAMS
+
+STYLES = [("tab:blue", "-"), ("tab:red", ":"), ("tab:green", "--"), ("tab:purple", "-."), ("tab:orange", ":")]
+
+
+def series(st, param: str) -> np.ndarray:
+    if param == "opening":
+        return st.curves[:, PARAMS.index("ULH")] + st.curves[:, PARAMS.index("LLH")]
+    return st.curves[:, PARAMS.index(param)]
+
+
+def plot_runs(utt, runs: list[tuple[str, object]], param: str, out: Path, title: str | None = None) -> bytes:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(8, 4), dpi=100)
+    for i, (label, st) in enumerate(runs):
+        color, style = STYLES[i % len(STYLES)]
+        ax.plot(st.frames, series(st, param), style, color=color, linewidth=2, label=label)
+    top = ax.get_ylim()[1]
+    for p in utt.phones:
+        ax.axvline(p.start, color="0.75", linewidth=0.8)
+        ax.text(0.5 * (p.start + p.end), top, p.symbol, ha="center", va="bottom", fontsize=9)
+    ax.axvline(utt.phones[-1].end, color="0.75", linewidth=0.8)
+    ax.axhline(0, color="0.5", linewidth=0.6)
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("lip opening ULH + LLH (mm)" if param == "opening" else f"{param} (mm)")
+    if title:
+        ax.set_title(title, pad=18)
+    ax.legend(loc="upper right")
+    fig.tight_layout()
+    buf = io.BytesIO()
+    fmt = "svg" if Path(out).suffix.lower() == ".svg" else "png"
+    fig.savefig(buf, format=fmt, metadata={"Date": None} if fmt == "svg" else {"Software": "moue"})
+    plt.close(fig)
+    return buf.getvalue()
