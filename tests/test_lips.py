@@ -161,7 +161,8 @@ def test_curves_csv_and_json(run, tmp_path):
     r = run("curves", EXAMPLES / "mamma.tsv")
     assert r.code == 0
     lines = r.out.splitlines()
-    assert lines[0] == "time,ULH,LLH,JAW,LW,UP,LP,CR" and len(lines) == 1 + math.ceil(1.0639 * 25) + 1
+    duration = float((EXAMPLES / "mamma.tsv").read_text().splitlines()[-1].split("\t")[2])
+    assert lines[0] == "time,ULH,LLH,JAW,LW,UP,LP,CR" and len(lines) == 1 + math.ceil(duration * 25) + 1
     out = tmp_path / "c.json"
     assert run("curves", EXAMPLES / "mamma.tsv", "--format", "json", "-o", out, "--fps", "50").code == 0
     doc = json.loads(out.read_text())
@@ -171,7 +172,7 @@ def test_curves_csv_and_json(run, tmp_path):
 def test_explain_names_passes_rules_and_positions(run):
     r = run("explain", EXAMPLES / "mamma.tsv", "--at", "0.52", "--param", "LLH")
     assert r.code == 0
-    assert "inside segment 4 'm'" in r.out
+    assert "inside segment 5 'm' [0.5166, 0.5645] s" in r.out
     assert "correlation: rule it.corr.bilabial_closure @ rules/it/correlation.yaml:9" in r.out
     assert "'m' in context 'a' @ visemes/it/neutral.yaml:" in r.out
     value = float(r.out.splitlines()[1].split("=")[1].split()[0])

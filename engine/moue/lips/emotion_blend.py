@@ -6,20 +6,30 @@ paper's mild-joy, LW of /b/ in /'aba/ = 0.2 * N_aba + 0.8 * J_aba.
 
 from __future__ import annotations
 
+from types import SimpleNamespace
+
 import numpy as np
 
 from moue.lips.state import LipState
 
 
 def matrix_v1(st: LipState, params: dict) -> LipState:
-    if len(st.targets_by_emotion) == 1:
+    if list(st.tables) == ["neutral"]:
         return st
-    out = np.zeros_like(st.targets)
-    for emo, t in st.targets_by_emotion.items():
-        w = st.emotion_weights[emo]                  # (n, NP)
-        out[..., :2] += w[:, None, :, None] * t[..., :2]
-        out[..., 2] += w[:, None, :] * t[..., 2]
-    st.targets = out
+    weights = st.emotion_weights
+    if all(np.all(w == w[0]) for w in weights.values()):
+        # one emotion for the whole utterance: blend the (small) tables once, then look up once
+        vowel = sum(weights[e][0][None, None, None, :, None] * t.vowel for e, t in st.tables.items())
+        cons = sum(weights[e][0][None, None, :, None] * t.consonant for e, t in st.tables.items())
+        st.targets = st.lookup(SimpleNamespace(vowel=vowel, consonant=cons))
+    else:
+        out = np.zeros_like(st.targets)
+        for emo, table in st.tables.items():
+            t = st.lookup(table)
+            w = weights[emo]                         # (n, NP)
+            out[..., :2] += w[:, None, :, None] * t[..., :2]
+            out[..., 2] += w[:, None, :] * t[..., 2]
+        st.targets = out
     if st.trace is not None:
         st.trace.event("emotion_blend", "matrix", "rules/emotions.yaml", np.arange(st.n), "all",
                        {k: v for k, v in st.emotion_weights.items()})

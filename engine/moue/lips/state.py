@@ -55,7 +55,8 @@ class LipState:
     curves: Optional[np.ndarray] = None    # (F, NP)
     gains: Optional[np.ndarray] = None     # (F, G)
     faps: Optional[np.ndarray] = None      # (F, 68) float FAPU
-    targets_by_emotion: dict = field(default_factory=dict)   # recorded emotion -> targets
+    tables: dict = field(default_factory=dict)               # recorded emotion -> compiled Table
+    lookup: Optional[object] = None        # table -> targets, in this utterance's contexts (targets pass)
     rate_used: Optional[tuple] = None      # (phones/s, ratio to normal, factor)
     lip_faps: list = field(default_factory=list)             # FAP numbers the lips drive
 

@@ -31,15 +31,17 @@ def lookup_v1(st: LipState, params: dict) -> LipState:
     ctx_l = np.where(st.left >= 0, st.base[np.maximum(st.left, 0)], 0)
     ctx_r = np.where(st.right >= 0, st.base[np.maximum(st.right, 0)], 0)
     weakest = _weakest_vowel(lang)
-    st.targets_by_emotion = {}
-    for emo, w in st.emotion_weights.items():
+    st.tables = {}
+    for emo in st.emotion_weights:
         table = lang.table(emo)
         if table is None:
             raise MoueError(Problem(lang.lk.manifest_path, 1, 1, "KB025",
                                     f"language '{lang.id}' has no viseme table for the recorded emotion '{emo}'; "
                                     f"add files.visemes.{emo} (or run `moue kb derive-emotions`)"))
-        st.targets_by_emotion[emo] = _targets(st, table, ctx_l, ctx_r, weakest)
-    st.targets = st.targets_by_emotion.get("neutral", next(iter(st.targets_by_emotion.values())))
+        st.tables[emo] = table
+    st.lookup = lambda table: _targets(st, table, ctx_l, ctx_r, weakest)
+    first = "neutral" if "neutral" in st.tables else next(iter(st.tables))
+    st.targets = st.lookup(st.tables[first])     # without emotion_blend the lips stay neutral
     if st.trace is not None:
         st.trace.event("targets", "table", lang.lk.viseme_paths.get("neutral", ""), np.arange(st.n), "all",
                        {"ctx_l": ctx_l, "ctx_r": ctx_r})
