@@ -66,6 +66,8 @@ def derive(root: Path, lang: str, out_dir: Path, only: list[str] | None = None) 
                         values = {"apex": t.apex}
                         if section == "vowels":
                             values["middle"] = t.middle
+                            if t.offset is not None:
+                                values["offset"] = t.offset
                         ids = []
                         for r in rules:
                             ch = r.params.get(p)

@@ -18,6 +18,9 @@ class VowelTarget(Strict):
     """Value at the two extra key points, between onset and apex and between apex and offset (mm)."""
     time: float = Field(ge=0, le=1)
     """Time of the apex as a fraction of the segment."""
+    offset: Optional[float] = None
+    """Value at the offset-side key point when it differs from `middle`: a diphthong's second target
+    (English ay = a then i). Default: `middle`."""
     rule: Optional[str] = None
     """For derived tables: the id of the rule that produced this value."""
 

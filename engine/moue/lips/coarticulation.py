@@ -134,7 +134,7 @@ def consonant_groups_v1(st: LipState, params: dict) -> LipState:
     first = sl > 0
     tg = st.targets[v]
     ks = []
-    for slot, col in ((ONSET, 1), (APEX, 0), (OFFSET, 1)):
+    for slot, col in ((ONSET, 1), (APEX, 0), (OFFSET, 3)):
         t = (st.kp_t[v, slot] - tl) / np.maximum(tr - tl, 1e-9)
         k = coefficient(t, slope, first)
         st.kp_v[v, slot] = k * tg[:, 0, :, col] + (1.0 - k) * tg[:, 1, :, col]

@@ -72,7 +72,7 @@ class CompiledLanguage:
     def _compile(self, emotion, vt) -> Table:
         nb = len(self.bases)
         fb = fallbacks_of(self.lk, vt)
-        vowel = np.full((nb, 2, nb, NP, 3), np.nan)
+        vowel = np.full((nb, 2, nb, NP, 4), np.nan)         # apex, middle, time, offset-side value
         cons = np.full((nb, nb, NP, 2), np.nan)
         t = Table(emotion, self.lk.viseme_paths[emotion], vowel, cons)
         for bi, b in enumerate(self.bases):
@@ -88,7 +88,8 @@ class CompiledLanguage:
                         tg = entry[ckey]
                         for pi, p in enumerate(PARAMS):
                             x = getattr(tg, p)
-                            vowel[bi, stressed, ci, pi] = (x.apex, x.middle, x.time)
+                            vowel[bi, stressed, ci, pi] = (x.apex, x.middle, x.time,
+                                                           x.middle if x.offset is None else x.offset)
                         t.vowel_keys[(bi, stressed, ci)] = (key, ckey)
             elif self.type_code[bi] == CONSONANT_CODE:
                 key = resolve(vt, "consonant", b, self.sym, fb)

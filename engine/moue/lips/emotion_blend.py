@@ -27,8 +27,7 @@ def matrix_v1(st: LipState, params: dict) -> LipState:
         for emo, table in st.tables.items():
             t = st.lookup(table)
             w = weights[emo]                         # (n, NP)
-            out[..., :2] += w[:, None, :, None] * t[..., :2]
-            out[..., 2] += w[:, None, :] * t[..., 2]
+            out += w[:, None, :, None] * t
         st.targets = out
     if st.trace is not None:
         st.trace.event("emotion_blend", "matrix", "rules/emotions.yaml", np.arange(st.n), "all",

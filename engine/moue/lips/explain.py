@@ -41,12 +41,12 @@ def _keypoint_chain(kb, st, s: int, slot: int, pi: int) -> list[str]:
     lines = []
     tr = st.trace
     t = st.targets[s]
-    col = 0 if slot == APEX else 1
+    col = {APEX: 0, ONSET: 1, OFFSET: 3}[slot]
     if st.is_pause[s]:
         lines.append("      targets: pause = rest position (0)")
     else:
         lines.append(f"      targets: left context {t[0, pi, col]:.4f}, right context {t[1, pi, col]:.4f} "
-                     f"({'apex' if col == 0 else 'middle'} values)")
+                     f"({ {0: 'apex', 1: 'middle', 3: 'offset-side'}[col]} values)")
         for side in (0, 1):
             lines.append(f"        {'left ' if side == 0 else 'right'}: {_target_origin(kb, st, s, side)}")
     for ev in tr.events:

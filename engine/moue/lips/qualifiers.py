@@ -24,13 +24,14 @@ def tension_articulation_v1(st: LipState, params: dict) -> LipState:
     if np.all(comp == 1) and np.all(stretch == 1) and np.all(amp == 1):
         return st
     t = st.targets
-    vals = t[..., :2]                                    # apex, middle: (n, 2, NP, 2)
-    vals *= amp[:, None, None, None]
+    values = [0, 1, 3]                                   # apex, middle, offset-side (not the time)
+    vals = t[..., values] * amp[:, None, None, None]
     for p in (ULH, LLH):
         x = vals[:, :, p, :]
         vals[:, :, p, :] = np.where(x < 0, x * comp[:, None, None], x)
     x = vals[:, :, LW, :]
     vals[:, :, LW, :] = np.where(x > 0, x * stretch[:, None, None], x)
+    t[..., values] = vals
     if st.trace is not None:
         st.trace.event("qualifiers", "tension/articulation", "rules/qualifiers.yaml", np.arange(st.n), "all",
                        {"compression": comp, "stretching": stretch, "amplitude": amp})

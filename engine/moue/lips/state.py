@@ -45,7 +45,7 @@ class LipState:
     # produced by passes
     left: Optional[np.ndarray] = None      # (n,) context segment index (-1 none)
     right: Optional[np.ndarray] = None
-    targets: Optional[np.ndarray] = None   # (n, 2 sides, NP, 3: apex, middle, time)
+    targets: Optional[np.ndarray] = None   # (n, 2 sides, NP, 4: apex, middle, time, offset-side value)
     kp_t: Optional[np.ndarray] = None      # (n, 3, NP) key point times
     kp_v: Optional[np.ndarray] = None      # (n, 3, NP) key point values
     kp_ok: Optional[np.ndarray] = None     # (n, 3) slot used

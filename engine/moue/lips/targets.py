@@ -55,7 +55,7 @@ def _weakest_vowel(lang) -> int:
 
 def _targets(st, table, ctx_l, ctx_r, weakest) -> np.ndarray:
     n = st.n
-    out = np.zeros((n, 2, NP, 3))
+    out = np.zeros((n, 2, NP, 4))                 # apex, onset-side middle, apex time, offset-side value
     v = st.is_vowel
     if v.any():
         b, s = st.base[v], st.stressed[v].astype(int)
@@ -77,6 +77,7 @@ def _targets(st, table, ctx_l, ctx_r, weakest) -> np.ndarray:
             out[c, side, :, 0] = tt[..., 0]
             out[c, side, :, 1] = tt[..., 0]
             out[c, side, :, 2] = tt[..., 1]
+            out[c, side, :, 3] = tt[..., 0]
     p = st.is_pause
     out[p, :, :, 2] = 0.5
     return out
