@@ -94,6 +94,19 @@ def cmd_kb_derive_emotions(args) -> int:
     return 0
 
 
+def cmd_kb_map_visemes(args) -> int:
+    from moue.kb.mapvisemes import map_visemes
+    print(f"{map_visemes(args.kb, args.lang, args.out)}: written")
+    return 0
+
+
+def cmd_kb_new(args) -> int:
+    from moue.kb.scaffold import scaffold
+    for path in scaffold(args.kb, args.source, args.lang, args.name, args.out):
+        print(path)
+    return 0
+
+
 def cmd_kb_import_greta_actions(args) -> int:
     from moue.kb.greta_face import import_actions
     print(f"{import_actions(args.aulibrary, args.out)}: written")

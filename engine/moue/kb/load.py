@@ -39,6 +39,7 @@ KINDS: dict[str, type[BaseModel]] = {
     "apml": F.Apml,
     "face": F.Face,
     "derivation": V.Derivation,
+    "viseme-map": L.VisemeMap,
 }
 
 TOP_FILES: dict[str, str] = {
@@ -53,7 +54,8 @@ TOP_FILES: dict[str, str] = {
 }
 
 LANGUAGE_FILE_KINDS = {"coarticulation": "coarticulation", "consonant_groups": "consonant-groups",
-                       "correlation": "correlation", "speech": "speech", "symbols": "symbols"}
+                       "correlation": "correlation", "speech": "speech", "symbols": "symbols",
+                       "viseme_map": "viseme-map"}
 
 
 def default_kb_dir() -> Path:
@@ -76,6 +78,7 @@ class LanguageKB:
     correlation: Optional[L.Correlation] = None
     speech: Optional[Speech] = None
     symbols: Optional[L.Symbols] = None
+    viseme_map: Optional[L.VisemeMap] = None
     visemes: dict[str, V.VisemeTable] = field(default_factory=dict)
     viseme_paths: dict[str, str] = field(default_factory=dict)
 

@@ -48,6 +48,9 @@ class LanguageFiles(Strict):
     """The built-in text-to-timed-phonemes model (grapheme-to-phoneme rules and durations)."""
     symbols: Optional[str] = None
     """Mappings from other alphabets (IPA, X-SAMPA, ARPAbet) to this phone set, for timing files."""
+    viseme_map: Optional[str] = None
+    """How this language's neutral viseme table is built from another language's measured one
+    (`moue kb map-visemes`), when it has no measurements of its own."""
     visemes: dict[str, str]
     """Viseme table per recorded emotion (neutral is required), e.g. {neutral: ../../visemes/it/neutral.yaml}."""
 
@@ -197,3 +200,30 @@ class Symbols(Provenanced):
 
     alphabets: dict[str, AlphabetMap]
     """Alphabet name (ipa, xsampa, arpabet, ...) -> mapping."""
+
+
+class MappedPhone(Strict):
+    """A phoneme of the new language built from a measured phoneme of the source language."""
+
+    source: str
+    """The source language's symbol (with its stress mark, e.g. i1)."""
+    to: Optional[str] = None
+    """A second source vowel: its apex becomes the offset-side value (diphthongs as two targets)."""
+    scale: dict[Param, float] = {}
+    """Multiply these parameters (apex, middle and offset-side values)."""
+    add: dict[Param, float] = {}
+    """Then add to them (mm)."""
+    note: Optional[str] = None
+    """Why (the finding or the rule of thumb, with its source)."""
+
+
+class VisemeMap(Provenanced):
+    """Build a viseme table from another language's measured table (rules/<lang>/visemes-from-<src>.yaml)."""
+
+    source_language: str
+    """The language whose measured neutral table is used."""
+    vowels: dict[str, MappedPhone]
+    consonants: dict[str, MappedPhone]
+    contexts: dict[str, str]
+    """Context written in the new table -> context (symbol or 'pause') looked up in the source table.
+    Vowel contexts (for consonants) and consonant contexts (for vowels) together."""

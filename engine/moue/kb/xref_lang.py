@@ -45,6 +45,8 @@ def check_language(ck, lang: str) -> None:
                         loc = ("alphabets", alpha, "map", k) + ((j,) if isinstance(v, list) else ())
                         ck.add(path, loc, "KB020", f"'{k}' maps to unknown phone '{s}'"
                                + did_you_mean(s, sym.spoken))
+    if lk.viseme_map:
+        _viseme_map(ck, lang, lk.files["viseme_map"], lk.viseme_map, sym)
     for emo, table in lk.visemes.items():
         _visemes(ck, lang, lk.viseme_paths[emo], emo, table, sym, fallbacks_of(lk, table))
     for k, v in m.viseme_fallbacks.items():
@@ -52,6 +54,31 @@ def check_language(ck, lang: str) -> None:
             if value not in set(sym.spoken) | {PAUSE}:
                 ck.add(mp, ("viseme_fallbacks", k), "KB020", f"unknown symbol '{value}' in viseme_fallbacks"
                        + did_you_mean(value, sym.spoken), key=key)
+
+
+def _viseme_map(ck, lang, path, vm, sym: LangSymbols) -> None:
+    src = ck.kb.languages.get(vm.source_language)
+    if src is None:
+        ck.add(path, ("source_language",), "KB030", f"unknown language '{vm.source_language}'"
+               + did_you_mean(vm.source_language, ck.kb.languages))
+        return
+    ssym = LangSymbols.of(src.manifest)
+    for kind, section in (("vowel", vm.vowels), ("consonant", vm.consonants)):
+        for s, spec in section.items():
+            parsed = sym.parse(s)
+            if parsed is None or sym.type_of(parsed[0]) != kind:
+                ck.add(path, (kind + "s", s), "KB020", f"'{s}' is not a {kind} of '{lang}'"
+                       + did_you_mean(s, sym.spoken), key=True)
+            for key in ("source", "to"):
+                v = getattr(spec, key)
+                if v is not None and ssym.parse(v) is None:
+                    ck.add(path, (kind + "s", s, key), "KB020", f"'{v}' is not a phone of '{vm.source_language}'"
+                           + did_you_mean(v, ssym.spoken))
+    for ctx, sctx in vm.contexts.items():
+        if ctx != PAUSE and sym.parse(ctx) is None:
+            ck.add(path, ("contexts", ctx), "KB020", f"'{ctx}' is not a phone of '{lang}'", key=True)
+        if sctx != PAUSE and ssym.parse(sctx) is None:
+            ck.add(path, ("contexts", ctx), "KB020", f"'{sctx}' is not a phone of '{vm.source_language}'")
 
 
 def _coarticulation(ck, lang, path, co, sym: LangSymbols) -> None:
