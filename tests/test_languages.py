@@ -1,0 +1,163 @@
+"""A new language with no code changes: English through Festival, the scaffold, an invented language,
+and the tutorial's commands."""
+
+from __future__ import annotations
+
+import ast
+import re
+import shlex
+import shutil
+import wave
+
+import numpy as np
+import pytest
+
+from conftest import EXAMPLES, ROOT, run_subprocess
+from moue.kb.load import load_kb
+from moue.kb.model_base import PARAMS
+from moue.kb.symbols import LangSymbols
+from moue.lips.run import run_lips
+from moue.speech.timing import read_timing
+from test_speech import needs_festival
+
+P = {p: i for i, p in enumerate(PARAMS)}
+
+
+def test_english_kb_is_valid_and_complete(kb):
+    en = kb.language("en")
+    assert en.manifest.phone_set.pause == "pau" and en.manifest.phone_set.stress_mark is None
+    assert en.visemes["neutral"].provenance.kind == "derived"
+    # diphthongs carry a second target on the offset side: ay goes from a toward i
+    ay = en.visemes["neutral"].vowels["ay"]["t"]
+    it = kb.language("it").visemes["neutral"]
+    assert ay.LW.apex == it.vowels["a1"]["t"].LW.apex and ay.LW.offset == it.vowels["i1"]["t"].LW.apex
+
+
+def test_english_rounded_vowels_protrude_more_than_spread_ones(kb, tmp_path):
+    path = tmp_path / "e.tsv"
+    path.write_text("pau\t0\t0.2\nb\t0.2\t0.27\nuw\t0.27\t0.45\nt\t0.45\t0.52\nb\t0.52\t0.59\niy\t0.59\t0.77\n"
+                    "t\t0.77\t0.84\npau\t0.84\t1.1\n")
+    st = run_lips(kb, read_timing(kb, path, "en"))
+    assert st.kp_v[2, 1, P["UP"]] > st.kp_v[5, 1, P["UP"]] + 1.0
+    assert st.kp_v[2, 1, P["LW"]] < st.kp_v[5, 1, P["LW"]]
+    opening = st.curves[:, P["ULH"]] + st.curves[:, P["LLH"]]
+    for a, b in ((0.2, 0.27), (0.52, 0.59)):
+        frames = (st.frames >= a) & (st.frames < b)
+        assert opening[frames].min() <= 0
+
+
+@needs_festival
+def test_english_animate_with_festival_gives_fap_and_wav(run, tmp_path, kb):
+    out, wav = tmp_path / "hello.fap", tmp_path / "hello.wav"
+    r = run("animate", EXAMPLES / "hello.apml", "--lang", "en", "--speech", "festival", "--wav", wav, "-o", out)
+    assert r.code == 0, r.err
+    from moue.io.fapfile import read_fap
+    stream = read_fap(out.read_text())
+    with wave.open(str(wav)) as w:
+        seconds = w.getnframes() / w.getframerate()
+    assert abs(len(stream.values) / 25 - seconds) < 0.2
+    assert stream.values[:, 30].min() != 0 or stream.values[:, 11].max() > 0    # the expressions are there
+    # bilabials close: in "my name", FAP 4 and 5 press the lips at the m frames
+    from moue.speech.festival import festival_utterance
+    utt = festival_utterance(kb.language("en"), "my name is Greta")
+    m = [p for p in utt.phones if p.base == "m"]
+    st = run_lips(kb, utt)
+    for p in m:
+        f = (st.frames >= p.start) & (st.frames < p.end)
+        assert (st.curves[f, P["ULH"]] + st.curves[f, P["LLH"]]).min() <= 0
+
+
+def test_english_textgrid_in_arpabet(kb, tmp_path):
+    from praatio import textgrid
+    from praatio.data_classes.interval_tier import IntervalTier
+    tg = textgrid.Textgrid()
+    tg.addTier(IntervalTier("phones", [(0.1, 0.2, "M"), (0.2, 0.4, "AY1"), (0.45, 0.5, "SP")], 0, 0.6))
+    path = tmp_path / "a.TextGrid"
+    tg.save(str(path), format="long_textgrid", includeBlankSpaces=True)
+    utt = read_timing(kb, path, "en", alphabet="arpabet")
+    assert [p.symbol for p in utt.phones] == ["pau", "m", "ay", "pau", "pau"]
+
+
+# -- zero code ---------------------------------------------------------------------------------------
+def test_scaffold_is_valid_as_written(run, tmp_path):
+    r = run("kb", "new", "fr", "--from", "it", "--name", "French", "-o", tmp_path / "kb")
+    assert r.code == 0
+    r = run("validate", tmp_path / "kb")
+    assert r.code == 0 and "0 error(s)" in r.err
+    manifest = (tmp_path / "kb/rules/fr/language.yaml").read_text()
+    assert 'id: "fr"' in manifest and "name: French" in manifest and "SCAFFOLD of 'fr'" in manifest
+    assert "id: fr.corr.bilabial_closure" in (tmp_path / "kb/rules/fr/correlation.yaml").read_text()
+    r = run("kb", "new", "fr", "--from", "it", "-o", tmp_path / "kb")
+    assert r.code == 2 and "already exists" in r.err
+
+
+def test_an_invented_language_from_yaml_only(run, tmp_path):
+    """Zedish: Italian-like, but its pause is written '_', it has a click 'q' closing the lips like a
+    bilabial, and its hierarchy puts /a/ first. Built, validated and animated without any code."""
+    kb_dir = tmp_path / "kb"
+    assert run("kb", "new", "zz", "--from", "it", "--name", "Zedish", "-o", kb_dir).code == 0
+    lang = kb_dir / "rules/zz/language.yaml"
+    text = lang.read_text()
+    text = text.replace('pause: "#"', 'pause: "_"').replace('pause_aliases: ["_", ', 'pause_aliases: ["#", ')
+    text = text.replace("  r:  {type: consonant", "  q:  {type: consonant, ipa: \"ʘ\", example: qaqa}\n  r:  {type: consonant")
+    text = text.replace("bilabial: [p, b, m]", "bilabial: [p, b, m, q]")
+    text = text.replace("  nf: f          #", "  q: p\n  nf: f          #")
+    lang.write_text(text)
+    speech = kb_dir / "rules/zz/speech.yaml"
+    s = speech.read_text().replace("{id: zz.g2p.q, in: q, out: k}", "{id: zz.g2p.q, in: q, out: q}")
+    s = s.replace("  - {id: zz.g2p.qu, in: qu, out: k w, source: \"italian_lts 19.90\"}\n", "")
+    s = s.replace("w: 39, p: 78,", "w: 39, q: 60, p: 78,")
+    speech.write_text(s)
+    co = kb_dir / "rules/zz/coarticulation.yaml"
+    co.write_text(co.read_text().replace("  - [u]\n  - [o, O]\n  - [i]\n  - [e, E]\n  - [a]",
+                                         "  - [a]\n  - [u]\n  - [o, O]\n  - [i]\n  - [e, E]"))
+    r = run("validate", kb_dir)
+    assert r.code == 0, r.out
+    out = tmp_path / "z.tsv"
+    assert run("phonemes", "la qaqa", "--kb", kb_dir, "--lang", "zz", "-o", out).code == 0
+    symbols = [line.split("\t")[0] for line in out.read_text().splitlines()]
+    assert symbols == ["_", "l", "a1", "q", "a1", "q", "a", "_"]
+    assert run("animate", "--kb", kb_dir, "--lang", "zz", "--text", "la qaqa", "-o", tmp_path / "z.fap").code == 0
+    kb = load_kb(kb_dir)
+    utt = read_timing(kb, out, "zz")
+    st = run_lips(kb, utt)
+    for p in utt.phones:
+        if p.base == "q":
+            f = (st.frames >= p.start) & (st.frames < p.end)
+            assert (st.curves[f, P["ULH"]] + st.curves[f, P["LLH"]]).min() <= 0     # the click closes
+
+
+def test_engine_holds_no_language_specific_phoneme_symbols():
+    kb = load_kb()
+    symbols = set()
+    for lk in kb.languages.values():
+        symbols |= {s for s in LangSymbols.of(lk.manifest).spoken if len(s) >= 2}
+    found = []
+    for path in sorted((ROOT / "engine" / "moue").rglob("*.py")):
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.Constant) and isinstance(node.value, str) and node.value in symbols:
+                found.append(f"{path.relative_to(ROOT)}:{node.lineno}: {node.value!r}")
+    assert found == []
+
+
+# -- the tutorial ----------------------------------------------------------------------------------------
+def tutorial_commands() -> list[str]:
+    text = (ROOT / "docs" / "new-language.md").read_text()
+    blocks = re.findall(r"```sh\n(.*?)```", text, re.S)
+    return [line for block in blocks for line in block.splitlines() if line.strip()]
+
+
+def test_tutorial_commands_run_in_order(tmp_path):
+    commands = tutorial_commands()
+    assert len(commands) >= 10
+    for line in commands:
+        argv = shlex.split(line)
+        assert argv[0] == "moue", line
+        r = run_subprocess(*argv[1:], cwd=tmp_path)
+        assert r.code == 0, f"{line}\n{r.err}"
+    assert (tmp_path / "mamma.fap").is_file() and (tmp_path / "mamma.png").is_file()
+    assert (tmp_path / "mamma.TextGrid").read_text().startswith('File type = "ooTextFile"')
+
+
+def test_readme_links_the_tutorial():
+    assert "docs/new-language.md" in (ROOT / "README.md").read_text()
