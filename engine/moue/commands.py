@@ -32,7 +32,7 @@ def _prefix(problems, kb_arg):
 def load(args):
     from moue.kb.load import cached_kb
     try:
-        return cached_kb(getattr(args, "kb", None))
+        return cached_kb(getattr(args, "kb", None), getattr(args, "lang", None))
     except MoueError as exc:
         exc.problems = _prefix(exc.problems, getattr(args, "kb", None))
         raise

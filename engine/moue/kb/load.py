@@ -92,6 +92,7 @@ class KB:
     models: dict[str, Any]
     languages: dict[str, LanguageKB]
     warnings: list[Problem] = field(default_factory=list)
+    partial: bool = False          # only some languages were loaded
 
     @property
     def pipeline(self) -> V.Pipeline: return self.models["rules/pipeline.yaml"]
@@ -128,7 +129,7 @@ def _rel(path: Path, root: Path) -> str:
         return str(path)
 
 
-def _stage_parse(root: Path) -> tuple[dict[str, Document], dict[str, str], list[Problem]]:
+def _stage_parse(root: Path, only: Optional[str] = None) -> tuple[dict[str, Document], dict[str, str], list[Problem]]:
     """Stage 1: parse every file. Returns docs, kinds and problems."""
     docs: dict[str, Document] = {}
     kinds: dict[str, str] = {}
@@ -151,6 +152,8 @@ def _stage_parse(root: Path) -> tuple[dict[str, Document], dict[str, str], list[
     for rel, kind in TOP_FILES.items():
         parse(rel, kind)
     for manifest in sorted((root / "rules").glob("*/language.yaml")):
+        if only is not None and manifest.parent.name != only:
+            continue
         rel = _rel(manifest, root)
         doc = parse(rel, "language")
         if doc is None or not isinstance(doc.data, dict) or not isinstance(doc.data.get("files"), dict):
@@ -175,12 +178,15 @@ def _stage_parse(root: Path) -> tuple[dict[str, Document], dict[str, str], list[
     return docs, kinds, problems
 
 
-def load_kb(root: Path | None = None, *, lints: bool = True) -> KB:
-    """Load and validate a KB; raise MoueError with every problem of the first failing stage."""
+def load_kb(root: Path | None = None, *, lints: bool = True, only: Optional[str] = None) -> KB:
+    """Load and validate a KB; raise MoueError with every problem of the first failing stage.
+
+    ``only``: load just this language (and the language-independent files), for commands that need
+    one language; `moue validate` loads everything."""
     from moue.kb.xref import cross_reference, lint
 
     root = Path(root) if root is not None else default_kb_dir()
-    docs, kinds, problems = _stage_parse(root)
+    docs, kinds, problems = _stage_parse(root, only)
     if problems:
         raise MoueError(problems)
     models: dict[str, Any] = {}
@@ -191,6 +197,7 @@ def load_kb(root: Path | None = None, *, lints: bool = True) -> KB:
     if problems:
         raise MoueError(problems)
     kb = KB(root, docs, models, _languages(root, docs, models, kinds))
+    kb.partial = only is not None
     problems = cross_reference(kb)
     if problems:
         raise MoueError(problems)
@@ -221,14 +228,17 @@ def _languages(root: Path, docs, models, kinds) -> dict[str, LanguageKB]:
     return out
 
 
-_CACHE: dict[Path, KB] = {}
+_CACHE: dict[tuple, KB] = {}
 
 
-def cached_kb(root: Path | None = None) -> KB:
-    """load_kb, memoised per folder for the lifetime of the process (the CLI runs one command)."""
-    key = (Path(root) if root is not None else default_kb_dir()).resolve()
+def cached_kb(root: Path | None = None, lang: Optional[str] = None) -> KB:
+    """load_kb (of one language when given), memoised for the lifetime of the process."""
+    path = (Path(root) if root is not None else default_kb_dir()).resolve()
+    key = (path, lang)
     if key not in _CACHE:
-        _CACHE[key] = load_kb(key, lints=False)
+        if lang is not None and not (path / "rules" / lang / "language.yaml").is_file():
+            load_kb(path, lints=False).language(lang)     # the full KB names the available languages
+        _CACHE[key] = load_kb(path, lints=False, only=lang)
     return _CACHE[key]
 
 

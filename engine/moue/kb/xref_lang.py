@@ -58,6 +58,8 @@ def check_language(ck, lang: str) -> None:
 
 def _viseme_map(ck, lang, path, vm, sym: LangSymbols) -> None:
     src = ck.kb.languages.get(vm.source_language)
+    if src is None and ck.kb.partial:
+        return                         # the source language was not loaded (one-language load)
     if src is None:
         ck.add(path, ("source_language",), "KB030", f"unknown language '{vm.source_language}'"
                + did_you_mean(vm.source_language, ck.kb.languages))
