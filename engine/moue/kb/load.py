@@ -178,6 +178,9 @@ def _stage_parse(root: Path, only: Optional[str] = None) -> tuple[dict[str, Docu
     return docs, kinds, problems
 
 
+_VALID: dict[tuple[str, str], Any] = {}     # (kind, content hash) -> validated model (models are frozen)
+
+
 def load_kb(root: Path | None = None, *, lints: bool = True, only: Optional[str] = None) -> KB:
     """Load and validate a KB; raise MoueError with every problem of the first failing stage.
 
@@ -191,9 +194,15 @@ def load_kb(root: Path | None = None, *, lints: bool = True, only: Optional[str]
         raise MoueError(problems)
     models: dict[str, Any] = {}
     for rel, doc in docs.items():
+        memo = (kinds[rel], doc.digest)
+        if doc.digest and memo in _VALID:            # same bytes, same schema: the same model
+            models[rel] = _VALID[memo]
+            continue
         model, errs = validate_doc(doc, KINDS[kinds[rel]])
         problems.extend(errs)
         models[rel] = model
+        if model is not None and doc.digest:
+            _VALID[memo] = model
     if problems:
         raise MoueError(problems)
     kb = KB(root, docs, models, _languages(root, docs, models, kinds))

@@ -22,9 +22,10 @@ class LangSymbols:
     @classmethod
     def of(cls, manifest) -> "LangSymbols":
         key = id(manifest)
-        if key not in cls._cache:
-            cls._cache[key] = cls(manifest)
-        return cls._cache[key]
+        hit = cls._cache.get(key)
+        if hit is None or hit.m is not manifest:      # ids are reused once an object is freed
+            hit = cls._cache[key] = cls(manifest)
+        return hit
 
     @cached_property
     def vowels(self) -> list[str]:

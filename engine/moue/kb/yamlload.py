@@ -119,6 +119,7 @@ class Document:
     data: Any
     pos: Positions
     text: str
+    digest: str = ""      # content hash (the parse cache key)
 
 
 def _mark(node) -> tuple[int, int]:
@@ -262,11 +263,12 @@ def load_file(path: Path, display: str | None = None, collect: list | None = Non
     key = hashlib.sha256(CACHE_VERSION + raw).hexdigest()
     hit = _cached(key)
     if hit is not None:
-        return Document(shown, marshal.loads(hit[0]), Positions(shown, _blob=hit[1]), text)
+        return Document(shown, marshal.loads(hit[0]), Positions(shown, _blob=hit[1]), text, key)
     problems: list[Problem] = []
     doc = load_text(text, shown, problems if collect is not None else None)
     if problems:
         collect.extend(problems)
     else:
         _store(key, doc)
+        doc.digest = key
     return doc

@@ -136,6 +136,7 @@ _CACHE: dict[tuple[int, str], CompiledLanguage] = {}
 
 def compiled(kb, lang: str) -> CompiledLanguage:
     key = (id(kb), lang)
-    if key not in _CACHE:
-        _CACHE[key] = CompiledLanguage(kb, lang)
-    return _CACHE[key]
+    hit = _CACHE.get(key)
+    if hit is None or hit.kb is not kb:               # ids are reused once an object is freed
+        hit = _CACHE[key] = CompiledLanguage(kb, lang)
+    return hit

@@ -14,14 +14,15 @@ from moue.lips.state import LipState, Trace
 from moue.utterance import Utterance
 
 
-_WEIGHTS: dict[tuple[int, str], dict[str, np.ndarray]] = {}
+_WEIGHTS: dict[tuple[int, str], tuple[object, dict[str, np.ndarray]]] = {}
 
 
 def emotion_weights(kb, name: str, where: str = "--emotion") -> dict[str, np.ndarray]:
     """Recorded emotion -> (7,) weights of a named emotion (columns normalised to sum 1, paper §7)."""
     key = (id(kb.emotions), name)
-    if key in _WEIGHTS:
-        return _WEIGHTS[key]
+    hit = _WEIGHTS.get(key)
+    if hit is not None and hit[0] is kb.emotions:     # ids are reused once an object is freed
+        return hit[1]
     emos = kb.emotions.emotions
     if name not in emos:
         raise MoueError(Problem(where, 1, 1, "IN010", f"unknown emotion '{name}'"
@@ -29,8 +30,9 @@ def emotion_weights(kb, name: str, where: str = "--emotion") -> dict[str, np.nda
     m = emos[name].matrix
     rows = {r: np.array([getattr(m[r], p) for p in PARAMS], float) for r in kb.emotions.recorded}
     total = sum(rows.values())
-    _WEIGHTS[key] = {r: w / total for r, w in rows.items() if w.any()}
-    return _WEIGHTS[key]
+    weights = {r: w / total for r, w in rows.items() if w.any()}
+    _WEIGHTS[key] = (kb.emotions, weights)
+    return weights
 
 
 def qualifier_index(kb, kind: str, value: Optional[str], where: str) -> Optional[int]:

@@ -22,9 +22,10 @@ def g2p_for(lk) -> G2P:
         raise MoueError(Problem(lk.manifest_path, 1, 1, "KB003", f"language '{lk.id}' has no built-in speech "
                                 "model (files.speech); use --speech festival or --timing FILE"))
     key = id(lk.speech)
-    if key not in _G2P:
-        _G2P[key] = G2P(lk)
-    return _G2P[key]
+    hit = _G2P.get(key)
+    if hit is None or hit.sp is not lk.speech:        # ids are reused once an object is freed
+        hit = _G2P[key] = G2P(lk)
+    return hit
 
 
 def tokens(text: str, g2p: G2P, path: str):
