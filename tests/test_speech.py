@@ -223,3 +223,32 @@ def test_phonemes_json_output(run):
 def test_wav_without_festival_is_a_usage_error(run):
     r = run("phonemes", "ciao", "--wav", "x.wav")
     assert r.code == 2 and "IN010 --wav needs --speech festival" in r.err
+
+
+@needs_festival
+def test_festival_without_the_voice(kb_copy, run):
+    lang = kb_copy / "rules/it/language.yaml"
+    lang.write_text(lang.read_text().replace("voice: voice_lp_diphone", "voice: voice_zz_diphone"))
+    r = run("phonemes", "ciao", "--speech", "festival", "--kb", kb_copy)
+    assert r.code == 1
+    assert r.err.strip() == ("--speech festival:1:1: IN009 Festival has no voice voice_zz_diphone; install the "
+                             "Debian packages: apt-get install festival festvox-italp16k")
+
+
+@needs_festival
+def test_festival_failure_is_summarised(it, monkeypatch, tmp_path):
+    from moue.speech import festival as fest
+    real_run = fest.subprocess.run
+
+    def broken(cmd, **kw):       # the real Festival, given a script with a Scheme error
+        script = cmd[-1]
+        with open(script, "a", encoding="latin-1") as fh:
+            fh.write("(this_is_not_a_function)\n")
+        return real_run(cmd, **kw)
+
+    monkeypatch.setattr(fest.subprocess, "run", broken)
+    with pytest.raises(MoueError) as exc:
+        festival_utterance(it, "ciao")
+    msg = exc.value.problems[0].render()
+    assert msg.startswith("--speech festival:1:1: IN009 Festival failed (exit 255): ")
+    assert "this_is_not_a_function" in msg

@@ -105,7 +105,8 @@ def check_pipeline(kb) -> list[Problem]:
                     if c not in kb.languages[lang].manifest.classes:
                         line2, col2 = doc.pos.value(loc + ("params", "closures"))
                         problems.append(Problem(PIPE, line2, col2, "KB021", f"unknown phoneme class '{c}' "
-                                                f"(language '{lang}')"))
+                                                f"(language '{lang}')"
+                                                + did_you_mean(c, kb.languages[lang].manifest.classes)))
     if FINAL not in written and not problems:
         line, col = doc.pos.value(("passes",))
         problems.append(Problem(PIPE, line, col, "KB024", f"the pipeline never produces '{FINAL}' "

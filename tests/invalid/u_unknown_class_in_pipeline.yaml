@@ -1,0 +1,7 @@
+file: rules/pipeline.yaml
+old: "closures: [bilabial]"
+new: "closures: [bilabials]"
+exit: 1
+expected: |
+  rules/pipeline.yaml:23:44: KB021 unknown phoneme class 'bilabials' (language 'en'); did you mean 'bilabial'?
+  rules/pipeline.yaml:23:44: KB021 unknown phoneme class 'bilabials' (language 'it'); did you mean 'bilabial'?
