@@ -272,3 +272,14 @@ def test_hostile_errors_are_refusals(tmp_path):
     with pytest.raises(MoueError) as exc:
         parse_apml(p)
     assert "not allowed" in exc.value.problems[0].message or "amplification" in exc.value.problems[0].message
+
+
+def test_shipped_apml_dtd_accepts_the_examples():
+    from lxml import etree
+    dtd = etree.DTD(str(ROOT / "schemas" / "apml.dtd"))
+    parser = etree.XMLParser(resolve_entities=False, no_network=True, load_dtd=False)
+    for doc in ("anger.apml", "hello.apml"):
+        tree = etree.parse(str(EXAMPLES / doc), parser)
+        assert dtd.validate(tree), dtd.error_log
+    bad = etree.fromstring('<apml><theme delay="x" tension="huge">x</theme></apml>', parser)
+    assert not dtd.validate(bad)

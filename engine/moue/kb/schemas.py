@@ -30,8 +30,11 @@ def schema_of(kind: str) -> dict:
 
 
 def rendered() -> dict[str, str]:
-    return {f"{k}.schema.json": json.dumps(schema_of(k), indent=2, sort_keys=True, ensure_ascii=False) + "\n"
-            for k in _models()}
+    from moue.apml.vocabulary import dtd
+    out = {f"{k}.schema.json": json.dumps(schema_of(k), indent=2, sort_keys=True, ensure_ascii=False) + "\n"
+           for k in _models()}
+    out["apml.dtd"] = dtd()
+    return out
 
 
 def write_schemas(out: Path) -> list[Path]:
