@@ -8,6 +8,9 @@ import time
 import jsonschema
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as hs
+from hypothesis.extra import numpy as hnp
 
 from conftest import EXAMPLES, ROOT
 from moue.animate import animate
@@ -283,3 +286,14 @@ def test_shipped_apml_dtd_accepts_the_examples():
         assert dtd.validate(tree), dtd.error_log
     bad = etree.fromstring('<apml><theme delay="x" tension="huge">x</theme></apml>', parser)
     assert not dtd.validate(bad)
+
+
+@settings(max_examples=80, deadline=None)
+@given(hnp.arrays(np.int64, hnp.array_shapes(min_dims=2, max_dims=2, min_side=1, max_side=12),
+                  elements=hs.integers(-99999, 99999)))
+def test_fast_integer_formatting_equals_plain_python(values):
+    from moue.io.fastfmt import int_rows
+    plain = "".join(" ".join(map(str, row)) + "\n" for row in values.tolist()).encode()
+    assert int_rows(values) == plain
+    assert int_rows(values, prefix=b"M\n") == b"".join(b"M\n" + line + b"\n" for line in plain.splitlines())
+    assert int_rows(values, ",").decode() == plain.decode().replace(" ", ",")
