@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from pathlib import Path
 
@@ -149,6 +150,12 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     except KeyboardInterrupt:
         return 130
+    except Exception as exc:  # a bug in moue, not in the input: say so in one line
+        if os.environ.get("MOUE_DEBUG"):
+            raise
+        print(f"moue: internal error: {type(exc).__name__}: {exc} (a bug in moue; please report it with the "
+              "command line; MOUE_DEBUG=1 shows the traceback)", file=sys.stderr)
+        return 70
 
 
 if __name__ == "__main__":

@@ -93,27 +93,29 @@ def logistic_v1(st: LipState, params: dict) -> LipState:
     tg = st.targets[c]
     st.kp_v[c, APEX] = k * tg[:, 0, :, 0] + (1.0 - k) * tg[:, 1, :, 0]
     if st.trace is not None:
-        st.trace.event("consonant_coarticulation", "logistic", st.lang.lk.files["coarticulation"], c, "all",
+        path = st.lang.lk.files["coarticulation"]
+        st.trace.event("consonant_coarticulation", "logistic", st.lang.kb.origin(path, ("characterises",)), c, "all",
                        {"t": t, "k": k, "slope": slope, "first": first, "V1": i1, "V2": i2})
     st.record("consonant_coarticulation")
     return st
 
 
-def group_slopes(st: LipState) -> np.ndarray:
-    """(n_bases, NP): slope with which each consonant acts on each vowel parameter (0 = not at all)."""
+def group_slopes(st: LipState) -> tuple[np.ndarray, np.ndarray]:
+    """(n_bases, NP) slope with which each consonant acts on each vowel parameter (0 = not at all),
+    and the index of the group that decided it (-1 = none)."""
     lang = st.lang
     out = np.zeros((len(lang.bases), NP))
-    decided = np.zeros((len(lang.bases), NP), bool)
+    which = np.full((len(lang.bases), NP), -1)
     slopes = _slopes(st)
     all_b = np.arange(len(lang.bases))
-    for g in lang.lk.consonant_groups.groups:
+    for gi, g in enumerate(lang.lk.consonant_groups.groups):
         members = lang.match_mask(g.consonants, all_b, np.zeros(len(all_b), bool))
         for p in g.parameters:
             pi = PARAMS.index(p)
-            sel = members & ~decided[:, pi]
+            sel = members & (which[:, pi] < 0)
             out[sel, pi] = slopes[g.degree]
-            decided[sel, pi] = True
-    return out
+            which[sel, pi] = gi
+    return out, which
 
 
 def consonant_groups_v1(st: LipState, params: dict) -> LipState:
@@ -123,7 +125,7 @@ def consonant_groups_v1(st: LipState, params: dict) -> LipState:
     v = np.flatnonzero(st.is_vowel)
     if not len(v):
         return st
-    acts = group_slopes(st)
+    acts, which = group_slopes(st)
     il, ir = st.left[v], st.right[v]
     bl = np.where(il >= 0, st.base[np.maximum(il, 0)], 0)
     br = np.where(ir >= 0, st.base[np.maximum(ir, 0)], 0)
@@ -140,8 +142,10 @@ def consonant_groups_v1(st: LipState, params: dict) -> LipState:
         st.kp_v[v, slot] = k * tg[:, 0, :, col] + (1.0 - k) * tg[:, 1, :, col]
         ks.append(k)
     if st.trace is not None:
-        groups = st.lang.lk.files["consonant_groups"]
-        st.trace.event("vowel_coarticulation", "consonant groups", groups, v, "all",
-                       {"k": np.stack(ks, axis=1), "slope": slope, "first": first, "C1": il, "C2": ir})
+        path = st.lang.lk.files["consonant_groups"]
+        group = np.where(sl > 0, which[bl], which[br])
+        st.trace.event("vowel_coarticulation", "consonant groups", st.lang.kb.origin(path, ("groups",)), v, "all",
+                       {"k": np.stack(ks, axis=1), "slope": slope, "first": first, "C1": il, "C2": ir,
+                        "group": group, "path": path})
     st.record("vowel_coarticulation")
     return st

@@ -30,6 +30,7 @@ def matrix_v1(st: LipState, params: dict) -> LipState:
             out += w[:, None, :, None] * t
         st.targets = out
     if st.trace is not None:
-        st.trace.event("emotion_blend", "matrix", "rules/emotions.yaml", np.arange(st.n), "all",
+        st.trace.event("emotion_blend", "matrix", st.lang.kb.origin("rules/emotions.yaml", ("emotions",)),
+                       np.arange(st.n), "all",
                        {k: v for k, v in st.emotion_weights.items()})
     return st

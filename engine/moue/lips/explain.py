@@ -71,16 +71,30 @@ def _keypoint_chain(kb, st, s: int, slot: int, pi: int) -> list[str]:
                          f"@ {ev['origin']}")
         elif ev["pass"] == "vowel_coarticulation":
             slope = d["slope"][j, pi]
-            how = "linear" if slope == 0 else f"logistic b={slope:g} from the {'left' if d['first'][j, pi] else 'right'} consonant's group"
-            lines.append(f"      vowel_coarticulation: k={d['k'][j, slot, pi]:.3f} ({how}) @ {ev['origin']}")
+            g = int(d["group"][j, pi])
+            if slope == 0 or g < 0:
+                how, where = "linear", ev["origin"]
+            else:
+                group = st.lang.lk.consonant_groups.groups[g]
+                how = (f"logistic b={slope:g}: group {group.id} of the {'left' if d['first'][j, pi] else 'right'} "
+                       "consonant")
+                where = kb.origin(d["path"], ("groups", g))
+            lines.append(f"      vowel_coarticulation: k={d['k'][j, slot, pi]:.3f} ({how}) @ {where}")
         elif ev["pass"] == "correlation":
             if ev["params"] == "faps" or PARAMS[pi] in ev["params"]:
                 lines.append(f"      correlation: rule {ev['rule']} @ {ev['origin']}")
         elif ev["pass"] == "speech_rate":
             lines.append(f"      speech_rate: {d['rate']:.2f} phones/s = {d['ratio']:.2f} x normal, factor "
                          f"{d['factor']:.3f} @ {ev['origin']}")
-    chain = " -> ".join(f"{name} {snap[s, slot, pi]:.4f}" for name, snap in tr.snapshots)
-    lines.append(f"      values after each pass: {chain}")
+    steps, prev = [], None
+    for name, snap in tr.snapshots:          # the passes that changed this key point's value
+        value = float(snap[s, slot, pi])
+        if prev is None and value == 0.0 and not st.is_pause[s]:
+            continue                         # not computed yet by this pass (the other coarticulation pass)
+        if value != prev:
+            steps.append(f"{name} {value:.4f}")
+        prev = value
+    lines.append(f"      value after the passes that changed it: {' -> '.join(steps) or 'rest position 0'}")
     return lines
 
 
@@ -105,7 +119,9 @@ def explain(kb, utt, st, at: float, param: str | None) -> str:
         if seg in fixed and p in ("ULH", "LLH"):
             out.append("  interpolation: closure kept: this frame takes the bilabial's closed key point "
                        "(pipeline interpolation.params.closures)")
-        out.append(f"  interpolation (hermite) between {len(around)} key point(s) @ {kb.origin('rules/pipeline.yaml', ('passes',))}:")
+        step = next((i for i, p in enumerate(kb.pipeline.passes) if p.pass_ == "interpolation"), None)
+        where = kb.origin("rules/pipeline.yaml", ("passes", step) if step is not None else ("passes",))
+        out.append(f"  interpolation (hermite) between {len(around)} key point(s) @ {where}:")
         for flat in around:
             s, slot = divmod(int(flat), 3)
             out.append(f"    {SLOT_NAMES[slot]} of {_seg_label(utt, st, s)} at {times[flat]:.4f} s = "

@@ -33,6 +33,7 @@ def tension_articulation_v1(st: LipState, params: dict) -> LipState:
     vals[:, :, LW, :] = np.where(x > 0, x * stretch[:, None, None], x)
     t[..., values] = vals
     if st.trace is not None:
-        st.trace.event("qualifiers", "tension/articulation", "rules/qualifiers.yaml", np.arange(st.n), "all",
+        st.trace.event("qualifiers", "tension/articulation", st.lang.kb.origin("rules/qualifiers.yaml", ("tension",)),
+                       np.arange(st.n), "all",
                        {"compression": comp, "stretching": stretch, "amplitude": amp})
     return st

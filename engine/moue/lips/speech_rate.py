@@ -31,7 +31,8 @@ def undershoot_v1(st: LipState, params: dict) -> LipState:
         keep = st.lang.match_mask(curve.keep, st.base, st.stressed)
         st.kp_v[~keep] *= f
     if st.trace is not None:
-        st.trace.event("speech_rate", "undershoot", "rules/qualifiers.yaml", np.arange(st.n), "all",
+        st.trace.event("speech_rate", "undershoot", st.lang.kb.origin("rules/qualifiers.yaml", ("speech_rate",)),
+                       np.arange(st.n), "all",
                        {"rate": rate, "ratio": ratio, "factor": f})
     st.record("speech_rate")
     return st
