@@ -7,6 +7,7 @@ from pathlib import Path
 
 from moue import faps
 from moue.errors import MoueError, Problem
+from moue.io.atomic import write_output
 from moue.kb.greta import _safe_parse
 
 
@@ -66,7 +67,5 @@ def import_actions(xml_path: Path, out: Path) -> Path:
         lines.append(f"    region: {region_of(list(values))}")
         lines.append(f"    faps: {{{inner}}}")
     out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_suffix(".tmp")
-    tmp.write_text("\n".join(lines) + "\n", encoding="utf-8")
-    tmp.replace(out)
+    write_output(out, "\n".join(lines) + "\n")
     return out

@@ -11,6 +11,7 @@ import json
 from pathlib import Path
 
 from moue import __version__
+from moue.io.atomic import write_output
 
 SCHEMA_VERSION = "1"
 
@@ -42,9 +43,7 @@ def write_schemas(out: Path) -> list[Path]:
     paths = []
     for name, text in rendered().items():
         path = out / name
-        tmp = path.with_suffix(".tmp")
-        tmp.write_text(text, encoding="utf-8")
-        tmp.replace(path)
+        write_output(path, text)
         paths.append(path)
     return paths
 

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from moue.io.atomic import write_output
+
 ORDER = ("ULH", "LLH", "JAW", "LW", "UP", "LP", "CR")
 
 
@@ -30,7 +32,5 @@ def write_table(out: Path, header: list[str], language: str, emotion: str, secti
                     inner = ", ".join(f"{k}: {fmt(x) if not isinstance(x, str) else x}" for k, x in v.items())
                     lines.append(f"      {p}: {{{inner}}}")
     out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_suffix(".yaml.tmp")
-    tmp.write_text("\n".join(lines) + "\n", encoding="utf-8")
-    tmp.replace(out)
+    write_output(out, "\n".join(lines) + "\n")
     return out
