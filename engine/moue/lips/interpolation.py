@@ -38,56 +38,67 @@ def _points(t: np.ndarray, v: np.ndarray, duration: float):
     return x[keep], y[keep]
 
 
-def tangents(x: np.ndarray, y: np.ndarray, kind: str) -> np.ndarray:
-    d = np.zeros_like(y)
-    if kind == "zero" or len(x) < 3:
-        return d
-    h = np.diff(x)[:, None] if y.ndim == 2 else np.diff(x)
-    delta = np.diff(y, axis=0) / h
-    h0, h1 = h[:-1], h[1:]
-    d0, d1 = delta[:-1], delta[1:]
-    w1, w2 = 2 * h1 + h0, h1 + 2 * h0
-    with np.errstate(divide="ignore", invalid="ignore"):
-        hm = (w1 + w2) / (w1 / d0 + w2 / d1)
-    d[1:-1] = np.where(d0 * d1 > 0, hm, 0.0)
-    return d
+def hermite_channels(channels: list[tuple[np.ndarray, np.ndarray]], tf: np.ndarray, kind: str) -> np.ndarray:
+    """(frames, channels): each channel's (times, values) interpolated at tf, all channels in one pass.
 
-
-def hermite(x: np.ndarray, y: np.ndarray, d: np.ndarray, tf: np.ndarray) -> np.ndarray:
-    i = np.clip(np.searchsorted(x, tf, side="right") - 1, 0, len(x) - 2)
-    h = x[i + 1] - x[i]
-    s = np.clip((tf - x[i]) / h, 0.0, 1.0)
-    if y.ndim == 2:
-        s, h = s[:, None], h[:, None]
+    The channels are laid end to end on one time axis (channel c shifted by c x span), so one
+    searchsorted and one set of array operations serve them all; tangents are zero at each channel's
+    ends, and never mix two channels."""
+    span = float(max(x[-1] for x, _ in channels) - min(x[0] for x, _ in channels) + tf[-1] + 1.0)
+    X = np.concatenate([x + c * span for c, (x, _) in enumerate(channels)])
+    Y = np.concatenate([y for _, y in channels])
+    D = np.zeros_like(Y)
+    if kind != "zero":
+        h = np.diff(X)
+        delta = np.diff(Y) / h
+        h0, h1, d0, d1 = h[:-1], h[1:], delta[:-1], delta[1:]
+        w1, w2 = 2 * h1 + h0, h1 + 2 * h0
+        with np.errstate(divide="ignore", invalid="ignore"):
+            hm = (w1 + w2) / (w1 / d0 + w2 / d1)
+        D[1:-1] = np.where(d0 * d1 > 0, hm, 0.0)
+        ends = np.cumsum([len(x) for x, _ in channels])
+        D[ends - 1] = 0.0
+        D[np.concatenate([[0], ends[:-1]])] = 0.0
+    lens = np.array([len(x) for x, _ in channels])
+    first = np.concatenate([[0], np.cumsum(lens)[:-1]])
+    C, F = len(channels), len(tf)
+    TF = (tf[None, :] + (np.arange(C) * span)[:, None]).ravel()
+    lo = np.repeat(first, F)
+    hi = np.repeat(first + lens - 2, F)
+    i = np.clip(np.searchsorted(X, TF, side="right") - 1, lo, hi)
+    hx = X[i + 1] - X[i]
+    s = np.clip((TF - X[i]) / hx, 0.0, 1.0)
     s2, s3 = s * s, s * s * s
-    return ((2 * s3 - 3 * s2 + 1) * y[i] + (s3 - 2 * s2 + s) * h * d[i]
-            + (-2 * s3 + 3 * s2) * y[i + 1] + (s3 - s2) * h * d[i + 1])
+    out = ((2 * s3 - 3 * s2 + 1) * Y[i] + (s3 - 2 * s2 + s) * hx * D[i]
+           + (-2 * s3 + 3 * s2) * Y[i + 1] + (s3 - s2) * hx * D[i + 1])
+    return out.reshape(C, F).T
 
 
 def hermite_v1(st: LipState, params: dict) -> LipState:
     kind = params.get("tangents", "monotone")
     tf = frame_times(st.duration, st.fps)
     ok = st.kp_ok.ravel()
-    curves = np.empty((len(tf), len(PARAMS)))
-    for p in range(len(PARAMS)):
-        x, y = _points(st.kp_t[:, :, p].ravel()[ok], st.kp_v[:, :, p].ravel()[ok], st.duration)
-        curves[:, p] = hermite(x, y, tangents(x, y, kind), tf)
+    channels = [_points(st.kp_t[:, :, p].ravel()[ok], st.kp_v[:, :, p].ravel()[ok], st.duration)
+                for p in range(len(PARAMS))]
     G = st.kp_g.shape[2]
-    gains = np.ones((len(tf), G))
+    unique: dict[bytes, int] = {}          # FAPs that always get the same gain share one curve
+    column_of = []
     if G:
-        # FAPs that always get the same gain share one curve (e.g. 51, 55, 56): interpolate each once
         flat = st.kp_g.reshape(-1, G)[ok]
         times = st.kp_t[:, :, ULH].ravel()[ok]
-        done: dict[bytes, int] = {}
         for g in range(G):
             col = np.ascontiguousarray(flat[:, g])
             key = col.tobytes()
-            if key in done:
-                gains[:, g] = gains[:, done[key]]
-                continue
-            x, y = _points(times, col - 1.0, st.duration)
-            gains[:, g] = 1.0 + hermite(x, y, tangents(x, y, kind), tf)
-            done[key] = g
+            if key not in unique:
+                unique[key] = len(channels)
+                channels.append(_points(times, col - 1.0, st.duration))
+            column_of.append(unique[key])
+    if len(channels) * len(tf) <= 200_000:     # short utterances: all channels in one pass
+        out = hermite_channels(channels, tf, kind)
+    else:                                        # long ones: one channel at a time (less memory)
+        out = np.column_stack([hermite_channels([ch], tf, kind)[:, 0] for ch in channels])
+    curves = np.ascontiguousarray(out[:, :len(PARAMS)])
+    gains = 1.0 + out[:, column_of] if G else np.ones((len(tf), 0))
     st.frames, st.curves, st.gains = tf, curves, gains
     fixed = keep_closures(st, params.get("closures", []))
     if st.trace is not None:
