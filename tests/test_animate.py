@@ -230,9 +230,8 @@ def test_bad_apml_is_located_and_writes_nothing(xml, expected, run, tmp_path, mo
     assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".keep")] == []
 
 
-SECRET = "/etc/hostname"
 HOSTILE = {
-    "xxe_file": f'<?xml version="1.0"?><!DOCTYPE apml [<!ENTITY x SYSTEM "file://{SECRET}">]><apml><theme>&x;</theme></apml>',
+    "xxe_file": '<?xml version="1.0"?><!DOCTYPE apml [<!ENTITY x SYSTEM "file://SECRET">]><apml><theme>&x;</theme></apml>',
     "xxe_url": '<?xml version="1.0"?><!DOCTYPE apml [<!ENTITY x SYSTEM "http://127.0.0.1:9/x">]><apml>&x;</apml>',
     "billion_laughs": ('<?xml version="1.0"?><!DOCTYPE apml [<!ENTITY a "ha"><!ENTITY b "&a;&a;&a;&a;&a;&a;&a;&a;">'
                        '<!ENTITY c "&b;&b;&b;&b;&b;&b;&b;&b;"><!ENTITY d "&c;&c;&c;&c;&c;&c;&c;&c;">]><apml>&d;</apml>'),
@@ -243,8 +242,10 @@ HOSTILE = {
 
 @pytest.mark.parametrize("name", sorted(HOSTILE))
 def test_hostile_apml_is_refused_quickly(name, run, tmp_path):
+    secret = tmp_path / "secret.txt"
+    secret.write_text("TOP-SECRET-CONTENT")
     path = tmp_path / f"{name}.apml"
-    path.write_text(HOSTILE[name])
+    path.write_text(HOSTILE[name].replace("SECRET", str(secret)))
     out = tmp_path / "out.fap"
     t0 = time.perf_counter()
     r = run("animate", path, "-o", out)
@@ -254,7 +255,7 @@ def test_hostile_apml_is_refused_quickly(name, run, tmp_path):
         assert r.code == 0
         return
     assert r.code == 1 and "IN006" in r.err and not out.exists()
-    assert open(SECRET).read().strip() not in r.err
+    assert "TOP-SECRET-CONTENT" not in r.err + r.out
 
 
 def test_huge_document_is_refused_before_reading(run, tmp_path):
