@@ -100,13 +100,12 @@ def logistic_v1(st: LipState, params: dict) -> LipState:
     return st
 
 
-def group_slopes(st: LipState) -> tuple[np.ndarray, np.ndarray]:
+def group_slopes(lang) -> tuple[np.ndarray, np.ndarray]:
     """(n_bases, NP) slope with which each consonant acts on each vowel parameter (0 = not at all),
-    and the index of the group that decided it (-1 = none)."""
-    lang = st.lang
+    and the index of the group that decided it (-1 = none). Compiled once per language."""
     out = np.zeros((len(lang.bases), NP))
     which = np.full((len(lang.bases), NP), -1)
-    slopes = _slopes(st)
+    slopes = {"linear": 0.0, **lang.lk.coarticulation.slopes}
     all_b = np.arange(len(lang.bases))
     for gi, g in enumerate(lang.lk.consonant_groups.groups):
         members = lang.match_mask(g.consonants, all_b, np.zeros(len(all_b), bool))
@@ -125,7 +124,7 @@ def consonant_groups_v1(st: LipState, params: dict) -> LipState:
     v = np.flatnonzero(st.is_vowel)
     if not len(v):
         return st
-    acts, which = group_slopes(st)
+    acts, which = st.lang.consonant_group_slopes
     il, ir = st.left[v], st.right[v]
     bl = np.where(il >= 0, st.base[np.maximum(il, 0)], 0)
     br = np.where(ir >= 0, st.base[np.maximum(ir, 0)], 0)

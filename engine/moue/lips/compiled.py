@@ -7,6 +7,7 @@ fallback already resolved, so the passes are vectorised over all segments of an 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 
@@ -59,6 +60,23 @@ class CompiledLanguage:
         for v, params in co.characterises.items():
             for p in params:
                 self.characterises[self.index[v], PARAMS.index(p)] = True
+
+    @cached_property
+    def gain_faps(self) -> list[int]:
+        """FAP numbers that the correlation rules give gain curves, in order of appearance."""
+        from moue.lips.correlation import gain_channels
+        return gain_channels(self.lk.correlation.rules)
+
+    @cached_property
+    def fap_matrix(self) -> tuple[list[int], np.ndarray]:
+        """(the FAPs the lips drive, mm -> FAPU weights: parameters x those FAPs), from face.yaml."""
+        from moue.lips.fap_mapping import fap_weights
+        return fap_weights(self.kb.face)
+
+    @cached_property
+    def consonant_group_slopes(self) -> tuple[np.ndarray, np.ndarray]:
+        from moue.lips.coarticulation import group_slopes
+        return group_slopes(self)
 
     def table(self, emotion: str) -> Table:
         """The compiled viseme table of a recorded emotion (compiled once, on first use)."""

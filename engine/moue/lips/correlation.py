@@ -84,7 +84,7 @@ def apply_rule(st: LipState, rule, mask: np.ndarray) -> None:
 def rules_v1(st: LipState, params: dict) -> LipState:
     lk = st.lang.lk
     path = lk.files["correlation"]
-    st.gain_faps = gain_channels(lk.correlation.rules)
+    st.gain_faps = st.lang.gain_faps
     st.kp_g = np.ones(st.kp_ok.shape + (len(st.gain_faps),))
     for i, rule in enumerate(lk.correlation.rules):
         whens = rule.when if isinstance(rule.when, list) else [rule.when]

@@ -16,13 +16,17 @@ def lip_faps(face) -> list[int]:
     return sorted({faps.resolve(r).number for lf in face.lips for r in lf.faps})
 
 
-def linear_v1(st: LipState, params: dict) -> LipState:
-    face = st.lang.kb.face
+def fap_weights(face) -> tuple[list[int], np.ndarray]:
     used = lip_faps(face)
     weights = np.zeros((len(PARAMS), len(used)))          # mm -> FAPU, one column per driven FAP
     for lf in face.lips:
         for ref in lf.faps:
             weights[PARAMS.index(lf.param), used.index(faps.resolve(ref).number)] += lf.gain
+    return used, weights
+
+
+def linear_v1(st: LipState, params: dict) -> LipState:
+    used, weights = st.lang.fap_matrix
     lips = st.curves @ weights
     for g, num in enumerate(st.gain_faps):
         if num in used:
