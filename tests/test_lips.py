@@ -213,3 +213,11 @@ def test_unknown_emotion_and_qualifier(run):
     assert r.code == 1 and "IN010 unknown emotion 'mild-jy'; did you mean 'mild-joy'?" in r.err
     r = run("curves", EXAMPLES / "aba.tsv", "--tension", "strng")
     assert r.code == 1 and "IN010 unknown tension degree 'strng'; did you mean 'strong'?" in r.err
+
+
+@pytest.mark.parametrize("flag,value", [("--fps", "0"), ("--fps", "-5"), ("--fps", "x"), ("--rate", "0")])
+def test_bad_rates_are_usage_errors(run, flag, value, capsys):
+    with pytest.raises(SystemExit) as exc:
+        run("curves", EXAMPLES / "aba.tsv", flag, value)
+    assert exc.value.code == 2
+    assert f"argument {flag}:" in capsys.readouterr().err

@@ -14,6 +14,17 @@ from moue.errors import MoueError
 EPILOG = "Docs: README.md, rules/README.md (the rule language), docs/errors.md (error codes)."
 
 
+def positive(text: str) -> float:
+    """A number > 0 (frames per second, phones per second)."""
+    try:
+        x = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got '{text}'") from None
+    if not 0 < x <= 10_000:
+        raise argparse.ArgumentTypeError(f"must be above 0 (and at most 10000), got {text}")
+    return x
+
+
 def _kb_arg(p: argparse.ArgumentParser) -> None:
     p.add_argument("--kb", metavar="KB_DIR", type=Path, default=None,
                    help="knowledge base folder (default: the one shipped with moue)")
@@ -21,11 +32,11 @@ def _kb_arg(p: argparse.ArgumentParser) -> None:
 
 def _lip_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--lang", default="it", help="language id (default: it)")
-    p.add_argument("--fps", type=float, default=25.0, help="frames per second (default: 25)")
+    p.add_argument("--fps", type=positive, default=25.0, help="frames per second (default: 25)")
     p.add_argument("--emotion", default=None, help="emotion for the lips: a pure emotion or a named blend")
     p.add_argument("--tension", default=None, help="tension degree: strong | normal | light")
     p.add_argument("--articulation", default=None, help="articulation degree: hyper | medium | hypo")
-    p.add_argument("--rate", type=float, default=None, help="speech rate in phones/s (default: measured)")
+    p.add_argument("--rate", type=positive, default=None, help="speech rate in phones/s (default: measured)")
     _kb_arg(p)
 
 
@@ -117,10 +128,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--tier", default=None)
     p.add_argument("--alphabet", default=None)
     p.add_argument("--lang", default="it")
-    p.add_argument("--fps", type=float, default=100.0, help="sampling of the curves (default: 100)")
+    p.add_argument("--fps", type=positive, default=100.0, help="sampling of the curves (default: 100)")
     p.add_argument("--tension", default=None)
     p.add_argument("--articulation", default=None)
-    p.add_argument("--rate", type=float, default=None)
+    p.add_argument("--rate", type=positive, default=None)
     _kb_arg(p)
 
     p = sub.add_parser("explain", help="which passes and rules produced a frame's value")
