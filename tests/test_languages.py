@@ -6,11 +6,8 @@ from __future__ import annotations
 import ast
 import re
 import shlex
-import shutil
 import wave
 
-import numpy as np
-import pytest
 
 from conftest import EXAMPLES, ROOT, run_subprocess
 from moue.kb.load import load_kb

@@ -14,7 +14,6 @@ from conftest import EXAMPLES
 from moue.kb.model_base import PARAMS
 from moue.kb.symbols import LangSymbols
 from moue.lips.coarticulation import coefficient, rising
-from moue.lips.interpolation import frame_times
 from moue.lips.run import run_lips
 from moue.lips.state import APEX
 from moue.utterance import Phone, Utterance

@@ -9,7 +9,7 @@ import wave
 
 import pytest
 
-from conftest import DATA, run_subprocess
+from conftest import DATA
 from moue.errors import MoueError
 from moue.speech.builtin import text_to_utterance
 from moue.speech.festival import festival_utterance

@@ -223,7 +223,7 @@ def _languages(root: Path, docs, models, kinds) -> dict[str, LanguageKB]:
         manifest: L.Language = models[rel]
         lk = LanguageKB(manifest.id, manifest, rel)
         base = (root / rel).parent
-        for role, kind2 in LANGUAGE_FILE_KINDS.items():
+        for role in LANGUAGE_FILE_KINDS:
             value = getattr(manifest.files, role)
             if value:
                 trel = _rel(base / value, root)

@@ -159,7 +159,7 @@ def _visemes(ck, lang, path, emo, table, sym: LangSymbols, fallbacks: dict) -> N
                            f"{'consonant or pause' if kind == 'vowel' else 'vowel or pause'}"
                            + did_you_mean(c, ctx_ok), key=True)
     # Coverage: every spoken symbol resolves to an entry, and each entry covers every context.
-    for s, (base, stressed) in sym.spoken.items():
+    for s, (base, _) in sym.spoken.items():
         if base == PAUSE:
             continue
         kind = sym.type_of(base)

@@ -24,7 +24,7 @@ def check_speech(ck, lang: str, path: str, sp, sym: LangSymbols) -> None:
         for ch in rule.in_:
             if ch not in letters:
                 ck.add(path, ("rules", i, "in"), "KB020", f"rule '{rule.id}': letter '{ch}' is not in the alphabet")
-        for j, ph in enumerate(rule.phones):
+        for ph in rule.phones:
             if ph not in sym.inventory:
                 ck.add(path, ("rules", i, "out"), "KB020", f"rule '{rule.id}': unknown phoneme '{ph}'"
                        + did_you_mean(ph, sym.inventory))
@@ -42,8 +42,8 @@ def check_speech(ck, lang: str, path: str, sp, sym: LangSymbols) -> None:
         if sym.parse(ph) is None:
             ck.add(path, ("durations", "inherent", ph), "KB020", f"unknown phone '{ph}'"
                    + did_you_mean(ph, sym.spoken), key=True)
-    for s, (base, stressed) in sym.spoken.items():
+    for s, (base, _) in sym.spoken.items():
         if base != "pause" and s not in sp.durations.inherent:
             ck.add(path, ("durations", "inherent"), "KB020", f"no inherent duration for phone '{s}'")
-    for i, f in enumerate(sp.durations.factors):
+    for i in range(len(sp.durations.factors)):
         ck.match(path, ("durations", "factors", i, "when"), ck.raw(path, ("durations", "factors", i, "when")), lang)

@@ -12,7 +12,7 @@ from typing import Any, Optional
 
 import numpy as np
 
-from moue.lips.compiled import NP, CONSONANT_CODE, PAUSE_CODE, VOWEL_CODE, CompiledLanguage
+from moue.lips.compiled import CONSONANT_CODE, PAUSE_CODE, VOWEL_CODE, CompiledLanguage
 
 ONSET, APEX, OFFSET = 0, 1, 2
 
