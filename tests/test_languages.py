@@ -52,7 +52,8 @@ def test_english_animate_with_festival_gives_fap_and_wav(run, tmp_path, kb):
     stream = read_fap(out.read_text())
     with wave.open(str(wav)) as w:
         seconds = w.getnframes() / w.getframerate()
-    assert abs(len(stream.values) / 25 - seconds) < 0.2
+    import math
+    assert len(stream.values) == math.ceil(seconds * 25 - 1e-9) + 1        # the animation covers the audio
     assert stream.values[:, 30].min() != 0 or stream.values[:, 11].max() > 0    # the expressions are there
     # bilabials close: in "my name", FAP 4 and 5 press the lips at the m frames
     from moue.speech.festival import festival_utterance

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import sys
+import tempfile
 from pathlib import Path
 
 from moue.errors import MoueError, Problem
@@ -142,8 +143,10 @@ def cmd_explain(args) -> int:
     return 0
 
 
-def utterance_from_args(kb, args, text: str | None, path: str):
-    """The Utterance of a command: --timing FILE, or text through the chosen speech backend."""
+def utterance_from_args(kb, args, text: str | None, path: str, wav: Path | None = None):
+    """The Utterance of a command: --timing FILE, or text through the chosen speech backend.
+
+    ``wav``: where Festival writes the audio (default: --wav)."""
     from moue.speech.timing import read_timing
     lk = kb.language(args.lang)
     if args.timing is not None:
@@ -152,7 +155,7 @@ def utterance_from_args(kb, args, text: str | None, path: str):
         raise MoueError(Problem("moue", 1, 1, "IN010", "give a text, --file FILE or --timing FILE"), exit_code=2)
     if args.speech == "festival":
         from moue.speech.festival import festival_utterance
-        return festival_utterance(lk, text, path, args.wav)
+        return festival_utterance(lk, text, path, wav if wav is not None else args.wav)
     if args.wav is not None:
         raise MoueError(Problem("--wav", 1, 1, "IN010", "--wav needs --speech festival (the built-in model "
                                 "gives timing only, no audio)"), exit_code=2)
@@ -213,24 +216,36 @@ def cmd_animate(args) -> int:
             from moue.apml.parse import parse_apml
             doc = parse_apml(args.input)
             text = doc.text
-    wav_path, args.wav = args.wav, (args.wav if args.speech == "festival" and args.timing is None else args.wav)
-    utt = utterance_from_args(kb, args, text, path)
-    added = []
-    if doc is not None:
-        from moue.apml.timing import apply_doc_pauses
-        utt, added = apply_doc_pauses(utt, doc, kb.language(args.lang))
-    if wav_path is not None and added:
-        from moue.apml.timing import silence_into_wav
-        write_output(wav_path, silence_into_wav(wav_path.read_bytes(), added))
-    result = animate(kb, utt, doc, fps=args.fps, emotion=args.emotion, tension=args.tension,
-                     articulation=args.articulation, rate=args.rate, source=path)
-    if fmt == "fap":
-        data = write_fap(result.values, result.used, args.fps, args.out.stem)
-    elif fmt == "json":
-        data = timeline_json(result)
-    else:
-        data = timeline_csv(result)
-    write_output(args.out, data)
+    if doc is not None:                 # every tag's meaning and emotion exists: fail before synthesis
+        from moue.face.expressions import meanings_of
+        for tag in doc.tags:
+            meanings_of(kb, tag, doc.path, doc)
+    with tempfile.TemporaryDirectory(prefix="moue-") as tmp:
+        wav_tmp = Path(tmp) / "speech.wav" if args.wav is not None else None
+        utt = utterance_from_args(kb, args, text, path, wav_tmp)
+        added = []
+        if doc is not None:
+            from moue.apml.timing import apply_doc_pauses
+            utt, added = apply_doc_pauses(utt, doc, kb.language(args.lang))
+        audio = None
+        if wav_tmp is not None:
+            from moue.apml.timing import silence_into_wav, wav_seconds
+            audio = wav_tmp.read_bytes()
+            if added:
+                audio = silence_into_wav(audio, added)
+            utt = utt.padded(wav_seconds(audio))        # the animation covers the whole audio
+        result = animate(kb, utt, doc, fps=args.fps, emotion=args.emotion, tension=args.tension,
+                         articulation=args.articulation, rate=args.rate, source=path)
+        if fmt == "fap":
+            data = write_fap(result.values, result.used, args.fps, args.out.stem)
+        elif fmt == "json":
+            data = timeline_json(result)
+        else:
+            data = timeline_csv(result)
+        # everything is computed: only now are the outputs written (each atomically)
+        write_output(args.out, data)
+        if audio is not None:
+            write_output(args.wav, audio)
     return 0
 
 

@@ -51,5 +51,22 @@ class Utterance:
     def ends(self) -> np.ndarray:
         return np.fromiter((p.end for p in self.phones), float, len(self.phones))
 
+    def padded(self, seconds: float) -> "Utterance":
+        """The utterance lasting at least `seconds` (the final pause grows, or one is added), so that the
+        animation covers its audio: Festival's WAV runs 20-26 ms past the last segment (formats.md §1.6)."""
+        from dataclasses import replace
+        if not self.phones or seconds <= self.duration + 1e-9:
+            return self
+        phones = list(self.phones)
+        last = phones[-1]
+        if last.base == "pause":
+            phones[-1] = replace(last, end=seconds)
+        else:
+            pause = next((p.symbol for p in phones if p.base == "pause"), None)
+            if pause is None:
+                return self
+            phones.append(Phone(pause, "pause", False, last.end, seconds, -1))
+        return Utterance(self.lang, phones, self.words, self.text, self.source)
+
     def tsv(self) -> str:
         return "".join(f"{p.symbol}\t{p.start:.4f}\t{p.end:.4f}\n" for p in self.phones)

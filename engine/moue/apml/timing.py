@@ -106,6 +106,13 @@ def apply_doc_pauses(utt: Utterance, doc, lk) -> tuple[Utterance, list]:
     return insert_pauses(utt, events) if events else (utt, [])
 
 
+def wav_seconds(wav_bytes: bytes) -> float:
+    import io
+    import wave
+    with wave.open(io.BytesIO(wav_bytes)) as w:
+        return w.getnframes() / w.getframerate()
+
+
 def silence_into_wav(wav_bytes: bytes, added: list[tuple[float, float]]) -> bytes:
     """Insert silence into RIFF PCM audio at the given (time, seconds), latest first."""
     import io
