@@ -127,10 +127,23 @@ class _SubPositions:
         return self.pos.key(self.prefix + tuple(loc))
 
 
+_PLAN: dict[int, tuple] = {}
+
+
+def plan(pipeline) -> list[tuple[Method, dict]]:
+    """The declared passes with their validated params, built once per pipeline."""
+    hit = _PLAN.get(id(pipeline))
+    if hit is None or hit[0] is not pipeline:          # ids are reused once an object is freed
+        steps = []
+        for spec in pipeline.passes:
+            m = PASSES[spec.pass_][spec.method]
+            steps.append((m, m.params.model_validate(spec.params).model_dump()))
+        hit = _PLAN[id(pipeline)] = (pipeline, steps)
+    return hit[1]
+
+
 def run_passes(kb, st):
     """The interpreter: apply the declared passes in order (lesson L6)."""
-    for spec in kb.pipeline.passes:
-        m = PASSES[spec.pass_][spec.method]
-        params = m.params.model_validate(spec.params).model_dump()
-        st = m.run(st, params)
+    for method, params in plan(kb.pipeline):
+        st = method.run(st, params)
     return st

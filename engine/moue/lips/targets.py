@@ -39,9 +39,17 @@ def lookup_v1(st: LipState, params: dict) -> LipState:
                                     f"language '{lang.id}' has no viseme table for the recorded emotion '{emo}'; "
                                     f"add files.visemes.{emo} (or run `moue kb derive-emotions`)"))
         st.tables[emo] = table
-    st.lookup = lambda table: _targets(st, table, ctx_l, ctx_r, weakest)
+    done: dict[int, np.ndarray] = {}
+
+    def lookup(table):
+        key = id(table)
+        if key not in done:
+            done[key] = _targets(st, table, ctx_l, ctx_r, weakest)
+        return done[key]
+
+    st.lookup = lookup
     first = "neutral" if "neutral" in st.tables else next(iter(st.tables))
-    st.targets = st.lookup(st.tables[first])     # without emotion_blend the lips stay neutral
+    st.targets = st.lookup(st.tables[first]).copy()   # without emotion_blend the lips stay neutral
     if st.trace is not None:
         st.trace.event("targets", "table", lang.lk.viseme_paths.get("neutral", ""), np.arange(st.n), "all",
                        {"ctx_l": ctx_l, "ctx_r": ctx_r})
