@@ -42,6 +42,7 @@ def lookup_v1(st: LipState, params: dict) -> LipState:
     done: dict[int, np.ndarray] = {}
 
     def lookup(table):
+        """Targets from a table (each emotion's computed once; callers must not modify them)."""
         key = id(table)
         if key not in done:
             done[key] = _targets(st, table, ctx_l, ctx_r, weakest)
@@ -49,7 +50,10 @@ def lookup_v1(st: LipState, params: dict) -> LipState:
 
     st.lookup = lookup
     first = "neutral" if "neutral" in st.tables else next(iter(st.tables))
-    st.targets = st.lookup(st.tables[first]).copy()   # without emotion_blend the lips stay neutral
+    if len(st.tables) == 1:        # nothing to blend: the pipeline owns this one array
+        st.targets = _targets(st, st.tables[first], ctx_l, ctx_r, weakest)
+    else:                          # without emotion_blend the lips stay neutral
+        st.targets = lookup(st.tables[first]).copy()
     if st.trace is not None:
         st.trace.event("targets", "table", lang.lk.viseme_paths.get("neutral", ""), np.arange(st.n), "all",
                        {"ctx_l": ctx_l, "ctx_r": ctx_r})
