@@ -39,21 +39,16 @@ def lookup_v1(st: LipState, params: dict) -> LipState:
                                     f"language '{lang.id}' has no viseme table for the recorded emotion '{emo}'; "
                                     f"add files.visemes.{emo} (or run `moue kb derive-emotions`)"))
         st.tables[emo] = table
-    done: dict[int, np.ndarray] = {}
+    first = "neutral" if "neutral" in st.tables else next(iter(st.tables))
+    st.targets = _targets(st, st.tables[first], ctx_l, ctx_r, weakest)   # without emotion_blend: neutral
+    kept = {id(st.tables[first]): st.targets.copy()} if len(st.tables) > 1 else {}
 
     def lookup(table):
-        """Targets from a table (each emotion's computed once; callers must not modify them)."""
-        key = id(table)
-        if key not in done:
-            done[key] = _targets(st, table, ctx_l, ctx_r, weakest)
-        return done[key]
+        """Targets from a table; the first table's were computed above (callers must not modify them)."""
+        hit = kept.get(id(table))
+        return hit if hit is not None else _targets(st, table, ctx_l, ctx_r, weakest)
 
     st.lookup = lookup
-    first = "neutral" if "neutral" in st.tables else next(iter(st.tables))
-    if len(st.tables) == 1:        # nothing to blend: the pipeline owns this one array
-        st.targets = _targets(st, st.tables[first], ctx_l, ctx_r, weakest)
-    else:                          # without emotion_blend the lips stay neutral
-        st.targets = lookup(st.tables[first]).copy()
     if st.trace is not None:
         st.trace.event("targets", "table", lang.lk.viseme_paths.get("neutral", ""), np.arange(st.n), "all",
                        {"ctx_l": ctx_l, "ctx_r": ctx_r})
