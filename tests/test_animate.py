@@ -298,3 +298,12 @@ def test_fast_integer_formatting_equals_plain_python(values):
     assert int_rows(values) == plain
     assert int_rows(values, prefix=b"M\n") == b"".join(b"M\n" + line + b"\n" for line in plain.splitlines())
     assert int_rows(values, ",").decode() == plain.decode().replace(" ", ",")
+
+
+def test_out_of_range_faps_are_an_error_not_an_animation(kb_copy, run, tmp_path):
+    face = kb_copy / "expressions/face.yaml"
+    face.write_text(face.read_text().replace("faps: [open_jaw], gain: 11}", "faps: [open_jaw], gain: 1100}"))
+    out = tmp_path / "x.fap"
+    r = run("animate", "--kb", kb_copy, "--text", "la mamma", "-o", out)
+    assert r.code == 1 and "IN010 FAP 3 open_jaw reaches" in r.err and "beyond the +-4096 FAPU" in r.err
+    assert not out.exists()

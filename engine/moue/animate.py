@@ -76,4 +76,21 @@ def animate(kb, utt: Utterance, doc=None, *, fps: float = 25.0, emotion: Optiona
     instances = instantiate(kb, doc, utt, fps) if doc is not None else []
     expr, used_expr = render(instances, len(st.frames), kb.face.overlap)
     values, used = compose(kb, st, expr, used_expr)
+    check_range(values, used, fps, source)
     return Result(utt, fps, values, used, instances, source, st)
+
+
+def check_range(values: np.ndarray, used: list[int], fps: float, source: str) -> None:
+    """Every FAP value must be finite and within +-FAP_LIMIT FAPU: a larger one is a wrong animation
+    (a gain or an intensity far too high), never written silently."""
+    from moue import faps
+    from moue.errors import MoueError, Problem
+    cols = np.array(used, int) - 1
+    block = values[:, cols]
+    bad = ~np.isfinite(block) | (np.abs(block) > faps.FAP_LIMIT)
+    if bad.any():
+        f, c = np.argwhere(bad)[0]
+        fap = faps.BY_NUMBER[int(cols[c]) + 1]
+        raise MoueError(Problem(source or "moue animate", 1, 1, "IN010", f"FAP {fap.number} {fap.name} reaches "
+                                f"{block[f, c]:.0f} FAPU at frame {f} ({f / fps:.2f} s), beyond the +-{faps.FAP_LIMIT} "
+                                "FAPU of a face: check the intensity attributes and the gains of expressions/face.yaml"))
