@@ -307,3 +307,31 @@ def test_out_of_range_faps_are_an_error_not_an_animation(kb_copy, run, tmp_path)
     r = run("animate", "--kb", kb_copy, "--text", "la mamma", "-o", out)
     assert r.code == 1 and "IN010 FAP 3 open_jaw reaches" in r.err and "beyond the +-4096 FAPU" in r.err
     assert not out.exists()
+
+
+def test_preview_sheet_and_gif(run, tmp_path):
+    fap = tmp_path / "a.fap"
+    assert run("animate", EXAMPLES / "anger.apml", "-o", fap).code == 0
+    sheet, gif = tmp_path / "s.png", tmp_path / "a.gif"
+    assert run("preview", fap, "-o", sheet).code == 0
+    assert sheet.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert run("preview", fap, "-o", gif, "--every", "2").code == 0
+    from PIL import Image
+    frames = read_fap(fap.read_text()).values.shape[0]
+    with Image.open(gif) as im:
+        assert im.n_frames == (frames + 1) // 2
+    r = run("preview", fap, "-o", tmp_path / "x.mp4")
+    assert r.code == 2 and "written as .png, .svg or .gif" in r.err
+
+
+def test_preview_geometry_follows_the_faps():
+    from moue.io.preview import contours
+    v = np.zeros(68)
+    neutral = contours(v)
+    v[2] = 400          # open_jaw
+    v[30] = 300         # raise_l_i_eyebrow
+    v[11] = 200         # raise_l_cornerlip
+    moved = contours(v)
+    assert moved["chin"][:, 1].max() < neutral["chin"][:, 1].max()
+    assert moved["left brow"][0, 1] > neutral["left brow"][0, 1]
+    assert moved["inner lips"][0, 1] > neutral["inner lips"][0, 1]       # the left corner goes up

@@ -134,6 +134,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--rate", type=positive, default=None)
     _kb_arg(p)
 
+    p = sub.add_parser("preview", help="a schematic face drawn from a .fap stream: contact sheet or animated GIF")
+    p.add_argument("fap", type=Path, help="a .fap file (moue's or Greta's)")
+    p.add_argument("-o", "--out", type=Path, required=True, help="output .png/.svg (contact sheet) or .gif")
+    p.add_argument("--every", type=int, default=None, help="every Nth frame (default: 1 for GIF, ~32 frames for a sheet)")
+
     p = sub.add_parser("explain", help="which passes and rules produced a frame's value")
     p.add_argument("timing", type=Path)
     p.add_argument("--tier", default=None)

@@ -268,3 +268,19 @@ def cmd_plot(args) -> int:
                                    fps=args.fps, rate=args.rate)))
     write_output(args.out, plot_runs(utt, runs, args.param, args.out, args.title))
     return 0
+
+
+def cmd_preview(args) -> int:
+    from moue.io.atomic import write_output
+    from moue.io.fapfile import read_fap
+    from moue.io.preview import preview
+    from moue.speech.timing import read_text
+    if args.out.suffix.lower() not in (".png", ".svg", ".gif"):
+        raise MoueError(Problem(str(args.out), 1, 1, "IN010", "the preview is written as .png, .svg or .gif"),
+                        exit_code=2)
+    stream = read_fap(read_text(args.fap), str(args.fap))
+    if args.every is not None and args.every < 1:
+        raise MoueError(Problem("--every", 1, 1, "IN010", "--every needs a whole number >= 1"), exit_code=2)
+    every = args.every or (1 if args.out.suffix.lower() == ".gif" else max(1, len(stream.values) // 32))
+    write_output(args.out, preview(stream.values.astype(float), stream.fps, args.out, every))
+    return 0
