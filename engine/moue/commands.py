@@ -115,7 +115,8 @@ def cmd_kb_import_greta_actions(args) -> int:
 
 
 def cmd_kb_help(args) -> int:
-    print("usage: moue kb {import-greta,import-greta-actions} ...; see moue kb --help", file=sys.stderr)
+    print("usage: moue kb {new,import-greta,import-greta-actions,derive-emotions,map-visemes} ...; "
+          "see moue kb --help", file=sys.stderr)
     return 2
 
 
