@@ -86,6 +86,3 @@ def did_you_mean(name: str, options: Iterable[str]) -> str:
     close = difflib.get_close_matches(str(name), [str(o) for o in options], n=1, cutoff=0.6)
     return f"; did you mean '{close[0]}'?" if close else ""
 
-
-def input_error(path: str, line: int, col: int, code: str, message: str) -> MoueError:
-    return MoueError(Problem(str(path), line, col, code, message))

@@ -90,10 +90,6 @@ def tag_time(utt: Utterance, char_start: int, char_end: int) -> tuple[float, flo
     return index.time(char_start, char_end)
 
 
-def phone_index_at(utt: Utterance, t: float) -> int:
-    return min(bisect.bisect_right([p.start for p in utt.phones], t) - 1, len(utt.phones) - 1)
-
-
 def minor_pause(lk) -> float:
     sp = lk.speech
     if sp is not None and "," in sp.durations.pauses:

@@ -10,7 +10,6 @@ from typing import Any
 
 from moue import faps
 from moue.errors import Problem, did_you_mean
-from moue.kb.model_base import PARAMS
 from moue.kb.symbols import LangSymbols
 
 MATCH_KEYS = ("phoneme", "class", "not", "prev", "next")
@@ -101,10 +100,3 @@ def lint(kb) -> list[Problem]:
         xref_lang.lint_language(ck, lang)
     return sorted(ck.problems)
 
-
-def param_keys(ck: Checker, path: str, loc: tuple) -> None:
-    raw = ck.raw(path, loc)
-    if isinstance(raw, dict):
-        for k in raw:
-            if k not in PARAMS:
-                ck.add(path, loc + (k,), "KB022", f"unknown lip parameter '{k}'" + did_you_mean(k, PARAMS), key=True)
