@@ -2,12 +2,20 @@
 
 from __future__ import annotations
 
+import os
 import shutil
 import subprocess
 import sys
 from pathlib import Path
 
 import pytest
+from hypothesis import settings
+
+# Property tests run a short version by default; `MOUE_SOAK=1 python -m pytest -k "properties or fuzz"`
+# runs the long soak (see README).
+settings.register_profile("default", max_examples=60, deadline=None)
+settings.register_profile("soak", max_examples=5000, deadline=None)
+settings.load_profile("soak" if os.environ.get("MOUE_SOAK") else "default")
 
 from moue.cli import main
 from moue.kb.load import default_kb_dir, load_kb

@@ -289,7 +289,6 @@ def test_shipped_apml_dtd_accepts_the_examples():
     assert not dtd.validate(bad)
 
 
-@settings(max_examples=80, deadline=None)
 @given(hnp.arrays(np.int64, hnp.array_shapes(min_dims=2, max_dims=2, min_side=1, max_side=12),
                   elements=hs.integers(-99999, 99999)))
 def test_fast_integer_formatting_equals_plain_python(values):

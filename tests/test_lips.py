@@ -135,7 +135,6 @@ SYMBOLS = ["a", "a1", "e", "E1", "i1", "o", "O1", "u", "u1", "p", "b", "m", "f",
            "S", "tS", "dZ", "ts", "k", "g", "n", "J", "L", "l", "r", "j", "w", "nf", "ng", "#"]
 
 
-@settings(max_examples=60, deadline=None)
 @given(hs.lists(hs.tuples(hs.sampled_from(SYMBOLS), hs.floats(0.02, 0.25)), min_size=1, max_size=30),
        hs.sampled_from([25.0, 30.0, 60.0]))
 def test_properties_over_random_utterances(kb, spec, fps):

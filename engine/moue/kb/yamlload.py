@@ -128,6 +128,7 @@ def _mark(node) -> tuple[int, int]:
 
 _STR, _INT, _FLOAT = "tag:yaml.org,2002:str", "tag:yaml.org,2002:int", "tag:yaml.org,2002:float"
 _BOOL, _NULL = "tag:yaml.org,2002:bool", "tag:yaml.org,2002:null"
+_PLAIN_TAGS = frozenset({_STR, _INT, _FLOAT, _BOOL, _NULL, "tag:yaml.org,2002:map", "tag:yaml.org,2002:seq"})
 
 
 def _scalar(loader, n):
@@ -146,7 +147,10 @@ def _scalar(loader, n):
         return value.lower() == "true"
     if tag == _NULL:
         return None
-    return loader.construct_object(n)
+    try:
+        return loader.construct_object(n)    # 0x1F, 1_000, .inf and other spellings of the plain types
+    except (yaml.YAMLError, ValueError) as exc:
+        raise ValueError(f"cannot read the value {n.value!r}: {exc}") from None
 
 
 def load_text(text: str, path: str, collect: list | None = None) -> Document:
@@ -173,18 +177,23 @@ def load_text(text: str, path: str, collect: list | None = None) -> Document:
 
     def build(n, loc: tuple):
         pos.values[loc] = _mark(n)
+        if n.tag not in _PLAIN_TAGS:
+            problems.append(Problem(path, *_mark(n), "KB001", f"unsupported YAML tag '{n.tag}' (plain data only)"))
+            return None
         if isinstance(n, yaml.MappingNode):
             out: dict = {}
             for knode, vnode in n.value:
                 if not isinstance(knode, yaml.ScalarNode):
                     problems.append(Problem(path, *_mark(knode), "KB001", "a mapping key must be a plain scalar"))
                     continue
-                key = _scalar(loader, knode)
                 if knode.tag == "tag:yaml.org,2002:merge":
                     problems.append(Problem(path, *_mark(knode), "KB001", "merge keys ('<<') are not supported"))
                     continue
-                if not isinstance(key, str):
-                    key = knode.value  # 1: / true: as keys stay the text the user wrote
+                if knode.tag not in _PLAIN_TAGS:
+                    problems.append(Problem(path, *_mark(knode), "KB001", f"unsupported YAML tag '{knode.tag}' "
+                                            "(plain data only)"))
+                    continue
+                key = knode.value      # keys are text: 1: and true: stay the text the user wrote
                 if key in out:
                     first = pos.keys[loc + (key,)]
                     problems.append(Problem(path, *_mark(knode), "KB002",
@@ -195,7 +204,11 @@ def load_text(text: str, path: str, collect: list | None = None) -> Document:
             return out
         if isinstance(n, yaml.SequenceNode):
             return [build(item, loc + (i,)) for i, item in enumerate(n.value)]
-        return _scalar(loader, n)
+        try:
+            return _scalar(loader, n)
+        except ValueError as exc:
+            problems.append(Problem(path, *_mark(n), "KB001", str(exc)))
+            return None
 
     data = build(node, ()) if node is not None else None
     if problems and collect is None:
