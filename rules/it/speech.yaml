@@ -110,7 +110,12 @@ stress:
   quality:
     - {id: it.q.etta, vowel: e, becomes: e, ending: etta, source: "bicicletta b i tS i k l e1 t t a (Festival)"}
     - {id: it.q.etto, vowel: e, becomes: e, ending: etto}
+    - {id: it.q.ezza, vowel: e, becomes: e, ending: ezza, source: "-ezza is close (bellezza, altezza: Festival)"}
+    - {id: it.q.e_palatal, vowel: e, becomes: e, before: [tS, dZ, J],
+       source: "e before a long palatal or affricate stays close (legge, legno, freccia: Festival)"}
     - {id: it.q.e_closed, vowel: e, becomes: E, closed_syllable: true, source: "festa, ferro, dente, centro (Festival)"}
+    - {id: it.q.oria, vowel: o, becomes: O, ending: oria, source: "-oria (memoria, storia: Festival)"}
+    - {id: it.q.orio, vowel: o, becomes: O, ending: orio}
     - {id: it.q.uo, vowel: o, becomes: O, after: [w], source: "uomo, buono, cuore, fuoco (Festival)"}
 # Exceptions: Festival's output for the common words of tests/data/it_words.txt that the rules above
 # get wrong (regenerate: python bench/speech_agreement.py --lexicon tests/data/it_words.txt).

@@ -61,6 +61,8 @@ class QualityRule(Strict):
     """Only when two consonants follow it (true) or not (false)."""
     after: list[str] = []
     """Only right after one of these phones (w: uo -> w O1)."""
+    before: list[str] = []
+    """Only right before one of these phones."""
     ending: Optional[str] = None
     """Only in words with this spelling ending."""
     source: Optional[str] = None

@@ -33,6 +33,17 @@ def check_speech(ck, lang: str, path: str, sp, sym: LangSymbols) -> None:
                 if item not in items:
                     ck.add(path, ("rules", i, side, j), "KB021", f"rule '{rule.id}': '{item}' is neither a "
                            "letter nor a letter class" + did_you_mean(item, sp.letter_classes))
+    for i, q in enumerate(sp.stress.quality):
+        for key in ("vowel", "becomes"):
+            v = getattr(q, key)
+            if v not in sym.vowels:
+                ck.add(path, ("stress", "quality", i, key), "KB020", f"quality rule '{q.id}': '{v}' is not a vowel"
+                       + did_you_mean(v, sym.vowels))
+        for key in ("after", "before"):
+            for j, ph in enumerate(getattr(q, key)):
+                if ph not in sym.inventory:
+                    ck.add(path, ("stress", "quality", i, key, j), "KB020", f"quality rule '{q.id}': unknown phoneme "
+                           f"'{ph}'" + did_you_mean(ph, sym.inventory))
     for word, phones in sp.lexicon.items():
         for ph in phones.split():
             if sym.parse(ph) is None:

@@ -136,6 +136,8 @@ class G2P:
                 continue
             if q.after and (k == 0 or phones[k - 1] not in q.after):
                 continue
+            if q.before and (k + 1 >= len(phones) or phones[k + 1] not in q.before):
+                continue
             if q.ending is not None and not word.endswith(q.ending):
                 continue
             return q.becomes
