@@ -221,7 +221,7 @@ def load_text(text: str, path: str, collect: list | None = None) -> Document:
 # Parse cache: a file's plain data and positions depend only on its bytes, so they are cached by content
 # hash (marshal: plain data only, nothing executable), in memory and in MOUE_CACHE_DIR (default
 # ~/.cache/moue; set it to "" to disable). Validation always runs on the cached data.
-CACHE_VERSION = b"moue-yaml-1"
+CACHE_VERSION = b"moue-yaml-2"   # bump when the loader changes what it returns
 _MEMORY: dict[str, tuple[bytes, bytes]] = {}
 
 
