@@ -7,6 +7,7 @@ from pathlib import Path
 
 from moue.errors import MoueError
 from moue.kb.load import load_manifest_only
+from moue.kb.match import matches
 from moue.kb.model_lips import Derivation, VisemeTable
 from moue.kb.schema_errors import validate_doc
 from moue.kb.symbols import LangSymbols
@@ -23,22 +24,8 @@ def _load(root: Path, rel: str, model):
 
 
 def _matches(when, symbol: str, sym: LangSymbols, classes: dict) -> bool:
-    if when is None:
-        return True
     base, stressed = sym.parse(symbol)
-    ok = True
-    if when.phoneme is not None:
-        ok &= base in (when.phoneme if isinstance(when.phoneme, list) else [when.phoneme])
-    if when.class_ is not None:
-        names = when.class_ if isinstance(when.class_, list) else [when.class_]
-        ok &= any(base in classes.get(c, ()) for c in names)
-    if when.type is not None:
-        ok &= sym.type_of(base) == when.type
-    if when.stressed is not None:
-        ok &= stressed == when.stressed
-    if when.not_ is not None:
-        ok &= not _matches(when.not_, symbol, sym, classes)
-    return ok
+    return matches(when, base, stressed, sym, classes)
 
 
 def derive(root: Path, lang: str, out_dir: Path, only: list[str] | None = None) -> list[Path]:

@@ -11,6 +11,7 @@ from functools import cached_property
 
 import numpy as np
 
+from moue.kb.match import matches
 from moue.kb.model_base import PARAMS
 from moue.kb.symbols import PAUSE, LangSymbols
 from moue.kb.xref_lang import fallbacks_of, resolve, resolve_context
@@ -51,6 +52,7 @@ class CompiledLanguage:
             mask[[self.index[m] for m in members]] = True
             self.classes[cname] = mask
         self._tables: dict[str, Table] = {}
+        self._masks: dict[int, tuple] = {}
         co = lk.coarticulation
         self.rank = np.full(nb, len(co.hierarchy), dtype=float)
         for level, vowels in enumerate(co.hierarchy):
@@ -126,27 +128,15 @@ class CompiledLanguage:
         return t
 
     def match_mask(self, match, base_idx: np.ndarray, stressed: np.ndarray) -> np.ndarray:
-        """Segments (by base index and stress) matching a Match model."""
-        m = np.ones(base_idx.shape, bool)
+        """Segments (by base index and stress) matching a Match model (kb/match.py semantics)."""
         if match is None:
-            return m
-        if match.phoneme is not None:
-            names = match.phoneme if isinstance(match.phoneme, list) else [match.phoneme]
-            m &= np.isin(base_idx, [self.index[n] for n in names])
-        if match.class_ is not None:
-            names = match.class_ if isinstance(match.class_, list) else [match.class_]
-            cm = np.zeros(len(self.bases), bool)
-            for n in names:
-                cm |= self.classes[n]
-            m &= cm[base_idx]
-        if match.type is not None:
-            code = {"pause": PAUSE_CODE, "vowel": VOWEL_CODE, "consonant": CONSONANT_CODE}[match.type]
-            m &= self.type_code[base_idx] == code
-        if match.stressed is not None:
-            m &= stressed == match.stressed
-        if match.not_ is not None:
-            m &= ~self.match_mask(match.not_, base_idx, stressed)
-        return m
+            return np.ones(base_idx.shape, bool)
+        hit = self._masks.get(id(match))
+        if hit is None or hit[0] is not match:         # ids are reused once an object is freed
+            classes = self.lk.manifest.classes
+            table = np.array([[matches(match, b, bool(s), self.sym, classes) for s in (0, 1)] for b in self.bases])
+            hit = self._masks[id(match)] = (match, table)
+        return hit[1][base_idx, stressed.astype(np.int64)]
 
 
 _CACHE: dict[tuple[int, str], CompiledLanguage] = {}

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import re
 from moue.errors import MoueError, Problem
+from moue.kb.match import matches
 from moue.kb.symbols import LangSymbols
 from moue.speech.g2p import G2P
 from moue.utterance import Phone, Utterance, Word
@@ -146,16 +147,4 @@ def _feature(name, i, symbols, word_of, is_v, is_p, final) -> bool:
 
 def _holds(lk, sym, when, base, stressed) -> bool:
     """The static part of a condition (phoneme, class, type, stress, not)."""
-    if when.phoneme is not None and base not in (when.phoneme if isinstance(when.phoneme, list) else [when.phoneme]):
-        return False
-    if when.class_ is not None:
-        names = when.class_ if isinstance(when.class_, list) else [when.class_]
-        if not any(base in lk.manifest.classes.get(c, ()) for c in names):
-            return False
-    if when.type is not None and sym.type_of(base) != when.type:
-        return False
-    if when.stressed is not None and stressed != when.stressed:
-        return False
-    if when.not_ is not None and _holds(lk, sym, when.not_, base, stressed):
-        return False
-    return True
+    return matches(when, base, stressed, sym, lk.manifest.classes)
