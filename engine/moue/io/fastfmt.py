@@ -9,6 +9,7 @@ from __future__ import annotations
 import numpy as np
 
 WIDTH = 7          # '-' + 5 digits + separator
+CHUNK = 4096       # rows formatted at a time
 
 
 def int_rows(values: np.ndarray, sep: str = " ", prefix: bytes = b"") -> bytes:
@@ -18,6 +19,8 @@ def int_rows(values: np.ndarray, sep: str = " ", prefix: bytes = b"") -> bytes:
     v = np.asarray(values, dtype=np.int64)
     if v.ndim != 2:
         raise ValueError("a 2-D table")
+    if v.shape[0] > CHUNK:     # a block of rows at a time: bounded memory, cache-friendly
+        return b"".join(int_rows(v[i:i + CHUNK], sep, prefix) for i in range(0, v.shape[0], CHUNK))
     n, m = v.shape
     if n == 0:
         return b""
