@@ -55,8 +55,23 @@ class Instance:
                 "intensity": self.intensity, "emotion": self.emotion}
 
 
+_MEANINGS: dict[tuple, tuple] = {}
+
+
 def meanings_of(kb, tag, path: str, doc=None) -> list[str]:
-    """The library meanings an APML tag selects (expressions/apml.yaml)."""
+    """The library meanings an APML tag selects (expressions/apml.yaml); memoised per tag name and
+    attributes (a long document repeats the same few tags)."""
+    key = (id(kb.apml), id(kb.library), tag.name, tuple(sorted(tag.attrs.items())))
+    hit = _MEANINGS.get(key)
+    if hit is not None and hit[0] is kb.apml and hit[1] is kb.library:   # ids are reused once freed
+        return hit[2]
+    out = _meanings(kb, tag, path, doc)
+    if len(_MEANINGS) < 10_000:
+        _MEANINGS[key] = (kb.apml, kb.library, out)
+    return out
+
+
+def _meanings(kb, tag, path: str, doc) -> list[str]:
     out = []
     for m in kb.apml.meanings:
         if m.tag != tag.name:
