@@ -334,3 +334,17 @@ def test_preview_geometry_follows_the_faps():
     assert moved["chin"][:, 1].max() < neutral["chin"][:, 1].max()
     assert moved["left brow"][0, 1] > neutral["left brow"][0, 1]
     assert moved["inner lips"][0, 1] > neutral["inner lips"][0, 1]       # the left corner goes up
+
+
+def test_explain_a_fap_of_an_apml_document(run):
+    r = run("explain", EXAMPLES / "anger.apml", "--at", "1.0", "--fap", "raise_l_i_eyebrow")
+    assert r.code == 0
+    lines = r.out.splitlines()
+    assert lines[0] == "frame 25 at 1.0000 s: FAP 31 raise_l_i_eyebrow = -234.0 FAPU (written -234)"
+    assert "anger (<theme> line 4, intensity 1.5): envelope 1.00 x -234.0 = -234.0 FAPU" in r.out
+    assert "@ expressions/library.yaml:" in r.out and "composition: policy 'add'" in r.out
+    r = run("explain", EXAMPLES / "anger.apml", "--at", "0.48", "--fap", "4", "--param", "ULH")
+    assert "composition: policy 'lips' = lips + (1 - w) x expression" in r.out and "w = 1.00" in r.out
+    assert "ULH = " in r.out and "'m' in context 'a' @ visemes/it/anger.yaml:" in r.out
+    r = run("explain", EXAMPLES / "anger.apml", "--at", "1", "--fap", "open_jwa")
+    assert r.code == 1 and "unknown FAP 'open_jwa'; did you mean 'open_jaw'?" in r.err

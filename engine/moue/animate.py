@@ -68,11 +68,11 @@ def lip_controls(kb, utt: Utterance, doc, default: str):
 
 def animate(kb, utt: Utterance, doc=None, *, fps: float = 25.0, emotion: Optional[str] = None,
             tension: Optional[str] = None, articulation: Optional[str] = None, rate: Optional[float] = None,
-            source: str = "") -> Result:
+            source: str = "", trace: bool = False) -> Result:
     default = emotion or "neutral"
     emotions, tensions, articulations = lip_controls(kb, utt, doc, default)
     st = run_lips(kb, utt, emotion=default, emotions=emotions, tension=tension, articulation=articulation,
-                  fps=fps, rate=rate, tensions=tensions, articulations=articulations)
+                  fps=fps, rate=rate, tensions=tensions, articulations=articulations, trace=trace)
     instances = instantiate(kb, doc, utt, fps) if doc is not None else []
     expr, used_expr = render(instances, len(st.frames), kb.face.overlap)
     values, used = compose(kb, st, expr, used_expr)

@@ -145,6 +145,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--alphabet", default=None)
     p.add_argument("--at", type=float, required=True, metavar="TIME", help="time in seconds")
     p.add_argument("--param", default=None, help="one lip parameter (default: all)")
+    p.add_argument("--fap", default=None, help="explain how this FAP (name or number) was composed from the lips "
+                   "and the expressions; the input may then be an APML document (built-in timing)")
     _lip_args(p)
     return ap
 

@@ -139,8 +139,32 @@ def cmd_curves(args) -> int:
 
 def cmd_explain(args) -> int:
     from moue.lips.explain import explain
-    kb, utt, st = _run_lips(args, trace=True)
-    print(explain(kb, utt, st, args.at, args.param))
+    if args.fap is None and args.timing.suffix.lower() not in (".apml", ".xml"):
+        kb, utt, st = _run_lips(args, trace=True)
+        print(explain(kb, utt, st, args.at, args.param))
+        return 0
+    from moue.animate import animate
+    from moue.face.explain import explain_fap
+    kb = load(args)
+    doc = None
+    if args.timing.suffix.lower() in (".apml", ".xml"):
+        from moue.apml.parse import parse_apml
+        from moue.apml.timing import apply_doc_pauses
+        from moue.speech.builtin import text_to_utterance
+        doc = parse_apml(args.timing)
+        utt, _ = apply_doc_pauses(text_to_utterance(kb.language(args.lang), doc.text, str(args.timing)), doc,
+                                  kb.language(args.lang))
+    else:
+        from moue.speech.timing import read_timing
+        utt = read_timing(kb, args.timing, args.lang, args.tier, args.alphabet)
+    res = animate(kb, utt, doc, fps=args.fps, emotion=args.emotion, tension=args.tension,
+                  articulation=args.articulation, rate=args.rate, source=str(args.timing), trace=True)
+    parts = []
+    if args.fap is not None:
+        parts.append(explain_fap(kb, res, args.at, args.fap))
+    if args.param is not None or args.fap is None:
+        parts.append(explain(kb, utt, res.lips, args.at, args.param))
+    print("\n".join(parts))
     return 0
 
 

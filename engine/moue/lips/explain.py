@@ -22,19 +22,26 @@ def _seg_label(utt, st, s: int) -> str:
 
 
 def _target_origin(kb, st, s: int, side: int) -> str:
+    """The table entries the segment's targets come from: one per recorded emotion weighing on it."""
     lang = st.lang
-    table = lang.table("neutral")
     ctx_seg = (st.left if side == 0 else st.right)[s]
     ctx = st.base[ctx_seg] if ctx_seg >= 0 else 0
-    if st.is_vowel[s]:
-        key = table.vowel_keys.get((st.base[s], int(st.stressed[s]), ctx))
-        section = "vowels"
-    else:
-        key = table.consonant_keys.get((st.base[s], ctx))
-        section = "consonants"
-    if key is None:
-        return f"{table.path} (context '{lang.bases[ctx]}' taken from the other flank)"
-    return f"'{key[0]}' in context '{key[1]}' @ {kb.origin(table.path, (section, key[0], key[1]))}"
+    parts = []
+    for emo, table in (st.tables or {"neutral": lang.table("neutral")}).items():
+        weights = st.emotion_weights.get(emo)
+        if weights is not None and not weights[s].any():
+            continue
+        if st.is_vowel[s]:
+            key = table.vowel_keys.get((st.base[s], int(st.stressed[s]), ctx))
+            section = "vowels"
+        else:
+            key = table.consonant_keys.get((st.base[s], ctx))
+            section = "consonants"
+        if key is None:
+            parts.append(f"{table.path} (context '{lang.bases[ctx]}' taken from the other flank)")
+        else:
+            parts.append(f"'{key[0]}' in context '{key[1]}' @ {kb.origin(table.path, (section, key[0], key[1]))}")
+    return "; ".join(parts)
 
 
 def _keypoint_chain(kb, st, s: int, slot: int, pi: int) -> list[str]:

@@ -1,0 +1,58 @@
+"""`moue explain DOC.apml --at TIME --fap NAME`: how one FAP's value at one frame was composed from the
+lip model and the facial expressions (computed by the same `animate` run, nothing recomputed apart)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from moue import faps
+from moue.errors import MoueError, Problem, did_you_mean
+from moue.face.compose import priority_curve
+
+FACE = "expressions/face.yaml"
+
+
+def explain_fap(kb, res, at: float, ref: str) -> str:
+    fap = faps.resolve(int(ref) if ref.isdigit() else ref)
+    if fap is None:
+        raise MoueError(Problem("--fap", 1, 1, "IN010", f"unknown FAP '{ref}'" + did_you_mean(ref, faps.NAMES)))
+    st = res.lips
+    f = int(np.clip(round(at * res.fps), 0, len(res.values) - 1))
+    k = fap.number - 1
+    out = [f"frame {f} at {f / res.fps:.4f} s: FAP {fap.number} {fap.name} = {res.values[f, k]:.1f} FAPU "
+           f"(written {int(np.rint(res.values[f, k]))})"]
+    lips = float(st.faps[f, k])
+    drivers = [f"{lf.param} x {lf.gain:g}" for lf in kb.face.lips for r in lf.faps if faps.resolve(r) is fap]
+    where = next((kb.origin(FACE, ("lips", i)) for i, lf in enumerate(kb.face.lips)
+                  if any(faps.resolve(r) is fap for r in lf.faps)), None)
+    if drivers:
+        gain = (f"; gain curve x{st.gains[f, st.gain_faps.index(fap.number)]:.3f} from the correlation rules"
+                if fap.number in st.gain_faps else "")
+        out.append(f"  lips: {lips:.1f} FAPU = {' + '.join(drivers)} (mm -> FAPU) @ {where}{gain}")
+    else:
+        out.append("  lips: this FAP is not driven by the lip model")
+    active = []
+    for inst in res.instances:
+        if fap.number in inst.values:
+            env = inst.envelope()
+            i = f - inst.start
+            w = float(env[i]) if 0 <= i < len(env) else 0.0
+            if w > 0:
+                active.append((inst, w, w * inst.values[fap.number]))
+    if active:
+        out.append(f"  expressions at this frame (overlap policy '{kb.face.overlap}' @ {kb.origin(FACE, ('overlap',))}):")
+        for inst, w, v in active:
+            out.append(f"    {inst.meaning} (<{inst.tag}> line {inst.line}, intensity {inst.intensity:g}): envelope "
+                       f"{w:.2f} x {inst.values[fap.number]:.1f} = {v:.1f} FAPU; frames {inst.start}..{inst.end} "
+                       f"(onset {inst.onset}, apex {inst.apex}, offset {inst.offset}) @ "
+                       f"{kb.origin('expressions/library.yaml', ('expressions', inst.meaning))}")
+    else:
+        out.append("  expressions at this frame: none on this FAP")
+    policy = kb.face.mouth.get(fap.name, kb.face.default)
+    loc = ("mouth", fap.name) if fap.name in kb.face.mouth else ("default",)
+    w = float(priority_curve(st, kb.face)[f])
+    rule = {"lips": "lips + (1 - w) x expression", "add": "lips + expression",
+            "max": "the larger magnitude", "expression": "the expression alone"}[policy]
+    out.append(f"  composition: policy '{policy}' = {rule} @ {kb.origin(FACE, loc)}; speech priority w = {w:.2f} "
+               f"@ {kb.origin(FACE, ('priority',))}")
+    return "\n".join(out)
