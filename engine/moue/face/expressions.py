@@ -22,6 +22,7 @@ import numpy as np
 
 from moue import faps
 from moue.errors import MoueError, Problem, did_you_mean
+from moue.memo import memo
 
 
 @dataclass
@@ -61,14 +62,8 @@ _MEANINGS: dict[tuple, tuple] = {}
 def meanings_of(kb, tag, path: str, doc=None) -> list[str]:
     """The library meanings an APML tag selects (expressions/apml.yaml); memoised per tag name and
     attributes (a long document repeats the same few tags)."""
-    key = (id(kb.apml), id(kb.library), tag.name, tuple(sorted(tag.attrs.items())))
-    hit = _MEANINGS.get(key)
-    if hit is not None and hit[0] is kb.apml and hit[1] is kb.library:   # ids are reused once freed
-        return hit[2]
-    out = _meanings(kb, tag, path, doc)
-    if len(_MEANINGS) < 10_000:
-        _MEANINGS[key] = (kb.apml, kb.library, out)
-    return out
+    return memo(_MEANINGS, (kb.apml, kb.library), (tag.name, tuple(sorted(tag.attrs.items()))),
+                lambda: _meanings(kb, tag, path, doc), limit=10_000)
 
 
 def _meanings(kb, tag, path: str, doc) -> list[str]:

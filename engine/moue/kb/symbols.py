@@ -8,11 +8,13 @@ from __future__ import annotations
 
 from functools import cached_property
 
+from moue.memo import memo
+
 PAUSE = "pause"  # the language-independent name of silence in tables and rules
 
 
 class LangSymbols:
-    _cache: dict[int, "LangSymbols"] = {}
+    _cache: dict = {}
 
     def __init__(self, manifest):
         self.m = manifest
@@ -21,11 +23,7 @@ class LangSymbols:
 
     @classmethod
     def of(cls, manifest) -> "LangSymbols":
-        key = id(manifest)
-        hit = cls._cache.get(key)
-        if hit is None or hit.m is not manifest:      # ids are reused once an object is freed
-            hit = cls._cache[key] = cls(manifest)
-        return hit
+        return memo(cls._cache, (manifest,), None, lambda: cls(manifest))
 
     @cached_property
     def vowels(self) -> list[str]:

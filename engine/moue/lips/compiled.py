@@ -15,6 +15,7 @@ from moue.kb.match import matches
 from moue.kb.model_base import PARAMS
 from moue.kb.symbols import PAUSE, LangSymbols
 from moue.kb.xref_lang import fallbacks_of, resolve, resolve_context
+from moue.memo import memo
 
 NP = len(PARAMS)
 PAUSE_CODE, VOWEL_CODE, CONSONANT_CODE = 0, 1, 2
@@ -52,7 +53,7 @@ class CompiledLanguage:
             mask[[self.index[m] for m in members]] = True
             self.classes[cname] = mask
         self._tables: dict[str, Table] = {}
-        self._masks: dict[int, tuple] = {}
+        self._masks: dict = {}
         co = lk.coarticulation
         self.rank = np.full(nb, len(co.hierarchy), dtype=float)
         for level, vowels in enumerate(co.hierarchy):
@@ -131,20 +132,14 @@ class CompiledLanguage:
         """Segments (by base index and stress) matching a Match model (kb/match.py semantics)."""
         if match is None:
             return np.ones(base_idx.shape, bool)
-        hit = self._masks.get(id(match))
-        if hit is None or hit[0] is not match:         # ids are reused once an object is freed
-            classes = self.lk.manifest.classes
-            table = np.array([[matches(match, b, bool(s), self.sym, classes) for s in (0, 1)] for b in self.bases])
-            hit = self._masks[id(match)] = (match, table)
-        return hit[1][base_idx, stressed.astype(np.int64)]
+        classes = self.lk.manifest.classes
+        table = memo(self._masks, (match,), None, lambda: np.array(
+            [[matches(match, b, bool(s), self.sym, classes) for s in (0, 1)] for b in self.bases]))
+        return table[base_idx, stressed.astype(np.int64)]
 
 
-_CACHE: dict[tuple[int, str], CompiledLanguage] = {}
+_CACHE: dict = {}
 
 
 def compiled(kb, lang: str) -> CompiledLanguage:
-    key = (id(kb), lang)
-    hit = _CACHE.get(key)
-    if hit is None or hit.kb is not kb:               # ids are reused once an object is freed
-        hit = _CACHE[key] = CompiledLanguage(kb, lang)
-    return hit
+    return memo(_CACHE, (kb,), lang, lambda: CompiledLanguage(kb, lang))

@@ -13,6 +13,7 @@ from typing import Callable, Literal
 
 from moue.errors import Problem, did_you_mean
 from moue.kb.model_base import Strict
+from moue.memo import memo
 from moue.lips import (coarticulation, correlation, emotion_blend, fap_mapping, interpolation, qualifiers,
                        speech_rate, targets)
 
@@ -127,19 +128,15 @@ class _SubPositions:
         return self.pos.key(self.prefix + tuple(loc))
 
 
-_PLAN: dict[int, tuple] = {}
+_PLAN: dict = {}
 
 
 def plan(pipeline) -> list[tuple[Method, dict]]:
     """The declared passes with their validated params, built once per pipeline."""
-    hit = _PLAN.get(id(pipeline))
-    if hit is None or hit[0] is not pipeline:          # ids are reused once an object is freed
-        steps = []
-        for spec in pipeline.passes:
-            m = PASSES[spec.pass_][spec.method]
-            steps.append((m, m.params.model_validate(spec.params).model_dump()))
-        hit = _PLAN[id(pipeline)] = (pipeline, steps)
-    return hit[1]
+    def make():
+        return [(PASSES[s.pass_][s.method], PASSES[s.pass_][s.method].params.model_validate(s.params).model_dump())
+                for s in pipeline.passes]
+    return memo(_PLAN, (pipeline,), None, make)
 
 
 def run_passes(kb, st):

@@ -9,20 +9,21 @@ import numpy as np
 from moue.errors import MoueError, Problem, did_you_mean
 from moue.kb.model_base import PARAMS
 from moue.lips.compiled import compiled
+from moue.memo import memo
 from moue.lips.registry import run_passes
 from moue.lips.state import LipState, Trace
 from moue.utterance import Utterance
 
 
-_WEIGHTS: dict[tuple[int, str], tuple[object, dict[str, np.ndarray]]] = {}
+_WEIGHTS: dict = {}
 
 
 def emotion_weights(kb, name: str, where: str = "--emotion") -> dict[str, np.ndarray]:
     """Recorded emotion -> (7,) weights of a named emotion (columns normalised to sum 1, paper §7)."""
-    key = (id(kb.emotions), name)
-    hit = _WEIGHTS.get(key)
-    if hit is not None and hit[0] is kb.emotions:     # ids are reused once an object is freed
-        return hit[1]
+    return memo(_WEIGHTS, (kb.emotions,), name, lambda: _weights(kb, name, where))
+
+
+def _weights(kb, name: str, where: str) -> dict[str, np.ndarray]:
     emos = kb.emotions.emotions
     if name not in emos:
         raise MoueError(Problem(where, 1, 1, "IN010", f"unknown emotion '{name}'"
@@ -30,9 +31,7 @@ def emotion_weights(kb, name: str, where: str = "--emotion") -> dict[str, np.nda
     m = emos[name].matrix
     rows = {r: np.array([getattr(m[r], p) for p in PARAMS], float) for r in kb.emotions.recorded}
     total = sum(rows.values())
-    weights = {r: w / total for r, w in rows.items() if w.any()}
-    _WEIGHTS[key] = (kb.emotions, weights)
-    return weights
+    return {r: w / total for r, w in rows.items() if w.any()}
 
 
 def qualifier_index(kb, kind: str, value: Optional[str], where: str) -> Optional[int]:

@@ -11,22 +11,19 @@ import re
 from moue.errors import MoueError, Problem
 from moue.kb.match import matches
 from moue.kb.symbols import LangSymbols
+from moue.memo import memo
 from moue.speech.g2p import G2P
 from moue.utterance import Phone, Utterance, Word
 
 TOKEN = re.compile(r"[^\W\d_]+|\d+|[^\w\s]", re.UNICODE)
-_G2P: dict[int, G2P] = {}
+_G2P: dict = {}
 
 
 def g2p_for(lk) -> G2P:
     if lk.speech is None:
         raise MoueError(Problem(lk.manifest_path, 1, 1, "KB003", f"language '{lk.id}' has no built-in speech "
                                 "model (files.speech); use --speech festival or --timing FILE"))
-    key = id(lk.speech)
-    hit = _G2P.get(key)
-    if hit is None or hit.sp is not lk.speech:        # ids are reused once an object is freed
-        hit = _G2P[key] = G2P(lk)
-    return hit
+    return memo(_G2P, (lk.speech, lk.manifest), None, lambda: G2P(lk))
 
 
 def tokens(text: str, g2p: G2P, path: str):
