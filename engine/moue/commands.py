@@ -84,12 +84,11 @@ def cmd_kb_import_greta(args) -> int:
 
 def cmd_kb_derive_emotions(args) -> int:
     from moue.kb.derive import derive
-    from moue.kb.load import default_kb_dir, load_manifest_only
+    from moue.kb.load import default_kb_dir, load_manifest_only, neutral_table
     root = args.kb or default_kb_dir()
     out = args.out
     if out is None:
-        lk = load_manifest_only(root, args.lang)
-        out = (root / "rules" / args.lang / lk.manifest.files.visemes["neutral"]).resolve().parent
+        out = (root / neutral_table(root, load_manifest_only(root, args.lang))).parent
     for path in derive(root, args.lang, out, args.emotion):
         print(f"{path}: written")
     return 0

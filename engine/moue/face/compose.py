@@ -12,6 +12,7 @@ from __future__ import annotations
 import numpy as np
 
 from moue import faps
+from moue.lips.interpolation import frames_within
 
 
 def priority_curve(st, face) -> np.ndarray:
@@ -28,8 +29,7 @@ def priority_curve(st, face) -> np.ndarray:
     for c in face.closure_classes:
         closing |= lang.classes[c][st.base]
     segs = np.flatnonzero(closing)
-    lo = np.searchsorted(st.frames, st.start[segs] - 1e-9, side="left")
-    hi = np.searchsorted(st.frames, st.end[segs] - 1e-9, side="left")
+    lo, hi = frames_within(st.frames, st.start[segs], st.end[segs])
     inside = np.zeros(len(st.frames) + 1, np.int64)     # +1 at each closure start, -1 after its end
     np.add.at(inside, lo, 1)
     np.add.at(inside, hi, -1)

@@ -6,7 +6,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from moue.errors import MoueError
-from moue.kb.load import load_manifest_only
+from moue.kb.load import load_manifest_only, neutral_table
 from moue.kb.match import matches
 from moue.kb.model_lips import Derivation, VisemeTable
 from moue.kb.schema_errors import validate_doc
@@ -33,8 +33,7 @@ def derive(root: Path, lang: str, out_dir: Path, only: list[str] | None = None) 
     root = Path(root) if root is not None else default_kb_dir()
     lk = load_manifest_only(root, lang)
     sym = LangSymbols.of(lk.manifest)
-    neutral_rel = (Path("rules") / lang / lk.manifest.files.visemes["neutral"]).as_posix()
-    neutral_path = (root / neutral_rel).resolve().relative_to(root.resolve()).as_posix()
+    neutral_path = neutral_table(root, lk)
     neutral: VisemeTable = _load(root, neutral_path, VisemeTable)
     derivation: Derivation = _load(root, "rules/derive-emotions.yaml", Derivation)
     written = []

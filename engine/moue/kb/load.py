@@ -251,6 +251,11 @@ def cached_kb(root: Path | None = None, lang: Optional[str] = None) -> KB:
     return _CACHE[key]
 
 
+def neutral_table(root: Path, lk: LanguageKB) -> str:
+    """KB-relative path of a language's neutral viseme table, as its manifest names it."""
+    return _rel((root / lk.manifest_path).parent / lk.manifest.files.visemes["neutral"], root)
+
+
 def load_manifest_only(root: Path | None, lang: str) -> LanguageKB:
     """A language's manifest and symbols, validated on their own (for importers, which run before the
     language's tables exist)."""

@@ -8,7 +8,7 @@ from pathlib import Path
 
 from moue.errors import MoueError, Problem
 from moue.kb.derive import _load
-from moue.kb.load import default_kb_dir, load_manifest_only
+from moue.kb.load import default_kb_dir, load_manifest_only, neutral_table
 from moue.kb.model_lang import VisemeMap
 from moue.kb.model_lips import VisemeTable
 from moue.kb.symbols import PAUSE, LangSymbols
@@ -33,8 +33,8 @@ def map_visemes(root: Path | None, lang: str, out_dir: Path | None = None) -> Pa
     map_rel = (Path("rules") / lang / rel).as_posix()
     vm: VisemeMap = _load(root, map_rel, VisemeMap)
     src_lk = load_manifest_only(root, vm.source_language)
-    src_rel = (root / "rules" / vm.source_language / src_lk.manifest.files.visemes["neutral"]).resolve()
-    src: VisemeTable = _load(root, src_rel.relative_to(root.resolve()).as_posix(), VisemeTable)
+    src_rel = neutral_table(root, src_lk)
+    src: VisemeTable = _load(root, src_rel, VisemeTable)
     src_sym = LangSymbols.of(src_lk.manifest)
     fb = {**src_lk.manifest.viseme_fallbacks, **src.fallbacks}
     sym = LangSymbols.of(lk.manifest)
@@ -61,13 +61,13 @@ def map_visemes(root: Path | None, lang: str, out_dir: Path | None = None) -> Pa
         for ctx, sctx in vowel_ctx.items():
             t = src.consonants[key][resolve_context(src.consonants[key], sctx, fb)]
             entry[ctx] = _adjust({p: {"apex": getattr(t, p).apex, "time": getattr(t, p).time} for p in ORDER}, spec)
-    out_dir = out_dir or (root / "rules" / lang / lk.manifest.files.visemes["neutral"]).resolve().parent
+    out_dir = out_dir or (root / neutral_table(root, lk)).parent
     header = [
         f"# Viseme targets (neutral) of '{lang}', BUILT from the measured {vm.source_language} table by",
         f"# `moue kb map-visemes --lang {lang}` with the mapping of {map_rel}. Do not edit by hand.",
         "provenance:",
         "  kind: derived",
-        f"  source: \"{src_rel.relative_to(root.resolve()).as_posix()} (measured, Greta LipData.xml)\"",
+        f"  source: \"{src_rel} (measured, Greta LipData.xml)\"",
         f"  rule: \"phoneme-to-phoneme mapping and adjustments of {map_rel}\"",
         "  notes: \"Greta data: LGPL-3.0 / GPL-3.0, keep the attribution.\"",
     ]

@@ -107,6 +107,12 @@ def hermite_v1(st: LipState, params: dict) -> LipState:
     return st
 
 
+def frames_within(frames: np.ndarray, starts: np.ndarray, ends: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """For each segment, the frame index range [lo, hi) of the frames with start <= t < end."""
+    return (np.searchsorted(frames, starts - 1e-9, side="left"),
+            np.searchsorted(frames, ends - 1e-9, side="left"))
+
+
 def keep_closures(st: LipState, classes: list[str]) -> np.ndarray:
     """Enforce closed lips on at least one frame of every closure segment that holds a frame."""
     if not classes:
@@ -117,9 +123,8 @@ def keep_closures(st: LipState, classes: list[str]) -> np.ndarray:
     segs = np.flatnonzero(mask)
     if not len(segs):
         return segs
-    fps, nf = st.fps, len(st.frames)
-    lo = np.ceil(st.start[segs] * fps - 1e-9).astype(int)
-    hi = np.minimum(np.ceil(st.end[segs] * fps - 1e-9).astype(int), nf)
+    fps = st.fps
+    lo, hi = frames_within(st.frames, st.start[segs], st.end[segs])
     has = hi > lo
     segs, lo, hi = segs[has], lo[has], hi[has]
     if not len(segs):
