@@ -7,6 +7,12 @@ Prints: share of words with an identical phoneme string, share with the stress o
 mean absolute duration difference per phone (ms, over words with identical strings, pauses excluded),
 and the built-in model's throughput (phonemes per second). --lexicon prints the YAML lexicon entries
 (Festival's phones) of the words where the rules differ from Festival.
+
+Word lists (tests/data/): it_words.txt (246 words; speech.yaml's exception lexicon was written from
+Festival's output on them, so agreement there is inflated), it_words_heldout.txt (255 words, never used
+to write an exception), it_words_fresh.txt (370 words written on 2026-12-13 before lexicon.tsv was
+measured; its first measurement was 93.2 % strings / 97.6 % stress, before the importer learnt the
+n allophones and the hidden stressed i and the rules learnt sci between vowels).
 """
 
 from __future__ import annotations
@@ -19,7 +25,7 @@ import time
 from pathlib import Path
 
 from moue.kb.load import load_kb
-from moue.speech.builtin import text_to_utterance
+from moue.speech.builtin import g2p_for, text_to_utterance
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -59,6 +65,8 @@ def main() -> None:
     same = stress = 0
     diffs: list[float] = []
     mismatches = []
+    g2p = g2p_for(lk)
+    covered = sum(w in g2p.lexicon or (g2p.file_lexicon is not None and w in g2p.file_lexicon) for w in words)
     for w in words:
         utt = text_to_utterance(lk, w)
         ours = [(p.symbol, (p.end - p.start) * 1000) for p in utt.phones if p.base != "pause"]
@@ -77,7 +85,7 @@ def main() -> None:
             print(f"  {w}: {theirs}")
         return
     n = len(words)
-    print(f"{n} words from {args.words.name}")
+    print(f"{n} words from {args.words.name} ({covered} in a lexicon, {n - covered} from the rules alone)")
     print(f"identical phoneme strings: {same}/{n} = {100 * same / n:.1f}%")
     print(f"identical stress position: {stress}/{n} = {100 * stress / n:.1f}%")
     print(f"duration MAE per phone (identical strings, pauses excluded): {sum(diffs) / max(len(diffs), 1):.1f} ms "

@@ -11,7 +11,7 @@ import pytest
 
 from conftest import DATA
 from moue.errors import MoueError
-from moue.speech.builtin import text_to_utterance
+from moue.speech.builtin import g2p_for, text_to_utterance
 from moue.speech.festival import festival_utterance
 from moue.speech.timing import read_timing
 
@@ -26,13 +26,14 @@ def it(kb):
 
 # -- built-in model -----------------------------------------------------------------------------
 def test_g2p_golden_cases(it):
-    """Every case of tests/data/it_g2p_cases.tsv, reported all at once."""
+    """Every case of tests/data/it_g2p_cases.tsv (the rewrite rules alone), reported all at once."""
+    g2p = g2p_for(it)
     mismatches, n = [], 0
     for line in (DATA / "it_g2p_cases.tsv").read_text(encoding="utf-8").splitlines():
         if not line or line.startswith("#"):
             continue
         word, expected = line.split("\t")
-        got = " ".join(p.symbol for p in text_to_utterance(it, word).phones if p.base != "pause")
+        got = " ".join(g2p.by_rules(word))
         n += 1
         if got != expected:
             mismatches.append(f"it_g2p_cases.tsv: {word}: expected '{expected}', got '{got}'")

@@ -107,6 +107,29 @@ def cmd_kb_new(args) -> int:
     return 0
 
 
+def cmd_kb_import_lexicon(args) -> int:
+    from moue.kb.lexicon_import import import_lexicon
+    from moue.kb.load import load_kb
+    from moue.speech.builtin import g2p_for
+    kb = load_kb(args.kb, lints=False, only=args.lang, lexicons=False)
+    lk = kb.language(args.lang)
+    if lk.lexicon_import is None:
+        raise MoueError(Problem(lk.manifest_path, 1, 1, "KB003", f"language '{args.lang}' names no "
+                                "files.lexicon_import"))
+    out = args.out or lk.lexicon_file
+    if out is None:
+        raise MoueError(Problem(lk.manifest_path, 1, 1, "KB003", "no files.lexicon and no -o"))
+    p = lk.lexicon_import.provenance
+    header = [f"Pronunciation lexicon of '{args.lang}' in its phone set: word<TAB>phones.",
+              f"Source: {p.source}", f"Licence: {p.notes}",
+              f"Written by: moue kb import-lexicon {args.source.name} --lang {args.lang} "
+              f"(rules in {lk.files['lexicon_import']})"]
+    stats = import_lexicon(args.source, lk, g2p_for(lk), out, header)
+    skipped = ", ".join(f"{r}: {n}" for r, n in sorted(stats.items()) if r != "kept")
+    print(f"{out}: written ({stats['kept']} entries; skipped {skipped or 'none'})")
+    return 0
+
+
 def cmd_kb_import_greta_actions(args) -> int:
     from moue.kb.greta_face import import_actions
     print(f"{import_actions(args.aulibrary, args.out)}: written")
@@ -114,7 +137,7 @@ def cmd_kb_import_greta_actions(args) -> int:
 
 
 def cmd_kb_help(args) -> int:
-    print("usage: moue kb {new,import-greta,import-greta-actions,derive-emotions,map-visemes} ...; "
+    print("usage: moue kb {new,import-greta,import-greta-actions,import-lexicon,derive-emotions,map-visemes} ...; "
           "see moue kb --help", file=sys.stderr)
     return 2
 

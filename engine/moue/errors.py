@@ -30,6 +30,7 @@ CATALOGUE: dict[str, tuple[str, str]] = {
     "KB028": ("error", "emotion matrix malformed (shape, range, or recorded emotion without 1 in its own row)"),
     "KB029": ("error", "inconsistent definition (e.g. a class member or symbol defined twice)"),
     "KB030": ("error", "unknown language"),
+    "KB031": ("error", "malformed pronunciation-lexicon entry (fields, letters, stress)"),
     "W101": ("warning", "phoneme class defined but never used"),
     "W102": ("warning", "duplicate rule id"),
     "W103": ("warning", "rule shadowed by an earlier rule with the same conditions"),

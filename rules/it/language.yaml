@@ -57,6 +57,8 @@ files:
   consonant_groups: consonant-groups.yaml
   correlation: correlation.yaml
   speech: speech.yaml
+  lexicon: lexicon.tsv                  # CC BY-SA 4.0 (Wiktionary via gruut-lang-it): see LEXICON-LICENSE
+  lexicon_import: lexicon-import.yaml
   symbols: symbols.yaml
   visemes:
     neutral: ../../visemes/it/neutral.yaml      # measured (Greta LipData.xml)

@@ -34,6 +34,7 @@ rules:
   - {id: it.g2p.u_acute, in: "ú", out: u, stressed: true}
   # sc, c, g before front vowels; ci/gi + back vowel (the i is silent)
   - {id: it.g2p.sch, in: sch, out: s k, after: [FRONT], source: "phonetics.md §3.2 (schema)"}
+  - {id: it.g2p.sci_v_vv, in: sci, out: S S, before: [V], after: [V], source: "phonetics.md §3.2: sc before e, i = S S between vowels"}
   - {id: it.g2p.sci_v, in: sci, out: S, after: [V], source: "italian_lts 20.40"}
   - {id: it.g2p.sc_front_vv, in: sc, out: S S, before: [V], after: [FRONT], source: "pesce p e1 S S e (Festival)"}
   - {id: it.g2p.sc_front, in: sc, out: S, after: [FRONT], source: "italian_lts 20.45"}

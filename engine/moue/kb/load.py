@@ -19,7 +19,7 @@ from moue.kb import model_face as F
 from moue.kb import model_lang as L
 from moue.kb import model_lips as V
 from moue.kb.schema_errors import validate_doc
-from moue.kb.speech_model import Speech
+from moue.kb.speech_model import LexiconImport, Speech
 from moue.kb.yamlload import Document, load_file
 
 #: file kind -> model; the JSON Schemas are named after the kind.
@@ -40,6 +40,7 @@ KINDS: dict[str, type[BaseModel]] = {
     "face": F.Face,
     "derivation": V.Derivation,
     "viseme-map": L.VisemeMap,
+    "lexicon-import": LexiconImport,
 }
 
 TOP_FILES: dict[str, str] = {
@@ -55,7 +56,7 @@ TOP_FILES: dict[str, str] = {
 
 LANGUAGE_FILE_KINDS = {"coarticulation": "coarticulation", "consonant_groups": "consonant-groups",
                        "correlation": "correlation", "speech": "speech", "symbols": "symbols",
-                       "viseme_map": "viseme-map"}
+                       "viseme_map": "viseme-map", "lexicon_import": "lexicon-import"}
 
 
 def default_kb_dir() -> Path:
@@ -81,6 +82,9 @@ class LanguageKB:
     viseme_map: Optional[L.VisemeMap] = None
     visemes: dict[str, V.VisemeTable] = field(default_factory=dict)
     viseme_paths: dict[str, str] = field(default_factory=dict)
+    lexicon_path: Optional[str] = None                           # display path of files.lexicon
+    lexicon_file: Optional[Path] = None
+    lexicon_import: Optional[LexiconImport] = None
 
 
 @dataclass
@@ -165,7 +169,11 @@ def _stage_parse(root: Path, only: Optional[str] = None) -> tuple[dict[str, Docu
                 targets = [((role,), value, LANGUAGE_FILE_KINDS[role])]
             elif role == "visemes" and isinstance(value, dict):
                 targets = [((role, emo), v, "visemes") for emo, v in value.items() if isinstance(v, str)]
+            elif role == "lexicon" and isinstance(value, str):
+                targets = [((role,), value, None)]          # not YAML: read by moue/speech/lexicon.py
             for loc, value_path, kind in targets:
+                if kind is None:                    # checked with the cross-references
+                    continue
                 target = manifest.parent / value_path
                 trel = _rel(target, root)
                 if not target.is_file():
@@ -181,11 +189,13 @@ def _stage_parse(root: Path, only: Optional[str] = None) -> tuple[dict[str, Docu
 _VALID: dict[tuple[str, str], Any] = {}     # (kind, content hash) -> validated model (models are frozen)
 
 
-def load_kb(root: Path | None = None, *, lints: bool = True, only: Optional[str] = None) -> KB:
+def load_kb(root: Path | None = None, *, lints: bool = True, only: Optional[str] = None,
+            lexicons: bool = True) -> KB:
     """Load and validate a KB; raise MoueError with every problem of the first failing stage.
 
     ``only``: load just this language (and the language-independent files), for commands that need
-    one language; `moue validate` loads everything."""
+    one language; `moue validate` loads everything. ``lexicons``: check every entry of the lexicon
+    files (the built-in model checks the entries it uses anyway)."""
     from moue.kb.xref import cross_reference, lint
 
     root = Path(root) if root is not None else default_kb_dir()
@@ -207,7 +217,7 @@ def load_kb(root: Path | None = None, *, lints: bool = True, only: Optional[str]
         raise MoueError(problems)
     kb = KB(root, docs, models, _languages(root, docs, models, kinds))
     kb.partial = only is not None
-    problems = cross_reference(kb)
+    problems = cross_reference(kb, lexicons)
     if problems:
         raise MoueError(problems)
     if lints:
@@ -229,6 +239,9 @@ def _languages(root: Path, docs, models, kinds) -> dict[str, LanguageKB]:
                 trel = _rel(base / value, root)
                 lk.files[role] = trel
                 setattr(lk, role, models[trel])
+        if manifest.files.lexicon:
+            lk.lexicon_file = base / manifest.files.lexicon
+            lk.lexicon_path = _rel(lk.lexicon_file, root)
         for emo, value in manifest.files.visemes.items():
             trel = _rel(base / value, root)
             lk.visemes[emo] = models[trel]
@@ -247,7 +260,7 @@ def cached_kb(root: Path | None = None, lang: Optional[str] = None) -> KB:
     if key not in _CACHE:
         if lang is not None and not (path / "rules" / lang / "language.yaml").is_file():
             load_kb(path, lints=False).language(lang)     # the full KB names the available languages
-        _CACHE[key] = load_kb(path, lints=False, only=lang)
+        _CACHE[key] = load_kb(path, lints=False, only=lang, lexicons=False)
     return _CACHE[key]
 
 

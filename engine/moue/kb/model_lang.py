@@ -46,6 +46,11 @@ class LanguageFiles(Strict):
     """Correlation rules: lip compression, stretching (paper §8)."""
     speech: Optional[str] = None
     """The built-in text-to-timed-phonemes model (grapheme-to-phoneme rules and durations)."""
+    lexicon: Optional[str] = None
+    """A pronunciation lexicon (word<TAB>phones, one per line) that the built-in model consults after
+    speech.lexicon and before its rewrite rules (see moue/speech/lexicon.py)."""
+    lexicon_import: Optional[str] = None
+    """How `moue kb import-lexicon` converts an external pronunciation dictionary into `lexicon`."""
     symbols: Optional[str] = None
     """Mappings from other alphabets (IPA, X-SAMPA, ARPAbet) to this phone set, for timing files."""
     viseme_map: Optional[str] = None

@@ -30,6 +30,9 @@ GUIDE = {
     "speech": ["The built-in text -> timed phonemes model: rewrite rules from letters to phones, stress,",
                "lexicon, durations. Rewrite it for your orthography, or delete it from the manifest's",
                "files and take timing from Festival (--speech festival) or a TextGrid (--timing)."],
+    "lexicon-import": ["How `moue kb import-lexicon` turns an IPA pronunciation dictionary (gruut's lexicon.db,",
+                       "a WikiPron TSV) into your files.lexicon. The source language's lexicon is not copied:",
+                       "import your own, then add `lexicon: lexicon.tsv` to the manifest's files."],
     "symbols": ["How other alphabets (IPA, ARPAbet, ...) map to your phone set, for timing files."],
     "visemes": ["Viseme targets COPIED from the source language as a starting point. Replace them with",
                 "measurements (a table in mm, or `moue kb import-greta`), or build them from the source",
@@ -75,13 +78,14 @@ def scaffold(root: Optional[Path], source: str, lang: str, name: Optional[str], 
     manifest = (src_dir / "language.yaml").read_text(encoding="utf-8")
     manifest = re.sub(r'(?m)^id: .*$', f'id: "{lang}"', manifest, count=1)
     manifest = re.sub(r'(?m)^name: .*$', f"name: {name or lang}", manifest, count=1)
-    manifest = re.sub(r"(?m)^  viseme_map: .*\n", "", manifest)
+    manifest = re.sub(r"(?m)^  (viseme_map|lexicon): .*\n", "", manifest)
     manifest = re.sub(rf"\.\./\.\./visemes/{re.escape(source)}/", f"../../visemes/{lang}/", manifest)
     files = src.manifest.files
     (dst_dir / "language.yaml").write_text(_with_header(manifest, _header("language", lang, source)), encoding="utf-8")
     written.append(dst_dir / "language.yaml")
     for role, kind in (("coarticulation", "coarticulation"), ("consonant_groups", "consonant-groups"),
-                       ("correlation", "correlation"), ("speech", "speech"), ("symbols", "symbols")):
+                       ("correlation", "correlation"), ("speech", "speech"), ("symbols", "symbols"),
+                       ("lexicon_import", "lexicon-import")):
         rel = getattr(files, role)
         if rel is None:
             continue

@@ -128,3 +128,42 @@ class Speech(Provenanced):
 
 
 StressModel.model_rebuild()
+
+
+class PhoneRewrite(Strict):
+    """Rewrite a phone sequence of an imported entry into this phone set's conventions (ordered)."""
+
+    id: str
+    phones: list[str] = Field(min_length=1)
+    """The phones matched (base symbols)."""
+    becomes: list[str]
+    """What they become."""
+    before: list[str] = []
+    """The phone just before must be one of these (a symbol, 'vowel', 'consonant' or a class); [] = any."""
+    after: list[str] = []
+    """The phone just after must be one of these; [] = any."""
+    source: Optional[str] = None
+
+
+class LexiconImport(Provenanced):
+    """How `moue kb import-lexicon` turns an external pronunciation dictionary into files.lexicon."""
+
+    alphabet: str
+    """The alphabet of the source (a name in symbols.yaml; the manifest's `ipa` fields are used too)."""
+    primary_stress: str
+    """The mark that starts the stressed syllable in the source (IPA ˈ); the next vowel is stressed."""
+    ignore: list[str] = []
+    """Characters dropped from the source's symbols (secondary stress, length, tie bars)."""
+    rewrites: list[PhoneRewrite] = []
+    """Applied in order to every entry, left to right."""
+    final_stress_needs: Optional[str] = None
+    """Letters (written accents) without which a stressed final vowel is not believed: the entry is
+    skipped and the rules decide (Italian spelling marks every final stress)."""
+    lexical: list[list[str]] = []
+    """Groups of phones the lexicon may choose between where the rules cannot (e/E, s/z, ...). An entry
+    whose phones differ from the rewrite rules' in any other way is taken as a source error and skipped."""
+    allophones: list[list[str]] = []
+    """Groups of phones the rules predict from the context (n/ng/nf): inside them the rules' phone is kept."""
+    hidden_stressed: list[str] = []
+    """Stressed vowels the spelling writes but the rules silence (the i of ci/gi + vowel: farmacia,
+    energia): the lexicon may have one more phone than the rules, this vowel, stressed."""

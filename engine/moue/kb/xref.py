@@ -16,8 +16,9 @@ MATCH_KEYS = ("phoneme", "class", "not", "prev", "next")
 
 
 class Checker:
-    def __init__(self, kb):
+    def __init__(self, kb, lexicons: bool = True):
         self.kb = kb
+        self.lexicons = lexicons             # check the lexicon files entry by entry
         self.problems: list[Problem] = []
         self.used_classes: dict[str, set[str]] = {lang: set() for lang in kb.languages}
 
@@ -76,10 +77,10 @@ class Checker:
             self.match(path, loc + (i,) if isinstance(raw, list) else loc, item, lang)
 
 
-def cross_reference(kb) -> list[Problem]:
+def cross_reference(kb, lexicons: bool = True) -> list[Problem]:
     from moue.kb import xref_lang, xref_top
 
-    ck = Checker(kb)
+    ck = Checker(kb, lexicons)
     for lang in kb.languages:
         xref_lang.check_language(ck, lang)
     xref_top.check_top(ck)

@@ -36,6 +36,9 @@ def check_language(ck, lang: str) -> None:
     if lk.speech:
         from moue.kb.xref_speech import check_speech
         check_speech(ck, lang, lk.files["speech"], lk.speech, sym)
+    if ck.lexicons:
+        from moue.kb.xref_speech import check_lexicon
+        check_lexicon(ck, lang, lk, sym)
     if lk.symbols:
         path = lk.files["symbols"]
         for alpha, amap in lk.symbols.alphabets.items():

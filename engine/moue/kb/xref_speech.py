@@ -58,3 +58,49 @@ def check_speech(ck, lang: str, path: str, sp, sym: LangSymbols) -> None:
             ck.add(path, ("durations", "inherent"), "KB020", f"no inherent duration for phone '{s}'")
     for i in range(len(sp.durations.factors)):
         ck.match(path, ("durations", "factors", i, "when"), ck.raw(path, ("durations", "factors", i, "when")), lang)
+
+
+_LEXICON_CHECKS: dict[tuple, list] = {}      # (path, size, mtime) -> problems
+
+
+def check_lexicon(ck, lang: str, lk, sym: LangSymbols) -> None:
+    """files.lexicon (every entry; memoised per file state) and files.lexicon_import."""
+    from moue.errors import Problem
+    from moue.speech.lexicon import Lexicon
+
+    if lk.lexicon_file is not None:
+        try:
+            st = lk.lexicon_file.stat()
+        except OSError:
+            line, col = ck.kb.docs[lk.manifest_path].pos.value(("files", "lexicon"))
+            ck.problems.append(Problem(lk.manifest_path, line, col, "KB003",
+                                       f"file '{lk.manifest.files.lexicon}' named by files.lexicon not found"))
+        else:
+            key = (str(lk.lexicon_file), st.st_size, st.st_mtime_ns)
+            if key not in _LEXICON_CHECKS:
+                alphabet = frozenset(lk.speech.alphabet) if lk.speech else frozenset()
+                _LEXICON_CHECKS[key] = Lexicon(lk.lexicon_path, lk.lexicon_file).check(sym, alphabet)
+            ck.problems.extend(_LEXICON_CHECKS[key])
+    spec = lk.lexicon_import
+    if spec is not None:
+        path = lk.files["lexicon_import"]
+        items = set(sym.inventory) | set(lk.manifest.classes) | {"vowel", "consonant"}
+        for i, rw in enumerate(spec.rewrites):
+            for key in ("phones", "becomes"):
+                for j, ph in enumerate(getattr(rw, key)):
+                    if ph not in sym.inventory:
+                        ck.add(path, ("rewrites", i, key, j), "KB020", f"rewrite '{rw.id}': unknown phoneme "
+                               f"'{ph}'" + did_you_mean(ph, sym.inventory))
+            for key in ("before", "after"):
+                for j, it in enumerate(getattr(rw, key)):
+                    if it not in items:
+                        ck.add(path, ("rewrites", i, key, j), "KB021", f"rewrite '{rw.id}': '{it}' is neither a "
+                               "phoneme, 'vowel', 'consonant' nor a class" + did_you_mean(it, items))
+        for i, grp in enumerate(spec.lexical):
+            for j, ph in enumerate(grp):
+                if ph not in sym.inventory:
+                    ck.add(path, ("lexical", i, j), "KB020", f"unknown phoneme '{ph}'"
+                           + did_you_mean(ph, sym.inventory))
+        if lk.symbols is not None and spec.alphabet != "ipa" and spec.alphabet not in lk.symbols.alphabets:
+            ck.add(path, ("alphabet",), "KB030", f"alphabet '{spec.alphabet}' is not in symbols.yaml"
+                   + did_you_mean(spec.alphabet, lk.symbols.alphabets))

@@ -23,7 +23,7 @@ def g2p_for(lk) -> G2P:
     if lk.speech is None:
         raise MoueError(Problem(lk.manifest_path, 1, 1, "KB003", f"language '{lk.id}' has no built-in speech "
                                 "model (files.speech); use --speech festival or --timing FILE"))
-    return memo(_G2P, (lk.speech, lk.manifest), None, lambda: G2P(lk))
+    return memo(_G2P, (lk.speech, lk.manifest), str(lk.lexicon_file), lambda: G2P(lk))
 
 
 def tokens(text: str, g2p: G2P, path: str):

@@ -2,7 +2,8 @@
 
 At each position the first rule whose letters and contexts match wins (rules apply as written, so
 earlier rules may bleed later ones: epitran's convention). Then unaccented glide vowels followed by a
-vowel become glides, and the word stress is placed (written accent > lexicon > default position).
+vowel become glides, and the word stress is placed (written accent > default position). A word in
+speech.yaml's `lexicon`, or else in the language's lexicon file (files.lexicon), is not ruled at all.
 """
 
 from __future__ import annotations
@@ -12,6 +13,7 @@ from dataclasses import dataclass
 
 from moue.errors import MoueError, Problem
 from moue.kb.symbols import LangSymbols
+from moue.speech.lexicon import Lexicon
 
 
 @dataclass(frozen=True)
@@ -38,6 +40,14 @@ class G2P:
         self.lexicon = {w: p.split() for w, p in self.sp.lexicon.items()}
         self.vowels = set(self.sym.vowels)
         self._cache: dict[str, list[str]] = {}
+        self._file: Lexicon | None = None
+
+    @property
+    def file_lexicon(self) -> Lexicon | None:
+        """files.lexicon, read on first use."""
+        if self._file is None and self.lk.lexicon_file is not None:
+            self._file = Lexicon(str(self.lk.lexicon_file), self.lk.lexicon_file)
+        return self._file
 
     # -- letters -------------------------------------------------------------------------------------
     def normalise(self, text: str, path: str = "<text>") -> str:
@@ -81,15 +91,17 @@ class G2P:
         """Phone-set symbols (with stress mark) of one lower-case word."""
         if word in self._cache:
             return self._cache[word]
+        lex = self.file_lexicon
         if word in self.lexicon:
             out = list(self.lexicon[word])
         else:
-            out = self._rules(word)
+            out = (lex.lookup(word, self.sym) if lex is not None else None) or self.by_rules(word)
         if len(self._cache) < 100_000:
             self._cache[word] = out
         return out
 
-    def _rules(self, word: str) -> list[str]:
+    def by_rules(self, word: str) -> list[str]:
+        """The rewrite rules' phones of a word, ignoring every lexicon."""
         phones: list[tuple[str, bool, bool]] = []      # (phone, accent-stressed, from a vowel letter)
         i = 0
         while i < len(word):

@@ -1,0 +1,171 @@
+"""`moue kb import-lexicon`: an external pronunciation dictionary -> the language's files.lexicon.
+
+Sources: gruut's ``lexicon.db`` (SQLite, table word_phonemes; the first pronunciation of each word)
+or a WikiPron-style TSV (``word<TAB>space-separated IPA``). The conversion is data, in the language's
+files.lexicon_import: the alphabet map, the stress mark, characters to ignore, ordered phone
+rewrites into the phone set's conventions, and two checks that keep source errors out:
+
+- a stressed final vowel is believed only when the spelling writes an accent (`final_stress_needs`);
+- the entry must spell like the rewrite rules of speech.yaml, except inside the `lexical` groups
+  (stress, e/E, o/O, s/z, ts/dz, i/j, ...): what the lexicon is for; it may also add a
+  `hidden_stressed` vowel the rules silence (energia: e n e r dZ i1 a), and inside the
+  `allophones` groups the rules' phone is kept (n before a velar is ng whatever the source wrote).
+
+Skipped entries are counted by reason; the rules decide for those words. The output is sorted and
+written atomically, with a header naming the source, so it regenerates byte for byte.
+"""
+
+from __future__ import annotations
+
+import sqlite3
+from collections import Counter
+from pathlib import Path
+from typing import Iterator
+
+from moue.errors import MoueError, Problem
+from moue.io.atomic import write_output
+from moue.kb.symbols import LangSymbols
+
+
+def read_source(path: Path) -> Iterator[tuple[str, str]]:
+    """(word, IPA) pairs, the first pronunciation of each word."""
+    if not path.is_file():
+        raise MoueError(Problem(str(path), 1, 1, "IN001", "lexicon source not found"), exit_code=2)
+    seen: set[str] = set()
+    if path.suffix == ".db":
+        try:
+            con = sqlite3.connect(f"file:{path}?mode=ro", uri=True)
+            rows = con.execute("SELECT word, phonemes FROM word_phonemes ORDER BY word, pron_order").fetchall()
+        except sqlite3.Error as exc:
+            raise MoueError(Problem(str(path), 1, 1, "IN001", f"not a gruut lexicon.db: {exc}")) from None
+    else:
+        rows = []
+        for n, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
+            if line and not line.startswith("#"):
+                word, tab, ipa = line.partition("\t")
+                if not tab:
+                    raise MoueError(Problem(str(path), n, 1, "IN002", "expected 'word<TAB>IPA'"))
+                rows.append((word, ipa))
+    for word, ipa in rows:
+        if word not in seen:
+            seen.add(word)
+            yield word, ipa
+
+
+class Converter:
+    def __init__(self, lk, g2p):
+        self.spec = lk.lexicon_import
+        self.sym = LangSymbols.of(lk.manifest)
+        self.g2p = g2p
+        self.table: dict[str, str] = {p.ipa: s for s, p in lk.manifest.phonemes.items() if p.ipa}
+        alphabet = lk.symbols.alphabets.get(self.spec.alphabet) if lk.symbols else None
+        if alphabet is None and self.spec.alphabet != "ipa":
+            raise MoueError(Problem(lk.files["lexicon_import"], 1, 1, "KB030",
+                                    f"alphabet '{self.spec.alphabet}' is not in symbols.yaml"))
+        for k, v in (alphabet.map.items() if alphabet else ()):
+            if isinstance(v, str) and self.sym.parse(v) is not None and not self.sym.parse(v)[1]:
+                self.table[k] = v
+        self.group = {ph: i for i, grp in enumerate(self.spec.lexical) for ph in grp}
+        self.allo = {ph: i for i, grp in enumerate(self.spec.allophones) for ph in grp}
+        self.letters = frozenset(g2p.sp.alphabet)
+
+    def _is(self, ph: str, items: list[str]) -> bool:
+        if not items:
+            return True
+        return any(ph == it or self.sym.type_of(ph) == it or ph in self.sym.members(it) for it in items)
+
+    def phones(self, ipa: str) -> list[tuple[str, bool]] | None:
+        """(base, stressed) phones of an IPA pronunciation, or None if a symbol is not in the table."""
+        out: list[tuple[str, bool]] = []
+        pending = False
+        for tok in ipa.split():
+            if tok.startswith(self.spec.primary_stress):
+                pending, tok = True, tok[len(self.spec.primary_stress):]
+            for ch in self.spec.ignore:
+                tok = tok.replace(ch, "")
+            if not tok:
+                continue
+            base = self.table.get(tok)
+            if base is None:
+                return None
+            vowel = self.sym.type_of(base) == "vowel"
+            out.append((base, pending and vowel))
+            pending = pending and not vowel
+        for rw in self.spec.rewrites:
+            out = self._rewrite(out, rw)
+        return out
+
+    def _rewrite(self, seq, rw):
+        n, k, res = len(rw.phones), 0, []
+        while k < len(seq):
+            if ([b for b, _ in seq[k:k + n]] == rw.phones
+                    and (not rw.before or (k > 0 and self._is(seq[k - 1][0], rw.before)))
+                    and (not rw.after or (k + n < len(seq) and self._is(seq[k + n][0], rw.after)))):
+                flags = [s for _, s in seq[k:k + n]] if len(rw.becomes) == n else [False] * len(rw.becomes)
+                res += list(zip(rw.becomes, flags))
+                k += n
+            else:
+                res.append(seq[k])
+                k += 1
+        return res
+
+    def entry(self, word: str, ipa: str) -> tuple[str | None, str]:
+        """(phones text, '') for a kept entry, or (None, reason) for a skipped one."""
+        if any(ch not in self.letters for ch in word):
+            return None, "letters outside the alphabet"
+        seq = self.phones(ipa)
+        if seq is None:
+            return None, "symbols outside the alphabet map"
+        stressed = [i for i, (_, s) in enumerate(seq) if s]
+        if len(stressed) != 1:
+            return None, "no primary stress"
+        final = all(self.sym.type_of(b) != "vowel" for b, _ in seq[stressed[0] + 1:])
+        if final and self.spec.final_stress_needs and len(seq) > 1 and \
+                not any(ch in self.spec.final_stress_needs for ch in word) and \
+                sum(self.sym.type_of(b) == "vowel" for b, _ in seq) > 1:
+            return None, "final stress without a written accent"
+        try:
+            ruled = [self.sym.parse(p)[0] for p in self.g2p.by_rules(word)]
+        except ValueError:
+            return None, "letters the rules do not read"
+        if len(seq) == len(ruled) + 1:
+            k = stressed[0]
+            if seq[k][0] in self.spec.hidden_stressed and self._same(ruled, seq[:k] + seq[k + 1:]) is not None:
+                kept = self._same(ruled, seq[:k] + seq[k + 1:])
+                seq = kept[:k] + [seq[k]] + kept[k:]
+                return " ".join(self.sym.write(b, s) for b, s in seq), ""
+        kept = self._same(ruled, seq)
+        if kept is None:
+            return None, "differs from the spelling beyond the lexical groups"
+        return " ".join(self.sym.write(b, s) for b, s in kept), ""
+
+    def _same(self, ruled: list[str], seq: list[tuple[str, bool]]) -> list[tuple[str, bool]] | None:
+        """The entry with the rules' allophones, if it spells like the rules up to the lexical groups."""
+        if len(ruled) != len(seq):
+            return None
+        out = []
+        for a, (b, st) in zip(ruled, seq):
+            if a == b or (a in self.group and self.group.get(b) == self.group[a]):
+                out.append((b, st))
+            elif a in self.allo and self.allo.get(b) == self.allo[a]:
+                out.append((a, st))
+            else:
+                return None
+        return out
+
+
+def import_lexicon(source: Path, lk, g2p, out: Path, header: list[str]) -> Counter:
+    conv = Converter(lk, g2p)
+    stats: Counter = Counter()
+    lines = []
+    for word, ipa in read_source(source):
+        text, reason = conv.entry(word, ipa)
+        stats[reason or "kept"] += 1
+        if text is not None:
+            lines.append(f"{word}\t{text}")
+    lines.sort()
+    head = [f"# {h}" for h in header]
+    head.append(f"# {stats['kept']} entries kept of {sum(stats.values())}; skipped (the rules decide): "
+                + ", ".join(f"{r} {n}" for r, n in sorted(stats.items()) if r != "kept"))
+    write_output(out, "\n".join(head + lines) + "\n")
+    return stats

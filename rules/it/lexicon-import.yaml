@@ -1,0 +1,52 @@
+# yaml-language-server: $schema=../../schemas/lexicon-import.schema.json
+# How `moue kb import-lexicon` turns an IPA pronunciation dictionary into lexicon.tsv (files.lexicon).
+# Regenerate lexicon.tsv byte for byte:
+#   pip download --no-deps gruut-lang-it==2.0.1 && tar xzf gruut_lang_it-2.0.1.tar.gz
+#   moue kb import-lexicon gruut_lang_it-2.0.1/gruut_lang_it/lexicon.db --lang it -o rules/it/lexicon.tsv
+provenance:
+  kind: derived
+  source: >-
+    gruut-lang-it 2.0.1 (PyPI; rhasspy/gruut, Michael Hansen), file gruut_lang_it/lexicon.db: 29,487
+    Italian pronunciations in IPA. gruut's README says its lexicons are built from open data, pointing at
+    Kyubyong/pron_dictionaries (pronunciations collected from Wiktionary).
+  rule: the alphabet map, rewrites and checks below (moue/kb/lexicon_import.py)
+  notes: >-
+    The package is labelled MIT. Because the pronunciations come from Wiktionary, whose text is licensed
+    CC BY-SA, lexicon.tsv is distributed under CC BY-SA 4.0 with attribution to the Wiktionary
+    contributors and to gruut; the rest of moue stays LGPL-3.0-or-later (see rules/it/LEXICON-LICENSE).
+alphabet: ipa
+primary_stress: "ˈ"
+ignore: ["ˌ", "ː", "͡"]      # secondary stress, length, tie bar (t͡ʃ is read as tʃ)
+# IFD/Festival SAMPA writes a geminate as two identical segments, and the consonants that are long
+# between vowels (gn, gli, sc, z) as two segments there (phonetics.md §3.1, §3.2). Wiktionary's IPA
+# writes a geminate affricate as stop + affricate and the inherently long ones as one segment.
+rewrites:
+  - {id: geminate-tS, phones: [t, tS], becomes: [tS, tS], source: "phonetics.md §3.1: geminates are doubled symbols"}
+  - {id: geminate-dZ, phones: [d, dZ], becomes: [dZ, dZ]}
+  - {id: geminate-ts, phones: [t, ts], becomes: [ts, ts]}
+  - {id: geminate-dz, phones: [d, dz], becomes: [dz, dz]}
+  - {id: long-ts, phones: [ts], before: [vowel], after: [vowel, j, w], becomes: [ts, ts],
+     source: "phonetics.md §3.2: z always long between vowels"}
+  - {id: long-dz, phones: [dz], before: [vowel], after: [vowel, j, w], becomes: [dz, dz]}
+  - {id: long-S, phones: [S], before: [vowel], after: [vowel, j, w], becomes: [S, S],
+     source: "phonetics.md §3.2: sc before e, i = S S between vowels"}
+  - {id: long-J, phones: [J], before: [vowel], after: [vowel, j, w], becomes: [J, J],
+     source: "phonetics.md §3.2: gn long between vowels"}
+  - {id: long-L, phones: [L], before: [vowel], after: [vowel, j, w], becomes: [L, L],
+     source: "phonetics.md §3.2: gli = L L between vowels"}
+# phonetics.md §3.3: a written accent marks final stress; an unwritten one is a source error.
+final_stress_needs: "àèéìíòóùú"
+# What spelling does not show (phonetics.md §3.2-3.3): the lexicon may choose inside these groups.
+lexical:
+  - [e, E]
+  - [o, O]
+  - [s, z]
+  - [ts, dz]
+  - [i, j]
+  - [u, w]
+# Allophones the rules place from the context (phonetics.md §3.2: n before k g = ng, before f v = nf);
+# the source's choice is ignored.
+allophones:
+  - [n, ng, nf]
+# phonetics.md §3.2: ci/gi + a o u, i not stressed -> silent; a stressed i is heard (farmacia, energia).
+hidden_stressed: [i]

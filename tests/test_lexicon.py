@@ -1,0 +1,161 @@
+"""The pronunciation lexicon (files.lexicon): lookup order, the importer's conversion and filters,
+located errors in a hand-edited lexicon, and byte-exact regeneration from gruut-lang-it."""
+
+from __future__ import annotations
+
+import os
+import sqlite3
+from pathlib import Path
+
+import pytest
+
+from conftest import ROOT
+from moue.kb.load import load_kb
+from moue.speech.builtin import g2p_for, text_to_utterance
+
+
+def phones(lk, text):
+    return " ".join(p.symbol for p in text_to_utterance(lk, text).phones if p.base != "pause")
+
+
+def test_lexicon_gives_what_spelling_does_not_show(kb):
+    """Antepenultimate stress and e/E, o/O come from lexicon.tsv; the rules alone get them wrong."""
+    it = kb.language("it")
+    g2p = g2p_for(it)
+    cases = {"medico": "m E1 d i k o", "numero": "n u1 m e r o", "occhio": "O1 k k j o",
+             "energia": "e n e r dZ i1 a", "morte": "m O1 r t e"}
+    for word, expected in cases.items():
+        assert phones(it, word) == expected, word
+        assert " ".join(g2p.by_rules(word)) != expected, word     # else the case proves nothing
+
+
+def test_speech_yaml_exceptions_win_over_the_lexicon_file(kb_copy):
+    sp = kb_copy / "rules/it/speech.yaml"
+    sp.write_text(sp.read_text(encoding="utf-8").replace("lexicon:\n", "lexicon:\n  medico: m e1 d i k o\n", 1),
+                  encoding="utf-8")
+    it = load_kb(kb_copy, lints=False, only="it", lexicons=False).language("it")
+    assert phones(it, "medico") == "m e1 d i k o"
+    assert phones(it, "numero") == "n u1 m e r o"            # still from lexicon.tsv
+
+
+def _append(kb_copy, lines):
+    lex = kb_copy / "rules/it/lexicon.tsv"
+    before = lex.read_text(encoding="utf-8").count("\n")
+    lex.write_text(lex.read_text(encoding="utf-8") + "".join(f"{x}\n" for x in lines), encoding="utf-8")
+    return before
+
+
+def test_validate_locates_every_bad_lexicon_line(kb_copy, run):
+    n = _append(kb_copy, ["zzfoo\tf o1 o1", "zzbar\tb a1 X", "medico\tm e1 d i k o", "zznotab",
+                          "Zzcap\tk a1 p"])
+    r = run("validate", kb_copy)
+    assert r.code == 1
+    errs = [line.replace(f"{kb_copy}/", "") for line in r.out.splitlines() if "lexicon.tsv" in line]
+    assert errs == [
+        f"rules/it/lexicon.tsv:{n + 1}:7: KB031 'zzfoo': 2 stressed vowels (a word has at most one)",
+        f"rules/it/lexicon.tsv:{n + 2}:12: KB020 'zzbar': unknown phone 'X'",
+        f"rules/it/lexicon.tsv:{n + 3}:1: KB029 word 'medico' is already listed at line "
+        f"{_line_of(kb_copy, 'medico')}",
+        f"rules/it/lexicon.tsv:{n + 4}:1: KB031 expected 'word<TAB>phones'",
+        f"rules/it/lexicon.tsv:{n + 5}:1: KB031 'Zzcap': letter 'Z' is not in the alphabet of the speech model "
+        "(words are written in lower case)",
+    ]
+
+
+def _line_of(kb_copy, word):
+    for n, line in enumerate((kb_copy / "rules/it/lexicon.tsv").read_text(encoding="utf-8").splitlines(), 1):
+        if line.startswith(word + "\t"):
+            return n
+
+
+def test_a_bad_entry_stops_the_built_in_model_with_its_position(kb_copy, run, tmp_path):
+    n = _append(kb_copy, ["zzbar\tb a1 X"])
+    out = tmp_path / "p.tsv"
+    r = run("phonemes", "zzbar", "--kb", kb_copy, "-o", out)
+    assert r.code == 1 and not out.exists()
+    assert r.err.strip() == f"{kb_copy}/rules/it/lexicon.tsv:{n + 1}:12: KB020 'zzbar': unknown phone 'X'"
+
+
+def test_a_missing_lexicon_file_is_located_in_the_manifest(kb_copy, run):
+    (kb_copy / "rules/it/lexicon.tsv").unlink()
+    r = run("validate", kb_copy)
+    line = next(n for n, t in enumerate((kb_copy / "rules/it/language.yaml").read_text().splitlines(), 1)
+                if t.startswith("  lexicon: "))
+    assert r.code == 1
+    assert f"rules/it/language.yaml:{line}:12: KB003 file 'lexicon.tsv' named by files.lexicon not found" in r.out
+
+
+SOURCE = {                       # WikiPron-style IPA -> what the importer must make of it
+    "pizza": ("ˈp i t t͡s a", "p i1 ts ts a"),                # geminate affricate: two segments
+    "legna": ("ˈl e ɲ a", "l e1 J J a"),                      # gn long between vowels
+    "medico": ("ˈm ɛ d i k o", "m E1 d i k o"),
+    "energia": ("e n e r ˈd͡ʒ i a", "e n e r dZ i1 a"),       # stressed i the rules silence
+    "banca": ("ˈb a n k a", "b a1 ng k a"),                   # allophone: the rules' ng
+    "città": ("t͡ʃ i t ˈt a", "tS i t t a1"),                  # final stress with a written accent
+    "viaggio": ("v j a d ˈd͡ʒ o", None),                      # final stress without one: skipped
+    "passaggio": ("p a s ˈs a d d͡ʒ i o", None),              # an extra i: differs from the spelling
+    "per": ("p e r", None),                                   # no primary stress
+    "naïve": ("n a ˈi v e", None),                            # letters outside the alphabet
+    "rosa": ("ˈr ɔ θ a", None),                               # a symbol outside the alphabet map
+}
+
+
+def test_import_lexicon_converts_and_filters(tmp_path, run):
+    src = tmp_path / "words.tsv"
+    src.write_text("".join(f"{w}\t{ipa}\n" for w, (ipa, _) in SOURCE.items()), encoding="utf-8")
+    out = tmp_path / "lexicon.tsv"
+    r = run("kb", "import-lexicon", src, "--lang", "it", "-o", out)
+    assert r.code == 0, r.err
+    assert r.out == (f"{out}: written (6 entries; skipped differs from the spelling beyond the lexical groups: 1, "
+                     "final stress without a written accent: 1, letters outside the alphabet: 1, no primary "
+                     "stress: 1, symbols outside the alphabet map: 1)\n")
+    body = [line for line in out.read_text(encoding="utf-8").splitlines() if not line.startswith("#")]
+    assert body == sorted(f"{w}\t{p}" for w, (_, p) in SOURCE.items() if p)
+
+
+def test_import_lexicon_reads_gruut_sqlite_and_takes_the_first_pronunciation(tmp_path, run):
+    db = tmp_path / "lexicon.db"
+    con = sqlite3.connect(db)
+    con.execute("CREATE TABLE word_phonemes (id INTEGER PRIMARY KEY, word TEXT, pron_order INTEGER, "
+                "phonemes TEXT, role TEXT)")
+    con.executemany("INSERT INTO word_phonemes (word, pron_order, phonemes, role) VALUES (?, ?, ?, '')",
+                    [("pelle", 1, "ˈp ɛ l l e"), ("pelle", 0, "ˈp e l l e"), ("medico", 0, "ˈm ɛ d i k o")])
+    con.commit()
+    con.close()
+    out = tmp_path / "lex.tsv"
+    assert run("kb", "import-lexicon", db, "--lang", "it", "-o", out).code == 0
+    body = [line for line in out.read_text(encoding="utf-8").splitlines() if not line.startswith("#")]
+    assert body == ["medico\tm E1 d i k o", "pelle\tp e1 l l e"]
+
+
+def test_import_lexicon_bad_source(tmp_path, run):
+    bad = tmp_path / "x.tsv"
+    bad.write_text("ciao ˈt͡ʃ a o\n", encoding="utf-8")
+    out = tmp_path / "lex.tsv"
+    r = run("kb", "import-lexicon", bad, "--lang", "it", "-o", out)
+    assert r.code == 1 and not out.exists()
+    assert r.err.strip() == f"{bad}:1:1: IN002 expected 'word<TAB>IPA'"
+
+
+@pytest.mark.skipif(not os.environ.get("MOUE_GRUUT_LEXICON"),
+                    reason="set MOUE_GRUUT_LEXICON to gruut-lang-it 2.0.1's lexicon.db (.ci/run does)")
+def test_shipped_lexicon_regenerates_byte_for_byte(tmp_path, run):
+    out = tmp_path / "lexicon.tsv"
+    src = Path(os.environ["MOUE_GRUUT_LEXICON"])
+    assert run("kb", "import-lexicon", src, "--lang", "it", "-o", out).code == 0
+    assert out.read_bytes() == (ROOT / "rules/it/lexicon.tsv").read_bytes()
+
+
+def test_scanning_and_indexing_agree(kb):
+    """The first lookups scan the text, later ones use the index: the same entries and line numbers."""
+    from moue.speech.lexicon import Lexicon
+    it = kb.language("it")
+    words = [line.split("\t")[0] for line in it.lexicon_file.read_text(encoding="utf-8").splitlines()
+             if line and not line.startswith("#")][::400]
+    scan = Lexicon("x", it.lexicon_file)
+    scanned = [scan._find(w) for w in words[:Lexicon.SCAN_LOOKUPS]] + [scan._find("zzzz")]
+    index = Lexicon("x", it.lexicon_file)
+    assert len(index) == 27054
+    assert scanned == [index.entries.get(w) for w in words[:Lexicon.SCAN_LOOKUPS]] + [None]
+    assert all(s is not None for s in scanned[:-1]) and len(words) > Lexicon.SCAN_LOOKUPS
+    assert [scan._find(w) for w in words] == [index.entries[w] for w in words]     # past the scans
