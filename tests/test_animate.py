@@ -290,13 +290,23 @@ def test_shipped_apml_dtd_accepts_the_examples():
 
 
 @given(hnp.arrays(np.int64, hnp.array_shapes(min_dims=2, max_dims=2, min_side=1, max_side=12),
-                  elements=hs.integers(-99999, 99999)))
+                  elements=hs.one_of(hs.integers(-300, 300), hs.integers(-999_999, 9_999_999))))
 def test_fast_integer_formatting_equals_plain_python(values):
+    """Both paths: narrow ranges go through a table, wide ones (frame numbers of long documents:
+    100,000 frames is 67 min at 25 fps) are encoded directly."""
     from moue.io.fastfmt import int_rows
     plain = "".join(" ".join(map(str, row)) + "\n" for row in values.tolist()).encode()
     assert int_rows(values) == plain
     assert int_rows(values, prefix=b"M\n") == b"".join(b"M\n" + line + b"\n" for line in plain.splitlines())
     assert int_rows(values, ",").decode() == plain.decode().replace(" ", ",")
+    assert int_rows(values.T.copy().T) == plain                    # any memory layout
+
+
+def test_fast_integer_formatting_refuses_what_it_cannot_write():
+    from moue.io.fastfmt import int_rows
+    for bad in (10_000_000, -1_000_000):
+        with pytest.raises(ValueError, match="values beyond -999999..9999999"):
+            int_rows(np.array([[0, bad]]))
 
 
 def test_out_of_range_faps_are_an_error_not_an_animation(kb_copy, run, tmp_path):

@@ -1,51 +1,70 @@
 """Vectorised text formatting of integer tables (the .fap and CSV writers' hot path).
 
 An hour of animation is ~90,000 frames x ~40 FAPs: formatting 4 million integers one by one in Python
-takes seconds, so the digits are computed with numpy and the bytes assembled in one pass.
+takes seconds. Here the text of every integer between the table's minimum and maximum is built once
+(right-aligned in a fixed-width cell, padded with NUL bytes), each block of rows gathers its cells
+from that table with one numpy indexing operation, and the padding is removed by bytes.translate (C). Wider ranges are encoded block by block.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-WIDTH = 7          # '-' + 5 digits + separator
-CHUNK = 4096       # rows formatted at a time
+HI, LO = 9_999_999, -999_999     # 7 characters at most
+CHUNK = 8192                     # rows formatted at a time (bounded memory: CHUNK x columns x 8 bytes)
+TABLE = 1 << 18                  # value ranges up to this size are formatted through a table
+
+
+def _encode(v: np.ndarray, sep: int) -> np.ndarray:
+    """uint64 cells of the same shape: each integer's text right-aligned in 7 bytes, NUL-padded,
+    then `sep`."""
+    v = np.asarray(v, dtype=np.int64)
+    a = np.abs(v)
+    nd = 1 + sum((a >= 10 ** k).astype(np.int64) for k in range(1, 7))
+    out = np.zeros(v.shape + (8,), np.uint8)
+    rest = a.copy()
+    for k in range(7):                                   # digit k (units = 0) sits at byte 6 - k
+        out[..., 6 - k] = np.where(k < nd, 48 + rest % 10, 0)
+        rest //= 10
+    neg = v < 0
+    np.put_along_axis(out, np.where(neg, 6 - nd, 7)[..., None],
+                      np.where(neg, ord("-"), sep).astype(np.uint8)[..., None], axis=-1)
+    out[..., 7] = sep
+    return out.view(np.uint64)[..., 0]
 
 
 def int_rows(values: np.ndarray, sep: str = " ", prefix: bytes = b"") -> bytes:
     """Each row of an integer matrix as `v1<sep>v2...\\n`, each row preceded by `prefix` (bytes).
 
-    Values must lie within +-99999 (FAP values are bounded far below that)."""
-    v = np.asarray(values, dtype=np.int64)
+    Values must lie within -999,999..9,999,999 (frame numbers of 111 hours at 25 fps; FAP values are
+    bounded far below). Any 2-D layout works (a transposed view of a FAP-major table is fine)."""
+    v = np.asarray(values)
     if v.ndim != 2:
         raise ValueError("a 2-D table")
-    if v.shape[0] > CHUNK:     # a block of rows at a time: bounded memory, cache-friendly
-        return b"".join(int_rows(v[i:i + CHUNK], sep, prefix) for i in range(0, v.shape[0], CHUNK))
     n, m = v.shape
     if n == 0:
         return b""
     if m == 0:
         return (prefix + b"\n") * n
-    if np.abs(v).max() > 99999:
-        raise ValueError("values beyond +-99999")
-    cells = n * m
-    neg = (v < 0).ravel()
-    a = np.abs(v).astype(np.int32).ravel()
-    nd = 1 + (a >= 10).astype(np.int8) + (a >= 100) + (a >= 1000) + (a >= 10000)
-    planes = np.zeros((WIDTH, cells), np.uint8)         # one contiguous plane per character position
-    ok = np.zeros((WIDTH, cells), bool)
-    rest = a.copy()
-    for k in range(5):                                   # digit k (units = 0) sits at position 5 - k
-        planes[5 - k] = 48 + rest % 10
-        ok[5 - k] = k < nd
-        rest //= 10
-    idx = np.flatnonzero(neg)
-    planes[5 - nd[idx], idx] = ord("-")                  # '-' just before the first digit
-    ok[5 - nd[idx], idx] = True
-    planes[6] = ord(sep)
-    planes[6, m - 1::m] = ord("\n")
-    ok[6] = True
-    text = planes.T[ok.T].tobytes()
+    lo, hi = int(v.min()), int(v.max())
+    if lo < LO or hi > HI:
+        raise ValueError(f"values beyond {LO}..{HI}")
+    use_table = hi - lo < TABLE
+    if use_table:
+        cells = _encode(np.arange(lo, hi + 1), ord(sep))
+        last = _encode(np.arange(lo, hi + 1), ord("\n"))
+    blocks = []
+    for i in range(0, n, CHUNK):
+        rows = v[i:i + CHUNK]
+        if use_table:
+            idx = np.asarray(rows, dtype=np.int32) - np.int32(lo)
+            block = cells[idx]                                        # (rows, m) cells of 8 bytes
+            block[:, -1] = last[idx[:, -1]]
+        else:
+            block = _encode(rows, ord(sep))
+            block[:, -1] = _encode(rows[:, -1], ord("\n"))
+        blocks.append(block.tobytes().translate(None, b"\0"))       # drop the padding (C loop)
+    text = b"".join(blocks)
     if prefix:       # bytes.replace runs in C: one pass over the text
         text = prefix + text[:-1].replace(b"\n", b"\n" + prefix) + b"\n"
     return text

@@ -24,8 +24,9 @@ RECORDED_EMOTIONS: tuple[str, ...] = ("neutral", "joy", "surprise", "fear", "ang
 
 
 class Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True, strict=True,
-                              use_attribute_docstrings=True, populate_by_name=True)
+    # Attribute docstrings become schema descriptions in moue/kb/schemas.py (use_attribute_docstrings
+    # would parse every class's source at each start: a third of a cold `moue animate`).
+    model_config = ConfigDict(extra="forbid", frozen=True, strict=True, populate_by_name=True)
 
 
 class Provenance(Strict):
