@@ -46,7 +46,7 @@ def document(minutes: float) -> str:
 
 def after_timing(kb, doc, utt):
     res = animate(kb, utt, doc)
-    return write_fap(res.values, res.used, 25.0)
+    return write_fap(res.table, 25.0)
 
 
 def main() -> None:

@@ -18,6 +18,7 @@ from moue.apml.parse import parse_apml
 from moue.apml.timing import apply_doc_pauses, tag_time
 from moue.errors import MoueError
 from moue.face.expressions import timing
+from moue.faptable import FapTable
 from moue.io.fapfile import read_fap, write_fap
 from moue.kb.model_base import PARAMS
 from moue.speech.builtin import text_to_utterance
@@ -144,7 +145,7 @@ def test_fap_file_round_trip(run, tmp_path):
     stream = read_fap(text)
     assert header[0] == "2.1" and float(header[2]) == 25 and int(header[3]) == len(stream.values)
     used = sorted(np.flatnonzero(stream.mask[0]) + 1)
-    again = write_fap(stream.values.astype(float), used, 25, stream.name)
+    again = write_fap(FapTable.from_dense(stream.values.astype(float), used), 25, stream.name)
     assert read_fap(again).values.tolist() == stream.values.tolist()
     assert again.splitlines()[1:] == text.splitlines()[1:]
 

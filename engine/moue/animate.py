@@ -13,6 +13,7 @@ import numpy as np
 
 from moue.face.compose import compose
 from moue.face.expressions import Instance, instantiate, render
+from moue.faptable import FapTable
 from moue.lips.run import emotion_weights, run_lips
 from moue.utterance import Utterance
 
@@ -21,12 +22,20 @@ from moue.utterance import Utterance
 class Result:
     utt: Utterance
     fps: float
-    values: np.ndarray
-    used: list[int]
+    table: FapTable
     instances: list[Instance] = field(default_factory=list)
     source: str = ""
     lips: object = None
     wav: Optional[bytes] = None
+
+    @property
+    def used(self) -> list[int]:
+        return self.table.used
+
+    @property
+    def values(self) -> np.ndarray:
+        """(frames, 68) float FAPU (for inspection; the writers read the table's rows)."""
+        return self.table.dense()
 
 
 def lip_controls(kb, utt: Utterance, doc, default: str):
@@ -74,23 +83,23 @@ def animate(kb, utt: Utterance, doc=None, *, fps: float = 25.0, emotion: Optiona
     st = run_lips(kb, utt, emotion=default, emotions=emotions, tension=tension, articulation=articulation,
                   fps=fps, rate=rate, tensions=tensions, articulations=articulations, trace=trace)
     instances = instantiate(kb, doc, utt, fps) if doc is not None else []
-    expr, used_expr = render(instances, len(st.frames), kb.face.overlap)
-    values, used = compose(kb, st, expr, used_expr)
-    check_range(values, used, fps, source)
-    return Result(utt, fps, values, used, instances, source, st)
+    table = compose(kb, st, render(instances, len(st.frames), kb.face.overlap))
+    check_range(table, fps, source)
+    return Result(utt, fps, table, instances, source, st)
 
 
-def check_range(values: np.ndarray, used: list[int], fps: float, source: str) -> None:
+def check_range(table: FapTable, fps: float, source: str) -> None:
     """Every FAP value must be finite and within +-FAP_LIMIT FAPU: a larger one is a wrong animation
     (a gain or an intensity far too high), never written silently."""
     from moue import faps
     from moue.errors import MoueError, Problem
-    cols = np.array(used, int) - 1
-    block = values[:, cols]
-    bad = ~np.isfinite(block) | (np.abs(block) > faps.FAP_LIMIT)
-    if bad.any():
-        f, c = np.argwhere(bad)[0]
-        fap = faps.BY_NUMBER[int(cols[c]) + 1]
-        raise MoueError(Problem(source or "moue animate", 1, 1, "IN010", f"FAP {fap.number} {fap.name} reaches "
-                                f"{block[f, c]:.0f} FAPU at frame {f} ({f / fps:.2f} s), beyond the +-{faps.FAP_LIMIT} "
-                                "FAPU of a face: check the intensity attributes and the gains of expressions/face.yaml"))
+    rows = table.rows
+    if rows.size == 0 or (np.isfinite(rows).all() and np.abs(rows).max() <= faps.FAP_LIMIT):
+        return
+    bad = ~np.isfinite(rows) | (np.abs(rows) > faps.FAP_LIMIT)
+    f = int(np.flatnonzero(bad.any(axis=0))[0])                    # the first frame, then the first FAP
+    c = int(np.flatnonzero(bad[:, f])[0])
+    fap = faps.BY_NUMBER[table.used[c]]
+    raise MoueError(Problem(source or "moue animate", 1, 1, "IN010", f"FAP {fap.number} {fap.name} reaches "
+                            f"{rows[c, f]:.0f} FAPU at frame {f} ({f / fps:.2f} s), beyond the +-{faps.FAP_LIMIT} "
+                            "FAPU of a face: check the intensity attributes and the gains of expressions/face.yaml"))

@@ -284,7 +284,7 @@ def cmd_animate(args) -> int:
         result = animate(kb, utt, doc, fps=args.fps, emotion=args.emotion, tension=args.tension,
                          articulation=args.articulation, rate=args.rate, source=path)
         if fmt == "fap":
-            data = write_fap(result.values, result.used, args.fps, args.out.stem)
+            data = write_fap(result.table, args.fps, args.out.stem)
         elif fmt == "json":
             data = timeline_json(result)
         else:

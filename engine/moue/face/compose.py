@@ -12,6 +12,7 @@ from __future__ import annotations
 import numpy as np
 
 from moue import faps
+from moue.faptable import FapTable
 from moue.lips.interpolation import frames_within
 
 
@@ -37,21 +38,23 @@ def priority_curve(st, face) -> np.ndarray:
     return curve
 
 
-def compose(kb, st, expr: np.ndarray, expr_used: set[int]) -> tuple[np.ndarray, list[int]]:
+def compose(kb, st, expr: FapTable) -> FapTable:
     face = kb.face
-    out = st.faps.astype(np.float64)
-    w = priority_curve(st, face)
-    for num in sorted(expr_used):
-        name = faps.BY_NUMBER[num].name
-        policy = face.mouth.get(name, face.default)
-        lips, e = out[:, num - 1], expr[:, num - 1]
+    lips = st.fap_table
+    used = sorted(set(lips.used) | set(expr.used))
+    index = {n: k for k, n in enumerate(used)}
+    out = np.zeros((len(used), len(st.frames)))
+    out[[index[n] for n in lips.used]] = lips.rows
+    rest = 1.0 - priority_curve(st, face) if expr.used else None
+    for num, e in zip(expr.used, expr.rows):
+        policy = face.mouth.get(faps.BY_NUMBER[num].name, face.default)
+        row = out[index[num]]                     # a view: updated in place
         if policy == "lips":
-            out[:, num - 1] = lips + (1.0 - w) * e
+            row += rest * e
         elif policy == "add":
-            out[:, num - 1] = lips + e
+            row += e
         elif policy == "max":
-            out[:, num - 1] = np.where(np.abs(e) > np.abs(lips), e, lips)
+            np.copyto(row, e, where=np.abs(e) > np.abs(row))
         else:
-            out[:, num - 1] = e
-    used = sorted(set(st.lip_faps) | expr_used)
-    return out, used
+            row[:] = e
+    return FapTable(used, out)

@@ -17,11 +17,11 @@ def explain_fap(kb, res, at: float, ref: str) -> str:
     if fap is None:
         raise MoueError(Problem("--fap", 1, 1, "IN010", f"unknown FAP '{ref}'" + did_you_mean(ref, faps.NAMES)))
     st = res.lips
-    f = int(np.clip(round(at * res.fps), 0, len(res.values) - 1))
-    k = fap.number - 1
-    out = [f"frame {f} at {f / res.fps:.4f} s: FAP {fap.number} {fap.name} = {res.values[f, k]:.1f} FAPU "
-           f"(written {int(np.rint(res.values[f, k]))})"]
-    lips = float(st.faps[f, k])
+    f = int(np.clip(round(at * res.fps), 0, res.table.n_frames - 1))
+    value = float(res.table.row(fap.number)[f])
+    out = [f"frame {f} at {f / res.fps:.4f} s: FAP {fap.number} {fap.name} = {value:.1f} FAPU "
+           f"(written {int(np.rint(value))})"]
+    lips = float(st.fap_table.row(fap.number)[f])
     drivers = [f"{lf.param} x {lf.gain:g}" for lf in kb.face.lips for r in lf.faps if faps.resolve(r) is fap]
     where = next((kb.origin(FACE, ("lips", i)) for i, lf in enumerate(kb.face.lips)
                   if any(faps.resolve(r) is fap for r in lf.faps)), None)

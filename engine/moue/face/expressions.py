@@ -21,6 +21,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from moue import faps
+from moue.faptable import FapTable
 from moue.errors import MoueError, Problem, did_you_mean
 from moue.memo import memo
 
@@ -160,28 +161,36 @@ def instantiate(kb, doc, utt, fps: float) -> list[Instance]:
     return out
 
 
-def render(instances: list[Instance], n_frames: int, policy: str) -> tuple[np.ndarray, set[int]]:
-    """(frames x 68) expression FAPs; overlapping expressions combine by `policy` (max | add | last)."""
-    out = np.zeros((n_frames, faps.N_FAPS))
-    used: set[int] = set()
+def render(instances: list[Instance], n_frames: int, policy: str) -> FapTable:
+    """The expression FAPs (FAP-major rows); overlapping expressions combine by `policy` (max | add | last)."""
+    nums = sorted({n for inst in instances for n in inst.values})
+    index = {n: k for k, n in enumerate(nums)}
+    out = np.zeros((len(nums), n_frames))
+    shown = np.zeros(len(nums), bool)
     ordered = sorted(instances, key=lambda i: (i.depth, i.start)) if policy == "last" else instances
+    parts: dict[int, tuple] = {}                  # id(values dict) -> (rows, values): dicts are shared
     for inst in ordered:
+        if not inst.values or inst.start >= n_frames:
+            continue
         env = inst.envelope()
         a, b = inst.start, min(inst.start + len(env), n_frames)
-        if b <= a or a >= n_frames:
+        if b <= a:
             continue
         env = env[: b - a]
-        if not inst.values:
-            continue
-        cols = np.array(list(inst.values)) - 1
-        block = env[:, None] * np.array(list(inst.values.values()))[None, :]
-        cur = out[a:b, cols]
+        part = parts.get(id(inst.values))
+        if part is None or part[2] is not inst.values:
+            part = parts[id(inst.values)] = (np.array([index[n] for n in inst.values]),
+                                             np.array(list(inst.values.values()))[:, None], inst.values)
+        rows, vals, _ = part
+        block = vals * env[None, :]
+        cur = out[rows, a:b]
         if policy == "add":
-            cur = cur + block
+            cur += block
         elif policy == "last":
-            cur = np.where(env[:, None] > 0, block, cur)
+            cur = np.where(env[None, :] > 0, block, cur)
         else:
             cur = np.where(np.abs(block) > np.abs(cur), block, cur)
-        out[a:b, cols] = cur
-        used.update(inst.values)
-    return out, used
+        out[rows, a:b] = cur
+        shown[rows] = True
+    keep = np.flatnonzero(shown)
+    return FapTable([nums[k] for k in keep], out[keep] if len(keep) < len(nums) else out)

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from moue.errors import MoueError, Problem
+from moue.faptable import FapTable
 from moue.io.fastfmt import int_rows
 
 
@@ -27,17 +28,19 @@ class FapStream:
     mask: np.ndarray          # (frames, 68) bool
 
 
-def write_fap(values: np.ndarray, used: list[int], fps: float, name: str = "moue") -> str:
-    ints = np.rint(values).astype(np.int64)
+def write_fap(table: FapTable, fps: float, name: str = "moue") -> str:
+    used = table.used
     mask = np.zeros(68, int)
     mask[np.array(used, int) - 1] = 1
     mask_line = " ".join(map(str, mask))
-    cols = np.array(used, int) - 1
+    n = table.n_frames
     fps_text = f"{fps:g}"
-    head = (f"# moue FAP stream: {len(ints)} frames at {fps_text} fps, FAPs {','.join(map(str, used))}\n"
-            f"2.1 {name.replace(' ', '_') or 'moue'} {fps_text} {len(ints)}\n")
-    table = np.column_stack([np.arange(len(ints)), ints[:, cols]])
-    return head + int_rows(table, " ", (mask_line + "\n").encode()).decode("ascii")
+    head = (f"# moue FAP stream: {n} frames at {fps_text} fps, FAPs {','.join(map(str, used))}\n"
+            f"2.1 {name.replace(' ', '_') or 'moue'} {fps_text} {n}\n")
+    ints = np.empty((n, len(used) + 1), np.int32)
+    ints[:, 0] = np.arange(n)
+    ints[:, 1:] = table.ints()
+    return head + int_rows(ints, " ", (mask_line + "\n").encode()).decode("ascii")
 
 
 def read_fap(text: str, path: str = "<fap>") -> FapStream:

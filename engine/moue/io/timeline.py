@@ -54,7 +54,7 @@ class Timeline(Strict):
 
 
 def timeline_json(result) -> str:
-    ints = np.rint(result.values[:, np.array(result.used) - 1]).astype(int).tolist()
+    ints = result.table.ints().tolist()
     doc = {"format": "moue-timeline", "version": 1, "language": result.utt.lang, "fps": result.fps,
            "frames": len(ints), "duration": round(result.utt.duration, 4), "faps": result.used,
            "names": [faps.BY_NUMBER[n].name for n in result.used], "values": ints,
@@ -65,8 +65,7 @@ def timeline_json(result) -> str:
 
 
 def timeline_csv(result) -> str:
-    cols = np.array(result.used) - 1
-    ints = np.rint(result.values[:, cols]).astype(int)
+    ints = result.table.ints()
     head = "frame,time," + ",".join(faps.BY_NUMBER[n].name for n in result.used)
     times = [f"{f / result.fps:.4f}" for f in range(len(ints))]
     rows = int_rows(ints, ",").decode("ascii").splitlines()

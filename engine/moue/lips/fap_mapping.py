@@ -9,6 +9,7 @@ import numpy as np
 
 from moue import faps
 from moue.kb.model_base import PARAMS
+from moue.faptable import FapTable
 from moue.lips.state import LipState
 
 
@@ -27,12 +28,10 @@ def fap_weights(face) -> tuple[list[int], np.ndarray]:
 
 def linear_v1(st: LipState, params: dict) -> LipState:
     used, weights = st.lang.fap_matrix
-    lips = st.curves @ weights
+    rows = (st.curves @ weights).T.astype(np.float32)            # (FAPs, frames) FAPU, contiguous rows
     for g, num in enumerate(st.gain_faps):
         if num in used:
-            lips[:, used.index(num)] *= st.gains[:, g]
-    out = np.zeros((len(st.frames), faps.N_FAPS), np.float32)   # FAPU; written as integers
-    out[:, np.array(used) - 1] = lips
-    st.faps = out
+            rows[used.index(num)] *= st.gains[:, g]
+    st.fap_table = FapTable(used, rows)
     st.lip_faps = used
     return st

@@ -54,7 +54,7 @@ class LipState:
     frames: Optional[np.ndarray] = None    # (F,) frame times
     curves: Optional[np.ndarray] = None    # (F, NP)
     gains: Optional[np.ndarray] = None     # (F, G)
-    faps: Optional[np.ndarray] = None      # (F, 68) float FAPU
+    fap_table: Optional[Any] = None        # FapTable of the lip FAPs (FAP-major rows, float32 FAPU)
     tables: dict = field(default_factory=dict)               # recorded emotion -> compiled Table
     lookup: Optional[object] = None        # table -> targets, in this utterance's contexts (targets pass)
     rate_used: Optional[tuple] = None      # (phones/s, ratio to normal, factor)
@@ -63,6 +63,11 @@ class LipState:
     @property
     def n(self) -> int:
         return len(self.base)
+
+    @property
+    def faps(self) -> Optional[np.ndarray]:
+        """(F, 68) lip FAPs (for inspection; the composition reads fap_table's rows)."""
+        return None if self.fap_table is None else self.fap_table.dense()
 
     @property
     def code(self) -> np.ndarray:

@@ -1,0 +1,46 @@
+"""A FAP timeline in memory: the FAPs in use, one contiguous row of values per FAP (FAP-major).
+
+An hour at 25 fps is ~90,000 frames; a frames x 68 table would be mostly zeros and every per-FAP
+operation would stride across it. Rows are what the composition works on and what the writers read
+(transposed once, as integers).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from moue.faps import N_FAPS
+
+
+@dataclass
+class FapTable:
+    used: list[int]            # FAP numbers (1-68), sorted
+    rows: np.ndarray           # (len(used), frames) values in FAPU
+
+    @property
+    def n_frames(self) -> int:
+        return self.rows.shape[1]
+
+    def row(self, num: int) -> np.ndarray:
+        """The values of one FAP (zeros when it is not in use)."""
+        if num in self.used:
+            return self.rows[self.used.index(num)]
+        return np.zeros(self.n_frames, self.rows.dtype)
+
+    def dense(self) -> np.ndarray:
+        """(frames, 68) float64, column i = FAP i + 1 (for inspection and tests; the writers use rows)."""
+        out = np.zeros((self.n_frames, N_FAPS))
+        if self.used:
+            out[:, np.array(self.used) - 1] = self.rows.T
+        return out
+
+    def ints(self) -> np.ndarray:
+        """(frames, len(used)) int32: the values as written (rounded half to even)."""
+        return np.rint(self.rows.T).astype(np.int32)
+
+    @classmethod
+    def from_dense(cls, values: np.ndarray, used: list[int]) -> "FapTable":
+        used = sorted(used)
+        return cls(used, np.ascontiguousarray(np.asarray(values)[:, np.array(used, int) - 1].T, dtype=np.float64))
