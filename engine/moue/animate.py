@@ -12,7 +12,7 @@ from typing import Optional
 import numpy as np
 
 from moue.face.compose import compose
-from moue.face.expressions import Instance, instantiate, render
+from moue.face.expressions import Instance, instantiate, render, tag_spans
 from moue.faptable import FapTable
 from moue.lips.run import emotion_weights, run_lips
 from moue.utterance import Utterance
@@ -38,38 +38,43 @@ class Result:
         return self.table.dense()
 
 
-def lip_controls(kb, utt: Utterance, doc, default: str):
+def lip_controls(kb, utt: Utterance, doc, default: str, spans=None):
     """Per phone, what the lip model gets from the innermost enclosing tag: the emotion of its affect
     (an intensity picks a blend through emotions.yaml intensity_blends) and the tension= and
     articulation= qualifiers (paper §7.1). Each is None when no tag sets it."""
-    from moue.apml.timing import tag_time
-    from moue.face.expressions import meanings_of
     if doc is None:
         return None, None, None
+    spans = spans if spans is not None else tag_spans(kb, doc, utt)
     n = len(utt.phones)
     emotions, tensions, articulations = [default] * n, [None] * n, [None] * n
     set_e = set_t = set_a = False
     starts = utt.starts
-    for tag in sorted(doc.tags, key=lambda t: t.depth):
-        t0, t1 = tag_time(utt, tag.char_start, tag.char_end)
-        a = int(np.searchsorted(starts, t0 - 1e-9, side="left"))
-        b = int(np.searchsorted(starts, t1 - 1e-9, side="left"))
+    lo = np.searchsorted(starts, np.array([s.t0 for s in spans]) - 1e-9, side="left").tolist()
+    hi = np.searchsorted(starts, np.array([s.t1 for s in spans]) - 1e-9, side="left").tolist()
+    blends = kb.emotions.intensity_blends
+    expressions = kb.library.expressions
+    checked: set[str] = set()
+    for k in sorted(range(len(spans)), key=lambda k: spans[k].tag.depth):
+        a, b = lo[k], hi[k]
         if b <= a:
             continue
+        tag = spans[k].tag
         for key, target in (("tension", tensions), ("articulation", articulations)):
             if key in tag.expressivity:
                 target[a:b] = [tag.expressivity[key]] * (b - a)
                 set_t |= key == "tension"
                 set_a |= key == "articulation"
-        for meaning in meanings_of(kb, tag, doc.path, doc):
-            emo = kb.library.expressions[meaning].emotion
+        for meaning in spans[k].meanings:
+            emo = expressions[meaning].emotion
             if emo is None:
                 continue
-            steps = kb.emotions.intensity_blends.get(emo)
+            steps = blends.get(emo)
             if steps and "intensity" in tag.expressivity:
                 x = tag.expressivity["intensity"]
                 emo = next((s.emotion for s in steps if x <= s.up_to), emo)
-            emotion_weights(kb, emo, f"{doc.path}:{tag.line}")
+            if emo not in checked:
+                emotion_weights(kb, emo, f"{doc.path}:{tag.line}")
+                checked.add(emo)
             emotions[a:b] = [emo] * (b - a)
             set_e = True
     return (emotions if set_e else None, tensions if set_t else None, articulations if set_a else None)
@@ -79,10 +84,11 @@ def animate(kb, utt: Utterance, doc=None, *, fps: float = 25.0, emotion: Optiona
             tension: Optional[str] = None, articulation: Optional[str] = None, rate: Optional[float] = None,
             source: str = "", trace: bool = False) -> Result:
     default = emotion or "neutral"
-    emotions, tensions, articulations = lip_controls(kb, utt, doc, default)
+    spans = tag_spans(kb, doc, utt) if doc is not None else None
+    emotions, tensions, articulations = lip_controls(kb, utt, doc, default, spans)
     st = run_lips(kb, utt, emotion=default, emotions=emotions, tension=tension, articulation=articulation,
                   fps=fps, rate=rate, tensions=tensions, articulations=articulations, trace=trace)
-    instances = instantiate(kb, doc, utt, fps) if doc is not None else []
+    instances = instantiate(kb, doc, utt, fps, spans) if doc is not None else []
     table = compose(kb, st, render(instances, len(st.frames), kb.face.overlap))
     check_range(table, fps, source)
     return Result(utt, fps, table, instances, source, st)

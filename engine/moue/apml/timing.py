@@ -11,6 +11,9 @@ from __future__ import annotations
 
 import bisect
 from dataclasses import replace
+
+import numpy as np
+
 from moue.utterance import Phone, Utterance, Word
 
 
@@ -78,16 +81,42 @@ class WordIndex:
         return self.utt.phones[self.words[i].first_phone].start, self.utt.phones[self.words[j].last_phone].end
 
 
+    def spans(self, char_start: np.ndarray, char_end: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """time() of many spans at once."""
+        phones = self.utt.phones
+        first = np.array([phones[w.first_phone].start for w in self.words] or [0.0])
+        last = np.array([phones[w.last_phone].end for w in self.words] or [0.0])
+        i = np.searchsorted(np.asarray(self.ends), char_start, side="right")
+        j = np.searchsorted(np.asarray(self.starts), char_end, side="left") - 1
+        ok = i <= j
+        t0 = np.where(ok, first[np.minimum(i, len(first) - 1)], 0.0)
+        t1 = np.where(ok, last[np.maximum(j, 0)], 0.0)
+        for k in np.flatnonzero(~ok):                      # spans with no word: a boundary time
+            t0[k] = t1[k] = boundary_time(self.utt, int(char_start[k]))[0]
+        return t0, t1
+
+
 _INDEX: dict[int, WordIndex] = {}
 
 
-def tag_time(utt: Utterance, char_start: int, char_end: int) -> tuple[float, float]:
-    """Start and end time of the speech inside a character span."""
+def word_index(utt: Utterance) -> WordIndex:
     index = _INDEX.get(id(utt))
     if index is None or index.utt is not utt:
         _INDEX.clear()
         index = _INDEX[id(utt)] = WordIndex(utt)
-    return index.time(char_start, char_end)
+    return index
+
+
+def tag_time(utt: Utterance, char_start: int, char_end: int) -> tuple[float, float]:
+    """Start and end time of the speech inside a character span."""
+    return word_index(utt).time(char_start, char_end)
+
+
+def tag_times(utt: Utterance, tags) -> tuple[np.ndarray, np.ndarray]:
+    """tag_time of every tag, vectorised."""
+    cs = np.fromiter((t.char_start for t in tags), np.int64, len(tags))
+    ce = np.fromiter((t.char_end for t in tags), np.int64, len(tags))
+    return word_index(utt).spans(cs, ce)
 
 
 def minor_pause(lk) -> float:

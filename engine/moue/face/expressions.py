@@ -138,16 +138,41 @@ def fap_values(kb, ex, intensity: float) -> dict[int, float]:
     return out
 
 
-def instantiate(kb, doc, utt, fps: float) -> list[Instance]:
-    from moue.apml.timing import tag_time
+@dataclass(frozen=True)
+class TagSpan:
+    """A tag with the time of the speech inside it and the library meanings it selects."""
 
+    tag: object
+    t0: float
+    t1: float
+    meanings: list[str]
+
+
+def tag_spans(kb, doc, utt) -> list[TagSpan]:
+    """Every tag of a document, in document order (tag times vectorised, meanings looked up once per
+    distinct tag name and attributes)."""
+    from moue.apml.timing import tag_times
+
+    t0, t1 = tag_times(utt, doc.tags)
+    seen: dict[tuple, list[str]] = {}
+    out = []
+    for tag, a, b in zip(doc.tags, t0.tolist(), t1.tolist()):
+        key = (tag.name, tuple(sorted(tag.attrs.items())))
+        m = seen.get(key)
+        if m is None:
+            m = seen[key] = meanings_of(kb, tag, doc.path, doc)
+        out.append(TagSpan(tag, a, b, m))
+    return out
+
+
+def instantiate(kb, doc, utt, fps: float, spans: list[TagSpan] | None = None) -> list[Instance]:
     lib = kb.library
     out: list[Instance] = []
     values_cache: dict[tuple[str, float], dict[int, float]] = {}
-    for tag in doc.tags:
-        for meaning in meanings_of(kb, tag, doc.path, doc):
+    for span in (spans if spans is not None else tag_spans(kb, doc, utt)):
+        tag, t0, t1 = span.tag, span.t0, span.t1
+        for meaning in span.meanings:
             ex = lib.expressions[meaning]
-            t0, t1 = tag_time(utt, tag.char_start, tag.char_end)
             intensity = tag.expressivity.get("intensity", 1.0)
             start, on, apex, off = timing(t1 - t0, t0, ex, lib, tag.expressivity, fps)
             if on + apex + off == 0:

@@ -25,9 +25,12 @@ def matrix_v1(st: LipState, params: dict) -> LipState:
     else:
         out = np.zeros_like(st.targets)
         for emo, table in st.tables.items():
-            t = st.lookup(table)
             w = weights[emo]                         # (n, NP)
-            out += w[:, None, :, None] * t
+            idx = np.flatnonzero(w.any(axis=1))      # only the segments this table weighs in
+            if len(idx) == len(w):
+                out += w[:, None, :, None] * st.lookup(table)
+            elif len(idx):
+                out[idx] += w[idx, None, :, None] * st.lookup(table, idx)
         st.targets = out
     if st.trace is not None:
         st.trace.event("emotion_blend", "matrix", st.lang.kb.origin("rules/emotions.yaml", ("emotions",)),

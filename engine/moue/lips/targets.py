@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from moue.errors import MoueError, Problem
-from moue.lips.compiled import NP
+from moue.lips.compiled import CONSONANT_CODE, NP, PAUSE_CODE, VOWEL_CODE
 from moue.lips.state import LipState, next_index, prev_index
 
 
@@ -43,10 +43,13 @@ def lookup_v1(st: LipState, params: dict) -> LipState:
     st.targets = _targets(st, st.tables[first], ctx_l, ctx_r, weakest)   # without emotion_blend: neutral
     kept = {id(st.tables[first]): st.targets.copy()} if len(st.tables) > 1 else {}
 
-    def lookup(table):
-        """Targets from a table; the first table's were computed above (callers must not modify them)."""
+    def lookup(table, idx=None):
+        """Targets from a table (of the segments ``idx``, default all); the first table's were computed
+        above (callers must not modify them)."""
         hit = kept.get(id(table))
-        return hit if hit is not None else _targets(st, table, ctx_l, ctx_r, weakest)
+        if hit is not None:
+            return hit if idx is None else hit[idx]
+        return _targets(st, table, ctx_l, ctx_r, weakest, idx)
 
     st.lookup = lookup
     if st.trace is not None:
@@ -60,17 +63,21 @@ def _weakest_vowel(lang) -> int:
     return lang.index[levels[-1][0]]
 
 
-def _targets(st, table, ctx_l, ctx_r, weakest) -> np.ndarray:
-    n = st.n
-    out = np.zeros((n, 2, NP, 4))                 # apex, onset-side middle, apex time, offset-side value
-    v = st.is_vowel
+def _targets(st, table, ctx_l, ctx_r, weakest, idx=None) -> np.ndarray:
+    base = st.base if idx is None else st.base[idx]
+    code = st.lang.type_code[base]
+    if idx is not None:
+        ctx_l, ctx_r = ctx_l[idx], ctx_r[idx]
+    out = np.zeros((len(base), 2, NP, 4))         # apex, onset-side middle, apex time, offset-side value
+    v = code == VOWEL_CODE
     if v.any():
-        b, s = st.base[v], st.stressed[v].astype(int)
+        b = base[v]
+        s = (st.stressed if idx is None else st.stressed[idx])[v].astype(int)
         out[v, 0] = table.vowel[b, s, ctx_l[v]]
         out[v, 1] = table.vowel[b, s, ctx_r[v]]
-    c = st.is_consonant
+    c = code == CONSONANT_CODE
     if c.any():
-        b = st.base[c]
+        b = base[c]
         t1 = table.consonant[b, ctx_l[c]]
         t2 = table.consonant[b, ctx_r[c]]
         miss1 = np.isnan(t1[:, 0, 0])
@@ -85,6 +92,5 @@ def _targets(st, table, ctx_l, ctx_r, weakest) -> np.ndarray:
             out[c, side, :, 1] = tt[..., 0]
             out[c, side, :, 2] = tt[..., 1]
             out[c, side, :, 3] = tt[..., 0]
-    p = st.is_pause
-    out[p, :, :, 2] = 0.5
+    out[code == PAUSE_CODE, :, :, 2] = 0.5
     return out
