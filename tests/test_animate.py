@@ -146,8 +146,8 @@ def test_fap_file_round_trip(run, tmp_path):
     assert header[0] == "2.1" and float(header[2]) == 25 and int(header[3]) == len(stream.values)
     used = sorted(np.flatnonzero(stream.mask[0]) + 1)
     again = write_fap(FapTable.from_dense(stream.values.astype(float), used), 25, stream.name)
-    assert read_fap(again).values.tolist() == stream.values.tolist()
-    assert again.splitlines()[1:] == text.splitlines()[1:]
+    assert read_fap(again.decode("ascii")).values.tolist() == stream.values.tolist()
+    assert again.decode("ascii").splitlines()[1:] == text.splitlines()[1:]
 
 
 def test_fap_reader_accepts_greta_files():
@@ -301,6 +301,10 @@ def test_fast_integer_formatting_equals_plain_python(values):
     assert int_rows(values, prefix=b"M\n") == b"".join(b"M\n" + line + b"\n" for line in plain.splitlines())
     assert int_rows(values, ",").decode() == plain.decode().replace(" ", ",")
     assert int_rows(values.T.copy().T) == plain                    # any memory layout
+    assert int_rows(values + 0.25) == plain                        # floats are rounded (half to even)
+    numbered = "".join(f"{i} " * bool(values.shape[1]) + " ".join(map(str, row)) + "\n"
+                       for i, row in enumerate(values.tolist())).replace(" \n", "\n").encode()
+    assert int_rows(values, index=True) == numbered
 
 
 def test_fast_integer_formatting_refuses_what_it_cannot_write():

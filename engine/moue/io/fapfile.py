@@ -28,7 +28,8 @@ class FapStream:
     mask: np.ndarray          # (frames, 68) bool
 
 
-def write_fap(table: FapTable, fps: float, name: str = "moue") -> str:
+def write_fap(table: FapTable, fps: float, name: str = "moue") -> bytes:
+    """The .fap text (ASCII bytes) of a timeline."""
     used = table.used
     mask = np.zeros(68, int)
     mask[np.array(used, int) - 1] = 1
@@ -37,10 +38,7 @@ def write_fap(table: FapTable, fps: float, name: str = "moue") -> str:
     fps_text = f"{fps:g}"
     head = (f"# moue FAP stream: {n} frames at {fps_text} fps, FAPs {','.join(map(str, used))}\n"
             f"2.1 {name.replace(' ', '_') or 'moue'} {fps_text} {n}\n")
-    ints = np.empty((n, len(used) + 1), np.int32)
-    ints[:, 0] = np.arange(n)
-    ints[:, 1:] = table.ints()
-    return head + int_rows(ints, " ", (mask_line + "\n").encode()).decode("ascii")
+    return head.encode("ascii") + int_rows(table.rows.T, " ", (mask_line + "\n").encode(), index=True)
 
 
 def read_fap(text: str, path: str = "<fap>") -> FapStream:

@@ -33,20 +33,24 @@ def _encode(v: np.ndarray, sep: int) -> np.ndarray:
     return out.view(np.uint64)[..., 0]
 
 
-def int_rows(values: np.ndarray, sep: str = " ", prefix: bytes = b"") -> bytes:
-    """Each row of an integer matrix as `v1<sep>v2...\\n`, each row preceded by `prefix` (bytes).
+def int_rows(values: np.ndarray, sep: str = " ", prefix: bytes = b"", index: bool = False) -> bytes:
+    """Each row of a matrix as `v1<sep>v2...\\n`, each row preceded by `prefix` (bytes).
 
+    Float values are rounded half to even (np.rint). ``index``: each row starts with its number.
     Values must lie within -999,999..9,999,999 (frame numbers of 111 hours at 25 fps; FAP values are
     bounded far below). Any 2-D layout works (a transposed view of a FAP-major table is fine)."""
     v = np.asarray(values)
     if v.ndim != 2:
         raise ValueError("a 2-D table")
     n, m = v.shape
+    width = m + int(index)
     if n == 0:
         return b""
-    if m == 0:
+    if width == 0:
         return (prefix + b"\n") * n
-    lo, hi = int(v.min()), int(v.max())
+    lo, hi = (int(np.rint(v.min())), int(np.rint(v.max()))) if v.size else (0, 0)
+    if index:
+        lo, hi = min(lo, 0), max(hi, n - 1)
     if lo < LO or hi > HI:
         raise ValueError(f"values beyond {LO}..{HI}")
     use_table = hi - lo < TABLE
@@ -56,9 +60,16 @@ def int_rows(values: np.ndarray, sep: str = " ", prefix: bytes = b"") -> bytes:
     blocks = []
     for i in range(0, n, CHUNK):
         rows = v[i:i + CHUNK]
+        if rows.dtype.kind == "f":
+            rows = np.rint(rows)
+        if index:
+            with_index = np.empty((len(rows), width), np.int64)
+            with_index[:, 0] = np.arange(i, i + len(rows))
+            with_index[:, 1:] = rows
+            rows = with_index
         if use_table:
             idx = np.asarray(rows, dtype=np.int32) - np.int32(lo)
-            block = cells[idx]                                        # (rows, m) cells of 8 bytes
+            block = cells[idx]                                        # (rows, width) cells of 8 bytes
             block[:, -1] = last[idx[:, -1]]
         else:
             block = _encode(rows, ord(sep))
