@@ -28,7 +28,7 @@ def fap_weights(face) -> tuple[list[int], np.ndarray]:
 
 def linear_v1(st: LipState, params: dict) -> LipState:
     used, weights = st.lang.fap_matrix
-    rows = (st.curves @ weights).T.astype(np.float32)            # (FAPs, frames) FAPU, contiguous rows
+    rows = (weights.T @ st.curves.T).astype(np.float32)          # (FAPs, frames) FAPU, contiguous rows
     for g, num in enumerate(st.gain_faps):
         if num in used:
             rows[used.index(num)] *= st.gains[:, g]

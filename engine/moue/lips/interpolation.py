@@ -38,68 +38,78 @@ def _points(t: np.ndarray, v: np.ndarray, duration: float):
     return x[keep], y[keep]
 
 
-def hermite_channels(channels: list[tuple[np.ndarray, np.ndarray]], tf: np.ndarray, kind: str) -> np.ndarray:
-    """(frames, channels): each channel's (times, values) interpolated at tf, all channels in one pass.
-
-    The channels are laid end to end on one time axis (channel c shifted by c x span), so one
-    searchsorted and one set of array operations serve them all; tangents are zero at each channel's
-    ends, and never mix two channels."""
-    span = float(max(x[-1] for x, _ in channels) - min(x[0] for x, _ in channels) + tf[-1] + 1.0)
-    X = np.concatenate([x + c * span for c, (x, _) in enumerate(channels)])
-    Y = np.concatenate([y for _, y in channels])
-    D = np.zeros_like(Y)
-    if kind != "zero":
-        h = np.diff(X)
-        delta = np.diff(Y) / h
+def tangents(x: np.ndarray, y: np.ndarray, kind: str) -> np.ndarray:
+    """Knot tangents: 0 for `zero`; Fritsch-Carlson (PCHIP's weighted harmonic mean, 0 at a local
+    extremum) for `monotone`; 0 at both ends."""
+    d = np.zeros_like(y)
+    if kind != "zero" and len(x) > 2:
+        h = np.diff(x)
+        delta = np.diff(y) / h
         h0, h1, d0, d1 = h[:-1], h[1:], delta[:-1], delta[1:]
         w1, w2 = 2 * h1 + h0, h1 + 2 * h0
         with np.errstate(divide="ignore", invalid="ignore"):
             hm = (w1 + w2) / (w1 / d0 + w2 / d1)
-        D[1:-1] = np.where(d0 * d1 > 0, hm, 0.0)
-        ends = np.cumsum([len(x) for x, _ in channels])
-        D[ends - 1] = 0.0
-        D[np.concatenate([[0], ends[:-1]])] = 0.0
-    lens = np.array([len(x) for x, _ in channels])
-    first = np.concatenate([[0], np.cumsum(lens)[:-1]])
-    C, F = len(channels), len(tf)
-    TF = (tf[None, :] + (np.arange(C) * span)[:, None]).ravel()
-    lo = np.repeat(first, F)
-    hi = np.repeat(first + lens - 2, F)
-    i = np.clip(np.searchsorted(X, TF, side="right") - 1, lo, hi)
-    hx = X[i + 1] - X[i]
-    s = np.clip((TF - X[i]) / hx, 0.0, 1.0)
-    s2, s3 = s * s, s * s * s
-    out = ((2 * s3 - 3 * s2 + 1) * Y[i] + (s3 - 2 * s2 + s) * hx * D[i]
-           + (-2 * s3 + 3 * s2) * Y[i + 1] + (s3 - s2) * hx * D[i + 1])
-    return out.reshape(C, F).T
+        d[1:-1] = np.where(d0 * d1 > 0, hm, 0.0)
+    return d
+
+
+def hermite(x: np.ndarray, y: np.ndarray, tf: np.ndarray, kind: str, out: np.ndarray) -> np.ndarray:
+    """One channel's cubic Hermite curve through (x, y), sampled at the times tf, into ``out``.
+
+    Per interval the cubic is written in powers of u = t - x_k (coefficients from the end values and
+    tangents), so sampling costs one search, four gathers and a Horner evaluation."""
+    if len(x) < 2:
+        out[:] = y[0] if len(y) else 0.0
+        return out
+    d = tangents(x, y, kind)
+    h = np.diff(x)
+    delta = np.diff(y) / h
+    c2 = (3 * delta - 2 * d[:-1] - d[1:]) / h
+    c3 = (d[:-1] + d[1:] - 2 * delta) / (h * h)
+    i = np.searchsorted(x, tf, side="right") - 1
+    np.clip(i, 0, len(x) - 2, out=i)
+    u = tf - x[i]
+    np.clip(u, 0.0, h[i], out=u)
+    np.multiply(c3[i], u, out=out)
+    out += c2[i]
+    out *= u
+    out += d[:-1][i]
+    out *= u
+    out += y[:-1][i]
+    out[tf >= x[-1]] = y[-1]           # past the last knot: exactly its value (the rest position)
+    return out
+
+
+def hermite_channels(channels: list[tuple[np.ndarray, np.ndarray]], tf: np.ndarray, kind: str) -> np.ndarray:
+    """(channels, frames): each channel's (times, values) interpolated at tf (contiguous rows)."""
+    out = np.empty((len(channels), len(tf)))
+    for c, (x, y) in enumerate(channels):
+        hermite(x, y, tf, kind, out[c])
+    return out
 
 
 def hermite_v1(st: LipState, params: dict) -> LipState:
     kind = params.get("tangents", "monotone")
     tf = frame_times(st.duration, st.fps)
     ok = st.kp_ok.ravel()
-    channels = [_points(st.kp_t[:, :, p].ravel()[ok], st.kp_v[:, :, p].ravel()[ok], st.duration)
-                for p in range(len(PARAMS))]
+    times = st.kp_t.reshape(-1, len(PARAMS))[ok].T            # (NP, K): one row per parameter
+    values = st.kp_v.reshape(-1, len(PARAMS))[ok].T
+    channels = [_points(times[p], values[p], st.duration) for p in range(len(PARAMS))]
     G = st.kp_g.shape[2]
     unique: dict[bytes, int] = {}          # FAPs that always get the same gain share one curve
     column_of = []
     if G:
-        flat = st.kp_g.reshape(-1, G)[ok]
-        times = st.kp_t[:, :, ULH].ravel()[ok]
+        flat = st.kp_g.reshape(-1, G)[ok].T                      # (G, K)
         for g in range(G):
-            col = np.ascontiguousarray(flat[:, g])
-            key = col.tobytes()
+            key = flat[g].tobytes()
             if key not in unique:
                 unique[key] = len(channels)
-                channels.append(_points(times, col - 1.0, st.duration))
+                channels.append(_points(times[ULH], flat[g] - 1.0, st.duration))
             column_of.append(unique[key])
-    if len(channels) * len(tf) <= 200_000:     # short utterances: all channels in one pass
-        out = hermite_channels(channels, tf, kind)
-    else:                                        # long ones: one channel at a time (less memory)
-        out = np.column_stack([hermite_channels([ch], tf, kind)[:, 0] for ch in channels])
-    curves = np.ascontiguousarray(out[:, :len(PARAMS)])
-    gains = 1.0 + out[:, column_of] if G else np.ones((len(tf), 0))
-    st.frames, st.curves, st.gains = tf, curves, gains
+    rows = hermite_channels(channels, tf, kind)                 # (channels, frames)
+    st.frames = tf
+    st.curves = rows[:len(PARAMS)].T                            # (frames, NP) view of contiguous rows
+    st.gains = (1.0 + rows[column_of]).T if G else np.ones((len(tf), 0))
     fixed = keep_closures(st, params.get("closures", []))
     if st.trace is not None:
         st.trace.event("interpolation", f"hermite ({kind})", "rules/pipeline.yaml", np.arange(st.n), "all",
