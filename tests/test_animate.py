@@ -363,3 +363,39 @@ def test_explain_a_fap_of_an_apml_document(run):
     assert "ULH = " in r.out and "'m' in context 'a' @ visemes/it/anger.yaml:" in r.out
     r = run("explain", EXAMPLES / "anger.apml", "--at", "1", "--fap", "open_jwa")
     assert r.code == 1 and "unknown FAP 'open_jwa'; did you mean 'open_jaw'?" in r.err
+
+
+@given(hs.lists(hs.tuples(hs.integers(0, 40), hs.integers(0, 4), hs.integers(0, 6), hs.integers(0, 4),
+                          hs.sampled_from([0, 1, 2]), hs.sampled_from([0.5, 1.0])), max_size=8),
+       hs.sampled_from(["max", "add", "last"]))
+def test_render_equals_instance_by_instance_composition(specs, policy):
+    """render's envelope tracks give what composing instance by instance gives (paper §3: overlapping
+    expressions combine by the declared policy)."""
+    from moue.face.expressions import Instance, render
+    library = [{31: 100.0, 32: -40.0}, {31: -80.0, 53: 20.0}, {4: 7.5}]
+    shared = {}
+    insts = []
+    for k, (start, on, apex, off, which, inten) in enumerate(specs):
+        vals = shared.setdefault((which, inten), {n: v * inten for n, v in library[which].items()})
+        insts.append(Instance(f"m{which}", "theme", 1, start, on, apex, off, inten, vals, None, k % 3))
+    n = 50
+    ref = np.zeros((n, 68))
+    used = set()
+    order = sorted(insts, key=lambda i: (i.depth, i.start)) if policy == "last" else insts
+    for inst in order:
+        env = inst.envelope()[: max(0, n - inst.start)]
+        if not len(env):
+            continue
+        used |= set(inst.values)
+        for num, v in inst.values.items():
+            cur = ref[inst.start:inst.start + len(env), num - 1]
+            block = v * env
+            if policy == "add":
+                cur += block
+            elif policy == "last":
+                cur[env > 0] = block[env > 0]
+            else:
+                cur[np.abs(block) > np.abs(cur)] = block[np.abs(block) > np.abs(cur)]
+    table = render(insts, n, policy)
+    assert table.used == sorted(used)
+    assert np.allclose(table.dense(), ref, atol=1e-9)

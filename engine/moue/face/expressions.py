@@ -46,15 +46,35 @@ class Instance:
 
     def envelope(self) -> np.ndarray:
         """Weights of the frames start .. end (inclusive of the last offset frame, which is 0)."""
-        rise = np.arange(1, self.onset + 1) / self.onset if self.onset else np.zeros(0)
-        fall = 1.0 - np.arange(1, self.offset + 1) / self.offset if self.offset else np.zeros(0)
-        return np.concatenate([[0.0] if self.onset else [], rise, np.ones(self.apex), fall])
+        on, apex, off = self.onset, self.apex, self.offset
+        k = on + 1 if on else 0
+        env = np.empty(k + apex + off)
+        if on:
+            env[:k] = _ramp(on)
+        env[k:k + apex] = 1.0
+        if off:
+            env[k + apex:] = 1.0 - _ramp(off)[1:]
+        return env
 
     def as_dict(self, fps: float) -> dict:
         return {"meaning": self.meaning, "tag": self.tag, "line": self.line, "start_frame": self.start,
                 "onset_frames": self.onset, "apex_frames": self.apex, "offset_frames": self.offset,
                 "start": round(self.start / fps, 4), "end": round(self.end / fps, 4),
                 "intensity": self.intensity, "emotion": self.emotion}
+
+
+_RAMPS: dict[int, np.ndarray] = {}
+
+
+def _ramp(n: int) -> np.ndarray:
+    """0, 1/n, ..., 1 (read only; shared)."""
+    r = _RAMPS.get(n)
+    if r is None:
+        r = np.concatenate([[0.0], np.arange(1, n + 1) / n])
+        r.flags.writeable = False
+        if len(_RAMPS) < 4096:
+            _RAMPS[n] = r
+    return r
 
 
 _MEANINGS: dict[tuple, tuple] = {}
@@ -187,35 +207,44 @@ def instantiate(kb, doc, utt, fps: float, spans: list[TagSpan] | None = None) ->
 
 
 def render(instances: list[Instance], n_frames: int, policy: str) -> FapTable:
-    """The expression FAPs (FAP-major rows); overlapping expressions combine by `policy` (max | add | last)."""
-    nums = sorted({n for inst in instances for n in inst.values})
-    index = {n: k for k, n in enumerate(nums)}
-    out = np.zeros((len(nums), n_frames))
-    shown = np.zeros(len(nums), bool)
-    ordered = sorted(instances, key=lambda i: (i.depth, i.start)) if policy == "last" else instances
-    parts: dict[int, tuple] = {}                  # id(values dict) -> (rows, values): dicts are shared
-    for inst in ordered:
+    """The expression FAPs (FAP-major rows); overlapping expressions combine by `policy` (max | add | last).
+
+    Instances that share their FAP values (same meaning and intensity) scale one envelope track: for
+    `max` and `add` the envelopes of such instances combine on the track (they are >= 0, so the max,
+    or the sum, of the blocks is the values times the max, or the sum, of the envelopes), then the
+    tracks combine FAP by FAP in order of first appearance."""
+    groups: dict[int, tuple[dict, np.ndarray]] = {}       # id(values) -> (values, envelope track)
+    for inst in (sorted(instances, key=lambda i: (i.depth, i.start)) if policy == "last" else instances):
         if not inst.values or inst.start >= n_frames:
             continue
         env = inst.envelope()
         a, b = inst.start, min(inst.start + len(env), n_frames)
         if b <= a:
             continue
-        env = env[: b - a]
-        part = parts.get(id(inst.values))
-        if part is None or part[2] is not inst.values:
-            part = parts[id(inst.values)] = (np.array([index[n] for n in inst.values]),
-                                             np.array(list(inst.values.values()))[:, None], inst.values)
-        rows, vals, _ = part
-        block = vals * env[None, :]
-        cur = out[rows, a:b]
+        if policy == "last":
+            groups.setdefault(len(groups), (inst.values, (a, env[: b - a])))
+            continue
+        g = groups.get(id(inst.values))
+        if g is None or g[0] is not inst.values:
+            g = groups[id(inst.values)] = (inst.values, np.zeros(n_frames))
+        track = g[1][a:b]
         if policy == "add":
-            cur += block
-        elif policy == "last":
-            cur = np.where(env[None, :] > 0, block, cur)
+            track += env[: b - a]
         else:
-            cur = np.where(np.abs(block) > np.abs(cur), block, cur)
-        out[rows, a:b] = cur
-        shown[rows] = True
-    keep = np.flatnonzero(shown)
-    return FapTable([nums[k] for k in keep], out[keep] if len(keep) < len(nums) else out)
+            np.maximum(track, env[: b - a], out=track)
+    nums = sorted({n for values, _ in groups.values() for n in values})
+    index = {n: k for k, n in enumerate(nums)}
+    out = np.zeros((len(nums), n_frames))
+    for values, track in groups.values():
+        for num, v in values.items():
+            row = out[index[num]]
+            if policy == "last":
+                a, env = track
+                seg = row[a:a + len(env)]
+                np.copyto(seg, v * env, where=env > 0)
+            elif policy == "add":
+                row += v * track
+            else:
+                block = v * track
+                np.copyto(row, block, where=np.abs(block) > np.abs(row))
+    return FapTable(nums, out)

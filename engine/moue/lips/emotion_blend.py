@@ -13,24 +13,43 @@ import numpy as np
 from moue.lips.state import LipState
 
 
+def _blend(tables: dict, weights: dict[str, np.ndarray]):
+    """The tables mixed by per-parameter weights (a recorded emotion alone is its own table)."""
+    if len(weights) == 1:
+        (emo, w), = weights.items()
+        if np.all(w == 1.0):
+            return tables[emo]
+    vowel = sum(weights[e][None, None, None, :, None] * t.vowel for e, t in tables.items() if e in weights)
+    cons = sum(weights[e][None, None, :, None] * t.consonant for e, t in tables.items() if e in weights)
+    return SimpleNamespace(vowel=vowel, consonant=cons)
+
+
 def matrix_v1(st: LipState, params: dict) -> LipState:
     if list(st.tables) == ["neutral"]:
         return st
     weights = st.emotion_weights
     if all(np.all(w == w[0]) for w in weights.values()):
         # one emotion for the whole utterance: blend the (small) tables once, then look up once
-        vowel = sum(weights[e][0][None, None, None, :, None] * t.vowel for e, t in st.tables.items())
-        cons = sum(weights[e][0][None, None, :, None] * t.consonant for e, t in st.tables.items())
-        st.targets = st.lookup(SimpleNamespace(vowel=vowel, consonant=cons))
+        st.targets = st.lookup(_blend(st.tables, {e: w[0] for e, w in weights.items()}))
     else:
-        out = np.zeros_like(st.targets)
-        for emo, table in st.tables.items():
-            w = weights[emo]                         # (n, NP)
-            idx = np.flatnonzero(w.any(axis=1))      # only the segments this table weighs in
-            if len(idx) == len(w):
-                out += w[:, None, :, None] * st.lookup(table)
-            elif len(idx):
-                out[idx] += w[idx, None, :, None] * st.lookup(table, idx)
+        out = np.empty_like(st.targets)
+        rest = np.arange(st.n)
+        if st.steady is not None:
+            # outside the emotion changes a segment has its named emotion's weights: one lookup in
+            # that emotion's blended table (the tables are small; the segments are many)
+            for k, name in enumerate(st.emotion_names):
+                idx = np.flatnonzero(st.steady & (st.emotion_of == k))
+                if len(idx):
+                    out[idx] = st.lookup(_blend(st.tables, st.named_weights[name]), idx)
+            rest = np.flatnonzero(~st.steady)
+        if len(rest):                                # the ramps: every recorded table that weighs in
+            acc = np.zeros((len(rest),) + st.targets.shape[1:])
+            for emo, table in st.tables.items():
+                w = weights[emo][rest]               # (m, NP)
+                sub = np.flatnonzero(w.any(axis=1))
+                if len(sub):
+                    acc[sub] += w[sub, None, :, None] * st.lookup(table, rest[sub])
+            out[rest] = acc
         st.targets = out
     if st.trace is not None:
         st.trace.event("emotion_blend", "matrix", st.lang.kb.origin("rules/emotions.yaml", ("emotions",)),

@@ -65,8 +65,11 @@ def build_state(kb, utt: Utterance, *, emotion: str = "neutral", emotions: Optio
     for r in recorded:
         table = np.array([distinct[e].get(r, np.zeros(len(PARAMS))) for e in order])   # (E, NP)
         weights[r] = table[which]
+    pure = None
     if len(order) > 1:
-        weights = smooth_weights(weights, utt.starts, utt.ends, kb.qualifiers.emotion_transition)
+        seconds = kb.qualifiers.emotion_transition
+        weights = smooth_weights(weights, utt.starts, utt.ends, seconds)
+        pure = steady(which, utt.starts, utt.ends, seconds)
     q = kb.qualifiers
     t_default = qualifier_index(kb, "tension", tension, "--tension")
     a_default = qualifier_index(kb, "articulation", articulation, "--articulation")
@@ -82,7 +85,24 @@ def build_state(kb, utt: Utterance, *, emotion: str = "neutral", emotions: Optio
                     arr[i] = qualifier_index(kb, kind, value, f"{kind}=")
     return LipState(lang=lang, base=base, stressed=stressed, start=utt.starts.copy(), end=utt.ends.copy(),
                     emotion_weights=weights, tension=tens, articulation=arts, fps=fps, rate=rate,
-                    trace=Trace() if trace else None)
+                    trace=Trace() if trace else None, emotion_names=order, emotion_of=which, steady=pure,
+                    named_weights=distinct)
+
+
+def _windows(starts, ends, seconds: float) -> tuple[np.ndarray, np.ndarray]:
+    """Per segment, the segments [lo, hi) whose centres lie within +-seconds/2 of its centre."""
+    centres = 0.5 * (np.asarray(starts) + np.asarray(ends))
+    return (np.searchsorted(centres, centres - seconds / 2, side="left"),
+            np.searchsorted(centres, centres + seconds / 2, side="right"))
+
+
+def steady(which: np.ndarray, starts, ends, seconds: float) -> np.ndarray:
+    """Segments whose whole smoothing window has their own emotion: their weights are that emotion's."""
+    if seconds <= 0:
+        return np.ones(len(which), bool)
+    lo, hi = _windows(starts, ends, seconds)
+    runs = np.concatenate([[0], np.cumsum(which[1:] != which[:-1])])    # run number of each segment
+    return runs[hi - 1] == runs[lo]
 
 
 def smooth_weights(weights: dict[str, np.ndarray], starts, ends, seconds: float) -> dict[str, np.ndarray]:
@@ -91,9 +111,7 @@ def smooth_weights(weights: dict[str, np.ndarray], starts, ends, seconds: float)
     emotion_transition). Columns still sum to 1."""
     if seconds <= 0:
         return weights
-    centres = 0.5 * (np.asarray(starts) + np.asarray(ends))
-    lo = np.searchsorted(centres, centres - seconds / 2, side="left")
-    hi = np.searchsorted(centres, centres + seconds / 2, side="right")
+    lo, hi = _windows(starts, ends, seconds)
     out = {}
     for r, w in weights.items():
         c = np.vstack([np.zeros((1, w.shape[1])), np.cumsum(w, axis=0)])

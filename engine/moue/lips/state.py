@@ -42,6 +42,10 @@ class LipState:
     fps: float = 25.0
     rate: Optional[float] = None          # given speech rate (phones/s); None: measured
     trace: Optional[Trace] = None
+    emotion_names: list = field(default_factory=list)    # the named emotions in use
+    emotion_of: Optional[np.ndarray] = None   # (n,) index into emotion_names
+    steady: Optional[np.ndarray] = None       # (n,) bool: outside every emotion change (None: one emotion)
+    named_weights: dict = field(default_factory=dict)    # name -> {recorded emotion: (NP,) weights}
     # produced by passes
     left: Optional[np.ndarray] = None      # (n,) context segment index (-1 none)
     right: Optional[np.ndarray] = None
