@@ -34,7 +34,7 @@ def _encode(v: np.ndarray, sep: int) -> np.ndarray:
 
 
 def int_rows(values: np.ndarray, sep: str = " ", prefix: bytes = b"", index: bool = False) -> bytes:
-    """Each row of a matrix as `v1<sep>v2...\\n`, each row preceded by `prefix` (bytes).
+    """Each row of a matrix as `v1<sep>v2...\\n`, each row preceded by `prefix` (bytes, no NUL).
 
     Float values are rounded half to even (np.rint). ``index``: each row starts with its number.
     Values must lie within -999,999..9,999,999 (frame numbers of 111 hours at 25 fps; FAP values are
@@ -53,29 +53,35 @@ def int_rows(values: np.ndarray, sep: str = " ", prefix: bytes = b"", index: boo
         lo, hi = min(lo, 0), max(hi, n - 1)
     if lo < LO or hi > HI:
         raise ValueError(f"values beyond {LO}..{HI}")
+    # the prefix as whole cells (NUL-padded: the padding goes with the cells')
+    head = np.frombuffer(prefix + b"\0" * (-len(prefix) % 8), np.uint64)
     use_table = hi - lo < TABLE
     if use_table:
         cells = _encode(np.arange(lo, hi + 1), ord(sep))
-        last = _encode(np.arange(lo, hi + 1), ord("\n"))
+        last = cells.view(np.uint8).reshape(-1, 8).copy()
+        last[:, 7] = ord("\n")
+        last = last.view(np.uint64).ravel()
     blocks = []
     for i in range(0, n, CHUNK):
         rows = v[i:i + CHUNK]
-        if rows.dtype.kind == "f":
-            rows = np.rint(rows)
-        if index:
-            with_index = np.empty((len(rows), width), np.int64)
-            with_index[:, 0] = np.arange(i, i + len(rows))
-            with_index[:, 1:] = rows
-            rows = with_index
+        k = len(rows)
         if use_table:
-            idx = np.asarray(rows, dtype=np.int32) - np.int32(lo)
-            block = cells[idx]                                        # (rows, width) cells of 8 bytes
+            idx = np.empty((k, width), np.int32)              # table positions: value - lo
+            if index:
+                idx[:, 0] = np.arange(i - lo, i - lo + k)
+            np.subtract(np.rint(rows) if rows.dtype.kind == "f" else rows, lo, out=idx[:, int(index):],
+                        casting="unsafe")
+            block = np.empty((k, len(head) + width), np.uint64)
+            block[:, len(head):] = cells[idx]
             block[:, -1] = last[idx[:, -1]]
         else:
-            block = _encode(rows, ord(sep))
-            block[:, -1] = _encode(rows[:, -1], ord("\n"))
+            vals = np.empty((k, width), np.int64)
+            if index:
+                vals[:, 0] = np.arange(i, i + k)
+            vals[:, int(index):] = np.rint(rows) if rows.dtype.kind == "f" else rows
+            block = np.empty((k, len(head) + width), np.uint64)
+            block[:, len(head):] = _encode(vals, ord(sep))
+            block[:, -1] = _encode(vals[:, -1], ord("\n"))
+        block[:, :len(head)] = head
         blocks.append(block.tobytes().translate(None, b"\0"))       # drop the padding (C loop)
-    text = b"".join(blocks)
-    if prefix:       # bytes.replace runs in C: one pass over the text
-        text = prefix + text[:-1].replace(b"\n", b"\n" + prefix) + b"\n"
-    return text
+    return b"".join(blocks)
