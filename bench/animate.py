@@ -22,7 +22,7 @@ from pathlib import Path
 from moue.animate import animate
 from moue.apml.parse import parse_apml
 from moue.apml.timing import apply_doc_pauses
-from moue.io.fapfile import write_fap
+from moue.io.fapfile import fap_blocks
 from moue.kb.load import load_kb
 from moue.speech.builtin import text_to_utterance
 
@@ -45,8 +45,10 @@ def document(minutes: float) -> str:
 
 
 def after_timing(kb, doc, utt):
+    """What `moue animate` does after speech timing, up to the bytes of the .fap file (streamed to
+    the writer block by block, as the command does; here they are only counted)."""
     res = animate(kb, utt, doc)
-    return write_fap(res.table, 25.0)
+    return sum(len(b) for b in fap_blocks(res.table, 25.0))
 
 
 def main() -> None:

@@ -88,6 +88,8 @@ def animate(kb, utt: Utterance, doc=None, *, fps: float = 25.0, emotion: Optiona
     emotions, tensions, articulations = lip_controls(kb, utt, doc, default, spans)
     st = run_lips(kb, utt, emotion=default, emotions=emotions, tension=tension, articulation=articulation,
                   fps=fps, rate=rate, tensions=tensions, articulations=articulations, trace=trace)
+    if not trace:      # the key points and targets are not needed any more: free them for the face
+        st.targets = st.kp_t = st.kp_v = st.kp_ok = st.kp_g = st.lookup = None
     instances = instantiate(kb, doc, utt, fps, spans) if doc is not None else []
     table = compose(kb, st, render(instances, len(st.frames), kb.face.overlap))
     check_range(table, fps, source)
@@ -100,8 +102,8 @@ def check_range(table: FapTable, fps: float, source: str) -> None:
     from moue import faps
     from moue.errors import MoueError, Problem
     rows = table.rows
-    if rows.size == 0 or (np.isfinite(rows).all() and np.abs(rows).max() <= faps.FAP_LIMIT):
-        return
+    if rows.size == 0 or (rows.max() <= faps.FAP_LIMIT and rows.min() >= -faps.FAP_LIMIT):
+        return                                         # (NaN fails both comparisons)
     bad = ~np.isfinite(rows) | (np.abs(rows) > faps.FAP_LIMIT)
     f = int(np.flatnonzero(bad.any(axis=0))[0])                    # the first frame, then the first FAP
     c = int(np.flatnonzero(bad[:, f])[0])

@@ -240,7 +240,7 @@ FORMATS = {".fap": "fap", ".json": "json", ".csv": "csv"}
 def cmd_animate(args) -> int:
     from moue.animate import animate
     from moue.io.atomic import write_output
-    from moue.io.fapfile import write_fap
+    from moue.io.fapfile import fap_blocks
     from moue.io.timeline import timeline_csv, timeline_json
     from moue.speech.timing import read_text
 
@@ -284,7 +284,7 @@ def cmd_animate(args) -> int:
         result = animate(kb, utt, doc, fps=args.fps, emotion=args.emotion, tension=args.tension,
                          articulation=args.articulation, rate=args.rate, source=path)
         if fmt == "fap":
-            data = write_fap(result.table, args.fps, args.out.stem)
+            data = fap_blocks(result.table, args.fps, args.out.stem)
         elif fmt == "json":
             data = timeline_json(result)
         else:

@@ -6,18 +6,21 @@ import os
 import sys
 import tempfile
 from pathlib import Path
-from typing import Optional
+from typing import Iterable, Optional, Union
 
 from moue.errors import MoueError, Problem
 
 
-def write_output(out: Optional[Path], data: str | bytes) -> None:
-    """Write to ``out`` atomically, or to stdout when out is None or '-'."""
+def write_output(out: Optional[Path], data: Union[str, bytes, Iterable[bytes]]) -> None:
+    """Write to ``out`` atomically, or to stdout when out is None or '-'. ``data`` may be an iterable
+    of byte blocks (written one by one: a long .fap never sits in memory whole)."""
+    blocks = [data] if isinstance(data, (str, bytes)) else data
     if out is None or str(out) == "-":
-        if isinstance(data, bytes):
-            sys.stdout.buffer.write(data)
-        else:
-            sys.stdout.write(data)
+        for b in blocks:
+            if isinstance(b, bytes):
+                sys.stdout.buffer.write(b)
+            else:
+                sys.stdout.write(b)
         return
     out = Path(out)
     try:
@@ -26,7 +29,8 @@ def write_output(out: Optional[Path], data: str | bytes) -> None:
         raise MoueError(Problem(str(out), 1, 1, "IN001", f"cannot write: {exc.strerror}"), exit_code=2) from None
     try:
         with os.fdopen(fd, "wb") as fh:
-            fh.write(data.encode("utf-8") if isinstance(data, str) else data)
+            for b in blocks:
+                fh.write(b.encode("utf-8") if isinstance(b, str) else b)
         umask = os.umask(0)
         os.umask(umask)
         os.chmod(tmp, 0o666 & ~umask)      # mkstemp makes 0600; outputs get the usual permissions

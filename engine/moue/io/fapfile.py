@@ -12,12 +12,13 @@ high-level FAPs 1 and 2 (4 and 6 values, or Greta's single value), by comparing 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Iterator
 
 import numpy as np
 
 from moue.errors import MoueError, Problem
 from moue.faptable import FapTable
-from moue.io.fastfmt import int_rows
+from moue.io.fastfmt import int_row_blocks
 
 
 @dataclass
@@ -30,6 +31,11 @@ class FapStream:
 
 def write_fap(table: FapTable, fps: float, name: str = "moue") -> bytes:
     """The .fap text (ASCII bytes) of a timeline."""
+    return b"".join(fap_blocks(table, fps, name))
+
+
+def fap_blocks(table: FapTable, fps: float, name: str = "moue") -> Iterator[bytes]:
+    """The .fap text in blocks of frames (for streaming to a file)."""
     used = table.used
     mask = np.zeros(68, int)
     mask[np.array(used, int) - 1] = 1
@@ -38,7 +44,8 @@ def write_fap(table: FapTable, fps: float, name: str = "moue") -> bytes:
     fps_text = f"{fps:g}"
     head = (f"# moue FAP stream: {n} frames at {fps_text} fps, FAPs {','.join(map(str, used))}\n"
             f"2.1 {name.replace(' ', '_') or 'moue'} {fps_text} {n}\n")
-    return head.encode("ascii") + int_rows(table.rows.T, " ", (mask_line + "\n").encode(), index=True)
+    yield head.encode("ascii")
+    yield from int_row_blocks(table.rows.T, " ", (mask_line + "\n").encode(), index=True)
 
 
 def read_fap(text: str, path: str = "<fap>") -> FapStream:

@@ -8,6 +8,8 @@ from that table with one numpy indexing operation, and the padding is removed by
 
 from __future__ import annotations
 
+from typing import Iterator
+
 import numpy as np
 
 HI, LO = 9_999_999, -999_999     # 7 characters at most
@@ -34,7 +36,12 @@ def _encode(v: np.ndarray, sep: int) -> np.ndarray:
 
 
 def int_rows(values: np.ndarray, sep: str = " ", prefix: bytes = b"", index: bool = False) -> bytes:
-    """Each row of a matrix as `v1<sep>v2...\\n`, each row preceded by `prefix` (bytes, no NUL).
+    """Each row of a matrix as `v1<sep>v2...\\n`, each row preceded by `prefix` (bytes, no NUL)."""
+    return b"".join(int_row_blocks(values, sep, prefix, index))
+
+
+def int_row_blocks(values: np.ndarray, sep: str = " ", prefix: bytes = b"", index: bool = False) -> Iterator[bytes]:
+    """int_rows, CHUNK rows at a time (a writer streams them: the whole text never sits in memory).
 
     Float values are rounded half to even (np.rint). ``index``: each row starts with its number.
     Values must lie within -999,999..9,999,999 (frame numbers of 111 hours at 25 fps; FAP values are
@@ -45,9 +52,10 @@ def int_rows(values: np.ndarray, sep: str = " ", prefix: bytes = b"", index: boo
     n, m = v.shape
     width = m + int(index)
     if n == 0:
-        return b""
+        return
     if width == 0:
-        return (prefix + b"\n") * n
+        yield (prefix + b"\n") * n
+        return
     lo, hi = (int(np.rint(v.min())), int(np.rint(v.max()))) if v.size else (0, 0)
     if index:
         lo, hi = min(lo, 0), max(hi, n - 1)
@@ -61,7 +69,6 @@ def int_rows(values: np.ndarray, sep: str = " ", prefix: bytes = b"", index: boo
         last = cells.view(np.uint8).reshape(-1, 8).copy()
         last[:, 7] = ord("\n")
         last = last.view(np.uint64).ravel()
-    blocks = []
     for i in range(0, n, CHUNK):
         rows = v[i:i + CHUNK]
         k = len(rows)
@@ -83,5 +90,4 @@ def int_rows(values: np.ndarray, sep: str = " ", prefix: bytes = b"", index: boo
             block[:, len(head):] = _encode(vals, ord(sep))
             block[:, -1] = _encode(vals[:, -1], ord("\n"))
         block[:, :len(head)] = head
-        blocks.append(block.tobytes().translate(None, b"\0"))       # drop the padding (C loop)
-    return b"".join(blocks)
+        yield block.tobytes().translate(None, b"\0")                # drop the padding (C loop)

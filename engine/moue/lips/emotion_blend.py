@@ -51,6 +51,8 @@ def matrix_v1(st: LipState, params: dict) -> LipState:
                     acc[sub] += w[sub, None, :, None] * st.lookup(table, rest[sub])
             out[rest] = acc
         st.targets = out
+    if st.trace is None:
+        st.lookup = None          # the kept per-table targets are not needed by later passes
     if st.trace is not None:
         st.trace.event("emotion_blend", "matrix", st.lang.kb.origin("rules/emotions.yaml", ("emotions",)),
                        np.arange(st.n), "all",
