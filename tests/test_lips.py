@@ -219,3 +219,22 @@ def test_bad_rates_are_usage_errors(run, flag, value, capsys):
         run("curves", EXAMPLES / "aba.tsv", flag, value)
     assert exc.value.code == 2
     assert f"argument {flag}:" in capsys.readouterr().err
+
+
+@given(hs.integers(0, 2**32 - 1))
+def test_hermite_channels_end_to_end_equals_channel_by_channel(seed):
+    """The short-utterance path (channels laid end to end) gives the same numbers, bit for bit, as the
+    channel-by-channel path of long utterances, and both pass through the knots."""
+    from moue.lips.interpolation import hermite, hermite_channels
+    rng = np.random.default_rng(seed)
+    tf = np.arange(rng.integers(2, 60)) / 25
+    channels = []
+    for _ in range(rng.integers(1, 6)):
+        x = np.unique(np.concatenate([[0.0], rng.uniform(0, tf[-1], rng.integers(0, 10)), [tf[-1]]]))
+        channels.append((x, rng.normal(size=len(x))))
+    for kind in ("monotone", "zero"):
+        both = hermite_channels(channels, tf, kind)
+        for row, (x, y) in zip(both, channels):
+            assert np.array_equal(row, hermite(x, y, tf, kind))
+            on_knot = np.isin(tf, x)
+            assert np.allclose(row[on_knot], y[np.searchsorted(x, tf[on_knot])], atol=1e-12)

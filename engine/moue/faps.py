@@ -100,8 +100,21 @@ N_FAPS = 68
 FAP_LIMIT = 4096
 
 
+_RESOLVED: dict = {}
+
+
 def resolve(ref: int | str) -> Fap | None:
     """A FAP by number (1-68) or canonical name; None when unknown."""
+    hit = _RESOLVED.get((type(ref), ref))
+    if hit is not None:
+        return hit
+    fap = _resolve(ref)
+    if fap is not None:
+        _RESOLVED[(type(ref), ref)] = fap
+    return fap
+
+
+def _resolve(ref):
     if isinstance(ref, bool):
         return None
     if isinstance(ref, int):

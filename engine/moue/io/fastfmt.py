@@ -35,6 +35,26 @@ def _encode(v: np.ndarray, sep: int) -> np.ndarray:
     return out.view(np.uint64)[..., 0]
 
 
+_TABLES: dict = {}
+
+
+def _table(lo: int, hi: int, sep: str) -> tuple[int, np.ndarray, np.ndarray]:
+    """(start, cells, cells ending in a newline) covering lo..hi: a range rounded out to powers of two,
+    built once and kept (a few small tables serve every sentence)."""
+    a = -(1 << max(0, -lo - 1).bit_length()) if lo < 0 else 0
+    b = (1 << (hi + 1).bit_length()) - 1
+    key = (a, b, sep)
+    hit = _TABLES.get(key)
+    if hit is None:
+        cells = _encode(np.arange(a, b + 1), ord(sep))
+        last = cells.view(np.uint8).reshape(-1, 8).copy()
+        last[:, 7] = ord("\n")
+        hit = (a, cells, last.view(np.uint64).ravel())
+        if b - a < TABLE and len(_TABLES) < 16:
+            _TABLES[key] = hit
+    return hit
+
+
 def int_rows(values: np.ndarray, sep: str = " ", prefix: bytes = b"", index: bool = False) -> bytes:
     """Each row of a matrix as `v1<sep>v2...\\n`, each row preceded by `prefix` (bytes, no NUL)."""
     return b"".join(int_row_blocks(values, sep, prefix, index))
@@ -65,10 +85,7 @@ def int_row_blocks(values: np.ndarray, sep: str = " ", prefix: bytes = b"", inde
     head = np.frombuffer(prefix + b"\0" * (-len(prefix) % 8), np.uint64)
     use_table = hi - lo < TABLE
     if use_table:
-        cells = _encode(np.arange(lo, hi + 1), ord(sep))
-        last = cells.view(np.uint8).reshape(-1, 8).copy()
-        last[:, 7] = ord("\n")
-        last = last.view(np.uint64).ravel()
+        lo, cells, last = _table(lo, hi, sep)
     for i in range(0, n, CHUNK):
         rows = v[i:i + CHUNK]
         k = len(rows)

@@ -38,6 +38,16 @@ def _points(t: np.ndarray, v: np.ndarray, duration: float):
     return x[keep], y[keep]
 
 
+def _all_points(times: np.ndarray, values: np.ndarray, duration: float) -> list[tuple[np.ndarray, np.ndarray]]:
+    """_points of every row; when no row has times to merge (the usual case) in one operation."""
+    k = times.shape[0]
+    x = np.hstack([np.zeros((k, 1)), times, np.full((k, 1), duration)])
+    if k and np.all(np.diff(x, axis=1) > 1e-9):
+        y = np.hstack([np.zeros((k, 1)), values, np.zeros((k, 1))])
+        return list(zip(x, y))
+    return [_points(times[p], values[p], duration) for p in range(k)]
+
+
 def tangents(x: np.ndarray, y: np.ndarray, kind: str) -> np.ndarray:
     """Knot tangents: 0 for `zero`; Fritsch-Carlson (PCHIP's weighted harmonic mean, 0 at a local
     extremum) for `monotone`; 0 at both ends."""
@@ -53,39 +63,65 @@ def tangents(x: np.ndarray, y: np.ndarray, kind: str) -> np.ndarray:
     return d
 
 
-def hermite(x: np.ndarray, y: np.ndarray, tf: np.ndarray, kind: str, out: np.ndarray) -> np.ndarray:
-    """One channel's cubic Hermite curve through (x, y), sampled at the times tf, into ``out``.
-
-    Per interval the cubic is written in powers of u = t - x_k (coefficients from the end values and
-    tangents), so sampling costs one search, four gathers and a Horner evaluation."""
-    if len(x) < 2:
-        out[:] = y[0] if len(y) else 0.0
-        return out
-    d = tangents(x, y, kind)
+def _sample(x: np.ndarray, y: np.ndarray, d: np.ndarray, t: np.ndarray, i: np.ndarray) -> np.ndarray:
+    """The cubic of interval i (knots x, values y, tangents d) at times t, in powers of u = t - x_i
+    (coefficients from the end values and tangents: one Horner evaluation, four gathers)."""
     h = np.diff(x)
     delta = np.diff(y) / h
     c2 = (3 * delta - 2 * d[:-1] - d[1:]) / h
     c3 = (d[:-1] + d[1:] - 2 * delta) / (h * h)
-    i = np.searchsorted(x, tf, side="right") - 1
-    np.clip(i, 0, len(x) - 2, out=i)
-    u = tf - x[i]
+    u = t - x[i]
     np.clip(u, 0.0, h[i], out=u)
-    np.multiply(c3[i], u, out=out)
+    out = c3[i] * u
     out += c2[i]
     out *= u
     out += d[:-1][i]
     out *= u
     out += y[:-1][i]
+    return out
+
+
+def hermite(x: np.ndarray, y: np.ndarray, tf: np.ndarray, kind: str) -> np.ndarray:
+    """One channel's cubic Hermite curve through (x, y), sampled at the times tf."""
+    if len(x) < 2:
+        return np.full(len(tf), y[0] if len(y) else 0.0)
+    i = np.searchsorted(x, tf, side="right") - 1
+    np.clip(i, 0, len(x) - 2, out=i)
+    out = _sample(x, y, tangents(x, y, kind), tf, i)
     out[tf >= x[-1]] = y[-1]           # past the last knot: exactly its value (the rest position)
     return out
 
 
 def hermite_channels(channels: list[tuple[np.ndarray, np.ndarray]], tf: np.ndarray, kind: str) -> np.ndarray:
-    """(channels, frames): each channel's (times, values) interpolated at tf (contiguous rows)."""
-    out = np.empty((len(channels), len(tf)))
-    for c, (x, y) in enumerate(channels):
-        hermite(x, y, tf, kind, out[c])
-    return out
+    """(channels, frames): each channel's (times, values) interpolated at tf (contiguous rows).
+
+    Short utterances lay the channels end to end (one search on a time axis where channel c is
+    shifted by c x span, one set of array operations: the per-call overhead dominates there); the
+    arithmetic is the same as channel by channel, so both give the same numbers. Long ones go
+    channel by channel (less memory)."""
+    C, F = len(channels), len(tf)
+    lens = np.array([len(x) for x, _ in channels])
+    if C * F > 200_000 or lens.min() < 2:
+        out = np.empty((C, F))
+        for c, (x, y) in enumerate(channels):
+            out[c] = hermite(x, y, tf, kind)
+        return out
+    xs = np.concatenate([x for x, _ in channels])
+    ys = np.concatenate([y for _, y in channels])
+    first = np.concatenate([[0], np.cumsum(lens)[:-1]])
+    d = tangents(xs, ys, kind)
+    d[first] = 0.0                       # tangents never mix two channels: 0 at each channel's ends
+    d[first + lens - 1] = 0.0
+    span = float(xs.max() - xs.min() + tf[-1] + 1.0)
+    shift = np.arange(C) * span
+    i = np.searchsorted(xs + np.repeat(shift, lens), (tf[None, :] + shift[:, None]).ravel(), side="right") - 1
+    lo, hi = np.repeat(first, F), np.repeat(first + lens - 2, F)
+    np.clip(i, lo, hi, out=i)
+    t = np.tile(tf, C)
+    out = _sample(xs, ys, d, t, i)
+    past = t >= xs[hi + 1]
+    out[past] = ys[hi + 1][past]
+    return out.reshape(C, F)
 
 
 def hermite_v1(st: LipState, params: dict) -> LipState:
@@ -94,7 +130,7 @@ def hermite_v1(st: LipState, params: dict) -> LipState:
     ok = st.kp_ok.ravel()
     times = st.kp_t.reshape(-1, len(PARAMS))[ok].T            # (NP, K): one row per parameter
     values = st.kp_v.reshape(-1, len(PARAMS))[ok].T
-    channels = [_points(times[p], values[p], st.duration) for p in range(len(PARAMS))]
+    channels = _all_points(times, values, st.duration)
     G = st.kp_g.shape[2]
     unique: dict[bytes, int] = {}          # FAPs that always get the same gain share one curve
     column_of = []
