@@ -238,3 +238,14 @@ def test_hermite_channels_end_to_end_equals_channel_by_channel(seed):
             assert np.array_equal(row, hermite(x, y, tf, kind))
             on_knot = np.isin(tf, x)
             assert np.allclose(row[on_knot], y[np.searchsorted(x, tf[on_knot])], atol=1e-12)
+
+
+def test_pass_method_defaults_are_their_models_defaults():
+    """registry.PASSES carries each method's defaults so that running needs no pydantic; they must be
+    the parameter model's."""
+    from moue.lips import params as P
+    from moue.lips.registry import PASSES
+    for methods in PASSES.values():
+        for m in methods.values():
+            plain = {k: list(v) if isinstance(v, tuple) else v for k, v in m.defaults}
+            assert plain == getattr(P, m.params)().model_dump()

@@ -31,7 +31,7 @@ def _prefix(problems, kb_arg):
 
 
 def load(args):
-    from moue.kb.load import cached_kb
+    from moue.kb.snapshot import cached_kb
     try:
         return cached_kb(getattr(args, "kb", None), getattr(args, "lang", None))
     except MoueError as exc:
@@ -299,7 +299,7 @@ def cmd_animate(args) -> int:
 def cmd_plot(args) -> int:
     from moue.io.atomic import write_output
     from moue.io.plot import plot_runs
-    from moue.kb.model_base import PARAMS
+    from moue.kb.names import PARAMS
     from moue.lips.run import run_lips
     from moue.speech.timing import read_timing
     if args.out.suffix.lower() not in (".png", ".svg"):

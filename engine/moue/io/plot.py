@@ -9,7 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
-from moue.kb.model_base import PARAMS
+from moue.kb.names import PARAMS
 
 STYLES = [("tab:blue", "-"), ("tab:red", ":"), ("tab:green", "--"), ("tab:purple", "-."), ("tab:orange", ":")]
 

@@ -11,16 +11,12 @@ from typing import Literal, Optional, Union
 
 from pydantic import BaseModel, ConfigDict, Field
 
-#: The 7 labial parameters of the paper (§6): upper/lower lip height, jaw, lip width,
-#: upper/lower lip protrusion, lip corners. Greta's LipData names: ULO LLO JAW LW ULP LLP CR.
-PARAMS: tuple[str, ...] = ("ULH", "LLH", "JAW", "LW", "UP", "LP", "CR")
+from moue.kb.names import PARAMS, RECORDED_EMOTIONS  # noqa: F401  (re-exported)
+
 Param = Literal["ULH", "LLH", "JAW", "LW", "UP", "LP", "CR"]
 Degree = Literal["strong", "mild", "weak"]
 Influence = Literal["strong", "mild", "weak", "linear"]
 PhonemeType = Literal["vowel", "consonant", "pause"]
-
-#: The seven emotions of the recorded corpus (paper §6-7).
-RECORDED_EMOTIONS: tuple[str, ...] = ("neutral", "joy", "surprise", "fear", "anger", "disgust", "sadness")
 
 
 class Strict(BaseModel):

@@ -21,7 +21,7 @@ SCHEMA_VERSION = "1"
 
 def _models() -> dict:
     """KB file kinds, plus the output timeline (schemas/timeline.schema.json)."""
-    from moue.io.timeline import Timeline
+    from moue.io.timeline_model import Timeline
     from moue.kb.load import KINDS
     return {**KINDS, "timeline": Timeline}
 

@@ -8,6 +8,7 @@ from typing import Literal, Optional, Union
 from pydantic import Field
 
 from moue.kb.model_base import Match, Provenanced, Strict
+from moue.kb.names import rule_phones
 
 
 class G2PRule(Strict):
@@ -34,7 +35,7 @@ class G2PRule(Strict):
 
     @property
     def phones(self) -> list[str]:
-        return self.out.split() if isinstance(self.out, str) else list(self.out)
+        return rule_phones(self.out)
 
 
 class StressModel(Strict):

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from moue.errors import did_you_mean
-from moue.kb.model_base import RECORDED_EMOTIONS
+from moue.kb.names import RECORDED_EMOTIONS
 from moue.kb.symbols import PAUSE, LangSymbols
 
 

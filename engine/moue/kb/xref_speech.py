@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from moue.errors import did_you_mean
+from moue.kb.names import rule_phones
 from moue.kb.symbols import LangSymbols
 
 
@@ -24,7 +25,7 @@ def check_speech(ck, lang: str, path: str, sp, sym: LangSymbols) -> None:
         for ch in rule.in_:
             if ch not in letters:
                 ck.add(path, ("rules", i, "in"), "KB020", f"rule '{rule.id}': letter '{ch}' is not in the alphabet")
-        for ph in rule.phones:
+        for ph in rule_phones(rule.out):
             if ph not in sym.inventory:
                 ck.add(path, ("rules", i, "out"), "KB020", f"rule '{rule.id}': unknown phoneme '{ph}'"
                        + did_you_mean(ph, sym.inventory))

@@ -9,7 +9,6 @@
 
 from __future__ import annotations
 
-import hashlib
 import marshal
 import os
 import re
@@ -221,15 +220,13 @@ def load_text(text: str, path: str, collect: list | None = None) -> Document:
 # Parse cache: a file's plain data and positions depend only on its bytes, so they are cached by content
 # hash (marshal: plain data only, nothing executable), in memory and in MOUE_CACHE_DIR (default
 # ~/.cache/moue; set it to "" to disable). Validation always runs on the cached data.
-CACHE_VERSION = b"moue-yaml-2"   # bump when the loader changes what it returns
+from moue.cachedir import CACHE_VERSION, cache_root, digest  # noqa: E402,F401
 _MEMORY: dict[str, tuple[bytes, bytes]] = {}
 
 
 def _cache_dir() -> Path | None:
-    env = os.environ.get("MOUE_CACHE_DIR")
-    if env == "":
-        return None
-    return Path(env) if env else Path.home() / ".cache" / "moue" / "yaml"
+    root = cache_root()
+    return None if root is None else root / "yaml"
 
 
 def _cached(key: str):
@@ -273,7 +270,7 @@ def load_file(path: Path, display: str | None = None, collect: list | None = Non
         raise MoueError(Problem(shown, 1, 1, "KB003", "file not found")) from None
     except (OSError, UnicodeDecodeError) as exc:
         raise MoueError(Problem(shown, 1, 1, "KB003", f"cannot read file: {exc}")) from None
-    key = hashlib.sha256(CACHE_VERSION + raw).hexdigest()
+    key = digest(raw)
     hit = _cached(key)
     if hit is not None:
         return Document(shown, marshal.loads(hit[0]), Positions(shown, _blob=hit[1]), text, key)

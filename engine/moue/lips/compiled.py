@@ -12,7 +12,7 @@ from functools import cached_property
 import numpy as np
 
 from moue.kb.match import matches
-from moue.kb.model_base import PARAMS
+from moue.kb.names import PARAMS
 from moue.kb.symbols import PAUSE, LangSymbols
 from moue.kb.xref_lang import fallbacks_of, resolve, resolve_context
 from moue.memo import memo

@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from moue import faps
-from moue.kb.model_base import PARAMS
+from moue.kb.names import PARAMS
 from moue.lips.state import APEX, OFFSET, ONSET, LipState
 
 SLOTS = {"onset": ONSET, "apex": APEX, "offset": OFFSET}

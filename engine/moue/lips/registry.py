@@ -9,10 +9,9 @@ already read (e.g. emotion_blend after coarticulation would have no effect: that
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Callable, Literal
+from typing import Callable
 
 from moue.errors import Problem, did_you_mean
-from moue.kb.model_base import Strict
 from moue.memo import memo
 from moue.lips import (coarticulation, correlation, emotion_blend, fap_mapping, interpolation, qualifiers,
                        speech_rate, targets)
@@ -20,40 +19,31 @@ from moue.lips import (coarticulation, correlation, emotion_blend, fap_mapping, 
 PIPE = "rules/pipeline.yaml"
 
 
-class NoParams(Strict):
-    """This method takes no parameters."""
-
-
-class HermiteParams(Strict):
-    tangents: Literal["monotone", "zero"] = "monotone"
-    """monotone: Fritsch-Carlson (no overshoot); zero: flat at every key point (Greta TCB, tension 1)."""
-    closures: list[str] = []
-    """Phoneme classes whose closure must show in the sampled frames (ULH + LLH <= 0)."""
-
-
 @dataclass(frozen=True)
 class Method:
     run: Callable
-    params: type
+    params: str                    # the name of its parameters' model in moue/lips/params.py
     reads: tuple[str, ...]
     writes: tuple[str, ...]
+    defaults: tuple = ()           # (name, value) of every parameter (a test checks them against the model)
 
 
 KP = ("keypoints.consonants", "keypoints.vowels")
 
 PASSES: dict[str, dict[str, Method]] = {
-    "targets": {"lookup.v1": Method(targets.lookup_v1, NoParams, (), ("targets",))},
-    "emotion_blend": {"matrix.v1": Method(emotion_blend.matrix_v1, NoParams, ("targets",), ("targets",))},
-    "qualifiers": {"tension_articulation.v1": Method(qualifiers.tension_articulation_v1, NoParams,
+    "targets": {"lookup.v1": Method(targets.lookup_v1, "NoParams", (), ("targets",))},
+    "emotion_blend": {"matrix.v1": Method(emotion_blend.matrix_v1, "NoParams", ("targets",), ("targets",))},
+    "qualifiers": {"tension_articulation.v1": Method(qualifiers.tension_articulation_v1, "NoParams",
                                                      ("targets",), ("targets",))},
-    "consonant_coarticulation": {"logistic.v1": Method(coarticulation.logistic_v1, NoParams,
+    "consonant_coarticulation": {"logistic.v1": Method(coarticulation.logistic_v1, "NoParams",
                                                        ("targets",), ("keypoints.consonants",))},
-    "vowel_coarticulation": {"consonant_groups.v1": Method(coarticulation.consonant_groups_v1, NoParams,
+    "vowel_coarticulation": {"consonant_groups.v1": Method(coarticulation.consonant_groups_v1, "NoParams",
                                                            ("targets",), ("keypoints.vowels",))},
-    "correlation": {"rules.v1": Method(correlation.rules_v1, NoParams, KP, KP + ("gains",))},
-    "speech_rate": {"undershoot.v1": Method(speech_rate.undershoot_v1, NoParams, KP, KP)},
-    "interpolation": {"hermite.v1": Method(interpolation.hermite_v1, HermiteParams, KP, ("curves",))},
-    "fap_mapping": {"linear.v1": Method(fap_mapping.linear_v1, NoParams, ("curves",), ("faps",))},
+    "correlation": {"rules.v1": Method(correlation.rules_v1, "NoParams", KP, KP + ("gains",))},
+    "speech_rate": {"undershoot.v1": Method(speech_rate.undershoot_v1, "NoParams", KP, KP)},
+    "interpolation": {"hermite.v1": Method(interpolation.hermite_v1, "HermiteParams", KP, ("curves",),
+                                           (("tangents", "monotone"), ("closures", ())))},
+    "fap_mapping": {"linear.v1": Method(fap_mapping.linear_v1, "NoParams", ("curves",), ("faps",))},
 }
 
 FINAL = "faps"
@@ -63,6 +53,7 @@ def check_pipeline(kb) -> list[Problem]:
     """Static checks of rules/pipeline.yaml: names, methods, params, order. Every problem located."""
     from moue.kb.schema_errors import validate_doc
     from moue.kb.yamlload import Document
+    from moue.lips import params as P
 
     doc = kb.docs[PIPE]
     problems: list[Problem] = []
@@ -85,7 +76,7 @@ def check_pipeline(kb) -> list[Problem]:
         m = methods[spec.method]
         raw = doc.data["passes"][i].get("params", {})
         sub = Document(PIPE, raw, _SubPositions(doc.pos, loc + ("params",)), doc.text)
-        _, errs = validate_doc(sub, m.params, loc + ("params",))
+        _, errs = validate_doc(sub, getattr(P, m.params), loc + ("params",))
         problems.extend(errs)
         line, col = doc.pos.value(loc + ("pass",))
         for r in m.reads:
@@ -101,7 +92,7 @@ def check_pipeline(kb) -> list[Problem]:
         for w in m.writes:
             written[w] = spec.pass_
         if "interpolation" == spec.pass_:
-            for c in HermiteParams.model_validate(raw).closures if not errs else []:
+            for c in P.HermiteParams.model_validate(raw).closures if not errs else []:
                 for lang in kb.languages:
                     if c not in kb.languages[lang].manifest.classes:
                         line2, col2 = doc.pos.value(loc + ("params", "closures"))
@@ -132,10 +123,16 @@ _PLAN: dict = {}
 
 
 def plan(pipeline) -> list[tuple[Method, dict]]:
-    """The declared passes with their validated params, built once per pipeline."""
+    """The declared passes with their params (validated with the pipeline; the defaults filled in),
+    built once per pipeline."""
     def make():
-        return [(PASSES[s.pass_][s.method], PASSES[s.pass_][s.method].params.model_validate(s.params).model_dump())
-                for s in pipeline.passes]
+        out = []
+        for s in pipeline.passes:
+            m = PASSES[s.pass_][s.method]
+            params = {k: list(v) if isinstance(v, tuple) else v for k, v in m.defaults}
+            params.update(s.params or {})
+            out.append((m, params))
+        return out
     return memo(_PLAN, (pipeline,), None, make)
 
 

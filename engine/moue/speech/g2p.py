@@ -12,6 +12,7 @@ import unicodedata
 from dataclasses import dataclass
 
 from moue.errors import MoueError, Problem
+from moue.kb.names import rule_phones
 from moue.kb.symbols import LangSymbols
 from moue.speech.lexicon import Lexicon
 
@@ -35,7 +36,7 @@ class G2P:
         self.alphabet = frozenset(self.sp.alphabet)
         self.by_first: dict[str, list[_Rule]] = {}
         for r in self.sp.rules:
-            rule = _Rule(r.id, r.in_, tuple(r.phones), tuple(r.before), tuple(r.after), r.stressed)
+            rule = _Rule(r.id, r.in_, tuple(rule_phones(r.out)), tuple(r.before), tuple(r.after), r.stressed)
             self.by_first.setdefault(r.in_[0], []).append(rule)
         self.lexicon = {w: p.split() for w, p in self.sp.lexicon.items()}
         self.vowels = set(self.sym.vowels)

@@ -1,0 +1,243 @@
+"""The knowledge base as the runtime uses it: validated once, then kept as plain data on disk.
+
+Validating every file with pydantic costs more than everything else a short `moue animate` does
+(importing pydantic, creating ~70 model classes, validating ~1 MB of YAML). The models are pure data
+(no methods the engine calls), so after a KB has passed every stage its models are written, as plain
+data with their class names, to the cache folder (MOUE_CACHE_DIR, default ~/.cache/moue; "" turns it
+off), under a key made of moue's version and the content hash of every file the load read. A later
+run that reads the same bytes rebuilds the same values as `Record`s (attribute access, read only,
+compared by value like the models) without importing pydantic. Any change to any file, or to moue,
+is a different key: the full validation runs again. marshal holds plain data only (never pickle).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import marshal
+import os
+import tempfile
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any, Optional
+
+from moue import __version__
+from moue.cachedir import cache_root, digest
+from moue.kb.kbase import KB, _languages, default_kb_dir
+
+SNAPSHOT_VERSION = "moue-kb-2"       # bump when the snapshot's layout or Record trees change meaning
+_MODEL, _TUPLE = "\0m", "\0t"       # node tags: (_MODEL, class index, values), (_TUPLE, items)
+
+
+class Record:
+    """A validated model's values, read only (what the engine reads of a model, without pydantic)."""
+
+    __slots__ = ("_name", "__dict__")
+
+    def __init__(self, name: str, fields: dict):
+        object.__setattr__(self, "_name", name)
+        self.__dict__.update(fields)
+
+    def __setattr__(self, key, value):
+        raise AttributeError(f"{self._name} is read only")
+
+    def __eq__(self, other):
+        return isinstance(other, Record) and self._name == other._name and self.__dict__ == other.__dict__
+
+    __hash__ = None            # like the models with dict fields: compared by value, never hashed
+
+    def __repr__(self) -> str:
+        inner = ", ".join(f"{k}={v!r}" for k, v in self.__dict__.items())
+        return f"{self._name}({inner})"
+
+
+class _Freezer:
+    """Validated models -> plain data marshal can hold; each class's field names are stored once."""
+
+    def __init__(self):
+        self.classes: list[tuple[str, tuple[str, ...]]] = []
+        self._index: dict[type, int] = {}
+
+    def __call__(self, value) -> Any:
+        from pydantic import BaseModel
+        if isinstance(value, BaseModel):
+            cls = type(value)
+            k = self._index.get(cls)
+            if k is None:
+                k = self._index[cls] = len(self.classes)
+                self.classes.append((cls.__name__, tuple(cls.model_fields)))
+            return (_MODEL, k, tuple(self(getattr(value, f)) for f in self.classes[k][1]))
+        if isinstance(value, dict):
+            return {key: self(v) for key, v in value.items()}
+        if isinstance(value, list):
+            return [self(v) for v in value]
+        if isinstance(value, tuple):
+            return (_TUPLE, [self(v) for v in value])
+        return value
+
+
+def thaw(value, classes) -> Any:
+    if isinstance(value, tuple):
+        if value[0] == _MODEL:
+            name, fields = classes[value[1]]
+            return Record(name, {f: thaw(v, classes) for f, v in zip(fields, value[2])})
+        if value[0] == _TUPLE:
+            return tuple(thaw(v, classes) for v in value[1])
+    if isinstance(value, dict):
+        return {k: thaw(v, classes) for k, v in value.items()}
+    if isinstance(value, list):
+        return [thaw(v, classes) for v in value]
+    return value
+
+
+class _Models(Mapping):
+    """rel -> model, each rebuilt from the snapshot on first use."""
+
+    def __init__(self, frozen: dict, classes: list):
+        self._frozen, self._classes, self._made = frozen, classes, {}
+
+    def __getitem__(self, rel: str):
+        m = self._made.get(rel)
+        if m is None:
+            m = self._made[rel] = thaw(self._frozen[rel], self._classes)
+        return m
+
+    def __iter__(self):
+        return iter(self._frozen)
+
+    def __len__(self) -> int:
+        return len(self._frozen)
+
+
+class _Docs(Mapping):
+    """rel -> parsed Document (positions, for traces), parsed on first use."""
+
+    def __init__(self, root: Path, rels: list[str]):
+        self._root, self._rels, self._made = root, rels, {}
+
+    def __getitem__(self, rel: str):
+        if rel not in self._made:
+            if rel not in self._rels:
+                raise KeyError(rel)
+            from moue.kb.yamlload import load_file
+            self._made[rel] = load_file(self._root / rel, rel)
+        return self._made[rel]
+
+    def __iter__(self):
+        return iter(self._rels)
+
+    def __len__(self) -> int:
+        return len(self._rels)
+
+
+def _manifests(root: Path, only: Optional[str]) -> list[str]:
+    if only is not None:
+        return [f"rules/{only}/language.yaml"]
+    return sorted(p.relative_to(root).as_posix() for p in (root / "rules").glob("*/language.yaml"))
+
+
+def _slot(root: Path, only: Optional[str]) -> Optional[Path]:
+    base = cache_root()
+    if base is None:
+        return None
+    key = hashlib.sha256(f"{SNAPSHOT_VERSION}\0{__version__}\0{root}\0{only}".encode()).hexdigest()
+    return base / "kb" / key
+
+
+def _from_snapshot(root: Path, only: Optional[str], snap: dict) -> Optional[KB]:
+    """The KB the snapshot describes, if every file it was made from still has the same bytes."""
+    if snap.get("manifests") != _manifests(root, only):
+        return None                              # a language folder was added or removed
+    kinds = {}
+    for rel, kind, dig in snap["files"]:
+        try:
+            raw = (root / rel).read_bytes()
+        except OSError:
+            return None
+        if digest(raw) != dig:
+            return None
+        kinds[rel] = kind
+    models = _Models(snap["models"], snap["classes"])
+    docs = _Docs(root, list(kinds))
+    kb = KB(root, docs, models, _languages(root, docs, models, kinds))
+    kb.partial = only is not None
+    return kb
+
+
+def _write(slot: Path, root: Path, only: Optional[str], kb: KB) -> None:
+    if any(not d.digest for d in kb.docs.values()):
+        return
+    freeze = _Freezer()
+    try:
+        snap = {"manifests": _manifests(root, only),
+                "files": [(rel, _kind(kb, rel), d.digest) for rel, d in kb.docs.items()],
+                "models": {rel: freeze(m) for rel, m in kb.models.items()}}
+        snap["classes"] = freeze.classes
+        blob = marshal.dumps(snap)
+        slot.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=slot.parent, prefix=".tmp-")
+        with os.fdopen(fd, "wb") as fh:
+            fh.write(blob)
+        os.replace(tmp, slot)
+        _prune(slot.parent)
+    except (OSError, ValueError):
+        pass                     # a read-only home, or a value marshal cannot hold: no snapshot
+
+
+KEEP = 16        # snapshots kept (one per KB folder and language set; the least recently used go)
+
+
+def _prune(folder: Path) -> None:
+    files = sorted((p for p in folder.iterdir() if not p.name.startswith(".")),
+                   key=lambda p: p.stat().st_mtime, reverse=True)
+    for old in files[KEEP:]:
+        try:
+            old.unlink()
+        except OSError:
+            pass
+
+
+def _kind(kb: KB, rel: str) -> str:
+    from moue.kb.load import KINDS
+    model = kb.models[rel]
+    return next(k for k, cls in KINDS.items() if type(model) is cls)
+
+
+def runtime_kb(root: Path, only: Optional[str]) -> KB:
+    """The KB of `root` (one language when `only`), from its snapshot when the files are unchanged."""
+    slot = _slot(root, only)
+    if slot is not None:
+        try:
+            snap = marshal.loads(slot.read_bytes())
+        except (OSError, ValueError, EOFError, TypeError):
+            snap = None
+        if isinstance(snap, dict):
+            try:
+                kb = _from_snapshot(root, only, snap)
+            except (KeyError, TypeError, ValueError, IndexError):
+                kb = None                            # a damaged snapshot: validate again
+            if kb is not None:
+                try:
+                    os.utime(slot)                   # recently used: kept by _prune
+                except OSError:
+                    pass
+                return kb
+    from moue.kb.load import load_kb
+    kb = load_kb(root, lints=False, only=only, lexicons=False)
+    if slot is not None:
+        _write(slot, root, only, kb)
+    return kb
+
+
+_CACHE: dict[tuple, KB] = {}
+
+
+def cached_kb(root: Path | None = None, lang: Optional[str] = None) -> KB:
+    """The validated KB (of one language when given), memoised for the lifetime of the process."""
+    path = (Path(root) if root is not None else default_kb_dir()).resolve()
+    key = (path, lang)
+    if key not in _CACHE:
+        if lang is not None and not (path / "rules" / lang / "language.yaml").is_file():
+            from moue.kb.load import load_kb
+            load_kb(path, lints=False).language(lang)     # the full KB names the available languages
+        _CACHE[key] = runtime_kb(path, lang)
+    return _CACHE[key]

@@ -1,0 +1,120 @@
+"""The runtime KB snapshot (moue/kb/snapshot.py): same values as a full validation, never stale, never
+hiding an error, and no pydantic in a `moue animate` that finds it."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import pytest
+
+from conftest import EXAMPLES
+from moue.kb import snapshot
+from moue.kb.load import load_kb
+
+
+@pytest.fixture
+def cache(tmp_path, monkeypatch):
+    d = tmp_path / "cache"
+    monkeypatch.setenv("MOUE_CACHE_DIR", str(d))
+    return d
+
+
+def same(model, record, where="") -> None:
+    """A pydantic model and its Record hold the same values, field by field, all the way down."""
+    from pydantic import BaseModel
+    if isinstance(model, BaseModel):
+        assert isinstance(record, snapshot.Record) and record._name == type(model).__name__, where
+        for f in type(model).model_fields:
+            same(getattr(model, f), getattr(record, f), f"{where}.{f}")
+    elif isinstance(model, dict):
+        assert isinstance(record, dict) and list(model) == list(record), where
+        for k in model:
+            same(model[k], record[k], f"{where}[{k!r}]")
+    elif isinstance(model, (list, tuple)):
+        assert type(record) is type(model) and len(record) == len(model), where
+        for i, (a, b) in enumerate(zip(model, record)):
+            same(a, b, f"{where}[{i}]")
+    else:
+        assert type(record) is type(model) and record == model, where
+
+
+def test_snapshot_holds_the_validated_values(kb_copy, cache):
+    first = snapshot.runtime_kb(kb_copy, "it")                     # validates, writes the snapshot
+    assert list((cache / "kb").iterdir())
+    again = snapshot.runtime_kb(kb_copy, "it")                     # rebuilt from it
+    assert isinstance(again.pipeline, snapshot.Record)
+    full = load_kb(kb_copy, lints=False, only="it", lexicons=False)
+    for rel in full.models:
+        same(full.models[rel], again.models[rel], rel)
+    assert first.languages.keys() == again.languages.keys()
+    lk = again.language("it")
+    assert lk.viseme_paths == full.language("it").viseme_paths and set(lk.visemes) == set(full.language("it").visemes)
+    assert again.origin("rules/pipeline.yaml", ("passes", 0)) == full.origin("rules/pipeline.yaml", ("passes", 0))
+    with pytest.raises(AttributeError, match="read only"):
+        again.pipeline.passes = []
+
+
+def test_a_changed_file_is_validated_again_and_its_error_reported(kb_copy, cache, run, tmp_path):
+    snapshot.runtime_kb(kb_copy, "it")
+    qual = kb_copy / "rules/qualifiers.yaml"
+    qual.write_text(qual.read_text(encoding="utf-8").replace("emotion_transition:", "emotion_transitio:", 1),
+                    encoding="utf-8")
+    snapshot._CACHE.clear()
+    out = tmp_path / "x.fap"
+    r = run("animate", EXAMPLES / "anger.apml", "-o", out, "--kb", kb_copy)
+    assert r.code == 1 and not out.exists()
+    assert "rules/qualifiers.yaml" in r.err and "KB010" in r.err
+
+
+def test_a_changed_value_is_used(kb_copy, cache):
+    before = snapshot.runtime_kb(kb_copy, "it").qualifiers.emotion_transition
+    qual = kb_copy / "rules/qualifiers.yaml"
+    text = qual.read_text(encoding="utf-8")
+    line = next(l for l in text.splitlines() if l.startswith("emotion_transition:"))
+    qual.write_text(text.replace(line, "emotion_transition: 0.5", 1), encoding="utf-8")
+    after = snapshot.runtime_kb(kb_copy, "it")
+    assert before != 0.5 and after.qualifiers.emotion_transition == 0.5
+
+
+def test_a_new_language_folder_is_seen(kb_copy, cache, run):
+    assert set(snapshot.runtime_kb(kb_copy, None).languages) == {"it", "en"}
+    assert run("kb", "new", "xx", "--from", "it", "-o", kb_copy).code == 0
+    assert set(snapshot.runtime_kb(kb_copy, None).languages) == {"it", "en", "xx"}
+
+
+def test_a_damaged_snapshot_is_ignored(kb_copy, cache):
+    snapshot.runtime_kb(kb_copy, "it")
+    (slot,) = list((cache / "kb").iterdir())
+    slot.write_bytes(b"\x00not marshal")
+    assert snapshot.runtime_kb(kb_copy, "it").language("it").id == "it"
+    slot.write_bytes(__import__("marshal").dumps({"manifests": ["rules/it/language.yaml"], "files": [("x", 1)]}))
+    assert snapshot.runtime_kb(kb_copy, "it").language("it").id == "it"
+
+
+def test_no_cache_folder_no_snapshot(kb_copy, monkeypatch, tmp_path):
+    monkeypatch.setenv("MOUE_CACHE_DIR", "")
+    kb = snapshot.runtime_kb(kb_copy, "it")
+    assert not isinstance(kb.pipeline, snapshot.Record)
+
+
+def test_animate_from_a_snapshot_imports_no_pydantic_and_writes_the_same_bytes(kb_copy, cache, tmp_path):
+    outs = []
+    for k in range(2):
+        out = tmp_path / f"o{k}.fap"
+        code = ("import sys; from moue.cli import main; "
+                f"rc = main(['animate', {str(EXAMPLES / 'anger.apml')!r}, '-o', {str(out)!r}, '--kb', {str(kb_copy)!r}]); "
+                "print(rc, 'pydantic' in sys.modules, 'yaml' in sys.modules)")
+        p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120,
+                           env={**__import__("os").environ, "MOUE_CACHE_DIR": str(cache)})
+        outs.append((p.stdout.split(), out.read_bytes().split(b"\n", 2)[2]))
+    assert outs[0][0] == ["0", "True", "True"]          # first run: validated (and snapshot written)
+    assert outs[1][0] == ["0", "False", "False"]        # second run: from the snapshot
+    assert outs[0][1] == outs[1][1]
+
+
+def test_the_snapshot_folder_stays_small(kb_copy, cache, monkeypatch):
+    monkeypatch.setattr(snapshot, "KEEP", 2)
+    for only in ("it", "en", None):
+        snapshot.runtime_kb(kb_copy, only)
+    assert len(list((cache / "kb").iterdir())) == 2
