@@ -10,6 +10,7 @@ the `moue animate` command, cold, on a short sentence.
 from __future__ import annotations
 
 import gc
+import os
 import resource
 import statistics
 import subprocess
@@ -91,12 +92,24 @@ def main() -> None:
             after_timing(kb, d, u)
             times.append(time.perf_counter() - t0)
         print(f"one {sutt.duration:.1f} s sentence, warm, APML -> .fap text: median {statistics.median(times) * 1000:.1f} ms")
+        cmd = [sys.executable, "-m", "moue", "animate", str(short), "-o", str(Path(tmp) / "o.fap")]
+        env = {**os.environ, "MOUE_CACHE_DIR": str(Path(tmp) / "cache")}
+        t0 = time.perf_counter()
+        subprocess.run(cmd, check=True, env=env)                 # no caches: parse, validate, snapshot
+        first = time.perf_counter() - t0
         cold = []
         for _ in range(5):
             t0 = time.perf_counter()
-            subprocess.run([sys.executable, "-m", "moue", "animate", str(short), "-o", str(Path(tmp) / "o.fap")], check=True)
+            subprocess.run(cmd, check=True, env=env)
             cold.append(time.perf_counter() - t0)
-        print(f"`moue animate` on that sentence, new process: median {statistics.median(cold):.2f} s wall")
+        base = []
+        for _ in range(5):
+            t0 = time.perf_counter()
+            subprocess.run([sys.executable, "-c", "pass"], check=True)
+            base.append(time.perf_counter() - t0)
+        print(f"`moue animate` on that sentence, new process: median {statistics.median(cold):.2f} s wall "
+              f"(the very first run, with no cache: {first:.2f} s; `python -c pass` alone: "
+              f"{statistics.median(base):.2f} s)")
 
 
 if __name__ == "__main__":

@@ -5,6 +5,7 @@ Every timing source (the built-in rules, Festival, TextGrid, .pho, .lab, TSV) pr
 
 from __future__ import annotations
 
+from operator import attrgetter
 from dataclasses import dataclass, field
 from functools import cached_property
 
@@ -45,11 +46,19 @@ class Utterance:
 
     @cached_property
     def starts(self) -> np.ndarray:
-        return np.fromiter((p.start for p in self.phones), float, len(self.phones))
+        return np.fromiter(map(attrgetter("start"), self.phones), float, len(self.phones))
 
     @cached_property
     def ends(self) -> np.ndarray:
-        return np.fromiter((p.end for p in self.phones), float, len(self.phones))
+        return np.fromiter(map(attrgetter("end"), self.phones), float, len(self.phones))
+
+    @cached_property
+    def bases(self) -> list[str]:
+        return list(map(attrgetter("base"), self.phones))
+
+    @cached_property
+    def stressed(self) -> np.ndarray:
+        return np.fromiter(map(attrgetter("stressed"), self.phones), bool, len(self.phones))
 
     def padded(self, seconds: float) -> "Utterance":
         """The utterance lasting at least `seconds` (the final pause grows, or one is added), so that the

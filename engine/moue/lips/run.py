@@ -54,12 +54,14 @@ def build_state(kb, utt: Utterance, *, emotion: str = "neutral", emotions: Optio
     lang = compiled(kb, utt.lang)
     n = len(utt.phones)
     index = lang.index
-    base = np.fromiter((index[p.base] for p in utt.phones), np.int64, n)
-    stressed = np.fromiter((p.stressed for p in utt.phones), bool, n)
+    base = np.fromiter(map(index.__getitem__, utt.bases), np.int64, n)
+    stressed = utt.stressed.copy()
     names = list(emotions) if emotions is not None else [emotion] * n
     distinct = {e: emotion_weights(kb, e) for e in dict.fromkeys(names)}
     order = list(distinct)
-    which = np.fromiter((order.index(x) for x in names), np.int64, n) if len(order) > 1 else np.zeros(n, np.int64)
+    position = {e: i for i, e in enumerate(order)}
+    which = (np.fromiter(map(position.__getitem__, names), np.int64, n) if len(order) > 1
+             else np.zeros(n, np.int64))
     recorded = sorted({r for w in distinct.values() for r in w}, key=kb.emotions.recorded.index)
     weights: dict[str, np.ndarray] = {}
     for r in recorded:
@@ -68,8 +70,8 @@ def build_state(kb, utt: Utterance, *, emotion: str = "neutral", emotions: Optio
     pure = None
     if len(order) > 1:
         seconds = kb.qualifiers.emotion_transition
-        weights = smooth_weights(weights, utt.starts, utt.ends, seconds)
         pure = steady(which, utt.starts, utt.ends, seconds)
+        weights = smooth_weights(weights, utt.starts, utt.ends, seconds, ~pure)
     q = kb.qualifiers
     t_default = qualifier_index(kb, "tension", tension, "--tension")
     a_default = qualifier_index(kb, "articulation", articulation, "--articulation")
@@ -105,17 +107,24 @@ def steady(which: np.ndarray, starts, ends, seconds: float) -> np.ndarray:
     return runs[hi - 1] == runs[lo]
 
 
-def smooth_weights(weights: dict[str, np.ndarray], starts, ends, seconds: float) -> dict[str, np.ndarray]:
+def smooth_weights(weights: dict[str, np.ndarray], starts, ends, seconds: float,
+                   where: np.ndarray | None = None) -> dict[str, np.ndarray]:
     """A change of emotion is a ramp, not a step: each segment takes the mean weights of the segments
     whose centres lie within +-seconds/2 of its centre (paper §7 weights, rules/qualifiers.yaml
-    emotion_transition). Columns still sum to 1."""
+    emotion_transition). Columns still sum to 1. ``where``: only these segments (the others' windows
+    hold one emotion: their mean is their own weights, kept exactly)."""
     if seconds <= 0:
         return weights
     lo, hi = _windows(starts, ends, seconds)
+    idx = np.arange(len(lo)) if where is None else np.flatnonzero(where)
+    lo, hi = lo[idx], hi[idx]
     out = {}
     for r, w in weights.items():
-        c = np.vstack([np.zeros((1, w.shape[1])), np.cumsum(w, axis=0)])
-        out[r] = (c[hi] - c[lo]) / (hi - lo)[:, None]
+        c = np.zeros((len(w) + 1, w.shape[1]))
+        np.cumsum(w, axis=0, out=c[1:])
+        s = w.copy()
+        s[idx] = (c[hi] - c[lo]) / (hi - lo)[:, None]
+        out[r] = s
     return out
 
 

@@ -69,17 +69,16 @@ def _targets(st, table, ctx_l, ctx_r, weakest, idx=None) -> np.ndarray:
     if idx is not None:
         ctx_l, ctx_r = ctx_l[idx], ctx_r[idx]
     out = np.zeros((len(base), 2, NP, 4))         # apex, onset-side middle, apex time, offset-side value
-    v = code == VOWEL_CODE
-    if v.any():
-        b = base[v]
-        s = (st.stressed if idx is None else st.stressed[idx])[v].astype(int)
-        out[v, 0] = table.vowel[b, s, ctx_l[v]]
-        out[v, 1] = table.vowel[b, s, ctx_r[v]]
-    c = code == CONSONANT_CODE
-    if c.any():
-        b = base[c]
-        t1 = table.consonant[b, ctx_l[c]]
-        t2 = table.consonant[b, ctx_r[c]]
+    vi = np.flatnonzero(code == VOWEL_CODE)
+    if len(vi):
+        b = base[vi]
+        s = (st.stressed if idx is None else st.stressed[idx])[vi].astype(np.intp)
+        out[vi] = np.stack([table.vowel[b, s, ctx_l[vi]], table.vowel[b, s, ctx_r[vi]]], axis=1)
+    ci = np.flatnonzero(code == CONSONANT_CODE)
+    if len(ci):
+        b = base[ci]
+        t1 = table.consonant[b, ctx_l[ci]]
+        t2 = table.consonant[b, ctx_r[ci]]
         miss1 = np.isnan(t1[:, 0, 0])
         miss2 = np.isnan(t2[:, 0, 0])
         t1 = np.where(miss1[:, None, None], t2, t1)
@@ -87,10 +86,7 @@ def _targets(st, table, ctx_l, ctx_r, weakest, idx=None) -> np.ndarray:
         both = np.isnan(t1[:, 0, 0])
         if both.any():
             t1[both] = t2[both] = table.consonant[b[both], weakest]
-        for side, tt in ((0, t1), (1, t2)):
-            out[c, side, :, 0] = tt[..., 0]
-            out[c, side, :, 1] = tt[..., 0]
-            out[c, side, :, 2] = tt[..., 1]
-            out[c, side, :, 3] = tt[..., 0]
+        # (apex, time) -> (apex, middle = apex, time, offset-side value = apex), both sides at once
+        out[ci] = np.stack([t1, t2], axis=1)[..., [0, 0, 1, 0]]
     out[code == PAUSE_CODE, :, :, 2] = 0.5
     return out
