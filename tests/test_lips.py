@@ -249,3 +249,17 @@ def test_pass_method_defaults_are_their_models_defaults():
         for m in methods.values():
             plain = {k: list(v) if isinstance(v, tuple) else v for k, v in m.defaults}
             assert plain == getattr(P, m.params)().model_dump()
+
+
+def test_gains_by_signature_equal_gains_rule_by_rule(kb, monkeypatch):
+    """The correlation pass makes the FAP gains once per distinct set of matching rules; applying each
+    rule's gains one by one (the path for very many rules) gives the same numbers."""
+    from moue.lips import correlation
+    from moue.lips.run import run_lips
+    from moue.speech.builtin import text_to_utterance
+    utt = text_to_utterance(kb.language("it"), "la mamma mostra il quadro nuovo, bello davvero")
+    fast = run_lips(kb, utt, emotion="joy")
+    monkeypatch.setattr(correlation, "MAX_GAIN_BITS", 0)
+    slow = run_lips(kb, utt, emotion="joy")
+    assert np.array_equal(fast.kp_g, slow.kp_g) and np.array_equal(fast.fap_table.rows, slow.fap_table.rows)
+    assert (fast.kp_g != 1).any()                    # the sentence has bilabials: some gains apply

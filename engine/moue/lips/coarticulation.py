@@ -30,9 +30,9 @@ def coefficient(t: np.ndarray, slope: np.ndarray, first_dominates: np.ndarray) -
     Second dominant (anticipation): k = 1 - rising(t), drops early."""
     t = np.clip(t, 0.0, 1.0)
     safe = np.where(slope > 0, slope, 1.0)
-    carry = rising(1.0 - t, safe)
-    antic = 1.0 - rising(t, safe)
-    return np.where(slope > 0, np.where(first_dominates, carry, antic), 1.0 - t)
+    first_dominates = np.broadcast_to(first_dominates, t.shape)
+    r = rising(np.where(first_dominates, 1.0 - t, t), safe)       # one logistic per value, not two
+    return np.where(slope > 0, np.where(first_dominates, r, 1.0 - r), 1.0 - t)
 
 
 def init_keypoints(st: LipState) -> None:

@@ -62,30 +62,51 @@ def gain_channel(st: LipState, fap_ref) -> int:
     return st.gain_faps.index(faps.resolve(fap_ref).number)
 
 
+def _gains_by_channel(st: LipState, fap_gain: dict) -> dict[int, float]:
+    """gain channel -> factor (two names of one FAP multiply)."""
+    out: dict[int, float] = {}
+    for ref, x in fap_gain.items():
+        c = gain_channel(st, ref)
+        out[c] = out.get(c, 1.0) * x
+    return out
+
+
 def apply_rule(st: LipState, rule, mask: np.ndarray) -> None:
-    v = st.kp_v
+    idx = np.flatnonzero(mask.ravel())                   # the matching key points, (segment, slot) flat
+    v = st.kp_v.reshape(-1, st.kp_v.shape[2])             # views: (key points, parameters)
     for p, x in (rule.set or {}).items():
-        v[:, :, PARAMS.index(p)][mask] = x
+        v[idx, PARAMS.index(p)] = x
     for p, x in (rule.scale or {}).items():
-        v[:, :, PARAMS.index(p)][mask] *= x
+        v[idx, PARAMS.index(p)] *= x
     for p, x in (rule.add or {}).items():
-        v[:, :, PARAMS.index(p)][mask] += x
+        v[idx, PARAMS.index(p)] += x
     for p, x in (rule.max or {}).items():
-        col = v[:, :, PARAMS.index(p)]
-        col[mask] = np.minimum(col[mask], x)
+        k = PARAMS.index(p)
+        v[idx, k] = np.minimum(v[idx, k], x)
     for p, x in (rule.min or {}).items():
-        col = v[:, :, PARAMS.index(p)]
-        col[mask] = np.maximum(col[mask], x)
-    for ref, x in (rule.fap_gain or {}).items():
-        g = gain_channel(st, ref)
-        st.kp_g[:, :, g][mask] *= x
+        k = PARAMS.index(p)
+        v[idx, k] = np.maximum(v[idx, k], x)
+    if rule.fap_gain and st.kp_g is not None:
+        g = st.kp_g.reshape(-1, st.kp_g.shape[2])
+        for c, x in _gains_by_channel(st, rule.fap_gain).items():
+            g[idx, c] *= x
+
+
+MAX_GAIN_BITS = 62          # gain rules recorded as bits of one int64 signature (more: applied one by one)
 
 
 def rules_v1(st: LipState, params: dict) -> LipState:
     lk = st.lang.lk
     path = lk.files["correlation"]
     st.gain_faps = st.lang.gain_faps
-    st.kp_g = np.ones(st.kp_ok.shape + (len(st.gain_faps),))
+    G = len(st.gain_faps)
+    # Gains do not change what later rules match (conditions read the parameters), so each key point
+    # records which gain rules matched it (one bit each) and the gains are made at the end, once per
+    # distinct set of rules: far fewer products than key points x channels.
+    signature = np.zeros(st.kp_ok.size, np.int64)
+    gain_rules: list[dict[int, float]] = []
+    direct = sum(bool(r.fap_gain) for r in lk.correlation.rules) > MAX_GAIN_BITS
+    st.kp_g = np.ones(st.kp_ok.shape + (G,)) if direct else None
     for i, rule in enumerate(lk.correlation.rules):
         whens = rule.when if isinstance(rule.when, list) else [rule.when]
         mask = np.zeros(st.kp_ok.shape, bool)
@@ -93,11 +114,27 @@ def rules_v1(st: LipState, params: dict) -> LipState:
             mask |= when_mask(st, w)
         if not mask.any():
             continue
-        apply_rule(st, rule, mask)
+        apply_rule(st, rule, mask)                 # parameters; gains too when `direct`
+        if rule.fap_gain and not direct:
+            signature |= mask.ravel().astype(np.int64) << len(gain_rules)
+            gain_rules.append(_gains_by_channel(st, rule.fap_gain))
         if st.trace is not None:
             touched = [p for d in (rule.set, rule.scale, rule.add, rule.max, rule.min) for p in (d or {})]
             st.trace.event("correlation", rule.id, st.lang.kb.origin(path, ("rules", i)),
                            np.flatnonzero(mask.any(axis=1)), touched or "faps",
                            {"fap_gain": dict(rule.fap_gain or {})})
+    if not direct:
+        st.kp_g = _gains(signature, gain_rules, G).reshape(st.kp_ok.shape + (G,))
     st.record("correlation")
     return st
+
+
+def _gains(signature: np.ndarray, rules: list[dict[int, float]], G: int) -> np.ndarray:
+    """(key points, G) gains: for each distinct signature, the product of its rules' factors."""
+    present = np.unique(signature)
+    table = np.ones((len(present), G))
+    for r, factors in enumerate(rules):
+        has = (present >> r) & 1 == 1
+        for c, x in factors.items():
+            table[has, c] *= x
+    return table[np.searchsorted(present, signature)]

@@ -24,14 +24,14 @@ def tension_articulation_v1(st: LipState, params: dict) -> LipState:
     if np.all(comp == 1) and np.all(stretch == 1) and np.all(amp == 1):
         return st
     t = st.targets
-    values = [0, 1, 3]                                   # apex, middle, offset-side (not the time)
-    vals = t[..., values] * amp[:, None, None, None]
-    for p in (ULH, LLH):
-        x = vals[:, :, p, :]
-        vals[:, :, p, :] = np.where(x < 0, x * comp[:, None, None], x)
-    x = vals[:, :, LW, :]
-    vals[:, :, LW, :] = np.where(x > 0, x * stretch[:, None, None], x)
-    t[..., values] = vals
+    for k in (0, 1, 3):                                  # apex, middle, offset-side value (not the time)
+        if not np.all(amp == 1):
+            t[..., k] *= amp[:, None, None]
+        for p in (ULH, LLH):                             # in place, on views of the targets
+            x = t[:, :, p, k]
+            np.multiply(x, comp[:, None], out=x, where=x < 0)
+        x = t[:, :, LW, k]
+        np.multiply(x, stretch[:, None], out=x, where=x > 0)
     if st.trace is not None:
         st.trace.event("qualifiers", "tension/articulation", st.lang.kb.origin("rules/qualifiers.yaml", ("tension",)),
                        np.arange(st.n), "all",
