@@ -12,6 +12,7 @@ import numpy as np
 from moue import faps
 from moue.kb.names import PARAMS
 from moue.lips.state import APEX, OFFSET, ONSET, LipState
+from moue.memo import memo
 
 SLOTS = {"onset": ONSET, "apex": APEX, "offset": OFFSET}
 
@@ -71,6 +72,19 @@ def _gains_by_channel(st: LipState, fap_gain: dict) -> dict[int, float]:
     return out
 
 
+_ROWS: dict = {}
+
+
+def _gain_row(st: LipState, rule) -> np.ndarray:
+    """(G,) factors of a rule's fap_gain, 1 elsewhere (made once per rule and language)."""
+    def make():
+        row = np.ones(len(st.gain_faps))
+        for c, x in _gains_by_channel(st, rule.fap_gain).items():
+            row[c] *= x
+        return row
+    return memo(_ROWS, (rule, st.lang), None, make)
+
+
 def apply_rule(st: LipState, rule, mask: np.ndarray) -> None:
     idx = np.flatnonzero(mask.ravel())                   # the matching key points, (segment, slot) flat
     v = st.kp_v.reshape(-1, st.kp_v.shape[2])             # views: (key points, parameters)
@@ -117,7 +131,7 @@ def rules_v1(st: LipState, params: dict) -> LipState:
         apply_rule(st, rule, mask)                 # parameters; gains too when `direct`
         if rule.fap_gain and not direct:
             signature |= mask.ravel().astype(np.int64) << len(gain_rules)
-            gain_rules.append(_gains_by_channel(st, rule.fap_gain))
+            gain_rules.append(_gain_row(st, rule))
         if st.trace is not None:
             touched = [p for d in (rule.set, rule.scale, rule.add, rule.max, rule.min) for p in (d or {})]
             st.trace.event("correlation", rule.id, st.lang.kb.origin(path, ("rules", i)),
@@ -129,12 +143,10 @@ def rules_v1(st: LipState, params: dict) -> LipState:
     return st
 
 
-def _gains(signature: np.ndarray, rules: list[dict[int, float]], G: int) -> np.ndarray:
-    """(key points, G) gains: for each distinct signature, the product of its rules' factors."""
+def _gains(signature: np.ndarray, rules: list[np.ndarray], G: int) -> np.ndarray:
+    """(key points, G) gains: for each distinct signature, the product of its rules' factor rows."""
     present = np.unique(signature)
     table = np.ones((len(present), G))
-    for r, factors in enumerate(rules):
-        has = (present >> r) & 1 == 1
-        for c, x in factors.items():
-            table[has, c] *= x
+    for r, row in enumerate(rules):
+        table[(present >> r) & 1 == 1] *= row
     return table[np.searchsorted(present, signature)]
