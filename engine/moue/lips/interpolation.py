@@ -130,18 +130,21 @@ def hermite_v1(st: LipState, params: dict) -> LipState:
     ok = st.kp_ok.ravel()
     times = st.kp_t.reshape(-1, len(PARAMS))[ok].T            # (NP, K): one row per parameter
     values = st.kp_v.reshape(-1, len(PARAMS))[ok].T
-    channels = _all_points(times, values, st.duration)
     G = st.kp_g.shape[2]
     unique: dict[bytes, int] = {}          # FAPs that always get the same gain share one curve
-    column_of = []
+    column_of, gain_rows = [], []
     if G:
         flat = st.kp_g.reshape(-1, G)[ok].T                      # (G, K)
         for g in range(G):
             key = flat[g].tobytes()
             if key not in unique:
-                unique[key] = len(channels)
-                channels.append(_points(times[ULH], flat[g] - 1.0, st.duration))
+                unique[key] = len(PARAMS) + len(gain_rows)
+                gain_rows.append(flat[g] - 1.0)
             column_of.append(unique[key])
+    if gain_rows:                          # gain curves run through the ULH key point times
+        times = np.vstack([times, np.broadcast_to(times[ULH], (len(gain_rows), times.shape[1]))])
+        values = np.vstack([values, gain_rows])
+    channels = _all_points(times, values, st.duration)
     rows = hermite_channels(channels, tf, kind)                 # (channels, frames)
     st.frames = tf
     st.curves = rows[:len(PARAMS)].T                            # (frames, NP) view of contiguous rows
