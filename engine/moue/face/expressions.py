@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 import numpy as np
 
@@ -158,8 +159,7 @@ def fap_values(kb, ex, intensity: float) -> dict[int, float]:
     return out
 
 
-@dataclass(frozen=True)
-class TagSpan:
+class TagSpan(NamedTuple):
     """A tag with the time of the speech inside it and the library meanings it selects."""
 
     tag: object
