@@ -54,7 +54,7 @@ class Instance:
             env[:k] = _ramp(on)
         env[k:k + apex] = 1.0
         if off:
-            env[k + apex:] = 1.0 - _ramp(off)[1:]
+            env[k + apex:] = _fall(off)
         return env
 
     def as_dict(self, fps: float) -> dict:
@@ -75,6 +75,20 @@ def _ramp(n: int) -> np.ndarray:
         r.flags.writeable = False
         if len(_RAMPS) < 4096:
             _RAMPS[n] = r
+    return r
+
+
+_FALLS: dict[int, np.ndarray] = {}
+
+
+def _fall(n: int) -> np.ndarray:
+    """1 - 1/n, ..., 0 (read only; shared): the offset of an envelope."""
+    r = _FALLS.get(n)
+    if r is None:
+        r = 1.0 - _ramp(n)[1:]
+        r.flags.writeable = False
+        if len(_FALLS) < 4096:
+            _FALLS[n] = r
     return r
 
 
@@ -206,6 +220,29 @@ def instantiate(kb, doc, utt, fps: float, spans: list[TagSpan] | None = None) ->
     return out
 
 
+def _tracks(live: list[Instance], which: np.ndarray, n_groups: int, n_frames: int, add: bool) -> np.ndarray:
+    """(groups, frames): every instance's envelope (the numbers of Instance.envelope), combined into
+    its group's track by max (or sum), all instances at once."""
+    start = np.array([i.start for i in live])
+    on = np.array([i.onset for i in live])
+    apex = np.array([i.apex for i in live])
+    off = np.array([i.offset for i in live])
+    k = np.where(on > 0, on + 1, 0)                      # rise frames: 0, 1/on, ..., 1
+    length = k + apex + off
+    of = np.repeat(np.arange(len(live)), length)         # instance of each envelope frame
+    pos = np.arange(len(of)) - np.repeat(np.cumsum(length) - length, length)
+    frame = start[of] + pos
+    value = np.ones(len(of))
+    kk, aa = k[of], k[of] + apex[of]
+    rise, fall = pos < kk, pos >= aa
+    value[rise] = pos[rise] / on[of][rise]
+    value[fall] = 1.0 - (pos[fall] - aa[fall] + 1) / off[of][fall]
+    keep = frame < n_frames
+    tracks = np.zeros(n_groups * n_frames)
+    (np.add if add else np.maximum).at(tracks, which[of][keep] * n_frames + frame[keep], value[keep])
+    return tracks.reshape(n_groups, n_frames)
+
+
 def render(instances: list[Instance], n_frames: int, policy: str) -> FapTable:
     """The expression FAPs (FAP-major rows); overlapping expressions combine by `policy` (max | add | last).
 
@@ -213,25 +250,21 @@ def render(instances: list[Instance], n_frames: int, policy: str) -> FapTable:
     `max` and `add` the envelopes of such instances combine on the track (they are >= 0, so the max,
     or the sum, of the blocks is the values times the max, or the sum, of the envelopes), then the
     tracks combine FAP by FAP in order of first appearance."""
-    groups: dict[int, tuple[dict, np.ndarray]] = {}       # id(values) -> (values, envelope track)
-    for inst in (sorted(instances, key=lambda i: (i.depth, i.start)) if policy == "last" else instances):
-        if not inst.values or inst.start >= n_frames:
-            continue
-        env = inst.envelope()
-        a, b = inst.start, min(inst.start + len(env), n_frames)
-        if b <= a:
-            continue
-        if policy == "last":
-            groups.setdefault(len(groups), (inst.values, (a, env[: b - a])))
-            continue
-        g = groups.get(id(inst.values))
-        if g is None or g[0] is not inst.values:
-            g = groups[id(inst.values)] = (inst.values, np.zeros(n_frames))
-        track = g[1][a:b]
-        if policy == "add":
-            track += env[: b - a]
-        else:
-            np.maximum(track, env[: b - a], out=track)
+    live = [i for i in instances
+            if i.values and i.start < n_frames and i.onset + i.apex + i.offset > 0]
+    groups: dict[int, tuple[dict, object]] = {}          # id(values) -> (values, envelope track)
+    if policy == "last":
+        for inst in sorted(live, key=lambda i: (i.depth, i.start)):
+            groups[len(groups)] = (inst.values, (inst.start, inst.envelope()[: n_frames - inst.start]))
+    elif live:
+        which = []
+        for inst in live:
+            g = groups.get(id(inst.values))
+            if g is None or g[0] is not inst.values:
+                groups[id(inst.values)] = (inst.values, len(groups))
+            which.append(groups[id(inst.values)][1])
+        tracks = _tracks(live, np.array(which), len(groups), n_frames, policy == "add")
+        groups = {key: (values, tracks[k]) for key, (values, k) in groups.items()}
     nums = sorted({n for values, _ in groups.values() for n in values})
     index = {n: k for k, n in enumerate(nums)}
     out = np.zeros((len(nums), n_frames))
