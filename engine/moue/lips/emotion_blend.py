@@ -11,6 +11,7 @@ from types import SimpleNamespace
 import numpy as np
 
 from moue.lips.state import LipState
+from moue.memo import memo
 
 
 def _blend(tables: dict, weights: dict[str, np.ndarray]):
@@ -24,13 +25,25 @@ def _blend(tables: dict, weights: dict[str, np.ndarray]):
     return SimpleNamespace(vowel=vowel, consonant=cons)
 
 
+_BLENDS: dict = {}
+
+
+def _named(st: LipState, name: str):
+    """The blended table of a named emotion (made once per language and emotion)."""
+    weights = st.named_weights[name]
+    owners = tuple(st.tables[e] for e in weights) + (st.lang,)
+    return memo(_BLENDS, owners, name, lambda: _blend(st.tables, weights), limit=1024)
+
+
 def matrix_v1(st: LipState, params: dict) -> LipState:
     if list(st.tables) == ["neutral"]:
         return st
     weights = st.emotion_weights
     if all(np.all(w == w[0]) for w in weights.values()):
         # one emotion for the whole utterance: blend the (small) tables once, then look up once
-        st.targets = st.lookup(_blend(st.tables, {e: w[0] for e, w in weights.items()}))
+        table = (_named(st, st.emotion_names[0]) if len(st.emotion_names) == 1
+                 else _blend(st.tables, {e: w[0] for e, w in weights.items()}))
+        st.targets = st.lookup(table)
     else:
         out = np.empty_like(st.targets)
         rest = np.arange(st.n)
@@ -40,7 +53,7 @@ def matrix_v1(st: LipState, params: dict) -> LipState:
             for k, name in enumerate(st.emotion_names):
                 idx = np.flatnonzero(st.steady & (st.emotion_of == k))
                 if len(idx):
-                    out[idx] = st.lookup(_blend(st.tables, st.named_weights[name]), idx)
+                    out[idx] = st.lookup(_named(st, name), idx)
             rest = np.flatnonzero(~st.steady)
         if len(rest):                                # the ramps: every recorded table that weighs in
             acc = np.zeros((len(rest),) + st.targets.shape[1:])
