@@ -7,14 +7,15 @@ reuses the id of a freed object: the one place that rule is written down.
 
 from __future__ import annotations
 
+from operator import is_
 from typing import Any, Callable, Hashable
 
 
 def memo(store: dict, owners: tuple, key: Hashable, make: Callable[[], Any], limit: int = 100_000) -> Any:
     """store[(ids of owners, key)], made by make() on a miss or when an owner is not the same object."""
-    slot = (tuple(id(o) for o in owners), key)
+    slot = (tuple(map(id, owners)), key)
     hit = store.get(slot)
-    if hit is not None and all(a is b for a, b in zip(hit[0], owners)):
+    if hit is not None and all(map(is_, hit[0], owners)):
         return hit[1]
     value = make()
     if len(store) < limit:

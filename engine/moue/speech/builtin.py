@@ -87,6 +87,7 @@ def text_to_utterance(lk, text: str, path: str = "<text>", stretch: float = 1.0)
     return Utterance(lk.id, out, words, text, path)
 
 
+_STATIC: dict = {}
 _FEATURES = ("phrase_final", "word_final", "closed_syllable", "geminate", "before_geminate")
 
 
@@ -107,7 +108,8 @@ def durations(lk, symbols: list[str], word_of: list[int], pause_len: list[float]
         elif not seen_vowel:
             final[i] = True
             seen_vowel = is_v[i]
-    static: dict[str, tuple] = {}      # symbol -> (INH, MIN, [(factor, {feature: wanted})])
+    # symbol -> (INH, MIN, [(factor, {feature: wanted})]): what depends on the symbol alone, kept per language
+    static: dict[str, tuple] = memo(_STATIC, (lk.speech, lk.manifest), None, dict)
     out = []
     for i, s in enumerate(symbols):
         if is_p[i]:
