@@ -81,15 +81,23 @@ def _sample(x: np.ndarray, y: np.ndarray, d: np.ndarray, t: np.ndarray, i: np.nd
     return out
 
 
-def hermite(x: np.ndarray, y: np.ndarray, tf: np.ndarray, kind: str) -> np.ndarray:
-    """One channel's cubic Hermite curve through (x, y), sampled at the times tf."""
+def hermite(x: np.ndarray, y: np.ndarray, tf: np.ndarray, kind: str, i: np.ndarray | None = None) -> np.ndarray:
+    """One channel's cubic Hermite curve through (x, y), sampled at the times tf (``i``: the interval of
+    each frame, when already known for these knot times)."""
     if len(x) < 2:
         return np.full(len(tf), y[0] if len(y) else 0.0)
-    i = np.searchsorted(x, tf, side="right") - 1
-    np.clip(i, 0, len(x) - 2, out=i)
+    if i is None:
+        i = interval_of(x, tf)
     out = _sample(x, y, tangents(x, y, kind), tf, i)
     out[tf >= x[-1]] = y[-1]           # past the last knot: exactly its value (the rest position)
     return out
+
+
+def interval_of(x: np.ndarray, tf: np.ndarray) -> np.ndarray:
+    """The knot interval of each frame time."""
+    i = np.searchsorted(x, tf, side="right") - 1
+    np.clip(i, 0, len(x) - 2, out=i)
+    return i
 
 
 def hermite_channels(channels: list[tuple[np.ndarray, np.ndarray]], tf: np.ndarray, kind: str) -> np.ndarray:
@@ -103,8 +111,13 @@ def hermite_channels(channels: list[tuple[np.ndarray, np.ndarray]], tf: np.ndarr
     lens = np.array([len(x) for x, _ in channels])
     if C * F > 200_000 or lens.min() < 2:
         out = np.empty((C, F))
+        known: list[tuple[np.ndarray, np.ndarray]] = []     # channels on the same knot times share the search
         for c, (x, y) in enumerate(channels):
-            out[c] = hermite(x, y, tf, kind)
+            i = next((i for kx, i in known if len(kx) == len(x) and np.array_equal(kx, x)), None) if len(x) > 1 else None
+            if i is None and len(x) > 1:
+                i = interval_of(x, tf)
+                known.append((x, i))
+            out[c] = hermite(x, y, tf, kind, i)
         return out
     xs = np.concatenate([x for x, _ in channels])
     ys = np.concatenate([y for _, y in channels])
