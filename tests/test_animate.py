@@ -125,9 +125,9 @@ def test_bilabial_inside_a_strong_smile_still_closes(kb, tmp_path):
 def test_affect_sets_the_lip_emotion(kb, tmp_path):
     _, utt, res = run_doc(kb, tmp_path, '<apml><theme>la mamma</theme><rheme affect="joy">ama papà</rheme></apml>')
     st = res.lips
-    j = st.emotion_weights["joy"][:, 0]
-    first_word_phone = utt.words[0].first_phone
-    assert j[first_word_phone] == 0 and j[utt.words[2].first_phone] == 1
+    emotion = [st.emotion_names[k] for k in st.emotion_of]
+    assert emotion[utt.words[0].first_phone] == "neutral" and emotion[utt.words[2].first_phone] == "joy"
+    assert st.emotion_weights is None           # an end-to-end run frees the lip intermediates (lean)
 
 
 def test_pause_inserts_silence(kb, tmp_path):

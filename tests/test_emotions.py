@@ -121,8 +121,11 @@ def test_bad_qualifier_in_apml(run, tmp_path):
 # -- transitions ------------------------------------------------------------------------------------------
 def test_emotion_change_is_a_ramp_not_a_jump(kb, tmp_path):
     text = '<apml><theme>la mamma mostra il quadro</theme><rheme affect="joy">ama papà molto</rheme></apml>'
-    _, utt, res = run_doc(kb, tmp_path, text)
-    joy = res.lips.emotion_weights["joy"][:, P["LW"]]
+    doc, utt, res = run_doc(kb, tmp_path, text)
+    from moue.animate import lip_controls
+    from moue.lips.run import build_state
+    emotions, _, _ = lip_controls(kb, utt, doc, "neutral")
+    joy = build_state(kb, utt, emotions=emotions).emotion_weights["joy"][:, P["LW"]]   # what the run used
     changes = np.flatnonzero(np.diff(joy) != 0)
     last = utt.words[-1].first_phone
     assert joy[0] == 0 and joy[last] == 1

@@ -87,9 +87,8 @@ def animate(kb, utt: Utterance, doc=None, *, fps: float = 25.0, emotion: Optiona
     spans = tag_spans(kb, doc, utt) if doc is not None else None
     emotions, tensions, articulations = lip_controls(kb, utt, doc, default, spans)
     st = run_lips(kb, utt, emotion=default, emotions=emotions, tension=tension, articulation=articulation,
-                  fps=fps, rate=rate, tensions=tensions, articulations=articulations, trace=trace)
-    if not trace:      # the key points and targets are not needed any more: free them for the face
-        st.targets = st.kp_t = st.kp_v = st.kp_ok = st.kp_g = st.lookup = None
+                  fps=fps, rate=rate, tensions=tensions, articulations=articulations, trace=trace,
+                  lean=not trace)
     instances = instantiate(kb, doc, utt, fps, spans) if doc is not None else []
     table = compose(kb, st, render(instances, len(st.frames), kb.face.overlap))
     check_range(table, fps, source)

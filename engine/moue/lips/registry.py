@@ -136,8 +136,26 @@ def plan(pipeline) -> list[tuple[Method, dict]]:
     return memo(_PLAN, (pipeline,), None, make)
 
 
-def run_passes(kb, st):
-    """The interpreter: apply the declared passes in order (lesson L6)."""
-    for method, params in plan(kb.pipeline):
+#: What each artefact is held in, for `lean` runs: freed after the last pass that reads it.
+HELD_IN = {"targets": ("targets", "lookup", "tables", "emotion_weights"),
+           "keypoints.consonants": ("kp_t", "kp_v", "kp_ok"), "keypoints.vowels": ("kp_t", "kp_v", "kp_ok"),
+           "gains": ("kp_g",)}
+
+
+def run_passes(kb, st, lean: bool = False):
+    """The interpreter: apply the declared passes in order (lesson L6). ``lean``: free each
+    intermediate artefact once the last pass reading it has run (an end-to-end run keeps only the
+    curves, gains and FAPs; traces and tests of the passes keep everything)."""
+    steps = plan(kb.pipeline)
+    last_read: dict[str, int] = {}
+    for k, (method, _) in enumerate(steps):
+        for r in method.reads:
+            last_read[r] = k
+    for k, (method, params) in enumerate(steps):
         st = method.run(st, params)
+        if lean and st.trace is None:
+            for artefact, at in last_read.items():
+                if at == k and artefact not in method.writes:
+                    for name in HELD_IN.get(artefact, ()):
+                        setattr(st, name, None)
     return st

@@ -128,6 +128,7 @@ def smooth_weights(weights: dict[str, np.ndarray], starts, ends, seconds: float,
     return out
 
 
-def run_lips(kb, utt: Utterance, **kw) -> LipState:
+def run_lips(kb, utt: Utterance, lean: bool = False, **kw) -> LipState:
+    """build_state + the declared passes; ``lean``: intermediates freed as soon as no pass needs them."""
     st = build_state(kb, utt, **kw)
-    return run_passes(kb, st)
+    return run_passes(kb, st, lean)
