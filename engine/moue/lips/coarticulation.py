@@ -134,12 +134,15 @@ def consonant_groups_v1(st: LipState, params: dict) -> LipState:
     slope = np.where((sl > 0) & (sr > 0), 0.0, np.maximum(sl, sr))
     first = sl > 0
     tg = st.targets[v]
-    ks = []
-    for slot, col in ((ONSET, 1), (APEX, 0), (OFFSET, 3)):
-        t = (st.kp_t[v, slot] - tl) / np.maximum(tr - tl, 1e-9)
-        k = coefficient(t, slope, first)
-        st.kp_v[v, slot] = k * tg[:, 0, :, col] + (1.0 - k) * tg[:, 1, :, col]
-        ks.append(k)
+    slots, cols = [ONSET, APEX, OFFSET], [1, 0, 3]        # each slot blends its own target value
+    t = (st.kp_t[v][:, slots] - tl[:, None]) / np.maximum(tr - tl, 1e-9)[:, None]       # (nv, 3, NP)
+    k = coefficient(t, slope[:, None], first[:, None])     # the three slots in one evaluation
+    c1 = np.moveaxis(tg[:, 0][..., cols], -1, 1)           # (nv, 3, NP): context-1 value of each slot
+    c2 = np.moveaxis(tg[:, 1][..., cols], -1, 1)
+    kp = st.kp_v[v]
+    kp[:, slots] = k * c1 + (1.0 - k) * c2
+    st.kp_v[v] = kp
+    ks = [k[:, j] for j in range(3)]
     if st.trace is not None:
         path = st.lang.lk.files["consonant_groups"]
         group = np.where(sl > 0, which[bl], which[br])
