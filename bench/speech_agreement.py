@@ -12,7 +12,9 @@ Word lists (tests/data/): it_words.txt (246 words; speech.yaml's exception lexic
 Festival's output on them, so agreement there is inflated), it_words_heldout.txt (255 words, never used
 to write an exception), it_words_fresh.txt (370 words written on 2026-12-13 before lexicon.tsv was
 measured; its first measurement was 93.2 % strings / 97.6 % stress, before the importer learnt the
-n allophones and the hidden stressed i and the rules learnt sci between vowels).
+n allophones and the hidden stressed i and the rules learnt sci between vowels), it_words_third.txt
+(350 words written after all of that and measured once untouched: 92.9 % / 97.4 %; then the importer
+learnt that E and O are only stressed and the rules that the diphthong ie is open: 94.0 % / 97.4 %).
 """
 
 from __future__ import annotations

@@ -97,6 +97,7 @@ SOURCE = {                       # WikiPron-style IPA -> what the importer must 
     "per": ("p e r", None),                                   # no primary stress
     "naïve": ("n a ˈi v e", None),                            # letters outside the alphabet
     "rosa": ("ˈr ɔ θ a", None),                               # a symbol outside the alphabet map
+    "benvenuto": ("b ɛ n v e ˈn u t o", "b e nf v e n u1 t o"),  # unstressed open e is e; n before v is nf
 }
 
 
@@ -106,7 +107,7 @@ def test_import_lexicon_converts_and_filters(tmp_path, run):
     out = tmp_path / "lexicon.tsv"
     r = run("kb", "import-lexicon", src, "--lang", "it", "-o", out)
     assert r.code == 0, r.err
-    assert r.out == (f"{out}: written (6 entries; skipped differs from the spelling beyond the lexical groups: 1, "
+    assert r.out == (f"{out}: written (7 entries; skipped differs from the spelling beyond the lexical groups: 1, "
                      "final stress without a written accent: 1, letters outside the alphabet: 1, no primary "
                      "stress: 1, symbols outside the alphabet map: 1)\n")
     body = [line for line in out.read_text(encoding="utf-8").splitlines() if not line.startswith("#")]

@@ -34,6 +34,9 @@ rewrites:
      source: "phonetics.md §3.2: gn long between vowels"}
   - {id: long-L, phones: [L], before: [vowel], after: [vowel, j, w], becomes: [L, L],
      source: "phonetics.md §3.2: gli = L L between vowels"}
+# phonetics.md §3.3: E and O occur only in stressed syllables; an open vowel the source writes in an
+# unstressed syllable (compounds: bEnvenuto) is the close one in this phone set.
+unstressed: {E: e, O: o}
 # phonetics.md §3.3: a written accent marks final stress; an unwritten one is a source error.
 final_stress_needs: "àèéìíòóùú"
 # What spelling does not show (phonetics.md §3.2-3.3): the lexicon may choose inside these groups.

@@ -114,6 +114,8 @@ stress:
     - {id: it.q.ezza, vowel: e, becomes: e, ending: ezza, source: "-ezza is close (bellezza, altezza: Festival)"}
     - {id: it.q.e_palatal, vowel: e, becomes: e, before: [tS, dZ, J],
        source: "e before a long palatal or affricate stays close (legge, legno, freccia: Festival)"}
+    - {id: it.q.je, vowel: e, becomes: E, after: [j],
+       source: "the diphthong ie from Latin short e is open /jE/ (piede, ieri, miele, pensiero, -iere, -iera: standard Italian, phonetics.md §3.3 lexical quality; Festival agrees)"}
     - {id: it.q.e_closed, vowel: e, becomes: E, closed_syllable: true, source: "festa, ferro, dente, centro (Festival)"}
     - {id: it.q.oria, vowel: o, becomes: O, ending: oria, source: "-oria (memoria, storia: Festival)"}
     - {id: it.q.orio, vowel: o, becomes: O, ending: orio}

@@ -93,7 +93,8 @@ class Converter:
             pending = pending and not vowel
         for rw in self.spec.rewrites:
             out = self._rewrite(out, rw)
-        return out
+        un = self.spec.unstressed
+        return [(un.get(b, b) if not st else b, st) for b, st in out] if un else out
 
     def _rewrite(self, seq, rw):
         n, k, res = len(rw.phones), 0, []

@@ -157,6 +157,8 @@ class LexiconImport(Provenanced):
     """Characters dropped from the source's symbols (secondary stress, length, tie bars)."""
     rewrites: list[PhoneRewrite] = []
     """Applied in order to every entry, left to right."""
+    unstressed: dict[str, str] = {}
+    """Phones that occur only stressed -> what they are written as in an unstressed syllable."""
     final_stress_needs: Optional[str] = None
     """Letters (written accents) without which a stressed final vowel is not believed: the entry is
     skipped and the rules decide (Italian spelling marks every final stress)."""

@@ -97,6 +97,11 @@ def check_lexicon(ck, lang: str, lk, sym: LangSymbols) -> None:
                     if it not in items:
                         ck.add(path, ("rewrites", i, key, j), "KB021", f"rewrite '{rw.id}': '{it}' is neither a "
                                "phoneme, 'vowel', 'consonant' nor a class" + did_you_mean(it, items))
+        for k, v in spec.unstressed.items():
+            for ph, key in ((k, True), (v, False)):
+                if ph not in sym.inventory:
+                    ck.add(path, ("unstressed", k), "KB020", f"unknown phoneme '{ph}'" + did_you_mean(ph, sym.inventory),
+                           key=key)
         for i, grp in enumerate(spec.lexical):
             for j, ph in enumerate(grp):
                 if ph not in sym.inventory:
