@@ -396,6 +396,13 @@ def test_render_equals_instance_by_instance_composition(specs, policy):
                 cur[env > 0] = block[env > 0]
             else:
                 cur[np.abs(block) > np.abs(cur)] = block[np.abs(block) > np.abs(cur)]
-    table = render(insts, n, policy)
-    assert table.used == sorted(used)
-    assert np.allclose(table.dense(), ref, atol=1e-9)
+    from moue.face import expressions
+    saved = expressions.BLOCK
+    try:
+        for block in (0, 10**9):                 # FAP by FAP (long documents) and as blocks (short)
+            expressions.BLOCK = block
+            table = render(insts, n, policy)
+            assert table.used == sorted(used)
+            assert np.allclose(table.dense(), ref, atol=1e-9)
+    finally:
+        expressions.BLOCK = saved

@@ -12,6 +12,7 @@ from __future__ import annotations
 import numpy as np
 
 from moue import faps
+from moue.face.expressions import BLOCK
 from moue.faptable import FapTable
 from moue.lips.interpolation import frames_within
 
@@ -46,15 +47,31 @@ def compose(kb, st, expr: FapTable) -> FapTable:
     out = np.zeros((len(used), len(st.frames)))
     out[[index[n] for n in lips.used]] = lips.rows
     rest = 1.0 - priority_curve(st, face) if expr.used else None
-    for num, e in zip(expr.used, expr.rows):
-        policy = face.mouth.get(faps.BY_NUMBER[num].name, face.default)
-        row = out[index[num]]                     # a view: updated in place
+    by_policy: dict[str, list[int]] = {}
+    for k, num in enumerate(expr.used):
+        by_policy.setdefault(face.mouth.get(faps.BY_NUMBER[num].name, face.default), []).append(k)
+    for policy, ks in by_policy.items():           # the FAPs of one policy as one block of rows
+        if len(ks) * len(st.frames) > BLOCK:          # long: FAP by FAP, in place
+            for k in ks:
+                row, e = out[index[expr.used[k]]], expr.rows[k]
+                if policy == "lips":
+                    row += rest * e
+                elif policy == "add":
+                    row += e
+                elif policy == "max":
+                    np.copyto(row, e, where=np.abs(e) > np.abs(row))
+                else:
+                    row[:] = e
+            continue
+        rows = np.array([index[expr.used[k]] for k in ks])
+        e = expr.rows[ks] if len(ks) < len(expr.used) else expr.rows
         if policy == "lips":
-            row += rest * e
+            out[rows] += rest * e
         elif policy == "add":
-            row += e
+            out[rows] += e
         elif policy == "max":
-            np.copyto(row, e, where=np.abs(e) > np.abs(row))
+            cur = out[rows]
+            out[rows] = np.where(np.abs(e) > np.abs(cur), e, cur)
         else:
-            row[:] = e
+            out[rows] = e
     return FapTable(used, out)

@@ -220,6 +220,9 @@ def instantiate(kb, doc, utt, fps: float, spans: list[TagSpan] | None = None) ->
     return out
 
 
+BLOCK = 50_000      # values up to which rows are combined as one block (per-call cost) rather than one by one
+
+
 def _tracks(live: list[Instance], which: np.ndarray, n_groups: int, n_frames: int, add: bool) -> np.ndarray:
     """(groups, frames): every instance's envelope (the numbers of Instance.envelope), combined into
     its group's track by max (or sum), all instances at once."""
@@ -269,15 +272,25 @@ def render(instances: list[Instance], n_frames: int, policy: str) -> FapTable:
     index = {n: k for k, n in enumerate(nums)}
     out = np.zeros((len(nums), n_frames))
     for values, track in groups.values():
-        for num, v in values.items():
-            row = out[index[num]]
-            if policy == "last":
-                a, env = track
-                seg = row[a:a + len(env)]
-                np.copyto(seg, v * env, where=env > 0)
-            elif policy == "add":
-                row += v * track
-            else:
-                block = v * track
-                np.copyto(row, block, where=np.abs(block) > np.abs(row))
+        if policy != "last" and n_frames * len(values) > BLOCK:
+            for num, v in values.items():           # long tracks: FAP by FAP, in place
+                row = out[index[num]]
+                if policy == "add":
+                    row += v * track
+                else:
+                    block = v * track
+                    np.copyto(row, block, where=np.abs(block) > np.abs(row))
+            continue
+        rows = np.array([index[n] for n in values])   # short ones: a group's FAPs as one block
+        vals = np.array(list(values.values()))[:, None]
+        if policy == "last":
+            a, env = track
+            seg = out[rows, a:a + len(env)]
+            out[rows, a:a + len(env)] = np.where(env > 0, vals * env, seg)
+        elif policy == "add":
+            out[rows] += vals * track
+        else:
+            block = vals * track
+            cur = out[rows]
+            out[rows] = np.where(np.abs(block) > np.abs(cur), block, cur)
     return FapTable(nums, out)
