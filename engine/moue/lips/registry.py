@@ -147,15 +147,29 @@ def run_passes(kb, st, lean: bool = False):
     intermediate artefact once the last pass reading it has run (an end-to-end run keeps only the
     curves, gains and FAPs; traces and tests of the passes keep everything)."""
     steps = plan(kb.pipeline)
-    last_read: dict[str, int] = {}
-    for k, (method, _) in enumerate(steps):
-        for r in method.reads:
-            last_read[r] = k
+    drops = _drops(kb.pipeline) if lean and st.trace is None else None
     for k, (method, params) in enumerate(steps):
         st = method.run(st, params)
-        if lean and st.trace is None:
-            for artefact, at in last_read.items():
-                if at == k and artefact not in method.writes:
-                    for name in HELD_IN.get(artefact, ()):
-                        setattr(st, name, None)
+        if drops and drops[k]:
+            for name in drops[k]:
+                setattr(st, name, None)
     return st
+
+
+_DROPS: dict = {}
+
+
+def _drops(pipeline) -> list[tuple[str, ...]]:
+    """Per pass, the state attributes no later pass reads (HELD_IN of the artefacts it reads last)."""
+    def make():
+        steps = plan(pipeline)
+        last_read: dict[str, int] = {}
+        for k, (method, _) in enumerate(steps):
+            for r in method.reads:
+                last_read[r] = k
+        out: list[tuple[str, ...]] = []
+        for k, (method, _) in enumerate(steps):
+            names = [n for a, at in last_read.items() if at == k and a not in method.writes for n in HELD_IN.get(a, ())]
+            out.append(tuple(dict.fromkeys(names)))
+        return out
+    return memo(_DROPS, (pipeline,), None, make)
