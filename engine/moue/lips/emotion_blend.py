@@ -46,23 +46,41 @@ def matrix_v1(st: LipState, params: dict) -> LipState:
         st.targets = st.lookup(table)
     else:
         out = np.empty_like(st.targets)
+        # outside the emotion changes a segment has its named emotion's weights: one lookup in that
+        # emotion's blended table; in the ramps every recorded table that weighs in is looked up and
+        # mixed. Requests for the same table are served by one lookup.
+        wanted: dict[int, list] = {}                 # id(table) -> [table, [(segments, weights or None)]]
         rest = np.arange(st.n)
         if st.steady is not None:
-            # outside the emotion changes a segment has its named emotion's weights: one lookup in
-            # that emotion's blended table (the tables are small; the segments are many)
             for k, name in enumerate(st.emotion_names):
                 idx = np.flatnonzero(st.steady & (st.emotion_of == k))
                 if len(idx):
-                    out[idx] = st.lookup(_named(st, name), idx)
+                    t = _named(st, name)
+                    wanted.setdefault(id(t), [t, []])[1].append((idx, None))
             rest = np.flatnonzero(~st.steady)
-        if len(rest):                                # the ramps: every recorded table that weighs in
-            acc = np.zeros((len(rest),) + st.targets.shape[1:])
-            for emo, table in st.tables.items():
-                w = weights[emo][rest]               # (m, NP)
-                sub = np.flatnonzero(w.any(axis=1))
-                if len(sub):
-                    acc[sub] += w[sub, None, :, None] * st.lookup(table, rest[sub])
-            out[rest] = acc
+        mixes = []
+        for order, (emo, table) in enumerate(st.tables.items()):      # the ramps
+            if not len(rest):
+                break
+            w = weights[emo][rest]                   # (m, NP)
+            sub = np.flatnonzero(w.any(axis=1))
+            if len(sub):
+                wanted.setdefault(id(table), [table, []])[1].append((rest[sub], (order, w[sub])))
+        if len(rest):
+            out[rest] = 0.0
+        for table, parts in wanted.values():
+            segs = np.concatenate([p[0] for p in parts]) if len(parts) > 1 else parts[0][0]
+            got = st.lookup(table, segs)
+            at = 0
+            for idx, w in parts:
+                part = got[at:at + len(idx)]
+                at += len(idx)
+                if w is None:
+                    out[idx] = part
+                else:
+                    mixes.append((w[0], idx, w[1], part))
+        for _, idx, w, part in sorted(mixes, key=lambda m: m[0]):     # summed in the order of st.tables
+            out[idx] += w[:, None, :, None] * part
         st.targets = out
     if st.trace is None:
         st.lookup = None          # the kept per-table targets are not needed by later passes
