@@ -263,3 +263,14 @@ def test_gains_by_signature_equal_gains_rule_by_rule(kb, monkeypatch):
     slow = run_lips(kb, utt, emotion="joy")
     assert np.array_equal(fast.kp_g, slow.kp_g) and np.array_equal(fast.fap_table.rows, slow.fap_table.rows)
     assert (fast.kp_g != 1).any()                    # the sentence has bilabials: some gains apply
+
+
+@given(hs.integers(0, 2**32 - 1), hs.sampled_from([25.0, 30.0, 29.97, 24.0, 60.0, 12.5]))
+def test_frame_interval_search_equals_searchsorted(seed, fps):
+    """The long-utterance interval search (first frame of each knot, counted) is searchsorted's."""
+    from moue.lips.interpolation import frame_times, interval_of
+    rng = np.random.default_rng(seed)
+    tf = frame_times(float(rng.uniform(0.05, 20.0)), fps)
+    x = np.sort(np.concatenate([[0.0], rng.uniform(0, tf[-1] * 1.05, rng.integers(1, 300)),
+                                rng.choice(tf, 5)]))              # knots exactly on frames too
+    assert np.array_equal(interval_of(x, tf, fps), interval_of(x, tf))

@@ -121,6 +121,7 @@ def rules_v1(st: LipState, params: dict) -> LipState:
     gain_rules: list[dict[int, float]] = []
     direct = sum(bool(r.fap_gain) for r in lk.correlation.rules) > MAX_GAIN_BITS
     st.kp_g = np.ones(st.kp_ok.shape + (G,)) if direct else None
+    st.gain_same = None
     for i, rule in enumerate(lk.correlation.rules):
         whens = rule.when if isinstance(rule.when, list) else [rule.when]
         mask = np.zeros(st.kp_ok.shape, bool)
@@ -138,15 +139,18 @@ def rules_v1(st: LipState, params: dict) -> LipState:
                            np.flatnonzero(mask.any(axis=1)), touched or "faps",
                            {"fap_gain": dict(rule.fap_gain or {})})
     if not direct:
-        st.kp_g = _gains(signature, gain_rules, G).reshape(st.kp_ok.shape + (G,))
+        present, table = _gain_table(signature, gain_rules, G)
+        st.kp_g = table[np.searchsorted(present, signature)].reshape(st.kp_ok.shape + (G,))
+        # channels with equal columns in the (signatures x channels) table are equal everywhere
+        st.gain_same = [next(f for f in range(g + 1) if np.array_equal(table[:, f], table[:, g])) for g in range(G)]
     st.record("correlation")
     return st
 
 
-def _gains(signature: np.ndarray, rules: list[np.ndarray], G: int) -> np.ndarray:
-    """(key points, G) gains: for each distinct signature, the product of its rules' factor rows."""
+def _gain_table(signature: np.ndarray, rules: list[np.ndarray], G: int) -> tuple[np.ndarray, np.ndarray]:
+    """The distinct signatures and, for each, the product of its rules' factor rows (signatures x G)."""
     present = np.unique(signature)
     table = np.ones((len(present), G))
     for r, row in enumerate(rules):
         table[(present >> r) & 1 == 1] *= row
-    return table[np.searchsorted(present, signature)]
+    return present, table

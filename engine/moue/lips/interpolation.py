@@ -93,14 +93,25 @@ def hermite(x: np.ndarray, y: np.ndarray, tf: np.ndarray, kind: str, i: np.ndarr
     return out
 
 
-def interval_of(x: np.ndarray, tf: np.ndarray) -> np.ndarray:
-    """The knot interval of each frame time."""
-    i = np.searchsorted(x, tf, side="right") - 1
+def interval_of(x: np.ndarray, tf: np.ndarray, fps: float | None = None) -> np.ndarray:
+    """The knot interval of each frame time. With ``fps`` (tf = frame_times: i / fps), without a
+    binary search: each knot's first frame is ceil(x * fps), corrected by one against tf itself so
+    the comparisons are exactly searchsorted's, then counted (tested equal to searchsorted)."""
+    if fps is None:
+        i = np.searchsorted(x, tf, side="right") - 1
+    else:
+        F = len(tf)
+        j = np.ceil(x * fps).astype(np.int64)              # first frame at or after each knot
+        np.clip(j, 0, F, out=j)
+        j -= (j > 0) & (tf[np.maximum(j - 1, 0)] >= x)
+        j += (j < F) & (tf[np.minimum(j, F - 1)] < x)
+        i = np.cumsum(np.bincount(j, minlength=F + 1)[:F]) - 1   # knots at or before each frame, - 1
     np.clip(i, 0, len(x) - 2, out=i)
     return i
 
 
-def hermite_channels(channels: list[tuple[np.ndarray, np.ndarray]], tf: np.ndarray, kind: str) -> np.ndarray:
+def hermite_channels(channels: list[tuple[np.ndarray, np.ndarray]], tf: np.ndarray, kind: str,
+                     fps: float | None = None, shares: list | None = None) -> np.ndarray:
     """(channels, frames): each channel's (times, values) interpolated at tf (contiguous rows).
 
     Short utterances lay the channels end to end (one search on a time axis where channel c is
@@ -111,12 +122,13 @@ def hermite_channels(channels: list[tuple[np.ndarray, np.ndarray]], tf: np.ndarr
     lens = np.array([len(x) for x, _ in channels])
     if C * F > 200_000 or lens.min() < 2:
         out = np.empty((C, F))
-        known: list[tuple[np.ndarray, np.ndarray]] = []     # channels on the same knot times share the search
+        found: dict[int, np.ndarray] = {}       # ``shares[c]``: a channel on the same knot times
         for c, (x, y) in enumerate(channels):
-            i = next((i for kx, i in known if len(kx) == len(x) and np.array_equal(kx, x)), None) if len(x) > 1 else None
+            s = shares[c] if shares else None
+            i = found.get(s) if s is not None else None
             if i is None and len(x) > 1:
-                i = interval_of(x, tf)
-                known.append((x, i))
+                i = interval_of(x, tf, fps)
+            found[c] = i
             out[c] = hermite(x, y, tf, kind, i)
         return out
     xs = np.concatenate([x for x, _ in channels])
@@ -144,21 +156,25 @@ def hermite_v1(st: LipState, params: dict) -> LipState:
     times = st.kp_t.reshape(-1, len(PARAMS))[ok].T            # (NP, K): one row per parameter
     values = st.kp_v.reshape(-1, len(PARAMS))[ok].T
     G = st.kp_g.shape[2]
-    unique: dict[bytes, int] = {}          # FAPs that always get the same gain share one curve
-    column_of, gain_rows = [], []
+    column_of, gain_rows, firsts = [], [], []   # FAPs that always get the same gain share one curve
     if G:
         flat = st.kp_g.reshape(-1, G)[ok].T                      # (G, K)
         for g in range(G):
-            key = flat[g].tobytes()
-            if key not in unique:
-                unique[key] = len(PARAMS) + len(gain_rows)
+            if st.gain_same is not None:                         # known from the correlation pass
+                same = firsts.index(st.gain_same[g]) if st.gain_same[g] in firsts else None
+            else:
+                same = next((u for u, f in enumerate(firsts) if np.array_equal(flat[f], flat[g])), None)
+            if same is None:
+                same = len(firsts)
+                firsts.append(g)
                 gain_rows.append(flat[g] - 1.0)
-            column_of.append(unique[key])
+            column_of.append(len(PARAMS) + same)
     if gain_rows:                          # gain curves run through the ULH key point times
         times = np.vstack([times, np.broadcast_to(times[ULH], (len(gain_rows), times.shape[1]))])
         values = np.vstack([values, gain_rows])
     channels = _all_points(times, values, st.duration)
-    rows = hermite_channels(channels, tf, kind)                 # (channels, frames)
+    shares = [None] * len(PARAMS) + [ULH] * len(gain_rows)    # gain curves search like ULH's
+    rows = hermite_channels(channels, tf, kind, st.fps, shares)        # (channels, frames)
     st.frames = tf
     st.curves = rows[:len(PARAMS)].T                            # (frames, NP) view of contiguous rows
     st.gains = (1.0 + rows[column_of]).T if G else np.ones((len(tf), 0))
@@ -196,8 +212,8 @@ def keep_closures(st: LipState, classes: list[str]) -> np.ndarray:
     idx[0::2], idx[1::2] = lo, hi
     mins = np.minimum.reduceat(opening, idx)[0::2]
     bad = mins > 0
-    for s, a, b in zip(segs[bad], lo[bad], hi[bad]):
-        f = int(np.clip(round(st.kp_t[s, APEX, ULH] * fps), a, b - 1))
-        st.curves[f, ULH] = min(st.kp_v[s, APEX, ULH], 0.0)
-        st.curves[f, LLH] = min(st.kp_v[s, APEX, LLH], 0.0)
-    return segs[bad]
+    s, a, b = segs[bad], lo[bad], hi[bad]
+    f = np.clip(np.rint(st.kp_t[s, APEX, ULH] * fps).astype(np.int64), a, b - 1)   # one frame per segment
+    st.curves[f, ULH] = np.minimum(st.kp_v[s, APEX, ULH], 0.0)
+    st.curves[f, LLH] = np.minimum(st.kp_v[s, APEX, LLH], 0.0)
+    return s

@@ -55,6 +55,7 @@ class LipState:
     kp_ok: Optional[np.ndarray] = None     # (n, 3) slot used
     gain_faps: list[int] = field(default_factory=list)   # FAP numbers with gain channels
     kp_g: Optional[np.ndarray] = None      # (n, 3, G) gains
+    gain_same: Optional[list] = None       # per gain channel, the first channel equal to it (None: unknown)
     frames: Optional[np.ndarray] = None    # (F,) frame times
     curves: Optional[np.ndarray] = None    # (F, NP)
     gains: Optional[np.ndarray] = None     # (F, G)
