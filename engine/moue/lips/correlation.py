@@ -142,7 +142,8 @@ def rules_v1(st: LipState, params: dict) -> LipState:
         present, table = _gain_table(signature, gain_rules, G)
         st.kp_g = table[np.searchsorted(present, signature)].reshape(st.kp_ok.shape + (G,))
         # channels with equal columns in the (signatures x channels) table are equal everywhere
-        st.gain_same = [next(f for f in range(g + 1) if np.array_equal(table[:, f], table[:, g])) for g in range(G)]
+        first: dict[bytes, int] = {}
+        st.gain_same = [first.setdefault(table[:, g].tobytes(), g) for g in range(G)]
     st.record("correlation")
     return st
 
