@@ -118,3 +118,11 @@ def test_the_snapshot_folder_stays_small(kb_copy, cache, monkeypatch):
     for only in ("it", "en", None):
         snapshot.runtime_kb(kb_copy, only)
     assert len(list((cache / "kb").iterdir())) == 2
+
+
+def test_edited_models_do_not_get_an_old_snapshot(kb_copy, cache, monkeypatch):
+    """A development install keeps its version number: the models' source is part of the key."""
+    snapshot.runtime_kb(kb_copy, "it")
+    monkeypatch.setattr(snapshot, "_CODE_HASH", ["edited"])
+    assert not isinstance(snapshot.runtime_kb(kb_copy, "it").pipeline, snapshot.Record)   # validated again
+    assert isinstance(snapshot.runtime_kb(kb_copy, "it").pipeline, snapshot.Record)

@@ -4,10 +4,11 @@ Validating every file with pydantic costs more than everything else a short `mou
 (importing pydantic, creating ~70 model classes, validating ~1 MB of YAML). The models are pure data
 (no methods the engine calls), so after a KB has passed every stage its models are written, as plain
 data with their class names, to the cache folder (MOUE_CACHE_DIR, default ~/.cache/moue; "" turns it
-off), under a key made of moue's version and the content hash of every file the load read. A later
-run that reads the same bytes rebuilds the same values as `Record`s (attribute access, read only,
-compared by value like the models) without importing pydantic. Any change to any file, or to moue,
-is a different key: the full validation runs again. marshal holds plain data only (never pickle).
+off), under a key made of moue's version and the models' source code, checked against the content
+hash of every file the load read. A later run that reads the same bytes rebuilds the same values as
+`Record`s (attribute access, read only, compared by value like the models) without importing
+pydantic. Any change to any file, or to the models, means a full validation again. marshal holds
+plain data only (never pickle).
 """
 
 from __future__ import annotations
@@ -135,11 +136,28 @@ def _manifests(root: Path, only: Optional[str]) -> list[str]:
     return sorted(p.relative_to(root).as_posix() for p in (root / "rules").glob("*/language.yaml"))
 
 
+#: The code whose meaning a snapshot depends on: an edited model (a development install keeps its
+#: version number) must not be served an old snapshot.
+_CODE = ("model_base.py", "model_lang.py", "model_lips.py", "model_face.py", "speech_model.py", "kbase.py",
+         "load.py", "snapshot.py")
+_CODE_HASH: list[str] = []
+
+
+def _code_hash() -> str:
+    if not _CODE_HASH:
+        h = hashlib.sha256()
+        here = Path(__file__).parent
+        for name in _CODE:
+            h.update((here / name).read_bytes())
+        _CODE_HASH.append(h.hexdigest())
+    return _CODE_HASH[0]
+
+
 def _slot(root: Path, only: Optional[str]) -> Optional[Path]:
     base = cache_root()
     if base is None:
         return None
-    key = hashlib.sha256(f"{SNAPSHOT_VERSION}\0{__version__}\0{root}\0{only}".encode()).hexdigest()
+    key = hashlib.sha256(f"{SNAPSHOT_VERSION}\0{__version__}\0{_code_hash()}\0{root}\0{only}".encode()).hexdigest()
     return base / "kb" / key
 
 

@@ -118,7 +118,7 @@ def rules_v1(st: LipState, params: dict) -> LipState:
     # records which gain rules matched it (one bit each) and the gains are made at the end, once per
     # distinct set of rules: far fewer products than key points x channels.
     signature = np.zeros(st.kp_ok.size, np.int64)
-    gain_rules: list[dict[int, float]] = []
+    gain_rules: list[np.ndarray] = []             # factor rows of the gain rules, in order
     direct = sum(bool(r.fap_gain) for r in lk.correlation.rules) > MAX_GAIN_BITS
     st.kp_g = np.ones(st.kp_ok.shape + (G,)) if direct else None
     st.gain_same = None

@@ -65,7 +65,7 @@ def tangents(x: np.ndarray, y: np.ndarray, kind: str) -> np.ndarray:
 
 def _sample(x: np.ndarray, y: np.ndarray, d: np.ndarray, t: np.ndarray, i: np.ndarray) -> np.ndarray:
     """The cubic of interval i (knots x, values y, tangents d) at times t, in powers of u = t - x_i
-    (coefficients from the end values and tangents: one Horner evaluation, four gathers)."""
+    (coefficients from the end values and tangents, per interval; then one Horner evaluation)."""
     h = np.diff(x)
     delta = np.diff(y) / h
     c2 = (3 * delta - 2 * d[:-1] - d[1:]) / h
@@ -75,9 +75,9 @@ def _sample(x: np.ndarray, y: np.ndarray, d: np.ndarray, t: np.ndarray, i: np.nd
     out = c3[i] * u
     out += c2[i]
     out *= u
-    out += d[:-1][i]
+    out += d[i]
     out *= u
-    out += y[:-1][i]
+    out += y[i]
     return out
 
 
