@@ -184,26 +184,31 @@ def _languages(root: Path, docs, models, kinds) -> dict[str, LanguageKB]:
             lk.lexicon_path = _rel(lk.lexicon_file, root)
         for emo, value in manifest.files.visemes.items():
             lk.viseme_paths[emo] = _rel(base / value, root)
-        lk.visemes = TablesOf(lk.viseme_paths, models)
+        lk.visemes = OnFirstUse(lk.viseme_paths, lambda emo, lk=lk: models[lk.viseme_paths[emo]])
         out[manifest.id] = lk
     return out
 
 
-class TablesOf(Mapping):
-    """emotion -> viseme table, read from the models on first use (the runtime builds a table from its
-    snapshot only when an utterance needs that emotion)."""
+class OnFirstUse(Mapping):
+    """A read-only mapping over fixed keys whose values are made on first use and kept (the runtime
+    builds a viseme table, a model or a document only when something reads it)."""
 
-    def __init__(self, paths: dict[str, str], models: Mapping):
-        self._paths, self._models = paths, models
+    def __init__(self, keys, make):
+        self._keys, self._make, self._made = list(keys), make, {}
+        self._known = set(self._keys)
 
-    def __getitem__(self, emo: str):
-        return self._models[self._paths[emo]]
+    def __getitem__(self, key):
+        if key not in self._made:
+            if key not in self._known:
+                raise KeyError(key)
+            self._made[key] = self._make(key)
+        return self._made[key]
 
     def __iter__(self):
-        return iter(self._paths)
+        return iter(self._keys)
 
     def __len__(self) -> int:
-        return len(self._paths)
+        return len(self._keys)
 
 
 def neutral_table(root: Path, lk: LanguageKB) -> str:

@@ -17,13 +17,12 @@ import hashlib
 import marshal
 import os
 import tempfile
-from collections.abc import Mapping
 from pathlib import Path
 from typing import Any, Optional
 
 from moue import __version__
 from moue.cachedir import cache_root, digest
-from moue.kb.kbase import KB, _languages, default_kb_dir
+from moue.kb.kbase import KB, OnFirstUse, _languages, default_kb_dir
 
 SNAPSHOT_VERSION = "moue-kb-2"       # bump when the snapshot's layout or Record trees change meaning
 _MODEL, _TUPLE = "\0m", "\0t"       # node tags: (_MODEL, class index, values), (_TUPLE, items)
@@ -90,44 +89,9 @@ def thaw(value, classes) -> Any:
     return value
 
 
-class _Models(Mapping):
-    """rel -> model, each rebuilt from the snapshot on first use."""
-
-    def __init__(self, frozen: dict, classes: list):
-        self._frozen, self._classes, self._made = frozen, classes, {}
-
-    def __getitem__(self, rel: str):
-        m = self._made.get(rel)
-        if m is None:
-            m = self._made[rel] = thaw(self._frozen[rel], self._classes)
-        return m
-
-    def __iter__(self):
-        return iter(self._frozen)
-
-    def __len__(self) -> int:
-        return len(self._frozen)
-
-
-class _Docs(Mapping):
-    """rel -> parsed Document (positions, for traces), parsed on first use."""
-
-    def __init__(self, root: Path, rels: list[str]):
-        self._root, self._rels, self._made = root, rels, {}
-
-    def __getitem__(self, rel: str):
-        if rel not in self._made:
-            if rel not in self._rels:
-                raise KeyError(rel)
-            from moue.kb.yamlload import load_file
-            self._made[rel] = load_file(self._root / rel, rel)
-        return self._made[rel]
-
-    def __iter__(self):
-        return iter(self._rels)
-
-    def __len__(self) -> int:
-        return len(self._rels)
+def _load_file(path: Path, rel: str):
+    from moue.kb.yamlload import load_file           # yaml is imported only when a position is needed
+    return load_file(path, rel)
 
 
 def _manifests(root: Path, only: Optional[str]) -> list[str]:
@@ -174,8 +138,9 @@ def _from_snapshot(root: Path, only: Optional[str], snap: dict) -> Optional[KB]:
         if digest(raw) != dig:
             return None
         kinds[rel] = kind
-    models = _Models(snap["models"], snap["classes"])
-    docs = _Docs(root, list(kinds))
+    frozen, classes = snap["models"], snap["classes"]
+    models = OnFirstUse(frozen, lambda rel: thaw(frozen[rel], classes))
+    docs = OnFirstUse(kinds, lambda rel: _load_file(root / rel, rel))
     kb = KB(root, docs, models, _languages(root, docs, models, kinds))
     kb.partial = only is not None
     return kb
