@@ -58,7 +58,7 @@ class LanguageKB:
     speech: Optional[Speech] = None
     symbols: Optional[L.Symbols] = None
     viseme_map: Optional[L.VisemeMap] = None
-    visemes: dict[str, V.VisemeTable] = field(default_factory=dict)
+    visemes: Mapping[str, V.VisemeTable] = field(default_factory=dict)   # emotion -> table (made on first use)
     viseme_paths: dict[str, str] = field(default_factory=dict)
     lexicon_path: Optional[str] = None                           # display path of files.lexicon
     lexicon_file: Optional[Path] = None
