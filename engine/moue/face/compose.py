@@ -30,7 +30,7 @@ def priority_curve(st, face) -> np.ndarray:
     closing = np.zeros(st.n, bool)
     for c in face.closure_classes:
         closing |= lang.classes[c][st.base]
-    segs = np.flatnonzero(closing)
+    segs = closing.nonzero()[0]
     lo, hi = frames_within(st.frames, st.start[segs], st.end[segs])
     inside = np.zeros(len(st.frames) + 1, np.int64)     # +1 at each closure start, -1 after its end
     np.add.at(inside, lo, 1)

@@ -68,7 +68,7 @@ def _edge_time(st, idx, default):
 def logistic_v1(st: LipState, params: dict) -> LipState:
     """Consonants of V1 C1..Cn V2: target = k * V1CiV1 + (1 - k) * V2CiV2 (eq. 1)."""
     init_keypoints(st)
-    c = np.flatnonzero(st.is_consonant)
+    c = st.is_consonant.nonzero()[0]
     if not len(c):
         return st
     lang, co = st.lang, st.lang.lk.coarticulation
@@ -121,7 +121,7 @@ def consonant_groups_v1(st: LipState, params: dict) -> LipState:
     """Vowels between C1 and C2: on each parameter, blend the targets in C1's and C2's contexts with
     the logistic of the group that acts on it (paper §8: 'in a very similar way')."""
     init_keypoints(st)
-    v = np.flatnonzero(st.is_vowel)
+    v = st.is_vowel.nonzero()[0]
     if not len(v):
         return st
     acts, which = st.lang.consonant_group_slopes

@@ -86,7 +86,7 @@ def _gain_row(st: LipState, rule) -> np.ndarray:
 
 
 def apply_rule(st: LipState, rule, mask: np.ndarray) -> None:
-    idx = np.flatnonzero(mask.ravel())                   # the matching key points, (segment, slot) flat
+    idx = mask.ravel().nonzero()[0]                   # the matching key points, (segment, slot) flat
     v = st.kp_v.reshape(-1, st.kp_v.shape[2])             # views: (key points, parameters)
     for p, x in (rule.set or {}).items():
         v[idx, PARAMS.index(p)] = x
@@ -136,7 +136,7 @@ def rules_v1(st: LipState, params: dict) -> LipState:
         if st.trace is not None:
             touched = [p for d in (rule.set, rule.scale, rule.add, rule.max, rule.min) for p in (d or {})]
             st.trace.event("correlation", rule.id, st.lang.kb.origin(path, ("rules", i)),
-                           np.flatnonzero(mask.any(axis=1)), touched or "faps",
+                           mask.any(axis=1).nonzero()[0], touched or "faps",
                            {"fap_gain": dict(rule.fap_gain or {})})
     if not direct:
         present, table = _gain_table(signature, gain_rules, G)

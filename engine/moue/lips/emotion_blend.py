@@ -53,17 +53,17 @@ def matrix_v1(st: LipState, params: dict) -> LipState:
         rest = np.arange(st.n)
         if st.steady is not None:
             for k, name in enumerate(st.emotion_names):
-                idx = np.flatnonzero(st.steady & (st.emotion_of == k))
+                idx = (st.steady & (st.emotion_of == k)).nonzero()[0]
                 if len(idx):
                     t = _named(st, name)
                     wanted.setdefault(id(t), [t, []])[1].append((idx, None))
-            rest = np.flatnonzero(~st.steady)
+            rest = (~st.steady).nonzero()[0]
         mixes = []
         for order, (emo, table) in enumerate(st.tables.items()):      # the ramps
             if not len(rest):
                 break
             w = weights[emo][rest]                   # (m, NP)
-            sub = np.flatnonzero(w.any(axis=1))
+            sub = w.any(axis=1).nonzero()[0]
             if len(sub):
                 wanted.setdefault(id(table), [table, []])[1].append((rest[sub], (order, w[sub])))
         if len(rest):

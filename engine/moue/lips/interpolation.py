@@ -198,7 +198,7 @@ def keep_closures(st: LipState, classes: list[str]) -> np.ndarray:
     mask = np.zeros(st.n, bool)
     for c in classes:
         mask |= st.lang.classes[c][st.base]
-    segs = np.flatnonzero(mask)
+    segs = mask.nonzero()[0]
     if not len(segs):
         return segs
     fps = st.fps

@@ -116,7 +116,7 @@ def smooth_weights(weights: dict[str, np.ndarray], starts, ends, seconds: float,
     if seconds <= 0:
         return weights
     lo, hi = _windows(starts, ends, seconds)
-    idx = np.arange(len(lo)) if where is None else np.flatnonzero(where)
+    idx = np.arange(len(lo)) if where is None else where.nonzero()[0]
     lo, hi = lo[idx], hi[idx]
     out = {}
     for r, w in weights.items():

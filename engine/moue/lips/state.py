@@ -8,6 +8,7 @@ measured apex time differs per parameter.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cached_property
 from typing import Any, Optional
 
 import numpy as np
@@ -74,19 +75,20 @@ class LipState:
         """(F, 68) lip FAPs (for inspection; the composition reads fap_table's rows)."""
         return None if self.fap_table is None else self.fap_table.dense()
 
-    @property
+    @cached_property
     def code(self) -> np.ndarray:
+        """(n,) phoneme type code of each segment (base never changes: computed once)."""
         return self.lang.type_code[self.base]
 
-    @property
+    @cached_property
     def is_vowel(self) -> np.ndarray:
         return self.code == VOWEL_CODE
 
-    @property
+    @cached_property
     def is_consonant(self) -> np.ndarray:
         return self.code == CONSONANT_CODE
 
-    @property
+    @cached_property
     def is_pause(self) -> np.ndarray:
         return self.code == PAUSE_CODE
 

@@ -69,12 +69,12 @@ def _targets(st, table, ctx_l, ctx_r, weakest, idx=None) -> np.ndarray:
     if idx is not None:
         ctx_l, ctx_r = ctx_l[idx], ctx_r[idx]
     out = np.zeros((len(base), 2, NP, 4))         # apex, onset-side middle, apex time, offset-side value
-    vi = np.flatnonzero(code == VOWEL_CODE)
+    vi = (code == VOWEL_CODE).nonzero()[0]
     if len(vi):
         b = base[vi]
         s = (st.stressed if idx is None else st.stressed[idx])[vi].astype(np.intp)
         out[vi] = np.stack([table.vowel[b, s, ctx_l[vi]], table.vowel[b, s, ctx_r[vi]]], axis=1)
-    ci = np.flatnonzero(code == CONSONANT_CODE)
+    ci = (code == CONSONANT_CODE).nonzero()[0]
     if len(ci):
         b = base[ci]
         t1 = table.consonant[b, ctx_l[ci]]
