@@ -28,7 +28,7 @@ def coefficient(t: np.ndarray, slope: np.ndarray, first_dominates: np.ndarray) -
 
     First dominant (carry-over): k = rising(1 - t), stays near 1 then drops late.
     Second dominant (anticipation): k = 1 - rising(t), drops early."""
-    t = np.clip(t, 0.0, 1.0)
+    t = np.minimum(np.maximum(t, 0.0), 1.0)
     safe = np.where(slope > 0, slope, 1.0)
     first_dominates = np.broadcast_to(first_dominates, t.shape)
     r = rising(np.where(first_dominates, 1.0 - t, t), safe)       # one logistic per value, not two

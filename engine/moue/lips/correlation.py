@@ -35,7 +35,7 @@ def when_mask(st: LipState, when) -> np.ndarray:
         seg &= _shift(lang.match_mask(when.prev, st.base, st.stressed), -1)
     if when.next is not None:
         seg &= _shift(lang.match_mask(when.next, st.base, st.stressed), +1)
-    m = np.repeat(seg[:, None], 3, axis=1) & st.kp_ok
+    m = seg[:, None] & st.kp_ok
     if when.keypoint is not None:
         only = np.zeros(3, bool)
         only[SLOTS[when.keypoint]] = True

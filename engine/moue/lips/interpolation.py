@@ -41,9 +41,11 @@ def _points(t: np.ndarray, v: np.ndarray, duration: float):
 def _all_points(times: np.ndarray, values: np.ndarray, duration: float) -> list[tuple[np.ndarray, np.ndarray]]:
     """_points of every row; when no row has times to merge (the usual case) in one operation."""
     k = times.shape[0]
-    x = np.hstack([np.zeros((k, 1)), times, np.full((k, 1), duration)])
-    if k and np.all(np.diff(x, axis=1) > 1e-9):
-        y = np.hstack([np.zeros((k, 1)), values, np.zeros((k, 1))])
+    x = np.empty((k, times.shape[1] + 2))
+    x[:, 0], x[:, 1:-1], x[:, -1] = 0.0, times, duration
+    if k and ((x[:, 1:] - x[:, :-1]) > 1e-9).all():
+        y = np.zeros_like(x)
+        y[:, 1:-1] = values
         return list(zip(x, y))
     return [_points(times[p], values[p], duration) for p in range(k)]
 
@@ -53,8 +55,8 @@ def tangents(x: np.ndarray, y: np.ndarray, kind: str) -> np.ndarray:
     extremum) for `monotone`; 0 at both ends."""
     d = np.zeros_like(y)
     if kind != "zero" and len(x) > 2:
-        h = np.diff(x)
-        delta = np.diff(y) / h
+        h = x[1:] - x[:-1]
+        delta = (y[1:] - y[:-1]) / h
         h0, h1, d0, d1 = h[:-1], h[1:], delta[:-1], delta[1:]
         w1, w2 = 2 * h1 + h0, h1 + 2 * h0
         with np.errstate(divide="ignore", invalid="ignore"):
@@ -66,12 +68,13 @@ def tangents(x: np.ndarray, y: np.ndarray, kind: str) -> np.ndarray:
 def _sample(x: np.ndarray, y: np.ndarray, d: np.ndarray, t: np.ndarray, i: np.ndarray) -> np.ndarray:
     """The cubic of interval i (knots x, values y, tangents d) at times t, in powers of u = t - x_i
     (coefficients from the end values and tangents, per interval; then one Horner evaluation)."""
-    h = np.diff(x)
-    delta = np.diff(y) / h
+    h = x[1:] - x[:-1]
+    delta = (y[1:] - y[:-1]) / h
     c2 = (3 * delta - 2 * d[:-1] - d[1:]) / h
     c3 = (d[:-1] + d[1:] - 2 * delta) / (h * h)
     u = t - x[i]
-    np.clip(u, 0.0, h[i], out=u)
+    np.maximum(u, 0.0, out=u)
+    np.minimum(u, h[i], out=u)
     out = c3[i] * u
     out += c2[i]
     out *= u
@@ -98,7 +101,7 @@ def interval_of(x: np.ndarray, tf: np.ndarray, fps: float | None = None) -> np.n
     binary search: each knot's first frame is ceil(x * fps), corrected by one against tf itself so
     the comparisons are exactly searchsorted's, then counted (tested equal to searchsorted)."""
     if fps is None:
-        i = np.searchsorted(x, tf, side="right") - 1
+        i = x.searchsorted(tf, side="right") - 1
     else:
         F = len(tf)
         j = np.ceil(x * fps).astype(np.int64)              # first frame at or after each knot
@@ -106,7 +109,8 @@ def interval_of(x: np.ndarray, tf: np.ndarray, fps: float | None = None) -> np.n
         j -= (j > 0) & (tf[np.maximum(j - 1, 0)] >= x)
         j += (j < F) & (tf[np.minimum(j, F - 1)] < x)
         i = np.cumsum(np.bincount(j, minlength=F + 1)[:F]) - 1   # knots at or before each frame, - 1
-    np.clip(i, 0, len(x) - 2, out=i)
+    np.maximum(i, 0, out=i)
+    np.minimum(i, len(x) - 2, out=i)
     return i
 
 
@@ -139,10 +143,13 @@ def hermite_channels(channels: list[tuple[np.ndarray, np.ndarray]], tf: np.ndarr
     d[first + lens - 1] = 0.0
     span = float(xs.max() - xs.min() + tf[-1] + 1.0)
     shift = np.arange(C) * span
-    i = np.searchsorted(xs + np.repeat(shift, lens), (tf[None, :] + shift[:, None]).ravel(), side="right") - 1
-    lo, hi = np.repeat(first, F), np.repeat(first + lens - 2, F)
-    np.clip(i, lo, hi, out=i)
-    t = np.tile(tf, C)
+    i = (xs + shift.repeat(lens)).searchsorted((tf[None, :] + shift[:, None]).ravel(), side="right") - 1
+    lo, hi = first.repeat(F), (first + lens - 2).repeat(F)
+    np.maximum(i, lo, out=i)
+    np.minimum(i, hi, out=i)
+    t = np.empty((C, F))
+    t[:] = tf
+    t = t.ravel()
     out = _sample(xs, ys, d, t, i)
     past = t >= xs[hi + 1]
     out[past] = ys[hi + 1][past]
@@ -187,8 +194,7 @@ def hermite_v1(st: LipState, params: dict) -> LipState:
 
 def frames_within(frames: np.ndarray, starts: np.ndarray, ends: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """For each segment, the frame index range [lo, hi) of the frames with start <= t < end."""
-    return (np.searchsorted(frames, starts - 1e-9, side="left"),
-            np.searchsorted(frames, ends - 1e-9, side="left"))
+    return frames.searchsorted(starts - 1e-9, side="left"), frames.searchsorted(ends - 1e-9, side="left")
 
 
 def keep_closures(st: LipState, classes: list[str]) -> np.ndarray:

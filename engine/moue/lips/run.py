@@ -94,8 +94,7 @@ def build_state(kb, utt: Utterance, *, emotion: str = "neutral", emotions: Optio
 def _windows(starts, ends, seconds: float) -> tuple[np.ndarray, np.ndarray]:
     """Per segment, the segments [lo, hi) whose centres lie within +-seconds/2 of its centre."""
     centres = 0.5 * (np.asarray(starts) + np.asarray(ends))
-    return (np.searchsorted(centres, centres - seconds / 2, side="left"),
-            np.searchsorted(centres, centres + seconds / 2, side="right"))
+    return centres.searchsorted(centres - seconds / 2, side="left"), centres.searchsorted(centres + seconds / 2, side="right")
 
 
 def steady(which: np.ndarray, starts, ends, seconds: float) -> np.ndarray:
