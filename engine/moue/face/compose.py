@@ -22,7 +22,7 @@ def priority_curve(st, face) -> np.ndarray:
     w = np.zeros(st.n)
     decided = np.zeros(st.n, bool)
     for pr in face.priority:
-        m = lang.match_mask(pr.when, st.base, st.stressed) & ~decided
+        m = lang.match_mask(pr.when, st.base, st.stressed_idx) & ~decided
         w[m] = pr.value
         decided |= m
     centres = 0.5 * (st.start + st.end)

@@ -135,7 +135,7 @@ class CompiledLanguage:
         classes = self.lk.manifest.classes
         table = memo(self._masks, (match,), None, lambda: np.array(
             [[matches(match, b, bool(s), self.sym, classes) for s in (0, 1)] for b in self.bases]))
-        return table[base_idx, stressed.astype(np.int64)]
+        return table[base_idx, stressed if stressed.dtype == np.intp else stressed.astype(np.intp)]
 
 
 _CACHE: dict = {}

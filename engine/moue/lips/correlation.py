@@ -30,11 +30,11 @@ def _shift(mask: np.ndarray, by: int) -> np.ndarray:
 def when_mask(st: LipState, when) -> np.ndarray:
     """(n, 3) key points matching one When condition."""
     lang = st.lang
-    seg = lang.match_mask(when, st.base, st.stressed)
+    seg = lang.match_mask(when, st.base, st.stressed_idx)
     if when.prev is not None:
-        seg &= _shift(lang.match_mask(when.prev, st.base, st.stressed), -1)
+        seg &= _shift(lang.match_mask(when.prev, st.base, st.stressed_idx), -1)
     if when.next is not None:
-        seg &= _shift(lang.match_mask(when.next, st.base, st.stressed), +1)
+        seg &= _shift(lang.match_mask(when.next, st.base, st.stressed_idx), +1)
     m = seg[:, None] & st.kp_ok
     if when.keypoint is not None:
         only = np.zeros(3, bool)

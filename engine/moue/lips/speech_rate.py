@@ -28,7 +28,7 @@ def undershoot_v1(st: LipState, params: dict) -> LipState:
     f = factor_for(curve, ratio)
     st.rate_used = (rate, ratio, f)
     if f != 1.0:
-        keep = st.lang.match_mask(curve.keep, st.base, st.stressed)
+        keep = st.lang.match_mask(curve.keep, st.base, st.stressed_idx)
         st.kp_v[~keep] *= f
     if st.trace is not None:
         st.trace.event("speech_rate", "undershoot", st.lang.kb.origin("rules/qualifiers.yaml", ("speech_rate",)),

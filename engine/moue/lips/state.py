@@ -81,6 +81,11 @@ class LipState:
         return self.lang.type_code[self.base]
 
     @cached_property
+    def stressed_idx(self) -> np.ndarray:
+        """(n,) stress as an index (0/1) into per-stress tables."""
+        return self.stressed.astype(np.intp)
+
+    @cached_property
     def is_vowel(self) -> np.ndarray:
         return self.code == VOWEL_CODE
 
