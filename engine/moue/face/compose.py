@@ -15,22 +15,37 @@ from moue import faps
 from moue.face.expressions import BLOCK
 from moue.faptable import FapTable
 from moue.lips.interpolation import frames_within
+from moue.memo import memo
+
+
+_PRIORITY: dict = {}
+
+
+def _priority_table(lang, face) -> tuple[np.ndarray, np.ndarray]:
+    """Per (base, stress): the speech priority (the first matching rule's value, else 0) and whether
+    the phoneme is in a closure class, compiled once per language and face file."""
+    def make():
+        bases = np.arange(len(lang.bases)).repeat(2)
+        stress = np.tile(np.arange(2, dtype=np.intp), len(lang.bases))
+        w = np.zeros(len(bases))
+        decided = np.zeros(len(bases), bool)
+        for pr in face.priority:
+            m = lang.match_mask(pr.when, bases, stress) & ~decided
+            w[m] = pr.value
+            decided |= m
+        closing = np.zeros(len(lang.bases), bool)
+        for c in face.closure_classes:
+            closing |= lang.classes[c]
+        return w.reshape(-1, 2), closing
+    return memo(_PRIORITY, (lang, face), None, make)
 
 
 def priority_curve(st, face) -> np.ndarray:
-    lang = st.lang
-    w = np.zeros(st.n)
-    decided = np.zeros(st.n, bool)
-    for pr in face.priority:
-        m = lang.match_mask(pr.when, st.base, st.stressed_idx) & ~decided
-        w[m] = pr.value
-        decided |= m
+    table, closes = _priority_table(st.lang, face)
+    w = table[st.base, st.stressed_idx]
     centres = 0.5 * (st.start + st.end)
     curve = np.interp(st.frames, centres, w, left=0.0, right=0.0)
-    closing = np.zeros(st.n, bool)
-    for c in face.closure_classes:
-        closing |= lang.classes[c][st.base]
-    segs = closing.nonzero()[0]
+    segs = closes[st.base].nonzero()[0]
     lo, hi = frames_within(st.frames, st.start[segs], st.end[segs])
     inside = np.zeros(len(st.frames) + 1, np.int64)     # +1 at each closure start, -1 after its end
     np.add.at(inside, lo, 1)

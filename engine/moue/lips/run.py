@@ -70,8 +70,9 @@ def build_state(kb, utt: Utterance, *, emotion: str = "neutral", emotions: Optio
     pure = None
     if len(order) > 1:
         seconds = kb.qualifiers.emotion_transition
-        pure = steady(which, utt.starts, utt.ends, seconds)
-        weights = smooth_weights(weights, utt.starts, utt.ends, seconds, ~pure)
+        windows = _windows(utt.starts, utt.ends, seconds) if seconds > 0 else None
+        pure = steady(which, utt.starts, utt.ends, seconds, windows)
+        weights = smooth_weights(weights, utt.starts, utt.ends, seconds, ~pure, windows)
     q = kb.qualifiers
     t_default = qualifier_index(kb, "tension", tension, "--tension")
     a_default = qualifier_index(kb, "articulation", articulation, "--articulation")
@@ -97,24 +98,24 @@ def _windows(starts, ends, seconds: float) -> tuple[np.ndarray, np.ndarray]:
     return centres.searchsorted(centres - seconds / 2, side="left"), centres.searchsorted(centres + seconds / 2, side="right")
 
 
-def steady(which: np.ndarray, starts, ends, seconds: float) -> np.ndarray:
+def steady(which: np.ndarray, starts, ends, seconds: float, windows=None) -> np.ndarray:
     """Segments whose whole smoothing window has their own emotion: their weights are that emotion's."""
     if seconds <= 0:
         return np.ones(len(which), bool)
-    lo, hi = _windows(starts, ends, seconds)
+    lo, hi = windows if windows is not None else _windows(starts, ends, seconds)
     runs = np.concatenate([[0], np.cumsum(which[1:] != which[:-1])])    # run number of each segment
     return runs[hi - 1] == runs[lo]
 
 
 def smooth_weights(weights: dict[str, np.ndarray], starts, ends, seconds: float,
-                   where: np.ndarray | None = None) -> dict[str, np.ndarray]:
+                   where: np.ndarray | None = None, windows=None) -> dict[str, np.ndarray]:
     """A change of emotion is a ramp, not a step: each segment takes the mean weights of the segments
     whose centres lie within +-seconds/2 of its centre (paper §7 weights, rules/qualifiers.yaml
     emotion_transition). Columns still sum to 1. ``where``: only these segments (the others' windows
     hold one emotion: their mean is their own weights, kept exactly)."""
     if seconds <= 0:
         return weights
-    lo, hi = _windows(starts, ends, seconds)
+    lo, hi = windows if windows is not None else _windows(starts, ends, seconds)
     idx = np.arange(len(lo)) if where is None else where.nonzero()[0]
     lo, hi = lo[idx], hi[idx]
     out = {}
