@@ -88,6 +88,7 @@ def text_to_utterance(lk, text: str, path: str = "<text>", stretch: float = 1.0)
 
 
 _STATIC: dict = {}
+_KINDS: dict = {}
 _FEATURES = ("phrase_final", "word_final", "closed_syllable", "geminate", "before_geminate")
 
 
@@ -95,10 +96,15 @@ def durations(lk, symbols: list[str], word_of: list[int], pause_len: list[float]
     """Milliseconds per phone (pauses: their given length)."""
     sym = LangSymbols.of(lk.manifest)
     dur = lk.speech.durations
-    parsed = [sym.parse(s) for s in symbols]
+    kinds = memo(_KINDS, (lk.manifest,), None, dict)      # symbol -> ((base, stressed), vowel, pause)
+    for s in set(symbols) - kinds.keys():
+        b, st = sym.parse(s)
+        kinds[s] = ((b, st), b != "pause" and sym.type_of(b) == "vowel", b == "pause")
+    info = [kinds[s] for s in symbols]
+    parsed = [k[0] for k in info]
     n = len(symbols)
-    is_v = [b != "pause" and sym.type_of(b) == "vowel" for b, _ in parsed]
-    is_p = [b == "pause" for b, _ in parsed]
+    is_v = [k[1] for k in info]
+    is_p = [k[2] for k in info]
     # phrase-final: the last vowel before each pause, and what follows it
     final = [False] * n
     seen_vowel = False

@@ -54,6 +54,9 @@ class G2P:
     def normalise(self, text: str, path: str = "<text>") -> str:
         """Lower case, NFC, safe transliterations; any other letter outside the alphabet is an error."""
         text = unicodedata.normalize("NFC", text)
+        low = text.lower()
+        if len(low) == len(text) and all(ch in self.alphabet or not ch.isalpha() for ch in set(low)):
+            return low                      # the usual case: nothing to transliterate or refuse
         out = []
         for i, ch in enumerate(text):
             low = ch.lower()
