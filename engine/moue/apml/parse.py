@@ -8,6 +8,8 @@ or entity reference is refused. Validation is moue's own vocabulary (apml/vocabu
 
 from __future__ import annotations
 
+import os
+
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -59,11 +61,12 @@ def parse_apml(path: Path | str, data: Optional[bytes] = None) -> ApmlDoc:
     shown = str(path)
     if data is None:
         try:
-            size = Path(path).stat().st_size
-            if size > MAX_BYTES:
-                raise MoueError(Problem(shown, 1, 1, "IN006", f"document is {size / 2**20:.0f} MB; moue reads APML "
-                                        f"documents up to {MAX_BYTES // 2**20} MB"))
-            data = Path(path).read_bytes()
+            with open(path, "rb") as fh:
+                size = os.fstat(fh.fileno()).st_size
+                if size > MAX_BYTES:
+                    raise MoueError(Problem(shown, 1, 1, "IN006", f"document is {size / 2**20:.0f} MB; moue reads "
+                                            f"APML documents up to {MAX_BYTES // 2**20} MB"))
+                data = fh.read(MAX_BYTES + 1)         # never more than the cap, whatever the file grows to
         except FileNotFoundError:
             raise MoueError(Problem(shown, 1, 1, "IN001", "file not found")) from None
         except OSError as exc:
