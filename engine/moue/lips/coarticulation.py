@@ -30,7 +30,6 @@ def coefficient(t: np.ndarray, slope: np.ndarray, first_dominates: np.ndarray) -
     Second dominant (anticipation): k = 1 - rising(t), drops early."""
     t = np.minimum(np.maximum(t, 0.0), 1.0)
     safe = np.where(slope > 0, slope, 1.0)
-    first_dominates = np.broadcast_to(first_dominates, t.shape)
     r = rising(np.where(first_dominates, 1.0 - t, t), safe)       # one logistic per value, not two
     return np.where(slope > 0, np.where(first_dominates, r, 1.0 - r), 1.0 - t)
 
@@ -137,8 +136,8 @@ def consonant_groups_v1(st: LipState, params: dict) -> LipState:
     slots, cols = [ONSET, APEX, OFFSET], [1, 0, 3]        # each slot blends its own target value
     t = (st.kp_t[v][:, slots] - tl[:, None]) / np.maximum(tr - tl, 1e-9)[:, None]       # (nv, 3, NP)
     k = coefficient(t, slope[:, None], first[:, None])     # the three slots in one evaluation
-    c1 = np.moveaxis(tg[:, 0][..., cols], -1, 1)           # (nv, 3, NP): context-1 value of each slot
-    c2 = np.moveaxis(tg[:, 1][..., cols], -1, 1)
+    c1 = tg[:, 0][..., cols].transpose(0, 2, 1)            # (nv, 3, NP): context-1 value of each slot
+    c2 = tg[:, 1][..., cols].transpose(0, 2, 1)
     kp = st.kp_v[v]
     kp[:, slots] = k * c1 + (1.0 - k) * c2
     st.kp_v[v] = kp

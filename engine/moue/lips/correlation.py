@@ -19,7 +19,7 @@ SLOTS = {"onset": ONSET, "apex": APEX, "offset": OFFSET}
 
 def _shift(mask: np.ndarray, by: int) -> np.ndarray:
     """mask of the neighbour: by=-1 -> previous segment's value at each position (False at edges)."""
-    out = np.zeros_like(mask)
+    out = np.zeros(mask.shape, mask.dtype)
     if by < 0:
         out[1:] = mask[:-1]
     else:

@@ -18,7 +18,7 @@ def _blend(tables: dict, weights: dict[str, np.ndarray]):
     """The tables mixed by per-parameter weights (a recorded emotion alone is its own table)."""
     if len(weights) == 1:
         (emo, w), = weights.items()
-        if np.all(w == 1.0):
+        if (w == 1.0).all():
             return tables[emo]
     vowel = sum(weights[e][None, None, None, :, None] * t.vowel for e, t in tables.items() if e in weights)
     cons = sum(weights[e][None, None, :, None] * t.consonant for e, t in tables.items() if e in weights)
@@ -39,7 +39,7 @@ def matrix_v1(st: LipState, params: dict) -> LipState:
     if list(st.tables) == ["neutral"]:
         return st
     weights = st.emotion_weights
-    if all(np.all(w == w[0]) for w in weights.values()):
+    if all((w == w[0]).all() for w in weights.values()):
         # one emotion for the whole utterance: blend the (small) tables once, then look up once
         table = (_named(st, st.emotion_names[0]) if len(st.emotion_names) == 1
                  else _blend(st.tables, {e: w[0] for e, w in weights.items()}))

@@ -44,7 +44,7 @@ def _all_points(times: np.ndarray, values: np.ndarray, duration: float) -> list[
     x = np.empty((k, times.shape[1] + 2))
     x[:, 0], x[:, 1:-1], x[:, -1] = 0.0, times, duration
     if k and ((x[:, 1:] - x[:, :-1]) > 1e-9).all():
-        y = np.zeros_like(x)
+        y = np.zeros(x.shape)
         y[:, 1:-1] = values
         return list(zip(x, y))
     return [_points(times[p], values[p], duration) for p in range(k)]
@@ -53,7 +53,7 @@ def _all_points(times: np.ndarray, values: np.ndarray, duration: float) -> list[
 def tangents(x: np.ndarray, y: np.ndarray, kind: str) -> np.ndarray:
     """Knot tangents: 0 for `zero`; Fritsch-Carlson (PCHIP's weighted harmonic mean, 0 at a local
     extremum) for `monotone`; 0 at both ends."""
-    d = np.zeros_like(y)
+    d = np.zeros(y.shape)
     if kind != "zero" and len(x) > 2:
         h = x[1:] - x[:-1]
         delta = (y[1:] - y[:-1]) / h
@@ -177,8 +177,8 @@ def hermite_v1(st: LipState, params: dict) -> LipState:
                 gain_rows.append(flat[g] - 1.0)
             column_of.append(len(PARAMS) + same)
     if gain_rows:                          # gain curves run through the ULH key point times
-        times = np.vstack([times, np.broadcast_to(times[ULH], (len(gain_rows), times.shape[1]))])
-        values = np.vstack([values, gain_rows])
+        times = np.concatenate([times, times[ULH][None, :].repeat(len(gain_rows), axis=0)])
+        values = np.concatenate([values, np.array(gain_rows)])
     channels = _all_points(times, values, st.duration)
     shares = [None] * len(PARAMS) + [ULH] * len(gain_rows)    # gain curves search like ULH's
     rows = hermite_channels(channels, tf, kind, st.fps, shares)        # (channels, frames)
@@ -213,7 +213,9 @@ def keep_closures(st: LipState, classes: list[str]) -> np.ndarray:
     segs, lo, hi = segs[has], lo[has], hi[has]
     if not len(segs):
         return segs
-    opening = np.append(st.curves[:, ULH] + st.curves[:, LLH], np.inf)
+    opening = np.empty(len(st.frames) + 1)
+    opening[:-1] = st.curves[:, ULH] + st.curves[:, LLH]
+    opening[-1] = np.inf
     idx = np.empty(2 * len(segs), int)
     idx[0::2], idx[1::2] = lo, hi
     mins = np.minimum.reduceat(opening, idx)[0::2]

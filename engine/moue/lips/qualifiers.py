@@ -21,11 +21,11 @@ def tension_articulation_v1(st: LipState, params: dict) -> LipState:
     comp = np.array([q.tension[t].compression for t in tnames])[st.tension]     # (n,)
     stretch = np.array([q.tension[t].stretching for t in tnames])[st.tension]
     amp = np.array([q.articulation[a].amplitude for a in anames])[st.articulation]
-    if np.all(comp == 1) and np.all(stretch == 1) and np.all(amp == 1):
+    if (comp == 1).all() and (stretch == 1).all() and (amp == 1).all():
         return st
     t = st.targets
     for k in (0, 1, 3):                                  # apex, middle, offset-side value (not the time)
-        if not np.all(amp == 1):
+        if not (amp == 1).all():
             t[..., k] *= amp[:, None, None]
         for p in (ULH, LLH):                             # in place, on views of the targets
             x = t[:, :, p, k]

@@ -73,7 +73,8 @@ def _targets(st, table, ctx_l, ctx_r, weakest, idx=None) -> np.ndarray:
     if len(vi):
         b = base[vi]
         s = (st.stressed if idx is None else st.stressed[idx])[vi].astype(np.intp)
-        out[vi] = np.stack([table.vowel[b, s, ctx_l[vi]], table.vowel[b, s, ctx_r[vi]]], axis=1)
+        out[vi, 0] = table.vowel[b, s, ctx_l[vi]]
+        out[vi, 1] = table.vowel[b, s, ctx_r[vi]]
     ci = (code == CONSONANT_CODE).nonzero()[0]
     if len(ci):
         b = base[ci]
@@ -87,6 +88,8 @@ def _targets(st, table, ctx_l, ctx_r, weakest, idx=None) -> np.ndarray:
         if both.any():
             t1[both] = t2[both] = table.consonant[b[both], weakest]
         # (apex, time) -> (apex, middle = apex, time, offset-side value = apex), both sides at once
-        out[ci] = np.stack([t1, t2], axis=1)[..., [0, 0, 1, 0]]
+        both = np.empty((len(ci), 2) + t1.shape[1:])
+        both[:, 0], both[:, 1] = t1, t2
+        out[ci] = both[..., [0, 0, 1, 0]]
     out[code == PAUSE_CODE, :, :, 2] = 0.5
     return out
