@@ -49,8 +49,8 @@ def lip_controls(kb, utt: Utterance, doc, default: str, spans=None):
     emotions, tensions, articulations = [default] * n, [None] * n, [None] * n
     set_e = set_t = set_a = False
     starts = utt.starts
-    lo = np.searchsorted(starts, np.array([s.t0 for s in spans]) - 1e-9, side="left").tolist()
-    hi = np.searchsorted(starts, np.array([s.t1 for s in spans]) - 1e-9, side="left").tolist()
+    lo = starts.searchsorted(np.array([s.t0 for s in spans]) - 1e-9, side="left").tolist()
+    hi = starts.searchsorted(np.array([s.t1 for s in spans]) - 1e-9, side="left").tolist()
     blends = kb.emotions.intensity_blends
     expressions = kb.library.expressions
     checked: set[str] = set()

@@ -86,12 +86,12 @@ class WordIndex:
         phones = self.utt.phones
         first = np.array([phones[w.first_phone].start for w in self.words] or [0.0])
         last = np.array([phones[w.last_phone].end for w in self.words] or [0.0])
-        i = np.searchsorted(np.asarray(self.ends), char_start, side="right")
-        j = np.searchsorted(np.asarray(self.starts), char_end, side="left") - 1
+        i = np.array(self.ends).searchsorted(char_start, side="right")
+        j = np.array(self.starts).searchsorted(char_end, side="left") - 1
         ok = i <= j
         t0 = np.where(ok, first[np.minimum(i, len(first) - 1)], 0.0)
         t1 = np.where(ok, last[np.maximum(j, 0)], 0.0)
-        for k in np.flatnonzero(~ok):                      # spans with no word: a boundary time
+        for k in (~ok).nonzero()[0]:                      # spans with no word: a boundary time
             t0[k] = t1[k] = boundary_time(self.utt, int(char_start[k]))[0]
         return t0, t1
 

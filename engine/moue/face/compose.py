@@ -50,7 +50,7 @@ def priority_curve(st, face) -> np.ndarray:
     inside = np.zeros(len(st.frames) + 1, np.int64)     # +1 at each closure start, -1 after its end
     np.add.at(inside, lo, 1)
     np.add.at(inside, hi, -1)
-    curve[np.cumsum(inside)[:-1] > 0] = 1.0
+    curve[inside.cumsum()[:-1] > 0] = 1.0
     return curve
 
 

@@ -232,8 +232,8 @@ def _tracks(live: list[Instance], which: np.ndarray, n_groups: int, n_frames: in
     off = np.array([i.offset for i in live])
     k = np.where(on > 0, on + 1, 0)                      # rise frames: 0, 1/on, ..., 1
     length = k + apex + off
-    of = np.repeat(np.arange(len(live)), length)         # instance of each envelope frame
-    pos = np.arange(len(of)) - np.repeat(np.cumsum(length) - length, length)
+    of = np.arange(len(live)).repeat(length)             # instance of each envelope frame
+    pos = np.arange(len(of)) - (length.cumsum() - length).repeat(length)
     frame = start[of] + pos
     value = np.ones(len(of))
     kk, aa = k[of], k[of] + apex[of]

@@ -103,7 +103,7 @@ def steady(which: np.ndarray, starts, ends, seconds: float, windows=None) -> np.
     if seconds <= 0:
         return np.ones(len(which), bool)
     lo, hi = windows if windows is not None else _windows(starts, ends, seconds)
-    runs = np.concatenate([[0], np.cumsum(which[1:] != which[:-1])])    # run number of each segment
+    runs = np.concatenate([[0], (which[1:] != which[:-1]).cumsum()])    # run number of each segment
     return runs[hi - 1] == runs[lo]
 
 
