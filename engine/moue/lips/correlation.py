@@ -42,9 +42,10 @@ def when_mask(st: LipState, when) -> np.ndarray:
         m &= only[None, :]
     for p, cmp in (when.params or {}).items():
         x = st.kp_v[:, :, PARAMS.index(p)]
-        for op, bound in (("gt", cmp.gt), ("ge", cmp.ge), ("lt", cmp.lt), ("le", cmp.le)):
+        for op, bound in ((np.greater, cmp.gt), (np.greater_equal, cmp.ge), (np.less, cmp.lt),
+                          (np.less_equal, cmp.le)):
             if bound is not None:
-                m &= {"gt": x > bound, "ge": x >= bound, "lt": x < bound, "le": x <= bound}[op]
+                m &= op(x, bound)
     return m
 
 
@@ -151,7 +152,9 @@ def rules_v1(st: LipState, params: dict) -> LipState:
 def _gain_table(signature: np.ndarray, rules: list[np.ndarray], G: int) -> tuple[np.ndarray, np.ndarray]:
     """The distinct signatures and, for each, the product of its rules' factor rows (signatures x G)."""
     present = np.unique(signature)
-    table = np.ones((len(present), G))
-    for r, row in enumerate(rules):
-        table[(present >> r) & 1 == 1] *= row
+    if not rules:
+        return present, np.ones((len(present), G))
+    bits = (present[:, None] >> np.arange(len(rules))) & 1 == 1            # (signatures, rules)
+    # each rule's row where its bit is set, else 1; the product runs over the rules in order
+    table = np.where(bits[:, :, None], np.array(rules)[None, :, :], 1.0).prod(axis=1)
     return present, table
