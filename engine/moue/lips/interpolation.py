@@ -220,8 +220,10 @@ def keep_closures(st: LipState, classes: list[str]) -> np.ndarray:
     idx[0::2], idx[1::2] = lo, hi
     mins = np.minimum.reduceat(opening, idx)[0::2]
     bad = mins > 0
+    if not bad.any():
+        return segs[bad]
     s, a, b = segs[bad], lo[bad], hi[bad]
-    f = np.clip(np.rint(st.kp_t[s, APEX, ULH] * fps).astype(np.int64), a, b - 1)   # one frame per segment
+    f = np.minimum(np.maximum(np.rint(st.kp_t[s, APEX, ULH] * fps).astype(np.int64), a), b - 1)   # one per segment
     st.curves[f, ULH] = np.minimum(st.kp_v[s, APEX, ULH], 0.0)
     st.curves[f, LLH] = np.minimum(st.kp_v[s, APEX, LLH], 0.0)
     return s
