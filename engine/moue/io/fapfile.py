@@ -37,9 +37,8 @@ def write_fap(table: FapTable, fps: float, name: str = "moue") -> bytes:
 def fap_blocks(table: FapTable, fps: float, name: str = "moue") -> Iterator[bytes]:
     """The .fap text in blocks of frames (for streaming to a file)."""
     used = table.used
-    mask = np.zeros(68, int)
-    mask[np.array(used, int) - 1] = 1
-    mask_line = " ".join(map(str, mask))
+    present = set(used)
+    mask_line = " ".join("1" if k in present else "0" for k in range(1, 69))
     n = table.n_frames
     fps_text = f"{fps:g}"
     head = (f"# moue FAP stream: {n} frames at {fps_text} fps, FAPs {','.join(map(str, used))}\n"
