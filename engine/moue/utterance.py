@@ -8,12 +8,14 @@ from __future__ import annotations
 from operator import attrgetter
 from dataclasses import dataclass, field
 from functools import cached_property
+from typing import NamedTuple
 
 import numpy as np
 
 
-@dataclass(frozen=True)
-class Phone:
+class Phone(NamedTuple):
+    """One timed phoneme (a NamedTuple: an utterance holds one per phone, 50,000 for an hour)."""
+
     symbol: str          # as written in the phone set (a1, #)
     base: str            # inventory symbol, or "pause"
     stressed: bool
@@ -63,13 +65,12 @@ class Utterance:
     def padded(self, seconds: float) -> "Utterance":
         """The utterance lasting at least `seconds` (the final pause grows, or one is added), so that the
         animation covers its audio: Festival's WAV runs 20-26 ms past the last segment (formats.md §1.6)."""
-        from dataclasses import replace
         if not self.phones or seconds <= self.duration + 1e-9:
             return self
         phones = list(self.phones)
         last = phones[-1]
         if last.base == "pause":
-            phones[-1] = replace(last, end=seconds)
+            phones[-1] = last._replace(end=seconds)
         else:
             pause = next((p.symbol for p in phones if p.base == "pause"), None)
             if pause is None:

@@ -10,7 +10,6 @@ minor-phrase pause (the ',' pause of the built-in model, else 0.3 s).
 from __future__ import annotations
 
 import bisect
-from dataclasses import replace
 
 import numpy as np
 
@@ -49,16 +48,16 @@ def insert_pauses(utt: Utterance, events: list[tuple[int, float]]) -> tuple[Utte
         first_shifted = j + 1 if j is not None else i
         if j is not None:
             at = phones[j].end
-            phones[j] = replace(phones[j], end=phones[j].end + extra)
+            phones[j] = phones[j]._replace(end=phones[j].end + extra)
         else:
             at = t
             phones.insert(i, Phone(pause, "pause", False, t, t, -1))
-            phones[i] = replace(phones[i], end=t + extra)
+            phones[i] = phones[i]._replace(end=t + extra)
             first_shifted = i + 1
             words = [Word(w.text, w.char_start, w.char_end, w.first_phone + (w.first_phone >= i),
                           w.last_phone + (w.last_phone >= i)) for w in words]
         for k in range(first_shifted, len(phones)):
-            phones[k] = replace(phones[k], start=phones[k].start + extra, end=phones[k].end + extra)
+            phones[k] = phones[k]._replace(start=phones[k].start + extra, end=phones[k].end + extra)
         added.append((at, extra))
     return Utterance(utt.lang, phones, words, utt.text, utt.source), added
 
