@@ -25,8 +25,7 @@ class Phone(NamedTuple):
     line: int = 0        # source line (1-based) when read from a file
 
 
-@dataclass(frozen=True)
-class Word:
+class Word(NamedTuple):
     text: str
     char_start: int      # span in the input text (for APML tag spans)
     char_end: int
