@@ -116,6 +116,8 @@ def durations(lk, symbols: list[str], word_of: list[int], pause_len: list[float]
             seen_vowel = is_v[i]
     # symbol -> (INH, MIN, [(factor, {feature: wanted})]): what depends on the symbol alone, kept per language
     static: dict[str, tuple] = memo(_STATIC, (lk.speech, lk.manifest), None, dict)
+    feats = {k: [_feature(k, i, symbols, word_of, is_v, is_p, final) for i in range(n)]
+             for k in {k for f in dur.factors for k in _FEATURES if getattr(f.when, k) is not None}}
     out = []
     for i, s in enumerate(symbols):
         if is_p[i]:
@@ -130,7 +132,7 @@ def durations(lk, symbols: list[str], word_of: list[int], pause_len: list[float]
         inh, lo, applicable = static[s]
         pct = 1.0
         for factor, wanted in applicable:
-            if all(_feature(k, i, symbols, word_of, is_v, is_p, final) == v for k, v in wanted.items()):
+            if all(feats[k][i] == v for k, v in wanted.items()):
                 pct *= factor
         out.append((inh - lo) * pct + lo)
     return out
