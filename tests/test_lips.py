@@ -274,3 +274,22 @@ def test_frame_interval_search_equals_searchsorted(seed, fps):
     x = np.sort(np.concatenate([[0.0], rng.uniform(0, tf[-1] * 1.05, rng.integers(1, 300)),
                                 rng.choice(tf, 5)]))              # knots exactly on frames too
     assert np.array_equal(interval_of(x, tf, fps), interval_of(x, tf))
+
+
+@given(hs.integers(0, 2**32 - 1))
+def test_hermite_rows_end_to_end_equals_channel_by_channel(seed):
+    """The short path for equal-length channels given as rows (no concatenation) is bit for bit the
+    channel-by-channel result."""
+    from moue.lips.interpolation import _end_to_end, hermite
+    rng = np.random.default_rng(seed)
+    tf = np.arange(rng.integers(2, 60)) / 25
+    k, c = int(rng.integers(0, 10)), int(rng.integers(1, 6))
+    x = np.sort(np.concatenate([np.zeros((c, 1)), rng.uniform(0.001, tf[-1] - 0.001, (c, k)),
+                                np.full((c, 1), tf[-1])], axis=1), axis=1)
+    y = rng.normal(size=x.shape)
+    if not ((x[:, 1:] - x[:, :-1]) > 1e-9).all():
+        return
+    for kind in ("monotone", "zero"):
+        rows = _end_to_end(x, y, tf, kind)
+        for r in range(c):
+            assert np.array_equal(rows[r], hermite(x[r], y[r], tf, kind))

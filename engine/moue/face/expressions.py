@@ -22,6 +22,7 @@ from typing import NamedTuple
 import numpy as np
 
 from moue import faps
+from moue.apml.timing import tag_times
 from moue.faptable import FapTable
 from moue.errors import MoueError, Problem, did_you_mean
 from moue.memo import memo
@@ -185,8 +186,6 @@ class TagSpan(NamedTuple):
 def tag_spans(kb, doc, utt) -> list[TagSpan]:
     """Every tag of a document, in document order (tag times vectorised, meanings looked up once per
     distinct tag name and attributes)."""
-    from moue.apml.timing import tag_times
-
     t0, t1 = tag_times(utt, doc.tags)
     seen: dict[tuple, list[str]] = {}
     out = []

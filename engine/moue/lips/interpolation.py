@@ -38,15 +38,16 @@ def _points(t: np.ndarray, v: np.ndarray, duration: float):
     return x[keep], y[keep]
 
 
-def _all_points(times: np.ndarray, values: np.ndarray, duration: float) -> list[tuple[np.ndarray, np.ndarray]]:
-    """_points of every row; when no row has times to merge (the usual case) in one operation."""
+def _all_points(times: np.ndarray, values: np.ndarray, duration: float):
+    """_points of every row: as two (rows, knots) arrays when no row has times to merge (the usual
+    case, in one operation), else as a list of (x, y)."""
     k = times.shape[0]
     x = np.empty((k, times.shape[1] + 2))
     x[:, 0], x[:, 1:-1], x[:, -1] = 0.0, times, duration
     if k and ((x[:, 1:] - x[:, :-1]) > 1e-9).all():
         y = np.zeros(x.shape)
         y[:, 1:-1] = values
-        return list(zip(x, y))
+        return x, y
     return [_points(times[p], values[p], duration) for p in range(k)]
 
 
@@ -156,6 +157,30 @@ def hermite_channels(channels: list[tuple[np.ndarray, np.ndarray]], tf: np.ndarr
     return out.reshape(C, F)
 
 
+def _end_to_end(x: np.ndarray, y: np.ndarray, tf: np.ndarray, kind: str) -> np.ndarray:
+    """hermite_channels' end-to-end path for channels of equal length given as (C, K) rows (the same
+    arithmetic, without building the concatenation)."""
+    C, K = x.shape
+    F = len(tf)
+    xs, ys = x.ravel(), y.ravel()
+    d = tangents(xs, ys, kind)
+    d[::K] = 0.0                         # tangents never mix two channels: 0 at each channel's ends
+    d[K - 1::K] = 0.0
+    span = float(xs.max() - xs.min() + tf[-1] + 1.0)
+    shift = np.arange(C) * span
+    i = (x + shift[:, None]).ravel().searchsorted((tf[None, :] + shift[:, None]).ravel(), side="right") - 1
+    i = i.reshape(C, F)
+    first = (np.arange(C) * K)[:, None]
+    np.maximum(i, first, out=i)
+    np.minimum(i, first + (K - 2), out=i)
+    t = np.empty((C, F))
+    t[:] = tf
+    out = _sample(xs, ys, d, t.ravel(), i.ravel()).reshape(C, F)
+    past = t >= x[:, -1:]
+    out[past] = np.broadcast_to(y[:, -1:], (C, F))[past]
+    return out
+
+
 def hermite_v1(st: LipState, params: dict) -> LipState:
     kind = params.get("tangents", "monotone")
     tf = frame_times(st.duration, st.fps)
@@ -179,9 +204,13 @@ def hermite_v1(st: LipState, params: dict) -> LipState:
     if gain_rows:                          # gain curves run through the ULH key point times
         times = np.concatenate([times, times[ULH][None, :].repeat(len(gain_rows), axis=0)])
         values = np.concatenate([values, np.array(gain_rows)])
-    channels = _all_points(times, values, st.duration)
-    shares = [None] * len(PARAMS) + [ULH] * len(gain_rows)    # gain curves search like ULH's
-    rows = hermite_channels(channels, tf, kind, st.fps, shares)        # (channels, frames)
+    points = _all_points(times, values, st.duration)
+    if isinstance(points, tuple) and points[0].shape[0] * len(tf) <= 200_000:
+        rows = _end_to_end(points[0], points[1], tf, kind)     # short: all rows in one pass
+    else:
+        channels = list(zip(*points)) if isinstance(points, tuple) else points
+        shares = [None] * len(PARAMS) + [ULH] * len(gain_rows)    # gain curves search like ULH's
+        rows = hermite_channels(channels, tf, kind, st.fps, shares)    # (channels, frames)
     st.frames = tf
     st.curves = rows[:len(PARAMS)].T                            # (frames, NP) view of contiguous rows
     st.gains = (1.0 + rows[column_of]).T if G else np.ones((len(tf), 0))

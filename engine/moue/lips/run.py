@@ -121,7 +121,7 @@ def smooth_weights(weights: dict[str, np.ndarray], starts, ends, seconds: float,
     out = {}
     for r, w in weights.items():
         c = np.zeros((len(w) + 1, w.shape[1]))
-        np.cumsum(w, axis=0, out=c[1:])
+        w.cumsum(axis=0, out=c[1:])
         s = w.copy()
         s[idx] = (c[hi] - c[lo]) / (hi - lo)[:, None]
         out[r] = s
