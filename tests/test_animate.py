@@ -397,12 +397,13 @@ def test_render_equals_instance_by_instance_composition(specs, policy):
             else:
                 cur[np.abs(block) > np.abs(cur)] = block[np.abs(block) > np.abs(cur)]
     from moue.face import expressions
-    saved = expressions.BLOCK
+    saved = expressions.BLOCK, expressions.FEW
     try:
         for block in (0, 10**9):                 # FAP by FAP (long documents) and as blocks (short)
-            expressions.BLOCK = block
-            table = render(insts, n, policy)
-            assert table.used == sorted(used)
-            assert np.allclose(table.dense(), ref, atol=1e-9)
+            for few in (0, 10**9):               # envelopes all at once, and one by one
+                expressions.BLOCK, expressions.FEW = block, few
+                table = render(insts, n, policy)
+                assert table.used == sorted(used)
+                assert np.allclose(table.dense(), ref, atol=1e-9)
     finally:
-        expressions.BLOCK = saved
+        expressions.BLOCK, expressions.FEW = saved

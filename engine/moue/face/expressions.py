@@ -220,6 +220,7 @@ def instantiate(kb, doc, utt, fps: float, spans: list[TagSpan] | None = None) ->
 
 
 BLOCK = 50_000      # values up to which rows are combined as one block (per-call cost) rather than one by one
+FEW = 8             # instances up to which envelopes are placed one by one rather than all at once
 
 
 def _tracks(live: list[Instance], which: np.ndarray, n_groups: int, n_frames: int, add: bool) -> np.ndarray:
@@ -265,7 +266,17 @@ def render(instances: list[Instance], n_frames: int, policy: str) -> FapTable:
             if g is None or g[0] is not inst.values:
                 groups[id(inst.values)] = (inst.values, len(groups))
             which.append(groups[id(inst.values)][1])
-        tracks = _tracks(live, np.array(which), len(groups), n_frames, policy == "add")
+        if len(live) <= FEW:                          # a few instances: one by one costs less
+            tracks = np.zeros((len(groups), n_frames))
+            for inst, g in zip(live, which):
+                env = inst.envelope()[: n_frames - inst.start]
+                seg = tracks[g, inst.start:inst.start + len(env)]
+                if policy == "add":
+                    seg += env
+                else:
+                    np.maximum(seg, env, out=seg)
+        else:
+            tracks = _tracks(live, np.array(which), len(groups), n_frames, policy == "add")
         groups = {key: (values, tracks[k]) for key, (values, k) in groups.items()}
     nums = sorted({n for values, _ in groups.values() for n in values})
     index = {n: k for k, n in enumerate(nums)}
