@@ -14,6 +14,7 @@ import numpy as np
 from moue.kb.names import PARAMS
 from moue.lips.compiled import NP
 from moue.lips.state import APEX, OFFSET, ONSET, LipState
+from moue.memo import memo
 
 
 def rising(t: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -64,14 +65,37 @@ def _edge_time(st, idx, default):
     return np.where((idx >= 0)[:, None], t, default[:, None])
 
 
+_PAIRS: dict = {}
+
+
+def _pair_tables(st: LipState) -> tuple[np.ndarray, np.ndarray]:
+    """For every (V1, V2) pair of base symbols and parameter: the logistic slope and whether V1
+    dominates (the vowel hierarchy rules of §8), made once per language and then looked up."""
+    def make():
+        lang, co = st.lang, st.lang.lk.coarticulation
+        slopes = _slopes(st)
+        nb = len(lang.bases)
+        b1, b2 = np.arange(nb).repeat(nb), np.tile(np.arange(nb), nb)
+        ch1, ch2 = lang.characterises[b1], lang.characterises[b2]          # (pairs, NP)
+        r1, r2 = lang.rank[b1][:, None], lang.rank[b2][:, None]
+        gap = np.abs(r1 - r2).astype(int)
+        both = np.array([slopes[d] for d in co.both_characterise])
+        both_slope = both[np.minimum(gap, len(both) - 1)]
+        one = slopes[co.one_characterises]
+        none = slopes[co.none_characterises]
+        slope = np.where(ch1 & ch2, both_slope, np.where(ch1 | ch2, one, none))
+        first = np.where(ch1 & ch2, r1 <= r2, np.where(ch1 | ch2, ch1, True))
+        return slope.reshape(nb, nb, NP), first.reshape(nb, nb, NP)
+    return memo(_PAIRS, (st.lang,), None, make)
+
+
 def logistic_v1(st: LipState, params: dict) -> LipState:
     """Consonants of V1 C1..Cn V2: target = k * V1CiV1 + (1 - k) * V2CiV2 (eq. 1)."""
     init_keypoints(st)
     c = st.is_consonant.nonzero()[0]
     if not len(c):
         return st
-    lang, co = st.lang, st.lang.lk.coarticulation
-    slopes = _slopes(st)
+    lang = st.lang
     i1, i2 = st.left[c], st.right[c]
     b1 = np.where(i1 >= 0, st.base[np.maximum(i1, 0)], 0)
     b2 = np.where(i2 >= 0, st.base[np.maximum(i2, 0)], 0)
@@ -79,15 +103,8 @@ def logistic_v1(st: LipState, params: dict) -> LipState:
     t2 = _edge_time(st, i2, st.end[c])
     tc = st.kp_t[c, APEX]
     t = (tc - t1) / np.maximum(t2 - t1, 1e-9)
-    ch1, ch2 = lang.characterises[b1], lang.characterises[b2]          # (nc, NP)
-    r1, r2 = lang.rank[b1][:, None], lang.rank[b2][:, None]
-    gap = np.abs(r1 - r2).astype(int)
-    both = np.array([slopes[d] for d in co.both_characterise])
-    both_slope = both[np.minimum(gap, len(both) - 1)]
-    one = slopes[co.one_characterises]
-    none = slopes[co.none_characterises]
-    slope = np.where(ch1 & ch2, both_slope, np.where(ch1 | ch2, one, none))
-    first = np.where(ch1 & ch2, r1 <= r2, np.where(ch1 | ch2, ch1, True))
+    slopes, firsts = _pair_tables(st)
+    slope, first = slopes[b1, b2], firsts[b1, b2]                       # (nc, NP)
     k = coefficient(t, slope, first)
     tg = st.targets[c]
     st.kp_v[c, APEX] = k * tg[:, 0, :, 0] + (1.0 - k) * tg[:, 1, :, 0]
@@ -116,6 +133,19 @@ def group_slopes(lang) -> tuple[np.ndarray, np.ndarray]:
     return out, which
 
 
+_GROUP_PAIRS: dict = {}
+
+
+def _group_pairs(st: LipState) -> tuple[np.ndarray, np.ndarray]:
+    """For every (C1, C2) pair and parameter: the slope of the acting group (linear when both or none
+    act) and whether C1's side is the one acting, made once per language and then looked up."""
+    def make():
+        acts, _ = st.lang.consonant_group_slopes
+        sl, sr = acts[:, None, :], acts[None, :, :]                    # (nb, nb, NP)
+        return np.where((sl > 0) & (sr > 0), 0.0, np.maximum(sl, sr)), np.broadcast_to(sl > 0, (len(acts),) + acts.shape)
+    return memo(_GROUP_PAIRS, (st.lang,), None, make)
+
+
 def consonant_groups_v1(st: LipState, params: dict) -> LipState:
     """Vowels between C1 and C2: on each parameter, blend the targets in C1's and C2's contexts with
     the logistic of the group that acts on it (paper §8: 'in a very similar way')."""
@@ -127,11 +157,10 @@ def consonant_groups_v1(st: LipState, params: dict) -> LipState:
     il, ir = st.left[v], st.right[v]
     bl = np.where(il >= 0, st.base[np.maximum(il, 0)], 0)
     br = np.where(ir >= 0, st.base[np.maximum(ir, 0)], 0)
-    sl, sr = acts[bl], acts[br]                                       # (nv, NP)
     tl = _edge_time(st, il, st.start[v])
     tr = _edge_time(st, ir, st.end[v])
-    slope = np.where((sl > 0) & (sr > 0), 0.0, np.maximum(sl, sr))
-    first = sl > 0
+    slopes, firsts = _group_pairs(st)
+    slope, first = slopes[bl, br], firsts[bl, br]                    # (nv, NP)
     tg = st.targets[v]
     slots, cols = [ONSET, APEX, OFFSET], [1, 0, 3]        # each slot blends its own target value
     t = (st.kp_t[v][:, slots] - tl[:, None]) / np.maximum(tr - tl, 1e-9)[:, None]       # (nv, 3, NP)
@@ -144,7 +173,7 @@ def consonant_groups_v1(st: LipState, params: dict) -> LipState:
     ks = [k[:, j] for j in range(3)]
     if st.trace is not None:
         path = st.lang.lk.files["consonant_groups"]
-        group = np.where(sl > 0, which[bl], which[br])
+        group = np.where(acts[bl] > 0, which[bl], which[br])
         st.trace.event("vowel_coarticulation", "consonant groups", st.lang.kb.origin(path, ("groups",)), v, "all",
                        {"k": np.stack(ks, axis=1), "slope": slope, "first": first, "C1": il, "C2": ir,
                         "group": group, "path": path})
