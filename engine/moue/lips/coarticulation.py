@@ -141,8 +141,9 @@ def _group_pairs(st: LipState) -> tuple[np.ndarray, np.ndarray]:
     act) and whether C1's side is the one acting, made once per language and then looked up."""
     def make():
         acts, _ = st.lang.consonant_group_slopes
-        sl, sr = acts[:, None, :], acts[None, :, :]                    # (nb, nb, NP)
-        return np.where((sl > 0) & (sr > 0), 0.0, np.maximum(sl, sr)), np.broadcast_to(sl > 0, (len(acts),) + acts.shape)
+        sl, sr = acts[:, None, :], acts[None, :, :]                    # (nb, nb, NP) by broadcasting
+        slope = np.where((sl > 0) & (sr > 0), 0.0, np.maximum(sl, sr))
+        return slope, np.broadcast_to(sl > 0, slope.shape)
     return memo(_GROUP_PAIRS, (st.lang,), None, make)
 
 
@@ -170,12 +171,11 @@ def consonant_groups_v1(st: LipState, params: dict) -> LipState:
     kp = st.kp_v[v]
     kp[:, slots] = k * c1 + (1.0 - k) * c2
     st.kp_v[v] = kp
-    ks = [k[:, j] for j in range(3)]
     if st.trace is not None:
         path = st.lang.lk.files["consonant_groups"]
         group = np.where(acts[bl] > 0, which[bl], which[br])
         st.trace.event("vowel_coarticulation", "consonant groups", st.lang.kb.origin(path, ("groups",)), v, "all",
-                       {"k": np.stack(ks, axis=1), "slope": slope, "first": first, "C1": il, "C2": ir,
+                       {"k": k, "slope": slope, "first": first, "C1": il, "C2": ir,
                         "group": group, "path": path})
     st.record("vowel_coarticulation")
     return st
