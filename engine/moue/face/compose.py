@@ -12,7 +12,7 @@ from __future__ import annotations
 import numpy as np
 
 from moue import faps
-from moue.face.expressions import BLOCK
+from moue.face.expressions import combine_rows
 from moue.faptable import FapTable
 from moue.lips.interpolation import frames_within
 from moue.memo import memo
@@ -65,28 +65,9 @@ def compose(kb, st, expr: FapTable) -> FapTable:
     by_policy: dict[str, list[int]] = {}
     for k, num in enumerate(expr.used):
         by_policy.setdefault(face.mouth.get(faps.BY_NUMBER[num].name, face.default), []).append(k)
-    for policy, ks in by_policy.items():           # the FAPs of one policy as one block of rows
-        if len(ks) * len(st.frames) > BLOCK:          # long: FAP by FAP, in place
-            for k in ks:
-                row, e = out[index[expr.used[k]]], expr.rows[k]
-                if policy == "lips":
-                    row += rest * e
-                elif policy == "add":
-                    row += e
-                elif policy == "max":
-                    np.copyto(row, e, where=np.abs(e) > np.abs(row))
-                else:
-                    row[:] = e
-            continue
-        rows = np.array([index[expr.used[k]] for k in ks])
-        e = expr.rows[ks] if len(ks) < len(expr.used) else expr.rows
-        if policy == "lips":
-            out[rows] += rest * e
-        elif policy == "add":
-            out[rows] += e
-        elif policy == "max":
-            cur = out[rows]
-            out[rows] = np.where(np.abs(e) > np.abs(cur), e, cur)
-        else:
-            out[rows] = e
+    for policy, ks in by_policy.items():           # the FAPs of one policy together
+        def block(sel, ks=ks):
+            picked = ks[sel]
+            return expr.rows[picked[0]:picked[0] + 1] if len(picked) == 1 else expr.rows[picked]
+        combine_rows(out, [index[expr.used[k]] for k in ks], block, policy, rest)
     return FapTable(used, out)

@@ -223,6 +223,32 @@ BLOCK = 50_000      # values up to which rows are combined as one block (per-cal
 FEW = 8             # instances up to which envelopes are placed one by one rather than all at once
 
 
+def combine_rows(out: np.ndarray, rows: list[int], block, policy: str, rest: np.ndarray | None = None) -> None:
+    """Combine values into rows of `out` by a composition policy: `add`, `max` (the larger magnitude),
+    `lips` (out + rest x values), or anything else (the values replace the row). ``block(sel)`` gives
+    the values of the rows ``rows[sel]`` (``sel`` a slice). Long timelines go row by
+    row, in place; short ones as one block of rows (the per-call cost dominates there)."""
+    if len(rows) * out.shape[1] > BLOCK:
+        for j, r in enumerate(rows):
+            _combine(out[r:r + 1], block(slice(j, j + 1)), policy, rest)     # a view: in place
+        return
+    idx = np.array(rows)
+    cur = out[idx]
+    _combine(cur, block(slice(None)), policy, rest)
+    out[idx] = cur
+
+
+def _combine(cur: np.ndarray, e: np.ndarray, policy: str, rest) -> None:
+    if policy == "lips":
+        cur += rest * e
+    elif policy == "add":
+        cur += e
+    elif policy == "max":
+        np.copyto(cur, e, where=np.abs(e) > np.abs(cur))
+    else:
+        cur[...] = e
+
+
 def _tracks(live: list[Instance], which: np.ndarray, n_groups: int, n_frames: int, add: bool) -> np.ndarray:
     """(groups, frames): every instance's envelope (the numbers of Instance.envelope), combined into
     its group's track by max (or sum), all instances at once."""
@@ -282,25 +308,12 @@ def render(instances: list[Instance], n_frames: int, policy: str) -> FapTable:
     index = {n: k for k, n in enumerate(nums)}
     out = np.zeros((len(nums), n_frames))
     for values, track in groups.values():
-        if policy != "last" and n_frames * len(values) > BLOCK:
-            for num, v in values.items():           # long tracks: FAP by FAP, in place
-                row = out[index[num]]
-                if policy == "add":
-                    row += v * track
-                else:
-                    block = v * track
-                    np.copyto(row, block, where=np.abs(block) > np.abs(row))
-            continue
-        rows = np.array([index[n] for n in values])   # short ones: a group's FAPs as one block
+        rows = [index[n] for n in values]
         vals = np.array(list(values.values()))[:, None]
         if policy == "last":
             a, env = track
-            seg = out[rows, a:a + len(env)]
-            out[rows, a:a + len(env)] = np.where(env > 0, vals * env, seg)
-        elif policy == "add":
-            out[rows] += vals * track
+            seg = out[np.array(rows), a:a + len(env)]
+            out[np.array(rows), a:a + len(env)] = np.where(env > 0, vals * env, seg)
         else:
-            block = vals * track
-            cur = out[rows]
-            out[rows] = np.where(np.abs(block) > np.abs(cur), block, cur)
+            combine_rows(out, rows, lambda sel: vals[sel] * track, policy)
     return FapTable(nums, out)
