@@ -221,25 +221,6 @@ def test_bad_rates_are_usage_errors(run, flag, value, capsys):
     assert f"argument {flag}:" in capsys.readouterr().err
 
 
-@given(hs.integers(0, 2**32 - 1))
-def test_hermite_channels_end_to_end_equals_channel_by_channel(seed):
-    """The short-utterance path (channels laid end to end) gives the same numbers, bit for bit, as the
-    channel-by-channel path of long utterances, and both pass through the knots."""
-    from moue.lips.interpolation import hermite, hermite_channels
-    rng = np.random.default_rng(seed)
-    tf = np.arange(rng.integers(2, 60)) / 25
-    channels = []
-    for _ in range(rng.integers(1, 6)):
-        x = np.unique(np.concatenate([[0.0], rng.uniform(0, tf[-1], rng.integers(0, 10)), [tf[-1]]]))
-        channels.append((x, rng.normal(size=len(x))))
-    for kind in ("monotone", "zero"):
-        both = hermite_channels(channels, tf, kind)
-        for row, (x, y) in zip(both, channels):
-            assert np.array_equal(row, hermite(x, y, tf, kind))
-            on_knot = np.isin(tf, x)
-            assert np.allclose(row[on_knot], y[np.searchsorted(x, tf[on_knot])], atol=1e-12)
-
-
 def test_pass_method_defaults_are_their_models_defaults():
     """registry.PASSES carries each method's defaults so that running needs no pydantic; they must be
     the parameter model's."""
@@ -278,8 +259,8 @@ def test_frame_interval_search_equals_searchsorted(seed, fps):
 
 @given(hs.integers(0, 2**32 - 1))
 def test_hermite_rows_end_to_end_equals_channel_by_channel(seed):
-    """The short path for equal-length channels given as rows (no concatenation) is bit for bit the
-    channel-by-channel result."""
+    """The short path (equal-length channels as rows laid end to end) is bit for bit the
+    channel-by-channel result, and both pass through the knots."""
     from moue.lips.interpolation import _end_to_end, hermite
     rng = np.random.default_rng(seed)
     tf = np.arange(rng.integers(2, 60)) / 25
@@ -293,3 +274,5 @@ def test_hermite_rows_end_to_end_equals_channel_by_channel(seed):
         rows = _end_to_end(x, y, tf, kind)
         for r in range(c):
             assert np.array_equal(rows[r], hermite(x[r], y[r], tf, kind))
+            on_knot = np.isin(tf, x[r])
+            assert np.allclose(rows[r][on_knot], y[r][np.searchsorted(x[r], tf[on_knot])], atol=1e-12)

@@ -117,49 +117,25 @@ def interval_of(x: np.ndarray, tf: np.ndarray, fps: float | None = None) -> np.n
 
 def hermite_channels(channels: list[tuple[np.ndarray, np.ndarray]], tf: np.ndarray, kind: str,
                      fps: float | None = None, shares: list | None = None) -> np.ndarray:
-    """(channels, frames): each channel's (times, values) interpolated at tf (contiguous rows).
-
-    Short utterances lay the channels end to end (one search on a time axis where channel c is
-    shifted by c x span, one set of array operations: the per-call overhead dominates there); the
-    arithmetic is the same as channel by channel, so both give the same numbers. Long ones go
-    channel by channel (less memory)."""
-    C, F = len(channels), len(tf)
-    lens = np.array([len(x) for x, _ in channels])
-    if C * F > 200_000 or lens.min() < 2:
-        out = np.empty((C, F))
-        found: dict[int, np.ndarray] = {}       # ``shares[c]``: a channel on the same knot times
-        for c, (x, y) in enumerate(channels):
-            s = shares[c] if shares else None
-            i = found.get(s) if s is not None else None
-            if i is None and len(x) > 1:
-                i = interval_of(x, tf, fps)
-            found[c] = i
-            out[c] = hermite(x, y, tf, kind, i)
-        return out
-    xs = np.concatenate([x for x, _ in channels])
-    ys = np.concatenate([y for _, y in channels])
-    first = np.concatenate([[0], np.cumsum(lens)[:-1]])
-    d = tangents(xs, ys, kind)
-    d[first] = 0.0                       # tangents never mix two channels: 0 at each channel's ends
-    d[first + lens - 1] = 0.0
-    span = float(xs.max() - xs.min() + tf[-1] + 1.0)
-    shift = np.arange(C) * span
-    i = (xs + shift.repeat(lens)).searchsorted((tf[None, :] + shift[:, None]).ravel(), side="right") - 1
-    lo, hi = first.repeat(F), (first + lens - 2).repeat(F)
-    np.maximum(i, lo, out=i)
-    np.minimum(i, hi, out=i)
-    t = np.empty((C, F))
-    t[:] = tf
-    t = t.ravel()
-    out = _sample(xs, ys, d, t, i)
-    past = t >= xs[hi + 1]
-    out[past] = ys[hi + 1][past]
-    return out.reshape(C, F)
+    """(channels, frames): each channel's (times, values) interpolated at tf, channel by channel
+    (contiguous rows). ``shares[c]``: an earlier channel on the same knot times, whose interval search
+    is reused. Short utterances with equal-length channels use `_end_to_end` instead."""
+    out = np.empty((len(channels), len(tf)))
+    found: dict[int, np.ndarray] = {}
+    for c, (x, y) in enumerate(channels):
+        s = shares[c] if shares else None
+        i = found.get(s) if s is not None else None
+        if i is None and len(x) > 1:
+            i = interval_of(x, tf, fps)
+        found[c] = i
+        out[c] = hermite(x, y, tf, kind, i)
+    return out
 
 
 def _end_to_end(x: np.ndarray, y: np.ndarray, tf: np.ndarray, kind: str) -> np.ndarray:
-    """hermite_channels' end-to-end path for channels of equal length given as (C, K) rows (the same
-    arithmetic, without building the concatenation)."""
+    """Channels of equal length, as (C, K) rows, laid end to end on one time axis (channel c shifted
+    by c x span): one search and one set of array operations for all (short utterances, where the
+    per-call cost dominates). The arithmetic is the channel-by-channel one (tested bit for bit)."""
     C, K = x.shape
     F = len(tf)
     xs, ys = x.ravel(), y.ravel()
