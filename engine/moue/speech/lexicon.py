@@ -17,6 +17,11 @@ from moue.errors import MoueError, Problem, did_you_mean
 from moue.kb.symbols import PAUSE, LangSymbols
 
 
+def _well_formed(word: str, tab: str, phones: str) -> bool:
+    """A line split at its first tab is `word<TAB>phones`: both present, one tab only."""
+    return bool(tab and word and phones.strip() and "\t" not in phones)
+
+
 class Lexicon:
     #: distinct words looked up by scanning the text before the whole index is built (a short sentence
     #: then costs well under a millisecond instead of indexing every line)
@@ -41,7 +46,7 @@ class Lexicon:
                 if not line or line.startswith("#"):
                     continue
                 word, tab, phones = line.partition("\t")
-                if not tab or not word or not phones.strip() or "\t" in phones:
+                if not _well_formed(word, tab, phones):
                     self.problems.append(Problem(self.display, n, 1, "KB031", "expected 'word<TAB>phones'"))
                     continue
                 if word in self._entries:
@@ -60,9 +65,9 @@ class Lexicon:
                 return None
             end = self._text.find("\n", pos + 1)
             line = self._text[pos + 1:end if end >= 0 else len(self._text)]
-            phones = line.partition("\t")[2]
-            if not phones.strip() or "\t" in phones:
+            if not _well_formed(*line.partition("\t")):
                 return None                                    # malformed: as if absent (validate says)
+            phones = line.partition("\t")[2]
             return self._text.count("\n", 0, pos + 1), phones
         return self.entries.get(word)
 
