@@ -307,6 +307,25 @@ def test_fast_integer_formatting_equals_plain_python(values):
     assert int_rows(values, index=True) == numbered
 
 
+@pytest.mark.parametrize("chunk", [1, 3, 7, 50])
+def test_fast_integer_formatting_across_blocks(monkeypatch, chunk):
+    """Rows are formatted CHUNK at a time and the prefix goes in after the padding is dropped (each
+    newline becomes newline + prefix, a block's trailing prefix starting the next block): every block
+    size gives the plain text, .5 values round half to even as Python's round does."""
+    from moue.io import fastfmt
+    monkeypatch.setattr(fastfmt, "CHUNK", chunk)
+    rng = np.random.default_rng(7)
+    values = rng.integers(-700, 700, (23, 5)) + rng.choice([0.0, 0.5, -0.5, 0.49], (23, 5))
+    rounded = [[round(x) for x in row] for row in values.tolist()]
+    mask = b"0 1 1\n"
+    plain = "".join(f"{i} " + " ".join(map(str, row)) + "\n" for i, row in enumerate(rounded)).encode()
+    blocks = list(fastfmt.int_row_blocks(values, " ", mask, index=True))
+    assert b"".join(blocks) == b"".join(mask + line + b"\n" for line in plain.splitlines())
+    assert len(blocks) == 1 + -(-23 // chunk)                     # the prefix, then one per block
+    assert fastfmt.int_rows(values, ",") == "".join(",".join(map(str, row)) + "\n" for row in rounded).encode()
+    assert fastfmt.int_rows(values[:, :0], prefix=mask) == (mask + b"\n") * 23     # prefix, empty line
+
+
 def test_fast_integer_formatting_refuses_what_it_cannot_write():
     from moue.io.fastfmt import int_rows
     for bad in (10_000_000, -1_000_000):

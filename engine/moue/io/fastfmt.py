@@ -3,7 +3,9 @@
 An hour of animation is ~90,000 frames x ~40 FAPs: formatting 4 million integers one by one in Python
 takes seconds. Here the text of every integer between the table's minimum and maximum is built once
 (right-aligned in a fixed-width cell, padded with NUL bytes), each block of rows gathers its cells
-from that table with one numpy indexing operation, and the padding is removed by bytes.translate (C). Wider ranges are encoded block by block.
+from that table with one numpy indexing operation (intp positions), and the padding is removed by
+bytes.translate (C). Wider ranges are encoded block by block. A prefix repeated before every row (the
+.fap mask line) is put in afterwards by bytes.replace on the newlines, not carried through translate.
 """
 
 from __future__ import annotations
@@ -56,7 +58,7 @@ def _table(lo: int, hi: int, sep: str) -> tuple[int, np.ndarray, np.ndarray]:
 
 
 def int_rows(values: np.ndarray, sep: str = " ", prefix: bytes = b"", index: bool = False) -> bytes:
-    """Each row of a matrix as `v1<sep>v2...\\n`, each row preceded by `prefix` (bytes, no NUL)."""
+    """Each row of a matrix as `v1<sep>v2...\\n`, each row preceded by `prefix` (bytes)."""
     return b"".join(int_row_blocks(values, sep, prefix, index))
 
 
@@ -81,30 +83,39 @@ def int_row_blocks(values: np.ndarray, sep: str = " ", prefix: bytes = b"", inde
         lo, hi = min(lo, 0), max(hi, n - 1)
     if lo < LO or hi > HI:
         raise ValueError(f"values beyond {LO}..{HI}")
-    # the prefix as whole cells (NUL-padded: the padding goes with the cells')
-    head = np.frombuffer(prefix + b"\0" * (-len(prefix) % 8), np.uint64)
     use_table = hi - lo < TABLE
     if use_table:
         lo, cells, last = _table(lo, hi, sep)
+    # the prefix goes in after the padding is dropped: every row's newline becomes newline + prefix
+    # (bytes.replace finds the newlines with memchr), so the constant mask line of a .fap frame is
+    # not pushed through translate 90,000 times; a block's trailing prefix starts the next block's
+    # first row
+    after = b"\n" + prefix
+    if prefix:
+        yield prefix
     for i in range(0, n, CHUNK):
         rows = v[i:i + CHUNK]
         k = len(rows)
+        # intp positions (numpy gathers with intp indices several times faster than with int32)
+        idx = np.empty((k, width), np.intp)
+        if index:
+            idx[:, 0] = np.arange(i, i + k)
+        dst = idx[:, int(index):]
+        if rows.dtype.kind == "f":
+            np.rint(rows, out=dst, casting="unsafe")         # rounded half to even, then exact ints
+        else:
+            dst[...] = rows
         if use_table:
-            idx = np.empty((k, width), np.int32)              # table positions: value - lo
-            if index:
-                idx[:, 0] = np.arange(i - lo, i - lo + k)
-            np.subtract(np.rint(rows) if rows.dtype.kind == "f" else rows, lo, out=idx[:, int(index):],
-                        casting="unsafe")
-            block = np.empty((k, len(head) + width), np.uint64)
-            block[:, len(head):] = cells[idx]
+            idx -= lo                                        # table positions: value - lo
+            block = cells[idx]
             block[:, -1] = last[idx[:, -1]]
         else:
-            vals = np.empty((k, width), np.int64)
-            if index:
-                vals[:, 0] = np.arange(i, i + k)
-            vals[:, int(index):] = np.rint(rows) if rows.dtype.kind == "f" else rows
-            block = np.empty((k, len(head) + width), np.uint64)
-            block[:, len(head):] = _encode(vals, ord(sep))
-            block[:, -1] = _encode(vals[:, -1], ord("\n"))
-        block[:, :len(head)] = head
-        yield block.tobytes().translate(None, b"\0")                # drop the padding (C loop)
+            block = _encode(idx, ord(sep))
+            block[:, -1] = _encode(idx[:, -1], ord("\n"))
+        text = block.tobytes().translate(None, b"\0")               # drop the padding (C loop)
+        if not prefix:
+            yield text
+        elif i + CHUNK < n:
+            yield text.replace(b"\n", after)
+        else:
+            yield text[:-1].replace(b"\n", after) + b"\n"
