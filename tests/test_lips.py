@@ -276,3 +276,42 @@ def test_hermite_rows_end_to_end_equals_channel_by_channel(seed):
             assert np.array_equal(rows[r], hermite(x[r], y[r], tf, kind))
             on_knot = np.isin(tf, x[r])
             assert np.allclose(rows[r][on_knot], y[r][np.searchsorted(x[r], tf[on_knot])], atol=1e-12)
+
+
+@given(hs.lists(hs.sampled_from(SYMBOLS), min_size=1, max_size=25),
+       hs.sampled_from(["neutral", "joy", "anger", "sadness", "surprise", "fear", "disgust"]))
+def test_targets_rows_equal_the_tables_read_segment_by_segment(kb, symbols, emotion):
+    """targets.lookup reads one row table per viseme table; here each segment reads the compiled
+    table itself: a vowel in its two non-vowel contexts, a consonant in its two flanking vowels' (a
+    missing pause context takes the other side's; both missing, the weakest vowel's), a pause 0 with
+    apex time 0.5."""
+    from moue.lips.compiled import compiled
+    from moue.lips.targets import _weakest_vowel, lookup_v1
+    from moue.lips.run import build_state
+    utt = utt_of(kb, [(s, 0.1) for s in symbols])
+    st = build_state(kb, utt, emotion=emotion)
+    lang = compiled(kb, "it")
+    lookup_v1(st, {})
+    for emo, table in st.tables.items():
+        got = st.lookup(table)
+        for i in range(st.n):
+            l, r = st.left[i], st.right[i]
+            cl = st.base[l] if l >= 0 else 0
+            cr = st.base[r] if r >= 0 else 0
+            b = st.base[i]
+            if st.is_vowel[i]:
+                want = [table.vowel[b, int(st.stressed[i]), cl], table.vowel[b, int(st.stressed[i]), cr]]
+            elif st.is_pause[i]:
+                pause = np.zeros((7, 4))
+                pause[:, 2] = 0.5
+                want = [pause, pause]
+            else:
+                t1, t2 = table.consonant[b, cl], table.consonant[b, cr]
+                if np.isnan(t1[0, 0]):
+                    t1 = t2
+                if np.isnan(t2[0, 0]):
+                    t2 = t1
+                if np.isnan(t1[0, 0]):
+                    t1 = t2 = table.consonant[b, _weakest_vowel(lang)]
+                want = [t[:, [0, 0, 1, 0]] for t in (t1, t2)]
+            assert np.array_equal(got[i], np.array(want), equal_nan=True), (i, symbols, emo)

@@ -40,17 +40,13 @@ def lookup_v1(st: LipState, params: dict) -> LipState:
                                     f"add files.visemes.{emo} (or run `moue kb derive-emotions`)"))
         st.tables[emo] = table
     first = "neutral" if "neutral" in st.tables else next(iter(st.tables))
-    st.targets = _targets(st, st.tables[first], ctx_l, ctx_r, weakest)   # without emotion_blend: neutral
-    kept = {id(st.tables[first]): st.targets.copy()} if len(st.tables) > 1 else {}
+    keys = _keys(st, ctx_l, ctx_r)
 
     def lookup(table, idx=None):
-        """Targets from a table (of the segments ``idx``, default all); the first table's were computed
-        above (callers must not modify them)."""
-        hit = kept.get(id(table))
-        if hit is not None:
-            return hit if idx is None else hit[idx]
-        return _targets(st, table, ctx_l, ctx_r, weakest, idx)
+        """Targets (a new array) from a table, of the segments ``idx`` (default all)."""
+        return _targets(st, table, keys, weakest, idx)
 
+    st.targets = lookup(st.tables[first])              # without emotion_blend: neutral
     st.lookup = lookup
     if st.trace is not None:
         st.trace.event("targets", "table", lang.lk.viseme_paths.get("neutral", ""), np.arange(st.n), "all",
@@ -63,33 +59,57 @@ def _weakest_vowel(lang) -> int:
     return lang.index[levels[-1][0]]
 
 
-def _targets(st, table, ctx_l, ctx_r, weakest, idx=None) -> np.ndarray:
-    base = st.base if idx is None else st.base[idx]
-    code = st.lang.type_code[base]
-    if idx is not None:
-        ctx_l, ctx_r = ctx_l[idx], ctx_r[idx]
-    out = np.zeros((len(base), 2, NP, 4))         # apex, onset-side middle, apex time, offset-side value
-    vi = (code == VOWEL_CODE).nonzero()[0]
-    if len(vi):
-        b = base[vi]
-        s = (st.stressed if idx is None else st.stressed[idx])[vi].astype(np.intp)
-        out[vi, 0] = table.vowel[b, s, ctx_l[vi]]
-        out[vi, 1] = table.vowel[b, s, ctx_r[vi]]
-    ci = (code == CONSONANT_CODE).nonzero()[0]
-    if len(ci):
-        b = base[ci]
-        t1 = table.consonant[b, ctx_l[ci]]
-        t2 = table.consonant[b, ctx_r[ci]]
-        miss1 = np.isnan(t1[:, 0, 0])
-        miss2 = np.isnan(t2[:, 0, 0])
-        t1 = np.where(miss1[:, None, None], t2, t1)
-        t2 = np.where(miss2[:, None, None], t1, t2)
-        both = np.isnan(t1[:, 0, 0])
-        if both.any():
-            t1[both] = t2[both] = table.consonant[b[both], weakest]
-        # (apex, time) -> (apex, middle = apex, time, offset-side value = apex), both sides at once
-        both = np.empty((len(ci), 2) + t1.shape[1:])
-        both[:, 0], both[:, 1] = t1, t2
-        out[ci] = both[..., [0, 0, 1, 0]]
-    out[code == PAUSE_CODE, :, :, 2] = 0.5
-    return out
+def rows_of(table) -> tuple[np.ndarray, np.ndarray, int]:
+    """A table as one array of target rows (R, NP, 4), made once per table: the vowels by (base,
+    stressed, context), then the consonants by (base, context) with (apex, time) spread to (apex,
+    middle = apex, time, offset-side value = apex), then the pause row (0, apex time 0.5). Also the
+    consonant rows without an entry (a pause context) and where the consonant rows start."""
+    hit = getattr(table, "rows_", None)
+    if hit is None:
+        vowel = table.vowel.reshape(-1, NP, 4)
+        cons = table.consonant[..., [0, 0, 1, 0]].reshape(-1, NP, 4)
+        pause = np.zeros((1, NP, 4))
+        pause[..., 2] = 0.5
+        hit = (np.concatenate([vowel, cons, pause]), np.isnan(table.consonant[:, :, 0, 0]).ravel(), len(vowel))
+        table.rows_ = hit
+    return hit
+
+
+def _keys(st, ctx_l, ctx_r) -> np.ndarray:
+    """(n, 2): the row of each segment's two sides in `rows_of` (the same for every table of the
+    language, before a table's missing consonant contexts are resolved)."""
+    nb = len(st.lang.bases)
+    code = st.lang.type_code[st.base]
+    nv = nb * 2 * nb                                  # rows of vowels
+    vowel = code == VOWEL_CODE
+    cons = code == CONSONANT_CODE
+    keys = np.empty((st.n, 2), np.intp)
+    vrow = (st.base * 2 + st.stressed) * nb
+    crow = nv + st.base * nb
+    pause_row = nv + nb * nb
+    for side, ctx in enumerate((ctx_l, ctx_r)):
+        keys[:, side] = np.where(vowel, vrow + ctx, np.where(cons, crow + ctx, pause_row))
+    return keys
+
+
+def _targets(st, table, keys, weakest, idx=None) -> np.ndarray:
+    """The rows of the segments (``idx``, default all): vowels in the context of each side;
+    consonants in the flanking vowels' contexts, a missing (pause) context taking the other side's,
+    and both missing the weakest vowel's; pauses the pause row."""
+    rows, miss, nv = rows_of(table)
+    k = keys if idx is None else keys[idx]
+    c = (k[:, 0] >= nv) & (k[:, 0] < len(rows) - 1)
+    if miss.any() and c.any():
+        ci = c.nonzero()[0]
+        k1, k2 = k[ci, 0], k[ci, 1]
+        m1, m2 = miss[k1 - nv], miss[k2 - nv]
+        if m1.any() or m2.any():
+            k = k.copy()
+            k1 = np.where(m1, k2, k1)
+            k2 = np.where(m2, k1, k2)
+            both = miss[k1 - nv]
+            if both.any():
+                segs = ci[both] if idx is None else idx[ci[both]]
+                k1[both] = k2[both] = nv + st.base[segs] * len(st.lang.bases) + weakest
+            k[ci, 0], k[ci, 1] = k1, k2
+    return rows[k]
