@@ -315,3 +315,39 @@ def test_targets_rows_equal_the_tables_read_segment_by_segment(kb, symbols, emot
                     t1 = t2 = table.consonant[b, _weakest_vowel(lang)]
                 want = [t[:, [0, 0, 1, 0]] for t in (t1, t2)]
             assert np.array_equal(got[i], np.array(want), equal_nan=True), (i, symbols, emo)
+
+
+@pytest.mark.parametrize("block", [1, 3, 2048])
+def test_qualifiers_scale_values_by_segment_and_never_the_time(kb, monkeypatch, block):
+    """Tension and articulation (paper §7.1), in blocks of segments: amplitude scales apex, middle and
+    offset-side value; compression the negative ULH/LLH ones, stretching the positive LW ones; the
+    apex time column is never touched."""
+    from moue.lips import qualifiers
+    from moue.lips.run import build_state
+    from moue.lips.targets import lookup_v1
+    monkeypatch.setattr(qualifiers, "BLOCK", block)
+    spec = [(s, 0.1) for s in ["#", "p", "a1", "m", "u", "l", "E1", "v", "i", "#", "b", "o1", "r", "a"]]
+    degrees = ["strong", "light", None, "normal"]
+    arts = ["hyper", "hypo", "medium", None, "hypo"]
+    st = build_state(kb, utt_of(kb, spec), tensions=[degrees[i % 4] for i in range(len(spec))],
+                     articulations=[arts[i % 5] for i in range(len(spec))])
+    lookup_v1(st, {})
+    before = st.targets.copy()
+    qualifiers.tension_articulation_v1(st, {})
+    q = kb.qualifiers
+    tnames, anames = list(q.tension), list(q.articulation)
+    for i in range(st.n):
+        comp, stretch = q.tension[tnames[st.tension[i]]].compression, q.tension[tnames[st.tension[i]]].stretching
+        amp = q.articulation[anames[st.articulation[i]]].amplitude
+        for side in (0, 1):
+            for p in range(7):
+                for k in range(4):
+                    x = before[i, side, p, k]
+                    if k != 2:
+                        x = x * amp
+                        if p in (P["ULH"], P["LLH"]) and x < 0:
+                            x = x * comp
+                        if p == P["LW"] and x > 0:
+                            x = x * stretch
+                    assert st.targets[i, side, p, k] == x, (i, side, p, k)
+    assert (st.tension != st.tension[0]).any() and (st.articulation != st.articulation[0]).any()
