@@ -112,18 +112,25 @@ def smooth_weights(weights: dict[str, np.ndarray], starts, ends, seconds: float,
     """A change of emotion is a ramp, not a step: each segment takes the mean weights of the segments
     whose centres lie within +-seconds/2 of its centre (paper §7 weights, rules/qualifiers.yaml
     emotion_transition). Columns still sum to 1. ``where``: only these segments (the others' windows
-    hold one emotion: their mean is their own weights, kept exactly)."""
+    hold one emotion: their mean is their own weights, kept exactly).
+
+    Each window is summed directly, in order (windows are a few segments long), so a segment's weights
+    do not depend on how far into the document it lies, as differences of running sums would."""
     if seconds <= 0:
         return weights
     lo, hi = windows if windows is not None else _windows(starts, ends, seconds)
     idx = np.arange(len(lo)) if where is None else where.nonzero()[0]
     lo, hi = lo[idx], hi[idx]
+    size = hi - lo
+    longest = int(size.max(initial=0))
     out = {}
     for r, w in weights.items():
-        c = np.zeros((len(w) + 1, w.shape[1]))
-        w.cumsum(axis=0, out=c[1:])
+        total = w[lo].copy()                          # every window holds its own segment: size >= 1
+        for d in range(1, longest):
+            more = (d < size).nonzero()[0]
+            total[more] += w[lo[more] + d]
         s = w.copy()
-        s[idx] = (c[hi] - c[lo]) / (hi - lo)[:, None]
+        s[idx] = total / size[:, None]
         out[r] = s
     return out
 
