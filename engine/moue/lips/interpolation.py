@@ -38,26 +38,29 @@ def _points(t: np.ndarray, v: np.ndarray, duration: float):
     return x[keep], y[keep]
 
 
-def _all_points(times: np.ndarray, values: np.ndarray, duration: float):
-    """_points of every row: as two (rows, knots) arrays when no row has times to merge (the usual
-    case, in one operation), else as a list of (x, y)."""
-    k = times.shape[0]
-    x = np.empty((k, times.shape[1] + 2))
-    x[:, 0], x[:, 1:-1], x[:, -1] = 0.0, times, duration
-    if k and ((x[:, 1:] - x[:, :-1]) > 1e-9).all():
-        y = np.zeros(x.shape)
-        y[:, 1:-1] = values
+def _with_rest(x: np.ndarray, y: np.ndarray, duration: float):
+    """_points of every row of (rows, knots + 2) arrays whose inner columns hold the key points: the
+    rest points go in the first and last columns (in place), and the arrays are returned when no row
+    has times to merge (the usual case, in one operation), else a list of (x, y)."""
+    x[:, 0], x[:, -1] = 0.0, duration
+    y[:, 0] = y[:, -1] = 0.0
+    if len(x) and ((x[:, 1:] - x[:, :-1]) > 1e-9).all():
         return x, y
-    return [_points(times[p], values[p], duration) for p in range(k)]
+    return [_points(x[p, 1:-1], y[p, 1:-1], duration) for p in range(len(x))]
 
 
-def tangents(x: np.ndarray, y: np.ndarray, kind: str) -> np.ndarray:
+def _secants(x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Interval widths and slopes of the polyline through the knots."""
+    h = x[1:] - x[:-1]
+    return h, (y[1:] - y[:-1]) / h
+
+
+def tangents(x: np.ndarray, y: np.ndarray, kind: str, secants=None) -> np.ndarray:
     """Knot tangents: 0 for `zero`; Fritsch-Carlson (PCHIP's weighted harmonic mean, 0 at a local
-    extremum) for `monotone`; 0 at both ends."""
+    extremum) for `monotone`; 0 at both ends. ``secants``: `_secants(x, y)` when already made."""
     d = np.zeros(y.shape)
     if kind != "zero" and len(x) > 2:
-        h = x[1:] - x[:-1]
-        delta = (y[1:] - y[:-1]) / h
+        h, delta = secants if secants is not None else _secants(x, y)
         h0, h1, d0, d1 = h[:-1], h[1:], delta[:-1], delta[1:]
         w1, w2 = 2 * h1 + h0, h1 + 2 * h0
         with np.errstate(divide="ignore", invalid="ignore"):
@@ -66,11 +69,10 @@ def tangents(x: np.ndarray, y: np.ndarray, kind: str) -> np.ndarray:
     return d
 
 
-def _sample(x: np.ndarray, y: np.ndarray, d: np.ndarray, t: np.ndarray, i: np.ndarray) -> np.ndarray:
+def _sample(x: np.ndarray, y: np.ndarray, d: np.ndarray, t: np.ndarray, i: np.ndarray, secants=None) -> np.ndarray:
     """The cubic of interval i (knots x, values y, tangents d) at times t, in powers of u = t - x_i
     (coefficients from the end values and tangents, per interval; then one Horner evaluation)."""
-    h = x[1:] - x[:-1]
-    delta = (y[1:] - y[:-1]) / h
+    h, delta = secants if secants is not None else _secants(x, y)
     c2 = (3 * delta - 2 * d[:-1] - d[1:]) / h
     c3 = (d[:-1] + d[1:] - 2 * delta) / (h * h)
     u = t - x[i]
@@ -86,14 +88,15 @@ def _sample(x: np.ndarray, y: np.ndarray, d: np.ndarray, t: np.ndarray, i: np.nd
 
 
 def hermite(x: np.ndarray, y: np.ndarray, tf: np.ndarray, kind: str, i: np.ndarray | None = None) -> np.ndarray:
-    """One channel's cubic Hermite curve through (x, y), sampled at the times tf (``i``: the interval of
-    each frame, when already known for these knot times)."""
+    """One channel's cubic Hermite curve through (x, y), sampled at the ascending times tf (``i``: the
+    interval of each frame, when already known for these knot times)."""
     if len(x) < 2:
         return np.full(len(tf), y[0] if len(y) else 0.0)
     if i is None:
         i = interval_of(x, tf)
-    out = _sample(x, y, tangents(x, y, kind), tf, i)
-    out[tf >= x[-1]] = y[-1]           # past the last knot: exactly its value (the rest position)
+    secants = _secants(x, y)
+    out = _sample(x, y, tangents(x, y, kind, secants), tf, i, secants)
+    out[tf.searchsorted(x[-1]):] = y[-1]    # from the last knot on (tf ascending): exactly its value
     return out
 
 
@@ -161,12 +164,10 @@ def hermite_v1(st: LipState, params: dict) -> LipState:
     kind = params.get("tangents", "monotone")
     tf = frame_times(st.duration, st.fps)
     ok = st.kp_ok.ravel()
-    times = st.kp_t.reshape(-1, len(PARAMS))[ok].T            # (NP, K): one row per parameter
-    values = st.kp_v.reshape(-1, len(PARAMS))[ok].T
     G = st.kp_g.shape[2]
-    column_of, gain_rows, firsts = [], [], []   # FAPs that always get the same gain share one curve
+    column_of, firsts = [], []                   # FAPs that always get the same gain share one curve
     if G:
-        flat = st.kp_g.reshape(-1, G)[ok].T                      # (G, K)
+        flat = st.kp_g.reshape(-1, G)[ok].T if st.gain_same is None else None      # (G, K)
         for g in range(G):
             if st.gain_same is not None:                         # known from the correlation pass
                 same = firsts.index(st.gain_same[g]) if st.gain_same[g] in firsts else None
@@ -175,17 +176,25 @@ def hermite_v1(st: LipState, params: dict) -> LipState:
             if same is None:
                 same = len(firsts)
                 firsts.append(g)
-                gain_rows.append(flat[g] - 1.0)
             column_of.append(len(PARAMS) + same)
-    if gain_rows:                          # gain curves run through the ULH key point times
-        times = np.concatenate([times, times[ULH][None, :].repeat(len(gain_rows), axis=0)])
-        values = np.concatenate([values, np.array(gain_rows)])
-    points = _all_points(times, values, st.duration)
+    # the knots of every curve, rest points included, written once into (curves, knots + 2) arrays:
+    # one row per parameter, then the gain curves, which run through the ULH key point times
+    K = int(ok.sum())
+    x = np.empty((len(PARAMS) + len(firsts), K + 2))
+    y = np.empty(x.shape)
+    x[:len(PARAMS), 1:-1] = st.kp_t.reshape(-1, len(PARAMS))[ok].T
+    y[:len(PARAMS), 1:-1] = st.kp_v.reshape(-1, len(PARAMS))[ok].T
+    if firsts:
+        x[len(PARAMS):, 1:-1] = x[ULH, 1:-1]
+        gains = y[len(PARAMS):, 1:-1]
+        gains[...] = st.kp_g.reshape(-1, G)[:, firsts][ok].T
+        gains -= 1.0
+    points = _with_rest(x, y, st.duration)
     if isinstance(points, tuple) and points[0].shape[0] * len(tf) <= 200_000:
         rows = _end_to_end(points[0], points[1], tf, kind)     # short: all rows in one pass
     else:
         channels = list(zip(*points)) if isinstance(points, tuple) else points
-        shares = [None] * len(PARAMS) + [ULH] * len(gain_rows)    # gain curves search like ULH's
+        shares = [None] * len(PARAMS) + [ULH] * len(firsts)    # gain curves search like ULH's
         rows = hermite_channels(channels, tf, kind, st.fps, shares)    # (channels, frames)
     st.frames = tf
     st.curves = rows[:len(PARAMS)].T                            # (frames, NP) view of contiguous rows
