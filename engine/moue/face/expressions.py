@@ -314,6 +314,18 @@ def render(instances: list[Instance], n_frames: int, policy: str) -> FapTable:
             a, env = track
             seg = out[np.array(rows), a:a + len(env)]
             out[np.array(rows), a:a + len(env)] = np.where(env > 0, vals * env, seg)
+            continue
+        # an envelope is >= 0 and mostly 0 (an expression lasts its tag): where it is 0 the values
+        # times it are +-0, which neither `max` nor `add` lets change a row, so only the frames where
+        # it is > 0 are combined (in one block) when they are fewer than half
+        frames_on = track.nonzero()[0] if policy in ("max", "add") else None
+        if frames_on is not None and 2 * len(frames_on) < n_frames:
+            e = vals * track[frames_on]
+            for j, r in enumerate(rows):
+                row = out[r]
+                cur = row[frames_on]
+                _combine(cur, e[j], policy, None)
+                row[frames_on] = cur
         else:
             combine_rows(out, rows, lambda sel: vals[sel] * track, policy)
     return FapTable(nums, out)
