@@ -376,3 +376,25 @@ def test_emotion_ramps_are_window_means(durations, seed, seconds):
             for j in inside[1:]:
                 total = total + w[r][j]
             assert np.array_equal(got[r][i], total / len(inside)), (r, i)
+
+
+@given(hs.lists(hs.tuples(hs.sampled_from(SYMBOLS), hs.floats(0.02, 0.25)), min_size=1, max_size=30))
+def test_vowel_coarticulation_in_blocks_equals_all_at_once(kb, spec):
+    """consonant_groups computes BLOCK vowels at a time (cache-sized temporaries) and reads each
+    slope's normaliser from a table: both give the numbers of one evaluation over every vowel."""
+    from moue.lips import coarticulation
+    from moue.lips.coarticulation import coefficient, normaliser
+    utt = utt_of(kb, spec)
+    saved = coarticulation.BLOCK
+    try:
+        coarticulation.BLOCK = 2
+        small = run_lips(kb, utt)
+        coarticulation.BLOCK = 10**9
+        whole = run_lips(kb, utt)
+    finally:
+        coarticulation.BLOCK = saved
+    assert np.array_equal(small.kp_v, whole.kp_v) and np.array_equal(small.curves, whole.curves)
+    t = np.linspace(-0.2, 1.2, 15)[:, None]
+    slope, first = np.array([[0.0, 2.5, 4.5]]), np.array([[True, False, True]])
+    norm = normaliser(np.where(slope > 0, slope, 1.0))
+    assert np.array_equal(coefficient(t, slope, first, norm), coefficient(t, slope, first))

@@ -16,23 +16,48 @@ from moue.lips.compiled import NP
 from moue.lips.state import APEX, OFFSET, ONSET, LipState
 from moue.memo import memo
 
+BLOCK = 2048          # segments computed at a time (their temporaries fit in cache)
 
-def rising(t: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Normalised logistic: 0 at t=0, 1 at t=1, concave for b > 0 (fast early rise)."""
+
+def normaliser(b: np.ndarray) -> np.ndarray:
+    """a of the normalised logistic with slope b (b > 0)."""
+    return 1.0 / (1.0 / (1.0 + np.exp(-b)) - 0.5)
+
+
+def rising(t: np.ndarray, b: np.ndarray, a: np.ndarray | None = None) -> np.ndarray:
+    """Normalised logistic: 0 at t=0, 1 at t=1, concave for b > 0 (fast early rise). ``a``:
+    normaliser(b), when the caller has it (made once per table of slopes)."""
     b = np.asarray(b, float)
-    a = 1.0 / (1.0 / (1.0 + np.exp(-b)) - 0.5)
-    return a / (1.0 + np.exp(-b * t)) - a / 2.0
+    if a is None:
+        a = normaliser(b)
+    x = np.multiply(-b, t)
+    if not isinstance(x, np.ndarray):                     # 0-d inputs give a scalar
+        return a / (1.0 + np.exp(x)) - a / 2.0
+    np.exp(x, out=x)                                      # the same operations, in place
+    x += 1.0
+    np.divide(a, x, out=x)
+    x -= a / 2.0
+    return x
 
 
-def coefficient(t: np.ndarray, slope: np.ndarray, first_dominates: np.ndarray) -> np.ndarray:
-    """k of eq. 1: weight of the first context. slope 0 = linear (1 - t).
+def coefficient(t: np.ndarray, slope: np.ndarray, first_dominates: np.ndarray,
+                a: np.ndarray | None = None) -> np.ndarray:
+    """k of eq. 1: weight of the first context. slope 0 = linear (1 - t). ``a``: normaliser of the
+    slopes (1 where slope is 0), when the caller has it.
 
     First dominant (carry-over): k = rising(1 - t), stays near 1 then drops late.
     Second dominant (anticipation): k = 1 - rising(t), drops early."""
     t = np.minimum(np.maximum(t, 0.0), 1.0)
-    safe = np.where(slope > 0, slope, 1.0)
-    r = rising(np.where(first_dominates, 1.0 - t, t), safe)       # one logistic per value, not two
-    return np.where(slope > 0, np.where(first_dominates, r, 1.0 - r), 1.0 - t)
+    back = 1.0 - t
+    logistic = slope > 0
+    safe = np.where(logistic, slope, 1.0)
+    r = rising(np.where(first_dominates, back, t), safe, a)       # one logistic per value, not two
+    if not isinstance(r, np.ndarray) or r.ndim == 0:
+        return np.where(logistic, np.where(first_dominates, r, 1.0 - r), back)
+    k = 1.0 - r
+    np.copyto(k, r, where=first_dominates)
+    np.copyto(k, back, where=~logistic)
+    return k
 
 
 def init_keypoints(st: LipState) -> None:
@@ -68,9 +93,10 @@ def _edge_time(st, idx, default):
 _PAIRS: dict = {}
 
 
-def _pair_tables(st: LipState) -> tuple[np.ndarray, np.ndarray]:
-    """For every (V1, V2) pair of base symbols and parameter: the logistic slope and whether V1
-    dominates (the vowel hierarchy rules of §8), made once per language and then looked up."""
+def _pair_tables(st: LipState) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """For every (V1, V2) pair of base symbols and parameter: the logistic slope, whether V1
+    dominates (the vowel hierarchy rules of §8) and the slope's normaliser, made once per language
+    and then looked up."""
     def make():
         lang, co = st.lang, st.lang.lk.coarticulation
         slopes = _slopes(st)
@@ -85,7 +111,8 @@ def _pair_tables(st: LipState) -> tuple[np.ndarray, np.ndarray]:
         none = slopes[co.none_characterises]
         slope = np.where(ch1 & ch2, both_slope, np.where(ch1 | ch2, one, none))
         first = np.where(ch1 & ch2, r1 <= r2, np.where(ch1 | ch2, ch1, True))
-        return slope.reshape(nb, nb, NP), first.reshape(nb, nb, NP)
+        slope = slope.reshape(nb, nb, NP)
+        return slope, first.reshape(nb, nb, NP), normaliser(np.where(slope > 0, slope, 1.0))
     return memo(_PAIRS, (st.lang,), None, make)
 
 
@@ -103,11 +130,11 @@ def logistic_v1(st: LipState, params: dict) -> LipState:
     t2 = _edge_time(st, i2, st.end[c])
     tc = st.kp_t[c, APEX]
     t = (tc - t1) / np.maximum(t2 - t1, 1e-9)
-    slopes, firsts = _pair_tables(st)
+    slopes, firsts, norms = _pair_tables(st)
     slope, first = slopes[b1, b2], firsts[b1, b2]                       # (nc, NP)
-    k = coefficient(t, slope, first)
-    tg = st.targets[c]
-    st.kp_v[c, APEX] = k * tg[:, 0, :, 0] + (1.0 - k) * tg[:, 1, :, 0]
+    k = coefficient(t, slope, first, norms[b1, b2])
+    apex = st.targets[c, :, :, 0]                                        # (nc, 2 sides, NP)
+    st.kp_v[c, APEX] = k * apex[:, 0] + (1.0 - k) * apex[:, 1]
     if st.trace is not None:
         path = st.lang.lk.files["coarticulation"]
         st.trace.event("consonant_coarticulation", "logistic", st.lang.kb.origin(path, ("characterises",)), c, "all",
@@ -136,14 +163,15 @@ def group_slopes(lang) -> tuple[np.ndarray, np.ndarray]:
 _GROUP_PAIRS: dict = {}
 
 
-def _group_pairs(st: LipState) -> tuple[np.ndarray, np.ndarray]:
+def _group_pairs(st: LipState) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """For every (C1, C2) pair and parameter: the slope of the acting group (linear when both or none
-    act) and whether C1's side is the one acting, made once per language and then looked up."""
+    act), whether C1's side is the one acting and the slope's normaliser, made once per language and
+    then looked up."""
     def make():
         acts, _ = st.lang.consonant_group_slopes
         sl, sr = acts[:, None, :], acts[None, :, :]                    # (nb, nb, NP) by broadcasting
         slope = np.where((sl > 0) & (sr > 0), 0.0, np.maximum(sl, sr))
-        return slope, np.broadcast_to(sl > 0, slope.shape)
+        return slope, np.broadcast_to(sl > 0, slope.shape), normaliser(np.where(slope > 0, slope, 1.0))
     return memo(_GROUP_PAIRS, (st.lang,), None, make)
 
 
@@ -160,17 +188,22 @@ def consonant_groups_v1(st: LipState, params: dict) -> LipState:
     br = np.where(ir >= 0, st.base[np.maximum(ir, 0)], 0)
     tl = _edge_time(st, il, st.start[v])
     tr = _edge_time(st, ir, st.end[v])
-    slopes, firsts = _group_pairs(st)
-    slope, first = slopes[bl, br], firsts[bl, br]                    # (nv, NP)
-    tg = st.targets[v]
+    slopes, firsts, norms = _group_pairs(st)
+    slope, first, norm = slopes[bl, br], firsts[bl, br], norms[bl, br]      # (nv, NP)
     slots, cols = [ONSET, APEX, OFFSET], [1, 0, 3]        # each slot blends its own target value
-    t = (st.kp_t[v][:, slots] - tl[:, None]) / np.maximum(tr - tl, 1e-9)[:, None]       # (nv, 3, NP)
-    k = coefficient(t, slope[:, None], first[:, None])     # the three slots in one evaluation
-    c1 = tg[:, 0][..., cols].transpose(0, 2, 1)            # (nv, 3, NP): context-1 value of each slot
-    c2 = tg[:, 1][..., cols].transpose(0, 2, 1)
-    kp = st.kp_v[v]
-    kp[:, slots] = k * c1 + (1.0 - k) * c2
-    st.kp_v[v] = kp
+    assert slots == [0, 1, 2]                             # the three key point slots in their order
+    k = np.empty((len(v), 3, NP)) if st.trace is not None else None
+    for a in range(0, len(v), BLOCK):                     # blocks of vowels: the temporaries stay in cache
+        b = min(a + BLOCK, len(v))
+        vb = v[a:b]
+        tg = st.targets[vb]
+        t = (st.kp_t[vb] - tl[a:b, None]) / np.maximum(tr[a:b] - tl[a:b], 1e-9)[:, None]   # (nb, 3, NP)
+        kk = coefficient(t, slope[a:b, None], first[a:b, None], norm[a:b, None])   # the three slots at once
+        c1 = tg[:, 0][..., cols].transpose(0, 2, 1)        # (nb, 3, NP): context-1 value of each slot
+        c2 = tg[:, 1][..., cols].transpose(0, 2, 1)
+        st.kp_v[vb] = kk * c1 + (1.0 - kk) * c2
+        if k is not None:
+            k[a:b] = kk
     if st.trace is not None:
         path = st.lang.lk.files["consonant_groups"]
         group = np.where(acts[bl] > 0, which[bl], which[br])
