@@ -315,10 +315,11 @@ def render(instances: list[Instance], n_frames: int, policy: str) -> FapTable:
             seg = out[np.array(rows), a:a + len(env)]
             out[np.array(rows), a:a + len(env)] = np.where(env > 0, vals * env, seg)
             continue
-        # an envelope is >= 0 and mostly 0 (an expression lasts its tag): where it is 0 the values
-        # times it are +-0, which neither `max` nor `add` lets change a row, so only the frames where
-        # it is > 0 are combined (in one block) when they are fewer than half
-        frames_on = track.nonzero()[0] if policy in ("max", "add") else None
+        # on a long timeline an envelope is mostly 0 (an expression lasts its tag): where it is 0 the
+        # values times it are +-0, which neither `max` nor `add` lets change a row, so only the frames
+        # where it is > 0 are combined, row by row, when they are fewer than half
+        long = len(rows) * n_frames > BLOCK and policy in ("max", "add")
+        frames_on = track.nonzero()[0] if long else None
         if frames_on is not None and 2 * len(frames_on) < n_frames:
             e = vals * track[frames_on]
             for j, r in enumerate(rows):

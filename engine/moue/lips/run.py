@@ -123,16 +123,16 @@ def smooth_weights(weights: dict[str, np.ndarray], starts, ends, seconds: float,
     lo, hi = lo[idx], hi[idx]
     size = hi - lo
     longest = int(size.max(initial=0))
-    out = {}
-    for r, w in weights.items():
-        total = w[lo].copy()                          # every window holds its own segment: size >= 1
-        for d in range(1, longest):
-            more = (d < size).nonzero()[0]
-            total[more] += w[lo[more] + d]
-        s = w.copy()
-        s[idx] = total / size[:, None]
-        out[r] = s
-    return out
+    names = list(weights)
+    # every recorded emotion's weights side by side (segments, emotions x NP): one gather per step
+    w = np.concatenate([weights[r] for r in names], axis=1) if names else np.zeros((len(starts), 0))
+    total = w[lo]                                     # every window holds its own segment: size >= 1
+    for d in range(1, longest):
+        more = (d < size).nonzero()[0]
+        total[more] += w[lo[more] + d]
+    w[idx] = total / size[:, None]
+    step = w.shape[1] // max(len(names), 1)
+    return {r: w[:, k * step:(k + 1) * step] for k, r in enumerate(names)}
 
 
 def run_lips(kb, utt: Utterance, lean: bool = False, **kw) -> LipState:
