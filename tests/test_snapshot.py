@@ -126,3 +126,18 @@ def test_edited_models_do_not_get_an_old_snapshot(kb_copy, cache, monkeypatch):
     monkeypatch.setattr(snapshot, "_CODE_HASH", ["edited"])
     assert not isinstance(snapshot.runtime_kb(kb_copy, "it").pipeline, snapshot.Record)   # validated again
     assert isinstance(snapshot.runtime_kb(kb_copy, "it").pipeline, snapshot.Record)
+
+
+@pytest.mark.parametrize("n_owners", [1, 2])
+def test_memo_checks_the_owners_are_the_same_objects(n_owners):
+    """memo keys by ids; Python reuses the id of a freed object, so a slot whose owners are other
+    objects (with those ids) is a miss, made again."""
+    from moue.memo import memo
+    owners = tuple(object() for _ in range(n_owners))
+    store: dict = {}
+    assert memo(store, owners, "k", lambda: 1) == 1
+    assert memo(store, owners, "k", lambda: 2) == 1                      # a hit
+    (slot, (kept, value)), = store.items()
+    store[slot] = (tuple(object() for _ in kept), value)                  # the ids now name other objects
+    assert memo(store, owners, "k", lambda: 3) == 3
+    assert memo(store, owners, "other key", lambda: 4) == 4
