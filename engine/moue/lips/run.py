@@ -63,16 +63,18 @@ def build_state(kb, utt: Utterance, *, emotion: str = "neutral", emotions: Optio
     which = (np.fromiter(map(position.__getitem__, names), np.int64, n) if len(order) > 1
              else np.zeros(n, np.int64))
     recorded = sorted({r for w in distinct.values() for r in w}, key=kb.emotions.recorded.index)
-    weights: dict[str, np.ndarray] = {}
-    for r in recorded:
-        table = np.array([distinct[e].get(r, np.zeros(len(PARAMS))) for e in order])   # (E, NP)
-        weights[r] = table[which]
+    # per segment, every recorded emotion's weights side by side: (n, recorded x NP), one gather
+    table = np.array([np.concatenate([distinct[e].get(r, np.zeros(len(PARAMS))) for r in recorded])
+                      for e in order])                                   # (E, recorded x NP)
+    w = table[which]
     pure = None
     if len(order) > 1:
         seconds = kb.qualifiers.emotion_transition
         windows = _windows(utt.starts, utt.ends, seconds) if seconds > 0 else None
         pure = steady(which, utt.starts, utt.ends, seconds, windows)
-        weights = smooth_weights(weights, utt.starts, utt.ends, seconds, ~pure, windows)
+        if seconds > 0:
+            _window_means(w, *windows, (~pure).nonzero()[0])
+    weights = {r: w[:, k * len(PARAMS):(k + 1) * len(PARAMS)] for k, r in enumerate(recorded)}
     q = kb.qualifiers
     t_default = qualifier_index(kb, "tension", tension, "--tension")
     a_default = qualifier_index(kb, "articulation", articulation, "--articulation")
@@ -119,20 +121,23 @@ def smooth_weights(weights: dict[str, np.ndarray], starts, ends, seconds: float,
     if seconds <= 0:
         return weights
     lo, hi = windows if windows is not None else _windows(starts, ends, seconds)
-    idx = np.arange(len(lo)) if where is None else where.nonzero()[0]
+    names = list(weights)
+    w = np.concatenate([weights[r] for r in names], axis=1) if names else np.zeros((len(lo), 0))
+    _window_means(w, lo, hi, np.arange(len(lo)) if where is None else where.nonzero()[0])
+    step = w.shape[1] // max(len(names), 1)
+    return {r: w[:, k * step:(k + 1) * step] for k, r in enumerate(names)}
+
+
+def _window_means(w: np.ndarray, lo: np.ndarray, hi: np.ndarray, idx: np.ndarray) -> None:
+    """Rows idx of w (in place) := the mean of rows lo..hi-1 of w, summed in order (every window
+    holds its own row; all the means are taken before any row is written)."""
     lo, hi = lo[idx], hi[idx]
     size = hi - lo
-    longest = int(size.max(initial=0))
-    names = list(weights)
-    # every recorded emotion's weights side by side (segments, emotions x NP): one gather per step
-    w = np.concatenate([weights[r] for r in names], axis=1) if names else np.zeros((len(starts), 0))
-    total = w[lo]                                     # every window holds its own segment: size >= 1
-    for d in range(1, longest):
+    total = w[lo]
+    for d in range(1, int(size.max(initial=0))):
         more = (d < size).nonzero()[0]
         total[more] += w[lo[more] + d]
     w[idx] = total / size[:, None]
-    step = w.shape[1] // max(len(names), 1)
-    return {r: w[:, k * step:(k + 1) * step] for k, r in enumerate(names)}
 
 
 def run_lips(kb, utt: Utterance, lean: bool = False, **kw) -> LipState:
