@@ -15,6 +15,9 @@ measured; its first measurement was 93.2 % strings / 97.6 % stress, before the i
 n allophones and the hidden stressed i and the rules learnt sci between vowels), it_words_third.txt
 (350 words written after all of that and measured once untouched: 92.9 % / 97.4 %; then the importer
 learnt that E and O are only stressed and the rules that the diphthong ie is open: 94.0 % / 97.4 %).
+On 2026-12-13 (third session) the importer also read the stress of an entry without a stress mark from
+its one open e/o (the same phonetics.md §3.3 fact; found reading the skipped entries, not a word list):
+held-out 96.1 %, fresh 94.6 %, third 94.0 % identical strings.
 """
 
 from __future__ import annotations

@@ -98,6 +98,10 @@ SOURCE = {                       # WikiPron-style IPA -> what the importer must 
     "naïve": ("n a ˈi v e", None),                            # letters outside the alphabet
     "rosa": ("ˈr ɔ θ a", None),                               # a symbol outside the alphabet map
     "benvenuto": ("b ɛ n v e ˈn u t o", "b e nf v e n u1 t o"),  # unstressed open e is e; n before v is nf
+    "stomaco": ("s t ɔ m a k o", "s t O1 m a k o"),           # no stress mark: the one open vowel is stressed
+    "pentola": ("p ɛ n t ɔ l a", None),                       # two open vowels: no primary stress
+    "perciò": ("p e r t͡ʃ ɛ", None),                          # a written accent decides, not the open vowel
+    "aerostato": ("a ˌɛ r o s t a t o", None),                # a secondary stress: stress marked in part
 }
 
 
@@ -107,9 +111,9 @@ def test_import_lexicon_converts_and_filters(tmp_path, run):
     out = tmp_path / "lexicon.tsv"
     r = run("kb", "import-lexicon", src, "--lang", "it", "-o", out)
     assert r.code == 0, r.err
-    assert r.out == (f"{out}: written (7 entries; skipped differs from the spelling beyond the lexical groups: 1, "
+    assert r.out == (f"{out}: written (8 entries; skipped differs from the spelling beyond the lexical groups: 1, "
                      "final stress without a written accent: 1, letters outside the alphabet: 1, no primary "
-                     "stress: 1, symbols outside the alphabet map: 1)\n")
+                     "stress: 4, symbols outside the alphabet map: 1)\n")
     body = [line for line in out.read_text(encoding="utf-8").splitlines() if not line.startswith("#")]
     assert body == sorted(f"{w}\t{p}" for w, (_, p) in SOURCE.items() if p)
 
@@ -156,7 +160,7 @@ def test_scanning_and_indexing_agree(kb):
     scan = Lexicon("x", it.lexicon_file)
     scanned = [scan._find(w) for w in words[:Lexicon.SCAN_LOOKUPS]] + [scan._find("zzzz")]
     index = Lexicon("x", it.lexicon_file)
-    assert len(index) == 27054
+    assert len(index) == 27102
     assert scanned == [index.entries.get(w) for w in words[:Lexicon.SCAN_LOOKUPS]] + [None]
     assert all(s is not None for s in scanned[:-1]) and len(words) > Lexicon.SCAN_LOOKUPS
     assert [scan._find(w) for w in words] == [index.entries[w] for w in words]     # past the scans

@@ -17,6 +17,7 @@ provenance:
 alphabet: ipa
 primary_stress: "ˈ"
 ignore: ["ˌ", "ː", "͡"]      # secondary stress, length, tie bar (t͡ʃ is read as tʃ)
+secondary_stress: "ˌ"
 # IFD/Festival SAMPA writes a geminate as two identical segments, and the consonants that are long
 # between vowels (gn, gli, sc, z) as two segments there (phonetics.md §3.1, §3.2). Wiktionary's IPA
 # writes a geminate affricate as stop + affricate and the inherently long ones as one segment.
@@ -35,7 +36,9 @@ rewrites:
   - {id: long-L, phones: [L], before: [vowel], after: [vowel, j, w], becomes: [L, L],
      source: "phonetics.md §3.2: gli = L L between vowels"}
 # phonetics.md §3.3: E and O occur only in stressed syllables; an open vowel the source writes in an
-# unstressed syllable (compounds: bEnvenuto) is the close one in this phone set.
+# unstressed syllable (compounds: bEnvenuto) is the close one in this phone set, and in an entry the
+# source left without a stress mark (nor a secondary one, nor a written accent) the one open vowel,
+# if there is exactly one, is the stressed one (prova: p r ɔ v a -> p r O1 v a; stomaco).
 unstressed: {E: e, O: o}
 # phonetics.md §3.3: a written accent marks final stress; an unwritten one is a source error.
 final_stress_needs: "àèéìíòóùú"

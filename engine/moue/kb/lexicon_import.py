@@ -6,6 +6,9 @@ files.lexicon_import: the alphabet map, the stress mark, characters to ignore, o
 rewrites into the phone set's conventions, and two checks that keep source errors out:
 
 - a stressed final vowel is believed only when the spelling writes an accent (`final_stress_needs`);
+- phones that occur only stressed (`unstressed`: E, O) are written closed in an unstressed syllable,
+  and in an entry without a stress mark (nor a secondary one, nor a written accent) the one such
+  phone, if there is exactly one, is the stress;
 - the entry must spell like the rewrite rules of speech.yaml, except inside the `lexical` groups
   (stress, e/E, o/O, s/z, ts/dz, i/j, ...): what the lexicon is for; it may also add a
   `hidden_stressed` vowel the rules silence (energia: e n e r dZ i1 a), and inside the
@@ -74,8 +77,9 @@ class Converter:
             return True
         return any(ph == it or self.sym.type_of(ph) == it or ph in self.sym.members(it) for it in items)
 
-    def phones(self, ipa: str) -> list[tuple[str, bool]] | None:
-        """(base, stressed) phones of an IPA pronunciation, or None if a symbol is not in the table."""
+    def phones(self, ipa: str, infer: bool = False) -> list[tuple[str, bool]] | None:
+        """(base, stressed) phones of an IPA pronunciation, or None if a symbol is not in the table.
+        ``infer``: with no stress mark, the one only-stressed phone is the stress (see `unstressed`)."""
         out: list[tuple[str, bool]] = []
         pending = False
         for tok in ipa.split():
@@ -94,7 +98,15 @@ class Converter:
         for rw in self.spec.rewrites:
             out = self._rewrite(out, rw)
         un = self.spec.unstressed
-        return [(un.get(b, b) if not st else b, st) for b, st in out] if un else out
+        if not un:
+            return out
+        if infer and not any(st for _, st in out):
+            # no stress mark: phones that occur only stressed (E, O) mark the stressed vowel, when
+            # there is exactly one of them (prova: p r ɔ v a -> p r O1 v a)
+            only = [k for k, (b, _) in enumerate(out) if b in un]
+            if len(only) == 1:
+                out[only[0]] = (out[only[0]][0], True)
+        return [(un.get(b, b) if not st else b, st) for b, st in out]
 
     def _rewrite(self, seq, rw):
         n, k, res = len(rw.phones), 0, []
@@ -114,7 +126,10 @@ class Converter:
         """(phones text, '') for a kept entry, or (None, reason) for a skipped one."""
         if any(ch not in self.letters for ch in word):
             return None, "letters outside the alphabet"
-        seq = self.phones(ipa)
+        sp = self.spec
+        infer = not (sp.secondary_stress and sp.secondary_stress in ipa) and \
+            not (sp.final_stress_needs and any(ch in sp.final_stress_needs for ch in word))
+        seq = self.phones(ipa, infer)
         if seq is None:
             return None, "symbols outside the alphabet map"
         stressed = [i for i, (_, s) in enumerate(seq) if s]

@@ -155,10 +155,15 @@ class LexiconImport(Provenanced):
     """The mark that starts the stressed syllable in the source (IPA ˈ); the next vowel is stressed."""
     ignore: list[str] = []
     """Characters dropped from the source's symbols (secondary stress, length, tie bars)."""
+    secondary_stress: Optional[str] = None
+    """The source's secondary-stress mark (IPA ˌ): an entry that has one but no primary stress has
+    its stress marked only in part, so it is not read from its only-stressed phones (`unstressed`)."""
     rewrites: list[PhoneRewrite] = []
     """Applied in order to every entry, left to right."""
     unstressed: dict[str, str] = {}
-    """Phones that occur only stressed -> what they are written as in an unstressed syllable."""
+    """Phones that occur only stressed -> what they are written as in an unstressed syllable. In an
+    entry without a stress mark, a secondary one or a written accent, the one such phone (if there is
+    exactly one) is the stressed vowel."""
     final_stress_needs: Optional[str] = None
     """Letters (written accents) without which a stressed final vowel is not believed: the entry is
     skipped and the rules decide (Italian spelling marks every final stress)."""
