@@ -14,6 +14,8 @@ import numpy as np
 from moue.kb.names import PARAMS
 from moue.lips.compiled import NP
 from moue.lips.state import APEX, OFFSET, ONSET, LipState
+
+assert (ONSET, APEX, OFFSET) == (0, 1, 2)            # vowel coarticulation writes the slots as one block
 from moue.memo import memo
 
 BLOCK = 2048          # segments computed at a time (their temporaries fit in cache)
@@ -52,7 +54,7 @@ def coefficient(t: np.ndarray, slope: np.ndarray, first_dominates: np.ndarray,
     logistic = slope > 0
     safe = np.where(logistic, slope, 1.0)
     r = rising(np.where(first_dominates, back, t), safe, a)       # one logistic per value, not two
-    if not isinstance(r, np.ndarray) or r.ndim == 0:
+    if not isinstance(r, np.ndarray):                              # 0-d inputs
         return np.where(logistic, np.where(first_dominates, r, 1.0 - r), back)
     k = 1.0 - r
     np.copyto(k, r, where=first_dominates)
@@ -190,16 +192,16 @@ def consonant_groups_v1(st: LipState, params: dict) -> LipState:
     tr = _edge_time(st, ir, st.end[v])
     slopes, firsts, norms = _group_pairs(st)
     slope, first, norm = slopes[bl, br], firsts[bl, br], norms[bl, br]      # (nv, NP)
-    slots, cols = [ONSET, APEX, OFFSET], [1, 0, 3]        # each slot blends its own target value
-    assert slots == [0, 1, 2]                             # the three key point slots in their order
+    # the three key point slots, ONSET APEX OFFSET (= 0 1 2), each blend their own target value
+    cols = [1, 0, 3]                                      # middle, apex, offset-side value
     k = np.empty((len(v), 3, NP)) if st.trace is not None else None
     for a in range(0, len(v), BLOCK):                     # blocks of vowels: the temporaries stay in cache
         b = min(a + BLOCK, len(v))
         vb = v[a:b]
         tg = st.targets[vb]
-        t = (st.kp_t[vb] - tl[a:b, None]) / np.maximum(tr[a:b] - tl[a:b], 1e-9)[:, None]   # (nb, 3, NP)
+        t = (st.kp_t[vb] - tl[a:b, None]) / np.maximum(tr[a:b] - tl[a:b], 1e-9)[:, None]   # (block, 3, NP)
         kk = coefficient(t, slope[a:b, None], first[a:b, None], norm[a:b, None])   # the three slots at once
-        c1 = tg[:, 0][..., cols].transpose(0, 2, 1)        # (nb, 3, NP): context-1 value of each slot
+        c1 = tg[:, 0][..., cols].transpose(0, 2, 1)        # (block, 3, NP): context-1 value of each slot
         c2 = tg[:, 1][..., cols].transpose(0, 2, 1)
         st.kp_v[vb] = kk * c1 + (1.0 - kk) * c2
         if k is not None:

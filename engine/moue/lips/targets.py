@@ -63,7 +63,8 @@ def rows_of(table) -> tuple[np.ndarray, np.ndarray, int]:
     """A table as one array of target rows (R, NP, 4), made once per table: the vowels by (base,
     stressed, context), then the consonants by (base, context) with (apex, time) spread to (apex,
     middle = apex, time, offset-side value = apex), then the pause row (0, apex time 0.5). Also the
-    consonant rows without an entry (a pause context) and where the consonant rows start."""
+    consonant rows without an entry (a pause context) and where the consonant rows start. Kept on the
+    table object itself, so a blend made for one utterance takes its rows with it."""
     hit = getattr(table, "rows_", None)
     if hit is None:
         vowel = table.vowel.reshape(-1, NP, 4)
