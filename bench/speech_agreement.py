@@ -18,6 +18,16 @@ learnt that E and O are only stressed and the rules that the diphthong ie is ope
 On 2026-12-13 (third session) the importer also read the stress of an entry without a stress mark from
 its one open e/o (the same phonetics.md §3.3 fact; found reading the skipped entries, not a word list):
 held-out 96.1 %, fresh 94.6 %, third 94.0 % identical strings.
+
+    python bench/speech_agreement.py --frequent 1:300   (needs `pip install wordfreq==3.1.1`)
+
+measures the most frequent words instead of a hand-made list: function words and inflected forms,
+which the hand-made lists lacked and gruut's lexicon mostly lacks too. First measurements, before
+any change (2026-12-13): ranks 1-300 82.3 % strings / 96.0 % stress, 301-600 84.7 % / 93.3 %, 601-900
+86.3 % / 95.0 %. Ranks 1-300 were then read for errors (301-900 were not) and the rules learnt gl+i
+between vowels (L L), the final hiatus (due, cui), the close e before L, inflected forms read from
+their listed other form, and three function words (dello, nello, quello): 88.3 %, 89.3 %, 88.7 %
+strings, 96.7 %, 95.3 %, 95.7 % stress (the hand-made lists: 95.7 %, 94.6 %, 94.0 %).
 """
 
 from __future__ import annotations
@@ -59,13 +69,29 @@ def festival_words(words: list[str]) -> dict[str, list[tuple[str, float]]]:
         return res
 
 
+def frequent_words(lk, first: int, last: int) -> list[str]:
+    """Italian words by frequency (wordfreq's top list: an objective sample of common words, function
+    words and inflected forms included), keeping those of 3+ letters of the G2P alphabet."""
+    from wordfreq import top_n_list          # optional: only this mode needs it
+    alphabet = set(g2p_for(lk).sp.alphabet)
+    out = [w for w in top_n_list("it", 20_000) if len(w) >= 3 and all(c in alphabet for c in w)]
+    return out[first - 1:last]
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("words", nargs="?", type=Path, default=ROOT / "tests/data/it_words_heldout.txt")
     ap.add_argument("--lexicon", action="store_true")
+    ap.add_argument("--frequent", metavar="FROM:TO",
+                    help="instead of a file, the Italian words of ranks FROM..TO (1-based) among those of 3 or "
+                         "more letters of the alphabet, by frequency (needs `pip install wordfreq==3.1.1`)")
     args = ap.parse_args()
-    words = [w.strip() for w in args.words.read_text(encoding="utf-8").splitlines() if w.strip()]
     lk = load_kb().language("it")
+    if args.frequent:
+        words = frequent_words(lk, *map(int, args.frequent.split(":")))
+        args.words = Path(f"wordfreq ranks {args.frequent}")
+    else:
+        words = [w.strip() for w in args.words.read_text(encoding="utf-8").splitlines() if w.strip()]
     fest = festival_words(words)
     same = stress = 0
     diffs: list[float] = []

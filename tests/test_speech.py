@@ -51,6 +51,23 @@ def test_phonetics_table_examples(it, word, phones):
     assert " ".join(p.symbol for p in text_to_utterance(it, word).phones if p.base != "pause") == phones
 
 
+@pytest.mark.parametrize("word,phones", [
+    ("volte", "v O1 l t e"),        # volta (speech.yaml): the other number of the same gender
+    ("mesi", "m e1 s i"),           # mese
+    ("stessa", "s t e1 s s a"),     # stesso: the other gender
+    ("quelle", "k w e1 l l e"),     # quello, two steps away: quella is not listed, so not quella's
+    ("amici", "a m i1 tS i"),       # amico is read k by the rules, amici tS: the rules decide
+    ("buon", "b w O1 n"),           # the two vowels do not end the word: u is a glide
+    ("pia", "p i1 a"),              # they do: hiatus, the i stressed
+])
+def test_inflected_forms_and_final_hiatus(it, word, phones):
+    """A word in no lexicon reads like its listed other form (speech.yaml inflection); a word whose
+    only two vowels are i/u + vowel at its end keeps the hiatus (final_hiatus)."""
+    g2p = g2p_for(it)
+    assert g2p._listed(word) is None
+    assert " ".join(g2p.word(word)) == phones
+
+
 def test_sentence_words_pauses_and_spans(it):
     text = "La mamma, mostra. Il gatto!"
     utt = text_to_utterance(it, text)

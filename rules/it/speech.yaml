@@ -18,8 +18,11 @@ letter_classes:
   VELAR_KQ: [k, q]
   LABIODENTAL: [f, v]
 # An unaccented i/u becomes a glide when a vowel follows it (left to right, before stress is counted):
-# piano p j a1 n o, uomo w O1 m o (phonetics.md §3.2; italian_lts 21.70-21.73).
+# piano p j a1 n o, uomo w O1 m o (phonetics.md §3.2; italian_lts 21.70-21.73). Not when the two are
+# the word's only vowels and end it: due d u1 e, cui k u1 i, mio, via (a final stressed vowel is written
+# with its accent, phonetics.md §3.3: più, già, può are the monosyllables with a diphthong).
 glides: {i: j, u: w}
+final_hiatus: true
 rules:
   # written accents: stressed vowels (è open, é close; ò open, ó close)
   - {id: it.g2p.a_acc, in: "à", out: a, stressed: true}
@@ -53,6 +56,7 @@ rules:
   - {id: it.g2p.gn_vv, in: gn, out: J J, before: [V], source: "legna l e1 J J a (Festival)"}
   - {id: it.g2p.gn, in: gn, out: J, source: "italian_lts 20.27"}
   - {id: it.g2p.gli_v_vv, in: gli, out: L L, before: [V], after: [V], source: "figlio f i1 L L o (Festival)"}
+  - {id: it.g2p.gl_i_vv, in: gl, out: L L, before: [V], after: [i], source: "phonetics.md §3.2: gli = L L between vowels (figli, degli)"}
   - {id: it.g2p.gli_v, in: gli, out: L, after: [V]}
   - {id: it.g2p.gli, in: gl, out: L, after: [i], source: "italian_lts 20.15-20.23 (gli)"}
   - {id: it.g2p.gi_v, in: gi, out: dZ, after: [V]}
@@ -112,14 +116,19 @@ stress:
     - {id: it.q.etta, vowel: e, becomes: e, ending: etta, source: "bicicletta b i tS i k l e1 t t a (Festival)"}
     - {id: it.q.etto, vowel: e, becomes: e, ending: etto}
     - {id: it.q.ezza, vowel: e, becomes: e, ending: ezza, source: "-ezza is close (bellezza, altezza: Festival)"}
-    - {id: it.q.e_palatal, vowel: e, becomes: e, before: [tS, dZ, J],
-       source: "e before a long palatal or affricate stays close (legge, legno, freccia: Festival)"}
+    - {id: it.q.e_palatal, vowel: e, becomes: e, before: [tS, dZ, J, L],
+       source: "e before a long palatal or affricate stays close (legge, legno, freccia, degli: Festival)"}
     - {id: it.q.je, vowel: e, becomes: E, after: [j],
        source: "the diphthong ie from Latin short e is open /jE/ (piede, ieri, miele, pensiero, -iere, -iera: standard Italian, phonetics.md §3.3 lexical quality; Festival agrees)"}
     - {id: it.q.e_closed, vowel: e, becomes: E, closed_syllable: true, source: "festa, ferro, dente, centro (Festival)"}
     - {id: it.q.oria, vowel: o, becomes: O, ending: oria, source: "-oria (memoria, storia: Festival)"}
     - {id: it.q.orio, vowel: o, becomes: O, ending: orio}
     - {id: it.q.uo, vowel: o, becomes: O, after: [w], source: "uomo, buono, cuore, fuoco (Festival)"}
+# Nouns, adjectives and verbs inflect by the final vowel without moving the stress or changing the
+# stem's vowels: a word in no lexicon reads like its listed other form (phonetics.md §3.3: stress and
+# e/o quality are lexical). The other number of the same gender is tried first (volte from volta,
+# mesi from mese), then the other gender (stessa from stesso), which may be another word (posto, posta).
+inflection: {a: [e, o, i], e: [a, i, o], i: [o, e, a], o: [i, a, e]}
 # Exceptions: Festival's output for the common words of tests/data/it_words.txt that the rules above
 # get wrong (regenerate: python bench/speech_agreement.py --lexicon tests/data/it_words.txt).
 lexicon:
@@ -195,6 +204,11 @@ lexicon:
   troppo: t r O1 p p o
   bene: b E1 n e
   insieme: i n s j E1 m e
+  # function words with a close e in a closed syllable (standard Italian, DOP: déllo, quéllo; Festival
+  # agrees); their other forms (della, nelle, quelli...) follow by `inflection`
+  dello: d e1 l l o
+  nello: n e1 l l o
+  quello: k w e1 l l o
 durations:
   source: "inherent = mean phone durations of festlex-ifd ifd_diph_ds_dur.scm (phonetics.md §4.2); MIN = 0.45 INH (Klatt, phonetics.md §4.1); pauses as Festival inserts them (formats.md §1.5, observed: 0.3 s initial and after a comma, 0.4 s at a full stop and at the end)"
   inherent: {a: 64, a1: 102, e: 63, e1: 65, E: 63, E1: 83, i: 60, i1: 69, o: 67, o1: 81, O: 67, O1: 101,

@@ -121,10 +121,20 @@ class Speech(Provenanced):
     """Named letter classes for rule contexts (e.g. V: vowels, FRONT: e i)."""
     glides: dict[str, str] = {}
     """Vowel -> glide it becomes when unstressed and followed by a vowel (i -> j, u -> w)."""
+    final_hiatus: bool = False
+    """true: in a word whose only two vowels are a glide vowel and the vowel after it, ending the word,
+    the glide vowel stays a vowel and takes the stress (due d u1 e, mio m i1 o): a monosyllable ending
+    in a stressed rising diphthong writes its accent (più, già, può)."""
     rules: list[G2PRule]
     stress: StressModel
     lexicon: dict[str, str] = {}
     """word -> phones with stress marks, separated by spaces (exceptions to the rules)."""
+    inflection: dict[str, list[str]] = {}
+    """Final letter -> the final letters of the same word's other forms, in order of preference (Italian
+    a: [o, e, i]: bella is the feminine of bello). A word in no lexicon takes the phones of the first
+    listed other form (its stress, e/E, o/O, s/z) with its own final vowel, when the rules read the
+    two alike up to it: volte from volta, mesi from mese; not amici from amico (the rules read c
+    differently)."""
     durations: Durations
 
 

@@ -95,14 +95,37 @@ class G2P:
         """Phone-set symbols (with stress mark) of one lower-case word."""
         if word in self._cache:
             return self._cache[word]
-        lex = self.file_lexicon
-        if word in self.lexicon:
-            out = list(self.lexicon[word])
-        else:
-            out = (lex.lookup(word, self.sym) if lex is not None else None) or self.by_rules(word)
+        out = self._listed(word) or self._inflected(word) or self.by_rules(word)
         if len(self._cache) < 100_000:
             self._cache[word] = out
         return out
+
+    def _listed(self, word: str) -> list[str] | None:
+        """speech.yaml's lexicon, then files.lexicon."""
+        if word in self.lexicon:
+            return list(self.lexicon[word])
+        lex = self.file_lexicon
+        return lex.lookup(word, self.sym) if lex is not None else None
+
+    def _inflected(self, word: str) -> list[str] | None:
+        """Another form of the word (a listed word differing only in the final letter), read with this
+        word's final vowel (speech.yaml inflection)."""
+        ends = self.sp.inflection.get(word[-1]) if len(word) >= 3 else None
+        if not ends:
+            return None
+        ruled = None
+        for e in ends:
+            other = self._listed(word[:-1] + e)
+            if other is None or other[-1] not in self.vowels:     # (stressed final vowels end in '1')
+                continue
+            if ruled is None:
+                ruled = self.by_rules(word)
+                if not ruled or ruled[-1] not in self.vowels:
+                    return None
+            theirs = self.by_rules(word[:-1] + e)
+            if len(theirs) == len(ruled) == len(other) and theirs[:-1] == ruled[:-1]:
+                return other[:-1] + [ruled[-1]]
+        return None
 
     def by_rules(self, word: str) -> list[str]:
         """The rewrite rules' phones of a word, ignoring every lexicon."""
@@ -118,11 +141,15 @@ class G2P:
                     break
             else:
                 raise ValueError(f"no rule for letter '{word[i]}' in '{word}'")
-        # glides: an unaccented glide vowel followed by a vowel
+        # glides: an unaccented glide vowel followed by a vowel (not the two vowels ending a word that
+        # has no other, with final_hiatus: due, mio)
         glides = self.sp.glides
+        vowels = [k for k, (ph, _, _) in enumerate(phones) if ph in self.vowels]
+        hiatus = (self.sp.final_hiatus and len(vowels) == 2 and vowels[1] == vowels[0] + 1
+                  and vowels[1] == len(phones) - 1)
         for k in range(len(phones) - 1):
             ph, acc, vow = phones[k]
-            if ph in glides and not acc and phones[k + 1][0] in self.vowels:
+            if ph in glides and not acc and phones[k + 1][0] in self.vowels and not hiatus:
                 phones[k] = (glides[ph], False, False)
         nuclei = [k for k, (ph, _, _) in enumerate(phones) if ph in self.vowels]
         stressed = [k for k, (_, acc, _) in enumerate(phones) if acc]
