@@ -209,6 +209,9 @@ lexicon:
   dello: d e1 l l o
   nello: n e1 l l o
   quello: k w e1 l l o
+  # function words whose neighbours by inflection are other words (coma, lori): close o (cóme, lóro)
+  come: k o1 m e
+  loro: l o1 r o
 durations:
   source: "inherent = mean phone durations of festlex-ifd ifd_diph_ds_dur.scm (phonetics.md §4.2); MIN = 0.45 INH (Klatt, phonetics.md §4.1); pauses as Festival inserts them (formats.md §1.5, observed: 0.3 s initial and after a comma, 0.4 s at a full stop and at the end)"
   inherent: {a: 64, a1: 102, e: 63, e1: 65, E: 63, E1: 83, i: 60, i1: 69, o: 67, o1: 81, O: 67, O1: 101,

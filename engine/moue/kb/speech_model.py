@@ -131,7 +131,8 @@ class Speech(Provenanced):
     """word -> phones with stress marks, separated by spaces (exceptions to the rules)."""
     inflection: dict[str, list[str]] = {}
     """Final letter -> the final letters of the same word's other forms, in order of preference (Italian
-    a: [o, e, i]: bella is the feminine of bello). A word in no lexicon takes the phones of the first
+    a: [o, e, i]: bella is the feminine of bello). A word of 4+ letters in no lexicon (shorter ones are
+    mostly function words, whose neighbours are other words: dei, dee) takes the phones of the first
     listed other form (its stress, e/E, o/O, s/z) with its own final vowel, when the rules read the
     two alike up to it: volte from volta, mesi from mese; not amici from amico (the rules read c
     differently)."""

@@ -110,7 +110,7 @@ class G2P:
     def _inflected(self, word: str) -> list[str] | None:
         """Another form of the word (a listed word differing only in the final letter), read with this
         word's final vowel (speech.yaml inflection)."""
-        ends = self.sp.inflection.get(word[-1]) if len(word) >= 3 else None
+        ends = self.sp.inflection.get(word[-1]) if len(word) >= 4 else None
         if not ends:
             return None
         ruled = None
@@ -146,7 +146,7 @@ class G2P:
         glides = self.sp.glides
         vowels = [k for k, (ph, _, _) in enumerate(phones) if ph in self.vowels]
         hiatus = (self.sp.final_hiatus and len(vowels) == 2 and vowels[1] == vowels[0] + 1
-                  and vowels[1] == len(phones) - 1)
+                  and vowels[1] == len(phones) - 1 and not any(acc for _, acc, _ in phones))
         for k in range(len(phones) - 1):
             ph, acc, vow = phones[k]
             if ph in glides and not acc and phones[k + 1][0] in self.vowels and not hiatus:
