@@ -26,9 +26,9 @@ which the hand-made lists lacked and gruut's lexicon mostly lacks too. First mea
 any change (2026-12-13): ranks 1-300 82.3 % strings / 96.0 % stress, 301-600 84.7 % / 93.3 %, 601-900
 86.3 % / 95.0 %. Ranks 1-300 were then read for errors (301-900 were not) and the rules learnt gl+i
 between vowels (L L), the final hiatus (due, cui; not può), the close e before L, inflected forms
-(4+ letters) read from their listed other form, and five function words (dello, nello, quello, come,
-loro): 90.0 %, 89.0 %, 88.7 % strings, 96.7 %, 95.3 %, 95.7 % stress (the hand-made lists: 95.7 %,
-94.6 %, 94.0 %).
+(4+ letters) read from their listed other form, truncated ones from their full form (aver, ben), and
+six function words (dello, nello, quello, come, loro, con): 90.7 %, 89.7 %, 89.0 % strings, 97.0 %,
+96.3 %, 96.0 % stress (the hand-made lists: 95.7 %, 94.6 %, 94.0 %).
 """
 
 from __future__ import annotations

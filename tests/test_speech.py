@@ -59,10 +59,12 @@ def test_phonetics_table_examples(it, word, phones):
     ("amici", "a m i1 tS i"),       # amico is read k by the rules, amici tS: the rules decide
     ("buon", "b w O1 n"),           # the two vowels do not end the word: u is a glide
     ("pia", "p i1 a"),              # they do: hiatus, the i stressed
+    ("aver", "a v e1 r"),           # troncamento: avere without its e, the stress kept
+    ("signor", "s i J J o1 r"),     # signore
 ])
 def test_inflected_forms_and_final_hiatus(it, word, phones):
-    """A word in no lexicon reads like its listed other form (speech.yaml inflection); a word whose
-    only two vowels are i/u + vowel at its end keeps the hiatus (final_hiatus)."""
+    """A word in no lexicon reads like its listed other form (speech.yaml inflection) or its full form
+    (apocope); a word whose only two vowels are i/u + vowel at its end keeps the hiatus (final_hiatus)."""
     g2p = g2p_for(it)
     assert g2p._listed(word) is None
     assert " ".join(g2p.word(word)) == phones

@@ -129,6 +129,9 @@ stress:
 # e/o quality are lexical). The other number of the same gender is tried first (volte from volta,
 # mesi from mese), then the other gender (stessa from stesso), which may be another word (posto, posta).
 inflection: {a: [e, o, i], e: [a, i, o], i: [o, e, a], o: [i, a, e]}
+# Troncamento: after l, m, n, r a word may lose its final e or o and keep its stress (aver from avere,
+# buon from buono, signor from signore; standard Italian, Serianni, Grammatica italiana I.74-79).
+apocope: {l: [e, o], m: [o], n: [e, o], r: [e, o]}
 # Exceptions: Festival's output for the common words of tests/data/it_words.txt that the rules above
 # get wrong (regenerate: python bench/speech_agreement.py --lexicon tests/data/it_words.txt).
 lexicon:
@@ -209,9 +212,10 @@ lexicon:
   dello: d e1 l l o
   nello: n e1 l l o
   quello: k w e1 l l o
-  # function words whose neighbours by inflection are other words (coma, lori): close o (cóme, lóro)
+  # function words whose neighbours by inflection or troncamento are other words (coma, lori, cono)
   come: k o1 m e
   loro: l o1 r o
+  con: k o1 n
 durations:
   source: "inherent = mean phone durations of festlex-ifd ifd_diph_ds_dur.scm (phonetics.md §4.2); MIN = 0.45 INH (Klatt, phonetics.md §4.1); pauses as Festival inserts them (formats.md §1.5, observed: 0.3 s initial and after a comma, 0.4 s at a full stop and at the end)"
   inherent: {a: 64, a1: 102, e: 63, e1: 65, E: 63, E1: 83, i: 60, i1: 69, o: 67, o1: 81, O: 67, O1: 101,

@@ -129,6 +129,10 @@ class Speech(Provenanced):
     stress: StressModel
     lexicon: dict[str, str] = {}
     """word -> phones with stress marks, separated by spaces (exceptions to the rules)."""
+    apocope: dict[str, list[str]] = {}
+    """Final letter -> the vowels a word may have lost after it (Italian troncamento, n: [e, o]): a word
+    of 3+ letters in no lexicon reads like its listed full form without that vowel, when the rules
+    read the two alike up to it: aver from avere, buon from buono."""
     inflection: dict[str, list[str]] = {}
     """Final letter -> the final letters of the same word's other forms, in order of preference (Italian
     a: [o, e, i]: bella is the feminine of bello). A word of 4+ letters in no lexicon (shorter ones are

@@ -21,11 +21,12 @@ def check_speech(ck, lang: str, path: str, sp, sym: LangSymbols) -> None:
         for s in (k, v):
             if s not in sym.inventory:
                 ck.add(path, ("glides", k), "KB020", f"unknown phoneme '{s}'" + did_you_mean(s, sym.inventory))
-    for k, others in sp.inflection.items():
-        for j, ch in enumerate([k] + others):
-            if len(ch) != 1 or ch not in letters:
-                where = ("inflection", k) if j == 0 else ("inflection", k, j - 1)
-                ck.add(path, where, "KB020", f"inflection: '{ch}' is not a letter of the alphabet")
+    for field in ("inflection", "apocope"):
+        for k, others in getattr(sp, field).items():
+            for j, ch in enumerate([k] + others):
+                if len(ch) != 1 or ch not in letters:
+                    where = (field, k) if j == 0 else (field, k, j - 1)
+                    ck.add(path, where, "KB020", f"{field}: '{ch}' is not a letter of the alphabet")
     for i, rule in enumerate(sp.rules):
         for ch in rule.in_:
             if ch not in letters:

@@ -95,7 +95,7 @@ class G2P:
         """Phone-set symbols (with stress mark) of one lower-case word."""
         if word in self._cache:
             return self._cache[word]
-        out = self._listed(word) or self._inflected(word) or self.by_rules(word)
+        out = self._listed(word) or self._inflected(word) or self._truncated(word) or self.by_rules(word)
         if len(self._cache) < 100_000:
             self._cache[word] = out
         return out
@@ -123,8 +123,30 @@ class G2P:
                 if not ruled or ruled[-1] not in self.vowels:
                     return None
             theirs = self.by_rules(word[:-1] + e)
-            if len(theirs) == len(ruled) == len(other) and theirs[:-1] == ruled[:-1]:
+            if len(theirs) == len(ruled) == len(other) and self._skeleton(theirs[:-1]) == self._skeleton(ruled[:-1]):
                 return other[:-1] + [ruled[-1]]
+        return None
+
+    def _skeleton(self, phones: list[str]) -> list[str]:
+        """The consonants, and a mark for each vowel (the rules' stress and vowel quality set aside):
+        what two forms of a word must share for one to be read like the other."""
+        return ["V" if self.sym.parse(p)[0] in self.vowels else p for p in phones]
+
+    def _truncated(self, word: str) -> list[str] | None:
+        """The listed full form of a truncated word, without its lost final vowel (speech.yaml apocope)."""
+        lost = self.sp.apocope.get(word[-1]) if len(word) >= 3 else None
+        if not lost:
+            return None
+        ruled = None
+        for v in lost:
+            full = self._listed(word + v)
+            if full is None or full[-1] not in self.vowels:
+                continue
+            if ruled is None:
+                ruled = self.by_rules(word)
+            theirs = self.by_rules(word + v)
+            if len(theirs) == len(full) == len(ruled) + 1 and self._skeleton(theirs[:-1]) == self._skeleton(ruled):
+                return full[:-1]
         return None
 
     def by_rules(self, word: str) -> list[str]:
