@@ -27,8 +27,10 @@ any change (2026-12-13): ranks 1-300 82.3 % strings / 96.0 % stress, 301-600 84.
 86.3 % / 95.0 %. Ranks 1-300 were then read for errors (301-900 were not) and the rules learnt gl+i
 between vowels (L L), the final hiatus (due, cui; not può), the close e before L, inflected forms
 (4+ letters) read from their listed other form, truncated ones from their full form (aver, ben), and
-six function words (dello, nello, quello, come, loro, con): 90.7 %, 89.7 %, 89.0 % strings, 97.0 %,
-96.3 %, 96.0 % stress (the hand-made lists: 95.7 %, 94.6 %, 94.0 %).
+six function words (dello, nello, quello, come, loro, con), and antepenultimate stress for unlisted
+three-syllable words in -ano/-ono (verb plurals: dicono): 90.7 %, 89.7 %, 89.7 % strings, 97.7 %,
+96.7 %, 97.0 % stress (the hand-made lists: 95.7 %, 94.6 %, 94.0 % strings; 98.4 %, 98.6 %, 97.7 %
+stress).
 """
 
 from __future__ import annotations

@@ -48,6 +48,21 @@ class StressModel(Strict):
     quality: list["QualityRule"] = []
     """Rules for the quality of a vowel stressed by the default rule (first match wins), e.g. a
     stressed e in a closed syllable is open: festa f E1 s t a."""
+    positions: list["PositionRule"] = []
+    """Words the default position does not fit, by spelling ending and count of vowels (first match
+    wins); they apply where no lexicon and no written accent decides."""
+
+
+class PositionRule(Strict):
+    """Stress position for words with one of these endings and this many vowels."""
+
+    id: str
+    endings: list[str]
+    """Spelling endings (ano, ono)."""
+    vowels: int
+    """Number of vowels (syllable nuclei) of the word."""
+    position: Literal["penultimate", "final", "initial", "antepenultimate"]
+    source: Optional[str] = None
 
 
 class QualityRule(Strict):

@@ -175,20 +175,26 @@ class G2P:
                 phones[k] = (glides[ph], False, False)
         nuclei = [k for k, (ph, _, _) in enumerate(phones) if ph in self.vowels]
         stressed = [k for k, (_, acc, _) in enumerate(phones) if acc]
-        target = stressed[0] if stressed else self._default_stress(nuclei)
+        target = stressed[0] if stressed else self._default_stress(nuclei, word)
         out = [ph for ph, _, _ in phones]
         if target is not None:
             ph = out[target] if stressed else self._quality(word, out, target)
             out[target] = self.sym.write(ph, True)
         return out
 
-    def _default_stress(self, nuclei: list[int]) -> int | None:
+    def _default_stress(self, nuclei: list[int], word: str = "") -> int | None:
         st = self.sp.stress
         if not nuclei:
             return None
         if len(nuclei) == 1:
             return nuclei[0] if st.monosyllables else None
-        return {"penultimate": nuclei[-2], "final": nuclei[-1], "initial": nuclei[0]}[st.default]
+        position = st.default
+        for rule in st.positions:
+            if len(nuclei) == rule.vowels and word.endswith(tuple(rule.endings)):
+                position = rule.position
+                break
+        at = {"penultimate": -2, "final": -1, "initial": 0, "antepenultimate": -3}[position]
+        return nuclei[max(at, -len(nuclei))]           # (initial: 0; too few vowels: the first)
 
     def _quality(self, word: str, phones: list[str], k: int) -> str:
         """Quality of a vowel stressed by the default rule (first matching quality rule)."""
