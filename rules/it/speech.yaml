@@ -109,9 +109,6 @@ rules:
 stress:
   default: penultimate
   monosyllables: true
-  # e/E and o/O are not written; these tendencies were read off Festival's Italian lexicon
-  # (tests/data/it_words.txt): a stressed e is open in a closed syllable and close in an open one;
-  # the o of the diphthong uo is open.
   # Lexicons list lemmas: an unlisted word of three syllables in -ano, -ono is mostly a verb's third
   # person plural, stressed like its singular on the stem (pàrlano, dìcono, èrano, pòssono; nouns
   # and adjectives in -ano, -ono such as romano, divano, suono are listed). On the word lists of
@@ -119,6 +116,9 @@ stress:
   positions:
     - {id: it.s.plural_3, endings: [ano, ono], vowels: 3, position: antepenultimate,
        source: "verb third person plural, stem stress (standard Italian; Festival: dicono, furono, vengono)"}
+  # e/E and o/O are not written; these tendencies were read off Festival's Italian lexicon
+  # (tests/data/it_words.txt): a stressed e is open in a closed syllable and close in an open one;
+  # the o of the diphthong uo is open.
   quality:
     - {id: it.q.etta, vowel: e, becomes: e, ending: etta, source: "bicicletta b i tS i k l e1 t t a (Festival)"}
     - {id: it.q.etto, vowel: e, becomes: e, ending: etto}
