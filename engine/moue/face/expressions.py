@@ -198,10 +198,12 @@ def tag_spans(kb, doc, utt) -> list[TagSpan]:
     return out
 
 
+_VALUES: dict = {}      # (expression, action library, intensity) -> FAP values (shared, never modified)
+
+
 def instantiate(kb, doc, utt, fps: float, spans: list[TagSpan] | None = None) -> list[Instance]:
     lib = kb.library
     out: list[Instance] = []
-    values_cache: dict[tuple[str, float], dict[int, float]] = {}
     for span in (spans if spans is not None else tag_spans(kb, doc, utt)):
         tag, t0, t1 = span.tag, span.t0, span.t1
         for meaning in span.meanings:
@@ -210,11 +212,9 @@ def instantiate(kb, doc, utt, fps: float, spans: list[TagSpan] | None = None) ->
             start, on, apex, off = timing(t1 - t0, t0, ex, lib, tag.expressivity, fps)
             if on + apex + off == 0:
                 continue
-            key = (meaning, intensity)
-            if key not in values_cache:
-                values_cache[key] = fap_values(kb, ex, intensity)
+            values = memo(_VALUES, (ex, kb.actions), intensity, lambda: fap_values(kb, ex, intensity), limit=4096)
             inst = Instance(meaning, tag.name, tag.line, start, on, apex, off, intensity,
-                            values_cache[key], ex.emotion, tag.depth)
+                            values, ex.emotion, tag.depth)
             out.append(inst)
     return out
 
