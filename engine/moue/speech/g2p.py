@@ -111,43 +111,37 @@ class G2P:
         """Another form of the word (a listed word differing only in the final letter), read with this
         word's final vowel (speech.yaml inflection)."""
         ends = self.sp.inflection.get(word[-1]) if len(word) >= 4 else None
-        if not ends:
-            return None
+        return self._read_like(word, [word[:-1] + e for e in ends]) if ends else None
+
+    def _truncated(self, word: str) -> list[str] | None:
+        """The listed full form of a truncated word, without its lost final vowel (speech.yaml apocope)."""
+        lost = self.sp.apocope.get(word[-1]) if len(word) >= 3 else None
+        return self._read_like(word, [word + v for v in lost]) if lost else None
+
+    def _read_like(self, word: str, forms: list[str]) -> list[str] | None:
+        """The phones of the first listed form (another form of the word, whose final vowel is
+        unstressed) that the rules read like the word up to that vowel: its consonants alike, the
+        rules' stress and vowel quality set aside. The form's final vowel gives way to the word's own
+        ending: its final vowel (inflection), or nothing (apocope)."""
         ruled = None
-        for e in ends:
-            other = self._listed(word[:-1] + e)
-            if other is None or other[-1] not in self.vowels:     # (stressed final vowels end in '1')
+        for other in forms:
+            listed = self._listed(other)
+            if listed is None or listed[-1] not in self.vowels:      # (stressed vowels end in '1')
                 continue
             if ruled is None:
                 ruled = self.by_rules(word)
-                if not ruled or ruled[-1] not in self.vowels:
-                    return None
-            theirs = self.by_rules(word[:-1] + e)
-            if len(theirs) == len(ruled) == len(other) and self._skeleton(theirs[:-1]) == self._skeleton(ruled[:-1]):
-                return other[:-1] + [ruled[-1]]
+            theirs = self.by_rules(other)
+            k = len(theirs) - 1                       # phones before the form's final vowel
+            if (len(listed) == len(theirs) and len(ruled) - k == len(word) - len(other) + 1
+                    and self._skeleton(theirs[:k]) == self._skeleton(ruled[:k])
+                    and all(p in self.vowels for p in ruled[k:])):
+                return listed[:k] + ruled[k:]
         return None
 
     def _skeleton(self, phones: list[str]) -> list[str]:
         """The consonants, and a mark for each vowel (the rules' stress and vowel quality set aside):
         what two forms of a word must share for one to be read like the other."""
         return ["V" if self.sym.parse(p)[0] in self.vowels else p for p in phones]
-
-    def _truncated(self, word: str) -> list[str] | None:
-        """The listed full form of a truncated word, without its lost final vowel (speech.yaml apocope)."""
-        lost = self.sp.apocope.get(word[-1]) if len(word) >= 3 else None
-        if not lost:
-            return None
-        ruled = None
-        for v in lost:
-            full = self._listed(word + v)
-            if full is None or full[-1] not in self.vowels:
-                continue
-            if ruled is None:
-                ruled = self.by_rules(word)
-            theirs = self.by_rules(word + v)
-            if len(theirs) == len(full) == len(ruled) + 1 and self._skeleton(theirs[:-1]) == self._skeleton(ruled):
-                return full[:-1]
-        return None
 
     def by_rules(self, word: str) -> list[str]:
         """The rewrite rules' phones of a word, ignoring every lexicon."""
@@ -182,7 +176,7 @@ class G2P:
             out[target] = self.sym.write(ph, True)
         return out
 
-    def _default_stress(self, nuclei: list[int], word: str = "") -> int | None:
+    def _default_stress(self, nuclei: list[int], word: str) -> int | None:
         st = self.sp.stress
         if not nuclei:
             return None
