@@ -22,14 +22,14 @@ held-out 96.1 %, fresh 94.6 %, third 94.0 % identical strings.
     python bench/speech_agreement.py --frequent 1:300   (needs `pip install wordfreq==3.1.1`)
 
 measures the most frequent words instead of a hand-made list: function words and inflected forms,
-which the hand-made lists lacked and gruut's lexicon mostly lacks too. First measurements, before
-any change (2026-12-13): ranks 1-300 82.3 % strings / 96.0 % stress, 301-600 84.7 % / 93.3 %, 601-900
+which the hand-made lists lacked and gruut's lexicon mostly lacks too. At the start of the session
+(commit 3a12986): ranks 1-300 82.7 % strings / 96.0 % stress, 301-600 84.3 % / 93.7 %, 601-900
 86.3 % / 95.0 %. Ranks 1-300 were then read for errors (301-900 were not) and the rules learnt gl+i
 between vowels (L L), the final hiatus (due, cui; not può), the close e before L, inflected forms
-(4+ letters) read from their listed other form, truncated ones from their full form (aver, ben), and
+(4+ letters) read from their listed other form, truncated ones from their full form (aver, ben),
 six function words (dello, nello, quello, come, loro, con), and antepenultimate stress for unlisted
-three-syllable words in -ano/-ono (verb plurals: dicono): 90.7 %, 89.7 %, 89.7 % strings, 97.7 %,
-96.7 %, 97.0 % stress (the hand-made lists: 95.7 %, 94.6 %, 94.0 % strings; 98.4 %, 98.6 %, 97.7 %
+three-syllable words in -ano/-ono (verb plurals: dicono): 90.7 %, 89.7 %, 90.0 % strings, 97.7 %,
+97.0 %, 97.0 % stress (the hand-made lists: 95.7 %, 94.6 %, 94.0 % strings; 98.4 %, 98.6 %, 97.7 %
 stress).
 """
 
@@ -74,10 +74,11 @@ def festival_words(words: list[str]) -> dict[str, list[tuple[str, float]]]:
 
 def frequent_words(lk, first: int, last: int) -> list[str]:
     """Italian words by frequency (wordfreq's top list: an objective sample of common words, function
-    words and inflected forms included), keeping those of 3+ letters of the G2P alphabet."""
+    words and inflected forms included), keeping those of 3+ letters of the G2P alphabet (not elided
+    forms such as all'interno: two words)."""
     from wordfreq import top_n_list          # optional: only this mode needs it
     alphabet = set(g2p_for(lk).sp.alphabet)
-    out = [w for w in top_n_list("it", 20_000) if len(w) >= 3 and all(c in alphabet for c in w)]
+    out = [w for w in top_n_list("it", 20_000) if len(w) >= 3 and w.isalpha() and all(c in alphabet for c in w)]
     return out[first - 1:last]
 
 
