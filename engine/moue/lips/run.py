@@ -73,7 +73,7 @@ def build_state(kb, utt: Utterance, *, emotion: str = "neutral", emotions: Optio
         windows = _windows(utt.starts, utt.ends, seconds) if seconds > 0 else None
         pure = steady(which, utt.starts, utt.ends, seconds, windows)
         if seconds > 0:
-            _window_means(w, *windows, (~pure).nonzero()[0])
+            window_means(w, *windows, (~pure).nonzero()[0])   # the ramps
     weights = {r: w[:, k * len(PARAMS):(k + 1) * len(PARAMS)] for k, r in enumerate(recorded)}
     q = kb.qualifiers
     t_default = qualifier_index(kb, "tension", tension, "--tension")
@@ -109,28 +109,12 @@ def steady(which: np.ndarray, starts, ends, seconds: float, windows=None) -> np.
     return runs[hi - 1] == runs[lo]
 
 
-def smooth_weights(weights: dict[str, np.ndarray], starts, ends, seconds: float,
-                   where: np.ndarray | None = None, windows=None) -> dict[str, np.ndarray]:
-    """A change of emotion is a ramp, not a step: each segment takes the mean weights of the segments
-    whose centres lie within +-seconds/2 of its centre (paper §7 weights, rules/qualifiers.yaml
-    emotion_transition). Columns still sum to 1. ``where``: only these segments (the others' windows
-    hold one emotion: their mean is their own weights, kept exactly).
-
-    Each window is summed directly, in order (windows are a few segments long), so a segment's weights
-    do not depend on how far into the document it lies, as differences of running sums would."""
-    if seconds <= 0:
-        return weights
-    lo, hi = windows if windows is not None else _windows(starts, ends, seconds)
-    names = list(weights)
-    w = np.concatenate([weights[r] for r in names], axis=1) if names else np.zeros((len(lo), 0))
-    _window_means(w, lo, hi, np.arange(len(lo)) if where is None else where.nonzero()[0])
-    step = w.shape[1] // max(len(names), 1)
-    return {r: w[:, k * step:(k + 1) * step] for k, r in enumerate(names)}
-
-
-def _window_means(w: np.ndarray, lo: np.ndarray, hi: np.ndarray, idx: np.ndarray) -> None:
-    """Rows idx of w (in place) := the mean of rows lo..hi-1 of w, summed in order (every window
-    holds its own row; all the means are taken before any row is written)."""
+def window_means(w: np.ndarray, lo: np.ndarray, hi: np.ndarray, idx: np.ndarray) -> None:
+    """A change of emotion is a ramp, not a step (paper §7 weights, rules/qualifiers.yaml
+    emotion_transition): rows idx of w (in place) become the mean of rows lo..hi-1 of w, the segments
+    whose centres lie within +-seconds/2 of theirs (`_windows`). Columns still sum to 1. Each window
+    is summed directly, in order (windows are a few segments long), so a segment's weights do not
+    depend on how far into the document it lies; all the means are taken before any row is written."""
     lo, hi = lo[idx], hi[idx]
     size = hi - lo
     total = w[lo]
