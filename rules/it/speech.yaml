@@ -67,6 +67,8 @@ rules:
   # z: zz and z before i+V are double ts; initial z before a vowel is dz (zero) except before i (zia)
   - {id: it.g2p.zz, in: zz, out: ts ts}
   - {id: it.g2p.zi_v, in: z, out: ts ts, before: [V], after: [i, V], source: "italian_lts 21.05-21.35 (V z i V)"}
+  - {id: it.g2p.zi_final, in: z, out: ts ts, before: [V], after: [i, "#"],
+     source: "the plural of -zio keeps its ts ts (servizio servizi, spazio spazi, negozio negozi: standard Italian)"}
   - {id: it.g2p.z_vv, in: z, out: dz dz, before: [V], after: [V], source: "italian_lts (V z V -> dz dz)"}
   - {id: it.g2p.z_init_i, in: z, out: ts, before: ["#"], after: [i]}
   - {id: it.g2p.z_init_u, in: z, out: ts, before: ["#"], after: [u]}
@@ -116,10 +118,28 @@ stress:
   positions:
     - {id: it.s.plural_3, endings: [ano, ono], vowels: 3, position: antepenultimate,
        source: "verb third person plural, stem stress (standard Italian; Festival: dicono, furono, vengono)"}
+    # The imperfect's third person plural keeps the stress of its singular (avéva, avévano), and so do
+    # the imperfect subjunctive's and the conditional's (avésse, avéssero; avrèbbe, avrèbbero) and the
+    # strong past's (dìsse, dìssero; èbbe, èbbero): standard Italian conjugation (Serianni, Grammatica
+    # italiana XI); nouns of these shapes are listed.
+    - {id: it.s.imperfect_3pl, endings: [avano, evano, ivano], min_vowels: 4, position: antepenultimate,
+       source: "imperfect third person plural: andàvano, avévano, finìvano (standard Italian conjugation)"}
+    - {id: it.s.ssero_bbero, endings: [ssero, bbero], min_vowels: 3, position: antepenultimate,
+       source: "imperfect subjunctive, conditional, strong past third person plural: avéssero, fóssero, sarèbbero, dìssero"}
   # e/E and o/O are not written; these tendencies were read off Festival's Italian lexicon
   # (tests/data/it_words.txt): a stressed e is open in a closed syllable and close in an open one;
   # the o of the diphthong uo is open.
   quality:
+    # verb endings: an unlisted word is most often an inflected verb (lexicons list the infinitive)
+    - {id: it.q.esse, vowel: e, becomes: e, ending: esse,
+       source: "imperfect subjunctive -ésse, -éssi, -éssero, -éssimo is close (avésse, potéssi: standard Italian, DOP)"}
+    - {id: it.q.essi, vowel: e, becomes: e, ending: essi}
+    - {id: it.q.essero, vowel: e, becomes: e, ending: essero}
+    - {id: it.q.essimo, vowel: e, becomes: e, ending: essimo}
+    - {id: it.q.emmo, vowel: e, becomes: e, ending: emmo,
+       source: "first person plural -émmo of the conditional and the past is close (avrémmo, avémmo: DOP)"}
+    - {id: it.q.rei, vowel: e, becomes: E, ending: rei,
+       source: "conditional first person -rèi is open (avrèi, vorrèi, sarèi: standard Italian, DOP)"}
     - {id: it.q.etta, vowel: e, becomes: e, ending: etta, source: "bicicletta b i tS i k l e1 t t a (Festival)"}
     - {id: it.q.etto, vowel: e, becomes: e, ending: etto}
     - {id: it.q.ezza, vowel: e, becomes: e, ending: ezza, source: "-ezza is close (bellezza, altezza: Festival)"}
@@ -136,6 +156,11 @@ stress:
 # e/o quality are lexical). The other number of the same gender is tried first (volte from volta,
 # mesi from mese), then the other gender (stessa from stesso), which may be another word (posto, posta).
 inflection: {a: [e, o, i], e: [a, i, o], i: [o, e, a], o: [i, a, e]}
+# The third person plural adds an unstressed -no to the third singular (-are: parla, parlano; aveva,
+# avevano) or to the first singular (-ere, -ire: posso, possono; dico, dicono), stress and vowels kept
+# (standard Italian conjugation, Serianni XI): an unlisted word in -ano, -ono reads like its singular
+# when that is listed, spelled, or inflected from a listed form.
+suffixes: {"no": [a, o]}
 # Troncamento: after l, m, n, r a word may lose its final e or o and keep its stress (aver from avere,
 # buon from buono, signor from signore; standard Italian, Serianni, Grammatica italiana I.74-79).
 apocope: {l: [e, o], m: [o], n: [e, o], r: [e, o]}
@@ -223,6 +248,75 @@ lexicon:
   come: k o1 m e
   loro: l o1 r o
   con: k o1 n
+  # monosyllables with an open vowel (standard Italian, DOP: bèl, bèh)
+  bel: b E1 l
+  beh: b E1
+# Words whose stress, e/E, o/O or hiatus the rules cannot know and no lexicon here lists (mostly verb
+# forms: lexicons list the infinitive), written as Italian dictionaries print them: the stressed vowel
+# with its accent, è ò open, é ó close (standard Italian as DOP, the RAI's Dizionario d'ortografia e di
+# pronunzia, marks it). Written by hand from that standard, not copied from Festival: where Festival
+# departs from it (sóno, córso: Festival s O1 n o, k O1 r s o) the standard stays. Where the standard
+# allows both qualities the choice is said. A monosyllable cannot be marked: it goes in `lexicon`.
+spellings:
+  essere: [sóno, sèi, siàmo, siète, èro, èri, èra, eravàmo, eravàte, èrano, sarèi, sarésti, sarèbbe,
+           sarémmo, saréste, sarèbbero, sìa, sìano, siàte, fóssi, fósse, fóssimo, fóste, fóssero, fùrono,
+           stàto, stàta, stàti, stàte, essèndo]
+  avere: [abbiàmo, avéte, hànno, avévo, avévi, avéva, avevàmo, avevàte, avévano, avrèi, avrésti, avrèbbe,
+          avrémmo, avréste, avrèbbero, àbbia, àbbiano, abbiàte, avéssi, avésse, avéssimo, avéssero, èbbi,
+          èbbe, èbbero, avùto, avèndo]
+  fare: [fàccio, facciàmo, fànno, facévo, facéva, facévano, farèi, farèbbe, farèbbero, fàccia, fàcciano,
+         facéssi, facésse, facéssero, féci, féce, fécero, fàtto, fàtta, fàtti, fàtte, facèndo]
+  dire: [dìco, dìci, dìce, diciàmo, dìcono, dicévo, dicéva, dicévano, dirèi, dirèbbe, dìca, dìcano,
+         dicésse, dìssi, dìsse, dìssero, détto, détta, détti, détte, dicèndo]
+  potere: [pòsso, puòi, possiàmo, potéte, pòssono, potévo, potéva, potévano, potrèi, potrésti, potrèbbe,
+           potrémmo, potréste, potrèbbero, pòssa, pòssano, potéssi, potésse, potéssero, potùto]
+  volere: [vòglio, vuòi, vuòle, vogliàmo, voléte, vògliono, volévo, voléva, volévano, vorrèi, vorrésti,
+           vorrèbbe, vorrémmo, vorrèbbero, vòglia, vògliano, voléssi, volésse, vòlle, vòllero, volùto]
+  # dovere: DOP gives both dévo and dèvo; the open one is written here
+  dovere: [dèvo, dèvi, dève, dobbiàmo, dovéte, dèvono, dèbbo, dèbba, dèbbano, dovévo, dovéva, dovévano,
+           dovrèi, dovrésti, dovrèbbe, dovrémmo, dovrèbbero, dovéssi, dovésse, dovéssero, dovùto]
+  sapere: [sappiàmo, sapéte, sànno, sapévo, sapéva, sapévano, saprèi, saprèbbe, sàppia, sapéssi,
+           sapésse, sèppi, sèppe, sèppero, sapùto]
+  stare: [stiàmo, stànno, stàvo, stàva, stàvano, starèi, starèbbe, stìa, stìano, stéssi, stésse,
+          stéssero, stètti, stètte, stèttero]
+  andare: [vàdo, andiàmo, vànno, andàvo, andàva, andàvano, andrèi, andrèbbe, vàda, vàdano, andàto]
+  venire: [vèngo, vièni, viène, veniàmo, vèngono, venìvo, venìva, verrèi, verrèbbe, vènga, vèngano,
+           vénni, vénne, vénnero, venùto]
+  vedere: [védo, védi, véde, vediàmo, védono, vedévo, vedéva, vedrèi, vedrèbbe, véda, védano, vìdi, vìde,
+           vìdero]
+  dare: [diàmo, dànno, dàvo, dàva, darèi, darèbbe, dìa, dìano, déssi, désse, déssero, dièdi, diède,
+         dièdero]
+  uscire: [èsco, èsci, èsce, èscono, èsca]
+  tenere: [tèngo, tièni, tiène, tèngono, tènga, ténni, ténne, tenùto]
+  mettere: [métto, métti, métte, méttono, métta, mìsi, mìse, mìsero, mésso, méssa, méssi, mésse]
+  prendere: [prèndo, prèndi, prènde, prèndono, prènda, prési, prése, présero]
+  credere: [crédo, crédi, créde, crédono, créda]
+  chiedere: [chièdo, chièdi, chiède, chièdono, chièda, chièsi, chièse, chièsto, chièsta]
+  conoscere: [conósco, conósci, conósce, conóscono, conósca]
+  scegliere: [scélgo, scégli, scéglie, scélgono, scélga, scélse, scélto, scélta, scélti, scélte]
+  rispondere: [rispóndo, rispóndi, rispónde, rispóndono, rispóse, rispósto]
+  rompere: [rómpo, rómpe, rótto, rótta, rótti, rótte]
+  morire: [muòio, muòri, muòre, muòiono, mòrto, mòrta, mòrti, mòrte]
+  trovare: [tròvo, tròvi, tròva, tròvano, tròvino]
+  pensare: [pènsi, pènsa, pènsano]
+  sentire: [sènto, sènti, sènte, sèntono, sènta]
+  tornare: [tórno, tórni, tórna, tórnano]
+  sembrare: [sémbro, sémbri, sémbra, sémbrano]
+  cercare: [cérco, cérchi, cérca, cércano]
+  entrare: [éntro, éntri, éntra, éntrano]
+  sperare: [spèro, spèri, spèra, spèrano]
+  ricordare: [ricòrdo, ricòrdi, ricòrda, ricòrdano]
+  significare: [signìfica, signìficano]
+  dormire: [dòrmo, dòrme, dòrmono]
+  offrire: [òffro, òffre, òffrono]
+  # function words, adverbs, names; and gruut entries that split a diphthong the standard keeps
+  # (suoi: gruut s u O1 i, standard /ˈswɔi/)
+  function words: [pòi, ancóra, pròprio, pròpria, pròpri, pròprie, alcùno, alcùna, alcùni, alcùne,
+                   qualsìasi, suòi, tuòi, mièi, vuòi, diètro]
+  nouns and adjectives: [fòto, òcchio, òcchi, pòchi, pòche, pósto, pósti, sòlito, sòlita, sòliti, sòlite,
+                         lèttera, lèttere, vìdeo, lìnea, uòmini, scuòla, scuòle, luògo, luòghi, èuro,
+                         euròpa, europèo, europèa, europèi, polìtici, polìtiche]
+  names: [milàno, nàpoli, marìa, francésco]
 durations:
   source: "inherent = mean phone durations of festlex-ifd ifd_diph_ds_dur.scm (phonetics.md §4.2); MIN = 0.45 INH (Klatt, phonetics.md §4.1); pauses as Festival inserts them (formats.md §1.5, observed: 0.3 s initial and after a comma, 0.4 s at a full stop and at the end)"
   inherent: {a: 64, a1: 102, e: 63, e1: 65, E: 63, E1: 83, i: 60, i1: 69, o: 67, o1: 81, O: 67, O1: 101,

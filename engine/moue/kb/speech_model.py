@@ -59,8 +59,10 @@ class PositionRule(Strict):
     id: str
     endings: list[str]
     """Spelling endings (ano, ono)."""
-    vowels: int
-    """Number of vowels (syllable nuclei) of the word."""
+    vowels: Optional[int] = Field(None, ge=1)
+    """Exact number of vowels (syllable nuclei) of the word."""
+    min_vowels: int = Field(2, ge=1)
+    """Least number of vowels (when `vowels` is not given)."""
     position: Literal["penultimate", "final", "initial", "antepenultimate"]
     source: Optional[str] = None
 
@@ -155,6 +157,17 @@ class Speech(Provenanced):
     listed other form (its stress, e/E, o/O, s/z) with its own final vowel, when the rules read the
     two alike up to it: volte from volta, mesi from mese; not amici from amico (the rules read c
     differently)."""
+    spellings: dict[str, list[str]] = {}
+    """Words the rules cannot read (lexical stress, e/E, o/O, hiatus), written as Italian dictionaries
+    print them: the stressed vowel with its accent (pòsso, dévo, èrano, sìano; è ò open, é ó close),
+    in groups under a heading (a verb's infinitive, "function words"). The word is the form with its
+    accents taken away, except a final one (può stays può); the rules read the accented form. Looked
+    up after `lexicon`, before files.lexicon."""
+    suffixes: dict[str, list[str]] = {}
+    """Unstressed ending -> the final letters of the words it is added to (Italian third person plural
+    no: [a, o]: parla parlano, posso possono, aveva avevano). A word in no lexicon, made of a word of
+    3+ letters and the ending, reads like that word (listed, spelled or inflected) followed by the
+    ending, when the rules read the two alike up to it: the stress stays where the word had it."""
     durations: Durations
 
 

@@ -21,10 +21,10 @@ def check_speech(ck, lang: str, path: str, sp, sym: LangSymbols) -> None:
         for s in (k, v):
             if s not in sym.inventory:
                 ck.add(path, ("glides", k), "KB020", f"unknown phoneme '{s}'" + did_you_mean(s, sym.inventory))
-    for field in ("inflection", "apocope"):
+    for field in ("inflection", "apocope", "suffixes"):
         for k, others in getattr(sp, field).items():
             for j, ch in enumerate([k] + others):
-                if len(ch) != 1 or ch not in letters:
+                if (len(ch) != 1 and not (field == "suffixes" and j == 0)) or any(c not in letters for c in ch):
                     where = (field, k) if j == 0 else (field, k, j - 1)
                     ck.add(path, where, "KB020", f"{field}: '{ch}' is not a letter of the alphabet")
     for i, rule in enumerate(sp.rules):
@@ -56,6 +56,7 @@ def check_speech(ck, lang: str, path: str, sp, sym: LangSymbols) -> None:
             if sym.parse(ph) is None:
                 ck.add(path, ("lexicon", word), "KB020", f"lexicon entry '{word}': unknown phone '{ph}'"
                        + did_you_mean(ph, sym.spoken))
+    _check_spellings(ck, path, sp, letters)
     for ph in sp.durations.inherent:
         if sym.parse(ph) is None:
             ck.add(path, ("durations", "inherent", ph), "KB020", f"unknown phone '{ph}'"
@@ -65,6 +66,29 @@ def check_speech(ck, lang: str, path: str, sp, sym: LangSymbols) -> None:
             ck.add(path, ("durations", "inherent"), "KB020", f"no inherent duration for phone '{s}'")
     for i in range(len(sp.durations.factors)):
         ck.match(path, ("durations", "factors", i, "when"), ck.raw(path, ("durations", "factors", i, "when")), lang)
+
+
+def _check_spellings(ck, path: str, sp, letters: set[str]) -> None:
+    """Each form: letters of the alphabet, one written accent (the stressed vowel), one spelling per
+    word, and not also in `lexicon`."""
+    from moue.speech.g2p import unaccented
+    accents = {r.in_ for r in sp.rules if r.stressed}
+    seen: dict[str, str] = {}
+    for group, forms in sp.spellings.items():
+        for j, form in enumerate(forms):
+            where = ("spellings", group, j)
+            word = unaccented(form)
+            bad = [ch for ch in form if ch not in letters]
+            marks = sum(ch in accents for ch in form)
+            if bad:
+                ck.add(path, where, "KB020", f"spellings: '{form}': '{bad[0]}' is not a letter of the alphabet")
+            elif marks != 1:
+                ck.add(path, where, "KB020", f"spellings: '{form}' must mark its stressed vowel with one accent "
+                       f"(it has {marks})")
+            elif word in sp.lexicon:
+                ck.add(path, where, "KB020", f"spellings: '{word}' is also in lexicon")
+            elif seen.setdefault(word, form) != form:
+                ck.add(path, where, "KB020", f"spellings: '{word}' is spelled both '{seen[word]}' and '{form}'")
 
 
 _LEXICON_CHECKS: dict[tuple, list] = {}      # (path, size, mtime) -> problems

@@ -17,6 +17,12 @@ from moue.kb.symbols import LangSymbols
 from moue.speech.lexicon import Lexicon
 
 
+def unaccented(form: str) -> str:
+    """A word as written from its dictionary spelling (pòssono -> possono): accents taken off every
+    letter but the last (può, perché keep theirs)."""
+    return "".join(unicodedata.normalize("NFD", ch)[0] for ch in form[:-1]) + form[-1:]
+
+
 @dataclass(frozen=True)
 class _Rule:
     id: str
@@ -39,6 +45,7 @@ class G2P:
             rule = _Rule(r.id, r.in_, tuple(rule_phones(r.out)), tuple(r.before), tuple(r.after), r.stressed)
             self.by_first.setdefault(r.in_[0], []).append(rule)
         self.lexicon = {w: p.split() for w, p in self.sp.lexicon.items()}
+        self.spelled = {unaccented(f): f for forms in self.sp.spellings.values() for f in forms}
         self.vowels = set(self.sym.vowels)
         self._cache: dict[str, list[str]] = {}
         self._file: Lexicon | None = None
@@ -95,15 +102,18 @@ class G2P:
         """Phone-set symbols (with stress mark) of one lower-case word."""
         if word in self._cache:
             return self._cache[word]
-        out = self._listed(word) or self._inflected(word) or self._truncated(word) or self.by_rules(word)
+        out = (self._listed(word) or self._inflected(word) or self._suffixed(word) or self._truncated(word)
+               or self.by_rules(word))
         if len(self._cache) < 100_000:
             self._cache[word] = out
         return out
 
     def _listed(self, word: str) -> list[str] | None:
-        """speech.yaml's lexicon, then files.lexicon."""
+        """speech.yaml's lexicon and spellings, then files.lexicon."""
         if word in self.lexicon:
             return list(self.lexicon[word])
+        if word in self.spelled:
+            return self.by_rules(self.spelled[word])
         lex = self.file_lexicon
         return lex.lookup(word, self.sym) if lex is not None else None
 
@@ -113,29 +123,42 @@ class G2P:
         ends = self.sp.inflection.get(word[-1]) if len(word) >= 4 else None
         return self._read_like(word, [word[:-1] + e for e in ends]) if ends else None
 
+    def _suffixed(self, word: str) -> list[str] | None:
+        """The word without an unstressed ending (speech.yaml suffixes), listed or inflected, with the
+        ending after it: parlano from parla, possono from posso."""
+        for suffix, finals in self.sp.suffixes.items():
+            base = word[:-len(suffix)]
+            if word.endswith(suffix) and len(base) >= 3 and base[-1] in finals:
+                got = self._read_like(word, [base], drop=0, lookup=lambda w: self._listed(w) or self._inflected(w))
+                if got is not None:
+                    return got
+        return None
+
     def _truncated(self, word: str) -> list[str] | None:
         """The listed full form of a truncated word, without its lost final vowel (speech.yaml apocope)."""
         lost = self.sp.apocope.get(word[-1]) if len(word) >= 3 else None
         return self._read_like(word, [word + v for v in lost]) if lost else None
 
-    def _read_like(self, word: str, forms: list[str]) -> list[str] | None:
+    def _read_like(self, word: str, forms: list[str], drop: int = 1, lookup=None) -> list[str] | None:
         """The phones of the first listed form (another form of the word, whose final vowel is
-        unstressed) that the rules read like the word up to that vowel: its consonants alike, the
-        rules' stress and vowel quality set aside. The form's final vowel gives way to the word's own
-        ending: its final vowel (inflection), or nothing (apocope)."""
+        unstressed) that the rules read like the word up to where they part: its consonants alike, the
+        rules' stress and vowel quality set aside. The form's last `drop` phones (its final vowel, or
+        none) give way to the word's own ending, unstressed: its final vowel (inflection), nothing
+        (apocope), or the ending added (suffixes)."""
         ruled = None
         for other in forms:
-            listed = self._listed(other)
+            listed = (lookup or self._listed)(other)
             if listed is None or listed[-1] not in self.vowels:      # (stressed vowels end in '1')
                 continue
             if ruled is None:
                 ruled = self.by_rules(word)
             theirs = self.by_rules(other)
-            k = len(theirs) - 1                       # phones before the form's final vowel
-            if (len(listed) == len(theirs) and len(ruled) - k == len(word) - len(other) + 1
+            k = len(theirs) - drop                    # phones of the form the word keeps
+            tail = ruled[k:]
+            if (len(listed) == len(theirs) and len(tail) == len(word) - len(other) + drop
                     and self._skeleton(theirs[:k]) == self._skeleton(ruled[:k])
-                    and all(p in self.vowels for p in ruled[k:])):
-                return listed[:k] + ruled[k:]
+                    and not any(self.sym.parse(p)[1] for p in tail)):
+                return listed[:k] + tail
         return None
 
     def _skeleton(self, phones: list[str]) -> list[str]:
@@ -184,7 +207,8 @@ class G2P:
             return nuclei[0] if st.monosyllables else None
         position = st.default
         for rule in st.positions:
-            if len(nuclei) == rule.vowels and word.endswith(tuple(rule.endings)):
+            if (len(nuclei) == rule.vowels if rule.vowels else len(nuclei) >= rule.min_vowels) \
+                    and word.endswith(tuple(rule.endings)):
                 position = rule.position
                 break
         at = {"penultimate": -2, "final": -1, "initial": 0, "antepenultimate": -3}[position]
