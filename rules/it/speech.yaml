@@ -118,6 +118,13 @@ stress:
   positions:
     - {id: it.s.plural_3, endings: [ano, ono], vowels: 3, position: antepenultimate,
        source: "verb third person plural, stem stress (standard Italian; Festival: dicono, furono, vengono)"}
+    # longer words in -ono too (esìstono, prodùcono, rimàngono); longer ones in -ano are mostly
+    # adjectives stressed on -àno (americano, siciliano), so they keep the default
+    - {id: it.s.plural_3_long, endings: [ono], min_vowels: 4, position: antepenultimate,
+       source: "verb third person plural of -ere, -ire verbs, stem stress (standard Italian conjugation)"}
+    # the absolute superlative -ìssimo (bellìssimo, benìssimo: standard Italian, Serianni VII)
+    - {id: it.s.superlative, endings: [issimo, issima, issimi, issime], min_vowels: 3, position: antepenultimate,
+       source: "the superlative suffix -ìssimo is stressed on its first i (standard Italian)"}
     # The imperfect's third person plural keeps the stress of its singular (avéva, avévano), and so do
     # the imperfect subjunctive's and the conditional's (avésse, avéssero; avrèbbe, avrèbbero) and the
     # strong past's (dìsse, dìssero; èbbe, èbbero): standard Italian conjugation (Serianni, Grammatica
@@ -131,11 +138,10 @@ stress:
   # the o of the diphthong uo is open.
   quality:
     # verb endings: an unlisted word is most often an inflected verb (lexicons list the infinitive)
-    - {id: it.q.esse, vowel: e, becomes: e, ending: esse,
+    - {id: it.q.esse, vowel: e, becomes: e, endings: [esse, essi, essero, essimo],
        source: "imperfect subjunctive -ésse, -éssi, -éssero, -éssimo is close (avésse, potéssi: standard Italian, DOP)"}
-    - {id: it.q.essi, vowel: e, becomes: e, ending: essi}
-    - {id: it.q.essero, vowel: e, becomes: e, ending: essero}
-    - {id: it.q.essimo, vowel: e, becomes: e, ending: essimo}
+    - {id: it.q.mettere, vowel: e, becomes: e, endings: [metto, metti, mette, mettono, messo, messa, messi, messe],
+       source: "the compounds of méttere keep its close e (perméttere permétte permésso, prométtere proméssa: DOP)"}
     - {id: it.q.emmo, vowel: e, becomes: e, ending: emmo,
        source: "first person plural -émmo of the conditional and the past is close (avrémmo, avémmo: DOP)"}
     - {id: it.q.rei, vowel: e, becomes: E, ending: rei,
@@ -155,12 +161,19 @@ stress:
 # stem's vowels: a word in no lexicon reads like its listed other form (phonetics.md §3.3: stress and
 # e/o quality are lexical). The other number of the same gender is tried first (volte from volta,
 # mesi from mese), then the other gender (stessa from stesso), which may be another word (posto, posta).
-inflection: {a: [e, o, i], e: [a, i, o], i: [o, e, a], o: [i, a, e]}
+inflection: {a: [e, o, i], e: [a, i, o], i: [o, e, a], o: [i, a, e],
+# and the plurals whose spelling or consonant changes: -co -ci (pubblico pubblici, amico amici, greco
+# greci), -ca -che, -co -chi, -ga -ghe, -go -ghi, -go -gi (psicologo psicologi; standard Italian,
+# Serianni III)
+             ci: [co], che: [ca], chi: [co], ghe: [ga], ghi: [go], gi: [go]}
 # The third person plural adds an unstressed -no to the third singular (-are: parla, parlano; aveva,
-# avevano) or to the first singular (-ere, -ire: posso, possono; dico, dicono), stress and vowels kept
+# avevano) or to the first singular (-ere, -ire: metto, mettono; dico, dicono), stress and vowels kept
 # (standard Italian conjugation, Serianni XI): an unlisted word in -ano, -ono reads like its singular
-# when that is listed, spelled, or inflected from a listed form.
-suffixes: {"no": [a, o]}
+# when that is listed, spelled, or inflected from a listed form, and its lemma is listed (not america,
+# whose americano is an adjective stressed on -àno).
+suffixes:
+  - {id: it.sfx.plural_3, ending: "no", after: [a, o], lemma: [are, ere, ire],
+     source: "verb third person plural = singular + unstressed -no (standard Italian conjugation)"}
 # Troncamento: after l, m, n, r a word may lose its final e or o and keep its stress (aver from avere,
 # buon from buono, signor from signore; standard Italian, Serianni, Grammatica italiana I.74-79).
 apocope: {l: [e, o], m: [o], n: [e, o], r: [e, o]}
@@ -305,6 +318,8 @@ spellings:
   cercare: [cérco, cérchi, cérca, cércano]
   entrare: [éntro, éntri, éntra, éntrano]
   sperare: [spèro, spèri, spèra, spèrano]
+  pregare: [prègo, prèghi, prèga, prègano]
+  succedere: [succède, succèdono, succèsso, succèssa]
   ricordare: [ricòrdo, ricòrdi, ricòrda, ricòrdano]
   significare: [signìfica, signìficano]
   dormire: [dòrmo, dòrme, dòrmono]
@@ -315,8 +330,9 @@ spellings:
                    qualsìasi, suòi, tuòi, mièi, vuòi, diètro]
   nouns and adjectives: [fòto, òcchio, òcchi, pòchi, pòche, pósto, pósti, sòlito, sòlita, sòliti, sòlite,
                          lèttera, lèttere, vìdeo, lìnea, uòmini, scuòla, scuòle, luògo, luòghi, èuro,
-                         euròpa, europèo, europèa, europèi, polìtici, polìtiche]
-  names: [milàno, nàpoli, marìa, francésco]
+                         euròpa, europèo, europèa, europèi, apèrto, apèrta, apèrti, apèrte, còppia,
+                         còppie, perìcolo, perìcoli, nómi, costruzióne, costruzióni]
+  names: [milàno, nàpoli, marìa, màrio, francésco, pàolo, parìgi, antònio]
 durations:
   source: "inherent = mean phone durations of festlex-ifd ifd_diph_ds_dur.scm (phonetics.md §4.2); MIN = 0.45 INH (Klatt, phonetics.md §4.1); pauses as Festival inserts them (formats.md §1.5, observed: 0.3 s initial and after a comma, 0.4 s at a full stop and at the end)"
   inherent: {a: 64, a1: 102, e: 63, e1: 65, E: 63, E1: 83, i: 60, i1: 69, o: 67, o1: 81, O: 67, O1: 101,

@@ -83,6 +83,8 @@ class QualityRule(Strict):
     """Only right before one of these phones."""
     ending: Optional[str] = None
     """Only in words with this spelling ending."""
+    endings: list[str] = []
+    """Only in words with one of these spelling endings."""
     source: Optional[str] = None
 
 
@@ -156,22 +158,39 @@ class Speech(Provenanced):
     mostly function words, whose neighbours are other words: dei, dee) takes the phones of the first
     listed other form (its stress, e/E, o/O, s/z) with its own final vowel, when the rules read the
     two alike up to it: volte from volta, mesi from mese; not amici from amico (the rules read c
-    differently)."""
+    differently). A key of more letters is a spelling alternation, tried after the final letter,
+    whose forms share the letters before it (ci: [co]: amici, pubblici from amico, pubblico), the
+    c read by each form's own rules."""
     spellings: dict[str, list[str]] = {}
     """Words the rules cannot read (lexical stress, e/E, o/O, hiatus), written as Italian dictionaries
     print them: the stressed vowel with its accent (pòsso, dévo, èrano, sìano; è ò open, é ó close),
     in groups under a heading (a verb's infinitive, "function words"). The word is the form with its
     accents taken away, except a final one (può stays può); the rules read the accented form. Looked
     up after `lexicon`, before files.lexicon."""
-    suffixes: dict[str, list[str]] = {}
-    """Unstressed ending -> the final letters of the words it is added to (Italian third person plural
-    no: [a, o]: parla parlano, posso possono, aveva avevano). A word in no lexicon, made of a word of
-    3+ letters and the ending, reads like that word (listed, spelled or inflected) followed by the
-    ending, when the rules read the two alike up to it: the stress stays where the word had it."""
+    suffixes: list["Suffix"] = []
+    """Unstressed endings added to a word without moving its stress (Italian third person plural -no)."""
     durations: Durations
 
 
+class Suffix(Strict):
+    """An unstressed ending added to a word: a word in no lexicon, made of a word of 3+ letters (listed,
+    spelled or inflected from a listed form) and the ending, reads like that word followed by the
+    ending, when the rules read the two alike up to it (parla -> parlano, the stress kept)."""
+
+    id: str
+    ending: str
+    """The ending's letters (no)."""
+    after: list[str] = Field(min_length=1)
+    """The letters the word must end in (a, o)."""
+    lemma: list[str] = []
+    """When given, the word without its final letter plus one of these endings must be listed: the
+    word is then a form of that lemma (parla: parlare), not another word (america, whose -no word
+    americano is not its plural)."""
+    source: Optional[str] = None
+
+
 StressModel.model_rebuild()
+Speech.model_rebuild()
 
 
 class PhoneRewrite(Strict):

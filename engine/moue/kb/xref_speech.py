@@ -21,12 +21,19 @@ def check_speech(ck, lang: str, path: str, sp, sym: LangSymbols) -> None:
         for s in (k, v):
             if s not in sym.inventory:
                 ck.add(path, ("glides", k), "KB020", f"unknown phoneme '{s}'" + did_you_mean(s, sym.inventory))
-    for field in ("inflection", "apocope", "suffixes"):
+    for i, sfx in enumerate(sp.suffixes):
+        for key, parts in (("ending", [sfx.ending]), ("after", sfx.after), ("lemma", sfx.lemma)):
+            for j, item in enumerate(parts):
+                if not item or any(ch not in letters for ch in item):
+                    where = ("suffixes", i, key) + (() if key == "ending" else (j,))
+                    ck.add(path, where, "KB020", f"suffix '{sfx.id}': '{item}' is not letters of the alphabet")
+    for field in ("inflection", "apocope"):
         for k, others in getattr(sp, field).items():
             for j, ch in enumerate([k] + others):
-                if (len(ch) != 1 and not (field == "suffixes" and j == 0)) or any(c not in letters for c in ch):
+                if not ch or any(c not in letters for c in ch) or (field == "apocope" and len(ch) != 1):
                     where = (field, k) if j == 0 else (field, k, j - 1)
-                    ck.add(path, where, "KB020", f"{field}: '{ch}' is not a letter of the alphabet")
+                    ck.add(path, where, "KB020", f"{field}: '{ch}' is not " + ("letters" if field == "inflection" else "a letter")
+                           + " of the alphabet")
     for i, rule in enumerate(sp.rules):
         for ch in rule.in_:
             if ch not in letters:

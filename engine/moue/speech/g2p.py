@@ -47,6 +47,7 @@ class G2P:
         self.lexicon = {w: p.split() for w, p in self.sp.lexicon.items()}
         self.spelled = {unaccented(f): f for forms in self.sp.spellings.values() for f in forms}
         self.vowels = set(self.sym.vowels)
+        self._alternations = [(e, o) for e, o in self.sp.inflection.items() if len(e) > 1]
         self._cache: dict[str, list[str]] = {}
         self._file: Lexicon | None = None
 
@@ -118,17 +119,25 @@ class G2P:
         return lex.lookup(word, self.sym) if lex is not None else None
 
     def _inflected(self, word: str) -> list[str] | None:
-        """Another form of the word (a listed word differing only in the final letter), read with this
-        word's final vowel (speech.yaml inflection)."""
-        ends = self.sp.inflection.get(word[-1]) if len(word) >= 4 else None
-        return self._read_like(word, [word[:-1] + e for e in ends]) if ends else None
+        """Another form of the word (a listed word differing only in its ending: the final letter, or an
+        alternation such as ci/co), read with this word's own ending (speech.yaml inflection)."""
+        if len(word) < 4:
+            return None
+        ends = self.sp.inflection.get(word[-1])
+        got = self._read_like(word, [word[:-1] + e for e in ends]) if ends else None
+        for end, others in self._alternations:
+            if got is None and word.endswith(end):
+                stem = word[:-len(end)]
+                got = self._read_like(word, [stem + e for e in others], drop=None, stem=stem)
+        return got
 
     def _suffixed(self, word: str) -> list[str] | None:
         """The word without an unstressed ending (speech.yaml suffixes), listed or inflected, with the
-        ending after it: parlano from parla, possono from posso."""
-        for suffix, finals in self.sp.suffixes.items():
-            base = word[:-len(suffix)]
-            if word.endswith(suffix) and len(base) >= 3 and base[-1] in finals:
+        ending after it: parlano from parla (a form of the listed parlare)."""
+        for sfx in self.sp.suffixes:
+            base = word[:-len(sfx.ending)]
+            if (word.endswith(sfx.ending) and len(base) >= 3 and base[-1] in sfx.after
+                    and (not sfx.lemma or any(self._listed(base[:-1] + e) for e in sfx.lemma))):
                 got = self._read_like(word, [base], drop=0, lookup=lambda w: self._listed(w) or self._inflected(w))
                 if got is not None:
                     return got
@@ -139,12 +148,14 @@ class G2P:
         lost = self.sp.apocope.get(word[-1]) if len(word) >= 3 else None
         return self._read_like(word, [word + v for v in lost]) if lost else None
 
-    def _read_like(self, word: str, forms: list[str], drop: int = 1, lookup=None) -> list[str] | None:
+    def _read_like(self, word: str, forms: list[str], drop: int | None = 1, lookup=None,
+                   stem: str = "") -> list[str] | None:
         """The phones of the first listed form (another form of the word, whose final vowel is
         unstressed) that the rules read like the word up to where they part: its consonants alike, the
-        rules' stress and vowel quality set aside. The form's last `drop` phones (its final vowel, or
-        none) give way to the word's own ending, unstressed: its final vowel (inflection), nothing
-        (apocope), or the ending added (suffixes)."""
+        rules' stress and vowel quality set aside. The form's last `drop` phones (its final vowel, none,
+        or, when drop is None, those after the letters `stem` the two share) give way to the word's
+        own ending, unstressed: its final vowel or alternation (inflection), nothing (apocope), or the
+        ending added (suffixes)."""
         ruled = None
         for other in forms:
             listed = (lookup or self._listed)(other)
@@ -153,9 +164,10 @@ class G2P:
             if ruled is None:
                 ruled = self.by_rules(word)
             theirs = self.by_rules(other)
-            k = len(theirs) - drop                    # phones of the form the word keeps
+            k = len(self.by_rules(stem)) if drop is None else len(theirs) - drop   # phones the word keeps
             tail = ruled[k:]
-            if (len(listed) == len(theirs) and len(tail) == len(word) - len(other) + drop
+            if (len(listed) == len(theirs)
+                    and (drop is None or len(tail) == len(word) - len(other) + drop)
                     and self._skeleton(theirs[:k]) == self._skeleton(ruled[:k])
                     and not any(self.sym.parse(p)[1] for p in tail)):
                 return listed[:k] + tail
@@ -228,6 +240,8 @@ class G2P:
             if q.before and (k + 1 >= len(phones) or phones[k + 1] not in q.before):
                 continue
             if q.ending is not None and not word.endswith(q.ending):
+                continue
+            if q.endings and not word.endswith(tuple(q.endings)):
                 continue
             return q.becomes
         return ph
