@@ -56,7 +56,10 @@ def test_phonetics_table_examples(it, word, phones):
     ("mesi", "m e1 s i"),           # mese
     ("stessa", "s t e1 s s a"),     # stesso: the other gender
     ("quelle", "k w e1 l l e"),     # quello, two steps away: quella is not listed, so not quella's
-    ("amici", "a m i1 tS i"),       # amico is read k by the rules, amici tS: the rules decide
+    ("amici", "a m i1 tS i"),       # amico: the alternation ci/co, each c read by its own rules
+    ("pubblici", "p u1 b b l i tS i"),   # pubblico: its stress, not the rules' penultimate
+    ("tecniche", "t E1 k n i k e"),     # tecnica: the alternation che/ca
+    ("psicologi", "p s i k O1 l o dZ i"),  # psicologo: gi/go
     ("buon", "b w O1 n"),           # the two vowels do not end the word: u is a glide
     ("pia", "p i1 a"),              # they do: hiatus, the i stressed
     ("aver", "a v e1 r"),           # troncamento: avere without its e, the stress kept
@@ -67,6 +70,44 @@ def test_inflected_forms_and_final_hiatus(it, word, phones):
     (apocope); a word whose only two vowels are i/u + vowel at its end keeps the hiatus (final_hiatus)."""
     g2p = g2p_for(it)
     assert g2p._listed(word) is None
+    assert " ".join(g2p.word(word)) == phones
+
+
+@pytest.mark.parametrize("word,phones", [
+    ("cantano", "k a1 n t a n o"),          # canta (inflected from canto) + unstressed -no; cantare listed
+    ("lavorano", "l a v o1 r a n o"),       # lavora + -no
+    ("americano", "a m e r i k a1 n o"),    # america is listed but americare is not: no plural of it
+    ("esistono", "e z i1 s t o n o"),       # -ono of 4+ vowels: stem stress
+    ("cantavano", "k a n t a1 v a n o"),    # imperfect third plural
+    ("cantassero", "k a n t a1 s s e r o"),
+    ("canterebbero", "k a n t e r E1 b b e r o"),
+    ("benissimo", "b e n i1 s s i m o"),    # -issimo
+    ("temesse", "t e m e1 s s e"),          # close -ésse (not the open e of a closed syllable)
+    ("temessero", "t e m e1 s s e r o"),
+    ("canterei", "k a n t e r E1 i"),       # open -rèi
+    ("canteremmo", "k a n t e r e1 m m o"),  # close -émmo
+    ("permette", "p e r m e1 t t e"),       # mettere's compounds keep its close e
+    ("servizi", "s e r v i1 ts ts i"),      # final -zi after a vowel: ts ts, like servizio
+])
+def test_verb_endings_suffix_and_stress_positions(it, word, phones):
+    """Words in no lexicon, read by speech.yaml suffixes, stress positions and quality rules."""
+    g2p = g2p_for(it)
+    assert g2p._listed(word) is None
+    assert " ".join(g2p.word(word)) == phones
+
+
+@pytest.mark.parametrize("word,spelled,phones", [
+    ("possono", "pòssono", "p O1 s s o n o"),   # stress and open o from the accent
+    ("dovrebbero", "dovrèbbero", "d o v r E1 b b e r o"),
+    ("siano", "sìano", "s i1 a n o"),           # the accent keeps the hiatus: not s j a1 n o
+    ("suoi", "suòi", "s w O1 i"),               # overrides lexicon.tsv's s u O1 i
+    ("perché", "perché", "p e r k e1"),         # a final accent stays in the word (as a test form)
+])
+def test_spellings_are_read_with_their_accent(it, word, spelled, phones):
+    from moue.speech.g2p import unaccented
+    g2p = g2p_for(it)
+    assert unaccented(spelled) == word
+    assert g2p.spelled.get(word, spelled) == spelled
     assert " ".join(g2p.word(word)) == phones
 
 

@@ -32,7 +32,7 @@ def check_speech(ck, lang: str, path: str, sp, sym: LangSymbols) -> None:
             for j, ch in enumerate([k] + others):
                 if not ch or any(c not in letters for c in ch) or (field == "apocope" and len(ch) != 1):
                     where = (field, k) if j == 0 else (field, k, j - 1)
-                    ck.add(path, where, "KB020", f"{field}: '{ch}' is not " + ("letters" if field == "inflection" else "a letter")
+                    ck.add(path, where, "KB020", f"{field}: '{ch}' is not " + ("letters" if len(ch) > 1 else "a letter")
                            + " of the alphabet")
     for i, rule in enumerate(sp.rules):
         for ch in rule.in_:
