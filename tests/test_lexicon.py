@@ -102,6 +102,8 @@ SOURCE = {                       # WikiPron-style IPA -> what the importer must 
     "pentola": ("p ɛ n t ɔ l a", None),                       # two open vowels: no primary stress
     "perciò": ("p e r t͡ʃ ɛ", None),                          # a written accent decides, not the open vowel
     "aerostato": ("a ˌɛ r o s t a t o", None),                # a secondary stress: stress marked in part
+    "lezione": ("l e t ˈt͡s i o n e", None),               # -zione is always j o1 n e: a source error
+    "stazione": ("s t a t ˈt͡s j o n e", "s t a ts ts j o1 n e"),  # said as the regular ending is
 }
 
 
@@ -111,7 +113,8 @@ def test_import_lexicon_converts_and_filters(tmp_path, run):
     out = tmp_path / "lexicon.tsv"
     r = run("kb", "import-lexicon", src, "--lang", "it", "-o", out)
     assert r.code == 0, r.err
-    assert r.out == (f"{out}: written (8 entries; skipped differs from the spelling beyond the lexical groups: 1, "
+    assert r.out == (f"{out}: written (9 entries; skipped a regular ending said otherwise: 1, "
+                     "differs from the spelling beyond the lexical groups: 1, "
                      "final stress without a written accent: 1, letters outside the alphabet: 1, no primary "
                      "stress: 4, symbols outside the alphabet map: 1)\n")
     body = [line for line in out.read_text(encoding="utf-8").splitlines() if not line.startswith("#")]
@@ -160,7 +163,7 @@ def test_scanning_and_indexing_agree(kb):
     scan = Lexicon("x", it.lexicon_file)
     scanned = [scan._find(w) for w in words[:Lexicon.SCAN_LOOKUPS]] + [scan._find("zzzz")]
     index = Lexicon("x", it.lexicon_file)
-    assert len(index) == 27111
+    assert len(index) == 27092
     assert scanned == [index.entries.get(w) for w in words[:Lexicon.SCAN_LOOKUPS]] + [None]
     assert all(s is not None for s in scanned[:-1]) and len(words) > Lexicon.SCAN_LOOKUPS
     assert [scan._find(w) for w in words] == [index.entries[w] for w in words]     # past the scans

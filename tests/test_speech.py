@@ -60,6 +60,9 @@ def test_phonetics_table_examples(it, word, phones):
     ("pubblici", "p u1 b b l i tS i"),   # pubblico: its stress, not the rules' penultimate
     ("tecniche", "t E1 k n i k e"),     # tecnica: the alternation che/ca
     ("psicologi", "p s i k O1 l o dZ i"),  # psicologo: gi/go
+    ("episodi", "e p i z O1 d i"),      # episodio: the plural of -io is -i
+    ("pubbliche", "p u1 b b l i k e"),   # pubblico: the feminine plural of -co
+    ("colleghi", "k o l l E1 g i"),      # collega: -ga, -ghi
     ("buon", "b w O1 n"),           # the two vowels do not end the word: u is a glide
     ("pia", "p i1 a"),              # they do: hiatus, the i stressed
     ("aver", "a v e1 r"),           # troncamento: avere without its e, the stress kept
@@ -88,6 +91,9 @@ def test_inflected_forms_and_final_hiatus(it, word, phones):
     ("canteremmo", "k a n t e r e1 m m o"),  # close -émmo
     ("permette", "p e r m e1 t t e"),       # mettere's compounds keep its close e
     ("servizi", "s e r v i1 ts ts i"),      # final -zi after a vowel: ts ts, like servizio
+    ("esserci", "E1 s s e r tS i"),         # clitic after esser (essere truncated): its stress kept
+    ("prenderla", "p r E1 n d e r l a"),    # prendere
+    ("parlarne", "p a r l a1 r n e"),       # parlare
 ])
 def test_verb_endings_suffix_and_stress_positions(it, word, phones):
     """Words in no lexicon, read by speech.yaml suffixes, stress positions and quality rules."""

@@ -54,5 +54,10 @@ lexical:
 # the source's choice is ignored.
 allophones:
   - [n, ng, nf]
+# The suffixes -zione, -sione (nouns of action, Latin -tio, -sio) are always said -zióne, -sióne: the i a
+# glide, the o close and stressed (standard Italian; phonetics.md §3.2 azione a ts ts j o1 n e). gruut
+# has some of them otherwise (lezione l e ts ts i1 o n e, costruzione k o s t r u1 ts ts j o n e):
+# source errors, left to the rules.
+regular_endings: {zione: j o1 n e, zioni: j o1 n i, sione: j o1 n e, sioni: j o1 n i}
 # phonetics.md §3.2: ci/gi + a o u, i not stressed -> silent; a stressed i is heard (farmacia, energia).
 hidden_stressed: [i]

@@ -161,19 +161,25 @@ stress:
 # stem's vowels: a word in no lexicon reads like its listed other form (phonetics.md §3.3: stress and
 # e/o quality are lexical). The other number of the same gender is tried first (volte from volta,
 # mesi from mese), then the other gender (stessa from stesso), which may be another word (posto, posta).
-inflection: {a: [e, o, i], e: [a, i, o], i: [o, e, a], o: [i, a, e],
-# and the plurals whose spelling or consonant changes: -co -ci (pubblico pubblici, amico amici, greco
-# greci), -ca -che, -co -chi, -ga -ghe, -go -ghi, -go -gi (psicologo psicologi; standard Italian,
-# Serianni III)
-             ci: [co], che: [ca], chi: [co], ghe: [ga], ghi: [go], gi: [go]}
+# The plural of -io is -i (studio studi, episodio episodi) and some plurals change their spelling or
+# consonant: -co -ci (pubblico pubblici, amico amici, greco greci), -ca -che (and the feminine plural
+# of -co: pubblico pubbliche), -co -chi, -ga -ghe, -go -ghi, -ga -ghi (collega colleghi), -go -gi
+# (psicologo psicologi): standard Italian, Serianni III.
+inflection: {a: [e, o, i], e: [a, i, o], i: [o, e, a, io], o: [i, a, e],
+             ci: [co], che: [ca, co], chi: [co], ghe: [ga], ghi: [go, ga], gi: [go]}
 # The third person plural adds an unstressed -no to the third singular (-are: parla, parlano; aveva,
 # avevano) or to the first singular (-ere, -ire: metto, mettono; dico, dicono), stress and vowels kept
 # (standard Italian conjugation, Serianni XI): an unlisted word in -ano, -ono reads like its singular
 # when that is listed, spelled, or inflected from a listed form, and its lemma is listed (not america,
 # whose americano is an adjective stressed on -àno).
+# Clitic pronouns join an infinitive that has lost its final e, without moving its stress (èssere
+# èsserci, méttere méttersi, fare farlo: Serianni VII.70): a word of infinitive-without-e + clitic
+# reads like the infinitive truncated (esser, from the listed essere).
 suffixes:
-  - {id: it.sfx.plural_3, ending: "no", after: [a, o], lemma: [are, ere, ire],
+  - {id: it.sfx.plural_3, endings: ["no"], after: [a, o], lemma: [are, ere, ire],
      source: "verb third person plural = singular + unstressed -no (standard Italian conjugation)"}
+  - {id: it.sfx.enclitic, endings: [ci, si, ne, lo, la, li, le, mi, ti, vi, gli], after: [r], lemma: [re],
+     source: "enclitic pronouns after the infinitive (standard Italian: èsserci, méttersi, vedérlo)"}
 # Troncamento: after l, m, n, r a word may lose its final e or o and keep its stress (aver from avere,
 # buon from buono, signor from signore; standard Italian, Serianni, Grammatica italiana I.74-79).
 apocope: {l: [e, o], m: [o], n: [e, o], r: [e, o]}
@@ -323,6 +329,7 @@ spellings:
   ricordare: [ricòrdo, ricòrdi, ricòrda, ricòrdano]
   significare: [signìfica, signìficano]
   dormire: [dòrmo, dòrme, dòrmono]
+  occupare: [òccupo, òccupi, òccupa, òccupano]
   offrire: [òffro, òffre, òffrono]
   # function words, adverbs, names; and gruut entries that split a diphthong the standard keeps
   # (suoi: gruut s u O1 i, standard /ˈswɔi/)
@@ -331,8 +338,8 @@ spellings:
   nouns and adjectives: [fòto, òcchio, òcchi, pòchi, pòche, pósto, pósti, sòlito, sòlita, sòliti, sòlite,
                          lèttera, lèttere, vìdeo, lìnea, uòmini, scuòla, scuòle, luògo, luòghi, èuro,
                          euròpa, europèo, europèa, europèi, apèrto, apèrta, apèrti, apèrte, còppia,
-                         còppie, perìcolo, perìcoli, nómi, costruzióne, costruzióni]
-  names: [milàno, nàpoli, marìa, màrio, francésco, pàolo, parìgi, antònio]
+                         còppie, perìcolo, perìcoli, nómi, madònna, madònne, mòto, hotèl]
+  names: [milàno, nàpoli, marìa, màrio, francésco, pàolo, parìgi, antònio, luìgi, àfrica]
 durations:
   source: "inherent = mean phone durations of festlex-ifd ifd_diph_ds_dur.scm (phonetics.md §4.2); MIN = 0.45 INH (Klatt, phonetics.md §4.1); pauses as Festival inserts them (formats.md §1.5, observed: 0.3 s initial and after a comma, 0.4 s at a full stop and at the end)"
   inherent: {a: 64, a1: 102, e: 63, e1: 65, E: 63, E1: 83, i: 60, i1: 69, o: 67, o1: 81, O: 67, O1: 101,

@@ -9,6 +9,7 @@ rewrites into the phone set's conventions, and two checks that keep source error
 - phones that occur only stressed (`unstressed`: E, O) are written closed in an unstressed syllable,
   and in an entry without a stress mark (nor a secondary one, nor a written accent) the one such
   phone, if there is exactly one, is the stress;
+- a word with a `regular_endings` suffix must end in its phones (zione: j o1 n e);
 - the entry must spell like the rewrite rules of speech.yaml, except inside the `lexical` groups
   (stress, e/E, o/O, s/z, ts/dz, i/j, ...): what the lexicon is for; it may also add a
   `hidden_stressed` vowel the rules silence (energia: e n e r dZ i1 a), and inside the
@@ -153,7 +154,11 @@ class Converter:
         kept = self._same(ruled, seq)
         if kept is None:
             return None, "differs from the spelling beyond the lexical groups"
-        return " ".join(self.sym.write(b, s) for b, s in kept), ""
+        text = " ".join(self.sym.write(b, s) for b, s in kept)
+        for end, phones in self.spec.regular_endings.items():
+            if word.endswith(end) and not (" " + text).endswith(" " + phones):
+                return None, "a regular ending said otherwise"
+        return text, ""
 
     def _same(self, ruled: list[str], seq: list[tuple[str, bool]]) -> list[tuple[str, bool]] | None:
         """The entry with the rules' allophones, if it spells like the rules up to the lexical groups."""

@@ -168,18 +168,19 @@ class Speech(Provenanced):
     accents taken away, except a final one (può stays può); the rules read the accented form. Looked
     up after `lexicon`, before files.lexicon."""
     suffixes: list["Suffix"] = []
-    """Unstressed endings added to a word without moving its stress (Italian third person plural -no)."""
+    """Unstressed endings added to a word without moving its stress (Italian third person plural -no,
+    clitic pronouns after an infinitive: èsserci)."""
     durations: Durations
 
 
 class Suffix(Strict):
     """An unstressed ending added to a word: a word in no lexicon, made of a word of 3+ letters (listed,
-    spelled or inflected from a listed form) and the ending, reads like that word followed by the
+    spelled, inflected or truncated from a listed form) and the ending, reads like that word followed by the
     ending, when the rules read the two alike up to it (parla -> parlano, the stress kept)."""
 
     id: str
-    ending: str
-    """The ending's letters (no)."""
+    endings: list[str] = Field(min_length=1)
+    """The endings' letters (no; the clitics ci, si, lo...)."""
     after: list[str] = Field(min_length=1)
     """The letters the word must end in (a, o)."""
     lemma: list[str] = []
@@ -234,6 +235,10 @@ class LexiconImport(Provenanced):
     whose phones differ from the rewrite rules' in any other way is taken as a source error and skipped."""
     allophones: list[list[str]] = []
     """Groups of phones the rules predict from the context (n/ng/nf): inside them the rules' phone is kept."""
+    regular_endings: dict[str, str] = {}
+    """Spelling ending -> the phones that end every word with it (a suffix that is always said alike:
+    Italian zione -> j o1 n e). An entry with that ending whose phones end otherwise is taken as a
+    source error and skipped."""
     hidden_stressed: list[str] = []
     """Stressed vowels the spelling writes but the rules silence (the i of ci/gi + vowel: farmacia,
     energia): the lexicon may have one more phone than the rules, this vowel, stressed."""

@@ -22,10 +22,10 @@ def check_speech(ck, lang: str, path: str, sp, sym: LangSymbols) -> None:
             if s not in sym.inventory:
                 ck.add(path, ("glides", k), "KB020", f"unknown phoneme '{s}'" + did_you_mean(s, sym.inventory))
     for i, sfx in enumerate(sp.suffixes):
-        for key, parts in (("ending", [sfx.ending]), ("after", sfx.after), ("lemma", sfx.lemma)):
+        for key, parts in (("endings", sfx.endings), ("after", sfx.after), ("lemma", sfx.lemma)):
             for j, item in enumerate(parts):
                 if not item or any(ch not in letters for ch in item):
-                    where = ("suffixes", i, key) + (() if key == "ending" else (j,))
+                    where = ("suffixes", i, key, j)
                     ck.add(path, where, "KB020", f"suffix '{sfx.id}': '{item}' is not letters of the alphabet")
     for field in ("inflection", "apocope"):
         for k, others in getattr(sp, field).items():
@@ -144,6 +144,11 @@ def check_lexicon(ck, lang: str, lk, sym: LangSymbols) -> None:
                 if ph not in sym.inventory:
                     ck.add(path, ("lexical", i, j), "KB020", f"unknown phoneme '{ph}'"
                            + did_you_mean(ph, sym.inventory))
+        for end, phones in spec.regular_endings.items():
+            for ph in phones.split():
+                if sym.parse(ph) is None:
+                    ck.add(path, ("regular_endings", end), "KB020", f"regular ending '{end}': unknown phone "
+                           f"'{ph}'" + did_you_mean(ph, sym.spoken))
         if lk.symbols is not None and spec.alphabet != "ipa" and spec.alphabet not in lk.symbols.alphabets:
             ck.add(path, ("alphabet",), "KB030", f"alphabet '{spec.alphabet}' is not in symbols.yaml"
                    + did_you_mean(spec.alphabet, lk.symbols.alphabets))

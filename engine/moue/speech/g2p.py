@@ -120,28 +120,36 @@ class G2P:
 
     def _inflected(self, word: str) -> list[str] | None:
         """Another form of the word (a listed word differing only in its ending: the final letter, or an
-        alternation such as ci/co), read with this word's own ending (speech.yaml inflection)."""
+        alternation such as ci/co, i/io), read with this word's own ending (speech.yaml inflection)."""
         if len(word) < 4:
             return None
-        ends = self.sp.inflection.get(word[-1])
-        got = self._read_like(word, [word[:-1] + e for e in ends]) if ends else None
-        for end, others in self._alternations:
-            if got is None and word.endswith(end):
-                stem = word[:-len(end)]
-                got = self._read_like(word, [stem + e for e in others], drop=None, stem=stem)
-        return got
-
-    def _suffixed(self, word: str) -> list[str] | None:
-        """The word without an unstressed ending (speech.yaml suffixes), listed or inflected, with the
-        ending after it: parlano from parla (a form of the listed parlare)."""
-        for sfx in self.sp.suffixes:
-            base = word[:-len(sfx.ending)]
-            if (word.endswith(sfx.ending) and len(base) >= 3 and base[-1] in sfx.after
-                    and (not sfx.lemma or any(self._listed(base[:-1] + e) for e in sfx.lemma))):
-                got = self._read_like(word, [base], drop=0, lookup=lambda w: self._listed(w) or self._inflected(w))
+        for end, others in [(word[-1], self.sp.inflection.get(word[-1], ()))] + self._alternations:
+            if not word.endswith(end):
+                continue
+            stem = word[:-len(end)]
+            for other in others:
+                got = (self._read_like(word, [stem + other]) if len(end) == len(other) == 1
+                       else self._read_like(word, [stem + other], drop=None, stem=stem))
                 if got is not None:
                     return got
         return None
+
+    def _suffixed(self, word: str) -> list[str] | None:
+        """The word without an unstressed ending (speech.yaml suffixes), listed, inflected or truncated,
+        with the ending after it: parlano from parla (a form of the listed parlare), èsserci from
+        esser (essere)."""
+        for sfx in self.sp.suffixes:
+            for ending in sfx.endings:
+                base = word[:-len(ending)]
+                if (word.endswith(ending) and len(base) >= 3 and base[-1] in sfx.after
+                        and (not sfx.lemma or any(self._listed(base[:-1] + e) for e in sfx.lemma))):
+                    got = self._read_like(word, [base], drop=0, lookup=self._base)
+                    if got is not None:
+                        return got
+        return None
+
+    def _base(self, word: str) -> list[str] | None:
+        return self._listed(word) or self._inflected(word) or self._truncated(word)
 
     def _truncated(self, word: str) -> list[str] | None:
         """The listed full form of a truncated word, without its lost final vowel (speech.yaml apocope)."""
@@ -150,8 +158,8 @@ class G2P:
 
     def _read_like(self, word: str, forms: list[str], drop: int | None = 1, lookup=None,
                    stem: str = "") -> list[str] | None:
-        """The phones of the first listed form (another form of the word, whose final vowel is
-        unstressed) that the rules read like the word up to where they part: its consonants alike, the
+        """The phones of the first listed form (another form of the word, whose final vowel, when it
+        drops, is unstressed) that the rules read like the word up to where they part: its consonants alike, the
         rules' stress and vowel quality set aside. The form's last `drop` phones (its final vowel, none,
         or, when drop is None, those after the letters `stem` the two share) give way to the word's
         own ending, unstressed: its final vowel or alternation (inflection), nothing (apocope), or the
@@ -159,7 +167,7 @@ class G2P:
         ruled = None
         for other in forms:
             listed = (lookup or self._listed)(other)
-            if listed is None or listed[-1] not in self.vowels:      # (stressed vowels end in '1')
+            if listed is None or (drop != 0 and listed[-1] not in self.vowels):   # (a stressed one ends in 1)
                 continue
             if ruled is None:
                 ruled = self.by_rules(word)
