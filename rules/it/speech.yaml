@@ -65,6 +65,8 @@ rules:
   - {id: it.g2p.g, in: g, out: g}
   - {id: it.g2p.h, in: h, out: [], comment: "h is silent"}
   # z: zz and z before i+V are double ts; initial z before a vowel is dz (zero) except before i (zia)
+  - {id: it.g2p.izzare, in: zz, out: dz dz, before: [V, C, i], after: [a],
+     source: "the verb suffix -izzare is voiced (utilizza, organizzato, realizzare: standard Italian; Festival agrees on words outside the measured lists), not rizzare, pizza"}
   - {id: it.g2p.zz, in: zz, out: ts ts}
   - {id: it.g2p.zi_v, in: z, out: ts ts, before: [V], after: [i, V], source: "italian_lts 21.05-21.35 (V z i V)"}
   - {id: it.g2p.zi_final, in: z, out: ts ts, before: [V], after: [i, "#"],

@@ -186,7 +186,7 @@ class Suffix(Strict):
     lemma: list[str] = []
     """When given, the word without its final letter plus one of these endings must be listed: the
     word is then a form of that lemma (parla: parlare), not another word (america, whose -no word
-    americano is not its plural)."""
+    americano is not its plural), and the rules may read it when no lexicon does."""
     source: Optional[str] = None
 
 

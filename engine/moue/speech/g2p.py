@@ -135,15 +135,17 @@ class G2P:
         return None
 
     def _suffixed(self, word: str) -> list[str] | None:
-        """The word without an unstressed ending (speech.yaml suffixes), listed, inflected or truncated,
-        with the ending after it: parlano from parla (a form of the listed parlare), èsserci from
-        esser (essere)."""
+        """The word without an unstressed ending (speech.yaml suffixes), with the ending after it:
+        parlano from parla (a form of the listed parlare), èsserci from esser (essere truncated). The
+        word is listed, inflected or truncated, or, when the suffix names a lemma, read by the rules."""
         for sfx in self.sp.suffixes:
             for ending in sfx.endings:
                 base = word[:-len(ending)]
                 if (word.endswith(ending) and len(base) >= 3 and base[-1] in sfx.after
                         and (not sfx.lemma or any(self._listed(base[:-1] + e) for e in sfx.lemma))):
-                    got = self._read_like(word, [base], drop=0, lookup=self._base)
+                    # with its lemma listed the word is that lemma's form: the rules may read it
+                    got = self._read_like(word, [base], drop=0, lookup=(
+                        lambda w: self._base(w) or self.by_rules(w)) if sfx.lemma else self._base)
                     if got is not None:
                         return got
         return None
