@@ -150,8 +150,8 @@ stress:
        source: "conditional first person -rèi is open (avrèi, vorrèi, sarèi: standard Italian, DOP)"}
     - {id: it.q.mente, vowel: e, becomes: e, endings: [mente, mento, menti],
        source: "the adverb suffix -ménte and the noun suffix -ménto are close (standard Italian, DOP; Festival: 157 of 157 such words of a random sample of lexicon.tsv outside the measured lists)"}
-    - {id: it.q.esco, vowel: e, becomes: e, before: [s], endings: [esco, esca, eschi, esche],
-       source: "the suffix -ésco is close (tedésco, frésco: standard Italian; Festival: 9 of 10 words of that sample)"}
+    - {id: it.q.esco, vowel: e, becomes: e, before: [s], endings: [esco, eschi],
+       source: "the suffix -ésco is close (tedésco, frésco: standard Italian; Festival: 9 of 10 words of that sample); not -esca, whose pèsca (peach) is open: the feminine comes from the masculine by inflection"}
     - {id: it.q.etta, vowel: e, becomes: e, ending: etta, source: "bicicletta b i tS i k l e1 t t a (Festival)"}
     - {id: it.q.etto, vowel: e, becomes: e, ending: etto}
     - {id: it.q.ezza, vowel: e, becomes: e, ending: ezza, source: "-ezza is close (bellezza, altezza: Festival)"}
