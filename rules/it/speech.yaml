@@ -17,6 +17,8 @@ letter_classes:
   VOICED: [b, d, g, l, m, n, r, v]
   VELAR_KQ: [k, q]
   LABIODENTAL: [f, v]
+  C_U_HIATUS: [b, c, d, f, l, m, n, p, r, t, v, z]
+  A_E_I: [a, e, i, à, è, é, ì, í]
 # An unaccented i/u becomes a glide when a vowel follows it (left to right, before stress is counted):
 # piano p j a1 n o, uomo w O1 m o (phonetics.md §3.2; italian_lts 21.70-21.73). Not when the two are
 # the word's only vowels and end it: due d u1 e, cui k u1 i, mio, via (a final stressed vowel is written
@@ -109,6 +111,8 @@ rules:
   - {id: it.g2p.e, in: e, out: e}
   - {id: it.g2p.i, in: i, out: i}
   - {id: it.g2p.o, in: o, out: o}
+  - {id: it.g2p.u_hiatus, in: u, out: u, hiatus: true, before: [C_U_HIATUS], after: [A_E_I],
+     source: "after a consonant (not q, g, s) u keeps its syllable before a, e, i (continua, attuale, situazione, manuale, distribuire: standard Italian; Festival: 120 of 150 such words of a random lexicon.tsv sample outside the measured lists)"}
   - {id: it.g2p.u, in: u, out: u}
 stress:
   default: penultimate

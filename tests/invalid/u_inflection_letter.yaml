@@ -3,4 +3,4 @@ old: "inflection: {a: [e, o, i],"
 new: "inflection: {a: [e, \xF6, i],"
 exit: 1
 expected: |
-  rules/it/speech.yaml:174:21: KB020 inflection: 'ö' is not a letter of the alphabet
+  rules/it/speech.yaml:178:21: KB020 inflection: 'ö' is not a letter of the alphabet

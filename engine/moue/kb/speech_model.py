@@ -30,6 +30,8 @@ class G2PRule(Strict):
     """Right context."""
     stressed: bool = False
     """The vowel produced carries the word's stress (written accents)."""
+    hiatus: bool = False
+    """The vowel produced stays a vowel before another vowel (not made a glide: continua k o n t i1 n u a)."""
     comment: Optional[str] = None
     source: Optional[str] = None
 

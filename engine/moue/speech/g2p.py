@@ -31,6 +31,7 @@ class _Rule:
     before: tuple[str, ...]
     after: tuple[str, ...]
     stressed: bool
+    hiatus: bool
 
 
 class G2P:
@@ -42,7 +43,8 @@ class G2P:
         self.alphabet = frozenset(self.sp.alphabet)
         self.by_first: dict[str, list[_Rule]] = {}
         for r in self.sp.rules:
-            rule = _Rule(r.id, r.in_, tuple(rule_phones(r.out)), tuple(r.before), tuple(r.after), r.stressed)
+            rule = _Rule(r.id, r.in_, tuple(rule_phones(r.out)), tuple(r.before), tuple(r.after), r.stressed,
+                         r.hiatus)
             self.by_first.setdefault(r.in_[0], []).append(rule)
         self.lexicon = {w: p.split() for w, p in self.sp.lexicon.items()}
         self.spelled = {unaccented(f): f for forms in self.sp.spellings.values() for f in forms}
@@ -190,14 +192,14 @@ class G2P:
 
     def by_rules(self, word: str) -> list[str]:
         """The rewrite rules' phones of a word, ignoring every lexicon."""
-        phones: list[tuple[str, bool, bool]] = []      # (phone, accent-stressed, from a vowel letter)
+        phones: list[tuple[str, bool, bool]] = []      # (phone, accent-stressed, may become a glide)
         i = 0
         while i < len(word):
             for r in self.by_first.get(word[i], ()):
                 if (word.startswith(r.letters, i) and self._context(word, i - 1, r.before, -1)
                         and self._context(word, i + len(r.letters), r.after, +1)):
                     for ph in r.phones:
-                        phones.append((ph, r.stressed and ph in self.vowels, ph in self.vowels))
+                        phones.append((ph, r.stressed and ph in self.vowels, not r.hiatus))
                     i += len(r.letters)
                     break
             else:
@@ -209,10 +211,13 @@ class G2P:
         hiatus = (self.sp.final_hiatus and len(vowels) == 2 and vowels[1] == vowels[0] + 1
                   and vowels[1] == len(phones) - 1 and not any(acc for _, acc, _ in phones))
         for k in range(len(phones) - 1):
-            ph, acc, vow = phones[k]
-            if ph in glides and not acc and phones[k + 1][0] in self.vowels and not hiatus:
+            ph, acc, may_glide = phones[k]
+            if ph in glides and not acc and may_glide and phones[k + 1][0] in self.vowels and not hiatus:
                 phones[k] = (glides[ph], False, False)
-        nuclei = [k for k, (ph, _, _) in enumerate(phones) if ph in self.vowels]
+        # a vowel kept in hiatus before another vowel counts with it for the stress position, as
+        # a glide would (contìnua: the stress falls as in con-ti-nua)
+        nuclei = [k for k, (ph, _, may_glide) in enumerate(phones) if ph in self.vowels
+                  and (may_glide or hiatus or k + 1 >= len(phones) or phones[k + 1][0] not in self.vowels)]
         stressed = [k for k, (_, acc, _) in enumerate(phones) if acc]
         target = stressed[0] if stressed else self._default_stress(nuclei, word)
         out = [ph for ph, _, _ in phones]
