@@ -104,6 +104,7 @@ SOURCE = {                       # WikiPron-style IPA -> what the importer must 
     "aerostato": ("a ˌɛ r o s t a t o", None),                # a secondary stress: stress marked in part
     "lezione": ("l e t ˈt͡s i o n e", None),               # -zione is always j o1 n e: a source error
     "stazione": ("s t a t ˈt͡s j o n e", "s t a ts ts j o1 n e"),  # said as the regular ending is
+    "scelta": ("ʃ ˈʃ e l t a", "S e1 l t a"),                # an initial sc is not long: rewrite initial-S
 }
 
 
@@ -113,7 +114,7 @@ def test_import_lexicon_converts_and_filters(tmp_path, run):
     out = tmp_path / "lexicon.tsv"
     r = run("kb", "import-lexicon", src, "--lang", "it", "-o", out)
     assert r.code == 0, r.err
-    assert r.out == (f"{out}: written (9 entries; skipped a regular ending said otherwise: 1, "
+    assert r.out == (f"{out}: written (10 entries; skipped a regular ending said otherwise: 1, "
                      "differs from the spelling beyond the lexical groups: 1, "
                      "final stress without a written accent: 1, letters outside the alphabet: 1, no primary "
                      "stress: 4, symbols outside the alphabet map: 1)\n")
@@ -163,7 +164,7 @@ def test_scanning_and_indexing_agree(kb):
     scan = Lexicon("x", it.lexicon_file)
     scanned = [scan._find(w) for w in words[:Lexicon.SCAN_LOOKUPS]] + [scan._find("zzzz")]
     index = Lexicon("x", it.lexicon_file)
-    assert len(index) == 27092
+    assert len(index) == 27134
     assert scanned == [index.entries.get(w) for w in words[:Lexicon.SCAN_LOOKUPS]] + [None]
     assert all(s is not None for s in scanned[:-1]) and len(words) > Lexicon.SCAN_LOOKUPS
     assert [scan._find(w) for w in words] == [index.entries[w] for w in words]     # past the scans

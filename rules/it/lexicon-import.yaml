@@ -26,6 +26,8 @@ rewrites:
   - {id: geminate-dZ, phones: [d, dZ], becomes: [dZ, dZ]}
   - {id: geminate-ts, phones: [t, ts], becomes: [ts, ts]}
   - {id: geminate-dz, phones: [d, dz], becomes: [dz, dz]}
+  - {id: initial-S, phones: [S, S], before: ["#"], becomes: [S],
+     source: "phonetics.md §3.2: sc is long between vowels only; gruut writes 42 initial sc as ʃ ʃ (scelta, scena)"}
   - {id: long-ts, phones: [ts], before: [vowel], after: [vowel, j, w], becomes: [ts, ts],
      source: "phonetics.md §3.2: z always long between vowels"}
   - {id: long-dz, phones: [dz], before: [vowel], after: [vowel, j, w], becomes: [dz, dz]}

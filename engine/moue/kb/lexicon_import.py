@@ -109,12 +109,20 @@ class Converter:
                 out[only[0]] = (out[only[0]][0], True)
         return [(un.get(b, b) if not st else b, st) for b, st in out]
 
+    def _side(self, items: list[str], ph: str | None) -> bool:
+        """A rewrite's context: any phone when none is given; '#' is the word's edge."""
+        if not items:
+            return True
+        if ph is None:
+            return "#" in items
+        return self._is(ph, [it for it in items if it != "#"]) if any(it != "#" for it in items) else False
+
     def _rewrite(self, seq, rw):
         n, k, res = len(rw.phones), 0, []
         while k < len(seq):
             if ([b for b, _ in seq[k:k + n]] == rw.phones
-                    and (not rw.before or (k > 0 and self._is(seq[k - 1][0], rw.before)))
-                    and (not rw.after or (k + n < len(seq) and self._is(seq[k + n][0], rw.after)))):
+                    and self._side(rw.before, seq[k - 1][0] if k > 0 else None)
+                    and self._side(rw.after, seq[k + n][0] if k + n < len(seq) else None)):
                 flags = [s for _, s in seq[k:k + n]] if len(rw.becomes) == n else [False] * len(rw.becomes)
                 res += list(zip(rw.becomes, flags))
                 k += n

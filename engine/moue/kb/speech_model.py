@@ -205,7 +205,8 @@ class PhoneRewrite(Strict):
     becomes: list[str]
     """What they become."""
     before: list[str] = []
-    """The phone just before must be one of these (a symbol, 'vowel', 'consonant' or a class); [] = any."""
+    """The phone just before must be one of these (a symbol, 'vowel', 'consonant', a class, or '#': the
+    word's edge); [] = any."""
     after: list[str] = []
     """The phone just after must be one of these; [] = any."""
     source: Optional[str] = None

@@ -122,7 +122,7 @@ def check_lexicon(ck, lang: str, lk, sym: LangSymbols) -> None:
     spec = lk.lexicon_import
     if spec is not None:
         path = lk.files["lexicon_import"]
-        items = set(sym.inventory) | set(lk.manifest.classes) | {"vowel", "consonant"}
+        items = set(sym.inventory) | set(lk.manifest.classes) | {"vowel", "consonant", "#"}
         for i, rw in enumerate(spec.rewrites):
             for key in ("phones", "becomes"):
                 for j, ph in enumerate(getattr(rw, key)):
@@ -133,7 +133,7 @@ def check_lexicon(ck, lang: str, lk, sym: LangSymbols) -> None:
                 for j, it in enumerate(getattr(rw, key)):
                     if it not in items:
                         ck.add(path, ("rewrites", i, key, j), "KB021", f"rewrite '{rw.id}': '{it}' is neither a "
-                               "phoneme, 'vowel', 'consonant' nor a class" + did_you_mean(it, items))
+                               "phoneme, 'vowel', 'consonant', '#' nor a class" + did_you_mean(it, items))
         for k, v in spec.unstressed.items():
             for ph, key in ((k, True), (v, False)):
                 if ph not in sym.inventory:
