@@ -80,6 +80,7 @@ def test_inflected_forms_and_final_hiatus(it, word, phones):
     ("cantano", "k a1 n t a n o"),          # canta (inflected from canto) + unstressed -no; cantare listed
     ("lavorano", "l a v o1 r a n o"),       # lavora + -no
     ("americano", "a m e r i k a1 n o"),    # america is listed but americare is not: no plural of it
+    ("aspettano", "a s p E1 t t a n o"),    # aspetta, inflected from the listed aspetto (aspettare is not)
     ("esistono", "e z i1 s t o n o"),       # -ono of 4+ vowels: stem stress
     ("cantavano", "k a n t a1 v a n o"),    # imperfect third plural
     ("cantassero", "k a n t a1 s s e r o"),

@@ -139,12 +139,15 @@ class G2P:
     def _suffixed(self, word: str) -> list[str] | None:
         """The word without an unstressed ending (speech.yaml suffixes), with the ending after it:
         parlano from parla (a form of the listed parlare), èsserci from esser (essere truncated). The
-        word is listed, inflected or truncated, or, when the suffix names a lemma, read by the rules."""
+        word is listed, inflected or truncated, or, when the suffix names a lemma, read by the rules.
+        With a lemma named, a word not listed itself but inflected from a listed form (aspetta, from
+        aspetto) needs no listed lemma: only a listed word may be a lemma of its own (america)."""
         for sfx in self.sp.suffixes:
             for ending in sfx.endings:
                 base = word[:-len(ending)]
                 if (word.endswith(ending) and len(base) >= 3 and base[-1] in sfx.after
-                        and (not sfx.lemma or any(self._listed(base[:-1] + e) for e in sfx.lemma))):
+                        and (not sfx.lemma or any(self._listed(base[:-1] + e) for e in sfx.lemma)
+                             or (self._listed(base) is None and self._inflected(base) is not None))):
                     # with its lemma listed the word is that lemma's form: the rules may read it
                     got = self._read_like(word, [base], drop=0, lookup=(
                         lambda w: self._base(w) or self.by_rules(w)) if sfx.lemma else self._base)
@@ -214,10 +217,11 @@ class G2P:
             ph, acc, may_glide = phones[k]
             if ph in glides and not acc and may_glide and phones[k + 1][0] in self.vowels and not hiatus:
                 phones[k] = (glides[ph], False, False)
-        # a vowel kept in hiatus before another vowel counts with it for the stress position, as
-        # a glide would (contìnua: the stress falls as in con-ti-nua)
+        # a vowel kept in hiatus before another vowel (not i, u) counts with it for the stress
+        # position, as a glide would (contìnua: the stress falls as in con-ti-nua)
         nuclei = [k for k, (ph, _, may_glide) in enumerate(phones) if ph in self.vowels
-                  and (may_glide or hiatus or k + 1 >= len(phones) or phones[k + 1][0] not in self.vowels)]
+                  and (may_glide or hiatus or k + 1 >= len(phones) or phones[k + 1][0] not in self.vowels
+                       or phones[k + 1][0] in glides)]    # (before i it may be stressed: colùi, altrùi)
         stressed = [k for k, (_, acc, _) in enumerate(phones) if acc]
         target = stressed[0] if stressed else self._default_stress(nuclei, word)
         out = [ph for ph, _, _ in phones]
