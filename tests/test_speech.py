@@ -95,6 +95,9 @@ def test_inflected_forms_and_final_hiatus(it, word, phones):
     ("esserci", "E1 s s e r tS i"),         # clitic after esser (essere truncated): its stress kept
     ("prenderla", "p r E1 n d e r l a"),    # prendere
     ("parlarne", "p a r l a1 r n e"),       # parlare
+    ("stanotte", "s t a n O1 t t e"),       # prefix sta- + notte: its open o
+    ("prosegue", "p r o s e1 g w e"),       # pro- + segue: its s stays voiceless
+    ("riesco", "r i E1 s k o"),             # ri- read alone: its i is not a glide before esco
 ])
 def test_verb_endings_suffix_and_stress_positions(it, word, phones):
     """Words in no lexicon, read by speech.yaml suffixes, stress positions and quality rules."""

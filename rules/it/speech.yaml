@@ -190,6 +190,10 @@ suffixes:
      source: "verb third person plural = singular + unstressed -no (standard Italian conjugation)"}
   - {id: it.sfx.enclitic, endings: [ci, si, ne, lo, la, li, le, mi, ti, vi, gli], after: [r], lemma: [re],
      source: "enclitic pronouns after the infinitive (standard Italian: èsserci, méttersi, vedérlo)"}
+# Prefixes keep the word after them as it is, its stress, e/E, o/O and s (ri-préso, sta-nòtte,
+# contro-lèggere: standard Italian word formation, Serianni XV; phonetics.md §3.2: the s after a
+# prefix stays voiceless, risultato).
+prefixes: [ri, re, pre, pro, dis, con, com, sotto, sopra, contro, stra, tra, super, anti, auto, inter, sta]
 # Troncamento: after l, m, n, r a word may lose its final e or o and keep its stress (aver from avere,
 # buon from buono, signor from signore; standard Italian, Serianni, Grammatica italiana I.74-79).
 apocope: {l: [e, o], m: [o], n: [e, o], r: [e, o]}

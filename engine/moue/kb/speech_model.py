@@ -169,6 +169,11 @@ class Speech(Provenanced):
     in groups under a heading (a verb's infinitive, "function words"). The word is the form with its
     accents taken away, except a final one (può stays può); the rules read the accented form. Looked
     up after `lexicon`, before files.lexicon."""
+    prefixes: list[str] = []
+    """Prefixes that leave the word after them as it is (Italian ri-, pre-, con-: ripreso from preso,
+    stanotte from notte): a word in no lexicon made of a prefix and a listed word of 4+ letters reads
+    as the prefix, unstressed, followed by that word, when the rules read the two alike (s/z and
+    ts/dz set aside: a prefix keeps the listed word's s)."""
     suffixes: list["Suffix"] = []
     """Unstressed endings added to a word without moving its stress (Italian third person plural -no,
     clitic pronouns after an infinitive: èsserci)."""

@@ -106,7 +106,7 @@ class G2P:
         if word in self._cache:
             return self._cache[word]
         out = (self._listed(word) or self._inflected(word) or self._suffixed(word) or self._truncated(word)
-               or self.by_rules(word))
+               or self._prefixed(word) or self.by_rules(word))
         if len(self._cache) < 100_000:
             self._cache[word] = out
         return out
@@ -158,6 +158,20 @@ class G2P:
     def _base(self, word: str) -> list[str] | None:
         return self._listed(word) or self._inflected(word) or self._truncated(word)
 
+    def _prefixed(self, word: str) -> list[str] | None:
+        """A prefix (speech.yaml prefixes), unstressed, and the listed word after it: ripreso from preso."""
+        for prefix in self.sp.prefixes:
+            rest = word[len(prefix):]
+            if not word.startswith(prefix) or len(rest) < 4:
+                continue
+            listed = self._listed(rest) or self._inflected(rest)
+            if listed is None:
+                continue
+            head = [self.sym.write(self.sym.parse(p)[0], False) for p in self.by_rules(prefix)]
+            if self._skeleton(self.by_rules(word), loose=True) == self._skeleton(head + listed, loose=True):
+                return head + listed      # (the prefix read alone: ri-èsco keeps its i, not r j E1)
+        return None
+
     def _truncated(self, word: str) -> list[str] | None:
         """The listed full form of a truncated word, without its lost final vowel (speech.yaml apocope)."""
         lost = self.sp.apocope.get(word[-1]) if len(word) >= 3 else None
@@ -188,10 +202,15 @@ class G2P:
                 return listed[:k] + tail
         return None
 
-    def _skeleton(self, phones: list[str]) -> list[str]:
+    _LOOSE = {"z": "s", "dz": "ts", "j": "V", "w": "V"}
+
+    def _skeleton(self, phones: list[str], loose: bool = False) -> list[str]:
         """The consonants, and a mark for each vowel (the rules' stress and vowel quality set aside):
-        what two forms of a word must share for one to be read like the other."""
-        return ["V" if self.sym.parse(p)[0] in self.vowels else p for p in phones]
+        what two forms of a word must share for one to be read like the other. `loose`: s/z, ts/dz
+        and a glide and its vowel alike too (a prefix boundary keeps the s of ri-sultato, the i of
+        ri-èsco)."""
+        out = ["V" if self.sym.parse(p)[0] in self.vowels else p for p in phones]
+        return [self._LOOSE.get(p, p) for p in out] if loose else out
 
     def by_rules(self, word: str) -> list[str]:
         """The rewrite rules' phones of a word, ignoring every lexicon."""
