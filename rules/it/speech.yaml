@@ -194,6 +194,7 @@ suffixes:
 # contro-lèggere: standard Italian word formation, Serianni XV; phonetics.md §3.2: the s after a
 # prefix stays voiceless, risultato).
 prefixes: [ri, re, pre, pro, dis, con, com, sotto, sopra, contro, stra, tra, super, anti, auto, inter, sta]
+prefix_alike: [[s, z], [ts, dz]]
 # Troncamento: after l, m, n, r a word may lose its final e or o and keep its stress (aver from avere,
 # buon from buono, signor from signore; standard Italian, Serianni, Grammatica italiana I.74-79).
 apocope: {l: [e, o], m: [o], n: [e, o], r: [e, o]}

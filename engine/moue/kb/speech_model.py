@@ -172,8 +172,12 @@ class Speech(Provenanced):
     prefixes: list[str] = []
     """Prefixes that leave the word after them as it is (Italian ri-, pre-, con-: ripreso from preso,
     stanotte from notte): a word in no lexicon made of a prefix and a listed word of 4+ letters reads
-    as the prefix, unstressed, followed by that word, when the rules read the two alike (s/z and
-    ts/dz set aside: a prefix keeps the listed word's s)."""
+    as the prefix, unstressed, followed by that word, when the rules read the two alike (the phones
+    of a `prefix_alike` group and a glide and its vowel set aside: a prefix keeps the
+    listed word's s, and is read alone: ri-èsco)."""
+    prefix_alike: list[list[str]] = []
+    """Groups of phones the rules may read differently after a prefix than in the word alone (Italian
+    [s, z]: risultato, whose s the rules would voice between vowels)."""
     suffixes: list["Suffix"] = []
     """Unstressed endings added to a word without moving its stress (Italian third person plural -no,
     clitic pronouns after an infinitive: èsserci)."""

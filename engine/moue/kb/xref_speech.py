@@ -64,6 +64,13 @@ def check_speech(ck, lang: str, path: str, sp, sym: LangSymbols) -> None:
                 ck.add(path, ("lexicon", word), "KB020", f"lexicon entry '{word}': unknown phone '{ph}'"
                        + did_you_mean(ph, sym.spoken))
     _check_spellings(ck, path, sp, letters)
+    for i, grp in enumerate(sp.prefix_alike):
+        for j, ph in enumerate(grp):
+            if ph not in sym.inventory:
+                ck.add(path, ("prefix_alike", i, j), "KB020", f"unknown phoneme '{ph}'" + did_you_mean(ph, sym.inventory))
+    for i, prefix in enumerate(sp.prefixes):
+        if not prefix or any(ch not in letters for ch in prefix):
+            ck.add(path, ("prefixes", i), "KB020", f"prefix '{prefix}' is not letters of the alphabet")
     for ph in sp.durations.inherent:
         if sym.parse(ph) is None:
             ck.add(path, ("durations", "inherent", ph), "KB020", f"unknown phone '{ph}'"

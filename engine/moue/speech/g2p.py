@@ -50,6 +50,8 @@ class G2P:
         self.spelled = {unaccented(f): f for forms in self.sp.spellings.values() for f in forms}
         self.vowels = set(self.sym.vowels)
         self._alternations = [(e, o) for e, o in self.sp.inflection.items() if len(e) > 1]
+        self._loose = {g: "V" for g in self.sp.glides.values()}
+        self._loose.update({ph: grp[0] for grp in self.sp.prefix_alike for ph in grp})
         self._cache: dict[str, list[str]] = {}
         self._file: Lexicon | None = None
 
@@ -202,15 +204,13 @@ class G2P:
                 return listed[:k] + tail
         return None
 
-    _LOOSE = {"z": "s", "dz": "ts", "j": "V", "w": "V"}
-
     def _skeleton(self, phones: list[str], loose: bool = False) -> list[str]:
         """The consonants, and a mark for each vowel (the rules' stress and vowel quality set aside):
-        what two forms of a word must share for one to be read like the other. `loose`: s/z, ts/dz
-        and a glide and its vowel alike too (a prefix boundary keeps the s of ri-sultato, the i of
-        ri-èsco)."""
+        what two forms of a word must share for one to be read like the other. `loose`: the phones of
+        each prefix_alike group alike, and a glide like a vowel (a prefix boundary keeps the s of
+        ri-sultato, the i of ri-èsco)."""
         out = ["V" if self.sym.parse(p)[0] in self.vowels else p for p in phones]
-        return [self._LOOSE.get(p, p) for p in out] if loose else out
+        return [self._loose.get(p, p) for p in out] if loose else out
 
     def by_rules(self, word: str) -> list[str]:
         """The rewrite rules' phones of a word, ignoring every lexicon."""
