@@ -105,6 +105,8 @@ SOURCE = {                       # WikiPron-style IPA -> what the importer must 
     "lezione": ("l e t ˈt͡s i o n e", None),               # -zione is always j o1 n e: a source error
     "stazione": ("s t a t ˈt͡s j o n e", "s t a ts ts j o1 n e"),  # said as the regular ending is
     "scelta": ("ʃ ˈʃ e l t a", "S e1 l t a"),                # an initial sc is not long: rewrite initial-S
+    "famoso": ("f a ˈm o z o", "f a m o1 s o"),              # -óso: the standard's voiceless s (ending_rewrites)
+    "prosa": ("ˈp r ɔ z a", "p r O1 z a"),                  # not after an open o: another word
 }
 
 
@@ -114,7 +116,7 @@ def test_import_lexicon_converts_and_filters(tmp_path, run):
     out = tmp_path / "lexicon.tsv"
     r = run("kb", "import-lexicon", src, "--lang", "it", "-o", out)
     assert r.code == 0, r.err
-    assert r.out == (f"{out}: written (10 entries; skipped a regular ending said otherwise: 1, "
+    assert r.out == (f"{out}: written (12 entries; skipped a regular ending said otherwise: 1, "
                      "differs from the spelling beyond the lexical groups: 1, "
                      "final stress without a written accent: 1, letters outside the alphabet: 1, no primary "
                      "stress: 4, symbols outside the alphabet map: 1)\n")

@@ -98,6 +98,9 @@ def test_inflected_forms_and_final_hiatus(it, word, phones):
     ("stanotte", "s t a n O1 t t e"),       # prefix sta- + notte: its open o
     ("prosegue", "p r o s e1 g w e"),       # pro- + segue: its s stays voiceless
     ("riesco", "r i E1 s k o"),             # ri- read alone: its i is not a glide before esco
+    ("scendono", "S e1 n d o n o"),         # scendo, read from scéndere (its stem stressed), + -no
+    ("gode", "g o1 d e"),                   # not from godére, stressed on its ending: the rules
+    ("nervosi", "n e r v o1 s i"),          # -óso keeps its s (nervoso is listed with it)
 ])
 def test_verb_endings_suffix_and_stress_positions(it, word, phones):
     """Words in no lexicon, read by speech.yaml suffixes, stress positions and quality rules."""

@@ -61,5 +61,14 @@ allophones:
 # has some of them otherwise (lezione l e ts ts i1 o n e, costruzione k o s t r u1 ts ts j o n e):
 # source errors, left to the rules.
 regular_endings: {zione: j o1 n e, zioni: j o1 n i, sione: j o1 n e, sioni: j o1 n i}
+# The adjective suffix -óso has a voiceless s in the standard (famóso [s], DOP; phonetics.md §3.2: the
+# voiced one between vowels is the northern norm); gruut writes it either way. Festival says s in 47
+# of 60 -oso/-osa/-osi/-ose words of a random lexicon.tsv sample outside the measured lists. Only after
+# a close stressed o: rosa, prosa (O1 z a) are other words.
+ending_rewrites:
+  - {id: oso, ending: oso, phones: o1 z o, becomes: o1 s o, source: "standard Italian -óso (DOP)"}
+  - {id: osa, ending: osa, phones: o1 z a, becomes: o1 s a}
+  - {id: osi, ending: osi, phones: o1 z i, becomes: o1 s i}
+  - {id: ose, ending: ose, phones: o1 z e, becomes: o1 s e}
 # phonetics.md §3.2: ci/gi + a o u, i not stressed -> silent; a stressed i is heard (farmacia, energia).
 hidden_stressed: [i]

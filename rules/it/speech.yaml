@@ -19,6 +19,7 @@ letter_classes:
   LABIODENTAL: [f, v]
   C_U_HIATUS: [b, c, d, f, l, m, n, p, r, t, v, z]
   A_E_I: [a, e, i, à, è, é, ì, í]
+  A_E_I_O: [a, e, i, o]
 # An unaccented i/u becomes a glide when a vowel follows it (left to right, before stress is counted):
 # piano p j a1 n o, uomo w O1 m o (phonetics.md §3.2; italian_lts 21.70-21.73). Not when the two are
 # the word's only vowels and end it: due d u1 e, cui k u1 i, mio, via (a final stressed vowel is written
@@ -80,6 +81,8 @@ rules:
   - {id: it.g2p.z, in: z, out: ts}
   # s voicing before voiced consonants
   - {id: it.g2p.s_voiced, in: s, out: z, after: [VOICED], source: "phonetics.md §3.2 (sbaglio, smalto)"}
+  - {id: it.g2p.s_oso, in: s, out: s, before: [o], after: [A_E_I_O, "#"],
+     source: "the suffix -óso keeps a voiceless s (famoso, nervoso: standard Italian, DOP; see lexicon-import.yaml ending_rewrites)"}
   - {id: it.g2p.s_vv, in: s, out: z, before: [V], after: [V], source: "V s V -> z, the northern norm that Festival's lexicon mostly follows (phonetics.md §3.2; esame, isola, rosa)"}
   - {id: it.g2p.s, in: s, out: s}
   # n before velars and labiodentals
@@ -171,11 +174,13 @@ stress:
 # stem's vowels: a word in no lexicon reads like its listed other form (phonetics.md §3.3: stress and
 # e/o quality are lexical). The other number of the same gender is tried first (volte from volta,
 # mesi from mese), then the other gender (stessa from stesso), which may be another word (posto, posta).
+# The present of a verb in -ere stressed on its stem keeps the infinitive's stem vowel (scéndere
+# scéndo scénde, prèndere prèndo: standard Italian conjugation); not one stressed on -ére (vedére).
 # The plural of -io is -i (studio studi, episodio episodi) and some plurals change their spelling or
 # consonant: -co -ci (pubblico pubblici, amico amici, greco greci), -ca -che (and the feminine plural
 # of -co: pubblico pubbliche), -co -chi, -ga -ghe, -go -ghi, -ga -ghi (collega colleghi), -go -gi
 # (psicologo psicologi): standard Italian, Serianni III.
-inflection: {a: [e, o, i], e: [a, i, o], i: [o, e, a, io], o: [i, a, e],
+inflection: {a: [e, o, i, ere], e: [a, i, o, ere], i: [o, e, a, io, ere], o: [i, a, e, ere],
              ci: [co], che: [ca, co], chi: [co], ghe: [ga], ghi: [go, ga], gi: [go]}
 # The third person plural adds an unstressed -no to the third singular (-are: parla, parlano; aveva,
 # avevano) or to the first singular (-ere, -ire: metto, mettono; dico, dicono), stress and vowels kept

@@ -1,6 +1,6 @@
 file: rules/it/speech.yaml
-old: "inflection: {a: [e, o, i],"
-new: "inflection: {a: [e, \xF6, i],"
+old: "inflection: {a: [e, o, i, ere],"
+new: "inflection: {a: [e, \xF6, i, ere],"
 exit: 1
 expected: |
-  rules/it/speech.yaml:178:21: KB020 inflection: 'ö' is not a letter of the alphabet
+  rules/it/speech.yaml:183:21: KB020 inflection: 'ö' is not a letter of the alphabet

@@ -9,7 +9,8 @@ rewrites into the phone set's conventions, and two checks that keep source error
 - phones that occur only stressed (`unstressed`: E, O) are written closed in an unstressed syllable,
   and in an entry without a stress mark (nor a secondary one, nor a written accent) the one such
   phone, if there is exactly one, is the stress;
-- a word with a `regular_endings` suffix must end in its phones (zione: j o1 n e);
+- a word with a `regular_endings` suffix must end in its phones (zione: j o1 n e), and
+  `ending_rewrites` replace a suffix's regional variant (-óso with z) by the standard;
 - the entry must spell like the rewrite rules of speech.yaml, except inside the `lexical` groups
   (stress, e/E, o/O, s/z, ts/dz, i/j, ...): what the lexicon is for; it may also add a
   `hidden_stressed` vowel the rules silence (energia: e n e r dZ i1 a), and inside the
@@ -163,6 +164,9 @@ class Converter:
         if kept is None:
             return None, "differs from the spelling beyond the lexical groups"
         text = " ".join(self.sym.write(b, s) for b, s in kept)
+        for rw in self.spec.ending_rewrites:
+            if word.endswith(rw.ending) and (" " + text).endswith(" " + rw.phones):
+                text = text[:len(text) - len(rw.phones)] + rw.becomes
         for end, phones in self.spec.regular_endings.items():
             if word.endswith(end) and not (" " + text).endswith(" " + phones):
                 return None, "a regular ending said otherwise"

@@ -205,6 +205,17 @@ StressModel.model_rebuild()
 Speech.model_rebuild()
 
 
+class EndingRewrite(Strict):
+    """An entry whose word ends in `ending` and whose phones end in `phones` ends in `becomes` instead."""
+
+    id: str
+    ending: str
+    phones: str
+    """The entry's last phones, with stress marks (o1 z o)."""
+    becomes: str
+    source: Optional[str] = None
+
+
 class PhoneRewrite(Strict):
     """Rewrite a phone sequence of an imported entry into this phone set's conventions (ordered)."""
 
@@ -247,6 +258,9 @@ class LexiconImport(Provenanced):
     whose phones differ from the rewrite rules' in any other way is taken as a source error and skipped."""
     allophones: list[list[str]] = []
     """Groups of phones the rules predict from the context (n/ng/nf): inside them the rules' phone is kept."""
+    ending_rewrites: list["EndingRewrite"] = []
+    """Rewrites of an entry's last phones where its spelling has a suffix the source writes in a
+    regional variant (Italian -óso with z, the northern norm, for the standard s)."""
     regular_endings: dict[str, str] = {}
     """Spelling ending -> the phones that end every word with it (a suffix that is always said alike:
     Italian zione -> j o1 n e). An entry with that ending whose phones end otherwise is taken as a

@@ -151,6 +151,12 @@ def check_lexicon(ck, lang: str, lk, sym: LangSymbols) -> None:
                 if ph not in sym.inventory:
                     ck.add(path, ("lexical", i, j), "KB020", f"unknown phoneme '{ph}'"
                            + did_you_mean(ph, sym.inventory))
+        for i, rw in enumerate(spec.ending_rewrites):
+            for key in ("phones", "becomes"):
+                for ph in getattr(rw, key).split():
+                    if sym.parse(ph) is None:
+                        ck.add(path, ("ending_rewrites", i, key), "KB020", f"ending rewrite '{rw.id}': unknown "
+                               f"phone '{ph}'" + did_you_mean(ph, sym.spoken))
         for end, phones in spec.regular_endings.items():
             for ph in phones.split():
                 if sym.parse(ph) is None:

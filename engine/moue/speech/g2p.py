@@ -184,7 +184,8 @@ class G2P:
         """The phones of the first listed form (another form of the word, whose final vowel, when it
         drops, is unstressed) that the rules read like the word up to where they part: its consonants alike, the
         rules' stress and vowel quality set aside. The form's last `drop` phones (its final vowel, none,
-        or, when drop is None, those after the letters `stem` the two share) give way to the word's
+        or, when drop is None, those after the letters `stem` the two share, which must then hold
+        the form's stress: scende from scéndere, not vede from vedére) give way to the word's
         own ending, unstressed: its final vowel or alternation (inflection), nothing (apocope), or the
         ending added (suffixes)."""
         ruled = None
@@ -198,6 +199,7 @@ class G2P:
             k = len(self.by_rules(stem)) if drop is None else len(theirs) - drop   # phones the word keeps
             tail = ruled[k:]
             if (len(listed) == len(theirs)
+                    and (drop is not None or any(self.sym.parse(p)[1] for p in listed[:k]))
                     and (drop is None or len(tail) == len(word) - len(other) + drop)
                     and self._skeleton(theirs[:k]) == self._skeleton(ruled[:k])
                     and not any(self.sym.parse(p)[1] for p in tail)):
