@@ -166,7 +166,7 @@ def test_scanning_and_indexing_agree(kb):
     scan = Lexicon("x", it.lexicon_file)
     scanned = [scan._find(w) for w in words[:Lexicon.SCAN_LOOKUPS]] + [scan._find("zzzz")]
     index = Lexicon("x", it.lexicon_file)
-    assert len(index) == 27134
+    assert len(index) == 27125
     assert scanned == [index.entries.get(w) for w in words[:Lexicon.SCAN_LOOKUPS]] + [None]
     assert all(s is not None for s in scanned[:-1]) and len(words) > Lexicon.SCAN_LOOKUPS
     assert [scan._find(w) for w in words] == [index.entries[w] for w in words]     # past the scans

@@ -60,7 +60,9 @@ allophones:
 # glide, the o close and stressed (standard Italian; phonetics.md §3.2 azione a ts ts j o1 n e). gruut
 # has some of them otherwise (lezione l e ts ts i1 o n e, costruzione k o s t r u1 ts ts j o n e):
 # source errors, left to the rules.
-regular_endings: {zione: j o1 n e, zioni: j o1 n i, sione: j o1 n e, sioni: j o1 n i}
+# So is the infinitive -are (gruut has 7 of its 3,093 -are entries otherwise: lanciare l a n tS i1 a r e,
+# trascurare t r a s k u1 r a r e; 4 words in -are not stressed on it are spelled in speech.yaml: cèsare).
+regular_endings: {zione: j o1 n e, zioni: j o1 n i, sione: j o1 n e, sioni: j o1 n i, are: a1 r e}
 # The adjective suffix -óso has a voiceless s in the standard (famóso [s], DOP; phonetics.md §3.2: the
 # voiced one between vowels is the northern norm); gruut writes it either way. Festival says s in 47
 # of 60 -oso/-osa/-osi/-ose words of a random lexicon.tsv sample outside the measured lists. Only after

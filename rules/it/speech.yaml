@@ -363,10 +363,10 @@ spellings:
                          còppie, perìcolo, perìcoli, nómi, madònna, madònne, mòto, hotèl, raccòlto,
                          raccòlta, raccòlti, raccòlte, assemblèa, assemblèe, corrètto, corrètta, corrètti,
                          corrètte, òvest, àutobus, bigliétto, bigliétti, attènto, attènta, attènti,
-                         attènte]
+                         attènte, ìlare, zàgare]
   names: [milàno, nàpoli, marìa, màrio, francésco, pàolo, parìgi, antònio, luìgi, àfrica, michèle, stèfano,
           turchìa, dàvide, màntova, tàranto, ùdine, rìmini, bèrgamo, àncona, ìmola, càlabria, pèrugia,
-          sàssari, òtranto, pavìa]
+          sàssari, òtranto, pavìa, cèsare]
 durations:
   source: "inherent = mean phone durations of festlex-ifd ifd_diph_ds_dur.scm (phonetics.md §4.2); MIN = 0.45 INH (Klatt, phonetics.md §4.1); pauses as Festival inserts them (formats.md §1.5, observed: 0.3 s initial and after a comma, 0.4 s at a full stop and at the end)"
   inherent: {a: 64, a1: 102, e: 63, e1: 65, E: 63, E1: 83, i: 60, i1: 69, o: 67, o1: 81, O: 67, O1: 101,
