@@ -124,6 +124,26 @@ def test_spellings_are_read_with_their_accent(it, word, spelled, phones):
     assert " ".join(g2p.word(word)) == phones
 
 
+def test_phonemes_why_says_what_gave_each_word(run):
+    """`moue phonemes --why`: one line per distinct word, naming the entry (with its line) or the way
+    the word was derived, or the rules applied."""
+    r = run("phonemes", "Possono, le volte: stanotte parlano esserci, festa festa.", "--why")
+    assert r.code == 0, r.err
+    lines = r.out.splitlines()
+    assert len(lines) == 7
+    assert lines[0].startswith("possono\tp O1 s s o n o\tspelling 'pòssono' (potere) (rules/it/speech.yaml:")
+    assert lines[1:6] == [
+        "le\tl e1\trules (letter by letter)",
+        "volte\tv O1 l t e\tinflection: like 'volta'",
+        "stanotte\ts t a n O1 t t e\tprefix 'sta' + 'notte'",
+        "parlano\tp a1 r l a n o\trules it.s.plural_3",
+        "esserci\tE1 s s e r tS i\tsuffix it.sfx.enclitic: 'esser' + 'ci'",
+    ]
+    assert lines[6] == "festa\tf E1 s t a\trules it.q.e_closed"
+    bad = run("phonemes", "ciao", "--why", "--speech", "festival")
+    assert bad.code == 2 and "--why explains the built-in model" in bad.err
+
+
 def test_sentence_words_pauses_and_spans(it):
     text = "La mamma, mostra. Il gatto!"
     utt = text_to_utterance(it, text)

@@ -103,6 +103,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--file", type=Path, default=None, help="read the text from a file (UTF-8)")
     _timing_args(p)
     p.add_argument("--format", choices=("tsv", "json", "textgrid"), default="tsv")
+    p.add_argument("--why", action="store_true",
+                   help="instead of timing, each word's phones and what gave them (lexicon line, spelling, "
+                        "inflection, suffix, prefix, or the rules applied); built-in model only")
     p.add_argument("-o", "--out", type=Path, default=None, help="output file (default: stdout)")
     p.add_argument("--lang", default="it", help="language id (default: it)")
     _kb_arg(p)

@@ -210,6 +210,28 @@ def utterance_from_args(kb, args, text: str | None, path: str, wav: Path | None 
     return text_to_utterance(lk, text, path)
 
 
+def why_words(kb, args, text: str | None, path: str) -> str:
+    """`moue phonemes --why`: WORD<TAB>PHONES<TAB>HOW[ (FILE:LINE)] for each distinct word."""
+    from moue.speech.builtin import g2p_for, tokens
+    if args.timing is not None or args.speech == "festival" or text is None:
+        raise MoueError(Problem("--why", 1, 1, "IN010", "--why explains the built-in model: give a text or "
+                                "--file FILE, without --timing or --speech festival"), exit_code=2)
+    lk = kb.language(args.lang)
+    g2p = g2p_for(lk)
+    lines, seen = [], set()
+    for kind, word, _, _ in tokens(text, g2p, path):
+        if kind != "word" or word in seen:
+            continue
+        seen.add(word)
+        phones, how, where = g2p.explain(word)
+        if where is not None and where[0] == "lexicon.tsv":
+            how += f" ({lk.lexicon_path}:{where[1]})"
+        elif where is not None:
+            how += f" ({kb.origin(lk.files['speech'], where)})"
+        lines.append(f"{word}\t{' '.join(phones)}\t{how}")
+    return "\n".join(lines) + "\n"
+
+
 def cmd_phonemes(args) -> int:
     from moue.io.atomic import write_output
     from moue.speech.timing import read_text
@@ -217,6 +239,9 @@ def cmd_phonemes(args) -> int:
     text, path = args.text, "<text>"
     if args.file is not None:
         text, path = read_text(args.file), str(args.file)
+    if args.why:
+        write_output(args.out, why_words(kb, args, text, path))
+        return 0
     utt = utterance_from_args(kb, args, text, path)
     if args.format == "tsv":
         data = utt.tsv()

@@ -48,6 +48,8 @@ class G2P:
             self.by_first.setdefault(r.in_[0], []).append(rule)
         self.lexicon = {w: p.split() for w, p in self.sp.lexicon.items()}
         self.spelled = {unaccented(f): f for forms in self.sp.spellings.values() for f in forms}
+        self._spelled_at = {unaccented(f): (g, j) for g, forms in self.sp.spellings.items()
+                            for j, f in enumerate(forms)}
         self.vowels = set(self.sym.vowels)
         self._alternations = [(e, o) for e, o in self.sp.inflection.items() if len(e) > 1]
         self._loose = {g: "V" for g in self.sp.glides.values()}
@@ -107,11 +109,38 @@ class G2P:
         """Phone-set symbols (with stress mark) of one lower-case word."""
         if word in self._cache:
             return self._cache[word]
-        out = (self._listed(word) or self._inflected(word) or self._suffixed(word) or self._truncated(word)
-               or self._prefixed(word) or self.by_rules(word))
+        out = self._listed(word) or self.derived(word)[0]
         if len(self._cache) < 100_000:
             self._cache[word] = out
         return out
+
+    def derived(self, word: str) -> tuple[list[str], str]:
+        """(phones, how) of a word in no lexicon: read like another form of itself (inflection,
+        suffixes, apocope, prefixes, in that order), else by the rules alone."""
+        for way in (self._inflection, self._suffix, self._truncation, self._prefix):
+            got = way(word)
+            if got is not None:
+                return got
+        return self.by_rules(word), "rules"
+
+    def explain(self, word: str) -> tuple[list[str], str, tuple | None]:
+        """(phones, how, where) of a word, for `moue phonemes --why`: where is a speech.yaml key path,
+        ("lexicon.tsv", line), or None (derived or ruled)."""
+        if word in self.lexicon:
+            return list(self.lexicon[word]), "speech.yaml lexicon", ("lexicon", word)
+        if word in self.spelled:
+            group, j = self._spelled_at[word]
+            return self.by_rules(self.spelled[word]), f"spelling '{self.spelled[word]}' ({group})", \
+                ("spellings", group, j)
+        found = self.file_lexicon._find(word) if self.file_lexicon is not None else None
+        if found is not None:
+            return self.file_lexicon.lookup(word, self.sym), "lexicon file", ("lexicon.tsv", found[0])
+        phones, how = self.derived(word)
+        if how == "rules":
+            trace: list[str] = []
+            phones = self.by_rules(word, trace)
+            how = "rules " + (" ".join(dict.fromkeys(trace)) or "(letter by letter)")
+        return phones, how, None
 
     def _listed(self, word: str) -> list[str] | None:
         """speech.yaml's lexicon and spellings, then files.lexicon."""
@@ -123,6 +152,10 @@ class G2P:
         return lex.lookup(word, self.sym) if lex is not None else None
 
     def _inflected(self, word: str) -> list[str] | None:
+        got = self._inflection(word)
+        return got[0] if got else None
+
+    def _inflection(self, word: str) -> tuple[list[str], str] | None:
         """Another form of the word (a listed word differing only in its ending: the final letter, or an
         alternation such as ci/co, i/io), read with this word's own ending (speech.yaml inflection)."""
         if len(word) < 4:
@@ -135,10 +168,14 @@ class G2P:
                 got = (self._read_like(word, [stem + other]) if len(end) == len(other) == 1
                        else self._read_like(word, [stem + other], drop=None, stem=stem))
                 if got is not None:
-                    return got
+                    return got, f"inflection: like '{stem + other}'"
         return None
 
     def _suffixed(self, word: str) -> list[str] | None:
+        got = self._suffix(word)
+        return got[0] if got else None
+
+    def _suffix(self, word: str) -> tuple[list[str], str] | None:
         """The word without an unstressed ending (speech.yaml suffixes), with the ending after it:
         parlano from parla (a form of the listed parlare), èsserci from esser (essere truncated). The
         word is listed, inflected or truncated, or, when the suffix names a lemma, read by the rules.
@@ -154,13 +191,13 @@ class G2P:
                     got = self._read_like(word, [base], drop=0, lookup=(
                         lambda w: self._base(w) or self.by_rules(w)) if sfx.lemma else self._base)
                     if got is not None:
-                        return got
+                        return got, f"suffix {sfx.id}: '{base}' + '{ending}'"
         return None
 
     def _base(self, word: str) -> list[str] | None:
         return self._listed(word) or self._inflected(word) or self._truncated(word)
 
-    def _prefixed(self, word: str) -> list[str] | None:
+    def _prefix(self, word: str) -> tuple[list[str], str] | None:
         """A prefix (speech.yaml prefixes), unstressed, and the listed word after it: ripreso from preso."""
         for prefix in self.sp.prefixes:
             rest = word[len(prefix):]
@@ -171,13 +208,21 @@ class G2P:
                 continue
             head = [self.sym.write(self.sym.parse(p)[0], False) for p in self.by_rules(prefix)]
             if self._skeleton(self.by_rules(word), loose=True) == self._skeleton(head + listed, loose=True):
-                return head + listed      # (the prefix read alone: ri-èsco keeps its i, not r j E1)
+                return head + listed, f"prefix '{prefix}' + '{rest}'"   # (read alone: ri-èsco keeps its i)
         return None
 
     def _truncated(self, word: str) -> list[str] | None:
+        got = self._truncation(word)
+        return got[0] if got else None
+
+    def _truncation(self, word: str) -> tuple[list[str], str] | None:
         """The listed full form of a truncated word, without its lost final vowel (speech.yaml apocope)."""
         lost = self.sp.apocope.get(word[-1]) if len(word) >= 3 else None
-        return self._read_like(word, [word + v for v in lost]) if lost else None
+        for v in lost or ():
+            got = self._read_like(word, [word + v])
+            if got is not None:
+                return got, f"apocope: '{word + v}' without its final vowel"
+        return None
 
     def _read_like(self, word: str, forms: list[str], drop: int | None = 1, lookup=None,
                    stem: str = "") -> list[str] | None:
@@ -214,8 +259,9 @@ class G2P:
         out = ["V" if self.sym.parse(p)[0] in self.vowels else p for p in phones]
         return [self._loose.get(p, p) for p in out] if loose else out
 
-    def by_rules(self, word: str) -> list[str]:
-        """The rewrite rules' phones of a word, ignoring every lexicon."""
+    def by_rules(self, word: str, trace: list[str] | None = None) -> list[str]:
+        """The rewrite rules' phones of a word, ignoring every lexicon; `trace` collects the ids of the
+        rules applied (rewrites, stress position, vowel quality)."""
         phones: list[tuple[str, bool, bool]] = []      # (phone, accent-stressed, may become a glide)
         i = 0
         while i < len(word):
@@ -224,6 +270,8 @@ class G2P:
                         and self._context(word, i + len(r.letters), r.after, +1)):
                     for ph in r.phones:
                         phones.append((ph, r.stressed and ph in self.vowels, not r.hiatus))
+                    if trace is not None and (r.before or r.after or r.phones != (r.letters,)):
+                        trace.append(r.id)      # (not the plain letter-to-phone ones)
                     i += len(r.letters)
                     break
             else:
@@ -244,14 +292,14 @@ class G2P:
                   and (may_glide or hiatus or k + 1 >= len(phones) or phones[k + 1][0] not in self.vowels
                        or phones[k + 1][0] in glides)]    # (before i it may be stressed: colùi, altrùi)
         stressed = [k for k, (_, acc, _) in enumerate(phones) if acc]
-        target = stressed[0] if stressed else self._default_stress(nuclei, word)
+        target = stressed[0] if stressed else self._default_stress(nuclei, word, trace)
         out = [ph for ph, _, _ in phones]
         if target is not None:
-            ph = out[target] if stressed else self._quality(word, out, target)
+            ph = out[target] if stressed else self._quality(word, out, target, trace)
             out[target] = self.sym.write(ph, True)
         return out
 
-    def _default_stress(self, nuclei: list[int], word: str) -> int | None:
+    def _default_stress(self, nuclei: list[int], word: str, trace: list[str] | None = None) -> int | None:
         st = self.sp.stress
         if not nuclei:
             return None
@@ -262,11 +310,13 @@ class G2P:
             if (len(nuclei) == rule.vowels if rule.vowels else len(nuclei) >= rule.min_vowels) \
                     and word.endswith(tuple(rule.endings)):
                 position = rule.position
+                if trace is not None:
+                    trace.append(rule.id)
                 break
         at = {"penultimate": -2, "final": -1, "initial": 0, "antepenultimate": -3}[position]
         return nuclei[max(at, -len(nuclei))]           # (initial: 0; too few vowels: the first)
 
-    def _quality(self, word: str, phones: list[str], k: int) -> str:
+    def _quality(self, word: str, phones: list[str], k: int, trace: list[str] | None = None) -> str:
         """Quality of a vowel stressed by the default rule (first matching quality rule)."""
         ph = phones[k]
         closed = (k + 2 < len(phones) and phones[k + 1] not in self.vowels and phones[k + 2] not in self.vowels)
@@ -283,5 +333,7 @@ class G2P:
                 continue
             if q.endings and not word.endswith(tuple(q.endings)):
                 continue
+            if trace is not None:
+                trace.append(q.id)
             return q.becomes
         return ph
