@@ -55,6 +55,7 @@ class G2P:
         self._loose = {g: "V" for g in self.sp.glides.values()}
         self._loose.update({ph: grp[0] for grp in self.sp.prefix_alike for ph in grp})
         self._cache: dict[str, list[str]] = {}
+        self._ruled: dict[str, tuple[str, ...]] = {}     # by_rules, memoised (the derivations ask often)
         self._file: Lexicon | None = None
 
     @property
@@ -262,6 +263,16 @@ class G2P:
     def by_rules(self, word: str, trace: list[str] | None = None) -> list[str]:
         """The rewrite rules' phones of a word, ignoring every lexicon; `trace` collects the ids of the
         rules applied (rewrites, stress position, vowel quality)."""
+        if trace is None:
+            got = self._ruled.get(word)
+            if got is None:
+                got = tuple(self._by_rules(word, None))
+                if len(self._ruled) < 200_000:
+                    self._ruled[word] = got
+            return list(got)
+        return self._by_rules(word, trace)
+
+    def _by_rules(self, word: str, trace: list[str] | None) -> list[str]:
         phones: list[tuple[str, bool, bool]] = []      # (phone, accent-stressed, may become a glide)
         i = 0
         while i < len(word):
