@@ -31,6 +31,16 @@ six function words (dello, nello, quello, come, loro, con), and antepenultimate 
 three-syllable words in -ano/-ono (verb plurals: dicono): 90.7 %, 89.7 %, 90.0 % strings, 97.7 %,
 97.0 %, 97.0 % stress (the hand-made lists: 95.7 %, 94.6 %, 94.0 % strings; 98.4 %, 98.6 %, 97.7 %
 stress).
+
+Fourth session (2026-12-13, from commit 2058155): ranks 1-1500 and 3901-5400 were read for errors
+against Festival, ranks 1501-2400 and 2701-3000 were reviewed by reading moue's output only (against
+the standard, not Festival), and ranks 2401-2700, 3001-3900 and 5401-6300 were never read. The KB
+learnt spellings (forms written with the dictionary's accent), the -no plural and clitic suffixes,
+prefixes, inflection alternations (ci/co, i/io, -ere stems), verb-ending stress and quality rules,
+the hiatus u, -óso with s, and import checks (-zione, -are, initial sc). Identical strings, start ->
+end of the session: never read 2401-2700 84.7 -> 89.0 %, 3001-3300 86.0 -> 90.7 %, 3301-3600
+81.7 -> 87.7 %, 3601-3900 85.0 -> 89.3 %, 5401-5700 83.3 -> 88.7 %, 5701-6000 84.0 -> 88.3 %,
+6001-6300 83.0 -> 89.7 %; read 1-300 90.7 -> 96.0 %; the hand-made lists 97.3 %, 95.9 %, 94.6 %.
 """
 
 from __future__ import annotations
@@ -131,6 +141,16 @@ def main() -> None:
     dt = time.perf_counter() - t0
     print(f"built-in throughput: {len(utt.phones) / dt:,.0f} phonemes/s ({len(utt.phones)} phonemes, "
           f"{utt.duration / 60:.1f} min of speech in {dt * 1000:.0f} ms)")
+    from moue.speech.g2p import G2P
+    fresh = G2P(lk)                       # nothing cached: every word read for the first time
+    if fresh.file_lexicon is not None:
+        len(fresh.file_lexicon)           # (the lexicon file indexed first: a long text's case)
+    distinct = list(dict.fromkeys(words))
+    t0 = time.perf_counter()
+    for w in distinct:
+        fresh.word(w)
+    dt = time.perf_counter() - t0
+    print(f"built-in G2P, each word read for the first time: {len(distinct) / dt:,.0f} words/s")
     for w, a, b in mismatches[:40]:
         print(f"  {w}: moue '{a}' festival '{b}'", file=sys.stderr)
 
