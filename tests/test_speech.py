@@ -94,7 +94,7 @@ def test_inflected_forms_and_final_hiatus(it, word, phones):
     ("servizi", "s e r v i1 ts ts i"),      # final -zi after a vowel: ts ts, like servizio
     ("esserci", "E1 s s e r tS i"),         # clitic after esser (essere truncated): its stress kept
     ("prenderla", "p r E1 n d e r l a"),    # prendere
-    ("parlarne", "p a r l a1 r n e"),       # parlare
+    ("parlarne", "p a r l a1 r n e"),       # parlare is not listed: the rules read it, alike
     ("stanotte", "s t a n O1 t t e"),       # prefix sta- + notte: its open o
     ("prosegue", "p r o s e1 g w e"),       # pro- + segue: its s stays voiceless
     ("riesco", "r i E1 s k o"),             # ri- read alone: its i is not a glide before esco
