@@ -1,19 +1,14 @@
-"""The built-in grapheme-to-phoneme converter: ordered rewrite rules from rules/<lang>/speech.yaml.
-
-At each position the first rule whose letters and contexts match wins (rules apply as written, so
-earlier rules may bleed later ones: epitran's convention). Then unaccented glide vowels followed by a
-vowel become glides, and the word stress is placed (written accent > default position). A word in
-speech.yaml's `lexicon`, or else in the language's lexicon file (files.lexicon), is not ruled at all.
+"""The built-in grapheme-to-phoneme converter: a word's phones from speech.yaml's `lexicon` or
+`spellings`, else from the language's lexicon file (files.lexicon), else read like another form of
+itself that one of them lists (inflection, suffixes, apocope, prefixes), else by the letter rules
+alone (moue/speech/letters.py).
 """
 
 from __future__ import annotations
 
 import unicodedata
-from dataclasses import dataclass
 
-from moue.errors import MoueError, Problem
-from moue.kb.names import rule_phones
-from moue.kb.symbols import LangSymbols
+from moue.speech.letters import LetterRules
 from moue.speech.lexicon import Lexicon
 
 
@@ -23,39 +18,17 @@ def unaccented(form: str) -> str:
     return "".join(unicodedata.normalize("NFD", ch)[0] for ch in form[:-1]) + form[-1:]
 
 
-@dataclass(frozen=True)
-class _Rule:
-    id: str
-    letters: str
-    phones: tuple[str, ...]
-    before: tuple[str, ...]
-    after: tuple[str, ...]
-    stressed: bool
-    hiatus: bool
-
-
-class G2P:
+class G2P(LetterRules):
     def __init__(self, lk):
-        self.lk = lk
-        self.sp = lk.speech
-        self.sym = LangSymbols.of(lk.manifest)
-        self.classes = {k: frozenset(v) for k, v in self.sp.letter_classes.items()}
-        self.alphabet = frozenset(self.sp.alphabet)
-        self.by_first: dict[str, list[_Rule]] = {}
-        for r in self.sp.rules:
-            rule = _Rule(r.id, r.in_, tuple(rule_phones(r.out)), tuple(r.before), tuple(r.after), r.stressed,
-                         r.hiatus)
-            self.by_first.setdefault(r.in_[0], []).append(rule)
+        super().__init__(lk)
         self.lexicon = {w: p.split() for w, p in self.sp.lexicon.items()}
         self.spelled = {unaccented(f): f for forms in self.sp.spellings.values() for f in forms}
         self._spelled_at = {unaccented(f): (g, j) for g, forms in self.sp.spellings.items()
                             for j, f in enumerate(forms)}
-        self.vowels = set(self.sym.vowels)
         self._alternations = [(e, o) for e, o in self.sp.inflection.items() if len(e) > 1]
         self._loose = {g: "V" for g in self.sp.glides.values()}
         self._loose.update({ph: grp[0] for grp in self.sp.prefix_alike for ph in grp})
         self._cache: dict[str, list[str]] = {}
-        self._ruled: dict[str, tuple[str, ...]] = {}     # by_rules, memoised (the derivations ask often)
         self._file: Lexicon | None = None
 
     @property
@@ -64,46 +37,6 @@ class G2P:
         if self._file is None and self.lk.lexicon_file is not None:
             self._file = Lexicon(str(self.lk.lexicon_file), self.lk.lexicon_file)
         return self._file
-
-    # -- letters -------------------------------------------------------------------------------------
-    def normalise(self, text: str, path: str = "<text>") -> str:
-        """Lower case, NFC, safe transliterations; any other letter outside the alphabet is an error."""
-        text = unicodedata.normalize("NFC", text)
-        low = text.lower()
-        if len(low) == len(text) and all(ch in self.alphabet or not ch.isalpha() for ch in set(low)):
-            return low                      # the usual case: nothing to transliterate or refuse
-        out = []
-        for i, ch in enumerate(text):
-            low = ch.lower()
-            if low in self.alphabet or not ch.isalpha():
-                out.append(low)
-            elif low in self.sp.transliterate:
-                out.append(self.sp.transliterate[low])
-            else:
-                line = text.count("\n", 0, i) + 1
-                col = i - (text.rfind("\n", 0, i) + 1) + 1
-                raise MoueError(Problem(path, line, col, "IN005", f"character '{ch}' (U+{ord(ch):04X}) is "
-                                        f"outside the '{self.lk.id}' alphabet and has no safe transliteration"))
-        return "".join(out)
-
-    def _item(self, item: str, ch: str | None) -> bool:
-        if item == "#":
-            return ch is None
-        if ch is None:
-            return False
-        cls = self.classes.get(item)
-        return ch in cls if cls is not None else ch == item
-
-    def _context(self, word: str, start: int, items: tuple[str, ...], step: int) -> bool:
-        j = start
-        for item in (reversed(items) if step < 0 else items):
-            ch = word[j] if 0 <= j < len(word) else None
-            if not self._item(item, ch):
-                return False
-            if ch is None:
-                return True
-            j += step
-        return True
 
     # -- words ---------------------------------------------------------------------------------------
     def word(self, word: str) -> list[str]:
@@ -228,12 +161,12 @@ class G2P:
     def _read_like(self, word: str, forms: list[str], drop: int | None = 1, lookup=None,
                    stem: str = "") -> list[str] | None:
         """The phones of the first listed form (another form of the word, whose final vowel, when it
-        drops, is unstressed) that the rules read like the word up to where they part: its consonants alike, the
-        rules' stress and vowel quality set aside. The form's last `drop` phones (its final vowel, none,
-        or, when drop is None, those after the letters `stem` the two share, which must then hold
-        the form's stress: scende from scéndere, not vede from vedére) give way to the word's
-        own ending, unstressed: its final vowel or alternation (inflection), nothing (apocope), or the
-        ending added (suffixes)."""
+        drops, is unstressed) that the rules read like the word up to where they part: its consonants
+        alike, the rules' stress and vowel quality set aside. The form's last `drop` phones (its final
+        vowel, none, or, when drop is None, those after the letters `stem` the two share, which must
+        then hold the form's stress: scende from scéndere, not vede from vedére) give way to the
+        word's own ending, unstressed: its final vowel or alternation (inflection), nothing (apocope),
+        or the ending added (suffixes)."""
         ruled = None
         for other in forms:
             listed = (lookup or self._listed)(other)
@@ -259,92 +192,3 @@ class G2P:
         ri-sultato, the i of ri-èsco)."""
         out = ["V" if self.sym.parse(p)[0] in self.vowels else p for p in phones]
         return [self._loose.get(p, p) for p in out] if loose else out
-
-    def by_rules(self, word: str, trace: list[str] | None = None) -> list[str]:
-        """The rewrite rules' phones of a word, ignoring every lexicon; `trace` collects the ids of the
-        rules applied (rewrites, stress position, vowel quality)."""
-        if trace is None:
-            got = self._ruled.get(word)
-            if got is None:
-                got = tuple(self._by_rules(word, None))
-                if len(self._ruled) < 200_000:
-                    self._ruled[word] = got
-            return list(got)
-        return self._by_rules(word, trace)
-
-    def _by_rules(self, word: str, trace: list[str] | None) -> list[str]:
-        phones: list[tuple[str, bool, bool]] = []      # (phone, accent-stressed, may become a glide)
-        i = 0
-        while i < len(word):
-            for r in self.by_first.get(word[i], ()):
-                if (word.startswith(r.letters, i) and self._context(word, i - 1, r.before, -1)
-                        and self._context(word, i + len(r.letters), r.after, +1)):
-                    for ph in r.phones:
-                        phones.append((ph, r.stressed and ph in self.vowels, not r.hiatus))
-                    if trace is not None and (r.before or r.after or r.phones != (r.letters,)):
-                        trace.append(r.id)      # (not the plain letter-to-phone ones)
-                    i += len(r.letters)
-                    break
-            else:
-                raise ValueError(f"no rule for letter '{word[i]}' in '{word}'")
-        # glides: an unaccented glide vowel followed by a vowel (not the two vowels ending a word that
-        # has no other, with final_hiatus: due, mio)
-        glides = self.sp.glides
-        vowels = [k for k, (ph, _, _) in enumerate(phones) if ph in self.vowels]
-        hiatus = (self.sp.final_hiatus and len(vowels) == 2 and vowels[1] == vowels[0] + 1
-                  and vowels[1] == len(phones) - 1 and not any(acc for _, acc, _ in phones))
-        for k in range(len(phones) - 1):
-            ph, acc, may_glide = phones[k]
-            if ph in glides and not acc and may_glide and phones[k + 1][0] in self.vowels and not hiatus:
-                phones[k] = (glides[ph], False, False)
-        # a vowel kept in hiatus before another vowel (not i, u) counts with it for the stress
-        # position, as a glide would (contìnua: the stress falls as in con-ti-nua)
-        nuclei = [k for k, (ph, _, may_glide) in enumerate(phones) if ph in self.vowels
-                  and (may_glide or hiatus or k + 1 >= len(phones) or phones[k + 1][0] not in self.vowels
-                       or phones[k + 1][0] in glides)]    # (before i it may be stressed: colùi, altrùi)
-        stressed = [k for k, (_, acc, _) in enumerate(phones) if acc]
-        target = stressed[0] if stressed else self._default_stress(nuclei, word, trace)
-        out = [ph for ph, _, _ in phones]
-        if target is not None:
-            ph = out[target] if stressed else self._quality(word, out, target, trace)
-            out[target] = self.sym.write(ph, True)
-        return out
-
-    def _default_stress(self, nuclei: list[int], word: str, trace: list[str] | None = None) -> int | None:
-        st = self.sp.stress
-        if not nuclei:
-            return None
-        if len(nuclei) == 1:
-            return nuclei[0] if st.monosyllables else None
-        position = st.default
-        for rule in st.positions:
-            if (len(nuclei) == rule.vowels if rule.vowels else len(nuclei) >= rule.min_vowels) \
-                    and word.endswith(tuple(rule.endings)):
-                position = rule.position
-                if trace is not None:
-                    trace.append(rule.id)
-                break
-        at = {"penultimate": -2, "final": -1, "initial": 0, "antepenultimate": -3}[position]
-        return nuclei[max(at, -len(nuclei))]           # (initial: 0; too few vowels: the first)
-
-    def _quality(self, word: str, phones: list[str], k: int, trace: list[str] | None = None) -> str:
-        """Quality of a vowel stressed by the default rule (first matching quality rule)."""
-        ph = phones[k]
-        closed = (k + 2 < len(phones) and phones[k + 1] not in self.vowels and phones[k + 2] not in self.vowels)
-        for q in self.sp.stress.quality:
-            if q.vowel != ph:
-                continue
-            if q.closed_syllable is not None and q.closed_syllable != closed:
-                continue
-            if q.after and (k == 0 or phones[k - 1] not in q.after):
-                continue
-            if q.before and (k + 1 >= len(phones) or phones[k + 1] not in q.before):
-                continue
-            if q.ending is not None and not word.endswith(q.ending):
-                continue
-            if q.endings and not word.endswith(tuple(q.endings)):
-                continue
-            if trace is not None:
-                trace.append(q.id)
-            return q.becomes
-        return ph
