@@ -26,6 +26,12 @@ rewrites:
   - {id: geminate-dZ, phones: [d, dZ], becomes: [dZ, dZ]}
   - {id: geminate-ts, phones: [t, ts], becomes: [ts, ts]}
   - {id: geminate-dz, phones: [d, dz], becomes: [dz, dz]}
+  # Wiktionary writes the second element of a falling diphthong as a glide (automatico a w t o, poi p ɔ j);
+  # Festival's Italian writes it as a vowel (a u t o, p O1 i), and so do this phone set and the rules:
+  # 117 of 120 such entries of a random lexicon.tsv sample outside the measured lists, in Festival.
+  - {id: falling-u, phones: [w], before: [vowel], after: [consonant, "#"], becomes: [u],
+     source: "Festival Italian writes falling diphthongs with vowels (117/120 on a sample)"}
+  - {id: falling-i, phones: [j], before: [vowel], after: [consonant, "#"], becomes: [i]}
   - {id: initial-S, phones: [S, S], before: ["#"], becomes: [S],
      source: "phonetics.md §3.2: sc is long between vowels only; gruut writes 42 initial sc as ʃ ʃ (scelta, scena)"}
   - {id: long-ts, phones: [ts], before: [vowel], after: [vowel, j, w], becomes: [ts, ts],
