@@ -7,6 +7,7 @@ provenance:
   kind: published
   source: "G2P: standard orthography and Festival festlex-ifd italian_lts.scm (GRAF.IT rules 19.90-21.73), as tabled in phonetics.md §3.2-3.3; durations: festlex-ifd ifd_diph_ds_dur.scm means (the model of voice_lp_diphone), phonetics.md §4.2; pauses as observed from Festival (formats.md §1.5)"
   rule: "E/O tendencies and the lexicon read off Festival's Italian output on tests/data/it_words.txt (bench/speech_agreement.py --lexicon); antepenultimate stress comes from the lexicon"
+  notes: "spellings, suffixes, prefixes, inflection alternations and the verb-ending stress and quality rules are standard Italian pronunciation and morphology (DOP's marking, Serianni's Grammatica italiana), written here by hand from that standard and not checked against DOP itself (not reachable from here); where a rule also cites Festival counts, they were measured on random lexicon.tsv words outside the measured lists (bench/speech_agreement.py)"
 alphabet: "abcdefghijklmnopqrstuvwxyzàèéìíîòóùú'"
 transliterate: {ä: a, ë: e, ï: i, ö: o, ü: u, â: a, ê: e, ô: o, û: u, ç: c, ñ: gn}
 letter_classes:
@@ -292,10 +293,13 @@ lexicon:
   beh: b E1
 # Words whose stress, e/E, o/O or hiatus the rules cannot know and no lexicon here lists (mostly verb
 # forms: lexicons list the infinitive), written as Italian dictionaries print them: the stressed vowel
-# with its accent, è ò open, é ó close (standard Italian as DOP, the RAI's Dizionario d'ortografia e di
-# pronunzia, marks it). Written by hand from that standard, not copied from Festival: where Festival
-# departs from it (sóno, córso: Festival s O1 n o, k O1 r s o) the standard stays. Where the standard
-# allows both qualities the choice is said. A monosyllable cannot be marked: it goes in `lexicon`.
+# with its accent, è ò open, é ó close (the marking of DOP, the RAI's Dizionario d'ortografia e di
+# pronunzia). Written by hand from the standard pronunciation, not copied from Festival and not
+# checked entry by entry against DOP (not reachable here): where Festival departs from the standard
+# (sóno, córso: Festival s O1 n o, k O1 r s o) the standard stays. Where the standard allows both
+# qualities the choice is said. A monosyllable cannot be marked: it goes in `lexicon`. Ranks 2201-2400
+# and 2701-3000 of the frequent words were reviewed this way (moue phonemes --why, read against the
+# standard).
 spellings:
   essere: [sóno, sèi, siàmo, siète, èro, èri, èra, eravàmo, eravàte, èrano, sarèi, sarésti, sarèbbe,
            sarémmo, saréste, sarèbbero, sìa, sìano, siàte, fóssi, fósse, fóssimo, fóste, fóssero, fùrono,
@@ -311,7 +315,7 @@ spellings:
            potrémmo, potréste, potrèbbero, pòssa, pòssano, potéssi, potésse, potéssero, potùto]
   volere: [vòglio, vuòi, vuòle, vogliàmo, voléte, vògliono, volévo, voléva, volévano, vorrèi, vorrésti,
            vorrèbbe, vorrémmo, vorrèbbero, vòglia, vògliano, voléssi, volésse, vòlle, vòllero, volùto]
-  # dovere: DOP gives both dévo and dèvo; the open one is written here
+  # dovere: both dévo and dèvo are standard (dictionaries give both); the open one is written here
   dovere: [dèvo, dèvi, dève, dobbiàmo, dovéte, dèvono, dèbbo, dèbba, dèbbano, dovévo, dovéva, dovévano,
            dovrèi, dovrésti, dovrèbbe, dovrémmo, dovrèbbero, dovéssi, dovésse, dovéssero, dovùto]
   sapere: [sappiàmo, sapéte, sànno, sapévo, sapéva, sapévano, saprèi, saprèbbe, sàppia, sapéssi,
