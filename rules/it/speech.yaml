@@ -297,9 +297,9 @@ lexicon:
 # pronunzia). Written by hand from the standard pronunciation, not copied from Festival and not
 # checked entry by entry against DOP (not reachable here): where Festival departs from the standard
 # (sóno, córso: Festival s O1 n o, k O1 r s o) the standard stays. Where the standard allows both
-# qualities the choice is said. A monosyllable cannot be marked: it goes in `lexicon`. Ranks 2201-2400
-# and 2701-3000 of the frequent words were reviewed this way (moue phonemes --why, read against the
-# standard).
+# qualities the choice is said. A monosyllable cannot be marked: it goes in `lexicon`. Ranks 1501-2400
+# and 2701-3000 of the frequent words were reviewed this way: moue's output read against the standard
+# (`moue phonemes --why` shows where each word's phones come from).
 spellings:
   essere: [sóno, sèi, siàmo, siète, èro, èri, èra, eravàmo, eravàte, èrano, sarèi, sarésti, sarèbbe,
            sarémmo, saréste, sarèbbero, sìa, sìano, siàte, fóssi, fósse, fóssimo, fóste, fóssero, fùrono,
