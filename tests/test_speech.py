@@ -183,6 +183,32 @@ def test_transliteration_is_applied(it):
 
 # -- Festival ------------------------------------------------------------------------------------
 @needs_festival
+def test_builtin_agrees_with_festival_on_the_heldout_words(it):
+    """The built-in model against the real Festival on tests/data/it_words_heldout.txt (255 words):
+    at least 97 % identical phoneme strings and 98 % identical stress (measured 97.3 % and 99.2 % on
+    2026-12-13), durations within 25 ms per phone on average (9.7 ms): a guard against G2P changes
+    that help one list and hurt another (bench/speech_agreement.py measures more lists)."""
+    import sys
+    sys.path.insert(0, str(DATA.parent.parent / "bench"))
+    from speech_agreement import festival_words
+    words = (DATA / "it_words_heldout.txt").read_text(encoding="utf-8").split()
+    fest = festival_words(words)
+    same = stress = 0
+    diffs = []
+    for w in words:
+        ours = [(p.symbol, (p.end - p.start) * 1000) for p in text_to_utterance(it, w).phones if p.base != "pause"]
+        theirs = fest[w]
+        a, b = [x for x, _ in ours], [x for x, _ in theirs]
+        same += a == b
+        stress += [i for i, x in enumerate(a) if x.endswith("1")] == [i for i, x in enumerate(b) if x.endswith("1")]
+        if a == b:
+            diffs += [abs(x - y) for (_, x), (_, y) in zip(ours, theirs)]
+    assert len(words) == 255
+    assert same / len(words) >= 0.97 and stress / len(words) >= 0.98
+    assert sum(diffs) / len(diffs) <= 25
+
+
+@needs_festival
 def test_festival_italian_segments_words_and_wav(it, tmp_path):
     wav = tmp_path / "out.wav"
     utt = festival_utterance(it, "la mamma mostra", wav=wav)
