@@ -132,6 +132,10 @@ stress:
     # adjectives stressed on -àno (americano, siciliano), so they keep the default
     - {id: it.s.plural_3_long, endings: [ono], min_vowels: 4, position: antepenultimate,
        source: "verb third person plural of -ere, -ire verbs, stem stress (standard Italian conjugation)"}
+    # the adjective suffixes -àbile, -ìbile, -évole (affidàbile, possìbile, piacévole: standard Italian;
+    # Festival: 370 of 371 such words of a random lexicon.tsv sample outside the measured lists)
+    - {id: it.s.abile, endings: [abile, abili, ibile, ibili, evole, evoli], min_vowels: 3, position: antepenultimate,
+       source: "the suffixes -àbile, -ìbile, -évole are stressed before them (standard Italian)"}
     # the absolute superlative -ìssimo (bellìssimo, benìssimo: standard Italian, Serianni VII)
     - {id: it.s.superlative, endings: [issimo, issima, issimi, issime], min_vowels: 3, position: antepenultimate,
        source: "the superlative suffix -ìssimo is stressed on its first i (standard Italian)"}
@@ -354,6 +358,9 @@ spellings:
   significare: [signìfica, signìficano]
   dormire: [dòrmo, dòrme, dòrmono]
   occupare: [òccupo, òccupi, òccupa, òccupano]
+  provocare: [pròvoco, pròvochi, pròvoca, pròvocano]
+  rinnovare: [rinnòvo, rinnòvi, rinnòva, rinnòvano]
+  escludere: [esclùdere]
   seguire: [séguo, ségui, ségue, séguono, ségua]
   porre: [pórre]
   offrire: [òffro, òffre, òffrono]
@@ -367,10 +374,12 @@ spellings:
                          còppie, perìcolo, perìcoli, nómi, madònna, madònne, mòto, hotèl, raccòlto,
                          raccòlta, raccòlti, raccòlte, assemblèa, assemblèe, corrètto, corrètta, corrètti,
                          corrètte, òvest, àutobus, bigliétto, bigliétti, attènto, attènta, attènti,
-                         attènte, ìlare, zàgare]
+                         attènte, ìlare, zàgare, medésimo, medésima, medésimi, medésime, pòrco, pòrci,
+                         spòrco, spòrca, spòrchi, spòrche, consòrzio, ròcca, càlcolo, càlcoli, fòro, nòno,
+                         romàntico, romàntica, romàntici, romàntiche]
   names: [milàno, nàpoli, marìa, màrio, francésco, pàolo, parìgi, antònio, luìgi, àfrica, michèle, stèfano,
           turchìa, dàvide, màntova, tàranto, ùdine, rìmini, bèrgamo, àncona, ìmola, càlabria, pèrugia,
-          sàssari, òtranto, pavìa, cèsare]
+          sàssari, òtranto, pavìa, cèsare, mònica, raffaèle, maròcco]
 durations:
   source: "inherent = mean phone durations of festlex-ifd ifd_diph_ds_dur.scm (phonetics.md §4.2); MIN = 0.45 INH (Klatt, phonetics.md §4.1); pauses as Festival inserts them (formats.md §1.5, observed: 0.3 s initial and after a comma, 0.4 s at a full stop and at the end)"
   inherent: {a: 64, a1: 102, e: 63, e1: 65, E: 63, E1: 83, i: 60, i1: 69, o: 67, o1: 81, O: 67, O1: 101,
