@@ -376,7 +376,8 @@ spellings:
                          corrètte, òvest, àutobus, bigliétto, bigliétti, attènto, attènta, attènti,
                          attènte, ìlare, zàgare, medésimo, medésima, medésimi, medésime, pòrco, pòrci,
                          spòrco, spòrca, spòrchi, spòrche, consòrzio, ròcca, càlcolo, càlcoli, fòro, nòno,
-                         romàntico, romàntica, romàntici, romàntiche]
+                         romàntico, romàntica, romàntici, romàntiche, meraviglióso, meravigliósa,
+                         meravigliósi, meraviglióse]
   names: [milàno, nàpoli, marìa, màrio, francésco, pàolo, parìgi, antònio, luìgi, àfrica, michèle, stèfano,
           turchìa, dàvide, màntova, tàranto, ùdine, rìmini, bèrgamo, àncona, ìmola, càlabria, pèrugia,
           sàssari, òtranto, pavìa, cèsare, mònica, raffaèle, maròcco]
