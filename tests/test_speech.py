@@ -115,6 +115,7 @@ def test_verb_endings_suffix_and_stress_positions(it, word, phones):
     ("siano", "sìano", "s i1 a n o"),           # the accent keeps the hiatus: not s j a1 n o
     ("suoi", "suòi", "s w O1 i"),               # overrides lexicon.tsv's s u O1 i
     ("perché", "perché", "p e r k e1"),         # a final accent stays in the word (as a test form)
+    ("meravigliosa", "meravigliósa", "m e r a v i L L o1 s a"),  # the s of -óso after the accented ó too
 ])
 def test_spellings_are_read_with_their_accent(it, word, spelled, phones):
     from moue.speech.g2p import unaccented

@@ -21,6 +21,7 @@ letter_classes:
   C_U_HIATUS: [b, c, d, f, l, m, n, p, r, t, v, z]
   A_E_I: [a, e, i, à, è, é, ì, í]
   A_E_I_O: [a, e, i, o]
+  O_CLOSE: [o, ó]
 # An unaccented i/u becomes a glide when a vowel follows it (left to right, before stress is counted):
 # piano p j a1 n o, uomo w O1 m o (phonetics.md §3.2; italian_lts 21.70-21.73). Not when the two are
 # the word's only vowels and end it: due d u1 e, cui k u1 i, mio, via (a final stressed vowel is written
@@ -82,7 +83,7 @@ rules:
   - {id: it.g2p.z, in: z, out: ts}
   # s voicing before voiced consonants
   - {id: it.g2p.s_voiced, in: s, out: z, after: [VOICED], source: "phonetics.md §3.2 (sbaglio, smalto)"}
-  - {id: it.g2p.s_oso, in: s, out: s, before: [o], after: [A_E_I_O, "#"],
+  - {id: it.g2p.s_oso, in: s, out: s, before: [O_CLOSE], after: [A_E_I_O, "#"],
      source: "the suffix -óso keeps a voiceless s (famoso, nervoso: standard Italian, DOP; see lexicon-import.yaml ending_rewrites)"}
   - {id: it.g2p.s_vv, in: s, out: z, before: [V], after: [V], source: "V s V -> z, the northern norm that Festival's lexicon mostly follows (phonetics.md §3.2; esame, isola, rosa)"}
   - {id: it.g2p.s, in: s, out: s}
