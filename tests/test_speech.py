@@ -125,6 +125,19 @@ def test_spellings_are_read_with_their_accent(it, word, spelled, phones):
     assert " ".join(g2p.word(word)) == phones
 
 
+def test_derivations_are_tried_in_the_order_speech_yaml_gives(kb_copy):
+    """speech.yaml derivations: the order is data; a way left out is off (stanotte read by the rules)."""
+    from moue.kb.load import load_kb
+    sp = kb_copy / "rules/it/speech.yaml"
+    text = sp.read_text(encoding="utf-8")
+    assert "derivations: [inflection, suffixes, apocope, prefixes]" in text
+    sp.write_text(text.replace("derivations: [inflection, suffixes, apocope, prefixes]",
+                               "derivations: [inflection, suffixes, apocope]"), encoding="utf-8")
+    g2p = g2p_for(load_kb(kb_copy, lints=False, only="it", lexicons=False).language("it"))
+    assert " ".join(g2p.word("stanotte")) == "s t a n o1 t t e"         # the rules' close o, not notte's
+    assert " ".join(g2p.word("volte")) == "v O1 l t e"                  # inflection still on
+
+
 def test_phonemes_why_says_what_gave_each_word(run):
     """`moue phonemes --why`: one line per distinct word, naming the entry (with its line) or the way
     the word was derived, or the rules applied."""

@@ -201,6 +201,9 @@ suffixes:
      source: "verb third person plural = singular + unstressed -no (standard Italian conjugation)"}
   - {id: it.sfx.enclitic, endings: [ci, si, ne, lo, la, li, le, mi, ti, vi, gli], after: [r], lemma: [re],
      source: "enclitic pronouns after the infinitive (standard Italian: èsserci, méttersi, vedérlo)"}
+# A word in no lexicon is tried in this order as another form of a listed word: inflected (volte), with
+# a suffix (parlano), truncated (aver), prefixed (stanotte); then the rules read it alone.
+derivations: [inflection, suffixes, apocope, prefixes]
 # Prefixes keep the word after them as it is, its stress, e/E, o/O and s (ri-préso, sta-nòtte,
 # contro-lèggere: standard Italian word formation, Serianni XV; phonetics.md §3.2: the s after a
 # prefix stays voiceless, risultato).

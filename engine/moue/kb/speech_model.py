@@ -169,6 +169,11 @@ class Speech(Provenanced):
     in groups under a heading (a verb's infinitive, "function words"). The word is the form with its
     accents taken away, except a final one (può stays può); the rules read the accented form. Looked
     up after `lexicon`, before files.lexicon."""
+    derivations: list[Literal["inflection", "suffixes", "apocope", "prefixes"]] = \
+        ["inflection", "suffixes", "apocope", "prefixes"]
+    """The order in which a word in no lexicon is tried as another form of a listed word (each way is
+    the field of that name); the first that reads it wins, else the rules read it alone. Leave one
+    out to turn it off."""
     prefixes: list[str] = []
     """Prefixes that leave the word after them as it is (Italian ri-, pre-, con-: ripreso from preso,
     stanotte from notte): a word in no lexicon made of a prefix and a listed word of 4+ letters reads

@@ -28,6 +28,9 @@ class G2P(LetterRules):
         self._alternations = [(e, o) for e, o in self.sp.inflection.items() if len(e) > 1]
         self._loose = {g: "V" for g in self.sp.glides.values()}
         self._loose.update({ph: grp[0] for grp in self.sp.prefix_alike for ph in grp})
+        ways = {"inflection": self._inflection, "suffixes": self._suffix, "apocope": self._truncation,
+                "prefixes": self._prefix}
+        self._ways = [ways[name] for name in self.sp.derivations]
         self._cache: dict[str, list[str]] = {}
         self._file: Lexicon | None = None
 
@@ -49,9 +52,9 @@ class G2P(LetterRules):
         return out
 
     def derived(self, word: str) -> tuple[list[str], str]:
-        """(phones, how) of a word in no lexicon: read like another form of itself (inflection,
-        suffixes, apocope, prefixes, in that order), else by the rules alone."""
-        for way in (self._inflection, self._suffix, self._truncation, self._prefix):
+        """(phones, how) of a word in no lexicon: read like another form of itself (speech.yaml
+        derivations, in their order), else by the rules alone."""
+        for way in self._ways:
             got = way(word)
             if got is not None:
                 return got
