@@ -69,9 +69,9 @@ class G2P(LetterRules):
             group, j = self._spelled_at[word]
             return self.by_rules(self.spelled[word]), f"spelling '{self.spelled[word]}' ({group})", \
                 ("spellings", group, j)
-        found = self.file_lexicon._find(word) if self.file_lexicon is not None else None
-        if found is not None:
-            return self.file_lexicon.lookup(word, self.sym), "lexicon file", ("lexicon.tsv", found[0])
+        line = self.file_lexicon.line_of(word) if self.file_lexicon is not None else None
+        if line is not None:
+            return self.file_lexicon.lookup(word, self.sym), "lexicon file", ("lexicon.tsv", line)
         phones, how = self.derived(word)
         if how == "rules":
             trace: list[str] = []

@@ -77,6 +77,11 @@ class Lexicon:
     def __len__(self) -> int:
         return len(self.entries)
 
+    def line_of(self, word: str) -> int | None:
+        """The line number of a word's entry (for `moue phonemes --why`), None when it is not listed."""
+        hit = self._find(word)
+        return hit[0] if hit is not None else None
+
     def lookup(self, word: str, sym: LangSymbols) -> list[str] | None:
         """The checked phones of a word, None when it is not listed (a located KB020/KB031 error when
         its entry is wrong)."""
