@@ -365,6 +365,8 @@ spellings:
   provocare: [pròvoco, pròvochi, pròvoca, pròvocano]
   rinnovare: [rinnòvo, rinnòvi, rinnòva, rinnòvano]
   escludere: [esclùdere]
+  avvenire: [avvénne, divénne]
+  necessitare: [necèssita, necèssitano]
   seguire: [séguo, ségui, ségue, séguono, ségua]
   porre: [pórre]
   offrire: [òffro, òffre, òffrono]
@@ -381,10 +383,11 @@ spellings:
                          attènte, ìlare, zàgare, medésimo, medésima, medésimi, medésime, pòrco, pòrci,
                          spòrco, spòrca, spòrchi, spòrche, consòrzio, ròcca, càlcolo, càlcoli, fòro, nòno,
                          romàntico, romàntica, romàntici, romàntiche, meraviglióso, meravigliósa,
-                         meravigliósi, meraviglióse]
+                         meravigliósi, meraviglióse, portàtile, portàtili, dìsputa, dìspute, tèssera,
+                         tèssere]
   names: [milàno, nàpoli, marìa, màrio, francésco, pàolo, parìgi, antònio, luìgi, àfrica, michèle, stèfano,
           turchìa, dàvide, màntova, tàranto, ùdine, rìmini, bèrgamo, àncona, ìmola, càlabria, pèrugia,
-          sàssari, òtranto, pavìa, cèsare, mònica, raffaèle, maròcco]
+          sàssari, òtranto, pavìa, cèsare, mònica, raffaèle, maròcco, giròlamo]
 durations:
   source: "inherent = mean phone durations of festlex-ifd ifd_diph_ds_dur.scm (phonetics.md §4.2); MIN = 0.45 INH (Klatt, phonetics.md §4.1); pauses as Festival inserts them (formats.md §1.5, observed: 0.3 s initial and after a comma, 0.4 s at a full stop and at the end)"
   inherent: {a: 64, a1: 102, e: 63, e1: 65, E: 63, E1: 83, i: 60, i1: 69, o: 67, o1: 81, O: 67, O1: 101,
