@@ -365,7 +365,7 @@ spellings:
   provocare: [pròvoco, pròvochi, pròvoca, pròvocano]
   rinnovare: [rinnòvo, rinnòvi, rinnòva, rinnòvano]
   escludere: [esclùdere]
-  avvenire: [avvénne, divénne]
+  avvenire, divenire: [avvénne, divénne]
   necessitare: [necèssita, necèssitano]
   seguire: [séguo, ségui, ségue, séguono, ségua]
   porre: [pórre]
