@@ -116,7 +116,8 @@ class Converter:
             return True
         if ph is None:
             return "#" in items
-        return self._is(ph, [it for it in items if it != "#"]) if any(it != "#" for it in items) else False
+        phones = [it for it in items if it != "#"]
+        return bool(phones) and self._is(ph, phones)
 
     def _rewrite(self, seq, rw):
         n, k, res = len(rw.phones), 0, []

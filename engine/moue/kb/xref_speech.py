@@ -26,14 +26,14 @@ def check_speech(ck, lang: str, path: str, sp, sym: LangSymbols) -> None:
             for j, item in enumerate(parts):
                 if not item or any(ch not in letters for ch in item):
                     where = ("suffixes", i, key, j)
-                    ck.add(path, where, "KB020", f"suffix '{sfx.id}': '{item}' is not letters of the alphabet")
+                    ck.add(path, where, "KB020", f"suffix '{sfx.id}': '{item}' has a letter outside the alphabet")
     for field in ("inflection", "apocope"):
         for k, others in getattr(sp, field).items():
             for j, ch in enumerate([k] + others):
                 if not ch or any(c not in letters for c in ch) or (field == "apocope" and len(ch) != 1):
                     where = (field, k) if j == 0 else (field, k, j - 1)
-                    ck.add(path, where, "KB020", f"{field}: '{ch}' is not " + ("letters" if len(ch) > 1 else "a letter")
-                           + " of the alphabet")
+                    ck.add(path, where, "KB020", f"{field}: '{ch}' " + ("has a letter outside" if len(ch) > 1
+                           else "is not a letter of") + " the alphabet")
     for i, rule in enumerate(sp.rules):
         for ch in rule.in_:
             if ch not in letters:
@@ -70,7 +70,7 @@ def check_speech(ck, lang: str, path: str, sp, sym: LangSymbols) -> None:
                 ck.add(path, ("prefix_alike", i, j), "KB020", f"unknown phoneme '{ph}'" + did_you_mean(ph, sym.inventory))
     for i, prefix in enumerate(sp.prefixes):
         if not prefix or any(ch not in letters for ch in prefix):
-            ck.add(path, ("prefixes", i), "KB020", f"prefix '{prefix}' is not letters of the alphabet")
+            ck.add(path, ("prefixes", i), "KB020", f"prefix '{prefix}' has a letter outside the alphabet")
     for ph in sp.durations.inherent:
         if sym.parse(ph) is None:
             ck.add(path, ("durations", "inherent", ph), "KB020", f"unknown phone '{ph}'"
