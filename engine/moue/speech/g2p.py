@@ -102,15 +102,12 @@ class G2P(LetterRules):
                 continue
             stem = word[:-len(end)]
             for other in others:
-                got = (self._read_like(word, [stem + other]) if len(end) == len(other) == 1
-                       else self._read_like(word, [stem + other], drop=None, stem=stem))
+                listed = self._listed(stem + other)
+                got = (self._read_like(word, stem + other, listed) if len(end) == len(other) == 1
+                       else self._read_like(word, stem + other, listed, drop=None, stem=stem))
                 if got is not None:
                     return got, f"inflection: like '{stem + other}'"
         return None
-
-    def _suffixed(self, word: str) -> list[str] | None:
-        got = self._suffix(word)
-        return got[0] if got else None
 
     def _suffix(self, word: str) -> tuple[list[str], str] | None:
         """The word without an unstressed ending (speech.yaml suffixes), with the ending after it:
@@ -121,18 +118,19 @@ class G2P(LetterRules):
         for sfx in self.sp.suffixes:
             for ending in sfx.endings:
                 base = word[:-len(ending)]
-                if (word.endswith(ending) and len(base) >= 3 and base[-1] in sfx.after
-                        and (not sfx.lemma or any(self._listed(base[:-1] + e) for e in sfx.lemma)
-                             or (self._listed(base) is None and self._inflected(base) is not None))):
-                    # with its lemma listed the word is that lemma's form: the rules may read it
-                    got = self._read_like(word, [base], drop=0, lookup=(
-                        lambda w: self._base(w) or self.by_rules(w)) if sfx.lemma else self._base)
-                    if got is not None:
-                        return got, f"suffix {sfx.id}: '{base}' + '{ending}'"
+                if not (word.endswith(ending) and len(base) >= 3 and base[-1] in sfx.after):
+                    continue
+                listed = self._listed(base)
+                inflected = self._inflected(base) if listed is None else None
+                if sfx.lemma and inflected is None and not any(self._listed(base[:-1] + e) for e in sfx.lemma):
+                    continue
+                # with its lemma listed the word is that lemma's form: the rules may read it
+                phones = (listed or inflected or self._truncated(base)
+                          or (self.by_rules(base) if sfx.lemma else None))
+                got = self._read_like(word, base, phones, drop=0)
+                if got is not None:
+                    return got, f"suffix {sfx.id}: '{base}' + '{ending}'"
         return None
-
-    def _base(self, word: str) -> list[str] | None:
-        return self._listed(word) or self._inflected(word) or self._truncated(word)
 
     def _prefix(self, word: str) -> tuple[list[str], str] | None:
         """A prefix (speech.yaml prefixes), unstressed, and the listed word after it: ripreso from preso."""
@@ -156,36 +154,32 @@ class G2P(LetterRules):
         """The listed full form of a truncated word, without its lost final vowel (speech.yaml apocope)."""
         lost = self.sp.apocope.get(word[-1]) if len(word) >= 3 else None
         for v in lost or ():
-            got = self._read_like(word, [word + v])
+            got = self._read_like(word, word + v, self._listed(word + v))
             if got is not None:
                 return got, f"apocope: '{word + v}' without its final vowel"
         return None
 
-    def _read_like(self, word: str, forms: list[str], drop: int | None = 1, lookup=None,
+    def _read_like(self, word: str, other: str, listed: list[str] | None, drop: int | None = 1,
                    stem: str = "") -> list[str] | None:
-        """The phones of the first listed form (another form of the word, whose final vowel, when it
-        drops, is unstressed) that the rules read like the word up to where they part: its consonants
-        alike, the rules' stress and vowel quality set aside. The form's last `drop` phones (its final
-        vowel, none, or, when drop is None, those after the letters `stem` the two share, which must
-        then hold the form's stress: scende from scéndere, not vede from vedére) give way to the
-        word's own ending, unstressed: its final vowel or alternation (inflection), nothing (apocope),
-        or the ending added (suffixes)."""
-        ruled = None
-        for other in forms:
-            listed = (lookup or self._listed)(other)
-            if listed is None or (drop != 0 and listed[-1] not in self.vowels):   # (a stressed one ends in 1)
-                continue
-            if ruled is None:
-                ruled = self.by_rules(word)
-            theirs = self.by_rules(other)
-            k = len(self.by_rules(stem)) if drop is None else len(theirs) - drop   # phones the word keeps
-            tail = ruled[k:]
-            if (len(listed) == len(theirs)
-                    and (drop is not None or any(self.sym.parse(p)[1] for p in listed[:k]))
-                    and (drop is None or len(tail) == len(word) - len(other) + drop)
-                    and self._skeleton(theirs[:k]) == self._skeleton(ruled[:k])
-                    and not any(self.sym.parse(p)[1] for p in tail)):
-                return listed[:k] + tail
+        """The word read like `other`, another form of it whose phones are `listed` (whose final vowel,
+        when it drops, is unstressed), when the rules read the two alike up to where they part: their
+        consonants alike, the rules' stress and vowel quality set aside. The form's last `drop` phones
+        (its final vowel, none, or, when drop is None, those after the letters `stem` the two share,
+        which must then hold the form's stress: scende from scéndere, not vede from vedére) give way
+        to the word's own ending, unstressed: its final vowel or alternation (inflection), nothing
+        (apocope), or the ending added (suffixes)."""
+        if listed is None or (drop != 0 and listed[-1] not in self.vowels):   # (a stressed one ends in 1)
+            return None
+        ruled = self.by_rules(word)
+        theirs = self.by_rules(other)
+        k = len(self.by_rules(stem)) if drop is None else len(theirs) - drop   # phones the word keeps
+        tail = ruled[k:]
+        if (len(listed) == len(theirs)
+                and (drop is not None or any(self.sym.parse(p)[1] for p in listed[:k]))
+                and (drop is None or len(tail) == len(word) - len(other) + drop)
+                and self._skeleton(theirs[:k]) == self._skeleton(ruled[:k])
+                and not any(self.sym.parse(p)[1] for p in tail)):
+            return listed[:k] + tail
         return None
 
     def _skeleton(self, phones: list[str], loose: bool = False) -> list[str]:
