@@ -14,9 +14,9 @@ import numpy as np
 from moue.kb.names import PARAMS
 from moue.lips.compiled import NP
 from moue.lips.state import APEX, OFFSET, ONSET, LipState
+from moue.memo import memo
 
 assert (ONSET, APEX, OFFSET) == (0, 1, 2)            # vowel coarticulation writes the slots as one block
-from moue.memo import memo
 
 BLOCK = 2048          # segments computed at a time (their temporaries fit in cache)
 
