@@ -92,6 +92,27 @@ def frequent_words(lk, first: int, last: int) -> list[str]:
     return out[first - 1:last]
 
 
+def agreement(lk, words: list[str], fest: dict) -> tuple[int, int, list[float], list[tuple[str, str, str]]]:
+    """(words with identical phone strings, words with the stress on the same phone, the absolute
+    duration differences (ms) of the phones of identical strings, the mismatches (word, moue's,
+    Festival's)) of the built-in model against Festival's segments `fest` (festival_words)."""
+    same = stress = 0
+    diffs: list[float] = []
+    mismatches = []
+    for w in words:
+        utt = text_to_utterance(lk, w)
+        ours = [(p.symbol, (p.end - p.start) * 1000) for p in utt.phones if p.base != "pause"]
+        theirs = fest[w]
+        a, b = [s for s, _ in ours], [s for s, _ in theirs]
+        if a == b:
+            same += 1
+            diffs += [abs(x - y) for (_, x), (_, y) in zip(ours, theirs)]
+        else:
+            mismatches.append((w, " ".join(a), " ".join(b)))
+        stress += [i for i, s in enumerate(a) if s.endswith("1")] == [i for i, s in enumerate(b) if s.endswith("1")]
+    return same, stress, diffs, mismatches
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("words", nargs="?", type=Path, default=ROOT / "tests/data/it_words_heldout.txt")
@@ -106,25 +127,9 @@ def main() -> None:
         args.words = Path(f"wordfreq ranks {args.frequent}")
     else:
         words = [w.strip() for w in args.words.read_text(encoding="utf-8").splitlines() if w.strip()]
-    fest = festival_words(words)
-    same = stress = 0
-    diffs: list[float] = []
-    mismatches = []
+    same, stress, diffs, mismatches = agreement(lk, words, festival_words(words))
     g2p = g2p_for(lk)
     covered = sum(w in g2p.lexicon or (g2p.file_lexicon is not None and w in g2p.file_lexicon) for w in words)
-    for w in words:
-        utt = text_to_utterance(lk, w)
-        ours = [(p.symbol, (p.end - p.start) * 1000) for p in utt.phones if p.base != "pause"]
-        theirs = fest[w]
-        a, b = [s for s, _ in ours], [s for s, _ in theirs]
-        if a == b:
-            same += 1
-            diffs += [abs(x - y) for (_, x), (_, y) in zip(ours, theirs)]
-        else:
-            mismatches.append((w, " ".join(a), " ".join(b)))
-        sa = [i for i, s in enumerate(a) if s.endswith("1")]
-        sb = [i for i, s in enumerate(b) if s.endswith("1")]
-        stress += sa == sb
     if args.lexicon:
         for w, _, theirs in mismatches:
             print(f"  {w}: {theirs}")

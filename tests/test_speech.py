@@ -204,19 +204,9 @@ def test_builtin_agrees_with_festival_on_the_heldout_words(it):
     that help one list and hurt another (bench/speech_agreement.py measures more lists)."""
     import sys
     sys.path.insert(0, str(DATA.parent.parent / "bench"))
-    from speech_agreement import festival_words
+    from speech_agreement import agreement, festival_words
     words = (DATA / "it_words_heldout.txt").read_text(encoding="utf-8").split()
-    fest = festival_words(words)
-    same = stress = 0
-    diffs = []
-    for w in words:
-        ours = [(p.symbol, (p.end - p.start) * 1000) for p in text_to_utterance(it, w).phones if p.base != "pause"]
-        theirs = fest[w]
-        a, b = [x for x, _ in ours], [x for x, _ in theirs]
-        same += a == b
-        stress += [i for i, x in enumerate(a) if x.endswith("1")] == [i for i, x in enumerate(b) if x.endswith("1")]
-        if a == b:
-            diffs += [abs(x - y) for (_, x), (_, y) in zip(ours, theirs)]
+    same, stress, diffs, _ = agreement(it, words, festival_words(words))
     assert len(words) == 255
     assert same / len(words) >= 0.97 and stress / len(words) >= 0.98
     assert sum(diffs) / len(diffs) <= 25
