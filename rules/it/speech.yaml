@@ -157,24 +157,24 @@ stress:
        source: "imperfect subjunctive -ésse, -éssi, -éssero, -éssimo is close (avésse, potéssi: standard Italian, DOP)"}
     - {id: it.q.mettere, vowel: e, becomes: e, endings: [metto, metti, mette, mettono, messo, messa, messi, messe],
        source: "the compounds of méttere keep its close e (perméttere permétte permésso, prométtere proméssa: DOP)"}
-    - {id: it.q.emmo, vowel: e, becomes: e, ending: emmo,
+    - {id: it.q.emmo, vowel: e, becomes: e, endings: [emmo],
        source: "first person plural -émmo of the conditional and the past is close (avrémmo, avémmo: DOP)"}
-    - {id: it.q.rei, vowel: e, becomes: E, ending: rei,
+    - {id: it.q.rei, vowel: e, becomes: E, endings: [rei],
        source: "conditional first person -rèi is open (avrèi, vorrèi, sarèi: standard Italian, DOP)"}
     - {id: it.q.mente, vowel: e, becomes: e, endings: [mente, mento, menti],
        source: "the adverb suffix -ménte and the noun suffix -ménto are close (standard Italian, DOP; Festival: 157 of 157 such words of a random sample of lexicon.tsv outside the measured lists)"}
     - {id: it.q.esco, vowel: e, becomes: e, before: [s], endings: [esco, eschi],
        source: "the suffix -ésco is close (tedésco, frésco: standard Italian; Festival: 9 of 10 words of that sample); not -esca, whose pèsca (peach) is open: the feminine comes from the masculine by inflection"}
-    - {id: it.q.etta, vowel: e, becomes: e, ending: etta, source: "bicicletta b i tS i k l e1 t t a (Festival)"}
-    - {id: it.q.etto, vowel: e, becomes: e, ending: etto}
-    - {id: it.q.ezza, vowel: e, becomes: e, ending: ezza, source: "-ezza is close (bellezza, altezza: Festival)"}
+    - {id: it.q.etta, vowel: e, becomes: e, endings: [etta], source: "bicicletta b i tS i k l e1 t t a (Festival)"}
+    - {id: it.q.etto, vowel: e, becomes: e, endings: [etto]}
+    - {id: it.q.ezza, vowel: e, becomes: e, endings: [ezza], source: "-ezza is close (bellezza, altezza: Festival)"}
     - {id: it.q.e_palatal, vowel: e, becomes: e, before: [tS, dZ, J, L],
        source: "e before a long palatal or affricate stays close (legge, legno, freccia, degli: Festival)"}
     - {id: it.q.je, vowel: e, becomes: E, after: [j],
        source: "the diphthong ie from Latin short e is open /jE/ (piede, ieri, miele, pensiero, -iere, -iera: standard Italian, phonetics.md §3.3 lexical quality; Festival agrees)"}
     - {id: it.q.e_closed, vowel: e, becomes: E, closed_syllable: true, source: "festa, ferro, dente, centro (Festival)"}
-    - {id: it.q.oria, vowel: o, becomes: O, ending: oria, source: "-oria (memoria, storia: Festival)"}
-    - {id: it.q.orio, vowel: o, becomes: O, ending: orio}
+    - {id: it.q.oria, vowel: o, becomes: O, endings: [oria], source: "-oria (memoria, storia: Festival)"}
+    - {id: it.q.orio, vowel: o, becomes: O, endings: [orio]}
     - {id: it.q.uo, vowel: o, becomes: O, after: [w], source: "uomo, buono, cuore, fuoco (Festival)"}
 # Nouns, adjectives and verbs inflect by the final vowel without moving the stress or changing the
 # stem's vowels: a word in no lexicon reads like its listed other form (phonetics.md §3.3: stress and

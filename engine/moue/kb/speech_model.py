@@ -83,8 +83,6 @@ class QualityRule(Strict):
     """Only right after one of these phones (w: uo -> w O1)."""
     before: list[str] = []
     """Only right before one of these phones."""
-    ending: Optional[str] = None
-    """Only in words with this spelling ending."""
     endings: list[str] = []
     """Only in words with one of these spelling endings."""
     source: Optional[str] = None

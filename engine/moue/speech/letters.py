@@ -163,8 +163,6 @@ class LetterRules:
                 continue
             if q.before and (k + 1 >= len(phones) or phones[k + 1] not in q.before):
                 continue
-            if q.ending is not None and not word.endswith(q.ending):
-                continue
             if q.endings and not word.endswith(tuple(q.endings)):
                 continue
             if trace is not None:
