@@ -23,8 +23,6 @@ class G2P(LetterRules):
         super().__init__(lk)
         self.lexicon = {w: p.split() for w, p in self.sp.lexicon.items()}
         self.spelled = {unaccented(f): f for forms in self.sp.spellings.values() for f in forms}
-        self._spelled_at = {unaccented(f): (g, j) for g, forms in self.sp.spellings.items()
-                            for j, f in enumerate(forms)}
         self._alternations = [(e, o) for e, o in self.sp.inflection.items() if len(e) > 1]
         self._loose = {g: "V" for g in self.sp.glides.values()}
         self._loose.update({ph: grp[0] for grp in self.sp.prefix_alike for ph in grp})
@@ -66,9 +64,10 @@ class G2P(LetterRules):
         if word in self.lexicon:
             return list(self.lexicon[word]), "speech.yaml lexicon", ("lexicon", word)
         if word in self.spelled:
-            group, j = self._spelled_at[word]
-            return self.by_rules(self.spelled[word]), f"spelling '{self.spelled[word]}' ({group})", \
-                ("spellings", group, j)
+            form = self.spelled[word]
+            group, j = next((g, forms.index(form)) for g, forms in reversed(self.sp.spellings.items())
+                            if form in forms)              # (the last, as `spelled` keeps the last)
+            return self.by_rules(form), f"spelling '{form}' ({group})", ("spellings", group, j)
         line = self.file_lexicon.line_of(word) if self.file_lexicon is not None else None
         if line is not None:
             return self.file_lexicon.lookup(word, self.sym), "lexicon file", ("lexicon.tsv", line)
