@@ -98,6 +98,7 @@ def test_inflected_forms_and_final_hiatus(it, word, phones):
     ("stanotte", "s t a n O1 t t e"),       # prefix sta- + notte: its open o
     ("prosegue", "p r o s e1 g w e"),       # pro- + segue: its s stays voiceless
     ("riesco", "r i E1 s k o"),             # ri- read alone: its i is not a glide before esco
+    ("intervenuto", "i n t e r v e n u1 t o"),   # inter- unstressed: not the E of a closed final syllable
     ("scendono", "S e1 n d o n o"),         # scendo, read from scéndere (its stem stressed), + -no
     ("gode", "g o1 d e"),                   # not from godére, stressed on its ending: the rules
     ("nervosi", "n e r v o1 s i"),          # -óso keeps its s (nervoso is listed with it)
@@ -192,7 +193,8 @@ def test_bad_text(it, text, expected):
 
 
 def test_transliteration_is_applied(it):
-    assert [p.symbol for p in text_to_utterance(it, "Müller").phones][1:3] == ["m", "u1"]
+    # ü -> u, then the rules: a consonant-final word is stressed on its last vowel, -er close
+    assert [p.symbol for p in text_to_utterance(it, "Müller").phones][1:-1] == "m u l l e1 r".split()
 
 
 # -- Festival ------------------------------------------------------------------------------------

@@ -127,6 +127,13 @@ stress:
   # and adjectives in -ano, -ono such as romano, divano, suono are listed). On the word lists of
   # 2026-12-13 the unlisted words of this shape were 12 of 13 antepenultimate in Festival (not Milano).
   positions:
+    # A word ending in a consonant is no Italian word of the lexicons (truncations such as aver, signor
+    # are read from their full form first): mostly a loan or a name (twitter, leader, forum, madrid).
+    # Their own language's stress is not in the letters; Festival's Italian letter-to-sound rules put
+    # it on the last vowel, so the built-in reads them as the Festival backend does.
+    - {id: it.s.consonant_final, endings: [b, c, d, f, g, h, k, l, m, n, p, q, r, s, t, v, w, x, z], min_vowels: 2,
+       position: final,
+       source: "Festival's Italian (voice_lp_diphone) on the unlisted consonant-final words of the wordfreq ranks read on 2026-12-13 (1-2400, 2701-3000, 3901-5400, 6301-7900, 9401-14000): the last vowel stressed in 240 of 390, the one before it in 123 (names and loans in Festival's lexicon: london, miller)"}
     - {id: it.s.plural_3, endings: [ano, ono], vowels: 3, position: antepenultimate,
        source: "verb third person plural, stem stress (standard Italian; Festival: dicono, furono, vengono)"}
     # longer words in -ono too (esìstono, prodùcono, rimàngono); longer ones in -ano are mostly
@@ -172,10 +179,21 @@ stress:
        source: "e before a long palatal or affricate stays close (legge, legno, freccia, degli: Festival)"}
     - {id: it.q.je, vowel: e, becomes: E, after: [j],
        source: "the diphthong ie from Latin short e is open /jE/ (piede, ieri, miele, pensiero, -iere, -iera: standard Italian, phonetics.md §3.3 lexical quality; Festival agrees)"}
-    - {id: it.q.e_closed, vowel: e, becomes: E, closed_syllable: true, source: "festa, ferro, dente, centro (Festival)"}
+    # a final syllable closed by consonants (loans and names, stressed by it.s.consonant_final) has an
+    # open vowel, except before a single final r (twitter, leader; signor, color): Festival's letter-to-sound
+    # rules, measured on all the words of the ranks of it.s.consonant_final, listed or not: e open in 98
+    # of 107, -er close in 52 of 54 (not -ier: it.q.je); o open in 120 of 126, -or close in 16 of 17 (not -uor: it.q.uo)
+    - {id: it.q.er_final, vowel: e, becomes: e, last_syllable: true, endings: [er],
+       source: "a final -er is close (Festival: 52 of 54 such words)"}
+    - {id: it.q.e_closed, vowel: e, becomes: E, closed_syllable: true,
+       source: "festa, ferro, dente, centro (Festival); a final closed syllable: hotel, internet, games (Festival: 98 of 107)"}
     - {id: it.q.oria, vowel: o, becomes: O, endings: [oria], source: "-oria (memoria, storia: Festival)"}
     - {id: it.q.orio, vowel: o, becomes: O, endings: [orio]}
     - {id: it.q.uo, vowel: o, becomes: O, after: [w], source: "uomo, buono, cuore, fuoco (Festival)"}
+    - {id: it.q.or_final, vowel: o, becomes: o, last_syllable: true, endings: [or],
+       source: "a final -or is close (signor, color, monitor; Festival: 16 of 17 such words)"}
+    - {id: it.q.o_final_closed, vowel: o, becomes: O, last_syllable: true, closed_syllable: true,
+       source: "a final syllable closed by consonants has an open o (simon, sport, blog; Festival: 120 of 126 such words)"}
 # Nouns, adjectives and verbs inflect by the final vowel without moving the stress or changing the
 # stem's vowels: a word in no lexicon reads like its listed other form (phonetics.md §3.3: stress and
 # e/o quality are lexical). The other number of the same gender is tried first (volte from volta,
@@ -292,6 +310,11 @@ lexicon:
   dello: d e1 l l o
   nello: n e1 l l o
   quello: k w e1 l l o
+  # and their forms before a consonant (dél, quél, cól: DOP; Festival agrees), which the closed final
+  # syllable would otherwise open (it.q.e_closed, it.q.o_final_closed)
+  del: d e1 l
+  quel: k w e1 l
+  col: k o1 l
   # function words whose neighbours by inflection or troncamento are other words (coma, lori, cono)
   come: k o1 m e
   loro: l o1 r o

@@ -78,7 +78,10 @@ class QualityRule(Strict):
     becomes: str
     """Its quality (E)."""
     closed_syllable: Optional[bool] = None
-    """Only when two consonants follow it (true) or not (false)."""
+    """Only in a closed syllable (true: two consonants follow it, or consonants up to the word's end)
+    or an open one (false)."""
+    last_syllable: Optional[bool] = None
+    """Only when no vowel follows it in the word (true) or one does (false)."""
     after: list[str] = []
     """Only right after one of these phones (w: uo -> w O1)."""
     before: list[str] = []

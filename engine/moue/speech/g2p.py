@@ -140,7 +140,7 @@ class G2P(LetterRules):
             listed = self._listed(rest) or self._inflected(rest)
             if listed is None:
                 continue
-            head = [self.sym.write(self.sym.parse(p)[0], False) for p in self.by_rules(prefix)]
+            head = [ph for ph, _, _ in self.segments(prefix)[0]]    # (unstressed: no E, O)
             if self._skeleton(self.by_rules(word), loose=True) == self._skeleton(head + listed, loose=True):
                 return head + listed, f"prefix '{prefix}' + '{rest}'"   # (read alone: ri-èsco keeps its i)
         return None

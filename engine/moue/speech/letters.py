@@ -96,6 +96,18 @@ class LetterRules:
         return self._by_rules(word, trace)
 
     def _by_rules(self, word: str, trace: list[str] | None) -> list[str]:
+        phones, nuclei = self.segments(word, trace)
+        stressed = [k for k, (_, acc, _) in enumerate(phones) if acc]
+        target = stressed[0] if stressed else self._default_stress(nuclei, word, trace)
+        out = [ph for ph, _, _ in phones]
+        if target is not None:
+            ph = out[target] if stressed else self._quality(word, out, target, trace)
+            out[target] = self.sym.write(ph, True)
+        return out
+
+    def segments(self, word: str, trace: list[str] | None = None) -> tuple[list[tuple[str, bool, bool]], list[int]]:
+        """The rewrite rules' phones of a word before its stress, each as (phone, stressed by a written
+        accent, may become a glide), and the indices of its syllable nuclei."""
         phones: list[tuple[str, bool, bool]] = []      # (phone, accent-stressed, may become a glide)
         i = 0
         while i < len(word):
@@ -125,13 +137,7 @@ class LetterRules:
         nuclei = [k for k, (ph, _, may_glide) in enumerate(phones) if ph in self.vowels
                   and (may_glide or hiatus or k + 1 >= len(phones) or phones[k + 1][0] not in self.vowels
                        or phones[k + 1][0] in glides)]    # (before i it may be stressed: colùi, altrùi)
-        stressed = [k for k, (_, acc, _) in enumerate(phones) if acc]
-        target = stressed[0] if stressed else self._default_stress(nuclei, word, trace)
-        out = [ph for ph, _, _ in phones]
-        if target is not None:
-            ph = out[target] if stressed else self._quality(word, out, target, trace)
-            out[target] = self.sym.write(ph, True)
-        return out
+        return phones, nuclei
 
     def _default_stress(self, nuclei: list[int], word: str, trace: list[str] | None = None) -> int | None:
         st = self.sp.stress
@@ -153,11 +159,15 @@ class LetterRules:
     def _quality(self, word: str, phones: list[str], k: int, trace: list[str] | None = None) -> str:
         """Quality of a vowel stressed by the default rule (first matching quality rule)."""
         ph = phones[k]
-        closed = (k + 2 < len(phones) and phones[k + 1] not in self.vowels and phones[k + 2] not in self.vowels)
+        coda = next((j for j in range(k + 1, len(phones)) if phones[j] in self.vowels), len(phones)) - k - 1
+        last = k + 1 + coda == len(phones)
+        closed = coda >= 2 or (last and coda >= 1)     # (a consonant ends the word's last syllable)
         for q in self.sp.stress.quality:
             if q.vowel != ph:
                 continue
             if q.closed_syllable is not None and q.closed_syllable != closed:
+                continue
+            if q.last_syllable is not None and q.last_syllable != last:
                 continue
             if q.after and (k == 0 or phones[k - 1] not in q.after):
                 continue
