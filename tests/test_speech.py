@@ -192,6 +192,17 @@ def test_bad_text(it, text, expected):
     assert [p.render() for p in exc.value.problems] == [expected]
 
 
+@pytest.mark.parametrize("word,phones", [
+    ("srl", "E1 s s e E1 r r e E1 l l e"),          # no vowel letter: its letters' names, each stressed
+    ("bmw", "b i1 E1 m m e v u1 d o1 p p i a"),
+    ("fly", "E1 f f e E1 l l e i1 p s i l o n"),     # y is no vowel letter (Festival spells it so too)
+    ("tv", "t i1 v u1"),
+])
+def test_acronyms_are_read_as_letter_names(it, word, phones):
+    assert " ".join(p.symbol for p in text_to_utterance(it, word).phones if p.base != "pause") == phones
+    assert g2p_for(it).explain(word)[1] == "letter names"
+
+
 def test_transliteration_is_applied(it):
     # ü -> u, then the rules: a consonant-final word is stressed on its last vowel, -er close
     assert [p.symbol for p in text_to_utterance(it, "Müller").phones][1:-1] == "m u l l e1 r".split()

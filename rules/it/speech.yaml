@@ -95,9 +95,14 @@ rules:
   - {id: it.g2p.n_velar_gh, in: n, out: ng, after: [g, h]}
   - {id: it.g2p.n_velar_gc, in: n, out: ng, after: [g, C]}
   - {id: it.g2p.n_velar_kq, in: n, out: ng, after: [VELAR_KQ]}
+  # and before a g or c ending the word (loans: king k i1 ng g, song, inc; Festival: 22 of 22 words in
+  # -ng of the wordfreq ranks read on 2026-12-13)
+  - {id: it.g2p.n_velar_g_end, in: n, out: ng, after: [g, "#"]}
+  - {id: it.g2p.n_velar_c_end, in: n, out: ng, after: [c, "#"]}
   - {id: it.g2p.n_labiodental, in: n, out: nf, after: [LABIODENTAL]}
   - {id: it.g2p.x, in: x, out: k s}
-  - {id: it.g2p.y, in: y, out: i}
+  - {id: it.g2p.y, in: y, out: i, hiatus: true,
+     source: "y is the vowel i, never a glide (yes i E1 s, layout l a i o u1 t; Festival: 15 of 19 words with y before a vowel of the ranks read on 2026-12-13)"}
   - {id: it.g2p.k, in: k, out: k}
   - {id: it.g2p.j, in: j, out: j}
   - {id: it.g2p.w, in: w, out: w}
@@ -230,6 +235,17 @@ prefix_alike: [[s, z], [ts, dz]]
 # Troncamento: after l, m, n, r a word may lose its final e or o and keep its stress (aver from avere,
 # buon from buono, signor from signore; standard Italian, Serianni, Grammatica italiana I.74-79).
 apocope: {l: [e, o], m: [o], n: [e, o], r: [e, o]}
+# Acronyms: a word without a vowel letter (y is none) is read as the names of its letters, each
+# stressed: srl èsse èrre èlle, bmw bi èmme vu dóppia (standard Italian; Festival's Italian tokenizer
+# does the same, italian_token.scm "Spell_No_Vowel"). The names are Festival's phones for each letter
+# (its output for bb, cc, ... zz on 2026-12-13), but j: Festival reads it unstressed d Z e i (English
+# "jay"); here it is stressed like every other name.
+letter_names:
+  without: V
+  names: {b: b i1, c: tS i1, d: d i1, f: E1 f f e, g: dZ i1, h: a1 k k a, j: dZ E1 i, k: k a1 p p a,
+          l: E1 l l e, m: E1 m m e, n: E1 n n e, p: p i1, q: k u1, r: E1 r r e, s: E1 s s e, t: t i1,
+          v: v u1, w: v u1 d o1 p p i a, x: i1 k s, y: i1 p s i l o n, z: dz e1 t a}
+  source: "Festival's Italian (voice_lp_diphone) letter names; italian_token.scm spells a token with no vowel letter"
 # Exceptions: Festival's output for the common words of tests/data/it_words.txt that the rules above
 # get wrong (regenerate: python bench/speech_agreement.py --lexicon tests/data/it_words.txt).
 lexicon:

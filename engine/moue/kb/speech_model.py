@@ -151,6 +151,8 @@ class Speech(Provenanced):
     stress: StressModel
     lexicon: dict[str, str] = {}
     """word -> phones with stress marks, separated by spaces (exceptions to the rules)."""
+    letter_names: Optional["LetterNames"] = None
+    """How a word with no vowel letter is read: as its letters' names (srl, bmw)."""
     apocope: dict[str, list[str]] = {}
     """Final letter -> the vowels a word may have lost after it (Italian troncamento, n: [e, o]): a word
     of 3+ letters in no lexicon reads like its listed full form without that vowel, when the rules
@@ -188,6 +190,17 @@ class Speech(Provenanced):
     """Unstressed endings added to a word without moving its stress (Italian third person plural -no,
     clitic pronouns after an infinitive: èsserci)."""
     durations: Durations
+
+
+class LetterNames(Strict):
+    """A word with none of the letters of class `without` (an acronym: srl, bmw, html) is read as the
+    names of its letters, each stressed (esse erre elle), unless a lexicon lists it."""
+
+    without: str
+    """The letter class whose letters a word must lack to be spelled out (V)."""
+    names: dict[str, str]
+    """letter -> the phones of its name, with stress marks (b: b i1)."""
+    source: Optional[str] = None
 
 
 class Suffix(Strict):

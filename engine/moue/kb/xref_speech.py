@@ -64,6 +64,19 @@ def check_speech(ck, lang: str, path: str, sp, sym: LangSymbols) -> None:
                 ck.add(path, ("lexicon", word), "KB020", f"lexicon entry '{word}': unknown phone '{ph}'"
                        + did_you_mean(ph, sym.spoken))
     _check_spellings(ck, path, sp, letters)
+    if sp.letter_names is not None:
+        ln = sp.letter_names
+        if ln.without not in sp.letter_classes:
+            ck.add(path, ("letter_names", "without"), "KB021", f"letter_names: '{ln.without}' is not a letter "
+                   "class" + did_you_mean(ln.without, sp.letter_classes))
+        for letter, phones in ln.names.items():
+            if letter not in letters:
+                ck.add(path, ("letter_names", "names", letter), "KB020", f"letter_names: '{letter}' is not a "
+                       "letter of the alphabet", key=True)
+            for ph in phones.split():
+                if sym.parse(ph) is None:
+                    ck.add(path, ("letter_names", "names", letter), "KB020", f"letter_names: '{letter}': unknown "
+                           f"phone '{ph}'" + did_you_mean(ph, sym.spoken))
     for i, grp in enumerate(sp.prefix_alike):
         for j, ph in enumerate(grp):
             if ph not in sym.inventory:

@@ -29,6 +29,8 @@ class G2P(LetterRules):
         ways = {"inflection": self._inflection, "suffixes": self._suffix, "apocope": self._truncation,
                 "prefixes": self._prefix}
         self._ways = [ways[name] for name in self.sp.derivations]
+        ln = self.sp.letter_names
+        self._vowel_letters = set(self.sp.letter_classes[ln.without]) if ln is not None else set()
         self._cache: dict[str, list[str]] = {}
         self._file: Lexicon | None = None
 
@@ -50,8 +52,13 @@ class G2P(LetterRules):
         return out
 
     def derived(self, word: str) -> tuple[list[str], str]:
-        """(phones, how) of a word in no lexicon: read like another form of itself (speech.yaml
-        derivations, in their order), else by the rules alone."""
+        """(phones, how) of a word in no lexicon: spelled out when it has no vowel letter (speech.yaml
+        letter_names), else read like another form of itself (derivations, in their order), else by
+        the rules alone."""
+        names = self.sp.letter_names
+        if names is not None and not any(ch in self._vowel_letters for ch in word) \
+                and all(ch in names.names for ch in word):
+            return [ph for ch in word for ph in names.names[ch].split()], "letter names"
         for way in self._ways:
             got = way(word)
             if got is not None:
