@@ -149,6 +149,11 @@ stress:
     # Festival: 370 of 371 such words of a random lexicon.tsv sample outside the measured lists)
     - {id: it.s.abile, endings: [abile, abili, ibile, ibili, evole, evoli], min_vowels: 3, position: antepenultimate,
        source: "the suffixes -àbile, -ìbile, -évole are stressed before them (standard Italian)"}
+    # the adjective suffix -ico (magico, strategico, telefonico: Serianni XV; the few in -ìco, amìco,
+    # antìco, fatìca, are lemmas the lexicons list); Festival: 16 of the 19 unlisted words in -ico,
+    # -ica, -ici, -iche of the wordfreq ranks read on 2026-12-13 stressed before it
+    - {id: it.s.ico, endings: [ico, ica, ici, iche], min_vowels: 3, position: antepenultimate,
+       source: "the suffix -ico is stressed on the syllable before it (standard Italian)"}
     # the absolute superlative -ìssimo (bellìssimo, benìssimo: standard Italian, Serianni VII)
     - {id: it.s.superlative, endings: [issimo, issima, issimi, issime], min_vowels: 3, position: antepenultimate,
        source: "the superlative suffix -ìssimo is stressed on its first i (standard Italian)"}
@@ -411,7 +416,7 @@ spellings:
   offrire: [òffro, òffre, òffrono]
   # function words, adverbs, names; and gruut entries that split a diphthong the standard keeps
   # (suoi: gruut s u O1 i, standard /ˈswɔi/)
-  function words: [pòi, ancóra, pròprio, pròpria, pròpri, pròprie, alcùno, alcùna, alcùni, alcùne,
+  function words: [colùi, costùi, altrùi, pòi, ancóra, pròprio, pròpria, pròpri, pròprie, alcùno, alcùna, alcùni, alcùne,
                    qualsìasi, suòi, tuòi, mièi, vuòi, diètro]
   nouns and adjectives: [fòto, òcchio, òcchi, pòchi, pòche, pósto, pósti, sòlito, sòlita, sòliti, sòlite,
                          lèttera, lèttere, vìdeo, lìnea, uòmini, scuòla, scuòle, luògo, luòghi, èuro,

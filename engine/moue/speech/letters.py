@@ -132,11 +132,10 @@ class LetterRules:
             ph, acc, may_glide = phones[k]
             if ph in glides and not acc and may_glide and phones[k + 1][0] in self.vowels and not hiatus:
                 phones[k] = (glides[ph], False, False)
-        # a vowel kept in hiatus before another vowel (not i, u) counts with it for the stress
-        # position, as a glide would (contìnua: the stress falls as in con-ti-nua)
+        # a vowel kept in hiatus before another vowel counts with it for the stress position, as a
+        # glide would (contìnua, contìnui: the stress falls as in con-ti-nua; colùi is spelled)
         nuclei = [k for k, (ph, _, may_glide) in enumerate(phones) if ph in self.vowels
-                  and (may_glide or hiatus or k + 1 >= len(phones) or phones[k + 1][0] not in self.vowels
-                       or phones[k + 1][0] in glides)]    # (before i it may be stressed: colùi, altrùi)
+                  and (may_glide or hiatus or k + 1 >= len(phones) or phones[k + 1][0] not in self.vowels)]
         return phones, nuclei
 
     def _default_stress(self, nuclei: list[int], word: str, trace: list[str] | None = None) -> int | None:
