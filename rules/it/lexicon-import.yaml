@@ -78,5 +78,12 @@ ending_rewrites:
   - {id: osa, ending: osa, phones: o1 z a, becomes: o1 s a}
   - {id: osi, ending: osi, phones: o1 z i, becomes: o1 s i}
   - {id: ose, ending: ose, phones: o1 z e, becomes: o1 s e}
+# So have the adjective suffix -ése (cinése, calabrése) and the past participles in -éso (préso, spéso,
+# accéso, diféso: standard Italian, DOP); gruut writes s in 124 of its 161 entries in -és + vowel, and z
+# in 37 (accesa, spesa, cinese).
+  - {id: esa, ending: esa, phones: e1 z a, becomes: e1 s a}
+  - {id: ese, ending: ese, phones: e1 z e, becomes: e1 s e}
+  - {id: esi, ending: esi, phones: e1 z i, becomes: e1 s i}
+  - {id: eso, ending: eso, phones: e1 z o, becomes: e1 s o}
 # phonetics.md §3.2: ci/gi + a o u, i not stressed -> silent; a stressed i is heard (farmacia, energia).
 hidden_stressed: [i]
