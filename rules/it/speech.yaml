@@ -149,6 +149,12 @@ stress:
     # Festival: 370 of 371 such words of a random lexicon.tsv sample outside the measured lists)
     - {id: it.s.abile, endings: [abile, abili, ibile, ibili, evole, evoli], min_vowels: 3, position: antepenultimate,
        source: "the suffixes -àbile, -ìbile, -évole are stressed before them (standard Italian)"}
+    # English words in consonant + y of three or more syllables (privacy, policy, community): Festival's
+    # Italian stresses the third syllable from the end in all 23 such unlisted words of the wordfreq
+    # ranks read on 2026-12-13 (two-syllable ones, party, the penultimate by default)
+    - {id: it.s.english_y, endings: [by, cy, dy, fy, gy, hy, ky, ly, my, ny, py, ry, sy, ty, vy, xy, zy],
+       min_vowels: 3, position: antepenultimate,
+       source: "Festival's Italian: 23 of 23 unlisted words in consonant + y of 3+ syllables antepenultimate"}
     # the adjective suffix -ico (magico, strategico, telefonico: Serianni XV; the few in -ìco, amìco,
     # antìco, fatìca, are lemmas the lexicons list); Festival: 16 of the 19 unlisted words in -ico,
     # -ica, -ici, -iche of the wordfreq ranks read on 2026-12-13 stressed before it
@@ -170,6 +176,12 @@ stress:
   # the o of the diphthong uo is open.
   quality:
     # verb endings: an unlisted word is most often an inflected verb (lexicons list the infinitive)
+    # English words in consonant + y (it.s.english_y): Festival's Italian opens their stressed e, o
+    # (policy p O1 l i k i, energy, only: 22 of the 25 unlisted ones of the ranks read on 2026-12-13)
+    - {id: it.q.english_y_e, vowel: e, becomes: E, endings: [by, cy, dy, fy, gy, hy, ky, ly, my, ny, py, ry, sy, ty, vy, xy, zy],
+       source: "Festival's Italian: 12 of 13 stressed e open"}
+    - {id: it.q.english_y_o, vowel: o, becomes: O, endings: [by, cy, dy, fy, gy, hy, ky, ly, my, ny, py, ry, sy, ty, vy, xy, zy],
+       source: "Festival's Italian: 10 of 12 stressed o open"}
     - {id: it.q.esse, vowel: e, becomes: e, endings: [esse, essi, essero, essimo],
        source: "imperfect subjunctive -ésse, -éssi, -éssero, -éssimo is close (avésse, potéssi: standard Italian, DOP)"}
     - {id: it.q.mettere, vowel: e, becomes: e, endings: [metto, metti, mette, mettono, messo, messa, messi, messe],
