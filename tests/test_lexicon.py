@@ -109,6 +109,7 @@ SOURCE = {                       # WikiPron-style IPA -> what the importer must 
     "prosa": ("ˈp r ɔ z a", "p r O1 z a"),                  # not after an open o: another word
     "spesa": ("ˈs p e z a", "s p e1 s a"),                  # -ésa: the standard's voiceless s too
     "chiesa": ("ˈk j ɛ z a", "k j E1 z a"),                 # not after an open e
+    "riunire": ("r j u ˈn i r e", "r i u n i1 r e"),          # ri- + vowel: a hiatus (rewrite prefix-ri)
     "automatico": ("a w t o ˈm a t i k o", "a u t o m a1 t i k o"),  # a falling diphthong's u is a vowel
     "assai": ("a s ˈs a j", "a s s a1 i"),                   # and its i: so the stress is not final
 }
@@ -120,7 +121,7 @@ def test_import_lexicon_converts_and_filters(tmp_path, run):
     out = tmp_path / "lexicon.tsv"
     r = run("kb", "import-lexicon", src, "--lang", "it", "-o", out)
     assert r.code == 0, r.err
-    assert r.out == (f"{out}: written (16 entries; skipped a regular ending said otherwise: 1, "
+    assert r.out == (f"{out}: written (17 entries; skipped a regular ending said otherwise: 1, "
                      "differs from the spelling beyond the lexical groups: 1, "
                      "final stress without a written accent: 1, letters outside the alphabet: 1, no primary "
                      "stress: 4, symbols outside the alphabet map: 1)\n")

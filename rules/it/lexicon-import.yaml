@@ -32,6 +32,10 @@ rewrites:
   - {id: falling-u, phones: [w], before: [vowel], after: [consonant, "#"], becomes: [u],
      source: "Festival Italian writes falling diphthongs with vowels (117/120 on a sample)"}
   - {id: falling-i, phones: [j], before: [vowel], after: [consonant, "#"], becomes: [i]}
+  # the prefix ri- before a vowel: a hiatus, as the rules read it (speech.yaml it.g2p.ri_hiatus); gruut
+  # writes a glide in most (riuscire r j u S S i r e)
+  - {id: prefix-ri, phones: [r, j], before: ["#"], becomes: [r, i],
+     source: "ri- + vowel is a hiatus (standard Italian; Festival 28 of 38 on a lexicon.tsv sample)"}
   - {id: initial-S, phones: [S, S], before: ["#"], becomes: [S],
      source: "phonetics.md §3.2: sc is long between vowels only; gruut writes 42 initial sc as ʃ ʃ (scelta, scena)"}
   - {id: long-ts, phones: [ts], before: [vowel], after: [vowel, j, w], becomes: [ts, ts],

@@ -119,6 +119,11 @@ rules:
   - {id: it.g2p.q, in: q, out: k}
   - {id: it.g2p.a, in: a, out: a}
   - {id: it.g2p.e, in: e, out: e}
+  # the prefix ri- keeps its i a syllable before a vowel (ri-uscire, ri-empire, ri-unione: standard
+  # Italian word formation; Festival: 28 of 38 words in ri + vowel of a random lexicon.tsv sample
+  # outside the measured lists); see lexicon-import.yaml prefix-ri
+  - {id: it.g2p.ri_hiatus, in: i, out: i, hiatus: true, before: ["#", r], after: [V],
+     source: "ri- + vowel is a hiatus (riuscire r i u S S i1 r e: standard Italian, Festival)"}
   - {id: it.g2p.i, in: i, out: i}
   - {id: it.g2p.o, in: o, out: o}
   - {id: it.g2p.u_hiatus, in: u, out: u, hiatus: true, before: [C_U_HIATUS], after: [A_E_I],
