@@ -141,6 +141,9 @@ stress:
     # are read from their full form first): mostly a loan or a name (twitter, leader, forum, madrid).
     # Their own language's stress is not in the letters; Festival's Italian letter-to-sound rules put
     # it on the last vowel, so the built-in reads them as the Festival backend does.
+    # but not English -ing, unstressed (shopping, living, trading: Festival 9 of 9 unlisted such words)
+    - {id: it.s.ing, endings: [ing], min_vowels: 2, position: penultimate,
+       source: "Festival's Italian: the syllable before -ing stressed in 9 of 9 unlisted words of the ranks read on 2026-12-13"}
     - {id: it.s.consonant_final, endings: [b, c, d, f, g, h, k, l, m, n, p, q, r, s, t, v, w, x, z], min_vowels: 2,
        position: final,
        source: "Festival's Italian (voice_lp_diphone) on the unlisted consonant-final words of the wordfreq ranks read on 2026-12-13 (1-2400, 2701-3000, 3901-5400, 6301-7900, 9401-14000): the last vowel stressed in 240 of 390, the one before it in 123 (names and loans in Festival's lexicon: london, miller)"}
