@@ -22,6 +22,7 @@ letter_classes:
   A_E_I: [a, e, i, à, è, é, ì, í]
   A_E_I_O: [a, e, i, o]
   O_CLOSE: [o, ó]
+  E_CLOSE: [e, é]
 # An unaccented i/u becomes a glide when a vowel follows it (left to right, before stress is counted):
 # piano p j a1 n o, uomo w O1 m o (phonetics.md §3.2; italian_lts 21.70-21.73). Not when the two are
 # the word's only vowels and end it: due d u1 e, cui k u1 i, mio, via (a final stressed vowel is written
@@ -85,6 +86,10 @@ rules:
   - {id: it.g2p.s_voiced, in: s, out: z, after: [VOICED], source: "phonetics.md §3.2 (sbaglio, smalto)"}
   - {id: it.g2p.s_oso, in: s, out: s, before: [O_CLOSE], after: [A_E_I_O, "#"],
      source: "the suffix -óso keeps a voiceless s (famoso, nervoso: standard Italian, DOP; see lexicon-import.yaml ending_rewrites)"}
+  - {id: it.g2p.s_ese, in: s, out: s, before: [E_CLOSE], after: [A_E_I_O, "#"],
+     source: "the suffix -ése and the participles in -éso keep a voiceless s (genovése, scéso, stéso: standard Italian, DOP; see lexicon-import.yaml ending_rewrites)"}
+  - {id: it.g2p.s_prefix_ri, in: s, out: s, before: ["#", r, i], after: [V],
+     source: "the s after the prefix ri- stays voiceless (risultato, risulta, risalire: phonetics.md §3.2)"}
   - {id: it.g2p.s_vv, in: s, out: z, before: [V], after: [V], source: "V s V -> z, the northern norm that Festival's lexicon mostly follows (phonetics.md §3.2; esame, isola, rosa)"}
   - {id: it.g2p.s, in: s, out: s}
   # n before velars and labiodentals
