@@ -146,6 +146,10 @@ stress:
     # are read from their full form first): mostly a loan or a name (twitter, leader, forum, madrid).
     # Their own language's stress is not in the letters; Festival's Italian letter-to-sound rules put
     # it on the last vowel, so the built-in reads them as the Festival backend does.
+    # English words ending in a vowel + y (+ s): the vowel before the y stressed (day, okay, money, boys:
+    # Festival 26 of 27 unlisted words of the ranks read on 2026-12-13), not the y
+    - {id: it.s.vowel_y, endings: [ay, ey, oy, uy, ays, eys, oys, uys], min_vowels: 2, position: penultimate,
+       source: "Festival's Italian: the vowel before a final y stressed in 26 of 27 unlisted words"}
     # but not English -ing, unstressed (shopping, living, trading: Festival 9 of 9 unlisted such words)
     - {id: it.s.ing, endings: [ing], min_vowels: 2, position: penultimate,
        source: "Festival's Italian: the syllable before -ing stressed in 9 of 9 unlisted words of the ranks read on 2026-12-13"}
@@ -191,6 +195,9 @@ stress:
     # verb endings: an unlisted word is most often an inflected verb (lexicons list the infinitive)
     # English words in consonant + y (it.s.english_y): Festival's Italian opens their stressed e, o
     # (policy p O1 l i k i, energy, only: 22 of the 25 unlisted ones of the ranks read on 2026-12-13)
+    # and open before a final y (money m o n E1 i, hey, boy: Festival 13 of 14)
+    - {id: it.q.ey, vowel: e, becomes: E, endings: [ey, eys], source: "Festival's Italian: 9 of 10 -ey words open"}
+    - {id: it.q.oy, vowel: o, becomes: O, endings: [oy, oys], source: "Festival's Italian: 4 of 4 -oy words open"}
     - {id: it.q.english_y_e, vowel: e, becomes: E, endings: [by, cy, dy, fy, gy, hy, ky, ly, my, ny, py, ry, sy, ty, vy, xy, zy],
        source: "Festival's Italian: 12 of 13 stressed e open"}
     - {id: it.q.english_y_o, vowel: o, becomes: O, endings: [by, cy, dy, fy, gy, hy, ky, ly, my, ny, py, ry, sy, ty, vy, xy, zy],
