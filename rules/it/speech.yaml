@@ -261,6 +261,10 @@ suffixes:
      source: "verb third person plural = singular + unstressed -no (standard Italian conjugation)"}
   - {id: it.sfx.enclitic, endings: [ci, si, ne, lo, la, li, le, mi, ti, vi, gli], after: [r], lemma: [re],
      source: "enclitic pronouns after the infinitive (standard Italian: èsserci, méttersi, vedérlo)"}
+  - {id: it.sfx.enclitic_2, endings: [sene, mene, tene, cene, vene, selo, sela, seli, sele, melo, mela, meli, mele,
+                                     telo, tela, teli, tele, celo, cela, celi, cele, velo, vela, veli, vele],
+     after: [r], lemma: [re],
+     source: "two enclitic pronouns after the infinitive, the stress kept (andàrsene, prèndersela: Serianni VII.70)"}
 # A word in no lexicon is tried in this order as another form of a listed word: inflected (volte), with
 # a suffix (parlano), truncated (aver), prefixed (stanotte); then the rules read it alone.
 derivations: [inflection, suffixes, apocope, prefixes]

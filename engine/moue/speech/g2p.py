@@ -180,6 +180,8 @@ class G2P(LetterRules):
         theirs = self.by_rules(other)
         k = len(self.by_rules(stem)) if drop is None else len(theirs) - drop   # phones the word keeps
         tail = ruled[k:]
+        if drop == 0:                  # an added ending is unstressed, wherever the rules would stress the word
+            tail = [self.sym.write(ph, acc) for ph, acc, _ in self.segments(word)[0][k:]]
         if (len(listed) == len(theirs)
                 and (drop is not None or any(self.sym.parse(p)[1] for p in listed[:k]))
                 and (drop is None or len(tail) == len(word) - len(other) + drop)
