@@ -465,7 +465,7 @@ spellings:
                          romàntico, romàntica, romàntici, romàntiche, meraviglióso, meravigliósa,
                          meravigliósi, meraviglióse, portàtile, portàtili, dìsputa, dìspute, tèssera,
                          tèssere]
-  names: [milàno, nàpoli, marìa, màrio, francésco, pàolo, parìgi, antònio, luìgi, àfrica, michèle, stèfano,
+  names: [carmèlo, carmèla, milàno, nàpoli, marìa, màrio, francésco, pàolo, parìgi, antònio, luìgi, àfrica, michèle, stèfano,
           turchìa, dàvide, màntova, tàranto, ùdine, rìmini, bèrgamo, àncona, ìmola, càlabria, pèrugia,
           sàssari, òtranto, pavìa, cèsare, mònica, raffaèle, maròcco, giròlamo]
 durations:
