@@ -217,6 +217,13 @@ stress:
     - {id: it.q.etta, vowel: e, becomes: e, endings: [etta], source: "bicicletta b i tS i k l e1 t t a (Festival)"}
     - {id: it.q.etto, vowel: e, becomes: e, endings: [etto]}
     - {id: it.q.ezza, vowel: e, becomes: e, endings: [ezza], source: "-ezza is close (bellezza, altezza: Festival)"}
+    # a stressed e or o right before another vowel is open (idèa, musèo, sèi, lèi, pòi, eròi: standard
+    # Italian; Festival: e 72 of 77, o 27 of 33 of such words of all kinds on the wordfreq ranks read on
+    # 2026-12-13), but the function words dei, nei, quei, noi, voi, coi (lexicon)
+    - {id: it.q.e_hiatus, vowel: e, becomes: E, before: [a, e, i, o, u],
+       source: "e before a vowel open (Festival 72 of 77 such words)"}
+    - {id: it.q.o_hiatus, vowel: o, becomes: O, before: [a, e, i, o, u],
+       source: "o before a vowel open (Festival 27 of 33 such words)"}
     - {id: it.q.e_palatal, vowel: e, becomes: e, before: [tS, dZ, J, L],
        source: "e before a long palatal or affricate stays close (legge, legno, freccia, degli: Festival)"}
     - {id: it.q.je, vowel: e, becomes: E, after: [j],
@@ -372,6 +379,13 @@ lexicon:
   del: d e1 l
   quel: k w e1 l
   col: k o1 l
+  # and before a vowel, which it.q.e_hiatus, it.q.o_hiatus would open (déi, néi, quéi, vói, cói: DOP;
+  # Festival agrees)
+  dei: d e1 i
+  nei: n e1 i
+  quei: k w e1 i
+  voi: v o1 i
+  coi: k o1 i
   # function words whose neighbours by inflection or troncamento are other words (coma, lori, cono)
   come: k o1 m e
   loro: l o1 r o
