@@ -206,6 +206,8 @@ stress:
        source: "imperfect subjunctive -ésse, -éssi, -éssero, -éssimo is close (avésse, potéssi: standard Italian, DOP)"}
     - {id: it.q.mettere, vowel: e, becomes: e, endings: [metto, metti, mette, mettono, messo, messa, messi, messe],
        source: "the compounds of méttere keep its close e (perméttere permétte permésso, prométtere proméssa: DOP)"}
+    - {id: it.q.evano, vowel: e, becomes: e, endings: [evano],
+       source: "imperfect third person plural -évano is close, as its singular -éva (credévano: standard Italian, DOP)"}
     - {id: it.q.emmo, vowel: e, becomes: e, endings: [emmo],
        source: "first person plural -émmo of the conditional and the past is close (avrémmo, avémmo: DOP)"}
     - {id: it.q.rei, vowel: e, becomes: E, endings: [rei],
@@ -224,6 +226,13 @@ stress:
        source: "e before a vowel open (Festival 72 of 77 such words)"}
     - {id: it.q.o_hiatus, vowel: o, becomes: O, before: [a, e, i, o, u],
        source: "o before a vowel open (Festival 27 of 33 such words)"}
+    # a proparoxytone's stressed o in an open syllable is open (pòvero, tèlefono's còmodo, -òlogo,
+    # telefònico: Festival 114 of 120 such words of all kinds on the ranks read on 2026-12-13, and 19
+    # of 19 unlisted); its e mostly so (84 of 129, unlisted 18 of 28)
+    - {id: it.q.o_proparoxytone, vowel: o, becomes: O, vowels_after: 2, closed_syllable: false,
+       source: "Festival: 114 of 120 proparoxytones stressed on o in an open syllable have O"}
+    - {id: it.q.e_proparoxytone, vowel: e, becomes: E, vowels_after: 2,
+       source: "Festival: 84 of 129 proparoxytones stressed on e in an open syllable have E (closed: 107 of 149)"}
     - {id: it.q.e_palatal, vowel: e, becomes: e, before: [tS, dZ, J, L],
        source: "e before a long palatal or affricate stays close (legge, legno, freccia, degli: Festival)"}
     - {id: it.q.je, vowel: e, becomes: E, after: [j],

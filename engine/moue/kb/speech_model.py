@@ -82,6 +82,8 @@ class QualityRule(Strict):
     or an open one (false)."""
     last_syllable: Optional[bool] = None
     """Only when no vowel follows it in the word (true) or one does (false)."""
+    vowels_after: Optional[int] = Field(None, ge=0)
+    """Only when exactly this many vowels follow it in the word (2: a proparoxytone, pòvero)."""
     after: list[str] = []
     """Only right after one of these phones (w: uo -> w O1)."""
     before: list[str] = []

@@ -168,6 +168,8 @@ class LetterRules:
                 continue
             if q.last_syllable is not None and q.last_syllable != last:
                 continue
+            if q.vowels_after is not None and q.vowels_after != sum(p in self.vowels for p in phones[k + 1:]):
+                continue
             if q.after and (k == 0 or phones[k - 1] not in q.after):
                 continue
             if q.before and (k + 1 >= len(phones) or phones[k + 1] not in q.before):
