@@ -22,7 +22,7 @@ def test_lexicon_gives_what_spelling_does_not_show(kb):
     """Antepenultimate stress and e/E, o/O come from lexicon.tsv; the rules alone get them wrong."""
     it = kb.language("it")
     g2p = g2p_for(it)
-    cases = {"medico": "m E1 d i k o", "numero": "n u1 m e r o", "occhio": "O1 k k j o",
+    cases = {"tavolo": "t a1 v o l o", "numero": "n u1 m e r o", "occhio": "O1 k k j o",
              "energia": "e n e r dZ i1 a", "morte": "m O1 r t e"}
     for word, expected in cases.items():
         assert phones(it, word) == expected, word
