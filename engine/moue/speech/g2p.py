@@ -24,6 +24,7 @@ class G2P(LetterRules):
         self.lexicon = {w: p.split() for w, p in self.sp.lexicon.items()}
         self.spelled = {unaccented(f): f for forms in self.sp.spellings.values() for f in forms}
         self._alternations = [(e, o) for e, o in self.sp.inflection.items() if len(e) > 1]
+        self._suffixes = [(sfx, tuple(sfx.endings)) for sfx in self.sp.suffixes]
         self._loose = {g: "V" for g in self.sp.glides.values()}
         self._loose.update({ph: grp[0] for grp in self.sp.prefix_alike for ph in grp})
         ways = {"inflection": self._inflection, "suffixes": self._suffix, "apocope": self._truncation,
@@ -121,7 +122,9 @@ class G2P(LetterRules):
         word is listed, inflected or truncated, or, when the suffix names a lemma, read by the rules.
         With a lemma named, a word not listed itself but inflected from a listed form (aspetta, from
         aspetto) needs no listed lemma: only a listed word may be a lemma of its own (america)."""
-        for sfx in self.sp.suffixes:
+        for sfx, endings in self._suffixes:
+            if not word.endswith(endings):
+                continue
             for ending in sfx.endings:
                 base = word[:-len(ending)]
                 if not (word.endswith(ending) and len(base) >= 3 and base[-1] in sfx.after):

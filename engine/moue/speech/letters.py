@@ -22,8 +22,10 @@ class _Rule:
     id: str
     letters: str
     phones: tuple[str, ...]
-    before: tuple[str, ...]
-    after: tuple[str, ...]
+    before: tuple[frozenset | None, ...]
+    """The letters allowed at each place to the left, nearest first (None: the word's edge, '#')."""
+    after: tuple[frozenset | None, ...]
+    """The same to the right."""
     stressed: bool
     hiatus: bool
 
@@ -37,10 +39,15 @@ class LetterRules:
         self.alphabet = frozenset(self.sp.alphabet)
         self.by_first: dict[str, list[_Rule]] = {}
         for r in self.sp.rules:
-            rule = _Rule(r.id, r.in_, tuple(rule_phones(r.out)), tuple(r.before), tuple(r.after), r.stressed,
-                         r.hiatus)
+            rule = _Rule(r.id, r.in_, tuple(rule_phones(r.out)), self._allowed(reversed(r.before)),
+                         self._allowed(r.after), r.stressed, r.hiatus)
             self.by_first.setdefault(r.in_[0], []).append(rule)
         self.vowels = set(self.sym.vowels)
+        st = self.sp.stress
+        self._positions = [(r, tuple(r.endings)) for r in st.positions]
+        self._qualities: dict[str, list[tuple]] = {}     # stressed vowel -> its quality rules, in order
+        for q in st.quality:
+            self._qualities.setdefault(q.vowel, []).append((q, tuple(q.endings)))
         self._ruled: dict[str, tuple[str, ...]] = {}     # by_rules, memoised (the derivations ask often)
 
     # -- letters -------------------------------------------------------------------------------------
@@ -64,22 +71,19 @@ class LetterRules:
                                         f"outside the '{self.lk.id}' alphabet and has no safe transliteration"))
         return "".join(out)
 
-    def _item(self, item: str, ch: str | None) -> bool:
-        if item == "#":
-            return ch is None
-        if ch is None:
-            return False
-        cls = self.classes.get(item)
-        return ch in cls if cls is not None else ch == item
+    def _allowed(self, items) -> tuple[frozenset | None, ...]:
+        """A rule's context items (letters, letter classes, '#') as the sets of letters they allow."""
+        return tuple(None if it == "#" else self.classes.get(it, frozenset((it,))) for it in items)
 
-    def _context(self, word: str, start: int, items: tuple[str, ...], step: int) -> bool:
-        j = start
-        for item in (reversed(items) if step < 0 else items):
-            ch = word[j] if 0 <= j < len(word) else None
-            if not self._item(item, ch):
+    @staticmethod
+    def _context(word: str, j: int, allowed: tuple[frozenset | None, ...], step: int) -> bool:
+        """Whether the letters from word[j] on, stepping by `step`, fit `allowed` (None: the edge, which
+        ends the match)."""
+        for ok in allowed:
+            if not 0 <= j < len(word):
+                return ok is None
+            if ok is None or word[j] not in ok:
                 return False
-            if ch is None:
-                return True
             j += step
         return True
 
@@ -145,9 +149,9 @@ class LetterRules:
         if len(nuclei) == 1:
             return nuclei[0] if st.monosyllables else None
         position = st.default
-        for rule in st.positions:
+        for rule, endings in self._positions:
             if (len(nuclei) == rule.vowels if rule.vowels else len(nuclei) >= rule.min_vowels) \
-                    and word.endswith(tuple(rule.endings)):
+                    and word.endswith(endings):
                 position = rule.position
                 if trace is not None:
                     trace.append(rule.id)
@@ -161,20 +165,22 @@ class LetterRules:
         coda = next((j for j in range(k + 1, len(phones)) if phones[j] in self.vowels), len(phones)) - k - 1
         last = k + 1 + coda == len(phones)
         closed = coda >= 2 or (last and coda >= 1)     # (a consonant ends the word's last syllable)
-        for q in self.sp.stress.quality:
-            if q.vowel != ph:
-                continue
+        after = None                                   # vowels after it, counted when a rule asks
+        for q, endings in self._qualities.get(ph, ()):
             if q.closed_syllable is not None and q.closed_syllable != closed:
                 continue
             if q.last_syllable is not None and q.last_syllable != last:
                 continue
-            if q.vowels_after is not None and q.vowels_after != sum(p in self.vowels for p in phones[k + 1:]):
-                continue
+            if q.vowels_after is not None:
+                if after is None:
+                    after = sum(p in self.vowels for p in phones[k + 1:])
+                if q.vowels_after != after:
+                    continue
             if q.after and (k == 0 or phones[k - 1] not in q.after):
                 continue
             if q.before and (k + 1 >= len(phones) or phones[k + 1] not in q.before):
                 continue
-            if q.endings and not word.endswith(tuple(q.endings)):
+            if endings and not word.endswith(endings):
                 continue
             if trace is not None:
                 trace.append(q.id)
