@@ -110,6 +110,8 @@ SOURCE = {                       # WikiPron-style IPA -> what the importer must 
     "spesa": ("ˈs p e z a", "s p e1 s a"),                  # -ésa: the standard's voiceless s too
     "chiesa": ("ˈk j ɛ z a", "k j E1 z a"),                 # not after an open e
     "riunire": ("r j u ˈn i r e", "r i u n i1 r e"),          # ri- + vowel: a hiatus (rewrite prefix-ri)
+    "manuale": ("m a ˈn w a l e", "m a n u a1 l e"),          # u after a consonant before a: a vowel (hiatus-u)
+    "nuovo": ("ˈn w ɔ v o", "n w O1 v o"),                   # not before o: the diphthong uo
     "automatico": ("a w t o ˈm a t i k o", "a u t o m a1 t i k o"),  # a falling diphthong's u is a vowel
     "assai": ("a s ˈs a j", "a s s a1 i"),                   # and its i: so the stress is not final
 }
@@ -121,7 +123,7 @@ def test_import_lexicon_converts_and_filters(tmp_path, run):
     out = tmp_path / "lexicon.tsv"
     r = run("kb", "import-lexicon", src, "--lang", "it", "-o", out)
     assert r.code == 0, r.err
-    assert r.out == (f"{out}: written (17 entries; skipped a regular ending said otherwise: 1, "
+    assert r.out == (f"{out}: written (19 entries; skipped a regular ending said otherwise: 1, "
                      "differs from the spelling beyond the lexical groups: 1, "
                      "final stress without a written accent: 1, letters outside the alphabet: 1, no primary "
                      "stress: 4, symbols outside the alphabet map: 1)\n")

@@ -32,6 +32,11 @@ rewrites:
   - {id: falling-u, phones: [w], before: [vowel], after: [consonant, "#"], becomes: [u],
      source: "Festival Italian writes falling diphthongs with vowels (117/120 on a sample)"}
   - {id: falling-i, phones: [j], before: [vowel], after: [consonant, "#"], becomes: [i]}
+  # Wiktionary writes the u after a consonant before a, e, i as a glide (situazione s i t w a, manuale,
+  # statua); Festival and the rules (speech.yaml it.g2p.u_hiatus) keep it a vowel: 16 of 18 such entries
+  # of lexicon.tsv outside the measured lists, in Festival (before o it is the diphthong uo: w, 72 of 91)
+  - {id: hiatus-u, phones: [w], before: [b, d, f, l, m, n, p, r, t, v, ts, dz], after: [a, e, i, E], becomes: [u],
+     source: "Festival Italian keeps the u of situazione, manuale a vowel (16 of 18 on lexicon.tsv)"}
   # the prefix ri- before a vowel: a hiatus, as the rules read it (speech.yaml it.g2p.ri_hiatus); gruut
   # writes a glide in most (riuscire r j u S S i r e)
   - {id: prefix-ri, phones: [r, j], before: ["#"], becomes: [r, i],
