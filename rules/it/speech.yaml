@@ -399,6 +399,10 @@ lexicon:
   come: k o1 m e
   loro: l o1 r o
   con: k o1 n
+  # chiudere's participle keeps the voiceless s of chiuso in all its forms (standard Italian, DOP:
+  # chiùso [s]; Festival agrees; gruut writes chiusa, chiusura with z)
+  chiusa: k j u1 s a
+  chiusura: k j u s u1 r a
   # monosyllables with an open vowel (standard Italian, DOP: bèl, bèh)
   bel: b E1 l
   beh: b E1
@@ -487,8 +491,9 @@ spellings:
                          spòrco, spòrca, spòrchi, spòrche, consòrzio, ròcca, càlcolo, càlcoli, fòro, nòno,
                          romàntico, romàntica, romàntici, romàntiche, meraviglióso, meravigliósa,
                          meravigliósi, meraviglióse, portàtile, portàtili, dìsputa, dìspute, tèssera,
-                         tèssere]
-  names: [carmèlo, carmèla, milàno, nàpoli, marìa, màrio, francésco, pàolo, parìgi, antònio, luìgi, àfrica, michèle, stèfano,
+                         tèssere, època, èpoche, fièra, fière, ricètta, ricètte, enórme, enórmi, immigràto,
+                         immigràta, immigràti, immigràte, connèsso, connèssa, connèssi, connèsse]
+  names: [carmèlo, carmèla, enrìco, giòrgio, milàno, nàpoli, marìa, màrio, francésco, pàolo, parìgi, antònio, luìgi, àfrica, michèle, stèfano,
           turchìa, dàvide, màntova, tàranto, ùdine, rìmini, bèrgamo, àncona, ìmola, càlabria, pèrugia,
           sàssari, òtranto, pavìa, cèsare, mònica, raffaèle, maròcco, giròlamo]
 durations:
