@@ -160,11 +160,15 @@ class Converter:
             if seq[k][0] in self.spec.hidden_stressed and self._same(ruled, seq[:k] + seq[k + 1:]) is not None:
                 kept = self._same(ruled, seq[:k] + seq[k + 1:])
                 seq = kept[:k] + [seq[k]] + kept[k:]
-                return " ".join(self.sym.write(b, s) for b, s in seq), ""
+                return self._endings(word, " ".join(self.sym.write(b, s) for b, s in seq))
         kept = self._same(ruled, seq)
         if kept is None:
             return None, "differs from the spelling beyond the lexical groups"
-        text = " ".join(self.sym.write(b, s) for b, s in kept)
+        return self._endings(word, " ".join(self.sym.write(b, s) for b, s in kept))
+
+    def _endings(self, word: str, text: str) -> tuple[str | None, str]:
+        """A kept entry's ending: a regional variant rewritten (ending_rewrites), a regular ending
+        said otherwise skipped (regular_endings: lanciare with a stressed i)."""
         for rw in self.spec.ending_rewrites:
             if word.endswith(rw.ending) and (" " + text).endswith(" " + rw.phones):
                 text = text[:len(text) - len(rw.phones)] + rw.becomes
