@@ -41,6 +41,8 @@ rewrites:
   # writes a glide in most (riuscire r j u S S i r e)
   - {id: prefix-ri, phones: [r, j], before: ["#"], becomes: [r, i],
      source: "ri- + vowel is a hiatus (standard Italian; Festival 28 of 38 on a lexicon.tsv sample)"}
+  - {id: initial-vio, phones: [v, j], before: ["#"], after: [o, O], becomes: [v, i],
+     source: "initial vio- is a hiatus (speech.yaml it.g2p.vio_hiatus; Festival 12 of 14 gruut entries written v j o)"}
   - {id: initial-S, phones: [S, S], before: ["#"], becomes: [S],
      source: "phonetics.md §3.2: sc is long between vowels only; gruut writes 42 initial sc as ʃ ʃ (scelta, scena)"}
   - {id: long-ts, phones: [ts], before: [vowel], after: [vowel, j, w], becomes: [ts, ts],

@@ -129,6 +129,10 @@ rules:
   # outside the measured lists); see lexicon-import.yaml prefix-ri
   - {id: it.g2p.ri_hiatus, in: i, out: i, hiatus: true, before: ["#", r], after: [V],
      source: "ri- + vowel is a hiatus (riuscire r i u S S i1 r e: standard Italian, Festival)"}
+  # so is the i of an initial vio- (viola, violento, violino: standard Italian; Festival: 13 of 15
+  # lexicon.tsv words in vio- outside the measured lists); see lexicon-import.yaml initial-vio
+  - {id: it.g2p.vio_hiatus, in: i, out: i, hiatus: true, before: ["#", v], after: [o],
+     source: "initial vio- is a hiatus (violento v i o l E1 n t o: standard Italian, Festival)"}
   - {id: it.g2p.i, in: i, out: i}
   - {id: it.g2p.o, in: o, out: o}
   - {id: it.g2p.u_hiatus, in: u, out: u, hiatus: true, before: [C_U_HIATUS], after: [A_E_I],
