@@ -154,6 +154,10 @@ stress:
     # Festival 26 of 27 unlisted words of the ranks read on 2026-12-13), not the y
     - {id: it.s.vowel_y, endings: [ay, ey, oy, uy, ays, eys, oys, uys], min_vowels: 2, position: penultimate,
        source: "Festival's Italian: the vowel before a final y stressed in 26 of 27 unlisted words"}
+    # nor English -ent, -ard (management, talent, edward, leonard: Festival 11 of 12 such unlisted words
+    # of the ranks read on 2026-12-13 stressed on the vowel before)
+    - {id: it.s.ent_ard, endings: [ent, ents, ard, ards], min_vowels: 2, position: penultimate,
+       source: "Festival's Italian: -ent, -ard unstressed in 11 of 12 unlisted words"}
     # but not English -ing, unstressed (shopping, living, trading: Festival 9 of 9 unlisted such words)
     - {id: it.s.ing, endings: [ing], min_vowels: 2, position: penultimate,
        source: "Festival's Italian: the syllable before -ing stressed in 9 of 9 unlisted words of the ranks read on 2026-12-13"}
