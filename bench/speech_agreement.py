@@ -41,6 +41,20 @@ the hiatus u, -óso with s, and import checks (-zione, -are, initial sc). Identi
 end of the session: never read 2401-2700 84.7 -> 89.0 %, 3001-3300 86.0 -> 90.7 %, 3301-3600
 81.7 -> 87.7 %, 3601-3900 85.0 -> 89.3 %, 5401-5700 83.3 -> 88.7 %, 5701-6000 84.0 -> 88.3 %,
 6001-6300 83.0 -> 89.7 %; read 1-300 90.7 -> 96.0 %; the hand-made lists 97.3 %, 95.9 %, 94.6 %.
+
+Fifth session (2026-12-13, from commit d702671): ranks 1-2400, 2701-3000, 3901-5400, 6301-7900 and
+9401-14000 were read for errors against Festival (Festival's output cached; the rules were counted on
+them), and ranks 2401-2700, 3001-3900, 5401-6300 and 7901-9400 were never read (totals only; ranks
+7901-9400 measured once at the start, before any change). The KB learnt to read loans and names as
+Festival's letter-to-sound rules do (a consonant-final word stressed on its last vowel, its closed final
+syllable open but before a single r; -ing, -ent, -ard unstressed; consonant + y antepenultimate,
+vowel + y on the vowel, y never a glide, n before a final g or c ng), acronyms as letter names,
+-ico antepenultimate, e and o open before a vowel and o in an open proparoxytone, s voiceless in
+-ése/-éso and after ri-, the hiatus of ri- and vio-, two clitics after an infinitive; the importer
+learnt -ése with s, the hiatus u, and ri-/vio-. Identical strings / stress, start -> end: never read
+2401-2700 89.0 -> 93.0 %, 3001-3900 89.8 -> 91.6 %, 5401-6300 89.3 -> 92.4 %, 7901-9400
+84.3 -> 89.5 % (94.6 -> 96.0 % stress pooled); read 1-1500 95.5 -> 96.5 %; the hand-made lists
+97.6 %, 96.2 %, 95.1 %.
 """
 
 from __future__ import annotations
