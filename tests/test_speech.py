@@ -204,6 +204,12 @@ def test_acronyms_are_read_as_letter_names(it, word, phones):
     assert g2p_for(it).explain(word)[1] == "letter names"
 
 
+def test_elided_words_are_not_spelled_out(it):
+    # a single letter before an apostrophe is an elided word, not an acronym (letter_names.min_letters)
+    got = " ".join(p.symbol for p in text_to_utterance(it, "l'amico c'è d'oro").phones if p.base != "pause")
+    assert got == "l a m i1 k o tS E1 d O1 r o"
+
+
 def test_transliteration_is_applied(it):
     # ü -> u, then the rules: a consonant-final word is stressed on its last vowel, -er close
     assert [p.symbol for p in text_to_utterance(it, "Müller").phones][1:-1] == "m u l l e1 r".split()

@@ -396,6 +396,8 @@ lexicon:
   del: d e1 l
   quel: k w e1 l
   col: k o1 l
+  # ci elided before e (c'è, c'era: standard Italian; Festival tS E1): the text splits it from the next word
+  c: tS
   # and before a vowel, which it.q.e_hiatus, it.q.o_hiatus would open (déi, néi, quéi, vói, cói: DOP;
   # Festival agrees)
   dei: d e1 i

@@ -202,6 +202,9 @@ class LetterNames(Strict):
     """The letter class whose letters a word must lack to be spelled out (V)."""
     names: dict[str, str]
     """letter -> the phones of its name, with stress marks (b: b i1)."""
+    min_letters: int = Field(2, ge=1)
+    """Shorter words are read by the rules (a single letter is mostly a word elided before an
+    apostrophe: Italian l', d', c')."""
     source: Optional[str] = None
 
 

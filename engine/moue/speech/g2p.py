@@ -57,8 +57,8 @@ class G2P(LetterRules):
         letter_names), else read like another form of itself (derivations, in their order), else by
         the rules alone."""
         names = self.sp.letter_names
-        if names is not None and not any(ch in self._vowel_letters for ch in word) \
-                and all(ch in names.names for ch in word):
+        if names is not None and len(word) >= names.min_letters \
+                and not any(ch in self._vowel_letters for ch in word) and all(ch in names.names for ch in word):
             return [ph for ch in word for ph in names.names[ch].split()], "letter names"
         for way in self._ways:
             got = way(word)
