@@ -53,8 +53,8 @@ vowel + y on the vowel, y never a glide, n before a final g or c ng), acronyms a
 -ése/-éso and after ri-, the hiatus of ri- and vio-, two clitics after an infinitive; the importer
 learnt -ése with s, the hiatus u, and ri-/vio-. Identical strings / stress, start -> end: never read
 2401-2700 89.0 -> 93.0 %, 3001-3900 89.8 -> 91.6 %, 5401-6300 89.3 -> 92.4 %, 7901-9400
-84.3 -> 89.5 % (94.6 -> 96.0 % stress pooled); read 1-1500 95.5 -> 96.5 %; the hand-made lists
-97.6 %, 96.2 %, 95.1 %.
+84.3 -> 89.5 % (94.6 -> 96.0 % stress pooled); read 1-1500 95.5 -> 96.6 %; the hand-made lists
+97.6 %, 96.8 %, 95.7 %.
 """
 
 from __future__ import annotations
