@@ -149,18 +149,17 @@ stress:
     # A word ending in a consonant is no Italian word of the lexicons (truncations such as aver, signor
     # are read from their full form first): mostly a loan or a name (twitter, leader, forum, madrid).
     # Their own language's stress is not in the letters; Festival's Italian letter-to-sound rules put
-    # it on the last vowel, so the built-in reads them as the Festival backend does.
-    # English words ending in a vowel + y (+ s): the vowel before the y stressed (day, okay, money, boys:
-    # Festival 26 of 27 unlisted words of the ranks read on 2026-12-13), not the y
-    - {id: it.s.vowel_y, endings: [ay, ey, oy, uy, ays, eys, oys, uys], min_vowels: 2, position: penultimate,
-       source: "Festival's Italian: the vowel before a final y stressed in 26 of 27 unlisted words"}
-    # nor English -ent, -ard (management, talent, edward, leonard: Festival 11 of 12 such unlisted words
-    # of the ranks read on 2026-12-13 stressed on the vowel before)
-    - {id: it.s.ent_ard, endings: [ent, ents, ard, ards], min_vowels: 2, position: penultimate,
-       source: "Festival's Italian: -ent, -ard unstressed in 11 of 12 unlisted words"}
-    # but not English -ing, unstressed (shopping, living, trading: Festival 9 of 9 unlisted such words)
+    # it on the last vowel (it.s.consonant_final), so the built-in reads them as the Festival backend
+    # does. Three English endings come first, as Festival reads them too (the first rule that fits wins):
+    # -ing, -ent, -ard unstressed (shopping, talent, edward: Festival 20 of 21 unlisted such words of the
+    # ranks read on 2026-12-13), and a final vowel + y (+ s) stressed on that vowel (day, okay, money,
+    # boys: 26 of 27), not on the y.
     - {id: it.s.ing, endings: [ing], min_vowels: 2, position: penultimate,
        source: "Festival's Italian: the syllable before -ing stressed in 9 of 9 unlisted words of the ranks read on 2026-12-13"}
+    - {id: it.s.ent_ard, endings: [ent, ents, ard, ards], min_vowels: 2, position: penultimate,
+       source: "Festival's Italian: -ent, -ard unstressed in 11 of 12 unlisted words"}
+    - {id: it.s.vowel_y, endings: [ay, ey, oy, uy, ays, eys, oys, uys], min_vowels: 2, position: penultimate,
+       source: "Festival's Italian: the vowel before a final y stressed in 26 of 27 unlisted words"}
     - {id: it.s.consonant_final, endings: [b, c, d, f, g, h, k, l, m, n, p, q, r, s, t, v, w, x, z], min_vowels: 2,
        position: final,
        source: "Festival's Italian (voice_lp_diphone) on the unlisted consonant-final words of the wordfreq ranks read on 2026-12-13 (1-2400, 2701-3000, 3901-5400, 6301-7900, 9401-14000): the last vowel stressed in 240 of 390, the one before it in 123 (names and loans in Festival's lexicon: london, miller)"}
@@ -180,7 +179,7 @@ stress:
     - {id: it.s.english_y, endings: [by, cy, dy, fy, gy, hy, ky, ly, my, ny, py, ry, sy, ty, vy, xy, zy],
        min_vowels: 3, position: antepenultimate,
        source: "Festival's Italian: 23 of 23 unlisted words in consonant + y of 3+ syllables antepenultimate"}
-    # the adjective suffix -ico (magico, strategico, telefonico: Serianni XV; the few in -ìco, amìco,
+    # the adjective suffix -ico (màgico, stratègico, telefònico: standard Italian; the few in -ìco, amìco,
     # antìco, fatìca, are lemmas the lexicons list); Festival: 16 of the 19 unlisted words in -ico,
     # -ica, -ici, -iche of the wordfreq ranks read on 2026-12-13 stressed before it
     - {id: it.s.ico, endings: [ico, ica, ici, iche], min_vowels: 3, position: antepenultimate,
@@ -200,16 +199,16 @@ stress:
   # (tests/data/it_words.txt): a stressed e is open in a closed syllable and close in an open one;
   # the o of the diphthong uo is open.
   quality:
-    # verb endings: an unlisted word is most often an inflected verb (lexicons list the infinitive)
-    # English words in consonant + y (it.s.english_y): Festival's Italian opens their stressed e, o
-    # (policy p O1 l i k i, energy, only: 22 of the 25 unlisted ones of the ranks read on 2026-12-13)
-    # and open before a final y (money m o n E1 i, hey, boy: Festival 13 of 14)
+    # English words: a stressed e, o before a final y is open (money m o n E1 i, hey, boy: Festival 13 of
+    # 14), and so is one in a word in consonant + y (it.s.english_y: policy p O1 l i k i, energy, only:
+    # 22 of the 25 unlisted ones of the ranks read on 2026-12-13)
     - {id: it.q.ey, vowel: e, becomes: E, endings: [ey, eys], source: "Festival's Italian: 9 of 10 -ey words open"}
     - {id: it.q.oy, vowel: o, becomes: O, endings: [oy, oys], source: "Festival's Italian: 4 of 4 -oy words open"}
     - {id: it.q.english_y_e, vowel: e, becomes: E, endings: [by, cy, dy, fy, gy, hy, ky, ly, my, ny, py, ry, sy, ty, vy, xy, zy],
        source: "Festival's Italian: 12 of 13 stressed e open"}
     - {id: it.q.english_y_o, vowel: o, becomes: O, endings: [by, cy, dy, fy, gy, hy, ky, ly, my, ny, py, ry, sy, ty, vy, xy, zy],
        source: "Festival's Italian: 10 of 12 stressed o open"}
+    # verb endings: an unlisted word is most often an inflected verb (lexicons list the infinitive)
     - {id: it.q.esse, vowel: e, becomes: e, endings: [esse, essi, essero, essimo],
        source: "imperfect subjunctive -ésse, -éssi, -éssero, -éssimo is close (avésse, potéssi: standard Italian, DOP)"}
     - {id: it.q.mettere, vowel: e, becomes: e, endings: [metto, metti, mette, mettono, messo, messa, messi, messe],
@@ -234,7 +233,7 @@ stress:
        source: "e before a vowel open (Festival 72 of 77 such words)"}
     - {id: it.q.o_hiatus, vowel: o, becomes: O, before: [a, e, i, o, u],
        source: "o before a vowel open (Festival 27 of 33 such words)"}
-    # a proparoxytone's stressed o in an open syllable is open (pòvero, tèlefono's còmodo, -òlogo,
+    # a proparoxytone's stressed o in an open syllable is open (pòvero, còmodo, -òlogo,
     # telefònico: Festival 114 of 120 such words of all kinds on the ranks read on 2026-12-13, and 19
     # of 19 unlisted); its e mostly so (84 of 129, unlisted 18 of 28)
     - {id: it.q.o_proparoxytone, vowel: o, becomes: O, vowels_after: 2, closed_syllable: false,
@@ -303,7 +302,7 @@ apocope: {l: [e, o], m: [o], n: [e, o], r: [e, o]}
 # Acronyms: a word without a vowel letter (y is none) is read as the names of its letters, each
 # stressed: srl èsse èrre èlle, bmw bi èmme vu dóppia (standard Italian; Festival's Italian tokenizer
 # does the same, italian_token.scm "Spell_No_Vowel"). The names are Festival's phones for each letter
-# (its output for bb, cc, ... zz on 2026-12-13), but j: Festival reads it unstressed d Z e i (English
+# (its output for bb, cc, ... zz on 2026-12-13), but j: Festival reads it unstressed dZ e i (English
 # "jay"); here it is stressed like every other name.
 letter_names:
   without: V
