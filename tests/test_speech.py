@@ -96,6 +96,7 @@ def test_inflected_forms_and_final_hiatus(it, word, phones):
     ("prenderla", "p r E1 n d e r l a"),    # prendere
     ("parlarne", "p a r l a1 r n e"),       # parlare is not listed: the rules read it, alike
     ("andarsene", "a n d a1 r s e n e"),    # two clitics after andar (andare truncated): its stress kept
+    ("datemi", "d a1 t e m i"),             # imperative + clitic: the imperative's stress (rules)
     ("stanotte", "s t a n O1 t t e"),       # prefix sta- + notte: its open o
     ("prosegue", "p r o s e1 g w e"),       # pro- + segue: its s stays voiceless
     ("riesco", "r i E1 s k o"),             # ri- read alone: its i is not a glide before esco

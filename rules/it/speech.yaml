@@ -179,6 +179,12 @@ stress:
     - {id: it.s.english_y, endings: [by, cy, dy, fy, gy, hy, ky, ly, my, ny, py, ry, sy, ty, vy, xy, zy],
        min_vowels: 3, position: antepenultimate,
        source: "Festival's Italian: 23 of 23 unlisted words in consonant + y of 3+ syllables antepenultimate"}
+    # the second person plural imperative keeps its stress before a clitic pronoun (dàtemi, ditemi,
+    # fàtelo, lasciàtemi, smettétela: standard Italian; the forms of -ate, -ete, -ite
+    # + clitic; Festival's letter-to-sound rules read them datèmi)
+    - {id: it.s.imperative_clitic, endings: [atemi, ateti, ateci, atevi, atelo, atela, ateli, atele, atene, atesi, ategli, etemi, eteti, eteci, etevi, etelo, etela, eteli, etele, etene, etesi, etegli, itemi, iteti, iteci, itevi, itelo, itela, iteli, itele, itene, itesi, itegli],
+       min_vowels: 3, position: antepenultimate,
+       source: "imperative 2nd plural + enclitic pronoun, stress kept on the imperative (standard Italian)"}
     # the adjective suffix -ico (màgico, stratègico, telefònico: standard Italian; the few in -ìco, amìco,
     # antìco, fatìca, are lemmas the lexicons list); Festival: 16 of the 19 unlisted words in -ico,
     # -ica, -ici, -iche of the wordfreq ranks read on 2026-12-13 stressed before it
@@ -213,6 +219,8 @@ stress:
        source: "imperfect subjunctive -ésse, -éssi, -éssero, -éssimo is close (avésse, potéssi: standard Italian, DOP)"}
     - {id: it.q.mettere, vowel: e, becomes: e, endings: [metto, metti, mette, mettono, messo, messa, messi, messe],
        source: "the compounds of méttere keep its close e (perméttere permétte permésso, prométtere proméssa: DOP)"}
+    - {id: it.q.ete_clitic, vowel: e, becomes: e, endings: [etemi, eteti, eteci, etevi, etelo, etela, eteli, etele, etene, etesi, etegli],
+       source: "the imperative -éte keeps its close e before a clitic (smettétela, vedételo: standard Italian)"}
     - {id: it.q.evano, vowel: e, becomes: e, endings: [evano],
        source: "imperfect third person plural -évano is close, as its singular -éva (credévano: standard Italian, DOP)"}
     - {id: it.q.emmo, vowel: e, becomes: e, endings: [emmo],
@@ -287,7 +295,7 @@ suffixes:
   - {id: it.sfx.enclitic_2, endings: [sene, mene, tene, cene, vene, selo, sela, seli, sele, melo, mela, meli, mele,
                                      telo, tela, teli, tele, celo, cela, celi, cele, velo, vela, veli, vele],
      after: [r], lemma: [re],
-     source: "two enclitic pronouns after the infinitive, the stress kept (andàrsene, prèndersela: Serianni VII.70)"}
+     source: "two enclitic pronouns after the infinitive, the stress kept (andàrsene, prèndersela: standard Italian)"}
 # A word in no lexicon is tried in this order as another form of a listed word: inflected (volte), with
 # a suffix (parlano), truncated (aver), prefixed (stanotte); then the rules read it alone.
 derivations: [inflection, suffixes, apocope, prefixes]
