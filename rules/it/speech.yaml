@@ -110,6 +110,10 @@ rules:
      source: "y is the vowel i, never a glide (yes i E1 s, layout l a i o u1 t; Festival: 15 of 19 words with y before a vowel of the ranks read on 2026-12-13)"}
   - {id: it.g2p.k, in: k, out: k}
   - {id: it.g2p.j, in: j, out: j}
+  # a w after a vowel that ends the word (or comes before its final s) is the vowel u of a falling
+  # diphthong, as Festival's Italian reads it (show s O1 u, now, view, news n E1 u s)
+  - {id: it.g2p.w_final, in: w, out: u, before: [V], after: ["#"]}
+  - {id: it.g2p.w_final_s, in: w, out: u, before: [V], after: [s, "#"]}
   - {id: it.g2p.w, in: w, out: w}
   - {id: it.g2p.b, in: b, out: b}
   - {id: it.g2p.d, in: d, out: d}
@@ -160,6 +164,8 @@ stress:
        source: "Festival's Italian: -ent, -ard unstressed in 11 of 12 unlisted words"}
     - {id: it.s.vowel_y, endings: [ay, ey, oy, uy, ays, eys, oys, uys], min_vowels: 2, position: penultimate,
        source: "Festival's Italian: the vowel before a final y stressed in 26 of 27 unlisted words"}
+    - {id: it.s.vowel_w, endings: [aw, ew, ow, aws, ews, ows], min_vowels: 2, position: penultimate,
+       source: "Festival's Italian: the vowel before a final w stressed (show, news, view)"}
     - {id: it.s.consonant_final, endings: [b, c, d, f, g, h, k, l, m, n, p, q, r, s, t, v, w, x, z], min_vowels: 2,
        position: final,
        source: "Festival's Italian (voice_lp_diphone) on the unlisted consonant-final words of the wordfreq ranks read on 2026-12-13 (1-2400, 2701-3000, 3901-5400, 6301-7900, 9401-14000): the last vowel stressed in 240 of 390, the one before it in 123 (names and loans in Festival's lexicon: london, miller)"}
