@@ -49,11 +49,12 @@ them), and ranks 2401-2700, 3001-3900, 5401-6300 and 7901-9400 were never read (
 Festival's letter-to-sound rules do (a consonant-final word stressed on its last vowel, its closed final
 syllable open but before a single r; -ing, -ent, -ard unstressed; consonant + y antepenultimate,
 vowel + y on the vowel, y never a glide, n before a final g or c ng), acronyms as letter names,
+a final w after a vowel the u of a diphthong, imperative + clitic with the imperative's stress,
 -ico antepenultimate, e and o open before a vowel and o in an open proparoxytone, s voiceless in
 -ése/-éso and after ri-, the hiatus of ri- and vio-, two clitics after an infinitive; the importer
 learnt -ése with s, the hiatus u, and ri-/vio-. Identical strings / stress, start -> end: never read
-2401-2700 89.0 -> 93.0 %, 3001-3900 89.8 -> 91.6 %, 5401-6300 89.3 -> 92.4 %, 7901-9400
-84.3 -> 89.5 % (94.6 -> 96.0 % stress pooled); read 1-1500 95.5 -> 96.6 %; the hand-made lists
+2401-2700 89.0 -> 93.0 %, 3001-3900 89.8 -> 91.7 %, 5401-6300 89.3 -> 92.4 %, 7901-9400
+84.3 -> 89.9 % (94.6 -> 95.9 % stress pooled); read 1-1500 95.5 -> 96.6 %; the hand-made lists
 97.6 %, 96.8 %, 95.7 %.
 """
 
