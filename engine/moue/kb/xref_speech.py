@@ -59,10 +59,7 @@ def check_speech(ck, lang: str, path: str, sp, sym: LangSymbols) -> None:
                     ck.add(path, ("stress", "quality", i, key, j), "KB020", f"quality rule '{q.id}': unknown phoneme "
                            f"'{ph}'" + did_you_mean(ph, sym.inventory))
     for word, phones in sp.lexicon.items():
-        for ph in phones.split():
-            if sym.parse(ph) is None:
-                ck.add(path, ("lexicon", word), "KB020", f"lexicon entry '{word}': unknown phone '{ph}'"
-                       + did_you_mean(ph, sym.spoken))
+        _check_phones(ck, path, ("lexicon", word), f"lexicon entry '{word}'", phones, sym)
     _check_spellings(ck, path, sp, letters)
     if sp.letter_names is not None:
         ln = sp.letter_names
@@ -73,10 +70,7 @@ def check_speech(ck, lang: str, path: str, sp, sym: LangSymbols) -> None:
             if letter not in letters:
                 ck.add(path, ("letter_names", "names", letter), "KB020", f"letter_names: '{letter}' is not a "
                        "letter of the alphabet", key=True)
-            for ph in phones.split():
-                if sym.parse(ph) is None:
-                    ck.add(path, ("letter_names", "names", letter), "KB020", f"letter_names: '{letter}': unknown "
-                           f"phone '{ph}'" + did_you_mean(ph, sym.spoken))
+            _check_phones(ck, path, ("letter_names", "names", letter), f"letter_names: '{letter}'", phones, sym)
     for i, grp in enumerate(sp.prefix_alike):
         for j, ph in enumerate(grp):
             if ph not in sym.inventory:
@@ -93,6 +87,13 @@ def check_speech(ck, lang: str, path: str, sp, sym: LangSymbols) -> None:
             ck.add(path, ("durations", "inherent"), "KB020", f"no inherent duration for phone '{s}'")
     for i in range(len(sp.durations.factors)):
         ck.match(path, ("durations", "factors", i, "when"), ck.raw(path, ("durations", "factors", i, "when")), lang)
+
+
+def _check_phones(ck, path: str, where: tuple, label: str, phones: str, sym: LangSymbols) -> None:
+    """Every phone of a space-separated phones string (with stress marks) is a phone of the set."""
+    for ph in phones.split():
+        if sym.parse(ph) is None:
+            ck.add(path, where, "KB020", f"{label}: unknown phone '{ph}'" + did_you_mean(ph, sym.spoken))
 
 
 def _check_spellings(ck, path: str, sp, letters: set[str]) -> None:
@@ -166,15 +167,10 @@ def check_lexicon(ck, lang: str, lk, sym: LangSymbols) -> None:
                            + did_you_mean(ph, sym.inventory))
         for i, rw in enumerate(spec.ending_rewrites):
             for key in ("phones", "becomes"):
-                for ph in getattr(rw, key).split():
-                    if sym.parse(ph) is None:
-                        ck.add(path, ("ending_rewrites", i, key), "KB020", f"ending rewrite '{rw.id}': unknown "
-                               f"phone '{ph}'" + did_you_mean(ph, sym.spoken))
+                _check_phones(ck, path, ("ending_rewrites", i, key), f"ending rewrite '{rw.id}'",
+                              getattr(rw, key), sym)
         for end, phones in spec.regular_endings.items():
-            for ph in phones.split():
-                if sym.parse(ph) is None:
-                    ck.add(path, ("regular_endings", end), "KB020", f"regular ending '{end}': unknown phone "
-                           f"'{ph}'" + did_you_mean(ph, sym.spoken))
+            _check_phones(ck, path, ("regular_endings", end), f"regular ending '{end}'", phones, sym)
         if lk.symbols is not None and spec.alphabet != "ipa" and spec.alphabet not in lk.symbols.alphabets:
             ck.add(path, ("alphabet",), "KB030", f"alphabet '{spec.alphabet}' is not in symbols.yaml"
                    + did_you_mean(spec.alphabet, lk.symbols.alphabets))
