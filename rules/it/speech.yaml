@@ -269,6 +269,11 @@ stress:
     - {id: it.q.oria, vowel: o, becomes: O, endings: [oria], source: "-oria (memoria, storia: Festival)"}
     - {id: it.q.orio, vowel: o, becomes: O, endings: [orio]}
     - {id: it.q.uo, vowel: o, becomes: O, after: [w], source: "uomo, buono, cuore, fuoco (Festival)"}
+    # a stressed o before these consonants is open in most words of lexicon.tsv that have it
+    # (pòrto, gròsso, sciòcco, fòglia, colònia, mòrfina, dòppio, occhio, stòria; counted on
+    # 2026-12-13 by stressed-o coda, with Festival's phones of the wordfreq ranks read that day)
+    - {id: it.q.o_coda_open, vowel: o, becomes: O, coda: ["r t", "s s", "k k", "L L", "n j", "r f", "p j", "k k j", "r j", "ts ts", "l t"],
+       source: "lexicon.tsv stressed o open: before r t 49 of 53, s s 46 of 55, k k 34 of 39, L L 29 of 33, n j 28 of 29, r f 30 of 32, p j 19 of 19, k k j 15 of 15, r j 91 of 91, ts ts 12 of 17 (Festival, read ranks: 50/54, 40/47, 14/19, 24/27, 12/12, 1/1, 2/2, 4/4, 23/23, 4/6); l t only 10 of 21 listed (mólto, vólto, ascólto are), but the unlisted -olt- words are the participles of -ògliere, -òlvere (tòlto, accòlto, avvòlto, coinvòlto: standard Italian; Festival 34 of 45 on the read ranks)"}
     - {id: it.q.or_final, vowel: o, becomes: o, last_syllable: true, endings: [or],
        source: "a final -or is close (signor, color, monitor; Festival: 16 of 17 such words)"}
     - {id: it.q.o_final_closed, vowel: o, becomes: O, last_syllable: true, closed_syllable: true,

@@ -88,6 +88,9 @@ class QualityRule(Strict):
     """Only right after one of these phones (w: uo -> w O1)."""
     before: list[str] = []
     """Only right before one of these phones."""
+    coda: list[str] = []
+    """Only when the consonants after it, up to the next vowel, are exactly one of these phone
+    sequences (`r t`: pòrto; `s s`: gròsso)."""
     endings: list[str] = []
     """Only in words with one of these spelling endings."""
     source: Optional[str] = None

@@ -58,6 +58,16 @@ def check_speech(ck, lang: str, path: str, sp, sym: LangSymbols) -> None:
                 if ph not in sym.inventory:
                     ck.add(path, ("stress", "quality", i, key, j), "KB020", f"quality rule '{q.id}': unknown phoneme "
                            f"'{ph}'" + did_you_mean(ph, sym.inventory))
+        for j, seq in enumerate(q.coda):
+            for ph in seq.split() or [""]:
+                if ph in sym.vowels:
+                    why = "is a vowel: a coda holds the consonants before the next vowel"
+                elif ph not in sym.inventory:
+                    why = "is not a phoneme" + did_you_mean(ph, sym.inventory)
+                else:
+                    continue
+                ck.add(path, ("stress", "quality", i, "coda", j), "KB020", f"quality rule '{q.id}': coda "
+                       f"'{seq}': '{ph}' {why}")
     for word, phones in sp.lexicon.items():
         _check_phones(ck, path, ("lexicon", word), f"lexicon entry '{word}'", phones, sym)
     _check_spellings(ck, path, sp, letters)

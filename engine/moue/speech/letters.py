@@ -47,7 +47,8 @@ class LetterRules:
         self._positions = [(r, tuple(r.endings)) for r in st.positions]
         self._qualities: dict[str, list[tuple]] = {}     # stressed vowel -> its quality rules, in order
         for q in st.quality:
-            self._qualities.setdefault(q.vowel, []).append((q, tuple(q.endings)))
+            self._qualities.setdefault(q.vowel, []).append(
+                (q, tuple(q.endings), frozenset(tuple(c.split()) for c in q.coda)))
         self._ruled: dict[str, tuple[str, ...]] = {}     # by_rules, memoised (the derivations ask often)
 
     # -- letters -------------------------------------------------------------------------------------
@@ -166,7 +167,7 @@ class LetterRules:
         last = k + 1 + coda == len(phones)
         closed = coda >= 2 or (last and coda >= 1)     # (a consonant ends the word's last syllable)
         after = None                                   # vowels after it, counted when a rule asks
-        for q, endings in self._qualities.get(ph, ()):
+        for q, endings, codas in self._qualities.get(ph, ()):
             if q.closed_syllable is not None and q.closed_syllable != closed:
                 continue
             if q.last_syllable is not None and q.last_syllable != last:
@@ -179,6 +180,8 @@ class LetterRules:
             if q.after and (k == 0 or phones[k - 1] not in q.after):
                 continue
             if q.before and (k + 1 >= len(phones) or phones[k + 1] not in q.before):
+                continue
+            if codas and tuple(phones[k + 1:k + 1 + coda]) not in codas:
                 continue
             if endings and not word.endswith(endings):
                 continue
