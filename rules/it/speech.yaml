@@ -238,7 +238,8 @@ stress:
     - {id: it.q.esco, vowel: e, becomes: e, before: [s], endings: [esco, eschi],
        source: "the suffix -ésco is close (tedésco, frésco: standard Italian; Festival: 9 of 10 words of that sample); not -esca, whose pèsca (peach) is open: the feminine comes from the masculine by inflection"}
     - {id: it.q.etta, vowel: e, becomes: e, endings: [etta], source: "bicicletta b i tS i k l e1 t t a (Festival)"}
-    - {id: it.q.etto, vowel: e, becomes: e, endings: [etto]}
+    - {id: it.q.etto, vowel: e, becomes: e, endings: [etto, etti],
+       source: "the diminutive -étto and its plural (standard Italian; lexicon.tsv: 110 of 157 words in -etto, -etti close, the open ones Latin -ectus: affètto, dialètto)"}
     - {id: it.q.ezza, vowel: e, becomes: e, endings: [ezza], source: "-ezza is close (bellezza, altezza: Festival)"}
     # a stressed e or o right before another vowel is open (idèa, musèo, sèi, lèi, pòi, eròi: standard
     # Italian; Festival: e 72 of 77, o 27 of 33 of such words of all kinds on the wordfreq ranks read on
