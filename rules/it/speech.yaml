@@ -191,6 +191,21 @@ stress:
     - {id: it.s.imperative_clitic, endings: [atemi, ateti, ateci, atevi, atelo, atela, ateli, atele, atene, atesi, ategli, etemi, eteti, eteci, etevi, etelo, etela, eteli, etele, etene, etesi, etegli, itemi, iteti, iteci, itevi, itelo, itela, iteli, itele, itene, itesi, itegli],
        min_vowels: 3, position: antepenultimate,
        source: "imperative 2nd plural + enclitic pronoun, stress kept on the imperative (standard Italian)"}
+    # learned suffixes stressed on the syllable before them, as lexicon.tsv lists them (counted on
+    # 2026-12-13): -ide, -idi, -ido (àcido, lìquido, asteròide: 256 of 274; not the compounds in -cìda,
+    # -guìda), -ologo, -ografo (archeòlogo, biògrafo: 117 of 120), -udine, -igine, -agine (abitùdine,
+    # orìgine, indàgine: 28 of 28), -aneo (contemporàneo, istantàneo: 21 of 24)
+    - {id: it.s.cida, endings: [cida, cide, cidi, guida, guide], min_vowels: 3, position: penultimate,
+       source: "lexicon.tsv: the compounds in -cìda, -guìda (insetticìda, autoguìda) penultimate, 18 of 18 -ida, -ide, -idi words that are not antepenultimate"}
+    - {id: it.s.ide, endings: [ide, idi, ido], min_vowels: 3, position: antepenultimate,
+       source: "lexicon.tsv: 256 of 274 words of 3+ syllables in -ide, -idi, -ido, -ida antepenultimate; -ida left out: the unlisted ones are mostly verbs of -idare (affìda, confìda)"}
+    - {id: it.s.ologo, endings: [ologo, ologa, ologi, ologhe, ografo, ografa, ografi, ografe], min_vowels: 4,
+       position: antepenultimate,
+       source: "lexicon.tsv: 117 of 120 words in -ologo, -ografo and their inflections antepenultimate"}
+    - {id: it.s.udine, endings: [udine, udini, igine, igini, agine, agini], min_vowels: 3, position: antepenultimate,
+       source: "lexicon.tsv: 28 of 28 words in -udine, -igine, -agine antepenultimate"}
+    - {id: it.s.aneo, endings: [aneo, anea, anei, anee], min_vowels: 4, position: antepenultimate,
+       source: "lexicon.tsv: 21 of 24 words in -aneo and its inflections stressed on its a"}
     # the adjective suffix -ico (màgico, stratègico, telefònico: standard Italian; the few in -ìco, amìco,
     # antìco, fatìca, are lemmas the lexicons list); Festival: 16 of the 19 unlisted words in -ico,
     # -ica, -ici, -iche of the wordfreq ranks read on 2026-12-13 stressed before it
