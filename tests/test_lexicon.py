@@ -113,6 +113,8 @@ SOURCE = {                       # WikiPron-style IPA -> what the importer must 
     "manuale": ("m a ˈn w a l e", "m a n u a1 l e"),          # u after a consonant before a: a vowel (hiatus-u)
     "nuovo": ("ˈn w ɔ v o", "n w O1 v o"),                   # not before o: the diphthong uo
     "lanciare": ("l a n ˈt͡ʃ i a r e", None),                # -are, even with a stressed hidden i: a source error
+    "cantanti": ("ˈk a n t a n t i", None),                  # -ànti is stressed on its a: a source error
+    "cantante": ("k a n ˈt a n t e", "k a n t a1 n t e"),      # said as the regular ending is
     "automatico": ("a w t o ˈm a t i k o", "a u t o m a1 t i k o"),  # a falling diphthong's u is a vowel
     "assai": ("a s ˈs a j", "a s s a1 i"),                   # and its i: so the stress is not final
 }
@@ -124,7 +126,7 @@ def test_import_lexicon_converts_and_filters(tmp_path, run):
     out = tmp_path / "lexicon.tsv"
     r = run("kb", "import-lexicon", src, "--lang", "it", "-o", out)
     assert r.code == 0, r.err
-    assert r.out == (f"{out}: written (19 entries; skipped a regular ending said otherwise: 2, "
+    assert r.out == (f"{out}: written (20 entries; skipped a regular ending said otherwise: 3, "
                      "differs from the spelling beyond the lexical groups: 1, "
                      "final stress without a written accent: 1, letters outside the alphabet: 1, no primary "
                      "stress: 4, symbols outside the alphabet map: 1)\n")
@@ -174,7 +176,7 @@ def test_scanning_and_indexing_agree(kb):
     scan = Lexicon("x", it.lexicon_file)
     scanned = [scan._find(w) for w in words[:Lexicon.SCAN_LOOKUPS]] + [scan._find("zzzz")]
     index = Lexicon("x", it.lexicon_file)
-    assert len(index) == 27133
+    assert len(index) == 27120
     assert scanned == [index.entries.get(w) for w in words[:Lexicon.SCAN_LOOKUPS]] + [None]
     assert all(s is not None for s in scanned[:-1]) and len(words) > Lexicon.SCAN_LOOKUPS
     assert [scan._find(w) for w in words] == [index.entries[w] for w in words]     # past the scans

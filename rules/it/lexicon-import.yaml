@@ -79,7 +79,12 @@ allophones:
 # source errors, left to the rules.
 # So is the infinitive -are (gruut has 7 of its 3,093 -are entries otherwise: lanciare l a n tS i1 a r e,
 # trascurare t r a s k u1 r a r e; 4 words in -are not stressed on it are spelled in speech.yaml: cèsare).
-regular_endings: {zione: j o1 n e, zioni: j o1 n i, sione: j o1 n e, sioni: j o1 n i, are: a1 r e}
+# And so are the participle and adjective suffixes -ànte, -àndo, -atìvo, whose stress a closed or long
+# syllable holds (standard Italian; gruut has càntanti, sàltante, umilìante, lussureggìante, ìmmigrante,
+# significàtivo: 15 source errors, left to the rules).
+regular_endings: {zione: j o1 n e, zioni: j o1 n i, sione: j o1 n e, sioni: j o1 n i, are: a1 r e,
+                  ante: a1 n t e, anti: a1 n t i, ando: a1 n d o,
+                  ativo: a t i1 v o, ativa: a t i1 v a, ativi: a t i1 v i, ative: a t i1 v e}
 # The adjective suffix -óso has a voiceless s in the standard (famóso [s], DOP; phonetics.md §3.2: the
 # voiced one between vowels is the northern norm); gruut writes it either way. Festival says s in 47
 # of 60 -oso/-osa/-osi/-ose words of a random lexicon.tsv sample outside the measured lists. Only after
