@@ -300,11 +300,12 @@ stress:
 # mesi from mese), then the other gender (stessa from stesso), which may be another word (posto, posta).
 # The present of a verb in -ere stressed on its stem keeps the infinitive's stem vowel (scéndere
 # scéndo scénde, prèndere prèndo: standard Italian conjugation); not one stressed on -ére (vedére).
-# The plural of -io is -i (studio studi, episodio episodi) and some plurals change their spelling or
+# The plural of -io is -i (studio studi, episodio episodi), tried before the other gender (seri from
+# sèrio, not séra) and some plurals change their spelling or
 # consonant: -co -ci (pubblico pubblici, amico amici, greco greci), -ca -che (and the feminine plural
 # of -co: pubblico pubbliche), -co -chi, -ga -ghe, -go -ghi, -ga -ghi (collega colleghi), -go -gi
 # (psicologo psicologi): standard Italian, Serianni III.
-inflection: {a: [e, o, i, ere], e: [a, i, o, ere], i: [o, e, a, io, ere], o: [i, a, e, ere],
+inflection: {a: [e, o, i, ere], e: [a, i, o, ere], i: [o, e, io, a, ere], o: [i, a, e, ere],
              ci: [co], che: [ca, co], chi: [co], ghe: [ga], ghi: [go, ga], gi: [go]}
 # The third person plural adds an unstressed -no to the third singular (-are: parla, parlano; aveva,
 # avevano) or to the first singular (-ere, -ire: metto, mettono; dico, dicono), stress and vowels kept
