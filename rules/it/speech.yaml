@@ -539,7 +539,7 @@ spellings:
                          tèssere, època, èpoche, fièra, fière, ricètta, ricètte, enórme, enórmi, immigràto,
                          immigràta, immigràti, immigràte, connèsso, connèssa, connèssi, connèsse]
   names: [carmèlo, carmèla, enrìco, giòrgio, milàno, nàpoli, marìa, màrio, francésco, pàolo, parìgi, antònio, luìgi, àfrica, michèle, stèfano,
-          turchìa, dàvide, màntova, tàranto, ùdine, rìmini, bèrgamo, àncona, ìmola, càlabria, pèrugia,
+          turchìa, dàvide, màntova, tàranto, ùdine, rìmini, bèrgamo, àncona, ìmola, càlabria, perùgia,
           sàssari, òtranto, pavìa, cèsare, mònica, raffaèle, maròcco, giròlamo]
 durations:
   source: "inherent = mean phone durations of festlex-ifd ifd_diph_ds_dur.scm (phonetics.md §4.2); MIN = 0.45 INH (Klatt, phonetics.md §4.1); pauses as Festival inserts them (formats.md §1.5, observed: 0.3 s initial and after a comma, 0.4 s at a full stop and at the end)"
