@@ -101,5 +101,9 @@ ending_rewrites:
   - {id: ese, ending: ese, phones: e1 z e, becomes: e1 s e}
   - {id: esi, ending: esi, phones: e1 z i, becomes: e1 s i}
   - {id: eso, ending: eso, phones: e1 z o, becomes: e1 s o}
+# The noun suffix -ènza, -ènze is open (partènza, assènza: standard Italian, DOP); gruut writes it so
+# in 201 of its 203 entries, close in giacenza and valenza.
+  - {id: enza, ending: enza, phones: e1 n ts a, becomes: E1 n ts a, source: "standard Italian -ènza (DOP); gruut 201 of 203"}
+  - {id: enze, ending: enze, phones: e1 n ts e, becomes: E1 n ts e}
 # phonetics.md §3.2: ci/gi + a o u, i not stressed -> silent; a stressed i is heard (farmacia, energia).
 hidden_stressed: [i]
