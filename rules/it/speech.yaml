@@ -526,6 +526,9 @@ spellings:
   # (suoi: gruut s u O1 i, standard /ˈswɔi/)
   function words: [colùi, costùi, altrùi, pòi, ancóra, pròprio, pròpria, pròpri, pròprie, alcùno, alcùna, alcùni, alcùne,
                    qualsìasi, suòi, tuòi, mièi, vuòi, diètro]
+  # nouns and adjectives whose lexicon.tsv entry (or the rules) differ from the standard's stress, e/o
+  # or s (arèna, crèma, tèsto, icòna: open; férmo, dispósto, gelóso [s]: close; by the dictionary's
+  # marking as this file's notes say, not checked against DOP itself)
   nouns and adjectives: [fòto, òcchio, òcchi, pòchi, pòche, pósto, pósti, sòlito, sòlita, sòliti, sòlite,
                          lèttera, lèttere, vìdeo, lìnea, uòmini, scuòla, scuòle, luògo, luòghi, èuro,
                          euròpa, europèo, europèa, europèi, apèrto, apèrta, apèrti, apèrte, còppia,
@@ -537,10 +540,15 @@ spellings:
                          romàntico, romàntica, romàntici, romàntiche, meraviglióso, meravigliósa,
                          meravigliósi, meraviglióse, portàtile, portàtili, dìsputa, dìspute, tèssera,
                          tèssere, època, èpoche, fièra, fière, ricètta, ricètte, enórme, enórmi, immigràto,
-                         immigràta, immigràti, immigràte, connèsso, connèssa, connèssi, connèsse]
+                         immigràta, immigràti, immigràte, connèsso, connèssa, connèssi, connèsse,
+                         arèna, arène, baròcco, baròcca, baròcchi, baròcche, crèma, crème, discrèto,
+                         discrèta, discrèti, discrète, dispósto, dispósta, dispósti, dispóste, férmo, férma,
+                         férmi, férme, icòna, icòne, parallèlo, parallèla, parallèli, parallèle, tèsto,
+                         tèsti, gelóso, gelósa, gelósi, gelóse, orgoglióso, orgogliósa, orgogliósi,
+                         orgoglióse, senatóre, senatóri]
   names: [carmèlo, carmèla, enrìco, giòrgio, milàno, nàpoli, marìa, màrio, francésco, pàolo, parìgi, antònio, luìgi, àfrica, michèle, stèfano,
           turchìa, dàvide, màntova, tàranto, ùdine, rìmini, bèrgamo, àncona, ìmola, càlabria, perùgia,
-          sàssari, òtranto, pavìa, cèsare, mònica, raffaèle, maròcco, giròlamo]
+          sàssari, òtranto, pavìa, cèsare, mònica, raffaèle, maròcco, giròlamo, apòllo, viènna]
 durations:
   source: "inherent = mean phone durations of festlex-ifd ifd_diph_ds_dur.scm (phonetics.md §4.2); MIN = 0.45 INH (Klatt, phonetics.md §4.1); pauses as Festival inserts them (formats.md §1.5, observed: 0.3 s initial and after a comma, 0.4 s at a full stop and at the end)"
   inherent: {a: 64, a1: 102, e: 63, e1: 65, E: 63, E1: 83, i: 60, i1: 69, o: 67, o1: 81, O: 67, O1: 101,
