@@ -280,6 +280,10 @@ stress:
     # of 107, -er close in 52 of 54 (not -ier: it.q.je); o open in 120 of 126, -or close in 16 of 17 (not -uor: it.q.uo)
     - {id: it.q.er_final, vowel: e, becomes: e, last_syllable: true, endings: [er],
        source: "a final -er is close (Festival: 52 of 54 such words)"}
+    # e before g + the glide w is close (trégua, eségue, perséguo: standard Italian; lexicon.tsv
+    # séguito, strégua; Festival tregua, esegue): g w does not close its syllable as two consonants do
+    - {id: it.q.egu, vowel: e, becomes: e, coda: ["g w"],
+       source: "standard Italian -égu- (trégua, ségue); lexicon.tsv 2 of 2, Festival 2 of 2 on the read ranks"}
     - {id: it.q.e_closed, vowel: e, becomes: E, closed_syllable: true,
        source: "festa, ferro, dente, centro (Festival); a final closed syllable: hotel, internet, games (Festival: 98 of 107)"}
     - {id: it.q.oria, vowel: o, becomes: O, endings: [oria], source: "-oria (memoria, storia: Festival)"}
