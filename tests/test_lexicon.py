@@ -112,6 +112,7 @@ SOURCE = {                       # WikiPron-style IPA -> what the importer must 
     "riunire": ("r j u ˈn i r e", "r i u n i1 r e"),          # ri- + vowel: a hiatus (rewrite prefix-ri)
     "manuale": ("m a ˈn w a l e", "m a n u a1 l e"),          # u after a consonant before a: a vowel (hiatus-u)
     "nuovo": ("ˈn w ɔ v o", "n w O1 v o"),                   # not before o: the diphthong uo
+    "continuo": ("k o n ˈt i n w o", "k o n t i1 n u o"),    # but a final unstressed -uo is two syllables
     "lanciare": ("l a n ˈt͡ʃ i a r e", None),                # -are, even with a stressed hidden i: a source error
     "valenza": ("v a ˈl e n t͡s a", "v a l E1 n ts a"),      # -ènza is open (ending_rewrites)
     "cantanti": ("ˈk a n t a n t i", None),                  # -ànti is stressed on its a: a source error
@@ -127,7 +128,7 @@ def test_import_lexicon_converts_and_filters(tmp_path, run):
     out = tmp_path / "lexicon.tsv"
     r = run("kb", "import-lexicon", src, "--lang", "it", "-o", out)
     assert r.code == 0, r.err
-    assert r.out == (f"{out}: written (21 entries; skipped a regular ending said otherwise: 3, "
+    assert r.out == (f"{out}: written (22 entries; skipped a regular ending said otherwise: 3, "
                      "differs from the spelling beyond the lexical groups: 1, "
                      "final stress without a written accent: 1, letters outside the alphabet: 1, no primary "
                      "stress: 4, symbols outside the alphabet map: 1)\n")

@@ -37,6 +37,10 @@ rewrites:
   # of lexicon.tsv outside the measured lists, in Festival (before o it is the diphthong uo: w, 72 of 91)
   - {id: hiatus-u, phones: [w], before: [b, d, f, l, m, n, p, r, t, v, ts, dz], after: [a, e, i, E], becomes: [u],
      source: "Festival Italian keeps the u of situazione, manuale a vowel (16 of 18 on lexicon.tsv)"}
+  # and so is a final unstressed -uo after a consonant (contìnuo, indivìduo, resìduo, ànnuo: standard
+  # Italian; speech.yaml it.g2p.uo_final)
+  - {id: final-uo, phones: [w, o], before: [b, d, f, l, m, n, p, r, t, v, ts, dz], after: ["#"], becomes: [u, o],
+     source: "standard Italian: final unstressed -uo after a consonant is two syllables (contìnuo k o n t i1 n u o, Festival)"}
   # the prefix ri- before a vowel: a hiatus, as the rules read it (speech.yaml it.g2p.ri_hiatus); gruut
   # writes a glide in most (riuscire r j u S S i r e)
   - {id: prefix-ri, phones: [r, j], before: ["#"], becomes: [r, i],

@@ -139,6 +139,10 @@ rules:
      source: "initial vio- is a hiatus (violento v i o l E1 n t o: standard Italian, Festival)"}
   - {id: it.g2p.i, in: i, out: i}
   - {id: it.g2p.o, in: o, out: o}
+  # a final unstressed -uo after a consonant is two syllables (contìnuo, indivìduo, resìduo, ànnuo:
+  # standard Italian; Festival); a stressed final uo is written with its accent (può)
+  - {id: it.g2p.uo_final, in: u, out: u, hiatus: true, before: [C_U_HIATUS], after: [o, "#"],
+     source: "standard Italian: final -Cuo is u + o (continuo k o n t i1 n u o: Festival)"}
   - {id: it.g2p.u_hiatus, in: u, out: u, hiatus: true, before: [C_U_HIATUS], after: [A_E_I],
      source: "after a consonant (not q, g, s) u keeps its syllable before a, e, i (continua, attuale, situazione, manuale, distribuire: standard Italian; Festival: 120 of 150 such words of a random lexicon.tsv sample outside the measured lists)"}
   - {id: it.g2p.u, in: u, out: u}
