@@ -21,6 +21,7 @@ letter_classes:
   C_U_HIATUS: [b, c, d, f, l, m, n, p, r, t, v, z]
   A_E_I: [a, e, i, à, è, é, ì, í]
   A_E_I_O: [a, e, i, o]
+  A_O: [a, o, à, ò, ó]
   O_CLOSE: [o, ó]
   E_CLOSE: [e, é]
 # An unaccented i/u becomes a glide when a vowel follows it (left to right, before stress is counted):
@@ -137,6 +138,18 @@ rules:
   # lexicon.tsv words in vio- outside the measured lists); see lexicon-import.yaml initial-vio
   - {id: it.g2p.vio_hiatus, in: i, out: i, hiatus: true, before: ["#", v], after: [o],
      source: "initial vio- is a hiatus (violento v i o l E1 n t o: standard Italian, Festival)"}
+  # the i of avviare, inviare, rinviare, deviare keeps its syllable before a, o, as in their forms
+  # stressed on it (avvìo, invìo, rinvìo, devìo: standard Italian; gruut avviare, inviare, rinviare,
+  # deviare; Festival avviato, inviata, deviazione: 10 of 10 such words of the wordfreq ranks read; not
+  # before e: avviène is avvenire's)
+  - {id: it.g2p.avvia_hiatus, in: i, out: i, hiatus: true, before: ["#", a, v, v], after: [A_O],
+     source: "avviare a v v i a1 r e (standard Italian, gruut, Festival)"}
+  - {id: it.g2p.invia_hiatus, in: i, out: i, hiatus: true, before: ["#", i, n, v], after: [A_O],
+     source: "inviare i nf v i a1 r e (standard Italian, gruut, Festival)"}
+  - {id: it.g2p.rinvia_hiatus, in: i, out: i, hiatus: true, before: ["#", r, i, n, v], after: [A_O],
+     source: "rinviare r i nf v i a1 r e (standard Italian, gruut)"}
+  - {id: it.g2p.devia_hiatus, in: i, out: i, hiatus: true, before: ["#", d, e, v], after: [A_O],
+     source: "deviare d e v i a1 r e (standard Italian, gruut, Festival)"}
   - {id: it.g2p.i, in: i, out: i}
   - {id: it.g2p.o, in: o, out: o}
   # a final unstressed -uo after a consonant is two syllables (contìnuo, indivìduo, resìduo, ànnuo:
