@@ -194,6 +194,11 @@ stress:
        source: "verb third person plural of -ere, -ire verbs, stem stress (standard Italian conjugation)"}
     # the adjective suffixes -àbile, -ìbile, -évole (affidàbile, possìbile, piacévole: standard Italian;
     # Festival: 370 of 371 such words of a random lexicon.tsv sample outside the measured lists)
+    # the third person plural of the passato remoto and of the imperfect subjunctive keeps the stress of
+    # the singular (dovèttero, rimàsero, vìdero, vénnero, fóssero: standard Italian conjugation)
+    - {id: it.s.remoto_plural, endings: [ttero, sero, ssero, dero, nnero, llero, ppero, bbero, cquero], min_vowels: 3,
+       position: antepenultimate,
+       source: "passato remoto 3rd plural = singular + -ro (dovètte dovèttero, rimàse rimàsero: standard Italian conjugation, Serianni XI)"}
     - {id: it.s.abile, endings: [abile, abili, ibile, ibili, evole, evoli], min_vowels: 3, position: antepenultimate,
        source: "the suffixes -àbile, -ìbile, -évole are stressed before them (standard Italian)"}
     # English words in consonant + y of three or more syllables (privacy, policy, community): Festival's
@@ -299,6 +304,13 @@ stress:
        source: "a final -er is close (Festival: 52 of 54 such words)"}
     # e before g + the glide w is close (trégua, eségue, perséguo: standard Italian; lexicon.tsv
     # séguito, strégua; Festival tregua, esegue): g w does not close its syllable as two consonants do
+    # in an open penultimate syllable, a stressed e before r, l is open in most words of lexicon.tsv
+    # (sevèro, mistèro, -èra, candèla, fedèle; counted on 2026-12-13), but the infinitive -ére
+    # (vedére, possedére: standard Italian conjugation)
+    - {id: it.q.ere_infinitive, vowel: e, becomes: e, last_syllable: false, endings: [ere],
+       source: "the infinitive of the second conjugation stressed on -ére is close (standard Italian)"}
+    - {id: it.q.e_open_syllable, vowel: e, becomes: E, last_syllable: false, coda: [r, l],
+       source: "lexicon.tsv penultimate stressed e open before r 258 of 320, l 35 of 49 (Festival, read ranks: 114/168, 30/47)"}
     - {id: it.q.egu, vowel: e, becomes: e, coda: ["g w"],
        source: "standard Italian -égu- (trégua, ségue); lexicon.tsv 2 of 2, Festival 2 of 2 on the read ranks"}
     - {id: it.q.e_closed, vowel: e, becomes: E, closed_syllable: true,
@@ -309,6 +321,11 @@ stress:
     # a stressed o before these consonants is open in most words of lexicon.tsv that have it
     # (pòrto, gròsso, sciòcco, fòglia, colònia, mòrfina, dòppio, occhio, stòria; counted on
     # 2026-12-13 by stressed-o coda, with Festival's phones of the wordfreq ranks read that day)
+    # in an open penultimate syllable, a stressed o before l, t, k, g is open in most words of
+    # lexicon.tsv (scuòla, vòlo, nòta, fuòco, pòco, lògo; counted on 2026-12-13, Festival on the read
+    # ranks alike); before n, r, s it stays close (-óne, -óre, -óso: 1433, 589, 397 close)
+    - {id: it.q.o_open_syllable, vowel: o, becomes: O, last_syllable: false, coda: [l, t, k, g],
+       source: "lexicon.tsv penultimate stressed o open before l 114 of 126, t 55 of 63, k 19 of 19, g 15 of 22 (Festival, read ranks: 25/34, 33/36, 15/15, 10/12)"}
     - {id: it.q.o_coda_open, vowel: o, becomes: O, coda: ["r t", "s s", "k k", "L L", "n j", "r f", "p j", "k k j", "r j", "ts ts", "l t"],
        source: "lexicon.tsv stressed o open: before r t 49 of 53, s s 46 of 55, k k 34 of 39, L L 29 of 33, n j 28 of 29, r f 30 of 32, p j 19 of 19, k k j 15 of 15, r j 91 of 91, ts ts 12 of 17 (Festival, read ranks: 50/54, 40/47, 14/19, 24/27, 12/12, 1/1, 2/2, 4/4, 23/23, 4/6); l t only 10 of 21 listed (mólto, vólto, ascólto are), but the unlisted -olt- words are the participles of -ògliere, -òlvere (tòlto, accòlto, avvòlto, coinvòlto: standard Italian; Festival 34 of 45 on the read ranks)"}
     - {id: it.q.or_final, vowel: o, becomes: o, last_syllable: true, endings: [or],
