@@ -317,6 +317,11 @@ stress:
        source: "festa, ferro, dente, centro (Festival); a final closed syllable: hotel, internet, games (Festival: 98 of 107)"}
     - {id: it.q.oria, vowel: o, becomes: O, endings: [oria], source: "-oria (memoria, storia: Festival)"}
     - {id: it.q.orio, vowel: o, becomes: O, endings: [orio]}
+    # a stressed o before consonants and the glide j is open (stòria, òdio, petròlio, negòzio,
+    # episòdio, colòquio: Latin short o before a hiatus; lexicon.tsv 228 of 238 words with such an o,
+    # counted on 2026-12-13, but gónfio, sóffio and dóppio close)
+    - {id: it.q.o_before_glide, vowel: o, becomes: O, coda_ends: [j],
+       source: "lexicon.tsv: stressed o before consonants + j open in 228 of 238 entries"}
     - {id: it.q.uo, vowel: o, becomes: O, after: [w], source: "uomo, buono, cuore, fuoco (Festival)"}
     # a stressed o before these consonants is open in most words of lexicon.tsv that have it
     # (pòrto, gròsso, sciòcco, fòglia, colònia, mòrfina, dòppio, occhio, stòria; counted on

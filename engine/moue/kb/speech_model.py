@@ -91,6 +91,8 @@ class QualityRule(Strict):
     coda: list[str] = []
     """Only when the consonants after it, up to the next vowel, are exactly one of these phone
     sequences (`r t`: pòrto; `s s`: gròsso)."""
+    coda_ends: list[str] = []
+    """Only when those consonants are two or more and end in one of these phones (j: stòria, prèmio)."""
     endings: list[str] = []
     """Only in words with one of these spelling endings."""
     source: Optional[str] = None

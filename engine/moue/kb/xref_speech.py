@@ -58,6 +58,10 @@ def check_speech(ck, lang: str, path: str, sp, sym: LangSymbols) -> None:
                 if ph not in sym.inventory:
                     ck.add(path, ("stress", "quality", i, key, j), "KB020", f"quality rule '{q.id}': unknown phoneme "
                            f"'{ph}'" + did_you_mean(ph, sym.inventory))
+        for j, ph in enumerate(q.coda_ends):
+            if ph not in sym.inventory or ph in sym.vowels:
+                ck.add(path, ("stress", "quality", i, "coda_ends", j), "KB020", f"quality rule '{q.id}': coda_ends "
+                       f"'{ph}' is not a consonant phoneme" + did_you_mean(ph, sym.inventory))
         for j, seq in enumerate(q.coda):
             for ph in seq.split() or [""]:
                 if ph in sym.vowels:

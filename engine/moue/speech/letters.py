@@ -183,6 +183,8 @@ class LetterRules:
                 continue
             if codas and tuple(phones[k + 1:k + 1 + coda]) not in codas:
                 continue
+            if q.coda_ends and (coda < 2 or phones[k + coda] not in q.coda_ends):
+                continue
             if endings and not word.endswith(endings):
                 continue
             if trace is not None:
