@@ -102,7 +102,7 @@ def test_inflected_forms_and_final_hiatus(it, word, phones):
     ("riesco", "r i E1 s k o"),             # ri- read alone: its i is not a glide before esco
     ("intervenuto", "i n t e r v e n u1 t o"),   # inter- unstressed: not the E of a closed final syllable
     ("scendono", "S e1 n d o n o"),         # scendo, read from scéndere (its stem stressed), + -no
-    ("gode", "g o1 d e"),                   # not from godére, stressed on its ending: the rules
+    ("gode", "g O1 d e"),                   # not from godére, stressed on its ending: the rules (o before d open, as Festival says)
     ("nervosi", "n e r v o1 s i"),          # -óso keeps its s (nervoso is listed with it)
 ])
 def test_verb_endings_suffix_and_stress_positions(it, word, phones):
@@ -129,7 +129,7 @@ def test_spellings_are_read_with_their_accent(it, word, spelled, phones):
 
 
 def test_derivations_are_tried_in_the_order_speech_yaml_gives(kb_copy):
-    """speech.yaml derivations: the order is data; a way left out is off (stanotte read by the rules)."""
+    """speech.yaml derivations: the order is data; a way left out is off (prosegue read by the rules)."""
     from moue.kb.load import load_kb
     sp = kb_copy / "rules/it/speech.yaml"
     text = sp.read_text(encoding="utf-8")
@@ -137,7 +137,7 @@ def test_derivations_are_tried_in_the_order_speech_yaml_gives(kb_copy):
     sp.write_text(text.replace("derivations: [inflection, suffixes, apocope, prefixes]",
                                "derivations: [inflection, suffixes, apocope]"), encoding="utf-8")
     g2p = g2p_for(load_kb(kb_copy, lints=False, only="it", lexicons=False).language("it"))
-    assert " ".join(g2p.word("stanotte")) == "s t a n o1 t t e"         # the rules' close o, not notte's
+    assert " ".join(g2p.word("prosegue")) == "p r o z e1 g w e"         # the rules' voiced s, not segue's
     assert " ".join(g2p.word("volte")) == "v O1 l t e"                  # inflection still on
 
 

@@ -288,6 +288,10 @@ stress:
     # a proparoxytone's stressed o in an open syllable is open (pòvero, còmodo, -òlogo,
     # telefònico: Festival 114 of 120 such words of all kinds on the ranks read on 2026-12-13, and 19
     # of 19 unlisted); its e mostly so (84 of 129, unlisted 18 of 28)
+    - {id: it.q.evole, vowel: e, becomes: e, endings: [evole, evoli],
+       source: "the suffix -évole is close (piacévole, amichévole: standard Italian; lexicon.tsv 68 of 68)"}
+    - {id: it.q.ografo, vowel: o, becomes: O, endings: [ografo, ografa, ografi, ografe],
+       source: "-ògrafo is open (biògrafo, fotògrafo: standard Italian; lexicon.tsv 31 of 39)"}
     - {id: it.q.o_proparoxytone, vowel: o, becomes: O, vowels_after: 2, closed_syllable: false,
        source: "Festival: 114 of 120 proparoxytones stressed on o in an open syllable have O"}
     - {id: it.q.e_proparoxytone, vowel: e, becomes: E, vowels_after: 2,
@@ -309,7 +313,11 @@ stress:
     # (vedére, possedére: standard Italian conjugation)
     - {id: it.q.ere_infinitive, vowel: e, becomes: e, last_syllable: false, endings: [ere],
        source: "the infinitive of the second conjugation stressed on -ére is close (standard Italian)"}
-    - {id: it.q.e_open_syllable, vowel: e, becomes: E, last_syllable: false, coda: [r, l],
+    - {id: it.q.remo, vowel: e, becomes: e, endings: [remo],
+       source: "the future first person plural -rémo is close (saremo, andremo: standard Italian conjugation)"}
+    - {id: it.q.ecchio, vowel: e, becomes: e, coda: ["k k j"],
+       source: "-écchio is close (orécchio, parécchio, sécchio: standard Italian; lexicon.tsv 9 of 11, not vècchio)"}
+    - {id: it.q.e_open_syllable, vowel: e, becomes: E, last_syllable: false, coda: [r, l, m, k, b, dZ],
        source: "lexicon.tsv penultimate stressed e open before r 258 of 320, l 35 of 49 (Festival, read ranks: 114/168, 30/47)"}
     - {id: it.q.egu, vowel: e, becomes: e, coda: ["g w"],
        source: "standard Italian -égu- (trégua, ségue); lexicon.tsv 2 of 2, Festival 2 of 2 on the read ranks"}
@@ -329,7 +337,9 @@ stress:
     # in an open penultimate syllable, a stressed o before l, t, k, g is open in most words of
     # lexicon.tsv (scuòla, vòlo, nòta, fuòco, pòco, lògo; counted on 2026-12-13, Festival on the read
     # ranks alike); before n, r, s it stays close (-óne, -óre, -óso: 1433, 589, 397 close)
-    - {id: it.q.o_open_syllable, vowel: o, becomes: O, last_syllable: false, coda: [l, t, k, g],
+    - {id: it.q.dotto, vowel: o, becomes: o, endings: [dotto, dotta, dotti, dotte],
+       source: "the participles of -dùrre are close (prodótto, condótto, ridótto: standard Italian)"}
+    - {id: it.q.o_open_syllable, vowel: o, becomes: O, last_syllable: false, coda: [l, t, k, g, d, m, "t t", dZ, "dZ dZ"],
        source: "lexicon.tsv penultimate stressed o open before l 114 of 126, t 55 of 63, k 19 of 19, g 15 of 22 (Festival, read ranks: 25/34, 33/36, 15/15, 10/12)"}
     - {id: it.q.o_coda_open, vowel: o, becomes: O, coda: ["r t", "s s", "k k", "L L", "n j", "r f", "p j", "k k j", "r j", "ts ts", "l t"],
        source: "lexicon.tsv stressed o open: before r t 49 of 53, s s 46 of 55, k k 34 of 39, L L 29 of 33, n j 28 of 29, r f 30 of 32, p j 19 of 19, k k j 15 of 15, r j 91 of 91, ts ts 12 of 17 (Festival, read ranks: 50/54, 40/47, 14/19, 24/27, 12/12, 1/1, 2/2, 4/4, 23/23, 4/6); l t only 10 of 21 listed (mólto, vólto, ascólto are), but the unlisted -olt- words are the participles of -ògliere, -òlvere (tòlto, accòlto, avvòlto, coinvòlto: standard Italian; Festival 34 of 45 on the read ranks)"}
@@ -568,7 +578,7 @@ spellings:
   # function words, adverbs, names; and gruut entries that split a diphthong the standard keeps
   # (suoi: gruut s u O1 i, standard /ˈswɔi/)
   function words: [colùi, costùi, altrùi, pòi, ancóra, pròprio, pròpria, pròpri, pròprie, alcùno, alcùna, alcùni, alcùne,
-                   qualsìasi, suòi, tuòi, mièi, vuòi, diètro]
+                   qualsìasi, suòi, tuòi, mièi, vuòi, diètro, sótto]
   # nouns and adjectives whose lexicon.tsv entry (or the rules) differ from the standard's stress, e/o
   # or s (arèna, crèma, tèsto, icòna: open; férmo, dispósto, gelóso [s]: close; by the dictionary's
   # marking as this file's notes say, not checked against DOP itself)
@@ -591,7 +601,7 @@ spellings:
                          orgoglióse, senatóre, senatóri]
   names: [carmèlo, carmèla, enrìco, giòrgio, milàno, nàpoli, marìa, màrio, francésco, pàolo, parìgi, antònio, luìgi, àfrica, michèle, stèfano,
           turchìa, dàvide, màntova, tàranto, ùdine, rìmini, bèrgamo, àncona, ìmola, càlabria, perùgia,
-          sàssari, òtranto, pavìa, cèsare, mònica, raffaèle, maròcco, giròlamo, apòllo, viènna]
+          sàssari, òtranto, pavìa, cèsare, mònica, raffaèle, maròcco, giròlamo, apòllo, viènna, róma]
 durations:
   source: "inherent = mean phone durations of festlex-ifd ifd_diph_ds_dur.scm (phonetics.md §4.2); MIN = 0.45 INH (Klatt, phonetics.md §4.1); pauses as Festival inserts them (formats.md §1.5, observed: 0.3 s initial and after a comma, 0.4 s at a full stop and at the end)"
   inherent: {a: 64, a1: 102, e: 63, e1: 65, E: 63, E1: 83, i: 60, i1: 69, o: 67, o1: 81, O: 67, O1: 101,
