@@ -296,6 +296,10 @@ stress:
        source: "Festival: 114 of 120 proparoxytones stressed on o in an open syllable have O"}
     - {id: it.q.e_proparoxytone, vowel: e, becomes: E, vowels_after: 2,
        source: "Festival: 84 of 129 proparoxytones stressed on e in an open syllable have E (closed: 107 of 149)"}
+    - {id: it.q.egio, vowel: e, becomes: E, coda: [dZ],
+       source: "a stressed e before a single dZ is open (collègio, privilègio, règio, egrègio: standard Italian; lexicon.tsv 13 of 15)"}
+    - {id: it.q.ene, vowel: e, becomes: E, coda: [n], endings: [ene],
+       source: "-ène is open (bène, gène, benzène, -cène: lexicon.tsv 39 of 40 words in -ene stressed there, not -iene)"}
     - {id: it.q.e_palatal, vowel: e, becomes: e, before: [tS, dZ, J, L],
        source: "e before a long palatal or affricate stays close (legge, legno, freccia, degli: Festival)"}
     - {id: it.q.je, vowel: e, becomes: E, after: [j],
@@ -317,7 +321,7 @@ stress:
        source: "the future first person plural -rémo is close (saremo, andremo: standard Italian conjugation)"}
     - {id: it.q.ecchio, vowel: e, becomes: e, coda: ["k k j"],
        source: "-écchio is close (orécchio, parécchio, sécchio: standard Italian; lexicon.tsv 9 of 11, not vècchio)"}
-    - {id: it.q.e_open_syllable, vowel: e, becomes: E, last_syllable: false, coda: [r, l, m, k, b, dZ],
+    - {id: it.q.e_open_syllable, vowel: e, becomes: E, last_syllable: false, coda: [r, l, m, k, b],
        source: "lexicon.tsv penultimate stressed e open before r 258 of 320, l 35 of 49 (Festival, read ranks: 114/168, 30/47)"}
     - {id: it.q.egu, vowel: e, becomes: e, coda: ["g w"],
        source: "standard Italian -égu- (trégua, ségue); lexicon.tsv 2 of 2, Festival 2 of 2 on the read ranks"}
@@ -578,7 +582,7 @@ spellings:
   # function words, adverbs, names; and gruut entries that split a diphthong the standard keeps
   # (suoi: gruut s u O1 i, standard /ˈswɔi/)
   function words: [colùi, costùi, altrùi, pòi, ancóra, pròprio, pròpria, pròpri, pròprie, alcùno, alcùna, alcùni, alcùne,
-                   qualsìasi, suòi, tuòi, mièi, vuòi, diètro, sótto]
+                   qualsìasi, suòi, tuòi, mièi, vuòi, diètro, sótto, gliéne]
   # nouns and adjectives whose lexicon.tsv entry (or the rules) differ from the standard's stress, e/o
   # or s (arèna, crèma, tèsto, icòna: open; férmo, dispósto, gelóso [s]: close; by the dictionary's
   # marking as this file's notes say, not checked against DOP itself)
