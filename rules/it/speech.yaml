@@ -199,6 +199,14 @@ stress:
     - {id: it.s.remoto_plural, endings: [ttero, sero, ssero, dero, nnero, llero, ppero, bbero, cquero], min_vowels: 3,
        position: antepenultimate,
        source: "passato remoto 3rd plural = singular + -ro (dovètte dovèttero, rimàse rimàsero: standard Italian conjugation, Serianni XI)"}
+    # the infinitive of the second conjugation is stressed on its stem (prèndere, vìvere) when a
+    # consonant pair or -id-, -ud-, -im-, -iv-, -um-, -ig- comes before -ere (lexicon.tsv, counted on
+    # 2026-12-13: 319 of 325 words in such endings; the infinitives in -ére are vedére, tenére, cadére...)
+    - {id: it.s.ere_stem, endings: [ndere, ngere, ttere, rgere, ggere, lgere, scere, rrere, lvere, rcere, rdere,
+                                    ncere, ssere, rnere, mpere, stere, ltere, rtere, lcere, rmere, mmere, ddere,
+                                    idere, udere, imere, ivere, umere, igere],
+       min_vowels: 3, position: antepenultimate,
+       source: "lexicon.tsv: 319 of 325 words in these endings antepenultimate (not leggére light, clistère)"}
     - {id: it.s.abile, endings: [abile, abili, ibile, ibili, evole, evoli], min_vowels: 3, position: antepenultimate,
        source: "the suffixes -àbile, -ìbile, -évole are stressed before them (standard Italian)"}
     # English words in consonant + y of three or more syllables (privacy, policy, community): Festival's
