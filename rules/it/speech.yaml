@@ -207,6 +207,15 @@ stress:
                                     idere, udere, imere, ivere, umere, igere],
        min_vowels: 3, position: antepenultimate,
        source: "lexicon.tsv: 319 of 325 words in these endings antepenultimate (not leggére light, clistère)"}
+    # learned suffixes unstressed themselves, the syllable before them stressed (termòmetro, artìcolo,
+    # carbonìfero, cancerògeno, ipòtesi, anònimo, anàlisi, centèsimo, capìtolo, règola; lexicon.tsv,
+    # counted on 2026-12-13)
+    - {id: it.s.learned_suffix, endings: [metro, metri, icolo, icola, icoli, icole, acolo, acoli, ucolo, ucola,
+                                          ucoli, ucole, ifero, ifera, iferi, ifere, ogeno, ogena, ogeni, genesi,
+                                          onimo, onima, onimi, onime, alisi, tesi, esimo, esima, esimi, esime,
+                                          tolo, toli, golo, goli, bolo, boli, bola, bole, tola, tole, gola, gole],
+       min_vowels: 3, position: antepenultimate,
+       source: "lexicon.tsv: -metro 66 of 68, -icolo/-acolo/-ucolo 42 of 43, -ifero 29 of 29, -ogeno 18 of 18, -genesi 23 of 23, -onimo 17 of 17, -alisi 7 of 7, -tesi 11 of 11, -esimo 41 of 42, -tolo/-golo/-bolo 56 of 56, -tola/-gola 37 of 39 antepenultimate (not pistòla)"}
     - {id: it.s.abile, endings: [abile, abili, ibile, ibili, evole, evoli], min_vowels: 3, position: antepenultimate,
        source: "the suffixes -àbile, -ìbile, -évole are stressed before them (standard Italian)"}
     # English words in consonant + y of three or more syllables (privacy, policy, community): Festival's
