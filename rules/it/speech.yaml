@@ -327,19 +327,19 @@ stress:
     # of 107, -er close in 52 of 54 (not -ier: it.q.je); o open in 120 of 126, -or close in 16 of 17 (not -uor: it.q.uo)
     - {id: it.q.er_final, vowel: e, becomes: e, last_syllable: true, endings: [er],
        source: "a final -er is close (Festival: 52 of 54 such words)"}
-    # e before g + the glide w is close (trégua, eségue, perséguo: standard Italian; lexicon.tsv
-    # séguito, strégua; Festival tregua, esegue): g w does not close its syllable as two consonants do
-    # in an open penultimate syllable, a stressed e before r, l is open in most words of lexicon.tsv
-    # (sevèro, mistèro, -èra, candèla, fedèle; counted on 2026-12-13), but the infinitive -ére
-    # (vedére, possedére: standard Italian conjugation)
+    # a stressed e before r, l, m, k, b, a vowel after them, is open in most words of lexicon.tsv
+    # (sevèro, mistèro, -èra, candèla, fedèle, problèma, bibliotèca, plèbe; counted on 2026-12-13), but
+    # the infinitive -ére (vedére, possedére: standard Italian conjugation)
     - {id: it.q.ere_infinitive, vowel: e, becomes: e, last_syllable: false, endings: [ere],
        source: "the infinitive of the second conjugation stressed on -ére is close (standard Italian)"}
     - {id: it.q.remo, vowel: e, becomes: e, endings: [remo],
        source: "the future first person plural -rémo is close (saremo, andremo: standard Italian conjugation)"}
     - {id: it.q.ecchio, vowel: e, becomes: e, coda: ["k k j"],
        source: "-écchio is close (orécchio, parécchio, sécchio: standard Italian; lexicon.tsv 9 of 11, not vècchio)"}
-    - {id: it.q.e_open_syllable, vowel: e, becomes: E, last_syllable: false, coda: [r, l, m, k, b],
-       source: "lexicon.tsv penultimate stressed e open before r 258 of 320, l 35 of 49 (Festival, read ranks: 114/168, 30/47)"}
+    - {id: it.q.e_open_before, vowel: e, becomes: E, last_syllable: false, coda: [r, l, m, k, b],
+       source: "lexicon.tsv stressed e open before r 310 of 373, l 63 of 77, m 67 of 71, k 40 of 44, b 19 of 23"}
+    # e before g + the glide w is close (trégua, eségue, perséguo: standard Italian; lexicon.tsv
+    # séguito, strégua; Festival tregua, esegue): g w does not close its syllable as two consonants do
     - {id: it.q.egu, vowel: e, becomes: e, coda: ["g w"],
        source: "standard Italian -égu- (trégua, ségue); lexicon.tsv 2 of 2, Festival 2 of 2 on the read ranks"}
     - {id: it.q.e_closed, vowel: e, becomes: E, closed_syllable: true,
@@ -352,16 +352,18 @@ stress:
     - {id: it.q.o_before_glide, vowel: o, becomes: O, coda_ends: [j],
        source: "lexicon.tsv: stressed o before consonants + j open in 228 of 238 entries"}
     - {id: it.q.uo, vowel: o, becomes: O, after: [w], source: "uomo, buono, cuore, fuoco (Festival)"}
-    # a stressed o before these consonants is open in most words of lexicon.tsv that have it
-    # (pòrto, gròsso, sciòcco, fòglia, colònia, mòrfina, dòppio, occhio, stòria; counted on
-    # 2026-12-13 by stressed-o coda, with Festival's phones of the wordfreq ranks read that day)
-    # in an open penultimate syllable, a stressed o before l, t, k, g is open in most words of
-    # lexicon.tsv (scuòla, vòlo, nòta, fuòco, pòco, lògo; counted on 2026-12-13, Festival on the read
-    # ranks alike); before n, r, s it stays close (-óne, -óre, -óso: 1433, 589, 397 close)
+    # a stressed o before these consonants, a vowel after them, is open in most words of lexicon.tsv
+    # (scuòla, nòta, fuòco, lògo, mòdo, uòmo, glòbo, elògio, pòggio, svòlgere, risòlvere, tòrcere;
+    # counted on 2026-12-13 over every stressed o, Festival on the read ranks alike); before n, r, s it
+    # stays close (-óne, -óre, -óso), and so do the participles of -dùrre
     - {id: it.q.dotto, vowel: o, becomes: o, endings: [dotto, dotta, dotti, dotte],
        source: "the participles of -dùrre are close (prodótto, condótto, ridótto: standard Italian)"}
-    - {id: it.q.o_open_syllable, vowel: o, becomes: O, last_syllable: false, coda: [l, t, k, g, d, m, "t t", dZ, "dZ dZ"],
-       source: "lexicon.tsv penultimate stressed o open before l 114 of 126, t 55 of 63, k 19 of 19, g 15 of 22 (Festival, read ranks: 25/34, 33/36, 15/15, 10/12)"}
+    - {id: it.q.o_open_before, vowel: o, becomes: O, last_syllable: false,
+       coda: [l, t, k, g, d, m, b, "t t", dZ, "dZ dZ", "l dZ", "l v", "r tS"],
+       source: "lexicon.tsv stressed o open before l 228 of 244, t 105 of 114, k 24 of 26, g 19 of 28, d 56 of 61, m 143 of 159, b 30 of 31, t t 133 of 157, dZ 98 of 102, dZ dZ 8 of 8, l dZ 14 of 14, l v 9 of 10, r tS 8 of 10"}
+    # and before these consonant groups in most words of lexicon.tsv that have it
+    # (pòrto, gròsso, sciòcco, fòglia, colònia, mòrfina, còpia, òcchio, stòria; counted on
+    # 2026-12-13 by stressed-o coda, with Festival's phones of the wordfreq ranks read that day)
     - {id: it.q.o_coda_open, vowel: o, becomes: O, coda: ["r t", "s s", "k k", "L L", "n j", "r f", "p j", "k k j", "r j", "ts ts", "l t"],
        source: "lexicon.tsv stressed o open: before r t 49 of 53, s s 46 of 55, k k 34 of 39, L L 29 of 33, n j 28 of 29, r f 30 of 32, p j 19 of 19, k k j 15 of 15, r j 91 of 91, ts ts 12 of 17 (Festival, read ranks: 50/54, 40/47, 14/19, 24/27, 12/12, 1/1, 2/2, 4/4, 23/23, 4/6); l t only 10 of 21 listed (mólto, vólto, ascólto are), but the unlisted -olt- words are the participles of -ògliere, -òlvere (tòlto, accòlto, avvòlto, coinvòlto: standard Italian; Festival 34 of 45 on the read ranks)"}
     - {id: it.q.or_final, vowel: o, becomes: o, last_syllable: true, endings: [or],
