@@ -183,6 +183,11 @@ stress:
        source: "Festival's Italian: the vowel before a final y stressed in 26 of 27 unlisted words"}
     - {id: it.s.vowel_w, endings: [aw, ew, ow, aws, ews, ows], min_vowels: 2, position: penultimate,
        source: "Festival's Italian: the vowel before a final w stressed (show, news, view)"}
+    # a word ending in two consonant letters or more (network, project, albert, sound) keeps the
+    # penultimate, as Festival reads them; only a single final consonant draws the stress to the end
+    - {id: it.s.consonant_cluster_final, endings: [b, c, d, f, g, h, k, l, m, n, p, q, r, s, t, v, w, x, z],
+       final_class: C, min_final: 2, min_vowels: 2, position: penultimate,
+       source: "Festival's Italian: the penultimate vowel stressed in 47 of 54 unlisted words ending in 2+ consonant letters of the wordfreq ranks read on 2026-12-13"}
     - {id: it.s.consonant_final, endings: [b, c, d, f, g, h, k, l, m, n, p, q, r, s, t, v, w, x, z], min_vowels: 2,
        position: final,
        source: "Festival's Italian (voice_lp_diphone) on the unlisted consonant-final words of the wordfreq ranks read on 2026-12-13 (1-2400, 2701-3000, 3901-5400, 6301-7900, 9401-14000): the last vowel stressed in 240 of 390, the one before it in 123 (names and loans in Festival's lexicon: london, miller)"}
@@ -325,6 +330,12 @@ stress:
     # open vowel, except before a single final r (twitter, leader; signor, color): Festival's letter-to-sound
     # rules, measured on all the words of the ranks of it.s.consonant_final, listed or not: e open in 98
     # of 107, -er close in 52 of 54 (not -ier: it.q.je); o open in 120 of 126, -or close in 16 of 17 (not -uor: it.q.uo)
+    # the stressed e, o of a word ending in two consonant letters or more (a loan: network, project,
+    # concept, sound) are open, as Festival says them
+    - {id: it.q.loan_e, vowel: e, becomes: E, final_class: C, min_final: 2,
+       source: "Festival's Italian: stressed e open in 58 of 62 words ending in 2+ consonant letters of the wordfreq ranks read on 2026-12-13"}
+    - {id: it.q.loan_o, vowel: o, becomes: O, final_class: C, min_final: 2,
+       source: "Festival's Italian: stressed o open in 63 of 71 such words (not shopping)"}
     - {id: it.q.er_final, vowel: e, becomes: e, last_syllable: true, endings: [er],
        source: "a final -er is close (Festival: 52 of 54 such words)"}
     # a stressed e before r, l, m, k, b, a vowel after them, is open in most words of lexicon.tsv

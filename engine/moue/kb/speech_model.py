@@ -65,6 +65,10 @@ class PositionRule(Strict):
     """Exact number of vowels (syllable nuclei) of the word."""
     min_vowels: int = Field(2, ge=1)
     """Least number of vowels (when `vowels` is not given)."""
+    final_class: Optional[str] = None
+    """A letter class: only when at least `min_final` letters of it end the word."""
+    min_final: int = Field(1, ge=1)
+    """(with `final_class`) how many (2 letters of C: network, project)."""
     position: Literal["penultimate", "final", "initial", "antepenultimate"]
     source: Optional[str] = None
 
@@ -93,6 +97,10 @@ class QualityRule(Strict):
     sequences (`r t`: pòrto; `s s`: gròsso)."""
     coda_ends: list[str] = []
     """Only when those consonants are two or more and end in one of these phones (j: stòria, prèmio)."""
+    final_class: Optional[str] = None
+    """A letter class: only in words that end in at least `min_final` letters of it."""
+    min_final: int = Field(1, ge=1)
+    """(with `final_class`) how many."""
     endings: list[str] = []
     """Only in words with one of these spelling endings."""
     source: Optional[str] = None

@@ -47,7 +47,14 @@ def check_speech(ck, lang: str, path: str, sp, sym: LangSymbols) -> None:
                 if item not in items:
                     ck.add(path, ("rules", i, side, j), "KB021", f"rule '{rule.id}': '{item}' is neither a "
                            "letter nor a letter class" + did_you_mean(item, sp.letter_classes))
+    for i, pos in enumerate(sp.stress.positions):
+        if pos.final_class is not None and pos.final_class not in sp.letter_classes:
+            ck.add(path, ("stress", "positions", i, "final_class"), "KB021", f"stress rule '{pos.id}': "
+                   f"'{pos.final_class}' is not a letter class" + did_you_mean(pos.final_class, sp.letter_classes))
     for i, q in enumerate(sp.stress.quality):
+        if q.final_class is not None and q.final_class not in sp.letter_classes:
+            ck.add(path, ("stress", "quality", i, "final_class"), "KB021", f"quality rule '{q.id}': "
+                   f"'{q.final_class}' is not a letter class" + did_you_mean(q.final_class, sp.letter_classes))
         for key in ("vowel", "becomes"):
             v = getattr(q, key)
             if v not in sym.vowels:

@@ -152,13 +152,21 @@ class LetterRules:
         position = st.default
         for rule, endings in self._positions:
             if (len(nuclei) == rule.vowels if rule.vowels else len(nuclei) >= rule.min_vowels) \
-                    and word.endswith(endings):
+                    and word.endswith(endings) and (rule.final_class is None
+                                                    or self._final_run(word, rule.final_class) >= rule.min_final):
                 position = rule.position
                 if trace is not None:
                     trace.append(rule.id)
                 break
         at = {"penultimate": -2, "final": -1, "initial": 0, "antepenultimate": -3}[position]
         return nuclei[max(at, -len(nuclei))]           # (initial: 0; too few vowels: the first)
+
+    def _final_run(self, word: str, cls: str) -> int:
+        """How many letters of a letter class end the word."""
+        letters, n = self.classes[cls], 0
+        while n < len(word) and word[-1 - n] in letters:
+            n += 1
+        return n
 
     def _quality(self, word: str, phones: list[str], k: int, trace: list[str] | None = None) -> str:
         """Quality of a vowel stressed by the default rule (first matching quality rule)."""
@@ -186,6 +194,8 @@ class LetterRules:
             if q.coda_ends and (coda < 2 or phones[k + coda] not in q.coda_ends):
                 continue
             if endings and not word.endswith(endings):
+                continue
+            if q.final_class is not None and self._final_run(word, q.final_class) < q.min_final:
                 continue
             if trace is not None:
                 trace.append(q.id)
