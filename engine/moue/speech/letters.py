@@ -114,16 +114,23 @@ class LetterRules:
         """The rewrite rules' phones of a word before its stress, each as (phone, stressed by a written
         accent, may become a glide), and the indices of its syllable nuclei."""
         phones: list[tuple[str, bool, bool]] = []      # (phone, accent-stressed, may become a glide)
-        i = 0
-        while i < len(word):
+        i, n = 0, len(word)
+        while i < n:
             for r in self.by_first.get(word[i], ()):
-                if (word.startswith(r.letters, i) and self._context(word, i - 1, r.before, -1)
-                        and self._context(word, i + len(r.letters), r.after, +1)):
+                b, a, size = r.before, r.after, len(r.letters)
+                # the nearest context letter first, inline (most context rules fail there)
+                if b and (b[0] is not None if i == 0 else (b[0] is None or word[i - 1] not in b[0])):
+                    continue
+                if a and (a[0] is not None if i + size >= n else (a[0] is None or word[i + size] not in a[0])):
+                    continue
+                if ((size == 1 or word.startswith(r.letters, i))
+                        and (len(b) < 2 or self._context(word, i - 1, b, -1))
+                        and (len(a) < 2 or self._context(word, i + size, a, +1))):
                     for ph in r.phones:
                         phones.append((ph, r.stressed and ph in self.vowels, not r.hiatus))
                     if trace is not None and (r.before or r.after or r.phones != (r.letters,)):
                         trace.append(r.id)      # (not the plain letter-to-phone ones)
-                    i += len(r.letters)
+                    i += size
                     break
             else:
                 raise ValueError(f"no rule for letter '{word[i]}' in '{word}'")
