@@ -238,7 +238,7 @@ stress:
     # learned suffixes stressed on the syllable before them, as lexicon.tsv lists them (counted on
     # 2026-12-13): -ide, -idi, -ido (àcido, lìquido, asteròide: 256 of 274; not the compounds in -cìda,
     # -guìda), -ologo, -ografo (archeòlogo, biògrafo: 117 of 120), -udine, -igine, -agine (abitùdine,
-    # orìgine, indàgine: 28 of 28), -aneo (contemporàneo, istantàneo: 21 of 24)
+    # orìgine, indàgine, stupidàggine: 48 of 48), -aneo (contemporàneo, istantàneo: 21 of 24)
     - {id: it.s.cida, endings: [cida, cide, cidi, guida, guide], min_vowels: 3, position: penultimate,
        source: "lexicon.tsv: the compounds in -cìda, -guìda (insetticìda, autoguìda) penultimate, 18 of 18 -ida, -ide, -idi words that are not antepenultimate"}
     - {id: it.s.ide, endings: [ide, idi, ido], min_vowels: 3, position: antepenultimate,
@@ -246,8 +246,9 @@ stress:
     - {id: it.s.ologo, endings: [ologo, ologa, ologi, ologhe, ografo, ografa, ografi, ografe], min_vowels: 4,
        position: antepenultimate,
        source: "lexicon.tsv: 117 of 120 words in -ologo, -ografo and their inflections antepenultimate"}
-    - {id: it.s.udine, endings: [udine, udini, igine, igini, agine, agini], min_vowels: 3, position: antepenultimate,
-       source: "lexicon.tsv: 28 of 28 words in -udine, -igine, -agine antepenultimate"}
+    - {id: it.s.udine, endings: [udine, udini, igine, igini, agine, agini, aggine, aggini, uggine, iggine], min_vowels: 3,
+       position: antepenultimate,
+       source: "lexicon.tsv: 28 of 28 words in -udine, -igine, -agine antepenultimate, 20 of 20 in -aggine, -uggine, -iggine"}
     - {id: it.s.aneo, endings: [aneo, anea, anei, anee], min_vowels: 4, position: antepenultimate,
        source: "lexicon.tsv: 21 of 24 words in -aneo and its inflections stressed on its a"}
     # the adjective suffix -ico (màgico, stratègico, telefònico: standard Italian; the few in -ìco, amìco,
