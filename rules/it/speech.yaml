@@ -317,6 +317,12 @@ stress:
        source: "-ògrafo is open (biògrafo, fotògrafo: standard Italian; lexicon.tsv 31 of 39)"}
     - {id: it.q.o_proparoxytone, vowel: o, becomes: O, vowels_after: 2, closed_syllable: false,
        source: "Festival: 114 of 120 proparoxytones stressed on o in an open syllable have O"}
+    # in a closed syllable too (apòstolo, agnòstico, còrsica, tòlgono), but before n d, r r, S S, m p,
+    # ng g (confóndere, córrere, conóscere, rómpere, póngono: the verbs of -óndere, -órrere, -óscere)
+    - {id: it.q.o_proparoxytone_close, vowel: o, becomes: o, vowels_after: 2, coda: ["n d", "r r", "S S", "m p", "ng g"],
+       source: "lexicon.tsv: a proparoxytone's stressed o before n d, r r, S S, m p, ng g close in 41 of 47"}
+    - {id: it.q.o_proparoxytone_closed, vowel: o, becomes: O, vowels_after: 2, closed_syllable: true,
+       source: "lexicon.tsv: before other consonant groups open in 270 of 316"}
     - {id: it.q.e_proparoxytone, vowel: e, becomes: E, vowels_after: 2,
        source: "Festival: 84 of 129 proparoxytones stressed on e in an open syllable have E (closed: 107 of 149)"}
     - {id: it.q.egio, vowel: e, becomes: E, coda: [dZ],
