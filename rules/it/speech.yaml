@@ -323,6 +323,8 @@ stress:
        source: "lexicon.tsv: a proparoxytone's stressed o before n d, r r, S S, m p, ng g close in 41 of 47"}
     - {id: it.q.o_proparoxytone_closed, vowel: o, becomes: O, vowels_after: 2, closed_syllable: true,
        source: "lexicon.tsv: before other consonant groups open in 270 of 316"}
+    - {id: it.q.escere, vowel: e, becomes: e, vowels_after: 2, coda: ["S S"],
+       source: "créscere and its compounds are close (standard Italian; lexicon.tsv 6 of 6)"}
     - {id: it.q.e_proparoxytone, vowel: e, becomes: E, vowels_after: 2,
        source: "Festival: 84 of 129 proparoxytones stressed on e in an open syllable have E (closed: 107 of 149)"}
     - {id: it.q.egio, vowel: e, becomes: E, coda: [dZ],
