@@ -74,6 +74,8 @@ rules:
   # z: zz and z before i+V are double ts; initial z before a vowel is dz (zero) except before i (zia)
   - {id: it.g2p.izzare, in: zz, out: dz dz, before: [V, C, i], after: [a],
      source: "the verb suffix -izzare is voiced (utilizza, organizzato, realizzare: standard Italian; Festival agrees on words outside the measured lists), not rizzare, pizza"}
+  - {id: it.g2p.izzare_cc, in: zz, out: dz dz, before: [V, C, C, i], after: [a],
+     source: "-izzare after a consonant pair too (cristallizzare, ammortizzare, cicatrizzare: standard Italian; lexicon.tsv), not drizzare, strizzare, schizzare"}
   - {id: it.g2p.zz, in: zz, out: ts ts}
   - {id: it.g2p.zi_v, in: z, out: ts ts, before: [V], after: [i, V], source: "italian_lts 21.05-21.35 (V z i V)"}
   - {id: it.g2p.zi_final, in: z, out: ts ts, before: [V], after: [i, "#"],
