@@ -380,6 +380,8 @@ stress:
     # stays close (-óne, -óre, -óso), and so do the participles of -dùrre
     - {id: it.q.dotto, vowel: o, becomes: o, endings: [dotto, dotta, dotti, dotte],
        source: "the participles of -dùrre are close (prodótto, condótto, ridótto: standard Italian)"}
+    - {id: it.q.oro, vowel: o, becomes: O, endings: [oro],
+       source: "-òro is open (còro, decòro, tesòro, allòro: lexicon.tsv 22 of 26; lavóro, lóro are listed)"}
     - {id: it.q.o_open_before, vowel: o, becomes: O, last_syllable: false,
        coda: [l, t, k, g, d, m, b, "t t", dZ, "dZ dZ", "l dZ", "l v", "r tS"],
        source: "lexicon.tsv stressed o open before l 228 of 244, t 105 of 114, k 24 of 26, g 19 of 28, d 56 of 61, m 143 of 159, b 30 of 31, t t 133 of 157, dZ 98 of 102, dZ dZ 8 of 8, l dZ 14 of 14, l v 9 of 10, r tS 8 of 10"}
@@ -623,7 +625,7 @@ spellings:
   # function words, adverbs, names; and gruut entries that split a diphthong the standard keeps
   # (suoi: gruut s u O1 i, standard /ˈswɔi/)
   function words: [colùi, costùi, altrùi, pòi, ancóra, pròprio, pròpria, pròpri, pròprie, alcùno, alcùna, alcùni, alcùne,
-                   qualsìasi, suòi, tuòi, mièi, vuòi, diètro, sótto, gliéne]
+                   qualsìasi, suòi, tuòi, mièi, vuòi, diètro, sótto, gliéne, costóro, colóro]
   # nouns and adjectives whose lexicon.tsv entry (or the rules) differ from the standard's stress, e/o
   # or s (arèna, crèma, tèsto, icòna: open; férmo, dispósto, gelóso [s]: close; by the dictionary's
   # marking as this file's notes say, not checked against DOP itself)
