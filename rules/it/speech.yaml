@@ -193,6 +193,11 @@ stress:
     - {id: it.s.consonant_final, endings: [b, c, d, f, g, h, k, l, m, n, p, q, r, s, t, v, w, x, z], min_vowels: 2,
        position: final,
        source: "Festival's Italian (voice_lp_diphone) on the unlisted consonant-final words of the wordfreq ranks read on 2026-12-13 (1-2400, 2701-3000, 3901-5400, 6301-7900, 9401-14000): the last vowel stressed in 240 of 390, the one before it in 123 (names and loans in Festival's lexicon: london, miller)"}
+    # but -iano is the adjective and name suffix (cristiano, indiano, luciano, siriano: penultimate in
+    # all 18 three-syllable lexicon.tsv words in -iano); the verbs (càmbiano, stùdiano) are read from
+    # their singular by it.sfx.plural_3 first, the subjunctives of the irregular verbs are spelled
+    - {id: it.s.iano, endings: [iano], vowels: 3, position: penultimate,
+       source: "lexicon.tsv: 18 of 18 three-syllable words in -iano stressed on -àno (anziano, cristiano, foggiano)"}
     - {id: it.s.plural_3, endings: [ano, ono], vowels: 3, position: antepenultimate,
        source: "verb third person plural, stem stress (standard Italian; Festival: dicono, furono, vengono)"}
     # longer words in -ono too (esìstono, prodùcono, rimàngono); longer ones in -ano are mostly
@@ -578,7 +583,7 @@ spellings:
   # dovere: both dévo and dèvo are standard (dictionaries give both); the open one is written here
   dovere: [dèvo, dèvi, dève, dobbiàmo, dovéte, dèvono, dèbbo, dèbba, dèbbano, dovévo, dovéva, dovévano,
            dovrèi, dovrésti, dovrèbbe, dovrémmo, dovrèbbero, dovéssi, dovésse, dovéssero, dovùto]
-  sapere: [sappiàmo, sapéte, sànno, sapévo, sapéva, sapévano, saprèi, saprèbbe, sàppia, sapéssi,
+  sapere: [sappiàmo, sapéte, sànno, sapévo, sapéva, sapévano, saprèi, saprèbbe, sàppia, sàppiano, sapéssi,
            sapésse, sèppi, sèppe, sèppero, sapùto]
   stare: [stiàmo, stànno, stàvo, stàva, stàvano, starèi, starèbbe, stìa, stìano, stéssi, stésse,
           stéssero, stètti, stètte, stèttero]
