@@ -246,8 +246,8 @@ stress:
     # 2026-12-13): -ide, -idi, -ido (àcido, lìquido, asteròide: 256 of 274; not the compounds in -cìda,
     # -guìda), -ologo, -ografo (archeòlogo, biògrafo: 117 of 120), -udine, -igine, -agine (abitùdine,
     # orìgine, indàgine, stupidàggine: 48 of 48), -aneo (contemporàneo, istantàneo: 21 of 24)
-    - {id: it.s.cida, endings: [cida, cide, cidi, guida, guide], min_vowels: 3, position: penultimate,
-       source: "lexicon.tsv: the compounds in -cìda, -guìda (insetticìda, autoguìda) penultimate, 18 of 18 -ida, -ide, -idi words that are not antepenultimate"}
+    - {id: it.s.cida, endings: [cida, guida], min_vowels: 3, position: penultimate,
+       source: "lexicon.tsv: the compounds in -cìda, -guìda (insetticìda, autoguìda) penultimate, 14 of 15 such words (not àcida); -cide, -cidi are antepenultimate (àcidi, coccìdi: 18 of 19)"}
     - {id: it.s.ide, endings: [ide, idi, ido], min_vowels: 3, position: antepenultimate,
        source: "lexicon.tsv: 256 of 274 words of 3+ syllables in -ide, -idi, -ido, -ida antepenultimate; -ida left out: the unlisted ones are mostly verbs of -idare (affìda, confìda)"}
     - {id: it.s.ologo, endings: [ologo, ologa, ologi, ologhe, ografo, ografa, ografi, ografe], min_vowels: 4,
