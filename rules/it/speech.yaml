@@ -21,6 +21,8 @@ letter_classes:
   C_U_HIATUS: [b, c, d, f, l, m, n, p, r, t, v, z]
   A_E_I: [a, e, i, à, è, é, ì, í]
   A_E_I_O: [a, e, i, o]
+  A_E: [a, e]
+  U_E: [u, e]
   A_O: [a, o, à, ò, ó]
   O_CLOSE: [o, ó]
   E_CLOSE: [e, é]
@@ -66,6 +68,21 @@ rules:
   - {id: it.g2p.gl_i_vv, in: gl, out: L L, before: [V], after: [i], source: "phonetics.md §3.2: gli = L L between vowels (figli, degli)"}
   - {id: it.g2p.gli_v, in: gli, out: L, after: [V]}
   - {id: it.g2p.gli, in: gl, out: L, after: [i], source: "italian_lts 20.15-20.23 (gli)"}
+  # the Greek suffixes -logìa, -urgìa, -ergìa, -algìa, -fagìa, -gogìa, -tegìa stress the i of gi, a
+  # vowel there, as a written accent would (biologìa, chirurgìa, energìa, nostalgìa, pedagogìa,
+  # strategìa: standard Italian; lexicon.tsv 179 of 179 words in these endings)
+  - {id: it.g2p.logia, in: gi, out: dZ i, stressed: true, before: [l, o], after: [A_E, "#"],
+     source: "lexicon.tsv: 155 of 155 words in -logia, -logie stressed on the i (biologìa)"}
+  - {id: it.g2p.urgia, in: gi, out: dZ i, stressed: true, before: [U_E, r], after: [A_E, "#"],
+     source: "lexicon.tsv: 12 of 12 words in -urgia, -ergia (chirurgìa, energìa); not orgia, forgia"}
+  - {id: it.g2p.algia, in: gi, out: dZ i, stressed: true, before: [a, l], after: [A_E, "#"],
+     source: "lexicon.tsv: 4 of 4 words in -algia (nostalgìa)"}
+  - {id: it.g2p.fagia, in: gi, out: dZ i, stressed: true, before: [f, a], after: [A_E, "#"],
+     source: "lexicon.tsv: 3 of 3 words in -fagia (aerofagìa)"}
+  - {id: it.g2p.gogia, in: gi, out: dZ i, stressed: true, before: [g, o], after: [A_E, "#"],
+     source: "lexicon.tsv: 3 of 3 words in -gogia (pedagogìa)"}
+  - {id: it.g2p.tegia, in: gi, out: dZ i, stressed: true, before: [t, e], after: [A_E, "#"],
+     source: "lexicon.tsv: 2 of 2 words in -tegia (strategìa)"}
   - {id: it.g2p.gi_v, in: gi, out: dZ, after: [V]}
   - {id: it.g2p.g_front, in: g, out: dZ, after: [FRONT]}
   - {id: it.g2p.gh, in: gh, out: g}
