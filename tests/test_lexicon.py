@@ -23,7 +23,7 @@ def test_lexicon_gives_what_spelling_does_not_show(kb):
     it = kb.language("it")
     g2p = g2p_for(it)
     cases = {"tavolo": "t a1 v o l o", "numero": "n u1 m e r o", "bocca": "b o1 k k a",
-             "energia": "e n e r dZ i1 a", "corte": "k o1 r t e", "sposa": "s p O1 z a",
+             "farmacia": "f a r m a tS i1 a", "corte": "k o1 r t e", "sposa": "s p O1 z a",
              "gola": "g o1 l a", "pera": "p e1 r a", "nome": "n o1 m e", "specchio": "s p E1 k k j o"}
     for word, expected in cases.items():
         assert phones(it, word) == expected, word
