@@ -104,9 +104,12 @@ def test_inflected_forms_and_final_hiatus(it, word, phones):
     ("scendono", "S e1 n d o n o"),         # scendo, read from scéndere (its stem stressed), + -no
     ("gode", "g O1 d e"),                   # not from godére, stressed on its ending: the rules (o before d open, as Festival says)
     ("nervosi", "n e r v o1 s i"),          # -óso keeps its s (nervoso is listed with it)
+    ("ecografia", "e k o g r a f i1 a"),    # stress.accented_endings: read as ecografìa
+    ("videoterapie", "v i d e o t e r a p i1 e"),
 ])
 def test_verb_endings_suffix_and_stress_positions(it, word, phones):
-    """Words in no lexicon, read by speech.yaml suffixes, stress positions and quality rules."""
+    """Words in no lexicon, read by speech.yaml suffixes, stress positions, accented endings and quality
+    rules."""
     g2p = g2p_for(it)
     assert g2p._listed(word) is None
     assert " ".join(g2p.word(word)) == phones
@@ -397,3 +400,14 @@ def test_festival_failure_is_summarised(it, monkeypatch, tmp_path):
     msg = exc.value.problems[0].render()
     assert msg.startswith("--speech festival:1:1: IN009 Festival failed (exit 255): ")
     assert "this_is_not_a_function" in msg
+
+
+def test_accented_endings_give_way_to_a_written_accent_and_say_their_rule(it, run):
+    """An unaccented word in an accented ending is read with its accent, and --why names the rule; a word
+    that writes an accent of its own keeps it (ecografiè is no word, but the accent decides)."""
+    g2p = g2p_for(it)
+    assert " ".join(g2p.by_rules("ecografiè")) == "e k o g r a f j E1"
+    assert " ".join(g2p.by_rules("seria")) == "s E1 r j a"                 # one letter before -erìa: not it
+    assert " ".join(g2p.by_rules("galleria")) == "g a l l e r i1 a"
+    r = run("phonemes", "ecografia", "--why")
+    assert r.code == 0 and r.out == "ecografia\te k o g r a f i1 a\trules it.s.greek_ia it.g2p.c it.g2p.i_acc\n"

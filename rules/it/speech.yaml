@@ -21,8 +21,6 @@ letter_classes:
   C_U_HIATUS: [b, c, d, f, l, m, n, p, r, t, v, z]
   A_E_I: [a, e, i, à, è, é, ì, í]
   A_E_I_O: [a, e, i, o]
-  A_E: [a, e]
-  U_E: [u, e]
   A_O: [a, o, à, ò, ó]
   O_CLOSE: [o, ó]
   E_CLOSE: [e, é]
@@ -68,21 +66,6 @@ rules:
   - {id: it.g2p.gl_i_vv, in: gl, out: L L, before: [V], after: [i], source: "phonetics.md §3.2: gli = L L between vowels (figli, degli)"}
   - {id: it.g2p.gli_v, in: gli, out: L, after: [V]}
   - {id: it.g2p.gli, in: gl, out: L, after: [i], source: "italian_lts 20.15-20.23 (gli)"}
-  # the Greek suffixes -logìa, -urgìa, -ergìa, -algìa, -fagìa, -gogìa, -tegìa stress the i of gi, a
-  # vowel there, as a written accent would (biologìa, chirurgìa, energìa, nostalgìa, pedagogìa,
-  # strategìa: standard Italian; lexicon.tsv 179 of 179 words in these endings)
-  - {id: it.g2p.logia, in: gi, out: dZ i, stressed: true, before: [l, o], after: [A_E, "#"],
-     source: "lexicon.tsv: 155 of 155 words in -logia, -logie stressed on the i (biologìa)"}
-  - {id: it.g2p.urgia, in: gi, out: dZ i, stressed: true, before: [U_E, r], after: [A_E, "#"],
-     source: "lexicon.tsv: 12 of 12 words in -urgia, -ergia (chirurgìa, energìa); not orgia, forgia"}
-  - {id: it.g2p.algia, in: gi, out: dZ i, stressed: true, before: [a, l], after: [A_E, "#"],
-     source: "lexicon.tsv: 4 of 4 words in -algia (nostalgìa)"}
-  - {id: it.g2p.fagia, in: gi, out: dZ i, stressed: true, before: [f, a], after: [A_E, "#"],
-     source: "lexicon.tsv: 3 of 3 words in -fagia (aerofagìa)"}
-  - {id: it.g2p.gogia, in: gi, out: dZ i, stressed: true, before: [g, o], after: [A_E, "#"],
-     source: "lexicon.tsv: 3 of 3 words in -gogia (pedagogìa)"}
-  - {id: it.g2p.tegia, in: gi, out: dZ i, stressed: true, before: [t, e], after: [A_E, "#"],
-     source: "lexicon.tsv: 2 of 2 words in -tegia (strategìa)"}
   - {id: it.g2p.gi_v, in: gi, out: dZ, after: [V]}
   - {id: it.g2p.g_front, in: g, out: dZ, after: [FRONT]}
   - {id: it.g2p.gh, in: gh, out: g}
@@ -294,6 +277,21 @@ stress:
   # e/E and o/O are not written; these tendencies were read off Festival's Italian lexicon
   # (tests/data/it_words.txt): a stressed e is open in a closed syllable and close in an open one;
   # the o of the diphthong uo is open.
+  # Endings whose stressed vowel the spelling does not show, written as dictionaries print them: an
+  # unaccented word ending in one is read with that accent (fotografia as fotografìa). Counted on
+  # lexicon.tsv on 2026-12-13: the stressed ì of these Greek suffixes in 650 of 652 of its words in
+  # them (not anomia, Germania), and of -erìa (pizzerìa, galleria) in 88 of 95 (not materia, arteria,
+  # miseria, which are listed)
+  accented_endings:
+    - {id: it.s.greek_ia, endings: [logìa, logìe, urgìa, urgìe, ergìa, ergìe, algìa, algìe, fagìa, gogìa, gogìe, tegìa,
+                                     tegìe, grafìa, grafìe, metrìa, metrìe, fobìa, fobìe, patìa, patìe, terapìa, terapìe,
+                                     crazìa, crazìe, tomìa, tomìe, scopìa, scopìe, nomìa, nomìe, archìa, archìe, fonìa,
+                                     fonìe, iatrìa, iatrìe, manzìa, manzìe, manìa, manìe, tropìa, tropìe, filìa, filìe,
+                                     fasìa, fasìe, termìa, termìe, estesìa, estesìe, essìa, essìe, cronìa, cronìe, sofìa,
+                                     sofìe],
+       source: "lexicon.tsv: the i stressed in 650 of 652 words in these endings (biologìa 143, fotografìa 67, geometrìa 54: standard Italian)"}
+    - {id: it.s.eria, endings: [erìa, erìe],
+       source: "lexicon.tsv: -erìa stressed on the i in 88 of 95 words (pizzerìa, galleria; not materia); -erìe its plural, so that one reads like the other"}
   quality:
     # English words: a stressed e, o before a final y is open (money m o n E1 i, hey, boy: Festival 13 of
     # 14), and so is one in a word in consonant + y (it.s.english_y: policy p O1 l i k i, energy, only:
@@ -667,10 +665,10 @@ spellings:
                          discrèta, discrèti, discrète, dispósto, dispósta, dispósti, dispóste, férmo, férma,
                          férmi, férme, icòna, icòne, parallèlo, parallèla, parallèli, parallèle, tèsto,
                          tèsti, gelóso, gelósa, gelósi, gelóse, orgoglióso, orgogliósa, orgogliósi,
-                         orgoglióse, senatóre, senatóri]
+                         orgoglióse, senatóre, senatóri, macèrie]
   names: [carmèlo, carmèla, enrìco, giòrgio, milàno, nàpoli, marìa, màrio, francésco, pàolo, parìgi, antònio, luìgi, àfrica, michèle, stèfano,
           turchìa, dàvide, màntova, tàranto, ùdine, rìmini, bèrgamo, àncona, ìmola, càlabria, perùgia,
-          sàssari, òtranto, pavìa, cèsare, mònica, raffaèle, maròcco, giròlamo, apòllo, viènna, róma]
+          sàssari, òtranto, pavìa, cèsare, mònica, raffaèle, maròcco, giròlamo, apòllo, viènna, róma, valèria]
 durations:
   source: "inherent = mean phone durations of festlex-ifd ifd_diph_ds_dur.scm (phonetics.md §4.2); MIN = 0.45 INH (Klatt, phonetics.md §4.1); pauses as Festival inserts them (formats.md §1.5, observed: 0.3 s initial and after a comma, 0.4 s at a full stop and at the end)"
   inherent: {a: 64, a1: 102, e: 63, e1: 65, E: 63, E1: 83, i: 60, i1: 69, o: 67, o1: 81, O: 67, O1: 101,

@@ -53,6 +53,18 @@ class StressModel(Strict):
     positions: list["PositionRule"] = []
     """Words the default position does not fit, by spelling ending and count of vowels (first match
     wins); they apply where no lexicon and no written accent decides."""
+    accented_endings: list["AccentedEndings"] = []
+    """Endings whose stress the spelling does not show, written as a dictionary prints them
+    (-grafìa): a word with no written accent that ends in one is read with that accent."""
+
+
+class AccentedEndings(Strict):
+    """Endings read as if written with their accent (fotografia as fotografìa)."""
+
+    id: str
+    endings: list[str]
+    """Each with one written accent, on its stressed vowel (grafìa, metrìa)."""
+    source: Optional[str] = None
 
 
 class PositionRule(Strict):

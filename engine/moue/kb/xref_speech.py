@@ -82,6 +82,7 @@ def check_speech(ck, lang: str, path: str, sp, sym: LangSymbols) -> None:
     for word, phones in sp.lexicon.items():
         _check_phones(ck, path, ("lexicon", word), f"lexicon entry '{word}'", phones, sym)
     _check_spellings(ck, path, sp, letters)
+    _check_accented_endings(ck, path, sp, letters)
     if sp.letter_names is not None:
         ln = sp.letter_names
         if ln.without not in sp.letter_classes:
@@ -117,11 +118,35 @@ def _check_phones(ck, path: str, where: tuple, label: str, phones: str, sym: Lan
             ck.add(path, where, "KB020", f"{label}: unknown phone '{ph}'" + did_you_mean(ph, sym.spoken))
 
 
+def accent_letters(sp) -> set[str]:
+    """The letters that write a stress (the rules that stress their letter wherever it stands: à, è)."""
+    return {r.in_ for r in sp.rules if r.stressed and len(r.in_) == 1 and not r.before and not r.after}
+
+
+def _check_accented_endings(ck, path: str, sp, letters: set[str]) -> None:
+    """stress.accented_endings: letters of the alphabet, one written accent each, not written twice."""
+    from moue.speech.letters import unaccented_all
+    accents, seen = accent_letters(sp), set()
+    for i, group in enumerate(sp.stress.accented_endings):
+        for j, ending in enumerate(group.endings):
+            where = ("stress", "accented_endings", i, "endings", j)
+            bad = [ch for ch in ending if ch not in letters]
+            marks = sum(ch in accents for ch in ending)
+            if bad:
+                ck.add(path, where, "KB020", f"accented ending '{ending}': '{bad[0]}' is not a letter of the alphabet")
+            elif marks != 1:
+                ck.add(path, where, "KB020", f"accented ending '{ending}' must mark its stressed vowel with one "
+                       f"accent (it has {marks})")
+            elif unaccented_all(ending) in seen:
+                ck.add(path, where, "KB020", f"accented ending '{ending}' is written twice")
+            seen.add(unaccented_all(ending))
+
+
 def _check_spellings(ck, path: str, sp, letters: set[str]) -> None:
     """Each form: letters of the alphabet, one written accent (the stressed vowel), one spelling per
     word, and not also in `lexicon`."""
     from moue.speech.g2p import unaccented
-    accents = {r.in_ for r in sp.rules if r.stressed}
+    accents = accent_letters(sp)
     seen: dict[str, str] = {}
     for group, forms in sp.spellings.items():
         for j, form in enumerate(forms):

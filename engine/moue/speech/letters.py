@@ -17,6 +17,11 @@ from moue.kb.names import rule_phones
 from moue.kb.symbols import LangSymbols
 
 
+def unaccented_all(form: str) -> str:
+    """A spelling with every accent taken off (grafìa -> grafia)."""
+    return "".join(unicodedata.normalize("NFD", ch)[0] for ch in form)
+
+
 @dataclass(frozen=True)
 class _Rule:
     id: str
@@ -45,6 +50,11 @@ class LetterRules:
         self.vowels = set(self.sym.vowels)
         st = self.sp.stress
         self._positions = [(r, tuple(r.endings)) for r in st.positions]
+        self._accent_letters = frozenset(r.in_ for r in self.sp.rules
+                                         if r.stressed and len(r.in_) == 1 and not r.before and not r.after)
+        self._accented_endings = sorted(((unaccented_all(e), e, a.id) for a in st.accented_endings
+                                         for e in a.endings), key=lambda t: -len(t[0]))
+        self._accented_plain = tuple(plain for plain, _, _ in self._accented_endings)
         self._qualities: dict[str, list[tuple]] = {}     # stressed vowel -> its quality rules, in order
         for q in st.quality:
             self._qualities.setdefault(q.vowel, []).append(
@@ -100,7 +110,19 @@ class LetterRules:
             return list(got)
         return self._by_rules(word, trace)
 
+    def _accented(self, word: str, trace: list[str] | None) -> str:
+        """The word with the accent of its ending (stress.accented_endings), if it has none written."""
+        if not word.endswith(self._accented_plain) or not self._accent_letters.isdisjoint(word):
+            return word
+        for plain, accented, rule_id in self._accented_endings:
+            if word.endswith(plain) and len(word) >= len(plain) + 2:     # (not sèria: two letters before)
+                if trace is not None:
+                    trace.append(rule_id)
+                return word[:-len(plain)] + accented
+        return word
+
     def _by_rules(self, word: str, trace: list[str] | None) -> list[str]:
+        word = self._accented(word, trace)
         phones, nuclei = self.segments(word, trace)
         stressed = [k for k, (_, acc, _) in enumerate(phones) if acc]
         target = stressed[0] if stressed else self._default_stress(nuclei, word, trace)
