@@ -225,9 +225,11 @@ stress:
     - {id: it.s.learned_suffix, endings: [metro, metri, icolo, icola, icoli, icole, acolo, acoli, ucolo, ucola,
                                           ucoli, ucole, ifero, ifera, iferi, ifere, ogeno, ogena, ogeni, genesi,
                                           onimo, onima, onimi, onime, alisi, tesi, esimo, esima, esimi, esime,
-                                          tolo, toli, golo, goli, bolo, boli, bola, bole, tola, tole, gola, gole],
+                                          tolo, toli, golo, goli, bolo, boli, bola, bole, tola, tole, gola, gole,
+                                          volo, vola, voli, colo, cola, coli, cole, dolo, dola, doli, dole, polo, pola,
+                                          poli, pole, folo, fola, foli, fole],
        min_vowels: 3, position: antepenultimate,
-       source: "lexicon.tsv: -metro 66 of 68, -icolo/-acolo/-ucolo 42 of 43, -ifero 29 of 29, -ogeno 18 of 18, -genesi 23 of 23, -onimo 17 of 17, -alisi 7 of 7, -tesi 11 of 11, -esimo 41 of 42, -tolo/-golo/-bolo 56 of 56, -tola/-gola 37 of 39 antepenultimate (not pistòla)"}
+       source: "lexicon.tsv: -metro 66 of 68, -icolo/-acolo/-ucolo 42 of 43, -ifero 29 of 29, -ogeno 18 of 18, -genesi 23 of 23, -onimo 17 of 17, -alisi 7 of 7, -tesi 11 of 11, -esimo 41 of 42, -tolo/-golo/-bolo 56 of 56, -tola/-gola 37 of 39 antepenultimate (not pistòla); -olo, -ola after v, c, d, p, f 208 of 218 (càvolo, bròccolo, gòndola, cùpola; not -nòlo, -ròlo: campagnòlo, paròla)"}
     - {id: it.s.abile, endings: [abile, abili, ibile, ibili, evole, evoli], min_vowels: 3, position: antepenultimate,
        source: "the suffixes -àbile, -ìbile, -évole are stressed before them (standard Italian)"}
     # English words in consonant + y of three or more syllables (privacy, policy, community): Festival's
