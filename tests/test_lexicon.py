@@ -22,7 +22,7 @@ def test_lexicon_gives_what_spelling_does_not_show(kb):
     """Antepenultimate stress and e/E, o/O come from lexicon.tsv; the rules alone get them wrong."""
     it = kb.language("it")
     g2p = g2p_for(it)
-    cases = {"tavolo": "t a1 v o l o", "numero": "n u1 m e r o", "bocca": "b o1 k k a",
+    cases = {"camera": "k a1 m e r a", "numero": "n u1 m e r o", "bocca": "b o1 k k a",
              "farmacia": "f a r m a tS i1 a", "corte": "k o1 r t e", "sposa": "s p O1 z a",
              "gola": "g o1 l a", "pera": "p e1 r a", "nome": "n o1 m e", "specchio": "s p E1 k k j o"}
     for word, expected in cases.items():
