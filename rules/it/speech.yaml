@@ -211,14 +211,15 @@ stress:
     - {id: it.s.remoto_plural, endings: [ttero, sero, ssero, dero, nnero, llero, ppero, bbero, cquero], min_vowels: 3,
        position: antepenultimate,
        source: "passato remoto 3rd plural = singular + -ro (dovètte dovèttero, rimàse rimàsero: standard Italian conjugation, Serianni XI)"}
-    # the infinitive of the second conjugation is stressed on its stem (prèndere, vìvere) when a
-    # consonant pair or -id-, -ud-, -im-, -iv-, -um-, -ig- comes before -ere (lexicon.tsv, counted on
-    # 2026-12-13: 319 of 325 words in such endings; the infinitives in -ére are vedére, tenére, cadére...)
+    # the infinitive of the second conjugation is stressed on its stem (prèndere, vìvere, cèdere)
+    # before these endings (lexicon.tsv, counted on 2026-12-13; the infinitives in -ére are vedére,
+    # tenére, cadére, godére, temére...)
     - {id: it.s.ere_stem, endings: [ndere, ngere, ttere, rgere, ggere, lgere, scere, rrere, lvere, rcere, rdere,
                                     ncere, ssere, rnere, mpere, stere, ltere, rtere, lcere, rmere, mmere, ddere,
-                                    idere, udere, imere, ivere, umere, igere],
+                                    idere, udere, imere, ivere, umere, igere, cedere, uovere, uocere, uotere, odere,
+                                    emere, etere, iedere, ogliere, utere, ucere, evere, guere, mbere, ellere],
        min_vowels: 3, position: antepenultimate,
-       source: "lexicon.tsv: 319 of 325 words in these endings antepenultimate (not leggére light, clistère)"}
+       source: "lexicon.tsv: 319 of 325 words in the consonant-pair and -id-, -ud-, -im-, -iv-, -um-, -ig- endings antepenultimate (not leggére light, clistère), 55 of 61 in the others (cèdere, muòvere, esplòdere, prèmere, chièdere, cògliere, ricévere; not godére, podére, temére)"}
     # learned suffixes unstressed themselves, the syllable before them stressed (termòmetro, artìcolo,
     # carbonìfero, cancerògeno, ipòtesi, anònimo, anàlisi, centèsimo, capìtolo, règola; lexicon.tsv,
     # counted on 2026-12-13)
