@@ -9,8 +9,8 @@ lexicon and no derivation) gives exactly, then the differing entries by kind: e/
 only, the stress position only, stress with its vowel's quality or a glide (one mistake of stress
 usually brings the other), or other. --show KIND lists the words of one kind with both readings.
 
-On 2026-12-13 (sixth session) the Italian rules read 78.14 % of lexicon.tsv as listed at the start of
-the quality rules counted on it, and 81.97 % after them.
+On 2026-12-13 (sixth session) the Italian rules read 74.91 % of lexicon.tsv as listed before
+the stress and quality rules counted on it, and 84.84 % after them.
 """
 
 from __future__ import annotations

@@ -187,14 +187,14 @@ def test_scanning_and_indexing_agree(kb):
 
 def test_the_rules_alone_read_most_of_the_lexicon_as_listed(kb):
     """bench/rules_vs_lexicon.py: the stress and quality rules are counted on lexicon.tsv; a rule edit
-    that makes them read fewer of its entries as listed (81.97 % on 2026-12-13) reads unlisted words
+    that makes them read fewer of its entries as listed (84.84 % on 2026-12-13) reads unlisted words
     worse too. The kinds of difference are counted, and sum to the rest."""
     import sys
     sys.path.insert(0, str(ROOT / "bench"))
     from rules_vs_lexicon import compare, kind
     it = kb.language("it")
     n, same, kinds, shown = compare(it, g2p_for(it), show="e/o", limit=3)
-    assert n == 27120 and same / n > 0.815
+    assert n == 27120 and same / n > 0.845
     assert sum(kinds.values()) == n - same and kinds["e/o"] > 0 and len(shown) == 3
     assert kind("t e1 m a".split(), "t E1 m a".split()) == "e/o"
     assert kind("a1 b a k o".split(), "a b a1 k o".split()) == "stress"
