@@ -56,6 +56,19 @@ learnt -ése with s, the hiatus u, and ri-/vio-. Identical strings / stress, sta
 2401-2700 89.0 -> 93.0 %, 3001-3900 89.8 -> 91.7 %, 5401-6300 89.3 -> 92.4 %, 7901-9400
 84.3 -> 89.9 % (94.6 -> 95.9 % stress pooled); read 1-1500 95.5 -> 96.6 %; the hand-made lists
 97.6 %, 96.8 %, 95.7 %.
+
+Sixth session (2026-12-13, from commit 18f5afb): the same read and never-read ranks. Most rules were
+counted on lexicon.tsv itself (bench/rules_vs_lexicon.py: the rules alone read 74.91 -> 84.84 % of its
+entries as listed), then checked on the read ranks: e/o by the consonants after the stressed vowel
+(coda, coda_ends), learned suffixes' stress (-ide, -ologo, -metro, -ìfero, -àggine, -olo/-ola after
+v c d p f), infinitives stressed on the stem, -iano, -ìa endings written with their accent
+(accented_endings: -logìa, -grafìa, -erìa), loans ending in two consonant letters penultimate with
+open e/o, the hiatus of final -uo and of avviare/inviare; the importer learnt -ànte, -àndo, -atìvo
+as regular endings and -ènza open. Identical strings / stress, start -> end: never read 2401-2700
+93.0 -> 93.3 %, 3001-3900 91.7 -> 92.4 %, 5401-6300 92.3 -> 93.2 %, 7901-9400 89.9 -> 92.1 %
+(pooled 91.2 -> 92.6 %, stress 95.9 -> 96.6 %); a sample no session had measured, ranks 14001-15500,
+measured once at the start and once at the end: 88.9 -> 91.2 % (stress 94.1 -> 95.7 %); read ranks
+92.1 -> 93.5 %; the hand-made lists 97.6 %, 96.8 %, 96.6 %.
 """
 
 from __future__ import annotations
