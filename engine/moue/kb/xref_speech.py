@@ -123,6 +123,18 @@ def accent_letters(sp) -> set[str]:
     return {r.in_ for r in sp.rules if r.stressed and len(r.in_) == 1 and not r.before and not r.after}
 
 
+def _one_accent(label: str, form: str, letters: set[str], accents: set[str]) -> str | None:
+    """What is wrong with a form written with its accent (a spelling, an accented ending), if anything:
+    a letter outside the alphabet, or not exactly one written accent."""
+    bad = [ch for ch in form if ch not in letters]
+    if bad:
+        return f"{label} '{form}': '{bad[0]}' is not a letter of the alphabet"
+    marks = sum(ch in accents for ch in form)
+    if marks != 1:
+        return f"{label} '{form}' must mark its stressed vowel with one accent (it has {marks})"
+    return None
+
+
 def _check_accented_endings(ck, path: str, sp, letters: set[str]) -> None:
     """stress.accented_endings: letters of the alphabet, one written accent each, not written twice."""
     from moue.speech.letters import unaccented_all
@@ -130,13 +142,9 @@ def _check_accented_endings(ck, path: str, sp, letters: set[str]) -> None:
     for i, group in enumerate(sp.stress.accented_endings):
         for j, ending in enumerate(group.endings):
             where = ("stress", "accented_endings", i, "endings", j)
-            bad = [ch for ch in ending if ch not in letters]
-            marks = sum(ch in accents for ch in ending)
-            if bad:
-                ck.add(path, where, "KB020", f"accented ending '{ending}': '{bad[0]}' is not a letter of the alphabet")
-            elif marks != 1:
-                ck.add(path, where, "KB020", f"accented ending '{ending}' must mark its stressed vowel with one "
-                       f"accent (it has {marks})")
+            problem = _one_accent("accented ending", ending, letters, accents)
+            if problem:
+                ck.add(path, where, "KB020", problem)
             elif unaccented_all(ending) in seen:
                 ck.add(path, where, "KB020", f"accented ending '{ending}' is written twice")
             seen.add(unaccented_all(ending))
@@ -152,13 +160,9 @@ def _check_spellings(ck, path: str, sp, letters: set[str]) -> None:
         for j, form in enumerate(forms):
             where = ("spellings", group, j)
             word = unaccented(form)
-            bad = [ch for ch in form if ch not in letters]
-            marks = sum(ch in accents for ch in form)
-            if bad:
-                ck.add(path, where, "KB020", f"spellings: '{form}': '{bad[0]}' is not a letter of the alphabet")
-            elif marks != 1:
-                ck.add(path, where, "KB020", f"spellings: '{form}' must mark its stressed vowel with one accent "
-                       f"(it has {marks})")
+            problem = _one_accent("spellings:", form, letters, accents)
+            if problem:
+                ck.add(path, where, "KB020", problem)
             elif word in sp.lexicon:
                 ck.add(path, where, "KB020", f"spellings: '{word}' is also in lexicon")
             elif seen.setdefault(word, form) != form:
