@@ -14,3 +14,9 @@ RECORDED_EMOTIONS: tuple[str, ...] = ("neutral", "joy", "surprise", "fear", "ang
 def rule_phones(out) -> list[str]:
     """The phones of a G2P rule's `out` (space-separated text or a list)."""
     return out.split() if isinstance(out, str) else list(out)
+
+
+def accent_letters(sp) -> frozenset[str]:
+    """The letters that write a stress in a speech.yaml: those of the rules that stress their letter
+    wherever it stands (à, è), not the contextual ones."""
+    return frozenset(r.in_ for r in sp.rules if r.stressed and len(r.in_) == 1 and not r.before and not r.after)

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from moue.errors import did_you_mean
-from moue.kb.names import rule_phones
+from moue.kb.names import accent_letters, rule_phones
 from moue.kb.symbols import LangSymbols
 
 
@@ -116,11 +116,6 @@ def _check_phones(ck, path: str, where: tuple, label: str, phones: str, sym: Lan
     for ph in phones.split():
         if sym.parse(ph) is None:
             ck.add(path, where, "KB020", f"{label}: unknown phone '{ph}'" + did_you_mean(ph, sym.spoken))
-
-
-def accent_letters(sp) -> set[str]:
-    """The letters that write a stress (the rules that stress their letter wherever it stands: à, è)."""
-    return {r.in_ for r in sp.rules if r.stressed and len(r.in_) == 1 and not r.before and not r.after}
 
 
 def _one_accent(label: str, form: str, letters: set[str], accents: set[str]) -> str | None:

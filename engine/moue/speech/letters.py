@@ -13,7 +13,7 @@ import unicodedata
 from dataclasses import dataclass
 
 from moue.errors import MoueError, Problem
-from moue.kb.names import rule_phones
+from moue.kb.names import accent_letters, rule_phones
 from moue.kb.symbols import LangSymbols
 
 
@@ -50,8 +50,7 @@ class LetterRules:
         self.vowels = set(self.sym.vowels)
         st = self.sp.stress
         self._positions = [(r, tuple(r.endings)) for r in st.positions]
-        self._accent_letters = frozenset(r.in_ for r in self.sp.rules
-                                         if r.stressed and len(r.in_) == 1 and not r.before and not r.after)
+        self._accent_letters = accent_letters(self.sp)
         self._accented_endings = sorted(((unaccented_all(e), e, a.id) for a in st.accented_endings
                                          for e in a.endings), key=lambda t: -len(t[0]))
         self._accented_plain = tuple(plain for plain, _, _ in self._accented_endings)
