@@ -85,7 +85,7 @@ allophones:
 # trascurare t r a s k u1 r a r e; 4 words in -are not stressed on it are spelled in speech.yaml: cèsare).
 # And so are the participle and adjective suffixes -ànte, -àndo, -atìvo, whose stress a closed or long
 # syllable holds (standard Italian; gruut has càntanti, sàltante, umilìante, lussureggìante, ìmmigrante,
-# significàtivo: 15 source errors, left to the rules).
+# significàtivo: 13 source errors, left to the rules).
 regular_endings: {zione: j o1 n e, zioni: j o1 n i, sione: j o1 n e, sioni: j o1 n i, are: a1 r e,
                   ante: a1 n t e, anti: a1 n t i, ando: a1 n d o,
                   ativo: a t i1 v o, ativa: a t i1 v a, ativi: a t i1 v i, ative: a t i1 v e}
@@ -105,9 +105,9 @@ ending_rewrites:
   - {id: ese, ending: ese, phones: e1 z e, becomes: e1 s e}
   - {id: esi, ending: esi, phones: e1 z i, becomes: e1 s i}
   - {id: eso, ending: eso, phones: e1 z o, becomes: e1 s o}
-# The noun suffix -ènza, -ènze is open (partènza, assènza: standard Italian, DOP); gruut writes it so
+# The noun suffix -ènza, -ènze is open (partènza, assènza: standard Italian); gruut writes it so
 # in 201 of its 203 entries, close in giacenza and valenza.
-  - {id: enza, ending: enza, phones: e1 n ts a, becomes: E1 n ts a, source: "standard Italian -ènza (DOP); gruut 201 of 203"}
+  - {id: enza, ending: enza, phones: e1 n ts a, becomes: E1 n ts a, source: "standard Italian -ènza; gruut 201 of 203"}
   - {id: enze, ending: enze, phones: e1 n ts e, becomes: E1 n ts e}
 # phonetics.md §3.2: ci/gi + a o u, i not stressed -> silent; a stressed i is heard (farmacia, energia).
 hidden_stressed: [i]

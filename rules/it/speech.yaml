@@ -281,10 +281,10 @@ stress:
   # (tests/data/it_words.txt): a stressed e is open in a closed syllable and close in an open one;
   # the o of the diphthong uo is open.
   # Endings whose stressed vowel the spelling does not show, written as dictionaries print them: an
-  # unaccented word ending in one is read with that accent (fotografia as fotografìa). Counted on
-  # lexicon.tsv on 2026-12-13: the stressed ì of these Greek suffixes in 650 of 652 of its words in
-  # them (not anomia, Germania), and of -erìa (pizzerìa, galleria) in 88 of 95 (not materia, arteria,
-  # miseria, which are listed)
+  # unaccented word ending in one, two letters or more before it, is read with that accent (fotografia
+  # as fotografìa). Counted on lexicon.tsv on 2026-12-13: the stressed ì of these Greek suffixes in 534
+  # of its 535 words in them (not Germania), and of -erìa, -erìe (pizzerìa, galleria) in 92 of 102 (not
+  # materia, arteria, miseria, serie, which are listed)
   accented_endings:
     - {id: it.s.greek_ia, endings: [logìa, logìe, urgìa, urgìe, ergìa, ergìe, algìa, algìe, fagìa, gogìa, gogìe, tegìa,
                                      tegìe, grafìa, grafìe, metrìa, metrìe, fobìa, fobìe, patìa, patìe, terapìa, terapìe,
@@ -292,9 +292,9 @@ stress:
                                      fonìe, iatrìa, iatrìe, manzìa, manzìe, manìa, manìe, tropìa, tropìe, filìa, filìe,
                                      fasìa, fasìe, termìa, termìe, estesìa, estesìe, essìa, essìe, cronìa, cronìe, sofìa,
                                      sofìe],
-       source: "lexicon.tsv: the i stressed in 650 of 652 words in these endings (biologìa 143, fotografìa 67, geometrìa 54: standard Italian)"}
+       source: "lexicon.tsv: the i stressed in 534 of 535 words in these endings (biologìa, fotografìa, geometrìa: standard Italian)"}
     - {id: it.s.eria, endings: [erìa, erìe],
-       source: "lexicon.tsv: -erìa stressed on the i in 88 of 95 words (pizzerìa, galleria; not materia); -erìe its plural, so that one reads like the other"}
+       source: "lexicon.tsv: -erìa, -erìe stressed on the i in 92 of 102 words (pizzerìa, galleria; not materia, serie); -erìe so that the plural reads like -erìa"}
   quality:
     # English words: a stressed e, o before a final y is open (money m o n E1 i, hey, boy: Festival 13 of
     # 14), and so is one in a word in consonant + y (it.s.english_y: policy p O1 l i k i, energy, only:
