@@ -47,14 +47,12 @@ def check_speech(ck, lang: str, path: str, sp, sym: LangSymbols) -> None:
                 if item not in items:
                     ck.add(path, ("rules", i, side, j), "KB021", f"rule '{rule.id}': '{item}' is neither a "
                            "letter nor a letter class" + did_you_mean(item, sp.letter_classes))
-    for i, pos in enumerate(sp.stress.positions):
-        if pos.final_class is not None and pos.final_class not in sp.letter_classes:
-            ck.add(path, ("stress", "positions", i, "final_class"), "KB021", f"stress rule '{pos.id}': "
-                   f"'{pos.final_class}' is not a letter class" + did_you_mean(pos.final_class, sp.letter_classes))
+    for field, label in (("positions", "stress rule"), ("quality", "quality rule")):
+        for i, r in enumerate(getattr(sp.stress, field)):
+            if r.final_class is not None and r.final_class not in sp.letter_classes:
+                ck.add(path, ("stress", field, i, "final_class"), "KB021", f"{label} '{r.id}': "
+                       f"'{r.final_class}' is not a letter class" + did_you_mean(r.final_class, sp.letter_classes))
     for i, q in enumerate(sp.stress.quality):
-        if q.final_class is not None and q.final_class not in sp.letter_classes:
-            ck.add(path, ("stress", "quality", i, "final_class"), "KB021", f"quality rule '{q.id}': "
-                   f"'{q.final_class}' is not a letter class" + did_you_mean(q.final_class, sp.letter_classes))
         for key in ("vowel", "becomes"):
             v = getattr(q, key)
             if v not in sym.vowels:
@@ -137,12 +135,12 @@ def _check_accented_endings(ck, path: str, sp, letters: set[str]) -> None:
     for i, group in enumerate(sp.stress.accented_endings):
         for j, ending in enumerate(group.endings):
             where = ("stress", "accented_endings", i, "endings", j)
-            problem = _one_accent("accented ending", ending, letters, accents)
+            problem, plain = _one_accent("accented ending", ending, letters, accents), unaccented_all(ending)
             if problem:
                 ck.add(path, where, "KB020", problem)
-            elif unaccented_all(ending) in seen:
+            elif plain in seen:
                 ck.add(path, where, "KB020", f"accented ending '{ending}' is written twice")
-            seen.add(unaccented_all(ending))
+            seen.add(plain)
 
 
 def _check_spellings(ck, path: str, sp, letters: set[str]) -> None:

@@ -6,16 +6,14 @@ alone (moue/speech/letters.py).
 
 from __future__ import annotations
 
-import unicodedata
-
-from moue.speech.letters import LetterRules
+from moue.speech.letters import LetterRules, unaccented_all
 from moue.speech.lexicon import Lexicon
 
 
 def unaccented(form: str) -> str:
     """A word as written from its dictionary spelling (pòssono -> possono): accents taken off every
     letter but the last (può, perché keep theirs)."""
-    return "".join(unicodedata.normalize("NFD", ch)[0] for ch in form[:-1]) + form[-1:]
+    return unaccented_all(form[:-1]) + form[-1:]
 
 
 class G2P(LetterRules):
