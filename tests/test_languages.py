@@ -86,7 +86,10 @@ def test_scaffold_is_valid_as_written(run, tmp_path):
     assert 'id: "fr"' in manifest and "name: French" in manifest and "SCAFFOLD of 'fr'" in manifest
     assert "id: fr.corr.bilabial_closure" in (tmp_path / "kb/rules/fr/correlation.yaml").read_text()
     r = run("kb", "new", "fr", "--from", "it", "-o", tmp_path / "kb")
-    assert r.code == 2 and "already exists" in r.err
+    assert r.code == 2 and r.err == (f"{tmp_path / 'kb'}:1:1: IN001 14 file(s) of the new KB exist already "
+                                     "(rules/fr/language.yaml, rules/fr/coarticulation.yaml, "
+                                     "rules/fr/consonant-groups.yaml and 11 more); nothing written: choose another "
+                                     "folder or language id, or --force to replace them\n")
 
 
 def test_an_invented_language_from_yaml_only(run, tmp_path):

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import signal
 import sys
 from pathlib import Path
 
@@ -88,6 +89,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--from", dest="source", default="it", help="the language to start from (default: it)")
     p.add_argument("--name", default=None, help="the language's name")
     p.add_argument("-o", "--out", type=Path, required=True, help="the KB folder to write into")
+    p.add_argument("--force", action="store_true", help="replace files of the new KB that exist already")
     _kb_arg(p)
     p = kbs.add_parser("import-lexicon", help="convert an IPA pronunciation dictionary into files.lexicon (files.lexicon_import)")
     p.add_argument("source", type=Path, help="gruut lexicon.db or a WikiPron-style TSV (word<TAB>IPA)")
@@ -159,29 +161,76 @@ def build_parser() -> argparse.ArgumentParser:
     return ap
 
 
+class Terminated(BaseException):
+    """SIGTERM / SIGHUP: unwinds like an error, so staged outputs are removed (moue.io.atomic)."""
+
+    def __init__(self, signum: int):
+        super().__init__(signum)
+        self.signum = signum
+
+
+def _terminate(signum, frame):
+    raise Terminated(signum)
+
+
+def _stdout_done() -> int:
+    """Flush stdout; a failed write (a full disk, /dev/full) is a located I/O error, not a traceback."""
+    try:
+        sys.stdout.flush()
+    except BrokenPipeError:
+        pass
+    except OSError as exc:
+        print(f"<stdout>:1:1: IN001 cannot write: {exc.strerror or exc}", file=sys.stderr)
+        try:                      # nothing left for the interpreter to flush (and fail on) at exit
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        except (OSError, ValueError):
+            pass
+        return 2
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = build_parser()
     args = ap.parse_args(argv)
     if args.command is None:
         ap.print_help()
         return 2
+    for sig in (signal.SIGTERM, signal.SIGHUP):
+        signal.signal(sig, _terminate)
+    from moue.io.atomic import remove_staged
     try:
         from moue import commands
-        return commands.dispatch(args)
+        code = commands.dispatch(args)
+        return _stdout_done() or code
     except MoueError as exc:
         for p in exc.problems:
             print(p.render(), file=sys.stderr)
+        _stdout_done()
         return exc.exit_code
     except BrokenPipeError:
+        _stdout_done()
         return 0
     except KeyboardInterrupt:
         return 130
+    except Terminated as exc:
+        return 128 + exc.signum
+    except OSError as exc:          # an output that fails mid-way (stdout to a full disk, ...)
+        if os.environ.get("MOUE_DEBUG"):
+            raise
+        where = getattr(exc, "filename", None)
+        what = f"{where}:1:1: IN001 {exc.strerror or exc}" if where else \
+            f"<stdout>:1:1: IN001 cannot write: {exc.strerror or exc}"
+        print(what, file=sys.stderr)
+        _stdout_done()
+        return 2
     except Exception as exc:  # a bug in moue, not in the input: say so in one line
         if os.environ.get("MOUE_DEBUG"):
             raise
         print(f"moue: internal error: {type(exc).__name__}: {exc} (a bug in moue; please report it with the "
               "command line; MOUE_DEBUG=1 shows the traceback)", file=sys.stderr)
         return 70
+    finally:
+        remove_staged()
 
 
 if __name__ == "__main__":

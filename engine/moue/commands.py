@@ -102,7 +102,7 @@ def cmd_kb_map_visemes(args) -> int:
 
 def cmd_kb_new(args) -> int:
     from moue.kb.scaffold import scaffold
-    for path in scaffold(args.kb, args.source, args.lang, args.name, args.out):
+    for path in scaffold(args.kb, args.source, args.lang, args.name, args.out, args.force):
         print(path)
     return 0
 
@@ -155,7 +155,7 @@ def _run_lips(args, trace=False):
 def cmd_curves(args) -> int:
     from moue.io.curves import write_curves
     _, _, st = _run_lips(args)
-    write_curves(st, args.out, args.format)
+    write_curves(st, args.out, args.format, inputs=[args.timing])
     return 0
 
 
@@ -233,16 +233,22 @@ def why_words(kb, args, text: str | None, path: str) -> str:
 
 
 def cmd_phonemes(args) -> int:
-    from moue.io.atomic import write_output
+    from moue.io.atomic import Outputs, write_output
     from moue.speech.timing import read_text
     kb = load(args)
     text, path = args.text, "<text>"
     if args.file is not None:
         text, path = read_text(args.file), str(args.file)
     if args.why:
-        write_output(args.out, why_words(kb, args, text, path))
+        write_output(args.out, why_words(kb, args, text, path), inputs=[args.file])
         return 0
-    utt = utterance_from_args(kb, args, text, path)
+    outputs = Outputs(inputs=[args.file, args.timing])
+    out_key = outputs.add(args.out)
+    wav_key = outputs.add(args.wav) if args.wav is not None else None
+    with tempfile.TemporaryDirectory(prefix="moue-") as tmp:
+        wav_tmp = Path(tmp) / "speech.wav" if wav_key is not None else None
+        utt = utterance_from_args(kb, args, text, path, wav_tmp)
+        audio = wav_tmp.read_bytes() if wav_tmp is not None else None
     if args.format == "tsv":
         data = utt.tsv()
     elif args.format == "json":
@@ -255,7 +261,10 @@ def cmd_phonemes(args) -> int:
     else:
         from moue.speech.readers import write_textgrid
         data = write_textgrid(utt, args.out)
-    write_output(args.out, data)
+    with outputs:                        # the timing and the audio together, or neither
+        outputs.put(out_key, data)
+        if wav_key is not None:
+            outputs.put(wav_key, audio)
     return 0
 
 
@@ -264,7 +273,7 @@ FORMATS = {".fap": "fap", ".json": "json", ".csv": "csv"}
 
 def cmd_animate(args) -> int:
     from moue.animate import animate
-    from moue.io.atomic import write_output
+    from moue.io.atomic import Outputs
     from moue.io.fapfile import fap_blocks
     from moue.io.timeline import timeline_csv, timeline_json
     from moue.speech.timing import read_text
@@ -273,6 +282,9 @@ def cmd_animate(args) -> int:
     if fmt is None:
         raise MoueError(Problem(str(args.out), 1, 1, "IN010", f"cannot tell the format from '{args.out.suffix}'; "
                                 "use .fap, .json or .csv, or --format"), exit_code=2)
+    outputs = Outputs(inputs=[args.input, args.timing])     # checked before any work is done
+    out_key = outputs.add(args.out)
+    wav_key = outputs.add(args.wav) if args.wav is not None else None
     kb = load(args)
     doc, text, path = None, args.text, "<text>"
     if args.input is not None and args.text is not None:
@@ -314,10 +326,11 @@ def cmd_animate(args) -> int:
             data = timeline_json(result)
         else:
             data = timeline_csv(result)
-        # everything is computed: only now are the outputs written (each atomically)
-        write_output(args.out, data)
-        if audio is not None:
-            write_output(args.wav, audio)
+        # everything is computed: only now are the outputs written, all of them or none
+        with outputs:
+            outputs.put(out_key, data)
+            if wav_key is not None:
+                outputs.put(wav_key, audio)
     return 0
 
 
@@ -338,7 +351,7 @@ def cmd_plot(args) -> int:
     for emo in [e.strip() for e in args.emotions.split(",") if e.strip()]:
         runs.append((emo, run_lips(kb, utt, emotion=emo, tension=args.tension, articulation=args.articulation,
                                    fps=args.fps, rate=args.rate)))
-    write_output(args.out, plot_runs(utt, runs, args.param, args.out, args.title))
+    write_output(args.out, plot_runs(utt, runs, args.param, args.out, args.title), inputs=[args.timing])
     return 0
 
 
@@ -354,5 +367,5 @@ def cmd_preview(args) -> int:
     if args.every is not None and args.every < 1:
         raise MoueError(Problem("--every", 1, 1, "IN010", "--every needs a whole number >= 1"), exit_code=2)
     every = args.every or (1 if args.out.suffix.lower() == ".gif" else max(1, len(stream.values) // 32))
-    write_output(args.out, preview(stream.values.astype(float), stream.fps, args.out, every))
+    write_output(args.out, preview(stream.values.astype(float), stream.fps, args.out, every), inputs=[args.fap])
     return 0

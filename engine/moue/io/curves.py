@@ -22,5 +22,5 @@ def curves_json(st) -> str:
     return json.dumps(doc, indent=1) + "\n"
 
 
-def write_curves(st, out, fmt: str) -> None:
-    write_output(out, curves_csv(st) if fmt == "csv" else curves_json(st))
+def write_curves(st, out, fmt: str, inputs=()) -> None:
+    write_output(out, curves_csv(st) if fmt == "csv" else curves_json(st), inputs=inputs)

@@ -11,7 +11,7 @@ from moue.kb.match import matches
 from moue.kb.model_lips import Derivation, VisemeTable
 from moue.kb.schema_errors import validate_doc
 from moue.kb.symbols import LangSymbols
-from moue.kb.tablewriter import ORDER, write_table
+from moue.kb.tablewriter import ORDER, render_table, write_tables
 from moue.kb.yamlload import load_file
 
 
@@ -36,7 +36,13 @@ def derive(root: Path, lang: str, out_dir: Path, only: list[str] | None = None) 
     neutral_path = neutral_table(root, lk)
     neutral: VisemeTable = _load(root, neutral_path, VisemeTable)
     derivation: Derivation = _load(root, "rules/derive-emotions.yaml", Derivation)
-    written = []
+    unknown = [e for e in (only or []) if e not in derivation.emotions]
+    if unknown:
+        from moue.errors import Problem, did_you_mean
+        raise MoueError(Problem("--emotion", 1, 1, "IN010", f"rules/derive-emotions.yaml derives no emotion "
+                                f"'{unknown[0]}'{did_you_mean(unknown[0], derivation.emotions)}; it derives "
+                                f"{', '.join(derivation.emotions)}"), exit_code=2)
+    tables: dict[Path, str] = {}
     for emotion, spec in derivation.emotions.items():
         if only and emotion not in only:
             continue
@@ -81,5 +87,5 @@ def derive(root: Path, lang: str, out_dir: Path, only: list[str] | None = None) 
             "  notes: \"Directions from published findings (phonetics.md §1.2); magnitudes proposed. Greta data: "
             "LGPL-3.0 / GPL-3.0, keep the attribution.\"",
         ]
-        written.append(write_table(out_dir / f"{emotion}.yaml", header, lang, emotion, sections, neutral.fallbacks))
-    return written
+        tables[Path(out_dir) / f"{emotion}.yaml"] = render_table(header, lang, emotion, sections, neutral.fallbacks)
+    return write_tables(tables)

@@ -15,7 +15,7 @@ from lxml import etree
 
 from moue.errors import MoueError, Problem
 from moue.kb.symbols import PAUSE, LangSymbols
-from moue.kb.tablewriter import write_table
+from moue.kb.tablewriter import render_table, write_tables
 
 PARAM_NAMES = {"ULO": "ULH", "LLO": "LLH", "JAW": "JAW", "LW": "LW", "ULP": "UP", "LLP": "LP", "CR": "CR"}
 def _safe_parse(path: Path):
@@ -94,5 +94,11 @@ def import_greta(xml_path: Path, lang_kb, out_dir: Path, emotion: str = "neutral
         "ULP->UP LLP->LP; symbols renamed by symbols.yaml alphabet 'greta'\"",
         "  notes: \"Greta project, LGPL-3.0 / GPL-3.0; keep this attribution with any values derived from it.\"",
     ]
-    out = write_table(out_dir / f"{emotion}.yaml", header, lang_kb.id, emotion, sections)
+    kept = sum(len(v) for v in sections.values())
+    if kept == 0:       # nothing importable: the table on disk stays as it is
+        raise MoueError(Problem(str(xml_path), 1, 1, "IN002", f"no viseme of the '{lang_kb.id}' inventory found "
+                                "(expected Greta's LipData.xml: <vowel>/<consonant> elements with <target>s); "
+                                "nothing written"))
+    out = Path(out_dir) / f"{emotion}.yaml"
+    write_tables({out: render_table(header, lang_kb.id, emotion, sections)})
     return out, sorted(dropped)

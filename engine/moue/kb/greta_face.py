@@ -66,6 +66,8 @@ def import_actions(xml_path: Path, out: Path) -> Path:
         lines.append(f"  {el.get('name')}:")
         lines.append(f"    region: {region_of(list(values))}")
         lines.append(f"    faps: {{{inner}}}")
-    out.parent.mkdir(parents=True, exist_ok=True)
-    write_output(out, "\n".join(lines) + "\n")
+    if not lines[-1].startswith("    faps:"):       # nothing importable: the file on disk stays as it is
+        raise MoueError(Problem(str(xml_path), 1, 1, "IN002", "no action unit found (expected Greta's aulibrary.xml: "
+                                "<actiondeclaration> elements with <fap num= value=>); nothing written"))
+    write_output(out, "\n".join(lines) + "\n", inputs=[xml_path])
     return out

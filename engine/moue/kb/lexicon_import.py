@@ -205,5 +205,8 @@ def import_lexicon(source: Path, lk, g2p, out: Path, header: list[str]) -> Count
     head = [f"# {h}" for h in header]
     head.append(f"# {stats['kept']} entries kept of {sum(stats.values())}; skipped (the rules decide): "
                 + ", ".join(f"{r} {n}" for r, n in sorted(stats.items()) if r != "kept"))
-    write_output(out, "\n".join(head + lines) + "\n")
+    if not lines:                   # nothing importable: the lexicon on disk stays as it is
+        raise MoueError(Problem(str(source), 1, 1, "IN002", "no entry could be imported (" + ", ".join(
+            f"{r}: {n}" for r, n in sorted(stats.items())) + "); nothing written"))
+    write_output(out, "\n".join(head + lines) + "\n", inputs=[source])
     return stats

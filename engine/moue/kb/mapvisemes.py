@@ -12,7 +12,7 @@ from moue.kb.load import default_kb_dir, load_manifest_only, neutral_table
 from moue.kb.model_lang import VisemeMap
 from moue.kb.model_lips import VisemeTable
 from moue.kb.symbols import PAUSE, LangSymbols
-from moue.kb.tablewriter import ORDER, write_table
+from moue.kb.tablewriter import ORDER, render_table, write_tables
 from moue.kb.xref_lang import resolve, resolve_context
 
 
@@ -71,4 +71,6 @@ def map_visemes(root: Path | None, lang: str, out_dir: Path | None = None) -> Pa
         f"  rule: \"phoneme-to-phoneme mapping and adjustments of {map_rel}\"",
         "  notes: \"Greta data: LGPL-3.0 / GPL-3.0, keep the attribution.\"",
     ]
-    return write_table(out_dir / "neutral.yaml", header, lang, "neutral", sections)
+    out = Path(out_dir) / "neutral.yaml"
+    write_tables({out: render_table(header, lang, "neutral", sections)})
+    return out

@@ -9,11 +9,11 @@ language-independent files (pipeline, emotions, qualifiers, expressions, schemas
 from __future__ import annotations
 
 import re
-import shutil
 from pathlib import Path
 from typing import Optional
 
 from moue.errors import MoueError, Problem
+from moue.io.atomic import Outputs
 from moue.kb.load import TOP_FILES, default_kb_dir, load_manifest_only
 
 GUIDE = {
@@ -53,27 +53,43 @@ def _with_header(text: str, header: str) -> str:
     return header + text
 
 
-def scaffold(root: Optional[Path], source: str, lang: str, name: Optional[str], out: Path) -> list[Path]:
+def scaffold(root: Optional[Path], source: str, lang: str, name: Optional[str], out: Path,
+             force: bool = False) -> list[Path]:
+    """Write the new language's files (and, into a folder that is not yet a KB, the shared ones) together:
+    all of them or none. Existing files are replaced only with ``force``."""
     root = Path(root) if root is not None else default_kb_dir()
     if not re.fullmatch(r"[a-z]{2,3}(-[A-Za-z0-9]{2,8})*", lang):
         raise MoueError(Problem("moue kb new", 1, 1, "IN010", f"'{lang}' is not a language id (BCP-47, e.g. 'fr', "
                                 "'pt-BR')"), exit_code=2)
     out = Path(out)
-    if (out / "rules" / lang).exists():
-        raise MoueError(Problem(str(out / "rules" / lang), 1, 1, "IN010", "already exists; choose another "
-                                "language id or folder"), exit_code=2)
+    if out.exists() and not out.is_dir():
+        raise MoueError(Problem(str(out), 1, 1, "IN001", "cannot write: exists and is not a folder"), exit_code=2)
+    plan = _plan(root, source, lang, name, out)
+    existing = [p for p in plan if p.exists() or p.is_symlink()]
+    if existing and not force:
+        shown = ", ".join(str(p.relative_to(out)) for p in existing[:3]) + (f" and {len(existing) - 3} more" if len(existing) > 3
+                                                            else "")
+        raise MoueError(Problem(str(out), 1, 1, "IN001", f"{len(existing)} file(s) of the new KB exist already "
+                                f"({shown}); nothing written: choose another folder or language id, or "
+                                "--force to replace them"), exit_code=2)
+    with Outputs() as o:
+        for path, data in plan.items():
+            o.put(o.add(path, mkdir=True), data)
+    return list(plan)
+
+
+def _plan(root: Path, source: str, lang: str, name: Optional[str], out: Path) -> dict[Path, bytes | str]:
     src = load_manifest_only(root, source)
-    written: list[Path] = []
+    plan: dict[Path, bytes | str] = {}
     if not (out / "rules" / "pipeline.yaml").is_file():
         for rel in list(TOP_FILES):
-            (out / rel).parent.mkdir(parents=True, exist_ok=True)
-            shutil.copyfile(root / rel, out / rel)
-            written.append(out / rel)
+            plan[out / rel] = (root / rel).read_bytes()
         if (root / "schemas").is_dir():
-            shutil.copytree(root / "schemas", out / "schemas", dirs_exist_ok=True)
+            for f in sorted((root / "schemas").rglob("*")):
+                if f.is_file():
+                    plan[out / "schemas" / f.relative_to(root / "schemas")] = f.read_bytes()
     src_dir = root / "rules" / source
     dst_dir = out / "rules" / lang
-    dst_dir.mkdir(parents=True)
     rule_prefix = re.compile(rf"\bid: {re.escape(source)}\.")
     manifest = (src_dir / "language.yaml").read_text(encoding="utf-8")
     manifest = re.sub(r'(?m)^id: .*$', f'id: "{lang}"', manifest, count=1)
@@ -81,8 +97,7 @@ def scaffold(root: Optional[Path], source: str, lang: str, name: Optional[str], 
     manifest = re.sub(r"(?m)^  (viseme_map|lexicon): .*\n", "", manifest)
     manifest = re.sub(rf"\.\./\.\./visemes/{re.escape(source)}/", f"../../visemes/{lang}/", manifest)
     files = src.manifest.files
-    (dst_dir / "language.yaml").write_text(_with_header(manifest, _header("language", lang, source)), encoding="utf-8")
-    written.append(dst_dir / "language.yaml")
+    plan[dst_dir / "language.yaml"] = _with_header(manifest, _header("language", lang, source))
     for role, kind in (("coarticulation", "coarticulation"), ("consonant_groups", "consonant-groups"),
                        ("correlation", "correlation"), ("speech", "speech"), ("symbols", "symbols"),
                        ("lexicon_import", "lexicon-import")):
@@ -91,16 +106,13 @@ def scaffold(root: Optional[Path], source: str, lang: str, name: Optional[str], 
             continue
         text = (src_dir / rel).read_text(encoding="utf-8")
         text = rule_prefix.sub(f"id: {lang}.", text)
-        (dst_dir / rel).write_text(_with_header(text, _header(kind, lang, source)), encoding="utf-8")
-        written.append(dst_dir / rel)
+        plan[dst_dir / rel] = _with_header(text, _header(kind, lang, source))
     vis = out / "visemes" / lang
-    vis.mkdir(parents=True, exist_ok=True)
     for emo, rel in files.visemes.items():
         text = (src_dir / rel).read_text(encoding="utf-8")
         text = re.sub(r'(?m)^language: .*$', f'language: "{lang}"', text, count=1)
         text = re.sub(r"(?m)^  kind: (measured|published)$", "  kind: derived", text, count=1)
         text = re.sub(r'(?m)^  rule: (.*)$', f'  rule: "copied from {source} by moue kb new as a starting point"', text,
                       count=1)
-        (vis / f"{emo}.yaml").write_text(_with_header(text, _header("visemes", lang, source)), encoding="utf-8")
-        written.append(vis / f"{emo}.yaml")
-    return written
+        plan[vis / f"{emo}.yaml"] = _with_header(text, _header("visemes", lang, source))
+    return plan

@@ -14,7 +14,8 @@ import textwrap
 from pathlib import Path
 
 from moue import __version__
-from moue.io.atomic import write_output
+from moue.errors import MoueError, Problem
+from moue.io.atomic import Outputs
 
 SCHEMA_VERSION = "1"
 
@@ -100,12 +101,15 @@ def rendered() -> dict[str, str]:
 
 
 def write_schemas(out: Path) -> list[Path]:
-    out.mkdir(parents=True, exist_ok=True)
+    """Write every schema into ``out`` (created if missing): all of them or none."""
+    if out.exists() and not out.is_dir():
+        raise MoueError(Problem(str(out), 1, 1, "IN001", "cannot write the schemas: exists and is not a folder"),
+                        exit_code=2)
     paths = []
-    for name, text in rendered().items():
-        path = out / name
-        write_output(path, text)
-        paths.append(path)
+    with Outputs() as o:
+        for name, text in rendered().items():
+            o.put(o.add(out / name, mkdir=True), text)
+            paths.append(out / name)
     return paths
 
 

@@ -21,10 +21,10 @@ from pathlib import Path
 from typing import Any, Optional
 
 from moue import __version__
-from moue.cachedir import cache_root, digest
+from moue.cachedir import cache_root, digest, seal, unseal
 from moue.kb.kbase import KB, OnFirstUse, _languages, default_kb_dir
 
-SNAPSHOT_VERSION = "moue-kb-2"       # bump when the snapshot's layout or Record trees change meaning
+SNAPSHOT_VERSION = "moue-kb-3"       # bump when the snapshot's layout or Record trees change meaning
 _MODEL, _TUPLE = "\0m", "\0t"       # node tags: (_MODEL, class index, values), (_TUPLE, items)
 
 
@@ -159,7 +159,7 @@ def _write(slot: Path, root: Path, only: Optional[str], kb: KB) -> None:
         slot.parent.mkdir(parents=True, exist_ok=True)
         fd, tmp = tempfile.mkstemp(dir=slot.parent, prefix=".tmp-")
         with os.fdopen(fd, "wb") as fh:
-            fh.write(blob)
+            fh.write(seal(blob))
         os.replace(tmp, slot)
         _prune(slot.parent)
     except (OSError, ValueError):
@@ -190,7 +190,8 @@ def runtime_kb(root: Path, only: Optional[str]) -> KB:
     slot = _slot(root, only)
     if slot is not None:
         try:
-            snap = marshal.loads(slot.read_bytes())
+            blob = unseal(slot.read_bytes())
+            snap = marshal.loads(blob) if blob is not None else None      # damaged: validate again
         except (OSError, ValueError, EOFError, TypeError):
             snap = None
         if isinstance(snap, dict):

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from moue.io.atomic import write_output
+from moue.io.atomic import Outputs
 
 ORDER = ("ULH", "LLH", "JAW", "LW", "UP", "LP", "CR")
 
@@ -14,9 +14,9 @@ def fmt(x: float) -> str:
     return s if any(c in s for c in ".en") else s + ".0"
 
 
-def write_table(out: Path, header: list[str], language: str, emotion: str, sections: dict,
-                fallbacks: dict | None = None) -> Path:
-    """sections: {'vowels'|'consonants': {symbol: {context: {param: {apex, [middle], time, [rule]}}}}}."""
+def render_table(header: list[str], language: str, emotion: str, sections: dict,
+                 fallbacks: dict | None = None) -> str:
+    """The YAML text of a viseme table. sections: {'vowels'|'consonants': {symbol: {context: {param: {apex, [middle], time, [rule]}}}}}."""
     lines = ["# yaml-language-server: $schema=../../schemas/visemes.schema.json", *header,
              f"language: \"{language}\"", f"emotion: {emotion}"]
     if fallbacks:
@@ -31,6 +31,12 @@ def write_table(out: Path, header: list[str], language: str, emotion: str, secti
                     v = sections[section][s][ctx][p]
                     inner = ", ".join(f"{k}: {fmt(x) if not isinstance(x, str) else x}" for k, x in v.items())
                     lines.append(f"      {p}: {{{inner}}}")
-    out.parent.mkdir(parents=True, exist_ok=True)
-    write_output(out, "\n".join(lines) + "\n")
-    return out
+    return "\n".join(lines) + "\n"
+
+
+def write_tables(tables: dict[Path, str]) -> list[Path]:
+    """Write several tables together: all of them or, on any failure, none (moue.io.atomic)."""
+    with Outputs() as o:
+        for path, text in tables.items():
+            o.put(o.add(path, mkdir=True), text)
+    return list(tables)

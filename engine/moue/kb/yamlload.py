@@ -220,7 +220,7 @@ def load_text(text: str, path: str, collect: list | None = None) -> Document:
 # Parse cache: a file's plain data and positions depend only on its bytes, so they are cached by content
 # hash (marshal: plain data only, nothing executable), in memory and in MOUE_CACHE_DIR (default
 # ~/.cache/moue; set it to "" to disable). Validation always runs on the cached data.
-from moue.cachedir import CACHE_VERSION, cache_root, digest  # noqa: E402,F401
+from moue.cachedir import CACHE_VERSION, cache_root, digest, seal, unseal  # noqa: E402,F401
 _MEMORY: dict[str, tuple[bytes, bytes]] = {}
 
 
@@ -236,7 +236,9 @@ def _cached(key: str):
     if d is None:
         return None
     try:
-        blob = (d / key).read_bytes()
+        blob = unseal((d / key).read_bytes())
+        if blob is None:
+            return None                    # a damaged entry: parsed again and stored anew
         data_blob, pos_blob = marshal.loads(blob)
     except (OSError, ValueError, EOFError, TypeError):
         return None
@@ -254,7 +256,7 @@ def _store(key: str, doc: Document) -> None:
         d.mkdir(parents=True, exist_ok=True)
         fd, tmp = tempfile.mkstemp(dir=d, prefix=".tmp-")
         with os.fdopen(fd, "wb") as fh:
-            fh.write(marshal.dumps(entry))
+            fh.write(seal(marshal.dumps(entry)))
         os.replace(tmp, d / key)
     except OSError:
         pass  # a read-only home: no disk cache
