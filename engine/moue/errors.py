@@ -36,7 +36,7 @@ CATALOGUE: dict[str, tuple[str, str]] = {
     "W103": ("warning", "rule shadowed by an earlier rule with the same conditions"),
     "W104": ("warning", "viseme or context missing from a table; the declared fallback is used"),
     "W105": ("warning", "phoneme has no viseme of its own in an emotion table; neutral is used"),
-    "IN001": ("error", "input file unreadable or empty"),
+    "IN001": ("error", "input file unreadable or empty, or an output that cannot be written"),
     "IN002": ("error", "malformed line or value in a timing file"),
     "IN003": ("error", "unknown phoneme symbol in the input"),
     "IN004": ("error", "overlapping, negative or empty time interval"),

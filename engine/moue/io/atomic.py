@@ -117,6 +117,7 @@ class Outputs:
                 pass
         self._targets: dict[str, _Target] = {}
         self._order: list[str] = []
+        self._swept: set[Path] = set()
 
     # -- 1. check ---------------------------------------------------------------------------------
     def add(self, out: Optional[Path], mkdir: bool = False) -> str:
@@ -182,7 +183,9 @@ class Outputs:
         folder = t.path.parent
         if not folder.exists():
             t.made_dirs = _makedirs(folder, t.shown)
-        sweep(folder)
+        if folder not in self._swept:
+            sweep(folder)
+            self._swept.add(folder)
         try:
             fd, tmp = tempfile.mkstemp(prefix=f".{t.path.name}.", suffix=f".moue{os.getpid()}.tmp", dir=folder)
         except OSError as exc:
@@ -215,6 +218,8 @@ class Outputs:
                 t.tmp = None
 
     def abort(self) -> None:
+        """Remove every staged file, then the folders staging created (latest first)."""
+        made = []
         for key in self._order:
             t = self._targets[key]
             if t.tmp is not None:
@@ -224,11 +229,12 @@ class Outputs:
                     pass
                 _LIVE.discard(t.tmp)
                 t.tmp = None
-            for d in reversed(t.made_dirs):
-                try:
-                    os.rmdir(d)
-                except OSError:
-                    pass
+            made += t.made_dirs
+        for d in reversed(made):
+            try:
+                os.rmdir(d)
+            except OSError:
+                pass
 
     def __enter__(self) -> "Outputs":
         return self

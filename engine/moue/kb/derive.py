@@ -40,8 +40,8 @@ def derive(root: Path, lang: str, out_dir: Path, only: list[str] | None = None) 
     if unknown:
         from moue.errors import Problem, did_you_mean
         raise MoueError(Problem("--emotion", 1, 1, "IN010", f"rules/derive-emotions.yaml derives no emotion "
-                                f"'{unknown[0]}'{did_you_mean(unknown[0], derivation.emotions)}; it derives "
-                                f"{', '.join(derivation.emotions)}"), exit_code=2)
+                                f"'{unknown[0]}' (it derives {', '.join(derivation.emotions)})"
+                                f"{did_you_mean(unknown[0], derivation.emotions)}"), exit_code=2)
     tables: dict[Path, str] = {}
     for emotion, spec in derivation.emotions.items():
         if only and emotion not in only:
