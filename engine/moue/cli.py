@@ -41,7 +41,7 @@ def _lip_args(p: argparse.ArgumentParser) -> None:
     _kb_arg(p)
 
 
-def _timing_args(p: argparse.ArgumentParser) -> None:
+def _timing_args(p: argparse.ArgumentParser, wav_help: str = "with --speech festival: write the audio here") -> None:
     p.add_argument("--speech", choices=("builtin", "festival"), default="builtin",
                    help="timing source for text (default: builtin; festival runs the real synthesiser)")
     p.add_argument("--timing", type=Path, default=None, metavar="FILE",
@@ -49,7 +49,7 @@ def _timing_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--tier", default=None, help="TextGrid tier (default: phones/phonemes/segments)")
     p.add_argument("--alphabet", default=None, help="symbols of the timing file are in this alphabet of "
                    "the language's symbols.yaml (ipa, sampa, ...)")
-    p.add_argument("--wav", type=Path, default=None, help="with --speech festival: write the audio here")
+    p.add_argument("--wav", type=Path, default=None, help=wav_help)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -120,6 +120,23 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--format", choices=("fap", "json", "csv"), default=None)
     _timing_args(p)
     _lip_args(p)
+
+    for name, what, out_help in (
+            ("view", "an HTML player (face, audio, tiers, curves): one self-contained page that opens from disk",
+             "output .html"),
+            ("render", "a video of the face (MP4 or WebM with the audio, or GIF), frame-exact at the FAP rate",
+             "output .mp4, .webm or .gif")):
+        p = sub.add_parser(name, help=what, description=what)
+        p.add_argument("input", nargs="?", type=Path, default=None,
+                       help="an APML document, a plain-text file (.txt) or any .fap file (moue's or Greta's)")
+        p.add_argument("--text", default=None, help="show this plain text instead of a document")
+        p.add_argument("-o", "--out", type=Path, required=True, help=out_help)
+        _timing_args(p, wav_help="the audio of a .fap or timing input (a WAV); with --speech festival the "
+                     "audio is Festival's")
+        _lip_args(p)
+        p.add_argument("-q", "--quiet", action="store_true", help="no summary line, no progress bar")
+        if name == "render":
+            p.add_argument("--width", type=int, default=480, help="video width in pixels (default: 480)")
 
     p = sub.add_parser("curves", help="the 7 labial curves of timed phonemes, per frame")
     p.add_argument("timing", type=Path, help="timed phonemes (TSV: SYMBOL<TAB>START<TAB>END, .TextGrid, .pho, .lab)")

@@ -271,28 +271,22 @@ def cmd_phonemes(args) -> int:
 FORMATS = {".fap": "fap", ".json": "json", ".csv": "csv"}
 
 
-def cmd_animate(args) -> int:
-    from moue.animate import animate
-    from moue.io.atomic import Outputs
-    from moue.io.fapfile import fap_blocks
-    from moue.io.timeline import timeline_csv, timeline_json
-    from moue.speech.timing import read_text
+def _animation(args, want_audio: bool = False):
+    """The animation of an animate-like command: (Result, ApmlDoc or None, WAV bytes or None).
 
-    fmt = args.format or FORMATS.get(args.out.suffix.lower())
-    if fmt is None:
-        raise MoueError(Problem(str(args.out), 1, 1, "IN010", f"cannot tell the format from '{args.out.suffix}'; "
-                                "use .fap, .json or .csv, or --format"), exit_code=2)
-    outputs = Outputs(inputs=[args.input, args.timing])     # checked before any work is done
-    out_key = outputs.add(args.out)
-    wav_key = outputs.add(args.wav) if args.wav is not None else None
+    Inputs: an APML document, a .txt file, --text, or --timing; speech from --speech. The audio is
+    Festival's, with the document's <pause>s inserted, when ``want_audio`` (and --speech festival)."""
+    from moue.animate import animate
+    from moue.speech.timing import read_text
     kb = load(args)
     doc, text, path = None, args.text, "<text>"
     if args.input is not None and args.text is not None:
-        raise MoueError(Problem("moue animate", 1, 1, "IN010", "give either INPUT or --text, not both"), exit_code=2)
+        raise MoueError(Problem(f"moue {args.command}", 1, 1, "IN010", "give either INPUT or --text, not both"),
+                        exit_code=2)
     if args.input is not None:
         if args.timing is not None:
-            raise MoueError(Problem("moue animate", 1, 1, "IN010", "--timing gives lips only: leave out INPUT"),
-                            exit_code=2)
+            raise MoueError(Problem(f"moue {args.command}", 1, 1, "IN010", "--timing gives lips only: leave out "
+                                    "INPUT"), exit_code=2)
         path = str(args.input)
         if args.input.suffix.lower() == ".txt":
             text = read_text(args.input)
@@ -305,7 +299,7 @@ def cmd_animate(args) -> int:
         for tag in doc.tags:
             meanings_of(kb, tag, doc.path, doc)
     with tempfile.TemporaryDirectory(prefix="moue-") as tmp:
-        wav_tmp = Path(tmp) / "speech.wav" if args.wav is not None else None
+        wav_tmp = Path(tmp) / "speech.wav" if want_audio and args.speech == "festival" else None
         utt = utterance_from_args(kb, args, text, path, wav_tmp)
         added = []
         if doc is not None:
@@ -318,20 +312,111 @@ def cmd_animate(args) -> int:
             if added:
                 audio = silence_into_wav(audio, added)
             utt = utt.padded(wav_seconds(audio))        # the animation covers the whole audio
-        result = animate(kb, utt, doc, fps=args.fps, emotion=args.emotion, tension=args.tension,
-                         articulation=args.articulation, rate=args.rate, source=path)
-        if fmt == "fap":
-            data = fap_blocks(result.table, args.fps, args.out.stem)
-        elif fmt == "json":
-            data = timeline_json(result)
-        else:
-            data = timeline_csv(result)
-        # everything is computed: only now are the outputs written, all of them or none
-        with outputs:
-            outputs.put(out_key, data)
-            if wav_key is not None:
-                outputs.put(wav_key, audio)
+    result = animate(kb, utt, doc, fps=args.fps, emotion=args.emotion, tension=args.tension,
+                     articulation=args.articulation, rate=args.rate, source=path)
+    return result, doc, audio
+
+
+def cmd_animate(args) -> int:
+    from moue.io.atomic import Outputs
+    from moue.io.fapfile import fap_blocks
+    from moue.io.timeline import timeline_csv, timeline_json
+
+    fmt = args.format or FORMATS.get(args.out.suffix.lower())
+    if fmt is None:
+        raise MoueError(Problem(str(args.out), 1, 1, "IN010", f"cannot tell the format from '{args.out.suffix}'; "
+                                "use .fap, .json or .csv, or --format"), exit_code=2)
+    outputs = Outputs(inputs=[args.input, args.timing])     # checked before any work is done
+    out_key = outputs.add(args.out)
+    wav_key = outputs.add(args.wav) if args.wav is not None else None
+    result, _, audio = _animation(args, want_audio=wav_key is not None)
+    if fmt == "fap":
+        data = fap_blocks(result.table, args.fps, args.out.stem)
+    elif fmt == "json":
+        data = timeline_json(result)
+    else:
+        data = timeline_csv(result)
+    with outputs:                       # everything is computed: only now are the outputs written, all or none
+        outputs.put(out_key, data)
+        if wav_key is not None:
+            outputs.put(wav_key, audio)
     return 0
+
+
+def _show(args):
+    """What `view` and `render` show: an animation (APML, text, timing) or any .fap file, and its audio."""
+    from moue.player.show import check_audio_length, from_fap, from_result, read_wav
+    audio = None
+    if args.wav is not None:
+        if args.speech == "festival":
+            raise MoueError(Problem("--wav", 1, 1, "IN010", "with --speech festival the audio is Festival's: leave "
+                                    "out --wav (--wav gives the audio of a .fap or a timing file)"), exit_code=2)
+        audio, seconds = read_wav(args.wav)
+    if args.input is not None and args.input.suffix.lower() == ".fap":
+        show = from_fap(args.input, audio)
+    else:
+        result, doc, festival_audio = _animation(args, want_audio=True)
+        show = from_result(result, doc, festival_audio or audio)
+    if args.wav is not None:
+        warning = check_audio_length(show, str(args.wav), seconds)
+        if warning:
+            print(warning, file=sys.stderr)
+    return show
+
+
+def cmd_view(args) -> int:
+    from moue.io.atomic import Outputs
+    from moue.player.geometry import geometry
+    from moue.player.page import page_data, render_page
+    from moue import faps
+    if args.out.suffix.lower() not in (".html", ".htm"):
+        raise MoueError(Problem(str(args.out), 1, 1, "IN010", "the page is written as .html"), exit_code=2)
+    outputs = Outputs(inputs=[args.input, args.timing, args.wav])
+    key = outputs.add(args.out)
+    show = _show(args)
+    names = {faps.BY_NUMBER[n].name: show.values[:, n - 1] for n in show.used if n > 2}
+    data = page_data(geometry(show.values), show.fps, title=show.title, tiers=show.tiers, faps=names,
+                     curves=show.curves)
+    with outputs:
+        outputs.put(key, render_page(data, show.wav))
+    _summary(args, f"{args.out}: {show.n_frames} frames at {show.fps:g} fps ({show.duration:.2f} s)"
+             + (", with audio" if show.wav else ", silent"))
+    return 0
+
+
+def cmd_render(args) -> int:
+    from moue.io.atomic import Outputs
+    from moue.player.video import CODECS, Progress, gif_bytes, write_video
+    suffix = args.out.suffix.lower()
+    if suffix not in (*CODECS, ".gif"):
+        raise MoueError(Problem(str(args.out), 1, 1, "IN010", f"cannot tell the format from '{args.out.suffix}'; "
+                                "use .mp4, .webm or .gif"), exit_code=2)
+    if not 16 <= args.width <= 4096:
+        raise MoueError(Problem("--width", 1, 1, "IN010", f"the width must be 16 to 4096 pixels, got {args.width}"),
+                        exit_code=2)
+    outputs = Outputs(inputs=[args.input, args.timing, args.wav])
+    key = outputs.add(args.out)
+    show = _show(args)
+    if show.n_frames == 0:
+        raise MoueError(Problem(str(args.input or "moue render"), 1, 1, "IN001", "the animation has no frames"))
+    progress = Progress(show.n_frames, args.quiet)
+    with outputs, tempfile.TemporaryDirectory(prefix="moue-") as tmp:
+        if suffix == ".gif":
+            outputs.put(key, gif_bytes(show, args.width, progress))
+        else:
+            wav_path = None
+            if show.wav is not None:
+                wav_path = Path(tmp) / "audio.wav"
+                wav_path.write_bytes(show.wav)
+            outputs.put_file(key, lambda p: write_video(show, p, args.width, wav_path, progress, suffix))
+    _summary(args, f"{args.out}: {show.n_frames} frames at {show.fps:g} fps ({show.duration:.2f} s)"
+             + (", with audio" if show.wav is not None and suffix != ".gif" else ", silent"))
+    return 0
+
+
+def _summary(args, line: str) -> None:
+    if not getattr(args, "quiet", False):
+        print(f"moue {args.command}: {line}", file=sys.stderr)
 
 
 def cmd_plot(args) -> int:

@@ -201,6 +201,18 @@ class Outputs:
         except OSError as exc:
             raise _fail(t.shown, f"cannot write: {exc.strerror or exc}") from None
 
+    def put_file(self, key: str, write) -> None:
+        """Stage an output that a tool writes itself: ``write(path)`` fills the staged file."""
+        t = self._targets[key]
+        if t.through:
+            with tempfile.TemporaryDirectory(prefix="moue-") as d:
+                tmp = Path(d) / "out"
+                write(tmp)
+                t.data = tmp.read_bytes()
+            return
+        self.put(key, b"")
+        write(Path(t.tmp))
+
     # -- 3. commit --------------------------------------------------------------------------------
     def commit(self) -> None:
         for key in self._order:

@@ -1,0 +1,105 @@
+"""`moue render`: the face of every FAP frame (moue.player.raster, the same drawing as the page), frame-exact
+at the FAP frame rate, as MP4 (H.264 + AAC), WebM (VP9 + Opus) or GIF. Video goes through the ffmpeg that
+the imageio-ffmpeg package ships, so it works after `pip install` with no system ffmpeg."""
+
+from __future__ import annotations
+
+import io
+import sys
+import time
+from pathlib import Path
+from typing import Callable, Optional
+
+from moue.errors import MoueError, Problem
+from moue.player.geometry import geometry
+from moue.player.raster import Painter
+
+CODECS = {".mp4": ("libx264", "aac", ["-movflags", "+faststart", "-crf", "20", "-preset", "veryfast"]),
+          ".webm": ("libvpx-vp9", "libopus", ["-b:v", "0", "-crf", "34", "-deadline", "realtime", "-cpu-used", "8"])}
+
+
+class Progress:
+    """A one-line progress bar on stderr (only when stderr is a terminal, and for renders over 2 s)."""
+
+    def __init__(self, total: int, quiet: bool = False):
+        self.total, self.t0, self.shown = total, time.perf_counter(), False
+        self.on = not quiet and sys.stderr.isatty()
+
+    def __call__(self, done: int) -> None:
+        if not self.on or (done % 10 and done != self.total):
+            return
+        dt = time.perf_counter() - self.t0
+        if dt < 2 and not self.shown:
+            return
+        rate = done / dt if dt > 0 else 0
+        eta = (self.total - done) / rate if rate > 0 else 0
+        bar = "#" * int(30 * done / max(1, self.total))
+        sys.stderr.write(f"\rmoue render [{bar:<30}] {done}/{self.total} frames  {rate:5.0f} fps  ETA {eta:4.0f} s")
+        self.shown = True
+        if done == self.total:
+            sys.stderr.write("\n")
+
+
+def frames(show, width: int):
+    """The RGB images of every frame."""
+    geo = geometry(show.values)
+    painter = Painter(width)
+    for f in range(show.n_frames):
+        yield painter.frame(geo, f, show.caption(f))
+
+
+def gif_bytes(show, width: int, progress: Callable[[int], None]) -> bytes:
+    images = []
+    for k, img in enumerate(frames(show, width), 1):
+        images.append(img.convert("P", palette=1, colors=128))     # ADAPTIVE palette
+        progress(k)
+    buf = io.BytesIO()
+    # GIF delays are in centiseconds: 25 fps = 4 cs exactly; other rates are rounded (said in the docs)
+    images[0].save(buf, format="GIF", save_all=True, append_images=images[1:], loop=0,
+                   duration=max(20, int(round(1000 / show.fps / 10)) * 10), optimize=False)
+    return buf.getvalue()
+
+
+def write_video(show, path: Path, width: int, wav_path: Optional[Path], progress: Callable[[int], None],
+                suffix: str) -> None:
+    """Encode to ``path`` (a staged temporary file: moue.io.atomic commits it)."""
+    import imageio_ffmpeg
+    vcodec, acodec, extra = CODECS[suffix]
+    painter = Painter(width)
+    size = (painter.width, painter.height)
+    out = [*extra, "-f", suffix[1:]]            # the staged file's name ends in .tmp: say the container
+    writer = imageio_ffmpeg.write_frames(str(path), size, fps=show.fps, codec=vcodec, macro_block_size=2,
+                                         pix_fmt_out="yuv420p", output_params=out, ffmpeg_log_level="error",
+                                         audio_path=str(wav_path) if wav_path is not None else None,
+                                         audio_codec=acodec if wav_path is not None else None)
+    try:
+        writer.send(None)
+        for k, img in enumerate(frames(show, width), 1):
+            writer.send(img.tobytes())
+            progress(k)
+        writer.close()
+    except (OSError, RuntimeError) as exc:
+        raise MoueError(Problem(str(path), 1, 1, "IN009", f"ffmpeg failed: {str(exc).splitlines()[0]}"),
+                        exit_code=2) from None
+
+
+def probe(path: Path) -> dict:
+    """What a player sees in a video file: frames, frame rate, duration, and the audio's duration (or None).
+    Read with the ffmpeg of imageio-ffmpeg (an ffprobe equivalent)."""
+    import re
+    import subprocess
+
+    import imageio_ffmpeg
+    exe = imageio_ffmpeg.get_ffmpeg_exe()
+    nframes, secs = imageio_ffmpeg.count_frames_and_secs(str(path))
+    info = subprocess.run([exe, "-hide_banner", "-i", str(path)], capture_output=True, text=True).stderr
+    fps = re.search(r"Video: .*?, ([0-9.]+) fps", info)
+    audio = None
+    if re.search(r"Stream #\S+: Audio:", info):
+        run = subprocess.run([exe, "-hide_banner", "-i", str(path), "-map", "0:a", "-f", "null", "-"],
+                             capture_output=True, text=True).stderr
+        stamps = re.findall(r"time=(\d+):(\d+):([0-9.]+)", run)
+        if stamps:
+            h, m, s = stamps[-1]
+            audio = int(h) * 3600 + int(m) * 60 + float(s)
+    return {"frames": nframes, "seconds": secs, "fps": float(fps.group(1)) if fps else None, "audio": audio}
