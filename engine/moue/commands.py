@@ -355,7 +355,9 @@ def _show(args):
     if args.input is not None and args.input.suffix.lower() == ".fap":
         show = from_fap(args.input, audio)
     else:
-        result, doc, festival_audio = _animation(args, want_audio=True)
+        import argparse
+        timed = argparse.Namespace(**{**vars(args), "wav": None})     # here --wav is an input, read above
+        result, doc, festival_audio = _animation(timed, want_audio=True)
         show = from_result(result, doc, festival_audio or audio)
     if args.wav is not None:
         warning = check_audio_length(show, str(args.wav), seconds)

@@ -64,12 +64,18 @@ class Frames:
         return x * FAPU[unit or faps.BY_NUMBER[n].unit]
 
 
-def _curve(xs: np.ndarray, ys: np.ndarray, u: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def _span(xs: np.ndarray, u: np.ndarray) -> np.ndarray:
+    """Positions at fractions u of each row's x span."""
+    return xs[:, :1] + (xs[:, -1:] - xs[:, :1]) * u[None, :]
+
+
+def _curve(xs: np.ndarray, ys: np.ndarray, u: np.ndarray, x: np.ndarray | None = None):
     """A smooth graph y(x) through control points with increasing x (F, m), sampled at fractions u of
-    the x span. Piecewise cubic Hermite on x with the harmonic-mean (monotone) tangents, so it never
-    overshoots between control points and is a function of x: it cannot cross itself."""
+    the x span (or at positions x). Piecewise cubic Hermite on x with the harmonic-mean (monotone)
+    tangents, so it never overshoots between control points and is a function of x: it cannot cross
+    itself."""
     F, m = xs.shape
-    x = xs[:, :1] + (xs[:, -1:] - xs[:, :1]) * u[None, :]
+    x = _span(xs, u) if x is None else np.clip(x, xs[:, :1], xs[:, -1:])
     h = np.maximum(np.diff(xs, axis=1), 1e-6)
     d = np.diff(ys, axis=1) / h
     t = np.zeros_like(ys)
@@ -86,14 +92,6 @@ def _curve(xs: np.ndarray, ys: np.ndarray, u: np.ndarray) -> tuple[np.ndarray, n
     h00, h10, h01, h11 = 2 * s**3 - 3 * s**2 + 1, s**3 - 2 * s**2 + s, -2 * s**3 + 3 * s**2, s**3 - s**2
     y = h00 * y0 + h10 * hh * t0 + h01 * y1 + h11 * hh * t1
     return x, y
-
-
-def _at(x: np.ndarray, y: np.ndarray, q: np.ndarray) -> np.ndarray:
-    """y(q) of sampled graphs (F, K), held constant beyond the ends."""
-    out = np.empty_like(q)
-    for f in range(len(q)):
-        out[f] = np.interp(q[f], x[f], y[f])
-    return out
 
 
 def _lips(fr: Frames, shapes: dict) -> None:
@@ -120,16 +118,19 @@ def _lips(fr: Frames, shapes: dict) -> None:
     mid = (il + iu) / 2
     iu = np.where(gap, mid, iu)          # pressed together: they meet halfway (compression)
     il = np.where(gap, mid, il)
-    # outer contour (8.1-8.8), at least MIN_LIP outside the inner one (tapering to 0 at the corners)
+    # outer contour (8.1-8.8), sampled above the inner samples (and at its own corners), at least
+    # MIN_LIP outside the inner one: between samples both are straight, so they cannot cross
+    ox = np.concatenate([xor[:, None], ix, xol[:, None]], axis=1)
     xs, ys = ctrl(xor, xol, ycr, MOUTH_Y + UPPER_LIP[1] - fr(56), MOUTH_Y + UPPER_LIP[0] - fr(51),
                   MOUTH_Y + UPPER_LIP[1] - fr(55), ycl)
-    ox, ou = _curve(xs, ys, u)
+    _, ou = _curve(xs, ys, u, ox)
     xs, ys = ctrl(xor, xol, ycr, MOUTH_Y - LOWER_LIP[1] + fr(58), MOUTH_Y - LOWER_LIP[0] + fr(52),
                   MOUTH_Y - LOWER_LIP[1] + fr(57), ycl)
-    _, ol = _curve(xs, ys, u)
-    taper = MIN_LIP * np.sin(np.pi * u)[None, :]
-    ou = np.maximum(ou, _at(ix, iu, ox) + taper)
-    ol = np.minimum(ol, _at(ix, il, ox) - taper)
+    _, ol = _curve(xs, ys, u, ox)
+    taper = np.pad(MIN_LIP * np.sin(np.pi * u), 1)[None, :]
+    ou[:, 1:-1] = np.maximum(ou[:, 1:-1], iu + taper[:, 1:-1])
+    ol[:, 1:-1] = np.minimum(ol[:, 1:-1], il - taper[:, 1:-1])
+    ou[:, 0], ou[:, -1], ol[:, 0], ol[:, -1] = ycr, ycl, ycr, ycl
     shapes["mouth"] = np.concatenate([np.stack([ix, iu], -1), np.stack([ix, il], -1)[:, ::-1]], axis=1)
     shapes["upper lip"] = np.concatenate([np.stack([ox, ou], -1), np.stack([ix, iu], -1)[:, ::-1]], axis=1)
     shapes["lower lip"] = np.concatenate([np.stack([ox, ol], -1), np.stack([ix, il], -1)[:, ::-1]], axis=1)
@@ -145,7 +146,7 @@ def _lips(fr: Frames, shapes: dict) -> None:
     shapes["lower teeth"] = _band(tx, ledge, ledge - 14)
     shapes["tongue"] = _ellipse(np.zeros(F), MOUTH_Y - 8 - 0.8 * jaw, 15.0, 5.0, 13)
     # protrusion: the profile inset (side view of the lips) and a scalar for shading
-    shapes.update(_profile(fr, iu[:, K // 2], il[:, K // 2], ou[:, K // 2], ol[:, K // 2], jaw))
+    shapes.update(_profile(fr, iu[:, K // 2], il[:, K // 2], ou[:, K // 2 + 1], ol[:, K // 2 + 1], jaw))
 
 
 def _pts(F: int, points) -> np.ndarray:

@@ -36,29 +36,44 @@ class Painter:
         img = Image.new("RGB", (W, H), BACKGROUND)
         draw = ImageDraw.Draw(img)
         lw = max(1, int(round(0.7 * self.scale * SS)))
-        masks: dict[str, Image.Image] = {}
+        clips: dict[str, tuple] = {}
 
-        def mask_of(name: str) -> Image.Image:
-            if name not in masks:
-                m = Image.new("L", (W, H), 0)
-                ImageDraw.Draw(m).polygon(self.px(geo.shapes[name][f]), fill=255)
-                masks[name] = m
-            return masks[name]
+        def clip_of(name: str):
+            """The clip polygon's box and mask (drawing inside a clip touches only that box)."""
+            if name not in clips:
+                pts = self.px(geo.shapes[name][f])
+                xs, ys = [p[0] for p in pts], [p[1] for p in pts]
+                box = (max(0, int(min(xs)) - 1), max(0, int(min(ys)) - 1),
+                       min(W, int(max(xs)) + 2), min(H, int(max(ys)) + 2))
+                if box[2] <= box[0] or box[3] <= box[1]:
+                    clips[name] = None
+                else:
+                    m = Image.new("L", (box[2] - box[0], box[3] - box[1]), 0)
+                    ImageDraw.Draw(m).polygon([(x - box[0], y - box[1]) for x, y in pts], fill=255)
+                    clips[name] = (box, m)
+            return clips[name]
+
+        def clipped(clip: str, paint) -> None:
+            c = clip_of(clip)
+            if c is None:
+                return
+            box, m = c
+            region = img.crop(box)
+            paint(ImageDraw.Draw(region), box[0], box[1])
+            img.paste(region, box[:2], m)
 
         for name, kind, fill, stroke in LAYERS:
             if kind == "iris":
                 x, y, r = geo.circles[name][f]
-                layer = img.copy()
                 (cx, cy), = self.px(np.array([[x, y]]))
                 rr = r * self.scale * SS
-                ImageDraw.Draw(layer).ellipse((cx - rr, cy - rr, cx + rr, cy + rr), fill=_rgb(fill))
-                img.paste(layer, (0, 0), mask_of(name.split()[0] + " eye"))
+                clipped(name.split()[0] + " eye",
+                        lambda d, ox, oy: d.ellipse((cx - rr - ox, cy - rr - oy, cx + rr - ox, cy + rr - oy),
+                                                    fill=_rgb(fill)))
                 continue
             pts = self.px(geo.shapes[name][f])
             if kind == "teeth":
-                layer = img.copy()
-                ImageDraw.Draw(layer).polygon(pts, fill=_rgb(fill))
-                img.paste(layer, (0, 0), mask_of("mouth"))
+                clipped("mouth", lambda d, ox, oy: d.polygon([(x - ox, y - oy) for x, y in pts], fill=_rgb(fill)))
             elif kind == "fill":
                 if name in ("upper lip", "lower lip"):
                     fill = lip_colour(fill, float(geo.protrusion[f]))
