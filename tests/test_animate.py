@@ -358,16 +358,16 @@ def test_preview_sheet_and_gif(run, tmp_path):
 
 
 def test_preview_geometry_follows_the_faps():
-    from moue.io.preview import contours
-    v = np.zeros(68)
-    neutral = contours(v)
-    v[2] = 400          # open_jaw
-    v[30] = 300         # raise_l_i_eyebrow
-    v[11] = 200         # raise_l_cornerlip
-    moved = contours(v)
-    assert moved["chin"][:, 1].max() < neutral["chin"][:, 1].max()
-    assert moved["left brow"][0, 1] > neutral["left brow"][0, 1]
-    assert moved["inner lips"][0, 1] > neutral["inner lips"][0, 1]       # the left corner goes up
+    from moue.player.geometry import geometry
+    v = np.zeros((2, 68))
+    v[1, 2] = 400          # open_jaw
+    v[1, 30] = 300         # raise_l_i_eyebrow
+    v[1, 11] = 200         # raise_l_cornerlip
+    geo = geometry(v)
+    assert geo.shapes["head"][1, 12, 1] < geo.shapes["head"][0, 12, 1]             # the chin goes down
+    assert geo.shapes["left brow"][1, :, 1].max() > geo.shapes["left brow"][0, :, 1].max()
+    left_corner = geo.shapes["mouth"][:, geo.shapes["mouth"].shape[1] // 2 - 1]     # x > 0: the face's left
+    assert left_corner[0, 0] > 0 and left_corner[1, 1] > left_corner[0, 1]         # ... goes up
 
 
 def test_explain_a_fap_of_an_apml_document(run):

@@ -117,9 +117,22 @@ def build_parser() -> argparse.ArgumentParser:
                    help="an APML document (or a plain-text file ending in .txt)")
     p.add_argument("--text", default=None, help="animate this plain text instead of a document")
     p.add_argument("-o", "--out", type=Path, required=True, help="output file; its extension picks the format")
-    p.add_argument("--format", choices=("fap", "json", "csv"), default=None)
+    p.add_argument("--format", default=None, metavar="FORMAT",
+                   help="fap, json, csv (the FAP timeline), or an avatar format: livelink, arkit, talkinghead, "
+                        "oculus, rhubarb, moho, polly (docs/avatars.md); default: from the extension")
+    p.add_argument("--dat-fps", type=positive, default=24.0, help="frame rate of a Moho .dat (default: 24)")
     _timing_args(p)
     _lip_args(p)
+
+    p = sub.add_parser("convert", help="a .fap stream (moue's or Greta's) -> an avatar format (ARKit, visemes, "
+                       "mouth cues)")
+    p.add_argument("input", type=Path, help="a .fap file, or a Live Link Face CSV (its cues from the lip shapes)")
+    p.add_argument("--fps", type=positive, default=25.0, help="frame rate of a Live Link CSV input (default: 25)")
+    p.add_argument("-o", "--out", type=Path, required=True, help="output file (default format: from its extension)")
+    p.add_argument("--format", default=None, metavar="FORMAT",
+                   help="livelink, arkit, talkinghead, oculus, rhubarb, moho, polly")
+    p.add_argument("--dat-fps", type=positive, default=24.0, help="frame rate of a Moho .dat (default: 24)")
+    _kb_arg(p)
 
     for name, what, out_help in (
             ("view", "an HTML player (face, audio, tiers, curves): one self-contained page that opens from disk",
@@ -174,6 +187,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--param", default=None, help="one lip parameter (default: all)")
     p.add_argument("--fap", default=None, help="explain how this FAP (name or number) was composed from the lips "
                    "and the expressions; the input may then be an APML document (built-in timing)")
+    p.add_argument("--control", default=None, help="explain an ARKit blendshape (e.g. mouthSmileLeft): its "
+                   "mapping terms (expressions/targets/arkit.yaml) and the frame's mouth cue")
     _lip_args(p)
     return ap
 

@@ -7,6 +7,8 @@ import sys
 import tempfile
 from pathlib import Path
 
+import numpy as np
+
 from moue.errors import MoueError, Problem
 
 
@@ -161,7 +163,7 @@ def cmd_curves(args) -> int:
 
 def cmd_explain(args) -> int:
     from moue.lips.explain import explain
-    if args.fap is None and args.timing.suffix.lower() not in (".apml", ".xml"):
+    if args.fap is None and args.control is None and args.timing.suffix.lower() not in (".apml", ".xml"):
         kb, utt, st = _run_lips(args, trace=True)
         print(explain(kb, utt, st, args.at, args.param))
         return 0
@@ -184,7 +186,10 @@ def cmd_explain(args) -> int:
     parts = []
     if args.fap is not None:
         parts.append(explain_fap(kb, res, args.at, args.fap))
-    if args.param is not None or args.fap is None:
+    if args.control is not None:
+        from moue.targets.export import explain_control
+        parts.append(explain_control(kb, res.table, args.fps, args.at, args.control, utt))
+    if args.param is not None or (args.fap is None and args.control is None):
         parts.append(explain(kb, utt, res.lips, args.at, args.param))
     print("\n".join(parts))
     return 0
@@ -268,9 +273,6 @@ def cmd_phonemes(args) -> int:
     return 0
 
 
-FORMATS = {".fap": "fap", ".json": "json", ".csv": "csv"}
-
-
 def _animation(args, want_audio: bool = False):
     """The animation of an animate-like command: (Result, ApmlDoc or None, WAV bytes or None).
 
@@ -322,10 +324,8 @@ def cmd_animate(args) -> int:
     from moue.io.fapfile import fap_blocks
     from moue.io.timeline import timeline_csv, timeline_json
 
-    fmt = args.format or FORMATS.get(args.out.suffix.lower())
-    if fmt is None:
-        raise MoueError(Problem(str(args.out), 1, 1, "IN010", f"cannot tell the format from '{args.out.suffix}'; "
-                                "use .fap, .json or .csv, or --format"), exit_code=2)
+    from moue.targets.export import pick_format
+    fmt = pick_format(args.format, args.out)
     outputs = Outputs(inputs=[args.input, args.timing])     # checked before any work is done
     out_key = outputs.add(args.out)
     wav_key = outputs.add(args.wav) if args.wav is not None else None
@@ -334,12 +334,42 @@ def cmd_animate(args) -> int:
         data = fap_blocks(result.table, args.fps, args.out.stem)
     elif fmt == "json":
         data = timeline_json(result)
-    else:
+    elif fmt == "csv":
         data = timeline_csv(result)
+    else:
+        from moue.targets.export import avatar, dense_ints, render
+        sound = args.wav.name if args.wav is not None else ""
+        data = render(avatar(load(args), dense_ints(result.table), args.fps, result.utt, sound), fmt, args.out,
+                      args.dat_fps)
     with outputs:                       # everything is computed: only now are the outputs written, all or none
         outputs.put(out_key, data)
         if wav_key is not None:
             outputs.put(wav_key, audio)
+    return 0
+
+
+def cmd_convert(args) -> int:
+    """A .fap stream (moue's or Greta's) -> an avatar format (no phonemes: cues from the lip shapes)."""
+    from moue.io.atomic import Outputs
+    from moue.player.show import from_fap
+    from moue.targets.export import CONVERT_EXTENSION, FORMATS, avatar, pick_format, render
+    fmt = pick_format(args.format, args.out, CONVERT_EXTENSION)
+    if fmt not in FORMATS:
+        raise MoueError(Problem("--format", 1, 1, "IN010", f"moue convert writes the avatar formats "
+                                f"({', '.join(FORMATS)}); use moue animate for {fmt}"), exit_code=2)
+    outputs = Outputs(inputs=[args.input])
+    key = outputs.add(args.out)
+    if args.input.suffix.lower() == ".csv":               # a Live Link Face CSV: the FAP-free path
+        from moue.speech.timing import read_text
+        from moue.targets.export import avatar_from_weights
+        from moue.targets.writers import read_livelink
+        weights, rotations = read_livelink(read_text(args.input), str(args.input), args.fps)
+        a = avatar_from_weights(load(args), weights, rotations, args.fps)
+    else:
+        show = from_fap(args.input)
+        a = avatar(load(args), np.rint(show.values), show.fps)
+    with outputs:
+        outputs.put(key, render(a, fmt, args.out, args.dat_fps))
     return 0
 
 

@@ -119,3 +119,49 @@ def int_row_blocks(values: np.ndarray, sep: str = " ", prefix: bytes = b"", inde
             yield text.replace(b"\n", after)
         else:
             yield text[:-1].replace(b"\n", after) + b"\n"
+
+
+
+def float_rows(values: np.ndarray, decimals: int, sep: str = ",", row_start: bytes = b"", row_end: bytes = b"\n",
+               fmt=None) -> bytes:
+    """Each row of a float matrix as ``row_start v1<sep>v2... row_end``, every value rounded to ``decimals``
+    and written by ``fmt`` (default: fixed decimals, trailing zeros dropped). Each distinct value is
+    formatted once (an hour of blendshape weights holds a few thousand distinct values among millions) and
+    gathered by numpy, rows and all (no Python loop over rows or values)."""
+    v = np.asarray(values, dtype=np.float64)
+    n, m = v.shape
+    if n == 0:
+        return b""
+    scale = 10.0 ** decimals
+    q = np.rint(v * scale).astype(np.int64)
+    lo, hi = int(q.min()), int(q.max())
+    if hi - lo < 1 << 24:                     # the distinct values by counting, not sorting (linear)
+        seen = np.bincount((q - lo).ravel(), minlength=hi - lo + 1) > 0
+        uniq = np.flatnonzero(seen) + lo
+        inv = (np.cumsum(seen) - 1)[q - lo]
+    else:
+        uniq, inv = np.unique(q, return_inverse=True)
+        inv = inv.reshape(n, m)
+    if fmt is None:
+        def fmt(x: float) -> str:
+            s = f"{x:.{decimals}f}".rstrip("0").rstrip(".")
+            return "0" if s in ("-0", "") else s
+    texts = [fmt(u / scale).encode() for u in uniq.tolist()]
+    width = max(len(t) for t in texts) + 1
+    cells = np.zeros((len(texts), width), np.uint8)
+    for k, t in enumerate(texts):
+        cells[k, :len(t)] = np.frombuffer(t, np.uint8)
+        cells[k, len(t)] = ord(sep)
+    start = np.frombuffer(row_start, np.uint8)
+    end = np.frombuffer(row_end, np.uint8)
+    chunks = []
+    for a in range(0, n, CHUNK):
+        rows = inv[a:a + CHUNK]
+        block = cells[rows]                                               # (r, m, width)
+        last = (cells[rows[:, -1]] != 0).sum(axis=1) - 1                  # the separator after the last value
+        block[np.arange(len(rows)), -1, last] = 0
+        r = len(rows)
+        full = np.concatenate([np.broadcast_to(start, (r, len(start))), block.reshape(r, m * width),
+                               np.broadcast_to(end, (r, len(end)))], axis=1)
+        chunks.append(full.tobytes().translate(None, b"\0"))
+    return b"".join(chunks)

@@ -30,6 +30,8 @@ TOP_FILES: dict[str, str] = {
     "expressions/apml.yaml": "apml",
     "expressions/face.yaml": "face",
     "rules/derive-emotions.yaml": "derivation",
+    "expressions/targets/arkit.yaml": "targets-arkit",
+    "expressions/targets/cues.yaml": "targets-cues",
 }
 
 LANGUAGE_FILE_KINDS = {"coarticulation": "coarticulation", "consonant_groups": "consonant-groups",
@@ -90,6 +92,10 @@ class KB:
     def apml(self) -> F.Apml: return self.models["expressions/apml.yaml"]
     @property
     def face(self) -> F.Face: return self.models["expressions/face.yaml"]
+    @property
+    def arkit(self): return self.models["expressions/targets/arkit.yaml"]
+    @property
+    def cues(self): return self.models["expressions/targets/cues.yaml"]
 
     def language(self, lang: str) -> LanguageKB:
         from moue.errors import did_you_mean

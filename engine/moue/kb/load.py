@@ -17,6 +17,7 @@ from moue.errors import MoueError, Problem
 from moue.kb import model_face as F
 from moue.kb import model_lang as L
 from moue.kb import model_lips as V
+from moue.kb import model_targets as T
 from moue.kb.schema_errors import validate_doc
 from moue.kb.kbase import (KB, LANGUAGE_FILE_KINDS, TOP_FILES, LanguageKB, _languages, _rel,  # noqa: F401
                            _stage_parse, default_kb_dir, neutral_table)
@@ -42,6 +43,8 @@ KINDS: dict[str, type[BaseModel]] = {
     "derivation": V.Derivation,
     "viseme-map": L.VisemeMap,
     "lexicon-import": LexiconImport,
+    "targets-arkit": T.Arkit,
+    "targets-cues": T.Cues,
 }
 
 _VALID: dict[tuple[str, str], Any] = {}     # (kind, content hash) -> validated model (models are frozen)

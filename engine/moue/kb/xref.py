@@ -84,6 +84,8 @@ def cross_reference(kb, lexicons: bool = True) -> list[Problem]:
     for lang in kb.languages:
         xref_lang.check_language(ck, lang)
     xref_top.check_top(ck)
+    from moue.kb.xref_targets import check_targets
+    check_targets(ck)
     kb._used_classes = ck.used_classes
     return sorted(ck.problems)
 
@@ -99,5 +101,7 @@ def lint(kb) -> list[Problem]:
             if name not in used.get(lang, set()):
                 ck.add(path, ("classes", name), "W101", f"class '{name}' is never used", key=True)
         xref_lang.lint_language(ck, lang)
+    from moue.kb.xref_targets import lint_targets
+    lint_targets(ck)
     return sorted(ck.problems)
 

@@ -1,0 +1,118 @@
+"""An animation (or a .fap stream) -> an avatar format: the controls by the KB's mappings, then the writer."""
+
+from __future__ import annotations
+
+from typing import Optional
+
+import numpy as np
+
+from moue.errors import MoueError, Problem, did_you_mean
+from moue.targets import compute as C
+from moue.targets.writers import FORMATS, RHUBARB, Avatar, moho
+
+# output extension -> format, where the extension says it alone
+BY_EXTENSION = {".fap": "fap", ".json": "json", ".csv": "csv", ".tsv": "rhubarb", ".xml": "rhubarb",
+                ".dat": "moho", ".jsonl": "polly", ".marks": "polly"}
+TIMELINE = {"fap": (".fap",), "json": (".json",), "csv": (".csv",)}
+ALL_FORMATS = (*TIMELINE, *FORMATS)
+
+
+CONVERT_EXTENSION = {".csv": "livelink", ".tsv": "rhubarb", ".xml": "rhubarb", ".dat": "moho", ".jsonl": "polly",
+                     ".marks": "polly"}
+
+
+def pick_format(fmt: Optional[str], out, by_extension: dict = BY_EXTENSION) -> str:
+    """The format of an output: --format (checked against the extension), else the extension's."""
+    suffix = "" if out is None or str(out) == "-" else out.suffix.lower()
+    if fmt is not None:
+        if fmt not in ALL_FORMATS:
+            raise MoueError(Problem("--format", 1, 1, "IN010", f"unknown format '{fmt}'; the formats are "
+                                    f"{', '.join(ALL_FORMATS)}" + did_you_mean(fmt, ALL_FORMATS)), exit_code=2)
+        allowed = TIMELINE.get(fmt) or FORMATS[fmt][0]
+        known = set(BY_EXTENSION) | {e for f in FORMATS.values() for e in f[0]}
+        if suffix in known and suffix not in allowed:
+            raise MoueError(Problem(str(out), 1, 1, "IN010", f"the extension '{suffix}' contradicts --format {fmt} "
+                                    f"(which writes {', '.join(allowed)})"), exit_code=2)
+        return fmt
+    found = by_extension.get(suffix)
+    if found is None:
+        raise MoueError(Problem(str(out), 1, 1, "IN010", f"cannot tell the format from '{suffix}'; use one of "
+                                f"{', '.join(sorted(by_extension))} or --format ({', '.join(ALL_FORMATS)})"),
+                        exit_code=2)
+    return found
+
+
+def dense_ints(table) -> np.ndarray:
+    """(F, 68) of the values as a .fap file holds them (integers)."""
+    out = np.zeros((table.n_frames, 68))
+    if table.used:
+        out[:, np.array(table.used) - 1] = table.ints()
+    return out
+
+
+def avatar(kb, values: np.ndarray, fps: float, utt=None, sound: str = "") -> Avatar:
+    """The controls of FAP frames (integers, as written), with the phonemes of ``utt`` when known."""
+    src = C.Sources(kb, values)
+    weights = C.arkit_weights(kb, src)
+    n = src.n_frames
+    duration = max((n - 1) / fps, utt.duration if utt is not None else 0.0) if n else 0.0
+    if utt is not None and utt.phones:
+        cues = C.phone_cues(kb, utt, src, fps)
+    else:
+        cues = C.shape_cues(kb, weights, fps)
+    cues = C.contiguous(C.hold(cues, kb.cues.min_hold, set(kb.cues.protected)), duration)
+    words = []
+    if utt is not None:
+        for w in utt.words:
+            words.append((w.text, utt.phones[w.first_phone].start, utt.phones[w.last_phone].end, w.char_start,
+                          w.char_end))
+    return Avatar(fps, weights, C.rotations(src), cues, C.viseme_weights(cues, n, fps), kb.cues, duration,
+                  utt.text if utt is not None else "", words, sound)
+
+
+def render(a: Avatar, fmt: str, out, dat_fps: float = 24.0) -> str:
+    suffix = "" if out is None or str(out) == "-" else out.suffix.lower()
+    if fmt == "rhubarb":
+        return RHUBARB.get(suffix, RHUBARB[".json"])(a)
+    if fmt == "moho":
+        return moho(a, dat_fps)
+    return FORMATS[fmt][1](a)
+
+
+def avatar_from_weights(kb, weights: np.ndarray, rotations: np.ndarray, fps: float) -> Avatar:
+    """The FAP-free path: cues from ARKit weights alone (a Live Link Face recording, or moue's CSV)."""
+    n = len(weights)
+    duration = (n - 1) / fps if n > 1 else 1 / fps
+    cues = C.contiguous(C.hold(C.shape_cues(kb, weights, fps), kb.cues.min_hold, set(kb.cues.protected)), duration)
+    return Avatar(fps, weights, rotations, cues, C.viseme_weights(cues, n, fps), kb.cues, duration)
+
+
+def explain_control(kb, table, fps: float, at: float, name: str, utt=None) -> str:
+    """`moue explain DOC --at T --control NAME`: a control's value at a frame, term by term, with the
+    mapping entries (file:line) that produced it; and the frame's mouth cue and the rule that chose it."""
+    from moue.targets.names import ARKIT
+    ark = "expressions/targets/arkit.yaml"
+    if name not in ARKIT:
+        raise MoueError(Problem("--control", 1, 1, "IN010", f"unknown ARKit blendshape '{name}'"
+                                + did_you_mean(name, ARKIT)), exit_code=2)
+    values = dense_ints(table)
+    src = C.Sources(kb, values)
+    weights, parts = C.arkit_weights(kb, src, explain=name)
+    f = int(np.clip(round(at * fps), 0, len(values) - 1))
+    k = ARKIT.index(name)
+    out = [f"frame {f} at {f / fps:.4f} s: {name} = {weights[f, k]:.4f} (clamped to 0..1)"]
+    terms = kb.arkit.controls.get(name, [])
+    if not terms:
+        out.append(f"  no terms: {name} stays 0 ({ark})")
+    for i, (t, x) in enumerate(parts):
+        gate = ""
+        if t.gate is not None:
+            g = float(src(t.gate.source)[f])
+            gate = f", gate {t.gate.source} = {g:.3f} ({'open' if x[f] != 0 or t.gain == 0 else 'closed'})"
+        out.append(f"  {t.id}: {t.gain:g} x ({t.source} {float(src(t.source)[f]):.3f} - {t.offset:g}) = {x[f]:.4f}"
+                   f"{gate} @ {kb.origin(ark, ('controls', name, i))}")
+    a = avatar(kb, values, fps, utt)
+    cue = next((c for c in a.cues if c.start <= f / fps < c.end), a.cues[-1])
+    out.append(f"  mouth cue: {cue.viseme} / Rhubarb {cue.shape} ({cue.start:.3f}-{cue.end:.3f} s) by {cue.rule} "
+               "@ expressions/targets/cues.yaml")
+    return "\n".join(out)

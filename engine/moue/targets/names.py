@@ -1,0 +1,23 @@
+"""The control vocabularies of the avatar formats (formats.md §7): ARKit's 52 blendshapes in Live Link
+Face's column order, the 15 Oculus/Meta visemes, Rhubarb's mouth shapes, Preston Blair's names (Moho),
+Amazon Polly's viseme letters and TalkingHead's viseme strings. No pydantic: the writers import it."""
+
+from __future__ import annotations
+
+# Live Link Face CSV order (Epic's app; formats.md §7); ARKit's own names are the lower-camel-case form.
+LIVELINK = ("EyeBlinkLeft EyeLookDownLeft EyeLookInLeft EyeLookOutLeft EyeLookUpLeft EyeSquintLeft EyeWideLeft "
+            "EyeBlinkRight EyeLookDownRight EyeLookInRight EyeLookOutRight EyeLookUpRight EyeSquintRight EyeWideRight "
+            "JawForward JawRight JawLeft JawOpen MouthClose MouthFunnel MouthPucker MouthRight MouthLeft "
+            "MouthSmileLeft MouthSmileRight MouthFrownLeft MouthFrownRight MouthDimpleLeft MouthDimpleRight "
+            "MouthStretchLeft MouthStretchRight MouthRollLower MouthRollUpper MouthShrugLower MouthShrugUpper "
+            "MouthPressLeft MouthPressRight MouthLowerDownLeft MouthLowerDownRight MouthUpperUpLeft MouthUpperUpRight "
+            "BrowDownLeft BrowDownRight BrowInnerUp BrowOuterUpLeft BrowOuterUpRight CheekPuff CheekSquintLeft "
+            "CheekSquintRight NoseSneerLeft NoseSneerRight TongueOut").split()
+ARKIT = tuple(n[0].lower() + n[1:] for n in LIVELINK)
+LIVELINK_ROTATIONS = ("HeadYaw", "HeadPitch", "HeadRoll", "LeftEyeYaw", "LeftEyePitch", "LeftEyeRoll",
+                      "RightEyeYaw", "RightEyePitch", "RightEyeRoll")
+OCULUS = ("sil", "PP", "FF", "TH", "DD", "kk", "CH", "SS", "nn", "RR", "aa", "E", "ih", "oh", "ou")
+RHUBARB = ("A", "B", "C", "D", "E", "F", "G", "H", "X")
+PRESTON_BLAIR = ("MBP", "etc", "E", "AI", "O", "U", "FV", "L", "rest", "WQ")
+POLLY = ("p", "t", "S", "T", "f", "k", "i", "r", "s", "u", "@", "a", "e", "E", "o", "O", "sil")
+TALKINGHEAD = ("aa", "E", "I", "O", "U", "PP", "SS", "TH", "CH", "FF", "kk", "nn", "RR", "DD", "sil")

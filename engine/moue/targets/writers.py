@@ -1,0 +1,217 @@
+"""Writers of the avatar formats (formats.md §7, docs/avatars.md). Each takes an `Avatar` (what
+moue.targets.compute found for an animation) and returns the file's text."""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from xml.sax.saxutils import escape
+
+import numpy as np
+
+from moue.targets.names import ARKIT, LIVELINK, LIVELINK_ROTATIONS, OCULUS
+
+
+@dataclass
+class Avatar:
+    fps: float
+    weights: np.ndarray             # (F, 52) ARKit order
+    rotations: np.ndarray           # (F, 9) radians, Live Link order
+    cues: list                      # moue.targets.compute.Cue, contiguous from 0 to duration
+    visemes: np.ndarray             # (F, 15) Oculus weights
+    cue_kb: object                  # the Cues model (names of the other targets)
+    duration: float
+    text: str = ""
+    words: list = field(default_factory=list)      # (text, start s, end s, char_start, char_end)
+    sound: str = ""
+
+    @property
+    def n_frames(self) -> int:
+        return len(self.weights)
+
+
+def _f(x: float, nd: int = 4) -> str:
+    s = f"{x:.{nd}f}"
+    return "0" if float(s) == 0 else s.rstrip("0").rstrip(".")
+
+
+def _timecode(f: int, fps: float) -> str:
+    """Live Link Face's HH:MM:SS:FF.fff (frame within the second, then the fraction of a frame)."""
+    whole = abs(fps - round(fps)) < 1e-9
+    if whole:
+        sec, fr = divmod(f, int(round(fps)))
+        frac = 0.0
+    else:
+        t = f / fps
+        sec = int(t)
+        fr_f = (t - sec) * fps
+        fr, frac = int(fr_f), fr_f - int(fr_f)
+    h, rem = divmod(sec, 3600)
+    m, s = divmod(rem, 60)
+    return f"{h:02d}:{m:02d}:{s:02d}:{fr:02d}.{int(round(frac * 1000)):03d}"
+
+
+def livelink(a: Avatar) -> str:
+    """Live Link Face CSV: Timecode, BlendShapeCount (61), the 52 shapes, the 9 rotations; a row a frame."""
+    from moue.io.fastfmt import float_rows
+    head = ",".join(["Timecode", "BlendShapeCount", *LIVELINK, *LIVELINK_ROTATIONS])
+    body = float_rows(np.concatenate([np.rint(a.weights * 1e4) / 1e4, a.rotations], axis=1), 6, ",").decode()
+    codes = [_timecode(f, a.fps) + ",61," for f in range(a.n_frames)]
+    return head + "\n" + "".join(c + row + "\n" for c, row in zip(codes, body.split("\n")))
+
+
+def _json_rows(m: np.ndarray, decimals: int) -> str:
+    """A matrix as a JSON array of arrays (numbers written once per distinct value)."""
+    from moue.io.fastfmt import float_rows
+    if len(m) == 0:
+        return "[]"
+    return "[" + float_rows(m, decimals, ",", row_start=b"[", row_end=b"],").decode()[:-1] + "]"
+
+
+def arkit_json(a: Avatar) -> str:
+    head = {"format": "moue-arkit", "version": 1, "fps": a.fps, "frames": a.n_frames,
+            "duration": round(a.duration, 4), "names": list(ARKIT),
+            "units": "blendshape weights 0..1; rotations in radians (MPEG-4 signs)",
+            "rotation_names": list(LIVELINK_ROTATIONS)}
+    text = json.dumps(head, separators=(",", ":"))[:-1]
+    return text + ',"weights":' + _json_rows(a.weights, 4) + ',"rotations":' + _json_rows(a.rotations, 6) + "}\n"
+
+
+def _ms(t: float) -> int:
+    return int(round(t * 1000))
+
+
+def talkinghead(a: Avatar) -> str:
+    """The object TalkingHead's speakAudio takes (without the audio, which the page adds)."""
+    th = a.cue_kb.talkinghead
+    used = [k for k in range(len(ARKIT)) if a.weights[:, k].any()]
+    doc = {"words": [w[0] for w in a.words], "wtimes": [_ms(w[1]) for w in a.words],
+           "wdurations": [_ms(w[2]) - _ms(w[1]) for w in a.words],
+           "visemes": [th[c.viseme] for c in a.cues], "vtimes": [_ms(c.start) for c in a.cues],
+           "vdurations": [_ms(c.end) - _ms(c.start) for c in a.cues],
+           "anim": {"name": "moue", "dt": [round(1000 / a.fps, 3)] * a.n_frames}}
+    text = json.dumps(doc, separators=(",", ":"), ensure_ascii=False)[:-2]      # open the anim object again
+    vs = ",".join(f'"{ARKIT[k]}":' + _json_rows(a.weights[:, k][None, :], 4)[1:-1] for k in used)
+    return text + ',"vs":{' + vs + "}}}\n"
+
+
+def oculus(a: Avatar) -> str:
+    doc = {"format": "moue-oculus-visemes", "version": 1, "fps": a.fps, "frames": a.n_frames,
+           "visemes": list(OCULUS),
+           "cues": [{"start": round(c.start, 4), "end": round(c.end, 4), "viseme": c.viseme} for c in a.cues]}
+    return json.dumps(doc, separators=(",", ":"))[:-1] + ',"weights":' + _json_rows(a.visemes, 3) + "}\n"
+
+
+def _centis(a: Avatar) -> list[tuple[str, str, str]]:
+    """Rhubarb's cues at its 2-decimal times, still contiguous (a cue rounded to nothing is dropped)."""
+    out = []
+    for c in a.cues:
+        s, e = f"{c.start:.2f}", f"{c.end:.2f}"
+        if out:
+            s = out[-1][1]
+        if out and c.shape == out[-1][2]:                # the same mouth: one cue
+            out[-1] = (out[-1][0], e, c.shape)
+        elif float(e) > float(s):
+            out.append((s, e, c.shape))
+        elif out:
+            out[-1] = (out[-1][0], e, out[-1][2])
+    return out
+
+
+def rhubarb_json(a: Avatar) -> str:
+    body = ",\n    ".join(f'{{"start": {s}, "end": {e}, "value": "{v}"}}' for s, e, v in _centis(a))
+    return ('{\n  "metadata": {\n    "soundFile": ' + json.dumps(a.sound) + ',\n    "duration": '
+            + f"{a.duration:.2f}" + '\n  },\n  "mouthCues": [\n    ' + body + "\n  ]\n}\n")
+
+
+def rhubarb_tsv(a: Avatar) -> str:
+    cues = _centis(a)
+    lines = [f"{s}\t{v}" for s, _, v in cues]
+    if cues:
+        lines.append(f"{cues[-1][1]}\tX")
+    return "\n".join(lines) + "\n"
+
+
+def rhubarb_xml(a: Avatar) -> str:
+    lines = ['<?xml version="1.0" encoding="utf-8"?>', "<rhubarbResult>", "  <metadata>",
+             f"    <soundFile>{escape(a.sound)}</soundFile>", f"    <duration>{a.duration:.2f}</duration>",
+             "  </metadata>", "  <mouthCues>"]
+    lines += [f'    <mouthCue start="{s}" end="{e}">{v}</mouthCue>' for s, e, v in _centis(a)]
+    lines += ["  </mouthCues>", "</rhubarbResult>"]
+    return "\n".join(lines) + "\n"
+
+
+def moho(a: Avatar, dat_fps: float = 24.0) -> str:
+    """Moho switch data: MohoSwitch1, then FRAME SHAPE lines (frames from 1, Preston Blair names)."""
+    pb = a.cue_kb.preston_blair
+    lines = ["MohoSwitch1"]
+    last = None
+    for c in a.cues:
+        frame = int(round(c.start * dat_fps)) + 1
+        if last is not None and frame <= last[0]:
+            lines[-1] = f"{last[0]} {pb[c.shape]}"          # two cues on one frame: the later one shows
+            last = (last[0], c.shape)
+            continue
+        lines.append(f"{frame} {pb[c.shape]}")
+        last = (frame, c.shape)
+    return "\n".join(lines) + "\n"
+
+
+def polly(a: Avatar) -> str:
+    """Amazon Polly speech marks: JSON lines of word marks (UTF-8 byte offsets) and viseme marks (ms)."""
+    marks = []
+    for text, start, _, c0, c1 in a.words:
+        b0 = len(a.text[:c0].encode("utf-8"))
+        b1 = b0 + len(a.text[c0:c1].encode("utf-8"))
+        marks.append((_ms(start), 0, {"time": _ms(start), "type": "word", "start": b0, "end": b1, "value": text}))
+    for c in a.cues:
+        marks.append((_ms(c.start), 1, {"time": _ms(c.start), "type": "viseme", "value": a.cue_kb.polly[c.viseme]}))
+    marks.sort(key=lambda m: (m[0], m[1]))
+    return "".join(json.dumps(m[2], separators=(",", ":"), ensure_ascii=False) + "\n" for m in marks)
+
+
+# format -> (the extensions it may be written with, the writer)
+FORMATS = {
+    "livelink": ((".csv",), livelink),
+    "arkit": ((".json",), arkit_json),
+    "talkinghead": ((".json",), talkinghead),
+    "oculus": ((".json",), oculus),
+    "rhubarb": ((".json", ".tsv", ".xml"), None),
+    "moho": ((".dat",), moho),
+    "polly": ((".json", ".jsonl", ".marks"), polly),
+}
+RHUBARB = {".json": rhubarb_json, ".tsv": rhubarb_tsv, ".xml": rhubarb_xml}
+
+
+def read_livelink(text: str, path: str, fps: float):
+    """(weights (F, 52) in ARKit order, rotations (F, 9)) of a Live Link Face CSV (the app's recordings,
+    or moue's): the columns are found by name, so their order does not matter."""
+    from moue.errors import MoueError, Problem
+    lines = text.splitlines()
+    if not lines or not lines[0].startswith("Timecode"):
+        raise MoueError(Problem(path, 1, 1, "IN002", "not a Live Link Face CSV: the header must start with "
+                                "'Timecode,BlendShapeCount,'"))
+    head = lines[0].split(",")
+    missing = [n for n in LIVELINK if n not in head]
+    if missing:
+        raise MoueError(Problem(path, 1, 1, "IN002", f"the header has no column {missing[0]}"
+                                + (f" (and {len(missing) - 1} more)" if len(missing) > 1 else "")))
+    cols = [head.index(n) for n in LIVELINK]
+    rcols = [head.index(n) if n in head else None for n in LIVELINK_ROTATIONS]
+    weights, rots = [], []
+    for k, line in enumerate(lines[1:], 2):
+        if not line.strip():
+            continue
+        cells = line.split(",")
+        try:
+            row = [float(cells[c]) for c in cols]
+            rot = [float(cells[c]) if c is not None else 0.0 for c in rcols]
+        except (IndexError, ValueError):
+            raise MoueError(Problem(path, k, 1, "IN002", f"expected {len(head)} numbers after the timecode")) from None
+        if not all(np.isfinite(row + rot)):
+            raise MoueError(Problem(path, k, 1, "IN002", "a value is not a finite number"))
+        weights.append(row)
+        rots.append(rot)
+    if not weights:
+        raise MoueError(Problem(path, 1, 1, "IN001", "no frames"))
+    return np.clip(np.array(weights), 0, 1), np.array(rots)

@@ -1,0 +1,20 @@
+<?xml version="1.0" encoding="utf-8"?>
+<rhubarbResult>
+  <metadata>
+    <soundFile></soundFile>
+    <duration>2.44</duration>
+  </metadata>
+  <mouthCues>
+    <mouthCue start="0.00" end="0.34">X</mouthCue>
+    <mouthCue start="0.34" end="0.45">D</mouthCue>
+    <mouthCue start="0.45" end="0.50">A</mouthCue>
+    <mouthCue start="0.50" end="0.60">D</mouthCue>
+    <mouthCue start="0.60" end="0.83">A</mouthCue>
+    <mouthCue start="0.83" end="0.91">E</mouthCue>
+    <mouthCue start="0.91" end="1.42">B</mouthCue>
+    <mouthCue start="1.42" end="1.70">D</mouthCue>
+    <mouthCue start="1.70" end="1.76">A</mouthCue>
+    <mouthCue start="1.76" end="2.01">C</mouthCue>
+    <mouthCue start="2.01" end="2.44">X</mouthCue>
+  </mouthCues>
+</rhubarbResult>
