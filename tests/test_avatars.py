@@ -180,7 +180,7 @@ def test_round_trip_fap_livelink_gives_the_same_cues(tmp_path):
 def test_bad_formats_and_extensions(tmp_path):
     out = tmp_path / "x.json"
     assert moue("animate", EXAMPLES / "anger.apml", "-o", out, "--format", "rhubarbb") == (
-        2, "", "--format:1:1: IN010 unknown format 'rhubarbb'; the formats are fap, json, csv, livelink, arkit, "
+        2, "", "--format: IN010 unknown format 'rhubarbb'; the formats are fap, json, csv, livelink, arkit, "
         "talkinghead, oculus, rhubarb, moho, polly; did you mean 'rhubarb'?\n")
     dat = tmp_path / "x.dat"
     assert moue("animate", EXAMPLES / "anger.apml", "-o", dat, "--format", "rhubarb") == (

@@ -230,7 +230,7 @@ def test_import_greta_actions_of_lipdata_writes_nothing(tmp_path):          # U6
 
 def test_derive_emotions_unknown_emotion_is_an_error(kb_copy):             # U6
     code, _, err = moue("kb", "derive-emotions", "--emotion", "rage", "--kb", kb_copy)
-    assert (code, err) == (2, "--emotion:1:1: IN010 rules/derive-emotions.yaml derives no emotion 'rage' (it derives "
+    assert (code, err) == (2, "--emotion: IN010 rules/derive-emotions.yaml derives no emotion 'rage' (it derives "
                               "joy, surprise, fear, anger, disgust, sadness); did you mean 'anger'?\n")
 
 

@@ -272,7 +272,7 @@ def test_festival_missing_names_the_packages(tmp_path):
     proc = subprocess.run([sys.executable, "-m", "moue", "phonemes", "ciao", "--speech", "festival"],
                           capture_output=True, text=True, env={"PATH": str(env_path)})
     assert proc.returncode == 1
-    assert proc.stderr.strip() == ("--speech festival:1:1: IN009 Festival is not installed; install the Debian "
+    assert proc.stderr.strip() == ("--speech festival: IN009 Festival is not installed; install the Debian "
                                    "packages: apt-get install festival festvox-italp16k")
 
 
@@ -379,7 +379,7 @@ def test_festival_without_the_voice(kb_copy, run):
     lang.write_text(lang.read_text().replace("voice: voice_lp_diphone", "voice: voice_zz_diphone"))
     r = run("phonemes", "ciao", "--speech", "festival", "--kb", kb_copy)
     assert r.code == 1
-    assert r.err.strip() == ("--speech festival:1:1: IN009 Festival has no voice voice_zz_diphone; install the "
+    assert r.err.strip() == ("--speech festival: IN009 Festival has no voice voice_zz_diphone; install the "
                              "Debian packages: apt-get install festival festvox-italp16k")
 
 
@@ -398,7 +398,7 @@ def test_festival_failure_is_summarised(it, monkeypatch, tmp_path):
     with pytest.raises(MoueError) as exc:
         festival_utterance(it, "ciao")
     msg = exc.value.problems[0].render()
-    assert msg.startswith("--speech festival:1:1: IN009 Festival failed (exit 255): ")
+    assert msg.startswith("--speech festival: IN009 Festival failed (exit 255): ")
     assert "this_is_not_a_function" in msg
 
 

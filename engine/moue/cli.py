@@ -28,11 +28,12 @@ def positive(text: str) -> float:
 
 def _kb_arg(p: argparse.ArgumentParser) -> None:
     p.add_argument("--kb", metavar="KB_DIR", type=Path, default=None,
-                   help="knowledge base folder (default: the one shipped with moue)")
+                   help="knowledge base folder (default: $MOUE_KB, else the nearest workspace moue.yaml upward, "
+                        "else the one shipped with moue)")
 
 
 def _lip_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--lang", default="it", help="language id (default: it)")
+    p.add_argument("--lang", default=None, help="language id (default: the workspace's default_language, else it)")
     p.add_argument("--fps", type=positive, default=25.0, help="frames per second (default: 25)")
     p.add_argument("--emotion", default=None, help="emotion for the lips: a pure emotion or a named blend")
     p.add_argument("--tension", default=None, help="tension degree: strong | normal | light")
@@ -59,24 +60,31 @@ def build_parser() -> argparse.ArgumentParser:
     ap.add_argument("--version", action="version", version=f"moue {__version__}")
     sub = ap.add_subparsers(dest="command", metavar="COMMAND")
 
+    p = sub.add_parser("init", help="make an editable knowledge-base workspace (a copy of the shipped KB)")
+    p.add_argument("dir", type=Path, metavar="DIR", help="the workspace folder (created)")
+    p.add_argument("--lang", default=None, help="comma-separated languages to copy (default: all)")
+    p.add_argument("--force", action="store_true", help="replace files that exist already")
+
     p = sub.add_parser("validate", help="check a knowledge base: syntax, schemas, references, lints")
-    p.add_argument("kb_dir", nargs="?", type=Path, default=None, metavar="KB_DIR")
+    p.add_argument("kb_dir", nargs="?", type=Path, default=None, metavar="KB_DIR",
+                   help="the KB folder (default: the one the commands use: $MOUE_KB, the workspace, the shipped)")
     p.add_argument("--format", choices=("text", "json"), default="text")
 
     p = sub.add_parser("schemas", help="write schemas/*.schema.json from the models (or --check them)")
     p.add_argument("--check", action="store_true", help="exit 1 when the files are stale")
     p.add_argument("--dir", type=Path, default=None, help="output folder (default: KB's schemas/)")
+    _kb_arg(p)
 
     kb = sub.add_parser("kb", help="knowledge-base tools (import, derive, scaffold)")
     kbs = kb.add_subparsers(dest="kb_command", metavar="KB_COMMAND")
     p = kbs.add_parser("import-greta", help="convert Greta's LipData.xml into a viseme table")
     p.add_argument("lipdata", type=Path)
     p.add_argument("-o", "--out", type=Path, required=True, help="output folder (e.g. visemes/it)")
-    p.add_argument("--lang", default="it")
+    p.add_argument("--lang", default=None, help="language id (default: the workspace's default_language, else it)")
     p.add_argument("--emotion", default="neutral")
     _kb_arg(p)
     p = kbs.add_parser("derive-emotions", help="derive the emotional viseme tables from neutral (rules/derive-emotions.yaml)")
-    p.add_argument("--lang", default="it")
+    p.add_argument("--lang", default=None, help="language id (default: the workspace's default_language, else it)")
     p.add_argument("-o", "--out", type=Path, default=None, help="output folder (default: the folder of the neutral table)")
     p.add_argument("--emotion", action="append", default=None, help="only this emotion (repeatable)")
     _kb_arg(p)
@@ -93,7 +101,7 @@ def build_parser() -> argparse.ArgumentParser:
     _kb_arg(p)
     p = kbs.add_parser("import-lexicon", help="convert an IPA pronunciation dictionary into files.lexicon (files.lexicon_import)")
     p.add_argument("source", type=Path, help="gruut lexicon.db or a WikiPron-style TSV (word<TAB>IPA)")
-    p.add_argument("--lang", default="it")
+    p.add_argument("--lang", default=None, help="language id (default: the workspace's default_language, else it)")
     p.add_argument("-o", "--out", type=Path, default=None, help="output file (default: the manifest's files.lexicon)")
     _kb_arg(p)
     p = kbs.add_parser("import-greta-actions", help="convert Greta's aulibrary.xml into actions.yaml")
@@ -109,7 +117,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="instead of timing, each word's phones and what gave them (lexicon line, spelling, "
                         "inflection, suffix, prefix, or the rules applied); built-in model only")
     p.add_argument("-o", "--out", type=Path, default=None, help="output file (default: stdout)")
-    p.add_argument("--lang", default="it", help="language id (default: it)")
+    p.add_argument("--lang", default=None, help="language id (default: the workspace's default_language, else it)")
     _kb_arg(p)
 
     p = sub.add_parser("animate", help="APML, text or timed phonemes -> MPEG-4 FAP timeline (.fap, JSON, CSV)")
@@ -167,7 +175,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--title", default=None)
     p.add_argument("--tier", default=None)
     p.add_argument("--alphabet", default=None)
-    p.add_argument("--lang", default="it")
+    p.add_argument("--lang", default=None, help="language id (default: the workspace's default_language, else it)")
     p.add_argument("--fps", type=positive, default=100.0, help="sampling of the curves (default: 100)")
     p.add_argument("--tension", default=None)
     p.add_argument("--articulation", default=None)
@@ -221,6 +229,21 @@ def _stdout_done() -> int:
     return 0
 
 
+def _resolve_kb(args) -> None:
+    """The command's KB (--kb, $MOUE_KB, the nearest workspace, the shipped one) and default language."""
+    if args.command == "init":
+        return
+    from moue.kb.workspace import discover
+    attr = "kb_dir" if args.command == "validate" else "kb"
+    if not hasattr(args, attr):
+        return
+    root, how, manifest = discover(getattr(args, attr), "moue validate" if attr == "kb_dir" else "--kb")
+    setattr(args, attr, root)
+    args.kb_how = how
+    if hasattr(args, "lang") and args.lang is None:
+        args.lang = (manifest or {}).get("default_language", "it")
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = build_parser()
     args = ap.parse_args(argv)
@@ -232,6 +255,7 @@ def main(argv: list[str] | None = None) -> int:
     from moue.io.atomic import remove_staged
     try:
         from moue import commands
+        _resolve_kb(args)
         code = commands.dispatch(args)
         return _stdout_done() or code
     except MoueError as exc:

@@ -27,7 +27,8 @@ def _prefix(problems, kb_arg):
         return problems
     out = []
     for p in problems:
-        path = p.path if Path(p.path).is_absolute() else str(Path(kb_arg) / p.path)
+        argument = p.path.startswith(("--", "moue", "<", "$"))        # not a file of the KB
+        path = p.path if argument or Path(p.path).is_absolute() else str(Path(kb_arg) / p.path)
         out.append(Problem(path, p.line, p.col, p.code, p.message))
     return out
 
@@ -57,14 +58,24 @@ def cmd_validate(args) -> int:
         for p in problems:
             print(p.render())
         errors = sum(p.severity == "error" for p in problems)
-        print(f"moue validate: {errors} error(s), {len(problems) - errors} warning(s)", file=sys.stderr)
+        print(f"moue validate: {errors} error(s), {len(problems) - errors} warning(s) in "
+              f"{getattr(args, 'kb_how', args.kb_dir)}", file=sys.stderr)
     return code
+
+
+def cmd_init(args) -> int:
+    from moue.kb.workspace import init
+    langs = [x.strip() for x in args.lang.split(",") if x.strip()] if args.lang else None
+    written = init(args.dir, langs, args.force)
+    print(f"moue init: {args.dir}: a workspace of {len(written)} files. Next: cd {args.dir} && moue validate; "
+          "edit the YAML there (moue finds the workspace from its moue.yaml)", file=sys.stderr)
+    return 0
 
 
 def cmd_schemas(args) -> int:
     from moue.kb.load import default_kb_dir
     from moue.kb.schemas import check_schemas, write_schemas
-    out = args.dir or default_kb_dir() / "schemas"
+    out = args.dir or (args.kb or default_kb_dir()) / "schemas"
     if args.check:
         stale = check_schemas(out)
         for name in stale:

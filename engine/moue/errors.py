@@ -1,7 +1,8 @@
 """Problems (located errors and warnings) and the catalogue of their codes.
 
 Error text is an API: tests pin it, tools parse it. Every problem renders as
-``PATH:LINE:COL: CODE message`` (one line), sorted by file and line. The codes are documented in
+``PATH:LINE:COL: CODE message`` (one line), sorted by file and line; a problem with a command-line
+argument renders as ``--option: CODE message`` (no file position). The codes are documented in
 docs/errors.md; a test checks that the catalogue and the document agree.
 """
 
@@ -66,6 +67,8 @@ class Problem:
         return CATALOGUE.get(self.code, ("error", ""))[0]
 
     def render(self) -> str:
+        if self.path.startswith(("--", "moue")) and (self.line, self.col) == (1, 1):
+            return f"{self.path}: {self.code} {self.message}"      # a command-line argument, not a file position
         return f"{self.path}:{self.line}:{self.col}: {self.code} {self.message}"
 
     def as_dict(self) -> dict:

@@ -8,6 +8,7 @@ provenance:
   kind: published
   source: "viseme classes: MPEG-4 FAP 1 / Oculus visemes (formats.md §4, §7); Rhubarb shapes and their Preston Blair names, Polly viseme letters, TalkingHead strings: formats.md §7"
   rule: "phoneme -> viseme by place and manner of articulation (phonetics.md, the manifests' IPA); opening thresholds proposed: 9 mm wide open (Rhubarb D), 4 mm open (C), below: slightly open (B)"
+pause: sil                          # the viseme of pauses and gaps
 min_hold: 0.08                      # s: 2 frames at 25 fps (Rhubarb #147; HeadAudio #3 found ~0.12 s natural)
 protected: [PP, FF]                 # closures and the lip-under-teeth must be seen, however short
 languages:

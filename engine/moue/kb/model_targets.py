@@ -60,6 +60,8 @@ class ShapeRule(Strict):
 class Cues(Provenanced):
     """Visemes and mouth cues (expressions/targets/cues.yaml)."""
 
+    pause: str
+    """The Oculus viseme of pauses and of the gaps between timed phonemes."""
     min_hold: float = Field(gt=0, le=1)
     """Shortest cue (s); shorter ones merge into a neighbour, except the protected ones."""
     protected: list[str]

@@ -45,15 +45,13 @@ def check_targets(ck) -> None:
     cues = kb.models.get(CUES)
     if cues is None:
         return
+    _name(ck, CUES, ("pause",), cues.pause, OCULUS, "Oculus viseme", key=False)
     for i, v in enumerate(cues.protected):
         _name(ck, CUES, ("protected", i), v, OCULUS, "Oculus viseme", key=False)
     for lang, table in cues.languages.items():
         lk = kb.languages.get(lang)
         if lk is None:
-            if not kb.partial:
-                ck.add(CUES, ("languages", lang), "KB030", f"unknown language '{lang}'"
-                       + did_you_mean(lang, kb.languages), key=True)
-            continue
+            continue                 # a shared mapping may list languages this KB does not hold
         seen: dict[str, str] = {}
         for viseme, phones in table.items():
             if not _name(ck, CUES, ("languages", lang, viseme), viseme, OCULUS, "Oculus viseme"):

@@ -109,7 +109,7 @@ def phone_cues(kb, utt, src: Sources, fps: float) -> list[Cue]:
     out = []
     memo: dict = {}
     for p, w in zip(utt.phones, widest.tolist()):
-        viseme = "sil" if p.base == "pause" else of.get(p.base, "sil")
+        viseme = of.get(p.base, cues_kb.pause)                # a pause (or an unlisted phone): the pause viseme
         entry = cues_kb.rhubarb[viseme]
         shape = entry if isinstance(entry, str) else _shape(entry, w)
         rule = memo.get(viseme) or memo.setdefault(viseme, f"languages.{utt.lang}.{viseme}")
@@ -193,17 +193,19 @@ def hold(cues: list[Cue], min_hold: float, protected) -> list[Cue]:
     return out
 
 
-def contiguous(cues: list[Cue], duration: float) -> list[Cue]:
-    """Cues that start at 0, touch each other and end at ``duration`` (silence fills the gaps)."""
+def contiguous(cues: list[Cue], duration: float, cues_kb) -> list[Cue]:
+    """Cues that start at 0, touch each other and end at ``duration`` (the pause viseme fills the gaps)."""
+    pause = cues_kb.pause
+    shape = _shape(cues_kb.rhubarb[pause], 0.0)
     out: list[Cue] = []
     t = 0.0
     for c in cues:
         if c.start > t + 1e-9:
-            out.append(Cue(t, c.start, "sil", "X", "gap"))
+            out.append(Cue(t, c.start, pause, shape, "gap"))
         out.append(Cue(max(t, c.start), c.end, c.viseme, c.shape, c.rule))
         t = c.end
     if duration > t + 1e-9:
-        out.append(Cue(t, duration, "sil", "X", "gap"))
+        out.append(Cue(t, duration, pause, shape, "gap"))
     return [c for c in out if c.end > c.start]
 
 

@@ -60,7 +60,7 @@ def avatar(kb, values: np.ndarray, fps: float, utt=None, sound: str = "") -> Ava
         cues = C.phone_cues(kb, utt, src, fps)
     else:
         cues = C.shape_cues(kb, weights, fps)
-    cues = C.contiguous(C.hold(cues, kb.cues.min_hold, set(kb.cues.protected)), duration)
+    cues = C.contiguous(C.hold(cues, kb.cues.min_hold, set(kb.cues.protected)), duration, kb.cues)
     words = []
     if utt is not None:
         for w in utt.words:
@@ -83,7 +83,8 @@ def avatar_from_weights(kb, weights: np.ndarray, rotations: np.ndarray, fps: flo
     """The FAP-free path: cues from ARKit weights alone (a Live Link Face recording, or moue's CSV)."""
     n = len(weights)
     duration = (n - 1) / fps if n > 1 else 1 / fps
-    cues = C.contiguous(C.hold(C.shape_cues(kb, weights, fps), kb.cues.min_hold, set(kb.cues.protected)), duration)
+    cues = C.contiguous(C.hold(C.shape_cues(kb, weights, fps), kb.cues.min_hold, set(kb.cues.protected)),
+                        duration, kb.cues)
     return Avatar(fps, weights, rotations, cues, C.viseme_weights(cues, n, fps), kb.cues, duration)
 
 

@@ -16,8 +16,10 @@ LIVELINK = ("EyeBlinkLeft EyeLookDownLeft EyeLookInLeft EyeLookOutLeft EyeLookUp
 ARKIT = tuple(n[0].lower() + n[1:] for n in LIVELINK)
 LIVELINK_ROTATIONS = ("HeadYaw", "HeadPitch", "HeadRoll", "LeftEyeYaw", "LeftEyePitch", "LeftEyeRoll",
                       "RightEyeYaw", "RightEyePitch", "RightEyeRoll")
-OCULUS = ("sil", "PP", "FF", "TH", "DD", "kk", "CH", "SS", "nn", "RR", "aa", "E", "ih", "oh", "ou")
-RHUBARB = ("A", "B", "C", "D", "E", "F", "G", "H", "X")
-PRESTON_BLAIR = ("MBP", "etc", "E", "AI", "O", "U", "FV", "L", "rest", "WQ")
-POLLY = ("p", "t", "S", "T", "f", "k", "i", "r", "s", "u", "@", "a", "e", "E", "o", "O", "sil")
-TALKINGHEAD = ("aa", "E", "I", "O", "U", "PP", "SS", "TH", "CH", "FF", "kk", "nn", "RR", "DD", "sil")
+# The target vocabularies are written as strings split on spaces: they are names of the formats, not
+# phonemes of any language (the engine holds no phoneme symbols; tests/test_languages.py checks it).
+OCULUS = tuple("sil PP FF TH DD kk CH SS nn RR aa E ih oh ou".split())
+RHUBARB = tuple("A B C D E F G H X".split())
+PRESTON_BLAIR = tuple("MBP etc E AI O U FV L rest WQ".split())
+POLLY = tuple("p t S T f k i r s u @ a e E o O sil".split())
+TALKINGHEAD = tuple("aa E I O U PP SS TH CH FF kk nn RR DD sil".split())

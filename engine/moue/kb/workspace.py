@@ -1,0 +1,129 @@
+"""Where a command's knowledge base is (docs/workspace.md), and `moue init`, which makes an editable one.
+
+The KB of a command is, in order: ``--kb DIR``; else ``$MOUE_KB``; else the nearest workspace manifest
+(``moue.yaml``) from the current folder upward; else the KB shipped with moue, which is read-only when
+moue is installed (the commands that write KB files refuse to write into it).
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+from typing import Optional
+
+from moue.errors import MoueError, Problem, did_you_mean
+
+MANIFEST = "moue.yaml"
+FORMAT = 1
+
+
+def installed_kb() -> Optional[Path]:
+    """The KB inside the installed package (moue/_kb), when moue runs from a wheel; None in a checkout."""
+    shipped = Path(__file__).resolve().parent.parent / "_kb"
+    return shipped if (shipped / "rules").is_dir() else None
+
+
+def inside_installed(path: Path) -> bool:
+    kb = installed_kb()
+    if kb is None:
+        return False
+    try:
+        Path(os.path.realpath(path)).relative_to(kb)
+        return True
+    except ValueError:
+        return False
+
+
+def find_manifest(start: Path) -> Optional[Path]:
+    for d in [start, *start.parents]:
+        if (d / MANIFEST).is_file():
+            return d / MANIFEST
+    return None
+
+
+def read_manifest(path: Path) -> dict:
+    """The workspace manifest: format, languages, default_language (strict: unknown keys are errors)."""
+    from moue.kb.yamlload import load_file
+    doc = load_file(path, str(path))
+    data = doc.data if isinstance(doc.data, dict) else None
+    if data is None:
+        raise MoueError(Problem(str(path), 1, 1, "KB012", "a workspace manifest is a mapping: format, languages, "
+                                "default_language"))
+    for key in data:
+        if key not in ("format", "languages", "default_language"):
+            line, col = doc.pos.key((key,))
+            raise MoueError(Problem(str(path), line, col, "KB010", f"unknown key '{key}'"
+                                    + did_you_mean(key, ("format", "languages", "default_language"))))
+    if data.get("format") != FORMAT:
+        line, col = doc.pos.value(("format",)) if "format" in data else (1, 1)
+        raise MoueError(Problem(str(path), line, col, "KB012", f"format must be {FORMAT} (this moue reads "
+                                f"workspace format {FORMAT}), got {data.get('format')!r}"))
+    return data
+
+
+def discover(explicit: Optional[Path], option: str = "--kb") -> tuple[Optional[Path], str, Optional[dict]]:
+    """(KB folder or None for the shipped one, how it was found, the workspace manifest or None)."""
+    if explicit is not None:
+        if not Path(explicit).exists():
+            raise MoueError(Problem(option, 1, 1, "IN001", f"the folder '{explicit}' does not exist"), exit_code=2)
+        manifest = Path(explicit) / MANIFEST
+        return Path(explicit), f"--kb {explicit}", read_manifest(manifest) if manifest.is_file() else None
+    env = os.environ.get("MOUE_KB")
+    if env:
+        if not Path(env).is_dir():
+            raise MoueError(Problem("$MOUE_KB", 1, 1, "IN001", f"the folder '{env}' does not exist"), exit_code=2)
+        manifest = Path(env) / MANIFEST
+        return Path(env), f"$MOUE_KB ({env})", read_manifest(manifest) if manifest.is_file() else None
+    found = find_manifest(Path.cwd())
+    if found is not None:
+        return found.parent, f"the workspace {found.parent} ({MANIFEST})", read_manifest(found)
+    return None, "the knowledge base shipped with moue (read-only: `moue init DIR` makes an editable copy)", None
+
+
+def init(target: Path, langs: Optional[list[str]], force: bool = False) -> list[Path]:
+    """Copy the shipped KB (or the chosen languages of it) into ``target`` with a manifest, editor
+    settings and the schemas; all files together, or none."""
+    import json
+    from moue.io.atomic import Outputs
+    from moue.kb.kbase import TOP_FILES, default_kb_dir
+    src = default_kb_dir()
+    available = sorted(p.parent.name for p in (src / "rules").glob("*/language.yaml"))
+    chosen = langs or available
+    for lang in chosen:
+        if lang not in available:
+            raise MoueError(Problem("--lang", 1, 1, "KB030", f"unknown language '{lang}'; the shipped languages are "
+                                    f"{', '.join(available)}" + did_you_mean(lang, available)), exit_code=2)
+    plan: dict[Path, bytes | str] = {}
+    for rel in TOP_FILES:
+        plan[target / rel] = (src / rel).read_bytes()
+    folders = [src / "schemas"] + [src / top / lang for lang in chosen for top in ("rules", "visemes")]
+    for folder in folders:
+        for f in sorted(folder.rglob("*")):
+            if f.is_file() and "__pycache__" not in f.parts:
+                plan[target / f.relative_to(src)] = f.read_bytes()
+    plan[target / MANIFEST] = (
+        "# moue workspace: the knowledge base moue commands use in this folder and below (docs/workspace.md).\n"
+        "# Edit the YAML here; `moue validate` checks it, `moue test` runs its golden cases.\n"
+        f"format: {FORMAT}\nlanguages: [{', '.join(chosen)}]\ndefault_language: {chosen[0]}\n")
+    settings = {"yaml.schemas": {}}
+    from moue.kb.load import KINDS
+    from moue.kb.kbase import LANGUAGE_FILE_KINDS
+    for rel, kind in TOP_FILES.items():
+        settings["yaml.schemas"].setdefault(f"./schemas/{kind}.schema.json", []).append(rel)
+    for kind in sorted(set(LANGUAGE_FILE_KINDS.values()) | {"language"}):
+        pattern = {"language": "language.yaml", "viseme-map": "visemes-from-*.yaml"}.get(kind, f"{kind}.yaml")
+        settings["yaml.schemas"].setdefault(f"./schemas/{kind}.schema.json", []).append(f"rules/*/{pattern}")
+    settings["yaml.schemas"]["./schemas/visemes.schema.json"] = ["visemes/*/*.yaml"]
+    assert set(Path(k).stem.replace(".schema", "") for k in settings["yaml.schemas"]) <= set(KINDS)
+    plan[target / ".vscode" / "settings.json"] = json.dumps(settings, indent=2) + "\n"
+    existing = [p for p in plan if p.exists()]
+    if existing and not force:
+        shown = ", ".join(str(p.relative_to(target)) for p in existing[:3])
+        raise MoueError(Problem(str(target), 1, 1, "IN001", f"{len(existing)} file(s) exist already ({shown}"
+                                + (f" and {len(existing) - 3} more" if len(existing) > 3 else "")
+                                + "); nothing written: choose an empty folder, or --force to replace them"),
+                        exit_code=2)
+    with Outputs() as o:
+        for path, data in plan.items():
+            o.put(o.add(path, mkdir=True), data)
+    return list(plan)

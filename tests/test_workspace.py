@@ -1,0 +1,100 @@
+"""The KB workspace (issue 17): `moue init`, KB discovery, and the installed KB kept read-only; run from a
+real non-editable install (a wheel in a fresh virtual environment), as a user gets it."""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from conftest import ROOT
+
+GRETA = ROOT.parent / "shared" / "reference" / "greta" / "LipData.xml"
+
+
+@pytest.fixture(scope="module")
+def venv(tmp_path_factory):
+    """A venv with moue installed from its wheel (dependencies from the running interpreter's site)."""
+    d = tmp_path_factory.mktemp("venv")
+    wheel_dir = d / "wheel"
+    build = subprocess.run([sys.executable, "-m", "pip", "wheel", "-q", "--no-deps", str(ROOT), "-w", str(wheel_dir)],
+                           capture_output=True, text=True, timeout=600)
+    if build.returncode != 0:
+        pytest.skip(f"cannot build the wheel here: {build.stderr.strip()[-200:]}")
+    env_dir = d / "env"
+    subprocess.run([sys.executable, "-m", "venv", "--system-site-packages", str(env_dir)], check=True, timeout=120)
+    py = env_dir / "bin" / "python"
+    wheel = next(wheel_dir.glob("moue-*.whl"))
+    subprocess.run([str(py), "-m", "pip", "install", "-q", "--no-deps", "--force-reinstall", str(wheel)], check=True,
+                   timeout=600, capture_output=True)
+    site = Path(subprocess.run([str(py), "-c", "import moue, os; print(os.path.dirname(moue.__file__))"],
+                               capture_output=True, text=True, check=True).stdout.strip())
+    assert (site / "_kb" / "rules").is_dir() and str(env_dir) in str(site)
+    return env_dir / "bin" / "moue", site
+
+
+def tree_hash(folder: Path) -> str:
+    h = hashlib.sha256()
+    for p in sorted(folder.rglob("*")):
+        if p.is_file() and "__pycache__" not in p.parts:
+            h.update(str(p.relative_to(folder)).encode() + b"\0" + p.read_bytes())
+    return h.hexdigest()
+
+
+def run(venv, *args, cwd):
+    env = {k: v for k, v in os.environ.items() if k != "MOUE_KB"}
+    p = subprocess.run([str(venv[0]), *map(str, args)], capture_output=True, text=True, cwd=cwd, env=env, timeout=300)
+    return p.returncode, p.stdout, p.stderr
+
+
+def test_init_edit_and_see_the_effect(venv, tmp_path):
+    site_kb = venv[1] / "_kb"
+    before = tree_hash(site_kb)
+    code, _, err = run(venv, "init", "ws", "--lang", "it", cwd=tmp_path)
+    assert code == 0 and err.startswith("moue init: ws: a workspace of ")
+    ws = tmp_path / "ws"
+    assert (ws / "moue.yaml").read_text().endswith("format: 1\nlanguages: [it]\ndefault_language: it\n")
+    code, out, _ = run(venv, "phonemes", "parlarne", "--why", cwd=ws)
+    assert out == "parlarne\tp a r l a1 r n e\trules (letter by letter)\n"
+    speech = ws / "rules/it/speech.yaml"
+    speech.write_text(speech.read_text().replace("\nspellings:\n", "\nspellings:\n  mine: [parlàrne]\n", 1))
+    line = speech.read_text().splitlines().index("  mine: [parlàrne]") + 1
+    sub = ws / "rules"                                         # found from a subfolder too
+    code, out, _ = run(venv, "phonemes", "parlarne", "--why", cwd=sub)
+    assert out == f"parlarne\tp a r l a1 r n e\tspelling 'parlàrne' (mine) (rules/it/speech.yaml:{line})\n"
+    code, _, err = run(venv, "validate", cwd=sub)
+    assert code == 0 and err.endswith(f"in the workspace {ws} (moue.yaml)\n")
+    # the commands that write KB files write into the workspace ...
+    assert run(venv, "kb", "derive-emotions", "--emotion", "joy", cwd=ws)[0] == 0
+    assert run(venv, "schemas", cwd=ws)[0] == 0
+    if GRETA.is_file():
+        assert run(venv, "kb", "import-greta", GRETA, "-o", "visemes/it", cwd=ws)[0] == 0
+    # ... and never into the installed package
+    code, _, err = run(venv, "kb", "derive-emotions", "--emotion", "joy", cwd=tmp_path)
+    assert code == 2 and err.endswith("IN001 is inside the knowledge base installed with moue, which is read-only: "
+                                      "make an editable copy with `moue init DIR` and run the command there\n")
+    assert run(venv, "schemas", cwd=tmp_path)[0] == 2
+    code, _, err = run(venv, "validate", cwd=tmp_path)
+    assert code == 0 and err.endswith("in the knowledge base shipped with moue (read-only: `moue init DIR` makes an "
+                                      "editable copy)\n")
+    assert tree_hash(site_kb) == before
+
+
+def test_kb_env_and_bad_kb(venv, tmp_path):
+    assert run(venv, "init", "w2", "--lang", "it", cwd=tmp_path)[0] == 0
+    env = {**os.environ, "MOUE_KB": str(tmp_path / "w2")}
+    p = subprocess.run([str(venv[0]), "validate"], capture_output=True, text=True, cwd=tmp_path, env=env)
+    assert p.returncode == 0 and p.stderr.endswith(f"in $MOUE_KB ({tmp_path / 'w2'})\n")
+    code, _, err = run(venv, "validate", tmp_path / "nope", cwd=tmp_path)
+    assert (code, err) == (2, f"moue validate: IN001 the folder '{tmp_path / 'nope'}' does not exist\n")
+    code, _, err = run(venv, "phonemes", "ciao", "--kb", tmp_path / "nope", cwd=tmp_path)
+    assert (code, err) == (2, f"--kb: IN001 the folder '{tmp_path / 'nope'}' does not exist\n")
+    code, _, err = run(venv, "phonemes", "ciao", "--lang", "fi", cwd=tmp_path / "w2")
+    assert code == 1 and err == "--lang: KB030 unknown language 'fi'; available: it\n"
+    code, _, err = run(venv, "init", "w3", "--lang", "itt", cwd=tmp_path)
+    assert code == 2 and "--lang: KB030 unknown language 'itt'; the shipped languages are en, it; did you mean 'it'?" \
+        in err and not (tmp_path / "w3").exists()
