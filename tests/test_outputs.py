@@ -55,7 +55,7 @@ def reference(tmp_path_factory):
 def test_a_character_device_is_written_through_not_replaced(tmp_path):
     null = tmp_path / "n.fap"
     os.mknod(null, 0o666 | stat.S_IFCHR, os.makedev(1, 3))          # /dev/null
-    assert moue("animate", ANGER, "-o", null) == (0, "", "")
+    assert moue("animate", ANGER, "-o", null, "-q") == (0, "", "")
     assert stat.S_ISCHR(null.lstat().st_mode) and null.lstat().st_rdev == os.makedev(1, 3)
     full = tmp_path / "full"
     os.mknod(full, 0o666 | stat.S_IFCHR, os.makedev(1, 7))          # /dev/full

@@ -273,7 +273,7 @@ def test_render_gif_and_preview_draw_the_same_face(tmp_path):
     im = Image.open(gif)
     assert im.n_frames == 62 and im.info["duration"] == 40
     sheet = tmp_path / "s.png"
-    assert moue("preview", fap, "-o", sheet) == (0, "", "")
+    assert moue("preview", fap, "-o", sheet) == (0, "", f"moue preview: {sheet}: 62 of 62 frames\n")
     assert Image.open(sheet).size[0] > 800
 
 

@@ -98,3 +98,30 @@ def test_kb_env_and_bad_kb(venv, tmp_path):
     code, _, err = run(venv, "init", "w3", "--lang", "itt", cwd=tmp_path)
     assert code == 2 and "--lang: KB030 unknown language 'itt'; the shipped languages are en, it; did you mean 'it'?" \
         in err and not (tmp_path / "w3").exists()
+
+
+def test_moue_test_passes_and_fails_as_it_should(kb_copy):
+    from conftest import run_subprocess
+    r = run_subprocess("test", kb_copy)
+    assert (r.code, r.out, r.err) == (0, "", f"moue test: 240 of 240 case(s) pass in {kb_copy}\n")
+    words = kb_copy / "rules/it/tests/words.tsv"
+    lines = words.read_text().splitlines()
+    k = next(i for i, t in enumerate(lines) if t.startswith("amore\t"))
+    lines[k] = "amore\ta m o1 r e e"
+    words.write_text("\n".join(lines) + "\n")
+    lips = kb_copy / "rules/it/tests/lips.tsv"
+    lips.write_text(lips.read_text() + "la nonna\tclosed at n\n")
+    n = len(lips.read_text().splitlines())
+    r = run_subprocess("test", kb_copy)
+    out = r.out.splitlines()
+    assert r.code == 1 and out[-1] == (f"{kb_copy}/rules/it/tests/words.tsv:{k + 1}: amore: expected "
+                                       "'a m o1 r e e' got 'a m o1 r e'")
+    assert out[:-1] and all(line.startswith(f"{kb_copy}/rules/it/tests/lips.tsv:{n}: la nonna: expected /n/ at ")
+                            and " s closed, got a lip opening of " in line for line in out[:-1])
+    assert r.err == f"moue test: 239 of 241 case(s) pass in {kb_copy}\n"
+
+
+def test_the_shipped_kb_passes_its_own_cases():
+    from conftest import run_subprocess
+    r = run_subprocess("test")
+    assert r.code == 0 and r.out == "" and r.err.startswith("moue test: 240 of 240 case(s) pass in ")

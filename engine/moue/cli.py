@@ -53,17 +53,47 @@ def _timing_args(p: argparse.ArgumentParser, wav_help: str = "with --speech fest
     p.add_argument("--wav", type=Path, default=None, help=wav_help)
 
 
+class Parser(argparse.ArgumentParser):
+    """argparse with a did-you-mean for unknown options (`--emotions` -> `--emotion`)."""
+
+    def error(self, message: str):
+        import difflib
+        import re
+        m = re.search(r"unrecognized arguments: (\S+)", message)
+        if m and m.group(1).startswith("--"):
+            parser = self                                  # the options of the command that was given
+            argv = getattr(Parser, "argv", None) or sys.argv[1:]
+            for sub in self._actions:
+                if isinstance(sub, argparse._SubParsersAction):
+                    name = next((a for a in argv if a in sub.choices), None)
+                    if name is not None:
+                        parser = sub.choices[name]
+                        inner = next((a for a in parser._actions if isinstance(a, argparse._SubParsersAction)),
+                                     None)
+                        if inner is not None:
+                            parser = inner.choices.get(next((a for a in argv if a in inner.choices), ""), parser)
+            options = sorted({o for a in parser._actions for o in a.option_strings if o.startswith("--")})
+            close = difflib.get_close_matches(m.group(1).split("=")[0], options, n=1, cutoff=0.6)
+            if close:
+                message += f"; did you mean {close[0]}?"
+        super().error(message)
+
+
 def build_parser() -> argparse.ArgumentParser:
-    ap = argparse.ArgumentParser(prog="moue", description="APML / text / timed phonemes -> expressive MPEG-4 "
+    ap = Parser(prog="moue", description="APML / text / timed phonemes -> expressive MPEG-4 "
                                  "FAP timeline, from a YAML knowledge base (Bevacqua & Pelachaud 2004).",
                                  epilog=EPILOG)
     ap.add_argument("--version", action="version", version=f"moue {__version__}")
-    sub = ap.add_subparsers(dest="command", metavar="COMMAND")
+    sub = ap.add_subparsers(dest="command", metavar="COMMAND", parser_class=Parser)
 
     p = sub.add_parser("init", help="make an editable knowledge-base workspace (a copy of the shipped KB)")
     p.add_argument("dir", type=Path, metavar="DIR", help="the workspace folder (created)")
     p.add_argument("--lang", default=None, help="comma-separated languages to copy (default: all)")
     p.add_argument("--force", action="store_true", help="replace files that exist already")
+
+    p = sub.add_parser("test", help="run a knowledge base's golden cases (rules/<lang>/tests/*.tsv)")
+    p.add_argument("kb_dir", nargs="?", type=Path, default=None, metavar="KB_DIR",
+                   help="the KB folder (default: the one the commands use)")
 
     p = sub.add_parser("validate", help="check a knowledge base: syntax, schemas, references, lints")
     p.add_argument("kb_dir", nargs="?", type=Path, default=None, metavar="KB_DIR",
@@ -72,6 +102,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("schemas", help="write schemas/*.schema.json from the models (or --check them)")
     p.add_argument("--check", action="store_true", help="exit 1 when the files are stale")
+    p.add_argument("-q", "--quiet", action="store_true", help="no summary line on stderr")
     p.add_argument("--dir", type=Path, default=None, help="output folder (default: KB's schemas/)")
     _kb_arg(p)
 
@@ -129,6 +160,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="fap, json, csv (the FAP timeline), or an avatar format: livelink, arkit, talkinghead, "
                         "oculus, rhubarb, moho, polly (docs/avatars.md); default: from the extension")
     p.add_argument("--dat-fps", type=positive, default=24.0, help="frame rate of a Moho .dat (default: 24)")
+    p.add_argument("-q", "--quiet", action="store_true", help="no summary line on stderr")
     _timing_args(p)
     _lip_args(p)
 
@@ -173,6 +205,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--emotions", default="neutral", help="comma-separated emotions, one curve each (default: neutral)")
     p.add_argument("--param", default="opening", help="opening (ULH + LLH, default) or one parameter")
     p.add_argument("--title", default=None)
+    p.add_argument("-q", "--quiet", action="store_true", help="no summary line on stderr")
     p.add_argument("--tier", default=None)
     p.add_argument("--alphabet", default=None)
     p.add_argument("--lang", default=None, help="language id (default: the workspace's default_language, else it)")
@@ -186,6 +219,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("fap", type=Path, help="a .fap file (moue's or Greta's)")
     p.add_argument("-o", "--out", type=Path, required=True, help="output .png/.svg (contact sheet) or .gif")
     p.add_argument("--every", type=int, default=None, help="every Nth frame (default: 1 for GIF, ~32 frames for a sheet)")
+    p.add_argument("-q", "--quiet", action="store_true", help="no summary line on stderr")
 
     p = sub.add_parser("explain", help="which passes and rules produced a frame's value")
     p.add_argument("timing", type=Path)
@@ -234,10 +268,10 @@ def _resolve_kb(args) -> None:
     if args.command == "init":
         return
     from moue.kb.workspace import discover
-    attr = "kb_dir" if args.command == "validate" else "kb"
+    attr = "kb_dir" if args.command in ("validate", "test") else "kb"
     if not hasattr(args, attr):
         return
-    root, how, manifest = discover(getattr(args, attr), "moue validate" if attr == "kb_dir" else "--kb")
+    root, how, manifest = discover(getattr(args, attr), f"moue {args.command}" if attr == "kb_dir" else "--kb")
     setattr(args, attr, root)
     args.kb_how = how
     if hasattr(args, "lang") and args.lang is None:
@@ -245,6 +279,7 @@ def _resolve_kb(args) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
+    Parser.argv = argv
     ap = build_parser()
     args = ap.parse_args(argv)
     if args.command is None:

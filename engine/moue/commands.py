@@ -63,6 +63,18 @@ def cmd_validate(args) -> int:
     return code
 
 
+def cmd_test(args) -> int:
+    from moue.kb.golden import run_cases
+    from moue.kb.load import load_kb
+    kb = load_kb(args.kb_dir, lints=False)
+    n, failed, bad = run_cases(kb)
+    for line in bad:
+        print(str(Path(args.kb_dir) / line) if args.kb_dir is not None else line)
+    print(f"moue test: {n - failed} of {n} case(s) pass in {getattr(args, 'kb_how', args.kb_dir)}",
+          file=sys.stderr)
+    return 1 if bad else 0
+
+
 def cmd_init(args) -> int:
     from moue.kb.workspace import init
     langs = [x.strip() for x in args.lang.split(",") if x.strip()] if args.lang else None
@@ -80,6 +92,8 @@ def cmd_schemas(args) -> int:
         stale = check_schemas(out)
         for name in stale:
             print(f"{out / name}: stale (run `moue schemas`)", file=sys.stderr)
+        if not stale:
+            _summary(args, f"{out}: every schema is up to date")
         return 1 if stale else 0
     for path in write_schemas(out):
         print(path)
@@ -172,10 +186,20 @@ def cmd_curves(args) -> int:
     return 0
 
 
+def _check_at(args, frames: int) -> None:
+    """--at must be a time of the animation (not NaN, not past its end)."""
+    import math
+    end = (frames - 1) / args.fps if frames else 0.0
+    if not math.isfinite(args.at) or not 0 <= args.at <= end + 0.5 / args.fps:
+        raise MoueError(Problem("--at", 1, 1, "IN010", f"{args.at:g} s is not a time of the animation (0 to "
+                                f"{end:.2f} s)"), exit_code=2)
+
+
 def cmd_explain(args) -> int:
     from moue.lips.explain import explain
     if args.fap is None and args.control is None and args.timing.suffix.lower() not in (".apml", ".xml"):
         kb, utt, st = _run_lips(args, trace=True)
+        _check_at(args, len(st.frames))
         print(explain(kb, utt, st, args.at, args.param))
         return 0
     from moue.animate import animate
@@ -194,6 +218,7 @@ def cmd_explain(args) -> int:
         utt = read_timing(kb, args.timing, args.lang, args.tier, args.alphabet)
     res = animate(kb, utt, doc, fps=args.fps, emotion=args.emotion, tension=args.tension,
                   articulation=args.articulation, rate=args.rate, source=str(args.timing), trace=True)
+    _check_at(args, res.table.n_frames)
     parts = []
     if args.fap is not None:
         parts.append(explain_fap(kb, res, args.at, args.fap))
@@ -215,7 +240,9 @@ def utterance_from_args(kb, args, text: str | None, path: str, wav: Path | None 
     if args.timing is not None:
         return read_timing(kb, args.timing, args.lang, args.tier, args.alphabet)
     if text is None:
-        raise MoueError(Problem("moue", 1, 1, "IN010", "give a text, --file FILE or --timing FILE"), exit_code=2)
+        what = ("give a text, --file FILE or --timing FILE" if args.command == "phonemes" else
+                "give INPUT (an APML document or a .txt file), --text TEXT or --timing FILE")
+        raise MoueError(Problem(f"moue {args.command}", 1, 1, "IN010", what), exit_code=2)
     if args.speech == "festival":
         from moue.speech.festival import festival_utterance
         return festival_utterance(lk, text, path, wav if wav is not None else args.wav)
@@ -356,6 +383,11 @@ def cmd_animate(args) -> int:
         outputs.put(out_key, data)
         if wav_key is not None:
             outputs.put(wav_key, audio)
+    n = result.table.n_frames
+    emotion = args.emotion or ("the document's affects" if result.instances else "neutral")
+    _summary(args, f"{args.out}: {fmt}, {n} frames at {args.fps:g} fps ({(n - 1) / args.fps:.2f} s), "
+             f"{len(result.used)} FAPs; timing {'--timing ' + str(args.timing) if args.timing else args.speech}, "
+             f"language {args.lang}, emotion {emotion}" + (f"; audio {args.wav}" if wav_key else ""))
     return 0
 
 
@@ -480,6 +512,7 @@ def cmd_plot(args) -> int:
         runs.append((emo, run_lips(kb, utt, emotion=emo, tension=args.tension, articulation=args.articulation,
                                    fps=args.fps, rate=args.rate)))
     write_output(args.out, plot_runs(utt, runs, args.param, args.out, args.title), inputs=[args.timing])
+    _summary(args, f"{args.out}: {args.param} of {len(runs)} emotion(s) over {utt.duration:.2f} s, language {args.lang}")
     return 0
 
 
@@ -496,4 +529,5 @@ def cmd_preview(args) -> int:
         raise MoueError(Problem("--every", 1, 1, "IN010", "--every needs a whole number >= 1"), exit_code=2)
     every = args.every or (1 if args.out.suffix.lower() == ".gif" else max(1, len(stream.values) // 32))
     write_output(args.out, preview(stream.values.astype(float), stream.fps, args.out, every), inputs=[args.fap])
+    _summary(args, f"{args.out}: {len(range(0, len(stream.values), every))} of {len(stream.values)} frames")
     return 0

@@ -67,7 +67,8 @@ def discover(explicit: Optional[Path], option: str = "--kb") -> tuple[Optional[P
         if not Path(explicit).exists():
             raise MoueError(Problem(option, 1, 1, "IN001", f"the folder '{explicit}' does not exist"), exit_code=2)
         manifest = Path(explicit) / MANIFEST
-        return Path(explicit), f"--kb {explicit}", read_manifest(manifest) if manifest.is_file() else None
+        how = f"--kb {explicit}" if option == "--kb" else str(explicit)
+        return Path(explicit), how, read_manifest(manifest) if manifest.is_file() else None
     env = os.environ.get("MOUE_KB")
     if env:
         if not Path(env).is_dir():
@@ -77,6 +78,9 @@ def discover(explicit: Optional[Path], option: str = "--kb") -> tuple[Optional[P
     found = find_manifest(Path.cwd())
     if found is not None:
         return found.parent, f"the workspace {found.parent} ({MANIFEST})", read_manifest(found)
+    if installed_kb() is None:
+        from moue.kb.kbase import default_kb_dir
+        return None, f"the knowledge base of this moue checkout ({default_kb_dir()})", None
     return None, "the knowledge base shipped with moue (read-only: `moue init DIR` makes an editable copy)", None
 
 

@@ -111,12 +111,15 @@ def write_textgrid(utt, path: Optional[Path]) -> str:
     from praatio import textgrid
     from praatio.data_classes.interval_tier import IntervalTier
 
-    end = utt.duration
-    phones = [(p.start, p.end, p.symbol) for p in utt.phones]
+    def us(t: float) -> float:
+        return round(t, 6)                 # times to the microsecond: no float noise in the file
+
+    end = us(utt.duration)
+    phones = [(us(p.start), us(p.end), p.symbol) for p in utt.phones]
     words = []
     for w in utt.words:
         if w.first_phone >= 0:
-            words.append((utt.phones[w.first_phone].start, utt.phones[w.last_phone].end, w.text))
+            words.append((us(utt.phones[w.first_phone].start), us(utt.phones[w.last_phone].end), w.text))
     tg = textgrid.Textgrid()
     tg.addTier(IntervalTier("words", words, 0, end))
     tg.addTier(IntervalTier("phones", phones, 0, end))
