@@ -32,6 +32,50 @@ def test_fuzz_apml_never_tracebacks(tmp_path_factory, pieces):
         _located(exc)
 
 
+NUMBERS = ["0", "0.1", "1e9", "1e308", "-1e308", "inf", "-inf", "nan", "NaN", "1e-320", "99999999999999999999",
+           "0x10", "1_0", "", "\t", "\n", "a", "#", " "]
+
+
+@given(hs.lists(hs.sampled_from(NUMBERS), max_size=40))
+def test_fuzz_tsv_numbers_never_traceback(kb, tmp_path_factory, pieces):
+    """Non-finite, huge and odd numbers in every field: refused at their line, never a crash or a hang."""
+    path = tmp_path_factory.mktemp("fz") / "t.tsv"
+    path.write_text("\t".join(pieces), encoding="utf-8")
+    try:
+        utt = read_tsv(path, kb.language("it"))
+        assert all(p.end > p.start for p in utt.phones) and utt.duration <= 24 * 3600
+    except MoueError as exc:
+        _located(exc)
+
+
+@given(hs.lists(hs.sampled_from(NUMBERS + ["m", "a1", "_", "; c", "50 120"]), max_size=30))
+def test_fuzz_pho_and_lab_numbers_never_traceback(kb, tmp_path_factory, pieces):
+    from moue.speech.readers import read_lab, read_pho
+    d = tmp_path_factory.mktemp("fz")
+    for name, reader in (("t.pho", read_pho), ("t.lab", read_lab), ("x.lab", read_lab)):
+        body = " ".join(pieces).replace("\t", "\n")
+        (d / name).write_text(("#\n" if name == "x.lab" else "") + body, encoding="utf-8")
+        try:
+            utt = reader(d / name, kb.language("it"))
+            assert utt.duration <= 24 * 3600
+        except MoueError as exc:
+            _located(exc)
+
+
+@given(hs.integers(1, 12), hs.integers(1, 12))
+def test_fuzz_yaml_aliases_are_bounded(width, depth):
+    """Alias trees of any shape load within the bounds or fail with a located KB001, in bounded time."""
+    lines = ["a0: &a0 [" + ",".join(["x"] * width) + "]"]
+    for d in range(1, depth):
+        lines.append(f"a{d}: &a{d} [" + ",".join([f"*a{d - 1}"] * width) + "]")
+    try:
+        load_text("\n".join(lines) + "\n", "bomb.yaml")
+        assert width ** depth <= 2_000_000 * 2
+    except MoueError as exc:
+        _located(exc)
+        assert exc.problems[0].code == "KB001"
+
+
 @given(hs.text(alphabet="ab1#\t.0-9e\n ", max_size=200))
 def test_fuzz_tsv_never_tracebacks(kb, tmp_path_factory, text):
     path = tmp_path_factory.mktemp("fz") / "t.tsv"

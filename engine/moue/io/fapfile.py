@@ -56,20 +56,29 @@ def read_fap(text: str, path: str = "<fap>") -> FapStream:
         name, fps, nframes = head[1], float(head[2]), int(head[3])
     except (IndexError, ValueError):
         raise MoueError(Problem(path, n0, 1, "IN002", "expected the header 'VERSION NAME FPS NFRAMES'")) from None
+    if not (np.isfinite(fps) and 0 < fps <= 10_000):
+        raise MoueError(Problem(path, n0, 1, "IN002", f"the frame rate must be above 0 (at most 10000), got {head[2]}"))
+    body = lines[1:]
+    if nframes < 0 or len(body) < 2 * nframes:         # checked before anything is allocated for the frames
+        raise MoueError(Problem(path, n0, 1, "IN002", f"header says {nframes} frames, the file has {len(body) // 2}"))
     values = np.zeros((nframes, 68), np.int64)
     mask = np.zeros((nframes, 68), bool)
-    body = lines[1:]
-    if len(body) < 2 * nframes:
-        raise MoueError(Problem(path, n0, 1, "IN002", f"header says {nframes} frames, the file has {len(body) // 2}"))
     for f in range(nframes):
         (nm, m), (nd, d) = body[2 * f], body[2 * f + 1]
-        if len(m) not in (68, 69) or any(x not in ("0", "1") for x in m):
-            raise MoueError(Problem(path, nm, 1, "IN002", f"a mask line has 68 (or 69) entries of 0/1, got {len(m)}"))
+        if len(m) not in (68, 69):
+            raise MoueError(Problem(path, nm, 1, "IN002", f"a mask line has 68 (or 69) entries of 0/1, got {len(m)} "
+                                    "entries"))
+        bad = next((x for x in m if x not in ("0", "1")), None)
+        if bad is not None:
+            raise MoueError(Problem(path, nm, 1, "IN002", f"a mask line has entries of 0/1 only, got '{bad[:10]}'"))
         bits = np.array([x == "1" for x in m[:68]])
         try:
-            nums = [int(float(x)) for x in d]
+            floats = [float(x) for x in d]
         except ValueError:
             raise MoueError(Problem(path, nd, 1, "IN002", "FAP values must be integers")) from None
+        if not all(abs(x) <= 1e6 for x in floats):        # (NaN fails too)
+            raise MoueError(Problem(path, nd, 1, "IN002", "a FAP value is not a finite number within +-1000000 FAPU"))
+        nums = [int(x) for x in floats]
         data = nums[1:]
         present = np.flatnonzero(bits)
         wide = sum(4 if i == 0 else 6 if i == 1 else 1 for i in present)

@@ -29,6 +29,14 @@ class ExpressionOut(Strict):
     emotion: Optional[str] = None
 
 
+class WordOut(Strict):
+    text: str
+    start: float
+    end: float
+    chars: list[int]
+    """[start, end) character span in the input text."""
+
+
 class Timeline(Strict):
     """A moue FAP timeline: per frame the values (FAPU, integers) of the FAPs listed in `faps`."""
 
@@ -42,8 +50,13 @@ class Timeline(Strict):
     """FAP numbers (1-68) of the columns of `values`."""
     names: list[str]
     """MPEG-4 names of those FAPs."""
+    units: dict[str, str]
+    """Each FAP's unit (FAPU: MNS, MW, ENS, ES, IRISD are 1/1024 of the neutral face's mouth-nose, mouth-width,
+    eye-nose, eye-separation and iris distances; AU = 1e-5 rad), and what the FAPUs are."""
     values: list[list[int]]
     """frames x len(faps) integers in FAPU."""
+    words: list[WordOut]
+    """The words; `phones[].word` indexes this list (-1: a pause)."""
     phones: list[PhoneOut]
     expressions: list[ExpressionOut]
     source: str

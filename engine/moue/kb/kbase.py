@@ -128,7 +128,16 @@ def _stage_parse(root: Path, only: Optional[str] = None) -> tuple[dict[str, Docu
         raise MoueError(Problem(str(root), 1, 1, "KB003", "not a knowledge base folder: missing "
                                 + ", ".join(f"{m}/" for m in missing)), exit_code=2)
 
+    import os
+    inside = os.path.realpath(root) + os.sep
+
     def parse(rel: str, kind: str) -> Optional[Document]:
+        real = os.path.realpath(root / rel)
+        if os.path.exists(real) and not real.startswith(inside):
+            # a KB file is read only from inside the KB folder: a symlink out of it could show any file
+            problems.append(Problem(rel, 1, 1, "KB003", "resolves outside the knowledge base folder (a symlink?); "
+                                    "moue reads KB files only from inside it"))
+            return None
         try:
             doc = load_file(root / rel, rel, collect=problems)
         except MoueError as exc:

@@ -39,13 +39,26 @@ def read_source(path: Path) -> Iterator[tuple[str, str]]:
     seen: set[str] = set()
     if path.suffix == ".db":
         try:
-            con = sqlite3.connect(f"file:{path}?mode=ro", uri=True)
+            # by path, read-only: the path is quoted into the URI ('#' or '?' in a file name stay part of it)
+            from urllib.parse import quote
+            con = sqlite3.connect(f"file:{quote(str(path.resolve()))}?mode=ro", uri=True)
             rows = con.execute("SELECT word, phonemes FROM word_phonemes ORDER BY word, pron_order").fetchall()
         except sqlite3.Error as exc:
             raise MoueError(Problem(str(path), 1, 1, "IN001", f"not a gruut lexicon.db: {exc}")) from None
     else:
         rows = []
-        for n, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
+        from moue.limits import MAX_INPUT_BYTES, read_bounded
+        raw = read_bounded(path)
+        if len(raw) > MAX_INPUT_BYTES:
+            raise MoueError(Problem(str(path), 1, 1, "IN001", f"larger than {MAX_INPUT_BYTES / 1e6:g} MB, the input "
+                                    "limit (MOUE_MAX_INPUT_MB)"))
+        try:
+            text = raw.decode("utf-8")
+        except UnicodeDecodeError as exc:
+            line = raw[:exc.start].count(b"\n") + 1
+            raise MoueError(Problem(str(path), line, 1, "IN001", f"not UTF-8 text (byte 0x{raw[exc.start]:02x}); "
+                                    "save the lexicon as UTF-8")) from None
+        for n, line in enumerate(text.splitlines(), 1):
             if line and not line.startswith("#"):
                 word, tab, ipa = line.partition("\t")
                 if not tab:

@@ -138,7 +138,7 @@ def validate_doc(doc: Document, model: type[BaseModel], prefix: tuple = ()):
         else:
             line, col = doc.pos.value(path)
             got = err.get("input")
-            shown = f", got {got!r}" if not isinstance(got, (dict, list)) else ""
+            shown = f", got {_excerpt(got)}" if not isinstance(got, (dict, list)) else ""
             msg = f"{_dotted(prefix + path)}: {err['msg']}{shown}"
             code = "KB012"
         problems.setdefault((path, code), Problem(doc.path, line, col, code, msg))
@@ -151,3 +151,9 @@ def validate_doc(doc: Document, model: type[BaseModel], prefix: tuple = ()):
         problems[(path, "KB012")] = Problem(doc.path, line, col, "KB012",
                                             f"{_dotted(prefix + path)}: expected {kinds}")
     return None, sorted(problems.values())
+
+
+def _excerpt(value, limit: int = 40) -> str:
+    """A short, escaped quote of a wrong value (never a whole file's text)."""
+    text = repr(value)
+    return text if len(text) <= limit else text[:limit - 5] + "...'"

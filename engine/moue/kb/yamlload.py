@@ -10,6 +10,7 @@
 from __future__ import annotations
 
 import marshal
+import math
 import os
 import re
 import tempfile
@@ -152,6 +153,15 @@ def _scalar(loader, n):
         raise ValueError(f"cannot read the value {n.value!r}: {exc}") from None
 
 
+MAX_NODES = 2_000_000       # values in one KB file (the largest shipped table has about 60,000)
+MAX_ALIASES = 10_000        # alias uses in one file
+
+
+class _Bomb(Exception):
+    def __init__(self, node):
+        self.node = node
+
+
 def load_text(text: str, path: str, collect: list | None = None) -> Document:
     """Parse ``text`` strictly; raise :class:`MoueError` (KB001/KB002) with every problem found.
 
@@ -173,8 +183,17 @@ def load_text(text: str, path: str, collect: list | None = None) -> Document:
     finally:
         loader.dispose()
     problems: list[Problem] = []
+    seen: set[int] = set()
+    count = [0, 0]                  # nodes built, alias reuses
 
     def build(n, loc: tuple):
+        # YAML aliases share nodes: expanding them is bounded, so an alias bomb is an error, not 5 GB
+        count[0] += 1
+        if id(n) in seen and not isinstance(n, yaml.ScalarNode):
+            count[1] += 1
+        seen.add(id(n))
+        if count[1] > MAX_ALIASES or count[0] > MAX_NODES:
+            raise _Bomb(n)
         pos.values[loc] = _mark(n)
         if n.tag not in _PLAIN_TAGS:
             problems.append(Problem(path, *_mark(n), "KB001", f"unsupported YAML tag '{n.tag}' (plain data only)"))
@@ -204,12 +223,21 @@ def load_text(text: str, path: str, collect: list | None = None) -> Document:
         if isinstance(n, yaml.SequenceNode):
             return [build(item, loc + (i,)) for i, item in enumerate(n.value)]
         try:
-            return _scalar(loader, n)
+            value = _scalar(loader, n)
         except ValueError as exc:
             problems.append(Problem(path, *_mark(n), "KB001", str(exc)))
             return None
+        if isinstance(value, float) and not math.isfinite(value):
+            problems.append(Problem(path, *_mark(n), "KB012", f"{n.value} is not a finite number"))
+            return None
+        return value
 
-    data = build(node, ()) if node is not None else None
+    try:
+        data = build(node, ()) if node is not None else None
+    except _Bomb as bomb:
+        raise MoueError(Problem(path, *_mark(bomb.node), "KB001", f"the document expands to more than "
+                                f"{MAX_NODES:,} values or {MAX_ALIASES:,} alias uses (YAML aliases); "
+                                "write the data out")) from None
     if problems and collect is None:
         raise MoueError(problems)
     if collect is not None:
@@ -265,8 +293,12 @@ def _store(key: str, doc: Document) -> None:
 def load_file(path: Path, display: str | None = None, collect: list | None = None) -> Document:
     """Read and parse a YAML file; an unreadable file is KB003."""
     shown = display or str(path)
+    from moue.limits import MAX_INPUT_BYTES, read_bounded
     try:
-        raw = Path(path).read_bytes()
+        raw = read_bounded(path)
+        if len(raw) > MAX_INPUT_BYTES:
+            raise MoueError(Problem(shown, 1, 1, "KB003", f"larger than {MAX_INPUT_BYTES / 1e6:g} MB, the input "
+                                    "limit (MOUE_MAX_INPUT_MB)"))
         text = raw.decode("utf-8")
     except FileNotFoundError:
         raise MoueError(Problem(shown, 1, 1, "KB003", "file not found")) from None

@@ -6,10 +6,12 @@ Gaps between intervals become pauses; overlapping, negative or empty intervals a
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 from typing import Optional
 
 from moue.errors import MoueError, Problem, did_you_mean
+from moue.limits import MAX_INPUT_BYTES, MAX_SECONDS, read_bounded
 from moue.kb.symbols import LangSymbols
 from moue.utterance import Phone, Utterance
 
@@ -18,11 +20,16 @@ EPS = 1e-6
 
 def read_text(path: Path) -> str:
     try:
-        data = Path(path).read_bytes()
+        data = read_bounded(path)               # at most the limit (a device such as /dev/zero never ends)
     except FileNotFoundError:
         raise MoueError(Problem(str(path), 1, 1, "IN001", "file not found")) from None
+    except IsADirectoryError:
+        raise MoueError(Problem(str(path), 1, 1, "IN001", "is a folder, not a file")) from None
     except OSError as exc:
         raise MoueError(Problem(str(path), 1, 1, "IN001", f"cannot read file: {exc.strerror}")) from None
+    if len(data) > MAX_INPUT_BYTES:
+        raise MoueError(Problem(str(path), 1, 1, "IN001", f"larger than {MAX_INPUT_BYTES / 1e6:g} MB, the input "
+                                "limit (MOUE_MAX_INPUT_MB)"))
     for enc in ("utf-8", "utf-16") if data[:2] in (b"\xff\xfe", b"\xfe\xff") else ("utf-8", "latin-1"):
         try:
             return data.decode(enc).lstrip("\ufeff")
@@ -55,6 +62,12 @@ def build(intervals, lk, path: str, where, alphabet: Optional[str] = None) -> Ut
         raise MoueError(Problem(path, 1, 1, "IN001", "no phonemes in the input"))
     prev_end = 0.0
     for i, (symbol, start, end, line, col) in enumerate(intervals):
+        if not (math.isfinite(start) and math.isfinite(end)):
+            raise MoueError(Problem(path, line, col, "IN002", f"{where(i)}: times must be finite numbers, got "
+                                    f"{start:g} and {end:g}"))
+        if max(start, end) > MAX_SECONDS:
+            raise MoueError(Problem(path, line, col, "IN004", f"{where(i)}: {max(start, end):g} s is beyond the "
+                                    f"longest utterance moue animates ({MAX_SECONDS:g} s; MOUE_MAX_DURATION)"))
         if start < -EPS or end < -EPS:
             problems.append(Problem(path, line, col, "IN004", f"{where(i)}: negative time ({start:g}, {end:g})"))
             continue

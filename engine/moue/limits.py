@@ -1,0 +1,23 @@
+"""The bounds on inputs (docs/errors.md, "Limits"), each adjustable by an environment variable. They are
+checked before anything is allocated for an input, so a huge or endless input is refused, named."""
+
+from __future__ import annotations
+
+import os
+
+
+def _limit(name: str, default: float) -> float:
+    try:
+        return float(os.environ.get(name, default))
+    except ValueError:
+        return default
+
+
+MAX_SECONDS = _limit("MOUE_MAX_DURATION", 24 * 3600.0)          # an utterance lasts at most this (s)
+MAX_INPUT_BYTES = int(_limit("MOUE_MAX_INPUT_MB", 200) * 1e6)   # a text, timing, FAP, YAML or lexicon file
+
+
+def read_bounded(path) -> bytes:
+    """A file's bytes, at most MAX_INPUT_BYTES (+1, to tell a larger file): a device never read forever."""
+    with open(path, "rb") as fh:
+        return fh.read(MAX_INPUT_BYTES + 1)
