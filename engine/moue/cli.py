@@ -274,8 +274,10 @@ def _resolve_kb(args) -> None:
     root, how, manifest = discover(getattr(args, attr), f"moue {args.command}" if attr == "kb_dir" else "--kb")
     setattr(args, attr, root)
     args.kb_how = how
-    if hasattr(args, "lang") and args.lang is None:
-        args.lang = (manifest or {}).get("default_language", "it")
+    if hasattr(args, "lang"):
+        args.lang_given = args.lang is not None          # a document's xml:lang applies only when not given
+        if args.lang is None:
+            args.lang = (manifest or {}).get("default_language", "it")
 
 
 def main(argv: list[str] | None = None) -> int:

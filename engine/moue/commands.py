@@ -311,6 +311,22 @@ def cmd_phonemes(args) -> int:
     return 0
 
 
+def document_language(args, doc) -> None:
+    """An APML document's xml:lang (or lang) picks the language, unless --lang was given."""
+    if doc.lang is None or getattr(args, "lang_given", True):
+        return
+    from moue.errors import did_you_mean
+    from moue.kb.load import default_kb_dir
+    root = Path(args.kb) if getattr(args, "kb", None) is not None else default_kb_dir()
+    for cand in (doc.lang, doc.lang.split("-")[0].lower()):
+        if (root / "rules" / cand / "language.yaml").is_file():
+            args.lang = cand
+            return
+    have = sorted(p.parent.name for p in (root / "rules").glob("*/language.yaml"))
+    raise MoueError(Problem(doc.path, 2, 1, "KB030", f"the document's language '{doc.lang}' (xml:lang) is not in "
+                            f"the knowledge base ({', '.join(have)}); give --lang" + did_you_mean(doc.lang, have)))
+
+
 def _animation(args, want_audio: bool = False):
     """The animation of an animate-like command: (Result, ApmlDoc or None, WAV bytes or None).
 
@@ -318,7 +334,6 @@ def _animation(args, want_audio: bool = False):
     Festival's, with the document's <pause>s inserted, when ``want_audio`` (and --speech festival)."""
     from moue.animate import animate
     from moue.speech.timing import read_text
-    kb = load(args)
     doc, text, path = None, args.text, "<text>"
     if args.input is not None and args.text is not None:
         raise MoueError(Problem(f"moue {args.command}", 1, 1, "IN010", "give either INPUT or --text, not both"),
@@ -334,6 +349,8 @@ def _animation(args, want_audio: bool = False):
             from moue.apml.parse import parse_apml
             doc = parse_apml(args.input)
             text = doc.text
+            document_language(args, doc)
+    kb = load(args)
     if doc is not None:                 # every tag's meaning and emotion exists: fail before synthesis
         from moue.face.expressions import meanings_of
         for tag in doc.tags:

@@ -44,6 +44,7 @@ class ApmlDoc:
     pauses: list[tuple[int, float]]       # (char position, seconds) from <pause sec=..>
     boundaries: list[int]                 # char positions of <boundary/>
     lines: list[str] = field(default_factory=list)   # source lines, for columns in later messages
+    lang: Optional[str] = None            # xml:lang (or lang) of the root element
 
     def col(self, line: int, needle: str) -> int:
         return _col(self.lines, line, needle)
@@ -55,6 +56,9 @@ def _col(lines: list[str], line: int, needle: str) -> int:
         if i >= 0:
             return i + 1
     return 1
+
+
+XML_LANG = "{http://www.w3.org/XML/1998/namespace}lang"
 
 
 def parse_apml(path: Path | str, data: Optional[bytes] = None) -> ApmlDoc:
@@ -109,6 +113,10 @@ def parse_apml(path: Path | str, data: Optional[bytes] = None) -> ApmlDoc:
             return
         allowed = TAGS[name]
         attrs = dict(el.attrib)
+        if el is root:              # the document's language: xml:lang (or lang) on <apml>
+            lang = attrs.pop(XML_LANG, None) or attrs.pop("lang", None)
+            if lang is not None:
+                doc_lang[0] = lang.strip()
         for k, v in attrs.items():
             if k not in allowed:
                 problems.append(Problem(shown, line, _col(lines, line, f"{k}="), "IN007",
@@ -145,9 +153,11 @@ def parse_apml(path: Path | str, data: Optional[bytes] = None) -> ApmlDoc:
         if name != "apml":
             doc.tags.append(tag)
 
+    doc_lang: list[Optional[str]] = [None]
     walk(root, 0, None)
     if problems:
         raise MoueError(problems)
+    doc.lang = doc_lang[0]
     doc.text = "".join(parts)
     doc.tags.sort(key=lambda t: (t.char_start, t.depth))
     return doc

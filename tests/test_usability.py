@@ -1,0 +1,62 @@
+"""Rough edges a new user hit (issue 21): the real console script, the exact stderr line and exit code."""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+import sys
+
+import pytest
+
+from conftest import EXAMPLES, ROOT
+
+
+def moue(*args, cwd=None):
+    p = subprocess.run([sys.executable, "-m", "moue", *map(str, args)], capture_output=True, text=True, cwd=cwd,
+                       timeout=300)
+    return p.returncode, p.stdout, p.stderr
+
+
+def test_success_says_what_was_written(tmp_path):
+    out = tmp_path / "a.fap"
+    assert moue("animate", EXAMPLES / "anger.apml", "-o", out) == (
+        0, "", f"moue animate: {out}: fap, 62 frames at 25 fps (2.44 s), 39 FAPs; timing builtin, language it, "
+        "emotion the document's affects\n")
+    assert moue("animate", EXAMPLES / "anger.apml", "-o", out, "-q") == (0, "", "")
+    code, _, err = moue("schemas", "--check", "--kb", ROOT)
+    assert (code, err) == (0, f"moue schemas: {ROOT}/schemas: every schema is up to date\n")
+
+
+def test_the_documents_language_is_honoured(tmp_path):
+    code, _, err = moue("animate", EXAMPLES / "hello.apml", "-o", tmp_path / "h.fap")
+    assert (code, err) == (1, "rules/en/language.yaml:1:1: KB003 language 'en' has no built-in speech model "
+                              "(files.speech); use --speech festival or --timing FILE\n")
+    doc = tmp_path / "fi.apml"
+    doc.write_text('<apml xml:lang="fi"><rheme>hyvää päivää</rheme></apml>')
+    code, _, err = moue("animate", doc, "-o", tmp_path / "f.fap")
+    assert (code, err) == (1, f"{doc}:2:1: KB030 the document's language 'fi' (xml:lang) is not in the knowledge "
+                              "base (en, it); give --lang\n")
+    code, _, err = moue("animate", doc, "-o", tmp_path / "f.fap", "--lang", "it", "-q")
+    assert code == 0
+
+
+@pytest.mark.skipif(shutil.which("festival") is None, reason="needs Festival (.ci/run installs it)")
+def test_english_document_with_festival(tmp_path):
+    code, _, err = moue("animate", EXAMPLES / "hello.apml", "--speech", "festival", "-o", tmp_path / "h.fap")
+    assert code == 0 and "timing festival, language en" in err
+
+
+def test_unknown_options_and_missing_inputs(tmp_path):
+    code, _, err = moue("animate", EXAMPLES / "anger.apml", "-o", tmp_path / "a.fap", "--emotions", "joy")
+    assert code == 2 and err.splitlines()[-1] == ("moue: error: unrecognized arguments: --emotions joy; did you mean "
+                                                  "--emotion?")
+    assert moue("animate", "-o", tmp_path / "a.fap") == (
+        2, "", "moue animate: IN010 give INPUT (an APML document or a .txt file), --text TEXT or --timing FILE\n")
+    code, _, err = moue("phonemes", "ciao", "--kb", tmp_path / "nope")
+    assert (code, err) == (2, f"--kb: IN001 the folder '{tmp_path / 'nope'}' does not exist\n")
+
+
+def test_textgrid_times_have_no_float_noise():
+    code, out, _ = moue("phonemes", "la mamma mostra il quadro", "--format", "textgrid")
+    times = [line.split("=")[1].strip() for line in out.splitlines() if line.strip().startswith(("xmin", "xmax"))]
+    assert code == 0 and times and all(len(t.split(".")[-1]) <= 6 for t in times if "." in t)
