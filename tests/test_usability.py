@@ -60,3 +60,16 @@ def test_textgrid_times_have_no_float_noise():
     code, out, _ = moue("phonemes", "la mamma mostra il quadro", "--format", "textgrid")
     times = [line.split("=")[1].strip() for line in out.splitlines() if line.strip().startswith(("xmin", "xmax"))]
     assert code == 0 and times and all(len(t.split(".")[-1]) <= 6 for t in times if "." in t)
+
+
+def test_preview_view_render_read_moues_own_timelines(tmp_path):
+    for ext in (".json", ".csv"):
+        t = tmp_path / f"t{ext}"
+        assert moue("animate", EXAMPLES / "anger.apml", "-o", t, "-q")[0] == 0
+        assert moue("preview", t, "-o", tmp_path / f"p{ext}.png") == (
+            0, "", f"moue preview: {tmp_path / f'p{ext}.png'}: 62 of 62 frames\n")
+        page = tmp_path / f"v{ext}.html"
+        assert moue("view", t, "-o", page)[2] == f"moue view: {page}: 62 frames at 25 fps (2.44 s), silent\n"
+    assert moue("preview", EXAMPLES / "anger.apml", "-o", tmp_path / "x.png") == (
+        2, "", f"{EXAMPLES / 'anger.apml'}:1:1: IN010 moue preview reads a .fap file or moue's .json / .csv "
+        "timeline; for an APML document or a text use moue view or moue render\n")

@@ -181,7 +181,8 @@ def build_parser() -> argparse.ArgumentParser:
              "output .mp4, .webm or .gif")):
         p = sub.add_parser(name, help=what, description=what)
         p.add_argument("input", nargs="?", type=Path, default=None,
-                       help="an APML document, a plain-text file (.txt) or any .fap file (moue's or Greta's)")
+                       help="an APML document, a plain-text file (.txt), any .fap file (moue's or Greta's), or "
+                            "moue's JSON / CSV timeline")
         p.add_argument("--text", default=None, help="show this plain text instead of a document")
         p.add_argument("-o", "--out", type=Path, required=True, help=out_help)
         _timing_args(p, wav_help="the audio of a .fap or timing input (a WAV); with --speech festival the "
@@ -216,7 +217,7 @@ def build_parser() -> argparse.ArgumentParser:
     _kb_arg(p)
 
     p = sub.add_parser("preview", help="a schematic face drawn from a .fap stream: contact sheet or animated GIF")
-    p.add_argument("fap", type=Path, help="a .fap file (moue's or Greta's)")
+    p.add_argument("fap", type=Path, help="a .fap file (moue's or Greta's), or moue's JSON / CSV timeline")
     p.add_argument("-o", "--out", type=Path, required=True, help="output .png/.svg (contact sheet) or .gif")
     p.add_argument("--every", type=int, default=None, help="every Nth frame (default: 1 for GIF, ~32 frames for a sheet)")
     p.add_argument("-q", "--quiet", action="store_true", help="no summary line on stderr")

@@ -435,14 +435,14 @@ def cmd_convert(args) -> int:
 
 def _show(args):
     """What `view` and `render` show: an animation (APML, text, timing) or any .fap file, and its audio."""
-    from moue.player.show import check_audio_length, from_fap, from_result, read_wav
+    from moue.player.show import TIMELINES, check_audio_length, from_fap, from_result, read_wav
     audio = None
     if args.wav is not None:
         if args.speech == "festival":
             raise MoueError(Problem("--wav", 1, 1, "IN010", "with --speech festival the audio is Festival's: leave "
                                     "out --wav (--wav gives the audio of a .fap or a timing file)"), exit_code=2)
         audio, seconds = read_wav(args.wav)
-    if args.input is not None and args.input.suffix.lower() == ".fap":
+    if args.input is not None and args.input.suffix.lower() in TIMELINES:
         show = from_fap(args.input, audio)
     else:
         import argparse
@@ -535,16 +535,19 @@ def cmd_plot(args) -> int:
 
 def cmd_preview(args) -> int:
     from moue.io.atomic import write_output
-    from moue.io.fapfile import read_fap
     from moue.io.preview import preview
-    from moue.speech.timing import read_text
+    from moue.player.show import TIMELINES, from_fap
     if args.out.suffix.lower() not in (".png", ".svg", ".gif"):
         raise MoueError(Problem(str(args.out), 1, 1, "IN010", "the preview is written as .png, .svg or .gif"),
                         exit_code=2)
-    stream = read_fap(read_text(args.fap), str(args.fap))
+    if args.fap.suffix.lower() not in TIMELINES:
+        raise MoueError(Problem(str(args.fap), 1, 1, "IN010", "moue preview reads a .fap file or moue's .json / "
+                                ".csv timeline; for an APML document or a text use moue view or moue render"),
+                        exit_code=2)
+    stream = from_fap(args.fap)
     if args.every is not None and args.every < 1:
         raise MoueError(Problem("--every", 1, 1, "IN010", "--every needs a whole number >= 1"), exit_code=2)
     every = args.every or (1 if args.out.suffix.lower() == ".gif" else max(1, len(stream.values) // 32))
-    write_output(args.out, preview(stream.values.astype(float), stream.fps, args.out, every), inputs=[args.fap])
+    write_output(args.out, preview(stream.values, stream.fps, args.out, every), inputs=[args.fap])
     _summary(args, f"{args.out}: {len(range(0, len(stream.values), every))} of {len(stream.values)} frames")
     return 0

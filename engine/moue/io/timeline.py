@@ -37,3 +37,52 @@ def timeline_csv(result) -> str:
     times = [f"{f / result.fps:.4f}" for f in range(len(ints))]
     rows = int_rows(ints, ",").decode("ascii").splitlines()
     return head + "\n" + "".join(f"{f},{t},{r}\n" for f, (t, r) in enumerate(zip(times, rows)))
+
+
+def read_timeline(path, text: str):
+    """moue's own JSON or CSV timeline -> (fps, (F, 68) FAPU values, tiers {words, phones}); bad input is
+    a located error. The CSV carries no fps: it is taken from its time column."""
+    import numpy as np
+
+    from moue.errors import MoueError, Problem
+    shown = str(path)
+    tiers = {"words": [], "phones": [], "tags": [], "expressions": []}
+    if str(path).lower().endswith(".json"):
+        try:
+            doc = json.loads(text)
+            if doc.get("format") != "moue-timeline":
+                raise ValueError("not a moue timeline (format: moue-timeline)")
+            fps, nums, rows = float(doc["fps"]), [int(n) for n in doc["faps"]], doc["values"]
+            values = np.zeros((len(rows), 68))
+            if nums:
+                values[:, np.array(nums) - 1] = np.array(rows, dtype=float).reshape(len(rows), len(nums))
+            tiers["phones"] = [[p["symbol"], p["start"], p["end"]] for p in doc.get("phones", [])]
+            tiers["words"] = [[w["text"], w["start"], w["end"]] for w in doc.get("words", [])]
+        except (ValueError, KeyError, TypeError, AttributeError) as exc:
+            raise MoueError(Problem(shown, 1, 1, "IN002", f"not a moue JSON timeline: {exc}")) from None
+    else:
+        lines = text.splitlines()
+        head = lines[0].split(",") if lines else []
+        if head[:2] != ["frame", "time"]:
+            raise MoueError(Problem(shown, 1, 1, "IN002", "not a moue CSV timeline: the header must start with "
+                                    "'frame,time,'"))
+        nums = []
+        for k, name in enumerate(head[2:], 3):
+            fap = faps.resolve(name)
+            if fap is None:
+                raise MoueError(Problem(shown, 1, 1, "IN002", f"column {k}: unknown FAP '{name}'"))
+            nums.append(fap.number)
+        body = [(n, line) for n, line in enumerate(lines[1:], 2) if line and not line.startswith("-,")]
+        values = np.zeros((len(body), 68))
+        times = []
+        for i, (n, line) in enumerate(body):
+            cells = line.split(",")
+            try:
+                times.append(float(cells[1]))
+                values[i, np.array(nums, int) - 1] = [float(x) for x in cells[2:2 + len(nums)]]
+            except (ValueError, IndexError):
+                raise MoueError(Problem(shown, n, 1, "IN002", f"expected {len(head)} numbers")) from None
+        fps = 1.0 / (times[1] - times[0]) if len(times) > 1 and times[1] > times[0] else 25.0
+    if not (np.isfinite(fps) and 0 < fps <= 10_000) or not np.isfinite(values).all():
+        raise MoueError(Problem(shown, 1, 1, "IN002", "the frame rate and the values must be finite numbers"))
+    return fps, values, tiers

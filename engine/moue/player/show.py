@@ -63,9 +63,18 @@ def from_result(result, doc=None, wav: Optional[bytes] = None, title: str = "") 
     return Show(title or Path(result.source or "moue").name, fps, result.values, result.used, wav, tiers, curves)
 
 
+TIMELINES = (".fap", ".json", ".csv")
+
+
 def from_fap(path: Path, wav: Optional[bytes] = None) -> Show:
+    """A .fap stream (moue's or Greta's), or moue's own JSON / CSV timeline."""
     from moue.io.fapfile import read_fap
     from moue.speech.timing import read_text
+    if Path(path).suffix.lower() in (".json", ".csv"):
+        from moue.io.timeline import read_timeline
+        fps, values, tiers = read_timeline(path, read_text(path))
+        used = [k + 1 for k in np.flatnonzero(np.abs(values).sum(axis=0) > 0).tolist()]
+        return Show(Path(path).name, fps, values, used, wav, tiers)
     stream = read_fap(read_text(path), str(path))
     if not np.isfinite(stream.fps) or stream.fps <= 0:
         raise MoueError(Problem(str(path), 1, 1, "IN002", f"the frame rate must be above 0, got {stream.fps:g}"))
