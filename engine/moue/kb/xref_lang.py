@@ -50,8 +50,20 @@ def check_language(ck, lang: str) -> None:
                                + did_you_mean(s, sym.spoken))
     if lk.viseme_map:
         _viseme_map(ck, lang, lk.files["viseme_map"], lk.viseme_map, sym)
+    uncovered: dict[str, list[str]] = {}          # symbol -> the tables with neither targets nor a fallback
     for emo, table in lk.visemes.items():
-        _visemes(ck, lang, lk.viseme_paths[emo], emo, table, sym, fallbacks_of(lk, table))
+        for s in _visemes(ck, lang, lk.viseme_paths[emo], emo, table, sym, fallbacks_of(lk, table)):
+            uncovered.setdefault(s, []).append(lk.viseme_paths[emo])
+    for s, tables in uncovered.items():
+        # one root-cause error at the manifest, not one per generated table and context
+        kind = sym.type_of(sym.parse(s)[0])
+        other = "consonant" if kind == "vowel" else "vowel"
+        shown = tables[0] + (f" and {len(tables) - 1} other table(s)" if len(tables) > 1 else "")
+        contexts = len(getattr(lk.visemes["neutral"], other + "s")) if "neutral" in lk.visemes else 0
+        ck.add(lk.manifest_path, ("viseme_fallbacks",) if "viseme_fallbacks" in ck.raw(lk.manifest_path, ())
+               else ("files", "visemes"), "KB027",
+               f"'{s}' has no {kind} targets in {shown} and no fallback; {contexts} {other}(s) miss it as a "
+               f"context: add '{s}: <a measured {kind}>' under viseme_fallbacks")
     for k, v in m.viseme_fallbacks.items():
         for value, key in ((k, True), (v, False)):
             if value not in set(sym.spoken) | {PAUSE}:
@@ -137,7 +149,8 @@ def resolve_context(entry: dict, ctx: str, fallbacks: dict, seen=None):
     return resolve_context(entry, fallbacks[ctx], fallbacks, seen)
 
 
-def _visemes(ck, lang, path, emo, table, sym: LangSymbols, fallbacks: dict) -> None:
+def _visemes(ck, lang, path, emo, table, sym: LangSymbols, fallbacks: dict) -> list[str]:
+    """Checks one table; returns the symbols it cannot cover (reported once by the caller)."""
     if table.language != lang:
         ck.add(path, ("language",), "KB030", f"table is for language '{table.language}', named by '{lang}'")
     if table.emotion != emo:
@@ -162,21 +175,25 @@ def _visemes(ck, lang, path, emo, table, sym: LangSymbols, fallbacks: dict) -> N
                            f"{'consonant or pause' if kind == 'vowel' else 'vowel or pause'}"
                            + did_you_mean(c, ctx_ok), key=True)
     # Coverage: every spoken symbol resolves to an entry, and each entry covers every context.
+    missing = []
     for s, (base, _) in sym.spoken.items():
         if base == PAUSE:
             continue
         kind = sym.type_of(base)
         if resolve(table, kind, s, sym, fallbacks) is None:
-            ck.add(path, (kind + "s",), "KB027", f"no {kind} targets for '{s}' and no fallback declared")
+            missing.append(s)
     for kind, section, contexts in (("vowel", table.vowels, sym.consonants + [PAUSE]),
                                     ("consonant", table.consonants, sym.vowels + [PAUSE])):
         for s, entry in section.items():
             for c in contexts:
                 if c == PAUSE and kind == "consonant":
                     continue  # a consonant next to a pause takes the other flank's vowel context
+                if c in missing:
+                    continue  # the root cause, reported once
                 if resolve_context(entry, c, fallbacks) is None:
                     ck.add(path, (kind + "s", s), "KB027", f"'{s}' has no targets in context '{c}' "
                            "and no fallback declared")
+    return missing
 
 
 def lint_language(ck, lang: str) -> None:
