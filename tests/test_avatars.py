@@ -18,7 +18,7 @@ from moue.animate import animate
 from moue.kb.names import PARAMS
 from moue.speech.builtin import text_to_utterance
 from moue.targets.export import avatar, dense_ints, render
-from moue.targets.names import ARKIT, LIVELINK, LIVELINK_ROTATIONS, OCULUS
+from moue.targets.names import ARKIT, LIVELINK, LIVELINK_ROTATIONS
 
 GOLDEN = ROOT / "tests" / "golden"
 FORMATS = [("livelink", ".csv"), ("arkit", ".json"), ("talkinghead", ".json"), ("oculus", ".json"),

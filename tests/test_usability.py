@@ -73,3 +73,11 @@ def test_preview_view_render_read_moues_own_timelines(tmp_path):
     assert moue("preview", EXAMPLES / "anger.apml", "-o", tmp_path / "x.png") == (
         2, "", f"{EXAMPLES / 'anger.apml'}:1:1: IN010 moue preview reads a .fap file or moue's .json / .csv "
         "timeline; for an APML document or a text use moue view or moue render\n")
+
+
+def test_plot_styles_are_distinct():
+    from moue.io.plot import styles
+    seven = ["neutral", "joy", "surprise", "fear", "anger", "disgust", "sadness"]
+    got = styles(seven)
+    assert len(set(got)) == 7 and got[0] == ("tab:blue", "-") and got[1] == ("tab:red", ":")
+    assert len(set(styles(["joy", "joy", "x", "y"]))) == 4

@@ -234,7 +234,7 @@ def cmd_explain(args) -> int:
 def utterance_from_args(kb, args, text: str | None, path: str, wav: Path | None = None):
     """The Utterance of a command: --timing FILE, or text through the chosen speech backend.
 
-    ``wav``: where Festival writes the audio (default: --wav)."""
+    ``wav``: where Festival writes the audio (None: no audio)."""
     from moue.speech.timing import read_timing
     lk = kb.language(args.lang)
     if args.timing is not None:
@@ -245,12 +245,16 @@ def utterance_from_args(kb, args, text: str | None, path: str, wav: Path | None 
         raise MoueError(Problem(f"moue {args.command}", 1, 1, "IN010", what), exit_code=2)
     if args.speech == "festival":
         from moue.speech.festival import festival_utterance
-        return festival_utterance(lk, text, path, wav if wav is not None else args.wav)
-    if args.wav is not None:
-        raise MoueError(Problem("--wav", 1, 1, "IN010", "--wav needs --speech festival (the built-in model "
-                                "gives timing only, no audio)"), exit_code=2)
+        return festival_utterance(lk, text, path, wav)
     from moue.speech.builtin import text_to_utterance
     return text_to_utterance(lk, text, path)
+
+
+def _wav_output_needs_festival(args) -> None:
+    """--wav as an output (animate, phonemes) is Festival's audio: the built-in model has none."""
+    if args.wav is not None and args.speech != "festival" and args.timing is None:
+        raise MoueError(Problem("--wav", 1, 1, "IN010", "--wav needs --speech festival (the built-in model "
+                                "gives timing only, no audio)"), exit_code=2)
 
 
 def why_words(kb, args, text: str | None, path: str) -> str:
@@ -285,6 +289,7 @@ def cmd_phonemes(args) -> int:
     if args.why:
         write_output(args.out, why_words(kb, args, text, path), inputs=[args.file])
         return 0
+    _wav_output_needs_festival(args)
     outputs = Outputs(inputs=[args.file, args.timing])
     out_key = outputs.add(args.out)
     wav_key = outputs.add(args.wav) if args.wav is not None else None
@@ -381,6 +386,7 @@ def cmd_animate(args) -> int:
 
     from moue.targets.export import pick_format
     fmt = pick_format(args.format, args.out)
+    _wav_output_needs_festival(args)
     outputs = Outputs(inputs=[args.input, args.timing])     # checked before any work is done
     out_key = outputs.add(args.out)
     wav_key = outputs.add(args.wav) if args.wav is not None else None
@@ -445,9 +451,7 @@ def _show(args):
     if args.input is not None and args.input.suffix.lower() in TIMELINES:
         show = from_fap(args.input, audio)
     else:
-        import argparse
-        timed = argparse.Namespace(**{**vars(args), "wav": None})     # here --wav is an input, read above
-        result, doc, festival_audio = _animation(timed, want_audio=True)
+        result, doc, festival_audio = _animation(args, want_audio=True)      # (--wav here is an input, read above)
         show = from_result(result, doc, festival_audio or audio)
     if args.wav is not None:
         warning = check_audio_length(show, str(args.wav), seconds)

@@ -152,16 +152,11 @@ class Outputs:
             for name, ist in self._inputs:
                 if _same(st, ist) and not through:
                     raise _fail(shown, f"is also an input of this run ({name}); write to another file")
-            for key in self._order:
-                t = self._targets[key]
-                if t.path is not None and (t.path == real or (st is not None and t.path.exists()
-                                                              and _same(st, os.stat(t.path)))):
-                    raise _fail(shown, f"is also the output {t.shown}; give each output its own file")
-        else:
-            for key in self._order:
-                if self._targets[key].path == real:
-                    raise _fail(shown, f"is also the output {self._targets[key].shown}; give each output "
-                                "its own file")
+        for key in self._order:                    # the same path, or the same file under another name
+            t = self._targets[key]
+            if t.path is not None and (t.path == real or (st is not None and t.path.exists()
+                                                          and _same(st, os.stat(t.path)))):
+                raise _fail(shown, f"is also the output {t.shown}; give each output its own file")
         folder = real.parent
         if not through:
             if not folder.exists() and not mkdir:

@@ -11,7 +11,23 @@ import numpy as np
 
 from moue.kb.names import PARAMS
 
-STYLES = [("tab:blue", "-"), ("tab:red", ":"), ("tab:green", "--"), ("tab:purple", "-."), ("tab:orange", ":")]
+# The paper's figures: neutral blue solid, the emotion red dotted (Fig. 8 joy, Fig. 9 disgust); each emotion
+# has its own style, and no two curves of one plot share a style.
+PREFERRED = {"neutral": ("tab:blue", "-"), "joy": ("tab:red", ":"), "disgust": ("tab:red", ":"),
+             "surprise": ("tab:green", "--"), "fear": ("tab:purple", "-."), "anger": ("tab:orange", "--"),
+             "sadness": ("tab:gray", "-.")}
+STYLES = [*dict.fromkeys(PREFERRED.values()), ("tab:brown", ":"), ("tab:cyan", "-"), ("tab:olive", ":"),
+          ("tab:pink", "--"), ("black", "-.")]
+
+
+def styles(labels: list[str]) -> list[tuple[str, str]]:
+    out: list[tuple[str, str]] = []
+    for label in labels:
+        want = PREFERRED.get(label)
+        if want is None or want in out:
+            want = next((s for s in STYLES if s not in out), STYLES[len(out) % len(STYLES)])
+        out.append(want)
+    return out
 
 
 def series(st, param: str) -> np.ndarray:
@@ -26,8 +42,7 @@ def plot_runs(utt, runs: list[tuple[str, object]], param: str, out: Path, title:
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(figsize=(8, 4), dpi=100)
-    for i, (label, st) in enumerate(runs):
-        color, style = STYLES[i % len(STYLES)]
+    for (label, st), (color, style) in zip(runs, styles([label for label, _ in runs])):
         ax.plot(st.frames, series(st, param), style, color=color, linewidth=2, label=label)
     top = ax.get_ylim()[1]
     for p in utt.phones:
@@ -36,7 +51,7 @@ def plot_runs(utt, runs: list[tuple[str, object]], param: str, out: Path, title:
     ax.axvline(utt.phones[-1].end, color="0.75", linewidth=0.8)
     ax.axhline(0, color="0.5", linewidth=0.6)
     ax.set_xlabel("time (s)")
-    ax.set_ylabel("lip opening ULH + LLH (mm)" if param == "opening" else f"{param} (mm)")
+    ax.set_ylabel("lip opening ULH + LLH (mm; below 0: compression)" if param == "opening" else f"{param} (mm)")
     if title:
         ax.set_title(title, pad=18)
     ax.legend(loc="upper right")

@@ -30,11 +30,6 @@ class Avatar:
         return len(self.weights)
 
 
-def _f(x: float, nd: int = 4) -> str:
-    s = f"{x:.{nd}f}"
-    return "0" if float(s) == 0 else s.rstrip("0").rstrip(".")
-
-
 def _timecode(f: int, fps: float) -> str:
     """Live Link Face's HH:MM:SS:FF.fff (frame within the second, then the fraction of a frame)."""
     whole = abs(fps - round(fps)) < 1e-9
@@ -56,7 +51,13 @@ def livelink(a: Avatar) -> str:
     from moue.io.fastfmt import float_rows
     head = ",".join(["Timecode", "BlendShapeCount", *LIVELINK, *LIVELINK_ROTATIONS])
     body = float_rows(np.concatenate([np.rint(a.weights * 1e4) / 1e4, a.rotations], axis=1), 6, ",").decode()
-    codes = [_timecode(f, a.fps) + ",61," for f in range(a.n_frames)]
+    if abs(a.fps - round(a.fps)) < 1e-9:            # whole frame rates: a prefix per second, a suffix per frame
+        per = int(round(a.fps))
+        seconds = [_timecode(k * per, a.fps)[:9] for k in range((a.n_frames + per - 1) // per)]
+        frames = [f"{fr:02d}.000,61," for fr in range(per)]
+        codes = [seconds[f // per] + frames[f % per] for f in range(a.n_frames)]
+    else:
+        codes = [_timecode(f, a.fps) + ",61," for f in range(a.n_frames)]
     return head + "\n" + "".join(c + row + "\n" for c, row in zip(codes, body.split("\n")))
 
 
