@@ -86,9 +86,9 @@ def test_scaffold_is_valid_as_written(run, tmp_path):
     assert 'id: "fr"' in manifest and "name: French" in manifest and "SCAFFOLD of 'fr'" in manifest
     assert "id: fr.corr.bilabial_closure" in (tmp_path / "kb/rules/fr/correlation.yaml").read_text()
     r = run("kb", "new", "fr", "--from", "it", "-o", tmp_path / "kb")
-    assert r.code == 2 and r.err == (f"{tmp_path / 'kb'}:1:1: IN001 14 file(s) of the new KB exist already "
-                                     "(rules/fr/language.yaml, rules/fr/coarticulation.yaml, "
-                                     "rules/fr/consonant-groups.yaml and 11 more); nothing written: choose another "
+    assert r.code == 2 and r.err == (f"{tmp_path / 'kb'}:1:1: IN001 15 file(s) of the new KB exist already "
+                                     "(rules/fr/language.yaml, rules/fr/visemes-from-it.yaml, "
+                                     "rules/fr/coarticulation.yaml and 12 more); nothing written: choose another "
                                      "folder or language id, or --force to replace them\n")
 
 

@@ -131,6 +131,11 @@ def cmd_kb_new(args) -> int:
     from moue.kb.scaffold import scaffold
     for path in scaffold(args.kb, args.source, args.lang, args.name, args.out, args.force):
         print(path)
+    o, lang = args.out, args.lang
+    print(f"moue kb new: next steps (docs/new-language.md): edit {o}/rules/{lang}/language.yaml (phonemes, "
+          f"classes); moue validate {o}; edit {o}/rules/{lang}/visemes-from-{args.source}.yaml, then moue kb "
+          f"map-visemes --kb {o} --lang {lang} && moue kb derive-emotions --kb {o} --lang {lang}; "
+          f"moue animate --kb {o} --lang {lang} --text \"...\" -o out.fap", file=sys.stderr)
     return 0
 
 

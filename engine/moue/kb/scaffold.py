@@ -90,14 +90,25 @@ def _plan(root: Path, source: str, lang: str, name: Optional[str], out: Path) ->
                     plan[out / "schemas" / f.relative_to(root / "schemas")] = f.read_bytes()
     src_dir = root / "rules" / source
     dst_dir = out / "rules" / lang
+    # the source language comes along (unless the KB has it), so `moue kb map-visemes --lang LANG` can read
+    # its measured table through the viseme map written below
+    if not (out / "rules" / source / "language.yaml").is_file():
+        for top in ("rules", "visemes"):
+            for f in sorted((root / top / source).rglob("*")):
+                if f.is_file() and "__pycache__" not in f.parts:
+                    plan[out / top / source / f.relative_to(root / top / source)] = f.read_bytes()
     rule_prefix = re.compile(rf"\bid: {re.escape(source)}\.")
     manifest = (src_dir / "language.yaml").read_text(encoding="utf-8")
     manifest = re.sub(r'(?m)^id: .*$', f'id: "{lang}"', manifest, count=1)
     manifest = re.sub(r'(?m)^name: .*$', f"name: {name or lang}", manifest, count=1)
     manifest = re.sub(r"(?m)^  (viseme_map|lexicon): .*\n", "", manifest)
     manifest = re.sub(rf"\.\./\.\./visemes/{re.escape(source)}/", f"../../visemes/{lang}/", manifest)
+    map_name = f"visemes-from-{source}.yaml"
+    manifest = re.sub(r"(?m)^files:\n", f"files:\n  viseme_map: {map_name}             # moue kb map-visemes --lang "
+                      f"{lang}\n", manifest, count=1)
     files = src.manifest.files
     plan[dst_dir / "language.yaml"] = _with_header(manifest, _header("language", lang, source))
+    plan[dst_dir / map_name] = _identity_map(root, source, lang, files.visemes["neutral"])
     for role, kind in (("coarticulation", "coarticulation"), ("consonant_groups", "consonant-groups"),
                        ("correlation", "correlation"), ("speech", "speech"), ("symbols", "symbols"),
                        ("lexicon_import", "lexicon-import")):
@@ -116,3 +127,26 @@ def _plan(root: Path, source: str, lang: str, name: Optional[str], out: Path) ->
                       count=1)
         plan[vis / f"{emo}.yaml"] = _with_header(text, _header("visemes", lang, source))
     return plan
+
+
+def _identity_map(root: Path, source: str, lang: str, neutral_rel: str) -> str:
+    """A viseme map that takes every entry of the source's measured table unchanged: the starting point
+    of a new language's own mapping (edit `source:`, `scale:`, `add:` per phoneme, then map-visemes)."""
+    from moue.kb.yamlload import load_file
+    table = load_file(root / "rules" / source / neutral_rel).data
+    contexts = sorted({c for section in ("vowels", "consonants") for entry in table[section].values() for c in entry})
+    lines = ["# yaml-language-server: $schema=../../schemas/viseme-map.schema.json",
+             f"# SCAFFOLD of '{lang}' (moue kb new {lang} --from {source}): how the neutral table of '{lang}' is built",
+             f"# from the measured '{source}' one by `moue kb map-visemes --lang {lang}`. It starts as the identity:",
+             "# change each phoneme's `source:` to the measured phoneme whose lips it shares, and `scale:` / `add:`",
+             "# what differs (mm), with a `note:` saying why (docs/new-language.md).",
+             "provenance:", "  kind: derived",
+             f"  source: \"the measured {source} table ({neutral_rel})\"",
+             f"  rule: \"identity mapping written by moue kb new {lang} --from {source}; edit it\"",
+             f"source_language: \"{source}\""]
+    for section in ("vowels", "consonants"):
+        lines.append(f"{section}:")
+        lines += [f"  \"{s}\": {{source: \"{s}\"}}" for s in sorted(table[section])]
+    lines.append("contexts:")
+    lines += [f"  \"{c}\": \"{c}\"" for c in contexts]
+    return "\n".join(lines) + "\n"
