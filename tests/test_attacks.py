@@ -137,3 +137,14 @@ def test_c4_c10_outputs_that_are_folders(tmp_path):
     code, _, err = moue("schemas", "--dir", tmp_path / "anger.apml")
     assert (code, err) == (2, f"{tmp_path / 'anger.apml'}:1:1: IN001 cannot write the schemas: exists and is not "
                               "a folder\n")
+
+
+def test_c8_import_greta_entities_and_nameless_elements(tmp_path):
+    xml = tmp_path / "x.xml"
+    xml.write_text('<?xml version="1.0"?>\n<!DOCTYPE x [<!ENTITY e "v">]>\n<lipdata>\n<vowel name="a">&e;\n'
+                   '<consonant name="b">\n<target apex="1" middle="1" apextime="0.5"/>\n</consonant>\n</vowel>\n'
+                   '</lipdata>\n')
+    code, _, err = moue("kb", "import-greta", xml, "-o", tmp_path / "out")
+    assert (code, err) == (1, f"{xml}:6:1: IN002 <target> needs a name\n") and not (tmp_path / "out").exists()
+    xml.write_text("<lipdata>\n<vowel>\n</vowel>\n</lipdata>\n")
+    assert moue("kb", "import-greta", xml, "-o", tmp_path / "out")[2] == f"{xml}:2:1: IN002 <vowel> needs a name\n"

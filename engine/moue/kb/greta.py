@@ -45,6 +45,12 @@ def import_greta(xml_path: Path, lang_kb, out_dir: Path, emotion: str = "neutral
     if lang_kb.symbols and "greta" in lang_kb.symbols.alphabets:
         rename = {k: v for k, v in lang_kb.symbols.alphabets["greta"].map.items() if isinstance(v, str)}
 
+    def named(el) -> str:
+        raw = el.get("name")
+        if raw is None:
+            raise MoueError(Problem(str(xml_path), el.sourceline or 1, 1, "IN002", f"<{el.tag}> needs a name"))
+        return raw
+
     def name(raw: str) -> str | None:
         if raw == "pause":
             return PAUSE
@@ -55,7 +61,7 @@ def import_greta(xml_path: Path, lang_kb, out_dir: Path, emotion: str = "neutral
     sections: dict[str, dict] = {"vowels": {}, "consonants": {}}
     for kind, inner in (("vowel", "consonant"), ("consonant", "vowel")):
         for el in tree.getroot().findall(kind):
-            s = name(el.get("name"))
+            s = name(named(el))
             if s == PAUSE:
                 continue  # the rest position (all zeros) is implicit in moue
             if s is None or sym.type_of(sym.parse(s)[0]) != kind:
@@ -63,7 +69,7 @@ def import_greta(xml_path: Path, lang_kb, out_dir: Path, emotion: str = "neutral
                 continue
             entry = sections[kind + "s"].setdefault(s, {})
             for ctx_el in el.findall(inner):
-                ctx = name(ctx_el.get("name"))
+                ctx = name(named(ctx_el))
                 if ctx is None:
                     dropped.add(ctx_el.get("name"))
                     continue
@@ -71,7 +77,7 @@ def import_greta(xml_path: Path, lang_kb, out_dir: Path, emotion: str = "neutral
                     ctx = sym.parse(ctx)[0]
                 targets = {}
                 for t in ctx_el.findall("target"):
-                    p = PARAM_NAMES.get(t.get("name"))
+                    p = PARAM_NAMES.get(named(t))
                     if p is None:
                         raise MoueError(Problem(str(xml_path), t.sourceline or 1, 1, "IN002",
                                                 f"unknown parameter '{t.get('name')}'"))
@@ -94,6 +100,9 @@ def import_greta(xml_path: Path, lang_kb, out_dir: Path, emotion: str = "neutral
         "ULP->UP LLP->LP; symbols renamed by symbols.yaml alphabet 'greta'\"",
         "  notes: \"Greta project, LGPL-3.0 / GPL-3.0; keep this attribution with any values derived from it.\"",
     ]
+    for section in sections.values():            # a phoneme with no context of targets is not imported
+        for k in [k for k, v in section.items() if not any(v.values())]:
+            del section[k]
     kept = sum(len(v) for v in sections.values())
     if kept == 0:       # nothing importable: the table on disk stays as it is
         raise MoueError(Problem(str(xml_path), 1, 1, "IN002", f"no viseme of the '{lang_kb.id}' inventory found "
