@@ -82,6 +82,8 @@ def test_init_edit_and_see_the_effect(venv, tmp_path):
     assert code == 0 and err.endswith("in the knowledge base shipped with moue (read-only: `moue init DIR` makes an "
                                       "editable copy)\n")
     assert tree_hash(site_kb) == before
+    code, out, _ = run(venv, "docs", "workspace", cwd=tmp_path)        # the documents ship with the wheel
+    assert code == 0 and out.startswith("# Knowledge-base workspaces\n")
 
 
 def test_kb_env_and_bad_kb(venv, tmp_path):

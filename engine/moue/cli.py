@@ -12,7 +12,8 @@ from pathlib import Path
 from moue import __version__
 from moue.errors import MoueError
 
-EPILOG = "Docs: README.md, rules/README.md (the rule language), docs/errors.md (error codes)."
+EPILOG = ("Docs: `moue docs` lists the installed documents (apml, avatars, errors, new-language, rules, workspace); "
+          "`moue docs TOPIC` prints one.")
 
 
 def positive(text: str) -> float:
@@ -90,6 +91,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("dir", type=Path, metavar="DIR", help="the workspace folder (created)")
     p.add_argument("--lang", default=None, help="comma-separated languages to copy (default: all)")
     p.add_argument("--force", action="store_true", help="replace files that exist already")
+
+    p = sub.add_parser("docs", help="the installed documents: `moue docs` lists them, `moue docs TOPIC` prints one")
+    p.add_argument("topic", nargs="?", default=None)
 
     p = sub.add_parser("test", help="run a knowledge base's golden cases (rules/<lang>/tests/*.tsv)")
     p.add_argument("kb_dir", nargs="?", type=Path, default=None, metavar="KB_DIR",

@@ -63,6 +63,32 @@ def cmd_validate(args) -> int:
     return code
 
 
+def docs_dir() -> Path:
+    """moue/_docs in a wheel, the repository's docs/ in a checkout."""
+    pkg = Path(__file__).resolve().parent
+    return pkg / "_docs" if (pkg / "_docs").is_dir() else pkg.parent.parent / "docs"
+
+
+def cmd_docs(args) -> int:
+    from moue.errors import did_you_mean
+    from moue.kb.load import default_kb_dir
+    topics = {p.stem: p for p in sorted(docs_dir().glob("*.md"))}
+    rules = default_kb_dir() / "rules" / "README.md"
+    if rules.is_file():
+        topics["rules"] = rules                            # the rule language (shipped with the KB)
+    if args.topic is None:
+        for name, path in sorted(topics.items()):
+            first = next((line.lstrip("# ").strip() for line in path.read_text(encoding="utf-8").splitlines()
+                          if line.startswith("#")), "")
+            print(f"{name:14s} {first}")
+        return 0
+    if args.topic not in topics:
+        raise MoueError(Problem("moue docs", 1, 1, "IN010", f"no document '{args.topic}'; the documents are "
+                                f"{', '.join(sorted(topics))}" + did_you_mean(args.topic, topics)), exit_code=2)
+    sys.stdout.write(topics[args.topic].read_text(encoding="utf-8"))
+    return 0
+
+
 def cmd_test(args) -> int:
     from moue.kb.golden import run_cases
     from moue.kb.load import load_kb
