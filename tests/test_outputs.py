@@ -219,9 +219,9 @@ def test_import_greta_of_a_file_without_visemes_writes_nothing(kb_copy):
 
 def test_import_greta_actions_of_lipdata_writes_nothing(tmp_path):          # U6
     out = tmp_path / "actions.yaml"
-    lipdata = ROOT.parent / "shared/reference/greta/LipData.xml"
-    if not lipdata.is_file():
-        pytest.skip("the Greta reference data is beside the repository only")
+    lipdata = tmp_path / "LipData.xml"           # the shape of Greta's LipData.xml: visemes, no action units
+    lipdata.write_text('<lipdata>\n<vowel name="a">\n<consonant name="b">\n<target name="ULO" apex="1" '
+                       'middle="1" apextime="0.5"/>\n</consonant>\n</vowel>\n</lipdata>\n')
     code, _, err = moue("kb", "import-greta-actions", lipdata, "-o", out)
     assert (code, err) == (1, f"{lipdata}:1:1: IN002 no action unit found (expected Greta's aulibrary.xml: "
                               "<actiondeclaration> elements with <fap num= value=>); nothing written\n")
