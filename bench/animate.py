@@ -92,7 +92,7 @@ def main() -> None:
             after_timing(kb, d, u)
             times.append(time.perf_counter() - t0)
         print(f"one {sutt.duration:.1f} s sentence, warm, APML -> .fap text: median {statistics.median(times) * 1000:.1f} ms")
-        cmd = [sys.executable, "-m", "moue", "animate", str(short), "-o", str(Path(tmp) / "o.fap")]
+        cmd = [sys.executable, "-m", "moue", "animate", str(short), "-o", str(Path(tmp) / "o.fap"), "-q"]
         env = {**os.environ, "MOUE_CACHE_DIR": str(Path(tmp) / "cache")}
         t0 = time.perf_counter()
         subprocess.run(cmd, check=True, env=env)                 # no caches: parse, validate, snapshot

@@ -7,8 +7,6 @@ import sys
 import tempfile
 from pathlib import Path
 
-import numpy as np
-
 from moue.errors import MoueError, Problem
 
 
@@ -447,6 +445,8 @@ def cmd_animate(args) -> int:
 
 def cmd_convert(args) -> int:
     """A .fap stream (moue's or Greta's) -> an avatar format (no phonemes: cues from the lip shapes)."""
+    import numpy as np
+
     from moue.io.atomic import Outputs
     from moue.player.show import from_fap
     from moue.targets.export import CONVERT_EXTENSION, FORMATS, avatar, pick_format, render
