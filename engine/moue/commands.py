@@ -448,7 +448,7 @@ def cmd_convert(args) -> int:
     import numpy as np
 
     from moue.io.atomic import Outputs
-    from moue.player.show import from_fap
+    from moue.player.show import from_file
     from moue.targets.export import CONVERT_EXTENSION, FORMATS, avatar, pick_format, render
     fmt = pick_format(args.format, args.out, CONVERT_EXTENSION)
     if fmt not in FORMATS:
@@ -463,7 +463,7 @@ def cmd_convert(args) -> int:
         weights, rotations = read_livelink(read_text(args.input), str(args.input), args.fps)
         a = avatar_from_weights(load(args), weights, rotations, args.fps)
     else:
-        show = from_fap(args.input)
+        show = from_file(args.input)
         a = avatar(load(args), np.rint(show.values), show.fps)
     with outputs:
         outputs.put(key, render(a, fmt, args.out, args.dat_fps))
@@ -472,7 +472,7 @@ def cmd_convert(args) -> int:
 
 def _show(args):
     """What `view` and `render` show: an animation (APML, text, timing) or any .fap file, and its audio."""
-    from moue.player.show import TIMELINES, check_audio_length, from_fap, from_result, read_wav
+    from moue.player.show import TIMELINES, check_audio_length, from_file, from_result, read_wav
     audio = None
     if args.wav is not None:
         if args.speech == "festival":
@@ -480,7 +480,7 @@ def _show(args):
                                     "out --wav (--wav gives the audio of a .fap or a timing file)"), exit_code=2)
         audio, seconds = read_wav(args.wav)
     if args.input is not None and args.input.suffix.lower() in TIMELINES:
-        show = from_fap(args.input, audio)
+        show = from_file(args.input, audio)
     else:
         result, doc, festival_audio = _animation(args, want_audio=True)      # (--wav here is an input, read above)
         show = from_result(result, doc, festival_audio or audio)
@@ -571,7 +571,7 @@ def cmd_plot(args) -> int:
 def cmd_preview(args) -> int:
     from moue.io.atomic import write_output
     from moue.io.preview import preview
-    from moue.player.show import TIMELINES, from_fap
+    from moue.player.show import TIMELINES, from_file
     if args.out.suffix.lower() not in (".png", ".svg", ".gif"):
         raise MoueError(Problem(str(args.out), 1, 1, "IN010", "the preview is written as .png, .svg or .gif"),
                         exit_code=2)
@@ -579,7 +579,7 @@ def cmd_preview(args) -> int:
         raise MoueError(Problem(str(args.fap), 1, 1, "IN010", "moue preview reads a .fap file or moue's .json / "
                                 ".csv timeline; for an APML document or a text use moue view or moue render"),
                         exit_code=2)
-    stream = from_fap(args.fap)
+    stream = from_file(args.fap)
     if args.every is not None and args.every < 1:
         raise MoueError(Problem("--every", 1, 1, "IN010", "--every needs a whole number >= 1"), exit_code=2)
     every = args.every or (1 if args.out.suffix.lower() == ".gif" else max(1, len(stream.values) // 32))

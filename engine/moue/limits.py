@@ -17,7 +17,13 @@ MAX_SECONDS = _limit("MOUE_MAX_DURATION", 24 * 3600.0)          # an utterance l
 MAX_INPUT_BYTES = int(_limit("MOUE_MAX_INPUT_MB", 200) * 1e6)   # a text, timing, FAP, YAML or lexicon file
 
 
-def read_bounded(path) -> bytes:
-    """A file's bytes, at most MAX_INPUT_BYTES (+1, to tell a larger file): a device never read forever."""
+def read_bounded(path, shown: str, code: str = "IN001") -> bytes:
+    """A file's bytes, read at most to the limit (a device such as /dev/zero is never read forever); a
+    larger file is a located error. OSErrors are the caller's to word."""
+    from moue.errors import MoueError, Problem
     with open(path, "rb") as fh:
-        return fh.read(MAX_INPUT_BYTES + 1)
+        data = fh.read(MAX_INPUT_BYTES + 1)
+    if len(data) > MAX_INPUT_BYTES:
+        raise MoueError(Problem(shown, 1, 1, code, f"larger than {MAX_INPUT_BYTES / 1e6:g} MB, the input limit "
+                                "(MOUE_MAX_INPUT_MB)"))
+    return data

@@ -310,3 +310,14 @@ def write_output(out: Optional[Path], data: Data, inputs: Iterable[Optional[Path
     ``data`` may be an iterable of blocks (a long .fap never sits in memory whole)."""
     with Outputs(inputs) as o:
         o.put(o.add(out), data)
+
+
+def refuse_existing(root: Path, paths: Iterable[Path], what: str, advice: str) -> None:
+    """The one message of the multi-file writers (kb new, init) when some of their files exist already."""
+    existing = [p for p in paths if p.exists() or p.is_symlink()]
+    if existing:
+        shown = ", ".join(str(p.relative_to(root)) for p in existing[:3])
+        more = f" and {len(existing) - 3} more" if len(existing) > 3 else ""
+        raise MoueError(Problem(str(root), 1, 1, "IN001", f"{len(existing)} file(s) {what}exist already "
+                                f"({shown}{more}); nothing written: {advice}, or --force to replace them"),
+                        exit_code=2)

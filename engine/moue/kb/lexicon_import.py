@@ -47,11 +47,8 @@ def read_source(path: Path) -> Iterator[tuple[str, str]]:
             raise MoueError(Problem(str(path), 1, 1, "IN001", f"not a gruut lexicon.db: {exc}")) from None
     else:
         rows = []
-        from moue.limits import MAX_INPUT_BYTES, read_bounded
-        raw = read_bounded(path)
-        if len(raw) > MAX_INPUT_BYTES:
-            raise MoueError(Problem(str(path), 1, 1, "IN001", f"larger than {MAX_INPUT_BYTES / 1e6:g} MB, the input "
-                                    "limit (MOUE_MAX_INPUT_MB)"))
+        from moue.limits import read_bounded
+        raw = read_bounded(path, str(path))
         try:
             text = raw.decode("utf-8")
         except UnicodeDecodeError as exc:

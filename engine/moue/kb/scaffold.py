@@ -13,7 +13,7 @@ from pathlib import Path
 from typing import Optional
 
 from moue.errors import MoueError, Problem
-from moue.io.atomic import Outputs
+from moue.io.atomic import Outputs, refuse_existing
 from moue.kb.load import TOP_FILES, default_kb_dir, load_manifest_only
 
 GUIDE = {
@@ -65,13 +65,8 @@ def scaffold(root: Optional[Path], source: str, lang: str, name: Optional[str], 
     if out.exists() and not out.is_dir():
         raise MoueError(Problem(str(out), 1, 1, "IN001", "cannot write: exists and is not a folder"), exit_code=2)
     plan = _plan(root, source, lang, name, out)
-    existing = [p for p in plan if p.exists() or p.is_symlink()]
-    if existing and not force:
-        shown = ", ".join(str(p.relative_to(out)) for p in existing[:3]) + (f" and {len(existing) - 3} more" if len(existing) > 3
-                                                            else "")
-        raise MoueError(Problem(str(out), 1, 1, "IN001", f"{len(existing)} file(s) of the new KB exist already "
-                                f"({shown}); nothing written: choose another folder or language id, or "
-                                "--force to replace them"), exit_code=2)
+    if not force:
+        refuse_existing(out, plan, "of the new KB ", "choose another folder or language id")
     with Outputs() as o:
         for path, data in plan.items():
             o.put(o.add(path, mkdir=True), data)

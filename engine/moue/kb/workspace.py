@@ -88,7 +88,7 @@ def init(target: Path, langs: Optional[list[str]], force: bool = False) -> list[
     """Copy the shipped KB (or the chosen languages of it) into ``target`` with a manifest, editor
     settings and the schemas; all files together, or none."""
     import json
-    from moue.io.atomic import Outputs
+    from moue.io.atomic import Outputs, refuse_existing
     from moue.kb.kbase import TOP_FILES, default_kb_dir
     src = default_kb_dir()
     available = sorted(p.parent.name for p in (src / "rules").glob("*/language.yaml"))
@@ -120,13 +120,8 @@ def init(target: Path, langs: Optional[list[str]], force: bool = False) -> list[
     settings["yaml.schemas"]["./schemas/visemes.schema.json"] = ["visemes/*/*.yaml"]
     assert set(Path(k).stem.replace(".schema", "") for k in settings["yaml.schemas"]) <= set(KINDS)
     plan[target / ".vscode" / "settings.json"] = json.dumps(settings, indent=2) + "\n"
-    existing = [p for p in plan if p.exists()]
-    if existing and not force:
-        shown = ", ".join(str(p.relative_to(target)) for p in existing[:3])
-        raise MoueError(Problem(str(target), 1, 1, "IN001", f"{len(existing)} file(s) exist already ({shown}"
-                                + (f" and {len(existing) - 3} more" if len(existing) > 3 else "")
-                                + "); nothing written: choose an empty folder, or --force to replace them"),
-                        exit_code=2)
+    if not force:
+        refuse_existing(target, plan, "", "choose an empty folder")
     with Outputs() as o:
         for path, data in plan.items():
             o.put(o.add(path, mkdir=True), data)

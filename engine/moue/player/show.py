@@ -66,7 +66,7 @@ def from_result(result, doc=None, wav: Optional[bytes] = None, title: str = "") 
 TIMELINES = (".fap", ".json", ".csv")
 
 
-def from_fap(path: Path, wav: Optional[bytes] = None) -> Show:
+def from_file(path: Path, wav: Optional[bytes] = None) -> Show:
     """A .fap stream (moue's or Greta's), or moue's own JSON / CSV timeline."""
     from moue.io.fapfile import read_fap
     from moue.speech.timing import read_text

@@ -11,7 +11,7 @@ from pathlib import Path
 from typing import Optional
 
 from moue.errors import MoueError, Problem, did_you_mean
-from moue.limits import MAX_INPUT_BYTES, MAX_SECONDS, read_bounded
+from moue.limits import MAX_SECONDS, read_bounded
 from moue.kb.symbols import LangSymbols
 from moue.utterance import Phone, Utterance
 
@@ -20,16 +20,13 @@ EPS = 1e-6
 
 def read_text(path: Path) -> str:
     try:
-        data = read_bounded(path)               # at most the limit (a device such as /dev/zero never ends)
+        data = read_bounded(path, str(path))
     except FileNotFoundError:
         raise MoueError(Problem(str(path), 1, 1, "IN001", "file not found")) from None
     except IsADirectoryError:
         raise MoueError(Problem(str(path), 1, 1, "IN001", "is a folder, not a file")) from None
     except OSError as exc:
         raise MoueError(Problem(str(path), 1, 1, "IN001", f"cannot read file: {exc.strerror}")) from None
-    if len(data) > MAX_INPUT_BYTES:
-        raise MoueError(Problem(str(path), 1, 1, "IN001", f"larger than {MAX_INPUT_BYTES / 1e6:g} MB, the input "
-                                "limit (MOUE_MAX_INPUT_MB)"))
     for enc in ("utf-8", "utf-16") if data[:2] in (b"\xff\xfe", b"\xfe\xff") else ("utf-8", "latin-1"):
         try:
             return data.decode(enc).lstrip("\ufeff")
