@@ -148,3 +148,14 @@ def test_c8_import_greta_entities_and_nameless_elements(tmp_path):
     assert (code, err) == (1, f"{xml}:6:1: IN002 <target> needs a name\n") and not (tmp_path / "out").exists()
     xml.write_text("<lipdata>\n<vowel>\n</vowel>\n</lipdata>\n")
     assert moue("kb", "import-greta", xml, "-o", tmp_path / "out")[2] == f"{xml}:2:1: IN002 <vowel> needs a name\n"
+
+
+def test_u3_a_character_error_in_apml_is_at_its_file_position(tmp_path):
+    doc = tmp_path / "c.apml"
+    doc.write_text('<?xml version="1.0"?>\n<apml>\n  <theme affect="joy">\n    la &amp; mamma <!-- a -->\n'
+                   '    mostra il quadro <emphasis>ciao</emphasis> Ж bello\n  </theme>\n</apml>\n')
+    line = 5
+    col = doc.read_text().splitlines()[line - 1].index("Ж") + 1
+    code, _, err = moue("animate", doc, "-o", tmp_path / "c.fap")
+    assert (code, err) == (1, f"{doc}:{line}:{col}: IN005 character 'Ж' (U+0416) is outside the 'it' alphabet and "
+                              "has no safe transliteration\n")

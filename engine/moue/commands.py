@@ -391,7 +391,10 @@ def _animation(args, want_audio: bool = False):
             meanings_of(kb, tag, doc.path, doc)
     with tempfile.TemporaryDirectory(prefix="moue-") as tmp:
         wav_tmp = Path(tmp) / "speech.wav" if want_audio and args.speech == "festival" else None
-        utt = utterance_from_args(kb, args, text, path, wav_tmp)
+        try:
+            utt = utterance_from_args(kb, args, text, path, wav_tmp)
+        except MoueError as exc:
+            raise (doc.relocate(exc) if doc is not None else exc) from None
         added = []
         if doc is not None:
             from moue.apml.timing import apply_doc_pauses

@@ -49,6 +49,78 @@ class ApmlDoc:
     def col(self, line: int, needle: str) -> int:
         return _col(self.lines, line, needle)
 
+    def file_position(self, line: int, col: int) -> tuple[int, int] | None:
+        """(line, col) in the file of a position given in the extracted text, or None if unknown."""
+        offsets = _text_offsets("\n".join(self.lines), self.text)
+        if offsets is None:
+            return None
+        starts = [0]
+        for ln in self.text.split("\n")[:-1]:
+            starts.append(starts[-1] + len(ln) + 1)
+        if not 1 <= line <= len(starts):
+            return None
+        i = starts[line - 1] + col - 1
+        if not 0 <= i < len(offsets):
+            return None
+        src = "\n".join(self.lines)
+        at = offsets[i]
+        file_line = src.count("\n", 0, at) + 1
+        return file_line, at - (src.rfind("\n", 0, at) + 1) + 1
+
+    def relocate(self, exc: MoueError) -> MoueError:
+        """The problems of the extracted text (speech: IN005) moved to their positions in the file."""
+        moved = []
+        for p in exc.problems:
+            pos = self.file_position(p.line, p.col) if p.path == self.path else None
+            moved.append(Problem(p.path, *pos, p.code, p.message) if pos else p)
+        exc.problems = sorted(moved)
+        return exc
+
+
+def _text_offsets(src: str, text: str) -> list[int] | None:
+    """For each character of the document's text, its offset in the source: markup, comments and PIs are
+    skipped, character references count at their '&'. None when the scan does not give the same text."""
+    import html
+    start = src.find("<apml")
+    if start < 0:
+        return None
+    i = src.find(">", start) + 1
+    out: list[int] = []
+    chars: list[str] = []
+    n = len(src)
+    ends = {"<!--": "-->", "<![CDATA[": "]]>", "<?": "?>"}
+    while i < n:
+        c = src[i]
+        opener = next((o for o in ends if src.startswith(o, i)), None)
+        if opener is not None:
+            end = src.find(ends[opener], i)
+            if end < 0:
+                return None                      # (lxml parsed it, so this does not happen)
+            if opener == "<![CDATA[":
+                for k in range(i + 9, end):
+                    out.append(k)
+                    chars.append(src[k])
+            i = end + len(ends[opener])
+        elif c == "<":
+            quote = None
+            while i < n and (src[i] != ">" or quote):
+                if src[i] in "\"'":
+                    quote = None if quote == src[i] else (quote or src[i])
+                i += 1
+            i += 1
+        elif c == "&":
+            end = src.find(";", i)
+            if end < 0:
+                return None
+            chars.append(html.unescape(src[i:end + 1]))
+            out.append(i)
+            i = end + 1
+        else:
+            out.append(i)
+            chars.append(c)
+            i += 1
+    return out[:len(text)] if "".join(chars)[:len(text)] == text else None
+
 
 def _col(lines: list[str], line: int, needle: str) -> int:
     if 1 <= line <= len(lines):
