@@ -159,3 +159,17 @@ def test_u3_a_character_error_in_apml_is_at_its_file_position(tmp_path):
     code, _, err = moue("animate", doc, "-o", tmp_path / "c.fap")
     assert (code, err) == (1, f"{doc}:{line}:{col}: IN005 character 'Ж' (U+0416) is outside the 'it' alphabet and "
                               "has no safe transliteration\n")
+
+
+def test_u5_u8_empty_garbage_and_truncated_textgrids(tmp_path):
+    for name, body in (("e.TextGrid", ""), ("g.TextGrid", "garbage\n")):
+        (tmp_path / name).write_text(body)
+        assert moue("curves", tmp_path / name) == (1, "", f"{tmp_path / name}:1:1: IN002 not a Praat TextGrid: the "
+                                                   "file must start with 'File type = \"ooTextFile\"' and "
+                                                   "'Object class = \"TextGrid\"'\n")
+    ok = tmp_path / "ok.TextGrid"
+    assert moue("phonemes", "la mamma", "--format", "textgrid", "-o", ok)[0] == 0
+    cut = tmp_path / "cut.TextGrid"
+    cut.write_text(ok.read_text()[:400])
+    code, _, err = moue("curves", cut)
+    assert code == 1 and err.startswith(f"{cut}:1:1: IN002 not a readable TextGrid: ") and err.count("\n") == 1

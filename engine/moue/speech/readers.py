@@ -17,11 +17,17 @@ def read_textgrid(path: Path, lk, tier: Optional[str] = None, alphabet: Optional
     from praatio import textgrid
     from praatio.utilities import errors as perr
 
-    read_text(path)  # located IN001 for a missing or unreadable file
+    text = read_text(path)  # located IN001 for a missing or unreadable file
+    if "TextGrid" not in text[:200] or "ooTextFile" not in text[:200]:
+        raise MoueError(Problem(str(path), 1, 1, "IN002", "not a Praat TextGrid: the file must start with "
+                                "'File type = \"ooTextFile\"' and 'Object class = \"TextGrid\"'"))
     try:
         tg = textgrid.openTextgrid(str(path), includeEmptyIntervals=False, duplicateNamesMode="rename")
     except (perr.PraatioException, ValueError, IndexError, KeyError) as exc:
-        raise MoueError(Problem(str(path), 1, 1, "IN002", f"not a readable TextGrid: {exc}")) from None
+        why = str(exc).splitlines()[0] if str(exc).strip() else type(exc).__name__
+        if isinstance(exc, (IndexError, KeyError)):
+            why = "it ends before its tiers do (truncated?)"
+        raise MoueError(Problem(str(path), 1, 1, "IN002", f"not a readable TextGrid: {why}")) from None
     names = list(tg.tierNames)
     if tier is None:
         tier = next((n for n in names if n.lower() in DEFAULT_TIERS), None)
