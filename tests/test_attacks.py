@@ -173,3 +173,14 @@ def test_u5_u8_empty_garbage_and_truncated_textgrids(tmp_path):
     cut.write_text(ok.read_text()[:400])
     code, _, err = moue("curves", cut)
     assert code == 1 and err.startswith(f"{cut}:1:1: IN002 not a readable TextGrid: ") and err.count("\n") == 1
+
+
+def test_u5_a_truncated_short_textgrid_is_an_error(tmp_path):
+    short = tmp_path / "s.TextGrid"
+    short.write_text('File type = "ooTextFile"\nObject class = "TextGrid"\n\n0\n0.4\n<exists>\n1\n"IntervalTier"\n'
+                     '"phones"\n0\n0.4\n3\n0\n0.1\n"l"\n0.1\n0.3\n"a1"\n0.3\n0.4\n"m"\n')
+    assert moue("phonemes", "--timing", short)[1].splitlines()[0] == "l\t0.0000\t0.1000"
+    cut = tmp_path / "cut.TextGrid"
+    cut.write_text("\n".join(short.read_text().splitlines()[:15]) + "\n")
+    assert moue("phonemes", "--timing", cut) == (1, "", f"{cut}:1:1: IN002 tier 'phones' stops at 0.1 s but runs to "
+                                                "0.4 s: the file is truncated\n")

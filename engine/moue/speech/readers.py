@@ -22,7 +22,7 @@ def read_textgrid(path: Path, lk, tier: Optional[str] = None, alphabet: Optional
         raise MoueError(Problem(str(path), 1, 1, "IN002", "not a Praat TextGrid: the file must start with "
                                 "'File type = \"ooTextFile\"' and 'Object class = \"TextGrid\"'"))
     try:
-        tg = textgrid.openTextgrid(str(path), includeEmptyIntervals=False, duplicateNamesMode="rename")
+        tg = textgrid.openTextgrid(str(path), includeEmptyIntervals=True, duplicateNamesMode="rename")
     except (perr.PraatioException, ValueError, IndexError, KeyError) as exc:
         why = str(exc).splitlines()[0] if str(exc).strip() else type(exc).__name__
         if isinstance(exc, (IndexError, KeyError)):
@@ -40,7 +40,12 @@ def read_textgrid(path: Path, lk, tier: Optional[str] = None, alphabet: Optional
     t = tg.getTier(tier)
     if not hasattr(t, "entries") or t.entryType.__name__ != "Interval":
         raise MoueError(Problem(str(path), 1, 1, "IN008", f"tier '{tier}' is a point tier, not an interval tier"))
-    intervals = [(e.label.strip(), float(e.start), float(e.end), 1, 1) for e in t.entries]
+    entries = list(t.entries)
+    # Praat's interval tiers tile xmin..xmax: a tier that stops short was cut off (a truncated file)
+    if entries and float(entries[-1].end) < float(t.maxTimestamp) - 1e-6:
+        raise MoueError(Problem(str(path), 1, 1, "IN002", f"tier '{tier}' stops at {float(entries[-1].end):g} s but "
+                                f"runs to {float(t.maxTimestamp):g} s: the file is truncated"))
+    intervals = [(e.label.strip(), float(e.start), float(e.end), 1, 1) for e in entries if e.label.strip()]
     return build(intervals, lk, str(path), lambda i: f"tier '{tier}', interval {i + 1}", alphabet)
 
 
