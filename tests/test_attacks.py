@@ -184,3 +184,17 @@ def test_u5_a_truncated_short_textgrid_is_an_error(tmp_path):
     cut.write_text("\n".join(short.read_text().splitlines()[:15]) + "\n")
     assert moue("phonemes", "--timing", cut) == (1, "", f"{cut}:1:1: IN002 tier 'phones' stops at 0.1 s but runs to "
                                                 "0.4 s: the file is truncated\n")
+
+
+def test_u4_every_problem_is_one_line():
+    from moue.errors import Problem
+    p = Problem("x.yaml", 2, 3, "KB001", "YAML syntax error: bad\n  in \"<unicode string>\", position 10\n")
+    assert p.render() == 'x.yaml:2:3: KB001 YAML syntax error: bad / in "<unicode string>", position 10'
+
+
+def test_u4_a_label_with_a_newline_is_reported_on_one_line(tmp_path):
+    tg = tmp_path / "n.TextGrid"
+    tg.write_text('File type = "ooTextFile"\nObject class = "TextGrid"\n\n0\n0.4\n<exists>\n1\n"IntervalTier"\n'
+                  '"phones"\n0\n0.4\n2\n0\n0.2\n"l\nx"\n0.2\n0.4\n"a1"\n')
+    code, _, err = moue("phonemes", "--timing", tg)
+    assert code == 1 and err.count("\n") == 1

@@ -9,6 +9,7 @@ docs/errors.md; a test checks that the catalogue and the document agree.
 from __future__ import annotations
 
 import difflib
+import re
 from dataclasses import dataclass, field
 from typing import Iterable
 
@@ -67,9 +68,11 @@ class Problem:
         return CATALOGUE.get(self.code, ("error", ""))[0]
 
     def render(self) -> str:
+        # one line, always: a message quoting a parser's multi-line text or a label with a newline is folded
+        message = re.sub(r"\s*[\r\n]+\s*", " / ", self.message.strip())
         if self.path.startswith(("--", "moue")) and (self.line, self.col) == (1, 1):
-            return f"{self.path}: {self.code} {self.message}"      # a command-line argument, not a file position
-        return f"{self.path}:{self.line}:{self.col}: {self.code} {self.message}"
+            return f"{self.path}: {self.code} {message}"           # a command-line argument, not a file position
+        return f"{self.path}:{self.line}:{self.col}: {self.code} {message}"
 
     def as_dict(self) -> dict:
         return {"path": self.path, "line": self.line, "col": self.col, "code": self.code,
