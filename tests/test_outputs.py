@@ -301,7 +301,8 @@ def test_stale_temporaries_of_dead_runs_are_swept(tmp_path):
 
 
 @pytest.mark.skipif(not HAS_FESTIVAL, reason="needs Festival (.ci/run installs it)")
-def test_sigterm_removes_what_was_staged(tmp_path):
+@pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGHUP, signal.SIGINT])
+def test_signals_remove_what_was_staged(tmp_path, sig):
     fap, fifo = tmp_path / "e.fap", tmp_path / "e.wav"
     fap.write_bytes(b"precious")
     os.mkfifo(fifo)            # the audio is written through the FIFO, which blocks: the .fap is staged by then
@@ -313,6 +314,6 @@ def test_sigterm_removes_what_was_staged(tmp_path):
     while not tmp_files(tmp_path) and time.time() < deadline and proc.poll() is None:
         time.sleep(0.05)
     assert tmp_files(tmp_path) != []
-    proc.send_signal(signal.SIGTERM)
-    assert proc.wait(30) == 128 + signal.SIGTERM
+    proc.send_signal(sig)
+    assert proc.wait(30) == 128 + sig              # 143, 129, 130: the exit codes docs/errors.md lists
     assert tmp_files(tmp_path) == [] and fap.read_bytes() == b"precious"

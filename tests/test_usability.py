@@ -81,3 +81,32 @@ def test_plot_styles_are_distinct():
     got = styles(seven)
     assert len(set(got)) == 7 and got[0] == ("tab:blue", "-") and got[1] == ("tab:red", ":")
     assert len(set(styles(["joy", "joy", "x", "y"]))) == 4
+
+
+def test_help_lists_the_kbs_languages_and_emotions_and_stdin_works(tmp_path):
+    code, out, _ = moue("animate", "--help")
+    flat = " ".join(out.split())
+    assert code == 0 and "(this KB: en, it)" in flat and "(this KB: neutral, joy, surprise" in flat
+    p = subprocess.run([sys.executable, "-m", "moue", "animate", "-", "-o", "-", "--format", "rhubarb", "-q"],
+                       input=(EXAMPLES / "anger.apml").read_bytes(), capture_output=True, timeout=120)
+    assert p.returncode == 0 and b'"mouthCues"' in p.stdout
+    p = subprocess.run([sys.executable, "-m", "moue", "animate", "-", "-o", str(tmp_path / "t.fap")],
+                       input=b"la mamma", capture_output=True, timeout=120)
+    assert p.returncode == 0 and b"31 frames" in p.stderr
+
+
+def test_a_wikipron_list_is_not_stamped_as_gruut(tmp_path):
+    src = tmp_path / "it_broad.tsv"
+    src.write_text("casa\tˈk a z a\n")                  # space-separated IPA, as WikiPron writes it
+    out = tmp_path / "lex.tsv"
+    code, _, err = moue("kb", "import-lexicon", src, "--lang", "it", "-o", out)
+    head = out.read_text().splitlines()
+    assert code == 0 and head[1] == "# Source: it_broad.tsv (a word<TAB>IPA list, e.g. WikiPron); check its licence"
+    assert head[2] == "# Licence: that of the source list" and "gruut" not in "\n".join(head[:4])
+
+
+def test_a_text_in_another_language_is_flagged():
+    code, _, err = moue("phonemes", "Hello world, how are you")
+    assert code == 0 and err == ("<text>: warning: none of its 5 words is in the 'it' lexicon (all read by letter "
+                                 "rules): is the language right? (--lang, or xml:lang on <apml>)\n")
+    assert moue("phonemes", "la mamma mostra il quadro")[2] == ""

@@ -33,10 +33,30 @@ def _kb_arg(p: argparse.ArgumentParser) -> None:
                         "else the one shipped with moue)")
 
 
+def _kb_names() -> tuple[str, str]:
+    """(languages, emotions) of the KB the commands would use, for --help only (a glance at its files)."""
+    import sys as _sys
+    if not any(a in ("-h", "--help") for a in (Parser.argv or _sys.argv[1:])):
+        return "", ""
+    try:
+        import yaml
+        from moue.kb.kbase import default_kb_dir
+        from moue.kb.workspace import discover
+        root = discover(None)[0] or default_kb_dir()
+        langs = ", ".join(sorted(p.parent.name for p in (root / "rules").glob("*/language.yaml")))
+        emotions = ", ".join(yaml.safe_load((root / "rules" / "emotions.yaml").read_text())["emotions"])
+        return f" (this KB: {langs})", f" (this KB: {emotions})"
+    except Exception:                  # help must print, whatever the KB holds
+        return "", ""
+
+
 def _lip_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--lang", default=None, help="language id (default: the workspace's default_language, else it)")
+    langs, emotions = _kb_names()
+    p.add_argument("--lang", default=None, help="language id (default: the workspace's default_language, else it)"
+                   + langs)
     p.add_argument("--fps", type=positive, default=25.0, help="frames per second (default: 25)")
-    p.add_argument("--emotion", default=None, help="emotion for the lips: a pure emotion or a named blend")
+    p.add_argument("--emotion", default=None, help="emotion for the lips: a pure emotion or a named blend"
+                   + emotions)
     p.add_argument("--tension", default=None, help="tension degree: strong | normal | light")
     p.add_argument("--articulation", default=None, help="articulation degree: hyper | medium | hypo")
     p.add_argument("--rate", type=positive, default=None, help="speech rate in phones/s (default: measured)")
@@ -113,7 +133,7 @@ def build_parser() -> argparse.ArgumentParser:
     kb = sub.add_parser("kb", help="knowledge-base tools (import, derive, scaffold)")
     kbs = kb.add_subparsers(dest="kb_command", metavar="KB_COMMAND")
     p = kbs.add_parser("import-greta", help="convert Greta's LipData.xml into a viseme table")
-    p.add_argument("lipdata", type=Path)
+    p.add_argument("lipdata", type=Path, help="Greta's LipData.xml (measured lip targets)")
     p.add_argument("-o", "--out", type=Path, required=True, help="output folder (e.g. visemes/it)")
     p.add_argument("--lang", default=None, help="language id (default: the workspace's default_language, else it)")
     p.add_argument("--emotion", default="neutral")
@@ -140,7 +160,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("-o", "--out", type=Path, default=None, help="output file (default: the manifest's files.lexicon)")
     _kb_arg(p)
     p = kbs.add_parser("import-greta-actions", help="convert Greta's aulibrary.xml into actions.yaml")
-    p.add_argument("aulibrary", type=Path)
+    p.add_argument("aulibrary", type=Path, help="Greta's aulibrary.xml (action units as FAP sets)")
     p.add_argument("-o", "--out", type=Path, required=True, help="output file")
 
     p = sub.add_parser("phonemes", help="timed phonemes of a text (built-in model or Festival) or a timing file")
@@ -157,9 +177,10 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("animate", help="APML, text or timed phonemes -> MPEG-4 FAP timeline (.fap, JSON, CSV)")
     p.add_argument("input", nargs="?", type=Path, default=None,
-                   help="an APML document (or a plain-text file ending in .txt)")
+                   help="an APML document (or a plain-text file ending in .txt); - reads stdin")
     p.add_argument("--text", default=None, help="animate this plain text instead of a document")
-    p.add_argument("-o", "--out", type=Path, required=True, help="output file; its extension picks the format")
+    p.add_argument("-o", "--out", type=Path, required=True, help="output file (- for stdout); its extension picks "
+                   "the format")
     p.add_argument("--format", default=None, metavar="FORMAT",
                    help="fap, json, csv (the FAP timeline), or an avatar format: livelink, arkit, talkinghead, "
                         "oculus, rhubarb, moho, polly (docs/avatars.md); default: from the extension")
@@ -227,7 +248,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("-q", "--quiet", action="store_true", help="no summary line on stderr")
 
     p = sub.add_parser("explain", help="which passes and rules produced a frame's value")
-    p.add_argument("timing", type=Path)
+    p.add_argument("timing", type=Path, help="timed phonemes (TSV, .TextGrid, .pho, .lab), or an APML document "
+                   "with --fap / --control")
     p.add_argument("--tier", default=None)
     p.add_argument("--alphabet", default=None)
     p.add_argument("--at", type=float, required=True, metavar="TIME", help="time in seconds")

@@ -177,7 +177,9 @@ def cmd_kb_import_lexicon(args) -> int:
         raise MoueError(Problem(lk.manifest_path, 1, 1, "KB003", "no files.lexicon and no -o"))
     p = lk.lexicon_import.provenance
     header = [f"Pronunciation lexicon of '{args.lang}' in its phone set: word<TAB>phones.",
-              f"Source: {p.source}", f"Licence: {p.notes}",
+              f"Source: {p.source}" if args.source.suffix == ".db" else
+              f"Source: {args.source.name} (a word<TAB>IPA list, e.g. WikiPron); check its licence",
+              f"Licence: {p.notes}" if args.source.suffix == ".db" else "Licence: that of the source list",
               f"Written by: moue kb import-lexicon {args.source.name} --lang {args.lang} "
               f"(rules in {lk.files['lexicon_import']})"]
     stats = import_lexicon(args.source, lk, g2p_for(lk), out, header)
@@ -279,6 +281,26 @@ def utterance_from_args(kb, args, text: str | None, path: str, wav: Path | None 
     return text_to_utterance(lk, text, path)
 
 
+def _warn_if_foreign(kb, args, text: str | None, path: str) -> None:
+    """A warning when none of a text's words is in the language's lexicon (all read by letter rules):
+    most likely the text is in another language than --lang."""
+    if text is None or args.timing is not None or getattr(args, "speech", "builtin") != "builtin" or \
+            getattr(args, "quiet", False):
+        return
+    lk = kb.language(args.lang)
+    if lk.speech is None or lk.lexicon_file is None:
+        return
+    from moue.speech.builtin import g2p_for, tokens
+    g2p = g2p_for(lk)
+    words = list(dict.fromkeys(w.lower() for kind, w, _, _ in tokens(text, g2p, path) if kind == "word"))[:300]
+    lex = g2p.file_lexicon
+    known = sum(1 for w in words if w in g2p.lexicon or w in g2p.spelled or (lex is not None and
+                                                                             lex.line_of(w) is not None))
+    if len(words) >= 2 and known == 0:
+        print(f"{path}: warning: none of its {len(words)} words is in the '{args.lang}' lexicon (all read by letter "
+              f"rules): is the language right? (--lang, or xml:lang on <apml>)", file=sys.stderr)
+
+
 def _wav_output_needs_festival(args) -> None:
     """--wav as an output (animate, phonemes) is Festival's audio: the built-in model has none."""
     if args.wav is not None and args.speech != "festival" and args.timing is None:
@@ -325,6 +347,7 @@ def cmd_phonemes(args) -> int:
     with tempfile.TemporaryDirectory(prefix="moue-") as tmp:
         wav_tmp = Path(tmp) / "speech.wav" if wav_key is not None else None
         utt = utterance_from_args(kb, args, text, path, wav_tmp)
+        _warn_if_foreign(kb, args, text, path)
         audio = wav_tmp.read_bytes() if wav_tmp is not None else None
     if args.format == "tsv":
         data = utt.tsv()
@@ -377,11 +400,17 @@ def _animation(args, want_audio: bool = False):
             raise MoueError(Problem(f"moue {args.command}", 1, 1, "IN010", "--timing gives lips only: leave out "
                                     "INPUT"), exit_code=2)
         path = str(args.input)
+        data = None
+        if path == "-":                               # stdin: an APML document, or plain text
+            from moue.limits import MAX_INPUT_BYTES
+            data, path = sys.stdin.buffer.read(MAX_INPUT_BYTES + 1), "<stdin>"
+            if not data.lstrip().startswith(b"<"):
+                text = data.decode("utf-8", "replace")
         if args.input.suffix.lower() == ".txt":
             text = read_text(args.input)
-        else:
+        elif text is None:
             from moue.apml.parse import parse_apml
-            doc = parse_apml(args.input)
+            doc = parse_apml(path, data)
             text = doc.text
             document_language(args, doc)
     kb = load(args)
@@ -395,6 +424,7 @@ def _animation(args, want_audio: bool = False):
             utt = utterance_from_args(kb, args, text, path, wav_tmp)
         except MoueError as exc:
             raise (doc.relocate(exc) if doc is not None else exc) from None
+        _warn_if_foreign(kb, args, text, path)
         added = []
         if doc is not None:
             from moue.apml.timing import apply_doc_pauses
