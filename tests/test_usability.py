@@ -110,3 +110,29 @@ def test_a_text_in_another_language_is_flagged():
     assert code == 0 and err == ("<text>: warning: none of its 5 words is in the 'it' lexicon (all read by letter "
                                  "rules): is the language right? (--lang, or xml:lang on <apml>)\n")
     assert moue("phonemes", "la mamma mostra il quadro")[2] == ""
+
+
+def test_exit_codes_agree_with_the_documentation(tmp_path):
+    doc = (ROOT / "docs" / "errors.md").read_text()
+    assert "an input file that is missing or unreadable included" in doc
+    assert moue("curves", tmp_path / "nope.tsv") == (1, "", f"{tmp_path / 'nope.tsv'}:1:1: IN001 file not found\n")
+    assert moue("curves", EXAMPLES / "aba.tsv", "--fps", "0")[0] == 2                     # usage
+    assert moue("animate", EXAMPLES / "anger.apml", "-o", tmp_path / "no" / "x.fap")[0] == 2   # output
+    code, _, err = moue("explain", EXAMPLES / "anger.apml", "--at", "1", "--fap", "smile")
+    assert code == 1 and err == ("--fap: IN010 unknown FAP 'smile'; FAPs are numbers 3-68 or MPEG-4 names such as "
+                                 "open_jaw, lower_t_midlip, raise_b_midlip, stretch_l_cornerlip, stretch_r_cornerlip, "
+                                 "lower_t_lip_lm\n")
+
+
+def test_an_internal_error_is_one_line_and_exit_70(monkeypatch, capsys):
+    """A bug in moue (here: a command that raises) is reported in one line, exit 70, no traceback."""
+    from moue import commands
+    from moue.cli import main
+
+    def broken(args):
+        raise RuntimeError("boom")
+    monkeypatch.setattr(commands, "cmd_phonemes", broken)
+    monkeypatch.delenv("MOUE_DEBUG", raising=False)
+    assert main(["phonemes", "ciao"]) == 70
+    assert capsys.readouterr().err == ("moue: internal error: RuntimeError: boom (a bug in moue; please report it "
+                                       "with the command line; MOUE_DEBUG=1 shows the traceback)\n")

@@ -1,5 +1,6 @@
 """The `moue` command line. Every user-facing failure is a located message and a non-zero exit code:
-1 = invalid input or knowledge base, 2 = usage or I/O error. No tracebacks for bad input."""
+1 = invalid input or knowledge base (a missing input file included), 2 = usage error or an output that
+cannot be written (docs/errors.md lists them all). No tracebacks for bad input."""
 
 from __future__ import annotations
 

@@ -15,7 +15,12 @@ FACE = "expressions/face.yaml"
 def explain_fap(kb, res, at: float, ref: str) -> str:
     fap = faps.resolve(int(ref) if ref.isdigit() else ref)
     if fap is None:
-        raise MoueError(Problem("--fap", 1, 1, "IN010", f"unknown FAP '{ref}'" + did_you_mean(ref, faps.NAMES)))
+        hint = did_you_mean(ref, faps.NAMES)
+        if not hint:                # no close name: the names that share a part with it, or a few examples
+            parts = [p for p in str(ref).lower().split("_") if len(p) > 2]
+            near = [n for n in faps.NAMES if any(p in n for p in parts)][:6]
+            hint = f"; FAPs are numbers 3-68 or MPEG-4 names such as {', '.join(near or faps.NAMES[2:8])}"
+        raise MoueError(Problem("--fap", 1, 1, "IN010", f"unknown FAP '{ref}'" + hint))
     st = res.lips
     f = int(np.clip(round(at * res.fps), 0, res.table.n_frames - 1))
     value = float(res.table.row(fap.number)[f])
