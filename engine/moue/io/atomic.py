@@ -312,6 +312,14 @@ def write_output(out: Optional[Path], data: Data, inputs: Iterable[Optional[Path
         o.put(o.add(out), data)
 
 
+def write_all(plan: dict[Path, Data]) -> list[Path]:
+    """Write several files (missing folders created) together: all of them or, on any failure, none."""
+    with Outputs() as o:
+        for path, data in plan.items():
+            o.put(o.add(path, mkdir=True), data)
+    return list(plan)
+
+
 def refuse_existing(root: Path, paths: Iterable[Path], what: str, advice: str) -> None:
     """The one message of the multi-file writers (kb new, init) when some of their files exist already."""
     existing = [p for p in paths if p.exists() or p.is_symlink()]

@@ -13,7 +13,7 @@ from pathlib import Path
 from typing import Optional
 
 from moue.errors import MoueError, Problem
-from moue.io.atomic import Outputs, refuse_existing
+from moue.io.atomic import refuse_existing, write_all
 from moue.kb.load import TOP_FILES, default_kb_dir, load_manifest_only
 
 GUIDE = {
@@ -67,10 +67,7 @@ def scaffold(root: Optional[Path], source: str, lang: str, name: Optional[str], 
     plan = _plan(root, source, lang, name, out)
     if not force:
         refuse_existing(out, plan, "of the new KB ", "choose another folder or language id")
-    with Outputs() as o:
-        for path, data in plan.items():
-            o.put(o.add(path, mkdir=True), data)
-    return list(plan)
+    return write_all(plan)
 
 
 def _plan(root: Path, source: str, lang: str, name: Optional[str], out: Path) -> dict[Path, bytes | str]:

@@ -15,7 +15,7 @@ from pathlib import Path
 
 from moue import __version__
 from moue.errors import MoueError, Problem
-from moue.io.atomic import Outputs
+from moue.io.atomic import write_all
 
 SCHEMA_VERSION = "1"
 
@@ -105,12 +105,7 @@ def write_schemas(out: Path) -> list[Path]:
     if out.exists() and not out.is_dir():
         raise MoueError(Problem(str(out), 1, 1, "IN001", "cannot write the schemas: exists and is not a folder"),
                         exit_code=2)
-    paths = []
-    with Outputs() as o:
-        for name, text in rendered().items():
-            o.put(o.add(out / name, mkdir=True), text)
-            paths.append(out / name)
-    return paths
+    return write_all({out / name: text for name, text in rendered().items()})
 
 
 def check_schemas(out: Path) -> list[str]:

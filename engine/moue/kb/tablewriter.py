@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from moue.io.atomic import Outputs
+from moue.io.atomic import write_all
 
 ORDER = ("ULH", "LLH", "JAW", "LW", "UP", "LP", "CR")
 
@@ -36,7 +36,4 @@ def render_table(header: list[str], language: str, emotion: str, sections: dict,
 
 def write_tables(tables: dict[Path, str]) -> list[Path]:
     """Write several tables together: all of them or, on any failure, none (moue.io.atomic)."""
-    with Outputs() as o:
-        for path, text in tables.items():
-            o.put(o.add(path, mkdir=True), text)
-    return list(tables)
+    return write_all(tables)

@@ -88,7 +88,7 @@ def init(target: Path, langs: Optional[list[str]], force: bool = False) -> list[
     """Copy the shipped KB (or the chosen languages of it) into ``target`` with a manifest, editor
     settings and the schemas; all files together, or none."""
     import json
-    from moue.io.atomic import Outputs, refuse_existing
+    from moue.io.atomic import refuse_existing, write_all
     from moue.kb.kbase import TOP_FILES, default_kb_dir
     src = default_kb_dir()
     available = sorted(p.parent.name for p in (src / "rules").glob("*/language.yaml"))
@@ -122,7 +122,4 @@ def init(target: Path, langs: Optional[list[str]], force: bool = False) -> list[
     plan[target / ".vscode" / "settings.json"] = json.dumps(settings, indent=2) + "\n"
     if not force:
         refuse_existing(target, plan, "", "choose an empty folder")
-    with Outputs() as o:
-        for path, data in plan.items():
-            o.put(o.add(path, mkdir=True), data)
-    return list(plan)
+    return write_all(plan)
