@@ -2,8 +2,10 @@
 
     python bench/avatars.py
 
-Prints: `animate` time (after timing) for the hour; per format, the export time and its share of it;
-the mouth-cue changes per second on a 1-minute text before and after the minimum hold.
+Prints: the time of `moue animate -o x.fap` for the hour (speech timing, then everything up to the .fap
+text; best of 3); per format, the export time (the controls and cues every format shares, then the
+writer; best of 3) and its share of that; the mouth-cue changes per second on a 1-minute text before
+and after the minimum hold.
 """
 
 from __future__ import annotations
@@ -15,7 +17,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from animate import document  # noqa: E402
+from animate import after_timing, document  # noqa: E402
 
 from moue.animate import animate  # noqa: E402
 from moue.apml.parse import parse_apml  # noqa: E402
@@ -38,23 +40,30 @@ def utterance(kb, minutes, tmp):
     return doc, utt
 
 
+def best(f, n=3):
+    walls = []
+    for _ in range(n):
+        t = time.perf_counter()
+        out = f()
+        walls.append(time.perf_counter() - t)
+    return min(walls), out
+
+
 def main() -> None:
     kb = load_kb()
     with tempfile.TemporaryDirectory() as tmp:
-        doc, utt = utterance(kb, 60, tmp)
-        t = time.perf_counter()
+        t_timing, (doc, utt) = best(lambda: utterance(kb, 60, tmp))
+        t_after, _ = best(lambda: after_timing(kb, doc, utt))
+        t_fap = t_timing + t_after
+        print(f"moue animate -o x.fap, {utt.duration / 60:.1f} min of speech: {t_fap:.2f} s (speech timing "
+              f"{t_timing:.2f} s, the rest {t_after:.2f} s)")
         res = animate(kb, utt, doc)
-        t_anim = time.perf_counter() - t
-        print(f"animate (after timing), {utt.duration / 60:.1f} min: {t_anim:.2f} s")
-        t = time.perf_counter()
-        a = avatar(kb, dense_ints(res.table), 25.0, utt)
-        t_av = time.perf_counter() - t
-        print(f"controls and cues (shared by every format): {t_av:.2f} s ({t_av / t_anim:.0%} of animate)")
+        t_av, a = best(lambda: avatar(kb, dense_ints(res.table), 25.0, utt))
+        print(f"controls and cues (shared by every format): {t_av:.2f} s ({t_av / t_fap:.0%} of animate)")
         for fmt, ext in FORMATS:
-            t = time.perf_counter()
-            text = render(a, fmt, Path("x" + ext))
-            dt = time.perf_counter() - t
-            print(f"  {fmt:12s} {dt:6.2f} s  ({(dt + t_av) / t_anim:.0%} of animate)  {len(text) / 1e6:7.1f} MB")
+            dt, text = best(lambda: render(a, fmt, Path("x" + ext)))
+            print(f"  {fmt:12s} writer {dt:5.2f} s, export {t_av + dt:5.2f} s = {(dt + t_av) / t_fap:4.0%} of animate"
+                  f"  {len(text) / 1e6:7.1f} MB")
         doc, utt = utterance(kb, 1, tmp)
         res = animate(kb, utt, doc)
         src = C.Sources(kb, dense_ints(res.table))

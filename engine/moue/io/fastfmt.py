@@ -122,46 +122,104 @@ def int_row_blocks(values: np.ndarray, sep: str = " ", prefix: bytes = b"", inde
 
 
 
-def float_rows(values: np.ndarray, decimals: int, sep: str = ",", row_start: bytes = b"", row_end: bytes = b"\n",
-               fmt=None) -> bytes:
+def float_rows(values, decimals, sep: str = ",", row_start=b"", row_end: bytes = b"\n", fmt=None) -> bytes:
     """Each row of a float matrix as ``row_start v1<sep>v2... row_end``, every value rounded to ``decimals``
-    and written by ``fmt`` (default: fixed decimals, trailing zeros dropped). Each distinct value is
-    formatted once (an hour of blendshape weights holds a few thousand distinct values among millions) and
-    gathered by numpy, rows and all (no Python loop over rows or values)."""
-    v = np.asarray(values, dtype=np.float64)
-    n, m = v.shape
+    and written by ``fmt`` (default: fixed decimals, trailing zeros dropped).
+
+    ``values`` may be a list of matrices with the same rows (and ``decimals`` a list): their columns are
+    written one after the other, each matrix with its own rounding. ``row_start`` may be an (n, k) uint8
+    array: a text per row (NUL bytes in it are dropped, so texts of unequal length can be padded).
+
+    Each distinct value is formatted once (an hour of blendshape weights holds a few thousand distinct
+    values among millions) into a cell of 8 or 16 bytes (NUL-padded), and each block of rows gathers its
+    cells as uint64 words with one numpy indexing operation per matrix; bytes.translate drops the padding."""
+    parts = list(values) if isinstance(values, (list, tuple)) else [values]
+    places = list(decimals) if isinstance(decimals, (list, tuple)) else [decimals] * len(parts)
+    parts = [(np.asarray(v, dtype=np.float64), d) for v, d in zip(parts, places) if np.asarray(v).shape[1]]
+    n = len(parts[0][0]) if parts else 0
     if n == 0:
         return b""
-    scale = 10.0 ** decimals
-    q = np.rint(v * scale).astype(np.int64)
-    lo, hi = int(q.min()), int(q.max())
-    if hi - lo < 1 << 24:                     # the distinct values by counting, not sorting (linear)
-        seen = np.bincount((q - lo).ravel(), minlength=hi - lo + 1) > 0
-        uniq = np.flatnonzero(seen) + lo
-        inv = (np.cumsum(seen) - 1)[q - lo]
-    else:
-        uniq, inv = np.unique(q, return_inverse=True)
-        inv = inv.reshape(n, m)
     if fmt is None:
-        def fmt(x: float) -> str:
+        def fmt(x: float, decimals: int) -> str:
             s = f"{x:.{decimals}f}".rstrip("0").rstrip(".")
             return "0" if s in ("-0", "") else s
-    texts = [fmt(u / scale).encode() for u in uniq.tolist()]
-    width = max(len(t) for t in texts) + 1
-    cells = np.zeros((len(texts), width), np.uint8)
-    for k, t in enumerate(texts):
-        cells[k, :len(t)] = np.frombuffer(t, np.uint8)
-        cells[k, len(t)] = ord(sep)
-    start = np.frombuffer(row_start, np.uint8)
+    else:
+        fmt = (lambda f: lambda x, d: f(x))(fmt)
+    # the columns in runs: a run of columns whose value never changes is one constant text (half the
+    # columns of an avatar file are constant), a run of changing ones is gathered from a table of texts
+    runs = []                                 # ("text", bytes) | ("cells", inv, cells, last, first, stop)
+    for v, d in parts:
+        const = (v == v[:1]).all(axis=0) if v.shape[1] <= 256 else np.zeros(v.shape[1], bool)
+        varying = np.flatnonzero(~const)
+        table = None if not len(varying) else _cells(v if len(varying) == v.shape[1] else v[:, varying], d, sep, fmt)
+        k = 0
+        if not const.any():
+            runs.append(("cells", *table, 0, v.shape[1]))
+            continue
+        for col in range(v.shape[1]):
+            if const[col]:
+                text = (fmt(float(np.rint(v[0, col] * 10.0 ** d)) / 10.0 ** d, d) + sep).encode()
+                if runs and runs[-1][0] == "text":
+                    runs[-1] = ("text", runs[-1][1] + text)
+                else:
+                    runs.append(("text", text))
+            else:
+                if runs and runs[-1][0] == "cells" and runs[-1][1] is table[0]:
+                    runs[-1] = runs[-1][:5] + (k + 1,)
+                else:
+                    runs.append(("cells", *table, k, k + 1))
+                k += 1
+    if runs[-1][0] == "text":                 # no separator after the row's last value
+        runs[-1] = ("text", runs[-1][1][:-len(sep.encode())])
+    per_row = isinstance(row_start, np.ndarray)
+    start = None if per_row else np.frombuffer(row_start, np.uint8)
     end = np.frombuffer(row_end, np.uint8)
     chunks = []
     for a in range(0, n, CHUNK):
-        rows = inv[a:a + CHUNK]
-        block = cells[rows]                                               # (r, m, width)
-        last = (cells[rows[:, -1]] != 0).sum(axis=1) - 1                  # the separator after the last value
-        block[np.arange(len(rows)), -1, last] = 0
-        r = len(rows)
-        full = np.concatenate([np.broadcast_to(start, (r, len(start))), block.reshape(r, m * width),
-                               np.broadcast_to(end, (r, len(end)))], axis=1)
-        chunks.append(full.tobytes().translate(None, b"\0"))
+        r = min(CHUNK, n - a)
+        pieces = [row_start[a:a + r] if per_row else np.broadcast_to(start, (r, len(start)))]
+        for i, run in enumerate(runs):
+            if run[0] == "text":
+                pieces.append(np.broadcast_to(np.frombuffer(run[1], np.uint8), (r, len(run[1]))))
+                continue
+            _, inv, cells, last, first, stop = run
+            rows = inv[a:a + r, first:stop]
+            block = cells[rows]                                           # (r, m, words) uint64
+            if i == len(runs) - 1:
+                block[:, -1] = last[rows[:, -1]]                          # no separator after the row's last value
+            pieces.append(block.view(np.uint8).reshape(r, -1))
+        pieces.append(np.broadcast_to(end, (r, len(end))))
+        chunks.append(np.concatenate(pieces, axis=1).tobytes().translate(None, b"\0"))
     return b"".join(chunks)
+
+
+def _cells(v: np.ndarray, decimals: int, sep: str, fmt):
+    """(index of each value's text, the texts with a separator, the texts without one), the texts as
+    rows of uint64 words (8 or 16 bytes, NUL-padded)."""
+    n, m = v.shape
+    scale = 10.0 ** decimals
+    # rounded, row-major whatever the layout of v (rows are gathered), a block of rows at a time (a
+    # block stays in cache: whole-matrix temporaries cost more in page faults than in arithmetic)
+    q = np.empty((n, m), np.int64)
+    for a in range(0, n, CHUNK):
+        block = v[a:a + CHUNK] * scale
+        np.rint(block, out=block)
+        q[a:a + CHUNK] = block
+    lo, hi = int(q.min()), int(q.max())
+    if hi - lo < 1 << 24:                     # the distinct values by counting, not sorting (linear)
+        q -= lo
+        seen = np.bincount(q.ravel(), minlength=hi - lo + 1) > 0
+        uniq = np.flatnonzero(seen) + lo
+        inv = np.take(np.cumsum(seen) - 1, q, out=q)
+    else:
+        uniq, inv = np.unique(q, return_inverse=True)
+        inv = inv.reshape(n, m)
+    texts = [fmt(u / scale, decimals).encode() for u in uniq.tolist()]
+    width = -(-(max(len(t) for t in texts) + 1) // 8) * 8
+    last = np.zeros((len(texts), width), np.uint8)
+    for k, t in enumerate(texts):
+        last[k, :len(t)] = np.frombuffer(t, np.uint8)
+    cells = last.copy()
+    cells[np.arange(len(texts)), [len(t) for t in texts]] = ord(sep)
+    words = width // 8
+    return inv, cells.view(np.uint64).reshape(-1, words), last.view(np.uint64).reshape(-1, words)

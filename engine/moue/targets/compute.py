@@ -11,7 +11,7 @@ from typing import Optional
 import numpy as np
 
 from moue import faps
-from moue.targets.names import ARKIT, OCULUS
+from moue.targets.names import ARKIT, OCULUS, RHUBARB
 
 AU = 1e-5
 
@@ -21,14 +21,23 @@ class Sources:
     face.yaml drives with them, divided by its gain), opening and protrusion (mm)."""
 
     def __init__(self, kb, values: np.ndarray):
-        self.v = np.asarray(values, dtype=np.float64)          # (F, 68), column i = FAP i + 1
-        self.n_frames = len(self.v)
+        # (F, 68), column i = FAP i + 1; kept FAP-major (a row per FAP: contiguous, fast to compute on),
+        # without a copy when ``values`` is a transposed FAP-major array (export.dense_ints)
+        self.rows = np.ascontiguousarray(np.asarray(values, dtype=np.float64).T)
+        self.n_frames = self.rows.shape[1]
         self._param: dict[str, tuple[int, float]] = {}
         for entry in kb.face.lips:
             if entry.param not in self._param:
                 fap = faps.resolve(entry.faps[0])
                 self._param[entry.param] = (fap.number, float(entry.gain))
         self._cache: dict[str, np.ndarray] = {}
+
+    def frames(self, a: int, b: int) -> "Sources":
+        """The same sources over frames a..b-1 (a view)."""
+        part = object.__new__(Sources)
+        part.rows, part._param, part._cache = self.rows[:, a:b], self._param, {}
+        part.n_frames = part.rows.shape[1]
+        return part
 
     def __call__(self, name: str) -> np.ndarray:
         hit = self._cache.get(name)
@@ -40,22 +49,35 @@ class Sources:
             out = (self("UP") + self("LP")) / 2
         elif name in self._param:
             num, gain = self._param[name]
-            out = self.v[:, num - 1] / gain
+            out = self.rows[num - 1] / gain
         else:
-            out = self.v[:, faps.BY_NAME[name].number - 1]
+            out = self.rows[faps.BY_NAME[name].number - 1]
         self._cache[name] = out
         return out
 
 
 def arkit_weights(kb, src: Sources, explain: Optional[str] = None):
-    """(F, 52) weights in 0..1, in ARKit order. With ``explain`` (a control): also its terms' values."""
-    out = np.zeros((src.n_frames, len(ARKIT)))
+    """(F, 52) weights in 0..1, in ARKit order (a transposed view: each control's frames contiguous).
+    With ``explain`` (a control): also its terms' values. Computed a block of frames at a time (the
+    temporaries stay in cache)."""
+    out = np.zeros((len(ARKIT), src.n_frames))
+    if explain is not None:
+        return out.T, _weights(kb, src, out, explain)
+    for a in range(0, src.n_frames, BLOCK):
+        _weights(kb, src.frames(a, a + BLOCK), out[:, a:a + BLOCK], None)
+    return out.T
+
+
+BLOCK = 4096
+
+
+def _weights(kb, src: Sources, out: np.ndarray, explain: Optional[str]) -> list:
     parts = []
     for control, terms in kb.arkit.controls.items():
-        k = ARKIT.index(control)
-        total = np.zeros(src.n_frames)
+        total = out[ARKIT.index(control)]
         for t in terms:
-            x = t.gain * (src(t.source) - t.offset)
+            x = src(t.source) - t.offset
+            x *= t.gain
             if t.gate is not None:
                 g = src(t.gate.source)
                 keep = np.ones(src.n_frames, bool)
@@ -67,8 +89,8 @@ def arkit_weights(kb, src: Sources, explain: Optional[str] = None):
             total += x
             if control == explain:
                 parts.append((t, x))
-        out[:, k] = np.clip(total, 0.0, 1.0)
-    return (out, parts) if explain is not None else out
+        np.clip(total, 0.0, 1.0, out=total)
+    return parts
 
 
 def rotations(src: Sources) -> np.ndarray:
@@ -80,7 +102,7 @@ def rotations(src: Sources) -> np.ndarray:
     return np.stack(cols, axis=1) * AU
 
 
-@dataclass
+@dataclass(frozen=True)
 class Cue:
     start: float
     end: float
@@ -89,32 +111,81 @@ class Cue:
     rule: str             # what chose it: the language table entry, or a from_shapes rule id
 
 
-def phone_cues(kb, utt, src: Sources, fps: float) -> list[Cue]:
+class CueTrack:
+    """Cues as parallel arrays (an hour of speech holds ~50,000 of them): start and end (s), the Oculus
+    viseme and Rhubarb shape as indices into OCULUS and RHUBARB, the rule as an index into ``rules``.
+    Indexing gives `Cue`s (a slice, a list of them), for explain and for tests."""
+
+    def __init__(self, start, end, viseme, shape, rule, rules: list[str]):
+        self.start = np.asarray(start, dtype=np.float64)
+        self.end = np.asarray(end, dtype=np.float64)
+        self.viseme = np.asarray(viseme, dtype=np.int64)
+        self.shape = np.asarray(shape, dtype=np.int64)
+        self.rule = np.asarray(rule, dtype=np.int64)
+        self.rules = rules
+
+    def __len__(self) -> int:
+        return len(self.start)
+
+    def cue(self, i: int) -> Cue:
+        return Cue(float(self.start[i]), float(self.end[i]), OCULUS[self.viseme[i]], RHUBARB[self.shape[i]],
+                   self.rules[self.rule[i]])
+
+    def __getitem__(self, i):
+        if isinstance(i, slice):
+            return [self.cue(k) for k in range(len(self))[i]]
+        return self.cue(range(len(self))[i])
+
+    def __iter__(self):
+        return (self.cue(k) for k in range(len(self)))
+
+    def take(self, idx) -> "CueTrack":
+        return CueTrack(self.start[idx], self.end[idx], self.viseme[idx], self.shape[idx], self.rule[idx], self.rules)
+
+    def at(self, t: float) -> Cue:
+        """The cue showing at time t (the last one from its end on)."""
+        i = int(np.searchsorted(self.start, t, side="right")) - 1
+        return self.cue(min(max(i, 0), len(self) - 1))
+
+
+def _empty(rules=None) -> CueTrack:
+    z = np.zeros(0)
+    return CueTrack(z, z, z, z, z, rules or [])
+
+
+def phone_cues(kb, utt, src: Sources, fps: float) -> CueTrack:
     """One cue per phone by its language's viseme table; Rhubarb's open-vowel variants by the lip opening
     at the phone's widest frame. Without a table for the language: the cues of the lip shapes."""
     cues_kb = kb.cues
     table = cues_kb.languages.get(utt.lang)
     if table is None:
         return shape_cues(kb, arkit_weights(kb, src), fps)
-    of = {ph: v for v, phones in table.items() for ph in phones}
-    opening = src("opening")
     if not utt.phones:
-        return []
+        return _empty()
+    of = {ph: OCULUS.index(v) for v, phones in table.items() for ph in phones}
+    pause = OCULUS.index(cues_kb.pause)       # a pause (or an unlisted phone): the pause viseme
+    viseme = np.fromiter((of.get(b, pause) for b in utt.bases), np.int64, len(utt.phones))
+    opening = src("opening")
     n = src.n_frames
     starts, ends = utt.starts, utt.ends
     f0 = np.minimum(n - 1, np.floor(starts * fps).astype(np.int64))
     f1 = np.minimum(n, np.maximum(f0 + 1, np.ceil(ends * fps).astype(np.int64) + 1))
     # the widest opening of each phone's frames: a running maximum over [f0, f1) per phone
     widest = _window_max(opening, f0, f1)
-    out = []
-    memo: dict = {}
-    for p, w in zip(utt.phones, widest.tolist()):
-        viseme = of.get(p.base, cues_kb.pause)                # a pause (or an unlisted phone): the pause viseme
-        entry = cues_kb.rhubarb[viseme]
-        shape = entry if isinstance(entry, str) else _shape(entry, w)
-        rule = memo.get(viseme) or memo.setdefault(viseme, f"languages.{utt.lang}.{viseme}")
-        out.append(Cue(p.start, p.end, viseme, shape, rule))
-    return out
+    shape = np.zeros(len(viseme), np.int64)
+    for v in np.unique(viseme).tolist():
+        sel = viseme == v
+        entry = cues_kb.rhubarb[OCULUS[v]]
+        if isinstance(entry, str):
+            shape[sel] = RHUBARB.index(entry)
+        else:                                 # the first variant whose `min` the opening reaches
+            w = widest[sel]
+            pick = np.full(len(w), RHUBARB.index(entry[-1].cue))
+            for variant in reversed(entry):
+                pick[w >= variant.min] = RHUBARB.index(variant.cue)
+            shape[sel] = pick
+    rules = [f"languages.{utt.lang}.{v}" for v in OCULUS]
+    return CueTrack(starts, ends, viseme, shape, viseme, rules)
 
 
 def _window_max(x: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -144,10 +215,14 @@ def _shape(entry, opening: float) -> str:
     return next((v.cue for v in entry if opening >= v.min), entry[-1].cue)
 
 
-def shape_cues(kb, weights: np.ndarray, fps: float) -> list[Cue]:
-    """Cues from the ARKit weights alone (a .fap input): the first from_shapes rule each frame matches."""
+def shape_cues(kb, weights: np.ndarray, fps: float) -> CueTrack:
+    """Cues from the ARKit weights alone (a .fap input): the first from_shapes rule each frame matches;
+    a run of frames with one rule is one cue, from its first frame to the next run's (the last one ends
+    at the last frame)."""
     rules = kb.cues.from_shapes
     F = len(weights)
+    if F == 0:
+        return _empty([r.id for r in rules])
     choice = np.full(F, len(rules) - 1)
     undecided = np.ones(F, bool)
     for i, rule in enumerate(rules):
@@ -159,63 +234,79 @@ def shape_cues(kb, weights: np.ndarray, fps: float) -> list[Cue]:
                     ok &= {"gt": w > bound, "ge": w >= bound, "lt": w < bound, "le": w <= bound}[op]
         choice[ok] = i
         undecided &= ~ok
-    out = []
-    start = 0
-    for f in range(1, F + 1):
-        if f == F or choice[f] != choice[start]:
-            rule = rules[int(choice[start])]
-            end = f / fps if f < F else (F - 1) / fps if F > 1 else 1 / fps
-            out.append(Cue(start / fps, max(end, start / fps), kb.cues.oculus_of_shape[rule.cue], rule.cue, rule.id))
-            start = f
-    return [c for c in out if c.end > c.start] or out[:1]
+    first = np.flatnonzero(np.r_[True, choice[1:] != choice[:-1]])
+    start = first / fps
+    end = np.r_[first[1:] / fps, (F - 1) / fps if F > 1 else 1 / fps]
+    end = np.maximum(end, start)
+    shapes = np.array([RHUBARB.index(r.cue) for r in rules])
+    visemes = np.array([OCULUS.index(kb.cues.oculus_of_shape[r.cue]) for r in rules])
+    c = choice[first]
+    track = CueTrack(start, end, visemes[c], shapes[c], c, [r.id for r in rules])
+    keep = np.flatnonzero(track.end > track.start)
+    return track.take(keep) if len(keep) else track.take(slice(0, 1))
 
 
-def hold(cues: list[Cue], min_hold: float, protected) -> list[Cue]:
+def hold(cues: CueTrack, min_hold: float, protected) -> CueTrack:
     """Merge cues shorter than ``min_hold`` into their neighbour (the previous one, or the next at the
-    start), except protected visemes; then merge equal neighbours. One pass: linear in the cues."""
-    out: list[Cue] = []
-    pending_start = None
-    for c in cues:
-        if pending_start is not None:
-            c = Cue(pending_start, c.end, c.viseme, c.shape, c.rule)
-            pending_start = None
-        short = c.end - c.start < min_hold - 1e-9 and c.viseme not in protected
-        if short and out:
-            out[-1] = Cue(out[-1].start, c.end, out[-1].viseme, out[-1].shape, out[-1].rule)
-        elif short:
-            pending_start = c.start
-        elif out and (out[-1].viseme, out[-1].shape) == (c.viseme, c.shape):
-            out[-1] = Cue(out[-1].start, c.end, c.viseme, c.shape, out[-1].rule)
-        else:
-            out.append(c)
-    if pending_start is not None and out:
-        out[-1] = Cue(out[-1].start, max(out[-1].end, pending_start), out[-1].viseme, out[-1].shape, out[-1].rule)
-    return out
+    start), except protected visemes; then merge equal neighbours. Arrays throughout: the cues kept are
+    the long (or protected) ones, each absorbing the short ones after it; a run of kept cues with one
+    viseme and shape is one cue, with its first cue's start and rule, up to where the next run starts."""
+    n = len(cues)
+    if n == 0:
+        return cues
+    eps = 1e-9
+    prot = np.isin(cues.viseme, [OCULUS.index(v) for v in protected])
+    s0 = cues.start[0]
+    # at the start, short cues gather into the first cue whose end is min_hold past the first start
+    lead = np.flatnonzero((cues.end - s0 >= min_hold - eps) | prot)
+    if len(lead) == 0:
+        return _empty(cues.rules)
+    k = int(lead[0])
+    keep = (cues.end - cues.start >= min_hold - eps) | prot
+    keep[:k + 1] = False
+    keep[k] = True
+    kept = np.flatnonzero(keep)
+    key = cues.viseme[kept] * len(RHUBARB) + cues.shape[kept]
+    heads = kept[np.r_[True, key[1:] != key[:-1]]]        # the first kept cue of each run
+    last = np.r_[heads[1:] - 1, n - 1]                      # the last cue (kept or short) each run takes in
+    start = cues.start[heads].copy()
+    start[0] = s0
+    return CueTrack(start, cues.end[last], cues.viseme[heads], cues.shape[heads], cues.rule[heads], cues.rules)
 
 
-def contiguous(cues: list[Cue], duration: float, cues_kb) -> list[Cue]:
+def contiguous(cues: CueTrack, duration: float, cues_kb) -> CueTrack:
     """Cues that start at 0, touch each other and end at ``duration`` (the pause viseme fills the gaps)."""
-    pause = cues_kb.pause
-    shape = _shape(cues_kb.rhubarb[pause], 0.0)
-    out: list[Cue] = []
-    t = 0.0
-    for c in cues:
-        if c.start > t + 1e-9:
-            out.append(Cue(t, c.start, pause, shape, "gap"))
-        out.append(Cue(max(t, c.start), c.end, c.viseme, c.shape, c.rule))
-        t = c.end
-    if duration > t + 1e-9:
-        out.append(Cue(t, duration, pause, shape, "gap"))
-    return [c for c in out if c.end > c.start]
+    pause = OCULUS.index(cues_kb.pause)
+    shape = RHUBARB.index(_shape(cues_kb.rhubarb[cues_kb.pause], 0.0))
+    rules = list(cues.rules) + ["gap"]
+    gap_rule = len(rules) - 1
+    n = len(cues)
+    prev = np.r_[0.0, cues.end[:-1]] if n else np.zeros(0)  # where the previous cue ended
+    gap = cues.start > prev + 1e-9
+    s = np.maximum(prev, cues.start)
+    tail = duration > (cues.end[-1] if n else 0.0) + 1e-9
+    # interleave: before cue i its gap (if any); after the last cue, the tail gap
+    start = np.empty(2 * n + 1)
+    end = np.empty(2 * n + 1)
+    vis = np.empty(2 * n + 1, np.int64)
+    shp = np.empty(2 * n + 1, np.int64)
+    rule = np.empty(2 * n + 1, np.int64)
+    present = np.zeros(2 * n + 1, bool)
+    start[0:2 * n:2], end[0:2 * n:2], present[0:2 * n:2] = prev, cues.start, gap
+    vis[0::2], shp[0::2], rule[0::2] = pause, shape, gap_rule
+    start[1::2], end[1::2], present[1::2] = s, cues.end, True
+    vis[1::2], shp[1::2], rule[1::2] = cues.viseme, cues.shape, cues.rule
+    start[2 * n], end[2 * n], present[2 * n] = (cues.end[-1] if n else 0.0), duration, tail
+    keep = present & (end > start)
+    return CueTrack(start[keep], end[keep], vis[keep], shp[keep], rule[keep], rules)
 
 
-def viseme_weights(cues: list[Cue], n_frames: int, fps: float) -> np.ndarray:
+def viseme_weights(cues: CueTrack, n_frames: int, fps: float) -> np.ndarray:
     """(F, 15) Oculus weights: the frame's cue at 1, softened over 3 frames (1/4, 1/2, 1/4): rows sum to 1."""
     w = np.zeros((n_frames, len(OCULUS)))
-    starts = np.array([c.start for c in cues])
     t = np.arange(n_frames) / fps
-    idx = np.clip(np.searchsorted(starts, t + 1e-9, side="right") - 1, 0, len(cues) - 1)
-    w[np.arange(n_frames), [OCULUS.index(cues[i].viseme) for i in idx]] = 1.0
+    idx = np.clip(np.searchsorted(cues.start, t + 1e-9, side="right") - 1, 0, len(cues) - 1)
+    w[np.arange(n_frames), cues.viseme[idx]] = 1.0
     if n_frames > 2:
         pad = np.vstack([w[:1], w, w[-1:]])
         w = 0.25 * pad[:-2] + 0.5 * pad[1:-1] + 0.25 * pad[2:]

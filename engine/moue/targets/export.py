@@ -43,11 +43,12 @@ def pick_format(fmt: Optional[str], out, by_extension: dict = BY_EXTENSION) -> s
 
 
 def dense_ints(table) -> np.ndarray:
-    """(F, 68) of the values as a .fap file holds them (integers)."""
-    out = np.zeros((table.n_frames, 68))
+    """(F, 68) of the values as a .fap file holds them (integers): a transposed view of FAP-major rows,
+    which Sources reads without a copy."""
+    out = np.zeros((68, table.n_frames))
     if table.used:
-        out[:, np.array(table.used) - 1] = table.ints()
-    return out
+        out[np.array(table.used) - 1] = np.rint(table.rows)
+    return out.T
 
 
 def avatar(kb, values: np.ndarray, fps: float, utt=None, sound: str = "") -> Avatar:
@@ -113,7 +114,7 @@ def explain_control(kb, table, fps: float, at: float, name: str, utt=None) -> st
         out.append(f"  {t.id}: {t.gain:g} x ({t.source} {float(src(t.source)[f]):.3f} - {t.offset:g}) = {x[f]:.4f}"
                    f"{gate} @ {kb.origin(ark, ('controls', name, i))}")
     a = avatar(kb, values, fps, utt)
-    cue = next((c for c in a.cues if c.start <= f / fps < c.end), a.cues[-1])
+    cue = a.cues.at(f / fps)
     out.append(f"  mouth cue: {cue.viseme} / Rhubarb {cue.shape} ({cue.start:.3f}-{cue.end:.3f} s) by {cue.rule} "
                "@ expressions/targets/cues.yaml")
     return "\n".join(out)

@@ -10,6 +10,7 @@ from xml.sax.saxutils import escape
 import numpy as np
 
 from moue.targets.names import ARKIT, LIVELINK, LIVELINK_ROTATIONS, OCULUS
+from moue.targets.names import RHUBARB as SHAPES
 
 
 @dataclass
@@ -17,7 +18,7 @@ class Avatar:
     fps: float
     weights: np.ndarray             # (F, 52) ARKit order
     rotations: np.ndarray           # (F, 9) radians, Live Link order
-    cues: list                      # moue.targets.compute.Cue, contiguous from 0 to duration
+    cues: object                    # moue.targets.compute.CueTrack, contiguous from 0 to duration
     visemes: np.ndarray             # (F, 15) Oculus weights
     cue_kb: object                  # the Cues model (names of the other targets)
     duration: float
@@ -50,15 +51,31 @@ def livelink(a: Avatar) -> str:
     """Live Link Face CSV: Timecode, BlendShapeCount (61), the 52 shapes, the 9 rotations; a row a frame."""
     from moue.io.fastfmt import float_rows
     head = ",".join(["Timecode", "BlendShapeCount", *LIVELINK, *LIVELINK_ROTATIONS])
-    body = float_rows(np.concatenate([np.rint(a.weights * 1e4) / 1e4, a.rotations], axis=1), 6, ",").decode()
-    if abs(a.fps - round(a.fps)) < 1e-9:            # whole frame rates: a prefix per second, a suffix per frame
-        per = int(round(a.fps))
-        seconds = [_timecode(k * per, a.fps)[:9] for k in range((a.n_frames + per - 1) // per)]
-        frames = [f"{fr:02d}.000,61," for fr in range(per)]
-        codes = [seconds[f // per] + frames[f % per] for f in range(a.n_frames)]
-    else:
-        codes = [_timecode(f, a.fps) + ",61," for f in range(a.n_frames)]
-    return head + "\n" + "".join(c + row + "\n" for c, row in zip(codes, body.split("\n")))
+    codes = _timecodes(a.n_frames, a.fps, ",61,")
+    body = float_rows([a.weights, a.rotations], [4, 6], ",", row_start=codes)
+    return head + "\n" + body.decode()
+
+
+def _timecodes(n: int, fps: float, after: str) -> np.ndarray:
+    """(n, k) uint8: the timecode of each frame, then ``after`` (NUL-padded on the left where the texts
+    differ in length)."""
+    if abs(fps - round(fps)) < 1e-9 and 0 < round(fps) <= 100 and n and (n - 1) // round(fps) < 100 * 3600:
+        per = int(round(fps))                # whole frame rates (under 100 h): the digits by arithmetic
+        f = np.arange(n)
+        sec, fr = f // per, f % per
+        fields = [sec // 3600, sec // 60 % 60, sec % 60, fr]
+        out = np.empty((n, 15 + len(after)), np.uint8)
+        for k, x in enumerate(fields):
+            out[:, 3 * k] = 48 + x // 10 % 10
+            out[:, 3 * k + 1] = 48 + x % 10
+            out[:, 3 * k + 2] = ord(":")
+        out[:, 11] = ord(".")
+        out[:, 12:15] = ord("0")
+        out[:, 15:] = np.frombuffer(after.encode(), np.uint8)
+        return out
+    texts = [(_timecode(f, fps) + after).encode() for f in range(n)]
+    width = max((len(t) for t in texts), default=0)
+    return np.frombuffer(b"".join(t.rjust(width, b"\0") for t in texts), np.uint8).reshape(n, width)
 
 
 def _json_rows(m: np.ndarray, decimals: int) -> str:
@@ -82,14 +99,23 @@ def _ms(t: float) -> int:
     return int(round(t * 1000))
 
 
+def _ms_all(t: np.ndarray) -> list[int]:
+    """_ms of every time (rounded half to even, as round() does)."""
+    return np.rint(np.asarray(t) * 1000).astype(np.int64).tolist()
+
+
 def talkinghead(a: Avatar) -> str:
     """The object TalkingHead's speakAudio takes (without the audio, which the page adds)."""
     th = a.cue_kb.talkinghead
+    names = [th.get(v) for v in OCULUS]
     used = [k for k in range(len(ARKIT)) if a.weights[:, k].any()]
-    doc = {"words": [w[0] for w in a.words], "wtimes": [_ms(w[1]) for w in a.words],
-           "wdurations": [_ms(w[2]) - _ms(w[1]) for w in a.words],
-           "visemes": [th[c.viseme] for c in a.cues], "vtimes": [_ms(c.start) for c in a.cues],
-           "vdurations": [_ms(c.end) - _ms(c.start) for c in a.cues],
+    w0, w1 = [w[1] for w in a.words], [w[2] for w in a.words]
+    c0, c1 = np.array(_ms_all(a.cues.start)), np.array(_ms_all(a.cues.end))
+    wt = np.array(_ms_all(w0), dtype=np.int64)
+    doc = {"words": [w[0] for w in a.words], "wtimes": wt.tolist(),
+           "wdurations": (np.array(_ms_all(w1), dtype=np.int64) - wt).tolist(),
+           "visemes": [names[i] for i in a.cues.viseme.tolist()], "vtimes": c0.tolist(),
+           "vdurations": (c1 - c0).tolist(),
            "anim": {"name": "moue", "dt": [round(1000 / a.fps, 3)] * a.n_frames}}
     text = json.dumps(doc, separators=(",", ":"), ensure_ascii=False)[:-2]      # open the anim object again
     vs = ",".join(f'"{ARKIT[k]}":' + _json_rows(a.weights[:, k][None, :], 4)[1:-1] for k in used)
@@ -98,22 +124,27 @@ def talkinghead(a: Avatar) -> str:
 
 def oculus(a: Avatar) -> str:
     doc = {"format": "moue-oculus-visemes", "version": 1, "fps": a.fps, "frames": a.n_frames,
-           "visemes": list(OCULUS),
-           "cues": [{"start": round(c.start, 4), "end": round(c.end, 4), "viseme": c.viseme} for c in a.cues]}
-    return json.dumps(doc, separators=(",", ":"))[:-1] + ',"weights":' + _json_rows(a.visemes, 3) + "}\n"
+           "visemes": list(OCULUS)}
+    c = a.cues
+    cues = ",".join(f'{{"start":{round(s, 4)!r},"end":{round(e, 4)!r},"viseme":"{OCULUS[v]}"}}'
+                    for s, e, v in zip(c.start.tolist(), c.end.tolist(), c.viseme.tolist()))
+    return (json.dumps(doc, separators=(",", ":"))[:-1] + ',"cues":[' + cues + '],"weights":'
+            + _json_rows(a.visemes, 3) + "}\n")
 
 
 def _centis(a: Avatar) -> list[tuple[str, str, str]]:
     """Rhubarb's cues at its 2-decimal times, still contiguous (a cue rounded to nothing is dropped)."""
     out = []
-    for c in a.cues:
-        s, e = f"{c.start:.2f}", f"{c.end:.2f}"
+    c = a.cues
+    for start, end, k in zip(c.start.tolist(), c.end.tolist(), c.shape.tolist()):
+        shape = SHAPES[k]
+        s, e = f"{start:.2f}", f"{end:.2f}"
         if out:
             s = out[-1][1]
-        if out and c.shape == out[-1][2]:                # the same mouth: one cue
-            out[-1] = (out[-1][0], e, c.shape)
+        if out and shape == out[-1][2]:                  # the same mouth: one cue
+            out[-1] = (out[-1][0], e, shape)
         elif float(e) > float(s):
-            out.append((s, e, c.shape))
+            out.append((s, e, shape))
         elif out:
             out[-1] = (out[-1][0], e, out[-1][2])
     return out
@@ -147,28 +178,41 @@ def moho(a: Avatar, dat_fps: float = 24.0) -> str:
     pb = a.cue_kb.preston_blair
     lines = ["MohoSwitch1"]
     last = None
-    for c in a.cues:
-        frame = int(round(c.start * dat_fps)) + 1
+    c = a.cues
+    for start, k in zip(c.start.tolist(), c.shape.tolist()):
+        shape = SHAPES[k]
+        frame = int(round(start * dat_fps)) + 1
         if last is not None and frame <= last[0]:
-            lines[-1] = f"{last[0]} {pb[c.shape]}"          # two cues on one frame: the later one shows
-            last = (last[0], c.shape)
+            lines[-1] = f"{last[0]} {pb[shape]}"            # two cues on one frame: the later one shows
+            last = (last[0], shape)
             continue
-        lines.append(f"{frame} {pb[c.shape]}")
-        last = (frame, c.shape)
+        lines.append(f"{frame} {pb[shape]}")
+        last = (frame, shape)
     return "\n".join(lines) + "\n"
 
 
+def _utf8_offsets(text: str) -> np.ndarray:
+    """The UTF-8 byte offset of every character position of ``text`` (len + 1 entries)."""
+    cp = np.frombuffer(text.encode("utf-32-le"), np.uint32)
+    size = 1 + (cp >= 0x80).astype(np.int64) + (cp >= 0x800) + (cp >= 0x10000)
+    return np.r_[0, np.cumsum(size)]
+
+
 def polly(a: Avatar) -> str:
-    """Amazon Polly speech marks: JSON lines of word marks (UTF-8 byte offsets) and viseme marks (ms)."""
-    marks = []
-    for text, start, _, c0, c1 in a.words:
-        b0 = len(a.text[:c0].encode("utf-8"))
-        b1 = b0 + len(a.text[c0:c1].encode("utf-8"))
-        marks.append((_ms(start), 0, {"time": _ms(start), "type": "word", "start": b0, "end": b1, "value": text}))
-    for c in a.cues:
-        marks.append((_ms(c.start), 1, {"time": _ms(c.start), "type": "viseme", "value": a.cue_kb.polly[c.viseme]}))
-    marks.sort(key=lambda m: (m[0], m[1]))
-    return "".join(json.dumps(m[2], separators=(",", ":"), ensure_ascii=False) + "\n" for m in marks)
+    """Amazon Polly speech marks: JSON lines of word marks (UTF-8 byte offsets) and viseme marks (ms),
+    in time order (a word before the viseme starting with it)."""
+    at = _utf8_offsets(a.text).tolist()
+    wt = _ms_all([w[1] for w in a.words])
+    quote = json.encoder.encode_basestring                 # what json.dumps(ensure_ascii=False) quotes with
+    words = [f'{{"time":{t},"type":"word","start":{at[c0]},"end":{at[c1]},"value":{quote(text)}}}'
+             for (text, _, _, c0, c1), t in zip(a.words, wt)]
+    value = [json.dumps(a.cue_kb.polly.get(v), ensure_ascii=False) for v in OCULUS]
+    vt = _ms_all(a.cues.start)
+    visemes = [f'{{"time":{t},"type":"viseme","value":{value[v]}}}' for t, v in zip(vt, a.cues.viseme.tolist())]
+    times = np.array(wt + vt, np.int64)
+    kinds = np.r_[np.zeros(len(words), np.int64), np.ones(len(visemes), np.int64)]
+    lines = words + visemes
+    return "".join(lines[i] + "\n" for i in np.lexsort((kinds, times)).tolist())
 
 
 # format -> (the extensions it may be written with, the writer)
