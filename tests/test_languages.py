@@ -104,10 +104,10 @@ def test_an_invented_language_from_yaml_only(run, tmp_path):
     text = text.replace("bilabial: [p, b, m]", "bilabial: [p, b, m, q]")
     text = text.replace("  nf: f          #", "  q: p\n  nf: f          #")
     lang.write_text(text)
-    speech = kb_dir / "rules/zz/speech.yaml"
-    s = speech.read_text().replace("{id: zz.g2p.q, in: q, out: k}", "{id: zz.g2p.q, in: q, out: q}")
-    s = s.replace("  - {id: zz.g2p.qu, in: qu, out: k w, source: \"italian_lts 19.90\"}\n", "")
-    s = s.replace("w: 39, p: 78,", "w: 39, q: 60, p: 78,")
+    speech = kb_dir / "rules/zz/speech.yaml"            # the skeleton: one letter, one phone; q added
+    s = speech.read_text().replace('alphabet: "aeiou', 'alphabet: "qaeiou')
+    s = s.replace('rules:\n', 'rules:\n  - {id: zz.g2p.q, in: q, out: q}\n')
+    s = s.replace('"w": 39, "p": 78,', '"w": 39, "q": 60, "p": 78,')
     speech.write_text(s)
     co = kb_dir / "rules/zz/coarticulation.yaml"
     co.write_text(co.read_text().replace("  - [u]\n  - [o, O]\n  - [i]\n  - [e, E]\n  - [a]",
@@ -162,3 +162,59 @@ def test_tutorial_commands_run_in_order(tmp_path):
 
 def test_readme_links_the_tutorial():
     assert "docs/new-language.md" in (ROOT / "README.md").read_text()
+
+
+def test_scaffold_speech_is_a_neutral_skeleton_of_every_knob(run, tmp_path):
+    from moue.kb.speech_model import Speech, StressModel
+    from moue.kb.yamlload import load_file
+    assert run("kb", "new", "xx", "--from", "it", "-o", tmp_path / "kb").code == 0
+    path = tmp_path / "kb/rules/xx/speech.yaml"
+    data = load_file(path).data
+    for name, field in Speech.model_fields.items():
+        if name != "provenance":
+            assert (field.alias or name) in data, name            # every field present...
+    for name in StressModel.model_fields:
+        assert name in data["stress"], name
+    text = path.read_text()
+    commented = [k for k in data if not re.search(rf"(?m)^# .*\n(?:# .*\n)*{k}:|^{k}: .*#", text)]
+    assert commented in ([], ["provenance"]), commented           # ...and commented
+    # ...with neutral values: no Italian morphology, no transliteration erasing other letters
+    assert data["transliterate"] == {} and data["inflection"] == {} and data["suffixes"] == []
+    assert data["lexicon"] == {} and data["derivations"] == [] and data["glides"] == {}
+    assert [r["in"] for r in data["rules"]] == [r["out"] for r in data["rules"]]   # one letter, one phone
+    assert data["durations"]["source"].startswith("COPIED from it")
+    # the Italian voice is not the new language's: its festival block is a commented template
+    manifest = (tmp_path / "kb/rules/xx/language.yaml").read_text()
+    assert "\nfestival:" not in manifest and "# festival:" in manifest and "#   stress: phone" in manifest
+    # and the skeleton reads text as written
+    out = tmp_path / "x.tsv"
+    assert run("phonemes", "pane", "--kb", tmp_path / "kb", "--lang", "xx", "-o", out).code == 0
+    assert [line.split("\t")[0] for line in out.read_text().splitlines()] == ["#", "p", "a1", "n", "e", "#"]
+
+
+def test_festival_stress_on_syllables_becomes_the_stress_mark(kb):
+    """A voice that marks stress on the syllable (festival.stress: syllable): its vowels get the phone
+    set's stress mark, so Festival timing picks the stressed targets the built-in model picks."""
+    from moue.speech.festival import _read
+    lk = kb.language("it")
+    segs = "#\t0\t0.1\t0\np\t0.1\t0.2\t1\na\t0.2\t0.3\t1\nn\t0.3\t0.4\t0\ne\t0.4\t0.5\t0\n#\t0.5\t0.6\t0\n"
+    words = "pane\t0.1\t0.5\n"
+    assert [p.symbol for p in _read(lk, segs, words, "pane", "<t>").phones] == ["#", "p", "a", "n", "e", "#"]
+    syll = lk.manifest.model_copy(update={"festival": lk.manifest.festival.model_copy(update={"stress": "syllable"})})
+    lk2 = type(lk).__new__(type(lk))
+    lk2.__dict__.update(lk.__dict__, manifest=syll)
+    assert [p.symbol for p in _read(lk2, segs, words, "pane", "<t>").phones] == ["#", "p", "a1", "n", "e", "#"]
+
+
+@needs_festival
+def test_italian_festival_syllable_stress_agrees_with_its_phone_marks(kb):
+    """Italian lp_diphone marks stress both ways: reading it from the syllables gives the same phones."""
+    from moue.speech.festival import festival_utterance
+    lk = kb.language("it")
+    text = "la mamma mostra il quadro nuovo alla bambina"
+    by_phone = [p.symbol for p in festival_utterance(lk, text).phones]
+    syll = lk.manifest.model_copy(update={"festival": lk.manifest.festival.model_copy(update={"stress": "syllable"})})
+    lk2 = type(lk).__new__(type(lk))
+    lk2.__dict__.update(lk.__dict__, manifest=syll)
+    assert [p.symbol for p in festival_utterance(lk2, text).phones] == by_phone
+    assert sum(s.endswith("1") for s in by_phone) == 8

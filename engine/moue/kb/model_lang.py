@@ -69,6 +69,11 @@ class Festival(Strict):
     """Text encoding Festival expects for this voice (Italian: latin-1, see formats.md §1.4)."""
     packages: list[str]
     """Debian packages providing Festival and the voice (named in the error when they are missing)."""
+    stress: Optional[Literal["phone", "syllable"]] = None
+    """Where the voice marks stress. phone: on its phone names (Italian a1); syllable: on the syllable
+    (Festival's R:SylStructure.parent.stress), which moue turns into the phone set's stress mark on the
+    syllable's vowel, so Festival and built-in timing select the same (stressed) targets. Default: phone
+    when the phone set has a stress mark, else syllable (English 'radio')."""
 
 
 class SpeechRate(Strict):

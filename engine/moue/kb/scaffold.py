@@ -15,6 +15,7 @@ from typing import Optional
 from moue.errors import MoueError, Problem
 from moue.io.atomic import refuse_existing, write_all
 from moue.kb.load import TOP_FILES, default_kb_dir, load_manifest_only
+from moue.kb.speech_skeleton import speech_skeleton
 
 GUIDE = {
     "language": ["The manifest: phone set (stress mark, pause symbol), the phoneme inventory, the classes",
@@ -98,6 +99,7 @@ def _plan(root: Path, source: str, lang: str, name: Optional[str], out: Path) ->
     map_name = f"visemes-from-{source}.yaml"
     manifest = re.sub(r"(?m)^files:\n", f"files:\n  viseme_map: {map_name}             # moue kb map-visemes --lang "
                       f"{lang}\n", manifest, count=1)
+    manifest = _festival_template(manifest, source)
     files = src.manifest.files
     plan[dst_dir / "language.yaml"] = _with_header(manifest, _header("language", lang, source))
     plan[dst_dir / map_name] = _identity_map(root, source, lang, files.visemes["neutral"])
@@ -106,6 +108,9 @@ def _plan(root: Path, source: str, lang: str, name: Optional[str], out: Path) ->
                        ("lexicon_import", "lexicon-import")):
         rel = getattr(files, role)
         if rel is None:
+            continue
+        if role == "speech":            # not the source's grammar: a neutral skeleton of every knob
+            plan[dst_dir / rel] = speech_skeleton(root, source, lang, src.manifest, rel, _header(kind, lang, source))
             continue
         text = (src_dir / rel).read_text(encoding="utf-8")
         text = rule_prefix.sub(f"id: {lang}.", text)
@@ -119,6 +124,17 @@ def _plan(root: Path, source: str, lang: str, name: Optional[str], out: Path) ->
                       count=1)
         plan[vis / f"{emo}.yaml"] = _with_header(text, _header("visemes", lang, source))
     return plan
+
+
+def _festival_template(manifest: str, source: str) -> str:
+    """The source's festival: block (its voice speaks the source language) becomes a commented template."""
+    template = ("# festival:                       # when Festival has a voice for the language (--speech festival):\n"
+                "#   voice: voice_NAME             # the voice's Scheme function: festival -b '(print (voice.list))'\n"
+                "#   encoding: utf-8               # the text encoding the voice reads (Italian latin-1, Czech iso-8859-2)\n"
+                "#   packages: [festival, festvox-NAME]   # Debian packages, named in the error when missing\n"
+                "#   stress: phone                 # phone: stress marks on Festival's phones; syllable: on its syllables\n"
+                "#                                 # (R:SylStructure.parent.stress), turned into the stress mark\n")
+    return re.sub(r"(?m)^festival:\n(?:  .*\n)*", template, manifest, count=1)
 
 
 def _identity_map(root: Path, source: str, lang: str, neutral_rel: str) -> str:

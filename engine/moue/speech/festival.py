@@ -103,6 +103,8 @@ def _read(lk, segs_text: str, words_text: str, text: str, path: str) -> Utteranc
             k = j + 1
         words.append([name, a, b, None, None])
     phones: list[Phone] = []
+    # where the voice marks stress (language.yaml festival.stress): on the phones, or on the syllables
+    by_syllable = (lk.manifest.festival.stress or ("phone" if sym.mark else "syllable")) == "syllable"
     for n, line in enumerate(segs_text.splitlines(), 1):
         name, a, b, stress = line.split("\t")
         start, end = float(a), float(b)
@@ -111,8 +113,8 @@ def _read(lk, segs_text: str, words_text: str, text: str, path: str) -> Utteranc
             raise MoueError(Problem("--speech festival", n, 1, "IN003", f"Festival produced phone '{name}', which "
                                     f"the '{lk.id}' phone set does not have"))
         base, stressed = parsed
-        if base != "pause" and not sym.mark and sym.type_of(base) == "vowel":
-            stressed = stress.strip() == "1"          # English 'radio': stress lives on the syllable
+        if base != "pause" and by_syllable and sym.type_of(base) == "vowel":
+            stressed = stressed or stress.strip() == "1"      # the syllable carries it (English 'radio')
         w = -1
         if base != "pause":
             for i, (_, ws, we) in enumerate(fwords):
