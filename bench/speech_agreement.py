@@ -1,7 +1,10 @@
-"""Agreement of the built-in Italian model with Festival's Italian (voice_lp_diphone), word by word.
+"""Agreement of a language's built-in model with its Festival voice (Italian: voice_lp_diphone), word
+by word.
 
     python bench/speech_agreement.py [WORDS.txt]   (default: tests/data/it_words_heldout.txt)
     python bench/speech_agreement.py --lexicon tests/data/it_words.txt   (print lexicon entries)
+    python bench/speech_agreement.py --lang cs --frequent 1:1000   (any language whose manifest names a
+                                                                    Festival voice; --kb DIR for another KB)
 
 Prints: share of words with an identical phoneme string, share with the stress on the same phone,
 mean absolute duration difference per phone (ms, over words with identical strings, pauses excluded),
@@ -86,10 +89,36 @@ from moue.speech.builtin import g2p_for, text_to_utterance
 ROOT = Path(__file__).resolve().parent.parent
 
 
-def festival_words(words: list[str]) -> dict[str, list[tuple[str, float]]]:
+def festival_words(words: list[str], lk=None) -> dict[str, list[tuple[str, float]]]:
+    """Festival's segments of each word (in batches: one long session can crash the Czech voice)."""
+    out: dict = {}
+    for i in range(0, len(words), 400):
+        out.update(_safe_batch(words[i:i + 400], lk))
+    return out
+
+
+CRASHED: list[str] = []
+
+
+def _safe_batch(words: list[str], lk) -> dict:
+    """A batch; when Festival crashes on one of its words, halves until that word is found and left out
+    (listed in CRASHED, not counted)."""
+    try:
+        return _festival_batch(words, lk)
+    except subprocess.CalledProcessError:
+        if len(words) == 1:
+            CRASHED.append(words[0])
+            return {}
+        mid = len(words) // 2
+        return {**_safe_batch(words[:mid], lk), **_safe_batch(words[mid:], lk)}
+
+
+def _festival_batch(words: list[str], lk=None) -> dict[str, list[tuple[str, float]]]:
+    fest = lk.manifest.festival if lk is not None else None
+    voice, encoding = (fest.voice, fest.encoding) if fest is not None else ("voice_lp_diphone", "latin-1")
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "w.tsv"
-        lines = ["(voice_lp_diphone)", f'(set! fd (fopen "{out}" "w"))']
+        lines = [f"({voice})", f'(set! fd (fopen "{out}" "w"))']
         for w in words:
             lines.append(f'(set! u (SynthText "{w}"))')
             lines.append(f'(format fd "WORD\\t{w}\\n")')
@@ -97,26 +126,27 @@ def festival_words(words: list[str]) -> dict[str, list[tuple[str, float]]]:
                          "(utt.relation.items u 'Segment))")
         lines.append("(fclose fd)")
         job = Path(tmp) / "job.scm"
-        job.write_bytes("\n".join(lines).encode("latin-1"))
+        job.write_bytes("\n".join(lines).encode(encoding))
         subprocess.run(["festival", "-b", str(job)], check=True, capture_output=True)
         res: dict[str, list] = {}
         cur = None
-        for line in out.read_text(encoding="latin-1").splitlines():
+        for line in out.read_text(encoding=encoding).splitlines():
             f = line.split("\t")
             if f[0] == "WORD":
                 cur = res.setdefault(f[1], [])
+                cur.clear()
             elif f[0] != "#":
                 cur.append((f[0], float(f[1]) * 1000))
         return res
 
 
 def frequent_words(lk, first: int, last: int) -> list[str]:
-    """Italian words by frequency (wordfreq's top list: an objective sample of common words, function
+    """The language's words by frequency (wordfreq's top list: an objective sample of common words, function
     words and inflected forms included), keeping those of 3+ letters of the G2P alphabet (not elided
     forms such as all'interno: two words)."""
     from wordfreq import top_n_list          # optional: only this mode needs it
     alphabet = set(g2p_for(lk).sp.alphabet)
-    out = [w for w in top_n_list("it", 20_000) if len(w) >= 3 and w.isalpha() and all(c in alphabet for c in w)]
+    out = [w for w in top_n_list(lk.id, 20_000) if len(w) >= 3 and w.isalpha() and all(c in alphabet for c in w)]
     return out[first - 1:last]
 
 
@@ -137,7 +167,8 @@ def agreement(lk, words: list[str], fest: dict) -> tuple[int, int, list[float], 
             diffs += [abs(x - y) for (_, x), (_, y) in zip(ours, theirs)]
         else:
             mismatches.append((w, " ".join(a), " ".join(b)))
-        stress += [i for i, s in enumerate(a) if s.endswith("1")] == [i for i, s in enumerate(b) if s.endswith("1")]
+        mark = lk.manifest.phone_set.stress_mark or "\0"
+        stress += [i for i, s in enumerate(a) if s.endswith(mark)] == [i for i, s in enumerate(b) if s.endswith(mark)]
     return same, stress, diffs, mismatches
 
 
@@ -145,17 +176,23 @@ def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("words", nargs="?", type=Path, default=ROOT / "tests/data/it_words_heldout.txt")
     ap.add_argument("--lexicon", action="store_true")
+    ap.add_argument("--lang", default="it")
+    ap.add_argument("--kb", type=Path, default=None)
     ap.add_argument("--frequent", metavar="FROM:TO",
-                    help="instead of a file, the Italian words of ranks FROM..TO (1-based) among those of 3 or "
+                    help="instead of a file, the words of ranks FROM..TO (1-based) among those of 3 or "
                          "more letters of the alphabet, by frequency (needs `pip install wordfreq==3.1.1`)")
     args = ap.parse_args()
-    lk = load_kb().language("it")
+    lk = load_kb(args.kb).language(args.lang)
     if args.frequent:
         words = frequent_words(lk, *map(int, args.frequent.split(":")))
         args.words = Path(f"wordfreq ranks {args.frequent}")
     else:
         words = [w.strip() for w in args.words.read_text(encoding="utf-8").splitlines() if w.strip()]
-    same, stress, diffs, mismatches = agreement(lk, words, festival_words(words))
+    fest = festival_words(words, lk)
+    if CRASHED:
+        print(f"left out: Festival crashed on {len(CRASHED)} word(s): {', '.join(CRASHED)}")
+        words = [w for w in words if w in fest]
+    same, stress, diffs, mismatches = agreement(lk, words, fest)
     g2p = g2p_for(lk)
     covered = sum(w in g2p.lexicon or (g2p.file_lexicon is not None and w in g2p.file_lexicon) for w in words)
     if args.lexicon:

@@ -8,6 +8,8 @@ import re
 import shlex
 import wave
 
+import pytest
+
 
 from conftest import EXAMPLES, ROOT, run_subprocess
 from moue.kb.load import load_kb
@@ -218,3 +220,86 @@ def test_italian_festival_syllable_stress_agrees_with_its_phone_marks(kb):
     lk2.__dict__.update(lk.__dict__, manifest=syll)
     assert [p.symbol for p in festival_utterance(lk2, text).phones] == by_phone
     assert sum(s.endswith("1") for s in by_phone) == 8
+
+
+# -- Czech: the third language, built by the tutorial ------------------------------------------------
+def _closed_at(kb, utt, symbols):
+    st = run_lips(kb, utt)
+    opening = st.curves[:, P["ULH"]] + st.curves[:, P["LLH"]]
+    found = 0
+    for p in utt.phones:
+        if p.base in symbols:
+            f = (st.frames >= p.start) & (st.frames < p.end)
+            assert opening[f].min() <= 0, p
+            found += 1
+    return found
+
+
+def test_czech_reads_text_and_closes_its_bilabials(kb):
+    from moue.speech.builtin import text_to_utterance
+    cs = kb.language("cs")
+    utt = text_to_utterance(cs, "Babička peče chleba, maminka má malou kočku.")
+    assert [p.symbol for p in utt.phones][:13] == ["#", "b", "a", "b", "i", "c~", "k", "a", "p", "e", "c~", "e", "ch"]
+    assert _closed_at(kb, utt, {"p", "b", "m"}) == 8
+    dur = {p.symbol: p.end - p.start for p in utt.phones}
+    assert dur["a:"] > dur["a"] * 1.3                           # length is what tells Czech vowels apart
+
+
+def test_czech_long_vowels_take_the_fuller_targets(kb):
+    neutral = kb.language("cs").visemes["neutral"]
+    for short in "aeiou":
+        long_, s = neutral.vowels[short + ":"]["p"], neutral.vowels[short]["p"]
+        assert long_.ULH.apex + long_.LLH.apex > s.ULH.apex + s.LLH.apex, short
+    # and /u:/ protrudes, /i:/ spreads
+    assert neutral.vowels["u:"]["t"].UP.apex > neutral.vowels["i:"]["t"].UP.apex + 1.0
+    assert neutral.vowels["u:"]["t"].LW.apex < neutral.vowels["i:"]["t"].LW.apex
+
+
+@needs_festival
+def test_czech_festival_gives_the_built_in_phones_and_closures(kb):
+    from moue.speech.builtin import text_to_utterance
+    from moue.speech.festival import festival_utterance
+    cs = kb.language("cs")
+    text = "Maminka má malou kočku a velkého psa."
+    fest = festival_utterance(cs, text)
+    ours = text_to_utterance(cs, text)
+    assert [p.symbol for p in fest.phones if p.base != "pause"] == [p.symbol for p in ours.phones if p.base != "pause"]
+    assert _closed_at(kb, fest, {"p", "b", "m"}) == 5
+    assert [w.text.lower() for w in fest.words][:3] == ["maminka", "má", "malou"]   # iso-8859-2 both ways
+
+
+def test_fallback_patterns_give_long_vowels_their_short_ones(run, tmp_path):
+    """A Czech KB whose viseme map has no long vowels: one KB027 per long vowel at the manifest, until a
+    pattern "*:": "*" gives each its short vowel's targets."""
+    import shutil
+    kb_dir = tmp_path / "kb"
+    assert run("kb", "new", "zz", "--from", "cs", "-o", kb_dir).code == 0
+    vm = kb_dir / "rules/zz/visemes-from-cs.yaml"
+    vm.write_text("".join(line for line in vm.read_text().splitlines(True) if not re.match(r'  "[aeiou]:": ', line)))
+    assert run("kb", "map-visemes", "--kb", kb_dir, "--lang", "zz").code == 0
+    assert run("kb", "derive-emotions", "--kb", kb_dir, "--lang", "zz").code == 0
+    r = run("validate", kb_dir)
+    errors = [line for line in r.out.splitlines() if " KB027 " in line]
+    assert r.code == 1 and len(errors) == 5, r.out
+    assert errors[0].endswith("KB027 'a:' has no vowel targets in visemes/zz/neutral.yaml and 6 other table(s) and "
+                              "no fallback; 30 consonant(s) miss it as a context: add '\"a:\": <a measured vowel>' "
+                              "under viseme_fallbacks")
+    manifest = kb_dir / "rules/zz/language.yaml"
+    manifest.write_text(manifest.read_text() + 'viseme_fallbacks:\n  "*:": "*"        # a long vowel: its short one\n')
+    r = run("validate", kb_dir)
+    assert r.code == 0, r.out
+    assert "5 symbols have no viseme targets of their own and use these fallbacks: a:->a, e:->e" in r.out
+    kb = load_kb(kb_dir)
+    timing = tmp_path / "mama.tsv"
+    timing.write_text("#\t0\t0.1\nm\t0.1\t0.17\na:\t0.17\t0.31\nm\t0.31\t0.38\na\t0.38\t0.48\n#\t0.48\t0.7\n")
+    utt = read_timing(kb, timing, "zz")
+    assert _closed_at(kb, utt, {"m"}) == 2
+    st = run_lips(kb, utt)
+    assert st.kp_v[2, 1, P["ULH"]] == pytest.approx(st.kp_v[4, 1, P["ULH"]], abs=1.0)    # a: has a's targets
+    # a pattern that names nothing, or has no '*' on one side, is a located error
+    manifest.write_text(manifest.read_text().replace('"*:": "*"', '"*;": "*"\n  "x*": "y"'))
+    r = run("validate", kb_dir)
+    assert r.code == 1
+    assert "KB020 the pattern '*;' matches no symbol of the language" in r.out
+    assert "KB020 a fallback pattern has one '*' on each side ('*:': '*'), not 'x*': 'y'" in r.out
+    shutil.rmtree(kb_dir)

@@ -44,6 +44,22 @@ languages:
     ih: [iy, ih, y]
     oh: [ao, ow, oy]
     ou: [uw, uh, w]
+  cs:
+    sil: []
+    PP: [p, b, m]
+    FF: [f, v]
+    TH: []
+    DD: [t, d, c, dz, "t~", "d~"]
+    kk: [k, g, "n*", ch, h, "_"]
+    CH: ["c~", "dz~", "s~", "z~"]
+    SS: [s, z]
+    nn: [n, l, "n~"]
+    RR: [r, "r~", "r~*"]
+    aa: [a, "a:"]
+    E: [e, "e:"]
+    ih: [i, "i:", j]
+    oh: [o, "o:"]
+    ou: [u, "u:"]
 rhubarb:
   sil: X
   PP: A

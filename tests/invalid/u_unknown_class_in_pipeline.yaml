@@ -3,5 +3,6 @@ old: "closures: [bilabial]"
 new: "closures: [bilabials]"
 exit: 1
 expected: |
+  rules/pipeline.yaml:23:44: KB021 unknown phoneme class 'bilabials' (language 'cs'); did you mean 'bilabial'?
   rules/pipeline.yaml:23:44: KB021 unknown phoneme class 'bilabials' (language 'en'); did you mean 'bilabial'?
   rules/pipeline.yaml:23:44: KB021 unknown phoneme class 'bilabials' (language 'it'); did you mean 'bilabial'?

@@ -3,7 +3,7 @@
 # `moue kb map-visemes --lang en` with the mapping of rules/en/visemes-from-it.yaml. Do not edit by hand.
 provenance:
   kind: derived
-  source: "visemes/it/neutral.yaml (measured, Greta LipData.xml)"
+  source: "visemes/it/neutral.yaml (measured: Greta LipData.xml)"
   rule: "phoneme-to-phoneme mapping and adjustments of rules/en/visemes-from-it.yaml"
   notes: "Greta data: LGPL-3.0 / GPL-3.0, keep the attribution."
 language: "en"

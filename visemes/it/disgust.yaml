@@ -4,7 +4,7 @@
 # Do not edit by hand: edit the rules and re-run. A measured table can replace this file.
 provenance:
   kind: derived
-  source: "visemes/it/neutral.yaml (measured, Greta LipData.xml) transformed by rules/derive-emotions.yaml"
+  source: "visemes/it/neutral.yaml (measured: Greta LipData.xml) transformed by rules/derive-emotions.yaml"
   rule: "moue kb derive-emotions --lang it: rules disgust.lips, disgust.lower_lip"
   notes: "Directions from published findings (phonetics.md §1.2); magnitudes proposed. Greta data: LGPL-3.0 / GPL-3.0, keep the attribution."
 language: "it"

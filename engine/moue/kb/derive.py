@@ -82,10 +82,17 @@ def derive(root: Path, lang: str, out_dir: Path, only: list[str] | None = None) 
             "# Do not edit by hand: edit the rules and re-run. A measured table can replace this file.",
             "provenance:",
             "  kind: derived",
-            f"  source: \"{neutral_path} (measured, Greta LipData.xml) transformed by rules/derive-emotions.yaml\"",
+            f"  source: \"{neutral_path} ({_origin(neutral)}) transformed by rules/derive-emotions.yaml\"",
             f"  rule: \"moue kb derive-emotions --lang {lang}: rules " + ", ".join(r.id for r in spec.rules) + "\"",
             "  notes: \"Directions from published findings (phonetics.md §1.2); magnitudes proposed. Greta data: "
             "LGPL-3.0 / GPL-3.0, keep the attribution.\"",
         ]
         tables[Path(out_dir) / f"{emotion}.yaml"] = render_table(header, lang, emotion, sections, neutral.fallbacks)
     return write_tables(tables)
+
+
+def _origin(table) -> str:
+    """What a table is, from its own provenance: 'measured: Greta LipData.xml' for the Italian one,
+    'derived: visemes/it/neutral.yaml' for a mapped one (a derived table never says measured)."""
+    prov = table.provenance
+    return f"{prov.kind}: {prov.source.split(' (')[0]}".replace('"', "'")

@@ -7,13 +7,13 @@ from __future__ import annotations
 from pathlib import Path
 
 from moue.errors import MoueError, Problem
-from moue.kb.derive import _load
+from moue.kb.derive import _load, _origin
 from moue.kb.load import default_kb_dir, load_manifest_only, neutral_table
 from moue.kb.model_lang import VisemeMap
 from moue.kb.model_lips import VisemeTable
 from moue.kb.symbols import PAUSE, LangSymbols
 from moue.kb.tablewriter import ORDER, render_table, write_tables
-from moue.kb.xref_lang import resolve, resolve_context
+from moue.kb.xref_lang import fallbacks_of, resolve, resolve_context
 
 
 def _adjust(values: dict, spec) -> dict:
@@ -36,7 +36,7 @@ def map_visemes(root: Path | None, lang: str, out_dir: Path | None = None) -> Pa
     src_rel = neutral_table(root, src_lk)
     src: VisemeTable = _load(root, src_rel, VisemeTable)
     src_sym = LangSymbols.of(src_lk.manifest)
-    fb = {**src_lk.manifest.viseme_fallbacks, **src.fallbacks}
+    fb = fallbacks_of(src_lk, src)
     sym = LangSymbols.of(lk.manifest)
     vowel_ctx = {c: s for c, s in vm.contexts.items() if c != PAUSE and sym.type_of(sym.parse(c)[0]) == "vowel"}
     cons_ctx = {c: s for c, s in vm.contexts.items() if c not in vowel_ctx}
@@ -63,11 +63,11 @@ def map_visemes(root: Path | None, lang: str, out_dir: Path | None = None) -> Pa
             entry[ctx] = _adjust({p: {"apex": getattr(t, p).apex, "time": getattr(t, p).time} for p in ORDER}, spec)
     out_dir = out_dir or (root / neutral_table(root, lk)).parent
     header = [
-        f"# Viseme targets (neutral) of '{lang}', BUILT from the measured {vm.source_language} table by",
+        f"# Viseme targets (neutral) of '{lang}', BUILT from the {src.provenance.kind} {vm.source_language} table by",
         f"# `moue kb map-visemes --lang {lang}` with the mapping of {map_rel}. Do not edit by hand.",
         "provenance:",
         "  kind: derived",
-        f"  source: \"{src_rel} (measured, Greta LipData.xml)\"",
+        f"  source: \"{src_rel} ({_origin(src)})\"",
         f"  rule: \"phoneme-to-phoneme mapping and adjustments of {map_rel}\"",
         "  notes: \"Greta data: LGPL-3.0 / GPL-3.0, keep the attribution.\"",
     ]

@@ -110,6 +110,10 @@ class Language(Provenanced):
     """Normal rate, for the speech-rate pass."""
     viseme_fallbacks: dict[str, str] = {}
     """symbol -> symbol whose viseme targets stand in when a table has no entry (as a phoneme or as a
+    context), or a pattern with one `*` -> a replacement with one `*` for every symbol it matches
+    ("*:": "*" gives each long vowel its short one's targets; "*1": "*" each stressed vowel its
+    unstressed one's): a named symbol wins over a pattern; for every emotion table of the language
+    (as a phoneme or as a
     context), for every emotion table of the language; a table's own `fallbacks` add to these."""
 
 

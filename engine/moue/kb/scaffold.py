@@ -84,12 +84,15 @@ def _plan(root: Path, source: str, lang: str, name: Optional[str], out: Path) ->
     src_dir = root / "rules" / source
     dst_dir = out / "rules" / lang
     # the source language comes along (unless the KB has it), so `moue kb map-visemes --lang LANG` can read
-    # its measured table through the viseme map written below
-    if not (out / "rules" / source / "language.yaml").is_file():
+    # its table through the viseme map written below; and so does the language its own table is mapped
+    # from (Czech's from Italian), or the copy would not validate
+    for along in _sources(root, source):
+        if (out / "rules" / along / "language.yaml").is_file():
+            continue
         for top in ("rules", "visemes"):
-            for f in sorted((root / top / source).rglob("*")):
+            for f in sorted((root / top / along).rglob("*")):
                 if f.is_file() and "__pycache__" not in f.parts:
-                    plan[out / top / source / f.relative_to(root / top / source)] = f.read_bytes()
+                    plan[out / top / along / f.relative_to(root / top / along)] = f.read_bytes()
     rule_prefix = re.compile(rf"\bid: {re.escape(source)}\.")
     manifest = (src_dir / "language.yaml").read_text(encoding="utf-8")
     manifest = re.sub(r'(?m)^id: .*$', f'id: "{lang}"', manifest, count=1)
@@ -124,6 +127,20 @@ def _plan(root: Path, source: str, lang: str, name: Optional[str], out: Path) ->
                       count=1)
         plan[vis / f"{emo}.yaml"] = _with_header(text, _header("visemes", lang, source))
     return plan
+
+
+def _sources(root: Path, lang: str) -> list[str]:
+    """``lang`` and the languages its viseme table is mapped from, in turn (files.viseme_map)."""
+    from moue.kb.yamlload import load_file
+    chain = [lang]
+    while True:
+        rel = load_manifest_only(root, chain[-1]).manifest.files.viseme_map
+        if rel is None:
+            return chain
+        nxt = load_file(root / "rules" / chain[-1] / rel).data.get("source_language")
+        if not nxt or nxt in chain:
+            return chain
+        chain.append(nxt)
 
 
 def _festival_template(manifest: str, source: str) -> str:

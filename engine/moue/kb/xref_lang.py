@@ -63,12 +63,42 @@ def check_language(ck, lang: str) -> None:
         ck.add(lk.manifest_path, ("viseme_fallbacks",) if "viseme_fallbacks" in ck.raw(lk.manifest_path, ())
                else ("files", "visemes"), "KB027",
                f"'{s}' has no {kind} targets in {shown} and no fallback; {contexts} {other}(s) miss it as a "
-               f"context: add '{s}: <a measured {kind}>' under viseme_fallbacks")
+               f"context: add '{_yaml_key(s)}: <a measured {kind}>' under viseme_fallbacks")
+    known = set(sym.spoken) | {PAUSE}
     for k, v in m.viseme_fallbacks.items():
+        if "*" in k or "*" in v:
+            _pattern(ck, mp, k, v, sym, known)
+            continue
         for value, key in ((k, True), (v, False)):
-            if value not in set(sym.spoken) | {PAUSE}:
+            if value not in known:
                 ck.add(mp, ("viseme_fallbacks", k), "KB020", f"unknown symbol '{value}' in viseme_fallbacks"
                        + did_you_mean(value, sym.spoken), key=key)
+
+
+def _yaml_key(s: str) -> str:
+    """A symbol as a YAML key a user can paste: quoted when YAML would misread it (a:, 7, on, @)."""
+    import json
+    import re
+    plain = re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*", s) and s.lower() not in {"y", "n", "yes", "no", "on", "off",
+                                                                          "true", "false", "null"}
+    return s if plain else json.dumps(s, ensure_ascii=False)
+
+
+def _pattern(ck, mp, k: str, v: str, sym, known) -> None:
+    """A fallback pattern: one `*` each side, matching at least one symbol, each giving a known one."""
+    loc = ("viseme_fallbacks", k)
+    if k.count("*") != 1 or v.count("*") != 1:
+        ck.add(mp, loc, "KB020", f"a fallback pattern has one '*' on each side ('*:': '*'), not '{k}': '{v}'",
+               key=v.count("*") == 1)
+        return
+    hits = expand_patterns({k: v}, sym.spoken)
+    if not hits:
+        ck.add(mp, loc, "KB020", f"the pattern '{k}' matches no symbol of the language", key=True)
+    for s, target in hits.items():
+        if target not in known:
+            ck.add(mp, loc, "KB020", f"the pattern '{k}' takes '{s}' to '{target}', which is not a symbol of the "
+                   "language" + did_you_mean(target, sym.spoken))
+            break
 
 
 def _viseme_map(ck, lang, path, vm, sym: LangSymbols) -> None:
@@ -118,8 +148,26 @@ def _coarticulation(ck, lang, path, co, sym: LangSymbols) -> None:
 
 
 def fallbacks_of(lk, table) -> dict[str, str]:
-    """The fallbacks in force for a table: the manifest's, extended by the table's own."""
-    return {**lk.manifest.viseme_fallbacks, **table.fallbacks}
+    """The fallbacks in force for a table: the manifest's, extended by the table's own, patterns
+    expanded (a symbol named outright wins over a pattern that matches it)."""
+    return expand_patterns({**lk.manifest.viseme_fallbacks, **table.fallbacks}, LangSymbols.of(lk.manifest).spoken)
+
+
+def expand_patterns(fallbacks: dict[str, str], spoken) -> dict[str, str]:
+    """{"*:": "*"} -> {"a:": "a", "e:": "e", ...} over the language's symbols (a pattern has one `*`)."""
+    if not any("*" in k for k in fallbacks):
+        return fallbacks
+    out = {}
+    for k, v in fallbacks.items():
+        if "*" not in k:
+            continue
+        head, _, tail = k.partition("*")
+        for s in spoken:
+            if len(s) > len(head) + len(tail) and s.startswith(head) and s.endswith(tail):
+                stem = s[len(head):len(s) - len(tail)]
+                out.setdefault(s, v.replace("*", stem, 1))
+    out.update({k: v for k, v in fallbacks.items() if "*" not in k})
+    return out
 
 
 def resolve(table, kind: str, symbol: str, sym: LangSymbols, fallbacks: dict, seen=None):

@@ -1,0 +1,4933 @@
+# yaml-language-server: $schema=../../schemas/visemes.schema.json
+# Viseme targets (disgust), DERIVED from neutral.yaml by `moue kb derive-emotions`
+# with the rules of rules/derive-emotions.yaml (each value names the rules that changed it).
+# Do not edit by hand: edit the rules and re-run. A measured table can replace this file.
+provenance:
+  kind: derived
+  source: "visemes/cs/neutral.yaml (derived: visemes/it/neutral.yaml) transformed by rules/derive-emotions.yaml"
+  rule: "moue kb derive-emotions --lang cs: rules disgust.lips, disgust.lower_lip"
+  notes: "Directions from published findings (phonetics.md §1.2); magnitudes proposed. Greta data: LGPL-3.0 / GPL-3.0, keep the attribution."
+language: "cs"
+emotion: disgust
+vowels:
+  "a":
+    "_":
+      ULH: {apex: 4.26517, middle: 3.465, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.13592, middle: 3.36, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 11.2363, middle: 5.30816, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 0.904429, middle: 0.696598, time: 0.4}
+      UP: {apex: -0.102469, middle: -0.0258986, time: 0.7}
+      LP: {apex: 0.189687, middle: 0.211503, time: 0.7, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "b":
+      ULH: {apex: 3.60517, middle: 2.805, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 3.49592, middle: 2.72, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 9.95632, middle: 4.02816, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 0.904429, middle: 1.0566, time: 0.4}
+      UP: {apex: -0.144469, middle: -0.0958986, time: 0.7}
+      LP: {apex: 0.189687, middle: 0.221503, time: 0.7, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "c":
+      ULH: {apex: 4.97255, middle: 4.62, time: 0.583, rule: "disgust.lips"}
+      LLH: {apex: 4.82186, middle: 4.48, time: 0.583, rule: "disgust.lips"}
+      JAW: {apex: 12.2738, middle: 11.6442, time: 0.583, rule: "disgust.lips"}
+      LW: {apex: 1.01431, middle: 1.1034, time: 0.833}
+      UP: {apex: -0.311726, middle: -0.1869, time: 0.667}
+      LP: {apex: 0.150706, middle: 0.218499, time: 0.333, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "ch":
+      ULH: {apex: 5.4949, middle: 5.313, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 5.32838, middle: 5.152, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 13.973, middle: 13.1802, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 0.814429, middle: 0.966598, time: 0.643}
+      UP: {apex: -0.177472, middle: -0.137898, time: 0.571}
+      LP: {apex: 0.236756, middle: 0.268498, time: 0.571, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "c~":
+      ULH: {apex: 4.33073, middle: 4.30782, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.1995, middle: 4.17728, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 11.6283, middle: 11.3882, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -1.10518, middle: -1.2816, time: 0.25}
+      UP: {apex: 0.182034, middle: 0.443102, time: 0.25}
+      LP: {apex: 0.432023, middle: 0.618496, time: 0.25, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.25, rule: "disgust.lower_lip"}
+    "d":
+      ULH: {apex: 4.97255, middle: 4.62, time: 0.583, rule: "disgust.lips"}
+      LLH: {apex: 4.82186, middle: 4.48, time: 0.583, rule: "disgust.lips"}
+      JAW: {apex: 12.2738, middle: 11.6442, time: 0.583, rule: "disgust.lips"}
+      LW: {apex: 1.01431, middle: 1.1034, time: 0.833}
+      UP: {apex: -0.311726, middle: -0.1869, time: 0.667}
+      LP: {apex: 0.150706, middle: 0.218499, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "dz":
+      ULH: {apex: 4.97255, middle: 4.62, time: 0.583, rule: "disgust.lips"}
+      LLH: {apex: 4.82186, middle: 4.48, time: 0.583, rule: "disgust.lips"}
+      JAW: {apex: 12.2738, middle: 11.6442, time: 0.583, rule: "disgust.lips"}
+      LW: {apex: 1.01431, middle: 1.1034, time: 0.833}
+      UP: {apex: -0.311726, middle: -0.1869, time: 0.667}
+      LP: {apex: 0.150706, middle: 0.218499, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "dz~":
+      ULH: {apex: 4.33073, middle: 4.30782, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.1995, middle: 4.17728, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 11.6283, middle: 11.3882, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -1.10518, middle: -1.2816, time: 0.25}
+      UP: {apex: 0.182034, middle: 0.443102, time: 0.25}
+      LP: {apex: 0.432023, middle: 0.618496, time: 0.25, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.25, rule: "disgust.lower_lip"}
+    "d~":
+      ULH: {apex: 4.97255, middle: 4.62, time: 0.583, rule: "disgust.lips"}
+      LLH: {apex: 4.82186, middle: 4.48, time: 0.583, rule: "disgust.lips"}
+      JAW: {apex: 12.2738, middle: 11.6442, time: 0.583, rule: "disgust.lips"}
+      LW: {apex: 1.01431, middle: 1.1034, time: 0.833}
+      UP: {apex: -0.311726, middle: -0.1869, time: 0.667}
+      LP: {apex: 0.150706, middle: 0.218499, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "f":
+      ULH: {apex: 4.52205, middle: 3.993, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.38501, middle: 3.872, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 12.5386, middle: 11.9002, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.31403, middle: 1.1934, time: 0.556}
+      UP: {apex: -0.178529, middle: -0.0889, time: 0.111}
+      LP: {apex: -0.633724, middle: -0.7565, time: 0.722, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "g":
+      ULH: {apex: 5.4949, middle: 5.313, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 5.32838, middle: 5.152, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 13.973, middle: 13.1802, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 0.814429, middle: 0.966598, time: 0.643}
+      UP: {apex: -0.177472, middle: -0.137898, time: 0.571}
+      LP: {apex: 0.236756, middle: 0.268498, time: 0.571, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "h":
+      ULH: {apex: 5.4949, middle: 5.313, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 5.32838, middle: 5.152, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 13.973, middle: 13.1802, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 0.814429, middle: 0.966598, time: 0.643}
+      UP: {apex: -0.177472, middle: -0.137898, time: 0.571}
+      LP: {apex: 0.236756, middle: 0.268498, time: 0.571, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "j":
+      ULH: {apex: 4.97255, middle: 4.62, time: 0.583, rule: "disgust.lips"}
+      LLH: {apex: 4.82186, middle: 4.48, time: 0.583, rule: "disgust.lips"}
+      JAW: {apex: 12.2738, middle: 11.6442, time: 0.583, rule: "disgust.lips"}
+      LW: {apex: 1.01431, middle: 1.1034, time: 0.833}
+      UP: {apex: -0.311726, middle: -0.1869, time: 0.667}
+      LP: {apex: 0.150706, middle: 0.218499, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "k":
+      ULH: {apex: 5.4949, middle: 5.313, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 5.32838, middle: 5.152, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 13.973, middle: 13.1802, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 0.814429, middle: 0.966598, time: 0.643}
+      UP: {apex: -0.177472, middle: -0.137898, time: 0.571}
+      LP: {apex: 0.236756, middle: 0.268498, time: 0.571, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "l":
+      ULH: {apex: 6.039, middle: 5.973, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 5.856, middle: 5.792, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 14.4602, middle: 14.3322, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.1934, middle: 1.2834, time: 0.35}
+      UP: {apex: -0.177472, middle: -0.137898, time: 0.7}
+      LP: {apex: 0.236756, middle: 0.268498, time: 0.7, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "m":
+      ULH: {apex: 3.60517, middle: 2.805, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 3.49592, middle: 2.72, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 9.95632, middle: 4.02816, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 0.904429, middle: 1.0566, time: 0.4}
+      UP: {apex: -0.144469, middle: -0.0958986, time: 0.7}
+      LP: {apex: 0.189687, middle: 0.221503, time: 0.7, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "n":
+      ULH: {apex: 5.4949, middle: 5.313, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 5.32838, middle: 5.152, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 13.973, middle: 13.1802, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 0.814429, middle: 0.966598, time: 0.643}
+      UP: {apex: -0.177472, middle: -0.137898, time: 0.571}
+      LP: {apex: 0.236756, middle: 0.268498, time: 0.571, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "n*":
+      ULH: {apex: 5.4949, middle: 5.313, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 5.32838, middle: 5.152, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 13.973, middle: 13.1802, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 0.814429, middle: 0.966598, time: 0.643}
+      UP: {apex: -0.177472, middle: -0.137898, time: 0.571}
+      LP: {apex: 0.236756, middle: 0.268498, time: 0.571, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "n~":
+      ULH: {apex: 5.4949, middle: 5.313, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 5.32838, middle: 5.152, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 13.973, middle: 13.1802, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 0.814429, middle: 0.966598, time: 0.643}
+      UP: {apex: -0.177472, middle: -0.137898, time: 0.571}
+      LP: {apex: 0.236756, middle: 0.268498, time: 0.571, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "p":
+      ULH: {apex: 4.26517, middle: 3.465, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.13592, middle: 3.36, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 10.5963, middle: 8.50816, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 0.904429, middle: 1.0566, time: 0.4}
+      UP: {apex: -0.144469, middle: -0.0958986, time: 0.7}
+      LP: {apex: 0.189687, middle: 0.221503, time: 0.7, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "pause":
+      ULH: {apex: 4.26517, middle: 3.465, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.13592, middle: 3.36, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 11.2363, middle: 5.30816, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 0.904429, middle: 0.696598, time: 0.4}
+      UP: {apex: -0.102469, middle: -0.0258986, time: 0.7}
+      LP: {apex: 0.189687, middle: 0.211503, time: 0.7, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "r":
+      ULH: {apex: 5.4949, middle: 5.313, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 5.32838, middle: 5.152, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 13.973, middle: 13.1802, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 0.814429, middle: 0.966598, time: 0.643}
+      UP: {apex: -0.177472, middle: -0.137898, time: 0.571}
+      LP: {apex: 0.236756, middle: 0.268498, time: 0.571, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "r~":
+      ULH: {apex: 5.4949, middle: 5.313, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 5.32838, middle: 5.152, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 13.973, middle: 13.1802, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 0.814429, middle: 0.966598, time: 0.643}
+      UP: {apex: -0.177472, middle: -0.137898, time: 0.571}
+      LP: {apex: 0.236756, middle: 0.268498, time: 0.571, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "r~*":
+      ULH: {apex: 5.4949, middle: 5.313, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 5.32838, middle: 5.152, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 13.973, middle: 13.1802, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 0.814429, middle: 0.966598, time: 0.643}
+      UP: {apex: -0.177472, middle: -0.137898, time: 0.571}
+      LP: {apex: 0.236756, middle: 0.268498, time: 0.571, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "s":
+      ULH: {apex: 4.97255, middle: 4.62, time: 0.583, rule: "disgust.lips"}
+      LLH: {apex: 4.82186, middle: 4.48, time: 0.583, rule: "disgust.lips"}
+      JAW: {apex: 12.2738, middle: 11.6442, time: 0.583, rule: "disgust.lips"}
+      LW: {apex: 1.01431, middle: 1.1034, time: 0.833}
+      UP: {apex: -0.311726, middle: -0.1869, time: 0.667}
+      LP: {apex: 0.150706, middle: 0.218499, time: 0.333, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "s~":
+      ULH: {apex: 4.33073, middle: 4.30782, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.1995, middle: 4.17728, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 11.6283, middle: 11.3882, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -1.10518, middle: -1.2816, time: 0.25}
+      UP: {apex: 0.182034, middle: 0.443102, time: 0.25}
+      LP: {apex: 0.432023, middle: 0.618496, time: 0.25, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "t":
+      ULH: {apex: 4.97255, middle: 4.62, time: 0.583, rule: "disgust.lips"}
+      LLH: {apex: 4.82186, middle: 4.48, time: 0.583, rule: "disgust.lips"}
+      JAW: {apex: 12.2738, middle: 11.6442, time: 0.583, rule: "disgust.lips"}
+      LW: {apex: 1.01431, middle: 1.1034, time: 0.833}
+      UP: {apex: -0.311726, middle: -0.1869, time: 0.667}
+      LP: {apex: 0.150706, middle: 0.218499, time: 0.333, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "t~":
+      ULH: {apex: 4.97255, middle: 4.62, time: 0.583, rule: "disgust.lips"}
+      LLH: {apex: 4.82186, middle: 4.48, time: 0.583, rule: "disgust.lips"}
+      JAW: {apex: 12.2738, middle: 11.6442, time: 0.583, rule: "disgust.lips"}
+      LW: {apex: 1.01431, middle: 1.1034, time: 0.833}
+      UP: {apex: -0.311726, middle: -0.1869, time: 0.667}
+      LP: {apex: 0.150706, middle: 0.218499, time: 0.333, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "v":
+      ULH: {apex: 4.52205, middle: 3.993, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.38501, middle: 3.872, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 12.5386, middle: 11.9002, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.31403, middle: 1.1934, time: 0.556}
+      UP: {apex: -0.178529, middle: -0.0889, time: 0.111}
+      LP: {apex: -0.633724, middle: -0.7565, time: 0.722, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "z":
+      ULH: {apex: 4.97255, middle: 4.62, time: 0.583, rule: "disgust.lips"}
+      LLH: {apex: 4.82186, middle: 4.48, time: 0.583, rule: "disgust.lips"}
+      JAW: {apex: 12.2738, middle: 11.6442, time: 0.583, rule: "disgust.lips"}
+      LW: {apex: 1.01431, middle: 1.1034, time: 0.833}
+      UP: {apex: -0.311726, middle: -0.1869, time: 0.667}
+      LP: {apex: 0.150706, middle: 0.218499, time: 0.333, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "z~":
+      ULH: {apex: 4.33073, middle: 4.30782, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.1995, middle: 4.17728, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 11.6283, middle: 11.3882, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -1.10518, middle: -1.2816, time: 0.25}
+      UP: {apex: 0.182034, middle: 0.443102, time: 0.25}
+      LP: {apex: 0.432023, middle: 0.618496, time: 0.25, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+  "a:":
+    "_":
+      ULH: {apex: 7.366, middle: 4.95, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 7.14276, middle: 4.8, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 18.3317, middle: 14.5882, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 0.99, middle: 0.966599, time: 0.4}
+      UP: {apex: -0.150172, middle: -0.123899, time: 0.7}
+      LP: {apex: 0.175332, middle: 0.226502, time: 0.7, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "b":
+      ULH: {apex: 6.706, middle: 5.61, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 6.5028, middle: 5.44, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 15.7717, middle: 13.9482, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.12906, middle: 1.2366, time: 0.4}
+      UP: {apex: -0.150172, middle: -0.123899, time: 0.7}
+      LP: {apex: 0.175332, middle: 0.226502, time: 0.7, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "c":
+      ULH: {apex: 8.93511, middle: 7.491, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 8.66436, middle: 7.26402, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 20.3059, middle: 17.2762, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.21257, middle: 1.3284, time: 0.3}
+      UP: {apex: -0.402744, middle: -0.214897, time: 0.8}
+      LP: {apex: 0.145613, middle: 0.193499, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "ch":
+      ULH: {apex: 9.45416, middle: 8.25, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 9.1677, middle: 7.99998, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 21.247, middle: 19.0682, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.03906, middle: 1.2366, time: 0.4}
+      UP: {apex: -0.262744, middle: -0.284897, time: 0.5}
+      LP: {apex: 0.195613, middle: 0.143499, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "c~":
+      ULH: {apex: 9.43336, middle: 8.151, time: 0.514, rule: "disgust.lips"}
+      LLH: {apex: 9.14748, middle: 7.90398, time: 0.514, rule: "disgust.lips"}
+      JAW: {apex: 20.3154, middle: 18.3002, time: 0.514, rule: "disgust.lips"}
+      LW: {apex: -1.3037, middle: -1.5516, time: 0.143}
+      UP: {apex: 0.318218, middle: 0.0441035, time: 0.514}
+      LP: {apex: 0.518548, middle: 0.643498, time: 0.514, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.514, rule: "disgust.lower_lip"}
+    "d":
+      ULH: {apex: 8.93511, middle: 7.491, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 8.66436, middle: 7.26402, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 20.3059, middle: 17.2762, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.21257, middle: 1.3284, time: 0.3}
+      UP: {apex: -0.402744, middle: -0.214897, time: 0.8}
+      LP: {apex: 0.145613, middle: 0.193499, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "dz":
+      ULH: {apex: 8.93511, middle: 7.491, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 8.66436, middle: 7.26402, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 20.3059, middle: 17.2762, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.21257, middle: 1.3284, time: 0.3}
+      UP: {apex: -0.402744, middle: -0.214897, time: 0.8}
+      LP: {apex: 0.145613, middle: 0.193499, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "dz~":
+      ULH: {apex: 9.43336, middle: 8.151, time: 0.514, rule: "disgust.lips"}
+      LLH: {apex: 9.14748, middle: 7.90398, time: 0.514, rule: "disgust.lips"}
+      JAW: {apex: 20.3154, middle: 18.3002, time: 0.514, rule: "disgust.lips"}
+      LW: {apex: -1.3037, middle: -1.5516, time: 0.143}
+      UP: {apex: 0.318218, middle: 0.0441035, time: 0.514}
+      LP: {apex: 0.518548, middle: 0.643498, time: 0.514, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.514, rule: "disgust.lower_lip"}
+    "d~":
+      ULH: {apex: 8.93511, middle: 7.491, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 8.66436, middle: 7.26402, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 20.3059, middle: 17.2762, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.21257, middle: 1.3284, time: 0.3}
+      UP: {apex: -0.402744, middle: -0.214897, time: 0.8}
+      LP: {apex: 0.145613, middle: 0.193499, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "f":
+      ULH: {apex: 8.08867, middle: 6.36273, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 7.84356, middle: 6.16992, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 17.8323, middle: 15.0931, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.442, middle: 1.3734, time: 0.32}
+      UP: {apex: -0.258281, middle: -0.165897, time: 0.72}
+      LP: {apex: -0.81368, middle: -0.9965, time: 0.26, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "g":
+      ULH: {apex: 9.45416, middle: 8.25, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 9.1677, middle: 7.99998, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 21.247, middle: 19.0682, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.03906, middle: 1.2366, time: 0.4}
+      UP: {apex: -0.262744, middle: -0.284897, time: 0.5}
+      LP: {apex: 0.195613, middle: 0.143499, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "h":
+      ULH: {apex: 9.45416, middle: 8.25, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 9.1677, middle: 7.99998, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 21.247, middle: 19.0682, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.03906, middle: 1.2366, time: 0.4}
+      UP: {apex: -0.262744, middle: -0.284897, time: 0.5}
+      LP: {apex: 0.195613, middle: 0.143499, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "j":
+      ULH: {apex: 8.93511, middle: 7.491, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 8.66436, middle: 7.26402, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 20.3059, middle: 17.2762, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.21257, middle: 1.3284, time: 0.3}
+      UP: {apex: -0.402744, middle: -0.214897, time: 0.8}
+      LP: {apex: 0.145613, middle: 0.193499, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "k":
+      ULH: {apex: 9.45416, middle: 8.25, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 9.1677, middle: 7.99998, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 21.247, middle: 19.0682, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.03906, middle: 1.2366, time: 0.4}
+      UP: {apex: -0.262744, middle: -0.284897, time: 0.5}
+      LP: {apex: 0.195613, middle: 0.143499, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "l":
+      ULH: {apex: 9.999, middle: 9.141, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 9.696, middle: 8.86398, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 21.9482, middle: 15.9962, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.30257, middle: 1.4184, time: 0.435}
+      UP: {apex: -0.262744, middle: -0.284897, time: 0.457}
+      LP: {apex: 0.195613, middle: 0.143499, time: 0.457, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "m":
+      ULH: {apex: 6.706, middle: 5.61, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 6.5028, middle: 5.44, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 15.7717, middle: 13.9482, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.12906, middle: 1.2366, time: 0.4}
+      UP: {apex: -0.150172, middle: -0.123899, time: 0.7}
+      LP: {apex: 0.175332, middle: 0.226502, time: 0.7, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "n":
+      ULH: {apex: 9.45416, middle: 8.25, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 9.1677, middle: 7.99998, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 21.247, middle: 19.0682, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.03906, middle: 1.2366, time: 0.4}
+      UP: {apex: -0.262744, middle: -0.284897, time: 0.5}
+      LP: {apex: 0.195613, middle: 0.143499, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "n*":
+      ULH: {apex: 9.45416, middle: 8.25, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 9.1677, middle: 7.99998, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 21.247, middle: 19.0682, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.03906, middle: 1.2366, time: 0.4}
+      UP: {apex: -0.262744, middle: -0.284897, time: 0.5}
+      LP: {apex: 0.195613, middle: 0.143499, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "n~":
+      ULH: {apex: 9.45416, middle: 8.25, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 9.1677, middle: 7.99998, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 21.247, middle: 19.0682, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.03906, middle: 1.2366, time: 0.4}
+      UP: {apex: -0.262744, middle: -0.284897, time: 0.5}
+      LP: {apex: 0.195613, middle: 0.143499, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "p":
+      ULH: {apex: 6.706, middle: 5.61, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 6.5028, middle: 5.44, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 15.7717, middle: 13.9482, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.12906, middle: 1.2366, time: 0.4}
+      UP: {apex: -0.150172, middle: -0.123899, time: 0.7}
+      LP: {apex: 0.175332, middle: 0.226502, time: 0.7, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "pause":
+      ULH: {apex: 7.366, middle: 4.95, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 7.14276, middle: 4.8, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 18.3317, middle: 14.5882, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 0.99, middle: 0.966599, time: 0.4}
+      UP: {apex: -0.150172, middle: -0.123899, time: 0.7}
+      LP: {apex: 0.175332, middle: 0.226502, time: 0.7, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "r":
+      ULH: {apex: 9.45416, middle: 8.25, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 9.1677, middle: 7.99998, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 21.247, middle: 19.0682, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.03906, middle: 1.2366, time: 0.4}
+      UP: {apex: -0.262744, middle: -0.284897, time: 0.5}
+      LP: {apex: 0.195613, middle: 0.143499, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "r~":
+      ULH: {apex: 9.45416, middle: 8.25, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 9.1677, middle: 7.99998, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 21.247, middle: 19.0682, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.03906, middle: 1.2366, time: 0.4}
+      UP: {apex: -0.262744, middle: -0.284897, time: 0.5}
+      LP: {apex: 0.195613, middle: 0.143499, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "r~*":
+      ULH: {apex: 9.45416, middle: 8.25, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 9.1677, middle: 7.99998, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 21.247, middle: 19.0682, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.03906, middle: 1.2366, time: 0.4}
+      UP: {apex: -0.262744, middle: -0.284897, time: 0.5}
+      LP: {apex: 0.195613, middle: 0.143499, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "s":
+      ULH: {apex: 8.93511, middle: 7.491, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 8.66436, middle: 7.26402, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 20.3059, middle: 17.2762, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.21257, middle: 1.3284, time: 0.3}
+      UP: {apex: -0.402744, middle: -0.214897, time: 0.8}
+      LP: {apex: 0.145613, middle: 0.193499, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "s~":
+      ULH: {apex: 9.43336, middle: 8.151, time: 0.514, rule: "disgust.lips"}
+      LLH: {apex: 9.14748, middle: 7.90398, time: 0.514, rule: "disgust.lips"}
+      JAW: {apex: 20.3154, middle: 18.3002, time: 0.514, rule: "disgust.lips"}
+      LW: {apex: -1.3037, middle: -1.5516, time: 0.143}
+      UP: {apex: 0.318218, middle: 0.0441035, time: 0.514}
+      LP: {apex: 0.518548, middle: 0.643498, time: 0.514, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.514, rule: "disgust.lower_lip"}
+    "t":
+      ULH: {apex: 8.93511, middle: 7.491, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 8.66436, middle: 7.26402, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 20.3059, middle: 17.2762, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.21257, middle: 1.3284, time: 0.3}
+      UP: {apex: -0.402744, middle: -0.214897, time: 0.8}
+      LP: {apex: 0.145613, middle: 0.193499, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "t~":
+      ULH: {apex: 8.93511, middle: 7.491, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 8.66436, middle: 7.26402, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 20.3059, middle: 17.2762, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.21257, middle: 1.3284, time: 0.3}
+      UP: {apex: -0.402744, middle: -0.214897, time: 0.8}
+      LP: {apex: 0.145613, middle: 0.193499, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "v":
+      ULH: {apex: 8.08867, middle: 6.36273, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 7.84356, middle: 6.16992, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 17.8323, middle: 15.0931, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.442, middle: 1.3734, time: 0.32}
+      UP: {apex: -0.258281, middle: -0.165897, time: 0.72}
+      LP: {apex: -0.81368, middle: -0.9965, time: 0.26, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "z":
+      ULH: {apex: 8.93511, middle: 7.491, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 8.66436, middle: 7.26402, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 20.3059, middle: 17.2762, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.21257, middle: 1.3284, time: 0.3}
+      UP: {apex: -0.402744, middle: -0.214897, time: 0.8}
+      LP: {apex: 0.145613, middle: 0.193499, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "z~":
+      ULH: {apex: 9.43336, middle: 8.151, time: 0.514, rule: "disgust.lips"}
+      LLH: {apex: 9.14748, middle: 7.90398, time: 0.514, rule: "disgust.lips"}
+      JAW: {apex: 20.3154, middle: 18.3002, time: 0.514, rule: "disgust.lips"}
+      LW: {apex: -1.3037, middle: -1.5516, time: 0.143}
+      UP: {apex: 0.318218, middle: 0.0441035, time: 0.514}
+      LP: {apex: 0.518548, middle: 0.643498, time: 0.514, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.514, rule: "disgust.lower_lip"}
+  "e":
+    "_":
+      ULH: {apex: 4.02875, middle: 3.2505, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 3.90667, middle: 3.152, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 10.5218, middle: 7.05216, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.23656, middle: 1.1106, time: 0.643}
+      UP: {apex: -0.35262, middle: -0.246399, time: 0.143}
+      LP: {apex: 0.1958, middle: 0.214002, time: 0.214, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "b":
+      ULH: {apex: 3.53375, middle: 2.9205, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 3.42667, middle: 2.832, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 9.72184, middle: 6.41216, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.28787, middle: 1.431, time: 0.643}
+      UP: {apex: -0.303622, middle: -0.298899, time: 0.143}
+      LP: {apex: 0.143887, middle: 0.127502, time: 0.214, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "c":
+      ULH: {apex: 4.35942, middle: 4.06725, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 4.22732, middle: 3.944, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 11.3773, middle: 10.9242, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.37108, middle: 1.3455, time: 0.4}
+      UP: {apex: -0.612402, middle: -0.547399, time: 0.2}
+      LP: {apex: -0.081361, middle: -0.031502, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "ch":
+      ULH: {apex: 5.17457, middle: 5.0655, time: 0.467, rule: "disgust.lips"}
+      LLH: {apex: 5.01776, middle: 4.912, time: 0.467, rule: "disgust.lips"}
+      JAW: {apex: 13.1562, middle: 12.7002, time: 0.467, rule: "disgust.lips"}
+      LW: {apex: 1.50818, middle: 1.62, time: 0.667}
+      UP: {apex: -0.545275, middle: -0.522898, time: 0.733}
+      LP: {apex: -0.038336, middle: -0.006502, time: 0.733, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+    "c~":
+      ULH: {apex: 4.44896, middle: 4.33191, time: 0.667, rule: "disgust.lips"}
+      LLH: {apex: 4.31415, middle: 4.20064, time: 0.667, rule: "disgust.lips"}
+      JAW: {apex: 10.1082, middle: 9.56416, time: 0.667, rule: "disgust.lips"}
+      LW: {apex: -1.06202, middle: -1.3041, time: 0.733}
+      UP: {apex: 0.270237, middle: 0.529901, time: 0.2}
+      LP: {apex: 0.475807, middle: 0.668497, time: 0.333, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+    "d":
+      ULH: {apex: 4.35942, middle: 4.06725, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 4.22732, middle: 3.944, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 11.3773, middle: 10.9242, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.37108, middle: 1.3455, time: 0.4}
+      UP: {apex: -0.612402, middle: -0.547399, time: 0.5}
+      LP: {apex: -0.081361, middle: -0.031502, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "dz":
+      ULH: {apex: 4.35942, middle: 4.06725, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 4.22732, middle: 3.944, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 11.3773, middle: 10.9242, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.37108, middle: 1.3455, time: 0.4}
+      UP: {apex: -0.612402, middle: -0.547399, time: 0.5}
+      LP: {apex: -0.081361, middle: -0.031502, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "dz~":
+      ULH: {apex: 4.44896, middle: 4.33191, time: 0.667, rule: "disgust.lips"}
+      LLH: {apex: 4.31415, middle: 4.20064, time: 0.667, rule: "disgust.lips"}
+      JAW: {apex: 10.1082, middle: 9.56416, time: 0.667, rule: "disgust.lips"}
+      LW: {apex: -1.06202, middle: -1.3041, time: 0.733}
+      UP: {apex: 0.270237, middle: 0.529901, time: 0.2}
+      LP: {apex: 0.475807, middle: 0.668497, time: 0.333, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+    "d~":
+      ULH: {apex: 4.35942, middle: 4.06725, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 4.22732, middle: 3.944, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 11.3773, middle: 10.9242, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.37108, middle: 1.3455, time: 0.4}
+      UP: {apex: -0.612402, middle: -0.547399, time: 0.5}
+      LP: {apex: -0.081361, middle: -0.031502, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "f":
+      ULH: {apex: 3.79983, middle: 3.366, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 3.68468, middle: 3.264, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 11.1296, middle: 10.5242, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.61532, middle: 1.5984, time: 0.5}
+      UP: {apex: -0.564077, middle: -0.550899, time: 0.333}
+      LP: {apex: -0.573792, middle: -0.696503, time: 0.833, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "g":
+      ULH: {apex: 5.17457, middle: 5.0655, time: 0.467, rule: "disgust.lips"}
+      LLH: {apex: 5.01776, middle: 4.912, time: 0.467, rule: "disgust.lips"}
+      JAW: {apex: 13.1562, middle: 12.7002, time: 0.467, rule: "disgust.lips"}
+      LW: {apex: 1.50818, middle: 1.62, time: 0.667}
+      UP: {apex: -0.545275, middle: -0.522898, time: 0.733}
+      LP: {apex: -0.038336, middle: -0.006502, time: 0.733, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+    "h":
+      ULH: {apex: 5.17457, middle: 5.0655, time: 0.467, rule: "disgust.lips"}
+      LLH: {apex: 5.01776, middle: 4.912, time: 0.467, rule: "disgust.lips"}
+      JAW: {apex: 13.1562, middle: 12.7002, time: 0.467, rule: "disgust.lips"}
+      LW: {apex: 1.50818, middle: 1.62, time: 0.667}
+      UP: {apex: -0.545275, middle: -0.522898, time: 0.733}
+      LP: {apex: -0.038336, middle: -0.006502, time: 0.733, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+    "j":
+      ULH: {apex: 4.35942, middle: 4.06725, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 4.22732, middle: 3.944, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 11.3773, middle: 10.9242, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.37108, middle: 1.3455, time: 0.4}
+      UP: {apex: -0.612402, middle: -0.547399, time: 0.5}
+      LP: {apex: -0.081361, middle: -0.031502, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "k":
+      ULH: {apex: 5.17457, middle: 5.0655, time: 0.467, rule: "disgust.lips"}
+      LLH: {apex: 5.01776, middle: 4.912, time: 0.467, rule: "disgust.lips"}
+      JAW: {apex: 13.1562, middle: 12.7002, time: 0.467, rule: "disgust.lips"}
+      LW: {apex: 1.50818, middle: 1.62, time: 0.667}
+      UP: {apex: -0.545275, middle: -0.522898, time: 0.733}
+      LP: {apex: -0.038336, middle: -0.006502, time: 0.733, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+    "l":
+      ULH: {apex: 5.57295, middle: 5.5143, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 5.40408, middle: 5.3472, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 13.1472, middle: 13.1002, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.74266, middle: 1.8234, time: 0.45}
+      UP: {apex: -0.545275, middle: -0.522898, time: 0.55}
+      LP: {apex: -0.038336, middle: -0.006502, time: 0.55, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "m":
+      ULH: {apex: 3.53375, middle: 2.9205, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 3.42667, middle: 2.832, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 9.72184, middle: 6.41216, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.28787, middle: 1.431, time: 0.643}
+      UP: {apex: -0.303622, middle: -0.298899, time: 0.143}
+      LP: {apex: 0.143887, middle: 0.127502, time: 0.214, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "n":
+      ULH: {apex: 5.17457, middle: 5.0655, time: 0.467, rule: "disgust.lips"}
+      LLH: {apex: 5.01776, middle: 4.912, time: 0.467, rule: "disgust.lips"}
+      JAW: {apex: 13.1562, middle: 12.7002, time: 0.467, rule: "disgust.lips"}
+      LW: {apex: 1.50818, middle: 1.62, time: 0.667}
+      UP: {apex: -0.545275, middle: -0.522898, time: 0.733}
+      LP: {apex: -0.038336, middle: -0.006502, time: 0.733, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+    "n*":
+      ULH: {apex: 5.17457, middle: 5.0655, time: 0.467, rule: "disgust.lips"}
+      LLH: {apex: 5.01776, middle: 4.912, time: 0.467, rule: "disgust.lips"}
+      JAW: {apex: 13.1562, middle: 12.7002, time: 0.467, rule: "disgust.lips"}
+      LW: {apex: 1.50818, middle: 1.62, time: 0.667}
+      UP: {apex: -0.545275, middle: -0.522898, time: 0.733}
+      LP: {apex: -0.038336, middle: -0.006502, time: 0.733, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+    "n~":
+      ULH: {apex: 5.17457, middle: 5.0655, time: 0.467, rule: "disgust.lips"}
+      LLH: {apex: 5.01776, middle: 4.912, time: 0.467, rule: "disgust.lips"}
+      JAW: {apex: 13.1562, middle: 12.7002, time: 0.467, rule: "disgust.lips"}
+      LW: {apex: 1.50818, middle: 1.62, time: 0.667}
+      UP: {apex: -0.545275, middle: -0.522898, time: 0.733}
+      LP: {apex: -0.038336, middle: -0.006502, time: 0.733, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+    "p":
+      ULH: {apex: 3.86375, middle: 3.2505, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 3.74666, middle: 3.152, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 10.0418, middle: 8.65216, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.28787, middle: 1.431, time: 0.643}
+      UP: {apex: -0.303622, middle: -0.298899, time: 0.143}
+      LP: {apex: 0.143887, middle: 0.127502, time: 0.214, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "pause":
+      ULH: {apex: 4.02875, middle: 3.2505, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 3.90667, middle: 3.152, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 10.5218, middle: 7.05216, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.23656, middle: 1.1106, time: 0.643}
+      UP: {apex: -0.35262, middle: -0.246399, time: 0.143}
+      LP: {apex: 0.1958, middle: 0.214002, time: 0.214, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "r":
+      ULH: {apex: 5.17457, middle: 5.0655, time: 0.467, rule: "disgust.lips"}
+      LLH: {apex: 5.01776, middle: 4.912, time: 0.467, rule: "disgust.lips"}
+      JAW: {apex: 13.1562, middle: 12.7002, time: 0.467, rule: "disgust.lips"}
+      LW: {apex: 1.50818, middle: 1.62, time: 0.667}
+      UP: {apex: -0.545275, middle: -0.522898, time: 0.733}
+      LP: {apex: -0.038336, middle: -0.006502, time: 0.733, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+    "r~":
+      ULH: {apex: 5.17457, middle: 5.0655, time: 0.467, rule: "disgust.lips"}
+      LLH: {apex: 5.01776, middle: 4.912, time: 0.467, rule: "disgust.lips"}
+      JAW: {apex: 13.1562, middle: 12.7002, time: 0.467, rule: "disgust.lips"}
+      LW: {apex: 1.50818, middle: 1.62, time: 0.667}
+      UP: {apex: -0.545275, middle: -0.522898, time: 0.733}
+      LP: {apex: -0.038336, middle: -0.006502, time: 0.733, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+    "r~*":
+      ULH: {apex: 5.17457, middle: 5.0655, time: 0.467, rule: "disgust.lips"}
+      LLH: {apex: 5.01776, middle: 4.912, time: 0.467, rule: "disgust.lips"}
+      JAW: {apex: 13.1562, middle: 12.7002, time: 0.467, rule: "disgust.lips"}
+      LW: {apex: 1.50818, middle: 1.62, time: 0.667}
+      UP: {apex: -0.545275, middle: -0.522898, time: 0.733}
+      LP: {apex: -0.038336, middle: -0.006502, time: 0.733, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+    "s":
+      ULH: {apex: 4.35942, middle: 4.06725, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 4.22732, middle: 3.944, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 11.3773, middle: 10.9242, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.37108, middle: 1.3455, time: 0.4}
+      UP: {apex: -0.612402, middle: -0.547399, time: 0.2}
+      LP: {apex: -0.081361, middle: -0.031502, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "s~":
+      ULH: {apex: 4.44896, middle: 4.33191, time: 0.667, rule: "disgust.lips"}
+      LLH: {apex: 4.31415, middle: 4.20064, time: 0.667, rule: "disgust.lips"}
+      JAW: {apex: 10.1082, middle: 9.56416, time: 0.667, rule: "disgust.lips"}
+      LW: {apex: -1.06202, middle: -1.3041, time: 0.733}
+      UP: {apex: 0.270237, middle: 0.529901, time: 0.2}
+      LP: {apex: 0.475807, middle: 0.668497, time: 0.333, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+    "t":
+      ULH: {apex: 4.35942, middle: 4.06725, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 4.22732, middle: 3.944, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 11.3773, middle: 10.9242, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.37108, middle: 1.3455, time: 0.4}
+      UP: {apex: -0.612402, middle: -0.547399, time: 0.2}
+      LP: {apex: -0.081361, middle: -0.031502, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "t~":
+      ULH: {apex: 4.35942, middle: 4.06725, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 4.22732, middle: 3.944, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 11.3773, middle: 10.9242, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.37108, middle: 1.3455, time: 0.4}
+      UP: {apex: -0.612402, middle: -0.547399, time: 0.2}
+      LP: {apex: -0.081361, middle: -0.031502, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "v":
+      ULH: {apex: 3.79983, middle: 3.366, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 3.68468, middle: 3.264, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 11.1296, middle: 10.5242, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.61532, middle: 1.5984, time: 0.5}
+      UP: {apex: -0.564077, middle: -0.550899, time: 0.333}
+      LP: {apex: -0.573792, middle: -0.696503, time: 0.833, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "z":
+      ULH: {apex: 4.35942, middle: 4.06725, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 4.22732, middle: 3.944, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 11.3773, middle: 10.9242, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.37108, middle: 1.3455, time: 0.4}
+      UP: {apex: -0.612402, middle: -0.547399, time: 0.2}
+      LP: {apex: -0.081361, middle: -0.031502, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "z~":
+      ULH: {apex: 4.44896, middle: 4.33191, time: 0.667, rule: "disgust.lips"}
+      LLH: {apex: 4.31415, middle: 4.20064, time: 0.667, rule: "disgust.lips"}
+      JAW: {apex: 10.1082, middle: 9.56416, time: 0.667, rule: "disgust.lips"}
+      LW: {apex: -1.06202, middle: -1.3041, time: 0.733}
+      UP: {apex: 0.270237, middle: 0.529901, time: 0.2}
+      LP: {apex: 0.475807, middle: 0.668497, time: 0.333, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+  "e:":
+    "_":
+      ULH: {apex: 6.51167, middle: 4.9335, time: 0.75, rule: "disgust.lips"}
+      LLH: {apex: 6.31434, middle: 4.784, time: 0.75, rule: "disgust.lips"}
+      JAW: {apex: 15.8837, middle: 13.6282, time: 0.75, rule: "disgust.lips"}
+      LW: {apex: 1.32523, middle: 1.2456, time: 0.65}
+      UP: {apex: -0.423807, middle: -0.330399, time: 0.5}
+      LP: {apex: 0.081397, middle: 0.072501, time: 0.625, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "b":
+      ULH: {apex: 5.85167, middle: 5.0985, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 5.67435, middle: 4.944, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 13.9637, middle: 12.6682, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.48929, middle: 1.611, time: 0.65}
+      UP: {apex: -0.322307, middle: -0.340899, time: 0.5}
+      LP: {apex: 0.113897, middle: 0.132501, time: 0.625, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "c":
+      ULH: {apex: 7.36646, middle: 6.5175, time: 0.429, rule: "disgust.lips"}
+      LLH: {apex: 7.14324, middle: 6.31998, time: 0.429, rule: "disgust.lips"}
+      JAW: {apex: 16.9668, middle: 14.7482, time: 0.429, rule: "disgust.lips"}
+      LW: {apex: 1.56852, middle: 1.5309, time: 0.457}
+      UP: {apex: -0.726867, middle: -0.599897, time: 0.486}
+      LP: {apex: -0.12346, middle: -0.061502, time: 0.371, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.514, rule: "disgust.lower_lip"}
+    "ch":
+      ULH: {apex: 7.53515, middle: 6.864, time: 0.44, rule: "disgust.lips"}
+      LLH: {apex: 7.3068, middle: 6.65598, time: 0.44, rule: "disgust.lips"}
+      JAW: {apex: 17.3517, middle: 16.0282, time: 0.44, rule: "disgust.lips"}
+      LW: {apex: 1.66973, middle: 1.8225, time: 0.32}
+      UP: {apex: -0.656867, middle: -0.634897, time: 0.48}
+      LP: {apex: -0.09846, middle: -0.086502, time: 0.52, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.52, rule: "disgust.lower_lip"}
+    "c~":
+      ULH: {apex: 7.88398, middle: 7.1115, time: 0.429, rule: "disgust.lips"}
+      LLH: {apex: 7.64508, middle: 6.89598, time: 0.429, rule: "disgust.lips"}
+      JAW: {apex: 17.8573, middle: 16.1562, time: 0.429, rule: "disgust.lips"}
+      LW: {apex: -1.29629, middle: -1.6641, time: 0.457}
+      UP: {apex: 0.231714, middle: 0.194603, time: 0.486}
+      LP: {apex: 0.460811, middle: 0.663499, time: 0.371, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.514, rule: "disgust.lower_lip"}
+    "d":
+      ULH: {apex: 7.36646, middle: 6.5175, time: 0.429, rule: "disgust.lips"}
+      LLH: {apex: 7.14324, middle: 6.31998, time: 0.429, rule: "disgust.lips"}
+      JAW: {apex: 16.9668, middle: 14.7482, time: 0.429, rule: "disgust.lips"}
+      LW: {apex: 1.56852, middle: 1.5309, time: 0.457}
+      UP: {apex: -0.726867, middle: -0.599897, time: 0.486}
+      LP: {apex: -0.12346, middle: -0.061502, time: 0.371, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.514, rule: "disgust.lower_lip"}
+    "dz":
+      ULH: {apex: 7.36646, middle: 6.5175, time: 0.429, rule: "disgust.lips"}
+      LLH: {apex: 7.14324, middle: 6.31998, time: 0.429, rule: "disgust.lips"}
+      JAW: {apex: 16.9668, middle: 14.7482, time: 0.429, rule: "disgust.lips"}
+      LW: {apex: 1.56852, middle: 1.5309, time: 0.457}
+      UP: {apex: -0.726867, middle: -0.599897, time: 0.486}
+      LP: {apex: -0.12346, middle: -0.061502, time: 0.371, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.514, rule: "disgust.lower_lip"}
+    "dz~":
+      ULH: {apex: 7.88398, middle: 7.1115, time: 0.429, rule: "disgust.lips"}
+      LLH: {apex: 7.64508, middle: 6.89598, time: 0.429, rule: "disgust.lips"}
+      JAW: {apex: 17.8573, middle: 16.1562, time: 0.429, rule: "disgust.lips"}
+      LW: {apex: -1.29629, middle: -1.6641, time: 0.457}
+      UP: {apex: 0.231714, middle: 0.194603, time: 0.486}
+      LP: {apex: 0.460811, middle: 0.663499, time: 0.371, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.514, rule: "disgust.lower_lip"}
+    "d~":
+      ULH: {apex: 7.36646, middle: 6.5175, time: 0.429, rule: "disgust.lips"}
+      LLH: {apex: 7.14324, middle: 6.31998, time: 0.429, rule: "disgust.lips"}
+      JAW: {apex: 16.9668, middle: 14.7482, time: 0.429, rule: "disgust.lips"}
+      LW: {apex: 1.56852, middle: 1.5309, time: 0.457}
+      UP: {apex: -0.726867, middle: -0.599897, time: 0.486}
+      LP: {apex: -0.12346, middle: -0.061502, time: 0.371, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.514, rule: "disgust.lower_lip"}
+    "f":
+      ULH: {apex: 6.78614, middle: 4.69937, time: 0.583, rule: "disgust.lips"}
+      LLH: {apex: 6.5805, middle: 4.55696, time: 0.583, rule: "disgust.lips"}
+      JAW: {apex: 15.1862, middle: 12.4086, time: 0.583, rule: "disgust.lips"}
+      LW: {apex: 1.76494, middle: 1.7784, time: 0.25}
+      UP: {apex: -0.676153, middle: -0.648896, time: 0.55}
+      LP: {apex: -0.75547, middle: -0.9765, time: 0.417, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "g":
+      ULH: {apex: 7.53515, middle: 6.864, time: 0.44, rule: "disgust.lips"}
+      LLH: {apex: 7.3068, middle: 6.65598, time: 0.44, rule: "disgust.lips"}
+      JAW: {apex: 17.3517, middle: 16.0282, time: 0.44, rule: "disgust.lips"}
+      LW: {apex: 1.66973, middle: 1.8225, time: 0.32}
+      UP: {apex: -0.656867, middle: -0.634897, time: 0.48}
+      LP: {apex: -0.09846, middle: -0.086502, time: 0.52, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.52, rule: "disgust.lower_lip"}
+    "h":
+      ULH: {apex: 7.53515, middle: 6.864, time: 0.44, rule: "disgust.lips"}
+      LLH: {apex: 7.3068, middle: 6.65598, time: 0.44, rule: "disgust.lips"}
+      JAW: {apex: 17.3517, middle: 16.0282, time: 0.44, rule: "disgust.lips"}
+      LW: {apex: 1.66973, middle: 1.8225, time: 0.32}
+      UP: {apex: -0.656867, middle: -0.634897, time: 0.48}
+      LP: {apex: -0.09846, middle: -0.086502, time: 0.52, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.52, rule: "disgust.lower_lip"}
+    "j":
+      ULH: {apex: 7.36646, middle: 6.5175, time: 0.429, rule: "disgust.lips"}
+      LLH: {apex: 7.14324, middle: 6.31998, time: 0.429, rule: "disgust.lips"}
+      JAW: {apex: 16.9668, middle: 14.7482, time: 0.429, rule: "disgust.lips"}
+      LW: {apex: 1.56852, middle: 1.5309, time: 0.457}
+      UP: {apex: -0.726867, middle: -0.599897, time: 0.486}
+      LP: {apex: -0.12346, middle: -0.061502, time: 0.371, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.514, rule: "disgust.lower_lip"}
+    "k":
+      ULH: {apex: 7.53515, middle: 6.864, time: 0.44, rule: "disgust.lips"}
+      LLH: {apex: 7.3068, middle: 6.65598, time: 0.44, rule: "disgust.lips"}
+      JAW: {apex: 17.3517, middle: 16.0282, time: 0.44, rule: "disgust.lips"}
+      LW: {apex: 1.66973, middle: 1.8225, time: 0.32}
+      UP: {apex: -0.656867, middle: -0.634897, time: 0.48}
+      LP: {apex: -0.09846, middle: -0.086502, time: 0.52, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.52, rule: "disgust.lower_lip"}
+    "l":
+      ULH: {apex: 8.59735, middle: 7.5405, time: 0.42, rule: "disgust.lips"}
+      LLH: {apex: 8.33682, middle: 7.31202, time: 0.42, rule: "disgust.lips"}
+      JAW: {apex: 19.0352, middle: 14.7802, time: 0.42, rule: "disgust.lips"}
+      LW: {apex: 1.84649, middle: 1.9584, time: 0.36}
+      UP: {apex: -0.656867, middle: -0.634897, time: 0.4}
+      LP: {apex: -0.09846, middle: -0.086502, time: 0.4, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "m":
+      ULH: {apex: 5.85167, middle: 5.0985, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 5.67435, middle: 4.944, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 13.9637, middle: 12.6682, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.48929, middle: 1.611, time: 0.65}
+      UP: {apex: -0.322307, middle: -0.340899, time: 0.5}
+      LP: {apex: 0.113897, middle: 0.132501, time: 0.625, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "n":
+      ULH: {apex: 7.53515, middle: 6.864, time: 0.44, rule: "disgust.lips"}
+      LLH: {apex: 7.3068, middle: 6.65598, time: 0.44, rule: "disgust.lips"}
+      JAW: {apex: 17.3517, middle: 16.0282, time: 0.44, rule: "disgust.lips"}
+      LW: {apex: 1.66973, middle: 1.8225, time: 0.32}
+      UP: {apex: -0.656867, middle: -0.634897, time: 0.48}
+      LP: {apex: -0.09846, middle: -0.086502, time: 0.52, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.52, rule: "disgust.lower_lip"}
+    "n*":
+      ULH: {apex: 7.53515, middle: 6.864, time: 0.44, rule: "disgust.lips"}
+      LLH: {apex: 7.3068, middle: 6.65598, time: 0.44, rule: "disgust.lips"}
+      JAW: {apex: 17.3517, middle: 16.0282, time: 0.44, rule: "disgust.lips"}
+      LW: {apex: 1.66973, middle: 1.8225, time: 0.32}
+      UP: {apex: -0.656867, middle: -0.634897, time: 0.48}
+      LP: {apex: -0.09846, middle: -0.086502, time: 0.52, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.52, rule: "disgust.lower_lip"}
+    "n~":
+      ULH: {apex: 7.53515, middle: 6.864, time: 0.44, rule: "disgust.lips"}
+      LLH: {apex: 7.3068, middle: 6.65598, time: 0.44, rule: "disgust.lips"}
+      JAW: {apex: 17.3517, middle: 16.0282, time: 0.44, rule: "disgust.lips"}
+      LW: {apex: 1.66973, middle: 1.8225, time: 0.32}
+      UP: {apex: -0.656867, middle: -0.634897, time: 0.48}
+      LP: {apex: -0.09846, middle: -0.086502, time: 0.52, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.52, rule: "disgust.lower_lip"}
+    "p":
+      ULH: {apex: 5.85167, middle: 5.0985, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 5.67435, middle: 4.944, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 13.9637, middle: 12.6682, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.48929, middle: 1.611, time: 0.65}
+      UP: {apex: -0.322307, middle: -0.340899, time: 0.5}
+      LP: {apex: 0.113897, middle: 0.132501, time: 0.625, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "pause":
+      ULH: {apex: 6.51167, middle: 4.9335, time: 0.75, rule: "disgust.lips"}
+      LLH: {apex: 6.31434, middle: 4.784, time: 0.75, rule: "disgust.lips"}
+      JAW: {apex: 15.8837, middle: 13.6282, time: 0.75, rule: "disgust.lips"}
+      LW: {apex: 1.32523, middle: 1.2456, time: 0.65}
+      UP: {apex: -0.423807, middle: -0.330399, time: 0.5}
+      LP: {apex: 0.081397, middle: 0.072501, time: 0.625, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "r":
+      ULH: {apex: 7.53515, middle: 6.864, time: 0.44, rule: "disgust.lips"}
+      LLH: {apex: 7.3068, middle: 6.65598, time: 0.44, rule: "disgust.lips"}
+      JAW: {apex: 17.3517, middle: 16.0282, time: 0.44, rule: "disgust.lips"}
+      LW: {apex: 1.66973, middle: 1.8225, time: 0.32}
+      UP: {apex: -0.656867, middle: -0.634897, time: 0.48}
+      LP: {apex: -0.09846, middle: -0.086502, time: 0.52, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.52, rule: "disgust.lower_lip"}
+    "r~":
+      ULH: {apex: 7.53515, middle: 6.864, time: 0.44, rule: "disgust.lips"}
+      LLH: {apex: 7.3068, middle: 6.65598, time: 0.44, rule: "disgust.lips"}
+      JAW: {apex: 17.3517, middle: 16.0282, time: 0.44, rule: "disgust.lips"}
+      LW: {apex: 1.66973, middle: 1.8225, time: 0.32}
+      UP: {apex: -0.656867, middle: -0.634897, time: 0.48}
+      LP: {apex: -0.09846, middle: -0.086502, time: 0.52, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.52, rule: "disgust.lower_lip"}
+    "r~*":
+      ULH: {apex: 7.53515, middle: 6.864, time: 0.44, rule: "disgust.lips"}
+      LLH: {apex: 7.3068, middle: 6.65598, time: 0.44, rule: "disgust.lips"}
+      JAW: {apex: 17.3517, middle: 16.0282, time: 0.44, rule: "disgust.lips"}
+      LW: {apex: 1.66973, middle: 1.8225, time: 0.32}
+      UP: {apex: -0.656867, middle: -0.634897, time: 0.48}
+      LP: {apex: -0.09846, middle: -0.086502, time: 0.52, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.52, rule: "disgust.lower_lip"}
+    "s":
+      ULH: {apex: 7.36646, middle: 6.5175, time: 0.429, rule: "disgust.lips"}
+      LLH: {apex: 7.14324, middle: 6.31998, time: 0.429, rule: "disgust.lips"}
+      JAW: {apex: 16.9668, middle: 14.7482, time: 0.429, rule: "disgust.lips"}
+      LW: {apex: 1.56852, middle: 1.5309, time: 0.457}
+      UP: {apex: -0.726867, middle: -0.599897, time: 0.486}
+      LP: {apex: -0.12346, middle: -0.061502, time: 0.371, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.514, rule: "disgust.lower_lip"}
+    "s~":
+      ULH: {apex: 7.88398, middle: 7.1115, time: 0.429, rule: "disgust.lips"}
+      LLH: {apex: 7.64508, middle: 6.89598, time: 0.429, rule: "disgust.lips"}
+      JAW: {apex: 17.8573, middle: 16.1562, time: 0.429, rule: "disgust.lips"}
+      LW: {apex: -1.29629, middle: -1.6641, time: 0.457}
+      UP: {apex: 0.231714, middle: 0.194603, time: 0.486}
+      LP: {apex: 0.460811, middle: 0.663499, time: 0.371, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.514, rule: "disgust.lower_lip"}
+    "t":
+      ULH: {apex: 7.36646, middle: 6.5175, time: 0.429, rule: "disgust.lips"}
+      LLH: {apex: 7.14324, middle: 6.31998, time: 0.429, rule: "disgust.lips"}
+      JAW: {apex: 16.9668, middle: 14.7482, time: 0.429, rule: "disgust.lips"}
+      LW: {apex: 1.56852, middle: 1.5309, time: 0.457}
+      UP: {apex: -0.726867, middle: -0.599897, time: 0.486}
+      LP: {apex: -0.12346, middle: -0.061502, time: 0.371, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.514, rule: "disgust.lower_lip"}
+    "t~":
+      ULH: {apex: 7.36646, middle: 6.5175, time: 0.429, rule: "disgust.lips"}
+      LLH: {apex: 7.14324, middle: 6.31998, time: 0.429, rule: "disgust.lips"}
+      JAW: {apex: 16.9668, middle: 14.7482, time: 0.429, rule: "disgust.lips"}
+      LW: {apex: 1.56852, middle: 1.5309, time: 0.457}
+      UP: {apex: -0.726867, middle: -0.599897, time: 0.486}
+      LP: {apex: -0.12346, middle: -0.061502, time: 0.371, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.514, rule: "disgust.lower_lip"}
+    "v":
+      ULH: {apex: 6.78614, middle: 4.69937, time: 0.583, rule: "disgust.lips"}
+      LLH: {apex: 6.5805, middle: 4.55696, time: 0.583, rule: "disgust.lips"}
+      JAW: {apex: 15.1862, middle: 12.4086, time: 0.583, rule: "disgust.lips"}
+      LW: {apex: 1.76494, middle: 1.7784, time: 0.25}
+      UP: {apex: -0.676153, middle: -0.648896, time: 0.55}
+      LP: {apex: -0.75547, middle: -0.9765, time: 0.417, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "z":
+      ULH: {apex: 7.36646, middle: 6.5175, time: 0.429, rule: "disgust.lips"}
+      LLH: {apex: 7.14324, middle: 6.31998, time: 0.429, rule: "disgust.lips"}
+      JAW: {apex: 16.9668, middle: 14.7482, time: 0.429, rule: "disgust.lips"}
+      LW: {apex: 1.11852, middle: 1.0809, time: 0.457}
+      UP: {apex: -0.726867, middle: -0.599897, time: 0.486}
+      LP: {apex: -0.12346, middle: -0.061502, time: 0.371, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.514, rule: "disgust.lower_lip"}
+    "z~":
+      ULH: {apex: 7.88398, middle: 7.1115, time: 0.429, rule: "disgust.lips"}
+      LLH: {apex: 7.64508, middle: 6.89598, time: 0.429, rule: "disgust.lips"}
+      JAW: {apex: 17.8573, middle: 16.1562, time: 0.429, rule: "disgust.lips"}
+      LW: {apex: -1.29629, middle: -1.6641, time: 0.457}
+      UP: {apex: 0.231714, middle: 0.194603, time: 0.486}
+      LP: {apex: 0.460811, middle: 0.663499, time: 0.371, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.514, rule: "disgust.lower_lip"}
+  "i":
+    "_":
+      ULH: {apex: 3.79233, middle: 3.036, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 3.67741, middle: 2.944, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 9.80736, middle: 8.79616, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.56869, middle: 1.5246, time: 0.643}
+      UP: {apex: -0.602771, middle: -0.4669, time: 0.143}
+      LP: {apex: 0.201912, middle: 0.2165, time: 0.214, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "b":
+      ULH: {apex: 3.46233, middle: 3.036, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 3.35741, middle: 2.944, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 9.48736, middle: 8.79616, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.67131, middle: 1.8054, time: 0.643}
+      UP: {apex: -0.462773, middle: -0.501899, time: 0.143}
+      LP: {apex: 0.098087, middle: 0.0335, time: 0.214, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "c":
+      ULH: {apex: 3.7463, middle: 3.5145, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.63277, middle: 3.408, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.4809, middle: 10.2042, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.72784, middle: 1.5876, time: 0.4}
+      UP: {apex: -0.913077, middle: -0.907898, time: 0.2}
+      LP: {apex: -0.313427, middle: -0.281502, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "ch":
+      ULH: {apex: 4.85425, middle: 4.818, time: 0.467, rule: "disgust.lips"}
+      LLH: {apex: 4.70714, middle: 4.672, time: 0.467, rule: "disgust.lips"}
+      JAW: {apex: 12.3394, middle: 12.2202, time: 0.467, rule: "disgust.lips"}
+      LW: {apex: 2.20192, middle: 2.2734, time: 0.667}
+      UP: {apex: -0.913077, middle: -0.907898, time: 0.733}
+      LP: {apex: -0.313427, middle: -0.281502, time: 0.733, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+    "c~":
+      ULH: {apex: 4.5672, middle: 4.356, time: 0.667, rule: "disgust.lips"}
+      LLH: {apex: 4.42879, middle: 4.224, time: 0.667, rule: "disgust.lips"}
+      JAW: {apex: 8.58792, middle: 7.74016, time: 0.667, rule: "disgust.lips"}
+      LW: {apex: -1.01887, middle: -1.3266, time: 0.733}
+      UP: {apex: 0.358441, middle: 0.616699, time: 0.2}
+      LP: {apex: 0.519591, middle: 0.718499, time: 0.333, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+    "d":
+      ULH: {apex: 3.7463, middle: 3.5145, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.63277, middle: 3.408, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.4809, middle: 10.2042, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.72784, middle: 1.5876, time: 0.4}
+      UP: {apex: -0.913077, middle: -0.907898, time: 0.5}
+      LP: {apex: -0.313427, middle: -0.281502, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "dz":
+      ULH: {apex: 3.7463, middle: 3.5145, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.63277, middle: 3.408, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.4809, middle: 10.2042, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.72784, middle: 1.5876, time: 0.4}
+      UP: {apex: -0.913077, middle: -0.907898, time: 0.5}
+      LP: {apex: -0.313427, middle: -0.281502, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "dz~":
+      ULH: {apex: 4.5672, middle: 4.356, time: 0.667, rule: "disgust.lips"}
+      LLH: {apex: 4.42879, middle: 4.224, time: 0.667, rule: "disgust.lips"}
+      JAW: {apex: 8.58792, middle: 7.74016, time: 0.667, rule: "disgust.lips"}
+      LW: {apex: -1.01887, middle: -1.3266, time: 0.733}
+      UP: {apex: 0.358441, middle: 0.616699, time: 0.2}
+      LP: {apex: 0.519591, middle: 0.718499, time: 0.333, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+    "d~":
+      ULH: {apex: 3.7463, middle: 3.5145, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.63277, middle: 3.408, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.4809, middle: 10.2042, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.72784, middle: 1.5876, time: 0.4}
+      UP: {apex: -0.913077, middle: -0.907898, time: 0.5}
+      LP: {apex: -0.313427, middle: -0.281502, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "f":
+      ULH: {apex: 3.0776, middle: 2.739, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.98435, middle: 2.656, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 9.72056, middle: 9.14816, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.91661, middle: 2.0034, time: 0.5}
+      UP: {apex: -0.949626, middle: -1.0129, time: 0.333}
+      LP: {apex: -0.51386, middle: -0.636503, time: 0.833, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "g":
+      ULH: {apex: 4.85425, middle: 4.818, time: 0.467, rule: "disgust.lips"}
+      LLH: {apex: 4.70714, middle: 4.672, time: 0.467, rule: "disgust.lips"}
+      JAW: {apex: 12.3394, middle: 12.2202, time: 0.467, rule: "disgust.lips"}
+      LW: {apex: 2.20192, middle: 2.2734, time: 0.667}
+      UP: {apex: -0.913077, middle: -0.907898, time: 0.733}
+      LP: {apex: -0.313427, middle: -0.281502, time: 0.733, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+    "h":
+      ULH: {apex: 4.85425, middle: 4.818, time: 0.467, rule: "disgust.lips"}
+      LLH: {apex: 4.70714, middle: 4.672, time: 0.467, rule: "disgust.lips"}
+      JAW: {apex: 12.3394, middle: 12.2202, time: 0.467, rule: "disgust.lips"}
+      LW: {apex: 2.20192, middle: 2.2734, time: 0.667}
+      UP: {apex: -0.913077, middle: -0.907898, time: 0.733}
+      LP: {apex: -0.313427, middle: -0.281502, time: 0.733, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+    "j":
+      ULH: {apex: 3.7463, middle: 3.5145, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.63277, middle: 3.408, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.4809, middle: 10.2042, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.72784, middle: 1.5876, time: 0.4}
+      UP: {apex: -0.913077, middle: -0.907898, time: 0.5}
+      LP: {apex: -0.313427, middle: -0.281502, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "k":
+      ULH: {apex: 4.85425, middle: 4.818, time: 0.467, rule: "disgust.lips"}
+      LLH: {apex: 4.70714, middle: 4.672, time: 0.467, rule: "disgust.lips"}
+      JAW: {apex: 12.3394, middle: 12.2202, time: 0.467, rule: "disgust.lips"}
+      LW: {apex: 2.20192, middle: 2.2734, time: 0.667}
+      UP: {apex: -0.913077, middle: -0.907898, time: 0.733}
+      LP: {apex: -0.313427, middle: -0.281502, time: 0.733, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+    "l":
+      ULH: {apex: 5.10691, middle: 5.0556, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.95215, middle: 4.9024, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 11.8342, middle: 11.8682, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 2.29192, middle: 2.3634, time: 0.45}
+      UP: {apex: -0.913077, middle: -0.907898, time: 0.55}
+      LP: {apex: -0.313427, middle: -0.281502, time: 0.55, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "m":
+      ULH: {apex: 3.46233, middle: 3.036, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 3.35741, middle: 2.944, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 9.48736, middle: 8.79616, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.67131, middle: 1.8054, time: 0.643}
+      UP: {apex: -0.462773, middle: -0.501899, time: 0.143}
+      LP: {apex: 0.098087, middle: 0.0335, time: 0.214, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "n":
+      ULH: {apex: 4.85425, middle: 4.818, time: 0.467, rule: "disgust.lips"}
+      LLH: {apex: 4.70714, middle: 4.672, time: 0.467, rule: "disgust.lips"}
+      JAW: {apex: 12.3394, middle: 12.2202, time: 0.467, rule: "disgust.lips"}
+      LW: {apex: 2.20192, middle: 2.2734, time: 0.667}
+      UP: {apex: -0.913077, middle: -0.907898, time: 0.733}
+      LP: {apex: -0.313427, middle: -0.281502, time: 0.733, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+    "n*":
+      ULH: {apex: 4.85425, middle: 4.818, time: 0.467, rule: "disgust.lips"}
+      LLH: {apex: 4.70714, middle: 4.672, time: 0.467, rule: "disgust.lips"}
+      JAW: {apex: 12.3394, middle: 12.2202, time: 0.467, rule: "disgust.lips"}
+      LW: {apex: 2.20192, middle: 2.2734, time: 0.667}
+      UP: {apex: -0.913077, middle: -0.907898, time: 0.733}
+      LP: {apex: -0.313427, middle: -0.281502, time: 0.733, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+    "n~":
+      ULH: {apex: 4.85425, middle: 4.818, time: 0.467, rule: "disgust.lips"}
+      LLH: {apex: 4.70714, middle: 4.672, time: 0.467, rule: "disgust.lips"}
+      JAW: {apex: 12.3394, middle: 12.2202, time: 0.467, rule: "disgust.lips"}
+      LW: {apex: 2.20192, middle: 2.2734, time: 0.667}
+      UP: {apex: -0.913077, middle: -0.907898, time: 0.733}
+      LP: {apex: -0.313427, middle: -0.281502, time: 0.733, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+    "p":
+      ULH: {apex: 3.46233, middle: 3.036, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 3.35741, middle: 2.944, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 9.48736, middle: 8.79616, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.67131, middle: 1.8054, time: 0.643}
+      UP: {apex: -0.462773, middle: -0.501899, time: 0.143}
+      LP: {apex: 0.098087, middle: 0.0335, time: 0.214, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "pause":
+      ULH: {apex: 3.79233, middle: 3.036, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 3.67741, middle: 2.944, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 9.80736, middle: 8.79616, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.56869, middle: 1.5246, time: 0.643}
+      UP: {apex: -0.602771, middle: -0.4669, time: 0.143}
+      LP: {apex: 0.201912, middle: 0.2165, time: 0.214, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "r":
+      ULH: {apex: 4.85425, middle: 4.818, time: 0.467, rule: "disgust.lips"}
+      LLH: {apex: 4.70714, middle: 4.672, time: 0.467, rule: "disgust.lips"}
+      JAW: {apex: 12.3394, middle: 12.2202, time: 0.467, rule: "disgust.lips"}
+      LW: {apex: 2.20192, middle: 2.2734, time: 0.667}
+      UP: {apex: -0.913077, middle: -0.907898, time: 0.733}
+      LP: {apex: -0.313427, middle: -0.281502, time: 0.733, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+    "r~":
+      ULH: {apex: 4.85425, middle: 4.818, time: 0.467, rule: "disgust.lips"}
+      LLH: {apex: 4.70714, middle: 4.672, time: 0.467, rule: "disgust.lips"}
+      JAW: {apex: 12.3394, middle: 12.2202, time: 0.467, rule: "disgust.lips"}
+      LW: {apex: 2.20192, middle: 2.2734, time: 0.667}
+      UP: {apex: -0.913077, middle: -0.907898, time: 0.733}
+      LP: {apex: -0.313427, middle: -0.281502, time: 0.733, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+    "r~*":
+      ULH: {apex: 4.85425, middle: 4.818, time: 0.467, rule: "disgust.lips"}
+      LLH: {apex: 4.70714, middle: 4.672, time: 0.467, rule: "disgust.lips"}
+      JAW: {apex: 12.3394, middle: 12.2202, time: 0.467, rule: "disgust.lips"}
+      LW: {apex: 2.20192, middle: 2.2734, time: 0.667}
+      UP: {apex: -0.913077, middle: -0.907898, time: 0.733}
+      LP: {apex: -0.313427, middle: -0.281502, time: 0.733, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+    "s":
+      ULH: {apex: 3.7463, middle: 3.5145, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.63277, middle: 3.408, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.4809, middle: 10.2042, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.72784, middle: 1.5876, time: 0.4}
+      UP: {apex: -0.913077, middle: -0.907898, time: 0.2}
+      LP: {apex: -0.313427, middle: -0.281502, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "s~":
+      ULH: {apex: 4.5672, middle: 4.356, time: 0.667, rule: "disgust.lips"}
+      LLH: {apex: 4.42879, middle: 4.224, time: 0.667, rule: "disgust.lips"}
+      JAW: {apex: 8.58792, middle: 7.74016, time: 0.667, rule: "disgust.lips"}
+      LW: {apex: -1.01887, middle: -1.3266, time: 0.733}
+      UP: {apex: 0.358441, middle: 0.616699, time: 0.2}
+      LP: {apex: 0.519591, middle: 0.718499, time: 0.333, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+    "t":
+      ULH: {apex: 3.7463, middle: 3.5145, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.63277, middle: 3.408, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.4809, middle: 10.2042, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.72784, middle: 1.5876, time: 0.4}
+      UP: {apex: -0.913077, middle: -0.907898, time: 0.2}
+      LP: {apex: -0.313427, middle: -0.281502, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "t~":
+      ULH: {apex: 3.7463, middle: 3.5145, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.63277, middle: 3.408, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.4809, middle: 10.2042, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.72784, middle: 1.5876, time: 0.4}
+      UP: {apex: -0.913077, middle: -0.907898, time: 0.2}
+      LP: {apex: -0.313427, middle: -0.281502, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "v":
+      ULH: {apex: 3.0776, middle: 2.739, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.98435, middle: 2.656, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 9.72056, middle: 9.14816, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.91661, middle: 2.0034, time: 0.5}
+      UP: {apex: -0.949626, middle: -1.0129, time: 0.333}
+      LP: {apex: -0.51386, middle: -0.636503, time: 0.833, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "z":
+      ULH: {apex: 3.7463, middle: 3.5145, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.63277, middle: 3.408, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.4809, middle: 10.2042, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.72784, middle: 1.5876, time: 0.4}
+      UP: {apex: -0.913077, middle: -0.907898, time: 0.2}
+      LP: {apex: -0.313427, middle: -0.281502, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "z~":
+      ULH: {apex: 4.5672, middle: 4.356, time: 0.667, rule: "disgust.lips"}
+      LLH: {apex: 4.42879, middle: 4.224, time: 0.667, rule: "disgust.lips"}
+      JAW: {apex: 8.58792, middle: 7.74016, time: 0.667, rule: "disgust.lips"}
+      LW: {apex: -1.01887, middle: -1.3266, time: 0.733}
+      UP: {apex: 0.358441, middle: 0.616699, time: 0.2}
+      LP: {apex: 0.519591, middle: 0.718499, time: 0.333, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+  "i:":
+    "_":
+      ULH: {apex: 5.65735, middle: 4.917, time: 0.75, rule: "disgust.lips"}
+      LLH: {apex: 5.48591, middle: 4.768, time: 0.75, rule: "disgust.lips"}
+      JAW: {apex: 13.4356, middle: 12.6682, time: 0.75, rule: "disgust.lips"}
+      LW: {apex: 1.66047, middle: 1.5246, time: 0.65}
+      UP: {apex: -0.697442, middle: -0.536899, time: 0.5}
+      LP: {apex: -0.012538, middle: -0.0815, time: 0.625, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "b":
+      ULH: {apex: 4.99736, middle: 4.587, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.84592, middle: 4.448, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 12.1556, middle: 11.3882, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.84953, middle: 1.9854, time: 0.65}
+      UP: {apex: -0.494442, middle: -0.557899, time: 0.5}
+      LP: {apex: 0.052462, middle: 0.0385, time: 0.625, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "c":
+      ULH: {apex: 5.79781, middle: 5.544, time: 0.429, rule: "disgust.lips"}
+      LLH: {apex: 5.62212, middle: 5.376, time: 0.429, rule: "disgust.lips"}
+      JAW: {apex: 13.6277, middle: 12.2202, time: 0.429, rule: "disgust.lips"}
+      LW: {apex: 1.92447, middle: 1.7334, time: 0.457}
+      UP: {apex: -1.05099, middle: -0.984897, time: 0.486}
+      LP: {apex: -0.392533, middle: -0.316503, time: 0.371, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.514, rule: "disgust.lower_lip"}
+    "ch":
+      ULH: {apex: 5.61615, middle: 5.478, time: 0.44, rule: "disgust.lips"}
+      LLH: {apex: 5.44597, middle: 5.312, time: 0.44, rule: "disgust.lips"}
+      JAW: {apex: 13.4564, middle: 12.9882, time: 0.44, rule: "disgust.lips"}
+      LW: {apex: 2.30041, middle: 2.4084, time: 0.32}
+      UP: {apex: -1.05099, middle: -0.984897, time: 0.48}
+      LP: {apex: -0.392533, middle: -0.316503, time: 0.52, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.52, rule: "disgust.lower_lip"}
+    "c~":
+      ULH: {apex: 6.33459, middle: 6.072, time: 0.429, rule: "disgust.lips"}
+      LLH: {apex: 6.14262, middle: 5.888, time: 0.429, rule: "disgust.lips"}
+      JAW: {apex: 15.3992, middle: 14.0122, time: 0.429, rule: "disgust.lips"}
+      LW: {apex: -1.28887, middle: -1.7766, time: 0.457}
+      UP: {apex: 0.14521, middle: 0.345103, time: 0.486}
+      LP: {apex: 0.403073, middle: 0.683499, time: 0.371, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.514, rule: "disgust.lower_lip"}
+    "d":
+      ULH: {apex: 5.79781, middle: 5.544, time: 0.429, rule: "disgust.lips"}
+      LLH: {apex: 5.62212, middle: 5.376, time: 0.429, rule: "disgust.lips"}
+      JAW: {apex: 13.6277, middle: 12.2202, time: 0.429, rule: "disgust.lips"}
+      LW: {apex: 1.92447, middle: 1.7334, time: 0.457}
+      UP: {apex: -1.05099, middle: -0.984897, time: 0.486}
+      LP: {apex: -0.392533, middle: -0.316503, time: 0.371, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.514, rule: "disgust.lower_lip"}
+    "dz":
+      ULH: {apex: 5.79781, middle: 5.544, time: 0.429, rule: "disgust.lips"}
+      LLH: {apex: 5.62212, middle: 5.376, time: 0.429, rule: "disgust.lips"}
+      JAW: {apex: 13.6277, middle: 12.2202, time: 0.429, rule: "disgust.lips"}
+      LW: {apex: 1.92447, middle: 1.7334, time: 0.457}
+      UP: {apex: -1.05099, middle: -0.984897, time: 0.486}
+      LP: {apex: -0.392533, middle: -0.316503, time: 0.371, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.514, rule: "disgust.lower_lip"}
+    "dz~":
+      ULH: {apex: 6.33459, middle: 6.072, time: 0.429, rule: "disgust.lips"}
+      LLH: {apex: 6.14262, middle: 5.888, time: 0.429, rule: "disgust.lips"}
+      JAW: {apex: 15.3992, middle: 14.0122, time: 0.429, rule: "disgust.lips"}
+      LW: {apex: -1.28887, middle: -1.7766, time: 0.457}
+      UP: {apex: 0.14521, middle: 0.345103, time: 0.486}
+      LP: {apex: 0.403073, middle: 0.683499, time: 0.371, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.514, rule: "disgust.lower_lip"}
+    "d~":
+      ULH: {apex: 5.79781, middle: 5.544, time: 0.429, rule: "disgust.lips"}
+      LLH: {apex: 5.62212, middle: 5.376, time: 0.429, rule: "disgust.lips"}
+      JAW: {apex: 13.6277, middle: 12.2202, time: 0.429, rule: "disgust.lips"}
+      LW: {apex: 1.92447, middle: 1.7334, time: 0.457}
+      UP: {apex: -1.05099, middle: -0.984897, time: 0.486}
+      LP: {apex: -0.392533, middle: -0.316503, time: 0.371, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.514, rule: "disgust.lower_lip"}
+    "f":
+      ULH: {apex: 5.4836, middle: 3.036, time: 0.583, rule: "disgust.lips"}
+      LLH: {apex: 5.31743, middle: 2.944, time: 0.583, rule: "disgust.lips"}
+      JAW: {apex: 12.54, middle: 9.72416, time: 0.583, rule: "disgust.lips"}
+      LW: {apex: 2.08788, middle: 2.1834, time: 0.25}
+      UP: {apex: -1.09403, middle: -1.1319, time: 0.55}
+      LP: {apex: -0.697252, middle: -0.9565, time: 0.417, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "g":
+      ULH: {apex: 5.61615, middle: 5.478, time: 0.44, rule: "disgust.lips"}
+      LLH: {apex: 5.44597, middle: 5.312, time: 0.44, rule: "disgust.lips"}
+      JAW: {apex: 13.4564, middle: 12.9882, time: 0.44, rule: "disgust.lips"}
+      LW: {apex: 2.30041, middle: 2.4084, time: 0.32}
+      UP: {apex: -1.05099, middle: -0.984897, time: 0.48}
+      LP: {apex: -0.392533, middle: -0.316503, time: 0.52, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.52, rule: "disgust.lower_lip"}
+    "h":
+      ULH: {apex: 5.61615, middle: 5.478, time: 0.44, rule: "disgust.lips"}
+      LLH: {apex: 5.44597, middle: 5.312, time: 0.44, rule: "disgust.lips"}
+      JAW: {apex: 13.4564, middle: 12.9882, time: 0.44, rule: "disgust.lips"}
+      LW: {apex: 2.30041, middle: 2.4084, time: 0.32}
+      UP: {apex: -1.05099, middle: -0.984897, time: 0.48}
+      LP: {apex: -0.392533, middle: -0.316503, time: 0.52, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.52, rule: "disgust.lower_lip"}
+    "j":
+      ULH: {apex: 5.79781, middle: 5.544, time: 0.429, rule: "disgust.lips"}
+      LLH: {apex: 5.62212, middle: 5.376, time: 0.429, rule: "disgust.lips"}
+      JAW: {apex: 13.6277, middle: 12.2202, time: 0.429, rule: "disgust.lips"}
+      LW: {apex: 1.92447, middle: 1.7334, time: 0.457}
+      UP: {apex: -1.05099, middle: -0.984897, time: 0.486}
+      LP: {apex: -0.392533, middle: -0.316503, time: 0.371, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.514, rule: "disgust.lower_lip"}
+    "k":
+      ULH: {apex: 5.61615, middle: 5.478, time: 0.44, rule: "disgust.lips"}
+      LLH: {apex: 5.44597, middle: 5.312, time: 0.44, rule: "disgust.lips"}
+      JAW: {apex: 13.4564, middle: 12.9882, time: 0.44, rule: "disgust.lips"}
+      LW: {apex: 2.30041, middle: 2.4084, time: 0.32}
+      UP: {apex: -1.05099, middle: -0.984897, time: 0.48}
+      LP: {apex: -0.392533, middle: -0.316503, time: 0.52, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.52, rule: "disgust.lower_lip"}
+    "l":
+      ULH: {apex: 7.19569, middle: 5.94, time: 0.42, rule: "disgust.lips"}
+      LLH: {apex: 6.97764, middle: 5.76, time: 0.42, rule: "disgust.lips"}
+      JAW: {apex: 16.1222, middle: 13.5642, time: 0.42, rule: "disgust.lips"}
+      LW: {apex: 2.39041, middle: 2.4984, time: 0.36}
+      UP: {apex: -1.05099, middle: -0.984897, time: 0.4}
+      LP: {apex: -0.392533, middle: -0.316503, time: 0.4, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "m":
+      ULH: {apex: 4.99736, middle: 4.587, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.84592, middle: 4.448, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 12.1556, middle: 11.3882, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.84953, middle: 1.9854, time: 0.65}
+      UP: {apex: -0.494442, middle: -0.557899, time: 0.5}
+      LP: {apex: 0.052462, middle: 0.0385, time: 0.625, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "n":
+      ULH: {apex: 5.61615, middle: 5.478, time: 0.44, rule: "disgust.lips"}
+      LLH: {apex: 5.44597, middle: 5.312, time: 0.44, rule: "disgust.lips"}
+      JAW: {apex: 13.4564, middle: 12.9882, time: 0.44, rule: "disgust.lips"}
+      LW: {apex: 2.30041, middle: 2.4084, time: 0.32}
+      UP: {apex: -1.05099, middle: -0.984897, time: 0.48}
+      LP: {apex: -0.392533, middle: -0.316503, time: 0.52, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.52, rule: "disgust.lower_lip"}
+    "n*":
+      ULH: {apex: 5.61615, middle: 5.478, time: 0.44, rule: "disgust.lips"}
+      LLH: {apex: 5.44597, middle: 5.312, time: 0.44, rule: "disgust.lips"}
+      JAW: {apex: 13.4564, middle: 12.9882, time: 0.44, rule: "disgust.lips"}
+      LW: {apex: 2.30041, middle: 2.4084, time: 0.32}
+      UP: {apex: -1.05099, middle: -0.984897, time: 0.48}
+      LP: {apex: -0.392533, middle: -0.316503, time: 0.52, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.52, rule: "disgust.lower_lip"}
+    "n~":
+      ULH: {apex: 5.61615, middle: 5.478, time: 0.44, rule: "disgust.lips"}
+      LLH: {apex: 5.44597, middle: 5.312, time: 0.44, rule: "disgust.lips"}
+      JAW: {apex: 13.4564, middle: 12.9882, time: 0.44, rule: "disgust.lips"}
+      LW: {apex: 2.30041, middle: 2.4084, time: 0.32}
+      UP: {apex: -1.05099, middle: -0.984897, time: 0.48}
+      LP: {apex: -0.392533, middle: -0.316503, time: 0.52, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.52, rule: "disgust.lower_lip"}
+    "p":
+      ULH: {apex: 4.99736, middle: 4.587, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.84592, middle: 4.448, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 12.1556, middle: 11.3882, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.84953, middle: 1.9854, time: 0.65}
+      UP: {apex: -0.494442, middle: -0.557899, time: 0.5}
+      LP: {apex: 0.052462, middle: 0.0385, time: 0.625, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "pause":
+      ULH: {apex: 5.65735, middle: 4.917, time: 0.75, rule: "disgust.lips"}
+      LLH: {apex: 5.48591, middle: 4.768, time: 0.75, rule: "disgust.lips"}
+      JAW: {apex: 13.4356, middle: 12.6682, time: 0.75, rule: "disgust.lips"}
+      LW: {apex: 1.66047, middle: 1.5246, time: 0.65}
+      UP: {apex: -0.697442, middle: -0.536899, time: 0.5}
+      LP: {apex: -0.012538, middle: -0.0815, time: 0.625, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "r":
+      ULH: {apex: 5.61615, middle: 5.478, time: 0.44, rule: "disgust.lips"}
+      LLH: {apex: 5.44597, middle: 5.312, time: 0.44, rule: "disgust.lips"}
+      JAW: {apex: 13.4564, middle: 12.9882, time: 0.44, rule: "disgust.lips"}
+      LW: {apex: 2.30041, middle: 2.4084, time: 0.32}
+      UP: {apex: -1.05099, middle: -0.984897, time: 0.48}
+      LP: {apex: -0.392533, middle: -0.316503, time: 0.52, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.52, rule: "disgust.lower_lip"}
+    "r~":
+      ULH: {apex: 5.61615, middle: 5.478, time: 0.44, rule: "disgust.lips"}
+      LLH: {apex: 5.44597, middle: 5.312, time: 0.44, rule: "disgust.lips"}
+      JAW: {apex: 13.4564, middle: 12.9882, time: 0.44, rule: "disgust.lips"}
+      LW: {apex: 2.30041, middle: 2.4084, time: 0.32}
+      UP: {apex: -1.05099, middle: -0.984897, time: 0.48}
+      LP: {apex: -0.392533, middle: -0.316503, time: 0.52, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.52, rule: "disgust.lower_lip"}
+    "r~*":
+      ULH: {apex: 5.61615, middle: 5.478, time: 0.44, rule: "disgust.lips"}
+      LLH: {apex: 5.44597, middle: 5.312, time: 0.44, rule: "disgust.lips"}
+      JAW: {apex: 13.4564, middle: 12.9882, time: 0.44, rule: "disgust.lips"}
+      LW: {apex: 2.30041, middle: 2.4084, time: 0.32}
+      UP: {apex: -1.05099, middle: -0.984897, time: 0.48}
+      LP: {apex: -0.392533, middle: -0.316503, time: 0.52, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.52, rule: "disgust.lower_lip"}
+    "s":
+      ULH: {apex: 5.79781, middle: 5.544, time: 0.429, rule: "disgust.lips"}
+      LLH: {apex: 5.62212, middle: 5.376, time: 0.429, rule: "disgust.lips"}
+      JAW: {apex: 13.6277, middle: 12.2202, time: 0.429, rule: "disgust.lips"}
+      LW: {apex: 1.92447, middle: 1.7334, time: 0.457}
+      UP: {apex: -1.05099, middle: -0.984897, time: 0.486}
+      LP: {apex: -0.392533, middle: -0.316503, time: 0.371, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.514, rule: "disgust.lower_lip"}
+    "s~":
+      ULH: {apex: 6.33459, middle: 6.072, time: 0.429, rule: "disgust.lips"}
+      LLH: {apex: 6.14262, middle: 5.888, time: 0.429, rule: "disgust.lips"}
+      JAW: {apex: 15.3992, middle: 14.0122, time: 0.429, rule: "disgust.lips"}
+      LW: {apex: -1.28887, middle: -1.7766, time: 0.457}
+      UP: {apex: 0.14521, middle: 0.345103, time: 0.486}
+      LP: {apex: 0.403073, middle: 0.683499, time: 0.371, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.514, rule: "disgust.lower_lip"}
+    "t":
+      ULH: {apex: 5.79781, middle: 5.544, time: 0.429, rule: "disgust.lips"}
+      LLH: {apex: 5.62212, middle: 5.376, time: 0.429, rule: "disgust.lips"}
+      JAW: {apex: 13.6277, middle: 12.2202, time: 0.429, rule: "disgust.lips"}
+      LW: {apex: 1.92447, middle: 1.7334, time: 0.457}
+      UP: {apex: -1.05099, middle: -0.984897, time: 0.486}
+      LP: {apex: -0.392533, middle: -0.316503, time: 0.371, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.514, rule: "disgust.lower_lip"}
+    "t~":
+      ULH: {apex: 5.79781, middle: 5.544, time: 0.429, rule: "disgust.lips"}
+      LLH: {apex: 5.62212, middle: 5.376, time: 0.429, rule: "disgust.lips"}
+      JAW: {apex: 13.6277, middle: 12.2202, time: 0.429, rule: "disgust.lips"}
+      LW: {apex: 1.92447, middle: 1.7334, time: 0.457}
+      UP: {apex: -1.05099, middle: -0.984897, time: 0.486}
+      LP: {apex: -0.392533, middle: -0.316503, time: 0.371, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.514, rule: "disgust.lower_lip"}
+    "v":
+      ULH: {apex: 5.4836, middle: 3.036, time: 0.583, rule: "disgust.lips"}
+      LLH: {apex: 5.31743, middle: 2.944, time: 0.583, rule: "disgust.lips"}
+      JAW: {apex: 12.54, middle: 9.72416, time: 0.583, rule: "disgust.lips"}
+      LW: {apex: 2.08788, middle: 2.1834, time: 0.25}
+      UP: {apex: -1.09403, middle: -1.1319, time: 0.55}
+      LP: {apex: -0.697252, middle: -0.9565, time: 0.417, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "z":
+      ULH: {apex: 5.79781, middle: 5.544, time: 0.429, rule: "disgust.lips"}
+      LLH: {apex: 5.62212, middle: 5.376, time: 0.429, rule: "disgust.lips"}
+      JAW: {apex: 13.6277, middle: 12.2202, time: 0.429, rule: "disgust.lips"}
+      LW: {apex: 1.02447, middle: 0.8334, time: 0.457}
+      UP: {apex: -1.05099, middle: -0.984897, time: 0.486}
+      LP: {apex: -0.392533, middle: -0.316503, time: 0.371, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.514, rule: "disgust.lower_lip"}
+    "z~":
+      ULH: {apex: 6.33459, middle: 6.072, time: 0.429, rule: "disgust.lips"}
+      LLH: {apex: 6.14262, middle: 5.888, time: 0.429, rule: "disgust.lips"}
+      JAW: {apex: 15.3992, middle: 14.0122, time: 0.429, rule: "disgust.lips"}
+      LW: {apex: -1.28887, middle: -1.7766, time: 0.457}
+      UP: {apex: 0.14521, middle: 0.345103, time: 0.486}
+      LP: {apex: 0.403073, middle: 0.683499, time: 0.371, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.514, rule: "disgust.lower_lip"}
+  "o":
+    "_":
+      ULH: {apex: 3.77104, middle: 3.1845, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 3.65677, middle: 3.088, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 9.48432, middle: 6.36416, time: 0.625, rule: "disgust.lips"}
+      LW: {apex: -0.725693, middle: -0.697499, time: 0.562}
+      UP: {apex: 0.647326, middle: 0.628601, time: 0.625}
+      LP: {apex: 0.725366, middle: 0.665, time: 0.688, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "b":
+      ULH: {apex: 3.44104, middle: 2.8545, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 3.33676, middle: 2.768, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 8.84432, middle: 5.72416, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -1.22069, middle: -1.1925, time: 0.562}
+      UP: {apex: 0.731326, middle: 0.768602, time: 0.625}
+      LP: {apex: 0.775367, middle: 0.820001, time: 0.688, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "c":
+      ULH: {apex: 4.28148, middle: 4.07715, time: 0.571, rule: "disgust.lips"}
+      LLH: {apex: 4.15174, middle: 3.9536, time: 0.571, rule: "disgust.lips"}
+      JAW: {apex: 9.68696, middle: 9.18016, time: 0.571, rule: "disgust.lips"}
+      LW: {apex: -0.921145, middle: -1.0116, time: 0.643}
+      UP: {apex: 0.709688, middle: 0.7896, time: 0.357}
+      LP: {apex: 0.747101, middle: 0.818499, time: 0.357, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "ch":
+      ULH: {apex: 4.51382, middle: 4.42035, time: 0.467, rule: "disgust.lips"}
+      LLH: {apex: 4.37704, middle: 4.2864, time: 0.467, rule: "disgust.lips"}
+      JAW: {apex: 10.5037, middle: 10.6202, time: 0.467, rule: "disgust.lips"}
+      LW: {apex: -1.02109, middle: -1.08, time: 0.6}
+      UP: {apex: 0.67636, middle: 0.565603, time: 0.8}
+      LP: {apex: 1.0019, middle: 0.813498, time: 0.867, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+    "c~":
+      ULH: {apex: 3.76462, middle: 3.71811, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 3.65054, middle: 3.60544, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 8.27424, middle: 7.93536, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -1.77384, middle: -2.0916, time: 0.75}
+      UP: {apex: 1.32806, middle: 1.4931, time: 0.5}
+      LP: {apex: 1.23272, middle: 1.3435, time: 0.65, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "d":
+      ULH: {apex: 4.28148, middle: 4.07715, time: 0.571, rule: "disgust.lips"}
+      LLH: {apex: 4.15174, middle: 3.9536, time: 0.571, rule: "disgust.lips"}
+      JAW: {apex: 9.68696, middle: 9.18016, time: 0.571, rule: "disgust.lips"}
+      LW: {apex: -0.921145, middle: -1.0116, time: 0.643}
+      UP: {apex: 0.709688, middle: 0.7896, time: 0.357}
+      LP: {apex: 0.747101, middle: 0.818499, time: 0.357, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "dz":
+      ULH: {apex: 4.28148, middle: 4.07715, time: 0.571, rule: "disgust.lips"}
+      LLH: {apex: 4.15174, middle: 3.9536, time: 0.571, rule: "disgust.lips"}
+      JAW: {apex: 9.68696, middle: 9.18016, time: 0.571, rule: "disgust.lips"}
+      LW: {apex: -0.921145, middle: -1.0116, time: 0.643}
+      UP: {apex: 0.709688, middle: 0.7896, time: 0.357}
+      LP: {apex: 0.747101, middle: 0.818499, time: 0.357, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "dz~":
+      ULH: {apex: 3.76462, middle: 3.71811, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 3.65054, middle: 3.60544, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 8.27424, middle: 7.93536, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -1.77384, middle: -2.0916, time: 0.75}
+      UP: {apex: 1.32806, middle: 1.4931, time: 0.5}
+      LP: {apex: 1.23272, middle: 1.3435, time: 0.65, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "d~":
+      ULH: {apex: 4.28148, middle: 4.07715, time: 0.571, rule: "disgust.lips"}
+      LLH: {apex: 4.15174, middle: 3.9536, time: 0.571, rule: "disgust.lips"}
+      JAW: {apex: 9.68696, middle: 9.18016, time: 0.571, rule: "disgust.lips"}
+      LW: {apex: -0.921145, middle: -1.0116, time: 0.643}
+      UP: {apex: 0.709688, middle: 0.7896, time: 0.357}
+      LP: {apex: 0.747101, middle: 0.818499, time: 0.357, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "f":
+      ULH: {apex: 3.98091, middle: 3.63, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.86027, middle: 3.52, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 9.84384, middle: 9.38816, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: -0.974635, middle: -1.1691, time: 0.667}
+      UP: {apex: 0.334756, middle: 0.439601, time: 0.533}
+      LP: {apex: 0.307476, middle: 0.053498, time: 0.533, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+    "g":
+      ULH: {apex: 4.51382, middle: 4.42035, time: 0.467, rule: "disgust.lips"}
+      LLH: {apex: 4.37704, middle: 4.2864, time: 0.467, rule: "disgust.lips"}
+      JAW: {apex: 10.5037, middle: 10.6202, time: 0.467, rule: "disgust.lips"}
+      LW: {apex: -1.02109, middle: -1.08, time: 0.6}
+      UP: {apex: 0.67636, middle: 0.565603, time: 0.8}
+      LP: {apex: 1.0019, middle: 0.813498, time: 0.867, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+    "h":
+      ULH: {apex: 4.51382, middle: 4.42035, time: 0.467, rule: "disgust.lips"}
+      LLH: {apex: 4.37704, middle: 4.2864, time: 0.467, rule: "disgust.lips"}
+      JAW: {apex: 10.5037, middle: 10.6202, time: 0.467, rule: "disgust.lips"}
+      LW: {apex: -1.02109, middle: -1.08, time: 0.6}
+      UP: {apex: 0.67636, middle: 0.565603, time: 0.8}
+      LP: {apex: 1.0019, middle: 0.813498, time: 0.867, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+    "j":
+      ULH: {apex: 4.28148, middle: 4.07715, time: 0.571, rule: "disgust.lips"}
+      LLH: {apex: 4.15174, middle: 3.9536, time: 0.571, rule: "disgust.lips"}
+      JAW: {apex: 9.68696, middle: 9.18016, time: 0.571, rule: "disgust.lips"}
+      LW: {apex: -0.921145, middle: -1.0116, time: 0.643}
+      UP: {apex: 0.709688, middle: 0.7896, time: 0.357}
+      LP: {apex: 0.747101, middle: 0.818499, time: 0.357, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "k":
+      ULH: {apex: 4.51382, middle: 4.42035, time: 0.467, rule: "disgust.lips"}
+      LLH: {apex: 4.37704, middle: 4.2864, time: 0.467, rule: "disgust.lips"}
+      JAW: {apex: 10.5037, middle: 10.6202, time: 0.467, rule: "disgust.lips"}
+      LW: {apex: -1.02109, middle: -1.08, time: 0.6}
+      UP: {apex: 0.67636, middle: 0.565603, time: 0.8}
+      LP: {apex: 1.0019, middle: 0.813498, time: 0.867, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+    "l":
+      ULH: {apex: 5.14219, middle: 5.0985, time: 0.267, rule: "disgust.lips"}
+      LLH: {apex: 4.98637, middle: 4.944, time: 0.267, rule: "disgust.lips"}
+      JAW: {apex: 11.5246, middle: 11.3754, time: 0.4, rule: "disgust.lips"}
+      LW: {apex: -1.10183, middle: -1.1466, time: 0.5}
+      UP: {apex: 0.64136, middle: 0.670602, time: 0.333}
+      LP: {apex: 0.751902, middle: 0.788497, time: 0.333, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "m":
+      ULH: {apex: 3.44104, middle: 2.8545, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 3.33676, middle: 2.768, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 8.84432, middle: 5.72416, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -1.22069, middle: -1.1925, time: 0.562}
+      UP: {apex: 0.731326, middle: 0.768602, time: 0.625}
+      LP: {apex: 0.775367, middle: 0.820001, time: 0.688, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "n":
+      ULH: {apex: 4.51382, middle: 4.42035, time: 0.467, rule: "disgust.lips"}
+      LLH: {apex: 4.37704, middle: 4.2864, time: 0.467, rule: "disgust.lips"}
+      JAW: {apex: 10.5037, middle: 10.6202, time: 0.467, rule: "disgust.lips"}
+      LW: {apex: -1.02109, middle: -1.08, time: 0.6}
+      UP: {apex: 0.67636, middle: 0.565603, time: 0.8}
+      LP: {apex: 1.0019, middle: 0.813498, time: 0.867, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+    "n*":
+      ULH: {apex: 4.51382, middle: 4.42035, time: 0.467, rule: "disgust.lips"}
+      LLH: {apex: 4.37704, middle: 4.2864, time: 0.467, rule: "disgust.lips"}
+      JAW: {apex: 10.5037, middle: 10.6202, time: 0.467, rule: "disgust.lips"}
+      LW: {apex: -1.02109, middle: -1.08, time: 0.6}
+      UP: {apex: 0.67636, middle: 0.565603, time: 0.8}
+      LP: {apex: 1.0019, middle: 0.813498, time: 0.867, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+    "n~":
+      ULH: {apex: 4.51382, middle: 4.42035, time: 0.467, rule: "disgust.lips"}
+      LLH: {apex: 4.37704, middle: 4.2864, time: 0.467, rule: "disgust.lips"}
+      JAW: {apex: 10.5037, middle: 10.6202, time: 0.467, rule: "disgust.lips"}
+      LW: {apex: -1.02109, middle: -1.08, time: 0.6}
+      UP: {apex: 0.67636, middle: 0.565603, time: 0.8}
+      LP: {apex: 1.0019, middle: 0.813498, time: 0.867, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+    "p":
+      ULH: {apex: 3.77104, middle: 3.1845, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 3.65677, middle: 3.088, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 9.16432, middle: 7.96416, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -1.22069, middle: -1.1925, time: 0.562}
+      UP: {apex: 0.731326, middle: 0.768602, time: 0.625}
+      LP: {apex: 0.775367, middle: 0.820001, time: 0.688, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "pause":
+      ULH: {apex: 3.77104, middle: 3.1845, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 3.65677, middle: 3.088, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 9.48432, middle: 6.36416, time: 0.625, rule: "disgust.lips"}
+      LW: {apex: -0.725693, middle: -0.697499, time: 0.562}
+      UP: {apex: 0.647326, middle: 0.628601, time: 0.625}
+      LP: {apex: 0.725366, middle: 0.665, time: 0.688, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "r":
+      ULH: {apex: 4.51382, middle: 4.42035, time: 0.467, rule: "disgust.lips"}
+      LLH: {apex: 4.37704, middle: 4.2864, time: 0.467, rule: "disgust.lips"}
+      JAW: {apex: 10.5037, middle: 10.6202, time: 0.467, rule: "disgust.lips"}
+      LW: {apex: -1.02109, middle: -1.08, time: 0.6}
+      UP: {apex: 0.67636, middle: 0.565603, time: 0.8}
+      LP: {apex: 1.0019, middle: 0.813498, time: 0.867, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+    "r~":
+      ULH: {apex: 4.51382, middle: 4.42035, time: 0.467, rule: "disgust.lips"}
+      LLH: {apex: 4.37704, middle: 4.2864, time: 0.467, rule: "disgust.lips"}
+      JAW: {apex: 10.5037, middle: 10.6202, time: 0.467, rule: "disgust.lips"}
+      LW: {apex: -1.02109, middle: -1.08, time: 0.6}
+      UP: {apex: 0.67636, middle: 0.565603, time: 0.8}
+      LP: {apex: 1.0019, middle: 0.813498, time: 0.867, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+    "r~*":
+      ULH: {apex: 4.51382, middle: 4.42035, time: 0.467, rule: "disgust.lips"}
+      LLH: {apex: 4.37704, middle: 4.2864, time: 0.467, rule: "disgust.lips"}
+      JAW: {apex: 10.5037, middle: 10.6202, time: 0.467, rule: "disgust.lips"}
+      LW: {apex: -1.02109, middle: -1.08, time: 0.6}
+      UP: {apex: 0.67636, middle: 0.565603, time: 0.8}
+      LP: {apex: 1.0019, middle: 0.813498, time: 0.867, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+    "s":
+      ULH: {apex: 4.28148, middle: 4.07715, time: 0.571, rule: "disgust.lips"}
+      LLH: {apex: 4.15174, middle: 3.9536, time: 0.571, rule: "disgust.lips"}
+      JAW: {apex: 9.68696, middle: 9.18016, time: 0.571, rule: "disgust.lips"}
+      LW: {apex: -0.921145, middle: -1.0116, time: 0.643}
+      UP: {apex: 0.709688, middle: 0.7896, time: 0.357}
+      LP: {apex: 0.747101, middle: 0.818499, time: 0.357, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "s~":
+      ULH: {apex: 3.76462, middle: 3.71811, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 3.65054, middle: 3.60544, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 8.27424, middle: 7.93536, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -1.77384, middle: -2.0916, time: 0.75}
+      UP: {apex: 1.43306, middle: 1.4231, time: 0.5}
+      LP: {apex: 1.73271, middle: 1.7935, time: 0.65, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "t":
+      ULH: {apex: 4.28148, middle: 4.07715, time: 0.571, rule: "disgust.lips"}
+      LLH: {apex: 4.15174, middle: 3.9536, time: 0.571, rule: "disgust.lips"}
+      JAW: {apex: 9.68696, middle: 9.18016, time: 0.571, rule: "disgust.lips"}
+      LW: {apex: -0.921145, middle: -1.0116, time: 0.643}
+      UP: {apex: 0.709688, middle: 0.7896, time: 0.357}
+      LP: {apex: 0.747101, middle: 0.818499, time: 0.357, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "t~":
+      ULH: {apex: 4.28148, middle: 4.07715, time: 0.571, rule: "disgust.lips"}
+      LLH: {apex: 4.15174, middle: 3.9536, time: 0.571, rule: "disgust.lips"}
+      JAW: {apex: 9.68696, middle: 9.18016, time: 0.571, rule: "disgust.lips"}
+      LW: {apex: -0.921145, middle: -1.0116, time: 0.643}
+      UP: {apex: 0.709688, middle: 0.7896, time: 0.357}
+      LP: {apex: 0.747101, middle: 0.818499, time: 0.357, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "v":
+      ULH: {apex: 3.98091, middle: 3.63, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.86027, middle: 3.52, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 9.84384, middle: 9.38816, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: -0.974635, middle: -1.1691, time: 0.667}
+      UP: {apex: 0.334756, middle: 0.439601, time: 0.533}
+      LP: {apex: 0.307476, middle: 0.053498, time: 0.533, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+    "z":
+      ULH: {apex: 4.28148, middle: 4.07715, time: 0.571, rule: "disgust.lips"}
+      LLH: {apex: 4.15174, middle: 3.9536, time: 0.571, rule: "disgust.lips"}
+      JAW: {apex: 9.68696, middle: 9.18016, time: 0.571, rule: "disgust.lips"}
+      LW: {apex: -0.921145, middle: -1.0116, time: 0.643}
+      UP: {apex: 0.709688, middle: 0.7896, time: 0.357}
+      LP: {apex: 0.747101, middle: 0.818499, time: 0.357, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "z~":
+      ULH: {apex: 3.76462, middle: 3.71811, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 3.65054, middle: 3.60544, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 8.27424, middle: 7.93536, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -1.77384, middle: -2.0916, time: 0.75}
+      UP: {apex: 1.43306, middle: 1.4231, time: 0.5}
+      LP: {apex: 1.73271, middle: 1.7935, time: 0.65, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+  "o:":
+    "_":
+      ULH: {apex: 6.22324, middle: 4.80975, time: 0.364, rule: "disgust.lips"}
+      LLH: {apex: 6.03468, middle: 4.664, time: 0.364, rule: "disgust.lips"}
+      JAW: {apex: 15.0067, middle: 12.1562, time: 0.364, rule: "disgust.lips"}
+      LW: {apex: -0.902569, middle: -0.81, time: 0.705}
+      UP: {apex: 0.75109, middle: 0.6146, time: 0.614}
+      LP: {apex: 0.755003, middle: 0.697501, time: 0.886, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "b":
+      ULH: {apex: 5.06824, middle: 4.80975, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.91466, middle: 4.664, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 13.0867, middle: 11.5162, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -1.23804, middle: -1.26, time: 0.705}
+      UP: {apex: 0.82109, middle: 0.859601, time: 0.614}
+      LP: {apex: 0.855004, middle: 0.911174, time: 0.886, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "c":
+      ULH: {apex: 6.41605, middle: 5.5605, time: 0.455, rule: "disgust.lips"}
+      LLH: {apex: 6.22164, middle: 5.392, time: 0.455, rule: "disgust.lips"}
+      JAW: {apex: 13.9632, middle: 12.2042, time: 0.455, rule: "disgust.lips"}
+      LW: {apex: -1.20315, middle: -1.0791, time: 0.727}
+      UP: {apex: 0.752394, middle: 0.884103, time: 0.606}
+      LP: {apex: 0.816331, middle: 0.855997, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.515, rule: "disgust.lower_lip"}
+    "ch":
+      ULH: {apex: 7.06213, middle: 5.46975, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 6.8481, middle: 5.304, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 16.109, middle: 13.3722, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -1.19991, middle: -1.1385, time: 0.5}
+      UP: {apex: 0.60237, middle: 0.534101, time: 0.625}
+      LP: {apex: 0.882055, middle: 0.8435, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "c~":
+      ULH: {apex: 6.96251, middle: 5.60835, time: 0.294, rule: "disgust.lips"}
+      LLH: {apex: 6.7515, middle: 5.4384, time: 0.294, rule: "disgust.lips"}
+      JAW: {apex: 15.2659, middle: 12.8282, time: 0.235, rule: "disgust.lips"}
+      LW: {apex: -2.12001, middle: -2.4291, time: 0.294}
+      UP: {apex: 1.56433, middle: 1.4686, time: 0.235}
+      LP: {apex: 1.34387, middle: 1.4285, time: 0.441, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "d":
+      ULH: {apex: 6.41605, middle: 5.5605, time: 0.455, rule: "disgust.lips"}
+      LLH: {apex: 6.22164, middle: 5.392, time: 0.455, rule: "disgust.lips"}
+      JAW: {apex: 13.9632, middle: 12.2042, time: 0.455, rule: "disgust.lips"}
+      LW: {apex: -1.20315, middle: -1.0791, time: 0.727}
+      UP: {apex: 0.752394, middle: 0.884103, time: 0.606}
+      LP: {apex: 0.816331, middle: 0.855997, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.515, rule: "disgust.lower_lip"}
+    "dz":
+      ULH: {apex: 6.41605, middle: 5.5605, time: 0.455, rule: "disgust.lips"}
+      LLH: {apex: 6.22164, middle: 5.392, time: 0.455, rule: "disgust.lips"}
+      JAW: {apex: 13.9632, middle: 12.2042, time: 0.455, rule: "disgust.lips"}
+      LW: {apex: -1.20315, middle: -1.0791, time: 0.727}
+      UP: {apex: 0.752394, middle: 0.884103, time: 0.606}
+      LP: {apex: 0.816331, middle: 0.855997, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.515, rule: "disgust.lower_lip"}
+    "dz~":
+      ULH: {apex: 6.96251, middle: 5.60835, time: 0.294, rule: "disgust.lips"}
+      LLH: {apex: 6.7515, middle: 5.4384, time: 0.294, rule: "disgust.lips"}
+      JAW: {apex: 15.2659, middle: 12.8282, time: 0.235, rule: "disgust.lips"}
+      LW: {apex: -2.12001, middle: -2.4291, time: 0.294}
+      UP: {apex: 1.56433, middle: 1.4686, time: 0.235}
+      LP: {apex: 1.34387, middle: 1.4285, time: 0.441, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "d~":
+      ULH: {apex: 6.41605, middle: 5.5605, time: 0.455, rule: "disgust.lips"}
+      LLH: {apex: 6.22164, middle: 5.392, time: 0.455, rule: "disgust.lips"}
+      JAW: {apex: 13.9632, middle: 12.2042, time: 0.455, rule: "disgust.lips"}
+      LW: {apex: -1.20315, middle: -1.0791, time: 0.727}
+      UP: {apex: 0.752394, middle: 0.884103, time: 0.606}
+      LP: {apex: 0.816331, middle: 0.855997, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.515, rule: "disgust.lower_lip"}
+    "f":
+      ULH: {apex: 6.39134, middle: 5.12836, time: 0.45, rule: "disgust.lips"}
+      LLH: {apex: 6.19764, middle: 4.97296, time: 0.45, rule: "disgust.lips"}
+      JAW: {apex: 14.0836, middle: 11.6086, time: 0.45, rule: "disgust.lips"}
+      LW: {apex: -1.08708, middle: -1.1916, time: 0.45}
+      UP: {apex: 0.328797, middle: 0.436103, time: 0.8}
+      LP: {apex: 0.225296, middle: 0.098498, time: 0.75, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "g":
+      ULH: {apex: 7.06213, middle: 5.46975, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 6.8481, middle: 5.304, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 16.109, middle: 13.3722, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -1.19991, middle: -1.1385, time: 0.5}
+      UP: {apex: 0.60237, middle: 0.534101, time: 0.625}
+      LP: {apex: 0.882055, middle: 0.8435, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "h":
+      ULH: {apex: 7.06213, middle: 5.46975, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 6.8481, middle: 5.304, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 16.109, middle: 13.3722, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -1.19991, middle: -1.1385, time: 0.5}
+      UP: {apex: 0.60237, middle: 0.534101, time: 0.625}
+      LP: {apex: 0.882055, middle: 0.8435, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "j":
+      ULH: {apex: 6.41605, middle: 5.5605, time: 0.455, rule: "disgust.lips"}
+      LLH: {apex: 6.22164, middle: 5.392, time: 0.455, rule: "disgust.lips"}
+      JAW: {apex: 13.9632, middle: 12.2042, time: 0.455, rule: "disgust.lips"}
+      LW: {apex: -1.20315, middle: -1.0791, time: 0.727}
+      UP: {apex: 0.752394, middle: 0.884103, time: 0.606}
+      LP: {apex: 0.816331, middle: 0.855997, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.515, rule: "disgust.lower_lip"}
+    "k":
+      ULH: {apex: 7.06213, middle: 5.46975, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 6.8481, middle: 5.304, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 16.109, middle: 13.3722, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -1.19991, middle: -1.1385, time: 0.5}
+      UP: {apex: 0.60237, middle: 0.534101, time: 0.625}
+      LP: {apex: 0.882055, middle: 0.8435, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "l":
+      ULH: {apex: 7.45248, middle: 6.8145, time: 0.371, rule: "disgust.lips"}
+      LLH: {apex: 7.22664, middle: 6.60798, time: 0.371, rule: "disgust.lips"}
+      JAW: {apex: 16.511, middle: 12.4762, time: 0.286, rule: "disgust.lips"}
+      LW: {apex: -1.13152, middle: -1.1241, time: 0.486}
+      UP: {apex: 0.632679, middle: 0.639102, time: 0.714}
+      LP: {apex: 0.757056, middle: 0.755997, time: 0.714, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.514, rule: "disgust.lower_lip"}
+    "m":
+      ULH: {apex: 5.06824, middle: 4.80975, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.91466, middle: 4.664, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 13.0867, middle: 11.5162, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -1.23804, middle: -1.26, time: 0.705}
+      UP: {apex: 0.82109, middle: 0.859601, time: 0.614}
+      LP: {apex: 0.855004, middle: 0.911174, time: 0.886, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "n":
+      ULH: {apex: 7.06213, middle: 5.46975, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 6.8481, middle: 5.304, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 16.109, middle: 13.3722, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -1.19991, middle: -1.1385, time: 0.5}
+      UP: {apex: 0.60237, middle: 0.534101, time: 0.625}
+      LP: {apex: 0.882055, middle: 0.8435, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "n*":
+      ULH: {apex: 7.06213, middle: 5.46975, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 6.8481, middle: 5.304, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 16.109, middle: 13.3722, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -1.19991, middle: -1.1385, time: 0.5}
+      UP: {apex: 0.60237, middle: 0.534101, time: 0.625}
+      LP: {apex: 0.882055, middle: 0.8435, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "n~":
+      ULH: {apex: 7.06213, middle: 5.46975, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 6.8481, middle: 5.304, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 16.109, middle: 13.3722, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -1.19991, middle: -1.1385, time: 0.5}
+      UP: {apex: 0.60237, middle: 0.534101, time: 0.625}
+      LP: {apex: 0.882055, middle: 0.8435, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "p":
+      ULH: {apex: 5.06824, middle: 4.80975, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.91466, middle: 4.664, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 13.0867, middle: 11.5162, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -1.23804, middle: -1.26, time: 0.705}
+      UP: {apex: 0.82109, middle: 0.859601, time: 0.614}
+      LP: {apex: 0.855004, middle: 0.911174, time: 0.886, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "pause":
+      ULH: {apex: 6.22324, middle: 4.80975, time: 0.364, rule: "disgust.lips"}
+      LLH: {apex: 6.03468, middle: 4.664, time: 0.364, rule: "disgust.lips"}
+      JAW: {apex: 15.0067, middle: 12.1562, time: 0.364, rule: "disgust.lips"}
+      LW: {apex: -0.902569, middle: -0.81, time: 0.705}
+      UP: {apex: 0.75109, middle: 0.6146, time: 0.614}
+      LP: {apex: 0.755003, middle: 0.697501, time: 0.886, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "r":
+      ULH: {apex: 7.06213, middle: 5.46975, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 6.8481, middle: 5.304, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 16.109, middle: 13.3722, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -1.19991, middle: -1.1385, time: 0.5}
+      UP: {apex: 0.60237, middle: 0.534101, time: 0.625}
+      LP: {apex: 0.882055, middle: 0.8435, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "r~":
+      ULH: {apex: 7.06213, middle: 5.46975, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 6.8481, middle: 5.304, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 16.109, middle: 13.3722, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -1.19991, middle: -1.1385, time: 0.5}
+      UP: {apex: 0.60237, middle: 0.534101, time: 0.625}
+      LP: {apex: 0.882055, middle: 0.8435, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "r~*":
+      ULH: {apex: 7.06213, middle: 5.46975, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 6.8481, middle: 5.304, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 16.109, middle: 13.3722, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -1.19991, middle: -1.1385, time: 0.5}
+      UP: {apex: 0.60237, middle: 0.534101, time: 0.625}
+      LP: {apex: 0.882055, middle: 0.8435, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "s":
+      ULH: {apex: 6.41605, middle: 5.5605, time: 0.455, rule: "disgust.lips"}
+      LLH: {apex: 6.22164, middle: 5.392, time: 0.455, rule: "disgust.lips"}
+      JAW: {apex: 13.9632, middle: 12.2042, time: 0.455, rule: "disgust.lips"}
+      LW: {apex: -1.20315, middle: -1.0791, time: 0.727}
+      UP: {apex: 0.752394, middle: 0.884103, time: 0.606}
+      LP: {apex: 0.816331, middle: 0.855997, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.515, rule: "disgust.lower_lip"}
+    "s~":
+      ULH: {apex: 6.96251, middle: 5.60835, time: 0.588, rule: "disgust.lips"}
+      LLH: {apex: 6.7515, middle: 5.4384, time: 0.588, rule: "disgust.lips"}
+      JAW: {apex: 15.2659, middle: 12.8282, time: 0.588, rule: "disgust.lips"}
+      LW: {apex: -2.12001, middle: -2.4291, time: 0.294}
+      UP: {apex: 0.794333, middle: 1.1536, time: 0.235}
+      LP: {apex: 0.893874, middle: 1.1035, time: 0.441, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "t":
+      ULH: {apex: 6.41605, middle: 5.5605, time: 0.455, rule: "disgust.lips"}
+      LLH: {apex: 6.22164, middle: 5.392, time: 0.455, rule: "disgust.lips"}
+      JAW: {apex: 13.9632, middle: 12.2042, time: 0.455, rule: "disgust.lips"}
+      LW: {apex: -1.20315, middle: -1.0791, time: 0.727}
+      UP: {apex: 0.752394, middle: 0.884103, time: 0.606}
+      LP: {apex: 0.816331, middle: 0.855997, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.515, rule: "disgust.lower_lip"}
+    "t~":
+      ULH: {apex: 6.41605, middle: 5.5605, time: 0.455, rule: "disgust.lips"}
+      LLH: {apex: 6.22164, middle: 5.392, time: 0.455, rule: "disgust.lips"}
+      JAW: {apex: 13.9632, middle: 12.2042, time: 0.455, rule: "disgust.lips"}
+      LW: {apex: -1.20315, middle: -1.0791, time: 0.727}
+      UP: {apex: 0.752394, middle: 0.884103, time: 0.606}
+      LP: {apex: 0.816331, middle: 0.855997, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.515, rule: "disgust.lower_lip"}
+    "v":
+      ULH: {apex: 6.39134, middle: 5.12836, time: 0.45, rule: "disgust.lips"}
+      LLH: {apex: 6.19764, middle: 4.97296, time: 0.45, rule: "disgust.lips"}
+      JAW: {apex: 14.0836, middle: 11.6086, time: 0.45, rule: "disgust.lips"}
+      LW: {apex: -1.08708, middle: -1.1916, time: 0.45}
+      UP: {apex: 0.328797, middle: 0.436103, time: 0.8}
+      LP: {apex: 0.225296, middle: 0.098498, time: 0.75, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "z":
+      ULH: {apex: 6.41605, middle: 5.5605, time: 0.455, rule: "disgust.lips"}
+      LLH: {apex: 6.22164, middle: 5.392, time: 0.455, rule: "disgust.lips"}
+      JAW: {apex: 13.9632, middle: 12.2042, time: 0.455, rule: "disgust.lips"}
+      LW: {apex: -1.20315, middle: -1.0791, time: 0.727}
+      UP: {apex: 0.752394, middle: 0.884103, time: 0.606}
+      LP: {apex: 0.816331, middle: 0.855997, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.515, rule: "disgust.lower_lip"}
+    "z~":
+      ULH: {apex: 6.96251, middle: 5.60835, time: 0.588, rule: "disgust.lips"}
+      LLH: {apex: 6.7515, middle: 5.4384, time: 0.588, rule: "disgust.lips"}
+      JAW: {apex: 15.2659, middle: 12.8282, time: 0.588, rule: "disgust.lips"}
+      LW: {apex: -2.12001, middle: -2.4291, time: 0.294}
+      UP: {apex: 0.794333, middle: 1.1536, time: 0.235}
+      LP: {apex: 0.893874, middle: 1.1035, time: 0.441, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+  "u":
+    "_":
+      ULH: {apex: 3.2769, middle: 2.904, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 3.17761, middle: 2.816, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 7.73226, middle: 7.42016, time: 0.625, rule: "disgust.lips"}
+      LW: {apex: -2.35582, middle: -2.0916, time: 0.562}
+      UP: {apex: 1.39712, middle: 1.2831, time: 0.625}
+      LP: {apex: 1.26105, middle: 1.1185, time: 0.688, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "b":
+      ULH: {apex: 3.2769, middle: 2.904, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 3.17761, middle: 2.816, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 7.73226, middle: 7.42016, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -3.34582, middle: -3.4416, time: 0.562}
+      UP: {apex: 1.60712, middle: 1.6331, time: 0.625}
+      LP: {apex: 1.36105, middle: 1.4185, time: 0.688, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "c":
+      ULH: {apex: 3.5904, middle: 3.5343, time: 0.571, rule: "disgust.lips"}
+      LLH: {apex: 3.4816, middle: 3.4272, time: 0.571, rule: "disgust.lips"}
+      JAW: {apex: 7.10016, middle: 6.71616, time: 0.571, rule: "disgust.lips"}
+      LW: {apex: -2.8566, middle: -3.1266, time: 0.643}
+      UP: {apex: 1.7311, middle: 1.7661, time: 0.357}
+      LP: {apex: 1.3435, middle: 1.4185, time: 0.357, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "ch":
+      ULH: {apex: 3.53275, middle: 3.5277, time: 0.467, rule: "disgust.lips"}
+      LLH: {apex: 3.42569, middle: 3.4208, time: 0.467, rule: "disgust.lips"}
+      JAW: {apex: 7.03438, middle: 8.06016, time: 0.467, rule: "disgust.lips"}
+      LW: {apex: -2.8566, middle: -3.1266, time: 0.6}
+      UP: {apex: 1.53019, middle: 1.2691, time: 0.8}
+      LP: {apex: 1.76705, middle: 1.3585, time: 0.867, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+    "c~":
+      ULH: {apex: 3.19849, middle: 3.1284, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 3.10157, middle: 3.0336, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 4.92016, middle: 4.48256, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -2.4425, middle: -2.9016, time: 0.75}
+      UP: {apex: 2.47408, middle: 2.5431, time: 0.5}
+      LP: {apex: 2.03341, middle: 2.0685, time: 0.65, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "d":
+      ULH: {apex: 3.5904, middle: 3.5343, time: 0.571, rule: "disgust.lips"}
+      LLH: {apex: 3.4816, middle: 3.4272, time: 0.571, rule: "disgust.lips"}
+      JAW: {apex: 7.10016, middle: 6.71616, time: 0.571, rule: "disgust.lips"}
+      LW: {apex: -2.8566, middle: -3.1266, time: 0.643}
+      UP: {apex: 1.7311, middle: 1.7661, time: 0.357}
+      LP: {apex: 1.3435, middle: 1.4185, time: 0.357, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "dz":
+      ULH: {apex: 3.5904, middle: 3.5343, time: 0.571, rule: "disgust.lips"}
+      LLH: {apex: 3.4816, middle: 3.4272, time: 0.571, rule: "disgust.lips"}
+      JAW: {apex: 7.10016, middle: 6.71616, time: 0.571, rule: "disgust.lips"}
+      LW: {apex: -2.8566, middle: -3.1266, time: 0.643}
+      UP: {apex: 1.7311, middle: 1.7661, time: 0.357}
+      LP: {apex: 1.3435, middle: 1.4185, time: 0.357, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "dz~":
+      ULH: {apex: 3.19849, middle: 3.1284, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 3.10157, middle: 3.0336, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 4.92016, middle: 4.48256, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -2.4425, middle: -2.9016, time: 0.75}
+      UP: {apex: 2.47408, middle: 2.5431, time: 0.5}
+      LP: {apex: 2.03341, middle: 2.0685, time: 0.65, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "d~":
+      ULH: {apex: 3.5904, middle: 3.5343, time: 0.571, rule: "disgust.lips"}
+      LLH: {apex: 3.4816, middle: 3.4272, time: 0.571, rule: "disgust.lips"}
+      JAW: {apex: 7.10016, middle: 6.71616, time: 0.571, rule: "disgust.lips"}
+      LW: {apex: -2.8566, middle: -3.1266, time: 0.643}
+      UP: {apex: 1.7311, middle: 1.7661, time: 0.357}
+      LP: {apex: 1.3435, middle: 1.4185, time: 0.357, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "f":
+      ULH: {apex: 3.43977, middle: 3.267, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.33553, middle: 3.168, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 7.14903, middle: 6.87616, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: -3.2633, middle: -3.5316, time: 0.667}
+      UP: {apex: 0.848041, middle: 0.968101, time: 0.533}
+      LP: {apex: 1.24868, middle: 0.8635, time: 0.533, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+    "g":
+      ULH: {apex: 3.53275, middle: 3.5277, time: 0.467, rule: "disgust.lips"}
+      LLH: {apex: 3.42569, middle: 3.4208, time: 0.467, rule: "disgust.lips"}
+      JAW: {apex: 7.03438, middle: 8.06016, time: 0.467, rule: "disgust.lips"}
+      LW: {apex: -2.8566, middle: -3.1266, time: 0.6}
+      UP: {apex: 1.53019, middle: 1.2691, time: 0.8}
+      LP: {apex: 1.76705, middle: 1.3585, time: 0.867, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+    "h":
+      ULH: {apex: 3.53275, middle: 3.5277, time: 0.467, rule: "disgust.lips"}
+      LLH: {apex: 3.42569, middle: 3.4208, time: 0.467, rule: "disgust.lips"}
+      JAW: {apex: 7.03438, middle: 8.06016, time: 0.467, rule: "disgust.lips"}
+      LW: {apex: -2.8566, middle: -3.1266, time: 0.6}
+      UP: {apex: 1.53019, middle: 1.2691, time: 0.8}
+      LP: {apex: 1.76705, middle: 1.3585, time: 0.867, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+    "j":
+      ULH: {apex: 3.5904, middle: 3.5343, time: 0.571, rule: "disgust.lips"}
+      LLH: {apex: 3.4816, middle: 3.4272, time: 0.571, rule: "disgust.lips"}
+      JAW: {apex: 7.10016, middle: 6.71616, time: 0.571, rule: "disgust.lips"}
+      LW: {apex: -2.8566, middle: -3.1266, time: 0.643}
+      UP: {apex: 1.7311, middle: 1.7661, time: 0.357}
+      LP: {apex: 1.3435, middle: 1.4185, time: 0.357, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "k":
+      ULH: {apex: 3.53275, middle: 3.5277, time: 0.467, rule: "disgust.lips"}
+      LLH: {apex: 3.42569, middle: 3.4208, time: 0.467, rule: "disgust.lips"}
+      JAW: {apex: 7.03438, middle: 8.06016, time: 0.467, rule: "disgust.lips"}
+      LW: {apex: -2.8566, middle: -3.1266, time: 0.6}
+      UP: {apex: 1.53019, middle: 1.2691, time: 0.8}
+      LP: {apex: 1.76705, middle: 1.3585, time: 0.867, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+    "l":
+      ULH: {apex: 4.24538, middle: 4.224, time: 0.267, rule: "disgust.lips"}
+      LLH: {apex: 4.11674, middle: 4.096, time: 0.267, rule: "disgust.lips"}
+      JAW: {apex: 8.58888, middle: 8.41856, time: 0.4, rule: "disgust.lips"}
+      LW: {apex: -3.39707, middle: -3.5766, time: 0.5}
+      UP: {apex: 1.46019, middle: 1.4791, time: 0.333}
+      LP: {apex: 1.26705, middle: 1.3085, time: 0.333, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "m":
+      ULH: {apex: 3.2769, middle: 2.904, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 3.17761, middle: 2.816, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 7.73226, middle: 7.42016, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -3.34582, middle: -3.4416, time: 0.562}
+      UP: {apex: 1.60712, middle: 1.6331, time: 0.625}
+      LP: {apex: 1.36105, middle: 1.4185, time: 0.688, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "n":
+      ULH: {apex: 3.53275, middle: 3.5277, time: 0.467, rule: "disgust.lips"}
+      LLH: {apex: 3.42569, middle: 3.4208, time: 0.467, rule: "disgust.lips"}
+      JAW: {apex: 7.03438, middle: 8.06016, time: 0.467, rule: "disgust.lips"}
+      LW: {apex: -2.8566, middle: -3.1266, time: 0.6}
+      UP: {apex: 1.53019, middle: 1.2691, time: 0.8}
+      LP: {apex: 1.76705, middle: 1.3585, time: 0.867, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+    "n*":
+      ULH: {apex: 3.53275, middle: 3.5277, time: 0.467, rule: "disgust.lips"}
+      LLH: {apex: 3.42569, middle: 3.4208, time: 0.467, rule: "disgust.lips"}
+      JAW: {apex: 7.03438, middle: 8.06016, time: 0.467, rule: "disgust.lips"}
+      LW: {apex: -2.8566, middle: -3.1266, time: 0.6}
+      UP: {apex: 1.53019, middle: 1.2691, time: 0.8}
+      LP: {apex: 1.76705, middle: 1.3585, time: 0.867, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+    "n~":
+      ULH: {apex: 3.53275, middle: 3.5277, time: 0.467, rule: "disgust.lips"}
+      LLH: {apex: 3.42569, middle: 3.4208, time: 0.467, rule: "disgust.lips"}
+      JAW: {apex: 7.03438, middle: 8.06016, time: 0.467, rule: "disgust.lips"}
+      LW: {apex: -2.8566, middle: -3.1266, time: 0.6}
+      UP: {apex: 1.53019, middle: 1.2691, time: 0.8}
+      LP: {apex: 1.76705, middle: 1.3585, time: 0.867, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+    "p":
+      ULH: {apex: 3.2769, middle: 2.904, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 3.17761, middle: 2.816, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 7.73226, middle: 7.42016, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -3.34582, middle: -3.4416, time: 0.562}
+      UP: {apex: 1.60712, middle: 1.6331, time: 0.625}
+      LP: {apex: 1.36105, middle: 1.4185, time: 0.688, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "pause":
+      ULH: {apex: 3.2769, middle: 2.904, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 3.17761, middle: 2.816, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 7.73226, middle: 7.42016, time: 0.625, rule: "disgust.lips"}
+      LW: {apex: -2.35582, middle: -2.0916, time: 0.562}
+      UP: {apex: 1.39712, middle: 1.2831, time: 0.625}
+      LP: {apex: 1.26105, middle: 1.1185, time: 0.688, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "r":
+      ULH: {apex: 3.53275, middle: 3.5277, time: 0.467, rule: "disgust.lips"}
+      LLH: {apex: 3.42569, middle: 3.4208, time: 0.467, rule: "disgust.lips"}
+      JAW: {apex: 7.03438, middle: 8.06016, time: 0.467, rule: "disgust.lips"}
+      LW: {apex: -2.8566, middle: -3.1266, time: 0.6}
+      UP: {apex: 1.53019, middle: 1.2691, time: 0.8}
+      LP: {apex: 1.76705, middle: 1.3585, time: 0.867, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+    "r~":
+      ULH: {apex: 3.53275, middle: 3.5277, time: 0.467, rule: "disgust.lips"}
+      LLH: {apex: 3.42569, middle: 3.4208, time: 0.467, rule: "disgust.lips"}
+      JAW: {apex: 7.03438, middle: 8.06016, time: 0.467, rule: "disgust.lips"}
+      LW: {apex: -2.8566, middle: -3.1266, time: 0.6}
+      UP: {apex: 1.53019, middle: 1.2691, time: 0.8}
+      LP: {apex: 1.76705, middle: 1.3585, time: 0.867, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+    "r~*":
+      ULH: {apex: 3.53275, middle: 3.5277, time: 0.467, rule: "disgust.lips"}
+      LLH: {apex: 3.42569, middle: 3.4208, time: 0.467, rule: "disgust.lips"}
+      JAW: {apex: 7.03438, middle: 8.06016, time: 0.467, rule: "disgust.lips"}
+      LW: {apex: -2.8566, middle: -3.1266, time: 0.6}
+      UP: {apex: 1.53019, middle: 1.2691, time: 0.8}
+      LP: {apex: 1.76705, middle: 1.3585, time: 0.867, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+    "s":
+      ULH: {apex: 3.5904, middle: 3.5343, time: 0.571, rule: "disgust.lips"}
+      LLH: {apex: 3.4816, middle: 3.4272, time: 0.571, rule: "disgust.lips"}
+      JAW: {apex: 7.10016, middle: 6.71616, time: 0.571, rule: "disgust.lips"}
+      LW: {apex: -2.8566, middle: -3.1266, time: 0.643}
+      UP: {apex: 1.7311, middle: 1.7661, time: 0.357}
+      LP: {apex: 1.3435, middle: 1.4185, time: 0.357, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "s~":
+      ULH: {apex: 3.19849, middle: 3.1284, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 3.10157, middle: 3.0336, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 4.92016, middle: 4.48256, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -2.4425, middle: -2.9016, time: 0.75}
+      UP: {apex: 2.68408, middle: 2.4031, time: 0.5}
+      LP: {apex: 3.03341, middle: 2.9685, time: 0.65, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "t":
+      ULH: {apex: 3.5904, middle: 3.5343, time: 0.571, rule: "disgust.lips"}
+      LLH: {apex: 3.4816, middle: 3.4272, time: 0.571, rule: "disgust.lips"}
+      JAW: {apex: 7.10016, middle: 6.71616, time: 0.571, rule: "disgust.lips"}
+      LW: {apex: -2.8566, middle: -3.1266, time: 0.643}
+      UP: {apex: 1.7311, middle: 1.7661, time: 0.357}
+      LP: {apex: 1.3435, middle: 1.4185, time: 0.357, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "t~":
+      ULH: {apex: 3.5904, middle: 3.5343, time: 0.571, rule: "disgust.lips"}
+      LLH: {apex: 3.4816, middle: 3.4272, time: 0.571, rule: "disgust.lips"}
+      JAW: {apex: 7.10016, middle: 6.71616, time: 0.571, rule: "disgust.lips"}
+      LW: {apex: -2.8566, middle: -3.1266, time: 0.643}
+      UP: {apex: 1.7311, middle: 1.7661, time: 0.357}
+      LP: {apex: 1.3435, middle: 1.4185, time: 0.357, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "v":
+      ULH: {apex: 3.43977, middle: 3.267, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.33553, middle: 3.168, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 7.14903, middle: 6.87616, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: -3.2633, middle: -3.5316, time: 0.667}
+      UP: {apex: 0.848041, middle: 0.968101, time: 0.533}
+      LP: {apex: 1.24868, middle: 0.8635, time: 0.533, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.533, rule: "disgust.lower_lip"}
+    "z":
+      ULH: {apex: 3.5904, middle: 3.5343, time: 0.571, rule: "disgust.lips"}
+      LLH: {apex: 3.4816, middle: 3.4272, time: 0.571, rule: "disgust.lips"}
+      JAW: {apex: 7.10016, middle: 6.71616, time: 0.571, rule: "disgust.lips"}
+      LW: {apex: -2.8566, middle: -3.1266, time: 0.643}
+      UP: {apex: 1.7311, middle: 1.7661, time: 0.357}
+      LP: {apex: 1.3435, middle: 1.4185, time: 0.357, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "z~":
+      ULH: {apex: 3.19849, middle: 3.1284, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 3.10157, middle: 3.0336, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 4.92016, middle: 4.48256, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -2.4425, middle: -2.9016, time: 0.75}
+      UP: {apex: 2.68408, middle: 2.4031, time: 0.5}
+      LP: {apex: 3.03341, middle: 2.9685, time: 0.65, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+  "u:":
+    "_":
+      ULH: {apex: 5.08048, middle: 4.6695, time: 0.364, rule: "disgust.lips"}
+      LLH: {apex: 4.92653, middle: 4.528, time: 0.364, rule: "disgust.lips"}
+      JAW: {apex: 11.6818, middle: 9.72416, time: 0.364, rule: "disgust.lips"}
+      LW: {apex: -2.79514, middle: -2.5866, time: 0.705}
+      UP: {apex: 1.65235, middle: 1.3531, time: 0.614}
+      LP: {apex: 1.33468, middle: 1.1685, time: 0.886, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "b":
+      ULH: {apex: 3.43048, middle: 4.0095, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 3.32653, middle: 3.888, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 10.4018, middle: 9.08416, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -3.60514, middle: -3.7566, time: 0.705}
+      UP: {apex: 1.79235, middle: 1.8431, time: 0.614}
+      LP: {apex: 1.53468, middle: 1.59585, time: 0.886, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "c":
+      ULH: {apex: 3.89697, middle: 3.63, time: 0.455, rule: "disgust.lips"}
+      LLH: {apex: 3.77888, middle: 3.52, time: 0.455, rule: "disgust.lips"}
+      JAW: {apex: 7.62052, middle: 7.13216, time: 0.455, rule: "disgust.lips"}
+      LW: {apex: -3.61887, middle: -3.4866, time: 0.727}
+      UP: {apex: 1.90753, middle: 1.9831, time: 0.606}
+      LP: {apex: 1.48705, middle: 1.5185, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.515, rule: "disgust.lower_lip"}
+    "ch":
+      ULH: {apex: 4.67011, middle: 2.6895, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.52858, middle: 2.608, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 10.971, middle: 7.67616, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -3.43887, middle: -3.5136, time: 0.5}
+      UP: {apex: 1.46748, middle: 1.3531, time: 0.625}
+      LP: {apex: 1.5685, middle: 1.5435, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "c~":
+      ULH: {apex: 4.49164, middle: 3.0657, time: 0.294, rule: "disgust.lips"}
+      LLH: {apex: 4.35553, middle: 2.9728, time: 0.294, rule: "disgust.lips"}
+      JAW: {apex: 10.2165, middle: 7.35616, time: 0.235, rule: "disgust.lips"}
+      LW: {apex: -2.93632, middle: -3.3066, time: 0.294}
+      UP: {apex: 2.81045, middle: 2.8931, time: 0.235}
+      LP: {apex: 2.1692, middle: 2.2135, time: 0.441, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "d":
+      ULH: {apex: 3.89697, middle: 3.63, time: 0.455, rule: "disgust.lips"}
+      LLH: {apex: 3.77888, middle: 3.52, time: 0.455, rule: "disgust.lips"}
+      JAW: {apex: 7.62052, middle: 7.13216, time: 0.455, rule: "disgust.lips"}
+      LW: {apex: -3.61887, middle: -3.4866, time: 0.727}
+      UP: {apex: 1.90753, middle: 1.9831, time: 0.606}
+      LP: {apex: 1.48705, middle: 1.5185, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.515, rule: "disgust.lower_lip"}
+    "dz":
+      ULH: {apex: 3.89697, middle: 3.63, time: 0.455, rule: "disgust.lips"}
+      LLH: {apex: 3.77888, middle: 3.52, time: 0.455, rule: "disgust.lips"}
+      JAW: {apex: 7.62052, middle: 7.13216, time: 0.455, rule: "disgust.lips"}
+      LW: {apex: -3.61887, middle: -3.4866, time: 0.727}
+      UP: {apex: 1.90753, middle: 1.9831, time: 0.606}
+      LP: {apex: 1.48705, middle: 1.5185, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.515, rule: "disgust.lower_lip"}
+    "dz~":
+      ULH: {apex: 4.49164, middle: 3.0657, time: 0.294, rule: "disgust.lips"}
+      LLH: {apex: 4.35553, middle: 2.9728, time: 0.294, rule: "disgust.lips"}
+      JAW: {apex: 10.2165, middle: 7.35616, time: 0.235, rule: "disgust.lips"}
+      LW: {apex: -2.93632, middle: -3.3066, time: 0.294}
+      UP: {apex: 2.81045, middle: 2.8931, time: 0.235}
+      LP: {apex: 2.1692, middle: 2.2135, time: 0.441, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "d~":
+      ULH: {apex: 3.89697, middle: 3.63, time: 0.455, rule: "disgust.lips"}
+      LLH: {apex: 3.77888, middle: 3.52, time: 0.455, rule: "disgust.lips"}
+      JAW: {apex: 7.62052, middle: 7.13216, time: 0.455, rule: "disgust.lips"}
+      LW: {apex: -3.61887, middle: -3.4866, time: 0.727}
+      UP: {apex: 1.90753, middle: 1.9831, time: 0.606}
+      LP: {apex: 1.48705, middle: 1.5185, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.515, rule: "disgust.lower_lip"}
+    "f":
+      ULH: {apex: 4.69401, middle: 3.894, time: 0.45, rule: "disgust.lips"}
+      LLH: {apex: 4.55177, middle: 3.776, time: 0.45, rule: "disgust.lips"}
+      JAW: {apex: 10.3349, middle: 8.12416, time: 0.45, rule: "disgust.lips"}
+      LW: {apex: -3.61615, middle: -3.7566, time: 0.45}
+      UP: {apex: 0.915876, middle: 1.0381, time: 0.8}
+      LP: {apex: 1.26428, middle: 1.1935, time: 0.75, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "g":
+      ULH: {apex: 4.67011, middle: 2.6895, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.52858, middle: 2.608, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 10.971, middle: 7.67616, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -3.43887, middle: -3.5136, time: 0.5}
+      UP: {apex: 1.46748, middle: 1.3531, time: 0.625}
+      LP: {apex: 1.5685, middle: 1.5435, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "h":
+      ULH: {apex: 4.67011, middle: 2.6895, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.52858, middle: 2.608, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 10.971, middle: 7.67616, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -3.43887, middle: -3.5136, time: 0.5}
+      UP: {apex: 1.46748, middle: 1.3531, time: 0.625}
+      LP: {apex: 1.5685, middle: 1.5435, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "j":
+      ULH: {apex: 3.89697, middle: 3.63, time: 0.455, rule: "disgust.lips"}
+      LLH: {apex: 3.77888, middle: 3.52, time: 0.455, rule: "disgust.lips"}
+      JAW: {apex: 7.62052, middle: 7.13216, time: 0.455, rule: "disgust.lips"}
+      LW: {apex: -3.61887, middle: -3.4866, time: 0.727}
+      UP: {apex: 1.90753, middle: 1.9831, time: 0.606}
+      LP: {apex: 1.48705, middle: 1.5185, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.515, rule: "disgust.lower_lip"}
+    "k":
+      ULH: {apex: 4.67011, middle: 2.6895, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.52858, middle: 2.608, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 10.971, middle: 7.67616, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -3.43887, middle: -3.5136, time: 0.5}
+      UP: {apex: 1.46748, middle: 1.3531, time: 0.625}
+      LP: {apex: 1.5685, middle: 1.5435, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "l":
+      ULH: {apex: 4.90595, middle: 4.488, time: 0.371, rule: "disgust.lips"}
+      LLH: {apex: 4.75728, middle: 4.352, time: 0.371, rule: "disgust.lips"}
+      JAW: {apex: 11.0738, middle: 8.95616, time: 0.286, rule: "disgust.lips"}
+      LW: {apex: -3.56561, middle: -3.6666, time: 0.486}
+      UP: {apex: 1.5281, middle: 1.5631, time: 0.714}
+      LP: {apex: 1.3185, middle: 1.3685, time: 0.714, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.514, rule: "disgust.lower_lip"}
+    "m":
+      ULH: {apex: 3.43048, middle: 4.0095, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 3.32653, middle: 3.888, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 10.4018, middle: 9.08416, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -3.60514, middle: -3.7566, time: 0.705}
+      UP: {apex: 1.79235, middle: 1.8431, time: 0.614}
+      LP: {apex: 1.53468, middle: 1.59585, time: 0.886, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "n":
+      ULH: {apex: 4.67011, middle: 2.6895, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.52858, middle: 2.608, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 10.971, middle: 7.67616, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -3.43887, middle: -3.5136, time: 0.5}
+      UP: {apex: 1.46748, middle: 1.3531, time: 0.625}
+      LP: {apex: 1.5685, middle: 1.5435, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "n*":
+      ULH: {apex: 4.67011, middle: 2.6895, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.52858, middle: 2.608, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 10.971, middle: 7.67616, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -3.43887, middle: -3.5136, time: 0.5}
+      UP: {apex: 1.46748, middle: 1.3531, time: 0.625}
+      LP: {apex: 1.5685, middle: 1.5435, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "n~":
+      ULH: {apex: 4.67011, middle: 2.6895, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.52858, middle: 2.608, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 10.971, middle: 7.67616, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -3.43887, middle: -3.5136, time: 0.5}
+      UP: {apex: 1.46748, middle: 1.3531, time: 0.625}
+      LP: {apex: 1.5685, middle: 1.5435, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "p":
+      ULH: {apex: 3.43048, middle: 4.0095, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 3.32653, middle: 3.888, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 10.4018, middle: 9.08416, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -3.60514, middle: -3.7566, time: 0.705}
+      UP: {apex: 1.79235, middle: 1.8431, time: 0.614}
+      LP: {apex: 1.53468, middle: 1.59585, time: 0.886, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "pause":
+      ULH: {apex: 5.08048, middle: 4.6695, time: 0.364, rule: "disgust.lips"}
+      LLH: {apex: 4.92653, middle: 4.528, time: 0.364, rule: "disgust.lips"}
+      JAW: {apex: 11.6818, middle: 9.72416, time: 0.364, rule: "disgust.lips"}
+      LW: {apex: -2.79514, middle: -2.5866, time: 0.705}
+      UP: {apex: 1.65235, middle: 1.3531, time: 0.614}
+      LP: {apex: 1.33468, middle: 1.1685, time: 0.886, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "r":
+      ULH: {apex: 4.67011, middle: 2.6895, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.52858, middle: 2.608, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 10.971, middle: 7.67616, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -3.43887, middle: -3.5136, time: 0.5}
+      UP: {apex: 1.46748, middle: 1.3531, time: 0.625}
+      LP: {apex: 1.5685, middle: 1.5435, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "r~":
+      ULH: {apex: 4.67011, middle: 2.6895, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.52858, middle: 2.608, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 10.971, middle: 7.67616, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -3.43887, middle: -3.5136, time: 0.5}
+      UP: {apex: 1.46748, middle: 1.3531, time: 0.625}
+      LP: {apex: 1.5685, middle: 1.5435, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "r~*":
+      ULH: {apex: 4.67011, middle: 2.6895, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.52858, middle: 2.608, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 10.971, middle: 7.67616, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -3.43887, middle: -3.5136, time: 0.5}
+      UP: {apex: 1.46748, middle: 1.3531, time: 0.625}
+      LP: {apex: 1.5685, middle: 1.5435, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "s":
+      ULH: {apex: 3.89697, middle: 3.63, time: 0.455, rule: "disgust.lips"}
+      LLH: {apex: 3.77888, middle: 3.52, time: 0.455, rule: "disgust.lips"}
+      JAW: {apex: 7.62052, middle: 7.13216, time: 0.455, rule: "disgust.lips"}
+      LW: {apex: -3.61887, middle: -3.4866, time: 0.727}
+      UP: {apex: 1.90753, middle: 1.9831, time: 0.606}
+      LP: {apex: 1.48705, middle: 1.5185, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.515, rule: "disgust.lower_lip"}
+    "s~":
+      ULH: {apex: 4.49164, middle: 3.0657, time: 0.588, rule: "disgust.lips"}
+      LLH: {apex: 4.35553, middle: 2.9728, time: 0.588, rule: "disgust.lips"}
+      JAW: {apex: 10.2165, middle: 7.35616, time: 0.588, rule: "disgust.lips"}
+      LW: {apex: -2.93632, middle: -3.3066, time: 0.294}
+      UP: {apex: 1.27045, middle: 2.2631, time: 0.235}
+      LP: {apex: 1.2692, middle: 1.5635, time: 0.441, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "t":
+      ULH: {apex: 3.89697, middle: 3.63, time: 0.455, rule: "disgust.lips"}
+      LLH: {apex: 3.77888, middle: 3.52, time: 0.455, rule: "disgust.lips"}
+      JAW: {apex: 7.62052, middle: 7.13216, time: 0.455, rule: "disgust.lips"}
+      LW: {apex: -3.61887, middle: -3.4866, time: 0.727}
+      UP: {apex: 1.90753, middle: 1.9831, time: 0.606}
+      LP: {apex: 1.48705, middle: 1.5185, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.515, rule: "disgust.lower_lip"}
+    "t~":
+      ULH: {apex: 3.89697, middle: 3.63, time: 0.455, rule: "disgust.lips"}
+      LLH: {apex: 3.77888, middle: 3.52, time: 0.455, rule: "disgust.lips"}
+      JAW: {apex: 7.62052, middle: 7.13216, time: 0.455, rule: "disgust.lips"}
+      LW: {apex: -3.61887, middle: -3.4866, time: 0.727}
+      UP: {apex: 1.90753, middle: 1.9831, time: 0.606}
+      LP: {apex: 1.48705, middle: 1.5185, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.515, rule: "disgust.lower_lip"}
+    "v":
+      ULH: {apex: 4.69401, middle: 3.894, time: 0.45, rule: "disgust.lips"}
+      LLH: {apex: 4.55177, middle: 3.776, time: 0.45, rule: "disgust.lips"}
+      JAW: {apex: 10.3349, middle: 8.12416, time: 0.45, rule: "disgust.lips"}
+      LW: {apex: -3.61615, middle: -3.7566, time: 0.45}
+      UP: {apex: 0.915876, middle: 1.0381, time: 0.8}
+      LP: {apex: 1.26428, middle: 1.1935, time: 0.75, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+    "z":
+      ULH: {apex: 3.89697, middle: 3.63, time: 0.455, rule: "disgust.lips"}
+      LLH: {apex: 3.77888, middle: 3.52, time: 0.455, rule: "disgust.lips"}
+      JAW: {apex: 7.62052, middle: 7.13216, time: 0.455, rule: "disgust.lips"}
+      LW: {apex: -3.61887, middle: -3.4866, time: 0.727}
+      UP: {apex: 1.90753, middle: 1.9831, time: 0.606}
+      LP: {apex: 1.48705, middle: 1.5185, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.515, rule: "disgust.lower_lip"}
+    "z~":
+      ULH: {apex: 4.49164, middle: 3.0657, time: 0.588, rule: "disgust.lips"}
+      LLH: {apex: 4.35553, middle: 2.9728, time: 0.588, rule: "disgust.lips"}
+      JAW: {apex: 10.2165, middle: 7.35616, time: 0.588, rule: "disgust.lips"}
+      LW: {apex: -2.93632, middle: -3.3066, time: 0.294}
+      UP: {apex: 1.27045, middle: 2.2631, time: 0.235}
+      LP: {apex: 1.2692, middle: 1.5635, time: 0.441, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+consonants:
+  "_":
+    "a":
+      ULH: {apex: 4.20123, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.07392, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 10.8469, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.3188, time: 0.5}
+      UP: {apex: -0.406387, time: 0.375}
+      LP: {apex: 0.059594, time: 0.375, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "a:":
+      ULH: {apex: 4.20123, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.07392, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 10.8469, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.3188, time: 0.5}
+      UP: {apex: -0.406387, time: 0.375}
+      LP: {apex: 0.059594, time: 0.375, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e":
+      ULH: {apex: 4.01755, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.89581, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.433, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.8906, time: 0.7}
+      UP: {apex: -0.87849, time: 0.7}
+      LP: {apex: -0.264156, time: 0.7, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e:":
+      ULH: {apex: 4.01755, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.89581, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.433, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.8906, time: 0.7}
+      UP: {apex: -0.87849, time: 0.7}
+      LP: {apex: -0.264156, time: 0.7, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i":
+      ULH: {apex: 3.83386, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.71769, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.0193, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 2.4624, time: 0.7}
+      UP: {apex: -1.35059, time: 0.7}
+      LP: {apex: -0.587905, time: 0.7, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i:":
+      ULH: {apex: 3.83386, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.71769, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.0193, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 2.4624, time: 0.7}
+      UP: {apex: -1.35059, time: 0.7}
+      LP: {apex: -0.587905, time: 0.7, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "o":
+      ULH: {apex: 3.50199, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 3.39588, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 8.54488, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -1.16092, time: 0.267}
+      UP: {apex: 0.394689, time: 0.8}
+      LP: {apex: 0.679409, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+    "o:":
+      ULH: {apex: 3.50199, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 3.39588, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 8.54488, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -1.16092, time: 0.267}
+      UP: {apex: 0.394689, time: 0.8}
+      LP: {apex: 0.679409, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+    "u":
+      ULH: {apex: 2.80277, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 2.71783, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 6.24291, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -3.64063, time: 0.267}
+      UP: {apex: 1.19577, time: 0.8}
+      LP: {apex: 1.29923, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+    "u:":
+      ULH: {apex: 2.80277, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 2.71783, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 6.24291, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -3.64063, time: 0.267}
+      UP: {apex: 1.19577, time: 0.8}
+      LP: {apex: 1.29923, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+  "b":
+    "a":
+      ULH: {apex: -1.35, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: -2.4, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 2.62016, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: 1.6056, time: 0.6}
+      UP: {apex: -0.0469007, time: 0.467}
+      LP: {apex: 0.281501, time: 0.467, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+    "a:":
+      ULH: {apex: -1.35, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: -2.4, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 2.62016, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: 1.6056, time: 0.6}
+      UP: {apex: -0.0469007, time: 0.467}
+      LP: {apex: 0.281501, time: 0.467, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+    "e":
+      ULH: {apex: -1.29512, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: -2.30244, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 2.33262, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.90049, time: 0.786}
+      UP: {apex: -0.571901, time: 0.357}
+      LP: {apex: 0.024999, time: 0.357, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e:":
+      ULH: {apex: -1.29512, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: -2.30244, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 2.33262, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.90049, time: 0.786}
+      UP: {apex: -0.571901, time: 0.357}
+      LP: {apex: 0.024999, time: 0.357, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i":
+      ULH: {apex: -1.24024, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: -2.20487, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 2.04509, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 2.19538, time: 0.786}
+      UP: {apex: -1.0969, time: 0.357}
+      LP: {apex: -0.231502, time: 0.357, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i:":
+      ULH: {apex: -1.24024, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: -2.20487, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 2.04509, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 2.19538, time: 0.786}
+      UP: {apex: -1.0969, time: 0.357}
+      LP: {apex: -0.231502, time: 0.357, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "o":
+      ULH: {apex: -0.855997, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: -1.52177, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 3.30154, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -1.16877, time: 0.625}
+      UP: {apex: 0.653099, time: 0.375}
+      LP: {apex: 0.975, time: 0.375, rule: "disgust.lower_lip"}
+      CR: {apex: 1.2, time: 0.5, rule: "disgust.lower_lip"}
+    "o:":
+      ULH: {apex: -0.855997, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: -1.52177, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 3.30154, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -1.16877, time: 0.625}
+      UP: {apex: 0.653099, time: 0.375}
+      LP: {apex: 0.975, time: 0.375, rule: "disgust.lower_lip"}
+      CR: {apex: 1.2, time: 0.5, rule: "disgust.lower_lip"}
+    "u":
+      ULH: {apex: -0.361993, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: -0.643544, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 3.98294, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -3.94314, time: 0.625}
+      UP: {apex: 1.3531, time: 0.375}
+      LP: {apex: 1.6685, time: 0.375, rule: "disgust.lower_lip"}
+      CR: {apex: 1.7, time: 0.5, rule: "disgust.lower_lip"}
+    "u:":
+      ULH: {apex: -0.361993, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: -0.643544, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 3.98294, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -3.94314, time: 0.625}
+      UP: {apex: 1.3531, time: 0.375}
+      LP: {apex: 1.6685, time: 0.375, rule: "disgust.lower_lip"}
+      CR: {apex: 1.7, time: 0.5, rule: "disgust.lower_lip"}
+  "c":
+    "a":
+      ULH: {apex: 3.37146, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 3.26929, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 8.50728, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.35873, time: 0.417}
+      UP: {apex: -0.147387, time: 0.667}
+      LP: {apex: 0.249594, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "a:":
+      ULH: {apex: 3.37146, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 3.26929, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 8.50728, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.35873, time: 0.417}
+      UP: {apex: -0.147387, time: 0.667}
+      LP: {apex: 0.249594, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e":
+      ULH: {apex: 2.68704, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.60561, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 7.39234, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.69559, time: 0.3}
+      UP: {apex: -0.437895, time: 0.5}
+      LP: {apex: 0.018084, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e:":
+      ULH: {apex: 2.68704, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.60561, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 7.39234, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.69559, time: 0.3}
+      UP: {apex: -0.437895, time: 0.5}
+      LP: {apex: 0.018084, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i":
+      ULH: {apex: 2.00263, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 1.94195, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 5.76543, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 2.03246, time: 0.3}
+      UP: {apex: -0.728403, time: 0.5}
+      LP: {apex: -0.213427, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i:":
+      ULH: {apex: 2.00263, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 1.94195, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 5.76543, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 2.03246, time: 0.3}
+      UP: {apex: -0.728403, time: 0.5}
+      LP: {apex: -0.213427, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "o":
+      ULH: {apex: 3.20998, time: 0.438, rule: "disgust.lips"}
+      LLH: {apex: 3.11271, time: 0.438, rule: "disgust.lips"}
+      JAW: {apex: 7.26031, time: 0.438, rule: "disgust.lips"}
+      LW: {apex: -1.17443, time: 0.875}
+      UP: {apex: 0.966497, time: 0.688}
+      LP: {apex: 0.909046, time: 0.688, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "o:":
+      ULH: {apex: 3.20998, time: 0.438, rule: "disgust.lips"}
+      LLH: {apex: 3.11271, time: 0.438, rule: "disgust.lips"}
+      JAW: {apex: 7.26031, time: 0.438, rule: "disgust.lips"}
+      LW: {apex: -1.17443, time: 0.875}
+      UP: {apex: 0.966497, time: 0.688}
+      LP: {apex: 0.909046, time: 0.688, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "u":
+      ULH: {apex: 3.04851, time: 0.412, rule: "disgust.lips"}
+      LLH: {apex: 2.95613, time: 0.412, rule: "disgust.lips"}
+      JAW: {apex: 4.73338, time: 0.412, rule: "disgust.lips"}
+      LW: {apex: -3.70758, time: 0.824}
+      UP: {apex: 2.08038, time: 0.647}
+      LP: {apex: 1.5685, time: 0.647, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.471, rule: "disgust.lower_lip"}
+    "u:":
+      ULH: {apex: 3.04851, time: 0.412, rule: "disgust.lips"}
+      LLH: {apex: 2.95613, time: 0.412, rule: "disgust.lips"}
+      JAW: {apex: 4.73338, time: 0.412, rule: "disgust.lips"}
+      LW: {apex: -3.70758, time: 0.824}
+      UP: {apex: 2.08038, time: 0.647}
+      LP: {apex: 1.5685, time: 0.647, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.471, rule: "disgust.lower_lip"}
+  "ch":
+    "a":
+      ULH: {apex: 4.20123, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.07392, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 10.8469, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.3188, time: 0.5}
+      UP: {apex: -0.406387, time: 0.375}
+      LP: {apex: 0.059594, time: 0.375, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "a:":
+      ULH: {apex: 4.20123, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.07392, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 10.8469, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.3188, time: 0.5}
+      UP: {apex: -0.406387, time: 0.375}
+      LP: {apex: 0.059594, time: 0.375, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e":
+      ULH: {apex: 4.01755, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.89581, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.433, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.8906, time: 0.7}
+      UP: {apex: -0.87849, time: 0.7}
+      LP: {apex: -0.264156, time: 0.7, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e:":
+      ULH: {apex: 4.01755, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.89581, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.433, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.8906, time: 0.7}
+      UP: {apex: -0.87849, time: 0.7}
+      LP: {apex: -0.264156, time: 0.7, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i":
+      ULH: {apex: 3.83386, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.71769, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.0193, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 2.4624, time: 0.7}
+      UP: {apex: -1.35059, time: 0.7}
+      LP: {apex: -0.587905, time: 0.7, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i:":
+      ULH: {apex: 3.83386, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.71769, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.0193, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 2.4624, time: 0.7}
+      UP: {apex: -1.35059, time: 0.7}
+      LP: {apex: -0.587905, time: 0.7, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "o":
+      ULH: {apex: 3.50199, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 3.39588, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 8.54488, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -1.16092, time: 0.267}
+      UP: {apex: 0.394689, time: 0.8}
+      LP: {apex: 0.679409, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+    "o:":
+      ULH: {apex: 3.50199, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 3.39588, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 8.54488, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -1.16092, time: 0.267}
+      UP: {apex: 0.394689, time: 0.8}
+      LP: {apex: 0.679409, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+    "u":
+      ULH: {apex: 2.80277, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 2.71783, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 6.24291, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -3.64063, time: 0.267}
+      UP: {apex: 1.19577, time: 0.8}
+      LP: {apex: 1.29923, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+    "u:":
+      ULH: {apex: 2.80277, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 2.71783, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 6.24291, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -3.64063, time: 0.267}
+      UP: {apex: 1.19577, time: 0.8}
+      LP: {apex: 1.29923, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+  "c~":
+    "a":
+      ULH: {apex: 2.66252, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.58184, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 6.33822, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -2.06918, time: 0.5}
+      UP: {apex: 1.47758, time: 0.45}
+      LP: {apex: 1.25491, time: 0.45, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "a:":
+      ULH: {apex: 2.66252, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.58184, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 6.33822, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -2.06918, time: 0.5}
+      UP: {apex: 1.47758, time: 0.45}
+      LP: {apex: 1.25491, time: 0.45, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e":
+      ULH: {apex: 2.8082, time: 0.429, rule: "disgust.lips"}
+      LLH: {apex: 2.7231, time: 0.429, rule: "disgust.lips"}
+      JAW: {apex: 6.00399, time: 0.429, rule: "disgust.lips"}
+      LW: {apex: -2.10761, time: 0.571}
+      UP: {apex: 1.18957, time: 0.571}
+      LP: {apex: 1.08725, time: 0.571, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e:":
+      ULH: {apex: 2.8082, time: 0.429, rule: "disgust.lips"}
+      LLH: {apex: 2.7231, time: 0.429, rule: "disgust.lips"}
+      JAW: {apex: 6.00399, time: 0.429, rule: "disgust.lips"}
+      LW: {apex: -2.10761, time: 0.571}
+      UP: {apex: 1.18957, time: 0.571}
+      LP: {apex: 1.08725, time: 0.571, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i":
+      ULH: {apex: 2.95387, time: 0.429, rule: "disgust.lips"}
+      LLH: {apex: 2.86436, time: 0.429, rule: "disgust.lips"}
+      JAW: {apex: 5.66975, time: 0.429, rule: "disgust.lips"}
+      LW: {apex: -2.14604, time: 0.571}
+      UP: {apex: 0.901559, time: 0.571}
+      LP: {apex: 0.919591, time: 0.571, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i:":
+      ULH: {apex: 2.95387, time: 0.429, rule: "disgust.lips"}
+      LLH: {apex: 2.86436, time: 0.429, rule: "disgust.lips"}
+      JAW: {apex: 5.66975, time: 0.429, rule: "disgust.lips"}
+      LW: {apex: -2.14604, time: 0.571}
+      UP: {apex: 0.901559, time: 0.571}
+      LP: {apex: 0.919591, time: 0.571, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "o":
+      ULH: {apex: 2.742, time: 0.4, rule: "disgust.lips"}
+      LLH: {apex: 2.65891, time: 0.4, rule: "disgust.lips"}
+      JAW: {apex: 5.6277, time: 0.4, rule: "disgust.lips"}
+      LW: {apex: -2.82289, time: 0.5}
+      UP: {apex: 2.28368, time: 0.4}
+      LP: {apex: 1.7617, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "o:":
+      ULH: {apex: 2.742, time: 0.4, rule: "disgust.lips"}
+      LLH: {apex: 2.65891, time: 0.4, rule: "disgust.lips"}
+      JAW: {apex: 5.6277, time: 0.4, rule: "disgust.lips"}
+      LW: {apex: -2.82289, time: 0.5}
+      UP: {apex: 2.28368, time: 0.4}
+      LP: {apex: 1.7617, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "u":
+      ULH: {apex: 2.82148, time: 0.4, rule: "disgust.lips"}
+      LLH: {apex: 2.73598, time: 0.4, rule: "disgust.lips"}
+      JAW: {apex: 4.91718, time: 0.4, rule: "disgust.lips"}
+      LW: {apex: -3.5766, time: 0.5}
+      UP: {apex: 3.08979, time: 0.4}
+      LP: {apex: 2.2685, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "u:":
+      ULH: {apex: 2.82148, time: 0.4, rule: "disgust.lips"}
+      LLH: {apex: 2.73598, time: 0.4, rule: "disgust.lips"}
+      JAW: {apex: 4.91718, time: 0.4, rule: "disgust.lips"}
+      LW: {apex: -3.5766, time: 0.5}
+      UP: {apex: 3.08979, time: 0.4}
+      LP: {apex: 2.2685, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+  "d":
+    "a":
+      ULH: {apex: 2.71145, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.62928, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 7.86724, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.35873, time: 0.417}
+      UP: {apex: -0.147387, time: 0.667}
+      LP: {apex: 0.249594, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "a:":
+      ULH: {apex: 2.71145, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.62928, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 7.86724, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.35873, time: 0.417}
+      UP: {apex: -0.147387, time: 0.667}
+      LP: {apex: 0.249594, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e":
+      ULH: {apex: 2.35704, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.28562, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 7.07234, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.69559, time: 0.3}
+      UP: {apex: -0.437895, time: 0.5}
+      LP: {apex: 0.018084, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e:":
+      ULH: {apex: 2.35704, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.28562, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 7.07234, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.69559, time: 0.3}
+      UP: {apex: -0.437895, time: 0.5}
+      LP: {apex: 0.018084, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i":
+      ULH: {apex: 2.00263, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 1.94195, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 6.27743, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 2.03246, time: 0.3}
+      UP: {apex: -0.728403, time: 0.5}
+      LP: {apex: -0.213427, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i:":
+      ULH: {apex: 2.00263, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 1.94195, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 6.27743, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 2.03246, time: 0.3}
+      UP: {apex: -0.728403, time: 0.5}
+      LP: {apex: -0.213427, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "o":
+      ULH: {apex: 2.87998, time: 0.412, rule: "disgust.lips"}
+      LLH: {apex: 2.79271, time: 0.412, rule: "disgust.lips"}
+      JAW: {apex: 6.9403, time: 0.412, rule: "disgust.lips"}
+      LW: {apex: -1.17443, time: 0.824}
+      UP: {apex: 0.966497, time: 0.647}
+      LP: {apex: 0.909046, time: 0.647, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.471, rule: "disgust.lower_lip"}
+    "o:":
+      ULH: {apex: 2.87998, time: 0.412, rule: "disgust.lips"}
+      LLH: {apex: 2.79271, time: 0.412, rule: "disgust.lips"}
+      JAW: {apex: 6.9403, time: 0.412, rule: "disgust.lips"}
+      LW: {apex: -1.17443, time: 0.824}
+      UP: {apex: 0.966497, time: 0.647}
+      LP: {apex: 0.909046, time: 0.647, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.471, rule: "disgust.lower_lip"}
+    "u":
+      ULH: {apex: 3.04851, time: 0.412, rule: "disgust.lips"}
+      LLH: {apex: 2.95613, time: 0.412, rule: "disgust.lips"}
+      JAW: {apex: 4.73338, time: 0.412, rule: "disgust.lips"}
+      LW: {apex: -3.70758, time: 0.824}
+      UP: {apex: 2.08038, time: 0.647}
+      LP: {apex: 1.5685, time: 0.647, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.471, rule: "disgust.lower_lip"}
+    "u:":
+      ULH: {apex: 3.04851, time: 0.412, rule: "disgust.lips"}
+      LLH: {apex: 2.95613, time: 0.412, rule: "disgust.lips"}
+      JAW: {apex: 4.73338, time: 0.412, rule: "disgust.lips"}
+      LW: {apex: -3.70758, time: 0.824}
+      UP: {apex: 2.08038, time: 0.647}
+      LP: {apex: 1.5685, time: 0.647, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.471, rule: "disgust.lower_lip"}
+  "dz":
+    "a":
+      ULH: {apex: 2.71145, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.62928, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 7.86724, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.35873, time: 0.417}
+      UP: {apex: -0.147387, time: 0.667}
+      LP: {apex: 0.249594, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "a:":
+      ULH: {apex: 2.71145, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.62928, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 7.86724, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.35873, time: 0.417}
+      UP: {apex: -0.147387, time: 0.667}
+      LP: {apex: 0.249594, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e":
+      ULH: {apex: 2.35704, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.28562, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 7.07234, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.69559, time: 0.3}
+      UP: {apex: -0.437895, time: 0.5}
+      LP: {apex: 0.018084, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e:":
+      ULH: {apex: 2.35704, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.28562, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 7.07234, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.69559, time: 0.3}
+      UP: {apex: -0.437895, time: 0.5}
+      LP: {apex: 0.018084, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i":
+      ULH: {apex: 2.00263, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 1.94195, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 6.27743, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 2.03246, time: 0.3}
+      UP: {apex: -0.728403, time: 0.5}
+      LP: {apex: -0.213427, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i:":
+      ULH: {apex: 2.00263, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 1.94195, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 6.27743, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 2.03246, time: 0.3}
+      UP: {apex: -0.728403, time: 0.5}
+      LP: {apex: -0.213427, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "o":
+      ULH: {apex: 2.87998, time: 0.412, rule: "disgust.lips"}
+      LLH: {apex: 2.79271, time: 0.412, rule: "disgust.lips"}
+      JAW: {apex: 6.9403, time: 0.412, rule: "disgust.lips"}
+      LW: {apex: -1.17443, time: 0.824}
+      UP: {apex: 0.966497, time: 0.647}
+      LP: {apex: 0.909046, time: 0.647, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.471, rule: "disgust.lower_lip"}
+    "o:":
+      ULH: {apex: 2.87998, time: 0.412, rule: "disgust.lips"}
+      LLH: {apex: 2.79271, time: 0.412, rule: "disgust.lips"}
+      JAW: {apex: 6.9403, time: 0.412, rule: "disgust.lips"}
+      LW: {apex: -1.17443, time: 0.824}
+      UP: {apex: 0.966497, time: 0.647}
+      LP: {apex: 0.909046, time: 0.647, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.471, rule: "disgust.lower_lip"}
+    "u":
+      ULH: {apex: 3.04851, time: 0.412, rule: "disgust.lips"}
+      LLH: {apex: 2.95613, time: 0.412, rule: "disgust.lips"}
+      JAW: {apex: 4.73338, time: 0.412, rule: "disgust.lips"}
+      LW: {apex: -3.70758, time: 0.824}
+      UP: {apex: 2.08038, time: 0.647}
+      LP: {apex: 1.5685, time: 0.647, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.471, rule: "disgust.lower_lip"}
+    "u:":
+      ULH: {apex: 3.04851, time: 0.412, rule: "disgust.lips"}
+      LLH: {apex: 2.95613, time: 0.412, rule: "disgust.lips"}
+      JAW: {apex: 4.73338, time: 0.412, rule: "disgust.lips"}
+      LW: {apex: -3.70758, time: 0.824}
+      UP: {apex: 2.08038, time: 0.647}
+      LP: {apex: 1.5685, time: 0.647, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.471, rule: "disgust.lower_lip"}
+  "dz~":
+    "a":
+      ULH: {apex: 2.66252, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.58184, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 6.33822, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -2.06918, time: 0.5}
+      UP: {apex: 1.47758, time: 0.45}
+      LP: {apex: 1.25491, time: 0.45, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "a:":
+      ULH: {apex: 2.66252, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.58184, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 6.33822, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -2.06918, time: 0.5}
+      UP: {apex: 1.47758, time: 0.45}
+      LP: {apex: 1.25491, time: 0.45, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e":
+      ULH: {apex: 2.8082, time: 0.429, rule: "disgust.lips"}
+      LLH: {apex: 2.7231, time: 0.429, rule: "disgust.lips"}
+      JAW: {apex: 6.00399, time: 0.429, rule: "disgust.lips"}
+      LW: {apex: -2.10761, time: 0.571}
+      UP: {apex: 1.18957, time: 0.571}
+      LP: {apex: 1.08725, time: 0.571, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e:":
+      ULH: {apex: 2.8082, time: 0.429, rule: "disgust.lips"}
+      LLH: {apex: 2.7231, time: 0.429, rule: "disgust.lips"}
+      JAW: {apex: 6.00399, time: 0.429, rule: "disgust.lips"}
+      LW: {apex: -2.10761, time: 0.571}
+      UP: {apex: 1.18957, time: 0.571}
+      LP: {apex: 1.08725, time: 0.571, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i":
+      ULH: {apex: 2.95387, time: 0.429, rule: "disgust.lips"}
+      LLH: {apex: 2.86436, time: 0.429, rule: "disgust.lips"}
+      JAW: {apex: 5.66975, time: 0.429, rule: "disgust.lips"}
+      LW: {apex: -2.14604, time: 0.571}
+      UP: {apex: 0.901559, time: 0.571}
+      LP: {apex: 0.919591, time: 0.571, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i:":
+      ULH: {apex: 2.95387, time: 0.429, rule: "disgust.lips"}
+      LLH: {apex: 2.86436, time: 0.429, rule: "disgust.lips"}
+      JAW: {apex: 5.66975, time: 0.429, rule: "disgust.lips"}
+      LW: {apex: -2.14604, time: 0.571}
+      UP: {apex: 0.901559, time: 0.571}
+      LP: {apex: 0.919591, time: 0.571, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "o":
+      ULH: {apex: 2.742, time: 0.4, rule: "disgust.lips"}
+      LLH: {apex: 2.65891, time: 0.4, rule: "disgust.lips"}
+      JAW: {apex: 5.6277, time: 0.4, rule: "disgust.lips"}
+      LW: {apex: -2.82289, time: 0.5}
+      UP: {apex: 2.28368, time: 0.4}
+      LP: {apex: 1.7617, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "o:":
+      ULH: {apex: 2.742, time: 0.4, rule: "disgust.lips"}
+      LLH: {apex: 2.65891, time: 0.4, rule: "disgust.lips"}
+      JAW: {apex: 5.6277, time: 0.4, rule: "disgust.lips"}
+      LW: {apex: -2.82289, time: 0.5}
+      UP: {apex: 2.28368, time: 0.4}
+      LP: {apex: 1.7617, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "u":
+      ULH: {apex: 2.82148, time: 0.4, rule: "disgust.lips"}
+      LLH: {apex: 2.73598, time: 0.4, rule: "disgust.lips"}
+      JAW: {apex: 4.91718, time: 0.4, rule: "disgust.lips"}
+      LW: {apex: -3.5766, time: 0.5}
+      UP: {apex: 3.08979, time: 0.4}
+      LP: {apex: 2.2685, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "u:":
+      ULH: {apex: 2.82148, time: 0.4, rule: "disgust.lips"}
+      LLH: {apex: 2.73598, time: 0.4, rule: "disgust.lips"}
+      JAW: {apex: 4.91718, time: 0.4, rule: "disgust.lips"}
+      LW: {apex: -3.5766, time: 0.5}
+      UP: {apex: 3.08979, time: 0.4}
+      LP: {apex: 2.2685, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+  "d~":
+    "a":
+      ULH: {apex: 2.71145, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.62928, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 7.86724, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.35873, time: 0.417}
+      UP: {apex: -0.147387, time: 0.667}
+      LP: {apex: 0.249594, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "a:":
+      ULH: {apex: 2.71145, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.62928, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 7.86724, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.35873, time: 0.417}
+      UP: {apex: -0.147387, time: 0.667}
+      LP: {apex: 0.249594, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e":
+      ULH: {apex: 2.35704, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.28562, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 7.07234, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.69559, time: 0.3}
+      UP: {apex: -0.437895, time: 0.5}
+      LP: {apex: 0.018084, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e:":
+      ULH: {apex: 2.35704, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.28562, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 7.07234, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.69559, time: 0.3}
+      UP: {apex: -0.437895, time: 0.5}
+      LP: {apex: 0.018084, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i":
+      ULH: {apex: 2.00263, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 1.94195, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 6.27743, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 2.03246, time: 0.3}
+      UP: {apex: -0.728403, time: 0.5}
+      LP: {apex: -0.213427, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i:":
+      ULH: {apex: 2.00263, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 1.94195, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 6.27743, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 2.03246, time: 0.3}
+      UP: {apex: -0.728403, time: 0.5}
+      LP: {apex: -0.213427, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "o":
+      ULH: {apex: 2.87998, time: 0.412, rule: "disgust.lips"}
+      LLH: {apex: 2.79271, time: 0.412, rule: "disgust.lips"}
+      JAW: {apex: 6.9403, time: 0.412, rule: "disgust.lips"}
+      LW: {apex: -1.17443, time: 0.824}
+      UP: {apex: 0.966497, time: 0.647}
+      LP: {apex: 0.909046, time: 0.647, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.471, rule: "disgust.lower_lip"}
+    "o:":
+      ULH: {apex: 2.87998, time: 0.412, rule: "disgust.lips"}
+      LLH: {apex: 2.79271, time: 0.412, rule: "disgust.lips"}
+      JAW: {apex: 6.9403, time: 0.412, rule: "disgust.lips"}
+      LW: {apex: -1.17443, time: 0.824}
+      UP: {apex: 0.966497, time: 0.647}
+      LP: {apex: 0.909046, time: 0.647, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.471, rule: "disgust.lower_lip"}
+    "u":
+      ULH: {apex: 3.04851, time: 0.412, rule: "disgust.lips"}
+      LLH: {apex: 2.95613, time: 0.412, rule: "disgust.lips"}
+      JAW: {apex: 4.73338, time: 0.412, rule: "disgust.lips"}
+      LW: {apex: -3.70758, time: 0.824}
+      UP: {apex: 2.08038, time: 0.647}
+      LP: {apex: 1.5685, time: 0.647, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.471, rule: "disgust.lower_lip"}
+    "u:":
+      ULH: {apex: 3.04851, time: 0.412, rule: "disgust.lips"}
+      LLH: {apex: 2.95613, time: 0.412, rule: "disgust.lips"}
+      JAW: {apex: 4.73338, time: 0.412, rule: "disgust.lips"}
+      LW: {apex: -3.70758, time: 0.824}
+      UP: {apex: 2.08038, time: 0.647}
+      LP: {apex: 1.5685, time: 0.647, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.471, rule: "disgust.lower_lip"}
+  "f":
+    "a":
+      ULH: {apex: 0.215764, time: 0.571, rule: "disgust.lips"}
+      LLH: {apex: 0.209225, time: 0.571, rule: "disgust.lips"}
+      JAW: {apex: 5.15034, time: 0.571, rule: "disgust.lips"}
+      LW: {apex: 1.6956, time: 0.524}
+      UP: {apex: -0.0533771, time: 0.667}
+      LP: {apex: -2.0004, time: 0.19, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.524, rule: "disgust.lower_lip"}
+    "a:":
+      ULH: {apex: 0.215764, time: 0.571, rule: "disgust.lips"}
+      LLH: {apex: 0.209225, time: 0.571, rule: "disgust.lips"}
+      JAW: {apex: 5.15034, time: 0.571, rule: "disgust.lips"}
+      LW: {apex: 1.6956, time: 0.524}
+      UP: {apex: -0.0533771, time: 0.667}
+      LP: {apex: -2.0004, time: 0.19, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.524, rule: "disgust.lower_lip"}
+    "e":
+      ULH: {apex: 0.0305059, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 0.0295819, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 5.30354, time: 0.357, rule: "disgust.lips"}
+      LW: {apex: 1.99049, time: 0.429}
+      UP: {apex: -0.400139, time: 0.714}
+      LP: {apex: -2.05406, time: 0.143, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e:":
+      ULH: {apex: 0.0305059, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 0.0295819, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 5.30354, time: 0.357, rule: "disgust.lips"}
+      LW: {apex: 1.99049, time: 0.429}
+      UP: {apex: -0.400139, time: 0.714}
+      LP: {apex: -2.05406, time: 0.143, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i":
+      ULH: {apex: -0.140683, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: -0.250102, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 5.45674, time: 0.357, rule: "disgust.lips"}
+      LW: {apex: 2.28538, time: 0.429}
+      UP: {apex: -0.746901, time: 0.714}
+      LP: {apex: -2.10773, time: 0.143, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i:":
+      ULH: {apex: -0.140683, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: -0.250102, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 5.45674, time: 0.357, rule: "disgust.lips"}
+      LW: {apex: 2.28538, time: 0.429}
+      UP: {apex: -0.746901, time: 0.714}
+      LP: {apex: -2.10773, time: 0.143, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "o":
+      ULH: {apex: 0.780475, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 0.756822, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 4.87406, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -1.12377, time: 0.733}
+      UP: {apex: 0.509861, time: 0.667}
+      LP: {apex: -1.19535, time: 0.4, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+    "o:":
+      ULH: {apex: 0.780475, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 0.756822, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 4.87406, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -1.12377, time: 0.733}
+      UP: {apex: 0.509861, time: 0.667}
+      LP: {apex: -1.19535, time: 0.4, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+    "u":
+      ULH: {apex: 1.34519, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 1.30442, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 4.59779, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -3.94314, time: 0.733}
+      UP: {apex: 1.0731, time: 0.667}
+      LP: {apex: -0.390292, time: 0.4, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+    "u:":
+      ULH: {apex: 1.34519, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 1.30442, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 4.59779, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -3.94314, time: 0.733}
+      UP: {apex: 1.0731, time: 0.667}
+      LP: {apex: -0.390292, time: 0.4, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+  "g":
+    "a":
+      ULH: {apex: 4.20123, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.07392, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 10.8469, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.3188, time: 0.5}
+      UP: {apex: -0.406387, time: 0.375}
+      LP: {apex: 0.059594, time: 0.375, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "a:":
+      ULH: {apex: 4.20123, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.07392, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 10.8469, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.3188, time: 0.5}
+      UP: {apex: -0.406387, time: 0.375}
+      LP: {apex: 0.059594, time: 0.375, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e":
+      ULH: {apex: 4.01755, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.89581, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.433, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.8906, time: 0.7}
+      UP: {apex: -0.87849, time: 0.7}
+      LP: {apex: -0.264156, time: 0.7, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e:":
+      ULH: {apex: 4.01755, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.89581, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.433, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.8906, time: 0.7}
+      UP: {apex: -0.87849, time: 0.7}
+      LP: {apex: -0.264156, time: 0.7, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i":
+      ULH: {apex: 3.83386, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.71769, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.0193, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 2.4624, time: 0.7}
+      UP: {apex: -1.35059, time: 0.7}
+      LP: {apex: -0.587905, time: 0.7, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i:":
+      ULH: {apex: 3.83386, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.71769, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.0193, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 2.4624, time: 0.7}
+      UP: {apex: -1.35059, time: 0.7}
+      LP: {apex: -0.587905, time: 0.7, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "o":
+      ULH: {apex: 3.50199, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 3.39588, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 8.54488, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -1.16092, time: 0.267}
+      UP: {apex: 0.394689, time: 0.8}
+      LP: {apex: 0.679409, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+    "o:":
+      ULH: {apex: 3.50199, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 3.39588, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 8.54488, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -1.16092, time: 0.267}
+      UP: {apex: 0.394689, time: 0.8}
+      LP: {apex: 0.679409, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+    "u":
+      ULH: {apex: 2.80277, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 2.71783, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 6.24291, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -3.64063, time: 0.267}
+      UP: {apex: 1.19577, time: 0.8}
+      LP: {apex: 1.29923, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+    "u:":
+      ULH: {apex: 2.80277, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 2.71783, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 6.24291, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -3.64063, time: 0.267}
+      UP: {apex: 1.19577, time: 0.8}
+      LP: {apex: 1.29923, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+  "h":
+    "a":
+      ULH: {apex: 4.20123, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.07392, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 10.8469, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.3188, time: 0.5}
+      UP: {apex: -0.406387, time: 0.375}
+      LP: {apex: 0.059594, time: 0.375, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "a:":
+      ULH: {apex: 4.20123, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.07392, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 10.8469, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.3188, time: 0.5}
+      UP: {apex: -0.406387, time: 0.375}
+      LP: {apex: 0.059594, time: 0.375, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e":
+      ULH: {apex: 4.01755, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.89581, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.433, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.8906, time: 0.7}
+      UP: {apex: -0.87849, time: 0.7}
+      LP: {apex: -0.264156, time: 0.7, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e:":
+      ULH: {apex: 4.01755, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.89581, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.433, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.8906, time: 0.7}
+      UP: {apex: -0.87849, time: 0.7}
+      LP: {apex: -0.264156, time: 0.7, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i":
+      ULH: {apex: 3.83386, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.71769, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.0193, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 2.4624, time: 0.7}
+      UP: {apex: -1.35059, time: 0.7}
+      LP: {apex: -0.587905, time: 0.7, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i:":
+      ULH: {apex: 3.83386, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.71769, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.0193, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 2.4624, time: 0.7}
+      UP: {apex: -1.35059, time: 0.7}
+      LP: {apex: -0.587905, time: 0.7, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "o":
+      ULH: {apex: 3.50199, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 3.39588, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 8.54488, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -1.16092, time: 0.267}
+      UP: {apex: 0.394689, time: 0.8}
+      LP: {apex: 0.679409, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+    "o:":
+      ULH: {apex: 3.50199, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 3.39588, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 8.54488, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -1.16092, time: 0.267}
+      UP: {apex: 0.394689, time: 0.8}
+      LP: {apex: 0.679409, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+    "u":
+      ULH: {apex: 2.80277, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 2.71783, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 6.24291, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -3.64063, time: 0.267}
+      UP: {apex: 1.19577, time: 0.8}
+      LP: {apex: 1.29923, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+    "u:":
+      ULH: {apex: 2.80277, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 2.71783, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 6.24291, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -3.64063, time: 0.267}
+      UP: {apex: 1.19577, time: 0.8}
+      LP: {apex: 1.29923, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+  "j":
+    "a":
+      ULH: {apex: 2.71145, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.62928, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 7.86724, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.35873, time: 0.417}
+      UP: {apex: -0.147387, time: 0.667}
+      LP: {apex: 0.249594, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "a:":
+      ULH: {apex: 2.71145, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.62928, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 7.86724, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.35873, time: 0.417}
+      UP: {apex: -0.147387, time: 0.667}
+      LP: {apex: 0.249594, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e":
+      ULH: {apex: 2.35704, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.28562, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 7.07234, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.69559, time: 0.3}
+      UP: {apex: -0.437895, time: 0.5}
+      LP: {apex: 0.018084, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e:":
+      ULH: {apex: 2.35704, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.28562, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 7.07234, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.69559, time: 0.3}
+      UP: {apex: -0.437895, time: 0.5}
+      LP: {apex: 0.018084, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i":
+      ULH: {apex: 2.00263, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 1.94195, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 6.27743, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 2.03246, time: 0.3}
+      UP: {apex: -0.728403, time: 0.5}
+      LP: {apex: -0.213427, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i:":
+      ULH: {apex: 2.00263, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 1.94195, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 6.27743, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 2.03246, time: 0.3}
+      UP: {apex: -0.728403, time: 0.5}
+      LP: {apex: -0.213427, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "o":
+      ULH: {apex: 2.87998, time: 0.412, rule: "disgust.lips"}
+      LLH: {apex: 2.79271, time: 0.412, rule: "disgust.lips"}
+      JAW: {apex: 6.9403, time: 0.412, rule: "disgust.lips"}
+      LW: {apex: -1.17443, time: 0.824}
+      UP: {apex: 0.966497, time: 0.647}
+      LP: {apex: 0.909046, time: 0.647, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.471, rule: "disgust.lower_lip"}
+    "o:":
+      ULH: {apex: 2.87998, time: 0.412, rule: "disgust.lips"}
+      LLH: {apex: 2.79271, time: 0.412, rule: "disgust.lips"}
+      JAW: {apex: 6.9403, time: 0.412, rule: "disgust.lips"}
+      LW: {apex: -1.17443, time: 0.824}
+      UP: {apex: 0.966497, time: 0.647}
+      LP: {apex: 0.909046, time: 0.647, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.471, rule: "disgust.lower_lip"}
+    "u":
+      ULH: {apex: 3.04851, time: 0.412, rule: "disgust.lips"}
+      LLH: {apex: 2.95613, time: 0.412, rule: "disgust.lips"}
+      JAW: {apex: 4.73338, time: 0.412, rule: "disgust.lips"}
+      LW: {apex: -3.70758, time: 0.824}
+      UP: {apex: 2.08038, time: 0.647}
+      LP: {apex: 1.5685, time: 0.647, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.471, rule: "disgust.lower_lip"}
+    "u:":
+      ULH: {apex: 3.04851, time: 0.412, rule: "disgust.lips"}
+      LLH: {apex: 2.95613, time: 0.412, rule: "disgust.lips"}
+      JAW: {apex: 4.73338, time: 0.412, rule: "disgust.lips"}
+      LW: {apex: -3.70758, time: 0.824}
+      UP: {apex: 2.08038, time: 0.647}
+      LP: {apex: 1.5685, time: 0.647, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.471, rule: "disgust.lower_lip"}
+  "k":
+    "a":
+      ULH: {apex: 4.20123, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.07392, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 10.8469, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.3188, time: 0.5}
+      UP: {apex: -0.406387, time: 0.375}
+      LP: {apex: 0.059594, time: 0.375, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "a:":
+      ULH: {apex: 4.20123, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.07392, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 10.8469, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.3188, time: 0.5}
+      UP: {apex: -0.406387, time: 0.375}
+      LP: {apex: 0.059594, time: 0.375, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e":
+      ULH: {apex: 4.01755, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.89581, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.433, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.8906, time: 0.7}
+      UP: {apex: -0.87849, time: 0.7}
+      LP: {apex: -0.264156, time: 0.7, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e:":
+      ULH: {apex: 4.01755, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.89581, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.433, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.8906, time: 0.7}
+      UP: {apex: -0.87849, time: 0.7}
+      LP: {apex: -0.264156, time: 0.7, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i":
+      ULH: {apex: 3.83386, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.71769, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.0193, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 2.4624, time: 0.7}
+      UP: {apex: -1.35059, time: 0.7}
+      LP: {apex: -0.587905, time: 0.7, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i:":
+      ULH: {apex: 3.83386, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.71769, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.0193, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 2.4624, time: 0.7}
+      UP: {apex: -1.35059, time: 0.7}
+      LP: {apex: -0.587905, time: 0.7, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "o":
+      ULH: {apex: 3.50199, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 3.39588, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 8.54488, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -1.16092, time: 0.267}
+      UP: {apex: 0.394689, time: 0.8}
+      LP: {apex: 0.679409, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+    "o:":
+      ULH: {apex: 3.50199, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 3.39588, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 8.54488, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -1.16092, time: 0.267}
+      UP: {apex: 0.394689, time: 0.8}
+      LP: {apex: 0.679409, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+    "u":
+      ULH: {apex: 2.80277, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 2.71783, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 6.24291, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -3.64063, time: 0.267}
+      UP: {apex: 1.19577, time: 0.8}
+      LP: {apex: 1.29923, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+    "u:":
+      ULH: {apex: 2.80277, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 2.71783, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 6.24291, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -3.64063, time: 0.267}
+      UP: {apex: 1.19577, time: 0.8}
+      LP: {apex: 1.29923, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+  "l":
+    "a":
+      ULH: {apex: 6.402, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 6.20802, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 14.4602, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.4988, time: 0.3}
+      UP: {apex: -0.406387, time: 0.3}
+      LP: {apex: 0.059594, time: 0.3, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "a:":
+      ULH: {apex: 6.402, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 6.20802, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 14.4602, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.4988, time: 0.3}
+      UP: {apex: -0.406387, time: 0.3}
+      LP: {apex: 0.059594, time: 0.3, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e":
+      ULH: {apex: 5.73689, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 5.56304, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 13.3722, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: 2.0256, time: 0.4}
+      UP: {apex: -0.87849, time: 0.667}
+      LP: {apex: -0.264156, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+    "e:":
+      ULH: {apex: 5.73689, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 5.56304, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 13.3722, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: 2.0256, time: 0.4}
+      UP: {apex: -0.87849, time: 0.667}
+      LP: {apex: -0.264156, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+    "i":
+      ULH: {apex: 5.07177, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 4.91808, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 12.2842, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: 2.5524, time: 0.4}
+      UP: {apex: -1.35059, time: 0.667}
+      LP: {apex: -0.587905, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+    "i:":
+      ULH: {apex: 5.07177, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 4.91808, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 12.2842, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: 2.5524, time: 0.4}
+      UP: {apex: -1.35059, time: 0.667}
+      LP: {apex: -0.587905, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+    "o":
+      ULH: {apex: 5.27358, time: 0.556, rule: "disgust.lips"}
+      LLH: {apex: 5.11378, time: 0.556, rule: "disgust.lips"}
+      JAW: {apex: 12.1242, time: 0.556, rule: "disgust.lips"}
+      LW: {apex: -1.11592, time: 0.556}
+      UP: {apex: 0.604689, time: 0.833}
+      LP: {apex: 0.73441, time: 0.833, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "o:":
+      ULH: {apex: 5.27358, time: 0.556, rule: "disgust.lips"}
+      LLH: {apex: 5.11378, time: 0.556, rule: "disgust.lips"}
+      JAW: {apex: 12.1242, time: 0.556, rule: "disgust.lips"}
+      LW: {apex: -1.11592, time: 0.556}
+      UP: {apex: 0.604689, time: 0.833}
+      LP: {apex: 0.73441, time: 0.833, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "u":
+      ULH: {apex: 4.14516, time: 0.556, rule: "disgust.lips"}
+      LLH: {apex: 4.01955, time: 0.556, rule: "disgust.lips"}
+      JAW: {apex: 9.78816, time: 0.556, rule: "disgust.lips"}
+      LW: {apex: -3.73063, time: 0.556}
+      UP: {apex: 1.61577, time: 0.833}
+      LP: {apex: 1.40923, time: 0.833, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "u:":
+      ULH: {apex: 4.14516, time: 0.556, rule: "disgust.lips"}
+      LLH: {apex: 4.01955, time: 0.556, rule: "disgust.lips"}
+      JAW: {apex: 9.78816, time: 0.556, rule: "disgust.lips"}
+      LW: {apex: -3.73063, time: 0.556}
+      UP: {apex: 1.61577, time: 0.833}
+      LP: {apex: 1.40923, time: 0.833, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+  "m":
+    "a":
+      ULH: {apex: -1.23053, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: -2.18761, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 2.80344, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: 0.190218, time: 0.667}
+      UP: {apex: -0.0469007, time: 0.667}
+      LP: {apex: 0.268498, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+    "a:":
+      ULH: {apex: -1.23053, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: -2.18761, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 2.80344, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: 0.190218, time: 0.667}
+      UP: {apex: -0.0469007, time: 0.667}
+      LP: {apex: 0.268498, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+    "e":
+      ULH: {apex: -1.18388, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: -2.10467, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 2.97749, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 0.742798, time: 0.5}
+      UP: {apex: -0.571901, time: 0.286}
+      LP: {apex: 0.018498, time: 0.286, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e:":
+      ULH: {apex: -1.18388, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: -2.10467, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 2.97749, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 0.742798, time: 0.5}
+      UP: {apex: -0.571901, time: 0.286}
+      LP: {apex: 0.018498, time: 0.286, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i":
+      ULH: {apex: -1.13723, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: -2.02174, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 3.15154, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.29538, time: 0.5}
+      UP: {apex: -1.0969, time: 0.286}
+      LP: {apex: -0.231502, time: 0.286, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i:":
+      ULH: {apex: -1.13723, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: -2.02174, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 3.15154, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.29538, time: 0.5}
+      UP: {apex: -1.0969, time: 0.286}
+      LP: {apex: -0.231502, time: 0.286, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "o":
+      ULH: {apex: -0.817093, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: -1.45261, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 4.28866, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -0.723738, time: 0.688}
+      UP: {apex: 0.653099, time: 0.625}
+      LP: {apex: 0.718499, time: 0.625, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "o:":
+      ULH: {apex: -0.817093, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: -1.45261, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 4.28866, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -0.723738, time: 0.688}
+      UP: {apex: 0.653099, time: 0.625}
+      LP: {apex: 0.718499, time: 0.625, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "u":
+      ULH: {apex: -0.403656, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: -0.717611, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 5.77387, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -1.63769, time: 0.688}
+      UP: {apex: 1.3531, time: 0.625}
+      LP: {apex: 1.1685, time: 0.625, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "u:":
+      ULH: {apex: -0.403656, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: -0.717611, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 5.77387, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -1.63769, time: 0.688}
+      UP: {apex: 1.3531, time: 0.625}
+      LP: {apex: 1.1685, time: 0.625, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+  "n":
+    "a":
+      ULH: {apex: 4.20123, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.07392, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 10.8469, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.3188, time: 0.5}
+      UP: {apex: -0.406387, time: 0.375}
+      LP: {apex: 0.059594, time: 0.375, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "a:":
+      ULH: {apex: 4.20123, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.07392, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 10.8469, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.3188, time: 0.5}
+      UP: {apex: -0.406387, time: 0.375}
+      LP: {apex: 0.059594, time: 0.375, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e":
+      ULH: {apex: 4.01755, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.89581, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.433, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.8906, time: 0.7}
+      UP: {apex: -0.87849, time: 0.7}
+      LP: {apex: -0.264156, time: 0.7, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e:":
+      ULH: {apex: 4.01755, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.89581, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.433, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.8906, time: 0.7}
+      UP: {apex: -0.87849, time: 0.7}
+      LP: {apex: -0.264156, time: 0.7, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i":
+      ULH: {apex: 3.83386, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.71769, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.0193, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 2.4624, time: 0.7}
+      UP: {apex: -1.35059, time: 0.7}
+      LP: {apex: -0.587905, time: 0.7, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i:":
+      ULH: {apex: 3.83386, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.71769, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.0193, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 2.4624, time: 0.7}
+      UP: {apex: -1.35059, time: 0.7}
+      LP: {apex: -0.587905, time: 0.7, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "o":
+      ULH: {apex: 3.50199, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 3.39588, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 8.54488, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -1.16092, time: 0.267}
+      UP: {apex: 0.394689, time: 0.8}
+      LP: {apex: 0.679409, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+    "o:":
+      ULH: {apex: 3.50199, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 3.39588, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 8.54488, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -1.16092, time: 0.267}
+      UP: {apex: 0.394689, time: 0.8}
+      LP: {apex: 0.679409, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+    "u":
+      ULH: {apex: 2.80277, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 2.71783, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 6.24291, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -3.64063, time: 0.267}
+      UP: {apex: 1.19577, time: 0.8}
+      LP: {apex: 1.29923, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+    "u:":
+      ULH: {apex: 2.80277, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 2.71783, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 6.24291, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -3.64063, time: 0.267}
+      UP: {apex: 1.19577, time: 0.8}
+      LP: {apex: 1.29923, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+  "n*":
+    "a":
+      ULH: {apex: 4.20123, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.07392, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 10.8469, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.3188, time: 0.5}
+      UP: {apex: -0.406387, time: 0.375}
+      LP: {apex: 0.059594, time: 0.375, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "a:":
+      ULH: {apex: 4.20123, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.07392, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 10.8469, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.3188, time: 0.5}
+      UP: {apex: -0.406387, time: 0.375}
+      LP: {apex: 0.059594, time: 0.375, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e":
+      ULH: {apex: 4.01755, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.89581, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.433, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.8906, time: 0.7}
+      UP: {apex: -0.87849, time: 0.7}
+      LP: {apex: -0.264156, time: 0.7, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e:":
+      ULH: {apex: 4.01755, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.89581, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.433, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.8906, time: 0.7}
+      UP: {apex: -0.87849, time: 0.7}
+      LP: {apex: -0.264156, time: 0.7, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i":
+      ULH: {apex: 3.83386, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.71769, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.0193, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 2.4624, time: 0.7}
+      UP: {apex: -1.35059, time: 0.7}
+      LP: {apex: -0.587905, time: 0.7, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i:":
+      ULH: {apex: 3.83386, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.71769, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.0193, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 2.4624, time: 0.7}
+      UP: {apex: -1.35059, time: 0.7}
+      LP: {apex: -0.587905, time: 0.7, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "o":
+      ULH: {apex: 3.50199, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 3.39588, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 8.54488, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -1.16092, time: 0.267}
+      UP: {apex: 0.394689, time: 0.8}
+      LP: {apex: 0.679409, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+    "o:":
+      ULH: {apex: 3.50199, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 3.39588, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 8.54488, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -1.16092, time: 0.267}
+      UP: {apex: 0.394689, time: 0.8}
+      LP: {apex: 0.679409, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+    "u":
+      ULH: {apex: 2.80277, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 2.71783, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 6.24291, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -3.64063, time: 0.267}
+      UP: {apex: 1.19577, time: 0.8}
+      LP: {apex: 1.29923, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+    "u:":
+      ULH: {apex: 2.80277, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 2.71783, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 6.24291, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -3.64063, time: 0.267}
+      UP: {apex: 1.19577, time: 0.8}
+      LP: {apex: 1.29923, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+  "n~":
+    "a":
+      ULH: {apex: 4.20123, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.07392, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 10.8469, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.3188, time: 0.5}
+      UP: {apex: -0.406387, time: 0.375}
+      LP: {apex: 0.059594, time: 0.375, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "a:":
+      ULH: {apex: 4.20123, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.07392, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 10.8469, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.3188, time: 0.5}
+      UP: {apex: -0.406387, time: 0.375}
+      LP: {apex: 0.059594, time: 0.375, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e":
+      ULH: {apex: 4.01755, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.89581, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.433, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.8906, time: 0.7}
+      UP: {apex: -0.87849, time: 0.7}
+      LP: {apex: -0.264156, time: 0.7, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e:":
+      ULH: {apex: 4.01755, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.89581, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.433, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.8906, time: 0.7}
+      UP: {apex: -0.87849, time: 0.7}
+      LP: {apex: -0.264156, time: 0.7, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i":
+      ULH: {apex: 3.83386, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.71769, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.0193, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 2.4624, time: 0.7}
+      UP: {apex: -1.35059, time: 0.7}
+      LP: {apex: -0.587905, time: 0.7, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i:":
+      ULH: {apex: 3.83386, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.71769, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.0193, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 2.4624, time: 0.7}
+      UP: {apex: -1.35059, time: 0.7}
+      LP: {apex: -0.587905, time: 0.7, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "o":
+      ULH: {apex: 3.50199, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 3.39588, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 8.54488, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -1.16092, time: 0.267}
+      UP: {apex: 0.394689, time: 0.8}
+      LP: {apex: 0.679409, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+    "o:":
+      ULH: {apex: 3.50199, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 3.39588, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 8.54488, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -1.16092, time: 0.267}
+      UP: {apex: 0.394689, time: 0.8}
+      LP: {apex: 0.679409, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+    "u":
+      ULH: {apex: 2.80277, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 2.71783, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 6.24291, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -3.64063, time: 0.267}
+      UP: {apex: 1.19577, time: 0.8}
+      LP: {apex: 1.29923, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+    "u:":
+      ULH: {apex: 2.80277, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 2.71783, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 6.24291, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -3.64063, time: 0.267}
+      UP: {apex: 1.19577, time: 0.8}
+      LP: {apex: 1.29923, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+  "p":
+    "a":
+      ULH: {apex: -1.49337, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: -2.65488, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 2.82748, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: 0.225436, time: 0.667}
+      UP: {apex: -0.0469007, time: 0.6}
+      LP: {apex: 0.268498, time: 0.6, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+    "a:":
+      ULH: {apex: -1.49337, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: -2.65488, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 2.82748, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: 0.225436, time: 0.667}
+      UP: {apex: -0.0469007, time: 0.6}
+      LP: {apex: 0.268498, time: 0.6, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+    "e":
+      ULH: {apex: -1.40347, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: -2.49505, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 2.3594, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 0.760406, time: 0.786}
+      UP: {apex: -0.571901, time: 0.286}
+      LP: {apex: 0.018498, time: 0.286, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e:":
+      ULH: {apex: -1.40347, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: -2.49505, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 2.3594, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 0.760406, time: 0.786}
+      UP: {apex: -0.571901, time: 0.286}
+      LP: {apex: 0.018498, time: 0.286, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i":
+      ULH: {apex: -1.31356, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: -2.33523, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 1.89133, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.29538, time: 0.786}
+      UP: {apex: -1.0969, time: 0.286}
+      LP: {apex: -0.231502, time: 0.286, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i:":
+      ULH: {apex: -1.31356, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: -2.33523, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 1.89133, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.29538, time: 0.786}
+      UP: {apex: -1.0969, time: 0.286}
+      LP: {apex: -0.231502, time: 0.286, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "o":
+      ULH: {apex: -1.01083, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: -1.79702, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 3.95388, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -0.353082, time: 0.875}
+      UP: {apex: 0.653099, time: 0.75}
+      LP: {apex: 0.768498, time: 0.75, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "o:":
+      ULH: {apex: -1.01083, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: -1.79702, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 3.95388, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -0.353082, time: 0.875}
+      UP: {apex: 0.653099, time: 0.75}
+      LP: {apex: 0.768498, time: 0.75, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "u":
+      ULH: {apex: -0.528283, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: -0.939169, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 5.08028, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -0.931599, time: 0.875}
+      UP: {apex: 1.3531, time: 0.75}
+      LP: {apex: 1.2685, time: 0.75, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "u:":
+      ULH: {apex: -0.528283, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: -0.939169, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 5.08028, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -0.931599, time: 0.875}
+      UP: {apex: 1.3531, time: 0.75}
+      LP: {apex: 1.2685, time: 0.75, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+  "r":
+    "a":
+      ULH: {apex: 4.20123, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.07392, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 10.8469, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.3188, time: 0.5}
+      UP: {apex: -0.406387, time: 0.375}
+      LP: {apex: 0.059594, time: 0.375, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "a:":
+      ULH: {apex: 4.20123, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.07392, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 10.8469, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.3188, time: 0.5}
+      UP: {apex: -0.406387, time: 0.375}
+      LP: {apex: 0.059594, time: 0.375, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e":
+      ULH: {apex: 4.01755, time: 0.75, rule: "disgust.lips"}
+      LLH: {apex: 3.89581, time: 0.75, rule: "disgust.lips"}
+      JAW: {apex: 10.433, time: 0.75, rule: "disgust.lips"}
+      LW: {apex: 1.8906, time: 0.875}
+      UP: {apex: -0.87849, time: 0.875}
+      LP: {apex: -0.264156, time: 0.875, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.625, rule: "disgust.lower_lip"}
+    "e:":
+      ULH: {apex: 4.01755, time: 0.75, rule: "disgust.lips"}
+      LLH: {apex: 3.89581, time: 0.75, rule: "disgust.lips"}
+      JAW: {apex: 10.433, time: 0.75, rule: "disgust.lips"}
+      LW: {apex: 1.8906, time: 0.875}
+      UP: {apex: -0.87849, time: 0.875}
+      LP: {apex: -0.264156, time: 0.875, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.625, rule: "disgust.lower_lip"}
+    "i":
+      ULH: {apex: 3.83386, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.71769, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.0193, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 2.4624, time: 0.7}
+      UP: {apex: -1.35059, time: 0.7}
+      LP: {apex: -0.587905, time: 0.7, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i:":
+      ULH: {apex: 3.83386, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.71769, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.0193, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 2.4624, time: 0.7}
+      UP: {apex: -1.35059, time: 0.7}
+      LP: {apex: -0.587905, time: 0.7, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "o":
+      ULH: {apex: 3.50199, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 3.39588, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 8.54488, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -1.16092, time: 0.267}
+      UP: {apex: 0.394689, time: 0.8}
+      LP: {apex: 0.679409, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+    "o:":
+      ULH: {apex: 3.50199, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 3.39588, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 8.54488, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -1.16092, time: 0.267}
+      UP: {apex: 0.394689, time: 0.8}
+      LP: {apex: 0.679409, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+    "u":
+      ULH: {apex: 2.80277, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 2.71783, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 6.24291, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -3.64063, time: 0.267}
+      UP: {apex: 1.19577, time: 0.8}
+      LP: {apex: 1.29923, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+    "u:":
+      ULH: {apex: 2.80277, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 2.71783, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 6.24291, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -3.64063, time: 0.267}
+      UP: {apex: 1.19577, time: 0.8}
+      LP: {apex: 1.29923, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+  "r~":
+    "a":
+      ULH: {apex: 4.20123, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.07392, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 10.8469, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.3188, time: 0.5}
+      UP: {apex: -0.406387, time: 0.375}
+      LP: {apex: 0.059594, time: 0.375, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "a:":
+      ULH: {apex: 4.20123, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.07392, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 10.8469, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.3188, time: 0.5}
+      UP: {apex: -0.406387, time: 0.375}
+      LP: {apex: 0.059594, time: 0.375, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e":
+      ULH: {apex: 4.01755, time: 0.75, rule: "disgust.lips"}
+      LLH: {apex: 3.89581, time: 0.75, rule: "disgust.lips"}
+      JAW: {apex: 10.433, time: 0.75, rule: "disgust.lips"}
+      LW: {apex: 1.8906, time: 0.875}
+      UP: {apex: -0.87849, time: 0.875}
+      LP: {apex: -0.264156, time: 0.875, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.625, rule: "disgust.lower_lip"}
+    "e:":
+      ULH: {apex: 4.01755, time: 0.75, rule: "disgust.lips"}
+      LLH: {apex: 3.89581, time: 0.75, rule: "disgust.lips"}
+      JAW: {apex: 10.433, time: 0.75, rule: "disgust.lips"}
+      LW: {apex: 1.8906, time: 0.875}
+      UP: {apex: -0.87849, time: 0.875}
+      LP: {apex: -0.264156, time: 0.875, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.625, rule: "disgust.lower_lip"}
+    "i":
+      ULH: {apex: 3.83386, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.71769, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.0193, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 2.4624, time: 0.7}
+      UP: {apex: -1.35059, time: 0.7}
+      LP: {apex: -0.587905, time: 0.7, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i:":
+      ULH: {apex: 3.83386, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.71769, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.0193, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 2.4624, time: 0.7}
+      UP: {apex: -1.35059, time: 0.7}
+      LP: {apex: -0.587905, time: 0.7, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "o":
+      ULH: {apex: 3.50199, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 3.39588, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 8.54488, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -1.16092, time: 0.267}
+      UP: {apex: 0.394689, time: 0.8}
+      LP: {apex: 0.679409, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+    "o:":
+      ULH: {apex: 3.50199, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 3.39588, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 8.54488, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -1.16092, time: 0.267}
+      UP: {apex: 0.394689, time: 0.8}
+      LP: {apex: 0.679409, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+    "u":
+      ULH: {apex: 2.80277, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 2.71783, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 6.24291, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -3.64063, time: 0.267}
+      UP: {apex: 1.19577, time: 0.8}
+      LP: {apex: 1.29923, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+    "u:":
+      ULH: {apex: 2.80277, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 2.71783, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 6.24291, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -3.64063, time: 0.267}
+      UP: {apex: 1.19577, time: 0.8}
+      LP: {apex: 1.29923, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+  "r~*":
+    "a":
+      ULH: {apex: 4.20123, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.07392, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 10.8469, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.3188, time: 0.5}
+      UP: {apex: -0.406387, time: 0.375}
+      LP: {apex: 0.059594, time: 0.375, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "a:":
+      ULH: {apex: 4.20123, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.07392, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 10.8469, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.3188, time: 0.5}
+      UP: {apex: -0.406387, time: 0.375}
+      LP: {apex: 0.059594, time: 0.375, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e":
+      ULH: {apex: 4.01755, time: 0.75, rule: "disgust.lips"}
+      LLH: {apex: 3.89581, time: 0.75, rule: "disgust.lips"}
+      JAW: {apex: 10.433, time: 0.75, rule: "disgust.lips"}
+      LW: {apex: 1.8906, time: 0.875}
+      UP: {apex: -0.87849, time: 0.875}
+      LP: {apex: -0.264156, time: 0.875, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.625, rule: "disgust.lower_lip"}
+    "e:":
+      ULH: {apex: 4.01755, time: 0.75, rule: "disgust.lips"}
+      LLH: {apex: 3.89581, time: 0.75, rule: "disgust.lips"}
+      JAW: {apex: 10.433, time: 0.75, rule: "disgust.lips"}
+      LW: {apex: 1.8906, time: 0.875}
+      UP: {apex: -0.87849, time: 0.875}
+      LP: {apex: -0.264156, time: 0.875, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.625, rule: "disgust.lower_lip"}
+    "i":
+      ULH: {apex: 3.83386, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.71769, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.0193, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 2.4624, time: 0.7}
+      UP: {apex: -1.35059, time: 0.7}
+      LP: {apex: -0.587905, time: 0.7, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i:":
+      ULH: {apex: 3.83386, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.71769, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.0193, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 2.4624, time: 0.7}
+      UP: {apex: -1.35059, time: 0.7}
+      LP: {apex: -0.587905, time: 0.7, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "o":
+      ULH: {apex: 3.50199, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 3.39588, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 8.54488, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -1.16092, time: 0.267}
+      UP: {apex: 0.394689, time: 0.8}
+      LP: {apex: 0.679409, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+    "o:":
+      ULH: {apex: 3.50199, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 3.39588, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 8.54488, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -1.16092, time: 0.267}
+      UP: {apex: 0.394689, time: 0.8}
+      LP: {apex: 0.679409, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+    "u":
+      ULH: {apex: 2.80277, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 2.71783, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 6.24291, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -3.64063, time: 0.267}
+      UP: {apex: 1.19577, time: 0.8}
+      LP: {apex: 1.29923, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+    "u:":
+      ULH: {apex: 2.80277, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 2.71783, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 6.24291, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -3.64063, time: 0.267}
+      UP: {apex: 1.19577, time: 0.8}
+      LP: {apex: 1.29923, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+  "s":
+    "a":
+      ULH: {apex: 2.71145, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.62928, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 7.86724, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.35873, time: 0.417}
+      UP: {apex: -0.147387, time: 0.667}
+      LP: {apex: 0.249594, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "a:":
+      ULH: {apex: 2.71145, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.62928, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 7.86724, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.35873, time: 0.417}
+      UP: {apex: -0.147387, time: 0.667}
+      LP: {apex: 0.249594, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e":
+      ULH: {apex: 2.35704, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.28562, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 7.07234, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.69559, time: 0.3}
+      UP: {apex: -0.437895, time: 0.5}
+      LP: {apex: 0.018084, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e:":
+      ULH: {apex: 2.35704, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.28562, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 7.07234, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.69559, time: 0.3}
+      UP: {apex: -0.437895, time: 0.5}
+      LP: {apex: 0.018084, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i":
+      ULH: {apex: 2.00263, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 1.94195, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 6.27743, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 2.03246, time: 0.3}
+      UP: {apex: -0.728403, time: 0.5}
+      LP: {apex: -0.213427, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i:":
+      ULH: {apex: 2.00263, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 1.94195, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 6.27743, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 2.03246, time: 0.3}
+      UP: {apex: -0.728403, time: 0.5}
+      LP: {apex: -0.213427, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "o":
+      ULH: {apex: 2.87998, time: 0.35, rule: "disgust.lips"}
+      LLH: {apex: 2.79271, time: 0.35, rule: "disgust.lips"}
+      JAW: {apex: 6.9403, time: 0.35, rule: "disgust.lips"}
+      LW: {apex: -1.17443, time: 0.7}
+      UP: {apex: 0.966497, time: 0.55}
+      LP: {apex: 0.909046, time: 0.55, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.4, rule: "disgust.lower_lip"}
+    "o:":
+      ULH: {apex: 2.87998, time: 0.35, rule: "disgust.lips"}
+      LLH: {apex: 2.79271, time: 0.35, rule: "disgust.lips"}
+      JAW: {apex: 6.9403, time: 0.35, rule: "disgust.lips"}
+      LW: {apex: -1.17443, time: 0.7}
+      UP: {apex: 0.966497, time: 0.55}
+      LP: {apex: 0.909046, time: 0.55, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.4, rule: "disgust.lower_lip"}
+    "u":
+      ULH: {apex: 3.04851, time: 0.412, rule: "disgust.lips"}
+      LLH: {apex: 2.95613, time: 0.412, rule: "disgust.lips"}
+      JAW: {apex: 4.73338, time: 0.412, rule: "disgust.lips"}
+      LW: {apex: -3.70758, time: 0.824}
+      UP: {apex: 2.08038, time: 0.647}
+      LP: {apex: 1.5685, time: 0.647, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.471, rule: "disgust.lower_lip"}
+    "u:":
+      ULH: {apex: 3.04851, time: 0.412, rule: "disgust.lips"}
+      LLH: {apex: 2.95613, time: 0.412, rule: "disgust.lips"}
+      JAW: {apex: 4.73338, time: 0.412, rule: "disgust.lips"}
+      LW: {apex: -3.70758, time: 0.824}
+      UP: {apex: 2.08038, time: 0.647}
+      LP: {apex: 1.5685, time: 0.647, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.471, rule: "disgust.lower_lip"}
+  "s~":
+    "a":
+      ULH: {apex: 2.66252, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.58184, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 6.33822, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -2.06918, time: 0.5}
+      UP: {apex: 1.47758, time: 0.45}
+      LP: {apex: 1.25491, time: 0.45, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "a:":
+      ULH: {apex: 2.66252, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.58184, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 6.33822, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -2.06918, time: 0.5}
+      UP: {apex: 1.47758, time: 0.45}
+      LP: {apex: 1.25491, time: 0.45, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e":
+      ULH: {apex: 2.64301, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.56293, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 6.65647, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -2.10761, time: 0.571}
+      UP: {apex: 1.26731, time: 0.571}
+      LP: {apex: 1.22807, time: 0.571, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e:":
+      ULH: {apex: 2.64301, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.56293, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 6.65647, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -2.10761, time: 0.571}
+      UP: {apex: 1.26731, time: 0.571}
+      LP: {apex: 1.22807, time: 0.571, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i":
+      ULH: {apex: 2.62351, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.54402, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 6.97471, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -2.14604, time: 0.571}
+      UP: {apex: 1.05704, time: 0.571}
+      LP: {apex: 1.20124, time: 0.571, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i:":
+      ULH: {apex: 2.62351, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.54402, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 6.97471, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -2.14604, time: 0.571}
+      UP: {apex: 1.05704, time: 0.571}
+      LP: {apex: 1.20124, time: 0.571, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "o":
+      ULH: {apex: 2.742, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.65891, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 5.6277, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -2.82289, time: 0.5}
+      UP: {apex: 1.93368, time: 0.5}
+      LP: {apex: 1.5117, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "o:":
+      ULH: {apex: 2.742, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.65891, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 5.6277, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -2.82289, time: 0.5}
+      UP: {apex: 1.93368, time: 0.5}
+      LP: {apex: 1.5117, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "u":
+      ULH: {apex: 2.82148, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.73598, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 4.91718, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -3.5766, time: 0.5}
+      UP: {apex: 2.38979, time: 0.5}
+      LP: {apex: 1.7685, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "u:":
+      ULH: {apex: 2.82148, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.73598, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 4.91718, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -3.5766, time: 0.5}
+      UP: {apex: 2.38979, time: 0.5}
+      LP: {apex: 1.7685, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+  "t":
+    "a":
+      ULH: {apex: 3.37146, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 3.26929, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 8.50728, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.35873, time: 0.417}
+      UP: {apex: -0.147387, time: 0.667}
+      LP: {apex: 0.249594, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "a:":
+      ULH: {apex: 3.37146, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 3.26929, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 8.50728, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.35873, time: 0.417}
+      UP: {apex: -0.147387, time: 0.667}
+      LP: {apex: 0.249594, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e":
+      ULH: {apex: 2.68704, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.60561, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 7.39234, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.69559, time: 0.3}
+      UP: {apex: -0.437895, time: 0.5}
+      LP: {apex: 0.018084, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e:":
+      ULH: {apex: 2.68704, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.60561, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 7.39234, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.69559, time: 0.3}
+      UP: {apex: -0.437895, time: 0.5}
+      LP: {apex: 0.018084, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i":
+      ULH: {apex: 2.00263, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 1.94195, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 5.76543, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 2.03246, time: 0.3}
+      UP: {apex: -0.728403, time: 0.5}
+      LP: {apex: -0.213427, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i:":
+      ULH: {apex: 2.00263, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 1.94195, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 5.76543, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 2.03246, time: 0.3}
+      UP: {apex: -0.728403, time: 0.5}
+      LP: {apex: -0.213427, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "o":
+      ULH: {apex: 3.20998, time: 0.438, rule: "disgust.lips"}
+      LLH: {apex: 3.11271, time: 0.438, rule: "disgust.lips"}
+      JAW: {apex: 7.26031, time: 0.438, rule: "disgust.lips"}
+      LW: {apex: -1.17443, time: 0.875}
+      UP: {apex: 0.966497, time: 0.688}
+      LP: {apex: 0.909046, time: 0.688, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "o:":
+      ULH: {apex: 3.20998, time: 0.438, rule: "disgust.lips"}
+      LLH: {apex: 3.11271, time: 0.438, rule: "disgust.lips"}
+      JAW: {apex: 7.26031, time: 0.438, rule: "disgust.lips"}
+      LW: {apex: -1.17443, time: 0.875}
+      UP: {apex: 0.966497, time: 0.688}
+      LP: {apex: 0.909046, time: 0.688, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "u":
+      ULH: {apex: 3.04851, time: 0.412, rule: "disgust.lips"}
+      LLH: {apex: 2.95613, time: 0.412, rule: "disgust.lips"}
+      JAW: {apex: 4.73338, time: 0.412, rule: "disgust.lips"}
+      LW: {apex: -3.70758, time: 0.824}
+      UP: {apex: 2.08038, time: 0.647}
+      LP: {apex: 1.5685, time: 0.647, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.471, rule: "disgust.lower_lip"}
+    "u:":
+      ULH: {apex: 3.04851, time: 0.412, rule: "disgust.lips"}
+      LLH: {apex: 2.95613, time: 0.412, rule: "disgust.lips"}
+      JAW: {apex: 4.73338, time: 0.412, rule: "disgust.lips"}
+      LW: {apex: -3.70758, time: 0.824}
+      UP: {apex: 2.08038, time: 0.647}
+      LP: {apex: 1.5685, time: 0.647, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.471, rule: "disgust.lower_lip"}
+  "t~":
+    "a":
+      ULH: {apex: 3.37146, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 3.26929, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 8.50728, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.35873, time: 0.417}
+      UP: {apex: -0.147387, time: 0.667}
+      LP: {apex: 0.249594, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "a:":
+      ULH: {apex: 3.37146, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 3.26929, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 8.50728, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.35873, time: 0.417}
+      UP: {apex: -0.147387, time: 0.667}
+      LP: {apex: 0.249594, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e":
+      ULH: {apex: 2.68704, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.60561, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 7.39234, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.69559, time: 0.3}
+      UP: {apex: -0.437895, time: 0.5}
+      LP: {apex: 0.018084, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e:":
+      ULH: {apex: 2.68704, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.60561, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 7.39234, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.69559, time: 0.3}
+      UP: {apex: -0.437895, time: 0.5}
+      LP: {apex: 0.018084, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i":
+      ULH: {apex: 2.00263, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 1.94195, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 5.76543, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 2.03246, time: 0.3}
+      UP: {apex: -0.728403, time: 0.5}
+      LP: {apex: -0.213427, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i:":
+      ULH: {apex: 2.00263, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 1.94195, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 5.76543, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 2.03246, time: 0.3}
+      UP: {apex: -0.728403, time: 0.5}
+      LP: {apex: -0.213427, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "o":
+      ULH: {apex: 3.20998, time: 0.438, rule: "disgust.lips"}
+      LLH: {apex: 3.11271, time: 0.438, rule: "disgust.lips"}
+      JAW: {apex: 7.26031, time: 0.438, rule: "disgust.lips"}
+      LW: {apex: -1.17443, time: 0.875}
+      UP: {apex: 0.966497, time: 0.688}
+      LP: {apex: 0.909046, time: 0.688, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "o:":
+      ULH: {apex: 3.20998, time: 0.438, rule: "disgust.lips"}
+      LLH: {apex: 3.11271, time: 0.438, rule: "disgust.lips"}
+      JAW: {apex: 7.26031, time: 0.438, rule: "disgust.lips"}
+      LW: {apex: -1.17443, time: 0.875}
+      UP: {apex: 0.966497, time: 0.688}
+      LP: {apex: 0.909046, time: 0.688, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "u":
+      ULH: {apex: 3.04851, time: 0.412, rule: "disgust.lips"}
+      LLH: {apex: 2.95613, time: 0.412, rule: "disgust.lips"}
+      JAW: {apex: 4.73338, time: 0.412, rule: "disgust.lips"}
+      LW: {apex: -3.70758, time: 0.824}
+      UP: {apex: 2.08038, time: 0.647}
+      LP: {apex: 1.5685, time: 0.647, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.471, rule: "disgust.lower_lip"}
+    "u:":
+      ULH: {apex: 3.04851, time: 0.412, rule: "disgust.lips"}
+      LLH: {apex: 2.95613, time: 0.412, rule: "disgust.lips"}
+      JAW: {apex: 4.73338, time: 0.412, rule: "disgust.lips"}
+      LW: {apex: -3.70758, time: 0.824}
+      UP: {apex: 2.08038, time: 0.647}
+      LP: {apex: 1.5685, time: 0.647, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.471, rule: "disgust.lower_lip"}
+  "v":
+    "a":
+      ULH: {apex: 0.215764, time: 0.571, rule: "disgust.lips"}
+      LLH: {apex: 0.209225, time: 0.571, rule: "disgust.lips"}
+      JAW: {apex: 5.15034, time: 0.571, rule: "disgust.lips"}
+      LW: {apex: 1.6956, time: 0.524}
+      UP: {apex: -0.0533771, time: 0.667}
+      LP: {apex: -2.0004, time: 0.19, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.524, rule: "disgust.lower_lip"}
+    "a:":
+      ULH: {apex: 0.215764, time: 0.571, rule: "disgust.lips"}
+      LLH: {apex: 0.209225, time: 0.571, rule: "disgust.lips"}
+      JAW: {apex: 5.15034, time: 0.571, rule: "disgust.lips"}
+      LW: {apex: 1.6956, time: 0.524}
+      UP: {apex: -0.0533771, time: 0.667}
+      LP: {apex: -2.0004, time: 0.19, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.524, rule: "disgust.lower_lip"}
+    "e":
+      ULH: {apex: 0.0305059, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 0.0295819, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 5.30354, time: 0.357, rule: "disgust.lips"}
+      LW: {apex: 1.99049, time: 0.429}
+      UP: {apex: -0.400139, time: 0.714}
+      LP: {apex: -2.05406, time: 0.143, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e:":
+      ULH: {apex: 0.0305059, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 0.0295819, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 5.30354, time: 0.357, rule: "disgust.lips"}
+      LW: {apex: 1.99049, time: 0.429}
+      UP: {apex: -0.400139, time: 0.714}
+      LP: {apex: -2.05406, time: 0.143, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i":
+      ULH: {apex: -0.140683, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: -0.250102, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 5.45674, time: 0.357, rule: "disgust.lips"}
+      LW: {apex: 2.28538, time: 0.429}
+      UP: {apex: -0.746901, time: 0.714}
+      LP: {apex: -2.10773, time: 0.143, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i:":
+      ULH: {apex: -0.140683, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: -0.250102, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 5.45674, time: 0.357, rule: "disgust.lips"}
+      LW: {apex: 2.28538, time: 0.429}
+      UP: {apex: -0.746901, time: 0.714}
+      LP: {apex: -2.10773, time: 0.143, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "o":
+      ULH: {apex: 0.780475, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 0.756822, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 4.87406, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -1.12377, time: 0.733}
+      UP: {apex: 0.509861, time: 0.667}
+      LP: {apex: -1.19535, time: 0.4, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+    "o:":
+      ULH: {apex: 0.780475, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 0.756822, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 4.87406, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -1.12377, time: 0.733}
+      UP: {apex: 0.509861, time: 0.667}
+      LP: {apex: -1.19535, time: 0.4, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+    "u":
+      ULH: {apex: 1.34519, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 1.30442, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 4.59779, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -3.94314, time: 0.733}
+      UP: {apex: 1.0731, time: 0.667}
+      LP: {apex: -0.390292, time: 0.4, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+    "u:":
+      ULH: {apex: 1.34519, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 1.30442, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 4.59779, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -3.94314, time: 0.733}
+      UP: {apex: 1.0731, time: 0.667}
+      LP: {apex: -0.390292, time: 0.4, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
+  "z":
+    "a":
+      ULH: {apex: 2.71145, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.62928, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 7.86724, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.35873, time: 0.417}
+      UP: {apex: -0.147387, time: 0.667}
+      LP: {apex: 0.249594, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "a:":
+      ULH: {apex: 2.71145, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.62928, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 7.86724, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.35873, time: 0.417}
+      UP: {apex: -0.147387, time: 0.667}
+      LP: {apex: 0.249594, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e":
+      ULH: {apex: 2.35704, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.28562, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 7.07234, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.69559, time: 0.3}
+      UP: {apex: -0.437895, time: 0.5}
+      LP: {apex: 0.018084, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e:":
+      ULH: {apex: 2.35704, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.28562, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 7.07234, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.69559, time: 0.3}
+      UP: {apex: -0.437895, time: 0.5}
+      LP: {apex: 0.018084, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i":
+      ULH: {apex: 2.00263, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 1.94195, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 6.27743, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 2.03246, time: 0.3}
+      UP: {apex: -0.728403, time: 0.5}
+      LP: {apex: -0.213427, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i:":
+      ULH: {apex: 2.00263, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 1.94195, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 6.27743, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 2.03246, time: 0.3}
+      UP: {apex: -0.728403, time: 0.5}
+      LP: {apex: -0.213427, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "o":
+      ULH: {apex: 2.87998, time: 0.35, rule: "disgust.lips"}
+      LLH: {apex: 2.79271, time: 0.35, rule: "disgust.lips"}
+      JAW: {apex: 6.9403, time: 0.35, rule: "disgust.lips"}
+      LW: {apex: -1.17443, time: 0.7}
+      UP: {apex: 0.966497, time: 0.55}
+      LP: {apex: 0.909046, time: 0.55, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.4, rule: "disgust.lower_lip"}
+    "o:":
+      ULH: {apex: 2.87998, time: 0.35, rule: "disgust.lips"}
+      LLH: {apex: 2.79271, time: 0.35, rule: "disgust.lips"}
+      JAW: {apex: 6.9403, time: 0.35, rule: "disgust.lips"}
+      LW: {apex: -1.17443, time: 0.7}
+      UP: {apex: 0.966497, time: 0.55}
+      LP: {apex: 0.909046, time: 0.55, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.4, rule: "disgust.lower_lip"}
+    "u":
+      ULH: {apex: 3.04851, time: 0.412, rule: "disgust.lips"}
+      LLH: {apex: 2.95613, time: 0.412, rule: "disgust.lips"}
+      JAW: {apex: 4.73338, time: 0.412, rule: "disgust.lips"}
+      LW: {apex: -3.70758, time: 0.824}
+      UP: {apex: 2.08038, time: 0.647}
+      LP: {apex: 1.5685, time: 0.647, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.471, rule: "disgust.lower_lip"}
+    "u:":
+      ULH: {apex: 3.04851, time: 0.412, rule: "disgust.lips"}
+      LLH: {apex: 2.95613, time: 0.412, rule: "disgust.lips"}
+      JAW: {apex: 4.73338, time: 0.412, rule: "disgust.lips"}
+      LW: {apex: -3.70758, time: 0.824}
+      UP: {apex: 2.08038, time: 0.647}
+      LP: {apex: 1.5685, time: 0.647, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.471, rule: "disgust.lower_lip"}
+  "z~":
+    "a":
+      ULH: {apex: 2.66252, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.58184, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 6.33822, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -2.06918, time: 0.5}
+      UP: {apex: 1.47758, time: 0.45}
+      LP: {apex: 1.25491, time: 0.45, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "a:":
+      ULH: {apex: 2.66252, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.58184, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 6.33822, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -2.06918, time: 0.5}
+      UP: {apex: 1.47758, time: 0.45}
+      LP: {apex: 1.25491, time: 0.45, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e":
+      ULH: {apex: 2.64301, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.56293, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 6.65647, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -2.10761, time: 0.571}
+      UP: {apex: 1.26731, time: 0.571}
+      LP: {apex: 1.22807, time: 0.571, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "e:":
+      ULH: {apex: 2.64301, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.56293, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 6.65647, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -2.10761, time: 0.571}
+      UP: {apex: 1.26731, time: 0.571}
+      LP: {apex: 1.22807, time: 0.571, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i":
+      ULH: {apex: 2.62351, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.54402, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 6.97471, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -2.14604, time: 0.571}
+      UP: {apex: 1.05704, time: 0.571}
+      LP: {apex: 1.20124, time: 0.571, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "i:":
+      ULH: {apex: 2.62351, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.54402, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 6.97471, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -2.14604, time: 0.571}
+      UP: {apex: 1.05704, time: 0.571}
+      LP: {apex: 1.20124, time: 0.571, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "o":
+      ULH: {apex: 2.742, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.65891, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 5.6277, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -2.82289, time: 0.5}
+      UP: {apex: 1.93368, time: 0.5}
+      LP: {apex: 1.5117, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "o:":
+      ULH: {apex: 2.742, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.65891, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 5.6277, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -2.82289, time: 0.5}
+      UP: {apex: 1.93368, time: 0.5}
+      LP: {apex: 1.5117, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "u":
+      ULH: {apex: 2.82148, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.73598, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 4.91718, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -3.5766, time: 0.5}
+      UP: {apex: 2.38979, time: 0.5}
+      LP: {apex: 1.7685, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+    "u:":
+      ULH: {apex: 2.82148, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.73598, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 4.91718, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -3.5766, time: 0.5}
+      UP: {apex: 2.38979, time: 0.5}
+      LP: {apex: 1.7685, time: 0.5, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
