@@ -18,7 +18,7 @@ import tracemalloc
 import numpy as np
 
 from moue.kb.load import load_kb
-from moue.kb.symbols import LangSymbols
+from moue.kb.model.symbols import LangSymbols
 from moue.lips.run import run_lips
 from moue.utterance import Phone, Utterance
 

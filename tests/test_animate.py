@@ -20,7 +20,7 @@ from moue.errors import MoueError
 from moue.face.expressions import timing
 from moue.faptable import FapTable
 from moue.io.fapfile import read_fap, write_fap
-from moue.kb.model_base import PARAMS
+from moue.kb.model.base import PARAMS
 from moue.speech.builtin import text_to_utterance
 
 ANGER = ('<apml><performative type="inform"><theme belief-relation="gen-spec" affect="anger" delay="40%" '

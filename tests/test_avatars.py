@@ -15,7 +15,7 @@ import pytest
 
 from conftest import EXAMPLES, ROOT
 from moue.animate import animate
-from moue.kb.names import PARAMS
+from moue.kb.model.names import PARAMS
 from moue.speech.builtin import text_to_utterance
 from moue.targets.export import avatar, dense_ints, render
 from moue.targets.names import ARKIT, LIVELINK, LIVELINK_ROTATIONS

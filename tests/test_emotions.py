@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from conftest import EXAMPLES, ROOT
-from moue.kb.model_base import PARAMS
+from moue.kb.model.base import PARAMS
 from moue.lips.run import run_lips
 from moue.lips.state import APEX
 from moue.speech.timing import read_timing

@@ -8,7 +8,7 @@ from hypothesis import strategies as hs
 
 from moue.apml.parse import parse_apml
 from moue.errors import MoueError
-from moue.kb.yamlload import load_text
+from moue.kb.load.yamlload import load_text
 from moue.speech.timing import read_tsv
 
 PIECES = ["<apml>", "</apml>", "<theme affect=\"joy\">", "</theme>", "<rheme delay=\"40%\">", "</rheme>",

@@ -14,8 +14,8 @@ import yaml
 from conftest import ROOT
 from moue.errors import CATALOGUE, MoueError
 from moue.kb.load import KINDS, default_kb_dir, load_kb
-from moue.kb.schemas import check_schemas, schema_of
-from moue.kb.yamlload import load_text
+from moue.kb.tools.schemas import check_schemas, schema_of
+from moue.kb.load.yamlload import load_text
 
 INVALID = sorted((ROOT / "tests" / "invalid").glob("*.yaml"))
 

@@ -13,8 +13,8 @@ import pytest
 
 from conftest import EXAMPLES, ROOT, run_subprocess
 from moue.kb.load import load_kb
-from moue.kb.model_base import PARAMS
-from moue.kb.symbols import LangSymbols
+from moue.kb.model.base import PARAMS
+from moue.kb.model.symbols import LangSymbols
 from moue.lips.run import run_lips
 from moue.speech.timing import read_timing
 from test_speech import needs_festival
@@ -167,8 +167,8 @@ def test_readme_links_the_tutorial():
 
 
 def test_scaffold_speech_is_a_neutral_skeleton_of_every_knob(run, tmp_path):
-    from moue.kb.speech_model import Speech, StressModel
-    from moue.kb.yamlload import load_file
+    from moue.kb.model.speech import Speech, StressModel
+    from moue.kb.load.yamlload import load_file
     assert run("kb", "new", "xx", "--from", "it", "-o", tmp_path / "kb").code == 0
     path = tmp_path / "kb/rules/xx/speech.yaml"
     data = load_file(path).data

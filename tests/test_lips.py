@@ -11,8 +11,8 @@ from hypothesis import given
 from hypothesis import strategies as hs
 
 from conftest import EXAMPLES
-from moue.kb.model_base import PARAMS
-from moue.kb.symbols import LangSymbols
+from moue.kb.model.base import PARAMS
+from moue.kb.model.symbols import LangSymbols
 from moue.lips.coarticulation import coefficient, rising
 from moue.lips.run import run_lips
 from moue.lips.state import APEX

@@ -1,4 +1,4 @@
-"""The runtime KB snapshot (moue/kb/snapshot.py): same values as a full validation, never stale, never
+"""The runtime KB snapshot (moue/kb/load/snapshot.py): same values as a full validation, never stale, never
 hiding an error, and no pydantic in a `moue animate` that finds it."""
 
 from __future__ import annotations
@@ -9,7 +9,7 @@ import sys
 import pytest
 
 from conftest import EXAMPLES
-from moue.kb import snapshot
+from moue.kb.load import snapshot
 from moue.kb.load import load_kb
 
 

@@ -41,8 +41,8 @@ def _kb_names() -> tuple[str, str]:
         return "", ""
     try:
         import yaml
-        from moue.kb.kbase import default_kb_dir
-        from moue.kb.workspace import discover
+        from moue.kb.load.kbase import default_kb_dir
+        from moue.kb.load.workspace import discover
         root = discover(None)[0] or default_kb_dir()
         langs = ", ".join(sorted(p.parent.name for p in (root / "rules").glob("*/language.yaml")))
         emotions = ", ".join(yaml.safe_load((root / "rules" / "emotions.yaml").read_text())["emotions"])
@@ -295,7 +295,7 @@ def _resolve_kb(args) -> None:
     """The command's KB (--kb, $MOUE_KB, the nearest workspace, the shipped one) and default language."""
     if args.command == "init":
         return
-    from moue.kb.workspace import discover
+    from moue.kb.load.workspace import discover
     attr = "kb_dir" if args.command in ("validate", "test") else "kb"
     if not hasattr(args, attr):
         return

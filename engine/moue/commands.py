@@ -32,7 +32,7 @@ def _prefix(problems, kb_arg):
 
 
 def load(args):
-    from moue.kb.snapshot import cached_kb
+    from moue.kb.load.snapshot import cached_kb
     try:
         return cached_kb(getattr(args, "kb", None), getattr(args, "lang", None))
     except MoueError as exc:
@@ -88,7 +88,7 @@ def cmd_docs(args) -> int:
 
 
 def cmd_test(args) -> int:
-    from moue.kb.golden import run_cases
+    from moue.kb.tools.golden import run_cases
     from moue.kb.load import load_kb
     kb = load_kb(args.kb_dir, lints=False)
     n, failed, bad = run_cases(kb)
@@ -100,7 +100,7 @@ def cmd_test(args) -> int:
 
 
 def cmd_init(args) -> int:
-    from moue.kb.workspace import init
+    from moue.kb.load.workspace import init
     langs = [x.strip() for x in args.lang.split(",") if x.strip()] if args.lang else None
     written = init(args.dir, langs, args.force)
     print(f"moue init: {args.dir}: a workspace of {len(written)} files. Next: cd {args.dir} && moue validate; "
@@ -110,7 +110,7 @@ def cmd_init(args) -> int:
 
 def cmd_schemas(args) -> int:
     from moue.kb.load import default_kb_dir
-    from moue.kb.schemas import check_schemas, write_schemas
+    from moue.kb.tools.schemas import check_schemas, write_schemas
     out = args.dir or (args.kb or default_kb_dir()) / "schemas"
     if args.check:
         stale = check_schemas(out)
@@ -125,7 +125,7 @@ def cmd_schemas(args) -> int:
 
 
 def cmd_kb_import_greta(args) -> int:
-    from moue.kb.greta import import_greta
+    from moue.kb.tools.greta import import_greta
     from moue.kb.load import load_manifest_only
     lk = load_manifest_only(args.kb, args.lang)
     out, dropped = import_greta(args.lipdata, lk, args.out, args.emotion)
@@ -134,7 +134,7 @@ def cmd_kb_import_greta(args) -> int:
 
 
 def cmd_kb_derive_emotions(args) -> int:
-    from moue.kb.derive import derive
+    from moue.kb.tools.derive import derive
     from moue.kb.load import default_kb_dir, load_manifest_only, neutral_table
     root = args.kb or default_kb_dir()
     out = args.out
@@ -146,13 +146,13 @@ def cmd_kb_derive_emotions(args) -> int:
 
 
 def cmd_kb_map_visemes(args) -> int:
-    from moue.kb.mapvisemes import map_visemes
+    from moue.kb.tools.mapvisemes import map_visemes
     print(f"{map_visemes(args.kb, args.lang, args.out)}: written")
     return 0
 
 
 def cmd_kb_new(args) -> int:
-    from moue.kb.scaffold import scaffold
+    from moue.kb.tools.scaffold import scaffold
     for path in scaffold(args.kb, args.source, args.lang, args.name, args.out, args.force):
         print(path)
     o, lang = args.out, args.lang
@@ -164,7 +164,7 @@ def cmd_kb_new(args) -> int:
 
 
 def cmd_kb_import_lexicon(args) -> int:
-    from moue.kb.lexicon_import import import_lexicon
+    from moue.kb.tools.lexicon_import import import_lexicon
     from moue.kb.load import load_kb
     from moue.speech.builtin import g2p_for
     kb = load_kb(args.kb, lints=False, only=args.lang, lexicons=False)
@@ -189,7 +189,7 @@ def cmd_kb_import_lexicon(args) -> int:
 
 
 def cmd_kb_import_greta_actions(args) -> int:
-    from moue.kb.greta_face import import_actions
+    from moue.kb.tools.greta_face import import_actions
     print(f"{import_actions(args.aulibrary, args.out)}: written")
     return 0
 
@@ -582,7 +582,7 @@ def _summary(args, line: str) -> None:
 def cmd_plot(args) -> int:
     from moue.io.atomic import write_output
     from moue.io.plot import plot_runs
-    from moue.kb.names import PARAMS
+    from moue.kb.model.names import PARAMS
     from moue.lips.run import run_lips
     from moue.speech.timing import read_timing
     if args.out.suffix.lower() not in (".png", ".svg"):

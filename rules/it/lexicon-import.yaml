@@ -9,7 +9,7 @@ provenance:
     gruut-lang-it 2.0.1 (PyPI; rhasspy/gruut, Michael Hansen), file gruut_lang_it/lexicon.db: 29,487
     Italian pronunciations in IPA. gruut's README says its lexicons are built from open data, pointing at
     Kyubyong/pron_dictionaries (pronunciations collected from Wiktionary).
-  rule: the alphabet map, rewrites and checks below (moue/kb/lexicon_import.py)
+  rule: the alphabet map, rewrites and checks below (moue/kb/tools/lexicon_import.py)
   notes: >-
     The package is labelled MIT. Because the pronunciations come from Wiktionary, whose text is licensed
     CC BY-SA, lexicon.tsv is distributed under CC BY-SA 4.0 with attribution to the Wiktionary

@@ -131,7 +131,7 @@ class Outputs:
             return STDOUT
         p = Path(out)
         real = Path(os.path.realpath(p))           # a symlink is followed, never replaced
-        from moue.kb.workspace import inside_installed
+        from moue.kb.load.workspace import inside_installed
         if inside_installed(real):
             raise _fail(shown, "is inside the knowledge base installed with moue, which is read-only: make an "
                         "editable copy with `moue init DIR` and run the command there")

@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 
 from moue.io.atomic import write_output
-from moue.kb.names import PARAMS
+from moue.kb.model.names import PARAMS
 
 
 def curves_csv(st) -> str:

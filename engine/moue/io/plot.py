@@ -9,7 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
-from moue.kb.names import PARAMS
+from moue.kb.model.names import PARAMS
 
 # The paper's figures: neutral blue solid, the emotion red dotted (Fig. 8 joy, Fig. 9 disgust); each emotion
 # has its own style, and no two curves of one plot share a style.

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from typing import Literal, Optional
 
-from moue.kb.model_base import Strict
+from moue.kb.model.base import Strict
 
 
 class PhoneOut(Strict):

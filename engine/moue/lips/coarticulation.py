@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from moue.kb.names import PARAMS
+from moue.kb.model.names import PARAMS
 from moue.lips.compiled import NP
 from moue.lips.state import APEX, OFFSET, ONSET, LipState
 from moue.memo import memo

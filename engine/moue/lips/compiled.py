@@ -11,10 +11,10 @@ from functools import cached_property
 
 import numpy as np
 
-from moue.kb.match import matches
-from moue.kb.names import PARAMS
-from moue.kb.symbols import PAUSE, LangSymbols
-from moue.kb.xref_lang import fallbacks_of, resolve, resolve_context
+from moue.kb.model.match import matches
+from moue.kb.model.names import PARAMS
+from moue.kb.model.symbols import PAUSE, LangSymbols
+from moue.kb.check.lang import fallbacks_of, resolve, resolve_context
 from moue.memo import memo
 
 NP = len(PARAMS)
@@ -129,7 +129,7 @@ class CompiledLanguage:
         return t
 
     def match_mask(self, match, base_idx: np.ndarray, stressed: np.ndarray) -> np.ndarray:
-        """Segments (by base index and stress) matching a Match model (kb/match.py semantics)."""
+        """Segments (by base index and stress) matching a Match model (kb/model/match.py semantics)."""
         if match is None:
             return np.ones(base_idx.shape, bool)
         classes = self.lk.manifest.classes

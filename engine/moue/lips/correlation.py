@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from moue import faps
-from moue.kb.names import PARAMS
+from moue.kb.model.names import PARAMS
 from moue.lips.state import APEX, OFFSET, ONSET, LipState
 from moue.memo import memo
 

@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 
 from moue.errors import MoueError, Problem, did_you_mean
-from moue.kb.names import PARAMS
+from moue.kb.model.names import PARAMS
 from moue.lips.state import APEX, OFFSET, ONSET
 
 SLOT_NAMES = {ONSET: "onset key point", APEX: "apex", OFFSET: "offset key point"}

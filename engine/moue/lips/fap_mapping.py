@@ -8,7 +8,7 @@ from __future__ import annotations
 import numpy as np
 
 from moue import faps
-from moue.kb.names import PARAMS
+from moue.kb.model.names import PARAMS
 from moue.faptable import FapTable
 from moue.lips.state import LipState
 

@@ -17,7 +17,7 @@ import math
 
 import numpy as np
 
-from moue.kb.names import PARAMS
+from moue.kb.model.names import PARAMS
 from moue.lips.state import APEX, LipState
 
 ULH, LLH = PARAMS.index("ULH"), PARAMS.index("LLH")

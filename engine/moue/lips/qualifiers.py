@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from moue.kb.names import PARAMS
+from moue.kb.model.names import PARAMS
 from moue.lips.state import LipState
 
 ULH, LLH, LW = PARAMS.index("ULH"), PARAMS.index("LLH"), PARAMS.index("LW")

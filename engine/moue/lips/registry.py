@@ -51,8 +51,8 @@ FINAL = "faps"
 
 def check_pipeline(kb) -> list[Problem]:
     """Static checks of rules/pipeline.yaml: names, methods, params, order. Every problem located."""
-    from moue.kb.schema_errors import validate_doc
-    from moue.kb.yamlload import Document
+    from moue.kb.load.schema_errors import validate_doc
+    from moue.kb.load.yamlload import Document
     from moue.lips import params as P
 
     doc = kb.docs[PIPE]

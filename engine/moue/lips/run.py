@@ -7,7 +7,7 @@ from typing import Optional, Sequence
 import numpy as np
 
 from moue.errors import MoueError, Problem, did_you_mean
-from moue.kb.names import PARAMS
+from moue.kb.model.names import PARAMS
 from moue.lips.compiled import compiled
 from moue.memo import memo
 from moue.lips.registry import run_passes

@@ -40,7 +40,7 @@ class Show:
 
 
 def from_result(result, doc=None, wav: Optional[bytes] = None, title: str = "") -> Show:
-    from moue.kb.names import PARAMS
+    from moue.kb.model.names import PARAMS
     utt, fps = result.utt, result.fps
     r4 = lambda x: round(float(x), 4)                                     # noqa: E731
     tiers = {"words": [[w.text, r4(utt.phones[w.first_phone].start), r4(utt.phones[w.last_phone].end)]

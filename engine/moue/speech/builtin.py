@@ -9,8 +9,8 @@ from __future__ import annotations
 
 import re
 from moue.errors import MoueError, Problem
-from moue.kb.match import matches
-from moue.kb.symbols import LangSymbols
+from moue.kb.model.match import matches
+from moue.kb.model.symbols import LangSymbols
 from moue.memo import memo
 from moue.speech.g2p import G2P
 from moue.utterance import Phone, Utterance, Word

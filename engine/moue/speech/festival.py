@@ -14,7 +14,7 @@ from pathlib import Path
 from typing import Optional
 
 from moue.errors import MoueError, Problem
-from moue.kb.symbols import LangSymbols
+from moue.kb.model.symbols import LangSymbols
 from moue.speech.builtin import TOKEN
 from moue.utterance import Phone, Utterance, Word
 

@@ -13,8 +13,8 @@ import unicodedata
 from dataclasses import dataclass
 
 from moue.errors import MoueError, Problem
-from moue.kb.names import accent_letters, rule_phones
-from moue.kb.symbols import LangSymbols
+from moue.kb.model.names import accent_letters, rule_phones
+from moue.kb.model.symbols import LangSymbols
 
 
 def unaccented_all(form: str) -> str:

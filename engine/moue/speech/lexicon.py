@@ -14,7 +14,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from moue.errors import MoueError, Problem, did_you_mean
-from moue.kb.symbols import PAUSE, LangSymbols
+from moue.kb.model.symbols import PAUSE, LangSymbols
 
 
 def _well_formed(word: str, tab: str, phones: str) -> bool:

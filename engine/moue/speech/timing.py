@@ -12,7 +12,7 @@ from typing import Optional
 
 from moue.errors import MoueError, Problem, did_you_mean
 from moue.limits import MAX_SECONDS, read_bounded
-from moue.kb.symbols import LangSymbols
+from moue.kb.model.symbols import LangSymbols
 from moue.utterance import Phone, Utterance
 
 EPS = 1e-6

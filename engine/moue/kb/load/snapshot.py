@@ -22,7 +22,7 @@ from typing import Any, Optional
 
 from moue import __version__
 from moue.cachedir import cache_root, digest, seal, unseal
-from moue.kb.kbase import KB, OnFirstUse, _languages, default_kb_dir
+from moue.kb.load.kbase import KB, OnFirstUse, _languages, default_kb_dir
 
 SNAPSHOT_VERSION = "moue-kb-3"       # bump when the snapshot's layout or Record trees change meaning
 _MODEL, _TUPLE = "\0m", "\0t"       # node tags: (_MODEL, class index, values), (_TUPLE, items)
@@ -90,7 +90,7 @@ def thaw(value, classes) -> Any:
 
 
 def _load_file(path: Path, rel: str):
-    from moue.kb.yamlload import load_file           # yaml is imported only when a position is needed
+    from moue.kb.load.yamlload import load_file           # yaml is imported only when a position is needed
     return load_file(path, rel)
 
 
@@ -102,15 +102,15 @@ def _manifests(root: Path, only: Optional[str]) -> list[str]:
 
 #: The code whose meaning a snapshot depends on: an edited model (a development install keeps its
 #: version number) must not be served an old snapshot.
-_CODE = ("model_base.py", "model_lang.py", "model_lips.py", "model_face.py", "speech_model.py", "kbase.py",
-         "load.py", "snapshot.py")
+_CODE = ("model/base.py", "model/lang.py", "model/lips.py", "model/face.py", "model/speech.py", "load/kbase.py",
+         "load/full.py", "load/snapshot.py")
 _CODE_HASH: list[str] = []
 
 
 def _code_hash() -> str:
     if not _CODE_HASH:
         h = hashlib.sha256()
-        here = Path(__file__).parent
+        here = Path(__file__).parents[1]           # moue/kb
         for name in _CODE:
             h.update((here / name).read_bytes())
         _CODE_HASH.append(h.hexdigest())

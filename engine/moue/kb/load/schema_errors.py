@@ -15,7 +15,7 @@ from typing import Any
 from pydantic import BaseModel, ValidationError
 
 from moue.errors import Problem, did_you_mean
-from moue.kb.yamlload import Document
+from moue.kb.load.yamlload import Document
 
 _SCALAR_LABELS = {"str": str, "int": int, "float": (int, float), "bool": bool, "none": type(None)}
 

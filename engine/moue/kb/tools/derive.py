@@ -7,12 +7,12 @@ from pathlib import Path
 
 from moue.errors import MoueError
 from moue.kb.load import load_manifest_only, neutral_table
-from moue.kb.match import matches
-from moue.kb.model_lips import Derivation, VisemeTable
-from moue.kb.schema_errors import validate_doc
-from moue.kb.symbols import LangSymbols
-from moue.kb.tablewriter import ORDER, render_table, write_tables
-from moue.kb.yamlload import load_file
+from moue.kb.model.match import matches
+from moue.kb.model.lips import Derivation, VisemeTable
+from moue.kb.load.schema_errors import validate_doc
+from moue.kb.model.symbols import LangSymbols
+from moue.kb.tools.tablewriter import ORDER, render_table, write_tables
+from moue.kb.load.yamlload import load_file
 
 
 def _load(root: Path, rel: str, model):

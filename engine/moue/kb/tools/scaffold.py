@@ -15,7 +15,7 @@ from typing import Optional
 from moue.errors import MoueError, Problem
 from moue.io.atomic import refuse_existing, write_all
 from moue.kb.load import TOP_FILES, default_kb_dir, load_manifest_only
-from moue.kb.speech_skeleton import speech_skeleton
+from moue.kb.tools.speech_skeleton import speech_skeleton
 
 GUIDE = {
     "language": ["The manifest: phone set (stress mark, pause symbol), the phoneme inventory, the classes",
@@ -131,7 +131,7 @@ def _plan(root: Path, source: str, lang: str, name: Optional[str], out: Path) ->
 
 def _sources(root: Path, lang: str) -> list[str]:
     """``lang`` and the languages its viseme table is mapped from, in turn (files.viseme_map)."""
-    from moue.kb.yamlload import load_file
+    from moue.kb.load.yamlload import load_file
     chain = [lang]
     while True:
         rel = load_manifest_only(root, chain[-1]).manifest.files.viseme_map
@@ -157,7 +157,7 @@ def _festival_template(manifest: str, source: str) -> str:
 def _identity_map(root: Path, source: str, lang: str, neutral_rel: str) -> str:
     """A viseme map that takes every entry of the source's measured table unchanged: the starting point
     of a new language's own mapping (edit `source:`, `scale:`, `add:` per phoneme, then map-visemes)."""
-    from moue.kb.yamlload import load_file
+    from moue.kb.load.yamlload import load_file
     table = load_file(root / "rules" / source / neutral_rel).data
     contexts = sorted({c for section in ("vowels", "consonants") for entry in table[section].values() for c in entry})
     lines = ["# yaml-language-server: $schema=../../schemas/viseme-map.schema.json",

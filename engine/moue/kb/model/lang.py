@@ -6,7 +6,7 @@ from typing import Literal, Optional, Union
 
 from pydantic import Field
 
-from moue.kb.model_base import (Compare, Degree, Influence, Match, NameOrList, Param, PhonemeType,
+from moue.kb.model.base import (Compare, Degree, Influence, Match, NameOrList, Param, PhonemeType,
                                 Provenanced, Strict)
 
 

@@ -3,7 +3,7 @@ component that selects segments: lip passes, duration factors, emotion derivatio
 
 from __future__ import annotations
 
-from moue.kb.symbols import LangSymbols
+from moue.kb.model.symbols import LangSymbols
 
 
 def matches(m, base: str, stressed: bool, sym: LangSymbols, classes: dict[str, list[str]]) -> bool:

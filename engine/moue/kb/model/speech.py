@@ -7,8 +7,8 @@ from typing import Literal, Optional, Union
 
 from pydantic import Field
 
-from moue.kb.model_base import Match, Provenanced, Strict
-from moue.kb.names import rule_phones
+from moue.kb.model.base import Match, Provenanced, Strict
+from moue.kb.model.names import rule_phones
 
 
 class G2PRule(Strict):

@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 from moue.errors import did_you_mean
-from moue.kb.names import accent_letters, rule_phones
-from moue.kb.symbols import LangSymbols
+from moue.kb.model.names import accent_letters, rule_phones
+from moue.kb.model.symbols import LangSymbols
 
 
 def check_speech(ck, lang: str, path: str, sp, sym: LangSymbols) -> None:

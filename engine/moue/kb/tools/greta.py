@@ -14,8 +14,8 @@ from pathlib import Path
 from lxml import etree
 
 from moue.errors import MoueError, Problem
-from moue.kb.symbols import PAUSE, LangSymbols
-from moue.kb.tablewriter import render_table, write_tables
+from moue.kb.model.symbols import PAUSE, LangSymbols
+from moue.kb.tools.tablewriter import render_table, write_tables
 
 PARAM_NAMES = {"ULO": "ULH", "LLO": "LLH", "JAW": "JAW", "LW": "LW", "ULP": "UP", "LLP": "LP", "CR": "CR"}
 def _safe_parse(path: Path):

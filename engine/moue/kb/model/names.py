@@ -1,5 +1,5 @@
 """Names shared by the KB models and the engine, with no dependency (the runtime imports these without
-pydantic: see moue/kb/snapshot.py)."""
+pydantic: see moue/kb/load/snapshot.py)."""
 
 from __future__ import annotations
 

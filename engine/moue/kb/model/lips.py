@@ -6,7 +6,7 @@ from typing import Any, Optional
 
 from pydantic import Field
 
-from moue.kb.model_base import Match, Provenanced, Strict
+from moue.kb.model.base import Match, Provenanced, Strict
 
 
 class VowelTarget(Strict):

@@ -13,7 +13,7 @@ DERIVED = ("opening", "protrusion")
 
 
 def source_ok(name: str) -> bool:
-    from moue.kb.names import PARAMS
+    from moue.kb.model.names import PARAMS
     return name in PARAMS or name in DERIVED or name in faps.BY_NAME
 
 
@@ -25,7 +25,7 @@ def _name(ck, path, loc, name, options, what, key=True) -> bool:
 
 
 def _source(ck, path, loc, name) -> None:
-    from moue.kb.names import PARAMS
+    from moue.kb.model.names import PARAMS
     if not source_ok(name):
         options = [*PARAMS, *DERIVED, *faps.BY_NAME]
         ck.add(path, loc, "KB032", f"unknown source '{name}' (a lip parameter, opening, protrusion or a FAP "

@@ -1,7 +1,7 @@
 """What a loaded knowledge base is (KB, LanguageKB) and how its files are found and parsed (stage 1).
 
-No pydantic here: the runtime (moue/kb/snapshot.py) builds a KB from validated data kept on disk,
-without importing the models; moue/kb/load.py validates (stages 2-4).
+No pydantic here: the runtime (moue/kb/load/snapshot.py) builds a KB from validated data kept on disk,
+without importing the models; moue/kb/load/full.py validates (stages 2-4).
 """
 
 from __future__ import annotations
@@ -14,11 +14,11 @@ from typing import TYPE_CHECKING, Any, Optional
 from moue.errors import MoueError, Problem
 
 if TYPE_CHECKING:
-    from moue.kb.yamlload import Document
-    from moue.kb import model_face as F
-    from moue.kb import model_lang as L
-    from moue.kb import model_lips as V
-    from moue.kb.speech_model import LexiconImport, Speech
+    from moue.kb.load.yamlload import Document
+    from moue.kb.model import face as F
+    from moue.kb.model import lang as L
+    from moue.kb.model import lips as V
+    from moue.kb.model.speech import LexiconImport, Speech
 
 
 TOP_FILES: dict[str, str] = {
@@ -41,7 +41,7 @@ LANGUAGE_FILE_KINDS = {"coarticulation": "coarticulation", "consonant_groups": "
 
 def default_kb_dir() -> Path:
     """The KB shipped with moue: moue/_kb in a wheel, the repository top level in a checkout."""
-    pkg = Path(__file__).resolve().parent.parent
+    pkg = Path(__file__).resolve().parents[2]          # moue/ (this file: moue/kb/load/kbase.py)
     shipped = pkg / "_kb"
     if (shipped / "rules").is_dir():
         return shipped
@@ -119,7 +119,7 @@ def _rel(path: Path, root: Path) -> str:
 
 def _stage_parse(root: Path, only: Optional[str] = None) -> tuple[dict[str, Document], dict[str, str], list[Problem]]:
     """Stage 1: parse every file. Returns docs, kinds and problems."""
-    from moue.kb.yamlload import load_file
+    from moue.kb.load.yamlload import load_file
     docs: dict[str, Document] = {}
     kinds: dict[str, str] = {}
     problems: list[Problem] = []

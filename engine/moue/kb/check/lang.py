@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 from moue.errors import did_you_mean
-from moue.kb.names import RECORDED_EMOTIONS
-from moue.kb.symbols import PAUSE, LangSymbols
+from moue.kb.model.names import RECORDED_EMOTIONS
+from moue.kb.model.symbols import PAUSE, LangSymbols
 
 
 def check_language(ck, lang: str) -> None:
@@ -34,10 +34,10 @@ def check_language(ck, lang: str) -> None:
             for k in (rule.fap_gain or {}):
                 ck.fap(path, ("rules", i, "fap_gain", k), k)
     if lk.speech:
-        from moue.kb.xref_speech import check_speech
+        from moue.kb.check.speech import check_speech
         check_speech(ck, lang, lk.files["speech"], lk.speech, sym)
     if ck.lexicons:
-        from moue.kb.xref_speech import check_lexicon
+        from moue.kb.check.speech import check_lexicon
         check_lexicon(ck, lang, lk, sym)
     if lk.symbols:
         path = lk.files["symbols"]

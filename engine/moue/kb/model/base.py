@@ -11,7 +11,7 @@ from typing import Literal, Optional, Union
 
 from pydantic import BaseModel, ConfigDict, Field
 
-from moue.kb.names import PARAMS, RECORDED_EMOTIONS  # noqa: F401  (re-exported)
+from moue.kb.model.names import PARAMS, RECORDED_EMOTIONS  # noqa: F401  (re-exported)
 
 Param = Literal["ULH", "LLH", "JAW", "LW", "UP", "LP", "CR"]
 Degree = Literal["strong", "mild", "weak"]
@@ -20,7 +20,7 @@ PhonemeType = Literal["vowel", "consonant", "pause"]
 
 
 class Strict(BaseModel):
-    # Attribute docstrings become schema descriptions in moue/kb/schemas.py (use_attribute_docstrings
+    # Attribute docstrings become schema descriptions in moue/kb/tools/schemas.py (use_attribute_docstrings
     # would parse every class's source at each start: a third of a cold `moue animate`).
     model_config = ConfigDict(extra="forbid", frozen=True, strict=True, populate_by_name=True)
 

@@ -19,7 +19,7 @@ FORMAT = 1
 
 def installed_kb() -> Optional[Path]:
     """The KB inside the installed package (moue/_kb), when moue runs from a wheel; None in a checkout."""
-    shipped = Path(__file__).resolve().parent.parent / "_kb"
+    shipped = Path(__file__).resolve().parents[2] / "_kb"        # moue/_kb
     return shipped if (shipped / "rules").is_dir() else None
 
 
@@ -43,7 +43,7 @@ def find_manifest(start: Path) -> Optional[Path]:
 
 def read_manifest(path: Path) -> dict:
     """The workspace manifest: format, languages, default_language (strict: unknown keys are errors)."""
-    from moue.kb.yamlload import load_file
+    from moue.kb.load.yamlload import load_file
     doc = load_file(path, str(path))
     data = doc.data if isinstance(doc.data, dict) else None
     if data is None:
@@ -79,7 +79,7 @@ def discover(explicit: Optional[Path], option: str = "--kb") -> tuple[Optional[P
     if found is not None:
         return found.parent, f"the workspace {found.parent} ({MANIFEST})", read_manifest(found)
     if installed_kb() is None:
-        from moue.kb.kbase import default_kb_dir
+        from moue.kb.load.kbase import default_kb_dir
         return None, f"the knowledge base of this moue checkout ({default_kb_dir()})", None
     return None, "the knowledge base shipped with moue (read-only: `moue init DIR` makes an editable copy)", None
 
@@ -89,7 +89,7 @@ def init(target: Path, langs: Optional[list[str]], force: bool = False) -> list[
     settings and the schemas; all files together, or none."""
     import json
     from moue.io.atomic import refuse_existing, write_all
-    from moue.kb.kbase import TOP_FILES, default_kb_dir
+    from moue.kb.load.kbase import TOP_FILES, default_kb_dir
     src = default_kb_dir()
     available = sorted(p.parent.name for p in (src / "rules").glob("*/language.yaml"))
     chosen = langs or available
@@ -111,7 +111,7 @@ def init(target: Path, langs: Optional[list[str]], force: bool = False) -> list[
         f"format: {FORMAT}\nlanguages: [{', '.join(chosen)}]\ndefault_language: {chosen[0]}\n")
     settings = {"yaml.schemas": {}}
     from moue.kb.load import KINDS
-    from moue.kb.kbase import LANGUAGE_FILE_KINDS
+    from moue.kb.load.kbase import LANGUAGE_FILE_KINDS
     for rel, kind in TOP_FILES.items():
         settings["yaml.schemas"].setdefault(f"./schemas/{kind}.schema.json", []).append(rel)
     for kind in sorted(set(LANGUAGE_FILE_KINDS.values()) | {"language"}):

@@ -1,4 +1,4 @@
-"""The speech.yaml that `moue kb new` writes: every field of the built-in model (moue.kb.speech_model)
+"""The speech.yaml that `moue kb new` writes: every field of the built-in model (moue.kb.model.speech)
 present, commented, and set to a neutral default — one letter, one phone; no morphology, no lexicon —
 so a new language starts from what it has to decide, not from the source language's grammar. Only
 the durations are the source's (numbers nobody should invent), marked as copied. The source's own
@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import json
 
-from moue.kb.yamlload import load_file
+from moue.kb.load.yamlload import load_file
 
 
 def _q(s: str) -> str:

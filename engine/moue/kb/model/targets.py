@@ -7,7 +7,7 @@ from typing import Optional, Union
 
 from pydantic import Field
 
-from moue.kb.model_base import Compare, Provenanced, Strict
+from moue.kb.model.base import Compare, Provenanced, Strict
 
 
 class Gate(Strict):

@@ -7,13 +7,13 @@ from __future__ import annotations
 from pathlib import Path
 
 from moue.errors import MoueError, Problem
-from moue.kb.derive import _load, _origin
+from moue.kb.tools.derive import _load, _origin
 from moue.kb.load import default_kb_dir, load_manifest_only, neutral_table
-from moue.kb.model_lang import VisemeMap
-from moue.kb.model_lips import VisemeTable
-from moue.kb.symbols import PAUSE, LangSymbols
-from moue.kb.tablewriter import ORDER, render_table, write_tables
-from moue.kb.xref_lang import fallbacks_of, resolve, resolve_context
+from moue.kb.model.lang import VisemeMap
+from moue.kb.model.lips import VisemeTable
+from moue.kb.model.symbols import PAUSE, LangSymbols
+from moue.kb.tools.tablewriter import ORDER, render_table, write_tables
+from moue.kb.check.lang import fallbacks_of, resolve, resolve_context
 
 
 def _adjust(values: dict, spec) -> dict:

@@ -6,7 +6,7 @@ from typing import Literal, Optional, Union
 
 from pydantic import Field
 
-from moue.kb.model_base import Match, Param, Provenanced, Strict
+from moue.kb.model.base import Match, Param, Provenanced, Strict
 
 FapRef = Union[int, str]
 """A FAP by number (3-68) or by canonical MPEG-4 name (open_jaw, raise_l_cornerlip, ...)."""

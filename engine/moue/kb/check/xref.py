@@ -10,7 +10,7 @@ from typing import Any
 
 from moue import faps
 from moue.errors import Problem, did_you_mean
-from moue.kb.symbols import LangSymbols
+from moue.kb.model.symbols import LangSymbols
 
 MATCH_KEYS = ("phoneme", "class", "not", "prev", "next")
 
@@ -78,20 +78,20 @@ class Checker:
 
 
 def cross_reference(kb, lexicons: bool = True) -> list[Problem]:
-    from moue.kb import xref_lang, xref_top
+    from moue.kb.check import lang as xref_lang, top as xref_top
 
     ck = Checker(kb, lexicons)
     for lang in kb.languages:
         xref_lang.check_language(ck, lang)
     xref_top.check_top(ck)
-    from moue.kb.xref_targets import check_targets
+    from moue.kb.check.targets import check_targets
     check_targets(ck)
     kb._used_classes = ck.used_classes
     return sorted(ck.problems)
 
 
 def lint(kb) -> list[Problem]:
-    from moue.kb import xref_lang
+    from moue.kb.check import lang as xref_lang
 
     ck = Checker(kb)
     used = getattr(kb, "_used_classes", {})
@@ -101,7 +101,7 @@ def lint(kb) -> list[Problem]:
             if name not in used.get(lang, set()):
                 ck.add(path, ("classes", name), "W101", f"class '{name}' is never used", key=True)
         xref_lang.lint_language(ck, lang)
-    from moue.kb.xref_targets import lint_targets
+    from moue.kb.check.targets import lint_targets
     lint_targets(ck)
     return sorted(ck.problems)
 

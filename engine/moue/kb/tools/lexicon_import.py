@@ -29,7 +29,7 @@ from typing import Iterator
 
 from moue.errors import MoueError, Problem
 from moue.io.atomic import write_output
-from moue.kb.symbols import LangSymbols
+from moue.kb.model.symbols import LangSymbols
 
 
 def read_source(path: Path) -> Iterator[tuple[str, str]]:

@@ -14,15 +14,15 @@ from typing import Any, Optional
 from pydantic import BaseModel
 
 from moue.errors import MoueError, Problem
-from moue.kb import model_face as F
-from moue.kb import model_lang as L
-from moue.kb import model_lips as V
-from moue.kb import model_targets as T
-from moue.kb.schema_errors import validate_doc
-from moue.kb.kbase import (KB, LANGUAGE_FILE_KINDS, TOP_FILES, LanguageKB, _languages, _rel,  # noqa: F401
+from moue.kb.model import face as F
+from moue.kb.model import lang as L
+from moue.kb.model import lips as V
+from moue.kb.model import targets as T
+from moue.kb.load.schema_errors import validate_doc
+from moue.kb.load.kbase import (KB, LANGUAGE_FILE_KINDS, TOP_FILES, LanguageKB, _languages, _rel,  # noqa: F401
                            _stage_parse, default_kb_dir, neutral_table)
-from moue.kb.speech_model import LexiconImport, Speech
-from moue.kb.yamlload import load_file
+from moue.kb.model.speech import LexiconImport, Speech
+from moue.kb.load.yamlload import load_file
 
 #: file kind -> model; the JSON Schemas are named after the kind.
 KINDS: dict[str, type[BaseModel]] = {
@@ -57,7 +57,7 @@ def load_kb(root: Path | None = None, *, lints: bool = True, only: Optional[str]
     ``only``: load just this language (and the language-independent files), for commands that need
     one language; `moue validate` loads everything. ``lexicons``: check every entry of the lexicon
     files (the built-in model checks the entries it uses anyway)."""
-    from moue.kb.xref import cross_reference, lint
+    from moue.kb.check.xref import cross_reference, lint
 
     root = Path(root) if root is not None else default_kb_dir()
     docs, kinds, problems = _stage_parse(root, only)
@@ -108,4 +108,4 @@ def load_manifest_only(root: Path | None, lang: str) -> LanguageKB:
     return lk
 
 
-from moue.kb.snapshot import cached_kb  # noqa: E402,F401  (re-exported)
+from moue.kb.load.snapshot import cached_kb  # noqa: E402,F401  (re-exported)

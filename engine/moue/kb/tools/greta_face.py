@@ -8,7 +8,7 @@ from pathlib import Path
 from moue import faps
 from moue.errors import MoueError, Problem
 from moue.io.atomic import write_output
-from moue.kb.greta import _safe_parse
+from moue.kb.tools.greta import _safe_parse
 
 
 def region_of(numbers: list[int]) -> str:

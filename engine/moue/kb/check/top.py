@@ -31,7 +31,7 @@ def check_top(ck) -> None:
 
 
 def _derivation(ck) -> None:
-    from moue.kb.names import PARAMS
+    from moue.kb.model.names import PARAMS
     DER = "rules/derive-emotions.yaml"
     kb = ck.kb
     der = kb.models.get(DER)
