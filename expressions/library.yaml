@@ -12,11 +12,11 @@ default_offset: 0.3
 expressions:
   joy:
     actions: {AU6: 1, AU12: 1}
-    onset: 0.4
+    onset: 0.2
     offset: 0.75
     thresholds: {AU6: 0.5}
     emotion: joy
-    source: "Greta facelibrary.xml 'joy'; onset 300-500 ms, offset 500-1000 ms; a slight smile shows in the lower face only (phonetics.md §6.1-6.2)"
+    source: "Greta facelibrary.xml 'joy'; onset: paper §3 'expressions of joy appear very rapidly; this is characterized by a short onset time', so one step above the library's fastest (surprise 0.15 s: Pelachaud, Badler & Steedman 1996, phonetics.md §6.2) and below anger's and fear's (derived by that ordering; phonetics.md §6.2's proposed 300-500 ms is not followed, the paper says short); offset 500-1000 ms (phonetics.md §6.2: happiness's offset longer than its onset); a slight smile shows in the lower face only (§6.1)"
   sadness:
     actions: {AU1: 1, AU4: 1, AU15: 1}
     onset: 0.75

@@ -140,11 +140,14 @@ emotions:
       anger:    {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
       disgust:  {ULH: 0.5, LLH: 0.5, JAW: 0.5, LW: 0.5, UP: 0.5, LP: 0.5, CR: 0.5}
       sadness:  {ULH: 0, LLH: 0, JAW: 0, LW: 0, UP: 0, LP: 0, CR: 0}
-# An APML affect with an intensity picks a blend: the first entry whose bound is >= the intensity.
+# Intensity is continuous (paper §5 "intensity"; §7: Table 1 is one point of it): an emotion at
+# intensity x has the lip weights interpolated between neutral (0), its blend at `at`, and the pure
+# emotion (1); above 1 the line neutral -> pure goes on (the paper's Fig. 4 anger at 1.5). The paper
+# names Table 1 "mild joy" without a number: `at: 0.5` (half way to the full emotion) is proposed here.
 intensity_blends:
-  joy: [{up_to: 0.6, emotion: mild-joy}, {up_to: 10.0, emotion: joy}]
-  sadness: [{up_to: 0.6, emotion: mild-sadness}, {up_to: 10.0, emotion: sadness}]
-  anger: [{up_to: 0.6, emotion: mild-anger}, {up_to: 10.0, emotion: anger}]
-  fear: [{up_to: 0.6, emotion: mild-fear}, {up_to: 10.0, emotion: fear}]
-  surprise: [{up_to: 0.6, emotion: mild-surprise}, {up_to: 10.0, emotion: surprise}]
-  disgust: [{up_to: 0.6, emotion: mild-disgust}, {up_to: 10.0, emotion: disgust}]
+  joy: [{at: 0.5, emotion: mild-joy, source: "paper Table 1 'mild joy'; at 0.5 proposed"}]
+  sadness: [{at: 0.5, emotion: mild-sadness}]
+  anger: [{at: 0.5, emotion: mild-anger}]
+  fear: [{at: 0.5, emotion: mild-fear}]
+  surprise: [{at: 0.5, emotion: mild-surprise}]
+  disgust: [{at: 0.5, emotion: mild-disgust}]

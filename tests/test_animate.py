@@ -123,10 +123,11 @@ def test_bilabial_inside_a_strong_smile_still_closes(kb, tmp_path):
 
 
 def test_affect_sets_the_lip_emotion(kb, tmp_path):
-    _, utt, res = run_doc(kb, tmp_path, '<apml><theme>la mamma</theme><rheme affect="joy">ama papà</rheme></apml>')
+    _, utt, res = run_doc(kb, tmp_path, '<apml><theme>la mamma</theme> <rheme affect="joy">ama papà</rheme></apml>')
     st = res.lips
     emotion = [st.emotion_names[k] for k in st.emotion_of]
-    assert emotion[utt.words[0].first_phone] == "neutral" and emotion[utt.words[2].first_phone] == "joy"
+    # the smile (onset 0.2 s) takes over the lips within the rheme's first word
+    assert emotion[utt.words[0].first_phone] == "neutral" and emotion[utt.words[2].last_phone] == "joy"
     assert st.emotion_weights is None           # an end-to-end run frees the lip intermediates (lean)
 
 
@@ -379,7 +380,11 @@ def test_explain_a_fap_of_an_apml_document(run):
     assert "@ expressions/library.yaml:" in r.out and "composition: policy 'add'" in r.out
     r = run("explain", EXAMPLES / "anger.apml", "--at", "0.48", "--fap", "4", "--param", "ULH")
     assert "composition: policy 'lips' = lips + (1 - w) x expression" in r.out and "w = 1.00" in r.out
-    assert "ULH = " in r.out and "'m' in context 'a' @ visemes/it/anger.yaml:" in r.out
+    # at 0.48 s the anger (delay 40%) has not started: the lips are neutral; at 1.0 s it is at its apex
+    assert "ULH = " in r.out and "'m' in context 'a' @ visemes/it/neutral.yaml:" in r.out
+    r = run("explain", EXAMPLES / "anger.apml", "--at", "1.0", "--param", "ULH")
+    assert "emotion_blend: weights neutral -0.50, anger 1.50 @ rules/emotions.yaml:" in r.out
+    assert ("1.00 x anger@1.5: <theme> " in r.out and "affect anger, intensity 1.5, apex (envelope 1.00)" in r.out)
     r = run("explain", EXAMPLES / "anger.apml", "--at", "1", "--fap", "open_jwa")
     assert r.code == 1 and "unknown FAP 'open_jwa'; did you mean 'open_jaw'?" in r.err
 

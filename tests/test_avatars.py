@@ -209,7 +209,7 @@ def test_explain_names_the_mapping_entry():
     ark = (ROOT / "expressions/targets/arkit.yaml").read_text().splitlines()
     line = next(i for i, t in enumerate(ark, 1) if "id: arkit.smile_l," in t)
     lines = out.splitlines()
-    assert code == 0 and lines[0].startswith("frame 48 at 1.9200 s: mouthSmileLeft = 0.8")
+    assert code == 0 and lines[0] == "frame 48 at 1.9200 s: mouthSmileLeft = 0.6767 (clamped to 0..1)"
     assert lines[1].startswith("  arkit.smile_l: 0.0067 x (raise_l_cornerlip_o ")
     assert lines[1].endswith(f"@ expressions/targets/arkit.yaml:{line}")
     assert lines[2].startswith("  mouth cue: E / Rhubarb C") and "by languages.it.E" in lines[2]

@@ -11,6 +11,7 @@ from conftest import EXAMPLES, ROOT
 from moue.kb.model.base import PARAMS
 from moue.lips.run import run_lips
 from moue.lips.state import APEX
+from moue.speech.builtin import text_to_utterance
 from moue.speech.timing import read_timing
 from test_animate import run_doc
 
@@ -122,16 +123,18 @@ def test_bad_qualifier_in_apml(run, tmp_path):
 def test_emotion_change_is_a_ramp_not_a_jump(kb, tmp_path):
     text = '<apml><theme>la mamma mostra il quadro</theme><rheme affect="joy">ama papà molto</rheme></apml>'
     doc, utt, res = run_doc(kb, tmp_path, text)
-    from moue.animate import lip_controls
+    from moue.face.expressions import tag_spans
+    from moue.lips.emotion_course import course
     from moue.lips.run import build_state
-    emotions, _, _ = lip_controls(kb, utt, doc, "neutral")
-    joy = build_state(kb, utt, emotions=emotions).emotion_weights["joy"][:, P["LW"]]   # what the run used
-    changes = np.flatnonzero(np.diff(joy) != 0)
-    last = utt.words[-1].first_phone
-    assert joy[0] == 0 and joy[last] == 1
-    rise = joy[: last + 1]
-    assert len(changes) >= 2 and np.all(np.diff(rise) >= -1e-12)          # several small monotone steps
-    assert np.diff(rise).max() < 0.6
+    mix = course(kb, utt, doc, tag_spans(kb, doc, utt), "neutral", None, 25.0)
+    joy = build_state(kb, utt, course=mix).emotion_weights["joy"][:, P["LW"]]   # what the run used
+    first = utt.words[3].first_phone                    # 'ama': the rheme, where the smile starts
+    top = int(np.flatnonzero(joy == 1)[0])              # the smile's apex
+    assert joy[:first].max() == 0 and top > first
+    rise, fall = joy[first - 1:top + 1], joy[top:]
+    assert np.all(np.diff(rise) >= 0) and len(np.flatnonzero(np.diff(rise))) >= 2   # onset: monotone steps
+    assert np.all(np.diff(fall) <= 0) and fall[-1] < 1                             # offset: it fades
+    assert np.diff(rise).max() < 0.75
     # no jump in the lips beyond what articulation does anyway: compare with all-neutral and all-joy runs
     neutral = run_lips(kb, utt)
     joyful = run_lips(kb, utt, emotion="joy")
@@ -165,3 +168,68 @@ def test_readme_figures_are_the_documented_command(run, tmp_path):
     for fig, word, emo in (("fig8_aba_joy", "aba", "joy"), ("fig9_mamma_disgust", "mamma", "disgust")):
         assert f"docs/{fig}.png" in readme
         assert f"moue plot examples/{word}.tsv --emotions neutral,{emo} -o docs/{fig}.png" in readme
+
+
+# -- the temporal course, intensity and scope of the lips' emotion (issue 18) ----------------------------
+def test_lip_emotion_follows_the_expressions_course(kb, tmp_path):
+    """anger.apml: delay 40%, duration 40%, onset/offset 4 frames, intensity 1.5. The lips carry the
+    anger with the face's timing: neutral before it (but for the anticipation of coarticulation, §8),
+    the pure anger tables at 1.5 in the apex, where only apex segments shape the curve."""
+    src = (EXAMPLES / "anger.apml").read_text()
+    doc, utt, res = run_doc(kb, tmp_path, src)
+    _, _, plain = run_doc(kb, tmp_path, src.replace(' affect="anger"', ""))
+    _, _, whole = run_doc(kb, tmp_path, src.replace(' affect="anger"', ""), emotion="anger", intensity=1.5)
+    inst = next(i for i in res.instances if i.emotion == "anger")
+    assert (inst.start, inst.onset, inst.apex, inst.offset) == (21, 4, 6, 4)
+    centres = 0.5 * (utt.starts + utt.ends) * 25
+    first = int(np.flatnonzero(centres > inst.start)[0])          # the first segment the anger reaches
+    before = int(np.floor(utt.phones[first - 2].start * 25))       # its consonant anticipates it (eq. 1)
+    assert np.array_equal(res.lips.curves[:before], plain.lips.curves[:before])
+    assert not np.array_equal(res.lips.curves[:inst.start + 2], plain.lips.curves[:inst.start + 2])
+    apex = range(inst.start + inst.onset, inst.start + inst.onset + inst.apex)
+    a, w, n = res.lips.curves[apex], whole.lips.curves[apex], plain.lips.curves[apex]
+    same = np.all(np.abs(a - w) < 1e-9, axis=1)
+    assert same.sum() >= 2                                    # where only apex segments shape the curve
+    assert np.all(np.abs(a - w).max(axis=1) < np.abs(a - n).max(axis=1))   # the apex is anger's, at 1.5
+
+
+def test_intensity_is_continuous_and_hits_the_blend_at_its_anchor(kb):
+    from moue.lips.emotion_course import course, weights_at
+    mild, half = weights_at(kb, "mild-joy", None), weights_at(kb, "joy", 0.5)
+    assert set(mild) == set(half) and all(np.array_equal(mild[r], half[r]) for r in mild)     # Table 1 exactly
+    utt = text_to_utterance(kb.language("it"), "la mamma mostra il quadro", "<t>")
+    stressed = next(i for i, p in enumerate(utt.phones) if p.symbol == "a1")
+    lw = []
+    for x in (0.2, 0.4, 0.6, 0.8, 1.0, 1.2, 1.4, 1.6):
+        st = run_lips(kb, utt, course=course(kb, utt, None, None, "joy", x, 25.0))
+        lw.append(st.kp_v[stressed, APEX, P["LW"]])
+    assert np.all(np.diff(lw) > 0), lw                       # joy widens the lips, more with intensity
+    neutral = run_lips(kb, utt).kp_v[stressed, APEX, P["LW"]]
+    assert lw[0] > neutral
+
+
+def test_joy_has_a_short_onset_and_labiodentals_follow_greta(kb):
+    lib = kb.library.expressions
+    assert lib["joy"].onset < min(lib["anger"].onset, lib["fear"].onset, lib["sadness"].onset)
+    assert "paper §3" in lib["joy"].source
+    for lang in ("it", "en", "cs"):
+        degree = {}
+        for g in kb.language(lang).consonant_groups.groups:
+            for p in g.parameters:
+                degree[(g.consonants.class_, p)] = g.degree
+        assert degree[("labiodental", "ULH")] == "mild" and degree[("labiodental", "UP")] == "strong"
+        assert degree[("labiodental", "CR")] == "strong"
+        assert degree[("protruded", "JAW")] == "mild" and degree[("protruded", "LW")] == "strong"
+
+
+def test_emotion_is_on_the_face_and_lip_emotion_on_the_lips(run, tmp_path):
+    from moue.io.fapfile import read_fap
+    both, lips = tmp_path / "e.fap", tmp_path / "l.fap"
+    assert run("animate", "--text", "la mamma mostra il quadro", "--emotion", "joy", "-o", both).code == 0
+    assert run("animate", "--text", "la mamma mostra il quadro", "--lip-emotion", "joy", "-o", lips).code == 0
+    e, l = read_fap(both.read_text()), read_fap(lips.read_text())
+    cheek = 41 - 1                                             # lift_l_cheek: AU6 of joy, not a lip FAP
+    assert e.values[:, cheek].max() > 0 and l.values[:, cheek].max() == 0
+    r = run("animate", "--text", "la mamma", "--emotion", "joy", "--lip-emotion", "joy", "-o", tmp_path / "x.fap")
+    assert r.code == 2 and r.err == ("--lip-emotion: IN010 give --emotion (face and lips) or --lip-emotion (lips "
+                                     "alone), not both\n") and not (tmp_path / "x.fap").exists()

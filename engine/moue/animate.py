@@ -14,7 +14,7 @@ import numpy as np
 from moue.face.compose import compose
 from moue.face.expressions import Instance, instantiate, render, tag_spans
 from moue.faptable import FapTable
-from moue.lips.run import emotion_weights, run_lips
+from moue.lips.run import run_lips
 from moue.utterance import Utterance
 
 
@@ -38,22 +38,18 @@ class Result:
         return self.table.dense()
 
 
-def lip_controls(kb, utt: Utterance, doc, default: str, spans=None):
-    """Per phone, what the lip model gets from the innermost enclosing tag: the emotion of its affect
-    (an intensity picks a blend through emotions.yaml intensity_blends) and the tension= and
-    articulation= qualifiers (paper §7.1). Each is None when no tag sets it."""
+def lip_controls(kb, utt: Utterance, doc, spans=None):
+    """Per phone, the tension= and articulation= qualifiers of the innermost enclosing tag that sets
+    them (paper §7.1); each is None when no tag sets it. (The emotion is moue.lips.emotion_course.)"""
     if doc is None:
-        return None, None, None
+        return None, None
     spans = spans if spans is not None else tag_spans(kb, doc, utt)
     n = len(utt.phones)
-    emotions, tensions, articulations = [default] * n, [None] * n, [None] * n
-    set_e = set_t = set_a = False
+    tensions, articulations = [None] * n, [None] * n
+    set_t = set_a = False
     starts = utt.starts
     lo = starts.searchsorted(np.array([s.t0 for s in spans]) - 1e-9, side="left").tolist()
     hi = starts.searchsorted(np.array([s.t1 for s in spans]) - 1e-9, side="left").tolist()
-    blends = kb.emotions.intensity_blends
-    expressions = kb.library.expressions
-    checked: set[str] = set()
     for k in sorted(range(len(spans)), key=lambda k: spans[k].tag.depth):
         a, b = lo[k], hi[k]
         if b <= a:
@@ -64,32 +60,48 @@ def lip_controls(kb, utt: Utterance, doc, default: str, spans=None):
                 target[a:b] = [tag.expressivity[key]] * (b - a)
                 set_t |= key == "tension"
                 set_a |= key == "articulation"
-        for meaning in spans[k].meanings:
-            emo = expressions[meaning].emotion
-            if emo is None:
-                continue
-            steps = blends.get(emo)
-            if steps and "intensity" in tag.expressivity:
-                x = tag.expressivity["intensity"]
-                emo = next((s.emotion for s in steps if x <= s.up_to), emo)
-            if emo not in checked:
-                emotion_weights(kb, emo, f"{doc.path}:{tag.line}")
-                checked.add(emo)
-            emotions[a:b] = [emo] * (b - a)
-            set_e = True
-    return (emotions if set_e else None, tensions if set_t else None, articulations if set_a else None)
+    return (tensions if set_t else None, articulations if set_a else None)
+
+
+def emotion_instance(kb, name: str, intensity: float, utt: Utterance, fps: float) -> Instance:
+    """`--emotion NAME`: the emotion's expression over the whole utterance (face), with the library's
+    onset and offset. A named blend (mild-joy) is its emotion's expression at the blend's intensity."""
+    from moue.errors import MoueError, Problem, did_you_mean
+    from moue.face.expressions import fap_values, timing
+    lib = kb.library
+    emotion, x = name, intensity
+    for emo, anchors in kb.emotions.intensity_blends.items():
+        for a in anchors:
+            if a.emotion == name:
+                emotion, x = emo, a.at * intensity
+    meaning = next((m for m, ex in lib.expressions.items() if ex.emotion == emotion and m == emotion),
+                   next((m for m, ex in lib.expressions.items() if ex.emotion == emotion), None))
+    if meaning is None:
+        raise MoueError(Problem("--emotion", 1, 1, "IN010", f"the expression library has no expression of "
+                                f"'{emotion}' for the face" + did_you_mean(emotion, lib.expressions)
+                                + "; --lip-emotion gives the lips alone"), exit_code=2)
+    ex = lib.expressions[meaning]
+    start, on, apex, off = timing(utt.duration, 0.0, ex, lib, {}, fps)
+    return Instance(meaning, "--emotion", 0, start, on, apex, off, x, fap_values(kb, ex, x), emotion, -1)
 
 
 def animate(kb, utt: Utterance, doc=None, *, fps: float = 25.0, emotion: Optional[str] = None,
             tension: Optional[str] = None, articulation: Optional[str] = None, rate: Optional[float] = None,
-            source: str = "", trace: bool = False) -> Result:
+            source: str = "", trace: bool = False, intensity: Optional[float] = None,
+            face: bool = False) -> Result:
+    """``emotion``: the lips' emotion over the whole utterance, at ``intensity`` (default 1); with
+    ``face``, its expression on the face too (the CLI's --emotion; --lip-emotion leaves the face)."""
+    from moue.lips.emotion_course import course
     default = emotion or "neutral"
     spans = tag_spans(kb, doc, utt) if doc is not None else None
-    emotions, tensions, articulations = lip_controls(kb, utt, doc, default, spans)
-    st = run_lips(kb, utt, emotion=default, emotions=emotions, tension=tension, articulation=articulation,
+    tensions, articulations = lip_controls(kb, utt, doc, spans)
+    mix = course(kb, utt, doc, spans, default, intensity, fps, explain=trace)
+    st = run_lips(kb, utt, course=mix, tension=tension, articulation=articulation,
                   fps=fps, rate=rate, tensions=tensions, articulations=articulations, trace=trace,
                   lean=not trace)
     instances = instantiate(kb, doc, utt, fps, spans) if doc is not None else []
+    if face and emotion is not None and emotion != "neutral":
+        instances.insert(0, emotion_instance(kb, emotion, intensity if intensity is not None else 1.0, utt, fps))
     table = compose(kb, st, render(instances, len(st.frames), kb.face.overlap))
     check_range(table, fps, source)
     return Result(utt, fps, table, instances, source, st)

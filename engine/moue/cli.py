@@ -17,6 +17,13 @@ EPILOG = ("Docs: `moue docs` lists the installed documents (apml, avatars, error
           "`moue docs TOPIC` prints one.")
 
 
+def nonnegative(text: str) -> float:
+    x = float(text)
+    if not (x >= 0 and x < float("inf")):
+        raise argparse.ArgumentTypeError(f"must be a finite number >= 0, not {text!r}")
+    return x
+
+
 def positive(text: str) -> float:
     """A number > 0 (frames per second, phones per second)."""
     try:
@@ -56,8 +63,12 @@ def _lip_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--lang", default=None, help="language id (default: the workspace's default_language, else it)"
                    + langs)
     p.add_argument("--fps", type=positive, default=25.0, help="frames per second (default: 25)")
-    p.add_argument("--emotion", default=None, help="emotion for the lips: a pure emotion or a named blend"
-                   + emotions)
+    p.add_argument("--emotion", default=None, help="emotion over the whole utterance: its expression on the "
+                   "face (animate, view, render) and on the lips; a pure emotion or a named blend" + emotions)
+    p.add_argument("--lip-emotion", default=None, help="the same on the lips alone (the face keeps its tags)")
+    p.add_argument("--intensity", type=nonnegative, default=None,
+                   help="intensity of --emotion / --lip-emotion (default 1; continuous: 0.5 is the mild blend, "
+                   "above 1 exaggerates)")
     p.add_argument("--tension", default=None, help="tension degree: strong | normal | light")
     p.add_argument("--articulation", default=None, help="articulation degree: hyper | medium | hypo")
     p.add_argument("--rate", type=positive, default=None, help="speech rate in phones/s (default: measured)")

@@ -205,9 +205,19 @@ def _run_lips(args, trace=False):
     from moue.speech.timing import read_timing
     kb = load(args)
     utt = read_timing(kb, args.timing, args.lang, args.tier, args.alphabet)
-    st = run_lips(kb, utt, emotion=args.emotion or "neutral", tension=args.tension,
+    from moue.lips.emotion_course import course
+    mix = course(kb, utt, None, None, lip_emotion(args) or "neutral", args.intensity, args.fps, explain=trace)
+    st = run_lips(kb, utt, course=mix, tension=args.tension,
                   articulation=args.articulation, fps=args.fps, rate=args.rate, trace=trace)
     return kb, utt, st
+
+
+def lip_emotion(args):
+    """The lips' whole-utterance emotion: --emotion or --lip-emotion (not both)."""
+    if getattr(args, "lip_emotion", None) is not None and args.emotion is not None:
+        raise MoueError(Problem("--lip-emotion", 1, 1, "IN010", "give --emotion (face and lips) or --lip-emotion "
+                                "(lips alone), not both"), exit_code=2)
+    return args.emotion if args.emotion is not None else getattr(args, "lip_emotion", None)
 
 
 def cmd_curves(args) -> int:
@@ -247,8 +257,9 @@ def cmd_explain(args) -> int:
     else:
         from moue.speech.timing import read_timing
         utt = read_timing(kb, args.timing, args.lang, args.tier, args.alphabet)
-    res = animate(kb, utt, doc, fps=args.fps, emotion=args.emotion, tension=args.tension,
-                  articulation=args.articulation, rate=args.rate, source=str(args.timing), trace=True)
+    res = animate(kb, utt, doc, fps=args.fps, emotion=lip_emotion(args), tension=args.tension,
+                  articulation=args.articulation, rate=args.rate, source=str(args.timing), trace=True,
+                  intensity=args.intensity, face=args.emotion is not None)
     _check_at(args, res.table.n_frames)
     parts = []
     if args.fap is not None:
@@ -436,8 +447,9 @@ def _animation(args, want_audio: bool = False):
             if added:
                 audio = silence_into_wav(audio, added)
             utt = utt.padded(wav_seconds(audio))        # the animation covers the whole audio
-    result = animate(kb, utt, doc, fps=args.fps, emotion=args.emotion, tension=args.tension,
-                     articulation=args.articulation, rate=args.rate, source=path)
+    result = animate(kb, utt, doc, fps=args.fps, emotion=lip_emotion(args), tension=args.tension,
+                     articulation=args.articulation, rate=args.rate, source=path, intensity=args.intensity,
+                     face=args.emotion is not None)
     return result, doc, audio
 
 
@@ -469,7 +481,8 @@ def cmd_animate(args) -> int:
         if wav_key is not None:
             outputs.put(wav_key, audio)
     n = result.table.n_frames
-    emotion = args.emotion or ("the document's affects" if result.instances else "neutral")
+    emotion = (f"{args.emotion} (face and lips)" if args.emotion else f"{args.lip_emotion} (lips)" if args.lip_emotion
+               else "the document's affects" if result.instances else "neutral")
     _summary(args, f"{args.out}: {fmt}, {n} frames at {args.fps:g} fps ({(n - 1) / args.fps:.2f} s), "
              f"{len(result.used)} FAPs; timing {'--timing ' + str(args.timing) if args.timing else args.speech}, "
              f"language {args.lang}, emotion {emotion}" + (f"; audio {args.wav}" if wav_key else ""))

@@ -13,14 +13,27 @@ groups:
     parameters: [ULH, LLH, JAW]
     degree: mild
     source: "paper §8; phonetics.md §2.2 (ULO/LLO/JAW mild next to a bilabial)"
+  # Greta's vowel rules (phonetics.md §2.2) give labiodentals two degrees: opening mild, protrusion and
+  # corners strong; one group per degree (issue 18: the single mild group followed only the first)
   - id: it.cg.labiodental
     consonants: {class: labiodental}
-    parameters: [ULH, LLH, JAW, UP, LP, CR]
+    parameters: [ULH, LLH, JAW]
     degree: mild
     comment: "f v: the lower lip is drawn in under the teeth (LP about -2.3 mm)"
-    source: "phonetics.md §2.2 (opening mild, protrusion and CR strong next to labiodentals)"
+    source: "phonetics.md §2.2 (Greta CalculationCoarticulation.java: ULO/LLO/JAW mild next to a labiodental)"
+  - id: it.cg.labiodental_lips
+    consonants: {class: labiodental}
+    parameters: [UP, LP, CR]
+    degree: strong
+    source: "phonetics.md §2.2 (Greta CalculationCoarticulation.java: ULP/LLP and CR strong next to a labiodental)"
+  # and the protruded consonants: opening mild, width, protrusion and corners strong
   - id: it.cg.protruded
     consonants: {class: protruded}
-    parameters: [ULH, LLH, JAW, LW, UP, LP, CR]
+    parameters: [ULH, LLH, JAW]
+    degree: mild
+    source: "phonetics.md §2.2 (Greta CalculationCoarticulation.java: ULO/LLO/JAW mild next to tS SS q w)"
+  - id: it.cg.protruded_lips
+    consonants: {class: protruded}
+    parameters: [LW, UP, LP, CR]
     degree: strong
-    source: "phonetics.md §2.2 (tS SS w: LW, ULP, LLP, CR strong; opening mild)"
+    source: "phonetics.md §2.2 (Greta CalculationCoarticulation.java: LW, ULP/LLP and CR strong next to tS SS q w)"

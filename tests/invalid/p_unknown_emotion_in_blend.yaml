@@ -1,6 +1,6 @@
 file: rules/emotions.yaml
-old: "  joy: [{up_to: 0.6, emotion: mild-joy}"
-new: "  joy: [{up_to: 0.6, emotion: mild-jyo}"
+old: "  joy: [{at: 0.5, emotion: mild-joy,"
+new: "  joy: [{at: 0.5, emotion: mild-jyo,"
 exit: 1
 expected: |
-  rules/emotions.yaml:145:31: KB025 unknown emotion 'mild-jyo'; did you mean 'mild-joy'?
+  rules/emotions.yaml:148:28: KB025 unknown emotion 'mild-jyo'; did you mean 'mild-joy'?

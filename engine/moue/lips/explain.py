@@ -66,8 +66,11 @@ def _keypoint_chain(kb, st, s: int, slot: int, pi: int) -> list[str]:
         j = int(idx[0])
         d = ev["detail"]
         if ev["pass"] == "emotion_blend":
-            ws = ", ".join(f"{r} {w[s, pi]:.2f}" for r, w in d.items() if w[s, pi] > 0)
+            ws = ", ".join(f"{r} {w[s, pi]:.2f}" for r, w in d.items() if w[s, pi] != 0)
             lines.append(f"      emotion_blend: weights {ws} @ {ev['origin']}")
+            for name, c, why in (st.emotion_sources[s] if st.emotion_sources else []):
+                if c:                         # where each weight set comes from (paper §5 on §7)
+                    lines.append(f"        {c:.2f} x {name}: {why}")
         elif ev["pass"] == "qualifiers":
             lines.append(f"      qualifiers: compression x{d['compression'][s]:.2f}, stretching "
                          f"x{d['stretching'][s]:.2f}, amplitude x{d['amplitude'][s]:.2f} @ {ev['origin']}")

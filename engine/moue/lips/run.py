@@ -48,27 +48,41 @@ def build_state(kb, utt: Utterance, *, emotion: str = "neutral", emotions: Optio
                 tension: Optional[str] = None, articulation: Optional[str] = None, fps: float = 25.0,
                 rate: Optional[float] = None, trace: bool = False,
                 tensions: Optional[Sequence[Optional[str]]] = None,
-                articulations: Optional[Sequence[Optional[str]]] = None) -> LipState:
-    """emotion: for every segment; emotions: one name per segment (overrides). tension/articulation: for
-    every segment (else each emotion's default); tensions/articulations: per segment, None = default."""
+                articulations: Optional[Sequence[Optional[str]]] = None, course=None) -> LipState:
+    """emotion: for every segment; emotions: one name per segment (overrides); course: the temporal
+    course of the emotion (moue.lips.emotion_course.Course: per segment a mix of named weights; the
+    envelopes are the transitions). tension/articulation: for every segment (else each emotion's
+    default); tensions/articulations: per segment, None = default."""
     lang = compiled(kb, utt.lang)
     n = len(utt.phones)
     index = lang.index
     base = np.fromiter(map(index.__getitem__, utt.bases), np.int64, n)
     stressed = utt.stressed.copy()
-    names = list(emotions) if emotions is not None else [emotion] * n
-    distinct = {e: emotion_weights(kb, e) for e in dict.fromkeys(names)}
-    order = list(distinct)
-    position = {e: i for i, e in enumerate(order)}
-    which = (np.fromiter(map(position.__getitem__, names), np.int64, n) if len(order) > 1
-             else np.zeros(n, np.int64))
+    if course is not None:
+        distinct = course.weights
+        order = list(course.keys)
+        which = course.coef.argmax(axis=1) if len(order) > 1 else np.zeros(n, np.int64)
+        qualifier_of = course.emotion
+    else:
+        names = list(emotions) if emotions is not None else [emotion] * n
+        distinct = {e: emotion_weights(kb, e) for e in dict.fromkeys(names)}
+        order = list(distinct)
+        position = {e: i for i, e in enumerate(order)}
+        which = (np.fromiter(map(position.__getitem__, names), np.int64, n) if len(order) > 1
+                 else np.zeros(n, np.int64))
+        qualifier_of = {e: e for e in order}
     recorded = sorted({r for w in distinct.values() for r in w}, key=kb.emotions.recorded.index)
     # per segment, every recorded emotion's weights side by side: (n, recorded x NP), one gather
     table = np.array([np.concatenate([distinct[e].get(r, np.zeros(len(PARAMS))) for r in recorded])
                       for e in order])                                   # (E, recorded x NP)
-    w = table[which]
     pure = None
-    if len(order) > 1:
+    if course is not None:
+        w = course.coef @ table if len(order) > 1 else table[which]
+        if len(order) > 1:
+            pure = course.coef.max(axis=1) == 1.0            # one named weight set, not a mix
+    else:
+        w = table[which]
+    if course is None and len(order) > 1:
         seconds = kb.qualifiers.emotion_transition
         windows = _windows(utt.starts, utt.ends, seconds) if seconds > 0 else None
         pure = steady(which, utt.starts, utt.ends, seconds, windows)
@@ -79,9 +93,9 @@ def build_state(kb, utt: Utterance, *, emotion: str = "neutral", emotions: Optio
     t_default = qualifier_index(kb, "tension", tension, "--tension")
     a_default = qualifier_index(kb, "articulation", articulation, "--articulation")
     t_of = np.array([t_default if t_default is not None else list(q.tension).index(
-        kb.emotions.emotions[e].tension or q.default_tension) for e in order])
+        kb.emotions.emotions[qualifier_of[e]].tension or q.default_tension) for e in order])
     a_of = np.array([a_default if a_default is not None else list(q.articulation).index(
-        kb.emotions.emotions[e].articulation or q.default_articulation) for e in order])
+        kb.emotions.emotions[qualifier_of[e]].articulation or q.default_articulation) for e in order])
     tens, arts = t_of[which], a_of[which]
     for given, arr, kind in ((tensions, tens, "tension"), (articulations, arts, "articulation")):
         if given is not None:
@@ -91,7 +105,8 @@ def build_state(kb, utt: Utterance, *, emotion: str = "neutral", emotions: Optio
     return LipState(lang=lang, base=base, stressed=stressed, start=utt.starts.copy(), end=utt.ends.copy(),
                     emotion_weights=weights, tension=tens, articulation=arts, fps=fps, rate=rate,
                     trace=Trace() if trace else None, emotion_names=order, emotion_of=which, steady=pure,
-                    named_weights=distinct)
+                    named_weights=distinct,
+                    emotion_sources=course.sources if course is not None and trace else None)
 
 
 def _windows(starts, ends, seconds: float) -> tuple[np.ndarray, np.ndarray]:

@@ -47,6 +47,7 @@ class LipState:
     emotion_of: Optional[np.ndarray] = None   # (n,) index into emotion_names
     steady: Optional[np.ndarray] = None       # (n,) bool: outside every emotion change (None: one emotion)
     named_weights: dict = field(default_factory=dict)    # name -> {recorded emotion: (NP,) weights}
+    emotion_sources: Optional[list] = None    # per segment [(name, coefficient, why)] (explain only)
     # produced by passes
     left: Optional[np.ndarray] = None      # (n,) context segment index (-1 none)
     right: Optional[np.ndarray] = None

@@ -92,6 +92,9 @@ def _emotions(ck) -> None:
             if target not in e.emotions:
                 ck.add(EMO, ("intensity_blends", name, i, "emotion"), "KB025", f"unknown emotion '{target}'"
                        + did_you_mean(target, e.emotions))
+            if i and step.at <= steps[i - 1].at:
+                ck.add(EMO, ("intensity_blends", name, i, "at"), "KB012", f"the blends of '{name}' must rise in "
+                       f"intensity: {step.at:g} follows {steps[i - 1].at:g}")
 
 
 def _face(ck) -> None:

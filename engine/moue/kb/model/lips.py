@@ -110,16 +110,18 @@ class Emotions(Provenanced):
     """The recorded emotions, i.e. the rows of every matrix (the corpus of paper §6 has seven)."""
     emotions: dict[str, Emotion]
     """Named emotions: the seven pure ones and blends such as mild-joy (paper Table 1)."""
-    intensity_blends: dict[str, list["IntensityStep"]] = {}
-    """emotion -> steps: an APML affect with an intensity picks the first step whose bound is >= the
-    intensity (e.g. joy at 0.5 -> mild-joy)."""
+    intensity_blends: dict[str, list["IntensityAnchor"]] = {}
+    """emotion -> its blends at declared intensities. Intensity is continuous (paper §5): the lips'
+    weights of an emotion at intensity x interpolate linearly between neutral at 0, these blends at
+    their `at` and the pure emotion at 1, and beyond 1 continue along neutral -> pure (exaggeration)."""
 
 
-class IntensityStep(Strict):
-    up_to: float
-    """Upper bound of the intensity for this step."""
+class IntensityAnchor(Strict):
+    at: float = Field(gt=0, lt=1)
+    """The intensity at which the blend holds exactly (Table 1's mild-joy: 0.5)."""
     emotion: str
-    """The emotion (pure or blend) used up to that intensity."""
+    """The blend (a named emotion of this file)."""
+    source: Optional[str] = None
 
 
 class Tension(Strict):
