@@ -15,14 +15,27 @@ articulation:
   medium: {amplitude: 1.0}
   hypo:   {amplitude: 0.75}
 # An emotion change inside an utterance ramps over 0.25 s (within the 200-500 ms emotion onsets of
-# phonetics.md §6.2) instead of jumping at a segment boundary.
+# phonetics.md §6.2) instead of jumping at a segment boundary. This applies to per-segment emotion
+# lists given without an envelope (the Python API's `emotions=`); an APML affect follows its own
+# expression's onset and offset (docs/apml.md).
 emotion_transition: 0.25
 default_tension: normal
 default_articulation: medium
+# Paper §8.1: "at a fast speech rate, lip movement amplitude is reduced while at a slow rate it is
+# well pronounced (lip height is wider when an open vowel occurs or lip compression is stronger when a
+# bilabial consonant is uttered)". No published percentage was found (phonetics.md §5): the slow-side
+# points are proposed, symmetric in spirit to the fast side's 75-85 % at 1.5x.
 speech_rate:
   points:
-    - {ratio: 1.0, factor: 1.0}    # normal and slow speech: targets fully reached
+    - {ratio: 0.5, factor: 1.1}    # slow: well pronounced, 10 % beyond the targets [proposed]
+    - {ratio: 0.75, factor: 1.05}
+    - {ratio: 1.0, factor: 1.0}    # normal: targets reached
     - {ratio: 1.5, factor: 0.8}    # phonetics.md §5: 75-85% of the target at 1.5x normal rate
     - {ratio: 2.5, factor: 0.6}
   keep: {class: bilabial}          # bilabial closure is always kept (phonetics.md §5)
+  compression:                     # bilabial compression: stronger when slow, weaker when fast [proposed]
+    - {ratio: 0.5, factor: 1.3}
+    - {ratio: 1.0, factor: 1.0}
+    - {ratio: 1.5, factor: 0.8}
+    - {ratio: 2.5, factor: 0.6}
   source: "paper §8.1; phonetics.md §5 [proposed default]"

@@ -233,3 +233,35 @@ def test_emotion_is_on_the_face_and_lip_emotion_on_the_lips(run, tmp_path):
     r = run("animate", "--text", "la mamma", "--emotion", "joy", "--lip-emotion", "joy", "-o", tmp_path / "x.fap")
     assert r.code == 2 and r.err == ("--lip-emotion: IN010 give --emotion (face and lips) or --lip-emotion (lips "
                                      "alone), not both\n") and not (tmp_path / "x.fap").exists()
+
+
+def test_speech_rate_changes_the_timing_and_the_lips_together(run, tmp_path):
+    """Paper §8.1 at 8, 12 and 16 phones/s: the utterance lasts in proportion, the lips open wider and
+    press harder when slow, and still close at the bilabials when fast."""
+    text = "la mamma mostra il quadro a papà"
+    got = {}
+    for rate in (8, 12, 16):
+        tsv, csv = tmp_path / f"r{rate}.tsv", tmp_path / f"r{rate}.csv"
+        assert run("phonemes", text, "--rate", str(rate), "-o", tsv).code == 0
+        assert run("curves", tsv, "--rate", str(rate), "--fps", "400", "-o", csv).code == 0   # (fine sampling)
+        utt = read_timing(load_kb_once(), tsv, "it")
+        assert utt.speech_rate() == pytest.approx(rate, rel=1e-3)        # (times written to 0.1 ms)
+        rows = np.loadtxt(csv, delimiter=",", skiprows=1)
+        times, curves = rows[:, 0], rows[:, 1:]
+        opening = curves[:, P["ULH"]] + curves[:, P["LLH"]]
+        closed = []
+        for p in utt.phones:
+            if p.base in ("p", "m"):
+                f = (times >= p.start) & (times < p.end)
+                closed.append(opening[f].min())
+        got[rate] = (utt.duration, opening.max(), min(closed), max(closed))
+    d8, d12, d16 = (got[r][0] for r in (8, 12, 16))
+    assert d8 / d12 == pytest.approx(12 / 8, rel=0.1) and d12 / d16 == pytest.approx(16 / 12, rel=0.1)
+    assert got[8][1] >= got[12][1] >= got[16][1]               # peak opening: slow >= normal >= fast
+    assert got[8][2] <= got[12][2] <= got[16][2]               # compression (below 0): slow presses most
+    assert got[16][3] <= 0                                     # every closure still reached when fast
+
+
+def load_kb_once():
+    from moue.kb.load import load_kb
+    return load_kb()

@@ -411,3 +411,19 @@ def test_accented_endings_give_way_to_a_written_accent_and_say_their_rule(it, ru
     assert " ".join(g2p.by_rules("galleria")) == "g a l l e r i1 a"
     r = run("phonemes", "ecografia", "--why")
     assert r.code == 0 and r.out == "ecografia\te k o g r a f i1 a\trules it.s.greek_ia it.g2p.c it.g2p.i_acc\n"
+
+
+@needs_festival
+def test_festival_speaks_at_the_rate_asked(run, tmp_path, kb):
+    """--rate stretches Festival's durations (Duration_Stretch = normal / rate): twice as slow, about
+    twice as long, and the WAV with it."""
+    import wave
+    lengths = {}
+    for rate in (8.0, 16.0):
+        out, wav = tmp_path / f"f{rate}.tsv", tmp_path / f"f{rate}.wav"
+        assert run("phonemes", "la mamma mostra il quadro", "--speech", "festival", "--rate", str(rate),
+                   "-o", out, "--wav", wav).code == 0
+        with wave.open(str(wav)) as w:
+            lengths[rate] = (read_timing(kb, out, "it").speech_rate(), w.getnframes() / w.getframerate())
+    assert lengths[8.0][0] * 2 == pytest.approx(lengths[16.0][0], rel=0.1)
+    assert lengths[8.0][1] > 1.6 * lengths[16.0][1]

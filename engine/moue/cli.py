@@ -71,7 +71,9 @@ def _lip_args(p: argparse.ArgumentParser) -> None:
                    "above 1 exaggerates)")
     p.add_argument("--tension", default=None, help="tension degree: strong | normal | light")
     p.add_argument("--articulation", default=None, help="articulation degree: hyper | medium | hypo")
-    p.add_argument("--rate", type=positive, default=None, help="speech rate in phones/s (default: measured)")
+    p.add_argument("--rate", type=positive, default=None, help="speech rate in phones/s: the built-in and "
+                   "Festival timing speak at it and the lips follow (paper §8.1); with --timing, the lips' rate "
+                   "(default: measured)")
     _kb_arg(p)
 
 
@@ -185,6 +187,8 @@ def build_parser() -> argparse.ArgumentParser:
                         "inflection, suffix, prefix, or the rules applied); built-in model only")
     p.add_argument("-o", "--out", type=Path, default=None, help="output file (default: stdout)")
     p.add_argument("--lang", default=None, help="language id (default: the workspace's default_language, else it)")
+    p.add_argument("--rate", type=positive, default=None, help="speak at this rate, phones/s (paper §8.1; "
+                   "built-in and Festival timing)")
     _kb_arg(p)
 
     p = sub.add_parser("animate", help="APML, text or timed phonemes -> MPEG-4 FAP timeline (.fap, JSON, CSV)")

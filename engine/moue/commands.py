@@ -285,11 +285,13 @@ def utterance_from_args(kb, args, text: str | None, path: str, wav: Path | None 
         what = ("give a text, --file FILE or --timing FILE" if args.command == "phonemes" else
                 "give INPUT (an APML document or a .txt file), --text TEXT or --timing FILE")
         raise MoueError(Problem(f"moue {args.command}", 1, 1, "IN010", what), exit_code=2)
+    rate = getattr(args, "rate", None)          # paper §8.1: the rate changes the timing, then the lips
     if args.speech == "festival":
         from moue.speech.festival import festival_utterance
-        return festival_utterance(lk, text, path, wav)
+        return festival_utterance(lk, text, path, wav, rate)
     from moue.speech.builtin import text_to_utterance
-    return text_to_utterance(lk, text, path)
+    utt = text_to_utterance(lk, text, path)
+    return utt.at_rate(rate) if rate else utt
 
 
 def _warn_if_foreign(kb, args, text: str | None, path: str) -> None:
@@ -447,9 +449,11 @@ def _animation(args, want_audio: bool = False):
             if added:
                 audio = silence_into_wav(audio, added)
             utt = utt.padded(wav_seconds(audio))        # the animation covers the whole audio
+    # --rate retimed the built-in or Festival speech: the lips measure the rate it has (Festival's only
+    # approaches the one asked); a timing file keeps its times and the lips take the rate given
     result = animate(kb, utt, doc, fps=args.fps, emotion=lip_emotion(args), tension=args.tension,
-                     articulation=args.articulation, rate=args.rate, source=path, intensity=args.intensity,
-                     face=args.emotion is not None)
+                     articulation=args.articulation, rate=args.rate if args.timing is not None else None,
+                     source=path, intensity=args.intensity, face=args.emotion is not None)
     return result, doc, audio
 
 

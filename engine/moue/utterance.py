@@ -61,6 +61,22 @@ class Utterance:
     def stressed(self) -> np.ndarray:
         return np.fromiter(map(attrgetter("stressed"), self.phones), bool, len(self.phones))
 
+    def speech_rate(self) -> float:
+        """Phones per second of speech (pauses excluded), as the speech-rate pass measures it."""
+        speech = [(p.end - p.start) for p in self.phones if p.base != "pause"]
+        total = sum(speech)
+        return len(speech) / total if total > 0 else 0.0
+
+    def at_rate(self, rate: float) -> "Utterance":
+        """The same phones at `rate` phones/s (paper §8.1): every duration, pauses too, scaled by the
+        measured rate / rate, so a slow utterance is longer in proportion."""
+        now = self.speech_rate()
+        if not self.phones or now <= 0:
+            return self
+        k = now / rate
+        phones = [p._replace(start=p.start * k, end=p.end * k) for p in self.phones]
+        return Utterance(self.lang, phones, self.words, self.text, self.source)
+
     def padded(self, seconds: float) -> "Utterance":
         """The utterance lasting at least `seconds` (the final pause grows, or one is added), so that the
         animation covers its audio: Festival's WAV runs 20-26 ms past the last segment (formats.md §1.6)."""

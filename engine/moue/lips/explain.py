@@ -94,8 +94,9 @@ def _keypoint_chain(kb, st, s: int, slot: int, pi: int) -> list[str]:
             if ev["params"] == "faps" or PARAMS[pi] in ev["params"]:
                 lines.append(f"      correlation: rule {ev['rule']} @ {ev['origin']}")
         elif ev["pass"] == "speech_rate":
+            comp = f", bilabial compression x{d['compression']:.3f}" if d.get("compression", 1.0) != 1.0 else ""
             lines.append(f"      speech_rate: {d['rate']:.2f} phones/s = {d['ratio']:.2f} x normal, factor "
-                         f"{d['factor']:.3f} @ {ev['origin']}")
+                         f"{d['factor']:.3f}{comp} @ {ev['origin']}")
     steps, prev = [], None
     for name, snap in tr.snapshots:          # the passes that changed this key point's value
         value = float(snap[s, slot, pi])

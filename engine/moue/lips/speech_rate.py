@@ -4,6 +4,8 @@ or given, against the language's normal rate; the scaling curve is rules/qualifi
 
 from __future__ import annotations
 
+from types import SimpleNamespace
+
 import numpy as np
 
 from moue.lips.state import LipState
@@ -27,12 +29,18 @@ def undershoot_v1(st: LipState, params: dict) -> LipState:
     ratio = rate / st.lang.lk.manifest.speech_rate.normal
     f = factor_for(curve, ratio)
     st.rate_used = (rate, ratio, f)
-    if f != 1.0:
+    fc = factor_for(SimpleNamespace(points=curve.compression), ratio) if curve.compression else 1.0
+    if f != 1.0 or fc != 1.0:
         keep = st.lang.match_mask(curve.keep, st.base, st.stressed_idx)
-        st.kp_v[~keep] *= f
+        if f != 1.0:
+            st.kp_v[~keep] *= f
+        if fc != 1.0 and keep.any():           # compression (below rest) of the kept closures
+            lips = st.kp_v[keep][:, :, :2]      # ULH, LLH
+            np.multiply(lips, fc, out=lips, where=lips < 0)
+            st.kp_v[keep, :, :2] = lips
     if st.trace is not None:
         st.trace.event("speech_rate", "undershoot", st.lang.kb.origin("rules/qualifiers.yaml", ("speech_rate",)),
                        np.arange(st.n), "all",
-                       {"rate": rate, "ratio": ratio, "factor": f})
+                       {"rate": rate, "ratio": ratio, "factor": f, "compression": fc})
     st.record("speech_rate")
     return st

@@ -31,8 +31,10 @@ def _scheme_string(text: str) -> str:
     return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
 
 
-def festival_utterance(lk, text: str, path: str = "<text>", wav: Optional[Path] = None) -> Utterance:
-    """Timed phonemes (and optionally the WAV) of a text from Festival."""
+def festival_utterance(lk, text: str, path: str = "<text>", wav: Optional[Path] = None,
+                       rate: Optional[float] = None) -> Utterance:
+    """Timed phonemes (and optionally the WAV) of a text from Festival; ``rate`` (phones/s): spoken at
+    that rate, by Festival's Duration_Stretch = the language's normal rate / rate (paper §8.1)."""
     fest = lk.manifest.festival
     if fest is None:
         raise MoueError(Problem(lk.manifest_path, 1, 1, "IN009", f"language '{lk.id}' declares no Festival voice"))
@@ -49,8 +51,10 @@ def festival_utterance(lk, text: str, path: str = "<text>", wav: Optional[Path] 
     with tempfile.TemporaryDirectory(prefix="moue-fest-") as tmp:
         tmpd = Path(tmp)
         segs, words, out_wav = tmpd / "segs.tsv", tmpd / "words.tsv", tmpd / "out.wav"
+        stretch = lk.manifest.speech_rate.normal / rate if rate else None
         job = [
             f"({fest.voice})",
+            *([f"(Parameter.set 'Duration_Stretch {stretch:.6f})"] if stretch else []),
             f"(set! u (SynthText {_scheme_string(flat)}))",
             f'(set! fd (fopen "{segs}" "w"))',
             "(mapcar (lambda (s) (format fd \"%s\\t%.4f\\t%.4f\\t%s\\n\" (item.name s) (item.feat s \"segment_start\") "

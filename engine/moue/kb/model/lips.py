@@ -148,12 +148,16 @@ class RatePoint(Strict):
 
 
 class SpeechRateCurve(Strict):
-    """Speech-rate scaling (paper §8.1): fast speech pulls targets toward rest; linear between points."""
+    """Speech-rate scaling (paper §8.1): fast speech pulls targets toward rest, slow speech pronounces
+    them well (wider open vowels, stronger bilabial compression); linear between points."""
 
     points: list[RatePoint]
     """Ratio -> factor, ratios increasing; constant beyond the ends."""
     keep: Match
     """Segments whose targets are never reduced (bilabial closure)."""
+    compression: list[RatePoint] = []
+    """Ratio -> factor on the compression of the `keep` segments (their ULH/LLH below 0): stronger at a
+    slow rate, weaker at a fast one (paper §8.1); [] = unchanged. Closure itself is always kept."""
     source: str
 
 
