@@ -265,3 +265,35 @@ def test_speech_rate_changes_the_timing_and_the_lips_together(run, tmp_path):
 def load_kb_once():
     from moue.kb.load import load_kb
     return load_kb()
+
+
+def test_x_rate_slows_its_tag_and_its_lips(kb, tmp_path, run):
+    """x-rate (a moue extension attribute, docs/apml.md): the tag's phones spoken at that rate, the rest
+    as before; the lips of the slow part open wider and press harder (§8.1)."""
+    from moue.apml.timing import apply_doc_rates
+    slow = '<apml><theme>la mamma mostra il quadro</theme> <rheme x-rate="6">a papà</rheme></apml>'
+    doc, utt, res = run_doc(kb, tmp_path, slow, trace=True)
+    _, plain_utt, plain = run_doc(kb, tmp_path, slow.replace(' x-rate="6"', ""), trace=True)
+    k = utt.words[5].first_phone                                   # 'a': the rheme
+    assert [p.end for p in utt.phones[:k]] == [p.end for p in plain_utt.phones[:k]]
+    part = [p for p in utt.phones[k:] if p.base != "pause"]
+    assert len(part) / sum(p.end - p.start for p in part) == pytest.approx(6.0)
+    m = next(i for i in range(k, len(utt.phones)) if utt.phones[i].base == "p")
+    assert res.lips.kp_v[m, APEX, P["ULH"]] < plain.lips.kp_v[m, APEX, P["ULH"]] <= 0    # pressed harder
+    theme = [p for p in utt.phones[:k] if p.base != "pause"]       # the theme keeps its own rate
+    assert res.lips.rates[1] == pytest.approx(len(theme) / sum(p.end - p.start for p in theme))
+    assert res.lips.rates[m] == 6.0
+    assert apply_doc_rates(plain_utt, doc) is not plain_utt and apply_doc_rates(plain_utt, parse_apml_text(
+        tmp_path, slow.replace(' x-rate="6"', ""))) is plain_utt
+    bad = tmp_path / "b.apml"
+    bad.write_text('<apml><rheme x-rate="fast">ciao</rheme></apml>')
+    r = run("animate", bad, "-o", tmp_path / "b.fap")
+    assert r.code == 1 and r.err == (f'{bad}:1:14: IN007 <rheme x-rate="fast">: must be a speech rate in phones per '
+                                     "second, 2 to 40 (normal Italian: 12.3)\n")
+
+
+def parse_apml_text(tmp_path, xml: str):
+    from moue.apml.parse import parse_apml
+    path = tmp_path / "p.apml"
+    path.write_text(xml, encoding="utf-8")
+    return parse_apml(path)

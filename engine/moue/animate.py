@@ -96,9 +96,11 @@ def animate(kb, utt: Utterance, doc=None, *, fps: float = 25.0, emotion: Optiona
     spans = tag_spans(kb, doc, utt) if doc is not None else None
     tensions, articulations = lip_controls(kb, utt, doc, spans)
     mix = course(kb, utt, doc, spans, default, intensity, fps, explain=trace)
+    from moue.apml.timing import segment_rates
+    rates = segment_rates(utt, doc) if doc is not None and rate is None else None
     st = run_lips(kb, utt, course=mix, tension=tension, articulation=articulation,
                   fps=fps, rate=rate, tensions=tensions, articulations=articulations, trace=trace,
-                  lean=not trace)
+                  lean=not trace, rates=rates)
     instances = instantiate(kb, doc, utt, fps, spans) if doc is not None else []
     if face and emotion is not None and emotion != "neutral":
         instances.insert(0, emotion_instance(kb, emotion, intensity if intensity is not None else 1.0, utt, fps))

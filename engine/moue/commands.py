@@ -441,7 +441,8 @@ def _animation(args, want_audio: bool = False):
         added = []
         if doc is not None:
             from moue.apml.timing import apply_doc_pauses
-            utt, added = apply_doc_pauses(utt, doc, kb.language(args.lang))
+            _check_rates(doc, args)
+            utt, added = apply_doc_pauses(utt, doc, kb.language(args.lang))      # x-rate, then pauses
         audio = None
         if wav_tmp is not None:
             from moue.apml.timing import silence_into_wav, wav_seconds
@@ -455,6 +456,15 @@ def _animation(args, want_audio: bool = False):
                      articulation=args.articulation, rate=args.rate if args.timing is not None else None,
                      source=path, intensity=args.intensity, face=args.emotion is not None)
     return result, doc, audio
+
+
+def _check_rates(doc, args) -> None:
+    """x-rate retimes the built-in speech only: Festival speaks one rate per text (--rate)."""
+    tag = next((t for t in doc.tags if "rate" in t.expressivity), None)
+    if tag is not None and args.speech == "festival":
+        raise MoueError(Problem(doc.path, tag.line, doc.col(tag.line, "x-rate="), "IN007",
+                                f"<{tag.name} x-rate=\"{tag.attrs['x-rate']}\">: a rate inside the text needs the "
+                                "built-in timing; Festival speaks one rate per text: give --rate"))
 
 
 def cmd_animate(args) -> int:

@@ -273,6 +273,14 @@ def _expressivity(attrs, path, line, lines, problems, name) -> dict:
             out["intensity"] = x
         except ValueError:
             bad("intensity", "must be a number between 0 and 10 (1 = the library's expression)")
+    if "x-rate" in attrs:
+        try:
+            r = float(attrs["x-rate"])
+            if not 2 <= r <= 40:
+                raise ValueError
+            out["rate"] = r
+        except ValueError:
+            bad("x-rate", "must be a speech rate in phones per second, 2 to 40 (normal Italian: 12.3)")
     for key in ("tension", "articulation"):
         if key in attrs and attrs[key] in (EXPRESSIVITY[key] or ()):
             out[key] = attrs[key]

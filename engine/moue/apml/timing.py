@@ -9,6 +9,8 @@ minor-phrase pause (the ',' pause of the built-in model, else 0.3 s).
 
 from __future__ import annotations
 
+from typing import Optional
+
 import bisect
 
 import numpy as np
@@ -118,6 +120,54 @@ def tag_times(utt: Utterance, tags) -> tuple[np.ndarray, np.ndarray]:
     return word_index(utt).spans(cs, ce)
 
 
+def _rate_tags(utt: Utterance, doc):
+    tags = [t for t in doc.tags if "rate" in t.expressivity]
+    if not tags or not utt.phones:
+        return []
+    t0, t1 = tag_times(utt, tags)
+    mids = 0.5 * (utt.starts + utt.ends)
+    return [(tag, (mids >= a) & (mids < b)) for tag, a, b in
+            sorted(zip(tags, t0.tolist(), t1.tolist()), key=lambda x: x[0].depth)]
+
+
+def apply_doc_rates(utt: Utterance, doc) -> Utterance:
+    """The document's x-rate tags (paper §8.1): the phones inside each (the innermost tag wins) spoken at
+    its rate, every later phone shifted."""
+    tagged = _rate_tags(utt, doc)
+    if not tagged:
+        return utt
+    starts, ends = utt.starts, utt.ends
+    dur = ends - starts
+    speech = np.array([p.base != "pause" for p in utt.phones])
+    scale = np.ones(len(dur))
+    for tag, inside in tagged:
+        spoken = inside & speech
+        total = float(dur[spoken].sum())
+        if spoken.any() and total > 0:
+            scale[inside] = (spoken.sum() / total) / tag.expressivity["rate"]
+    new = dur * scale
+    ends2 = starts[0] + np.cumsum(new)
+    starts2 = ends2 - new
+    phones = [p._replace(start=float(s0), end=float(e0)) for p, s0, e0 in zip(utt.phones, starts2, ends2)]
+    return Utterance(utt.lang, phones, utt.words, utt.text, utt.source)
+
+
+def segment_rates(utt: Utterance, doc) -> Optional[np.ndarray]:
+    """Per phone, the rate the lips take (paper §8.1): its x-rate tag's, else the rate of the speech
+    outside every such tag; None when no tag sets a rate."""
+    tagged = _rate_tags(utt, doc)
+    if not tagged:
+        return None
+    out = np.full(len(utt.phones), np.nan)
+    for tag, inside in tagged:
+        out[inside] = tag.expressivity["rate"]
+    speech = np.array([p.base != "pause" for p in utt.phones])
+    rest = speech & np.isnan(out)
+    total = float((utt.ends - utt.starts)[rest].sum())
+    own = rest.sum() / total if total > 0 else utt.speech_rate()
+    return np.where(np.isnan(out), own, out)
+
+
 def minor_pause(lk) -> float:
     sp = lk.speech
     if sp is not None and "," in sp.durations.pauses:
@@ -126,6 +176,9 @@ def minor_pause(lk) -> float:
 
 
 def apply_doc_pauses(utt: Utterance, doc, lk) -> tuple[Utterance, list]:
+    """The document's own timing on the speech: its x-rate tags (apply_doc_rates; the CLI refuses them
+    with Festival, whose audio they would not match), then its <pause>s and <boundary>s."""
+    utt = apply_doc_rates(utt, doc)
     events = list(doc.pauses) + [(p, minor_pause(lk)) for p in doc.boundaries]
     return insert_pauses(utt, events) if events else (utt, [])
 

@@ -5,7 +5,10 @@ expressivity attributes (§5) on every tag. Attribute values: a tuple = enumerat
 from __future__ import annotations
 
 EXPRESSIVITY = {"delay": None, "duration": None, "onset": None, "offset": None, "intensity": None,
-                "tension": ("strong", "normal", "light"), "articulation": ("hyper", "medium", "hypo")}
+                "tension": ("strong", "normal", "light"), "articulation": ("hyper", "medium", "hypo"),
+                "x-rate": None}
+# x-rate (a moue extension, not APML): the speech rate of the tag's text in phones/s (paper §8.1); the
+# built-in timing speaks it at that rate and the lips follow (docs/apml.md)
 
 _BELIEF = ("gen-spec", "cause-effect", "solutionhood", "suggestion", "modifier", "justification", "contrast")
 _PERFORMATIVES = ("greet", "question", "inform", "paraphrase", "suggest", "implore", "order", "propose", "warn",

@@ -94,6 +94,7 @@ def _keypoint_chain(kb, st, s: int, slot: int, pi: int) -> list[str]:
             if ev["params"] == "faps" or PARAMS[pi] in ev["params"]:
                 lines.append(f"      correlation: rule {ev['rule']} @ {ev['origin']}")
         elif ev["pass"] == "speech_rate":
+            d = {k: (v[s] if isinstance(v, np.ndarray) else v) for k, v in d.items()}   # per segment (x-rate)
             comp = f", bilabial compression x{d['compression']:.3f}" if d.get("compression", 1.0) != 1.0 else ""
             lines.append(f"      speech_rate: {d['rate']:.2f} phones/s = {d['ratio']:.2f} x normal, factor "
                          f"{d['factor']:.3f}{comp} @ {ev['origin']}")

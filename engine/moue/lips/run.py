@@ -48,7 +48,8 @@ def build_state(kb, utt: Utterance, *, emotion: str = "neutral", emotions: Optio
                 tension: Optional[str] = None, articulation: Optional[str] = None, fps: float = 25.0,
                 rate: Optional[float] = None, trace: bool = False,
                 tensions: Optional[Sequence[Optional[str]]] = None,
-                articulations: Optional[Sequence[Optional[str]]] = None, course=None) -> LipState:
+                articulations: Optional[Sequence[Optional[str]]] = None, course=None,
+                rates: Optional[np.ndarray] = None) -> LipState:
     """emotion: for every segment; emotions: one name per segment (overrides); course: the temporal
     course of the emotion (moue.lips.emotion_course.Course: per segment a mix of named weights; the
     envelopes are the transitions). tension/articulation: for every segment (else each emotion's
@@ -105,7 +106,7 @@ def build_state(kb, utt: Utterance, *, emotion: str = "neutral", emotions: Optio
     return LipState(lang=lang, base=base, stressed=stressed, start=utt.starts.copy(), end=utt.ends.copy(),
                     emotion_weights=weights, tension=tens, articulation=arts, fps=fps, rate=rate,
                     trace=Trace() if trace else None, emotion_names=order, emotion_of=which, steady=pure,
-                    named_weights=distinct,
+                    named_weights=distinct, rates=rates,
                     emotion_sources=course.sources if course is not None and trace else None)
 
 

@@ -42,6 +42,7 @@ class LipState:
     articulation: np.ndarray
     fps: float = 25.0
     rate: Optional[float] = None          # given speech rate (phones/s); None: measured
+    rates: Optional[np.ndarray] = None    # (n,) per segment (a document's x-rate tags), else None
     trace: Optional[Trace] = None
     emotion_names: list = field(default_factory=list)    # the named emotions in use
     emotion_of: Optional[np.ndarray] = None   # (n,) index into emotion_names
