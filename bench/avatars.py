@@ -58,7 +58,7 @@ def main() -> None:
         print(f"moue animate -o x.fap, {utt.duration / 60:.1f} min of speech: {t_fap:.2f} s (speech timing "
               f"{t_timing:.2f} s, the rest {t_after:.2f} s)")
         res = animate(kb, utt, doc)
-        t_av, a = best(lambda: avatar(kb, dense_ints(res.table), 25.0, utt))
+        t_av, a = best(lambda: avatar(kb, None, 25.0, utt, table=res.table))
         print(f"controls and cues (shared by every format): {t_av:.2f} s ({t_av / t_fap:.0%} of animate)")
         for fmt, ext in FORMATS:
             dt, text = best(lambda: render(a, fmt, Path("x" + ext)))

@@ -486,9 +486,9 @@ def cmd_animate(args) -> int:
     elif fmt == "csv":
         data = timeline_csv(result)
     else:
-        from moue.targets.export import avatar, dense_ints, render
+        from moue.targets.export import avatar, render
         sound = args.wav.name if args.wav is not None else ""
-        data = render(avatar(load(args), dense_ints(result.table), args.fps, result.utt, sound), fmt, args.out,
+        data = render(avatar(load(args), None, args.fps, result.utt, sound, table=result.table), fmt, args.out,
                       args.dat_fps)
     with outputs:                       # everything is computed: only now are the outputs written, all or none
         outputs.put(out_key, data)

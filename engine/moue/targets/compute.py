@@ -20,10 +20,17 @@ class Sources:
     """The sources a mapping term may name, per frame (F,): FAPs (FAPU), lip parameters (mm, the FAP
     face.yaml drives with them, divided by its gain), opening and protrusion (mm)."""
 
-    def __init__(self, kb, values: np.ndarray):
-        # (F, 68), column i = FAP i + 1; kept FAP-major (a row per FAP: contiguous, fast to compute on),
-        # without a copy when ``values`` is a transposed FAP-major array (export.dense_ints)
-        self.rows = np.ascontiguousarray(np.asarray(values, dtype=np.float64).T)
+    def __init__(self, kb, values: Optional[np.ndarray] = None, table=None):
+        """``values``: (F, 68), column i = FAP i + 1 (a .fap file's frames); or ``table``: a FapTable,
+        whose FAP-major rows are read as written (rounded), without a dense (68, F) copy."""
+        if table is not None:
+            self.rows = np.rint(table.rows)                     # (used, F)
+            self._row = {num: k for k, num in enumerate(table.used)}
+        else:
+            # kept FAP-major (a row per FAP: contiguous, fast to compute on), without a copy when
+            # ``values`` is a transposed FAP-major array (export.dense_ints)
+            self.rows = np.ascontiguousarray(np.asarray(values, dtype=np.float64).T)
+            self._row = {num: num - 1 for num in range(1, 69)}
         self.n_frames = self.rows.shape[1]
         self._param: dict[str, tuple[int, float]] = {}
         for entry in kb.face.lips:
@@ -35,9 +42,13 @@ class Sources:
     def frames(self, a: int, b: int) -> "Sources":
         """The same sources over frames a..b-1 (a view)."""
         part = object.__new__(Sources)
-        part.rows, part._param, part._cache = self.rows[:, a:b], self._param, {}
+        part.rows, part._row, part._param, part._cache = self.rows[:, a:b], self._row, self._param, {}
         part.n_frames = part.rows.shape[1]
         return part
+
+    def fap(self, num: int) -> np.ndarray:
+        k = self._row.get(num)
+        return self.rows[k] if k is not None else np.zeros(self.n_frames)
 
     def __call__(self, name: str) -> np.ndarray:
         hit = self._cache.get(name)
@@ -49,9 +60,9 @@ class Sources:
             out = (self("UP") + self("LP")) / 2
         elif name in self._param:
             num, gain = self._param[name]
-            out = self.rows[num - 1] / gain
+            out = self.fap(num) / gain
         else:
-            out = self.rows[faps.BY_NAME[name].number - 1]
+            out = self.fap(faps.BY_NAME[name].number)
         self._cache[name] = out
         return out
 

@@ -51,9 +51,10 @@ def dense_ints(table) -> np.ndarray:
     return out.T
 
 
-def avatar(kb, values: np.ndarray, fps: float, utt=None, sound: str = "") -> Avatar:
-    """The controls of FAP frames (integers, as written), with the phonemes of ``utt`` when known."""
-    src = C.Sources(kb, values)
+def avatar(kb, values: np.ndarray, fps: float, utt=None, sound: str = "", table=None) -> Avatar:
+    """The controls of FAP frames (integers, as written: ``values`` (F, 68), or a FapTable ``table``),
+    with the phonemes of ``utt`` when known."""
+    src = C.Sources(kb, values, table)
     weights = C.arkit_weights(kb, src)
     n = src.n_frames
     duration = max((n - 1) / fps, utt.duration if utt is not None else 0.0) if n else 0.0
