@@ -20,7 +20,7 @@ import time
 import tracemalloc
 from pathlib import Path
 
-from moue.animate import animate
+from moue.pipeline import animate
 from moue.apml.parse import parse_apml
 from moue.apml.timing import apply_doc_pauses
 from moue.io.fapfile import fap_blocks

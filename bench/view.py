@@ -22,7 +22,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 from animate import document  # noqa: E402  (bench/animate.py: the same long documents)
 
 from moue import faps  # noqa: E402
-from moue.animate import animate  # noqa: E402
+from moue.pipeline import animate  # noqa: E402
 from moue.apml.parse import parse_apml  # noqa: E402
 from moue.apml.timing import apply_doc_pauses  # noqa: E402
 from moue.kb.load import load_kb  # noqa: E402

@@ -13,7 +13,7 @@ from hypothesis import strategies as hs
 from hypothesis.extra import numpy as hnp
 
 from conftest import EXAMPLES, ROOT
-from moue.animate import animate
+from moue.pipeline import animate
 from moue.apml.parse import parse_apml
 from moue.apml.timing import apply_doc_pauses, tag_time
 from moue.errors import MoueError

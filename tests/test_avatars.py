@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 from conftest import EXAMPLES, ROOT
-from moue.animate import animate
+from moue.pipeline import animate
 from moue.kb.model.names import PARAMS
 from moue.speech.builtin import text_to_utterance
 from moue.targets.export import avatar, dense_ints, render

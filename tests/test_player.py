@@ -15,7 +15,7 @@ from hypothesis import strategies as hs
 
 from conftest import EXAMPLES
 from moue import faps
-from moue.animate import animate
+from moue.pipeline import animate
 from moue.player.geometry import MNS0, geometry
 from moue.player.raster import Painter
 from moue.speech.builtin import text_to_utterance

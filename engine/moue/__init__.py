@@ -7,3 +7,15 @@ paper on expressivity in the Greta agent: facial expressions with onset/apex/off
 """
 
 __version__ = "0.1.0"
+
+
+def animate(input=None, **options):
+    """Animate an APML document, a .txt file, ``text=`` or ``timing=``: see moue.api (docs/batch.md)."""
+    from moue.api import animate as _animate
+    return _animate(input, **options)
+
+
+def load_kb(path=None, lang=None):
+    """The knowledge base a command would use (or the one at ``path``): see moue.api."""
+    from moue.api import load_kb as _load_kb
+    return _load_kb(path, lang)

@@ -191,6 +191,18 @@ def build_parser() -> argparse.ArgumentParser:
                    "built-in and Festival timing)")
     _kb_arg(p)
 
+    p = sub.add_parser("batch", help="many animations: a CSV/JSONL manifest, a folder or a glob -> OUT_DIR "
+                       "(parallel, resumable, with a report; docs/batch.md)")
+    p.add_argument("manifest", help="a CSV or JSONL manifest of items, a folder, or a quoted glob of input files")
+    p.add_argument("-o", "--out", type=Path, required=True, help="the output folder")
+    p.add_argument("-j", "--jobs", type=int, default=os.cpu_count() or 1,
+                   help="worker processes (default: the number of cores)")
+    p.add_argument("--backend", choices=("process", "ray"), default="process",
+                   help="process: a local pool; ray: Ray tasks (pip install 'moue[ray]')")
+    p.add_argument("--ray-address", default=None, help="the Ray cluster (default: $RAY_ADDRESS, else a local one)")
+    p.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
+    _kb_arg(p)
+
     p = sub.add_parser("animate", help="APML, text or timed phonemes -> MPEG-4 FAP timeline (.fap, JSON, CSV)")
     p.add_argument("input", nargs="?", type=Path, default=None,
                    help="an APML document (or a plain-text file ending in .txt); - reads stdin")

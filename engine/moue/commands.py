@@ -243,7 +243,7 @@ def cmd_explain(args) -> int:
         _check_at(args, len(st.frames))
         print(explain(kb, utt, st, args.at, args.param))
         return 0
-    from moue.animate import animate
+    from moue.pipeline import animate
     from moue.face.explain import explain_fap
     kb = load(args)
     doc = None
@@ -397,12 +397,12 @@ def document_language(args, doc) -> None:
                             f"the knowledge base ({', '.join(have)}); give --lang" + did_you_mean(doc.lang, have)))
 
 
-def _animation(args, want_audio: bool = False):
+def animation_job(args, want_audio: bool = False):
     """The animation of an animate-like command: (Result, ApmlDoc or None, WAV bytes or None).
 
     Inputs: an APML document, a .txt file, --text, or --timing; speech from --speech. The audio is
     Festival's, with the document's <pause>s inserted, when ``want_audio`` (and --speech festival)."""
-    from moue.animate import animate
+    from moue.pipeline import animate
     from moue.speech.timing import read_text
     doc, text, path = None, args.text, "<text>"
     if args.input is not None and args.text is not None:
@@ -467,10 +467,25 @@ def _check_rates(doc, args) -> None:
                                 "built-in timing; Festival speaks one rate per text: give --rate"))
 
 
+def output_data(args, result, fmt: str, name: str, sound: str = "", out=None):
+    """The bytes (or text, or blocks of bytes) of one output format of an animation: what `moue animate`,
+    the Python API and `moue batch` write."""
+    if fmt == "fap":
+        from moue.io.fapfile import fap_blocks
+        return fap_blocks(result.table, args.fps, name)
+    if fmt == "json":
+        from moue.io.timeline import timeline_json
+        return timeline_json(result)
+    if fmt == "csv":
+        from moue.io.timeline import timeline_csv
+        return timeline_csv(result)
+    from moue.targets.export import avatar, render
+    return render(avatar(load(args), None, args.fps, result.utt, sound, table=result.table), fmt,
+                  out if out is not None else Path(name + ".json"), args.dat_fps)
+
+
 def cmd_animate(args) -> int:
     from moue.io.atomic import Outputs
-    from moue.io.fapfile import fap_blocks
-    from moue.io.timeline import timeline_csv, timeline_json
 
     from moue.targets.export import pick_format
     fmt = pick_format(args.format, args.out)
@@ -478,18 +493,10 @@ def cmd_animate(args) -> int:
     outputs = Outputs(inputs=[args.input, args.timing])     # checked before any work is done
     out_key = outputs.add(args.out)
     wav_key = outputs.add(args.wav) if args.wav is not None else None
-    result, _, audio = _animation(args, want_audio=wav_key is not None)
-    if fmt == "fap":
-        data = fap_blocks(result.table, args.fps, args.out.stem)
-    elif fmt == "json":
-        data = timeline_json(result)
-    elif fmt == "csv":
-        data = timeline_csv(result)
-    else:
-        from moue.targets.export import avatar, render
-        sound = args.wav.name if args.wav is not None else ""
-        data = render(avatar(load(args), None, args.fps, result.utt, sound, table=result.table), fmt, args.out,
-                      args.dat_fps)
+    result, _, audio = animation_job(args, want_audio=wav_key is not None)
+    name = args.out.stem if str(args.out) != "-" else "moue"
+    data = output_data(args, result, fmt, name, args.wav.name if args.wav is not None else "",
+                       None if str(args.out) == "-" else args.out)
     with outputs:                       # everything is computed: only now are the outputs written, all or none
         outputs.put(out_key, data)
         if wav_key is not None:
@@ -542,7 +549,7 @@ def _show(args):
     if args.input is not None and args.input.suffix.lower() in TIMELINES:
         show = from_file(args.input, audio)
     else:
-        result, doc, festival_audio = _animation(args, want_audio=True)      # (--wav here is an input, read above)
+        result, doc, festival_audio = animation_job(args, want_audio=True)      # (--wav here is an input, read above)
         show = from_result(result, doc, festival_audio or audio)
     if args.wav is not None:
         warning = check_audio_length(show, str(args.wav), seconds)
@@ -646,3 +653,28 @@ def cmd_preview(args) -> int:
     write_output(args.out, preview(stream.values, stream.fps, args.out, every), inputs=[args.fap])
     _summary(args, f"{args.out}: {len(range(0, len(stream.values), every))} of {len(stream.values)} frames")
     return 0
+
+
+def cmd_batch(args) -> int:
+    """`moue batch`: every item of a manifest, in parallel (moue.batch)."""
+    import time
+
+    from moue.batch import read_manifest, run, write_report
+    if args.jobs < 1:
+        raise MoueError(Problem("--jobs", 1, 1, "IN010", f"at least 1 worker, not {args.jobs}"), exit_code=2)
+    items = read_manifest(args.manifest)
+    t0 = time.perf_counter()
+    from moue.kb.load.kbase import default_kb_dir
+    root = Path(args.kb) if args.kb is not None else default_kb_dir()
+    results = run(items, args.out, root, args.jobs, args.backend, args.ray_address,
+                  progress=not args.quiet and sys.stderr.isatty())
+    report = write_report(results, args.out)
+    seconds = time.perf_counter() - t0
+    count = {s: sum(r["status"] == s for r in results) for s in ("ok", "skipped", "failed")}
+    for r in results:
+        if r["status"] == "failed":
+            print(f"{r['id']}: {r['error']}", file=sys.stderr)
+    print(f"moue batch: {len(results)} item(s): {count['ok']} done, {count['skipped']} already done, "
+          f"{count['failed']} failed in {seconds:.1f} s ({len(results) / max(seconds, 1e-9):.1f} items/s); "
+          f"report {report}", file=sys.stderr)
+    return 1 if count["failed"] else 0

@@ -13,7 +13,7 @@ neutral and becomes the smile as the smile appears, and lets it go as it fades.
 Intensity is continuous (§5 "intensity"): w(emotion, x) interpolates linearly between neutral at 0,
 the blends of rules/emotions.yaml `intensity_blends` at their declared intensities (Table 1's
 mild-joy at 0.5) and the pure emotion at 1; beyond 1 it continues along neutral -> pure (anger at 1.5,
-Fig. 4: tighter lips, teeth clenched). The FAP range check of moue.animate keeps it within a face.
+Fig. 4: tighter lips, teeth clenched). The FAP range check of moue.pipeline keeps it within a face.
 """
 
 from __future__ import annotations

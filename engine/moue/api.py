@@ -1,0 +1,117 @@
+"""The Python API: what `moue animate` does, without a shell (docs/batch.md "Python").
+
+    import moue
+    kb = moue.load_kb()                                  # the KB a command would use (or a folder)
+    anim = moue.animate("examples/anger.apml", kb=kb)    # or text="...", timing="rec.TextGrid"
+    anim.data("fap")                                     # bytes of the .fap file; "json", "csv", "livelink", ...
+    anim.write("anger.fap")                              # all-or-nothing, as the CLI writes
+
+The options are the CLI's, by the same names (lang, speech, emotion, lip_emotion, intensity, tension,
+articulation, rate, fps, tier, alphabet, dat_fps). The CLI and `moue batch` run this same code:
+moue.commands.animation_job does the work for all three.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Optional, Union
+
+PathLike = Union[str, Path]
+
+
+@dataclass
+class Job:
+    """One animation, with the options of `moue animate` (attribute names as the CLI's)."""
+
+    input: Optional[Path] = None
+    text: Optional[str] = None
+    timing: Optional[Path] = None
+    lang: Optional[str] = None
+    speech: str = "builtin"
+    emotion: Optional[str] = None
+    lip_emotion: Optional[str] = None
+    intensity: Optional[float] = None
+    tension: Optional[str] = None
+    articulation: Optional[str] = None
+    rate: Optional[float] = None
+    fps: float = 25.0
+    tier: Optional[str] = None
+    alphabet: Optional[str] = None
+    dat_fps: float = 24.0
+    kb: Optional[Path] = None
+    audio: bool = False                      # with speech="festival": keep Festival's WAV
+    command: str = "animate"
+    quiet: bool = True
+    wav: Optional[Path] = None               # (the CLI's --wav; the API keeps the audio in memory)
+    lang_given: bool = field(default=False, repr=False)
+
+
+@dataclass
+class Animation:
+    """The result of an animation: the FAP timeline (``result.table``), its phonemes (``result.utt``),
+    the expression instances, and Festival's audio (WAV bytes) when asked for."""
+
+    job: Job
+    result: object
+    audio: Optional[bytes] = None
+
+    def data(self, fmt: str = "fap", name: str = "moue", sound: str = "") -> bytes | str:
+        """The text (or bytes) of an output format: fap, json, csv, or an avatar format (docs/avatars.md)."""
+        from moue.commands import output_data
+        out = output_data(self.job, self.result, fmt, name, sound)
+        return out if isinstance(out, (bytes, str)) else b"".join(out)
+
+    def write(self, path: PathLike, fmt: Optional[str] = None, wav: Optional[PathLike] = None) -> None:
+        """Write the output (format from ``fmt`` or the extension), and the audio to ``wav``: all or none."""
+        from moue.io.atomic import Outputs
+        from moue.targets.export import pick_format
+        path = Path(path)
+        fmt = pick_format(fmt, path)
+        outputs = Outputs(inputs=[self.job.input, self.job.timing])
+        key = outputs.add(path)
+        wkey = outputs.add(Path(wav)) if wav is not None else None
+        data = self.data(fmt, path.stem, Path(wav).name if wav is not None else "")
+        with outputs:
+            outputs.put(key, data)
+            if wkey is not None:
+                outputs.put(wkey, self.audio or b"")
+
+    @property
+    def table(self):
+        return self.result.table
+
+
+def load_kb(path: Optional[PathLike] = None, lang: Optional[str] = None):
+    """The knowledge base a command would use: ``path``, else $MOUE_KB, the nearest workspace, the
+    shipped one (validated once, then read from its snapshot). ``lang``: load only that language."""
+    from moue.kb.load.snapshot import cached_kb
+    from moue.kb.load.workspace import discover
+    root, _, _ = discover(Path(path) if path is not None else None, "load_kb")
+    return cached_kb(root, lang)              # (root None: the shipped KB)
+
+
+def job(input: Optional[PathLike] = None, **options) -> Job:
+    """A Job from keyword options (the CLI's names), with the KB and default language resolved."""
+    from moue.kb.load.workspace import discover
+    kb = options.get("kb")
+    if kb is not None and not isinstance(kb, (str, Path)):    # a loaded KB (load_kb): its folder
+        options["kb"] = kb.root
+    j = Job(input=Path(input) if input is not None else None, **options)
+    for name in ("timing", "kb"):
+        if getattr(j, name) is not None:
+            setattr(j, name, Path(getattr(j, name)))
+    root, _, manifest = discover(j.kb, "kb")
+    j.kb = root
+    j.lang_given = j.lang is not None
+    if j.lang is None:
+        j.lang = (manifest or {}).get("default_language", "it")
+    return j
+
+
+def animate(input: Optional[PathLike] = None, **options) -> Animation:
+    """Animate an APML document, a .txt file, ``text=`` or ``timing=`` (see the module docstring)."""
+    from moue.commands import animation_job
+    j = job(input, **options)
+    result, _, audio = animation_job(j, want_audio=j.audio)
+    return Animation(j, result, audio)

@@ -1,0 +1,298 @@
+"""`moue batch MANIFEST -o OUT_DIR`: many animations at once (docs/batch.md).
+
+The manifest is a CSV or JSONL file of items (an input file or a text, and per-item options), or a
+folder / a glob of input files. Each item is one `moue animate` run (moue.api's Job, the CLI's own
+code) writing OUT_DIR/<id>.<ext> per format, all or none. Items run in worker processes that load the
+KB once (`-j N`), or as Ray tasks (`--backend ray`); either way the same function, `run_item`, runs.
+
+Resumable: next to its outputs an item leaves OUT_DIR/.moue-batch/<id>.json with a key over its input
+bytes, its options, the KB's files and moue's version; a rerun skips an item whose key matches and
+whose outputs exist. One failing item never stops the others; the report (OUT_DIR/report.jsonl, one
+line per item in manifest order: id, status, error `file:line:col: ...`, outputs, seconds) is written
+at the end, and the exit code is 0 only if every item succeeded (or was already done).
+"""
+
+from __future__ import annotations
+
+import csv
+import glob
+import hashlib
+import io
+import json
+import os
+import time
+from pathlib import Path
+from typing import Optional
+
+from moue.errors import MoueError, Problem, did_you_mean
+
+#: manifest columns -> type; "format" is a list (comma-separated in CSV)
+FIELDS = {"id": str, "input": str, "text": str, "timing": str, "lang": str, "speech": str, "emotion": str,
+          "lip_emotion": str, "intensity": float, "tension": str, "articulation": str, "rate": float,
+          "fps": float, "format": list, "wav": bool}
+INPUT_SUFFIXES = (".apml", ".xml", ".txt")
+TIMING_SUFFIXES = (".textgrid", ".pho", ".lab", ".tsv")
+EXTENSION = {"fap": ".fap", "json": ".json", "csv": ".csv", "livelink": ".csv", "arkit": ".arkit.json",
+             "talkinghead": ".talkinghead.json", "oculus": ".oculus.json", "rhubarb": ".rhubarb.json",
+             "moho": ".dat", "polly": ".marks"}
+STATE = ".moue-batch"
+
+
+# -- the manifest ------------------------------------------------------------------------------------
+def read_manifest(spec: str) -> list[dict]:
+    """Items of a CSV/JSONL manifest, a folder or a glob: dicts of FIELDS, paths made absolute."""
+    path = Path(spec)
+    if path.is_dir() or any(c in spec for c in "*?["):
+        files = sorted(p for p in (path.iterdir() if path.is_dir() else map(Path, glob.glob(spec)))
+                       if p.is_file() and p.suffix.lower() in INPUT_SUFFIXES + TIMING_SUFFIXES)
+        if not files:
+            raise MoueError(Problem(spec, 1, 1, "IN001", "no input files (.apml .xml .txt .TextGrid .pho .lab .tsv)"))
+        items = [{"input" if p.suffix.lower() in INPUT_SUFFIXES else "timing": str(p.resolve()), "_line": 1}
+                 for p in files]
+        base = None
+    elif not path.is_file():
+        raise MoueError(Problem(spec, 1, 1, "IN001", "no such manifest file or folder"))
+    else:
+        text = path.read_text(encoding="utf-8")
+        items = _jsonl(text, spec) if path.suffix.lower() in (".jsonl", ".ndjson") else _csv(text, spec)
+        base = path.resolve().parent
+    seen: dict[str, int] = {}
+    for item in items:
+        _check(item, spec, base)
+        item["_where"] = spec
+        if item["id"] in seen:
+            raise MoueError(Problem(spec, item["_line"], 1, "IN010", f"the id '{item['id']}' is also item "
+                                    f"{seen[item['id']]}'s (ids name the outputs)"))
+        seen[item["id"]] = item["_line"]
+    return items
+
+
+def _jsonl(text: str, spec: str) -> list[dict]:
+    out = []
+    for n, line in enumerate(text.splitlines(), 1):
+        if not line.strip():
+            continue
+        try:
+            obj = json.loads(line)
+        except json.JSONDecodeError as exc:
+            raise MoueError(Problem(spec, n, exc.colno, "IN002", f"not JSON: {exc.msg}")) from None
+        if not isinstance(obj, dict):
+            raise MoueError(Problem(spec, n, 1, "IN002", "each line is a JSON object"))
+        obj["_line"] = n
+        out.append(obj)
+    return out
+
+
+def _csv(text: str, spec: str) -> list[dict]:
+    rows = list(csv.reader(io.StringIO(text)))
+    if not rows:
+        raise MoueError(Problem(spec, 1, 1, "IN001", "an empty manifest"))
+    head = [h.strip() for h in rows[0]]
+    for i, h in enumerate(head):
+        if h not in FIELDS:
+            raise MoueError(Problem(spec, 1, 1, "IN010", f"unknown column '{h}'" + did_you_mean(h, FIELDS)
+                                    + f"; the columns are {', '.join(FIELDS)}"))
+    out = []
+    for n, row in enumerate(rows[1:], 2):
+        if not any(c.strip() for c in row):
+            continue
+        if len(row) != len(head):
+            raise MoueError(Problem(spec, n, 1, "IN002", f"{len(row)} cells, the header has {len(head)}"))
+        item = {h: c.strip() for h, c in zip(head, row) if c.strip()}
+        if "format" in item:
+            item["format"] = [f.strip() for f in item["format"].split(",") if f.strip()]
+        item["_line"] = n
+        out.append(item)
+    return out
+
+
+def _check(item: dict, spec: str, base: Optional[Path]) -> None:
+    line = item["_line"]
+    for k, v in list(item.items()):
+        if k.startswith("_"):
+            continue
+        if k not in FIELDS:
+            raise MoueError(Problem(spec, line, 1, "IN010", f"unknown field '{k}'" + did_you_mean(k, FIELDS)))
+        want = FIELDS[k]
+        try:
+            if want is float:
+                item[k] = float(v)
+            elif want is bool:
+                item[k] = v if isinstance(v, bool) else str(v).lower() in ("1", "true", "yes")
+            elif want is list:
+                item[k] = [v] if isinstance(v, str) else [str(x) for x in v]
+            else:
+                item[k] = str(v)
+        except (TypeError, ValueError):
+            raise MoueError(Problem(spec, line, 1, "IN010", f"{k}: not a number: {v!r}")) from None
+    sources = [k for k in ("input", "text", "timing") if k in item]
+    if len(sources) != 1:
+        raise MoueError(Problem(spec, line, 1, "IN010", "each item has one of input, text or timing"))
+    for k in ("input", "timing"):
+        if k in item and base is not None and not Path(item[k]).is_absolute():
+            item[k] = str((base / item[k]).resolve())
+    for f in item.get("format", []):
+        if f not in EXTENSION:
+            raise MoueError(Problem(spec, line, 1, "IN010", f"unknown format '{f}'" + did_you_mean(f, EXTENSION)))
+    if "id" not in item:
+        item["id"] = Path(item.get("input") or item.get("timing")).stem if "text" not in item else f"item{line}"
+    if not item["id"] or "/" in item["id"] or item["id"].startswith("."):
+        raise MoueError(Problem(spec, line, 1, "IN010", f"the id {item['id']!r} cannot name a file"))
+
+
+# -- one item (the same function for every backend) ------------------------------------------------------
+def kb_hash(root: Path) -> str:
+    """A digest of the KB's files (an edit reruns the items it may change)."""
+    h = hashlib.sha256()
+    for top in ("rules", "expressions", "visemes"):
+        for f in sorted((Path(root) / top).rglob("*")):
+            if f.is_file() and "__pycache__" not in f.parts:
+                h.update(str(f.relative_to(root)).encode() + b"\0" + f.read_bytes() + b"\0")
+    return h.hexdigest()
+
+
+def outputs_of(item: dict, out_dir: Path) -> dict[str, Path]:
+    formats = item.get("format") or ["fap"]
+    out = {f: out_dir / (item["id"] + EXTENSION[f]) for f in formats}
+    if item.get("wav"):
+        out["wav"] = out_dir / (item["id"] + ".wav")
+    return out
+
+
+def _key(item: dict, kbh: str) -> str:
+    from moue import __version__
+    h = hashlib.sha256()
+    opts = {k: v for k, v in item.items() if not k.startswith("_")}
+    h.update(json.dumps(opts, sort_keys=True).encode() + kbh.encode() + __version__.encode())
+    for k in ("input", "timing"):
+        if k in item:
+            h.update(Path(item[k]).read_bytes())
+    return h.hexdigest()
+
+
+def run_item(item: dict, out_dir: str, kb_root: str, kbh: str) -> dict:
+    """Animate one item and write its outputs (all or none) and its state; never raises."""
+    t0 = time.perf_counter()
+    out_dir = Path(out_dir)
+    outs = outputs_of(item, out_dir)
+    report = {"id": item["id"], "line": item["_line"], "outputs": [str(p) for p in outs.values()]}
+    state = out_dir / STATE / f"{item['id']}.json"
+    try:
+        key = _key(item, kbh)
+        if state.is_file() and all(p.is_file() for p in outs.values()):
+            try:
+                if json.loads(state.read_text()).get("key") == key:
+                    return {**report, "status": "skipped", "seconds": round(time.perf_counter() - t0, 4)}
+            except (OSError, ValueError):
+                pass                      # a damaged state file: redo the item
+        _animate_item(item, outs, Path(kb_root), key, state)
+        status, error = "ok", None
+    except MoueError as exc:
+        status, error = "failed", " / ".join(_located(p, item) for p in exc.problems)
+    except Exception as exc:               # a bug in moue: reported, the batch goes on
+        status, error = "failed", f"internal error: {type(exc).__name__}: {exc}"
+    out = {**report, "status": status, "seconds": round(time.perf_counter() - t0, 4)}
+    if error:
+        out["error"] = error
+    return out
+
+
+def _located(p: Problem, item: dict) -> str:
+    """A problem of an item's option (the CLI would name the --option) is located at its manifest line."""
+    if p.path.startswith("--") or p.path in ("<text>", "moue animate"):
+        field = p.path.lstrip("-").replace("-", "_") if p.path.startswith("--") else "text"
+        return f"{item.get('_where', '<manifest>')}:{item['_line']}:1: {p.code} {field}: {p.message}"
+    return p.render()
+
+
+def _animate_item(item: dict, outs: dict[str, Path], kb_root: Path, key: str, state: Path) -> None:
+    from moue.api import job
+    from moue.commands import animation_job, output_data
+    from moue.io.atomic import Outputs
+    options = {k: item[k] for k in ("lang", "speech", "emotion", "lip_emotion", "intensity", "tension",
+                                    "articulation", "rate", "fps") if k in item}
+    j = job(item.get("input"), text=item.get("text"), timing=item.get("timing"), kb=kb_root,
+            audio=bool(item.get("wav")), **options)
+    if item.get("wav") and j.speech != "festival":
+        raise MoueError(Problem(item.get("input") or "<item>", 1, 1, "IN010", "wav: needs speech festival"))
+    result, _, audio = animation_job(j, want_audio=j.audio)
+    plan = Outputs(inputs=[j.input, j.timing])
+    keys = {f: plan.add(p) for f, p in outs.items()}
+    skey = plan.add(state)
+    data = {f: (audio if f == "wav" else output_data(j, result, f, item["id"], "", p)) for f, p in outs.items()}
+    with plan:
+        for f, k in keys.items():
+            plan.put(k, data[f])
+        plan.put(skey, json.dumps({"key": key, "outputs": [str(p) for p in outs.values()]}) + "\n")
+
+
+# -- backends ---------------------------------------------------------------------------------------------
+def _init_worker(kb_root: str) -> None:
+    """A worker loads the KB once (its snapshot), before its first item."""
+    from moue.kb.load.snapshot import cached_kb
+    cached_kb(Path(kb_root), None)
+
+
+def run(items: list[dict], out_dir: Path, kb_root: Path, jobs: int, backend: str = "process",
+        ray_address: Optional[str] = None, progress: bool = True) -> list[dict]:
+    from tqdm import tqdm
+    kbh = kb_hash(kb_root)
+    (out_dir / STATE).mkdir(parents=True, exist_ok=True)
+    bar = tqdm(total=len(items), unit="doc", disable=not progress, dynamic_ncols=True, file=None)
+    results: dict[int, dict] = {}
+
+    def done(i, r):
+        results[i] = r
+        bar.update(1)
+        bar.set_postfix_str(f"{sum(x['status'] == 'failed' for x in results.values())} failed", refresh=False)
+
+    try:
+        if backend == "ray":
+            _run_ray(items, out_dir, kb_root, kbh, ray_address, done)
+        elif jobs <= 1:
+            _init_worker(str(kb_root))
+            for i, item in enumerate(items):
+                done(i, run_item(item, str(out_dir), str(kb_root), kbh))
+        else:
+            from concurrent.futures import ProcessPoolExecutor, as_completed
+            import multiprocessing as mp
+            with ProcessPoolExecutor(max_workers=jobs, mp_context=mp.get_context("spawn"),
+                                     initializer=_init_worker, initargs=(str(kb_root),)) as pool:
+                futures = {pool.submit(run_item, item, str(out_dir), str(kb_root), kbh): i
+                           for i, item in enumerate(items)}
+                for fut in as_completed(futures):
+                    done(futures[fut], fut.result())
+    finally:
+        bar.close()
+    return [results[i] for i in sorted(results)]
+
+
+def _run_ray(items, out_dir: Path, kb_root: Path, kbh: str, address: Optional[str], done) -> None:
+    try:
+        import ray
+    except ImportError:
+        raise MoueError(Problem("--backend", 1, 1, "IN009", "the Ray backend needs Ray: pip install 'moue[ray]'"),
+                        exit_code=2) from None
+    address = address or os.environ.get("RAY_ADDRESS") or None
+    started = not ray.is_initialized()
+    if started:
+        import logging
+        ray.init(address=address, include_dashboard=False, log_to_driver=False, logging_level=logging.WARNING,
+                 runtime_env={"env_vars": {k: v for k, v in os.environ.items() if k.startswith("MOUE_")}})
+    try:
+        task = ray.remote(run_item)
+        pending = {task.remote(item, str(out_dir), str(kb_root), kbh): i for i, item in enumerate(items)}
+        while pending:
+            ready, _ = ray.wait(list(pending), num_returns=1)
+            for ref in ready:
+                done(pending.pop(ref), ray.get(ref))
+    finally:
+        if started:
+            ray.shutdown()
+
+
+def write_report(results: list[dict], out_dir: Path) -> Path:
+    from moue.io.atomic import write_output
+    path = out_dir / "report.jsonl"
+    write_output(path, "".join(json.dumps(r, ensure_ascii=False) + "\n" for r in results))
+    return path
