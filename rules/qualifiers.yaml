@@ -14,11 +14,6 @@ articulation:
   hyper:  {amplitude: 1.15}
   medium: {amplitude: 1.0}
   hypo:   {amplitude: 0.75}
-# An emotion change inside an utterance ramps over 0.25 s (within the 200-500 ms emotion onsets of
-# phonetics.md §6.2) instead of jumping at a segment boundary. This applies to per-segment emotion
-# lists given without an envelope (the Python API's `emotions=`); an APML affect follows its own
-# expression's onset and offset (docs/apml.md).
-emotion_transition: 0.25
 default_tension: normal
 default_articulation: medium
 # Paper §8.1: "at a fast speech rate, lip movement amplitude is reduced while at a slow rate it is

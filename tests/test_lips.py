@@ -354,31 +354,6 @@ def test_qualifiers_scale_values_by_segment_and_never_the_time(kb, monkeypatch, 
     assert (st.tension != st.tension[0]).any() and (st.articulation != st.articulation[0]).any()
 
 
-@given(hs.lists(hs.floats(0.02, 0.3), min_size=1, max_size=40), hs.integers(0, 2**32 - 1),
-       hs.sampled_from([0.05, 0.25, 0.6]))
-def test_emotion_ramps_are_window_means(durations, seed, seconds):
-    """window_means: a segment's weights are the mean of those of the segments whose centres lie
-    within +-seconds/2 of its centre, summed in order; segments not asked for keep their own."""
-    from moue.lips.run import _windows, window_means
-    rng = np.random.default_rng(seed)
-    ends = np.cumsum(durations)
-    starts = ends - np.array(durations)
-    w = rng.random((len(ends), 14))                       # two recorded emotions side by side
-    where = rng.random(len(ends)) < 0.6
-    got = w.copy()
-    window_means(got, *_windows(starts, ends, seconds), where.nonzero()[0])
-    centres = (starts + ends) / 2
-    for i in range(len(ends)):
-        if not where[i]:
-            assert np.array_equal(got[i], w[i])
-            continue
-        inside = [j for j in range(len(ends)) if centres[i] - seconds / 2 <= centres[j] <= centres[i] + seconds / 2]
-        total = w[inside[0]].copy()
-        for j in inside[1:]:
-            total = total + w[j]
-        assert np.array_equal(got[i], total / len(inside)), i
-
-
 @given(hs.lists(hs.tuples(hs.sampled_from(SYMBOLS), hs.floats(0.02, 0.25)), min_size=1, max_size=30))
 def test_vowel_coarticulation_in_blocks_equals_all_at_once(kb, spec):
     """consonant_groups computes BLOCK vowels at a time (cache-sized temporaries) and reads each

@@ -58,7 +58,7 @@ def test_snapshot_holds_the_validated_values(kb_copy, cache):
 def test_a_changed_file_is_validated_again_and_its_error_reported(kb_copy, cache, run, tmp_path):
     snapshot.runtime_kb(kb_copy, "it")
     qual = kb_copy / "rules/qualifiers.yaml"
-    qual.write_text(qual.read_text(encoding="utf-8").replace("emotion_transition:", "emotion_transitio:", 1),
+    qual.write_text(qual.read_text(encoding="utf-8").replace("default_tension:", "default_tensio:", 1),
                     encoding="utf-8")
     snapshot._CACHE.clear()
     out = tmp_path / "x.fap"
@@ -68,13 +68,13 @@ def test_a_changed_file_is_validated_again_and_its_error_reported(kb_copy, cache
 
 
 def test_a_changed_value_is_used(kb_copy, cache):
-    before = snapshot.runtime_kb(kb_copy, "it").qualifiers.emotion_transition
+    before = snapshot.runtime_kb(kb_copy, "it").qualifiers.default_tension
     qual = kb_copy / "rules/qualifiers.yaml"
     text = qual.read_text(encoding="utf-8")
-    line = next(l for l in text.splitlines() if l.startswith("emotion_transition:"))
-    qual.write_text(text.replace(line, "emotion_transition: 0.5", 1), encoding="utf-8")
+    line = next(l for l in text.splitlines() if l.startswith("default_tension:"))
+    qual.write_text(text.replace(line, "default_tension: strong", 1), encoding="utf-8")
     after = snapshot.runtime_kb(kb_copy, "it")
-    assert before != 0.5 and after.qualifiers.emotion_transition == 0.5
+    assert before != "strong" and after.qualifiers.default_tension == "strong"
 
 
 def test_a_new_language_folder_is_seen(kb_copy, cache, run):

@@ -108,7 +108,7 @@ def course(kb, utt, doc, spans, default: str, intensity: Optional[float], fps: f
     outer = key_of(kb, default, intensity)
     keys = [outer]
     weights = {outer: weights_at(kb, default, intensity)}
-    emotion = {outer: _qualifiers_of(kb, default)}
+    emotion = {outer: default}
     coef = np.zeros((n, 1))
     coef[:, 0] = 1.0
     sources = [[(outer, 1.0, "--emotion" if default != "neutral" or intensity not in (None, 1.0) else "default")]
@@ -136,7 +136,7 @@ def course(kb, utt, doc, spans, default: str, intensity: Optional[float], fps: f
             key = key_of(kb, ex.emotion, x)
             if key not in weights:
                 weights[key] = weights_at(kb, ex.emotion, x, where)
-                emotion[key] = _qualifiers_of(kb, ex.emotion)
+                emotion[key] = ex.emotion
                 keys.append(key)
                 coef = np.concatenate([coef, np.zeros((n, 1))], axis=1)
             k = keys.index(key)
@@ -150,9 +150,3 @@ def course(kb, utt, doc, spans, default: str, intensity: Optional[float], fps: f
                                f"{phase(e, centres[i], start, on, apex, fps)} (envelope {e:.2f})")
                         sources[i] = [(kk, c * (1 - e), w) for kk, c, w in sources[i]] + [(key, e, why)]
     return Course(keys, weights, emotion, coef, sources)
-
-
-def _qualifiers_of(kb, name: str) -> str:
-    """The emotion whose tension and articulation defaults a weight set takes: the named one itself
-    (emotions.yaml entries, blends included); an unknown name fails in weights_at first."""
-    return name

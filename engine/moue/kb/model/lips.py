@@ -171,9 +171,6 @@ class Qualifiers(Provenanced):
     default_tension: str = "normal"
     default_articulation: str = "medium"
     speech_rate: SpeechRateCurve
-    emotion_transition: float = Field(default=0.25, ge=0)
-    """A change of emotion inside an utterance ramps over this many seconds (segment weights are
-    averaged over a window of this length), so lip shapes never jump between emotion tables."""
 
 
 class PassSpec(Strict):
