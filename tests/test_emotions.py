@@ -123,10 +123,10 @@ def test_bad_qualifier_in_apml(run, tmp_path):
 def test_emotion_change_is_a_ramp_not_a_jump(kb, tmp_path):
     text = '<apml><theme>la mamma mostra il quadro</theme><rheme affect="joy">ama papà molto</rheme></apml>'
     doc, utt, res = run_doc(kb, tmp_path, text)
-    from moue.face.expressions import tag_spans
+    from moue.face.expressions import instantiate
     from moue.lips.emotion_course import course
     from moue.lips.run import build_state
-    mix = course(kb, utt, doc, tag_spans(kb, doc, utt), "neutral", None, 25.0)
+    mix = course(kb, utt, instantiate(kb, doc, utt, 25.0), "neutral", None, 25.0)
     joy = build_state(kb, utt, course=mix).emotion_weights["joy"][:, P["LW"]]   # what the run used
     first = utt.words[3].first_phone                    # 'ama': the rheme, where the smile starts
     top = int(np.flatnonzero(joy == 1)[0])              # the smile's apex
@@ -201,7 +201,7 @@ def test_intensity_is_continuous_and_hits_the_blend_at_its_anchor(kb):
     stressed = next(i for i, p in enumerate(utt.phones) if p.symbol == "a1")
     lw = []
     for x in (0.2, 0.4, 0.6, 0.8, 1.0, 1.2, 1.4, 1.6):
-        st = run_lips(kb, utt, course=course(kb, utt, None, None, "joy", x, 25.0))
+        st = run_lips(kb, utt, course=course(kb, utt, None, "joy", x, 25.0))
         lw.append(st.kp_v[stressed, APEX, P["LW"]])
     assert np.all(np.diff(lw) > 0), lw                       # joy widens the lips, more with intensity
     neutral = run_lips(kb, utt).kp_v[stressed, APEX, P["LW"]]

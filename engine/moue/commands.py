@@ -206,7 +206,7 @@ def _run_lips(args, trace=False):
     kb = load(args)
     utt = read_timing(kb, args.timing, args.lang, args.tier, args.alphabet)
     from moue.lips.emotion_course import course
-    mix = course(kb, utt, None, None, lip_emotion(args) or "neutral", args.intensity, args.fps, explain=trace)
+    mix = course(kb, utt, None, lip_emotion(args) or "neutral", args.intensity, args.fps, explain=trace)
     st = run_lips(kb, utt, course=mix, tension=args.tension,
                   articulation=args.articulation, fps=args.fps, rate=args.rate, trace=trace)
     return kb, utt, st

@@ -95,13 +95,14 @@ def animate(kb, utt: Utterance, doc=None, *, fps: float = 25.0, emotion: Optiona
     default = emotion or "neutral"
     spans = tag_spans(kb, doc, utt) if doc is not None else None
     tensions, articulations = lip_controls(kb, utt, doc, spans)
-    mix = course(kb, utt, doc, spans, default, intensity, fps, explain=trace)
+    instances = instantiate(kb, doc, utt, fps, spans) if doc is not None else []
+    # the lips carry each affect as the face does: the same instances (paper §5 on §7)
+    mix = course(kb, utt, instances, default, intensity, fps, explain=trace, path=doc.path if doc else "")
     from moue.apml.timing import segment_rates
     rates = segment_rates(utt, doc) if doc is not None and rate is None else None
     st = run_lips(kb, utt, course=mix, tension=tension, articulation=articulation,
                   fps=fps, rate=rate, tensions=tensions, articulations=articulations, trace=trace,
                   lean=not trace, rates=rates)
-    instances = instantiate(kb, doc, utt, fps, spans) if doc is not None else []
     if face and emotion is not None and emotion != "neutral":
         instances.insert(0, emotion_instance(kb, emotion, intensity if intensity is not None else 1.0, utt, fps))
     table = compose(kb, st, render(instances, len(st.frames), kb.face.overlap))

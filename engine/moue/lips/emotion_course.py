@@ -99,11 +99,11 @@ def phase(env: float, t: float, start: int, on: int, apex: int, fps: float) -> s
     return "onset" if t < (start + on) / fps else "offset"
 
 
-def course(kb, utt, doc, spans, default: str, intensity: Optional[float], fps: float,
-           explain: bool = False) -> Course:
+def course(kb, utt, instances, default: str, intensity: Optional[float], fps: float,
+           explain: bool = False, path: str = "") -> Course:
     """The lips' emotion of every segment of ``utt``: the outer ``default`` (at ``intensity``), and each
-    affect of ``doc`` with its envelope and intensity, outer tags first."""
-    from moue.face.expressions import timing
+    affect of the document: the face's own expression instances (moue.face.expressions.instantiate:
+    the same event, timing and intensity), outer tags first. ``path``: the document (for errors)."""
     n = len(utt.phones)
     outer = key_of(kb, default, intensity)
     keys = [outer]
@@ -113,40 +113,33 @@ def course(kb, utt, doc, spans, default: str, intensity: Optional[float], fps: f
     coef[:, 0] = 1.0
     sources = [[(outer, 1.0, "--emotion" if default != "neutral" or intensity not in (None, 1.0) else "default")]
                for _ in range(n)] if explain else None
-    if doc is None or not spans:
+    affects = [i for i in instances or () if i.emotion is not None and i.depth >= 0]
+    if not affects:
         return Course(keys, weights, emotion, coef, sources)
     centres = 0.5 * (utt.starts + utt.ends)
-    lib = kb.library
-    for span in sorted(spans, key=lambda s: s.tag.depth):
-        tag = span.tag
-        for meaning in span.meanings:
-            ex = lib.expressions[meaning]
-            if ex.emotion is None:
-                continue
-            x = tag.expressivity.get("intensity")
-            where = f"{doc.path}:{tag.line}"
-            start, on, apex, off = timing(span.t1 - span.t0, span.t0, ex, lib, tag.expressivity, fps)
-            if on + apex + off == 0:
-                continue
-            a, d = start / fps, (start + on + apex + off) / fps
-            lo, hi = int(centres.searchsorted(a, "left")), int(centres.searchsorted(d, "right"))
-            if hi <= lo:
-                continue
-            env = envelope_at(centres[lo:hi], start, on, apex, off, fps)
-            key = key_of(kb, ex.emotion, x)
-            if key not in weights:
-                weights[key] = weights_at(kb, ex.emotion, x, where)
-                emotion[key] = ex.emotion
-                keys.append(key)
-                coef = np.concatenate([coef, np.zeros((n, 1))], axis=1)
-            k = keys.index(key)
-            part = coef[lo:hi]
-            part *= (1.0 - env)[:, None]
-            part[:, k] += env
-            if sources is not None:
-                for i, e in zip(range(lo, hi), env.tolist()):
-                    if e > 0:
-                        why = (f"<{tag.name}> {where} affect {ex.emotion}, intensity {x if x is not None else 1:g}, "
-                               f"{phase(e, centres[i], start, on, apex, fps)} (envelope {e:.2f})")
-                        sources[i] = [(kk, c * (1 - e), w) for kk, c, w in sources[i]] + [(key, e, why)]
+    for inst in sorted(affects, key=lambda i: i.depth):
+        start, on, apex, off = inst.start, inst.onset, inst.apex, inst.offset
+        a, d = start / fps, (start + on + apex + off) / fps
+        lo, hi = int(centres.searchsorted(a, "left")), int(centres.searchsorted(d, "right"))
+        if hi <= lo:
+            continue
+        env = envelope_at(centres[lo:hi], start, on, apex, off, fps)
+        x = None if inst.intensity == 1.0 else inst.intensity
+        where = f"{path}:{inst.line}"
+        key = key_of(kb, inst.emotion, x)
+        if key not in weights:
+            weights[key] = weights_at(kb, inst.emotion, x, where)
+            emotion[key] = inst.emotion
+            keys.append(key)
+            coef = np.concatenate([coef, np.zeros((n, 1))], axis=1)
+        k = keys.index(key)
+        part = coef[lo:hi]
+        part *= (1.0 - env)[:, None]
+        part[:, k] += env
+        if sources is not None:
+            for i, e in zip(range(lo, hi), env.tolist()):
+                if e > 0:
+                    why = (f"<{inst.tag}> {where} affect {inst.emotion}, intensity {inst.intensity:g}, "
+                           f"{phase(e, centres[i], start, on, apex, fps)} (envelope {e:.2f})")
+                    sources[i] = [(kk, c * (1 - e), w) for kk, c, w in sources[i]] + [(key, e, why)]
     return Course(keys, weights, emotion, coef, sources)

@@ -60,7 +60,7 @@ def build_state(kb, utt: Utterance, *, emotion: str = "neutral", tension: Option
     stressed = utt.stressed.copy()
     if course is None:
         from moue.lips.emotion_course import course as course_of
-        course = course_of(kb, utt, None, None, emotion, None, fps)
+        course = course_of(kb, utt, None, emotion, None, fps)
     distinct = course.weights
     order = list(course.keys)
     which = course.coef.argmax(axis=1) if len(order) > 1 else np.zeros(n, np.int64)
