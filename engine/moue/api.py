@@ -43,7 +43,6 @@ class Job:
     audio: bool = False                      # with speech="festival": keep Festival's WAV
     command: str = "animate"
     quiet: bool = True
-    wav: Optional[Path] = None               # (the CLI's --wav; the API keeps the audio in memory)
     lang_given: bool = field(default=False, repr=False)
 
 
