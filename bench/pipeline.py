@@ -1,0 +1,110 @@
+"""Benchmark of issue #20 item 4: the 1-hour pipeline from a timing file, on one core.
+
+    python bench/pipeline.py [--profile]
+
+The input is a held-out phoneme sequence: the 255 words of tests/data/it_words_heldout.txt (never used to
+tune the built-in model), in sentences of 4-11 words drawn with a fixed seed, timed by the built-in model
+and written as the TSV of `moue phonemes` (SYMBOL, START, END). The first minute of it is the short file.
+
+What is timed is what `moue animate long.tsv -o long.fap` does after start-up, through the Python API
+(moue.animate + Animation.write: read the file, build the utterance, the face's behaviours, the lips,
+compose, write the .fap atomically). t(1 h) - t(1 min) cancels start-up and the first calls' caches.
+Prints both times, the difference as x real time, the traced peak (tracemalloc) of the 1-hour run, and the
+peak RSS of a fresh process that runs it (`moue animate` itself).
+"""
+
+from __future__ import annotations
+
+import gc
+import random
+import subprocess
+import sys
+import tempfile
+import time
+import tracemalloc
+from pathlib import Path
+
+import moue
+from moue.speech.builtin import text_to_utterance
+
+ROOT = Path(__file__).resolve().parents[1]
+RUNS = 5
+
+
+def heldout_text(minutes: float) -> str:
+    words = (ROOT / "tests" / "data" / "it_words_heldout.txt").read_text(encoding="utf-8").split()
+    rng = random.Random(20)
+    sentences = []
+    while len(sentences) * 3.45 < minutes * 60:       # a sentence of 4-11 words lasts about 3.45 s
+        sentences.append(" ".join(rng.choice(words) for _ in range(rng.randint(4, 11))) + ".")
+    return " ".join(sentences)
+
+
+def write_inputs(kb, tmp: Path) -> tuple[Path, Path, float, float]:
+    utt = text_to_utterance(kb.language("it"), heldout_text(61))
+    long_ = tmp / "long.tsv"
+    long_.write_text(utt.tsv(), encoding="utf-8")
+    lines = [line for line in utt.tsv().splitlines(keepends=True) if float(line.split("\t")[2]) <= 60.0]
+    short = tmp / "short.tsv"
+    short.write_text("".join(lines), encoding="utf-8")
+    return long_, short, utt.duration, float(lines[-1].split("\t")[2])
+
+
+def pipeline(kb, path: Path, out: Path) -> None:
+    moue.animate(timing=path, kb=kb, lang="it").write(out)
+
+
+def best(kb, path: Path, out: Path) -> float:
+    walls = []
+    for _ in range(RUNS):
+        gc.collect()
+        t0 = time.perf_counter()
+        pipeline(kb, path, out)
+        walls.append(time.perf_counter() - t0)
+    return min(walls)
+
+
+def main() -> None:
+    kb = moue.load_kb()
+    with tempfile.TemporaryDirectory() as tmp:
+        tmp = Path(tmp)
+        long_, short, d_long, d_short = write_inputs(kb, tmp)
+        out = tmp / "o.fap"
+        pipeline(kb, short, out)                                   # warm: caches, first imports
+        if "--profile" in sys.argv:
+            import cProfile
+            import pstats
+            prof = cProfile.Profile()
+            prof.enable()
+            pipeline(kb, long_, out)
+            prof.disable()
+            pstats.Stats(prof).sort_stats("cumulative").print_stats(45)
+            pstats.Stats(prof).sort_stats("tottime").print_stats(30)
+            return
+        t_short = best(kb, short, out)
+        t_long = best(kb, long_, out)
+        speech = d_long - d_short
+        diff = t_long - t_short
+        gc.collect()
+        tracemalloc.start()
+        pipeline(kb, long_, out)
+        _, peak = tracemalloc.get_traced_memory()
+        tracemalloc.stop()
+        n = sum(1 for _ in long_.open())
+        print(f"input: {n} phonemes, {d_long / 60:.1f} min ({long_.stat().st_size / 2**20:.1f} MB TSV); "
+              f"short: the first {d_short:.1f} s; output {out.stat().st_size / 2**20:.1f} MB .fap")
+        print(f"t(1 h) = {t_long * 1000:.0f} ms, t(1 min) = {t_short * 1000:.0f} ms (best of {RUNS})")
+        print(f"t(1 h) - t(1 min) = {diff * 1000:.0f} ms for {speech / 60:.1f} min = {speech / diff:,.0f}x real time")
+        print(f"traced peak of the 1-hour run: {peak / 2**20:.0f} MB")
+        rss = []
+        for path in (short, long_):
+            cmd = [sys.executable, "-c", "import resource, sys; from moue.cli import main; rc = main(sys.argv[1:]); "
+                   "print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss)",
+                   "animate", "--timing", str(path), "-o", str(tmp / "c.fap"), "-q", "--lang", "it"]
+            rss.append(int(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout.split()[-1]) / 1024)
+        print(f"`moue animate` peak RSS: {rss[1]:.0f} MB for 1 h, {rss[0]:.0f} MB for 1 min "
+              f"(difference {rss[1] - rss[0]:.0f} MB)")
+
+
+if __name__ == "__main__":
+    main()
