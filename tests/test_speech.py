@@ -361,6 +361,74 @@ def test_bad_lab_and_pho_lines(kb, tmp_path):
     assert exc.value.problems[0].line == 2
 
 
+def _general(kb, path):
+    """The general (interval by interval) path of the TSV reader, for comparison with the fast one."""
+    from moue.speech import timing
+    lk = kb.language("it")
+    intervals = []
+    for n, line in enumerate(path.read_text().splitlines(), 1):
+        if line.strip():
+            f = line.split("\t")
+            intervals.append((f[0].strip(), float(f[1]), float(f[2]), n, 1))
+    return timing._checked(intervals, lk, str(path), lambda i: f"interval {i + 1}", timing.symbol_mapper(lk, None))
+
+
+def test_the_fast_tsv_reader_gives_the_general_paths_phones_bit_for_bit(kb, tmp_path):
+    """Issue #20: a TSV is read as columns by numpy (decimals parsed digit column by digit column). Its
+    phones must be exactly those of the interval-by-interval path: times as float() reads them (every
+    way of writing a decimal), pauses in the gaps with the next line's number, aliases of the pause."""
+    import random
+    rng = random.Random(7)
+    symbols = ["a", "a1", "m", "tS", "#", "sil", "e1", "L", "_"]
+    lines, end = ["m\t-0.0\t.5", "a\t0.5\t0.75", "a1\t0.75\t1."], "1."    # -0.0, a leading, a trailing point
+    for i in range(3000):
+        fmt = rng.choice(["{:.4f}", "{:.6f}", "{:.1f}", "{:.12f}", "{:g}"])   # at most 15 digits
+        start = end
+        if rng.random() < 0.1:                              # a gap: a pause (or none, under 1 us)
+            start = fmt.format(float(end) + rng.choice([0.5, 0.0125, 1e-7]))
+            if float(start) < float(end):
+                start = end
+        end = fmt.format(float(start) + rng.uniform(0.01, 0.3))
+        if float(end) <= float(start) + 1e-6:
+            end = start
+            continue
+        lines.append(f"{rng.choice(symbols)}\t{start}\t{end}")
+        if rng.random() < 0.02:
+            lines.append("")                                # blank lines keep the numbering
+    path = tmp_path / "x.tsv"
+    path.write_text("\n".join(lines) + "\n")
+    from moue.speech.columns import tsv_columns
+    assert tsv_columns(path.read_bytes()) is not None       # read as columns: the fast path is taken
+    fast = read_timing(kb, path, "it")
+    assert fast._phones is None                             # (and its phones are made on demand)
+    assert fast.phones == _general(kb, path).phones
+    assert fast.phones[0].start == 0.0 and str(fast.phones[0].start) == "0.0"     # not -0.0
+    assert fast.duration == fast.phones[-1].end and fast.n == len(fast.phones)
+    assert (fast.starts == [p.start for p in fast.phones]).all()
+    assert sum(p.base == "pause" and p.symbol == "#" for p in fast.phones) > 300
+
+
+@pytest.mark.parametrize("text", ["a\t0\t1e-1\n", "a\t 0\t0.1\n", "a\t0\t0.1\textra\n", "a \t0\t0.1\n",
+                                  "a\t0\t0.1\r\nm\t0.1\t0.2\r\n", "a\t0\t0.12345678901234567\n", "a\t0\t+0.1\n"])
+def test_inputs_outside_the_fast_path_are_read_by_the_general_one(kb, tmp_path, text):
+    """Exponents, spaces, a fourth field, CRLF, 17 digits, a plus sign: read as float() reads them."""
+    path = tmp_path / "x.tsv"
+    path.write_text(text, newline="")
+    from moue.speech.columns import tsv_columns
+    assert tsv_columns(path.read_bytes()) is None           # the numpy reader declines it
+    utt = read_timing(kb, path, "it")
+    first = text.splitlines()[0].split("\t")
+    assert utt.phones[0] == ("a", "a", False, float(first[1]), float(first[2]), -1, 1)
+
+
+def test_a_bad_line_is_located_whichever_path_reads_the_rest(kb, tmp_path):
+    path = tmp_path / "x.tsv"
+    path.write_text("".join(f"a\t{i / 10:.4f}\t{(i + 1) / 10:.4f}\n" for i in range(500)) + "a\t50.0\t49.0\n")
+    with pytest.raises(MoueError) as exc:
+        read_timing(kb, path, "it")
+    assert exc.value.problems[0].render() == f"{path}:501:1: IN004 interval 501: empty or reversed interval (50 to 49 s)"
+
+
 def test_phonemes_json_output(run):
     r = run("phonemes", "la mamma", "--format", "json")
     doc = json.loads(r.out)

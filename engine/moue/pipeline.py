@@ -45,7 +45,7 @@ def lip_controls(kb, utt: Utterance, doc, spans=None):
     if doc is None:
         return None, None
     spans = spans if spans is not None else tag_spans(kb, doc, utt)
-    n = len(utt.phones)
+    n = utt.n
     tensions, articulations = [None] * n, [None] * n
     set_t = set_a = False
     starts = utt.starts

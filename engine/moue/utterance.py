@@ -6,7 +6,6 @@ Every timing source (the built-in rules, Festival, TextGrid, .pho, .lab, TSV) pr
 from __future__ import annotations
 
 from operator import attrgetter
-from dataclasses import dataclass, field
 from functools import cached_property
 from typing import NamedTuple
 
@@ -33,17 +32,52 @@ class Word(NamedTuple):
     last_phone: int      # inclusive
 
 
-@dataclass
 class Utterance:
-    lang: str
-    phones: list[Phone]
-    words: list[Word] = field(default_factory=list)
-    text: str = ""
-    source: str = "<input>"
+    """``phones``: a list of Phone. An utterance read from a timing file is held as columns instead
+    (Utterance.columns: symbols, bases, stress, times and lines as arrays; an hour is 50,000 phones) and
+    its Phone list is made only when something asks for it; the passes read the columns."""
+
+    def __init__(self, lang: str, phones: list[Phone], words: list[Word] | None = None, text: str = "",
+                 source: str = "<input>"):
+        self.lang, self._phones = lang, phones
+        self.words = words if words is not None else []
+        self.text, self.source = text, source
+
+    @classmethod
+    def columns(cls, lang: str, symbols: list[str], bases: list[str], stressed: np.ndarray, starts: np.ndarray,
+                ends: np.ndarray, lines: np.ndarray, source: str = "<input>") -> "Utterance":
+        """An utterance without words, from one column per Phone field (the phones made on demand)."""
+        u = cls(lang, None, None, "", source)                     # type: ignore[arg-type]
+        u.__dict__.update(symbols=symbols, bases=bases, stressed=stressed, starts=starts, ends=ends, lines=lines)
+        return u
+
+    @property
+    def phones(self) -> list[Phone]:
+        if self._phones is None:
+            d = self.__dict__
+            self._phones = list(map(Phone, d["symbols"], d["bases"], d["stressed"].tolist(), d["starts"].tolist(),
+                                    d["ends"].tolist(), [-1] * len(d["bases"]), d["lines"].tolist()))
+        return self._phones
+
+    @property
+    def n(self) -> int:
+        """The number of phones."""
+        return len(self._phones) if self._phones is not None else len(self.__dict__["bases"])
+
+    def __eq__(self, other) -> bool:
+        return isinstance(other, Utterance) and (self.lang, self.phones, self.words, self.text, self.source) == (
+            other.lang, other.phones, other.words, other.text, other.source)
+
+    __hash__ = None                                               # type: ignore[assignment]
+
+    def __repr__(self) -> str:
+        return f"Utterance({self.lang!r}, {self.n} phones, {len(self.words)} words, source={self.source!r})"
 
     @property
     def duration(self) -> float:
-        return self.phones[-1].end if self.phones else 0.0
+        if self._phones is None:
+            return float(self.ends[-1]) if self.n else 0.0
+        return self._phones[-1].end if self._phones else 0.0
 
     @cached_property
     def starts(self) -> np.ndarray:
@@ -60,6 +94,10 @@ class Utterance:
     @cached_property
     def stressed(self) -> np.ndarray:
         return np.fromiter(map(attrgetter("stressed"), self.phones), bool, len(self.phones))
+
+    @cached_property
+    def lines(self) -> np.ndarray:
+        return np.fromiter(map(attrgetter("line"), self.phones), np.int64, len(self.phones))
 
     def speech_rate(self) -> float:
         """Phones per second of speech (pauses excluded), as the speech-rate pass measures it."""

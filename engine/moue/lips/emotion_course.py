@@ -104,7 +104,7 @@ def course(kb, utt, instances, default: str, intensity: Optional[float], fps: fl
     """The lips' emotion of every segment of ``utt``: the outer ``default`` (at ``intensity``), and each
     affect of the document: the face's own expression instances (moue.face.expressions.instantiate:
     the same event, timing and intensity), outer tags first. ``path``: the document (for errors)."""
-    n = len(utt.phones)
+    n = utt.n
     outer = key_of(kb, default, intensity)
     keys = [outer]
     weights = {outer: weights_at(kb, default, intensity)}

@@ -54,7 +54,7 @@ def build_state(kb, utt: Utterance, *, emotion: str = "neutral", tension: Option
     transitions). tension/articulation: for every segment (else each emotion's default);
     tensions/articulations: per segment, None = default. rates: per segment speech rates."""
     lang = compiled(kb, utt.lang)
-    n = len(utt.phones)
+    n = utt.n
     index = lang.index
     base = np.fromiter(map(index.__getitem__, utt.bases), np.int64, n)
     stressed = utt.stressed.copy()

@@ -10,9 +10,12 @@ import math
 from pathlib import Path
 from typing import Optional
 
+import numpy as np
+
 from moue.errors import MoueError, Problem, did_you_mean
 from moue.limits import MAX_PHONES, MAX_SECONDS, check_lines, read_bounded, too_many
 from moue.kb.model.symbols import LangSymbols
+from moue.speech.columns import tsv_columns, utterance_of
 from moue.utterance import Phone, Utterance
 
 EPS = 1e-6
@@ -51,14 +54,25 @@ def build(intervals, lk, path: str, where, alphabet: Optional[str] = None) -> Ut
     """intervals: [(symbol, start, end, line, col)] -> Utterance, checked.
 
     ``where(i)`` names interval i in messages (e.g. "tier 'phones', interval 3")."""
-    sym = LangSymbols.of(lk.manifest)
     mapper = symbol_mapper(lk, alphabet)
-    phones: list[Phone] = []
-    problems: list[Problem] = []
     if not intervals:
         raise MoueError(Problem(path, 1, 1, "IN001", "no phonemes in the input"))
     if len(intervals) > MAX_PHONES:
         raise too_many(len(intervals), MAX_PHONES, path, "intervals", "MOUE_MAX_PHONES")
+    symbols, starts, ends, lines, _ = zip(*intervals)
+    names = list(dict.fromkeys(symbols))
+    code = dict(zip(names, range(len(names))))
+    fast = utterance_of(lk, names, np.fromiter(map(code.__getitem__, symbols), np.int64, len(symbols)),
+                        np.array(starts, float), np.array(ends, float), np.array(lines, np.int64), path, mapper)
+    return fast if fast is not None else _checked(intervals, lk, path, where, mapper)
+
+
+def _checked(intervals, lk, path: str, where, mapper) -> Utterance:
+    """build, interval by interval: every problem located (and a symbol an alphabet maps to several
+    phones split evenly)."""
+    sym = LangSymbols.of(lk.manifest)
+    phones: list[Phone] = []
+    problems: list[Problem] = []
     prev_end = 0.0
     for i, (symbol, start, end, line, col) in enumerate(intervals):
         if not (math.isfinite(start) and math.isfinite(end)):
@@ -103,6 +117,11 @@ def read_tsv(path: Path, lk, alphabet: Optional[str] = None) -> Utterance:
     phone: Festival's Italian pause)."""
     text = read_text(path)
     check_lines(text, str(path))
+    found = tsv_columns(text.encode("ascii")) if text.isascii() and text else None
+    if found is not None and len(found[1]) <= MAX_PHONES:
+        fast = utterance_of(lk, *found, str(path), symbol_mapper(lk, alphabet))
+        if fast is not None:
+            return fast
     intervals = []
     problems = []
     for n, raw in enumerate(text.splitlines(), 1):

@@ -171,11 +171,11 @@ def phone_cues(kb, utt, src: Sources, fps: float) -> CueTrack:
     table = cues_kb.languages.get(utt.lang)
     if table is None:
         return shape_cues(kb, arkit_weights(kb, src), fps)
-    if not utt.phones:
+    if not utt.n:
         return _empty()
     of = {ph: OCULUS.index(v) for v, phones in table.items() for ph in phones}
     pause = OCULUS.index(cues_kb.pause)       # a pause (or an unlisted phone): the pause viseme
-    viseme = np.fromiter((of.get(b, pause) for b in utt.bases), np.int64, len(utt.phones))
+    viseme = np.fromiter((of.get(b, pause) for b in utt.bases), np.int64, utt.n)
     opening = src("opening")
     n = src.n_frames
     starts, ends = utt.starts, utt.ends

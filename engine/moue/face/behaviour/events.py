@@ -29,7 +29,7 @@ def apml_events(kb, spans, utt) -> list[Event]:
         rules.setdefault(ev.tag, []).append(ev)
     if not rules:
         return []
-    stressed = np.flatnonzero(utt.stressed) if len(utt.phones) else np.array([], int)
+    stressed = np.flatnonzero(utt.stressed) if utt.n else np.array([], int)
     starts = utt.starts[stressed] if len(stressed) else np.array([])
     out = []
     for span in spans:
@@ -47,8 +47,8 @@ def apml_events(kb, spans, utt) -> list[Event]:
             elif ev.at == "accent":
                 k = int(starts.searchsorted(t0 - 1e-9)) if len(starts) else 0
                 if k < len(starts) and starts[k] < t1:
-                    p = utt.phones[int(stressed[k])]
-                    t = 0.5 * (p.start + p.end)
+                    s = int(stressed[k])
+                    t = 0.5 * (float(utt.starts[s]) + float(utt.ends[s]))
                 else:
                     t = 0.5 * (t0 + t1)              # no stressed vowel in the tag: its middle
             else:
@@ -59,15 +59,15 @@ def apml_events(kb, spans, utt) -> list[Event]:
 
 def speech_events(utt) -> list[Event]:
     """`pause`: each silent phone between two spoken ones, at its start."""
-    phones = utt.phones
-    if len(phones) < 3:
+    if utt.n < 3:
         return []
     silent = np.array(utt.bases[1:-1]) == "pause"
     out = []
-    for k in (np.flatnonzero(silent) + 1).tolist():
-        p = phones[k]
-        if p.end > p.start:
-            out.append(Event("pause", p.start, "start", p.start, p.end, "speech", p.line))
+    k = np.flatnonzero(silent) + 1
+    starts, ends, lines = utt.starts[k].tolist(), utt.ends[k].tolist(), utt.lines[k].tolist()
+    for t0, t1, line in zip(starts, ends, lines):
+        if t1 > t0:
+            out.append(Event("pause", t0, "start", t0, t1, "speech", line))
     return out
 
 

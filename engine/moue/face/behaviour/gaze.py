@@ -70,7 +70,9 @@ def looks(kb, style, utt, events, fps: float, seed: int) -> list[Instance]:
     g = style.gaze
     if g is None or utt.duration <= 0:
         return []
-    spoken = next((p.end for p in reversed(utt.phones) if p.base != "pause"), 0.0)
+    bases = utt.bases
+    last = next((k for k in range(utt.n - 1, -1, -1) if bases[k] != "pause"), None)
+    spoken = float(utt.ends[last]) if last is not None else 0.0
     plan = gaze_plan(g, events, utt.duration, seed, spoken)
     pick = Draws(seed + 1_000_003, "gaze")           # directions: their own stream, so the plan stays put
     shift = max(1, frames_of(g.shift, fps))
