@@ -6,9 +6,9 @@ The input is a held-out phoneme sequence: the 255 words of tests/data/it_words_h
 tune the built-in model), in sentences of 4-11 words drawn with a fixed seed, timed by the built-in model
 and written as the TSV of `moue phonemes` (SYMBOL, START, END). The first minute of it is the short file.
 
-What is timed is what `moue animate long.tsv -o long.fap` does after start-up, through the Python API
-(moue.animate + Animation.write: read the file, build the utterance, the face's behaviours, the lips,
-compose, write the .fap atomically). t(1 h) - t(1 min) cancels start-up and the first calls' caches.
+What is timed is `moue animate --timing long.tsv -o long.fap` run in this process (moue.cli.main: the KB
+from its snapshot, read the file, build the utterance, the face's behaviours, the lips, compose, write the
+.fap atomically). t(1 h) - t(1 min) cancels start-up, the KB and the first calls' caches.
 Prints both times, the difference as x real time, the traced peak (tracemalloc) of the 1-hour run, and the
 peak RSS of a fresh process that runs it (`moue animate` itself).
 """
@@ -25,6 +25,7 @@ import tracemalloc
 from pathlib import Path
 
 import moue
+from moue.cli import main as main_cli
 from moue.speech.builtin import text_to_utterance
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -51,7 +52,8 @@ def write_inputs(kb, tmp: Path) -> tuple[Path, Path, float, float]:
 
 
 def pipeline(kb, path: Path, out: Path) -> None:
-    moue.animate(timing=path, kb=kb, lang="it").write(out)
+    if main_cli(["animate", "--timing", str(path), "--lang", "it", "-o", str(out), "-q"]) != 0:
+        raise SystemExit("moue animate failed")
 
 
 def best(kb, path: Path, out: Path) -> float:
@@ -98,10 +100,12 @@ def main() -> None:
         print(f"traced peak of the 1-hour run: {peak / 2**20:.0f} MB")
         rss = []
         for path in (short, long_):
-            cmd = [sys.executable, "-c", "import resource, sys; from moue.cli import main; rc = main(sys.argv[1:]); "
-                   "print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss)",
+            # VmHWM: the peak of this process's own memory (ru_maxrss would carry this bench's over exec)
+            cmd = [sys.executable, "-c", "import sys; from moue.cli import main; rc = main(sys.argv[1:]); "
+                   "print([l for l in open('/proc/self/status') if l.startswith('VmHWM')][0].split()[1])",
                    "animate", "--timing", str(path), "-o", str(tmp / "c.fap"), "-q", "--lang", "it"]
-            rss.append(int(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout.split()[-1]) / 1024)
+            run = subprocess.run(cmd, check=True, capture_output=True, text=True, cwd=tmp)     # the installed KB
+            rss.append(int(run.stdout.split()[-1]) / 1024)
         print(f"`moue animate` peak RSS: {rss[1]:.0f} MB for 1 h, {rss[0]:.0f} MB for 1 min "
               f"(difference {rss[1] - rss[0]:.0f} MB)")
 

@@ -233,7 +233,9 @@ def _animate_item(item: dict, outs: dict[str, Path], kb_root: Path, key: str, st
 # -- backends ---------------------------------------------------------------------------------------------
 def _init_worker(kb_root: str) -> None:
     """A worker loads the KB once (its snapshot), before its first item."""
+    from moue.heap import keep_freed_memory
     from moue.kb.load.snapshot import cached_kb
+    keep_freed_memory()
     cached_kb(Path(kb_root), None)
 
 

@@ -360,6 +360,8 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     for sig in (signal.SIGTERM, signal.SIGHUP):
         signal.signal(sig, _terminate)
+    from moue.heap import keep_freed_memory
+    keep_freed_memory()                          # this process is moue's: freed arrays stay for reuse
     from moue.io.atomic import remove_staged
     try:
         from moue import commands
