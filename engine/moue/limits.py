@@ -4,6 +4,7 @@ checked before anything is allocated for an input, so a huge or endless input is
 from __future__ import annotations
 
 import os
+import stat
 
 
 def _limit(name: str, default: float) -> float:
@@ -44,7 +45,13 @@ def read_bounded(path, shown: str, code: str = "IN001", limit: int | None = None
     from moue.errors import MoueError, Problem
     limit = MAX_INPUT_BYTES if limit is None else limit
     with open(path, "rb") as fh:
-        data = fh.read(limit + 1)
+        st = os.fstat(fh.fileno())
+        if stat.S_ISREG(st.st_mode) and st.st_size <= limit:
+            data = fh.read(st.st_size + 1)     # sized by the file: read(limit + 1) allocates the limit
+            if len(data) > st.st_size:         # it grew while being read: the rest, up to the limit
+                data += fh.read(limit + 1 - len(data))
+        else:
+            data = fh.read(limit + 1)
     if len(data) > limit:
         raise MoueError(Problem(shown, 1, 1, code, f"larger than {limit / 1e6:g} MB, the {what} limit ({variable})"))
     return data
