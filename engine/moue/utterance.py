@@ -45,10 +45,12 @@ class Utterance:
 
     @classmethod
     def columns(cls, lang: str, symbols: list[str], bases: list[str], stressed: np.ndarray, starts: np.ndarray,
-                ends: np.ndarray, lines: np.ndarray, source: str = "<input>") -> "Utterance":
+                ends: np.ndarray, lines: np.ndarray, source: str = "<input>", pauses=None) -> "Utterance":
         """An utterance without words, from one column per Phone field (the phones made on demand)."""
         u = cls(lang, None, None, "", source)                     # type: ignore[arg-type]
         u.__dict__.update(symbols=symbols, bases=bases, stressed=stressed, starts=starts, ends=ends, lines=lines)
+        if pauses is not None:
+            u.__dict__["pauses"] = pauses
         return u
 
     @property
@@ -94,6 +96,11 @@ class Utterance:
     @cached_property
     def stressed(self) -> np.ndarray:
         return np.fromiter(map(attrgetter("stressed"), self.phones), bool, len(self.phones))
+
+    @cached_property
+    def pauses(self) -> np.ndarray:
+        """(n,) bool: the silent phones."""
+        return np.fromiter(map("pause".__eq__, self.bases), bool, self.n)
 
     @cached_property
     def lines(self) -> np.ndarray:

@@ -162,5 +162,6 @@ def utterance_of(lk, names: Sequence[str], which: np.ndarray, starts: np.ndarray
     g = place[gap] - 1                                     # the pause before each gap's interval
     t0[g], t1[g], line[g] = before[gap], starts[gap], lines[gap]
     symbols, bases, stress = (np.array([row[k] for row in table], object) for k in range(3))
+    silent = np.array([row[1] == "pause" for row in table])
     return Utterance.columns(lk.id, symbols[code].tolist(), bases[code].tolist(), stress[code].astype(bool),
-                             t0, t1, line, source=path)
+                             t0, t1, line, source=path, pauses=silent[code])

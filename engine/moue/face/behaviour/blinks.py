@@ -36,6 +36,9 @@ def blinks(kb, style, utt, events, instances, fps: float, n_frames: int, seed: i
     values = shared_values(kb, ex, 1.0)
     full = max(values.get(n, 0.0) for n in LIDS)
     closed = closed_eyes(instances, n_frames, b.suppress_above * full) if full > 0 else np.zeros(n_frames, bool)
+    duration = utt.duration
+    closing, closed_for, opening = ((r.min, r.max) for r in (b.closing, b.closed, b.opening))
+    shut = bool(closed.any())                 # (most documents close no eyes: no check per blink)
     rng = Draws(seed, "blink")
     mean = 60.0 / b.rate.mean
 
@@ -54,17 +57,17 @@ def blinks(kb, style, utt, events, instances, fps: float, n_frames: int, seed: i
         else:
             t, kind, line = nxt, "periodic", 0
             nxt = t + interval()
-        if t >= utt.duration:
+        if t >= duration:
             if kind == "periodic":
                 break
             continue
         start = frames_of(t, fps)
         if t - last < b.min_interval:
             continue
-        on = max(1, frames_of(rng.uniform(b.closing.min, b.closing.max), fps))
-        apex = frames_of(rng.uniform(b.closed.min, b.closed.max), fps)
-        off = max(1, frames_of(rng.uniform(b.opening.min, b.opening.max), fps))
-        if closed[start:start + on + apex + off + 1].any():
+        on = max(1, frames_of(rng.uniform(*closing), fps))
+        apex = frames_of(rng.uniform(*closed_for), fps)
+        off = max(1, frames_of(rng.uniform(*opening), fps))
+        if shut and closed[start:start + on + apex + off + 1].any():
             continue                              # inside (or overlapping) a closed-eyes expression
         out.append(Instance(b.expression, f"blink.{kind}", line, start, on, apex, off, 1.0, values,
                             None, -2, rule=("blink", "rate") if kind == "periodic" else ("blink", "on", kind)))

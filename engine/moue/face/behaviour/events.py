@@ -61,7 +61,7 @@ def speech_events(utt) -> list[Event]:
     """`pause`: each silent phone between two spoken ones, at its start."""
     if utt.n < 3:
         return []
-    silent = np.array(utt.bases[1:-1]) == "pause"
+    silent = utt.pauses[1:-1]
     out = []
     k = np.flatnonzero(silent) + 1
     starts, ends, lines = utt.starts[k].tolist(), utt.ends[k].tolist(), utt.lines[k].tolist()

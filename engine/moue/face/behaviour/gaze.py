@@ -7,6 +7,8 @@ its amount, with the saccade as onset and offset; looking at the listener is the
 
 from __future__ import annotations
 
+import numpy as np
+
 from moue.face.behaviour.draws import Draws
 from moue.face.expressions import Instance, frames_of, shared_values
 
@@ -70,9 +72,8 @@ def looks(kb, style, utt, events, fps: float, seed: int) -> list[Instance]:
     g = style.gaze
     if g is None or utt.duration <= 0:
         return []
-    bases = utt.bases
-    last = next((k for k in range(utt.n - 1, -1, -1) if bases[k] != "pause"), None)
-    spoken = float(utt.ends[last]) if last is not None else 0.0
+    said = np.flatnonzero(~utt.pauses)
+    spoken = float(utt.ends[said[-1]]) if len(said) else 0.0
     plan = gaze_plan(g, events, utt.duration, seed, spoken)
     pick = Draws(seed + 1_000_003, "gaze")           # directions: their own stream, so the plan stays put
     shift = max(1, frames_of(g.shift, fps))
