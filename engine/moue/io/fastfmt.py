@@ -10,31 +10,45 @@ bytes.translate (C). Wider ranges are encoded block by block. A prefix repeated 
 
 from __future__ import annotations
 
+import sys
 from typing import Iterator
 
 import numpy as np
 
 HI, LO = 9_999_999, -999_999     # 7 characters at most
+LITTLE = sys.byteorder == "little"
 CHUNK = 8192                     # rows formatted at a time (bounded memory: CHUNK x columns x 8 bytes)
 TABLE = 1 << 18                  # value ranges up to this size are formatted through a table
 
 
 def _encode(v: np.ndarray, sep: int) -> np.ndarray:
     """uint64 cells of the same shape: each integer's text right-aligned in 7 bytes, NUL-padded,
-    then `sep`."""
+    then `sep`. Whole arrays per digit place (uint32 digits, the remainder from the quotient: numpy's
+    division by a constant is fast, its remainder is not), each byte shifted into its place of the cell."""
     v = np.asarray(v, dtype=np.int64)
-    a = np.abs(v)
-    nd = 1 + sum((a >= 10 ** k).astype(np.int64) for k in range(1, 7))
-    out = np.zeros(v.shape + (8,), np.uint8)
-    rest = a.copy()
-    for k in range(7):                                   # digit k (units = 0) sits at byte 6 - k
-        out[..., 6 - k] = np.where(k < nd, 48 + rest % 10, 0)
-        rest //= 10
-    neg = v < 0
-    np.put_along_axis(out, np.where(neg, 6 - nd, 7)[..., None],
-                      np.where(neg, ord("-"), sep).astype(np.uint8)[..., None], axis=-1)
-    out[..., 7] = sep
-    return out.view(np.uint64)[..., 0]
+    shape = v.shape
+    v = v.ravel()
+
+    def at(byte):                                           # bit offset of byte k of a cell in memory
+        return np.uint64(8 * byte) if LITTLE else np.uint64(56) - np.uint64(8 * byte)
+    rest = np.abs(v).astype(np.uint32)
+    nd = np.ones(len(v), np.uint32)                         # digits of each integer
+    for k in range(1, 7):
+        nd += rest >= 10 ** k
+    out = np.full(len(v), np.uint64(sep) << at(7), np.uint64)
+    for k in range(7):                                      # digit k (units = 0) sits at byte 6 - k
+        q = rest // 10
+        d = rest - q * np.uint32(10)
+        rest = q
+        d += 48
+        d *= nd > k                                         # NUL before the first digit
+        out |= d.astype(np.uint64) << at(6 - k)
+    neg = np.flatnonzero(v < 0)
+    if len(neg):
+        byte = 6 - nd[neg].astype(np.int64)
+        shift = (8 * byte if LITTLE else 56 - 8 * byte).astype(np.uint64)
+        out[neg] |= np.uint64(ord("-")) << shift
+    return out.reshape(shape)
 
 
 _TABLES: dict = {}
