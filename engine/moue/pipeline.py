@@ -115,6 +115,9 @@ def animate(kb, utt: Utterance, doc=None, *, fps: float = 25.0, emotion: Optiona
         instances = instances + acts.instances
     expr = render(instances, n, kb.face.overlap)
     table = compose(kb, st, expr, extra=acts.idle if acts is not None else None)
+    del expr
+    if not trace:                       # composed: the lip FAP rows and gain curves are in the table now
+        st.fap_table = st.gains = None  # (the curves stay, for the player; explain runs with trace)
     check_range(table, fps, source)
     return Result(utt, fps, table, instances, source, st, behaviour=acts)
 

@@ -137,9 +137,10 @@ def plan(pipeline) -> list[tuple[Method, dict]]:
 
 
 #: What each artefact is held in, for `lean` runs: freed after the last pass that reads it.
+#: (kp_g, the gains at the key points, goes with the key points: interpolation reads both)
 HELD_IN = {"targets": ("targets", "lookup", "tables", "emotion_weights"),
-           "keypoints.consonants": ("kp_t", "kp_v", "kp_ok"), "keypoints.vowels": ("kp_t", "kp_v", "kp_ok"),
-           "gains": ("kp_g",)}
+           "keypoints.consonants": ("kp_t", "kp_v", "kp_ok", "kp_g"),
+           "keypoints.vowels": ("kp_t", "kp_v", "kp_ok", "kp_g"), "gains": ("kp_g",)}
 
 
 def run_passes(kb, st, lean: bool = False):
