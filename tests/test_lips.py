@@ -241,9 +241,14 @@ def test_gains_by_signature_equal_gains_rule_by_rule(kb, monkeypatch):
     from moue.speech.builtin import text_to_utterance
     utt = text_to_utterance(kb.language("it"), "la mamma mostra il quadro nuovo, bello davvero")
     fast = run_lips(kb, utt, emotion="joy")
+    assert fast.gain_rows is not None                # the gains as rows of the signatures' table
+    monkeypatch.setattr(correlation, "COUNTED_BITS", 0)
+    sorted_ = run_lips(kb, utt, emotion="joy")       # the distinct signatures by sorting, not counting
     monkeypatch.setattr(correlation, "MAX_GAIN_BITS", 0)
     slow = run_lips(kb, utt, emotion="joy")
-    assert np.array_equal(fast.kp_g, slow.kp_g) and np.array_equal(fast.fap_table.rows, slow.fap_table.rows)
+    assert slow.gain_rows is None
+    for other in (sorted_, slow):
+        assert np.array_equal(fast.kp_g, other.kp_g) and np.array_equal(fast.fap_table.rows, other.fap_table.rows)
     assert (fast.kp_g != 1).any()                    # the sentence has bilabials: some gains apply
 
 

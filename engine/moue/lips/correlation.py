@@ -108,6 +108,7 @@ def apply_rule(st: LipState, rule, mask: np.ndarray) -> None:
 
 
 MAX_GAIN_BITS = 62          # gain rules recorded as bits of one int64 signature (more: applied one by one)
+COUNTED_BITS = 16           # up to this many, the distinct signatures are found by counting, not sorting
 
 
 def rules_v1(st: LipState, params: dict) -> LipState:
@@ -121,7 +122,7 @@ def rules_v1(st: LipState, params: dict) -> LipState:
     signature = np.zeros(st.kp_ok.size, np.int64)
     gain_rules: list[np.ndarray] = []             # factor rows of the gain rules, in order
     direct = sum(bool(r.fap_gain) for r in lk.correlation.rules) > MAX_GAIN_BITS
-    st.kp_g = np.ones(st.kp_ok.shape + (G,)) if direct else None
+    st.kp_g = np.ones(st.kp_ok.shape + (G,)) if direct else None         # (else made from gain_rows)
     st.gain_same = None
     for i, rule in enumerate(lk.correlation.rules):
         whens = rule.when if isinstance(rule.when, list) else [rule.when]
@@ -140,8 +141,8 @@ def rules_v1(st: LipState, params: dict) -> LipState:
                            mask.any(axis=1).nonzero()[0], touched or "faps",
                            {"fap_gain": dict(rule.fap_gain or {})})
     if not direct:
-        present, table = _gain_table(signature, gain_rules, G)
-        st.kp_g = table[np.searchsorted(present, signature)].reshape(st.kp_ok.shape + (G,))
+        of, table = _gain_table(signature, gain_rules, G)
+        st.gain_rows = (of, table)                 # st.kp_g, made when read
         # channels with equal columns in the (signatures x channels) table are equal everywhere
         first: dict[bytes, int] = {}
         st.gain_same = [first.setdefault(table[:, g].tobytes(), g) for g in range(G)]
@@ -150,11 +151,20 @@ def rules_v1(st: LipState, params: dict) -> LipState:
 
 
 def _gain_table(signature: np.ndarray, rules: list[np.ndarray], G: int) -> tuple[np.ndarray, np.ndarray]:
-    """The distinct signatures and, for each, the product of its rules' factor rows (signatures x G)."""
-    present = np.unique(signature)
+    """Each key point's row in the table of the distinct signatures, and that table: for each
+    signature, the product of its rules' factor rows (signatures x G)."""
+    if len(rules) <= COUNTED_BITS:             # few gain rules: the signatures are small integers
+        seen = np.bincount(signature, minlength=1)
+        present = np.flatnonzero(seen)         # np.unique's sorted values, by counting (no sort)
+        row = np.zeros(len(seen), np.intp)
+        row[present] = np.arange(len(present))
+        of = row[signature]
+    else:
+        present, of = np.unique(signature, return_inverse=True)
+        of = of.ravel()
     if not rules:
-        return present, np.ones((len(present), G))
+        return of, np.ones((len(present), G))
     bits = (present[:, None] >> np.arange(len(rules))) & 1 == 1            # (signatures, rules)
     # each rule's row where its bit is set, else 1; the product runs over the rules in order
     table = np.where(bits[:, :, None], np.array(rules)[None, :, :], 1.0).prod(axis=1)
-    return present, table
+    return of, table

@@ -164,7 +164,7 @@ def hermite_v1(st: LipState, params: dict) -> LipState:
     kind = params.get("tangents", "monotone")
     tf = frame_times(st.duration, st.fps)
     ok = st.kp_ok.ravel()
-    G = st.kp_g.shape[2]
+    G = len(st.gain_faps) if st.gain_rows is not None else st.kp_g.shape[2]
     column_of, firsts = [], []                   # FAPs that always get the same gain share one curve
     if G:
         flat = st.kp_g.reshape(-1, G)[ok].T if st.gain_same is None else None      # (G, K)
@@ -187,7 +187,7 @@ def hermite_v1(st: LipState, params: dict) -> LipState:
     if firsts:
         x[len(PARAMS):, 1:-1] = x[ULH, 1:-1]
         gains = y[len(PARAMS):, 1:-1]
-        gains[...] = st.kp_g.reshape(-1, G)[:, firsts][ok].T
+        gains[...] = st.gains_at(firsts)[ok].T
         gains -= 1.0
     points = _with_rest(x, y, st.duration)
     if isinstance(points, tuple) and points[0].shape[0] * len(tf) <= 200_000:

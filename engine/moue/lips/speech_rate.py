@@ -37,8 +37,8 @@ def undershoot_v1(st: LipState, params: dict) -> LipState:
     st.rate_used = (rate, rate / normal, float(factor_at(curve.points, rate / normal)))
     if per_segment or f != 1.0 or fc != 1.0:
         keep = st.lang.match_mask(curve.keep, st.base, st.stressed_idx)
-        fs = np.broadcast_to(f, st.n)[:, None, None]
-        st.kp_v[~keep] *= fs[~keep]
+        # the others scaled in one pass: x 1.0 where kept is exact, so it is the masked product's bits
+        st.kp_v *= np.where(keep, 1.0, np.broadcast_to(f, st.n))[:, None, None]
         lips = st.kp_v[keep][:, :, :2]                # the kept closures' ULH, LLH below rest: compression
         np.multiply(lips, np.broadcast_to(fc, st.n)[keep, None, None], out=lips, where=lips < 0)
         st.kp_v[keep, :, :2] = lips

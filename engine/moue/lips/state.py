@@ -57,7 +57,8 @@ class LipState:
     kp_v: Optional[np.ndarray] = None      # (n, 3, NP) key point values
     kp_ok: Optional[np.ndarray] = None     # (n, 3) slot used
     gain_faps: list[int] = field(default_factory=list)   # FAP numbers with gain channels
-    kp_g: Optional[np.ndarray] = None      # (n, 3, G) gains
+    _kp_g: Optional[np.ndarray] = None     # (n, 3, G) gains: see kp_g
+    gain_rows: Optional[tuple] = None      # (per key point a row of `table`, table (signatures, G)): kp_g as made
     gain_same: Optional[list] = None       # per gain channel, the first channel equal to it (None: unknown)
     frames: Optional[np.ndarray] = None    # (F,) frame times
     curves: Optional[np.ndarray] = None    # (F, NP)
@@ -71,6 +72,28 @@ class LipState:
     @property
     def n(self) -> int:
         return len(self.base)
+
+    @property
+    def kp_g(self) -> Optional[np.ndarray]:
+        """(n, 3, G) gains at the key points. The correlation pass makes them as one row per distinct
+        set of matching rules (gain_rows); the (n, 3, G) array is made only when something reads it
+        (interpolation reads the distinct channels alone: gains_at)."""
+        if self._kp_g is None and self.gain_rows is not None:
+            of, table = self.gain_rows
+            self._kp_g = table[of].reshape(self.kp_ok.shape + (table.shape[1],))
+        return self._kp_g
+
+    @kp_g.setter
+    def kp_g(self, value: Optional[np.ndarray]) -> None:
+        self._kp_g, self.gain_rows = value, None
+
+    def gains_at(self, channels: list[int]) -> np.ndarray:
+        """(n x 3, len(channels)) gains of some channels at every key point slot."""
+        if self._kp_g is None and self.gain_rows is not None:
+            of, table = self.gain_rows
+            return table[:, channels][of]
+        g = self.kp_g
+        return g.reshape(-1, g.shape[2])[:, channels]
 
     @property
     def faps(self) -> Optional[np.ndarray]:
