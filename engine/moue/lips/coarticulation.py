@@ -192,6 +192,9 @@ def consonant_groups_v1(st: LipState, params: dict) -> LipState:
     tr = _edge_time(st, ir, st.end[v])
     slopes, firsts, norms = _group_pairs(st)
     slope, first, norm = slopes[bl, br], firsts[bl, br], norms[bl, br]      # (nv, NP)
+    # repeated over the three slots: the block arithmetic then runs on whole contiguous blocks (numpy's
+    # loops over a broadcast middle axis step 7 values at a time, three times slower)
+    slope3, first3, norm3 = (np.repeat(x[:, None], 3, axis=1) for x in (slope, first, norm))
     # the three key point slots, ONSET APEX OFFSET (= 0 1 2), each blend their own target value
     cols = [1, 0, 3]                                      # middle, apex, offset-side value
     k = np.empty((len(v), 3, NP)) if st.trace is not None else None
@@ -200,7 +203,7 @@ def consonant_groups_v1(st: LipState, params: dict) -> LipState:
         vb = v[a:b]
         tg = st.targets[vb]
         t = (st.kp_t[vb] - tl[a:b, None]) / np.maximum(tr[a:b] - tl[a:b], 1e-9)[:, None]   # (block, 3, NP)
-        kk = coefficient(t, slope[a:b, None], first[a:b, None], norm[a:b, None])   # the three slots at once
+        kk = coefficient(t, slope3[a:b], first3[a:b], norm3[a:b])   # the three slots at once
         c1 = tg[:, 0][..., cols].transpose(0, 2, 1)        # (block, 3, NP): context-1 value of each slot
         c2 = tg[:, 1][..., cols].transpose(0, 2, 1)
         st.kp_v[vb] = kk * c1 + (1.0 - kk) * c2
