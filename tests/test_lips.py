@@ -284,6 +284,28 @@ def test_hermite_rows_end_to_end_equals_channel_by_channel(seed):
             assert np.allclose(rows[r][on_knot], y[r][np.searchsorted(x[r], tf[on_knot])], atol=1e-12)
 
 
+@given(hs.integers(0, 2**32 - 1))
+def test_hermite_channels_sharing_knot_times_equal_channel_by_channel(seed):
+    """The long path shares the work of channels on the same knot times (intervals, widths, weights,
+    offsets): each row is bit for bit `hermite` of its channel alone, whichever channel it shares with."""
+    from moue.lips.interpolation import frame_times, hermite, hermite_channels
+    rng = np.random.default_rng(seed)
+    tf = frame_times(float(rng.uniform(0.2, 8.0)), 25.0)
+    xs = [np.sort(np.concatenate([[0.0], rng.uniform(0, tf[-1], rng.integers(0, 40)), [tf[-1]]])) for _ in range(3)]
+    xs = [x for x in xs if ((x[1:] - x[:-1]) > 1e-9).all()]
+    if not xs:
+        return
+    channels, shares = [], []
+    for c in range(6):
+        k = c % len(xs)
+        channels.append((xs[k], rng.normal(size=len(xs[k])) * (c != 4)))     # a flat channel too
+        shares.append(k if c >= len(xs) else None)
+    for kind in ("monotone", "zero"):
+        rows = hermite_channels(channels, tf, kind, 25.0, shares)
+        for r, (x, y) in enumerate(channels):
+            assert np.array_equal(rows[r], hermite(x, y, tf, kind))
+
+
 @given(hs.lists(hs.sampled_from(SYMBOLS), min_size=1, max_size=25),
        hs.sampled_from(["neutral", "joy", "anger", "sadness", "surprise", "fear", "disgust"]))
 def test_targets_rows_equal_the_tables_read_segment_by_segment(kb, symbols, emotion):

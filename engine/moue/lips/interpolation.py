@@ -121,18 +121,68 @@ def interval_of(x: np.ndarray, tf: np.ndarray, fps: float | None = None) -> np.n
 def hermite_channels(channels: list[tuple[np.ndarray, np.ndarray]], tf: np.ndarray, kind: str,
                      fps: float | None = None, shares: list | None = None) -> np.ndarray:
     """(channels, frames): each channel's (times, values) interpolated at tf, channel by channel
-    (contiguous rows). ``shares[c]``: an earlier channel on the same knot times, whose interval search
-    is reused. Short utterances with equal-length channels use `_end_to_end` instead."""
+    (contiguous rows). ``shares[c]``: an earlier channel on the same knot times, whose knot work is
+    reused (the interval of each frame, the widths and their weights, the frame's offset into its
+    interval): the arithmetic of `hermite`, bit for bit (tested), with what depends on the times alone
+    done once per set of times. Short utterances with equal-length channels use `_end_to_end` instead."""
     out = np.empty((len(channels), len(tf)))
-    found: dict[int, np.ndarray] = {}
+    found: dict[int, _Knots] = {}
     for c, (x, y) in enumerate(channels):
+        if len(x) < 2:
+            out[c] = hermite(x, y, tf, kind)
+            continue
         s = shares[c] if shares else None
-        i = found.get(s) if s is not None else None
-        if i is None and len(x) > 1:
-            i = interval_of(x, tf, fps)
-        found[c] = i
-        out[c] = hermite(x, y, tf, kind, i)
+        knots = found.get(s) if s is not None else None
+        if knots is None:
+            knots = _Knots(x, tf, fps)
+        found[c] = knots
+        knots.curve(y, kind, out[c])
     return out
+
+
+class _Knots:
+    """What a Hermite curve's sampling needs of its knot times alone (shared by the channels on them)."""
+
+    def __init__(self, x: np.ndarray, tf: np.ndarray, fps: float | None):
+        self.x = x
+        self.i = i = interval_of(x, tf, fps)
+        self.h = h = x[1:] - x[:-1]
+        self.hh = h * h
+        u = tf - x[i]                                    # as _sample: clipped to the interval
+        np.maximum(u, 0.0, out=u)
+        np.minimum(u, h[i], out=u)
+        self.u = u
+        self.past = int(tf.searchsorted(x[-1]))
+        self._w = None
+
+    def weights(self):
+        """tangents' w1, w2 and w1 + w2 (Fritsch-Carlson)."""
+        if self._w is None:
+            h0, h1 = self.h[:-1], self.h[1:]
+            w1, w2 = 2 * h1 + h0, h1 + 2 * h0
+            self._w = (w1, w2, w1 + w2)
+        return self._w
+
+    def curve(self, y: np.ndarray, kind: str, out: np.ndarray) -> None:
+        """hermite(x, y, tf, kind, i) into out."""
+        h, i, u = self.h, self.i, self.u
+        delta = (y[1:] - y[:-1]) / h
+        d = np.zeros(y.shape)
+        if kind != "zero" and len(self.x) > 2:
+            w1, w2, wsum = self.weights()
+            d0, d1 = delta[:-1], delta[1:]
+            with np.errstate(divide="ignore", invalid="ignore"):
+                hm = wsum / (w1 / d0 + w2 / d1)
+            d[1:-1] = np.where(d0 * d1 > 0, hm, 0.0)
+        c2 = (3 * delta - 2 * d[:-1] - d[1:]) / h
+        c3 = (d[:-1] + d[1:] - 2 * delta) / self.hh
+        np.multiply(c3[i], u, out=out)
+        out += c2[i]
+        out *= u
+        out += d[i]
+        out *= u
+        out += y[i]
+        out[self.past:] = y[-1]
 
 
 def _end_to_end(x: np.ndarray, y: np.ndarray, tf: np.ndarray, kind: str) -> np.ndarray:
