@@ -116,8 +116,8 @@ def animate(kb, utt: Utterance, doc=None, *, fps: float = 25.0, emotion: Optiona
     expr = render(instances, n, kb.face.overlap)
     table = compose(kb, st, expr, extra=acts.idle if acts is not None else None)
     del expr
-    if not trace:                       # composed: the lip FAP rows and gain curves are in the table now
-        st.fap_table = st.gains = None  # (the curves stay, for the player; explain runs with trace)
+    if not trace:                       # composed: the gain curves are in the lip FAPs (explain traces)
+        st.gains = None                 # (the curves and lip FAPs stay, for the player and inspection)
     check_range(table, fps, source)
     return Result(utt, fps, table, instances, source, st, behaviour=acts)
 
