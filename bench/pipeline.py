@@ -1,6 +1,6 @@
 """Benchmark of issue #20 item 4: the 1-hour pipeline from a timing file, on one core.
 
-    python bench/pipeline.py [--profile]
+    python bench/pipeline.py [--profile | --stages]
 
 The input is a held-out phoneme sequence: the 255 words of tests/data/it_words_heldout.txt (never used to
 tune the built-in model), in sentences of 4-11 words drawn with a fixed seed, timed by the built-in model
@@ -10,7 +10,8 @@ What is timed is `moue animate --timing long.tsv -o long.fap` run in this proces
 from its snapshot, read the file, build the utterance, the face's behaviours, the lips, compose, write the
 .fap atomically). t(1 h) - t(1 min) cancels start-up, the KB and the first calls' caches.
 Prints both times, the difference as x real time, the traced peak (tracemalloc) of the 1-hour run, and the
-peak RSS of a fresh process that runs it (`moue animate` itself).
+peak RSS of a fresh process that runs it (`moue animate` itself). `--stages`: the 1-hour run stage by stage
+(best of 5 each); `--profile`: cProfile of one 1-hour run.
 """
 
 from __future__ import annotations
@@ -66,6 +67,45 @@ def best(kb, path: Path, out: Path) -> float:
     return min(walls)
 
 
+def stages(kb, path: Path) -> None:
+    """The stages of `moue animate` on the hour, each timed alone (best of RUNS), as pipeline.animate runs them."""
+    from moue.face.behaviour import behave
+    from moue.face.compose import compose
+    from moue.face.expressions import render
+    from moue.heap import keep_freed_memory
+    from moue.io.fapfile import fap_blocks
+    from moue.lips.emotion_course import course
+    from moue.lips.registry import _drops, plan
+    from moue.lips.run import build_state
+    from moue.pipeline import check_range
+    from moue.speech.timing import read_timing
+    keep_freed_memory()                                      # as the command does
+    best: dict[str, float] = {}
+    for _ in range(RUNS):
+        def timed(name, f, *a, **k):
+            gc.collect()
+            t0 = time.perf_counter()
+            r = f(*a, **k)
+            best[name] = min(best.get(name, 1e9), time.perf_counter() - t0)
+            return r
+        utt = timed("read the timing file", read_timing, kb, path, "it")
+        mix = timed("emotion course", course, kb, utt, [], "neutral", None, 25.0, explain=False, path="")
+        st = timed("lip state", build_state, kb, utt, course=mix, fps=25.0)
+        for k, (m, params) in enumerate(plan(kb.pipeline)):
+            st = timed(f"pass {m.run.__name__}", m.run, st, params)
+            for name in _drops(kb.pipeline)[k]:
+                setattr(st, name, None)
+        n = len(st.frames)
+        acts = timed("blinks, gaze, head", behave, kb, None, 0, utt, [], [], 25.0, n)
+        expr = timed("render expressions", render, acts.instances, n, kb.face.overlap)
+        table = timed("compose", compose, kb, st, expr, extra=acts.idle)
+        timed("range check", check_range, table, 25.0, "")
+        timed(".fap text", lambda: sum(len(b) for b in fap_blocks(table, 25.0, "long")))
+    for name, t in best.items():
+        print(f"{t * 1000:8.1f} ms  {name}")
+    print(f"{sum(best.values()) * 1000:8.1f} ms  sum (the file's write not included)")
+
+
 def main() -> None:
     kb = moue.load_kb()
     with tempfile.TemporaryDirectory() as tmp:
@@ -73,6 +113,9 @@ def main() -> None:
         long_, short, d_long, d_short = write_inputs(kb, tmp)
         out = tmp / "o.fap"
         pipeline(kb, short, out)                                   # warm: caches, first imports
+        if "--stages" in sys.argv:
+            stages(kb, long_)
+            return
         if "--profile" in sys.argv:
             import cProfile
             import pstats
