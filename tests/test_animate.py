@@ -165,6 +165,56 @@ def test_fap_reader_accepts_greta_files():
     assert s.values[0, 0] == 0
 
 
+@pytest.mark.parametrize("case", ["moue", "greta-wide", "greta-single", "floats", "masks-vary", "comment-inside",
+                                  "trailing-blank", "extra-lines", "tabs", "huge"])
+def test_the_fast_fap_reader_reads_as_the_general_one(case, monkeypatch):
+    """A file with one mask for every frame and integer values is read by numpy (an hour: 14 s -> under
+    1 s); its values and masks are those of the line-by-line path, and anything else goes to that path."""
+    from moue.io import fapfile
+    rng = np.random.default_rng(len(case))
+    bits = np.zeros(68, int)
+    bits[rng.choice(np.arange(2, 68), 12, replace=False)] = 1
+    if case.startswith("greta"):
+        bits[0] = bits[1] = 1
+    width = {"greta-wide": 4 + 6 + 12, "greta-single": 2 + 12}.get(case, 12)
+    frames = []
+    for f in range(40):
+        vals = rng.integers(-900, 900, width)
+        line = " ".join(map(str, [f, *vals]))
+        mask = " ".join(map(str, bits)) + (" 0" if case.startswith("greta") else "")
+        if case == "floats" and f == 7:
+            line += ".0"
+        if case == "masks-vary" and f == 3:
+            mask = mask[:-1] + ("1" if mask[-1] == "0" else "0")
+            line += " 5"
+        if case == "tabs" and f == 5:
+            line = line.replace(" ", "\t", 1)
+        if case == "huge" and f == 9:
+            line = line.rsplit(" ", 1)[0] + " 2000000"
+        frames.append(f"{mask}\n{line}\n")
+        if case == "comment-inside" and f == 20:
+            frames.append("# halfway\n")
+    text = "# moue FAP stream\n2.1 x 25 40\n" + "".join(frames) + ("\n\n" if case == "trailing-blank" else "")
+    if case == "extra-lines":
+        text += frames[0]
+    regular = case in ("moue", "greta-wide", "greta-single", "trailing-blank")
+    assert (fapfile._read_regular(text) is not None) == regular
+    try:
+        fast = read_fap(text)
+    except MoueError as exc:
+        fast = exc.problems[0].render()
+    monkeypatch.setattr(fapfile, "_read_regular", lambda text: None)
+    try:
+        general = read_fap(text)
+    except MoueError as exc:
+        general = exc.problems[0].render()
+    if isinstance(general, str):
+        assert fast == general and case == "huge"
+    else:
+        assert (fast.name, fast.fps) == (general.name, general.fps)
+        assert np.array_equal(fast.values, general.values) and np.array_equal(fast.mask, general.mask)
+
+
 def test_json_timeline_matches_its_schema(run, tmp_path):
     out = tmp_path / "x.json"
     assert run("animate", EXAMPLES / "anger.apml", "-o", out).code == 0

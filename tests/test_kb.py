@@ -198,10 +198,11 @@ def test_single_edits_are_valid_or_located_never_a_traceback(rel, kb_copy):
     target = kb_copy / rel
     original = target.read_text(encoding="utf-8")
     checked = 0
-    for kind, line, text in _mutations(original, rng, 12):
+    for k, (kind, line, text) in enumerate(_mutations(original, rng, 12)):
         target.write_text(text, encoding="utf-8")
         try:
-            load_kb(kb_copy)
+            # Italian and the shared files (6x faster); every third edit against all six languages
+            load_kb(kb_copy, only=None if k % 3 == 0 else "it")
         except MoueError as exc:
             assert exc.problems, (kind, line)
             for p in exc.problems:

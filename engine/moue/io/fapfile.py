@@ -12,7 +12,8 @@ high-level FAPs 1 and 2 (4 and 6 values, or Greta's single value), by comparing 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Iterator
+from operator import methodcaller
+from typing import Iterator, Optional
 
 import numpy as np
 
@@ -48,6 +49,9 @@ def fap_blocks(table: FapTable, fps: float, name: str = "moue") -> Iterator[byte
 
 
 def read_fap(text: str, path: str = "<fap>") -> FapStream:
+    fast = _read_regular(text)
+    if fast is not None:
+        return fast
     lines = [(n, l.split()) for n, l in enumerate(text.splitlines(), 1) if l.strip() and not l.lstrip().startswith("#")]
     if not lines:
         raise MoueError(Problem(path, 1, 1, "IN001", "empty FAP file"))
@@ -95,3 +99,61 @@ def read_fap(text: str, path: str = "<fap>") -> FapStream:
             k += size
         mask[f] = bits
     return FapStream(name, fps, values, mask)
+
+
+def _sizes(present) -> tuple[list[int], int]:
+    """Values per present FAP in the wide convention (FAPs 1 and 2 take 4 and 6), and their sum."""
+    sizes = [4 if i == 0 else 6 if i == 1 else 1 for i in present]
+    return sizes, sum(sizes)
+
+
+def _read_regular(text: str) -> Optional[FapStream]:
+    """The common file, read by numpy: one mask for every frame (moue writes one; an hour is 92,000
+    frames, which read_fap's line-by-line path takes 14 s for), plain integers, one value count per data
+    line, no comment or blank line after the header. None for anything else: read_fap's general path
+    reads it and words every problem, so this path decides no message and no value of its own."""
+    raw = text.splitlines()
+    i = 0
+    while i < len(raw) and (not raw[i].strip() or raw[i].lstrip().startswith("#")):
+        i += 1
+    head = raw[i].split() if i < len(raw) else []
+    try:
+        name, fps, nframes = head[1], float(head[2]), int(head[3])
+    except (IndexError, ValueError):
+        return None
+    body = raw[i + 1:]
+    while body and not body[-1].strip():
+        body.pop()
+    if not (np.isfinite(fps) and 0 < fps <= 10_000) or nframes < 1 or len(body) != 2 * nframes:
+        return None
+    masks, data = body[0::2], body[1::2]
+    if len(set(masks)) != 1:
+        return None
+    m = masks[0].split()
+    if len(m) not in (68, 69) or any(x not in ("0", "1") for x in m):
+        return None
+    bits = np.array([x == "1" for x in m[:68]])
+    present = np.flatnonzero(bits)
+    sizes, wide = _sizes(present)
+    spaces = set(map(methodcaller("count", " "), data))
+    if len(spaces) != 1:
+        return None
+    count = spaces.pop() + 1                     # values per line, frame number first, single spaces
+    if count - 1 == wide:
+        offsets = np.cumsum([0] + sizes[:-1])
+    elif count - 1 == len(present):
+        offsets = np.arange(len(present))
+    else:
+        return None
+    joined = "\n".join(data)
+    if "#" in joined:
+        return None
+    try:
+        ints = np.fromstring(joined, dtype=np.int64, sep=" ")     # text mode: strtol's integers
+    except ValueError:                                              # a float, an exponent, a stray character
+        return None
+    if len(ints) != nframes * count or (len(ints) and np.abs(ints).max() > 1_000_000):
+        return None
+    values = np.zeros((nframes, 68), np.int64)
+    values[:, present] = ints.reshape(nframes, count)[:, 1:][:, offsets]
+    return FapStream(name, fps, values, np.repeat(bits[None, :], nframes, axis=0))
