@@ -317,3 +317,12 @@ def test_signals_remove_what_was_staged(tmp_path, sig):
     proc.send_signal(sig)
     assert proc.wait(30) == 128 + sig              # 143, 129, 130: the exit codes docs/errors.md lists
     assert tmp_files(tmp_path) == [] and fap.read_bytes() == b"precious"
+
+
+def test_moue_processes_keep_freed_memory_on_glibc():
+    """The command and batch workers fix glibc's thresholds (moue/heap.py; bench/pipeline.py measures
+    the effect): on this Debian machine mallopt must accept both, and a second call changes nothing."""
+    import os
+    from moue.heap import keep_freed_memory
+    glibc = (os.confstr("CS_GNU_LIBC_VERSION") or "").startswith("glibc")
+    assert keep_freed_memory() is glibc and keep_freed_memory() is glibc

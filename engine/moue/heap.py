@@ -14,11 +14,11 @@ program's allocator alone unless it calls this.
 from __future__ import annotations
 
 import ctypes
-import ctypes.util
-import platform
+import os
 
 M_TRIM_THRESHOLD, M_MMAP_THRESHOLD = -1, -3        # mallopt parameters (glibc's malloc.h)
-MMAP_THRESHOLD = 32 * 2**20                         # the largest glibc accepts on 64-bit
+MMAP_THRESHOLD = 32 * 2**20         # blocks up to 32 MB from the heap (an hour's FAP table is 25 MB); glibc's own
+                                    # threshold also grows to 32 MB, but only after a first block is freed
 TRIM_THRESHOLD = 256 * 2**20
 
 _done = False
@@ -29,12 +29,12 @@ def keep_freed_memory() -> bool:
     global _done
     if _done:
         return True
-    if platform.system() != "Linux" or platform.libc_ver()[0] != "glibc":
-        return False
     try:
-        libc = ctypes.CDLL(ctypes.util.find_library("c") or "libc.so.6")
+        if not os.confstr("CS_GNU_LIBC_VERSION").startswith("glibc"):     # musl, macOS, Windows: no
+            return False
+        libc = ctypes.CDLL("libc.so.6")
         ok = libc.mallopt(M_MMAP_THRESHOLD, MMAP_THRESHOLD) == 1 and libc.mallopt(M_TRIM_THRESHOLD, TRIM_THRESHOLD) == 1
-    except (OSError, AttributeError):
+    except (OSError, ValueError, AttributeError):
         return False
     _done = ok
     return ok
