@@ -368,6 +368,14 @@ def test_fast_integer_formatting_equals_plain_python(values):
     assert int_rows(values, index=True) == numbered
 
 
+@given(hnp.arrays(np.int64, hnp.array_shapes(min_dims=2, max_dims=2, min_side=0, max_side=9),
+                  elements=hs.integers(-999_999, 9_999_999)))
+def test_the_json_values_are_json_dumps_of_the_rows(values):
+    """The timeline's values are written by the integer writer, as json.dumps writes the lists."""
+    from moue.io.timeline import _values_text
+    assert _values_text(values) == json.dumps(values.tolist(), separators=(",", ":"))
+
+
 @pytest.mark.parametrize("chunk", [1, 3, 7, 50])
 def test_fast_integer_formatting_across_blocks(monkeypatch, chunk):
     """Rows are formatted CHUNK at a time and the prefix goes in after the padding is dropped (each

@@ -13,20 +13,34 @@ UNITS = ("FAP values are signed integers in FAPU: MNS, MW, ENS, ES, IRISD = 1/10
          "mouth-nose, mouth-width, eye-nose, eye-separation and iris-diameter distances; AU = 1e-5 rad")
 
 
+VALUES = "__moue_values__"        # stands for the values in the document until their text goes in
+
+
+def _values_text(ints) -> str:
+    """json.dumps of the (frames, FAPs) integer rows, compact, by the vectorised integer writer (an
+    hour is 3 million values: as Python lists and json.dumps, 1.3 s)."""
+    if len(ints) == 0:
+        return "[]"
+    rows = int_rows(ints, ",").decode("ascii")
+    return "[[" + rows[:-1].replace("\n", "],[") + "]]"
+
+
 def timeline_json(result) -> str:
-    ints = result.table.ints().tolist()
+    ints = result.table.ints()
     utt = result.utt
     units = {"fapu": UNITS, **{faps.BY_NUMBER[n].name: faps.BY_NUMBER[n].unit for n in result.used}}
     doc = {"format": "moue-timeline", "version": 1, "language": result.utt.lang, "fps": result.fps,
            "frames": len(ints), "duration": round(result.utt.duration, 4), "faps": result.used,
-           "names": [faps.BY_NUMBER[n].name for n in result.used], "units": units, "values": ints,
+           "names": [faps.BY_NUMBER[n].name for n in result.used], "units": units, "values": VALUES,
            "words": [{"text": w.text, "start": round(utt.phones[w.first_phone].start, 4),
                       "end": round(utt.phones[w.last_phone].end, 4), "chars": [w.char_start, w.char_end]}
                      for w in utt.words],
            "phones": [{"symbol": p.symbol, "start": round(p.start, 4), "end": round(p.end, 4), "word": p.word}
                       for p in result.utt.phones],
            "expressions": [i.as_dict(result.fps) for i in result.instances], "source": result.source}
-    return json.dumps(doc, separators=(",", ":"), ensure_ascii=False) + "\n"
+    text = json.dumps(doc, separators=(",", ":"), ensure_ascii=False)
+    # the first occurrence is the values' (every key before them holds KB names and numbers only)
+    return text.replace(f'"values":"{VALUES}"', '"values":' + _values_text(ints), 1) + "\n"
 
 
 def timeline_csv(result) -> str:
