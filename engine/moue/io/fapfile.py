@@ -85,12 +85,10 @@ def read_fap(text: str, path: str = "<fap>") -> FapStream:
         nums = [int(x) for x in floats]
         data = nums[1:]
         present = np.flatnonzero(bits)
-        wide = sum(4 if i == 0 else 6 if i == 1 else 1 for i in present)
-        if len(data) == wide:
-            sizes = [4 if i == 0 else 6 if i == 1 else 1 for i in present]
-        elif len(data) == len(present):
-            sizes = [1] * len(present)
-        else:
+        sizes, wide = _sizes(present)
+        if len(data) == len(present) != wide:
+            sizes = [1] * len(present)                   # Greta's single values for FAPs 1 and 2
+        elif len(data) != wide:
             raise MoueError(Problem(path, nd, 1, "IN002", f"frame {f}: the mask selects {len(present)} FAPs but the "
                                     f"line has {len(data)} values"))
         k = 0

@@ -55,29 +55,46 @@ def _secants(x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return h, (y[1:] - y[:-1]) / h
 
 
-def tangents(x: np.ndarray, y: np.ndarray, kind: str, secants=None) -> np.ndarray:
+def tangents(x: np.ndarray, y: np.ndarray, kind: str, secants=None, weights=None) -> np.ndarray:
     """Knot tangents: 0 for `zero`; Fritsch-Carlson (PCHIP's weighted harmonic mean, 0 at a local
-    extremum) for `monotone`; 0 at both ends. ``secants``: `_secants(x, y)` when already made."""
+    extremum) for `monotone`; 0 at both ends. ``secants``: `_secants(x, y)` when already made;
+    ``weights``: `_weights(h)` of these knots, when already made."""
     d = np.zeros(y.shape)
     if kind != "zero" and len(x) > 2:
         h, delta = secants if secants is not None else _secants(x, y)
-        h0, h1, d0, d1 = h[:-1], h[1:], delta[:-1], delta[1:]
-        w1, w2 = 2 * h1 + h0, h1 + 2 * h0
+        w1, w2, wsum = weights if weights is not None else _weights(h)
+        d0, d1 = delta[:-1], delta[1:]
         with np.errstate(divide="ignore", invalid="ignore"):
-            hm = (w1 + w2) / (w1 / d0 + w2 / d1)
+            hm = wsum / (w1 / d0 + w2 / d1)
         d[1:-1] = np.where(d0 * d1 > 0, hm, 0.0)
     return d
 
 
-def _sample(x: np.ndarray, y: np.ndarray, d: np.ndarray, t: np.ndarray, i: np.ndarray, secants=None) -> np.ndarray:
-    """The cubic of interval i (knots x, values y, tangents d) at times t, in powers of u = t - x_i
-    (coefficients from the end values and tangents, per interval; then one Horner evaluation)."""
-    h, delta = secants if secants is not None else _secants(x, y)
-    c2 = (3 * delta - 2 * d[:-1] - d[1:]) / h
-    c3 = (d[:-1] + d[1:] - 2 * delta) / (h * h)
+def _weights(h: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Fritsch-Carlson's weights of the two secants at each inner knot, and their sum."""
+    h0, h1 = h[:-1], h[1:]
+    w1, w2 = 2 * h1 + h0, h1 + 2 * h0
+    return w1, w2, w1 + w2
+
+
+def _offsets(x: np.ndarray, h: np.ndarray, t: np.ndarray, i: np.ndarray) -> np.ndarray:
+    """Each time's offset into its interval i, clipped to the interval."""
     u = t - x[i]
     np.maximum(u, 0.0, out=u)
     np.minimum(u, h[i], out=u)
+    return u
+
+
+def _sample(x: np.ndarray, y: np.ndarray, d: np.ndarray, t: np.ndarray, i: np.ndarray, secants=None,
+            hh: np.ndarray | None = None, u: np.ndarray | None = None) -> np.ndarray:
+    """The cubic of interval i (knots x, values y, tangents d) at times t, in powers of u = t - x_i
+    (coefficients from the end values and tangents, per interval; then one Horner evaluation).
+    ``hh`` (the widths squared) and ``u`` (`_offsets`): when already made for these knots and times."""
+    h, delta = secants if secants is not None else _secants(x, y)
+    c2 = (3 * delta - 2 * d[:-1] - d[1:]) / h
+    c3 = (d[:-1] + d[1:] - 2 * delta) / (hh if hh is not None else h * h)
+    if u is None:
+        u = _offsets(x, h, t, i)
     out = c3[i] * u
     out += c2[i]
     out *= u
@@ -136,53 +153,32 @@ def hermite_channels(channels: list[tuple[np.ndarray, np.ndarray]], tf: np.ndarr
         if knots is None:
             knots = _Knots(x, tf, fps)
         found[c] = knots
-        knots.curve(y, kind, out[c])
+        out[c] = knots.curve(y, kind)
     return out
 
 
 class _Knots:
-    """What a Hermite curve's sampling needs of its knot times alone (shared by the channels on them)."""
+    """What sampling a Hermite curve needs of its knot times alone, made once for the channels on
+    them; the arithmetic is tangents' and _sample's, given these pieces."""
 
     def __init__(self, x: np.ndarray, tf: np.ndarray, fps: float | None):
         self.x = x
-        self.i = i = interval_of(x, tf, fps)
-        self.h = h = x[1:] - x[:-1]
-        self.hh = h * h
-        u = tf - x[i]                                    # as _sample: clipped to the interval
-        np.maximum(u, 0.0, out=u)
-        np.minimum(u, h[i], out=u)
-        self.u = u
+        self.i = interval_of(x, tf, fps)
+        self.h = x[1:] - x[:-1]
+        self.hh = self.h * self.h
+        self.u = _offsets(x, self.h, tf, self.i)
         self.past = int(tf.searchsorted(x[-1]))
         self._w = None
 
-    def weights(self):
-        """tangents' w1, w2 and w1 + w2 (Fritsch-Carlson)."""
-        if self._w is None:
-            h0, h1 = self.h[:-1], self.h[1:]
-            w1, w2 = 2 * h1 + h0, h1 + 2 * h0
-            self._w = (w1, w2, w1 + w2)
-        return self._w
-
-    def curve(self, y: np.ndarray, kind: str, out: np.ndarray) -> None:
-        """hermite(x, y, tf, kind, i) into out."""
-        h, i, u = self.h, self.i, self.u
-        delta = (y[1:] - y[:-1]) / h
-        d = np.zeros(y.shape)
-        if kind != "zero" and len(self.x) > 2:
-            w1, w2, wsum = self.weights()
-            d0, d1 = delta[:-1], delta[1:]
-            with np.errstate(divide="ignore", invalid="ignore"):
-                hm = wsum / (w1 / d0 + w2 / d1)
-            d[1:-1] = np.where(d0 * d1 > 0, hm, 0.0)
-        c2 = (3 * delta - 2 * d[:-1] - d[1:]) / h
-        c3 = (d[:-1] + d[1:] - 2 * delta) / self.hh
-        np.multiply(c3[i], u, out=out)
-        out += c2[i]
-        out *= u
-        out += d[i]
-        out *= u
-        out += y[i]
+    def curve(self, y: np.ndarray, kind: str) -> np.ndarray:
+        """hermite(x, y, tf, kind, i), bit for bit."""
+        secants = (self.h, (y[1:] - y[:-1]) / self.h)              # _secants(x, y)
+        if kind != "zero" and len(self.x) > 2 and self._w is None:
+            self._w = _weights(self.h)
+        d = tangents(self.x, y, kind, secants, self._w)
+        out = _sample(self.x, y, d, None, self.i, secants, self.hh, self.u)
         out[self.past:] = y[-1]
+        return out
 
 
 def _end_to_end(x: np.ndarray, y: np.ndarray, tf: np.ndarray, kind: str) -> np.ndarray:

@@ -21,7 +21,7 @@ from moue.kb.model.symbols import LangSymbols
 from moue.limits import MAX_SECONDS
 from moue.utterance import Utterance
 
-EPS = 1e-6
+EPS = 1e-6                  # seconds: closer times are equal (both paths of the readers)
 WIDTH = 17                  # longest number field read here (15 digits, a point, a sign)
 DIGITS = 15                 # at most 15 digits: the mantissa is an exact double
 

@@ -15,10 +15,8 @@ import numpy as np
 from moue.errors import MoueError, Problem, did_you_mean
 from moue.limits import MAX_PHONES, MAX_SECONDS, check_lines, read_bounded, too_many
 from moue.kb.model.symbols import LangSymbols
-from moue.speech.columns import tsv_columns, utterance_of
+from moue.speech.columns import EPS, tsv_columns, utterance_of
 from moue.utterance import Phone, Utterance
-
-EPS = 1e-6
 
 
 def read_text(path: Path) -> str:
