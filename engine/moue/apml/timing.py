@@ -138,7 +138,7 @@ def apply_doc_rates(utt: Utterance, doc) -> Utterance:
         return utt
     starts, ends = utt.starts, utt.ends
     dur = ends - starts
-    speech = np.array([p.base != "pause" for p in utt.phones])
+    speech = ~utt.pauses
     scale = np.ones(len(dur))
     for tag, inside in tagged:
         spoken = inside & speech
@@ -158,10 +158,10 @@ def segment_rates(utt: Utterance, doc) -> Optional[np.ndarray]:
     tagged = _rate_tags(utt, doc)
     if not tagged:
         return None
-    out = np.full(len(utt.phones), np.nan)
+    out = np.full(utt.n, np.nan)
     for tag, inside in tagged:
         out[inside] = tag.expressivity["rate"]
-    speech = np.array([p.base != "pause" for p in utt.phones])
+    speech = ~utt.pauses
     rest = speech & np.isnan(out)
     total = float((utt.ends - utt.starts)[rest].sum())
     own = rest.sum() / total if total > 0 else utt.speech_rate()
