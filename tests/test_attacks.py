@@ -61,7 +61,9 @@ def test_s3_a_wrong_value_is_quoted_short(kb_copy):
     q = kb_copy / "rules/qualifiers.yaml"
     q.write_text("x" * 500 + "\n")
     code, out, _ = moue("validate", kb_copy)
-    assert code == 1 and "got 'xxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxx...'" in out and "x" * 60 not in out
+    # a file that is not even a mapping is quoted not at all (issue 29, SEC7)
+    assert code == 1 and out == (f"{q}:1:1: KB012 (top level): Input should be a valid dictionary or instance of "
+                                 "Qualifiers, got text (a file of this kind is a mapping of keys)\n")
 
 
 @pytest.mark.parametrize("name,body,message", [

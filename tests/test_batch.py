@@ -65,7 +65,7 @@ def test_a_mixed_manifest_in_parallel_and_in_one_process(tmp_path):
     assert r1.code == 1
     assert files(tmp_path / "o1") == files(tmp_path / "o2")       # -j 1 and -j 2: the same bytes
     out = files(tmp_path / "o2")
-    assert len([n for n in out if n.endswith(".fap")]) == 46 - 7 and "d0.csv" in out and "t0.json" in out
+    assert len([n for n in out if n.endswith(".fap")]) == 46 - 7 and "d0.livelink.csv" in out and "t0.json" in out
     # byte for byte what single runs write (a single run named like the item)
     single = tmp_path / "single"
     single.mkdir()
@@ -74,7 +74,7 @@ def test_a_mixed_manifest_in_parallel_and_in_one_process(tmp_path):
         assert run_subprocess("animate", *args, "-o", single / f"{item}.fap", "-q").code == 0
         assert (single / f"{item}.fap").read_bytes() == out[f"{item}.fap"], item
     assert run_subprocess("animate", tmp_path / "d0.apml", "-o", single / "d0.csv", "--format", "livelink").code == 0
-    assert (single / "d0.csv").read_bytes() == out["d0.csv"]
+    assert (single / "d0.csv").read_bytes() == out["d0.livelink.csv"]
 
 
 def test_a_killed_batch_resumes_where_it_stopped(tmp_path):

@@ -287,7 +287,7 @@ def test_view_bad_inputs_are_located_and_write_nothing(tmp_path):
     notwav = tmp_path / "n.wav"
     notwav.write_text("hello")
     code, _, err = moue("view", EXAMPLES / "anger.apml", "--wav", notwav, "-o", out)
-    assert code == 1 and err.startswith(f"{notwav}:1:1: IN001 not a WAV file (") and err.count("\n") == 1
+    assert code == 1 and err.startswith(f"{notwav}:1:1: IN001 not a WAV file: no RIFF WAVE header") and err.count("\n") == 1
     assert not out.exists()
     code, _, err = moue("render", EXAMPLES / "anger.apml", "-o", tmp_path / "nodir" / "x.mp4")
     assert (code, err) == (2, f"{tmp_path / 'nodir' / 'x.mp4'}:1:1: IN001 cannot write: the folder "
@@ -308,4 +308,4 @@ def test_view_warns_when_the_audio_length_differs(tmp_path):
     out = tmp_path / "o.html"
     code, _, err = moue("view", EXAMPLES / "anger.apml", "--wav", wav, "-o", out)
     assert code == 0 and err.splitlines()[0] == (f"{wav}:1:1: warning: the audio lasts 1.000 s, the animation "
-                                                 "2.480 s (62 frames at 25 fps)")
+                                                 "2.440 s (62 frames at 25 fps)")

@@ -17,6 +17,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Optional, Union
 
+from moue.errors import MoueError, Problem
+
 PathLike = Union[str, Path]
 
 
@@ -60,6 +62,8 @@ class Animation:
     def data(self, fmt: str = "fap", name: str = "moue", sound: str = "") -> bytes | str:
         """The text (or bytes) of an output format: fap, json, csv, or an avatar format (docs/avatars.md)."""
         from moue.commands import output_data
+        from moue.targets.export import pick_format
+        fmt = pick_format(fmt, None)                 # an unknown format: the CLI's message
         out = output_data(self.job, self.result, fmt, name, sound)
         return out if isinstance(out, (bytes, str)) else b"".join(out)
 
@@ -69,6 +73,11 @@ class Animation:
         from moue.targets.export import pick_format
         path = Path(path)
         fmt = pick_format(fmt, path)
+        if wav is not None and not self.audio:
+            # never an empty WAV in place of an existing one (issue 29, DL5)
+            raise MoueError(Problem(str(wav), 1, 1, "IN010", "this animation has no audio to write: animate it "
+                                    "with speech='festival' or 'espeak' and audio=True; nothing written"),
+                            exit_code=2)
         outputs = Outputs(inputs=[self.job.input, self.job.timing])
         key = outputs.add(path)
         wkey = outputs.add(Path(wav)) if wav is not None else None
@@ -76,7 +85,7 @@ class Animation:
         with outputs:
             outputs.put(key, data)
             if wkey is not None:
-                outputs.put(wkey, self.audio or b"")
+                outputs.put(wkey, self.audio)
 
     @property
     def table(self):
@@ -97,7 +106,15 @@ def job(input: Optional[PathLike] = None, **options) -> Job:
     from moue.kb.load.workspace import discover
     kb = options.get("kb")
     if kb is not None and not isinstance(kb, (str, Path)):    # a loaded KB (load_kb): its folder
+        if not isinstance(getattr(kb, "root", None), Path):
+            raise MoueError(Problem("--kb", 1, 1, "IN010", f"kb is a folder or a KB from moue.load_kb(), got {kb!r}"),
+                            exit_code=2)
         options["kb"] = kb.root
+    unknown = sorted(set(options) - set(Job.__dataclass_fields__))
+    if unknown:
+        from moue.errors import did_you_mean
+        raise MoueError(Problem(f"--{unknown[0]}", 1, 1, "IN010", f"moue.animate has no option '{unknown[0]}'"
+                                + did_you_mean(unknown[0], list(Job.__dataclass_fields__))), exit_code=2)
     j = Job(input=Path(input) if input is not None else None, **options)
     for name in ("timing", "kb"):
         if getattr(j, name) is not None:

@@ -32,7 +32,7 @@ FIELDS = {"id": str, "input": str, "text": str, "timing": str, "lang": str, "spe
           "fps": float, "format": list, "wav": bool, "style": str, "seed": int}
 INPUT_SUFFIXES = (".apml", ".xml", ".txt")
 TIMING_SUFFIXES = (".textgrid", ".pho", ".lab", ".tsv")
-EXTENSION = {"fap": ".fap", "json": ".json", "csv": ".csv", "livelink": ".csv", "arkit": ".arkit.json",
+EXTENSION = {"fap": ".fap", "json": ".json", "csv": ".csv", "livelink": ".livelink.csv", "arkit": ".arkit.json",
              "talkinghead": ".talkinghead.json", "oculus": ".oculus.json", "rhubarb": ".rhubarb.json",
              "moho": ".dat", "polly": ".marks"}
 STATE = ".moue-batch"
@@ -144,6 +144,36 @@ def _check(item: dict, spec: str, base: Optional[Path]) -> None:
         raise MoueError(Problem(spec, line, 1, "IN010", f"the id {item['id']!r} cannot name a file"))
 
 
+def check_outputs(items: list[dict], out_dir: Path, manifest: Optional[str] = None) -> None:
+    """Before any work: no two items (or formats) write one file, and no output is a file the batch reads
+    (an item's input, timing or style, the manifest) or the report (issue 29, DL2 and DL4). Located at
+    the manifest line of the item that would write it."""
+    def real(p) -> str:
+        return os.path.realpath(p)
+    report = real(out_dir / "report.jsonl")
+    read: dict[str, str] = {}
+    if manifest is not None and Path(manifest).is_file():
+        read[real(manifest)] = "the manifest"
+    for item in items:
+        for k in ("input", "timing", "style"):
+            if k in item and (k != "style" or Path(item[k]).suffix.lower() in (".yaml", ".yml")):
+                read.setdefault(real(item[k]), f"the {k} of item '{item['id']}'")
+    if report in read:
+        raise MoueError(Problem(str(out_dir / "report.jsonl"), 1, 1, "IN001", f"the report would overwrite "
+                                f"{read[report]}; choose another -o"), exit_code=2)
+    written: dict[str, str] = {report: "the report"}
+    for item in items:
+        for fmt, path in outputs_of(item, out_dir).items():
+            key = real(path)
+            what = f"the {fmt} output of item '{item['id']}'"
+            clash = read.get(key) or written.get(key)
+            if clash is not None:
+                raise MoueError(Problem(item.get("_where", manifest or "<manifest>"), item["_line"], 1, "IN001",
+                                        f"{path.name}: {what} is also {clash}; give the item another id"),
+                                exit_code=2)
+            written[key] = what
+
+
 # -- one item (the same function for every backend) ------------------------------------------------------
 def kb_hash(root: Path) -> str:
     """A digest of the KB's files (an edit reruns the items it may change)."""
@@ -168,9 +198,12 @@ def _key(item: dict, kbh: str) -> str:
     h = hashlib.sha256()
     opts = {k: v for k, v in item.items() if not k.startswith("_")}
     h.update(json.dumps(opts, sort_keys=True).encode() + kbh.encode() + __version__.encode())
-    for k in ("input", "timing"):
-        if k in item:
-            h.update(Path(item[k]).read_bytes())
+    from moue.limits import read_bounded
+    for k in ("input", "timing", "style"):
+        # every file the item reads, by the same bounded reader the run uses (a device is never read
+        # forever); a style file's bytes too, so an edited style reruns its items (issue 29, RES3, UN12)
+        if k in item and (k != "style" or Path(item[k]).suffix.lower() in (".yaml", ".yml")):
+            h.update(k.encode() + b"\0" + read_bounded(item[k], item[k]))
     return h.hexdigest()
 
 
@@ -231,10 +264,13 @@ def _animate_item(item: dict, outs: dict[str, Path], kb_root: Path, key: str, st
 
 
 # -- backends ---------------------------------------------------------------------------------------------
-def _init_worker(kb_root: str) -> None:
-    """A worker loads the KB once (its snapshot), before its first item."""
+def _init_worker(kb_root: str, parent: Optional[int] = None) -> None:
+    """A worker loads the KB once (its snapshot), before its first item, and dies with its parent."""
     from moue.heap import keep_freed_memory
     from moue.kb.load.snapshot import cached_kb
+    if parent is not None:
+        from moue.lifetime import die_with_parent
+        die_with_parent(parent)
     keep_freed_memory()
     cached_kb(Path(kb_root), None)
 
@@ -242,6 +278,7 @@ def _init_worker(kb_root: str) -> None:
 def run(items: list[dict], out_dir: Path, kb_root: Path, jobs: int, backend: str = "process",
         ray_address: Optional[str] = None, progress: bool = True) -> list[dict]:
     from tqdm import tqdm
+    check_outputs(items, out_dir, items[0].get("_where") if items else None)
     kbh = kb_hash(kb_root)
     (out_dir / STATE).mkdir(parents=True, exist_ok=True)
     bar = tqdm(total=len(items), unit="doc", disable=not progress, dynamic_ncols=True, file=None)
@@ -252,6 +289,8 @@ def run(items: list[dict], out_dir: Path, kb_root: Path, jobs: int, backend: str
         bar.update(1)
         bar.set_postfix_str(f"{sum(x['status'] == 'failed' for x in results.values())} failed", refresh=False)
 
+    # never more workers than cores or items (-j 1000 on 40 items started 42 processes: RES7)
+    jobs = max(1, min(jobs, os.cpu_count() or 1, len(items)))
     try:
         if backend == "ray":
             _run_ray(items, out_dir, kb_root, kbh, ray_address, done)
@@ -260,17 +299,35 @@ def run(items: list[dict], out_dir: Path, kb_root: Path, jobs: int, backend: str
             for i, item in enumerate(items):
                 done(i, run_item(item, str(out_dir), str(kb_root), kbh))
         else:
-            from concurrent.futures import ProcessPoolExecutor, as_completed
-            import multiprocessing as mp
-            with ProcessPoolExecutor(max_workers=jobs, mp_context=mp.get_context("spawn"),
-                                     initializer=_init_worker, initargs=(str(kb_root),)) as pool:
-                futures = {pool.submit(run_item, item, str(out_dir), str(kb_root), kbh): i
-                           for i, item in enumerate(items)}
-                for fut in as_completed(futures):
-                    done(futures[fut], fut.result())
+            _run_pool(items, out_dir, kb_root, kbh, jobs, done)
+    except BaseException as exc:
+        # SIGTERM, SIGHUP or ^C: the workers are stopped (not waited for), and what finished is kept:
+        # the caller writes its report (issue 29, RES8)
+        exc.partial = [results[i] for i in sorted(results)]
+        raise
     finally:
         bar.close()
     return [results[i] for i in sorted(results)]
+
+
+def _run_pool(items, out_dir: Path, kb_root: Path, kbh: str, jobs: int, done) -> None:
+    from concurrent.futures import ProcessPoolExecutor, as_completed
+    import multiprocessing as mp
+    pool = ProcessPoolExecutor(max_workers=jobs, mp_context=mp.get_context("spawn"),
+                               initializer=_init_worker, initargs=(str(kb_root), os.getpid()))
+    try:
+        futures = {pool.submit(run_item, item, str(out_dir), str(kb_root), kbh): i for i, item in enumerate(items)}
+        for fut in as_completed(futures):
+            done(futures[fut], fut.result())
+    except BaseException:
+        procs = list(getattr(pool, "_processes", {}).values())
+        pool.shutdown(wait=False, cancel_futures=True)
+        for proc in procs:                       # an item half-way is abandoned: its outputs are staged only
+            proc.terminate()
+        for proc in procs:
+            proc.join(5)
+        raise
+    pool.shutdown(wait=True)
 
 
 def _run_ray(items, out_dir: Path, kb_root: Path, kbh: str, address: Optional[str], done) -> None:

@@ -365,6 +365,8 @@ def main(argv: list[str] | None = None) -> int:
     from moue.io.atomic import remove_staged
     try:
         from moue import commands
+        from moue.limits import check_environment
+        check_environment()
         _resolve_kb(args)
         code = commands.dispatch(args)
         return _stdout_done() or code

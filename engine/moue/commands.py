@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import json
 import sys
-import tempfile
 from pathlib import Path
 
 from moue.errors import MoueError, Problem
+from moue.lifetime import temp_dir
 
 
 def dispatch(args) -> int:
@@ -391,7 +391,7 @@ def cmd_phonemes(args) -> int:
     outputs = Outputs(inputs=[args.file, args.timing])
     out_key = outputs.add(args.out)
     wav_key = outputs.add(args.wav) if args.wav is not None else None
-    with tempfile.TemporaryDirectory(prefix="moue-") as tmp:
+    with temp_dir("run") as tmp:
         wav_tmp = Path(tmp) / "speech.wav" if wav_key is not None else None
         utt = utterance_from_args(kb, args, text, path, wav_tmp)
         _warn_if_foreign(kb, args, text, path)
@@ -436,6 +436,8 @@ def animation_job(args, want_audio: bool = False):
 
     Inputs: an APML document, a .txt file, --text, or --timing; speech from --speech. The audio is
     Festival's, with the document's <pause>s inserted, when ``want_audio`` (and --speech festival)."""
+    from moue.limits import check_options
+    check_options(args)                 # one check of the options, for the CLI, `moue batch` and the API
     from moue.pipeline import animate
     from moue.speech.timing import read_text
     doc, text, path = None, args.text, "<text>"
@@ -450,6 +452,8 @@ def animation_job(args, want_audio: bool = False):
         data = None
         if path == "-":                               # stdin: an APML document, or plain text
             from moue.limits import MAX_INPUT_BYTES
+            from moue.io.atomic import note_read
+            note_read(0, "the document read on stdin")
             data, path = sys.stdin.buffer.read(MAX_INPUT_BYTES + 1), "<stdin>"
             if not data.lstrip().startswith(b"<"):
                 text = data.decode("utf-8", "replace")
@@ -465,7 +469,7 @@ def animation_job(args, want_audio: bool = False):
         from moue.face.expressions import meanings_of
         for tag in doc.tags:
             meanings_of(kb, tag, doc.path, doc)
-    with tempfile.TemporaryDirectory(prefix="moue-") as tmp:
+    with temp_dir("run") as tmp:
         wav_tmp = Path(tmp) / "speech.wav" if want_audio and args.speech in SPEAKERS else None
         try:
             utt = utterance_from_args(kb, args, text, path, wav_tmp)
@@ -484,6 +488,8 @@ def animation_job(args, want_audio: bool = False):
             if added:
                 audio = silence_into_wav(audio, added)
             utt = utt.padded(wav_seconds(audio))        # the animation covers the whole audio
+    from moue.limits import check_size
+    check_size(utt.duration, args.fps, path)        # the final length: pauses and audio padding included
     # --rate retimed the built-in or Festival speech: the lips measure the rate it has (Festival's only
     # approaches the one asked); a timing file keeps its times and the lips take the rate given
     result = animate(kb, utt, doc, fps=args.fps, emotion=lip_emotion(args), tension=args.tension,
@@ -630,7 +636,7 @@ def cmd_render(args) -> int:
     if show.n_frames == 0:
         raise MoueError(Problem(str(args.input or "moue render"), 1, 1, "IN001", "the animation has no frames"))
     progress = Progress(show.n_frames, args.quiet)
-    with outputs, tempfile.TemporaryDirectory(prefix="moue-") as tmp:
+    with outputs, temp_dir("render") as tmp:
         if suffix == ".gif":
             outputs.put(key, gif_bytes(show, args.width, progress))
         else:
@@ -638,15 +644,20 @@ def cmd_render(args) -> int:
             if show.wav is not None:
                 wav_path = Path(tmp) / "audio.wav"
                 wav_path.write_bytes(show.wav)
-            outputs.put_file(key, lambda p: write_video(show, p, args.width, wav_path, progress, suffix))
+            outputs.put_file(key, lambda p: write_video(show, p, args.width, wav_path, progress, suffix, str(args.out)))
     _summary(args, f"{args.out}: {show.n_frames} frames at {show.fps:g} fps ({show.duration:.2f} s)"
              + (", with audio" if show.wav is not None and suffix != ".gif" else ", silent"))
     return 0
 
 
 def _summary(args, line: str) -> None:
+    """The one summary line on stderr; it names the KB when it is not the shipped one (--kb, $MOUE_KB or
+    a workspace found upward), so a KB chosen by where the command ran never changes a result unseen."""
     if not getattr(args, "quiet", False):
-        print(f"moue {args.command}: {line}", file=sys.stderr)
+        named = getattr(args, "kb", None) is not None and args.command != "schemas"   # (schemas: -o is the KB)
+        kb = f"; knowledge base: {args.kb_how}" if named else ""
+        from moue.errors import printable
+        print(printable(f"moue {args.command}: {line}{kb}"), file=sys.stderr)
 
 
 def cmd_plot(args) -> int:
@@ -709,8 +720,16 @@ def cmd_batch(args) -> int:
     t0 = time.perf_counter()
     from moue.kb.load.kbase import default_kb_dir
     root = Path(args.kb) if args.kb is not None else default_kb_dir()
-    results = run(items, args.out, root, args.jobs, args.backend, args.ray_address,
-                  progress=not args.quiet and sys.stderr.isatty())
+    try:
+        results = run(items, args.out, root, args.jobs, args.backend, args.ray_address,
+                      progress=not args.quiet and sys.stderr.isatty())
+    except BaseException as exc:             # stopped by a signal: the report of what finished, then exit
+        partial = getattr(exc, "partial", None)
+        if partial is not None and not isinstance(exc, (MoueError, Exception)):
+            report = write_report(partial, args.out)
+            print(f"moue batch: stopped after {len(partial)} of {len(items)} item(s); report {report}",
+                  file=sys.stderr)
+        raise
     report = write_report(results, args.out)
     seconds = time.perf_counter() - t0
     count = {s: sum(r["status"] == s for r in results) for s in ("ok", "skipped", "failed")}

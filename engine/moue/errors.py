@@ -54,6 +54,16 @@ CATALOGUE: dict[str, tuple[str, str]] = {
 }
 
 
+def printable(text: str) -> str:
+    """``text`` with its control and separator characters escaped (\\n, \\t, \\x1b, \\u2028): a file name
+    printed in a message or a summary line stays on its line and cannot move the terminal's cursor."""
+    import unicodedata
+    if text.isprintable():
+        return text
+    return "".join(ch if ch.isprintable() or ch == " " or unicodedata.category(ch) not in ("Cc", "Cf", "Zl", "Zp")
+                   else ch.encode("unicode_escape").decode("ascii") for ch in text)
+
+
 @dataclass(frozen=True, order=True)
 class Problem:
     """One located problem. Ordering = file, line, column (the order they are printed in)."""
@@ -69,11 +79,13 @@ class Problem:
         return CATALOGUE.get(self.code, ("error", ""))[0]
 
     def render(self) -> str:
-        # one line, always: a message quoting a parser's multi-line text or a label with a newline is folded
+        # one line, always: a message quoting a parser's multi-line text or a label with a newline is folded,
+        # and a file name with a newline or a tab in it is shown escaped (issue 29, UN9)
         message = re.sub(r"\s*[\r\n]+\s*", " / ", self.message.strip())
-        if self.path.startswith(("--", "moue")) and (self.line, self.col) == (1, 1):
-            return f"{self.path}: {self.code} {message}"           # a command-line argument, not a file position
-        return f"{self.path}:{self.line}:{self.col}: {self.code} {message}"
+        path = printable(self.path)
+        if path.startswith(("--", "moue")) and (self.line, self.col) == (1, 1):
+            return f"{path}: {self.code} {message}"           # a command-line argument, not a file position
+        return f"{path}:{self.line}:{self.col}: {self.code} {message}"
 
     def as_dict(self) -> dict:
         return {"path": self.path, "line": self.line, "col": self.col, "code": self.code,

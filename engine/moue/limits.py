@@ -8,14 +8,19 @@ import stat
 
 
 def _limit(name: str, default: float) -> float:
+    """The variable's value; a bad one (not a finite number above 0) gives the default here, and the
+    commands refuse it at their start (check_environment), so it is never silently ignored."""
+    import math
     try:
-        return float(os.environ.get(name, default))
+        value = float(os.environ.get(name, default))
     except ValueError:
         return default
+    return value if math.isfinite(value) and value > 0 else default
 
 
 MAX_SECONDS = _limit("MOUE_MAX_DURATION", 24 * 3600.0)          # an utterance lasts at most this (s)
 MAX_INPUT_BYTES = int(_limit("MOUE_MAX_INPUT_MB", 200) * 1e6)   # a text, timing, FAP, YAML or lexicon file
+MAX_AUDIO_BYTES = int(_limit("MOUE_MAX_AUDIO_MB", 500) * 1e6)   # a WAV given with --wav (1 h at 48 kHz, 16-bit mono: 0.35 GB)
 MAX_YAML_BYTES = int(_limit("MOUE_MAX_YAML_MB", 10) * 1e6)      # one KB YAML file (the largest shipped: 0.2 MB)
 MAX_PHONES = int(_limit("MOUE_MAX_PHONES", 1_500_000))           # phones of one utterance (24 h at 17/s)
 MAX_TEXT_CHARS = int(_limit("MOUE_MAX_TEXT_CHARS", 2_000_000))   # characters of a text to speak (24 h at 23/s)
@@ -44,8 +49,10 @@ def read_bounded(path, shown: str, code: str = "IN001", limit: int | None = None
     larger file is a located error. OSErrors are the caller's to word."""
     from moue.errors import MoueError, Problem
     limit = MAX_INPUT_BYTES if limit is None else limit
+    from moue.io.atomic import note_read
     with open(path, "rb") as fh:
         st = os.fstat(fh.fileno())
+        note_read(fh.fileno(), shown)
         if stat.S_ISREG(st.st_mode) and st.st_size <= limit:
             data = fh.read(st.st_size + 1)     # sized by the file: read(limit + 1) allocates the limit
             if len(data) > st.st_size:         # it grew while being read: the rest, up to the limit
@@ -55,3 +62,90 @@ def read_bounded(path, shown: str, code: str = "IN001", limit: int | None = None
     if len(data) > limit:
         raise MoueError(Problem(shown, 1, 1, code, f"larger than {limit / 1e6:g} MB, the {what} limit ({variable})"))
     return data
+
+
+# -- the bounds of an animation and the options of a job (one check for the CLI, `moue batch` and the API)
+
+MAX_FPS = 1000.0                                                  # frames per second (MPEG-4 players: 25-60)
+MAX_FRAMES = int(_limit("MOUE_MAX_FRAMES", 24 * 3600 * 25))      # frames of one animation (24 h at 25 fps)
+
+
+def check_size(seconds: float, fps: float, shown: str) -> None:
+    """The final length of an animation (after the document's pauses and the audio's padding), in seconds
+    and in frames, before any frame is allocated (issue 29, RES1 and RES2)."""
+    from moue.errors import MoueError, Problem
+    if not seconds <= MAX_SECONDS:
+        raise MoueError(Problem(shown, 1, 1, "IN004", f"the animation lasts {seconds:,.0f} s, beyond the longest "
+                                f"utterance moue animates ({MAX_SECONDS:g} s; MOUE_MAX_DURATION)"))
+    frames = int(seconds * fps) + 1
+    if frames > MAX_FRAMES:
+        raise MoueError(Problem(shown, 1, 1, "IN004", f"{seconds:,.0f} s at {fps:g} fps are {frames:,} frames, more "
+                                f"than the {MAX_FRAMES:,} of one animation (MOUE_MAX_FRAMES); lower the frame rate"))
+
+
+CHOICES = {"speech": ("builtin", "festival", "espeak"), "tension": ("strong", "normal", "light"),
+           "articulation": ("hyper", "medium", "hypo")}
+
+
+def _number(value) -> bool:
+    import numbers
+    return isinstance(value, numbers.Real) and not isinstance(value, bool)
+
+
+def check_options(job) -> None:
+    """The options of one animation, whoever made them (argparse, a manifest row, a Python call): every
+    value of the right type and in range, or a located error naming the option (issue 29, CR6, CR10)."""
+    import math
+
+    from moue.errors import MoueError, Problem
+
+    def bad(name: str, text: str):
+        return MoueError(Problem(f"--{name.replace('_', '-')}", 1, 1, "IN010", f"{text}, got {getattr(job, name)!r}"),
+                         exit_code=2)
+    for name, top in (("fps", MAX_FPS), ("dat_fps", MAX_FPS)):
+        v = getattr(job, name, None)
+        if v is None and name == "dat_fps":
+            continue
+        if not _number(v) or not math.isfinite(v) or not 0 < v <= top:
+            raise bad(name, f"frames per second: a number above 0 and at most {top:g}")
+    v = getattr(job, "intensity", None)
+    if v is not None and (not _number(v) or not math.isfinite(v) or not 0 <= v <= 10):
+        raise bad("intensity", "an intensity: a number from 0 to 10 (1 is the expression as the library defines it)")
+    v = getattr(job, "rate", None)
+    if v is not None and (not _number(v) or not math.isfinite(v) or not 0 < v <= 100):
+        raise bad("rate", "a speech rate: phones per second, above 0 and at most 100")
+    v = getattr(job, "seed", 0)
+    if not isinstance(v, int) or isinstance(v, bool) or v < 0:
+        raise bad("seed", "a seed: a whole number >= 0")
+    for name, choices in CHOICES.items():
+        v = getattr(job, name, None)
+        if v is not None and v not in choices:
+            raise bad(name, f"one of {', '.join(choices)}")
+    for name in ("lang", "emotion", "lip_emotion", "style"):
+        v = getattr(job, name, None)
+        if v is not None and not isinstance(v, str):
+            raise bad(name, "a name (text)")
+
+
+# -- the limit variables themselves: a bad value is a usage error, never ignored (issue 29, CR9) ----------
+
+LIMIT_VARIABLES = ("MOUE_MAX_DURATION", "MOUE_MAX_INPUT_MB", "MOUE_MAX_AUDIO_MB", "MOUE_MAX_YAML_MB", "MOUE_MAX_PHONES",
+                   "MOUE_MAX_TEXT_CHARS", "MOUE_MAX_GIF_FRAMES", "MOUE_MAX_FRAMES")
+
+
+def check_environment() -> None:
+    """Every MOUE_MAX_* variable set is a finite number above 0; else a located error naming it."""
+    import math
+
+    from moue.errors import MoueError, Problem
+    for name in LIMIT_VARIABLES:
+        text = os.environ.get(name)
+        if text is None:
+            continue
+        try:
+            value = float(text)
+        except ValueError:
+            value = math.nan
+        if not math.isfinite(value) or value <= 0:
+            raise MoueError(Problem(f"${name}", 1, 1, "IN010", f"a limit is a number above 0, got {text!r} "
+                                    f"(unset it for the default)"), exit_code=2)

@@ -32,36 +32,53 @@ def boundary_time(utt: Utterance, pos: int) -> tuple[float, int]:
 
 def insert_pauses(utt: Utterance, events: list[tuple[int, float]]) -> tuple[Utterance, list[tuple[float, float]]]:
     """Make the silence at each (text position, seconds) at least that long. Returns the new utterance
-    and the (time, seconds) of silence added (for the audio)."""
-    added: list[tuple[float, float]] = []
-    phones, words = list(utt.phones), list(utt.words)
+    and the (time, seconds) of silence added (for the audio).
+
+    Each event's boundary is found on the original utterance (bisect over the spoken words); the pause
+    it lengthens is a slot: an existing pause phone, or a new one before a phone. Every slot's growth is
+    applied in one pass at the end, so 1,500 pauses cost one pass, not 1,500 (issue 29, RES1)."""
+    phones = utt.phones
+    spoken = [w for w in utt.words if w.first_phone >= 0]
+    ends = [w.char_end for w in spoken]
     pause = next((p.symbol for p in phones if p.base == "pause"), "#")
+    grow: dict[int, float] = {}            # existing pause phone -> seconds added
+    new: dict[int, float] = {}             # a new pause before this phone (len(phones): at the end) -> seconds
     for pos, sec in sorted(events):
-        t, i = boundary_time(Utterance(utt.lang, phones, words), pos)
+        k = bisect.bisect_right(ends, pos) - 1
+        i = (spoken[k].last_phone + 1) if k >= 0 else (spoken[0].first_phone if spoken else 0)
         if i < len(phones) and phones[i].base == "pause":
-            j = i                                   # the pause after the boundary grows
+            slot, table, have = i, grow, phones[i].end - phones[i].start
         elif i > 0 and phones[i - 1].base == "pause":
-            j = i - 1                               # the pause before it grows
+            slot, table, have = i - 1, grow, phones[i - 1].end - phones[i - 1].start
         else:
-            j = None                                # a new pause at the boundary
-        extra = sec - ((phones[j].end - phones[j].start) if j is not None else 0.0)
-        if extra <= 1e-9:
-            continue
-        first_shifted = j + 1 if j is not None else i
-        if j is not None:
-            at = phones[j].end
-            phones[j] = phones[j]._replace(end=phones[j].end + extra)
-        else:
-            at = t
-            phones.insert(i, Phone(pause, "pause", False, t, t, -1))
-            phones[i] = phones[i]._replace(end=t + extra)
-            first_shifted = i + 1
-            words = [Word(w.text, w.char_start, w.char_end, w.first_phone + (w.first_phone >= i),
-                          w.last_phone + (w.last_phone >= i)) for w in words]
-        for k in range(first_shifted, len(phones)):
-            phones[k] = phones[k]._replace(start=phones[k].start + extra, end=phones[k].end + extra)
-        added.append((at, extra))
-    return Utterance(utt.lang, phones, words, utt.text, utt.source), added
+            slot, table, have = i, new, 0.0
+        extra = sec - (have + table.get(slot, 0.0))
+        if extra > 1e-9:
+            table[slot] = table.get(slot, 0.0) + extra
+    if not grow and not new:
+        return utt, []
+    out: list[Phone] = []
+    added: list[tuple[float, float]] = []
+    index: list[int] = []                  # original phone index -> its index in the new list
+    shift = 0.0
+    for k in range(len(phones) + 1):
+        if k in new:                       # a new pause at the boundary before phone k
+            t = (phones[k - 1].end if k > 0 else phones[0].start if phones else 0.0) + shift
+            out.append(Phone(pause, "pause", False, t, t + new[k], -1))
+            added.append((t, new[k]))
+            shift += new[k]
+        if k == len(phones):
+            break
+        p = phones[k]
+        index.append(len(out))
+        g = grow.get(k, 0.0)
+        out.append(p._replace(start=p.start + shift, end=p.end + shift + g))
+        if g:
+            added.append((p.end + shift, g))
+            shift += g
+    words = [w if w.first_phone < 0 else Word(w.text, w.char_start, w.char_end, index[w.first_phone],
+                                               index[w.last_phone]) for w in utt.words]
+    return Utterance(utt.lang, out, words, utt.text, utt.source), added
 
 
 class WordIndex:

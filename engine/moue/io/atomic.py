@@ -92,6 +92,22 @@ def _same(a: os.stat_result, b: os.stat_result) -> bool:
     return (a.st_dev, a.st_ino) == (b.st_dev, b.st_ino)
 
 
+# Every file this process read (the document, the timing file, the style, the KB's files, stdin when it
+# is a file): each is an input of every output check, so no run overwrites what it read, whatever
+# reader read it (issue 29, DL3). Keyed by (device, inode): another name of the same file is caught too.
+_READ: dict[tuple[int, int], str] = {}
+
+
+def note_read(source, name: str) -> None:
+    """Record ``source`` (a path, or an open file descriptor such as 0 for stdin) as read by this run."""
+    try:
+        st = os.fstat(source) if isinstance(source, int) else os.stat(source)
+    except (OSError, ValueError, TypeError):
+        return
+    if stat.S_ISREG(st.st_mode):
+        _READ.setdefault((st.st_dev, st.st_ino), name)
+
+
 @dataclass
 class _Target:
     shown: str                    # the path as the user wrote it (messages)
@@ -100,6 +116,12 @@ class _Target:
     data: Optional[Data] = None
     tmp: Optional[str] = None
     made_dirs: list = field(default_factory=list)
+
+
+def _refuse_read(shown: str, st: os.stat_result) -> None:
+    name = _READ.get((st.st_dev, st.st_ino))
+    if name is not None:
+        raise _fail(shown, f"is also a file this run read ({name}); write to another file")
 
 
 class Outputs:
@@ -152,6 +174,8 @@ class Outputs:
             for name, ist in self._inputs:
                 if _same(st, ist) and not through:
                     raise _fail(shown, f"is also an input of this run ({name}); write to another file")
+            if not through:
+                _refuse_read(shown, st)
         for key in self._order:                    # the same path, or the same file under another name
             t = self._targets[key]
             if t.path is not None and (t.path == real or (st is not None and t.path.exists()
@@ -204,7 +228,8 @@ class Outputs:
         """Stage an output that a tool writes itself: ``write(path)`` fills the staged file."""
         t = self._targets[key]
         if t.through:
-            with tempfile.TemporaryDirectory(prefix="moue-") as d:
+            from moue.lifetime import temp_dir
+            with temp_dir("output") as d:
                 tmp = Path(d) / "out"
                 write(tmp)
                 t.data = tmp.read_bytes()
@@ -214,6 +239,14 @@ class Outputs:
 
     # -- 3. commit --------------------------------------------------------------------------------
     def commit(self) -> None:
+        for key in self._order:            # the run has read everything now: nothing it read is replaced
+            t = self._targets[key]
+            if not t.through and t.path is not None:
+                try:
+                    st = os.stat(t.path)
+                except OSError:
+                    continue
+                _refuse_read(t.shown, st)
         for key in self._order:
             t = self._targets[key]
             if t.through and t.data is not None:

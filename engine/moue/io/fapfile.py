@@ -35,6 +35,13 @@ def write_fap(table: FapTable, fps: float, name: str = "moue") -> bytes:
     return b"".join(fap_blocks(table, fps, name))
 
 
+def header_name(name: str) -> str:
+    """The sequence name of the header line: one token of printable ASCII (the format is ASCII and its
+    fields are separated by white space), every other character an underscore: 'café' -> 'caf_'."""
+    import re
+    return re.sub(r"[^\x21-\x7e]", "_", name) or "moue"
+
+
 def fap_blocks(table: FapTable, fps: float, name: str = "moue") -> Iterator[bytes]:
     """The .fap text in blocks of frames (for streaming to a file)."""
     used = table.used
@@ -43,7 +50,7 @@ def fap_blocks(table: FapTable, fps: float, name: str = "moue") -> Iterator[byte
     n = table.n_frames
     fps_text = f"{fps:g}"
     head = (f"# moue FAP stream: {n} frames at {fps_text} fps, FAPs {','.join(map(str, used))}\n"
-            f"2.1 {name.replace(' ', '_') or 'moue'} {fps_text} {n}\n")
+            f"2.1 {header_name(name)} {fps_text} {n}\n")
     yield head.encode("ascii")
     yield from int_row_blocks(table.rows.T, " ", (mask_line + "\n").encode(), index=True)
 

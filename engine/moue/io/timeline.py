@@ -53,6 +53,47 @@ def timeline_csv(result) -> str:
     return head + "\n" + "".join(f"{f},{t},{r}\n" for f, (t, r) in enumerate(zip(times, rows)))
 
 
+def _json_timeline(doc, np):
+    """(fps, values, phones, words) of a parsed JSON timeline, every field checked: FAP numbers 1-68 and
+    distinct, a value row per frame of numbers within the .fap reader's +-1e6, times that are numbers
+    (issue 29, CR3, RES10). A wrong field is a ValueError naming it."""
+    import math
+    if not isinstance(doc, dict) or doc.get("format") != "moue-timeline":
+        raise ValueError("not a moue timeline (format: moue-timeline)")
+
+    def number(x, where: str) -> float:
+        if isinstance(x, bool) or not isinstance(x, (int, float)) or not math.isfinite(x):
+            raise ValueError(f"{where}: a number, got {json.dumps(x)[:30]}")
+        return float(x)
+    fps = number(doc["fps"], "fps")
+    nums = doc["faps"]
+    if not isinstance(nums, list):
+        raise ValueError("faps: a list of FAP numbers")
+    for k, n in enumerate(nums):
+        if isinstance(n, bool) or not isinstance(n, int) or not 1 <= n <= 68:
+            raise ValueError(f"faps[{k}]: a FAP number from 1 to 68, got {json.dumps(n)[:30]}")
+    if len(set(nums)) != len(nums):
+        raise ValueError("faps: a FAP number appears twice")
+    rows = doc["values"]
+    if not isinstance(rows, list) or any(not isinstance(r, list) or len(r) != len(nums) for r in rows):
+        raise ValueError(f"values: one list of {len(nums)} numbers per frame")
+    arr = np.array(rows, dtype=float).reshape(len(rows), len(nums)) if rows else np.zeros((0, len(nums)))
+    if arr.size and not (np.abs(arr) <= 1e6).all():          # NaN fails too
+        raise ValueError("values: FAP values are numbers within +-1,000,000")
+    values = np.zeros((len(rows), 68))
+    if nums:
+        values[:, np.array(nums) - 1] = arr
+
+    def tier(key: str, label: str) -> list:
+        out = []
+        for k, x in enumerate(doc.get(key, [])):
+            if not isinstance(x.get(label), str):
+                raise ValueError(f"{key}[{k}].{label}: text")
+            out.append([x[label], number(x["start"], f"{key}[{k}].start"), number(x["end"], f"{key}[{k}].end")])
+        return out
+    return fps, values, tier("phones", "symbol"), tier("words", "text")
+
+
 def read_timeline(path, text: str):
     """moue's own JSON or CSV timeline -> (fps, (F, 68) FAPU values, tiers {words, phones}); bad input is
     a located error. The CSV carries no fps: it is taken from its time column."""
@@ -64,15 +105,14 @@ def read_timeline(path, text: str):
     if str(path).lower().endswith(".json"):
         try:
             doc = json.loads(text)
-            if doc.get("format") != "moue-timeline":
-                raise ValueError("not a moue timeline (format: moue-timeline)")
-            fps, nums, rows = float(doc["fps"]), [int(n) for n in doc["faps"]], doc["values"]
-            values = np.zeros((len(rows), 68))
-            if nums:
-                values[:, np.array(nums) - 1] = np.array(rows, dtype=float).reshape(len(rows), len(nums))
-            tiers["phones"] = [[p["symbol"], p["start"], p["end"]] for p in doc.get("phones", [])]
-            tiers["words"] = [[w["text"], w["start"], w["end"]] for w in doc.get("words", [])]
-        except (ValueError, KeyError, TypeError, AttributeError) as exc:
+        except RecursionError:
+            raise MoueError(Problem(shown, 1, 1, "IN002", "not a moue JSON timeline: nested too deep")) from None
+        except ValueError as exc:
+            raise MoueError(Problem(shown, getattr(exc, "lineno", 1), getattr(exc, "colno", 1), "IN002",
+                                    f"not JSON: {getattr(exc, 'msg', exc)}")) from None
+        try:
+            fps, values, tiers["phones"], tiers["words"] = _json_timeline(doc, np)
+        except (ValueError, KeyError, TypeError, AttributeError, IndexError) as exc:
             raise MoueError(Problem(shown, 1, 1, "IN002", f"not a moue JSON timeline: {exc}")) from None
     else:
         lines = text.splitlines()

@@ -14,8 +14,10 @@ from __future__ import annotations
 
 import base64
 import gzip
+import hashlib
 import html
 import json
+import re
 from importlib import resources
 
 import numpy as np
@@ -65,12 +67,40 @@ def page_data(geo: Geometry, fps: float, *, title: str, tiers: dict, faps: dict,
             "tiers": tiers, "sizes": sizes, "blob": blob}
 
 
+# One placeholder syntax, filled in one pass (a value is never scanned for another placeholder), each
+# value made safe for its context by one function: markup text (html.escape), or a JSON block whose
+# ``<``, ``>`` and ``&`` are JSON escapes, so no data can close the block or open a comment or a tag
+# (issue 29, SEC1 and SEC3). The page's script runs by its hash: the CSP has no 'unsafe-inline' for
+# scripts, so markup that somehow got in could not run a handler either.
+_SLOT = re.compile(r"@@([A-Z]+)@@")
+_SCRIPT = re.compile(r"<script>(.*?)</script>", re.S)
+
+
+def json_block(data) -> str:
+    """JSON that can sit inside ``<script type="application/json">`` whatever its strings hold."""
+    text = json.dumps(data, separators=(",", ":"), ensure_ascii=True, allow_nan=False)
+    return text.replace("<", "\\u003c").replace(">", "\\u003e").replace("&", "\\u0026")
+
+
+def _hash(source: str) -> str:
+    return "'sha256-" + base64.b64encode(hashlib.sha256(source.encode("utf-8")).digest()).decode("ascii") + "'"
+
+
+def fill(template: str, values: dict[str, str]) -> str:
+    """The template with every ``@@NAME@@`` replaced by ``values[NAME]`` (already escaped for its place),
+    in one pass; ``CSP`` is filled here with the hashes of the template's own inline scripts."""
+    scripts = _SCRIPT.findall(template)
+    values = {**values, "CSP": " ".join(_hash(s) for s in scripts)}
+    unknown = set(_SLOT.findall(template)) - set(values)
+    if unknown:
+        raise ValueError(f"unfilled page slots: {sorted(unknown)}")
+    return _SLOT.sub(lambda m: values[m.group(1)], template)
+
+
 def render_page(data: dict, wav: bytes | None) -> str:
     tpl = resources.files("moue.player").joinpath("player.html").read_text(encoding="utf-8")
     audio = ""
     if wav is not None:
         audio = f'<audio id="audio" preload="auto" src="data:audio/wav;base64,{base64.b64encode(wav).decode()}"></audio>'
-    payload = json.dumps(data, separators=(",", ":"), ensure_ascii=True).replace("</", "<\\/")
-    return (tpl.replace("@@TITLE@@", html.escape(data["title"]))
-               .replace("@@AUDIO@@", audio)
-               .replace("@@DATA@@", payload))
+    return fill(tpl, {"TITLE": html.escape(str(data["title"]), quote=True), "AUDIO": audio,
+                      "DATA": json_block(data)})

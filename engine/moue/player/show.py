@@ -3,8 +3,6 @@ tiers (words, phonemes, APML tags, expressions), its lip curves and its audio.""
 
 from __future__ import annotations
 
-import io
-import wave
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Optional
@@ -73,36 +71,81 @@ def from_file(path: Path, wav: Optional[bytes] = None) -> Show:
     if Path(path).suffix.lower() in (".json", ".csv"):
         from moue.io.timeline import read_timeline
         fps, values, tiers = read_timeline(path, read_text(path))
+        _check_stream(str(path), fps, len(values))
         used = [k + 1 for k in np.flatnonzero(np.abs(values).sum(axis=0) > 0).tolist()]
         return Show(Path(path).name, fps, values, used, wav, tiers)
     stream = read_fap(read_text(path), str(path))
-    if not np.isfinite(stream.fps) or stream.fps <= 0:
-        raise MoueError(Problem(str(path), 1, 1, "IN002", f"the frame rate must be above 0, got {stream.fps:g}"))
+    _check_stream(str(path), float(stream.fps), len(stream.values))
     used = [k + 1 for k in np.flatnonzero(stream.mask.any(axis=0)).tolist()]
     return Show(Path(path).name, float(stream.fps), stream.values.astype(float), used, wav)
 
 
+def _check_stream(shown: str, fps: float, n_frames: int) -> None:
+    """What every reader of an existing stream shares (view, render, convert, preview): a frame rate a
+    player can play, at least one frame, and the bounds of an animation (issue 29, CR2, CR4, UN5)."""
+    from moue.limits import MAX_FPS, check_size
+    if not (np.isfinite(fps) and 1 <= fps <= MAX_FPS):
+        raise MoueError(Problem(shown, 1, 1, "IN002", f"the frame rate must be from 1 to {MAX_FPS:g} fps, got {fps:g}"))
+    if n_frames == 0:
+        raise MoueError(Problem(shown, 1, 1, "IN002", "the stream has no frames: nothing to show or convert"))
+    check_size((n_frames - 1) / fps, fps, shown)
+
+
 def read_wav(path: Path) -> tuple[bytes, float]:
-    """A WAV file's bytes and duration (s); anything else is a located error."""
+    """A WAV file's bytes and duration (s), read within the audio limit (``--wav /dev/zero`` is refused,
+    not read forever); anything else is a located error."""
+    from moue.limits import MAX_AUDIO_BYTES, read_bounded
     try:
-        raw = Path(path).read_bytes()
+        raw = read_bounded(path, str(path), limit=MAX_AUDIO_BYTES, variable="MOUE_MAX_AUDIO_MB", what="audio")
     except OSError as exc:
         raise MoueError(Problem(str(path), 1, 1, "IN001", f"cannot read file: {exc.strerror}"), exit_code=2) from None
     return raw, wav_duration(raw, str(path))
 
 
+# WAVE format tags a browser and ffmpeg play: integer PCM (any width), IEEE float, and the extensible
+# header that 24-bit and multichannel files carry (Microsoft's RIFF WAVE specification)
+WAV_FORMATS = {1: "PCM", 3: "float", 0xFFFE: "extensible"}
+
+
 def wav_duration(raw: bytes, shown: str) -> float:
-    try:
-        with wave.open(io.BytesIO(raw)) as w:
-            return w.getnframes() / float(w.getframerate())
-    except (wave.Error, EOFError, ZeroDivisionError) as exc:
-        raise MoueError(Problem(shown, 1, 1, "IN001", f"not a WAV file ({exc})")) from None
+    """The duration of a RIFF WAVE file from its header and data chunk (read here: Python's wave module
+    refuses float and extensible files, which are valid WAVs)."""
+    import struct
+
+    def bad(why: str) -> MoueError:
+        return MoueError(Problem(shown, 1, 1, "IN001", f"not a WAV file: {why}"))
+    if not raw:
+        raise bad("the file is empty")
+    if len(raw) < 12 or raw[:4] != b"RIFF" or raw[8:12] != b"WAVE":
+        raise bad("no RIFF WAVE header")
+    pos, fmt = 12, None
+    while pos + 8 <= len(raw):
+        cid, size = raw[pos:pos + 4], struct.unpack_from("<I", raw, pos + 4)[0]
+        body = pos + 8
+        if cid == b"fmt ":
+            if size < 16 or body + 16 > len(raw):
+                raise bad("a fmt chunk too short")
+            tag, channels, rate, _, align, _ = struct.unpack_from("<HHIIHH", raw, body)
+            if tag not in WAV_FORMATS:
+                raise bad(f"format tag {tag} (moue reads PCM and float WAVs)")
+            if channels < 1 or rate < 1 or align < 1:
+                raise bad(f"{channels} channel(s) at {rate} Hz, {align} bytes a frame")
+            fmt = (rate, align)
+        elif cid == b"data":
+            if fmt is None:
+                raise bad("the data chunk comes before the fmt chunk")
+            n = min(size, len(raw) - body)           # a streamed file may give 0xFFFFFFFF
+            return (n // fmt[1]) / float(fmt[0])
+        pos = body + size + (size & 1)
+    raise bad("no data chunk")
 
 
 def check_audio_length(show: Show, shown: str, seconds: float) -> Optional[str]:
     """A warning when the audio and the animation differ by more than a frame, naming both lengths."""
-    anim = show.n_frames / show.fps
-    if abs(seconds - anim) > 1.0 / show.fps:
+    # the frames cover [0, duration] and a sound up to one frame longer (the last frame shows until the
+    # next would start): a WAV of the animation's own length never warns
+    anim = show.duration
+    if not anim - 1.0 / show.fps <= seconds <= anim + 2.0 / show.fps:
         return (f"{shown}:1:1: warning: the audio lasts {seconds:.3f} s, the animation {anim:.3f} s "
                 f"({show.n_frames} frames at {show.fps:g} fps)")
     return None

@@ -61,8 +61,10 @@ def gif_bytes(show, width: int, progress: Callable[[int], None]) -> bytes:
 
 
 def write_video(show, path: Path, width: int, wav_path: Optional[Path], progress: Callable[[int], None],
-                suffix: str) -> None:
-    """Encode to ``path`` (a staged temporary file: moue.io.atomic commits it)."""
+                suffix: str, shown: Optional[str] = None) -> None:
+    """Encode to ``path`` (a staged temporary file: moue.io.atomic commits it); ``shown``: the output's
+    name as the user gave it (messages never name the staged file)."""
+    shown = shown or str(path)
     import imageio_ffmpeg
     vcodec, acodec, extra = CODECS[suffix]
     painter = Painter(width)
@@ -79,8 +81,19 @@ def write_video(show, path: Path, width: int, wav_path: Optional[Path], progress
             progress(k)
         writer.close()
     except (OSError, RuntimeError) as exc:
-        raise MoueError(Problem(str(path), 1, 1, "IN009", f"ffmpeg failed: {str(exc).splitlines()[0]}"),
+        raise MoueError(Problem(shown, 1, 1, "IN009", "ffmpeg failed: "
+                                + str(exc).replace(str(path), shown).splitlines()[0]),
                         exit_code=2) from None
+    # imageio-ffmpeg's close() does not report an ffmpeg that could not finish its file (a full disk, a
+    # file size limit): the staged video is read back before it may replace anything (issue 29, DL1)
+    try:
+        frames_read, _ = imageio_ffmpeg.count_frames_and_secs(str(path))
+    except (OSError, RuntimeError, ValueError):
+        frames_read = None
+    if frames_read != show.n_frames:
+        got = "an undecodable file" if frames_read is None else f"{frames_read} of {show.n_frames} frames"
+        raise MoueError(Problem(shown, 1, 1, "IN009", f"ffmpeg did not finish the video ({got}; a full disk "
+                                "or a file size limit?); nothing written"), exit_code=2)
 
 
 def probe(path: Path) -> dict:

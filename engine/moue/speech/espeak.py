@@ -68,8 +68,10 @@ def segments(name: str, sym) -> list[str]:
 
 def run_worker(voice: str, text: str, wav: Optional[Path], wpm: Optional[int], path: str,
                packages: list[str]) -> dict:
+    from moue.kb.model.external import require
+    require("espeak_voice", voice, path, "espeak-ng voice")       # every caller's voice, whatever its origin
     req = {"voice": voice, "text": text, "wav": str(wav) if wav else None, "wpm": wpm,
-           "library": os.environ.get("MOUE_ESPEAK_LIBRARY")}
+           "library": os.environ.get("MOUE_ESPEAK_LIBRARY"), "parent": os.getpid()}
     try:
         p = subprocess.run([sys.executable, "-m", "moue.speech.espeak_worker"], input=json.dumps(req),
                            capture_output=True, text=True, timeout=600)
@@ -88,6 +90,8 @@ def espeak_utterance(lk, text: str, path: str = "<text>", wav: Optional[Path] = 
     if spec is None:
         raise MoueError(Problem(lk.manifest_path, 1, 1, "IN009", f"language '{lk.id}' names no espeak-ng voice "
                                 "(add `espeak: {voice: ...}` to its manifest)"), exit_code=2)
+    from moue.kb.model.external import require
+    require("espeak_voice", spec.voice, lk.manifest_path, "espeak.voice")
     wpm = round(WPM * rate / lk.manifest.speech_rate.normal) if rate else None
     res = run_worker(spec.voice, text, wav, wpm, path, spec.packages)
     return from_events(lk, text, res, path, spec.alphabet)

@@ -109,6 +109,9 @@ def synthesise(lib, voice: str, text: str, wpm) -> dict:
 
 def main() -> int:
     req = json.loads(sys.stdin.read())
+    if req.get("parent"):
+        from moue.lifetime import die_with_parent
+        die_with_parent(int(req["parent"]))      # a killed moue leaves no synthesis running on
     path = ctypes.util.find_library("espeak-ng") or LIBRARY
     try:
         lib = ctypes.CDLL(req.get("library") or path)

@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import shutil
 import subprocess
-import tempfile
 from pathlib import Path
 from typing import Optional
 
@@ -38,6 +37,11 @@ def festival_utterance(lk, text: str, path: str = "<text>", wav: Optional[Path] 
     fest = lk.manifest.festival
     if fest is None:
         raise MoueError(Problem(lk.manifest_path, 1, 1, "IN009", f"language '{lk.id}' declares no Festival voice"))
+    # the voice is called by name in Scheme and the encoding writes the job: both must be the plain
+    # names the schema allows (moue.kb.model.external), whatever path the manifest took to get here
+    from moue.kb.model.external import require
+    require("festival_voice", fest.voice, lk.manifest_path, "festival.voice")
+    require("encoding", fest.encoding, lk.manifest_path, "festival.encoding")
     exe = shutil.which("festival")
     if exe is None:
         raise _missing(lk, "Festival is not installed")
@@ -48,7 +52,8 @@ def festival_utterance(lk, text: str, path: str = "<text>", wav: Optional[Path] 
         ch = flat[exc.start]
         raise MoueError(Problem(path, 1, exc.start + 1, "IN005", f"character '{ch}' cannot be written in "
                                 f"{fest.encoding} for Festival's {fest.voice}")) from None
-    with tempfile.TemporaryDirectory(prefix="moue-fest-") as tmp:
+    from moue.lifetime import temp_dir
+    with temp_dir("festival") as tmp:
         tmpd = Path(tmp)
         segs, words, out_wav = tmpd / "segs.tsv", tmpd / "words.tsv", tmpd / "out.wav"
         stretch = lk.manifest.speech_rate.normal / rate if rate else None
@@ -56,17 +61,17 @@ def festival_utterance(lk, text: str, path: str = "<text>", wav: Optional[Path] 
             f"({fest.voice})",
             *([f"(Parameter.set 'Duration_Stretch {stretch:.6f})"] if stretch else []),
             f"(set! u (SynthText {_scheme_string(flat)}))",
-            f'(set! fd (fopen "{segs}" "w"))',
+            f'(set! fd (fopen {_scheme_string(str(segs))} "w"))',
             "(mapcar (lambda (s) (format fd \"%s\\t%.4f\\t%.4f\\t%s\\n\" (item.name s) (item.feat s \"segment_start\") "
             "(item.feat s \"end\") (item.feat s \"R:SylStructure.parent.stress\"))) (utt.relation.items u 'Segment))",
             "(fclose fd)",
-            f'(set! fd (fopen "{words}" "w"))',
+            f'(set! fd (fopen {_scheme_string(str(words))} "w"))',
             "(mapcar (lambda (w) (format fd \"%s\\t%.4f\\t%.4f\\n\" (item.name w) (item.feat w \"word_start\") "
             "(item.feat w \"word_end\"))) (utt.relation.items u 'Word))",
             "(fclose fd)",
         ]
         if wav is not None:
-            job.append(f"(utt.save.wave u \"{out_wav}\" 'riff)")
+            job.append(f"(utt.save.wave u {_scheme_string(str(out_wav))} 'riff)")
         script = tmpd / "job.scm"
         script.write_bytes(("\n".join(job) + "\n").encode(fest.encoding))
         try:

@@ -121,8 +121,6 @@ def _read_xlabel(path, lines, lk, alphabet):
 
 def write_textgrid(utt, path: Optional[Path]) -> str:
     """A long-form TextGrid with tiers 'words' and 'phones' (via praatio), as text."""
-    import tempfile
-
     from praatio import textgrid
     from praatio.data_classes.interval_tier import IntervalTier
 
@@ -138,7 +136,8 @@ def write_textgrid(utt, path: Optional[Path]) -> str:
     tg = textgrid.Textgrid()
     tg.addTier(IntervalTier("words", words, 0, end))
     tg.addTier(IntervalTier("phones", phones, 0, end))
-    with tempfile.TemporaryDirectory() as tmp:
+    from moue.lifetime import temp_dir
+    with temp_dir("textgrid") as tmp:
         out = Path(tmp) / "x.TextGrid"
         tg.save(str(out), format="long_textgrid", includeBlankSpaces=True)
         return out.read_text(encoding="utf-8")

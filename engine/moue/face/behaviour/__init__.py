@@ -42,7 +42,14 @@ def resolve_style(kb, ref: Optional[str]):
         from moue.kb.load.full import KINDS
         from moue.kb.load.schema_errors import validate_doc
         from moue.kb.load.yamlload import load_file
+        from moue.io.atomic import note_read
+        note_read(path, f"the style {path}")
         doc = load_file(path, str(path))
+        fields = {f.alias or n for n, f in KINDS["style"].model_fields.items()}
+        if not isinstance(doc.data, dict) or not fields & set(doc.data):
+            # not a style at all (a symlink to any file): say so without quoting any of it (issue 29, SEC7)
+            raise MoueError(Problem(str(path), 1, 1, "KB012", "not an agent style: a style is a mapping with "
+                                    f"the keys {', '.join(sorted(fields))} (docs/apml.md, Behaviours)"), exit_code=2)
         model, errs = validate_doc(doc, KINDS["style"])
         if errs:
             raise MoueError(errs)

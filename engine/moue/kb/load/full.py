@@ -101,6 +101,9 @@ def load_manifest_only(root: Path | None, lang: str) -> LanguageKB:
         raise MoueError(errs)
     lk = LanguageKB(manifest.id, manifest, rel)
     if manifest.files.symbols:
+        from moue.kb.load.kbase import kb_file, outside_kb
+        if kb_file(root, root / "rules" / lang, manifest.files.symbols) is None:
+            raise MoueError(outside_kb(rel, doc, ("files", "symbols"), manifest.files.symbols))
         srel = _rel(root / "rules" / lang / manifest.files.symbols, root)
         sdoc = load_file(root / srel, srel)
         symbols, errs = validate_doc(sdoc, L.Symbols)

@@ -122,6 +122,25 @@ class KB:
         return f"{path}:{line}"
 
 
+def kb_file(root: Path, base: Path, value: str) -> Optional[Path]:
+    """The file a KB value names (``value`` relative to the folder ``base`` of the file that names it),
+    or None when it resolves outside the KB folder ``root`` (``../../x``, an absolute path, a symlink out):
+    a KB file may only name files of its own KB (issue 29, SEC4). The one check every loader uses."""
+    import os
+    real_root = os.path.realpath(root)
+    real = os.path.realpath(Path(base) / value)
+    if os.path.isabs(value) or os.path.commonpath([real_root, real]) != real_root:
+        return None
+    return Path(base) / value
+
+
+def outside_kb(rel: str, doc, loc: tuple, value: str) -> Problem:
+    """The located problem of a value ``kb_file`` refused."""
+    line, col = doc.pos.value(loc)
+    return Problem(rel, line, col, "KB003", f"{'.'.join(map(str, loc))} '{value}' is outside the knowledge base "
+                   "folder; a KB file names only files inside its own KB")
+
+
 def _rel(path: Path, root: Path) -> str:
     try:
         return path.resolve().relative_to(root.resolve()).as_posix()
@@ -180,9 +199,12 @@ def _stage_parse(root: Path, only: Optional[str] = None) -> tuple[dict[str, Docu
             elif role == "lexicon" and isinstance(value, str):
                 targets = [((role,), value, None)]          # not YAML: read by moue/speech/lexicon.py
             for loc, value_path, kind in targets:
+                target = kb_file(root, manifest.parent, value_path)
+                if target is None:
+                    problems.append(outside_kb(rel, doc, ("files",) + loc, value_path))
+                    continue
                 if kind is None:                    # checked with the cross-references
                     continue
-                target = manifest.parent / value_path
                 trel = _rel(target, root)
                 if not target.is_file():
                     line, col = doc.pos.value(("files",) + loc)

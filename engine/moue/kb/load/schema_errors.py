@@ -139,7 +139,10 @@ def validate_doc(doc: Document, model: type[BaseModel], prefix: tuple = ()):
             line, col = doc.pos.value(path)
             got = err.get("input")
             shown = f", got {_excerpt(got)}" if not isinstance(got, (dict, list)) else ""
-            msg = f"{_dotted(prefix + path)}: {err['msg']}{shown}"
+            if not path:        # not even the shape of the file: quote none of it (issue 29, SEC7)
+                shown = f", got {_KIND_OF.get(type(got), 'a value')} (a file of this kind is a mapping of keys)"
+            text = err["msg"].removeprefix("Value error, ")      # a validator's own sentence, as written
+            msg = f"{_dotted(prefix + path)}: {text}{shown}"
             code = "KB012"
         problems.setdefault((path, code), Problem(doc.path, line, col, code, msg))
     covered = {p for p, _ in problems}
@@ -151,6 +154,10 @@ def validate_doc(doc: Document, model: type[BaseModel], prefix: tuple = ()):
         problems[(path, "KB012")] = Problem(doc.path, line, col, "KB012",
                                             f"{_dotted(prefix + path)}: expected {kinds}")
     return None, sorted(problems.values())
+
+
+_KIND_OF = {str: "text", int: "a number", float: "a number", bool: "a boolean", list: "a list",
+            type(None): "an empty document"}
 
 
 def _excerpt(value, limit: int = 40) -> str:

@@ -16,6 +16,7 @@ from __future__ import annotations
 import hashlib
 import marshal
 import os
+import stat
 import tempfile
 from pathlib import Path
 from typing import Any, Optional
@@ -137,6 +138,8 @@ def _from_snapshot(root: Path, only: Optional[str], snap: dict) -> Optional[KB]:
     kinds = {}
     for rel, kind, dig in snap["files"]:
         try:
+            if not stat.S_ISREG(os.stat(root / rel).st_mode):
+                return None                      # a FIFO or a device in the KB: validation says so
             raw = (root / rel).read_bytes()
         except OSError:
             return None
@@ -195,6 +198,8 @@ def runtime_kb(root: Path, only: Optional[str]) -> KB:
     slot = _slot(root, only)
     if slot is not None:
         try:
+            if not stat.S_ISREG(os.lstat(slot).st_mode):     # a FIFO or a link there is not an entry
+                raise OSError("not a regular file")
             blob = unseal(slot.read_bytes())
             snap = marshal.loads(blob) if blob is not None else None      # damaged: validate again
         except (OSError, ValueError, EOFError, TypeError):
@@ -229,4 +234,10 @@ def cached_kb(root: Path | None = None, lang: Optional[str] = None) -> KB:
             from moue.kb.load import load_kb
             load_kb(path, lints=False).language(lang)     # the full KB names the available languages
         _CACHE[key] = runtime_kb(path, lang)
+        from moue.io.atomic import note_read
+        for rel in _CACHE[key].docs:                 # no output of this run may overwrite a file of its KB
+            note_read(path / rel, f"{rel} of the knowledge base in use")
+        for lk in _CACHE[key].languages.values():
+            if lk.lexicon_file is not None:
+                note_read(lk.lexicon_file, f"{lk.lexicon_path} of the knowledge base in use")
     return _CACHE[key]

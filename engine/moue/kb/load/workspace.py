@@ -1,8 +1,10 @@
 """Where a command's knowledge base is (docs/workspace.md), and `moue init`, which makes an editable one.
 
 The KB of a command is, in order: ``--kb DIR``; else ``$MOUE_KB``; else the nearest workspace manifest
-(``moue.yaml``) from the current folder upward; else the KB shipped with moue, which is read-only when
-moue is installed (the commands that write KB files refuse to write into it).
+(``moue.yaml``) from the current folder upward, taken only from a folder that is safe (``unsafe``);
+else the KB shipped with moue, which is read-only when moue is installed (the commands that write KB
+files refuse to write into it). ``--kb shipped``, ``MOUE_KB=shipped`` or an empty ``MOUE_KB=`` stop the
+search and take the shipped KB.
 """
 
 from __future__ import annotations
@@ -34,10 +36,35 @@ def inside_installed(path: Path) -> bool:
         return False
 
 
-def find_manifest(start: Path) -> Optional[Path]:
+SHIPPED = "shipped"          # `--kb shipped`, `MOUE_KB=shipped` (or `MOUE_KB=`): the shipped KB, no search
+
+
+def unsafe(folder: Path) -> Optional[str]:
+    """Why a workspace in ``folder`` must not be taken on its own (None when it may): as git refuses a
+    repository another user owns, moue takes a ``moue.yaml`` only from a folder owned by the user (or by
+    root) that no one else can write, and only when the manifest itself is the same (issue 29: a
+    ``moue.yaml`` dropped into a shared /tmp changed every result below it)."""
+    import stat
+    me = os.geteuid()
+    for what, path in (("folder", folder), ("file", folder / MANIFEST)):
+        st = os.stat(path)
+        if st.st_uid not in (me, 0):
+            return f"the {what} {path} belongs to another user"
+        if st.st_mode & stat.S_IWOTH:
+            return f"the {what} {path} can be written by every user"
+    return None
+
+
+def find_manifest(start: Path, warn=None) -> Optional[Path]:
+    """The nearest safe ``moue.yaml`` from ``start`` upward; an unsafe one is skipped, with ``warn(text)``."""
     for d in [start, *start.parents]:
         if (d / MANIFEST).is_file():
-            return d / MANIFEST
+            why = unsafe(d)
+            if why is None:
+                return d / MANIFEST
+            if warn is not None:
+                warn(f"moue: ignoring the workspace {d / MANIFEST}: {why}; give --kb {d} to use it anyway, or "
+                     f"--kb {SHIPPED} for the shipped knowledge base")
     return None
 
 
@@ -63,6 +90,12 @@ def read_manifest(path: Path) -> dict:
 
 def discover(explicit: Optional[Path], option: str = "--kb") -> tuple[Optional[Path], str, Optional[dict]]:
     """(KB folder or None for the shipped one, how it was found, the workspace manifest or None)."""
+    if explicit is not None and str(explicit) == SHIPPED:
+        explicit, shipped = None, True
+    else:
+        shipped = explicit is None and os.environ.get("MOUE_KB") in ("", SHIPPED)
+    if shipped:
+        return _shipped()
     if explicit is not None:
         if not Path(explicit).exists():
             raise MoueError(Problem(option, 1, 1, "IN001", f"the folder '{explicit}' does not exist"), exit_code=2)
@@ -75,9 +108,14 @@ def discover(explicit: Optional[Path], option: str = "--kb") -> tuple[Optional[P
             raise MoueError(Problem("$MOUE_KB", 1, 1, "IN001", f"the folder '{env}' does not exist"), exit_code=2)
         manifest = Path(env) / MANIFEST
         return Path(env), f"$MOUE_KB ({env})", read_manifest(manifest) if manifest.is_file() else None
-    found = find_manifest(Path.cwd())
+    import sys
+    found = find_manifest(Path.cwd(), warn=lambda text: print(text, file=sys.stderr))
     if found is not None:
         return found.parent, f"the workspace {found.parent} ({MANIFEST})", read_manifest(found)
+    return _shipped()
+
+
+def _shipped() -> tuple[Optional[Path], str, None]:
     if installed_kb() is None:
         from moue.kb.load.kbase import default_kb_dir
         return None, f"the knowledge base of this moue checkout ({default_kb_dir()})", None
@@ -97,6 +135,9 @@ def init(target: Path, langs: Optional[list[str]], force: bool = False) -> list[
         if lang not in available:
             raise MoueError(Problem("--lang", 1, 1, "KB030", f"unknown language '{lang}'; the shipped languages are "
                                     f"{', '.join(available)}" + did_you_mean(lang, available)), exit_code=2)
+    # the shipped default language stays the default of a copy that has it (not the first by name, which
+    # read Italian documents with Czech rules)
+    default = "it" if "it" in chosen else chosen[0]
     plan: dict[Path, bytes | str] = {}
     for rel in TOP_FILES:
         plan[target / rel] = (src / rel).read_bytes()
@@ -108,7 +149,7 @@ def init(target: Path, langs: Optional[list[str]], force: bool = False) -> list[
     plan[target / MANIFEST] = (
         "# moue workspace: the knowledge base moue commands use in this folder and below (docs/workspace.md).\n"
         "# Edit the YAML here; `moue validate` checks it, `moue test` runs its golden cases.\n"
-        f"format: {FORMAT}\nlanguages: [{', '.join(chosen)}]\ndefault_language: {chosen[0]}\n")
+        f"format: {FORMAT}\nlanguages: [{', '.join(chosen)}]\ndefault_language: {default}\n")
     settings = {"yaml.schemas": {}}
     from moue.kb.load import KINDS
     from moue.kb.load.kbase import LANGUAGE_FILE_KINDS

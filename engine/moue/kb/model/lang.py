@@ -6,6 +6,7 @@ from typing import Literal, Optional, Union
 
 from pydantic import Field
 
+from moue.kb.model.external import DebianPackage, EspeakVoice, FestivalVoice, TextEncoding
 from moue.kb.model.base import (Compare, Degree, Influence, Match, NameOrList, Param, PhonemeType,
                                 Provenanced, Strict)
 
@@ -63,11 +64,11 @@ class LanguageFiles(Strict):
 class Festival(Strict):
     """How to get phonemes and audio for this language from the Festival synthesiser."""
 
-    voice: str
-    """The Scheme voice function, e.g. voice_lp_diphone."""
-    encoding: str = "utf-8"
+    voice: FestivalVoice
+    """The Scheme voice function, e.g. voice_lp_diphone (a plain Scheme name: it is called in Festival)."""
+    encoding: TextEncoding = "utf-8"
     """Text encoding Festival expects for this voice (Italian: latin-1, see formats.md §1.4)."""
-    packages: list[str]
+    packages: list[DebianPackage]
     """Debian packages providing Festival and the voice (named in the error when they are missing)."""
     stress: Optional[Literal["phone", "syllable"]] = None
     """Where the voice marks stress. phone: on its phone names (Italian a1); syllable: on the syllable
@@ -79,11 +80,11 @@ class Festival(Strict):
 class Espeak(Strict):
     """How to get phonemes and audio for this language from espeak-ng (`--speech espeak`)."""
 
-    voice: str
+    voice: EspeakVoice
     """The espeak-ng voice (`espeak-ng --voices` lists them), e.g. it, en-gb, cs."""
     alphabet: str = "ipa"
     """The alphabet of this language's symbols.yaml that maps espeak-ng's IPA phoneme names to the phone set."""
-    packages: list[str] = ["espeak-ng"]
+    packages: list[DebianPackage] = ["espeak-ng"]
     """Debian packages providing espeak-ng and the voice (named in the error when they are missing)."""
 
 

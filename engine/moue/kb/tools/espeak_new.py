@@ -19,7 +19,6 @@ The result validates and animates with `--speech espeak` at once; a linguist the
 
 from __future__ import annotations
 
-import tempfile
 import unicodedata
 from pathlib import Path
 from typing import Optional
@@ -157,7 +156,8 @@ def build(root: Path, lang: str, voice: str, source: str, sample: Optional[Path]
     cons = sorted(s for s in inventory if s in table["consonants"])
     src = load_manifest_only(root, source)
     src_ipa = {sym: p.ipa for sym, p in src.manifest.phonemes.items() if getattr(p, "ipa", None)}
-    with tempfile.TemporaryDirectory(prefix="moue-kbnew-") as tmp:
+    from moue.lifetime import temp_dir
+    with temp_dir("kbnew") as tmp:
         work = Path(tmp) / "kb"
         plan = _plan(root, source, lang, name, work)        # the shared files and the source language
         plan = {p: v for p, v in plan.items() if f"/rules/{lang}/" not in p.as_posix()

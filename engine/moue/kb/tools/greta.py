@@ -13,7 +13,7 @@ from pathlib import Path
 
 from lxml import etree
 
-from moue.errors import MoueError, Problem
+from moue.errors import MoueError, Problem, did_you_mean
 from moue.kb.model.symbols import PAUSE, LangSymbols
 from moue.kb.tools.tablewriter import render_table, write_tables
 
@@ -39,6 +39,11 @@ def _num(el, attr, path):
 
 def import_greta(xml_path: Path, lang_kb, out_dir: Path, emotion: str = "neutral") -> tuple[Path, list[str]]:
     """Write ``out_dir/<emotion>.yaml``; return its path and the dropped symbols."""
+    from moue.kb.model.names import RECORDED_EMOTIONS
+    if emotion not in RECORDED_EMOTIONS:                 # a file name inside out_dir, never a path
+        raise MoueError(Problem("--emotion", 1, 1, "IN010", f"unknown emotion {emotion!r}; a viseme table is "
+                                f"one of {', '.join(RECORDED_EMOTIONS)}" + did_you_mean(emotion, RECORDED_EMOTIONS)),
+                        exit_code=2)
     tree = _safe_parse(xml_path)
     sym = LangSymbols.of(lang_kb.manifest)
     rename: dict[str, str] = {}

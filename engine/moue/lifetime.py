@@ -1,0 +1,71 @@
+"""What a moue process leaves behind when it is killed: nothing that lives on (issue 29, RES9).
+
+- Child processes (batch workers, the espeak-ng worker) ask the kernel for SIGTERM when their parent
+  dies (``die_with_parent``), so `kill -9` of moue leaves no orphan running on.
+- Temporary folders are named after their process (``moue-<pid>-...`` in the temp folder); each new one
+  first removes those of processes that no longer run (``temp_dir``), as staged outputs are swept
+  (moue.io.atomic.sweep): a killed `render --wav` leaves its audio until the next run, not forever.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import shutil
+import tempfile
+from contextlib import contextmanager
+from pathlib import Path
+
+_NAME = re.compile(r"moue-(\d+)-")
+
+
+def die_with_parent(parent: int) -> None:
+    """SIGTERM to this process when its parent dies (Linux prctl PR_SET_PDEATHSIG); exit at once when the
+    parent ``parent`` already died before the call."""
+    import ctypes
+    import signal
+    try:
+        libc = ctypes.CDLL(None, use_errno=True)
+        libc.prctl(1, signal.SIGTERM, 0, 0, 0)             # PR_SET_PDEATHSIG = 1
+    except (OSError, AttributeError):
+        return                                            # not Linux: nothing more to do here
+    if os.getppid() != parent:
+        os._exit(143)
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
+
+
+def sweep_temp() -> None:
+    """Remove the temporary folders of moue processes that no longer run (only this user's)."""
+    base = Path(tempfile.gettempdir())
+    try:
+        entries = list(os.scandir(base))
+    except OSError:
+        return
+    me = os.geteuid()
+    for e in entries:
+        m = _NAME.match(e.name)
+        if not m or int(m.group(1)) == os.getpid():
+            continue
+        try:
+            st = e.stat(follow_symlinks=False)
+        except OSError:
+            continue
+        if e.is_dir(follow_symlinks=False) and st.st_uid == me and not _alive(int(m.group(1))):
+            shutil.rmtree(e.path, ignore_errors=True)
+
+
+@contextmanager
+def temp_dir(what: str = "tmp"):
+    """A temporary folder ``moue-<pid>-<what>-...``, removed on exit; the leftovers of dead runs first."""
+    sweep_temp()
+    with tempfile.TemporaryDirectory(prefix=f"moue-{os.getpid()}-{what}-") as d:
+        yield d
