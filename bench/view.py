@@ -26,7 +26,6 @@ from moue.pipeline import animate  # noqa: E402
 from moue.apml.parse import parse_apml  # noqa: E402
 from moue.apml.timing import apply_doc_pauses  # noqa: E402
 from moue.kb.load import load_kb  # noqa: E402
-from moue.player.geometry import geometry  # noqa: E402
 from moue.player.page import page_data, render_page  # noqa: E402
 from moue.player.show import from_result  # noqa: E402
 from moue.speech.builtin import text_to_utterance  # noqa: E402
@@ -44,8 +43,9 @@ def build(kb, minutes: float, tmp: Path):
 
 def page(show) -> str:
     names = {faps.BY_NUMBER[n].name: show.values[:, n - 1] for n in show.used if n > 2}
-    return render_page(page_data(geometry(show.values), show.fps, title=show.title, tiers=show.tiers,
-                                 faps=names, curves=show.curves), show.wav)
+    data, blob = page_data(show.values, show.fps, title=show.title, tiers=show.tiers, faps=names,
+                           curves=show.curves)
+    return "".join(render_page(data, blob, show.wav))
 
 
 def main() -> None:

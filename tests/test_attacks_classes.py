@@ -60,19 +60,18 @@ hostile = st.one_of(st.sampled_from(PAYLOADS),
 def _page_of(title: str, word: str) -> str:
     import numpy as np
 
-    from moue.player.geometry import geometry
     from moue.player.page import page_data, render_page
     values = np.zeros((3, 68))
     tiers = {"words": [[0.0, 0.04, word]], "tags": [[0.0, 0.08, word]]}
-    data = page_data(geometry(values), 25.0, title=title, tiers=tiers, faps={}, curves={})
-    return render_page(data, None), data
+    data, blob = page_data(values, 25.0, title=title, tiers=tiers, faps={}, curves={})
+    return "".join(render_page(data, blob, None)), data
 
 
 def _check_page(text: str, data: dict, title: str) -> None:
     doc = lhtml.document_fromstring(text)
     scripts = doc.findall(".//script")
-    assert [s.get("id") for s in scripts] == ["data", None]         # the data block and the page's own script
-    assert json.loads(scripts[0].text) == json.loads(json.dumps(data))     # the data come back exactly, as data
+    assert [s.get("id") for s in scripts] == ["blob", "data", None]   # the frames, the data, the page's script
+    assert json.loads(scripts[1].text) == json.loads(json.dumps(data))     # the data come back exactly, as data
     h1 = doc.get_element_by_id("title")
     assert len(h1) == 0 and len(doc.find(".//title")) == 0              # text only, no element inside
     if title.isascii() and title.isprintable():

@@ -130,6 +130,8 @@ def job(input: Optional[PathLike] = None, **options) -> Job:
 def animate(input: Optional[PathLike] = None, **options) -> Animation:
     """Animate an APML document, a .txt file, ``text=`` or ``timing=`` (see the module docstring)."""
     from moue.commands import animation_job
+    from moue.io.atomic import begin_run
+    begin_run()
     j = job(input, **options)
     result, _, audio = animation_job(j, want_audio=j.audio)
     return Animation(j, result, audio)

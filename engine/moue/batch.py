@@ -53,8 +53,23 @@ def read_manifest(spec: str) -> list[dict]:
     elif not path.is_file():
         raise MoueError(Problem(spec, 1, 1, "IN001", "no such manifest file or folder"))
     else:
-        text = path.read_text(encoding="utf-8")
-        items = _jsonl(text, spec) if path.suffix.lower() in (".jsonl", ".ndjson") else _csv(text, spec)
+        suffix = path.suffix.lower()
+        if suffix in INPUT_SUFFIXES + TIMING_SUFFIXES:
+            # `moue batch one.apml`: a document, not a list of them (its XML is no CSV header: UN15)
+            raise MoueError(Problem(spec, 1, 1, "IN010", f"a manifest is a .csv or .jsonl list of items (or a "
+                                    f"folder, or a glob); for one {suffix} document use moue animate"), exit_code=2)
+        from moue.limits import read_bounded
+        raw = read_bounded(path, spec)
+        if raw.startswith(b"\xef\xbb\xbf"):           # the UTF-8 BOM Excel writes (UN4)
+            raw = raw[3:]
+        try:
+            text = raw.decode("utf-8")
+        except UnicodeDecodeError as exc:
+            line = raw[:exc.start].count(b"\n") + 1
+            what = ("UTF-16 (save it as UTF-8)" if raw[:2] in (b"\xff\xfe", b"\xfe\xff") else
+                    "not UTF-8 (save it as UTF-8; Latin-1 and other encodings are not read)")
+            raise MoueError(Problem(spec, line, 1, "IN002", f"the manifest is {what}")) from None
+        items = _jsonl(text, spec) if suffix in (".jsonl", ".ndjson") else _csv(text, spec)
         base = path.resolve().parent
     seen: dict[str, int] = {}
     for item in items:
@@ -76,6 +91,8 @@ def _jsonl(text: str, spec: str) -> list[dict]:
             obj = json.loads(line)
         except json.JSONDecodeError as exc:
             raise MoueError(Problem(spec, n, exc.colno, "IN002", f"not JSON: {exc.msg}")) from None
+        except RecursionError:
+            raise MoueError(Problem(spec, n, 1, "IN002", "not an item: nested too deep")) from None
         if not isinstance(obj, dict):
             raise MoueError(Problem(spec, n, 1, "IN002", "each line is a JSON object"))
         obj["_line"] = n
@@ -84,16 +101,29 @@ def _jsonl(text: str, spec: str) -> list[dict]:
 
 
 def _csv(text: str, spec: str) -> list[dict]:
-    rows = list(csv.reader(io.StringIO(text)))
+    reader = csv.reader(io.StringIO(text))
+    rows = []                                      # (file line where the row starts, cells)
+    try:
+        while True:
+            start = reader.line_num + 1
+            try:
+                row = next(reader)
+            except StopIteration:
+                break
+            rows.append((start, row))
+    except csv.Error as exc:                       # a cell over the csv module's limit, a NUL, ...
+        raise MoueError(Problem(spec, reader.line_num, 1, "IN002", f"not a CSV row: {exc}")) from None
     if not rows:
         raise MoueError(Problem(spec, 1, 1, "IN001", "an empty manifest"))
-    head = [h.strip() for h in rows[0]]
+    head = [h.strip() for h in rows[0][1]]
     for i, h in enumerate(head):
         if h not in FIELDS:
             raise MoueError(Problem(spec, 1, 1, "IN010", f"unknown column '{h}'" + did_you_mean(h, FIELDS)
                                     + f"; the columns are {', '.join(FIELDS)}"))
+        if h in head[:i]:
+            raise MoueError(Problem(spec, 1, 1, "IN010", f"the column '{h}' appears twice"))
     out = []
-    for n, row in enumerate(rows[1:], 2):
+    for n, row in rows[1:]:                       # n: the row's own line in the file (UN3)
         if not any(c.strip() for c in row):
             continue
         if len(row) != len(head):
@@ -124,24 +154,36 @@ def _check(item: dict, spec: str, base: Optional[Path]) -> None:
             elif want is bool:
                 item[k] = v if isinstance(v, bool) else str(v).lower() in ("1", "true", "yes")
             elif want is list:
-                item[k] = [v] if isinstance(v, str) else [str(x) for x in v]
+                if not isinstance(v, (str, list)) or any(not isinstance(x, str) for x in (v if isinstance(v, list) else [])):
+                    raise TypeError(v)
+                item[k] = [v] if isinstance(v, str) else list(v)
             else:
-                item[k] = str(v)
-        except (TypeError, ValueError):
-            raise MoueError(Problem(spec, line, 1, "IN010", f"{k}: not a {'whole ' if want is int else ''}number: {v!r}")) from None
+                if not isinstance(v, str):          # text: null spoke "None", a list its repr (UN11)
+                    raise TypeError(v)
+                item[k] = v
+        except (TypeError, ValueError, OverflowError):
+            kind = {float: "number", int: "whole number", bool: "boolean", list: "text or a list of texts",
+                    str: "text"}[want]
+            raise MoueError(Problem(spec, line, 1, "IN010", f"{k}: not a {kind}: {json.dumps(v)[:40]}")) from None
     sources = [k for k in ("input", "text", "timing") if k in item]
     if len(sources) != 1:
         raise MoueError(Problem(spec, line, 1, "IN010", "each item has one of input, text or timing"))
     for k in ("input", "timing"):
         if k in item and base is not None and not Path(item[k]).is_absolute():
             item[k] = str((base / item[k]).resolve())
+        if k in item and not Path(item[k]).is_file():       # located here, not an internal error later (CR5)
+            why = "is a folder" if Path(item[k]).is_dir() else "does not exist"
+            raise MoueError(Problem(spec, line, 1, "IN001", f"{k}: the file '{item[k]}' {why}"))
     for f in item.get("format", []):
         if f not in EXTENSION:
             raise MoueError(Problem(spec, line, 1, "IN010", f"unknown format '{f}'" + did_you_mean(f, EXTENSION)))
     if "id" not in item:
         item["id"] = Path(item.get("input") or item.get("timing")).stem if "text" not in item else f"item{line}"
-    if not item["id"] or "/" in item["id"] or item["id"].startswith("."):
-        raise MoueError(Problem(spec, line, 1, "IN010", f"the id {item['id']!r} cannot name a file"))
+    ident = item["id"]
+    if (not ident or "/" in ident or ident.startswith(".") or not ident.isprintable()
+            or len(ident.encode("utf-8")) > 200):
+        raise MoueError(Problem(spec, line, 1, "IN010", f"the id {ident[:60]!r} cannot name a file (printable "
+                                "text, no '/', not starting with '.', at most 200 bytes)"))
 
 
 def check_outputs(items: list[dict], out_dir: Path, manifest: Optional[str] = None) -> None:
@@ -245,7 +287,8 @@ def _located(p: Problem, item: dict) -> str:
 def _animate_item(item: dict, outs: dict[str, Path], kb_root: Path, key: str, state: Path) -> None:
     from moue.api import job
     from moue.commands import animation_job, output_data
-    from moue.io.atomic import Outputs
+    from moue.io.atomic import Outputs, begin_run
+    begin_run()                                  # what this item reads, not what the worker read before
     options = {k: item[k] for k in ("lang", "speech", "emotion", "lip_emotion", "intensity", "tension",
                                     "articulation", "rate", "fps", "style", "seed") if k in item}
     j = job(item.get("input"), text=item.get("text"), timing=item.get("timing"), kb=kb_root,

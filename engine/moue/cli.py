@@ -24,6 +24,13 @@ def nonnegative(text: str) -> float:
     return x
 
 
+def path_arg(text: str) -> Path:
+    """A file or folder name; an empty one ('-o ""') is refused, never read as the current folder."""
+    if text == "":
+        raise argparse.ArgumentTypeError("an empty name; give a file or folder")
+    return Path(text)
+
+
 def positive(text: str) -> float:
     """A number > 0 (frames per second, phones per second)."""
     try:
@@ -36,7 +43,7 @@ def positive(text: str) -> float:
 
 
 def _kb_arg(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--kb", metavar="KB_DIR", type=Path, default=None,
+    p.add_argument("--kb", metavar="KB_DIR", type=path_arg, default=None,
                    help="knowledge base folder (default: $MOUE_KB, else the nearest workspace moue.yaml upward, "
                         "else the one shipped with moue)")
 
@@ -88,12 +95,12 @@ def _behaviour_args(p: argparse.ArgumentParser) -> None:
 def _timing_args(p: argparse.ArgumentParser, wav_help: str = "with --speech festival: write the audio here") -> None:
     p.add_argument("--speech", choices=("builtin", "festival", "espeak"), default="builtin",
                    help="timing source for text (default: builtin; festival runs the real synthesiser)")
-    p.add_argument("--timing", type=Path, default=None, metavar="FILE",
+    p.add_argument("--timing", type=path_arg, default=None, metavar="FILE",
                    help="timed phonemes from a file: TSV, Praat .TextGrid, MBROLA .pho, HTK or xlabel .lab")
     p.add_argument("--tier", default=None, help="TextGrid tier (default: phones/phonemes/segments)")
     p.add_argument("--alphabet", default=None, help="symbols of the timing file are in this alphabet of "
                    "the language's symbols.yaml (ipa, sampa, ...)")
-    p.add_argument("--wav", type=Path, default=None, help=wav_help)
+    p.add_argument("--wav", type=path_arg, default=None, help=wav_help)
 
 
 class Parser(argparse.ArgumentParser):
@@ -130,7 +137,7 @@ def build_parser() -> argparse.ArgumentParser:
     sub = ap.add_subparsers(dest="command", metavar="COMMAND", parser_class=Parser)
 
     p = sub.add_parser("init", help="make an editable knowledge-base workspace (a copy of the shipped KB)")
-    p.add_argument("dir", type=Path, metavar="DIR", help="the workspace folder (created)")
+    p.add_argument("dir", type=path_arg, metavar="DIR", help="the workspace folder (created)")
     p.add_argument("--lang", default=None, help="comma-separated languages to copy (default: all)")
     p.add_argument("--force", action="store_true", help="replace files that exist already")
 
@@ -138,67 +145,67 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("topic", nargs="?", default=None)
 
     p = sub.add_parser("test", help="run a knowledge base's golden cases (rules/<lang>/tests/*.tsv)")
-    p.add_argument("kb_dir", nargs="?", type=Path, default=None, metavar="KB_DIR",
+    p.add_argument("kb_dir", nargs="?", type=path_arg, default=None, metavar="KB_DIR",
                    help="the KB folder (default: the one the commands use)")
 
     p = sub.add_parser("validate", help="check a knowledge base: syntax, schemas, references, lints")
-    p.add_argument("kb_dir", nargs="?", type=Path, default=None, metavar="KB_DIR",
+    p.add_argument("kb_dir", nargs="?", type=path_arg, default=None, metavar="KB_DIR",
                    help="the KB folder (default: the one the commands use: $MOUE_KB, the workspace, the shipped)")
     p.add_argument("--format", choices=("text", "json"), default="text")
 
     p = sub.add_parser("schemas", help="write schemas/*.schema.json from the models (or --check them)")
     p.add_argument("--check", action="store_true", help="exit 1 when the files are stale")
     p.add_argument("-q", "--quiet", action="store_true", help="no summary line on stderr")
-    p.add_argument("--dir", type=Path, default=None, help="output folder (default: KB's schemas/)")
+    p.add_argument("--dir", type=path_arg, default=None, help="output folder (default: KB's schemas/)")
     _kb_arg(p)
 
     kb = sub.add_parser("kb", help="knowledge-base tools (import, derive, scaffold)")
     kbs = kb.add_subparsers(dest="kb_command", metavar="KB_COMMAND")
     p = kbs.add_parser("import-greta", help="convert Greta's LipData.xml into a viseme table")
-    p.add_argument("lipdata", type=Path, help="Greta's LipData.xml (measured lip targets)")
-    p.add_argument("-o", "--out", type=Path, required=True, help="output folder (e.g. visemes/it)")
+    p.add_argument("lipdata", type=path_arg, help="Greta's LipData.xml (measured lip targets)")
+    p.add_argument("-o", "--out", type=path_arg, required=True, help="output folder (e.g. visemes/it)")
     p.add_argument("--lang", default=None, help="language id (default: the workspace's default_language, else it)")
     p.add_argument("--emotion", default="neutral")
     _kb_arg(p)
     p = kbs.add_parser("derive-emotions", help="derive the emotional viseme tables from neutral (rules/derive-emotions.yaml)")
     p.add_argument("--lang", default=None, help="language id (default: the workspace's default_language, else it)")
-    p.add_argument("-o", "--out", type=Path, default=None, help="output folder (default: the folder of the neutral table)")
+    p.add_argument("-o", "--out", type=path_arg, default=None, help="output folder (default: the folder of the neutral table)")
     p.add_argument("--emotion", action="append", default=None, help="only this emotion (repeatable)")
     _kb_arg(p)
     p = kbs.add_parser("map-visemes", help="build a language's neutral table from another's (files.viseme_map)")
     p.add_argument("--lang", required=True)
-    p.add_argument("-o", "--out", type=Path, default=None, help="output folder (default: the neutral table's)")
+    p.add_argument("-o", "--out", type=path_arg, default=None, help="output folder (default: the neutral table's)")
     _kb_arg(p)
     p = kbs.add_parser("new", help="scaffold a new language from an existing one")
     p.add_argument("lang", help="the new language id")
     p.add_argument("--from", dest="source", default="it", help="the language to start from (default: it)")
     p.add_argument("--name", default=None, help="the language's name")
-    p.add_argument("-o", "--out", type=Path, required=True, help="the KB folder to write into")
+    p.add_argument("-o", "--out", type=path_arg, required=True, help="the KB folder to write into")
     p.add_argument("--force", action="store_true", help="replace files of the new KB that exist already")
     p.add_argument("--espeak", action="store_true", help="build the language from espeak-ng (inventory, classes, "
                    "hierarchy and viseme map by phonetic features; timing with --speech espeak)")
     p.add_argument("--voice", default=None, help="with --espeak: the espeak-ng voice (default: the language id)")
-    p.add_argument("--sample", type=Path, default=None, help="with --espeak: a text in the language whose sounds "
+    p.add_argument("--sample", type=path_arg, default=None, help="with --espeak: a text in the language whose sounds "
                    "make the inventory (default: rules/espeak-samples.yaml)")
     _kb_arg(p)
     p = kbs.add_parser("import-lexicon", help="convert an IPA pronunciation dictionary into files.lexicon (files.lexicon_import)")
-    p.add_argument("source", type=Path, help="gruut lexicon.db or a WikiPron-style TSV (word<TAB>IPA)")
+    p.add_argument("source", type=path_arg, help="gruut lexicon.db or a WikiPron-style TSV (word<TAB>IPA)")
     p.add_argument("--lang", default=None, help="language id (default: the workspace's default_language, else it)")
-    p.add_argument("-o", "--out", type=Path, default=None, help="output file (default: the manifest's files.lexicon)")
+    p.add_argument("-o", "--out", type=path_arg, default=None, help="output file (default: the manifest's files.lexicon)")
     _kb_arg(p)
     p = kbs.add_parser("import-greta-actions", help="convert Greta's aulibrary.xml into actions.yaml")
-    p.add_argument("aulibrary", type=Path, help="Greta's aulibrary.xml (action units as FAP sets)")
-    p.add_argument("-o", "--out", type=Path, required=True, help="output file")
+    p.add_argument("aulibrary", type=path_arg, help="Greta's aulibrary.xml (action units as FAP sets)")
+    p.add_argument("-o", "--out", type=path_arg, required=True, help="output file")
 
     p = sub.add_parser("phonemes", help="timed phonemes of a text (built-in model or Festival) or a timing file")
     p.add_argument("text", nargs="?", default=None, help="the text to speak")
-    p.add_argument("--file", type=Path, default=None, help="read the text from a file (UTF-8)")
+    p.add_argument("--file", type=path_arg, default=None, help="read the text from a file (UTF-8)")
     _timing_args(p)
     p.add_argument("--format", choices=("tsv", "json", "textgrid"), default="tsv")
     p.add_argument("--why", action="store_true",
                    help="instead of timing, each word's phones and what gave them (lexicon line, spelling, "
                         "inflection, suffix, prefix, or the rules applied); built-in model only")
-    p.add_argument("-o", "--out", type=Path, default=None, help="output file (default: stdout)")
+    p.add_argument("-o", "--out", type=path_arg, default=None, help="output file (default: stdout)")
     p.add_argument("--lang", default=None, help="language id (default: the workspace's default_language, else it)")
     p.add_argument("--rate", type=positive, default=None, help="speak at this rate, phones/s (paper §8.1; "
                    "built-in and Festival timing)")
@@ -207,7 +214,7 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("batch", help="many animations: a CSV/JSONL manifest, a folder or a glob -> OUT_DIR "
                        "(parallel, resumable, with a report; docs/batch.md)")
     p.add_argument("manifest", help="a CSV or JSONL manifest of items, a folder, or a quoted glob of input files")
-    p.add_argument("-o", "--out", type=Path, required=True, help="the output folder")
+    p.add_argument("-o", "--out", type=path_arg, required=True, help="the output folder")
     p.add_argument("-j", "--jobs", type=int, default=os.cpu_count() or 1,
                    help="worker processes (default: the number of cores)")
     p.add_argument("--backend", choices=("process", "ray"), default="process",
@@ -217,10 +224,10 @@ def build_parser() -> argparse.ArgumentParser:
     _kb_arg(p)
 
     p = sub.add_parser("animate", help="APML, text or timed phonemes -> MPEG-4 FAP timeline (.fap, JSON, CSV)")
-    p.add_argument("input", nargs="?", type=Path, default=None,
+    p.add_argument("input", nargs="?", type=path_arg, default=None,
                    help="an APML document (or a plain-text file ending in .txt); - reads stdin")
     p.add_argument("--text", default=None, help="animate this plain text instead of a document")
-    p.add_argument("-o", "--out", type=Path, required=True, help="output file (- for stdout); its extension picks "
+    p.add_argument("-o", "--out", type=path_arg, required=True, help="output file (- for stdout); its extension picks "
                    "the format")
     p.add_argument("--format", default=None, metavar="FORMAT",
                    help="fap, json, csv (the FAP timeline), or an avatar format: livelink, arkit, talkinghead, "
@@ -233,9 +240,9 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("convert", help="a .fap stream (moue's or Greta's) -> an avatar format (ARKit, visemes, "
                        "mouth cues)")
-    p.add_argument("input", type=Path, help="a .fap file, or a Live Link Face CSV (its cues from the lip shapes)")
+    p.add_argument("input", type=path_arg, help="a .fap file, or a Live Link Face CSV (its cues from the lip shapes)")
     p.add_argument("--fps", type=positive, default=25.0, help="frame rate of a Live Link CSV input (default: 25)")
-    p.add_argument("-o", "--out", type=Path, required=True, help="output file (default format: from its extension)")
+    p.add_argument("-o", "--out", type=path_arg, required=True, help="output file (default format: from its extension)")
     p.add_argument("--format", default=None, metavar="FORMAT",
                    help="livelink, arkit, talkinghead, oculus, rhubarb, moho, polly")
     p.add_argument("--dat-fps", type=positive, default=24.0, help="frame rate of a Moho .dat (default: 24)")
@@ -247,11 +254,11 @@ def build_parser() -> argparse.ArgumentParser:
             ("render", "a video of the face (MP4 or WebM with the audio, or GIF), frame-exact at the FAP rate",
              "output .mp4, .webm or .gif")):
         p = sub.add_parser(name, help=what, description=what)
-        p.add_argument("input", nargs="?", type=Path, default=None,
+        p.add_argument("input", nargs="?", type=path_arg, default=None,
                        help="an APML document, a plain-text file (.txt), any .fap file (moue's or Greta's), or "
                             "moue's JSON / CSV timeline")
         p.add_argument("--text", default=None, help="show this plain text instead of a document")
-        p.add_argument("-o", "--out", type=Path, required=True, help=out_help)
+        p.add_argument("-o", "--out", type=path_arg, required=True, help=out_help)
         _timing_args(p, wav_help="the audio of a .fap or timing input (a WAV); with --speech festival the "
                      "audio is Festival's")
         _lip_args(p)
@@ -261,16 +268,16 @@ def build_parser() -> argparse.ArgumentParser:
             p.add_argument("--width", type=int, default=480, help="video width in pixels (default: 480)")
 
     p = sub.add_parser("curves", help="the 7 labial curves of timed phonemes, per frame")
-    p.add_argument("timing", type=Path, help="timed phonemes (TSV: SYMBOL<TAB>START<TAB>END, .TextGrid, .pho, .lab)")
+    p.add_argument("timing", type=path_arg, help="timed phonemes (TSV: SYMBOL<TAB>START<TAB>END, .TextGrid, .pho, .lab)")
     p.add_argument("--tier", default=None)
     p.add_argument("--alphabet", default=None)
     p.add_argument("--format", choices=("csv", "json"), default="csv")
-    p.add_argument("-o", "--out", type=Path, default=None, help="output file (default: stdout)")
+    p.add_argument("-o", "--out", type=path_arg, default=None, help="output file (default: stdout)")
     _lip_args(p)
 
     p = sub.add_parser("plot", help="lip-opening curves of one or more emotions, like the paper's Fig. 8-9")
-    p.add_argument("timing", type=Path, help="timed phonemes (TSV, .TextGrid, .pho, .lab)")
-    p.add_argument("-o", "--out", type=Path, required=True, help="output .png or .svg")
+    p.add_argument("timing", type=path_arg, help="timed phonemes (TSV, .TextGrid, .pho, .lab)")
+    p.add_argument("-o", "--out", type=path_arg, required=True, help="output .png or .svg")
     p.add_argument("--emotions", default="neutral", help="comma-separated emotions, one curve each (default: neutral)")
     p.add_argument("--param", default="opening", help="opening (ULH + LLH, default) or one parameter")
     p.add_argument("--title", default=None)
@@ -285,13 +292,13 @@ def build_parser() -> argparse.ArgumentParser:
     _kb_arg(p)
 
     p = sub.add_parser("preview", help="a schematic face drawn from a .fap stream: contact sheet or animated GIF")
-    p.add_argument("fap", type=Path, help="a .fap file (moue's or Greta's), or moue's JSON / CSV timeline")
-    p.add_argument("-o", "--out", type=Path, required=True, help="output .png/.svg (contact sheet) or .gif")
+    p.add_argument("fap", type=path_arg, help="a .fap file (moue's or Greta's), or moue's JSON / CSV timeline")
+    p.add_argument("-o", "--out", type=path_arg, required=True, help="output .png/.svg (contact sheet) or .gif")
     p.add_argument("--every", type=int, default=None, help="every Nth frame (default: 1 for GIF, ~32 frames for a sheet)")
     p.add_argument("-q", "--quiet", action="store_true", help="no summary line on stderr")
 
     p = sub.add_parser("explain", help="which passes and rules produced a frame's value")
-    p.add_argument("timing", type=Path, help="timed phonemes (TSV, .TextGrid, .pho, .lab), or an APML document "
+    p.add_argument("timing", type=path_arg, help="timed phonemes (TSV, .TextGrid, .pho, .lab), or an APML document "
                    "with --fap / --control")
     p.add_argument("--tier", default=None)
     p.add_argument("--alphabet", default=None)
@@ -365,7 +372,9 @@ def main(argv: list[str] | None = None) -> int:
     from moue.io.atomic import remove_staged
     try:
         from moue import commands
+        from moue.io.atomic import begin_run
         from moue.limits import check_environment
+        begin_run()
         check_environment()
         _resolve_kb(args)
         code = commands.dispatch(args)

@@ -32,12 +32,21 @@ def _prefix(problems, kb_arg):
 
 
 def load(args):
+    """The KB of a command that reads it (animate, view, render, curves, ...): its files are inputs of
+    the run, which no output may replace (the KB tools, which write KB files, do not load it here)."""
+    from moue.io.atomic import note_read
     from moue.kb.load.snapshot import cached_kb
     try:
-        return cached_kb(getattr(args, "kb", None), getattr(args, "lang", None))
+        kb = cached_kb(getattr(args, "kb", None), getattr(args, "lang", None))
     except MoueError as exc:
         exc.problems = _prefix(exc.problems, getattr(args, "kb", None))
         raise
+    for rel in kb.docs:
+        note_read(kb.root / rel, f"{rel} of the knowledge base in use")
+    for lk in kb.languages.values():
+        if lk.lexicon_file is not None:
+            note_read(lk.lexicon_file, f"{lk.lexicon_path} of the knowledge base in use")
+    return kb
 
 
 def cmd_validate(args) -> int:
@@ -602,7 +611,6 @@ def _show(args):
 
 def cmd_view(args) -> int:
     from moue.io.atomic import Outputs
-    from moue.player.geometry import geometry
     from moue.player.page import page_data, render_page
     from moue import faps
     if args.out.suffix.lower() not in (".html", ".htm"):
@@ -611,10 +619,10 @@ def cmd_view(args) -> int:
     key = outputs.add(args.out)
     show = _show(args)
     names = {faps.BY_NUMBER[n].name: show.values[:, n - 1] for n in show.used if n > 2}
-    data = page_data(geometry(show.values), show.fps, title=show.title, tiers=show.tiers, faps=names,
-                     curves=show.curves)
+    data, blob = page_data(show.values, show.fps, title=show.title, tiers=show.tiers, faps=names,
+                           curves=show.curves)
     with outputs:
-        outputs.put(key, render_page(data, show.wav))
+        outputs.put(key, render_page(data, blob, show.wav))
     _summary(args, f"{args.out}: {show.n_frames} frames at {show.fps:g} fps ({show.duration:.2f} s)"
              + (", with audio" if show.wav else ", silent"))
     return 0

@@ -98,6 +98,11 @@ def _same(a: os.stat_result, b: os.stat_result) -> bool:
 _READ: dict[tuple[int, int], str] = {}
 
 
+def begin_run() -> None:
+    """A new run (a command, an API call) of this process: it has read nothing yet."""
+    _READ.clear()
+
+
 def note_read(source, name: str) -> None:
     """Record ``source`` (a path, or an open file descriptor such as 0 for stdin) as read by this run."""
     try:

@@ -151,13 +151,15 @@ def _read_regular(text: str) -> Optional[FapStream]:
     else:
         return None
     joined = "\n".join(data)
+    del raw, body, masks, data                  # an hour's lines: about 30 MB of small strings
     if "#" in joined:
         return None
     try:
         ints = np.fromstring(joined, dtype=np.int64, sep=" ")     # text mode: strtol's integers
     except ValueError:                                              # a float, an exponent, a stray character
         return None
-    if len(ints) != nframes * count or (len(ints) and np.abs(ints).max() > 1_000_000):
+    del joined
+    if len(ints) != nframes * count or (len(ints) and max(ints.max(), -ints.min()) > 1_000_000):
         return None
     values = np.zeros((nframes, 68), np.int64)
     values[:, present] = ints.reshape(nframes, count)[:, 1:][:, offsets]

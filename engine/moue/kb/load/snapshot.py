@@ -234,10 +234,4 @@ def cached_kb(root: Path | None = None, lang: Optional[str] = None) -> KB:
             from moue.kb.load import load_kb
             load_kb(path, lints=False).language(lang)     # the full KB names the available languages
         _CACHE[key] = runtime_kb(path, lang)
-        from moue.io.atomic import note_read
-        for rel in _CACHE[key].docs:                 # no output of this run may overwrite a file of its KB
-            note_read(path / rel, f"{rel} of the knowledge base in use")
-        for lk in _CACHE[key].languages.values():
-            if lk.lexicon_file is not None:
-                note_read(lk.lexicon_file, f"{lk.lexicon_path} of the knowledge base in use")
     return _CACHE[key]

@@ -36,6 +36,10 @@ for _first, _resolvers in yaml.resolver.Resolver.yaml_implicit_resolvers.items()
         _StrictResolver.yaml_implicit_resolvers[_first] = kept
 _StrictResolver.add_implicit_resolver(
     "tag:yaml.org,2002:bool", re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$"), list("tTfF"))
+# YAML 1.2's floats without a dot: 1e-3 and 2E5 are numbers, as a linguist writes them (YAML 1.1's
+# pattern wants 1.0e-3 and read 1e-3 as text: issue 29, UN7)
+_StrictResolver.add_implicit_resolver(
+    "tag:yaml.org,2002:float", re.compile(r"^[-+]?[0-9][0-9_]*[eE][-+]?[0-9]+$"), list("-+0123456789"))
 
 
 _RESOLVED: dict[str, str] = {}
@@ -157,9 +161,31 @@ MAX_NODES = 2_000_000       # values in one KB file (the largest shipped table h
 MAX_ALIASES = 10_000        # alias uses in one file
 
 
+MAX_DEPTH = 200             # levels of nesting (the shipped files use fewer than 10)
+
+
 class _Bomb(Exception):
-    def __init__(self, node):
-        self.node = node
+    def __init__(self, node, why: str | None = None):
+        self.node, self.why = node, why
+
+
+_DEEP_BLOCK = re.compile(r"^[ \t\-?:]{%d,}" % (2 * MAX_DEPTH), re.M)
+
+
+def _check_nesting(text: str, path: str) -> None:
+    """Refuse a document nested deeper than MAX_DEPTH before the parser sees it: libyaml's composer
+    recurses on the C stack and a 100,000-deep document crashes the process (seen here, PyYAML 6)."""
+    import numpy as np
+    raw = np.frombuffer(text.encode("utf-8", "surrogatepass"), dtype=np.uint8)
+    step = (np.isin(raw, (0x5B, 0x7B)).astype(np.int32) - np.isin(raw, (0x5D, 0x7D)).astype(np.int32))
+    depth = np.cumsum(step) if len(step) else step
+    deep = bool(len(depth) and depth.max() > MAX_DEPTH)
+    block = _DEEP_BLOCK.search(text)
+    if deep or block:
+        at = int(np.argmax(depth > MAX_DEPTH)) if deep else block.start()
+        line = text.count("\n", 0, at) + 1
+        col = at - (text.rfind("\n", 0, at) + 1) + 1
+        raise MoueError(Problem(path, line, col, "KB001", f"the values nest more than {MAX_DEPTH} levels deep"))
 
 
 def load_text(text: str, path: str, collect: list | None = None) -> Document:
@@ -168,6 +194,7 @@ def load_text(text: str, path: str, collect: list | None = None) -> Document:
     With ``collect``, problems that leave a usable document (duplicate keys: the first value is kept)
     are appended to it instead, and the document is returned."""
     pos = Positions(path)
+    _check_nesting(text, path)
     loader = _Loader(text)
     try:
         node = loader.get_single_node()
@@ -186,8 +213,15 @@ def load_text(text: str, path: str, collect: list | None = None) -> Document:
     seen: set[int] = set()
     count = [0, 0]                  # nodes built, alias reuses
 
+    building: set[int] = set()       # the nodes being built now (an alias back to one is a cycle)
+
     def build(n, loc: tuple):
-        # YAML aliases share nodes: expanding them is bounded, so an alias bomb is an error, not 5 GB
+        # YAML aliases share nodes: expanding them is bounded, so an alias bomb is an error, not 5 GB;
+        # an alias inside its own anchor (a: &a [*a]) and very deep nesting are errors, not a RecursionError
+        if id(n) in building:
+            raise _Bomb(n, "a YAML alias refers to the value that contains it (a cycle); write the data out")
+        if len(loc) > MAX_DEPTH:
+            raise _Bomb(n, f"the values nest more than {MAX_DEPTH} levels deep")
         count[0] += 1
         if id(n) in seen and not isinstance(n, yaml.ScalarNode):
             count[1] += 1
@@ -198,6 +232,15 @@ def load_text(text: str, path: str, collect: list | None = None) -> Document:
         if n.tag not in _PLAIN_TAGS:
             problems.append(Problem(path, *_mark(n), "KB001", f"unsupported YAML tag '{n.tag}' (plain data only)"))
             return None
+        if isinstance(n, (yaml.MappingNode, yaml.SequenceNode)):
+            building.add(id(n))
+            try:
+                return build_collection(n, loc)
+            finally:
+                building.discard(id(n))
+        return build_scalar(n)
+
+    def build_collection(n, loc: tuple):
         if isinstance(n, yaml.MappingNode):
             out: dict = {}
             for knode, vnode in n.value:
@@ -220,8 +263,9 @@ def load_text(text: str, path: str, collect: list | None = None) -> Document:
                 pos.keys[loc + (key,)] = _mark(knode)
                 out[key] = build(vnode, loc + (key,))
             return out
-        if isinstance(n, yaml.SequenceNode):
-            return [build(item, loc + (i,)) for i, item in enumerate(n.value)]
+        return [build(item, loc + (i,)) for i, item in enumerate(n.value)]
+
+    def build_scalar(n):
         try:
             value = _scalar(loader, n)
         except ValueError as exc:
@@ -235,8 +279,8 @@ def load_text(text: str, path: str, collect: list | None = None) -> Document:
     try:
         data = build(node, ()) if node is not None else None
     except _Bomb as bomb:
-        raise MoueError(Problem(path, *_mark(bomb.node), "KB001", f"the document expands to more than "
-                                f"{MAX_NODES:,} values or {MAX_ALIASES:,} alias uses (YAML aliases); "
+        raise MoueError(Problem(path, *_mark(bomb.node), "KB001", bomb.why or f"the document expands to more "
+                                f"than {MAX_NODES:,} values or {MAX_ALIASES:,} alias uses (YAML aliases); "
                                 "write the data out")) from None
     if problems and collect is None:
         raise MoueError(problems)

@@ -31,10 +31,14 @@ def _safe_parse(path: Path):
 
 def _num(el, attr, path):
     try:
-        return float(el.get(attr))
+        value = float(el.get(attr))
+        if not abs(value) <= 1000:           # mm and segment fractions; inf, nan and 1e300 are no data
+            raise ValueError(value)
+        return value
     except (TypeError, ValueError):
         raise MoueError(Problem(str(path), el.sourceline or 1, 1, "IN002",
-                                f"<{el.tag} name='{el.get('name')}'> has no numeric '{attr}'")) from None
+                                f"<{el.tag} name={el.get('name')!r}> needs a number within +-1000 for "
+                                f"'{attr}'")) from None
 
 
 def import_greta(xml_path: Path, lang_kb, out_dir: Path, emotion: str = "neutral") -> tuple[Path, list[str]]:
@@ -91,6 +95,11 @@ def import_greta(xml_path: Path, lang_kb, out_dir: Path, emotion: str = "neutral
                         values["middle"] = _num(t, "middle", xml_path)
                     values["time"] = _num(t, "apextime", xml_path)
                     targets[p] = values
+                missing = [q for q in PARAM_NAMES.values() if q not in targets]
+                if missing:
+                    raise MoueError(Problem(str(xml_path), ctx_el.sourceline or 1, 1, "IN002", f"<{ctx_el.tag} "
+                                            f"name={ctx_el.get('name')!r}> of <{el.tag} name={el.get('name')!r}> "
+                                            f"has no target for {', '.join(missing)} (a context gives all seven)"))
                 entry[ctx] = targets
     header = [
         f"# Viseme targets ({emotion}), imported from {xml_path.name} by `moue kb import-greta`.",

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import json
+import re
 from collections import Counter
 from pathlib import Path
 
@@ -43,6 +45,9 @@ def import_actions(xml_path: Path, out: Path) -> Path:
              "  notes: \"Greta project, LGPL-3.0 / GPL-3.0; keep this attribution.\"",
              "actions:"]
     decls = tree.getroot().findall("actiondeclaration")
+    for el in decls:
+        if not el.get("name") or not el.get("name").strip():
+            raise MoueError(Problem(str(xml_path), el.sourceline or 1, 1, "IN002", "<actiondeclaration> needs a name"))
 
     def key(el):
         name = el.get("name")
@@ -53,17 +58,21 @@ def import_actions(xml_path: Path, out: Path) -> Path:
         values: dict[int, int] = {}
         for f in el.findall("fap"):
             try:
-                num, val = int(f.get("num")), int(round(float(f.get("value"))))
-            except (TypeError, ValueError):
+                num, raw = int(f.get("num")), float(f.get("value"))
+                if not abs(raw) <= 1e6:              # inf and nan too: the .fap reader's bound
+                    raise ValueError(raw)
+                val = int(round(raw))
+            except (TypeError, ValueError, OverflowError):
                 raise MoueError(Problem(str(xml_path), f.sourceline or 1, 1, "IN002",
-                                        "fap needs integer 'num' and numeric 'value'")) from None
+                                        "fap needs integer 'num' and a 'value' within +-1,000,000 FAPU")) from None
             if faps.resolve(num) is None:
                 raise MoueError(Problem(str(xml_path), f.sourceline or 1, 1, "IN002", f"unknown FAP {num}"))
             values[num] = val
         if not values:
             continue
         inner = ", ".join(f"{faps.resolve(n).name}: {v}" for n, v in sorted(values.items()))
-        lines.append(f"  {el.get('name')}:")
+        name = el.get("name")      # a plain key, or quoted (a newline or a colon stays inside the name)
+        lines.append(f"  {name if re.fullmatch(r'[A-Za-z][A-Za-z0-9_.-]*', name) else json.dumps(name)}:")
         lines.append(f"    region: {region_of(list(values))}")
         lines.append(f"    faps: {{{inner}}}")
     if not lines[-1].startswith("    faps:"):       # nothing importable: the file on disk stays as it is
