@@ -37,8 +37,9 @@ def positive(text: str) -> float:
         x = float(text)
     except ValueError:
         raise argparse.ArgumentTypeError(f"expected a number, got '{text}'") from None
-    if not 0 < x <= 10_000:
-        raise argparse.ArgumentTypeError(f"must be above 0 (and at most 10000), got {text}")
+    from moue.limits import MAX_FPS
+    if not 0 < x <= MAX_FPS:
+        raise argparse.ArgumentTypeError(f"must be above 0 (and at most {MAX_FPS:g}), got {text}")
     return x
 
 
@@ -325,14 +326,19 @@ def _terminate(signum, frame):
     raise Terminated(signum)
 
 
-def _stdout_done() -> int:
-    """Flush stdout; a failed write (a full disk, /dev/full) is a located I/O error, not a traceback."""
+def _stdout_done(finished: bool = False) -> int:
+    """Flush stdout; a failed write (a full disk, /dev/full) is a located I/O error, not a traceback.
+    ``finished``: the command did its work, so the files it wrote are complete: the message says so."""
     try:
         sys.stdout.flush()
     except BrokenPipeError:
         pass
     except OSError as exc:
-        print(f"<stdout>:1:1: IN001 cannot write: {exc.strerror or exc}", file=sys.stderr)
+        from moue.io.atomic import written
+        files = written() if finished else []
+        done = (f" ({len(files)} file(s) were written, {files[0]}{' ...' if len(files) > 1 else ''}; only the "
+                "text on stdout was lost)") if files else ""
+        print(f"<stdout>:1:1: IN001 cannot write: {exc.strerror or exc}{done}", file=sys.stderr)
         try:                      # nothing left for the interpreter to flush (and fail on) at exit
             os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         except (OSError, ValueError):
@@ -378,7 +384,7 @@ def main(argv: list[str] | None = None) -> int:
         check_environment()
         _resolve_kb(args)
         code = commands.dispatch(args)
-        return _stdout_done() or code
+        return _stdout_done(finished=code == 0) or code
     except MoueError as exc:
         for p in exc.problems:
             print(p.render(), file=sys.stderr)
@@ -395,8 +401,20 @@ def main(argv: list[str] | None = None) -> int:
         if os.environ.get("MOUE_DEBUG"):
             raise
         where = getattr(exc, "filename", None)
-        what = f"{where}:1:1: IN001 {exc.strerror or exc}" if where else \
-            f"<stdout>:1:1: IN001 cannot write: {exc.strerror or exc}"
+        import tempfile
+
+        from moue.io.atomic import written
+        files = written()
+        # no file named: stdout (after the files were committed) or a temporary file (the temp folder
+        # full); never "cannot write" alone when the files were written (UN2)
+        if where:
+            what = f"{where}:1:1: IN001 {exc.strerror or exc}"
+        elif files:
+            what = (f"<stdout>:1:1: IN001 cannot write: {exc.strerror or exc} ({len(files)} file(s) were written, "
+                    f"{files[0]}{' ...' if len(files) > 1 else ''}; only the text on stdout was lost)")
+        else:
+            what = (f"moue: IN001 cannot write: {exc.strerror or exc} (a temporary file in {tempfile.gettempdir()}, "
+                    "or stdout); nothing was written")
         print(what, file=sys.stderr)
         _stdout_done()
         return 2

@@ -630,23 +630,28 @@ def cmd_view(args) -> int:
 
 def cmd_render(args) -> int:
     from moue.io.atomic import Outputs
-    from moue.player.video import CODECS, Progress, gif_bytes, write_video
+    from moue.limits import MAX_GIF_FRAMES
+    from moue.player.video import CODECS, MAX_WIDTH, Progress, gif_blocks, write_video
     suffix = args.out.suffix.lower()
     if suffix not in (*CODECS, ".gif"):
         raise MoueError(Problem(str(args.out), 1, 1, "IN010", f"cannot tell the format from '{args.out.suffix}'; "
                                 "use .mp4, .webm or .gif"), exit_code=2)
-    if not 16 <= args.width <= 4096:
-        raise MoueError(Problem("--width", 1, 1, "IN010", f"the width must be 16 to 4096 pixels, got {args.width}"),
-                        exit_code=2)
+    if not 16 <= args.width <= MAX_WIDTH:
+        raise MoueError(Problem("--width", 1, 1, "IN010", f"the width must be 16 to {MAX_WIDTH} pixels, got "
+                                f"{args.width}"), exit_code=2)
     outputs = Outputs(inputs=[args.input, args.timing, args.wav])
     key = outputs.add(args.out)
     show = _show(args)
     if show.n_frames == 0:
         raise MoueError(Problem(str(args.input or "moue render"), 1, 1, "IN001", "the animation has no frames"))
+    if suffix == ".gif" and show.n_frames > MAX_GIF_FRAMES:      # a GIF has the preview's cap (RES5)
+        raise MoueError(Problem(str(args.out), 1, 1, "IN010", f"a GIF of {show.n_frames:,} frames is more than the "
+                                f"{MAX_GIF_FRAMES:,} of a GIF (MOUE_MAX_GIF_FRAMES): render .mp4 or .webm"),
+                        exit_code=2)
     progress = Progress(show.n_frames, args.quiet)
     with outputs, temp_dir("render") as tmp:
         if suffix == ".gif":
-            outputs.put(key, gif_bytes(show, args.width, progress))
+            outputs.put(key, gif_blocks(show, args.width, progress))
         else:
             wav_path = None
             if show.wav is not None:

@@ -49,7 +49,7 @@ CATALOGUE: dict[str, tuple[str, str]] = {
     "IN006": ("error", "APML document malformed, unsafe or not valid"),
     "IN007": ("error", "bad attribute value in an APML tag"),
     "IN008": ("error", "requested tier missing from a TextGrid"),
-    "IN009": ("error", "external tool failed (Festival)"),
+    "IN009": ("error", "an external program failed or is missing (Festival, espeak-ng, ffmpeg): exit 1"),
     "IN010": ("error", "bad command-line value (unknown emotion, qualifier, format, ...)"),
 }
 

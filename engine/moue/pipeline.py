@@ -140,6 +140,10 @@ def check_range(table: FapTable, fps: float, source: str) -> None:
     c = int(np.flatnonzero(bad[:, f])[0])
     fap = faps.BY_NUMBER[table.used[c]]
     unit = "AU" if fap.unit == "AU" else "FAPU"
+    if not np.isfinite(rows[c, f]):      # no input makes this: a KB value (a style, a rule) that divides by 0
+        raise MoueError(Problem(source or "moue animate", 1, 1, "IN010", f"FAP {fap.number} {fap.name} is not a "
+                                f"number at frame {f} ({f / fps:.2f} s): a KB value made it undefined; `moue "
+                                f"explain ... --at {f / fps:.2f} --fap {fap.name}` names the rule or style line"))
     raise MoueError(Problem(source or "moue animate", 1, 1, "IN010", f"FAP {fap.number} {fap.name} reaches "
                             f"{rows[c, f]:.0f} {unit} at frame {f} ({f / fps:.2f} s), beyond the "
                             f"+-{faps.limit_of(fap.number)} {unit} of a face: check the intensity attributes and "

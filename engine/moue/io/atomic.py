@@ -98,9 +98,18 @@ def _same(a: os.stat_result, b: os.stat_result) -> bool:
 _READ: dict[tuple[int, int], str] = {}
 
 
+_WRITTEN: list[str] = []            # files committed by this run (for the message of a failed stdout)
+
+
 def begin_run() -> None:
-    """A new run (a command, an API call) of this process: it has read nothing yet."""
+    """A new run (a command, an API call) of this process: it has read and written nothing yet."""
     _READ.clear()
+    _WRITTEN.clear()
+
+
+def written() -> list[str]:
+    """The files this run committed, as the user named them."""
+    return list(_WRITTEN)
 
 
 def note_read(source, name: str) -> None:
@@ -263,6 +272,7 @@ class Outputs:
                     os.replace(t.tmp, t.path)
                 except OSError as exc:
                     raise _fail(t.shown, f"cannot write: {exc.strerror}") from None
+                _WRITTEN.append(t.shown)
                 _LIVE.discard(t.tmp)
                 t.tmp = None
 

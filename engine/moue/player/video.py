@@ -5,6 +5,7 @@ the imageio-ffmpeg package ships, so it works after `pip install` with no system
 from __future__ import annotations
 
 import io
+import os
 import sys
 import time
 from pathlib import Path
@@ -48,16 +49,44 @@ def frames(show, width: int):
         yield painter.frame(geo, f, show.caption(f))
 
 
-def gif_bytes(show, width: int, progress: Callable[[int], None]) -> bytes:
-    images = []
+MAX_WIDTH = 1920        # pixels of a rendered frame (a 4096-wide GIF took 2 GB for 62 frames)
+
+
+def gif_delay(fps: float) -> int:
+    """GIF delays are in centiseconds: 25 fps = 4 cs exactly; other rates are rounded (said in the docs),
+    never below 2 cs (browsers slow faster GIFs down)."""
+    return max(2, int(round(100 / fps)))
+
+
+def gif_blocks(show, width: int, progress: Callable[[int], None]):
+    """An animated GIF as a stream of bytes, one frame at a time (memory flat however long: issue 29,
+    RES5): each frame is quantised alone (128 colours, its own local colour table) by Pillow, and its
+    image block is taken from Pillow's one-frame GIF (GIF89a: Graphics Control Extension with the delay,
+    Image Descriptor with the local table flag, LZW data)."""
+    import struct
+    delay = gif_delay(show.fps)
     for k, img in enumerate(frames(show, width), 1):
-        images.append(img.convert("P", palette=1, colors=128))     # ADAPTIVE palette
+        buf = io.BytesIO()
+        img.convert("P", palette=1, colors=128).save(buf, format="GIF")     # ADAPTIVE palette
+        one = buf.getvalue()
+        w, h, packed = struct.unpack_from("<HHB", one, 6)
+        table = 3 << ((packed & 7) + 1) if packed & 0x80 else 0
+        colours = one[13:13 + table]
+        pos = 13 + table
+        while one[pos] == 0x21:                     # extensions of the one-frame file: skipped
+            pos += 2
+            while one[pos]:
+                pos += one[pos] + 1
+            pos += 1
+        assert one[pos] == 0x2C and one[-1] == 0x3B, "Pillow wrote an unexpected GIF"
+        if k == 1:
+            yield (b"GIF89a" + struct.pack("<HHBBB", w, h, 0, 0, 0)
+                   + b"\x21\xff\x0bNETSCAPE2.0\x03\x01\x00\x00\x00")            # no global table; loop forever
+        desc = bytearray(one[pos:pos + 10])
+        desc[9] = (desc[9] & 0x40) | 0x80 | (packed & 7)                              # the frame's own table
+        yield b"\x21\xf9\x04\x00" + struct.pack("<H", delay) + b"\x00\x00" + bytes(desc) + colours + one[pos + 10:-1]
         progress(k)
-    buf = io.BytesIO()
-    # GIF delays are in centiseconds: 25 fps = 4 cs exactly; other rates are rounded (said in the docs)
-    images[0].save(buf, format="GIF", save_all=True, append_images=images[1:], loop=0,
-                   duration=max(20, int(round(1000 / show.fps / 10)) * 10), optimize=False)
-    return buf.getvalue()
+    yield b"\x3b"
 
 
 def write_video(show, path: Path, width: int, wav_path: Optional[Path], progress: Callable[[int], None],
@@ -71,7 +100,11 @@ def write_video(show, path: Path, width: int, wav_path: Optional[Path], progress
     size = (painter.width, painter.height)
     out = [*extra, "-f", suffix[1:]]            # the staged file's name ends in .tmp: say the container
     writer = imageio_ffmpeg.write_frames(str(path), size, fps=show.fps, codec=vcodec, macro_block_size=2,
-                                         pix_fmt_out="yuv420p", output_params=out, ffmpeg_log_level="error",
+                                         pix_fmt_out="yuv420p", output_params=out,
+                                         # quiet: an interrupted render prints no ffmpeg noise naming the
+                                         # staged file (UN14); a failure is reported by the read-back
+                                         # below (MOUE_DEBUG=1 shows ffmpeg's own errors)
+                                         ffmpeg_log_level="error" if os.environ.get("MOUE_DEBUG") else "quiet",
                                          audio_path=str(wav_path) if wav_path is not None else None,
                                          audio_codec=acodec if wav_path is not None else None)
     try:

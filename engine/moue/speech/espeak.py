@@ -80,7 +80,7 @@ def run_worker(voice: str, text: str, wav: Optional[Path], wpm: Optional[int], p
     if p.returncode != 0:
         why = (p.stderr.strip().splitlines() or ["failed"])[-1]
         hint = f"; install it: apt-get install {' '.join(packages)}" if "not installed" in why else ""
-        raise MoueError(Problem(path, 1, 1, "IN009", f"espeak-ng: {why}{hint}"), exit_code=3)
+        raise MoueError(Problem(path, 1, 1, "IN009", f"espeak-ng: {why}{hint}"))      # exit 1, as Festival's (UN1)
     return json.loads(p.stdout)
 
 

@@ -47,7 +47,9 @@ def fail(message: str) -> None:
     raise SystemExit(3)
 
 
-def synthesise(lib, voice: str, text: str, wpm) -> dict:
+def synthesise(lib, voice: str, text: str, wpm, wav_path=None) -> dict:
+    """Timed phoneme and word events of ``text``; the audio goes to ``wav_path`` as it is made (or is
+    only counted), so memory does not grow with the length of the speech (issue 29, RES6)."""
     rate = lib.espeak_Initialize(SYNCHRONOUS, 0, None, EVENTS_IPA | DONT_EXIT)
     if rate <= 0:
         fail("espeak-ng could not initialise (its data folder?)")
@@ -59,18 +61,28 @@ def synthesise(lib, voice: str, text: str, wpm) -> dict:
             fail(f"espeak-ng has no voice '{voice}' (espeak-ng --voices lists them)")
     if wpm:
         lib.espeak_SetParameter(RATE, int(wpm), 0)
-    samples: list[bytes] = []
+    count = [0]                                  # samples made
+    sink = None
+    if wav_path:
+        sink = wave.open(wav_path, "wb")
+        sink.setnchannels(1)
+        sink.setsampwidth(2)
+        sink.setframerate(rate)
     phones: list[list] = []
     words: list[list] = []
 
     def on_audio(wav, n, events):
         if n > 0:
-            samples.append(ctypes.string_at(wav, n * 2))
+            count[0] += n
+            if sink is not None:
+                sink.writeframes(ctypes.string_at(wav, n * 2))
         i = 0
         while events[i].type != 0:
             e = events[i]
             if e.type == PHONEME:
-                phones.append([e.id.string.decode("utf-8", "replace"), e.audio_position, e.text_position])
+                name = e.id.string.decode("utf-8", "replace")
+                if not (name.startswith("(") and name.endswith(")")):   # "(en)": a language switch (UN13)
+                    phones.append([name, e.audio_position, e.text_position])
             elif e.type == WORD:
                 words.append([e.text_position, e.length, e.audio_position])
             i += 1
@@ -84,7 +96,8 @@ def synthesise(lib, voice: str, text: str, wpm) -> dict:
     if lib.espeak_Synth(data, len(data) + 1, 0, 1, 0, CHARS_UTF8, None, None) != 0:
         fail("espeak-ng refused the text")
     lib.espeak_Synchronize()
-    audio = b"".join(samples)
+    if sink is not None:
+        sink.close()
     # each word's phonemes with their stress (the events carry none), in IPA: the whole text (words
     # separated by spaces, phonemes by '|'), in context; a word alone where the two disagree in number
     lib.espeak_TextToPhonemes.restype = ctypes.c_char_p
@@ -103,8 +116,7 @@ def synthesise(lib, voice: str, text: str, wpm) -> dict:
     if len(ipa) != len(words):
         chars = list(text)
         ipa = [sum(to_phonemes("".join(chars[pos - 1:pos - 1 + n]).encode("utf-8")), []) for pos, n, _ in words]
-    return {"rate": rate, "phones": phones, "words": words, "ipa": ipa,
-            "ms": 1000.0 * len(audio) / 2 / rate, "audio": audio}
+    return {"rate": rate, "phones": phones, "words": words, "ipa": ipa, "ms": 1000.0 * count[0] / rate}
 
 
 def main() -> int:
@@ -117,14 +129,7 @@ def main() -> int:
         lib = ctypes.CDLL(req.get("library") or path)
     except OSError:
         fail("espeak-ng is not installed (the library libespeak-ng.so.1)")
-    res = synthesise(lib, req["voice"], req["text"], req.get("wpm"))
-    audio = res.pop("audio")
-    if req.get("wav"):
-        with wave.open(req["wav"], "wb") as w:
-            w.setnchannels(1)
-            w.setsampwidth(2)
-            w.setframerate(res["rate"])
-            w.writeframes(audio)
+    res = synthesise(lib, req["voice"], req["text"], req.get("wpm"), req.get("wav"))
     json.dump(res, sys.stdout, ensure_ascii=False)
     return 0
 

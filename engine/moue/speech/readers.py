@@ -4,14 +4,20 @@
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 from typing import Optional
+
+import numpy as np
 
 from moue.errors import MoueError, Problem, did_you_mean
 from moue.limits import check_lines
 from moue.speech.timing import build, read_text
 
 DEFAULT_TIERS = ("phones", "phonemes", "phone", "phoneme", "segments", "segment")
+
+
+_EXPONENT = re.compile(r"(?m)^(\s*(?:xmin|xmax|number|time)\s*=\s*)([-+]?(?:\d+\.?\d*|\.\d+)[eE][-+]?\d+)(?=\s*$)")
 
 
 def read_textgrid(path: Path, lk, tier: Optional[str] = None, alphabet: Optional[str] = None):
@@ -23,8 +29,18 @@ def read_textgrid(path: Path, lk, tier: Optional[str] = None, alphabet: Optional
     if "TextGrid" not in text[:200] or "ooTextFile" not in text[:200]:
         raise MoueError(Problem(str(path), 1, 1, "IN002", "not a Praat TextGrid: the file must start with "
                                 "'File type = \"ooTextFile\"' and 'Object class = \"TextGrid\"'"))
+    # Praat writes plain decimals, but a number such as 1e9 is a valid one that praatio's reader
+    # misreads as a missing field (UN7): such numbers are written out as decimals first
+    plain = _EXPONENT.sub(lambda m: m.group(1) + np.format_float_positional(float(m.group(2)), trim="-"), text)
     try:
-        tg = textgrid.openTextgrid(str(path), includeEmptyIntervals=True, duplicateNamesMode="rename")
+        if plain == text:
+            tg = textgrid.openTextgrid(str(path), includeEmptyIntervals=True, duplicateNamesMode="rename")
+        else:
+            from moue.lifetime import temp_dir
+            with temp_dir("textgrid") as tmp:
+                copy = Path(tmp) / "in.TextGrid"
+                copy.write_text(plain, encoding="utf-8")
+                tg = textgrid.openTextgrid(str(copy), includeEmptyIntervals=True, duplicateNamesMode="rename")
     except (perr.PraatioException, ValueError, IndexError, KeyError) as exc:
         why = str(exc).splitlines()[0] if str(exc).strip() else type(exc).__name__
         if isinstance(exc, (IndexError, KeyError)):

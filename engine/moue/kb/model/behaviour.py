@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from typing import Literal, Optional
 
-from pydantic import Field
+from pydantic import Field, model_validator
 
 from moue.kb.model.base import Provenanced, Strict
 
@@ -20,6 +20,19 @@ class Range(Strict):
 
     min: float = Field(ge=0)
     max: float = Field(ge=0)
+
+    @model_validator(mode="after")
+    def _ordered(self):
+        if self.min > self.max:
+            raise ValueError(f"min {self.min:g} is above max {self.max:g}")
+        return self
+
+
+class Period(Range):
+    """A period drawn uniformly between min and max (s): above 0 (a sinusoid of period 0 is undefined)."""
+
+    min: float = Field(gt=0)
+    max: float = Field(gt=0)
 
 
 class Rate(Strict):
@@ -102,7 +115,7 @@ class Idle(Strict):
 
     amplitude: dict[Literal["head_pitch", "head_yaw", "head_roll"], float]
     """Peak angle per axis (AU = 1e-5 rad)."""
-    period: Range
+    period: Period
     """Period of each sinusoid (s), drawn per component."""
     components: int = Field(ge=1, le=8)
     fade: float = Field(ge=0)
