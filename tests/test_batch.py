@@ -104,6 +104,18 @@ def test_a_killed_batch_resumes_where_it_stopped(tmp_path):
     assert rep["d0"] == "ok" and rep["d1"] == "skipped"
 
 
+def _listening() -> set[tuple[str, int]]:
+    """(address, port) of every TCP socket of this network namespace in the LISTEN state (/proc/net/tcp6 too)."""
+    out = set()
+    for name in ("tcp", "tcp6"):
+        for line in open(f"/proc/net/{name}").read().splitlines()[1:]:
+            local, state = line.split()[1], line.split()[3]
+            if state == "0A":
+                host, port = local.split(":")
+                out.add((host, int(port, 16)))
+    return out
+
+
 def test_the_ray_backend_writes_the_same_bytes(tmp_path):
     pytest.importorskip("ray", reason="the Ray backend needs pip install 'moue[ray]' (the test extra has it)")
     m = tmp_path / "m.jsonl"
@@ -113,10 +125,19 @@ def test_the_ray_backend_writes_the_same_bytes(tmp_path):
              {"id": "d", "text": "la mamma", "emotion": "rage"}]
     m.write_text("".join(json.dumps(i) + "\n" for i in items))
     env_free = {k: v for k, v in os.environ.items() if k != "RAY_ADDRESS"}
-    ray = subprocess.run([sys.executable, "-m", "moue", "batch", str(m), "-o", str(tmp_path / "r"), "--backend",
-                          "ray"], capture_output=True, text=True, timeout=600, env=env_free)
+    before = _listening()
+    proc = subprocess.Popen([sys.executable, "-m", "moue", "batch", str(m), "-o", str(tmp_path / "r"), "--backend",
+                             "ray"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env_free)
+    seen = set()
+    while proc.poll() is None:                  # every socket this machine listens on while the batch runs
+        seen |= _listening() - before
+        time.sleep(0.1)
+    _, err = proc.communicate(timeout=600)
     pool = run_subprocess("batch", m, "-o", tmp_path / "p", "-j", "2", timeout=600)
-    assert ray.returncode == pool.code == 1, ray.stderr
+    assert proc.returncode == pool.code == 1, err
+    # the local Ray instance runs in a network of its own (issue 29, SEC6): gcs_server, raylet and the
+    # workers listen on nothing this machine's network can reach (without it: every interface)
+    assert seen == set() and "warning" not in err, (seen, err)
     assert files(tmp_path / "r") == files(tmp_path / "p") and len(files(tmp_path / "r")) == 4
     assert [x["status"] for x in report(tmp_path / "r")] == ["ok", "ok", "ok", "failed"]
 

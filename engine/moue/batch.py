@@ -375,11 +375,78 @@ def _run_pool(items, out_dir: Path, kb_root: Path, kbh: str, jobs: int, done) ->
 
 def _run_ray(items, out_dir: Path, kb_root: Path, kbh: str, address: Optional[str], done) -> None:
     try:
-        import ray
+        import ray  # noqa: F401
     except ImportError:
         raise MoueError(Problem("--backend", 1, 1, "IN009", "the Ray backend needs Ray: pip install 'moue[ray]'"),
                         exit_code=2) from None
     address = address or os.environ.get("RAY_ADDRESS") or None
+    if address is None:
+        _run_ray_local(items, out_dir, kb_root, kbh, done)
+    else:
+        _ray_tasks(items, out_dir, kb_root, kbh, address, done)
+
+
+def _run_ray_local(items, out_dir: Path, kb_root: Path, kbh: str, done) -> None:
+    """A local Ray instance for this batch alone, started in a child process inside a network namespace of
+    its own (Linux user namespaces): Ray's servers listen on every interface and have no setting to bind
+    the loopback alone (Ray 2.61), so they get a network with nothing but the loopback (issue 29, SEC6).
+    The child reports each item's result through a pipe; it dies with this process."""
+    import multiprocessing as mp
+    ctx = mp.get_context("fork")                 # the child starts single-threaded: it may unshare
+    recv, send = ctx.Pipe(duplex=False)
+    proc = ctx.Process(target=_ray_child, args=(items, str(out_dir), str(kb_root), kbh, send, os.getpid()))
+    proc.start()
+    send.close()
+    failure = None
+    try:
+        while True:
+            try:
+                msg = recv.recv()
+            except EOFError:
+                break
+            if msg[0] == "done":
+                done(msg[1], msg[2])
+            elif msg[0] == "warning":
+                import sys
+                print(msg[1], file=sys.stderr)
+            else:
+                failure = MoueError(msg[1], exit_code=msg[2])
+    except BaseException:
+        proc.terminate()
+        proc.join(15)
+        raise
+    proc.join()
+    if failure is not None:
+        raise failure
+    if proc.exitcode != 0:
+        raise MoueError(Problem("--backend", 1, 1, "IN009", f"the local Ray instance stopped (exit {proc.exitcode})"))
+
+
+def _ray_child(items, out_dir: str, kb_root: str, kbh: str, send, parent: int) -> None:
+    from moue.lifetime import die_with_parent, isolate_network
+    die_with_parent(parent)
+    code = 0
+    try:
+        try:
+            isolate_network()
+        except OSError as exc:
+            send.send(("warning", f"moue batch: warning: the local Ray instance could not get a network of its own "
+                                  f"({exc.strerror or exc}: user namespaces unavailable?); its servers listen on "
+                                  "every network interface (docs/batch.md)"))
+        _ray_tasks(items, Path(out_dir), Path(kb_root), kbh, None, lambda i, r: send.send(("done", i, r)))
+    except MoueError as exc:
+        send.send(("error", exc.problems, exc.exit_code))
+    except BaseException as exc:                  # reported, never a traceback in the parent's terminal
+        send.send(("error", [Problem("--backend", 1, 1, "IN009", f"the local Ray instance failed: "
+                                     f"{type(exc).__name__}: {exc}")], 1))
+        code = 1
+    finally:
+        send.close()
+        os._exit(code)
+
+
+def _ray_tasks(items, out_dir: Path, kb_root: Path, kbh: str, address: Optional[str], done) -> None:
+    import ray
     started = not ray.is_initialized()
     if started:
         import logging

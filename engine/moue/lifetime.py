@@ -33,6 +33,29 @@ def die_with_parent(parent: int) -> None:
         os._exit(143)
 
 
+def isolate_network() -> None:
+    """Move this (single-threaded) process into new user and network namespaces, its own uid and gid
+    mapped to themselves, with the loopback up and no other interface: whatever it and its children
+    listen on is reachable from this machine's other processes not at all, and from no other host.
+    OSError when the kernel refuses (user namespaces disabled, a seccomp filter)."""
+    import ctypes
+    import fcntl
+    import socket
+    import struct
+    libc = ctypes.CDLL(None, use_errno=True)
+    uid, gid = os.geteuid(), os.getegid()
+    if libc.unshare(0x10000000 | 0x40000000) != 0:             # CLONE_NEWUSER | CLONE_NEWNET
+        err = ctypes.get_errno()
+        raise OSError(err, os.strerror(err))
+    for name, text in (("setgroups", "deny"), ("uid_map", f"{uid} {uid} 1"), ("gid_map", f"{gid} {gid} 1")):
+        with open(f"/proc/self/{name}", "w") as fh:
+            fh.write(text)
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:  # the loopback starts down in a new namespace
+        ifr = struct.pack("16sH14x", b"lo", 0)
+        flags = struct.unpack("16sH14x", fcntl.ioctl(s, 0x8913, ifr))[1]          # SIOCGIFFLAGS
+        fcntl.ioctl(s, 0x8914, struct.pack("16sH14x", b"lo", flags | 0x1))      # SIOCSIFFLAGS, IFF_UP
+
+
 def _alive(pid: int) -> bool:
     try:
         os.kill(pid, 0)
