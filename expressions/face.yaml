@@ -14,27 +14,56 @@ lips:
   - {param: LP, faps: [push_b_lip], gain: 70}
   - {param: CR, faps: [raise_l_cornerlip, raise_r_cornerlip, raise_l_cornerlip_o, raise_r_cornerlip_o], gain: 1}
 overlap: max
-# Lip opening keeps the phonetic distinctions, lip corners carry the emotion (Padova, phonetics.md §1.2):
-# the vertical lip FAPs, jaw and protrusion belong to speech; corners and width add the expression.
+# One owner of the mouth while speaking (issue 30; paper §7: the emotion of the lips is computed in the
+# lip model, from the emotional viseme tables): every mouth FAP of an expression is left out while the
+# lips speak and shows fully outside speech, fading over `speaking.crossfade` at its edges (policy
+# `speech`). Without this the emotion reached the mouth twice: the emotional tables, then half of the
+# expression's mouth FAPs on top (anger's lip tightener halved the lower-lip opening, and the outer upper
+# lip went down while the inner went up: the contours crossed). Brows, eyes and head add the expression.
 default: add
+# Co-occurring expressions on one face region (issue 30). Greta composes complex expressions face area by
+# face area, each area showing one of the expressions (Niewiadomski & Pelachaud 2010, "Affect expression in
+# ECAs: application to politeness displays", Int. J. Human-Computer Studies 68:851-871: eight face areas).
+# Here the expressions in a region are ranked by their communicative function, and a weaker one shows
+# only as much as the stronger ones' envelopes leave free, so transitions stay smooth. Without it the
+# largest magnitude won FAP by FAP: the theme's gen-spec brow raise (+372) beat anger's frown (-234) on the
+# middle brows of the paper's §5 example, a surprised face where the paper's Fig. 4 shows anger.
+regions:
+  brows:
+    faps: [raise_l_i_eyebrow, raise_r_i_eyebrow, raise_l_m_eyebrow, raise_r_m_eyebrow, raise_l_o_eyebrow,
+           raise_r_o_eyebrow, squeeze_l_eyebrow, squeeze_r_eyebrow]
+    order: [affect, affective, certainty, belief-relation, meta-cognitive, emphasis, adjectival, performative]
+    source: "proposed: an affect is the speaker's state over its whole span (paper §4-5: its intensity and temporal course are the expressivity being modelled), certainty and belief relations mark a proposition, emphasis and adjectival signals a word, a performative the act; the more lasting and the more specific meaning keeps the brows"
+  eyelids:
+    faps: [close_t_l_eyelid, close_t_r_eyelid, close_b_l_eyelid, close_b_r_eyelid]
+    order: [blink, affect, affective, certainty, belief-relation, meta-cognitive, emphasis, adjectival, performative]
+    source: "proposed: a blink is physiological and always completes (Stern et al. 1984: a blink closes the lid fully); after it, the same order as the brows"
+speaking:
+  crossfade: 0.12
+  source: "proposed: 3 frames at 25 fps, about one phone's duration at normal rate (moue's Italian rate 12.3 phones/s: 81 ms a phone), so an expression's mouth returns within a short pause and not inside a word"
 mouth:
-  open_jaw: lips
-  lower_t_midlip: lips
-  raise_b_midlip: lips
-  lower_t_lip_lm: lips
-  lower_t_lip_rm: lips
-  raise_b_lip_lm: lips
-  raise_b_lip_rm: lips
-  push_b_lip: lips
-  push_t_lip: lips
-  lower_t_midlip_o: lips
-  raise_b_midlip_o: lips
-  lower_t_lip_lm_o: lips
-  lower_t_lip_rm_o: lips
-  raise_b_lip_lm_o: lips
-  raise_b_lip_rm_o: lips
-priority:
-  - {when: {class: [bilabial, labiodental]}, value: 1.0}
-  - {when: {type: consonant}, value: 0.5}
-  - {when: {type: vowel}, value: 0.5}
-closure_classes: [bilabial]
+  open_jaw: speech
+  lower_t_midlip: speech
+  raise_b_midlip: speech
+  stretch_l_cornerlip: speech
+  stretch_r_cornerlip: speech
+  lower_t_lip_lm: speech
+  lower_t_lip_rm: speech
+  raise_b_lip_lm: speech
+  raise_b_lip_rm: speech
+  raise_l_cornerlip: speech
+  raise_r_cornerlip: speech
+  thrust_jaw: speech
+  shift_jaw: speech
+  push_b_lip: speech
+  push_t_lip: speech
+  lower_t_midlip_o: speech
+  raise_b_midlip_o: speech
+  stretch_l_cornerlip_o: speech
+  stretch_r_cornerlip_o: speech
+  lower_t_lip_lm_o: speech
+  lower_t_lip_rm_o: speech
+  raise_b_lip_lm_o: speech
+  raise_b_lip_rm_o: speech
+  raise_l_cornerlip_o: speech
+  raise_r_cornerlip_o: speech

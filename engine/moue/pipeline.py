@@ -12,7 +12,7 @@ from typing import Optional
 import numpy as np
 
 from moue.face.compose import compose
-from moue.face.expressions import Instance, instantiate, render, tag_spans
+from moue.face.expressions import Instance, instantiate, render_face, tag_spans
 from moue.faptable import FapTable
 from moue.lips.run import run_lips
 from moue.utterance import Utterance
@@ -113,7 +113,7 @@ def animate(kb, utt: Utterance, doc=None, *, fps: float = 25.0, emotion: Optiona
     acts = behave(kb, style, seed, utt, spans or [], instances, fps, n)
     if acts is not None:
         instances = instances + acts.instances
-    expr = render(instances, n, kb.face.overlap)
+    expr = render_face(kb.face, instances, n)
     table = compose(kb, st, expr, extra=acts.idle if acts is not None else None)
     del expr
     if not trace:                       # composed: the gain curves are in the lip FAPs (explain traces)

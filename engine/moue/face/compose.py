@@ -1,6 +1,8 @@
 """Composition of the lip FAPs and the expression FAPs (paper §6-8 with §5), by declared policies.
 
-Per FAP (expressions/face.yaml `mouth`, else `default`): `lips` = lips + (1 - w) x expression, where
+Per FAP (expressions/face.yaml `mouth`, else `default`): `speech` = lips + (1 - s) x expression, where s
+is 1 while speaking and fades over `speaking.crossfade` beyond speech (speaking_curve); `lips` = lips +
+(1 - w) x expression, where
 w is the speech priority of the moment (Greta's viseme-blend rule: bilabials and labiodentals 1,
 other phones 0.5, pauses 0; interpolated between segment centres, and 1 on every frame inside a
 `closure_classes` segment), so a closure is never lost under a smile; `add` = lips + expression;
@@ -54,6 +56,28 @@ def priority_curve(st, face) -> np.ndarray:
     return curve
 
 
+def speaking_curve(st, face) -> np.ndarray:
+    """Per frame, how much the lip model owns the mouth (the `speech` policy, issue 30): 1 on every frame
+    inside a speech segment (any segment but a pause), falling linearly to 0 over `speaking.crossfade`
+    seconds beyond the speech, so an expression's mouth shows fully outside speech and never doubles the
+    emotion the lips already carry (paper §7: the emotion of the lips is in the lip model)."""
+    n = len(st.frames)
+    on = np.zeros(n + 1, np.int64)
+    segs = (st.base != 0).nonzero()[0]
+    lo, hi = frames_within(st.frames, st.start[segs], st.end[segs])
+    np.add.at(on, lo, 1)
+    np.add.at(on, hi, -1)
+    inside = on.cumsum()[:-1] > 0
+    fade = face.speaking.crossfade if face.speaking is not None else 0.0
+    if fade <= 0 or not inside.any():
+        return inside.astype(float)
+    idx = np.arange(n, dtype=float)
+    last = np.maximum.accumulate(np.where(inside, idx, -np.inf))                # the speech frame before
+    nxt = np.minimum.accumulate(np.where(inside, idx, np.inf)[::-1])[::-1]     # the one after
+    dist = np.minimum(idx - last, nxt - idx) / st.fps
+    return np.clip(1.0 - dist / fade, 0.0, 1.0)
+
+
 def compose(kb, st, expr: FapTable, extra: FapTable | None = None) -> FapTable:
     """The FAP timeline: lips and expressions by the declared policies, then `extra` (the idle head
     motion of the agent style) added."""
@@ -63,15 +87,21 @@ def compose(kb, st, expr: FapTable, extra: FapTable | None = None) -> FapTable:
     index = {n: k for k, n in enumerate(used)}
     out = np.zeros((len(used), len(st.frames)))
     out[[index[n] for n in lips.used]] = lips.rows
-    rest = 1.0 - priority_curve(st, face) if expr.used else None
     by_policy: dict[str, list[int]] = {}
     for k, num in enumerate(expr.used):
         by_policy.setdefault(face.mouth.get(faps.BY_NUMBER[num].name, face.default), []).append(k)
+    rests = {}
+    if "lips" in by_policy:
+        rests["lips"] = 1.0 - priority_curve(st, face)
+    if "speech" in by_policy:
+        rests["speech"] = 1.0 - speaking_curve(st, face)
     for policy, ks in by_policy.items():           # the FAPs of one policy together
         def block(sel, ks=ks):
             picked = ks[sel]
             return expr.rows[picked[0]:picked[0] + 1] if len(picked) == 1 else expr.rows[picked]
-        combine_rows(out, [index[expr.used[k]] for k in ks], block, policy, rest)
+        # `speech` and `lips` both add (1 - w) x expression to the lips, with their own w
+        combine_rows(out, [index[expr.used[k]] for k in ks], block, "lips" if policy == "speech" else policy,
+                     rests.get(policy))
     if extra is not None:
         for k, num in enumerate(extra.used):
             out[index[num]] += extra.rows[k]

@@ -7,7 +7,7 @@ import numpy as np
 
 from moue import faps
 from moue.errors import MoueError, Problem, did_you_mean
-from moue.face.compose import priority_curve
+from moue.face.compose import priority_curve, speaking_curve
 
 FACE = "expressions/face.yaml"
 
@@ -63,11 +63,44 @@ def explain_fap(kb, res, at: float, ref: str) -> str:
     if acts is not None and acts.idle is not None and fap.number in acts.idle.used:
         v = float(acts.idle.row(fap.number)[f])
         out.append(f"  idle head motion (style {acts.style}): {v:+.1f} {unit}, added @ {acts.origin(('head', 'idle'))}")
+    region = next((name for name, reg in kb.face.regions.items()
+                   if any(faps.resolve(r) is fap for r in reg.faps)), None)
+    if region is not None and active:
+        out.append(_region_line(kb, region, res.instances, f, active))
     policy = kb.face.mouth.get(fap.name, kb.face.default)
     loc = ("mouth", fap.name) if fap.name in kb.face.mouth else ("default",)
-    w = float(priority_curve(st, kb.face)[f])
-    rule = {"lips": "lips + (1 - w) x expression", "add": "lips + expression",
+    rule = {"speech": "lips + (1 - s) x expression", "lips": "lips + (1 - w) x expression", "add": "lips + expression",
             "max": "the larger magnitude", "expression": "the expression alone"}[policy]
-    out.append(f"  composition: policy '{policy}' = {rule} @ {kb.origin(FACE, loc)}; speech priority w = {w:.2f} "
-               f"@ {kb.origin(FACE, ('priority',))}")
+    if policy == "speech":
+        s = float(speaking_curve(st, kb.face)[f])
+        why = f"speaking s = {s:.2f} @ {kb.origin(FACE, ('speaking',))}"
+    elif policy == "lips":
+        why = f"speech priority w = {float(priority_curve(st, kb.face)[f]):.2f} @ {kb.origin(FACE, ('priority',))}"
+    else:
+        why = ""
+    out.append(f"  composition: policy '{policy}' = {rule} @ {kb.origin(FACE, loc)}" + (f"; {why}" if why else ""))
     return "\n".join(out)
+
+
+def _region_line(kb, region: str, instances, f: int, active) -> str:
+    """Which function decided a region's FAP at frame f: the ranks present, each with what the stronger
+    ones left free (render_face's rule)."""
+    reg = kb.face.regions[region]
+    nums = {faps.resolve(r).number for r in reg.faps}
+    ranks: dict[int, list] = {}
+    for inst in instances:
+        if not nums & set(inst.values):
+            continue
+        env = inst.envelope()
+        i = f - inst.start
+        w = float(env[i]) if 0 <= i < len(env) else 0.0
+        if w > 0:
+            rank = reg.order.index(inst.role) if inst.role in reg.order else len(reg.order)
+            ranks.setdefault(rank, []).append((inst, w))
+    free, parts = 1.0, []
+    for rank in sorted(ranks):
+        group = ranks[rank]
+        parts.append(f"{group[0][0].role} x {free:.2f} ({', '.join(i.meaning for i, _ in group)})")
+        free *= 1.0 - max(w for _, w in group)
+    return (f"  region '{region}' @ {kb.origin(FACE, ('regions', region, 'order'))}: ranked by function, each "
+            f"shown as much as the stronger ones leave free: {'; '.join(parts)}")

@@ -42,6 +42,13 @@ class Instance:
     emotion: str | None = None
     depth: int = 0
     rule: tuple | None = None         # a behaviour's key path in its style (Behaviour.origin); None for a tag's
+    function: str = ""                # the communicative function (affect, belief-relation, ...; blink, gaze, head)
+
+    @property
+    def role(self) -> str:
+        """The function that ranks this expression in a face region (expressions/face.yaml `regions`):
+        a tag's function, or a behaviour's kind (blink.periodic -> blink)."""
+        return self.function or self.tag.split(".", 1)[0]
 
     @property
     def end(self) -> int:
@@ -100,18 +107,29 @@ _MEANINGS: dict[tuple, tuple] = {}
 def meanings_of(kb, tag, path: str, doc=None) -> list[str]:
     """The library meanings an APML tag selects (expressions/apml.yaml); memoised per tag name and
     attributes (a long document repeats the same few tags)."""
+    return [m for m, _ in functions_of(kb, tag, path, doc)]
+
+
+def functions_of(kb, tag, path: str, doc=None) -> list[tuple[str, str]]:
+    """(meaning, communicative function) of each meaning an APML tag selects: the function is the
+    attribute that selected it (affect, certainty, belief-relation), or the tag's own name (performative
+    type=, emphasis, adjectival, ...); expressions/face.yaml `regions` rank them."""
     return memo(_MEANINGS, (kb.apml, kb.library), (tag.name, tuple(sorted(tag.attrs.items()))),
                 lambda: _meanings(kb, tag, path, doc), limit=10_000)
 
 
-def _meanings(kb, tag, path: str, doc) -> list[str]:
+def function_name(tag: str, attribute) -> str:
+    return attribute if attribute not in (None, "type") else tag
+
+
+def _meanings(kb, tag, path: str, doc) -> list[tuple[str, str]]:
     out = []
     for m in kb.apml.meanings:
         if m.tag != tag.name:
             continue
         if m.attribute is None:
             if m.meaning:
-                out.append(m.meaning)
+                out.append((m.meaning, function_name(m.tag, None)))
             continue
         value = tag.attrs.get(m.attribute)
         if value is None:
@@ -126,7 +144,7 @@ def _meanings(kb, tag, path: str, doc) -> list[str]:
                                         "no such expression in the library"
                                         + did_you_mean(value, kb.library.expressions)))
         if meaning:
-            out.append(meaning)
+            out.append((meaning, function_name(m.tag, m.attribute)))
     return out
 
 
@@ -182,20 +200,22 @@ class TagSpan(NamedTuple):
     t0: float
     t1: float
     meanings: list[str]
+    functions: tuple = ()          # the communicative function of each meaning (empty: unknown)
 
 
 def tag_spans(kb, doc, utt) -> list[TagSpan]:
     """Every tag of a document, in document order (tag times vectorised, meanings looked up once per
     distinct tag name and attributes)."""
     t0, t1 = tag_times(utt, doc.tags)
-    seen: dict[tuple, list[str]] = {}
+    seen: dict[tuple, tuple[list[str], list[str]]] = {}
     out = []
     for tag, a, b in zip(doc.tags, t0.tolist(), t1.tolist()):
         key = (tag.name, tuple(sorted(tag.attrs.items())))
         m = seen.get(key)
         if m is None:
-            m = seen[key] = meanings_of(kb, tag, doc.path, doc)
-        out.append(TagSpan(tag, a, b, m))
+            pairs = functions_of(kb, tag, doc.path, doc)
+            m = seen[key] = ([x for x, _ in pairs], tuple(f for _, f in pairs))
+        out.append(TagSpan(tag, a, b, m[0], m[1]))
     return out
 
 
@@ -213,7 +233,8 @@ def instantiate(kb, doc, utt, fps: float, spans: list[TagSpan] | None = None) ->
     out: list[Instance] = []
     for span in (spans if spans is not None else tag_spans(kb, doc, utt)):
         tag, t0, t1 = span.tag, span.t0, span.t1
-        for meaning in span.meanings:
+        functions = span.functions or [""] * len(span.meanings)
+        for meaning, function in zip(span.meanings, functions):
             ex = lib.expressions[meaning]
             intensity = tag.expressivity.get("intensity", 1.0)
             start, on, apex, off = timing(t1 - t0, t0, ex, lib, tag.expressivity, fps)
@@ -221,7 +242,7 @@ def instantiate(kb, doc, utt, fps: float, spans: list[TagSpan] | None = None) ->
                 continue
             values = shared_values(kb, ex, intensity)
             inst = Instance(meaning, tag.name, tag.line, start, on, apex, off, intensity,
-                            values, ex.emotion, tag.depth)
+                            values, ex.emotion, tag.depth, function=function)
             out.append(inst)
     return out
 
@@ -337,3 +358,57 @@ def render(instances: list[Instance], n_frames: int, policy: str) -> FapTable:
         else:
             combine_rows(out, rows, lambda sel: vals[sel] * track, policy)
     return FapTable(nums, out)
+
+
+def render_face(face, instances: list[Instance], n_frames: int) -> FapTable:
+    """The expression FAPs with face regions (expressions/face.yaml `regions`, issue 30): outside the
+    regions, expressions combine by `overlap` (render); inside a region, the expressions of each
+    communicative function combine by `overlap`, and the functions by rank, strongest first: a weaker
+    rank adds its value times the product of (1 - envelope) of the stronger ranks at that frame, so at an
+    affect's apex the region shows the affect alone (its sign), and a belief relation's raise shows
+    fully where no affect is on, fading in and out with the affect's offset and onset."""
+    if not face.regions:
+        return render(instances, n_frames, face.overlap)
+    from dataclasses import replace
+
+    from moue import faps as F
+    owner: dict[int, str] = {}
+    for name, reg in face.regions.items():
+        for ref in reg.faps:
+            owner[F.resolve(ref).number] = name
+    splits: dict[int, dict] = {}                 # id(values) -> {region or None: values}; shared dicts stay shared
+    plain: list[Instance] = []
+    ranked: dict[str, dict[int, list[Instance]]] = {}
+    for inst in instances:
+        parts = splits.get(id(inst.values))
+        if parts is None:
+            parts = {}
+            for n, v in inst.values.items():
+                parts.setdefault(owner.get(n), {})[n] = v
+            splits[id(inst.values)] = parts
+        for region, values in parts.items():
+            part = inst if len(parts) == 1 else replace(inst, values=values)
+            if region is None:
+                plain.append(part)
+                continue
+            order = face.regions[region].order
+            rank = order.index(inst.role) if inst.role in order else len(order)
+            ranked.setdefault(region, {}).setdefault(rank, []).append(part)
+    base = render(plain, n_frames, face.overlap)
+    rows = {n: base.rows[k] for k, n in enumerate(base.used)}
+    for region, by_rank in ranked.items():
+        free = np.ones(n_frames)                 # what the stronger ranks leave of this region
+        for rank in sorted(by_rank):
+            group = by_rank[rank]
+            t = render(group, n_frames, face.overlap)
+            for k, n in enumerate(t.used):
+                row = rows.setdefault(n, np.zeros(n_frames))
+                row += free * t.rows[k]
+            env = np.zeros(n_frames)
+            for inst in group:
+                e = inst.envelope()[: max(0, n_frames - inst.start)]
+                seg = env[inst.start:inst.start + len(e)]
+                np.maximum(seg, e, out=seg)
+            free *= 1.0 - env
+    used = sorted(rows)
+    return FapTable(used, np.array([rows[n] for n in used]) if used else np.zeros((0, n_frames)))

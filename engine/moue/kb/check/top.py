@@ -107,6 +107,10 @@ def _face(ck) -> None:
     for k in kb.face.mouth:
         if faps.resolve(k) is None:
             ck.add(FACE, ("mouth", k), "KB023", f"unknown FAP '{k}'" + did_you_mean(k, faps.NAMES), key=True)
+    uses_speech = [k for k, p in kb.face.mouth.items() if p == "speech"] + (["default"] if kb.face.default == "speech" else [])
+    if uses_speech and kb.face.speaking is None:
+        where = ("mouth", uses_speech[0]) if uses_speech[0] != "default" else ("default",)
+        ck.add(FACE, where, "KB011", "the 'speech' policy needs `speaking: {crossfade: SECONDS, source: ...}`")
     for au, act in kb.actions.actions.items():
         for k in act.faps:
             if faps.resolve(k) is None:

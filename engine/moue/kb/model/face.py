@@ -118,7 +118,17 @@ class LipFap(Strict):
     """FAPU per mm; the sign follows the MPEG-4 direction of the FAP."""
 
 
-Policy = Literal["lips", "expression", "add", "max"]
+Policy = Literal["speech", "lips", "expression", "add", "max"]
+
+
+class Speaking(Strict):
+    """When the lip model owns the mouth (the `speech` policy): inside every stretch of speech, and for
+    `crossfade` seconds beyond its edges, where an expression's mouth fades back in."""
+
+    crossfade: float = Field(ge=0, le=1)
+    """Seconds over which the expression's mouth returns after speech (and fades out before it)."""
+    source: str
+    """Where the number comes from."""
 
 
 class Priority(Strict):
@@ -126,6 +136,19 @@ class Priority(Strict):
 
     when: Match
     value: float = Field(ge=0, le=1)
+
+
+class Region(Strict):
+    """FAPs of one face region (brows, eyelids, ...) that co-occurring expressions share by rank: where a
+    stronger function's expression is on, weaker ones show only as much as its envelope leaves free
+    (value = sum over ranks of rank value x product of (1 - envelope) of the stronger ranks)."""
+
+    faps: list[FapRef]
+    order: list[str]
+    """Communicative functions, strongest first (affect, certainty, belief-relation, emphasis, performative,
+    or a behaviour: blink, gaze, head); unlisted ones rank last, together."""
+    source: str
+    """Why this order."""
 
 
 class Face(Provenanced):
@@ -136,8 +159,14 @@ class Face(Provenanced):
     overlap: Literal["max", "add", "last"] = "max"
     """How overlapping expressions combine on one FAP: max (largest magnitude), add, last (innermost tag)."""
     mouth: dict[str, Policy] = {}
-    """FAP name -> how an expression's value combines with the lip model's: lips (the expression is
-    attenuated by the speech priority, so speech wins), expression, add, max. FAPs not listed: `default`."""
+    """FAP name -> how an expression's value combines with the lip model's: speech (the lip model alone
+    while speaking, the expression outside speech: `speaking`), lips (the expression attenuated by the
+    speech priority), expression, add, max. FAPs not listed: `default`."""
+    regions: dict[str, Region] = {}
+    """Face regions whose FAPs co-occurring expressions share by the rank of their function (issue 30):
+    anger's frown keeps the brows at its apex, a belief relation's raise shows where anger is absent."""
+    speaking: Optional[Speaking] = None
+    """The crossfade of the `speech` policy (required when a FAP uses it)."""
     priority: list[Priority] = []
     """Speech priority per segment, first match wins (pauses and unmatched segments: 0); interpolated
     between segment centres."""
