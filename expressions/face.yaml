@@ -38,6 +38,20 @@ regions:
     faps: [close_t_l_eyelid, close_t_r_eyelid, close_b_l_eyelid, close_b_r_eyelid]
     order: [blink, affect, affective, certainty, belief-relation, meta-cognitive, emphasis, adjectival, performative]
     source: "proposed: a blink is physiological and always completes (Stern et al. 1984: a blink closes the lid fully); after it, the same order as the brows"
+# The outer lip contour never lies inside the inner one (issue 30): an expression's outer-lip FAPs outside
+# speech (anger's lip tightener) could push the outer upper lip below the inner one. The neutral face's lip
+# thicknesses are moue's player face (engine/moue/player/geometry.py: published adult averages, Farkas 1994).
+contours:
+  min_lip: 1.2
+  mns_mm: 28.0
+  source: "moue's MPEG-4 neutral face (player/geometry.py): mouth-nose 28 mm, upper lip 8.0 mm at the middle and 9.5 at the bow, lower lip 10.5 and 9.0, a pressed lip at least 1.2 mm (proposed)"
+  pairs:
+    - {inner: lower_t_midlip, outer: lower_t_midlip_o, thickness: 8.0}
+    - {inner: lower_t_lip_lm, outer: lower_t_lip_lm_o, thickness: 9.5}
+    - {inner: lower_t_lip_rm, outer: lower_t_lip_rm_o, thickness: 9.5}
+    - {inner: raise_b_midlip, outer: raise_b_midlip_o, thickness: 10.5}
+    - {inner: raise_b_lip_lm, outer: raise_b_lip_lm_o, thickness: 9.0}
+    - {inner: raise_b_lip_rm, outer: raise_b_lip_rm_o, thickness: 9.0}
 speaking:
   crossfade: 0.12
   source: "proposed: 3 frames at 25 fps, about one phone's duration at normal rate (moue's Italian rate 12.3 phones/s: 81 ms a phone), so an expression's mouth returns within a short pause and not inside a word"

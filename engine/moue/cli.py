@@ -326,6 +326,31 @@ def _terminate(signum, frame):
     raise Terminated(signum)
 
 
+class _WatchedStdout:
+    """sys.stdout, noting whether a write to it failed: an OSError with no file name is then stdout's
+    (a full disk, /dev/full), else a temporary file's (UN2)."""
+
+    def __init__(self, inner):
+        self._inner, self.failed = inner, False
+
+    def write(self, text):
+        try:
+            return self._inner.write(text)
+        except OSError:
+            self.failed = True
+            raise
+
+    def flush(self):
+        try:
+            return self._inner.flush()
+        except OSError:
+            self.failed = True
+            raise
+
+    def __getattr__(self, name):
+        return getattr(self._inner, name)
+
+
 def _stdout_done(finished: bool = False) -> int:
     """Flush stdout; a failed write (a full disk, /dev/full) is a located I/O error, not a traceback.
     ``finished``: the command did its work, so the files it wrote are complete: the message says so."""
@@ -376,6 +401,8 @@ def main(argv: list[str] | None = None) -> int:
     from moue.heap import keep_freed_memory
     keep_freed_memory()                          # this process is moue's: freed arrays stay for reuse
     from moue.io.atomic import remove_staged
+    real_stdout = sys.stdout
+    sys.stdout = _WatchedStdout(real_stdout)
     try:
         from moue import commands
         from moue.io.atomic import begin_run
@@ -407,14 +434,16 @@ def main(argv: list[str] | None = None) -> int:
         files = written()
         # no file named: stdout (after the files were committed) or a temporary file (the temp folder
         # full); never "cannot write" alone when the files were written (UN2)
+        stdout_ok = not getattr(sys.stdout, "failed", False)
         if where:
             what = f"{where}:1:1: IN001 {exc.strerror or exc}"
-        elif files:
-            what = (f"<stdout>:1:1: IN001 cannot write: {exc.strerror or exc} ({len(files)} file(s) were written, "
-                    f"{files[0]}{' ...' if len(files) > 1 else ''}; only the text on stdout was lost)")
+        elif not stdout_ok:
+            what = f"<stdout>:1:1: IN001 cannot write: {exc.strerror or exc}" + (
+                f" ({len(files)} file(s) were written, {files[0]}{' ...' if len(files) > 1 else ''}; only the text "
+                "on stdout was lost)" if files else "")
         else:
-            what = (f"moue: IN001 cannot write: {exc.strerror or exc} (a temporary file in {tempfile.gettempdir()}, "
-                    "or stdout); nothing was written")
+            what = (f"moue: IN001 cannot write: {exc.strerror or exc} (a temporary file in {tempfile.gettempdir()}?); "
+                    "nothing was written")
         print(what, file=sys.stderr)
         _stdout_done()
         return 2
@@ -426,6 +455,9 @@ def main(argv: list[str] | None = None) -> int:
         return 70
     finally:
         remove_staged()
+        sys.stdout = real_stdout
+        from moue.io.atomic import begin_run
+        begin_run()                 # what this run read protects nothing after it (in-process callers)
 
 
 if __name__ == "__main__":

@@ -105,4 +105,18 @@ def compose(kb, st, expr: FapTable, extra: FapTable | None = None) -> FapTable:
     if extra is not None:
         for k, num in enumerate(extra.used):
             out[index[num]] += extra.rows[k]
+    if face.contours is not None:
+        keep_contours(out, index, face.contours)
     return FapTable(used, out)
+
+
+def keep_contours(out: np.ndarray, index: dict, contours) -> None:
+    """The declared rule that keeps each outer lip point outside its inner one (expressions/face.yaml
+    `contours`): outer <= inner + (thickness - min_lip) / MNS, in place."""
+    mns = contours.mns_mm / 1024.0
+    for pair in contours.pairs:
+        i, o = faps.resolve(pair.inner).number, faps.resolve(pair.outer).number
+        if o not in index:
+            continue
+        inner = out[index[i]] if i in index else 0.0
+        np.minimum(out[index[o]], inner + (pair.thickness - contours.min_lip) / mns, out=out[index[o]])

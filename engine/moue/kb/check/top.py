@@ -107,6 +107,13 @@ def _face(ck) -> None:
     for k in kb.face.mouth:
         if faps.resolve(k) is None:
             ck.add(FACE, ("mouth", k), "KB023", f"unknown FAP '{k}'" + did_you_mean(k, faps.NAMES), key=True)
+    if kb.face.contours is not None:
+        for i, pair in enumerate(kb.face.contours.pairs):
+            ck.fap(FACE, ("contours", "pairs", i, "inner"), pair.inner)
+            ck.fap(FACE, ("contours", "pairs", i, "outer"), pair.outer)
+    for name, reg in kb.face.regions.items():
+        for i, ref in enumerate(reg.faps):
+            ck.fap(FACE, ("regions", name, "faps", i), ref)
     uses_speech = [k for k, p in kb.face.mouth.items() if p == "speech"] + (["default"] if kb.face.default == "speech" else [])
     if uses_speech and kb.face.speaking is None:
         where = ("mouth", uses_speech[0]) if uses_speech[0] != "default" else ("default",)

@@ -151,6 +151,28 @@ class Region(Strict):
     """Why this order."""
 
 
+class Contour(Strict):
+    """A lip's inner and outer contour points (FAPs in MNS, + towards the other lip for the outer one
+    relative to the inner: lower_t_* down, raise_b_* up) and the lip's thickness between them."""
+
+    inner: FapRef
+    outer: FapRef
+    thickness: float = Field(gt=0)
+    """mm between the inner and the outer point in the neutral face."""
+
+
+class Contours(Strict):
+    """The outer contour never passes inside the inner one (issue 30): outer - inner <= (thickness -
+    min_lip) / MNS for every pair, the outer point held back where a composition would cross."""
+
+    min_lip: float = Field(ge=0)
+    """mm a lip keeps however hard it is pressed."""
+    mns_mm: float = Field(gt=0)
+    """The neutral face's mouth-nose separation (mm): MNS = mns_mm / 1024."""
+    pairs: list[Contour]
+    source: str
+
+
 class Face(Provenanced):
     """Lip parameters -> FAPs, and how lips and expressions compose (expressions/face.yaml)."""
 
@@ -165,6 +187,8 @@ class Face(Provenanced):
     regions: dict[str, Region] = {}
     """Face regions whose FAPs co-occurring expressions share by the rank of their function (issue 30):
     anger's frown keeps the brows at its apex, a belief relation's raise shows where anger is absent."""
+    contours: Optional[Contours] = None
+    """Lip contour pairs that must not cross (applied after composition)."""
     speaking: Optional[Speaking] = None
     """The crossfade of the `speech` policy (required when a FAP uses it)."""
     priority: list[Priority] = []

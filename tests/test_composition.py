@@ -1,0 +1,122 @@
+"""The composed face as a person sees it (issue 30): the paper's own example and a grid of emotions,
+intensities and sentences, through the whole pipeline (APML -> timing -> lips + expressions -> FAPs),
+checked frame by frame on the FAP values a player draws."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from conftest import EXAMPLES
+from moue import faps
+from moue.apml.parse import parse_apml
+from moue.apml.timing import apply_doc_pauses
+from moue.face.compose import speaking_curve
+from moue.pipeline import animate
+from moue.player.geometry import FAPU, LOWER_LIP, UPPER_LIP
+from moue.speech.builtin import text_to_utterance
+
+BROWS = [faps.resolve(n).number for n in ("raise_l_i_eyebrow", "raise_r_i_eyebrow", "raise_l_m_eyebrow",
+                                          "raise_r_m_eyebrow", "raise_l_o_eyebrow", "raise_r_o_eyebrow")]
+MOUTH = [n for n in range(3, 61) if faps.BY_NUMBER[n].name in
+         {"open_jaw", "push_b_lip", "push_t_lip"} or "lip" in faps.BY_NUMBER[n].name]
+
+
+def run(kb, path, **options):
+    doc = parse_apml(path)
+    lk = kb.language("it")
+    utt, _ = apply_doc_pauses(text_to_utterance(lk, doc.text, str(path)), doc, lk)
+    return animate(kb, utt, doc, **options)
+
+
+def apex_frames(inst) -> np.ndarray:
+    env = inst.envelope()
+    return inst.start + np.flatnonzero(env >= 1.0 - 1e-12)
+
+
+def test_anger_keeps_its_brows_at_its_apex(kb):
+    """Paper §5's example: the theme's belief relation (gen-spec: raised brows) does not turn anger's
+    frown into surprise: at every frame of anger's apex each brow FAP has the sign of anger's entry."""
+    res = run(kb, EXAMPLES / "anger.apml")
+    anger = next(i for i in res.instances if i.meaning == "anger")
+    frames = apex_frames(anger)
+    assert len(frames) >= anger.apex == 6
+    for n in BROWS:
+        if anger.values.get(n):
+            got = res.table.row(n)[frames]
+            assert (np.sign(got) == np.sign(anger.values[n])).all(), (faps.BY_NUMBER[n].name, got)
+    assert (res.table.row(33)[frames] == anger.values[33]).all()          # anger's own value: nothing added
+
+
+def test_a_belief_relation_raises_the_brows_where_no_affect_is_on(kb, tmp_path):
+    doc = tmp_path / "g.apml"
+    doc.write_text('<apml><performative type="inform"><theme belief-relation="gen-spec">la mamma mostra il '
+                   'quadro alla nonna <emphasis affect="anger">bello</emphasis></theme></performative></apml>')
+    res = run(kb, doc)
+    gen = next(i for i in res.instances if i.meaning == "eyebrows_raise")
+    anger = next(i for i in res.instances if i.meaning == "anger")
+    before = np.arange(gen.start, anger.start)
+    gen_env = np.zeros(res.table.n_frames)
+    e = gen.envelope()
+    gen_env[gen.start:gen.start + len(e)] = e[: res.table.n_frames - gen.start]
+    full = before[gen_env[before] >= 1.0]
+    assert len(full) > 5 and (res.table.row(33)[full] == gen.values[33]).all()      # the raise, fully
+    for f in apex_frames(anger):
+        assert res.table.row(33)[f] == anger.values[33]                               # the frown wins
+
+
+def test_the_lip_model_alone_moves_the_mouth_while_speaking(kb):
+    res = run(kb, EXAMPLES / "anger.apml")
+    s = speaking_curve(res.lips, kb.face)
+    speaking = np.flatnonzero(s >= 1.0)
+    assert len(speaking) > 40
+    lips = res.lips.fap_table
+    for n in MOUTH:
+        if n in res.table.used:
+            want = lips.row(n)[speaking] if n in lips.used else 0.0
+            assert np.allclose(res.table.row(n)[speaking], want), faps.BY_NUMBER[n].name
+
+
+def test_an_expression_shows_its_mouth_in_a_pause(kb, tmp_path):
+    doc = tmp_path / "p.apml"
+    doc.write_text('<apml><theme affect="joy">la mamma <pause sec="1.2"/> e il papà</theme></apml>')
+    res = run(kb, doc)
+    joy = next(i for i in res.instances if i.meaning == "joy")
+    corner = faps.resolve("raise_l_cornerlip").number
+    s = speaking_curve(res.lips, kb.face)
+    silent = np.flatnonzero(s == 0.0)
+    assert len(silent) > 10 and joy.values.get(corner, 0) > 0
+    assert res.table.row(corner)[silent].max() >= joy.values[corner] - 1e-9            # the whole smile
+
+
+def _crossing_frames(table) -> int:
+    """Frames where an outer lip contour point lies inside the inner one in the MPEG-4 neutral face
+    (player/geometry's lip thickness): upper lip, outer moving down past the inner by more than the lip's
+    thickness; lower lip, outer moving up past the inner by more than its thickness."""
+    mns = FAPU["MNS"]
+    bad = np.zeros(table.n_frames, bool)
+    for inner, outer, thick in (("lower_t_midlip", "lower_t_midlip_o", UPPER_LIP[0]),
+                                ("lower_t_lip_lm", "lower_t_lip_lm_o", UPPER_LIP[1]),
+                                ("lower_t_lip_rm", "lower_t_lip_rm_o", UPPER_LIP[1])):
+        d = table.row(faps.resolve(outer).number) - table.row(faps.resolve(inner).number)
+        bad |= d * mns >= thick
+    for inner, outer, thick in (("raise_b_midlip", "raise_b_midlip_o", LOWER_LIP[0]),
+                                ("raise_b_lip_lm", "raise_b_lip_lm_o", LOWER_LIP[1]),
+                                ("raise_b_lip_rm", "raise_b_lip_rm_o", LOWER_LIP[1])):
+        d = table.row(faps.resolve(outer).number) - table.row(faps.resolve(inner).number)
+        bad |= d * mns >= thick
+    return int(bad.sum())
+
+
+@pytest.mark.parametrize("emotion", ["anger", "joy", "sadness", "disgust", "fear", "surprise"])
+@pytest.mark.parametrize("intensity", [0.25, 1.0, 1.5, 2.0])
+def test_lip_contours_never_cross_in_the_faps(kb, tmp_path, emotion, intensity):
+    doc = tmp_path / "d.apml"
+    doc.write_text(f'<apml><theme affect="{emotion}" intensity="{intensity}">la mamma mostra il quadro '
+                   '<pause sec="0.6"/> ufo, idee, pipa</theme></apml>')
+    assert _crossing_frames(run(kb, doc).table) == 0          # (FapTable.row: 0 for a FAP nobody drives)
+
+
+def test_the_examples_have_no_crossing_frames(kb):
+    for path in sorted(EXAMPLES.glob("*.apml")):
+        assert _crossing_frames(run(kb, path).table) == 0, path.name
