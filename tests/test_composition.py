@@ -120,3 +120,32 @@ def test_lip_contours_never_cross_in_the_faps(kb, tmp_path, emotion, intensity):
 def test_the_examples_have_no_crossing_frames(kb):
     for path in sorted(EXAMPLES.glob("*.apml")):
         assert _crossing_frames(run(kb, path).table) == 0, path.name
+
+
+def _frames(path) -> list:
+    from PIL import Image
+    im = Image.open(path)
+    out = []
+    while True:
+        out.append(np.asarray(im.convert("RGB")).astype(int))
+        try:
+            im.seek(im.tell() + 1)
+        except EOFError:
+            return out
+
+
+def test_the_readme_clip_is_what_moue_draws_now(tmp_path):
+    """docs/anger.gif is made by docs/pictures.py; a change that moves the face makes it stale: this fails
+    until the script is run again (pixels that differ strongly, not the palette's rounding)."""
+    import subprocess
+    import sys
+
+    from conftest import ROOT
+    sys.path.insert(0, str(ROOT / "docs"))
+    from pictures import COMMANDS
+    args = [a if a != "docs/anger.gif" else str(tmp_path / "a.gif") for a in COMMANDS[0]]
+    subprocess.run([sys.executable, "-m", "moue", *args, "--kb", "shipped", "-q"], cwd=ROOT, check=True)
+    now, shipped = _frames(tmp_path / "a.gif"), _frames(ROOT / "docs" / "anger.gif")
+    assert len(now) == len(shipped) == 62
+    worst = max(int((np.abs(a - b).max(axis=-1) > 60).sum()) for a, b in zip(now, shipped))
+    assert worst <= 20, f"docs/anger.gif is stale ({worst} pixels differ): run python docs/pictures.py"
