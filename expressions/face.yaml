@@ -24,8 +24,9 @@ default: add
 # Co-occurring expressions on one face region (issue 30). Greta composes complex expressions face area by
 # face area, each area showing one of the expressions (Niewiadomski & Pelachaud 2010, "Affect expression in
 # ECAs: application to politeness displays", Int. J. Human-Computer Studies 68:851-871: eight face areas).
-# Here the expressions in a region are ranked by their communicative function, and a weaker one shows
-# only as much as the stronger ones' envelopes leave free, so transitions stay smooth. Without it the
+# Here the expressions in a region are ranked by their communicative function, and a weaker one shows by
+# as much as its envelope exceeds the stronger ones' (values x max(0, envelope - stronger envelope)), so
+# transitions stay smooth and an affect keeps its temporal course (paper Fig. 3) when both start together. Without it the
 # largest magnitude won FAP by FAP: the theme's gen-spec brow raise (+372) beat anger's frown (-234) on the
 # middle brows of the paper's §5 example, a surprised face where the paper's Fig. 4 shows anger.
 regions:

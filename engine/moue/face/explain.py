@@ -97,10 +97,13 @@ def _region_line(kb, region: str, instances, f: int, active) -> str:
         if w > 0:
             rank = reg.order.index(inst.role) if inst.role in reg.order else len(reg.order)
             ranks.setdefault(rank, []).append((inst, w))
-    free, parts = 1.0, []
+    stronger, parts = 0.0, []
     for rank in sorted(ranks):
         group = ranks[rank]
-        parts.append(f"{group[0][0].role} x {free:.2f} ({', '.join(i.meaning for i, _ in group)})")
-        free *= 1.0 - max(w for _, w in group)
+        env = max(w for _, w in group)
+        shown = max(0.0, env - stronger) / env
+        parts.append(f"{group[0][0].role} x {shown:.2f} ({', '.join(i.meaning for i, _ in group)}, envelope "
+                     f"{env:.2f})")
+        stronger = max(stronger, env)
     return (f"  region '{region}' @ {kb.origin(FACE, ('regions', region, 'order'))}: ranked by function, each "
-            f"shown as much as the stronger ones leave free: {'; '.join(parts)}")
+            f"shown by as much as its envelope exceeds the stronger ones': {'; '.join(parts)}")

@@ -364,9 +364,10 @@ def render_face(face, instances: list[Instance], n_frames: int) -> FapTable:
     """The expression FAPs with face regions (expressions/face.yaml `regions`, issue 30): outside the
     regions, expressions combine by `overlap` (render); inside a region, the expressions of each
     communicative function combine by `overlap`, and the functions by rank, strongest first: a weaker
-    rank adds its value times the product of (1 - envelope) of the stronger ranks at that frame, so at an
-    affect's apex the region shows the affect alone (its sign), and a belief relation's raise shows
-    fully where no affect is on, fading in and out with the affect's offset and onset."""
+    rank shows by as much as its envelope exceeds the stronger ranks' (its values x max(0, envelope -
+    the stronger envelopes)), so at an affect's apex the region shows the affect alone (its sign, and
+    its Fig. 3 course frame by frame when both start together), and a belief relation's raise shows fully
+    where no affect is on, giving way smoothly as the affect's onset rises."""
     if not face.regions:
         return render(instances, n_frames, face.overlap)
     from dataclasses import replace
@@ -397,18 +398,21 @@ def render_face(face, instances: list[Instance], n_frames: int) -> FapTable:
     base = render(plain, n_frames, face.overlap)
     rows = {n: base.rows[k] for k, n in enumerate(base.used)}
     for region, by_rank in ranked.items():
-        free = np.ones(n_frames)                 # what the stronger ranks leave of this region
+        stronger = np.zeros(n_frames)            # the largest envelope of the stronger ranks
         for rank in sorted(by_rank):
             group = by_rank[rank]
-            t = render(group, n_frames, face.overlap)
-            for k, n in enumerate(t.used):
-                row = rows.setdefault(n, np.zeros(n_frames))
-                row += free * t.rows[k]
             env = np.zeros(n_frames)
             for inst in group:
                 e = inst.envelope()[: max(0, n_frames - inst.start)]
                 seg = env[inst.start:inst.start + len(e)]
                 np.maximum(seg, e, out=seg)
-            free *= 1.0 - env
+            # a rank shows by as much as its envelope exceeds the stronger ones': its values times
+            # max(0, env - stronger) (render applied env: scaled by that over env)
+            left = np.divide(np.maximum(env - stronger, 0.0), env, out=np.zeros(n_frames), where=env > 0)
+            t = render(group, n_frames, face.overlap)
+            for k, n in enumerate(t.used):
+                row = rows.setdefault(n, np.zeros(n_frames))
+                row += left * t.rows[k]
+            np.maximum(stronger, env, out=stronger)
     used = sorted(rows)
     return FapTable(used, np.array([rows[n] for n in used]) if used else np.zeros((0, n_frames)))

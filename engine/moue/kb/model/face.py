@@ -139,9 +139,9 @@ class Priority(Strict):
 
 
 class Region(Strict):
-    """FAPs of one face region (brows, eyelids, ...) that co-occurring expressions share by rank: where a
-    stronger function's expression is on, weaker ones show only as much as its envelope leaves free
-    (value = sum over ranks of rank value x product of (1 - envelope) of the stronger ranks)."""
+    """FAPs of one face region (brows, eyelids, ...) that co-occurring expressions share by rank: a weaker
+    function's expression shows by as much as its envelope exceeds the stronger ones' (its values x
+    max(0, its envelope - the largest stronger envelope))."""
 
     faps: list[FapRef]
     order: list[str]
