@@ -15,11 +15,14 @@ lips:
   - {param: CR, faps: [raise_l_cornerlip, raise_r_cornerlip, raise_l_cornerlip_o, raise_r_cornerlip_o], gain: 1}
 overlap: max
 # One owner of the mouth while speaking (issue 30; paper §7: the emotion of the lips is computed in the
-# lip model, from the emotional viseme tables): every mouth FAP of an expression is left out while the
-# lips speak and shows fully outside speech, fading over `speaking.crossfade` at its edges (policy
-# `speech`). Without this the emotion reached the mouth twice: the emotional tables, then half of the
-# expression's mouth FAPs on top (anger's lip tightener halved the lower-lip opening, and the outer upper
-# lip went down while the inner went up: the contours crossed). Brows, eyes and head add the expression.
+# lip model, from the emotional viseme tables): an expression's lip opening, jaw, protrusion and lip
+# width are left out while the lips speak and show fully outside speech, fading over
+# `speaking.crossfade` at its edges (policy `speech`). Without this the emotion reached the mouth twice:
+# the emotional tables, then half of the expression's FAPs on top (anger's lip tightener halved the
+# lower-lip opening, and the outer upper lip went down while the inner went up: the contours crossed).
+# The corner raise stays the expression's (`add`): the lip model's CR drives it with Greta's gain 1, so
+# the tables carry about 1-2 FAPU of it, and a smile would vanish whenever the agent speaks. Brows, eyes
+# and head add the expression.
 default: add
 # Co-occurring expressions on one face region (issue 30). Greta composes complex expressions face area by
 # face area, each area showing one of the expressions (Niewiadomski & Pelachaud 2010, "Affect expression in
@@ -66,8 +69,6 @@ mouth:
   lower_t_lip_rm: speech
   raise_b_lip_lm: speech
   raise_b_lip_rm: speech
-  raise_l_cornerlip: speech
-  raise_r_cornerlip: speech
   thrust_jaw: speech
   shift_jaw: speech
   push_b_lip: speech
@@ -80,5 +81,3 @@ mouth:
   lower_t_lip_rm_o: speech
   raise_b_lip_lm_o: speech
   raise_b_lip_rm_o: speech
-  raise_l_cornerlip_o: speech
-  raise_r_cornerlip_o: speech

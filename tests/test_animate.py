@@ -447,7 +447,10 @@ def test_explain_a_fap_of_an_apml_document(run):
     assert "anger (<theme> line 4, intensity 1.5): envelope 1.00 x -234.0 = -234.0 FAPU" in r.out
     assert "@ expressions/library.yaml:" in r.out and "composition: policy 'add'" in r.out
     r = run("explain", EXAMPLES / "anger.apml", "--at", "0.48", "--fap", "4", "--param", "ULH")
-    assert "composition: policy 'lips' = lips + (1 - w) x expression" in r.out and "w = 1.00" in r.out
+    assert "composition: policy 'speech' = lips + (1 - s) x expression" in r.out and "speaking s = 1.00" in r.out
+    r2 = run("explain", EXAMPLES / "anger.apml", "--at", "1.12", "--fap", "raise_l_m_eyebrow")
+    assert ("region 'brows' @ expressions/face.yaml:" in r2.out and "affect x 1.00 (anger, envelope 1.00); "
+            "belief-relation x 0.00 (eyebrows_raise, envelope 1.00)" in r2.out)
     # at 0.48 s the anger (delay 40%) has not started: the lips are neutral; at 1.0 s it is at its apex
     assert "ULH = " in r.out and "'m' in context 'a' @ visemes/it/neutral.yaml:" in r.out
     r = run("explain", EXAMPLES / "anger.apml", "--at", "1.0", "--param", "ULH")

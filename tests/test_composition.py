@@ -18,8 +18,16 @@ from moue.speech.builtin import text_to_utterance
 
 BROWS = [faps.resolve(n).number for n in ("raise_l_i_eyebrow", "raise_r_i_eyebrow", "raise_l_m_eyebrow",
                                           "raise_r_m_eyebrow", "raise_l_o_eyebrow", "raise_r_o_eyebrow")]
-MOUTH = [n for n in range(3, 61) if faps.BY_NUMBER[n].name in
-         {"open_jaw", "push_b_lip", "push_t_lip"} or "lip" in faps.BY_NUMBER[n].name]
+# the mouth FAPs the lip model owns while speaking (expressions/face.yaml `mouth: ... speech`); the corner
+# raise stays the expression's (the lip model carries about 1-2 FAPU of it: a smile would vanish)
+MOUTH = [n for n in range(3, 61) if (faps.BY_NUMBER[n].name in {"open_jaw", "push_b_lip", "push_t_lip"}
+                                     or "lip" in faps.BY_NUMBER[n].name)
+         and not faps.BY_NUMBER[n].name.startswith(("raise_l_cornerlip", "raise_r_cornerlip"))]
+
+
+def test_the_mouth_faps_of_the_test_are_the_speech_policy_ones(kb):
+    owned = {faps.resolve(k).number for k, p in kb.face.mouth.items() if p == "speech"}
+    assert set(MOUTH) <= owned
 
 
 def run(kb, path, **options):
@@ -82,11 +90,14 @@ def test_an_expression_shows_its_mouth_in_a_pause(kb, tmp_path):
     doc.write_text('<apml><theme affect="joy">la mamma <pause sec="1.2"/> e il papà</theme></apml>')
     res = run(kb, doc)
     joy = next(i for i in res.instances if i.meaning == "joy")
-    corner = faps.resolve("raise_l_cornerlip").number
+    opening = faps.resolve("raise_b_midlip").number          # joy's lower lip raise: a `speech` FAP
     s = speaking_curve(res.lips, kb.face)
     silent = np.flatnonzero(s == 0.0)
-    assert len(silent) > 10 and joy.values.get(corner, 0) > 0
-    assert res.table.row(corner)[silent].max() >= joy.values[corner] - 1e-9            # the whole smile
+    speaking = np.flatnonzero(s == 1.0)
+    lips = res.lips.fap_table.row(opening)
+    assert len(silent) > 10 and joy.values.get(opening, 0) > 0
+    assert np.allclose((res.table.row(opening) - lips)[silent].max(), joy.values[opening])   # all of it
+    assert np.allclose(res.table.row(opening)[speaking], lips[speaking])                    # none of it
 
 
 def _crossing_frames(table) -> int:
