@@ -58,7 +58,7 @@ contours:
     - {inner: raise_b_lip_rm, outer: raise_b_lip_rm_o, thickness: 9.0}
 speaking:
   crossfade: 0.12
-  source: "proposed: 3 frames at 25 fps, about one phone's duration at normal rate (moue's Italian rate 12.3 phones/s: 81 ms a phone), so an expression's mouth returns within a short pause and not inside a word"
+  source: "proposed: 3 frames at 25 fps, about two phones at normal rate (Italian 14.1 phones/s: 71 ms a phone), so an expression's mouth returns within a short pause and not inside a word"
 mouth:
   open_jaw: speech
   lower_t_midlip: speech

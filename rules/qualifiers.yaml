@@ -22,9 +22,8 @@ default_articulation: medium
 # points are proposed, symmetric in spirit to the fast side's 75-85 % at 1.5x.
 speech_rate:
   points:
-    - {ratio: 0.5, factor: 1.1}    # slow: well pronounced, 10 % beyond the targets [proposed]
-    - {ratio: 0.75, factor: 1.05}
-    - {ratio: 1.0, factor: 1.0}    # normal: targets reached
+    - {ratio: 0.5, factor: 1.0}    # slow: the targets fully reached, never passed (issue 30: the
+    - {ratio: 1.0, factor: 1.0}    #   measured targets are the data's; normal: reached as well)
     - {ratio: 1.5, factor: 0.8}    # phonetics.md §5: 75-85% of the target at 1.5x normal rate
     - {ratio: 2.5, factor: 0.6}
   keep: {class: bilabial}          # bilabial closure is always kept (phonetics.md §5)

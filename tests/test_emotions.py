@@ -257,7 +257,8 @@ def test_speech_rate_changes_the_timing_and_the_lips_together(run, tmp_path):
         got[rate] = (utt.duration, opening.max(), min(closed), max(closed))
     d8, d12, d16 = (got[r][0] for r in (8, 12, 16))
     assert d8 / d12 == pytest.approx(12 / 8, rel=0.1) and d12 / d16 == pytest.approx(16 / 12, rel=0.1)
-    assert got[8][1] >= got[12][1] >= got[16][1]               # peak opening: slow >= normal >= fast
+    # peak opening: slow = normal (both at or below the normal 14.1: the targets reached, not passed) > fast
+    assert got[8][1] == pytest.approx(got[12][1], rel=0.01) and got[12][1] > got[16][1]
     assert got[8][2] <= got[12][2] <= got[16][2]               # compression (below 0): slow presses most
     assert got[16][3] <= 0                                     # every closure still reached when fast
 
@@ -289,7 +290,7 @@ def test_x_rate_slows_its_tag_and_its_lips(kb, tmp_path, run):
     bad.write_text('<apml><rheme x-rate="fast">ciao</rheme></apml>')
     r = run("animate", bad, "-o", tmp_path / "b.fap")
     assert r.code == 1 and r.err == (f'{bad}:1:14: IN007 <rheme x-rate="fast">: must be a speech rate in phones per '
-                                     "second, 2 to 40 (normal Italian: 12.3)\n")
+                                     "second, 2 to 40 (normal Italian: 14.1)\n")
 
 
 def parse_apml_text(tmp_path, xml: str):

@@ -125,7 +125,8 @@ def test_speech_rate_pulls_toward_rest_but_keeps_closure(kb):
     spec = [("#", 0.2), ("a1", 0.12), ("m", 0.07), ("a", 0.08), ("#", 0.3)]
     slow = run_lips(kb, utt_of(kb, spec), rate=10.0)
     fast = run_lips(kb, utt_of(kb, spec), rate=30.0)
-    assert fast.rate_used[2] < 1.0 < slow.rate_used[2]          # slow speech is well pronounced (§8.1)
+    # slow speech reaches the measured targets and does not pass them (issue 30); fast speech undershoots
+    assert fast.rate_used[2] < 1.0 == slow.rate_used[2]
     assert fast.kp_v[1, APEX, P["JAW"]] < slow.kp_v[1, APEX, P["JAW"]]
     # the closure is kept at every rate, and pressed harder when slow (§8.1: "lip compression is stronger")
     assert slow.kp_v[2, APEX, P["ULH"]] < fast.kp_v[2, APEX, P["ULH"]] <= 0

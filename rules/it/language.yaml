@@ -73,8 +73,8 @@ festival:
   encoding: latin-1
   packages: [festival, festvox-italp16k]
 speech_rate:
-  normal: 12.3
-  source: "derived: 1411 Festival lp_diphone segments in 114.3 s of Italian (formats.md §1.6) = 12.3 phones/s"
+  normal: 14.1
+  source: "derived: python bench/normal_rate.py: Festival lp_diphone on 63 Italian sentences (the paper's §5 example, aba, mamma, 60 sentences of held-out words), 2557 phones in 181.2 s of speech, pauses left out as the lip model measures an utterance's rate = 14.11 phones/s (the earlier 12.3 counted the pauses: Festival's normal speech read as 1.15x fast)"
 # Festival phones that the Greta data has no entry for, and the measured phoneme whose targets stand
 # in for them (derived here; phonetics.md §1.6 shows LipData stores consonants by viseme class:
 # n=r=k=g, d=s=z, f=v). Greta's own English mapping uses dZ->tS and N->g (phonetics.md §7.2).

@@ -280,7 +280,7 @@ def _expressivity(attrs, path, line, lines, problems, name) -> dict:
                 raise ValueError
             out["rate"] = r
         except ValueError:
-            bad("x-rate", "must be a speech rate in phones per second, 2 to 40 (normal Italian: 12.3)")
+            bad("x-rate", "must be a speech rate in phones per second, 2 to 40 (normal Italian: 14.1)")
     for key in ("tension", "articulation"):
         if key in attrs and attrs[key] in (EXPRESSIVITY[key] or ()):
             out[key] = attrs[key]
