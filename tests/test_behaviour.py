@@ -50,9 +50,12 @@ def test_paper_section5_example_shows_the_gen_spec_signal(kb):
     anger = next(i for i in theme if i.meaning == "anger")
     assert (gen.start, gen.onset, gen.apex, gen.offset) == (anger.start, anger.onset, anger.apex, anger.offset)
     assert gen.intensity == 1.5
-    # AU2 (outer brow raise) at 0.8 x 1.5 on raise_l_o_eyebrow (FAP 35), 360 FAPU at full
+    # AU2 (outer brow raise) at 0.8 x 1.5 on raise_l_o_eyebrow (FAP 35), 360 FAPU at full; on the same
+    # window as anger it gives way: the brows are one region, and the affect ranks above the belief
+    # relation (expressions/face.yaml regions, issue 30), so the frown is not mixed with a raise
+    assert gen.values[35] == pytest.approx(360 * 0.8 * 1.5)
     apex = gen.start + gen.onset + 1
-    assert res.table.row(35)[apex] == pytest.approx(360 * 0.8 * 1.5)
+    assert res.table.row(35)[apex] == 0 and res.table.row(33)[apex] == anger.values[33]
 
 
 def test_every_function_of_the_dialects_has_a_mapping(run, kb_copy):

@@ -79,9 +79,15 @@ def test_the_lip_model_alone_moves_the_mouth_while_speaking(kb):
     speaking = np.flatnonzero(s >= 1.0)
     assert len(speaking) > 40
     lips = res.lips.fap_table
+    c = kb.face.contours                     # the declared contour rule may hold an outer point back
+    held = {faps.resolve(p.outer).number: (faps.resolve(p.inner).number, (p.thickness - c.min_lip) / (c.mns_mm / 1024))
+            for p in c.pairs}
     for n in MOUTH:
         if n in res.table.used:
-            want = lips.row(n)[speaking] if n in lips.used else 0.0
+            want = lips.row(n)[speaking]
+            if n in held:
+                inner, allowance = held[n]
+                want = np.minimum(want, lips.row(inner)[speaking] + allowance)
             assert np.allclose(res.table.row(n)[speaking], want), faps.BY_NUMBER[n].name
 
 
@@ -160,3 +166,60 @@ def test_the_readme_clip_is_what_moue_draws_now(tmp_path):
     assert len(now) == len(shipped) == 62
     worst = max(int((np.abs(a - b).max(axis=-1) > 60).sum()) for a, b in zip(now, shipped))
     assert worst <= 20, f"docs/anger.gif is stale ({worst} pixels differ): run python docs/pictures.py"
+
+
+# -- qualifiers and rate (issue 30 items 4-5) -------------------------------------------------------------
+
+def _lips_of(kb, tmp_path, body):
+    doc = tmp_path / "q.apml"
+    doc.write_text(body)
+    return run(kb, doc).lips
+
+
+@pytest.mark.parametrize("emotion", ["sadness", "anger"])
+def test_qualifiers_follow_the_emotion_weight(kb, tmp_path, emotion):
+    """Tension and articulation move by each emotion's coefficient x intensity: intensity 0 changes
+    nothing, more intensity more (monotone), and no step where the emotion becomes dominant."""
+    from moue.kb.model.names import PARAMS
+    U, L = PARAMS.index("ULH"), PARAMS.index("LLH")
+    text = "la mamma va a Roma"
+
+    def opening(st):
+        o = st.curves[:, U] + st.curves[:, L]
+        return round(float(o.max()), 6), round(float(o.min()), 6)
+    neutral = opening(_lips_of(kb, tmp_path, f"<apml><theme>{text}</theme></apml>"))
+    got = [opening(_lips_of(kb, tmp_path, f'<apml><theme affect="{emotion}" intensity="{i}">{text}</theme></apml>'))
+           for i in (0, 0.2, 0.5, 1.0, 1.5)]
+    assert got[0] == neutral
+    comp = [g[1] for g in got]                  # the deepest compression (below 0) of the bilabials
+    assert comp == sorted(comp, reverse=(emotion == "anger"))          # anger presses more, sadness less
+    doc = tmp_path / "o.apml"
+    doc.write_text(f'<apml><theme affect="{emotion}" onset="40">{text} e poi a Milano</theme></apml>')
+    res = run(kb, doc)
+    st, inst = res.lips, next(i for i in res.instances if i.emotion == emotion)
+    column = 0 if emotion == "anger" else 2                 # anger: tension (compression); sadness: amplitude
+    centres = 0.5 * (st.start + st.end)
+    onset = (centres > inst.start / 25) & (centres < (inst.start + inst.onset) / 25) & ~st.is_pause
+    f = st.qualifier_factors[onset, column]
+    full = np.abs(st.qualifier_factors[:, column] - 1.0).max()
+    assert len(f) >= 6 and full > 0
+    assert np.all(np.diff(np.abs(f - 1.0)) >= -1e-12)            # rises over the onset
+    assert np.abs(np.diff(f)).max() < 0.35 * full                # no step where the emotion becomes dominant
+
+
+def test_normal_speech_is_normal_rate(kb):
+    """The normal rate is measured as an utterance's is (pauses left out): the built-in model's speech of
+    bench/normal_rate.py's sentences gets a speech-rate factor within 1.00 +- 0.02 (Festival's: 1.000)."""
+    import sys
+
+    from conftest import ROOT
+    from moue.lips.speech_rate import factor_at
+    sys.path.insert(0, str(ROOT / "bench"))
+    from normal_rate import sentences, speech
+    lk = kb.language("it")
+    n = secs = 0.0
+    for text in sentences():
+        k, s = speech(text_to_utterance(lk, text))
+        n, secs = n + k, secs + s
+    ratio = n / secs / lk.manifest.speech_rate.normal
+    assert abs(float(factor_at(kb.qualifiers.speech_rate.points, ratio)) - 1.0) <= 0.02, ratio

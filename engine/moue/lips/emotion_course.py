@@ -37,6 +37,7 @@ class Course:
     emotion: dict[str, str]                  # key -> the emotion whose tension/articulation it takes
     coef: np.ndarray                         # (n, K)
     sources: Optional[list] = field(default=None)    # per segment: [(key, coefficient, why)] (explain)
+    strength: dict = field(default_factory=dict)      # key -> the intensity of its emotion (default 1)
 
 
 def key_of(kb, emotion: str, intensity: Optional[float]) -> str:
@@ -109,13 +110,14 @@ def course(kb, utt, instances, default: str, intensity: Optional[float], fps: fl
     keys = [outer]
     weights = {outer: weights_at(kb, default, intensity)}
     emotion = {outer: default}
+    strength = {outer: 1.0 if intensity is None else float(intensity)}
     coef = np.zeros((n, 1))
     coef[:, 0] = 1.0
     sources = [[(outer, 1.0, "--emotion" if default != "neutral" or intensity not in (None, 1.0) else "default")]
                for _ in range(n)] if explain else None
     affects = [i for i in instances or () if i.emotion is not None and i.depth >= 0]
     if not affects:
-        return Course(keys, weights, emotion, coef, sources)
+        return Course(keys, weights, emotion, coef, sources, strength)
     centres = 0.5 * (utt.starts + utt.ends)
     for inst in sorted(affects, key=lambda i: i.depth):
         start, on, apex, off = inst.start, inst.onset, inst.apex, inst.offset
@@ -130,6 +132,7 @@ def course(kb, utt, instances, default: str, intensity: Optional[float], fps: fl
         if key not in weights:
             weights[key] = weights_at(kb, inst.emotion, x, where)
             emotion[key] = inst.emotion
+            strength[key] = float(inst.intensity)
             keys.append(key)
             coef = np.concatenate([coef, np.zeros((n, 1))], axis=1)
         k = keys.index(key)
@@ -142,4 +145,4 @@ def course(kb, utt, instances, default: str, intensity: Optional[float], fps: fl
                     why = (f"<{inst.tag}> {where} affect {inst.emotion}, intensity {inst.intensity:g}, "
                            f"{phase(e, centres[i], start, on, apex, fps)} (envelope {e:.2f})")
                     sources[i] = [(kk, c * (1 - e), w) for kk, c, w in sources[i]] + [(key, e, why)]
-    return Course(keys, weights, emotion, coef, sources)
+    return Course(keys, weights, emotion, coef, sources, strength)

@@ -20,9 +20,12 @@ BLOCK = 2048                     # segments scaled at a time (2048 x 2 x NP x 4 
 def tension_articulation_v1(st: LipState, params: dict) -> LipState:
     q = st.lang.kb.qualifiers
     tnames, anames = list(q.tension), list(q.articulation)
-    comp = np.array([q.tension[t].compression for t in tnames])[st.tension]     # (n,)
-    stretch = np.array([q.tension[t].stretching for t in tnames])[st.tension]
-    amp = np.array([q.articulation[a].amplitude for a in anames])[st.articulation]
+    if st.qualifier_factors is not None:          # weighed by each emotion's coefficient x intensity
+        comp, stretch, amp = (np.ascontiguousarray(st.qualifier_factors[:, k]) for k in range(3))
+    else:
+        comp = np.array([q.tension[t].compression for t in tnames])[st.tension]     # (n,)
+        stretch = np.array([q.tension[t].stretching for t in tnames])[st.tension]
+        amp = np.array([q.articulation[a].amplitude for a in anames])[st.articulation]
     if (comp == 1).all() and (stretch == 1).all() and (amp == 1).all():
         return st
     # the targets (n, 2, NP, 4) are scaled BLOCK segments at a time, so that the nine strided

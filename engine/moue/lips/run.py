@@ -82,15 +82,36 @@ def build_state(kb, utt: Utterance, *, emotion: str = "neutral", tension: Option
     a_of = np.array([a_default if a_default is not None else list(q.articulation).index(
         kb.emotions.emotions[course.emotion[e]].articulation or q.default_articulation) for e in order])
     tens, arts = t_of[which], a_of[which]
+    factors = None
+    if len(order) > 1 or course.strength.get(order[0], 1.0) != 1.0:
+        # every emotion present moves the qualifiers by its coefficient x intensity (paper §4: a mild
+        # emotion shows fewer movements): factor = 1 + sum_k coef_k x intensity_k x (factor_k - 1), so
+        # there is no step where another emotion becomes the dominant one, and intensity 0 changes nothing
+        tn, an = list(q.tension), list(q.articulation)
+        per_key = np.array([[q.tension[tn[t]].compression, q.tension[tn[t]].stretching,
+                             q.articulation[an[a]].amplitude] for t, a in zip(t_of, a_of)])      # (K, 3)
+        s = np.array([course.strength.get(k, 1.0) for k in order])
+        factors = 1.0 + (course.coef * s[None, :]) @ (per_key - 1.0)                              # (n, 3)
+        factors = np.maximum(factors, 0.0)
+        if t_default is not None:
+            factors[:, :2] = per_key[0, :2]
+        if a_default is not None:
+            factors[:, 2] = per_key[0, 2]
     for given, arr, kind in ((tensions, tens, "tension"), (articulations, arts, "articulation")):
         if given is not None:
             for i, value in enumerate(given):
                 if value is not None:
                     arr[i] = qualifier_index(kb, kind, value, f"{kind}=")
+                    if factors is not None:              # a tag's own degree is taken as it is
+                        if kind == "tension":
+                            named = q.tension[list(q.tension)[arr[i]]]
+                            factors[i, :2] = (named.compression, named.stretching)
+                        else:
+                            factors[i, 2] = q.articulation[list(q.articulation)[arr[i]]].amplitude
     return LipState(lang=lang, base=base, stressed=stressed, start=utt.starts.copy(), end=utt.ends.copy(),
                     emotion_weights=weights, tension=tens, articulation=arts, fps=fps, rate=rate,
                     trace=Trace() if trace else None, emotion_names=order, emotion_of=which, steady=pure,
-                    named_weights=distinct, rates=rates,
+                    named_weights=distinct, rates=rates, qualifier_factors=factors,
                     emotion_sources=course.sources if course is not None and trace else None)
 
 

@@ -49,6 +49,9 @@ class LipState:
     steady: Optional[np.ndarray] = None       # (n,) bool: outside every emotion change (None: one emotion)
     named_weights: dict = field(default_factory=dict)    # name -> {recorded emotion: (NP,) weights}
     emotion_sources: Optional[list] = None    # per segment [(name, coefficient, why)] (explain only)
+    # per segment (compression, stretching, amplitude) factors of the emotions present, each weighed by
+    # its coefficient x intensity (issue 30: no step at dominance); None: the named qualifiers above
+    qualifier_factors: Optional[np.ndarray] = None
     # produced by passes
     left: Optional[np.ndarray] = None      # (n,) context segment index (-1 none)
     right: Optional[np.ndarray] = None
