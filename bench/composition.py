@@ -75,6 +75,17 @@ def main() -> None:
                     total_c, total_w, cases = total_c + c, total_w + w, cases + 1
         print(f"grid ({cases} documents, each affect with a gen-spec belief relation): {total_c} crossing frames, "
               f"{total_w} affect-apex brow values of the wrong sign")
+    from moue.kb.model.names import PARAMS
+    from moue.lips.emotion_course import course
+    from moue.lips.run import run_lips
+    from moue.speech.timing import read_timing
+    utt = read_timing(kb, ROOT / "examples" / "aba.tsv", "it")
+    u, lo = PARAMS.index("ULH"), PARAMS.index("LLH")
+    peaks = []
+    for x in (0.5, 1.0, 1.5, 2.0, 5.0, 10.0):
+        st = run_lips(kb, utt, course=course(kb, utt, None, "joy", x, 25.0))
+        peaks.append(f"{x:g}: {float((st.curves[:, u] + st.curves[:, lo]).max()):.2f} mm")
+    print("/'aba/ (examples/aba.tsv) peak lip opening under joy at intensity " + ", ".join(peaks))
 
 
 if __name__ == "__main__":

@@ -7,6 +7,13 @@ provenance:
   kind: published
   source: "paper §7 and Table 1 (mild-joy); pure emotions by definition (§7: 'the seven emotions have all 1 in the row corresponding to the emotion itself')"
 recorded: [neutral, joy, surprise, fear, anger, disgust, sadness]
+# The lips follow an emotion's intensity up to 2: beyond the pure emotion (1) its displacement from
+# neutral grows on (paper §5's example uses 1.5), but extrapolated much further the targets leave the
+# measured range (joy at 5 closed /'aba/'s /a/, at 10 the lips crossed with the jaw shut). A larger
+# intensity is taken as 2 for the lips, with a located warning.
+intensity_max:
+  value: 2.0
+  source: "proposed: twice the recorded emotion; joy at 2 still opens /'aba/'s /a/ (bench/composition.py)"
 emotions:
   neutral:
     matrix:

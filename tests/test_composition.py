@@ -223,3 +223,26 @@ def test_normal_speech_is_normal_rate(kb):
         n, secs = n + k, secs + s
     ratio = n / secs / lk.manifest.speech_rate.normal
     assert abs(float(factor_at(kb.qualifiers.speech_rate.points, ratio)) - 1.0) <= 0.02, ratio
+
+
+def test_a_opens_at_any_intensity_and_a_large_one_is_a_located_warning(kb, tmp_path, run_cli=None):
+    """Issue 30 item 6: the lips follow an intensity up to rules/emotions.yaml intensity_max (2); joy at 5
+    and at 10 closed /'aba/'s /a/ before (0.00 mm): now it opens as at 2, and the CLI says so, located."""
+    from moue.kb.model.names import PARAMS
+    from moue.lips.emotion_course import course
+    from moue.lips.run import run_lips
+    from moue.speech.timing import read_timing
+    utt = read_timing(kb, EXAMPLES / "aba.tsv", "it")
+    u, lo = PARAMS.index("ULH"), PARAMS.index("LLH")
+    peaks = [float((lambda st: (st.curves[:, u] + st.curves[:, lo]).max())(
+        run_lips(kb, utt, course=course(kb, utt, None, "joy", x, 25.0)))) for x in (1.0, 2.0, 5.0, 10.0)]
+    assert peaks[0] >= peaks[1] > 5.0 and peaks[1] == peaks[2] == peaks[3]
+    doc = tmp_path / "j.apml"
+    doc.write_text('<apml><theme affect="joy" intensity="5">aba</theme></apml>')
+    import subprocess
+    import sys
+    p = subprocess.run([sys.executable, "-m", "moue", "animate", str(doc), "-o", str(tmp_path / "j.fap")],
+                       capture_output=True, text=True, timeout=120)
+    assert p.returncode == 0 and p.stderr.splitlines()[0] == (
+        f"{doc}:1:27: warning: intensity 5 is above the 2 the lips follow (rules/emotions.yaml intensity_max): "
+        "the lips show 2, the face the full 5")

@@ -478,6 +478,7 @@ def animation_job(args, want_audio: bool = False):
         from moue.face.expressions import meanings_of
         for tag in doc.tags:
             meanings_of(kb, tag, doc.path, doc)
+    _warn_intensity(kb, args, doc)
     with temp_dir("run") as tmp:
         wav_tmp = Path(tmp) / "speech.wav" if want_audio and args.speech in SPEAKERS else None
         try:
@@ -506,6 +507,24 @@ def animation_job(args, want_audio: bool = False):
                      source=path, intensity=args.intensity, face=args.emotion is not None,
                      style=getattr(args, "style", None), seed=getattr(args, "seed", 0))
     return result, doc, audio
+
+
+def _warn_intensity(kb, args, doc) -> None:
+    """A located warning for an intensity above the largest the lips follow (rules/emotions.yaml
+    intensity_max): the lips show that one, the face the full intensity."""
+    top = kb.emotions.intensity_max
+    if top is None or getattr(args, "quiet", False):
+        return
+    where = []
+    if getattr(args, "intensity", None) is not None and args.intensity > top.value:
+        where.append(("--intensity", args.intensity))
+    for tag in (doc.tags if doc is not None else []):
+        x = tag.expressivity.get("intensity")
+        if x is not None and x > top.value:
+            where.append((f"{doc.path}:{tag.line}:{doc.col(tag.line, 'intensity=')}", x))
+    for place, x in where:
+        print(f"{place}: warning: intensity {x:g} is above the {top.value:g} the lips follow (rules/emotions.yaml "
+              f"intensity_max): the lips show {top.value:g}, the face the full {x:g}", file=sys.stderr)
 
 
 def _check_rates(doc, args) -> None:

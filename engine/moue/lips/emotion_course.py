@@ -62,6 +62,9 @@ def weights_at(kb, emotion: str, intensity: Optional[float], where: str = "--emo
 
 
 def _at(kb, emotion: str, x: float, where: str) -> dict[str, np.ndarray]:
+    top = kb.emotions.intensity_max
+    if top is not None:
+        x = min(x, top.value)                 # beyond it the lips show the largest declared intensity
     pure = emotion_weights(kb, emotion, where)
     anchors = [(0.0, emotion_weights(kb, "neutral", where))]
     anchors += [(a.at, emotion_weights(kb, a.emotion, where)) for a in kb.emotions.intensity_blends.get(emotion, [])]

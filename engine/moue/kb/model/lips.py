@@ -110,10 +110,18 @@ class Emotions(Provenanced):
     """The recorded emotions, i.e. the rows of every matrix (the corpus of paper §6 has seven)."""
     emotions: dict[str, Emotion]
     """Named emotions: the seven pure ones and blends such as mild-joy (paper Table 1)."""
+    intensity_max: Optional["IntensityMax"] = None
+    """The largest intensity the lips follow (issue 30: beyond it the extrapolated targets leave the data:
+    joy at 5 never opened /a/); a larger one is taken as this, with a located warning."""
     intensity_blends: dict[str, list["IntensityAnchor"]] = {}
     """emotion -> its blends at declared intensities. Intensity is continuous (paper §5): the lips'
     weights of an emotion at intensity x interpolate linearly between neutral at 0, these blends at
     their `at` and the pure emotion at 1, and beyond 1 continue along neutral -> pure (exaggeration)."""
+
+
+class IntensityMax(Strict):
+    value: float = Field(ge=1)
+    source: str
 
 
 class IntensityAnchor(Strict):
