@@ -246,3 +246,34 @@ def test_a_opens_at_any_intensity_and_a_large_one_is_a_located_warning(kb, tmp_p
     assert p.returncode == 0 and p.stderr.splitlines()[0] == (
         f"{doc}:1:27: warning: intensity 5 is above the 2 the lips follow (rules/emotions.yaml intensity_max): "
         "the lips show 2, the face the full 5")
+
+
+@pytest.mark.parametrize("rate", [8, 12, 16])
+@pytest.mark.parametrize("emotion", ["anger", "joy", "sadness", "disgust", "fear", "surprise"])
+def test_the_whole_face_at_three_rates(kb, tmp_path, rate, emotion):
+    """Frame by frame through the pipeline (issue 30 item 7): no crossing contour, the lips closed at
+    every bilabial, open at every /a/, the brows of the affect's sign at its apex (gen-spec on the same
+    span), at 8, 12 and 16 phones/s, with the default agent style and without one."""
+    from moue.kb.model.names import PARAMS
+    u, lo = PARAMS.index("ULH"), PARAMS.index("LLH")
+    doc = tmp_path / "w.apml"
+    doc.write_text(f'<apml><theme belief-relation="gen-spec" affect="{emotion}" intensity="1.5" x-rate="{rate}">'
+                   'la mamma ama papà <pause sec="0.4"/> il babbo mangia la pasta</theme></apml>')
+    for style in ("default", "none"):
+        res = run(kb, doc, style=style)
+        assert _crossing_frames(res.table) == 0
+        st, utt = res.lips, res.utt
+        opening = st.curves[:, u] + st.curves[:, lo]
+        for p in utt.phones:
+            frames = np.flatnonzero((st.frames >= p.start) & (st.frames < p.end))
+            if not len(frames):
+                continue
+            if p.base in ("m", "p", "b"):
+                assert opening[frames].min() <= 0, (p, style)
+            if p.base == "a":
+                assert opening[frames].max() > 3.0, (p, style, opening[frames])
+        affect = next(i for i in res.instances if i.emotion == emotion)
+        apex = apex_frames(affect)
+        for n in BROWS:
+            if affect.values.get(n):
+                assert (np.sign(res.table.row(n)[apex]) == np.sign(affect.values[n])).all(), (n, style)
