@@ -6,6 +6,7 @@ from __future__ import annotations
 import json
 import os
 import re
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -112,8 +113,14 @@ def test_bilabials_close_and_show_pp(runs):
                 continue
             f0, f1 = int(np.floor(p.start * 25)), int(np.ceil(p.end * 25)) + 1
             f = f0 + int(np.argmin(opening[f0:f1]))
-            closed = max(a.weights[f, ARKIT.index("mouthClose")], a.weights[f, ARKIT.index("mouthPressLeft")])
-            assert closed >= 0.5, (lang, text, emotion, p)
+            w = {k: a.weights[f, ARKIT.index(k)] for k in ("mouthClose", "mouthPressLeft", "jawOpen",
+                                                           "mouthLowerDownLeft", "mouthUpperUpLeft", "mouthFunnel")}
+            # closed in ARKit's terms: pressed, or the jaw's opening held shut by mouthClose, or the rest
+            # pose (lips touching are the neutral face: issue 31, no press at rest)
+            at_rest = max(w["mouthLowerDownLeft"], w["mouthUpperUpLeft"], w["mouthFunnel"]) < 0.1
+            closed = (w["mouthPressLeft"] >= 0.5 or w["mouthClose"] >= 0.5
+                      or (at_rest and w["jawOpen"] <= w["mouthClose"] + 0.05))
+            assert closed, (lang, text, emotion, p, w)
             cue = next(c for c in a.cues if c.start <= (p.start + p.end) / 2 < c.end)
             assert (cue.viseme, cue.shape) == ("PP", "A"), (lang, text, emotion, p, cue)
 
@@ -213,3 +220,77 @@ def test_explain_names_the_mapping_entry():
     assert lines[1].startswith("  arkit.smile_l: 0.0067 x (raise_l_cornerlip_o ")
     assert lines[1].endswith(f"@ expressions/targets/arkit.yaml:{line}")
     assert lines[2].startswith("  mouth cue: E / Rhubarb C") and "by languages.it.E" in lines[2]
+
+
+# -- issue 31: what an avatar user sees --------------------------------------------------------------------
+
+def _vowels_in_closed_cues(kb, speech: str) -> tuple[int, int]:
+    from moue.apml.parse import parse_apml
+    from moue.apml.timing import apply_doc_pauses
+    from moue.pipeline import animate
+    from moue.speech.builtin import text_to_utterance
+    from moue.targets.export import avatar
+    from moue.targets.compute import OCULUS
+    lk = kb.language("it")
+    doc = parse_apml(EXAMPLES / "anger.apml")
+    if speech == "festival":
+        from moue.speech.festival import festival_utterance
+        utt = festival_utterance(lk, doc.text)
+    else:
+        utt = text_to_utterance(lk, doc.text, "x")
+    utt, _ = apply_doc_pauses(utt, doc, lk)
+    res = animate(kb, utt, doc)
+    cues = avatar(kb, None, 25.0, res.utt, "", table=res.table).cues
+    lost = total = 0
+    for p in res.utt.phones:
+        if p.base == "pause" or lk.manifest.phonemes[p.base].type != "vowel":
+            continue
+        frames = np.arange(np.ceil(p.start * 25 - 1e-9), np.ceil(p.end * 25 - 1e-9)) / 25
+        if not len(frames):
+            continue                              # a vowel between two frames: no frame can show it
+        total += 1
+        for t in frames:                          # every frame of the vowel shows an open cue
+            k = min(int(np.searchsorted(cues.end, t, side="right")), len(cues.end) - 1)
+            if OCULUS[cues.viseme[k]] in ("sil", "PP"):
+                lost += 1
+                break
+    return lost, total
+
+
+@pytest.mark.parametrize("speech", ["builtin", "festival"])
+def test_cue_formats_keep_every_vowel_open(kb, speech):
+    """The hold merges consonants only (cues.yaml protected): no vowel of at least one frame falls inside
+    a closed cue (before: 1 of 10 with built-in timing, 4 of 10 with Festival's, "bello" one PP)."""
+    if speech == "festival" and shutil.which("festival") is None:
+        pytest.skip("needs Festival (.ci/run installs it)")
+    lost, total = _vowels_in_closed_cues(kb, speech)
+    assert total == 10 and lost == 0
+
+
+def test_talkinghead_moves_the_mouth_by_one_track_on_time(tmp_path):
+    out = tmp_path / "a.json"
+    assert moue("animate", EXAMPLES / "anger.apml", "-o", out, "--format", "talkinghead")[0] == 0
+    d = json.loads(out.read_text())
+    assert d["visemes"] == [] and d["vtimes"] == [] and "jawOpen" in d["anim"]["vs"]     # the blendshapes
+    dt = d["anim"]["dt"]
+    assert dt[0] == 0 and set(dt[1:]) == {40.0} and len(dt) == 62       # frame k at k x 40 ms, not (k + 1)
+    assert len(d["anim"]["vs"]["jawOpen"]) == 62
+
+
+def test_talkinghead_visemes_track_leaves_the_mouth_blendshapes_out(kb_copy, tmp_path):
+    cues = kb_copy / "expressions/targets/cues.yaml"
+    cues.write_text(cues.read_text().replace("talkinghead_mouth: blendshapes", "talkinghead_mouth: visemes"))
+    out = tmp_path / "a.json"
+    assert moue("animate", EXAMPLES / "anger.apml", "-o", out, "--format", "talkinghead", "--kb", kb_copy)[0] == 0
+    d = json.loads(out.read_text())
+    assert d["visemes"] and not [k for k in d["anim"]["vs"] if k.startswith(("jaw", "mouth", "tongue"))]
+    assert "browDownLeft" in d["anim"]["vs"]                    # the rest of the face still moves
+
+
+def test_a_neutral_silent_face_is_arkit_neutral(tmp_path):
+    tsv = tmp_path / "s.tsv"
+    tsv.write_text("#\t0.0\t1.0\n")
+    out = tmp_path / "s.json"
+    assert moue("animate", "--timing", tsv, "--style", "none", "-o", out, "--format", "arkit")[0] == 0
+    w = np.array(json.loads(out.read_text())["weights"])
+    assert w.shape[0] == 26 and np.abs(w).max() <= 0.01       # no press, no close: the rest pose

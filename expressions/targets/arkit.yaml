@@ -20,10 +20,10 @@ controls:
     - {id: arkit.jaw_right, from: shift_jaw, gain: 0.005}
   mouthClose:                       # lips together while the jaw is open: a closure holds the jaw's share
     - {id: arkit.close, from: JAW, gain: 0.04, gate: {from: opening, below: 0.5}}
-  mouthPressLeft:                   # lips in contact (0.5 at touching) and compressed (paper §8): + 0.25 a mm
-    - {id: arkit.press_l, from: opening, gain: -0.25, offset: 2.0, gate: {from: opening, below: 0.5}}
-  mouthPressRight:
-    - {id: arkit.press_r, from: opening, gain: -0.25, offset: 2.0, gate: {from: opening, below: 0.5}}
+  mouthPressLeft:                   # lips compressed (paper §8): 0.25 a mm of compression; lips that only
+    - {id: arkit.press_l, from: opening, gain: -0.25, gate: {from: opening, below: 0.0}}    # touch are the rest pose
+  mouthPressRight:                  # (issue 31: 0.5 at touching left a neutral, silent face pressing its lips)
+    - {id: arkit.press_r, from: opening, gain: -0.25, gate: {from: opening, below: 0.0}}
   mouthPucker:                      # protruded and narrowed lips (/u/, /o/, /S/)
     - {id: arkit.pucker, from: protrusion, gain: 0.5}
     - {id: arkit.pucker_narrow, from: LW, gain: -0.08}

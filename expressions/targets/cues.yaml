@@ -10,7 +10,10 @@ provenance:
   rule: "phoneme -> viseme by place and manner of articulation (phonetics.md, the manifests' IPA); opening thresholds proposed: 9 mm wide open (Rhubarb D), 4 mm open (C), below: slightly open (B)"
 pause: sil                          # the viseme of pauses and gaps
 min_hold: 0.08                      # s: 2 frames at 25 fps (Rhubarb #147; HeadAudio #3 found ~0.12 s natural)
-protected: [PP, FF]                 # closures and the lip-under-teeth must be seen, however short
+# Kept however short: closures and the lip-under-teeth must be seen, and so must every vowel (issue 31:
+# with only PP and FF kept, Festival's short vowels of examples/anger.apml merged into the PP before them,
+# 4 of its 10 vowels fell inside a closed cue and "bello" was one PP). The hold merges consonants only.
+protected: [PP, FF, aa, E, ih, oh, ou]
 languages:
   it:
     sil: []
@@ -126,6 +129,9 @@ rhubarb:
   ou: F
 preston_blair: {A: MBP, B: etc, C: E, D: AI, E: O, F: U, G: FV, H: L, X: rest}
 polly: {sil: sil, PP: p, FF: f, TH: T, DD: t, kk: k, CH: S, SS: s, nn: t, RR: r, aa: a, E: e, ih: i, oh: o, ou: u}
+# --format talkinghead: the mouth moves by one track, the ARKit blendshapes (moue's emotional lips; the
+# visemes would lose the emotion), as TalkingHead plays both at once (docs/avatars.md)
+talkinghead_mouth: blendshapes
 talkinghead: {sil: sil, PP: PP, FF: FF, TH: TH, DD: DD, kk: kk, CH: CH, SS: SS, nn: nn, RR: RR, aa: aa, E: E, ih: I, oh: O, ou: U}
 from_shapes:                        # a frame's Rhubarb cue from its ARKit weights (no phonemes known), first match
   - {id: shape.closed, cue: A, when: {mouthClose: {ge: 0.2}}}

@@ -107,16 +107,22 @@ def _ms_all(t: np.ndarray) -> list[int]:
 def talkinghead(a: Avatar) -> str:
     """The object TalkingHead's speakAudio takes (without the audio, which the page adds)."""
     th = a.cue_kb.talkinghead
+    mouth = a.cue_kb.talkinghead_mouth             # one track moves the mouth (cues.yaml talkinghead_mouth)
     names = [th.get(v) for v in OCULUS]
-    used = [k for k in range(len(ARKIT)) if a.weights[:, k].any()]
+    used = [k for k in range(len(ARKIT)) if a.weights[:, k].any()
+            and (mouth != "visemes" or not ARKIT[k].startswith(("jaw", "mouth", "tongue")))]
     w0, w1 = [w[1] for w in a.words], [w[2] for w in a.words]
     c0, c1 = np.array(_ms_all(a.cues.start)), np.array(_ms_all(a.cues.end))
     wt = np.array(_ms_all(w0), dtype=np.int64)
+    cues = mouth != "blendshapes"
+    # TalkingHead's animFactory places value k at the sum of dt[0..k]: dt[0] = 0 puts frame k at k x dt
+    # (with every dt equal it played one frame late: 40 ms at 25 fps)
+    dt = [0.0] + [round(1000 / a.fps, 3)] * (a.n_frames - 1) if a.n_frames else []
     doc = {"words": [w[0] for w in a.words], "wtimes": wt.tolist(),
            "wdurations": (np.array(_ms_all(w1), dtype=np.int64) - wt).tolist(),
-           "visemes": [names[i] for i in a.cues.viseme.tolist()], "vtimes": c0.tolist(),
-           "vdurations": (c1 - c0).tolist(),
-           "anim": {"name": "moue", "dt": [round(1000 / a.fps, 3)] * a.n_frames}}
+           "visemes": [names[i] for i in a.cues.viseme.tolist()] if cues else [], "vtimes": c0.tolist() if cues else [],
+           "vdurations": (c1 - c0).tolist() if cues else [],
+           "anim": {"name": "moue", "dt": dt}}
     text = json.dumps(doc, separators=(",", ":"), ensure_ascii=False)[:-2]      # open the anim object again
     vs = ",".join(f'"{ARKIT[k]}":' + _json_rows(a.weights[:, k][None, :], 4)[1:-1] for k in used)
     return text + ',"vs":{' + vs + "}}}\n"

@@ -3,7 +3,7 @@ ARKit blendshape weights, and how phonemes and lip shapes become visemes and mou
 
 from __future__ import annotations
 
-from typing import Optional, Union
+from typing import Literal, Optional, Union
 
 from pydantic import Field
 
@@ -76,6 +76,11 @@ class Cues(Provenanced):
     """Oculus viseme -> Amazon Polly viseme letter."""
     talkinghead: dict[str, str]
     """Oculus viseme -> TalkingHead viseme string."""
+    talkinghead_mouth: Literal["blendshapes", "visemes", "both"] = "blendshapes"
+    """Which track of `--format talkinghead` moves the mouth: TalkingHead plays both, and together they open
+    the mouth far wider than either (issue 31). blendshapes: the ARKit track carries moue's emotional lips
+    (the visemes are left out); visemes: TalkingHead's own viseme shapes (the mouth blendshapes left out);
+    both: as TalkingHead's speakAudio takes them, for an avatar without mouth blendshapes."""
     from_shapes: list[ShapeRule]
     """Rhubarb cue of a frame from its ARKit weights, first match (used when the phonemes are unknown)."""
     oculus_of_shape: dict[str, str]
