@@ -965,3 +965,22 @@ def test_soak_any_option_value_is_taken_or_refused_located(tmp_path_factory, opt
     d = tmp_path_factory.mktemp("o")
     code, err = _bounded_run("animate", "--text", "ciao", "-o", d / "x.fap", option, str(value), "-q")
     assert (code == 0) == (d / "x.fap").exists()
+
+
+def test_dl3_the_api_keeps_its_own_reads_and_no_one_elses(tmp_path):
+    """An Animation's write() never replaces a file its animate() read (the style here), and those reads
+    do not stop another run's writes (a KB tool called after it in the same process)."""
+    import moue
+    from moue.errors import MoueError
+    style = tmp_path / "st.yaml"
+    from conftest import ROOT
+    style.write_text((ROOT / "expressions/styles/default.yaml").read_text())
+    anim = moue.animate(EXAMPLES / "anger.apml", style=str(style))
+    before = style.read_bytes()
+    with pytest.raises(MoueError) as exc:
+        anim.write(style, fmt="fap")
+    assert exc.value.problems[0].render().startswith(f"{style}:1:1: IN001 is also a file this run read (the style")
+    assert style.read_bytes() == before
+    from moue.io.atomic import write_output
+    write_output(style, "changed by another run\n")            # a later run may write it
+    assert style.read_text() == "changed by another run\n"

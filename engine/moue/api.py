@@ -58,6 +58,7 @@ class Animation:
     job: Job
     result: object
     audio: Optional[bytes] = None
+    reads: dict = field(default_factory=dict)      # the files the animation read: write() never replaces them
 
     def data(self, fmt: str = "fap", name: str = "moue", sound: str = "") -> bytes | str:
         """The text (or bytes) of an output format: fap, json, csv, or an avatar format (docs/avatars.md)."""
@@ -78,14 +79,19 @@ class Animation:
             raise MoueError(Problem(str(wav), 1, 1, "IN010", "this animation has no audio to write: animate it "
                                     "with speech='festival' or 'espeak' and audio=True; nothing written"),
                             exit_code=2)
-        outputs = Outputs(inputs=[self.job.input, self.job.timing])
-        key = outputs.add(path)
-        wkey = outputs.add(Path(wav)) if wav is not None else None
-        data = self.data(fmt, path.stem, Path(wav).name if wav is not None else "")
-        with outputs:
-            outputs.put(key, data)
-            if wkey is not None:
-                outputs.put(wkey, self.audio)
+        from moue.io.atomic import begin_run, give_reads
+        give_reads(self.reads)
+        try:
+            outputs = Outputs(inputs=[self.job.input, self.job.timing])
+            key = outputs.add(path)
+            wkey = outputs.add(Path(wav)) if wav is not None else None
+            data = self.data(fmt, path.stem, Path(wav).name if wav is not None else "")
+            with outputs:
+                outputs.put(key, data)
+                if wkey is not None:
+                    outputs.put(wkey, self.audio)
+        finally:
+            begin_run()
 
     @property
     def table(self):
@@ -130,8 +136,11 @@ def job(input: Optional[PathLike] = None, **options) -> Job:
 def animate(input: Optional[PathLike] = None, **options) -> Animation:
     """Animate an APML document, a .txt file, ``text=`` or ``timing=`` (see the module docstring)."""
     from moue.commands import animation_job
-    from moue.io.atomic import begin_run
+    from moue.io.atomic import begin_run, take_reads
     begin_run()
-    j = job(input, **options)
-    result, _, audio = animation_job(j, want_audio=j.audio)
-    return Animation(j, result, audio)
+    try:
+        j = job(input, **options)
+        result, _, audio = animation_job(j, want_audio=j.audio)
+    finally:
+        reads = take_reads()          # this call's inputs: its own write() checks them, nothing else does
+    return Animation(j, result, audio, reads)

@@ -107,6 +107,20 @@ def begin_run() -> None:
     _WRITTEN.clear()
 
 
+def take_reads() -> dict:
+    """The files this run read, handed over (an API call keeps them for its own later writes); the
+    registry is then empty, so they protect nothing of another run."""
+    out = dict(_READ)
+    _READ.clear()
+    return out
+
+
+def give_reads(reads: dict) -> None:
+    """Make ``reads`` (from take_reads) the files of the run that writes now."""
+    _READ.clear()
+    _READ.update(reads)
+
+
 def written() -> list[str]:
     """The files this run committed, as the user named them."""
     return list(_WRITTEN)
