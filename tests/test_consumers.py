@@ -1,0 +1,96 @@
+"""moue's exports inside the programs that consume them (issue 31): TalkingHead from the npm registry in
+headless Chromium. Each test loads what a user would, and reads back what the consumer did with it."""
+
+from __future__ import annotations
+
+import functools
+import http.server
+import json
+import shutil
+import subprocess
+import sys
+import threading
+
+import numpy as np
+import pytest
+
+from conftest import EXAMPLES
+import consumers
+
+HAS_CHROMIUM = bool(shutil.which("chromium"))
+
+
+@pytest.fixture(scope="module")
+def talkinghead_site(tmp_path_factory):
+    th = consumers.talkinghead_dir()
+    if th is None or not HAS_CHROMIUM:
+        pytest.skip("needs $MOUE_TALKINGHEAD_DIR (npm @met4citizen/talkinghead and three) and chromium: .ci/run "
+                    "installs both")
+    site = tmp_path_factory.mktemp("th")
+    (site / "node_modules").symlink_to(th / "node_modules")
+    from moue.targets.names import ARKIT, OCULUS
+    consumers.avatar_glb(site / "avatar.glb", list(ARKIT) + [f"viseme_{v}" for v in OCULUS])
+    (site / "page.html").write_text(consumers.PAGE)
+    class Quiet(http.server.SimpleHTTPRequestHandler):
+        def log_message(self, *args):
+            pass
+    handler = functools.partial(Quiet, directory=str(site))
+    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
+    threading.Thread(target=server.serve_forever, daemon=True).start()
+    from browser import Browser
+    b = Browser(600, 600)
+    yield site, f"http://127.0.0.1:{server.server_address[1]}/page.html", b
+    b.close()
+    server.shutdown()
+
+
+def _open(b, url):
+    import time
+    b.call("Page.navigate", session=True, url=url)
+    deadline = time.time() + 60
+    while time.time() < deadline:
+        try:
+            state = b.evaluate("window.__th && [window.__th.ready, window.__th.error]")
+        except RuntimeError:
+            state = None
+        if state and (state[0] or state[1]):
+            assert not state[1], state[1]
+            return
+        time.sleep(0.1)
+    raise TimeoutError("TalkingHead did not load the avatar")
+
+
+def test_talkinghead_plays_moue_on_time_with_the_mouth_moving_as_moue_says(talkinghead_site, tmp_path):
+    site, url, b = talkinghead_site
+    out = site / "speak.json"
+    p = subprocess.run([sys.executable, "-m", "moue", "animate", str(EXAMPLES / "anger.apml"), "-o", str(out),
+                        "--format", "talkinghead", "-q"], capture_output=True, text=True, timeout=120)
+    assert p.returncode == 0, p.stderr
+    data = json.loads(out.read_text())
+    _open(b, url)
+    names = ["jawOpen", "browDownLeft", "viseme_aa", "viseme_PP"]
+    n = b.evaluate(f"window.__th.play({json.dumps(names)})", timeout=120)
+    samples = np.array(b.evaluate("window.__th.samples"), dtype=float)
+    assert n > 60 and samples.shape[1] == 1 + len(names)
+    t = samples[:, 0]
+    fps_ms = 40.0
+    moue_t = np.arange(len(data["anim"]["vs"]["jawOpen"])) * fps_ms     # frame k at k x 40 ms (dt[0] = 0)
+    inside = (t >= 0) & (t <= moue_t[-1])
+    got = samples[inside, 1]
+
+    def rms(lag):
+        want = np.interp(t[inside] - lag, moue_t, data["anim"]["vs"]["jawOpen"])
+        return float(np.sqrt(np.mean((got - want) ** 2)))
+    lags = np.arange(-120, 121, 5)
+    errors = [rms(lag) for lag in lags]
+    best = int(lags[int(np.argmin(errors))])
+    print(f"TalkingHead: best-fit lag {best} ms, RMS {min(errors):.3f} (at 0: {rms(0):.3f}, at 40: {rms(40):.3f})")
+    assert abs(best) <= 20 and min(errors) < 0.05          # within half a frame, the values as moue's
+    # what a person sees: anger's brows down at its apex, and one track on the mouth (no viseme on top)
+    assert samples[inside, 2].max() > 0.9
+    assert samples[:, 3].max() < 0.01 and samples[:, 4].max() < 0.01
+    # the jaw open at every open vowel's middle as moue's track has it, closed at the bilabials
+    for word_start, jaw in zip(moue_t, data["anim"]["vs"]["jawOpen"]):
+        k = int(np.argmin(np.abs(t - word_start)))
+        if inside[k] and jaw > 0.3:
+            assert samples[k, 1] > 0.5 * jaw, (word_start, jaw, samples[k, 1])
