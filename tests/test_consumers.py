@@ -6,6 +6,7 @@ from __future__ import annotations
 import functools
 import http.server
 import json
+import os
 import shutil
 import subprocess
 import sys
@@ -94,3 +95,56 @@ def test_talkinghead_plays_moue_on_time_with_the_mouth_moving_as_moue_says(talki
         k = int(np.argmin(np.abs(t - word_start)))
         if inside[k] and jaw > 0.3:
             assert samples[k, 1] > 0.5 * jaw, (word_start, jaw, samples[k, 1])
+
+
+# -- Blender (PyPI bpy 4.2, in its own venv: .ci/run makes it and sets $MOUE_BPY_PYTHON) -----------------
+
+BLENDER_IMPORT = r'''
+import csv, json, sys
+import bpy
+src, out = sys.argv[1], sys.argv[2]
+rows = list(csv.reader(open(src, newline="")))
+head = rows[0]
+assert head[:2] == ["Timecode", "BlendShapeCount"], head[:2]
+count = int(rows[1][1])
+names = head[2:2 + 52]                                 # the ARKit blendshapes (then the rotations)
+bpy.ops.wm.read_factory_settings(use_empty=True)
+mesh = bpy.data.meshes.new("face")
+mesh.from_pydata([(0, 0, 0), (1, 0, 0), (0, 1, 0)], [], [(0, 1, 2)])
+obj = bpy.data.objects.new("face", mesh)
+bpy.context.scene.collection.objects.link(obj)
+obj.shape_key_add(name="Basis")
+for n in names:
+    obj.shape_key_add(name=n)
+blocks = obj.data.shape_keys.key_blocks
+for f, row in enumerate(rows[1:], 1):                   # one CSV row a frame (the Live Link Face recording)
+    for n, v in zip(names, row[2:2 + 52]):
+        blocks[n].value = float(v)
+        blocks[n].keyframe_insert("value", frame=f)
+curves = {fc.data_path: fc for fc in obj.data.shape_keys.animation_data.action.fcurves}
+json.dump({"count": count, "names": names,
+           "values": {n: [curves['key_blocks["%s"].value' % n].evaluate(f) for f in range(1, len(rows))]
+                      for n in names}}, open(out, "w"))
+'''
+
+
+def test_blender_keys_the_live_link_csv_exactly(tmp_path):
+    py = os.environ.get("MOUE_BPY_PYTHON")
+    if not py or not os.path.exists(py):
+        pytest.skip("needs $MOUE_BPY_PYTHON (a venv with PyPI bpy 4.2: .ci/run makes it)")
+    csv_path = tmp_path / "face.csv"
+    p = subprocess.run([sys.executable, "-m", "moue", "animate", str(EXAMPLES / "anger.apml"), "-o", str(csv_path),
+                        "--format", "livelink", "-q"], capture_output=True, text=True, timeout=120)
+    assert p.returncode == 0, p.stderr
+    script = tmp_path / "import_livelink.py"
+    script.write_text(BLENDER_IMPORT)
+    out = tmp_path / "keyed.json"
+    p = subprocess.run([py, str(script), str(csv_path), str(out)], capture_output=True, text=True, timeout=300)
+    assert p.returncode == 0, p.stderr[-2000:]
+    got = json.loads(out.read_text())
+    import csv
+    rows = list(csv.reader(open(csv_path, newline="")))
+    want = np.array([[float(x) for x in r[2:54]] for r in rows[1:]])
+    keyed = np.array([got["values"][n] for n in got["names"]]).T
+    assert keyed.shape == want.shape == (62, 52) and got["count"] == 61
+    assert np.abs(keyed - want).max() <= 1e-4
