@@ -148,3 +148,46 @@ def test_blender_keys_the_live_link_csv_exactly(tmp_path):
     keyed = np.array([got["values"][n] for n in got["names"]]).T
     assert keyed.shape == want.shape == (62, 52) and got["count"] == 61
     assert np.abs(keyed - want).max() <= 1e-4
+
+
+# -- an MPEG-4 .fap reader moue did not write ---------------------------------------------------------------
+
+def read_fap_independently(text: str) -> tuple[float, np.ndarray]:
+    """An MPEG-4 FAP file (ISO/IEC 14496-2 facial animation parameters, the text layout of the standard's
+    reference software and of Greta): '#' comments; a header 'version name fps frames'; per frame a mask
+    line of 68 bits and a
+    line 'frame v v ...' with one value per set bit (FAP 1, the viseme, takes 4 and FAP 2, the expression,
+    6: their selects and blends)."""
+    lines = [x for x in text.splitlines() if x.strip() and not x.lstrip().startswith("#")]
+    version, _name, fps, frames = lines[0].split()
+    assert version == "2.1"
+    out = np.zeros((int(frames), 68))
+    body = lines[1:]
+    assert len(body) == 2 * int(frames)
+    for f in range(int(frames)):
+        mask = [int(b) for b in body[2 * f].split()]
+        vals = body[2 * f + 1].split()
+        assert len(mask) == 68 and int(vals[0]) == f
+        k = 1
+        for n, bit in enumerate(mask, 1):
+            if not bit:
+                continue
+            width = 4 if n == 1 else 6 if n == 2 else 1
+            if width == 1:
+                out[f, n - 1] = int(vals[k])
+            k += width
+        assert k == len(vals)
+    return float(fps), out
+
+
+def test_an_independent_fap_reader_reads_moue_exactly(tmp_path, kb):
+    fap = tmp_path / "a.fap"
+    p = subprocess.run([sys.executable, "-m", "moue", "animate", str(EXAMPLES / "anger.apml"), "-o", str(fap), "-q"],
+                       capture_output=True, text=True, timeout=120)
+    assert p.returncode == 0, p.stderr
+    fps, values = read_fap_independently(fap.read_text(encoding="ascii"))
+    from moue import api
+    table = api.animate(EXAMPLES / "anger.apml").table
+    want = np.zeros((table.n_frames, 68))
+    want[:, [n - 1 for n in table.used]] = np.rint(table.rows.T)
+    assert fps == 25.0 and np.array_equal(values, want)
