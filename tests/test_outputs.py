@@ -326,3 +326,9 @@ def test_moue_processes_keep_freed_memory_on_glibc():
     from moue.heap import keep_freed_memory
     glibc = (os.confstr("CS_GNU_LIBC_VERSION") or "").startswith("glibc")
     assert keep_freed_memory() is glibc and keep_freed_memory() is glibc
+
+
+def test_stdout_without_a_format_is_a_fap_stream():
+    p = subprocess.run([sys.executable, "-m", "moue", "animate", "--text", "ciao", "-o", "-", "-q"],
+                       capture_output=True, text=True, timeout=120)
+    assert p.returncode == 0 and p.stdout.splitlines()[1].startswith("2.1 ") and p.stderr == ""

@@ -495,3 +495,21 @@ def test_festival_speaks_at_the_rate_asked(run, tmp_path, kb):
             lengths[rate] = (read_timing(kb, out, "it").speech_rate(), w.getnframes() / w.getframerate())
     assert lengths[8.0][0] * 2 == pytest.approx(lengths[16.0][0], rel=0.1)
     assert lengths[8.0][1] > 1.6 * lengths[16.0][1]
+
+
+@pytest.mark.skipif(shutil.which("festival") is None, reason="needs Festival (.ci/run installs it)")
+def test_saving_the_audio_does_not_change_the_animation(tmp_path):
+    """Issue 34: the timing never depends on whether the audio is saved (with --wav one frame more, and
+    frames 33-49 differed): the animation covers the synthesiser's whole audio either way."""
+    import subprocess
+    import sys
+    text = "The quick brown fox jumps over the lazy dog."
+    for speech in ("festival", "espeak"):
+        if speech == "espeak" and shutil.which("espeak-ng") is None:
+            continue
+        a, b = tmp_path / f"a_{speech}.fap", tmp_path / f"b_{speech}.fap"
+        for out, extra in ((a, []), (b, ["--wav", str(tmp_path / f"{speech}.wav")])):
+            p = subprocess.run([sys.executable, "-m", "moue", "animate", "--lang", "en", "--speech", speech, "--text",
+                                text, "-o", str(out), "-q", *extra], capture_output=True, text=True, timeout=180)
+            assert p.returncode == 0, p.stderr
+        assert a.read_text().splitlines()[2:] == b.read_text().splitlines()[2:], speech

@@ -480,7 +480,10 @@ def animation_job(args, want_audio: bool = False):
             meanings_of(kb, tag, doc.path, doc)
     _warn_intensity(kb, args, doc)
     with temp_dir("run") as tmp:
-        wav_tmp = Path(tmp) / "speech.wav" if want_audio and args.speech in SPEAKERS else None
+        # a synthesiser's audio is always made (into the run's temporary folder), saved or not: the
+        # animation covers the whole audio either way, so a .fap and a WAV made in separate runs match
+        # (issue 34: with --wav one frame more, and frames 33-49 differed)
+        wav_tmp = Path(tmp) / "speech.wav" if args.speech in SPEAKERS else None
         try:
             utt = utterance_from_args(kb, args, text, path, wav_tmp)
         except MoueError as exc:
@@ -498,6 +501,8 @@ def animation_job(args, want_audio: bool = False):
             if added:
                 audio = silence_into_wav(audio, added)
             utt = utt.padded(wav_seconds(audio))        # the animation covers the whole audio
+            if not want_audio:
+                audio = None
     from moue.limits import check_size
     check_size(utt.duration, args.fps, path)        # the final length: pauses and audio padding included
     # --rate retimed the built-in or Festival speech: the lips measure the rate it has (Festival's only

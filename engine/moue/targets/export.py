@@ -34,6 +34,8 @@ def pick_format(fmt: Optional[str], out, by_extension: dict = BY_EXTENSION) -> s
             raise MoueError(Problem(str(out), 1, 1, "IN010", f"the extension '{suffix}' contradicts --format {fmt} "
                                     f"(which writes {', '.join(allowed)})"), exit_code=2)
         return fmt
+    if out is not None and str(out) == "-" and "fap" in ALL_FORMATS and by_extension is BY_EXTENSION:
+        return "fap"                          # stdout without --format: the MPEG-4 FAP stream (issue 34)
     found = by_extension.get(suffix)
     if found is None:
         raise MoueError(Problem(str(out), 1, 1, "IN010", f"cannot tell the format from '{suffix}'; use one of "
