@@ -13,8 +13,8 @@ from pathlib import Path
 from moue import __version__
 from moue.errors import MoueError
 
-EPILOG = ("Docs: `moue docs` lists the installed documents (apml, avatars, errors, new-language, rules, workspace); "
-          "`moue docs TOPIC` prints one.")
+EPILOG = ("Many documents at once: `moue batch MANIFEST -o DIR`. Docs: `moue docs` lists the installed documents "
+          "(apml, avatars, batch, errors, new-language, rules, workspace); `moue docs TOPIC` prints one.")
 
 
 def nonnegative(text: str) -> float:
@@ -93,7 +93,7 @@ def _behaviour_args(p: argparse.ArgumentParser) -> None:
                    "seed gives the same animation)")
 
 
-def _timing_args(p: argparse.ArgumentParser, wav_help: str = "with --speech festival: write the audio here") -> None:
+def _timing_args(p: argparse.ArgumentParser, wav_help: str = "with --speech festival or espeak: write the audio here") -> None:
     p.add_argument("--speech", choices=("builtin", "festival", "espeak"), default="builtin",
                    help="timing source for text (default: builtin; festival runs the real synthesiser)")
     p.add_argument("--timing", type=path_arg, default=None, metavar="FILE",
@@ -260,8 +260,8 @@ def build_parser() -> argparse.ArgumentParser:
                             "moue's JSON / CSV timeline")
         p.add_argument("--text", default=None, help="show this plain text instead of a document")
         p.add_argument("-o", "--out", type=path_arg, required=True, help=out_help)
-        _timing_args(p, wav_help="the audio of a .fap or timing input (a WAV); with --speech festival the "
-                     "audio is Festival's")
+        _timing_args(p, wav_help="the audio of a .fap or timing input (a WAV); with --speech festival or "
+                     "espeak the audio is the synthesiser's")
         _lip_args(p)
         _behaviour_args(p)
         p.add_argument("-q", "--quiet", action="store_true", help="no summary line, no progress bar")
