@@ -25,6 +25,17 @@ DATA = ROOT / "tests" / "data"
 EXAMPLES = ROOT / "examples"
 
 
+@pytest.fixture(scope="module")
+def browser():
+    """A real headless Chromium (tests/browser.py), one per test module."""
+    if not shutil.which("chromium"):
+        pytest.skip("needs Debian's chromium (.ci/run installs it)")
+    from browser import Browser
+    b = Browser(1200, 1300)
+    yield b
+    b.close()
+
+
 @pytest.fixture(scope="session")
 def kb():
     return load_kb()

@@ -25,7 +25,6 @@ from lxml import html as lhtml
 
 from conftest import EXAMPLES
 
-HAS_CHROMIUM = bool(__import__("shutil").which("chromium"))
 
 
 def moue(*args, cwd=None, env=None, timeout=120):
@@ -106,16 +105,6 @@ def test_sec1_the_page_script_runs_by_its_hash():
     script = re.search(r"<script>(.*?)</script>", text, re.S).group(1)
     digest = base64.b64encode(hashlib.sha256(script.encode()).digest()).decode()
     assert f"script-src 'sha256-{digest}';" in text
-
-
-@pytest.fixture(scope="module")
-def browser():
-    if not HAS_CHROMIUM:
-        pytest.skip("needs Debian's chromium (.ci/run installs it)")
-    from browser import Browser
-    b = Browser(1000, 900)
-    yield b
-    b.close()
 
 
 def test_sec1_sec3_chromium_runs_no_payload_from_a_name_an_attribute_or_a_word(tmp_path, browser):

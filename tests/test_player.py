@@ -20,7 +20,6 @@ from moue.player.geometry import MNS0, geometry
 from moue.player.raster import Painter
 from moue.speech.builtin import text_to_utterance
 
-HAS_CHROMIUM = shutil.which("chromium") is not None
 HAS_FESTIVAL = shutil.which("festival") is not None
 LIP_SHAPES = ("mouth", "upper lip", "lower lip", "left eye", "right eye")
 
@@ -159,16 +158,6 @@ def _corner_rows(img: np.ndarray) -> float:
     cols = np.flatnonzero(lip.any(axis=0))
     ys = [np.flatnonzero(lip[:, c]).mean() for c in (cols[0], cols[-1])]
     return float(np.mean(ys))
-
-
-@pytest.fixture(scope="module")
-def browser():
-    if not HAS_CHROMIUM:
-        pytest.skip("needs Debian's chromium (.ci/run installs it)")
-    from browser import Browser
-    b = Browser(1200, 1300)
-    yield b
-    b.close()
 
 
 def test_page_shows_open_a_and_closed_m(kb, browser, tmp_path):

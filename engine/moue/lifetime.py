@@ -56,13 +56,14 @@ def isolate_network() -> None:
         fcntl.ioctl(s, 0x8914, struct.pack("16sH14x", b"lo", flags | 0x1))      # SIOCSIFFLAGS, IFF_UP
 
 
-def _alive(pid: int) -> bool:
+def alive(pid: int) -> bool:
+    """Whether a process runs (one of another user counts as running)."""
     try:
         os.kill(pid, 0)
     except ProcessLookupError:
         return False
-    except PermissionError:
-        return True
+    except OSError:
+        return True          # exists, owned by someone else
     return True
 
 
@@ -82,7 +83,7 @@ def sweep_temp() -> None:
             st = e.stat(follow_symlinks=False)
         except OSError:
             continue
-        if e.is_dir(follow_symlinks=False) and st.st_uid == me and not _alive(int(m.group(1))):
+        if e.is_dir(follow_symlinks=False) and st.st_uid == me and not alive(int(m.group(1))):
             shutil.rmtree(e.path, ignore_errors=True)
 
 

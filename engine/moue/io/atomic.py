@@ -49,14 +49,7 @@ def _write_blocks(fh, data: Data) -> None:
         fh.write(b.encode("utf-8") if isinstance(b, str) else b)
 
 
-def _alive(pid: int) -> bool:
-    try:
-        os.kill(pid, 0)
-    except ProcessLookupError:
-        return False
-    except OSError:
-        return True          # exists, owned by someone else
-    return True
+from moue.lifetime import alive as _alive  # noqa: E402  (one liveness test for staged files and temp folders)
 
 
 def sweep(folder: Path) -> list[str]:
