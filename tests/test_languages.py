@@ -303,3 +303,18 @@ def test_fallback_patterns_give_long_vowels_their_short_ones(run, tmp_path):
     assert "KB020 the pattern '*;' matches no symbol of the language" in r.out
     assert "KB020 a fallback pattern has one '*' on each side ('*:': '*'), not 'x*': 'y'" in r.out
     shutil.rmtree(kb_dir)
+
+
+@pytest.mark.parametrize("lang", ["es", "de", "ja"])
+def test_a_palatal_glide_is_spread_not_rounded(kb, lang):
+    """Issue 33: /j/ took Italian /w/'s rounded lips (the nearest features, w being labial-velar); an
+    unrounded consonant now takes its lips from a measured consonant whose lips are not rounded in the data
+    (moue kb new --espeak, ROUNDING_PLACES), so the palatal glide, /ʎ/ and /ç/ are not protruded."""
+    import numpy as np
+    table = kb.language(lang).visemes["neutral"]
+    for c in ("j", "ʎ", "ʝ", "ç"):
+        if c not in table.consonants:
+            continue
+        up = np.mean([e.UP.apex for e in table.consonants[c].values()])
+        lw = np.mean([e.LW.apex for e in table.consonants[c].values()])
+        assert up < 1.0 and lw > -1.0, (lang, c, up, lw)

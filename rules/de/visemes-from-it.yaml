@@ -27,7 +27,7 @@ consonants:
   "d": {source: "d", note: "nearest features: alveolar plosive, voiced"}
   "f": {source: "f", note: "nearest features: labiodental fricative, voiceless"}
   "h": {source: "k", note: "nearest features: glottal fricative, voiceless"}
-  "j": {source: "w", note: "nearest features: palatal approximant, voiced"}
+  "j": {source: "g", note: "nearest features: palatal approximant, voiced; not w, whose lips are rounded in the data (an unrounded consonant)"}
   "k": {source: "k", note: "nearest features: velar plosive, voiceless"}
   "l": {source: "l", note: "nearest features: alveolar lateral, voiced"}
   "m": {source: "m", note: "nearest features: bilabial nasal, voiced"}
@@ -39,7 +39,7 @@ consonants:
   "ts": {source: "s", note: "nearest features: alveolar affricate, voiceless"}
   "v": {source: "v", note: "nearest features: labiodental fricative, voiced"}
   "z": {source: "z", note: "nearest features: alveolar fricative, voiced"}
-  "ç": {source: "S", note: "nearest features: palatal fricative, voiceless"}
+  "ç": {source: "s", note: "nearest features: palatal fricative, voiceless; not S, whose lips are rounded in the data (an unrounded consonant)"}
   "ɡ": {source: "g", note: "nearest features: velar plosive, voiced"}
   "ɾ": {source: "r", note: "nearest features: alveolar tap, voiced"}
   "ʃ": {source: "S", note: "nearest features: postalveolar fricative, voiceless"}
@@ -51,7 +51,7 @@ contexts:
   "f": "f"
   "h": "k"
   "i": "i"
-  "j": "w"
+  "j": "g"
   "k": "k"
   "l": "l"
   "m": "m"
@@ -66,7 +66,7 @@ contexts:
   "v": "v"
   "y": "i"
   "z": "z"
-  "ç": "S"
+  "ç": "s"
   "ø": "e"
   "œ": "a"
   "ɑ": "a"

@@ -19,7 +19,7 @@ consonants:
   "b": {source: "b", note: "nearest features: bilabial plosive, voiced"}
   "d": {source: "d", note: "nearest features: alveolar plosive, voiced"}
   "f": {source: "f", note: "nearest features: labiodental fricative, voiceless"}
-  "j": {source: "w", note: "nearest features: palatal approximant, voiced"}
+  "j": {source: "g", note: "nearest features: palatal approximant, voiced; not w, whose lips are rounded in the data (an unrounded consonant)"}
   "k": {source: "k", note: "nearest features: velar plosive, voiceless"}
   "l": {source: "l", note: "nearest features: alveolar lateral, voiced"}
   "m": {source: "m", note: "nearest features: bilabial nasal, voiced"}
@@ -34,8 +34,8 @@ consonants:
   "ɣ": {source: "g", note: "nearest features: velar fricative, voiced"}
   "ɲ": {source: "n", note: "nearest features: palatal nasal, voiced"}
   "ɾ": {source: "r", note: "nearest features: alveolar tap, voiced"}
-  "ʎ": {source: "w", note: "nearest features: palatal lateral, voiced"}
-  "ʝ": {source: "S", note: "nearest features: palatal fricative, voiced"}
+  "ʎ": {source: "l", note: "nearest features: palatal lateral, voiced; not w, whose lips are rounded in the data (an unrounded consonant)"}
+  "ʝ": {source: "z", note: "nearest features: palatal fricative, voiced; not S, whose lips are rounded in the data (an unrounded consonant)"}
   "β": {source: "v", note: "nearest features: bilabial fricative, voiced"}
   "θ": {source: "f", note: "nearest features: dental fricative, voiceless"}
 contexts:
@@ -45,7 +45,7 @@ contexts:
   "e": "e"
   "f": "f"
   "i": "i"
-  "j": "w"
+  "j": "g"
   "k": "k"
   "l": "l"
   "m": "m"
@@ -65,7 +65,7 @@ contexts:
   "ɪ": "e"
   "ɲ": "n"
   "ɾ": "r"
-  "ʎ": "w"
-  "ʝ": "S"
+  "ʎ": "l"
+  "ʝ": "z"
   "β": "v"
   "θ": "f"

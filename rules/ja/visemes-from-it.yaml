@@ -18,7 +18,7 @@ consonants:
   "b": {source: "b", note: "nearest features: bilabial plosive, voiced"}
   "d": {source: "d", note: "nearest features: alveolar plosive, voiced"}
   "h": {source: "k", note: "nearest features: glottal fricative, voiceless"}
-  "j": {source: "w", note: "nearest features: palatal approximant, voiced"}
+  "j": {source: "g", note: "nearest features: palatal approximant, voiced; not w, whose lips are rounded in the data (an unrounded consonant)"}
   "k": {source: "k", note: "nearest features: velar plosive, voiceless"}
   "m": {source: "m", note: "nearest features: bilabial nasal, voiced"}
   "n": {source: "n", note: "nearest features: alveolar nasal, voiced"}
@@ -28,7 +28,7 @@ consonants:
   "ts": {source: "s", note: "nearest features: alveolar affricate, voiceless"}
   "tɕ": {source: "tS", note: "nearest features: alveolopalatal affricate, voiceless"}
   "w": {source: "w", note: "nearest features: labial-velar approximant, voiced"}
-  "ç": {source: "S", note: "nearest features: palatal fricative, voiceless"}
+  "ç": {source: "s", note: "nearest features: palatal fricative, voiceless; not S, whose lips are rounded in the data (an unrounded consonant)"}
   "ɕ": {source: "S", note: "nearest features: alveolopalatal fricative, voiceless"}
   "ɡ": {source: "g", note: "nearest features: velar plosive, voiced"}
   "ɸ": {source: "f", note: "nearest features: bilabial fricative, voiceless"}
@@ -40,7 +40,7 @@ contexts:
   "e": "e"
   "h": "k"
   "i": "i"
-  "j": "w"
+  "j": "g"
   "k": "k"
   "m": "m"
   "n": "n"
@@ -53,7 +53,7 @@ contexts:
   "tɕ": "tS"
   "u": "u"
   "w": "w"
-  "ç": "S"
+  "ç": "s"
   "ɕ": "S"
   "ɡ": "g"
   "ɯ": "i"

@@ -44,12 +44,12 @@ vowels:
       LP: {apex: -0.104387, middle: -0.156501, time: 0.5}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "j":
-      ULH: {apex: 5.88267, middle: 4.62744, time: 0.6, rule: "anger.opening"}
-      LLH: {apex: 10.4581, middle: 8.22656, time: 0.6, rule: "anger.opening"}
-      JAW: {apex: 18.9468, middle: 16.0364, time: 0.6, rule: "anger.opening"}
-      LW: {apex: -2.228, middle: -2.4766, time: 0.32, rule: "anger.width"}
-      UP: {apex: 0.158281, middle: 0.322103, time: 0.72, rule: "anger.width"}
-      LP: {apex: 0.136318, middle: 0.4035, time: 0.26}
+      ULH: {apex: 6.87575, middle: 6.0, time: 0.5, rule: "anger.opening"}
+      LLH: {apex: 12.2236, middle: 10.6666, time: 0.5, rule: "anger.opening"}
+      JAW: {apex: 22.575, middle: 20.2599, time: 0.5, rule: "anger.opening"}
+      LW: {apex: 1.23906, middle: 1.4366, time: 0.4, rule: "anger.width"}
+      UP: {apex: -0.362744, middle: -0.384897, time: 0.5, rule: "anger.width"}
+      LP: {apex: -0.104387, middle: -0.156501, time: 0.5}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "k":
       ULH: {apex: 6.87575, middle: 6.0, time: 0.5, rule: "anger.opening"}
@@ -148,13 +148,13 @@ vowels:
       LP: {apex: -0.154387, middle: -0.106501, time: 0.8}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "ç":
-      ULH: {apex: 6.86062, middle: 5.928, time: 0.514, rule: "anger.opening"}
-      LLH: {apex: 12.1966, middle: 10.5386, time: 0.514, rule: "anger.opening"}
-      JAW: {apex: 21.5852, middle: 19.4439, time: 0.514, rule: "anger.opening"}
-      LW: {apex: -1.1037, middle: -1.3516, time: 0.143, rule: "anger.width"}
-      UP: {apex: 0.218218, middle: -0.0558965, time: 0.514, rule: "anger.width"}
-      LP: {apex: 0.218548, middle: 0.343498, time: 0.514}
-      CR: {apex: 1.0, middle: 0.8, time: 0.514}
+      ULH: {apex: 6.49826, middle: 5.448, time: 0.6, rule: "anger.opening"}
+      LLH: {apex: 11.5525, middle: 9.68536, time: 0.6, rule: "anger.opening"}
+      JAW: {apex: 21.575, middle: 18.3559, time: 0.6, rule: "anger.opening"}
+      LW: {apex: 1.41257, middle: 1.5284, time: 0.3, rule: "anger.width"}
+      UP: {apex: -0.502744, middle: -0.314897, time: 0.8, rule: "anger.width"}
+      LP: {apex: -0.154387, middle: -0.106501, time: 0.8}
+      CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "ɡ":
       ULH: {apex: 6.87575, middle: 6.0, time: 0.5, rule: "anger.opening"}
       LLH: {apex: 12.2236, middle: 10.6666, time: 0.5, rule: "anger.opening"}
@@ -213,13 +213,13 @@ vowels:
       LP: {apex: -0.39846, middle: -0.386502, time: 0.52}
       CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "j":
-      ULH: {apex: 4.93538, middle: 3.41772, time: 0.583, rule: "anger.opening"}
-      LLH: {apex: 8.774, middle: 6.07594, time: 0.583, rule: "anger.opening"}
-      JAW: {apex: 16.1353, middle: 13.1842, time: 0.583, rule: "anger.opening"}
-      LW: {apex: -1.87794, middle: -2.0716, time: 0.25, rule: "anger.width"}
-      UP: {apex: 0.112127, middle: 0.350101, time: 0.55, rule: "anger.width"}
-      LP: {apex: 0.269533, middle: 0.548498, time: 0.417}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 5.48011, middle: 4.992, time: 0.44, rule: "anger.opening"}
+      LLH: {apex: 9.7424, middle: 8.87464, time: 0.44, rule: "anger.opening"}
+      JAW: {apex: 18.4362, middle: 17.0299, time: 0.44, rule: "anger.opening"}
+      LW: {apex: 1.86973, middle: 2.0225, time: 0.32, rule: "anger.width"}
+      UP: {apex: -0.756867, middle: -0.734897, time: 0.48, rule: "anger.width"}
+      LP: {apex: -0.39846, middle: -0.386502, time: 0.52}
+      CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "k":
       ULH: {apex: 5.48011, middle: 4.992, time: 0.44, rule: "anger.opening"}
       LLH: {apex: 9.7424, middle: 8.87464, time: 0.44, rule: "anger.opening"}
@@ -317,12 +317,12 @@ vowels:
       LP: {apex: -0.42346, middle: -0.361502, time: 0.371}
       CR: {apex: 1.0, middle: 0.8, time: 0.514}
     "ç":
-      ULH: {apex: 5.7338, middle: 5.172, time: 0.429, rule: "anger.opening"}
-      LLH: {apex: 10.1934, middle: 9.19464, time: 0.429, rule: "anger.opening"}
-      JAW: {apex: 18.9734, middle: 17.1659, time: 0.429, rule: "anger.opening"}
-      LW: {apex: -1.09629, middle: -1.4641, time: 0.457, rule: "anger.width"}
-      UP: {apex: 0.131714, middle: 0.094603, time: 0.486, rule: "anger.width"}
-      LP: {apex: 0.160811, middle: 0.363499, time: 0.371}
+      ULH: {apex: 5.35742, middle: 4.74, time: 0.429, rule: "anger.opening"}
+      LLH: {apex: 9.52432, middle: 8.42664, time: 0.429, rule: "anger.opening"}
+      JAW: {apex: 18.0272, middle: 15.6699, time: 0.429, rule: "anger.opening"}
+      LW: {apex: 1.76852, middle: 1.7309, time: 0.457, rule: "anger.width"}
+      UP: {apex: -0.826867, middle: -0.699897, time: 0.486, rule: "anger.width"}
+      LP: {apex: -0.42346, middle: -0.361502, time: 0.371}
       CR: {apex: 1.0, middle: 0.8, time: 0.514}
     "ɡ":
       ULH: {apex: 5.48011, middle: 4.992, time: 0.44, rule: "anger.opening"}
@@ -382,13 +382,13 @@ vowels:
       LP: {apex: -0.692533, middle: -0.616503, time: 0.52}
       CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "j":
-      ULH: {apex: 3.98807, middle: 2.208, time: 0.583, rule: "anger.opening"}
-      LLH: {apex: 7.08991, middle: 3.92534, time: 0.583, rule: "anger.opening"}
-      JAW: {apex: 13.3238, middle: 10.3319, time: 0.583, rule: "anger.opening"}
-      LW: {apex: -1.52788, middle: -1.6666, time: 0.25, rule: "anger.width"}
-      UP: {apex: 0.065974, middle: 0.378099, time: 0.55, rule: "anger.width"}
-      LP: {apex: 0.402748, middle: 0.693497, time: 0.417}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 4.08447, middle: 3.984, time: 0.44, rule: "anger.opening"}
+      LLH: {apex: 7.26129, middle: 7.08266, time: 0.44, rule: "anger.opening"}
+      JAW: {apex: 14.2974, middle: 13.7999, time: 0.44, rule: "anger.opening"}
+      LW: {apex: 2.50041, middle: 2.6084, time: 0.32, rule: "anger.width"}
+      UP: {apex: -1.15099, middle: -1.0849, time: 0.48, rule: "anger.width"}
+      LP: {apex: -0.692533, middle: -0.616503, time: 0.52}
+      CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "k":
       ULH: {apex: 4.08447, middle: 3.984, time: 0.44, rule: "anger.opening"}
       LLH: {apex: 7.26129, middle: 7.08266, time: 0.44, rule: "anger.opening"}
@@ -486,12 +486,12 @@ vowels:
       LP: {apex: -0.692533, middle: -0.616503, time: 0.371}
       CR: {apex: 1.0, middle: 0.8, time: 0.514}
     "ç":
-      ULH: {apex: 4.60698, middle: 4.416, time: 0.429, rule: "anger.opening"}
-      LLH: {apex: 8.19016, middle: 7.85066, time: 0.429, rule: "anger.opening"}
-      JAW: {apex: 16.3616, middle: 14.8879, time: 0.429, rule: "anger.opening"}
-      LW: {apex: -1.08887, middle: -1.5766, time: 0.457, rule: "anger.width"}
-      UP: {apex: 0.04521, middle: 0.245103, time: 0.486, rule: "anger.width"}
-      LP: {apex: 0.103073, middle: 0.383499, time: 0.371}
+      ULH: {apex: 4.21659, middle: 4.032, time: 0.429, rule: "anger.opening"}
+      LLH: {apex: 7.49616, middle: 7.168, time: 0.429, rule: "anger.opening"}
+      JAW: {apex: 14.4794, middle: 12.9839, time: 0.429, rule: "anger.opening"}
+      LW: {apex: 2.12447, middle: 1.9334, time: 0.457, rule: "anger.width"}
+      UP: {apex: -1.15099, middle: -1.0849, time: 0.486, rule: "anger.width"}
+      LP: {apex: -0.692533, middle: -0.616503, time: 0.371}
       CR: {apex: 1.0, middle: 0.8, time: 0.514}
     "ɡ":
       ULH: {apex: 4.08447, middle: 3.984, time: 0.44, rule: "anger.opening"}
@@ -551,12 +551,12 @@ vowels:
       LP: {apex: 0.582055, middle: 0.5435, time: 0.8}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "j":
-      ULH: {apex: 4.64825, middle: 3.72972, time: 0.2, rule: "anger.opening"}
-      LLH: {apex: 8.26352, middle: 6.63062, time: 0.2, rule: "anger.opening"}
-      JAW: {apex: 14.9638, middle: 12.3342, time: 0.2, rule: "anger.opening"}
-      LW: {apex: -2.91208, middle: -3.1066, time: 0.45, rule: "anger.width"}
-      UP: {apex: 1.08208, middle: 1.2251, time: 0.8, rule: "anger.width"}
-      LP: {apex: 0.800296, middle: 0.973499, time: 0.75}
+      ULH: {apex: 5.1361, middle: 3.978, time: 0.5, rule: "anger.opening"}
+      LLH: {apex: 9.1308, middle: 7.072, time: 0.5, rule: "anger.opening"}
+      JAW: {apex: 17.1159, middle: 14.2079, time: 0.5, rule: "anger.opening"}
+      LW: {apex: -0.99991, middle: -0.9385, time: 0.5, rule: "anger.width"}
+      UP: {apex: 0.50237, middle: 0.434101, time: 0.625, rule: "anger.width"}
+      LP: {apex: 0.582055, middle: 0.5435, time: 0.8}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "k":
       ULH: {apex: 5.1361, middle: 3.978, time: 0.5, rule: "anger.opening"}
@@ -655,13 +655,13 @@ vowels:
       LP: {apex: 0.516331, middle: 0.555997, time: 0.667}
       CR: {apex: 1.0, middle: 0.8, time: 0.515}
     "ç":
-      ULH: {apex: 5.06364, middle: 4.0788, time: 0.588, rule: "anger.opening"}
-      LLH: {apex: 9.002, middle: 7.2512, time: 0.588, rule: "anger.opening"}
-      JAW: {apex: 16.22, middle: 13.6299, time: 0.588, rule: "anger.opening"}
-      LW: {apex: -1.92001, middle: -2.2291, time: 0.294, rule: "anger.width"}
-      UP: {apex: 0.694333, middle: 1.0536, time: 0.235, rule: "anger.width"}
-      LP: {apex: 0.593874, middle: 0.803497, time: 0.441}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 4.66622, middle: 4.044, time: 0.455, rule: "anger.opening"}
+      LLH: {apex: 8.29552, middle: 7.18934, time: 0.455, rule: "anger.opening"}
+      JAW: {apex: 14.8359, middle: 12.9669, time: 0.455, rule: "anger.opening"}
+      LW: {apex: -1.00315, middle: -0.8791, time: 0.727, rule: "anger.width"}
+      UP: {apex: 0.652394, middle: 0.784103, time: 0.606, rule: "anger.width"}
+      LP: {apex: 0.516331, middle: 0.555997, time: 0.667}
+      CR: {apex: 1.0, middle: 0.8, time: 0.515}
     "ɡ":
       ULH: {apex: 5.1361, middle: 3.978, time: 0.5, rule: "anger.opening"}
       LLH: {apex: 9.1308, middle: 7.072, time: 0.5, rule: "anger.opening"}
@@ -720,12 +720,12 @@ vowels:
       LP: {apex: 1.14165, middle: 1.11915, time: 0.8}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "j":
-      ULH: {apex: 3.41382, middle: 2.832, time: 0.2, rule: "anger.opening"}
-      LLH: {apex: 6.06902, middle: 5.03466, time: 0.2, rule: "anger.opening"}
-      JAW: {apex: 10.9808, middle: 8.63192, time: 0.2, rule: "anger.opening"}
-      LW: {apex: -3.59615, middle: -3.7366, time: 0.45, rule: "anger.width"}
-      UP: {apex: 1.79529, middle: 1.90529, time: 0.8, rule: "anger.width"}
-      LP: {apex: 1.31785, middle: 1.38915, time: 0.75}
+      ULH: {apex: 3.39644, middle: 1.956, time: 0.5, rule: "anger.opening"}
+      LLH: {apex: 6.03811, middle: 3.47734, time: 0.5, rule: "anger.opening"}
+      JAW: {apex: 11.6567, middle: 8.15592, time: 0.5, rule: "anger.opening"}
+      LW: {apex: -3.23887, middle: -3.3136, time: 0.5, rule: "anger.width"}
+      UP: {apex: 1.22073, middle: 1.11779, time: 0.625, rule: "anger.width"}
+      LP: {apex: 1.14165, middle: 1.11915, time: 0.8}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "k":
       ULH: {apex: 3.39644, middle: 1.956, time: 0.5, rule: "anger.opening"}
@@ -824,13 +824,13 @@ vowels:
       LP: {apex: 1.06834, middle: 1.09665, time: 0.667}
       CR: {apex: 1.0, middle: 0.8, time: 0.515}
     "ç":
-      ULH: {apex: 3.26665, middle: 2.2296, time: 0.588, rule: "anger.opening"}
-      LLH: {apex: 5.80737, middle: 3.96374, time: 0.588, rule: "anger.opening"}
-      JAW: {apex: 10.855, middle: 7.81592, time: 0.588, rule: "anger.opening"}
-      LW: {apex: -2.73632, middle: -3.1066, time: 0.294, rule: "anger.width"}
-      UP: {apex: 1.04341, middle: 1.93679, time: 0.235, rule: "anger.width"}
-      LP: {apex: 0.87228, middle: 1.13715, time: 0.441}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 2.83416, middle: 2.64, time: 0.455, rule: "anger.opening"}
+      LLH: {apex: 5.03851, middle: 4.69334, time: 0.455, rule: "anger.opening"}
+      JAW: {apex: 8.0968, middle: 7.57792, time: 0.455, rule: "anger.opening"}
+      LW: {apex: -3.41887, middle: -3.2866, time: 0.727, rule: "anger.width"}
+      UP: {apex: 1.61678, middle: 1.68479, time: 0.606, rule: "anger.width"}
+      LP: {apex: 1.06834, middle: 1.09665, time: 0.667}
+      CR: {apex: 1.0, middle: 0.8, time: 0.515}
     "ɡ":
       ULH: {apex: 3.39644, middle: 1.956, time: 0.5, rule: "anger.opening"}
       LLH: {apex: 6.03811, middle: 3.47734, time: 0.5, rule: "anger.opening"}
@@ -889,12 +889,12 @@ vowels:
       LP: {apex: 0.523849, middle: 0.48915, time: 0.8}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "j":
-      ULH: {apex: 4.64825, middle: 3.72972, time: 0.2, rule: "anger.opening"}
-      LLH: {apex: 8.26352, middle: 6.63062, time: 0.2, rule: "anger.opening"}
-      JAW: {apex: 14.9638, middle: 12.3342, time: 0.2, rule: "anger.opening"}
-      LW: {apex: -2.91208, middle: -3.1066, time: 0.45, rule: "anger.width"}
-      UP: {apex: 0.96387, middle: 1.09259, time: 0.8, rule: "anger.width"}
-      LP: {apex: 0.720266, middle: 0.876149, time: 0.75}
+      ULH: {apex: 5.1361, middle: 3.978, time: 0.5, rule: "anger.opening"}
+      LLH: {apex: 9.1308, middle: 7.072, time: 0.5, rule: "anger.opening"}
+      JAW: {apex: 17.1159, middle: 14.2079, time: 0.5, rule: "anger.opening"}
+      LW: {apex: -0.99991, middle: -0.9385, time: 0.5, rule: "anger.width"}
+      UP: {apex: 0.442133, middle: 0.380691, time: 0.625, rule: "anger.width"}
+      LP: {apex: 0.523849, middle: 0.48915, time: 0.8}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "k":
       ULH: {apex: 5.1361, middle: 3.978, time: 0.5, rule: "anger.opening"}
@@ -993,13 +993,13 @@ vowels:
       LP: {apex: 0.464698, middle: 0.500397, time: 0.667}
       CR: {apex: 1.0, middle: 0.8, time: 0.515}
     "ç":
-      ULH: {apex: 5.06364, middle: 4.0788, time: 0.588, rule: "anger.opening"}
-      LLH: {apex: 9.002, middle: 7.2512, time: 0.588, rule: "anger.opening"}
-      JAW: {apex: 16.22, middle: 13.6299, time: 0.588, rule: "anger.opening"}
-      LW: {apex: -1.92001, middle: -2.2291, time: 0.294, rule: "anger.width"}
-      UP: {apex: 0.6149, middle: 0.93824, time: 0.235, rule: "anger.width"}
-      LP: {apex: 0.534487, middle: 0.723147, time: 0.441}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 4.66622, middle: 4.044, time: 0.455, rule: "anger.opening"}
+      LLH: {apex: 8.29552, middle: 7.18934, time: 0.455, rule: "anger.opening"}
+      JAW: {apex: 14.8359, middle: 12.9669, time: 0.455, rule: "anger.opening"}
+      LW: {apex: -1.00315, middle: -0.8791, time: 0.727, rule: "anger.width"}
+      UP: {apex: 0.577155, middle: 0.695693, time: 0.606, rule: "anger.width"}
+      LP: {apex: 0.464698, middle: 0.500397, time: 0.667}
+      CR: {apex: 1.0, middle: 0.8, time: 0.515}
     "ɡ":
       ULH: {apex: 5.1361, middle: 3.978, time: 0.5, rule: "anger.opening"}
       LLH: {apex: 9.1308, middle: 7.072, time: 0.5, rule: "anger.opening"}
@@ -1058,12 +1058,12 @@ vowels:
       LP: {apex: 0.523849, middle: 0.48915, time: 0.8}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "j":
-      ULH: {apex: 4.64825, middle: 3.72972, time: 0.2, rule: "anger.opening"}
-      LLH: {apex: 8.26352, middle: 6.63062, time: 0.2, rule: "anger.opening"}
-      JAW: {apex: 14.9638, middle: 12.3342, time: 0.2, rule: "anger.opening"}
-      LW: {apex: -2.91208, middle: -3.1066, time: 0.45, rule: "anger.width"}
-      UP: {apex: 0.96387, middle: 1.09259, time: 0.8, rule: "anger.width"}
-      LP: {apex: 0.720266, middle: 0.876149, time: 0.75}
+      ULH: {apex: 5.1361, middle: 3.978, time: 0.5, rule: "anger.opening"}
+      LLH: {apex: 9.1308, middle: 7.072, time: 0.5, rule: "anger.opening"}
+      JAW: {apex: 17.1159, middle: 14.2079, time: 0.5, rule: "anger.opening"}
+      LW: {apex: -0.99991, middle: -0.9385, time: 0.5, rule: "anger.width"}
+      UP: {apex: 0.442133, middle: 0.380691, time: 0.625, rule: "anger.width"}
+      LP: {apex: 0.523849, middle: 0.48915, time: 0.8}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "k":
       ULH: {apex: 5.1361, middle: 3.978, time: 0.5, rule: "anger.opening"}
@@ -1162,13 +1162,13 @@ vowels:
       LP: {apex: 0.464698, middle: 0.500397, time: 0.667}
       CR: {apex: 1.0, middle: 0.8, time: 0.515}
     "ç":
-      ULH: {apex: 5.06364, middle: 4.0788, time: 0.588, rule: "anger.opening"}
-      LLH: {apex: 9.002, middle: 7.2512, time: 0.588, rule: "anger.opening"}
-      JAW: {apex: 16.22, middle: 13.6299, time: 0.588, rule: "anger.opening"}
-      LW: {apex: -1.92001, middle: -2.2291, time: 0.294, rule: "anger.width"}
-      UP: {apex: 0.6149, middle: 0.93824, time: 0.235, rule: "anger.width"}
-      LP: {apex: 0.534487, middle: 0.723147, time: 0.441}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 4.66622, middle: 4.044, time: 0.455, rule: "anger.opening"}
+      LLH: {apex: 8.29552, middle: 7.18934, time: 0.455, rule: "anger.opening"}
+      JAW: {apex: 14.8359, middle: 12.9669, time: 0.455, rule: "anger.opening"}
+      LW: {apex: -1.00315, middle: -0.8791, time: 0.727, rule: "anger.width"}
+      UP: {apex: 0.577155, middle: 0.695693, time: 0.606, rule: "anger.width"}
+      LP: {apex: 0.464698, middle: 0.500397, time: 0.667}
+      CR: {apex: 1.0, middle: 0.8, time: 0.515}
     "ɡ":
       ULH: {apex: 5.1361, middle: 3.978, time: 0.5, rule: "anger.opening"}
       LLH: {apex: 9.1308, middle: 7.072, time: 0.5, rule: "anger.opening"}
@@ -1227,12 +1227,12 @@ vowels:
       LP: {apex: -0.104387, middle: -0.156501, time: 0.5}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "j":
-      ULH: {apex: 5.88267, middle: 4.62744, time: 0.6, rule: "anger.opening"}
-      LLH: {apex: 10.4581, middle: 8.22656, time: 0.6, rule: "anger.opening"}
-      JAW: {apex: 18.9468, middle: 16.0364, time: 0.6, rule: "anger.opening"}
-      LW: {apex: -2.228, middle: -2.4766, time: 0.32, rule: "anger.width"}
-      UP: {apex: 0.158281, middle: 0.322103, time: 0.72, rule: "anger.width"}
-      LP: {apex: 0.136318, middle: 0.4035, time: 0.26}
+      ULH: {apex: 6.87575, middle: 6.0, time: 0.5, rule: "anger.opening"}
+      LLH: {apex: 12.2236, middle: 10.6666, time: 0.5, rule: "anger.opening"}
+      JAW: {apex: 22.575, middle: 20.2599, time: 0.5, rule: "anger.opening"}
+      LW: {apex: 1.23906, middle: 1.4366, time: 0.4, rule: "anger.width"}
+      UP: {apex: -0.362744, middle: -0.384897, time: 0.5, rule: "anger.width"}
+      LP: {apex: -0.104387, middle: -0.156501, time: 0.5}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "k":
       ULH: {apex: 6.87575, middle: 6.0, time: 0.5, rule: "anger.opening"}
@@ -1331,13 +1331,13 @@ vowels:
       LP: {apex: -0.154387, middle: -0.106501, time: 0.8}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "ç":
-      ULH: {apex: 6.86062, middle: 5.928, time: 0.514, rule: "anger.opening"}
-      LLH: {apex: 12.1966, middle: 10.5386, time: 0.514, rule: "anger.opening"}
-      JAW: {apex: 21.5852, middle: 19.4439, time: 0.514, rule: "anger.opening"}
-      LW: {apex: -1.1037, middle: -1.3516, time: 0.143, rule: "anger.width"}
-      UP: {apex: 0.218218, middle: -0.0558965, time: 0.514, rule: "anger.width"}
-      LP: {apex: 0.218548, middle: 0.343498, time: 0.514}
-      CR: {apex: 1.0, middle: 0.8, time: 0.514}
+      ULH: {apex: 6.49826, middle: 5.448, time: 0.6, rule: "anger.opening"}
+      LLH: {apex: 11.5525, middle: 9.68536, time: 0.6, rule: "anger.opening"}
+      JAW: {apex: 21.575, middle: 18.3559, time: 0.6, rule: "anger.opening"}
+      LW: {apex: 1.41257, middle: 1.5284, time: 0.3, rule: "anger.width"}
+      UP: {apex: -0.502744, middle: -0.314897, time: 0.8, rule: "anger.width"}
+      LP: {apex: -0.154387, middle: -0.106501, time: 0.8}
+      CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "ɡ":
       ULH: {apex: 6.87575, middle: 6.0, time: 0.5, rule: "anger.opening"}
       LLH: {apex: 12.2236, middle: 10.6666, time: 0.5, rule: "anger.opening"}
@@ -1396,12 +1396,12 @@ vowels:
       LP: {apex: 0.582055, middle: 0.5435, time: 0.8}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "j":
-      ULH: {apex: 4.64825, middle: 3.72972, time: 0.2, rule: "anger.opening"}
-      LLH: {apex: 8.26352, middle: 6.63062, time: 0.2, rule: "anger.opening"}
-      JAW: {apex: 14.9638, middle: 12.3342, time: 0.2, rule: "anger.opening"}
-      LW: {apex: -2.91208, middle: -3.1066, time: 0.45, rule: "anger.width"}
-      UP: {apex: 1.08208, middle: 1.2251, time: 0.8, rule: "anger.width"}
-      LP: {apex: 0.800296, middle: 0.973499, time: 0.75}
+      ULH: {apex: 5.1361, middle: 3.978, time: 0.5, rule: "anger.opening"}
+      LLH: {apex: 9.1308, middle: 7.072, time: 0.5, rule: "anger.opening"}
+      JAW: {apex: 17.1159, middle: 14.2079, time: 0.5, rule: "anger.opening"}
+      LW: {apex: -0.99991, middle: -0.9385, time: 0.5, rule: "anger.width"}
+      UP: {apex: 0.50237, middle: 0.434101, time: 0.625, rule: "anger.width"}
+      LP: {apex: 0.582055, middle: 0.5435, time: 0.8}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "k":
       ULH: {apex: 5.1361, middle: 3.978, time: 0.5, rule: "anger.opening"}
@@ -1500,13 +1500,13 @@ vowels:
       LP: {apex: 0.516331, middle: 0.555997, time: 0.667}
       CR: {apex: 1.0, middle: 0.8, time: 0.515}
     "ç":
-      ULH: {apex: 5.06364, middle: 4.0788, time: 0.588, rule: "anger.opening"}
-      LLH: {apex: 9.002, middle: 7.2512, time: 0.588, rule: "anger.opening"}
-      JAW: {apex: 16.22, middle: 13.6299, time: 0.588, rule: "anger.opening"}
-      LW: {apex: -1.92001, middle: -2.2291, time: 0.294, rule: "anger.width"}
-      UP: {apex: 0.694333, middle: 1.0536, time: 0.235, rule: "anger.width"}
-      LP: {apex: 0.593874, middle: 0.803497, time: 0.441}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 4.66622, middle: 4.044, time: 0.455, rule: "anger.opening"}
+      LLH: {apex: 8.29552, middle: 7.18934, time: 0.455, rule: "anger.opening"}
+      JAW: {apex: 14.8359, middle: 12.9669, time: 0.455, rule: "anger.opening"}
+      LW: {apex: -1.00315, middle: -0.8791, time: 0.727, rule: "anger.width"}
+      UP: {apex: 0.652394, middle: 0.784103, time: 0.606, rule: "anger.width"}
+      LP: {apex: 0.516331, middle: 0.555997, time: 0.667}
+      CR: {apex: 1.0, middle: 0.8, time: 0.515}
     "ɡ":
       ULH: {apex: 5.1361, middle: 3.978, time: 0.5, rule: "anger.opening"}
       LLH: {apex: 9.1308, middle: 7.072, time: 0.5, rule: "anger.opening"}
@@ -1565,13 +1565,13 @@ vowels:
       LP: {apex: -0.39846, middle: -0.386502, time: 0.52}
       CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "j":
-      ULH: {apex: 4.93538, middle: 3.41772, time: 0.583, rule: "anger.opening"}
-      LLH: {apex: 8.774, middle: 6.07594, time: 0.583, rule: "anger.opening"}
-      JAW: {apex: 16.1353, middle: 13.1842, time: 0.583, rule: "anger.opening"}
-      LW: {apex: -1.87794, middle: -2.0716, time: 0.25, rule: "anger.width"}
-      UP: {apex: 0.112127, middle: 0.350101, time: 0.55, rule: "anger.width"}
-      LP: {apex: 0.269533, middle: 0.548498, time: 0.417}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 5.48011, middle: 4.992, time: 0.44, rule: "anger.opening"}
+      LLH: {apex: 9.7424, middle: 8.87464, time: 0.44, rule: "anger.opening"}
+      JAW: {apex: 18.4362, middle: 17.0299, time: 0.44, rule: "anger.opening"}
+      LW: {apex: 1.86973, middle: 2.0225, time: 0.32, rule: "anger.width"}
+      UP: {apex: -0.756867, middle: -0.734897, time: 0.48, rule: "anger.width"}
+      LP: {apex: -0.39846, middle: -0.386502, time: 0.52}
+      CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "k":
       ULH: {apex: 5.48011, middle: 4.992, time: 0.44, rule: "anger.opening"}
       LLH: {apex: 9.7424, middle: 8.87464, time: 0.44, rule: "anger.opening"}
@@ -1669,12 +1669,12 @@ vowels:
       LP: {apex: -0.42346, middle: -0.361502, time: 0.371}
       CR: {apex: 1.0, middle: 0.8, time: 0.514}
     "ç":
-      ULH: {apex: 5.7338, middle: 5.172, time: 0.429, rule: "anger.opening"}
-      LLH: {apex: 10.1934, middle: 9.19464, time: 0.429, rule: "anger.opening"}
-      JAW: {apex: 18.9734, middle: 17.1659, time: 0.429, rule: "anger.opening"}
-      LW: {apex: -1.09629, middle: -1.4641, time: 0.457, rule: "anger.width"}
-      UP: {apex: 0.131714, middle: 0.094603, time: 0.486, rule: "anger.width"}
-      LP: {apex: 0.160811, middle: 0.363499, time: 0.371}
+      ULH: {apex: 5.35742, middle: 4.74, time: 0.429, rule: "anger.opening"}
+      LLH: {apex: 9.52432, middle: 8.42664, time: 0.429, rule: "anger.opening"}
+      JAW: {apex: 18.0272, middle: 15.6699, time: 0.429, rule: "anger.opening"}
+      LW: {apex: 1.76852, middle: 1.7309, time: 0.457, rule: "anger.width"}
+      UP: {apex: -0.826867, middle: -0.699897, time: 0.486, rule: "anger.width"}
+      LP: {apex: -0.42346, middle: -0.361502, time: 0.371}
       CR: {apex: 1.0, middle: 0.8, time: 0.514}
     "ɡ":
       ULH: {apex: 5.48011, middle: 4.992, time: 0.44, rule: "anger.opening"}
@@ -1734,13 +1734,13 @@ vowels:
       LP: {apex: -0.39846, middle: -0.386502, time: 0.52}
       CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "j":
-      ULH: {apex: 4.93538, middle: 3.41772, time: 0.583, rule: "anger.opening"}
-      LLH: {apex: 8.774, middle: 6.07594, time: 0.583, rule: "anger.opening"}
-      JAW: {apex: 16.1353, middle: 13.1842, time: 0.583, rule: "anger.opening"}
-      LW: {apex: -1.87794, middle: -2.0716, time: 0.25, rule: "anger.width"}
-      UP: {apex: 0.112127, middle: 0.350101, time: 0.55, rule: "anger.width"}
-      LP: {apex: 0.269533, middle: 0.548498, time: 0.417}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 5.48011, middle: 4.992, time: 0.44, rule: "anger.opening"}
+      LLH: {apex: 9.7424, middle: 8.87464, time: 0.44, rule: "anger.opening"}
+      JAW: {apex: 18.4362, middle: 17.0299, time: 0.44, rule: "anger.opening"}
+      LW: {apex: 1.86973, middle: 2.0225, time: 0.32, rule: "anger.width"}
+      UP: {apex: -0.756867, middle: -0.734897, time: 0.48, rule: "anger.width"}
+      LP: {apex: -0.39846, middle: -0.386502, time: 0.52}
+      CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "k":
       ULH: {apex: 5.48011, middle: 4.992, time: 0.44, rule: "anger.opening"}
       LLH: {apex: 9.7424, middle: 8.87464, time: 0.44, rule: "anger.opening"}
@@ -1838,12 +1838,12 @@ vowels:
       LP: {apex: -0.42346, middle: -0.361502, time: 0.371}
       CR: {apex: 1.0, middle: 0.8, time: 0.514}
     "ç":
-      ULH: {apex: 5.7338, middle: 5.172, time: 0.429, rule: "anger.opening"}
-      LLH: {apex: 10.1934, middle: 9.19464, time: 0.429, rule: "anger.opening"}
-      JAW: {apex: 18.9734, middle: 17.1659, time: 0.429, rule: "anger.opening"}
-      LW: {apex: -1.09629, middle: -1.4641, time: 0.457, rule: "anger.width"}
-      UP: {apex: 0.131714, middle: 0.094603, time: 0.486, rule: "anger.width"}
-      LP: {apex: 0.160811, middle: 0.363499, time: 0.371}
+      ULH: {apex: 5.35742, middle: 4.74, time: 0.429, rule: "anger.opening"}
+      LLH: {apex: 9.52432, middle: 8.42664, time: 0.429, rule: "anger.opening"}
+      JAW: {apex: 18.0272, middle: 15.6699, time: 0.429, rule: "anger.opening"}
+      LW: {apex: 1.76852, middle: 1.7309, time: 0.457, rule: "anger.width"}
+      UP: {apex: -0.826867, middle: -0.699897, time: 0.486, rule: "anger.width"}
+      LP: {apex: -0.42346, middle: -0.361502, time: 0.371}
       CR: {apex: 1.0, middle: 0.8, time: 0.514}
     "ɡ":
       ULH: {apex: 5.48011, middle: 4.992, time: 0.44, rule: "anger.opening"}
@@ -1903,13 +1903,13 @@ vowels:
       LP: {apex: -0.39846, middle: -0.386502, time: 0.52}
       CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "j":
-      ULH: {apex: 4.93538, middle: 3.41772, time: 0.583, rule: "anger.opening"}
-      LLH: {apex: 8.774, middle: 6.07594, time: 0.583, rule: "anger.opening"}
-      JAW: {apex: 16.1353, middle: 13.1842, time: 0.583, rule: "anger.opening"}
-      LW: {apex: -1.87794, middle: -2.0716, time: 0.25, rule: "anger.width"}
-      UP: {apex: 0.112127, middle: 0.350101, time: 0.55, rule: "anger.width"}
-      LP: {apex: 0.269533, middle: 0.548498, time: 0.417}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 5.48011, middle: 4.992, time: 0.44, rule: "anger.opening"}
+      LLH: {apex: 9.7424, middle: 8.87464, time: 0.44, rule: "anger.opening"}
+      JAW: {apex: 18.4362, middle: 17.0299, time: 0.44, rule: "anger.opening"}
+      LW: {apex: 1.86973, middle: 2.0225, time: 0.32, rule: "anger.width"}
+      UP: {apex: -0.756867, middle: -0.734897, time: 0.48, rule: "anger.width"}
+      LP: {apex: -0.39846, middle: -0.386502, time: 0.52}
+      CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "k":
       ULH: {apex: 5.48011, middle: 4.992, time: 0.44, rule: "anger.opening"}
       LLH: {apex: 9.7424, middle: 8.87464, time: 0.44, rule: "anger.opening"}
@@ -2007,12 +2007,12 @@ vowels:
       LP: {apex: -0.42346, middle: -0.361502, time: 0.371}
       CR: {apex: 1.0, middle: 0.8, time: 0.514}
     "ç":
-      ULH: {apex: 5.7338, middle: 5.172, time: 0.429, rule: "anger.opening"}
-      LLH: {apex: 10.1934, middle: 9.19464, time: 0.429, rule: "anger.opening"}
-      JAW: {apex: 18.9734, middle: 17.1659, time: 0.429, rule: "anger.opening"}
-      LW: {apex: -1.09629, middle: -1.4641, time: 0.457, rule: "anger.width"}
-      UP: {apex: 0.131714, middle: 0.094603, time: 0.486, rule: "anger.width"}
-      LP: {apex: 0.160811, middle: 0.363499, time: 0.371}
+      ULH: {apex: 5.35742, middle: 4.74, time: 0.429, rule: "anger.opening"}
+      LLH: {apex: 9.52432, middle: 8.42664, time: 0.429, rule: "anger.opening"}
+      JAW: {apex: 18.0272, middle: 15.6699, time: 0.429, rule: "anger.opening"}
+      LW: {apex: 1.76852, middle: 1.7309, time: 0.457, rule: "anger.width"}
+      UP: {apex: -0.826867, middle: -0.699897, time: 0.486, rule: "anger.width"}
+      LP: {apex: -0.42346, middle: -0.361502, time: 0.371}
       CR: {apex: 1.0, middle: 0.8, time: 0.514}
     "ɡ":
       ULH: {apex: 5.48011, middle: 4.992, time: 0.44, rule: "anger.opening"}
@@ -2072,13 +2072,13 @@ vowels:
       LP: {apex: -0.39846, middle: -0.386502, time: 0.52}
       CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "j":
-      ULH: {apex: 4.93538, middle: 3.41772, time: 0.583, rule: "anger.opening"}
-      LLH: {apex: 8.774, middle: 6.07594, time: 0.583, rule: "anger.opening"}
-      JAW: {apex: 16.1353, middle: 13.1842, time: 0.583, rule: "anger.opening"}
-      LW: {apex: -1.87794, middle: -2.0716, time: 0.25, rule: "anger.width"}
-      UP: {apex: 0.112127, middle: 0.350101, time: 0.55, rule: "anger.width"}
-      LP: {apex: 0.269533, middle: 0.548498, time: 0.417}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 5.48011, middle: 4.992, time: 0.44, rule: "anger.opening"}
+      LLH: {apex: 9.7424, middle: 8.87464, time: 0.44, rule: "anger.opening"}
+      JAW: {apex: 18.4362, middle: 17.0299, time: 0.44, rule: "anger.opening"}
+      LW: {apex: 1.86973, middle: 2.0225, time: 0.32, rule: "anger.width"}
+      UP: {apex: -0.756867, middle: -0.734897, time: 0.48, rule: "anger.width"}
+      LP: {apex: -0.39846, middle: -0.386502, time: 0.52}
+      CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "k":
       ULH: {apex: 5.48011, middle: 4.992, time: 0.44, rule: "anger.opening"}
       LLH: {apex: 9.7424, middle: 8.87464, time: 0.44, rule: "anger.opening"}
@@ -2176,12 +2176,12 @@ vowels:
       LP: {apex: -0.42346, middle: -0.361502, time: 0.371}
       CR: {apex: 1.0, middle: 0.8, time: 0.514}
     "ç":
-      ULH: {apex: 5.7338, middle: 5.172, time: 0.429, rule: "anger.opening"}
-      LLH: {apex: 10.1934, middle: 9.19464, time: 0.429, rule: "anger.opening"}
-      JAW: {apex: 18.9734, middle: 17.1659, time: 0.429, rule: "anger.opening"}
-      LW: {apex: -1.09629, middle: -1.4641, time: 0.457, rule: "anger.width"}
-      UP: {apex: 0.131714, middle: 0.094603, time: 0.486, rule: "anger.width"}
-      LP: {apex: 0.160811, middle: 0.363499, time: 0.371}
+      ULH: {apex: 5.35742, middle: 4.74, time: 0.429, rule: "anger.opening"}
+      LLH: {apex: 9.52432, middle: 8.42664, time: 0.429, rule: "anger.opening"}
+      JAW: {apex: 18.0272, middle: 15.6699, time: 0.429, rule: "anger.opening"}
+      LW: {apex: 1.76852, middle: 1.7309, time: 0.457, rule: "anger.width"}
+      UP: {apex: -0.826867, middle: -0.699897, time: 0.486, rule: "anger.width"}
+      LP: {apex: -0.42346, middle: -0.361502, time: 0.371}
       CR: {apex: 1.0, middle: 0.8, time: 0.514}
     "ɡ":
       ULH: {apex: 5.48011, middle: 4.992, time: 0.44, rule: "anger.opening"}
@@ -2241,12 +2241,12 @@ vowels:
       LP: {apex: 0.582055, middle: 0.5435, time: 0.8}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "j":
-      ULH: {apex: 4.64825, middle: 3.72972, time: 0.2, rule: "anger.opening"}
-      LLH: {apex: 8.26352, middle: 6.63062, time: 0.2, rule: "anger.opening"}
-      JAW: {apex: 14.9638, middle: 12.3342, time: 0.2, rule: "anger.opening"}
-      LW: {apex: -2.91208, middle: -3.1066, time: 0.45, rule: "anger.width"}
-      UP: {apex: 1.08208, middle: 1.2251, time: 0.8, rule: "anger.width"}
-      LP: {apex: 0.800296, middle: 0.973499, time: 0.75}
+      ULH: {apex: 5.1361, middle: 3.978, time: 0.5, rule: "anger.opening"}
+      LLH: {apex: 9.1308, middle: 7.072, time: 0.5, rule: "anger.opening"}
+      JAW: {apex: 17.1159, middle: 14.2079, time: 0.5, rule: "anger.opening"}
+      LW: {apex: -0.99991, middle: -0.9385, time: 0.5, rule: "anger.width"}
+      UP: {apex: 0.50237, middle: 0.434101, time: 0.625, rule: "anger.width"}
+      LP: {apex: 0.582055, middle: 0.5435, time: 0.8}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "k":
       ULH: {apex: 5.1361, middle: 3.978, time: 0.5, rule: "anger.opening"}
@@ -2345,13 +2345,13 @@ vowels:
       LP: {apex: 0.516331, middle: 0.555997, time: 0.667}
       CR: {apex: 1.0, middle: 0.8, time: 0.515}
     "ç":
-      ULH: {apex: 5.06364, middle: 4.0788, time: 0.588, rule: "anger.opening"}
-      LLH: {apex: 9.002, middle: 7.2512, time: 0.588, rule: "anger.opening"}
-      JAW: {apex: 16.22, middle: 13.6299, time: 0.588, rule: "anger.opening"}
-      LW: {apex: -1.92001, middle: -2.2291, time: 0.294, rule: "anger.width"}
-      UP: {apex: 0.694333, middle: 1.0536, time: 0.235, rule: "anger.width"}
-      LP: {apex: 0.593874, middle: 0.803497, time: 0.441}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 4.66622, middle: 4.044, time: 0.455, rule: "anger.opening"}
+      LLH: {apex: 8.29552, middle: 7.18934, time: 0.455, rule: "anger.opening"}
+      JAW: {apex: 14.8359, middle: 12.9669, time: 0.455, rule: "anger.opening"}
+      LW: {apex: -1.00315, middle: -0.8791, time: 0.727, rule: "anger.width"}
+      UP: {apex: 0.652394, middle: 0.784103, time: 0.606, rule: "anger.width"}
+      LP: {apex: 0.516331, middle: 0.555997, time: 0.667}
+      CR: {apex: 1.0, middle: 0.8, time: 0.515}
     "ɡ":
       ULH: {apex: 5.1361, middle: 3.978, time: 0.5, rule: "anger.opening"}
       LLH: {apex: 9.1308, middle: 7.072, time: 0.5, rule: "anger.opening"}
@@ -2831,116 +2831,116 @@ consonants:
       CR: {apex: 1.0, time: 0.533}
   "j":
     "a":
-      ULH: {apex: 1.8903, time: 0.5, rule: "anger.opening"}
-      LLH: {apex: 3.36054, time: 0.5, rule: "anger.opening"}
-      JAW: {apex: 6.13624, time: 0.5, rule: "anger.opening"}
-      LW: {apex: -3.10515, time: 0.5, rule: "anger.width"}
-      UP: {apex: 0.604983, time: 0.111, rule: "anger.width"}
-      LP: {apex: 0.636318, time: 0.111}
+      ULH: {apex: 3.05544, time: 0.5, rule: "anger.opening"}
+      LLH: {apex: 5.4319, time: 0.5, rule: "anger.opening"}
+      JAW: {apex: 11.5248, time: 0.5, rule: "anger.opening"}
+      LW: {apex: 1.5188, time: 0.5, rule: "anger.width"}
+      UP: {apex: -0.506387, time: 0.375, rule: "anger.width"}
+      LP: {apex: -0.240406, time: 0.375}
       CR: {apex: 1.0, time: 0.5}
     "e":
-      ULH: {apex: 1.46486, time: 0.5, rule: "anger.opening"}
-      LLH: {apex: 2.60419, time: 0.5, rule: "anger.opening"}
-      JAW: {apex: 5.66033, time: 0.5, rule: "anger.opening"}
-      LW: {apex: -2.8462, time: 0.643, rule: "anger.width"}
-      UP: {apex: 0.544041, time: 0.5, rule: "anger.width"}
-      LP: {apex: 0.594557, time: 0.5}
+      ULH: {apex: 2.92186, time: 0.6, rule: "anger.opening"}
+      LLH: {apex: 5.19441, time: 0.6, rule: "anger.opening"}
+      JAW: {apex: 11.0851, time: 0.6, rule: "anger.opening"}
+      LW: {apex: 2.0906, time: 0.7, rule: "anger.width"}
+      UP: {apex: -0.97849, time: 0.7, rule: "anger.width"}
+      LP: {apex: -0.564156, time: 0.7}
       CR: {apex: 1.0, time: 0.5}
     "i":
-      ULH: {apex: 1.03942, time: 0.5, rule: "anger.opening"}
-      LLH: {apex: 1.84786, time: 0.5, rule: "anger.opening"}
-      JAW: {apex: 5.18441, time: 0.5, rule: "anger.opening"}
-      LW: {apex: -2.58724, time: 0.643, rule: "anger.width"}
-      UP: {apex: 0.4831, time: 0.5, rule: "anger.width"}
-      LP: {apex: 0.552796, time: 0.5}
+      ULH: {apex: 2.78826, time: 0.6, rule: "anger.opening"}
+      LLH: {apex: 4.95692, time: 0.6, rule: "anger.opening"}
+      JAW: {apex: 10.6455, time: 0.6, rule: "anger.opening"}
+      LW: {apex: 2.6624, time: 0.7, rule: "anger.width"}
+      UP: {apex: -1.45059, time: 0.7, rule: "anger.width"}
+      LP: {apex: -0.887905, time: 0.7}
       CR: {apex: 1.0, time: 0.5}
     "o":
-      ULH: {apex: 1.47862, time: 0.533, rule: "anger.opening"}
-      LLH: {apex: 2.62864, time: 0.533, rule: "anger.opening"}
-      JAW: {apex: 5.61852, time: 0.533, rule: "anger.opening"}
-      LW: {apex: -3.52057, time: 0.733, rule: "anger.width"}
-      UP: {apex: 1.38709, time: 0.667, rule: "anger.width"}
-      LP: {apex: 1.07853, time: 0.867}
+      ULH: {apex: 2.5469, time: 0.533, rule: "anger.opening"}
+      LLH: {apex: 4.52784, time: 0.533, rule: "anger.opening"}
+      JAW: {apex: 9.07893, time: 0.533, rule: "anger.opening"}
+      LW: {apex: -0.96092, time: 0.267, rule: "anger.width"}
+      UP: {apex: 0.294689, time: 0.8, rule: "anger.width"}
+      LP: {apex: 0.379409, time: 0.8}
       CR: {apex: 1.0, time: 0.533}
     "y":
-      ULH: {apex: 1.03942, time: 0.5, rule: "anger.opening"}
-      LLH: {apex: 1.84786, time: 0.5, rule: "anger.opening"}
-      JAW: {apex: 5.18441, time: 0.5, rule: "anger.opening"}
-      LW: {apex: -2.58724, time: 0.643, rule: "anger.width"}
-      UP: {apex: 0.4831, time: 0.5, rule: "anger.width"}
-      LP: {apex: 0.552796, time: 0.5}
+      ULH: {apex: 2.78826, time: 0.6, rule: "anger.opening"}
+      LLH: {apex: 4.95692, time: 0.6, rule: "anger.opening"}
+      JAW: {apex: 10.6455, time: 0.6, rule: "anger.opening"}
+      LW: {apex: 2.6624, time: 0.7, rule: "anger.width"}
+      UP: {apex: -1.45059, time: 0.7, rule: "anger.width"}
+      LP: {apex: -0.887905, time: 0.7}
       CR: {apex: 1.0, time: 0.5}
     "ø":
-      ULH: {apex: 1.46486, time: 0.5, rule: "anger.opening"}
-      LLH: {apex: 2.60419, time: 0.5, rule: "anger.opening"}
-      JAW: {apex: 5.66033, time: 0.5, rule: "anger.opening"}
-      LW: {apex: -2.8462, time: 0.643, rule: "anger.width"}
-      UP: {apex: 0.544041, time: 0.5, rule: "anger.width"}
-      LP: {apex: 0.594557, time: 0.5}
+      ULH: {apex: 2.92186, time: 0.6, rule: "anger.opening"}
+      LLH: {apex: 5.19441, time: 0.6, rule: "anger.opening"}
+      JAW: {apex: 11.0851, time: 0.6, rule: "anger.opening"}
+      LW: {apex: 2.0906, time: 0.7, rule: "anger.width"}
+      UP: {apex: -0.97849, time: 0.7, rule: "anger.width"}
+      LP: {apex: -0.564156, time: 0.7}
       CR: {apex: 1.0, time: 0.5}
     "œ":
-      ULH: {apex: 1.8903, time: 0.5, rule: "anger.opening"}
-      LLH: {apex: 3.36054, time: 0.5, rule: "anger.opening"}
-      JAW: {apex: 6.13624, time: 0.5, rule: "anger.opening"}
-      LW: {apex: -3.10515, time: 0.5, rule: "anger.width"}
-      UP: {apex: 0.604983, time: 0.111, rule: "anger.width"}
-      LP: {apex: 0.636318, time: 0.111}
+      ULH: {apex: 3.05544, time: 0.5, rule: "anger.opening"}
+      LLH: {apex: 5.4319, time: 0.5, rule: "anger.opening"}
+      JAW: {apex: 11.5248, time: 0.5, rule: "anger.opening"}
+      LW: {apex: 1.5188, time: 0.5, rule: "anger.width"}
+      UP: {apex: -0.506387, time: 0.375, rule: "anger.width"}
+      LP: {apex: -0.240406, time: 0.375}
       CR: {apex: 1.0, time: 0.5}
     "ɑ":
-      ULH: {apex: 1.8903, time: 0.5, rule: "anger.opening"}
-      LLH: {apex: 3.36054, time: 0.5, rule: "anger.opening"}
-      JAW: {apex: 6.13624, time: 0.5, rule: "anger.opening"}
-      LW: {apex: -3.10515, time: 0.5, rule: "anger.width"}
-      UP: {apex: 0.604983, time: 0.111, rule: "anger.width"}
-      LP: {apex: 0.636318, time: 0.111}
+      ULH: {apex: 3.05544, time: 0.5, rule: "anger.opening"}
+      LLH: {apex: 5.4319, time: 0.5, rule: "anger.opening"}
+      JAW: {apex: 11.5248, time: 0.5, rule: "anger.opening"}
+      LW: {apex: 1.5188, time: 0.5, rule: "anger.width"}
+      UP: {apex: -0.506387, time: 0.375, rule: "anger.width"}
+      LP: {apex: -0.240406, time: 0.375}
       CR: {apex: 1.0, time: 0.5}
     "ɔ":
-      ULH: {apex: 1.47862, time: 0.533, rule: "anger.opening"}
-      LLH: {apex: 2.62864, time: 0.533, rule: "anger.opening"}
-      JAW: {apex: 5.61852, time: 0.533, rule: "anger.opening"}
-      LW: {apex: -3.52057, time: 0.733, rule: "anger.width"}
-      UP: {apex: 1.38709, time: 0.667, rule: "anger.width"}
-      LP: {apex: 1.07853, time: 0.867}
+      ULH: {apex: 2.5469, time: 0.533, rule: "anger.opening"}
+      LLH: {apex: 4.52784, time: 0.533, rule: "anger.opening"}
+      JAW: {apex: 9.07893, time: 0.533, rule: "anger.opening"}
+      LW: {apex: -0.96092, time: 0.267, rule: "anger.width"}
+      UP: {apex: 0.294689, time: 0.8, rule: "anger.width"}
+      LP: {apex: 0.379409, time: 0.8}
       CR: {apex: 1.0, time: 0.533}
     "ə":
-      ULH: {apex: 1.46486, time: 0.5, rule: "anger.opening"}
-      LLH: {apex: 2.60419, time: 0.5, rule: "anger.opening"}
-      JAW: {apex: 5.66033, time: 0.5, rule: "anger.opening"}
-      LW: {apex: -2.8462, time: 0.643, rule: "anger.width"}
-      UP: {apex: 0.544041, time: 0.5, rule: "anger.width"}
-      LP: {apex: 0.594557, time: 0.5}
+      ULH: {apex: 2.92186, time: 0.6, rule: "anger.opening"}
+      LLH: {apex: 5.19441, time: 0.6, rule: "anger.opening"}
+      JAW: {apex: 11.0851, time: 0.6, rule: "anger.opening"}
+      LW: {apex: 2.0906, time: 0.7, rule: "anger.width"}
+      UP: {apex: -0.97849, time: 0.7, rule: "anger.width"}
+      LP: {apex: -0.564156, time: 0.7}
       CR: {apex: 1.0, time: 0.5}
     "ɛ":
-      ULH: {apex: 1.8903, time: 0.5, rule: "anger.opening"}
-      LLH: {apex: 3.36054, time: 0.5, rule: "anger.opening"}
-      JAW: {apex: 6.13624, time: 0.5, rule: "anger.opening"}
-      LW: {apex: -3.10515, time: 0.5, rule: "anger.width"}
-      UP: {apex: 0.604983, time: 0.111, rule: "anger.width"}
-      LP: {apex: 0.636318, time: 0.111}
+      ULH: {apex: 3.05544, time: 0.5, rule: "anger.opening"}
+      LLH: {apex: 5.4319, time: 0.5, rule: "anger.opening"}
+      JAW: {apex: 11.5248, time: 0.5, rule: "anger.opening"}
+      LW: {apex: 1.5188, time: 0.5, rule: "anger.width"}
+      UP: {apex: -0.506387, time: 0.375, rule: "anger.width"}
+      LP: {apex: -0.240406, time: 0.375}
       CR: {apex: 1.0, time: 0.5}
     "ɜ":
-      ULH: {apex: 1.8903, time: 0.5, rule: "anger.opening"}
-      LLH: {apex: 3.36054, time: 0.5, rule: "anger.opening"}
-      JAW: {apex: 6.13624, time: 0.5, rule: "anger.opening"}
-      LW: {apex: -3.10515, time: 0.5, rule: "anger.width"}
-      UP: {apex: 0.604983, time: 0.111, rule: "anger.width"}
-      LP: {apex: 0.636318, time: 0.111}
+      ULH: {apex: 3.05544, time: 0.5, rule: "anger.opening"}
+      LLH: {apex: 5.4319, time: 0.5, rule: "anger.opening"}
+      JAW: {apex: 11.5248, time: 0.5, rule: "anger.opening"}
+      LW: {apex: 1.5188, time: 0.5, rule: "anger.width"}
+      UP: {apex: -0.506387, time: 0.375, rule: "anger.width"}
+      LP: {apex: -0.240406, time: 0.375}
       CR: {apex: 1.0, time: 0.5}
     "ɪ":
-      ULH: {apex: 1.46486, time: 0.5, rule: "anger.opening"}
-      LLH: {apex: 2.60419, time: 0.5, rule: "anger.opening"}
-      JAW: {apex: 5.66033, time: 0.5, rule: "anger.opening"}
-      LW: {apex: -2.8462, time: 0.643, rule: "anger.width"}
-      UP: {apex: 0.544041, time: 0.5, rule: "anger.width"}
-      LP: {apex: 0.594557, time: 0.5}
+      ULH: {apex: 2.92186, time: 0.6, rule: "anger.opening"}
+      LLH: {apex: 5.19441, time: 0.6, rule: "anger.opening"}
+      JAW: {apex: 11.0851, time: 0.6, rule: "anger.opening"}
+      LW: {apex: 2.0906, time: 0.7, rule: "anger.width"}
+      UP: {apex: -0.97849, time: 0.7, rule: "anger.width"}
+      LP: {apex: -0.564156, time: 0.7}
       CR: {apex: 1.0, time: 0.5}
     "ʊ":
-      ULH: {apex: 1.47862, time: 0.533, rule: "anger.opening"}
-      LLH: {apex: 2.62864, time: 0.533, rule: "anger.opening"}
-      JAW: {apex: 5.61852, time: 0.533, rule: "anger.opening"}
-      LW: {apex: -3.52057, time: 0.733, rule: "anger.width"}
-      UP: {apex: 1.38709, time: 0.667, rule: "anger.width"}
-      LP: {apex: 1.07853, time: 0.867}
+      ULH: {apex: 2.5469, time: 0.533, rule: "anger.opening"}
+      LLH: {apex: 4.52784, time: 0.533, rule: "anger.opening"}
+      JAW: {apex: 9.07893, time: 0.533, rule: "anger.opening"}
+      LW: {apex: -0.96092, time: 0.267, rule: "anger.width"}
+      UP: {apex: 0.294689, time: 0.8, rule: "anger.width"}
+      LP: {apex: 0.379409, time: 0.8}
       CR: {apex: 1.0, time: 0.533}
   "k":
     "a":
@@ -4187,117 +4187,117 @@ consonants:
       CR: {apex: 1.0, time: 0.4}
   "ç":
     "a":
-      ULH: {apex: 1.93638, time: 0.5, rule: "anger.opening"}
-      LLH: {apex: 3.44245, time: 0.5, rule: "anger.opening"}
-      JAW: {apex: 6.73436, time: 0.5, rule: "anger.opening"}
-      LW: {apex: -1.86918, time: 0.5, rule: "anger.width"}
-      UP: {apex: 1.37758, time: 0.45, rule: "anger.width"}
-      LP: {apex: 0.954907, time: 0.45}
+      ULH: {apex: 1.97196, time: 0.5, rule: "anger.opening"}
+      LLH: {apex: 3.50571, time: 0.5, rule: "anger.opening"}
+      JAW: {apex: 8.35894, time: 0.5, rule: "anger.opening"}
+      LW: {apex: 1.55873, time: 0.417, rule: "anger.width"}
+      UP: {apex: -0.247387, time: 0.667, rule: "anger.width"}
+      LP: {apex: -0.050406, time: 0.667}
       CR: {apex: 1.0, time: 0.5}
     "e":
-      ULH: {apex: 1.92219, time: 0.5, rule: "anger.opening"}
-      LLH: {apex: 3.41724, time: 0.5, rule: "anger.opening"}
-      JAW: {apex: 7.0725, time: 0.5, rule: "anger.opening"}
-      LW: {apex: -1.90761, time: 0.571, rule: "anger.width"}
-      UP: {apex: 1.16731, time: 0.571, rule: "anger.width"}
-      LP: {apex: 0.928074, time: 0.571}
+      ULH: {apex: 1.71421, time: 0.5, rule: "anger.opening"}
+      LLH: {apex: 3.04749, time: 0.5, rule: "anger.opening"}
+      JAW: {apex: 7.51436, time: 0.5, rule: "anger.opening"}
+      LW: {apex: 1.89559, time: 0.3, rule: "anger.width"}
+      UP: {apex: -0.537895, time: 0.5, rule: "anger.width"}
+      LP: {apex: -0.281916, time: 0.5}
       CR: {apex: 1.0, time: 0.5}
     "i":
-      ULH: {apex: 1.90801, time: 0.5, rule: "anger.opening"}
-      LLH: {apex: 3.39202, time: 0.5, rule: "anger.opening"}
-      JAW: {apex: 7.41063, time: 0.5, rule: "anger.opening"}
-      LW: {apex: -1.94604, time: 0.571, rule: "anger.width"}
-      UP: {apex: 0.95704, time: 0.571, rule: "anger.width"}
-      LP: {apex: 0.901241, time: 0.571}
+      ULH: {apex: 1.45646, time: 0.5, rule: "anger.opening"}
+      LLH: {apex: 2.58926, time: 0.5, rule: "anger.opening"}
+      JAW: {apex: 6.66977, time: 0.5, rule: "anger.opening"}
+      LW: {apex: 2.23246, time: 0.3, rule: "anger.width"}
+      UP: {apex: -0.828403, time: 0.5, rule: "anger.width"}
+      LP: {apex: -0.513427, time: 0.5}
       CR: {apex: 1.0, time: 0.5}
     "o":
-      ULH: {apex: 1.99418, time: 0.5, rule: "anger.opening"}
-      LLH: {apex: 3.54521, time: 0.5, rule: "anger.opening"}
-      JAW: {apex: 5.97944, time: 0.5, rule: "anger.opening"}
-      LW: {apex: -2.62289, time: 0.5, rule: "anger.width"}
-      UP: {apex: 1.83368, time: 0.5, rule: "anger.width"}
-      LP: {apex: 1.2117, time: 0.5}
-      CR: {apex: 1.0, time: 0.5}
+      ULH: {apex: 2.09453, time: 0.35, rule: "anger.opening"}
+      LLH: {apex: 3.72362, time: 0.35, rule: "anger.opening"}
+      JAW: {apex: 7.37407, time: 0.35, rule: "anger.opening"}
+      LW: {apex: -0.97443, time: 0.7, rule: "anger.width"}
+      UP: {apex: 0.866497, time: 0.55, rule: "anger.width"}
+      LP: {apex: 0.609046, time: 0.55}
+      CR: {apex: 1.0, time: 0.4}
     "y":
-      ULH: {apex: 1.90801, time: 0.5, rule: "anger.opening"}
-      LLH: {apex: 3.39202, time: 0.5, rule: "anger.opening"}
-      JAW: {apex: 7.41063, time: 0.5, rule: "anger.opening"}
-      LW: {apex: -1.94604, time: 0.571, rule: "anger.width"}
-      UP: {apex: 0.95704, time: 0.571, rule: "anger.width"}
-      LP: {apex: 0.901241, time: 0.571}
+      ULH: {apex: 1.45646, time: 0.5, rule: "anger.opening"}
+      LLH: {apex: 2.58926, time: 0.5, rule: "anger.opening"}
+      JAW: {apex: 6.66977, time: 0.5, rule: "anger.opening"}
+      LW: {apex: 2.23246, time: 0.3, rule: "anger.width"}
+      UP: {apex: -0.828403, time: 0.5, rule: "anger.width"}
+      LP: {apex: -0.513427, time: 0.5}
       CR: {apex: 1.0, time: 0.5}
     "ø":
-      ULH: {apex: 1.92219, time: 0.5, rule: "anger.opening"}
-      LLH: {apex: 3.41724, time: 0.5, rule: "anger.opening"}
-      JAW: {apex: 7.0725, time: 0.5, rule: "anger.opening"}
-      LW: {apex: -1.90761, time: 0.571, rule: "anger.width"}
-      UP: {apex: 1.16731, time: 0.571, rule: "anger.width"}
-      LP: {apex: 0.928074, time: 0.571}
+      ULH: {apex: 1.71421, time: 0.5, rule: "anger.opening"}
+      LLH: {apex: 3.04749, time: 0.5, rule: "anger.opening"}
+      JAW: {apex: 7.51436, time: 0.5, rule: "anger.opening"}
+      LW: {apex: 1.89559, time: 0.3, rule: "anger.width"}
+      UP: {apex: -0.537895, time: 0.5, rule: "anger.width"}
+      LP: {apex: -0.281916, time: 0.5}
       CR: {apex: 1.0, time: 0.5}
     "œ":
-      ULH: {apex: 1.93638, time: 0.5, rule: "anger.opening"}
-      LLH: {apex: 3.44245, time: 0.5, rule: "anger.opening"}
-      JAW: {apex: 6.73436, time: 0.5, rule: "anger.opening"}
-      LW: {apex: -1.86918, time: 0.5, rule: "anger.width"}
-      UP: {apex: 1.37758, time: 0.45, rule: "anger.width"}
-      LP: {apex: 0.954907, time: 0.45}
+      ULH: {apex: 1.97196, time: 0.5, rule: "anger.opening"}
+      LLH: {apex: 3.50571, time: 0.5, rule: "anger.opening"}
+      JAW: {apex: 8.35894, time: 0.5, rule: "anger.opening"}
+      LW: {apex: 1.55873, time: 0.417, rule: "anger.width"}
+      UP: {apex: -0.247387, time: 0.667, rule: "anger.width"}
+      LP: {apex: -0.050406, time: 0.667}
       CR: {apex: 1.0, time: 0.5}
     "ɑ":
-      ULH: {apex: 1.93638, time: 0.5, rule: "anger.opening"}
-      LLH: {apex: 3.44245, time: 0.5, rule: "anger.opening"}
-      JAW: {apex: 6.73436, time: 0.5, rule: "anger.opening"}
-      LW: {apex: -1.86918, time: 0.5, rule: "anger.width"}
-      UP: {apex: 1.37758, time: 0.45, rule: "anger.width"}
-      LP: {apex: 0.954907, time: 0.45}
+      ULH: {apex: 1.97196, time: 0.5, rule: "anger.opening"}
+      LLH: {apex: 3.50571, time: 0.5, rule: "anger.opening"}
+      JAW: {apex: 8.35894, time: 0.5, rule: "anger.opening"}
+      LW: {apex: 1.55873, time: 0.417, rule: "anger.width"}
+      UP: {apex: -0.247387, time: 0.667, rule: "anger.width"}
+      LP: {apex: -0.050406, time: 0.667}
       CR: {apex: 1.0, time: 0.5}
     "ɔ":
-      ULH: {apex: 1.99418, time: 0.5, rule: "anger.opening"}
-      LLH: {apex: 3.54521, time: 0.5, rule: "anger.opening"}
-      JAW: {apex: 5.97944, time: 0.5, rule: "anger.opening"}
-      LW: {apex: -2.62289, time: 0.5, rule: "anger.width"}
-      UP: {apex: 1.83368, time: 0.5, rule: "anger.width"}
-      LP: {apex: 1.2117, time: 0.5}
-      CR: {apex: 1.0, time: 0.5}
+      ULH: {apex: 2.09453, time: 0.35, rule: "anger.opening"}
+      LLH: {apex: 3.72362, time: 0.35, rule: "anger.opening"}
+      JAW: {apex: 7.37407, time: 0.35, rule: "anger.opening"}
+      LW: {apex: -0.97443, time: 0.7, rule: "anger.width"}
+      UP: {apex: 0.866497, time: 0.55, rule: "anger.width"}
+      LP: {apex: 0.609046, time: 0.55}
+      CR: {apex: 1.0, time: 0.4}
     "ə":
-      ULH: {apex: 1.92219, time: 0.5, rule: "anger.opening"}
-      LLH: {apex: 3.41724, time: 0.5, rule: "anger.opening"}
-      JAW: {apex: 7.0725, time: 0.5, rule: "anger.opening"}
-      LW: {apex: -1.90761, time: 0.571, rule: "anger.width"}
-      UP: {apex: 1.16731, time: 0.571, rule: "anger.width"}
-      LP: {apex: 0.928074, time: 0.571}
+      ULH: {apex: 1.71421, time: 0.5, rule: "anger.opening"}
+      LLH: {apex: 3.04749, time: 0.5, rule: "anger.opening"}
+      JAW: {apex: 7.51436, time: 0.5, rule: "anger.opening"}
+      LW: {apex: 1.89559, time: 0.3, rule: "anger.width"}
+      UP: {apex: -0.537895, time: 0.5, rule: "anger.width"}
+      LP: {apex: -0.281916, time: 0.5}
       CR: {apex: 1.0, time: 0.5}
     "ɛ":
-      ULH: {apex: 1.93638, time: 0.5, rule: "anger.opening"}
-      LLH: {apex: 3.44245, time: 0.5, rule: "anger.opening"}
-      JAW: {apex: 6.73436, time: 0.5, rule: "anger.opening"}
-      LW: {apex: -1.86918, time: 0.5, rule: "anger.width"}
-      UP: {apex: 1.37758, time: 0.45, rule: "anger.width"}
-      LP: {apex: 0.954907, time: 0.45}
+      ULH: {apex: 1.97196, time: 0.5, rule: "anger.opening"}
+      LLH: {apex: 3.50571, time: 0.5, rule: "anger.opening"}
+      JAW: {apex: 8.35894, time: 0.5, rule: "anger.opening"}
+      LW: {apex: 1.55873, time: 0.417, rule: "anger.width"}
+      UP: {apex: -0.247387, time: 0.667, rule: "anger.width"}
+      LP: {apex: -0.050406, time: 0.667}
       CR: {apex: 1.0, time: 0.5}
     "ɜ":
-      ULH: {apex: 1.93638, time: 0.5, rule: "anger.opening"}
-      LLH: {apex: 3.44245, time: 0.5, rule: "anger.opening"}
-      JAW: {apex: 6.73436, time: 0.5, rule: "anger.opening"}
-      LW: {apex: -1.86918, time: 0.5, rule: "anger.width"}
-      UP: {apex: 1.37758, time: 0.45, rule: "anger.width"}
-      LP: {apex: 0.954907, time: 0.45}
+      ULH: {apex: 1.97196, time: 0.5, rule: "anger.opening"}
+      LLH: {apex: 3.50571, time: 0.5, rule: "anger.opening"}
+      JAW: {apex: 8.35894, time: 0.5, rule: "anger.opening"}
+      LW: {apex: 1.55873, time: 0.417, rule: "anger.width"}
+      UP: {apex: -0.247387, time: 0.667, rule: "anger.width"}
+      LP: {apex: -0.050406, time: 0.667}
       CR: {apex: 1.0, time: 0.5}
     "ɪ":
-      ULH: {apex: 1.92219, time: 0.5, rule: "anger.opening"}
-      LLH: {apex: 3.41724, time: 0.5, rule: "anger.opening"}
-      JAW: {apex: 7.0725, time: 0.5, rule: "anger.opening"}
-      LW: {apex: -1.90761, time: 0.571, rule: "anger.width"}
-      UP: {apex: 1.16731, time: 0.571, rule: "anger.width"}
-      LP: {apex: 0.928074, time: 0.571}
+      ULH: {apex: 1.71421, time: 0.5, rule: "anger.opening"}
+      LLH: {apex: 3.04749, time: 0.5, rule: "anger.opening"}
+      JAW: {apex: 7.51436, time: 0.5, rule: "anger.opening"}
+      LW: {apex: 1.89559, time: 0.3, rule: "anger.width"}
+      UP: {apex: -0.537895, time: 0.5, rule: "anger.width"}
+      LP: {apex: -0.281916, time: 0.5}
       CR: {apex: 1.0, time: 0.5}
     "ʊ":
-      ULH: {apex: 1.99418, time: 0.5, rule: "anger.opening"}
-      LLH: {apex: 3.54521, time: 0.5, rule: "anger.opening"}
-      JAW: {apex: 5.97944, time: 0.5, rule: "anger.opening"}
-      LW: {apex: -2.62289, time: 0.5, rule: "anger.width"}
-      UP: {apex: 1.83368, time: 0.5, rule: "anger.width"}
-      LP: {apex: 1.2117, time: 0.5}
-      CR: {apex: 1.0, time: 0.5}
+      ULH: {apex: 2.09453, time: 0.35, rule: "anger.opening"}
+      LLH: {apex: 3.72362, time: 0.35, rule: "anger.opening"}
+      JAW: {apex: 7.37407, time: 0.35, rule: "anger.opening"}
+      LW: {apex: -0.97443, time: 0.7, rule: "anger.width"}
+      UP: {apex: 0.866497, time: 0.55, rule: "anger.width"}
+      LP: {apex: 0.609046, time: 0.55}
+      CR: {apex: 1.0, time: 0.4}
   "ɡ":
     "a":
       ULH: {apex: 3.05544, time: 0.5, rule: "anger.opening"}

@@ -44,12 +44,12 @@ vowels:
       LP: {apex: 0.195613, middle: 0.143499, time: 0.5, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
     "j":
-      ULH: {apex: 8.08867, middle: 6.36273, time: 0.6, rule: "disgust.lips"}
-      LLH: {apex: 7.84356, middle: 6.16992, time: 0.6, rule: "disgust.lips"}
-      JAW: {apex: 17.8323, middle: 15.0931, time: 0.6, rule: "disgust.lips"}
-      LW: {apex: -2.428, middle: -2.6766, time: 0.32}
-      UP: {apex: 0.258281, middle: 0.422103, time: 0.72}
-      LP: {apex: 0.436318, middle: 0.7035, time: 0.26, rule: "disgust.lower_lip"}
+      ULH: {apex: 9.45416, middle: 8.25, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 9.1677, middle: 7.99998, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 21.247, middle: 19.0682, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.03906, middle: 1.2366, time: 0.4}
+      UP: {apex: -0.262744, middle: -0.284897, time: 0.5}
+      LP: {apex: 0.195613, middle: 0.143499, time: 0.5, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
     "k":
       ULH: {apex: 9.45416, middle: 8.25, time: 0.5, rule: "disgust.lips"}
@@ -148,13 +148,13 @@ vowels:
       LP: {apex: 0.145613, middle: 0.193499, time: 0.8, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
     "ç":
-      ULH: {apex: 9.43336, middle: 8.151, time: 0.514, rule: "disgust.lips"}
-      LLH: {apex: 9.14748, middle: 7.90398, time: 0.514, rule: "disgust.lips"}
-      JAW: {apex: 20.3154, middle: 18.3002, time: 0.514, rule: "disgust.lips"}
-      LW: {apex: -1.3037, middle: -1.5516, time: 0.143}
-      UP: {apex: 0.318218, middle: 0.0441035, time: 0.514}
-      LP: {apex: 0.518548, middle: 0.643498, time: 0.514, rule: "disgust.lower_lip"}
-      CR: {apex: 0.7, middle: 0.5, time: 0.514, rule: "disgust.lower_lip"}
+      ULH: {apex: 8.93511, middle: 7.491, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 8.66436, middle: 7.26402, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 20.3059, middle: 17.2762, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.21257, middle: 1.3284, time: 0.3}
+      UP: {apex: -0.402744, middle: -0.214897, time: 0.8}
+      LP: {apex: 0.145613, middle: 0.193499, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
     "ɡ":
       ULH: {apex: 9.45416, middle: 8.25, time: 0.5, rule: "disgust.lips"}
       LLH: {apex: 9.1677, middle: 7.99998, time: 0.5, rule: "disgust.lips"}
@@ -213,13 +213,13 @@ vowels:
       LP: {apex: -0.09846, middle: -0.086502, time: 0.52, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, middle: 0.5, time: 0.52, rule: "disgust.lower_lip"}
     "j":
-      ULH: {apex: 6.78614, middle: 4.69937, time: 0.583, rule: "disgust.lips"}
-      LLH: {apex: 6.5805, middle: 4.55696, time: 0.583, rule: "disgust.lips"}
-      JAW: {apex: 15.1862, middle: 12.4086, time: 0.583, rule: "disgust.lips"}
-      LW: {apex: -2.07794, middle: -2.2716, time: 0.25}
-      UP: {apex: 0.212127, middle: 0.450101, time: 0.55}
-      LP: {apex: 0.569533, middle: 0.848498, time: 0.417, rule: "disgust.lower_lip"}
-      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+      ULH: {apex: 7.53515, middle: 6.864, time: 0.44, rule: "disgust.lips"}
+      LLH: {apex: 7.3068, middle: 6.65598, time: 0.44, rule: "disgust.lips"}
+      JAW: {apex: 17.3517, middle: 16.0282, time: 0.44, rule: "disgust.lips"}
+      LW: {apex: 1.66973, middle: 1.8225, time: 0.32}
+      UP: {apex: -0.656867, middle: -0.634897, time: 0.48}
+      LP: {apex: -0.09846, middle: -0.086502, time: 0.52, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.52, rule: "disgust.lower_lip"}
     "k":
       ULH: {apex: 7.53515, middle: 6.864, time: 0.44, rule: "disgust.lips"}
       LLH: {apex: 7.3068, middle: 6.65598, time: 0.44, rule: "disgust.lips"}
@@ -317,12 +317,12 @@ vowels:
       LP: {apex: -0.12346, middle: -0.061502, time: 0.371, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, middle: 0.5, time: 0.514, rule: "disgust.lower_lip"}
     "ç":
-      ULH: {apex: 7.88398, middle: 7.1115, time: 0.429, rule: "disgust.lips"}
-      LLH: {apex: 7.64508, middle: 6.89598, time: 0.429, rule: "disgust.lips"}
-      JAW: {apex: 17.8573, middle: 16.1562, time: 0.429, rule: "disgust.lips"}
-      LW: {apex: -1.29629, middle: -1.6641, time: 0.457}
-      UP: {apex: 0.231714, middle: 0.194603, time: 0.486}
-      LP: {apex: 0.460811, middle: 0.663499, time: 0.371, rule: "disgust.lower_lip"}
+      ULH: {apex: 7.36646, middle: 6.5175, time: 0.429, rule: "disgust.lips"}
+      LLH: {apex: 7.14324, middle: 6.31998, time: 0.429, rule: "disgust.lips"}
+      JAW: {apex: 16.9668, middle: 14.7482, time: 0.429, rule: "disgust.lips"}
+      LW: {apex: 1.56852, middle: 1.5309, time: 0.457}
+      UP: {apex: -0.726867, middle: -0.599897, time: 0.486}
+      LP: {apex: -0.12346, middle: -0.061502, time: 0.371, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, middle: 0.5, time: 0.514, rule: "disgust.lower_lip"}
     "ɡ":
       ULH: {apex: 7.53515, middle: 6.864, time: 0.44, rule: "disgust.lips"}
@@ -382,13 +382,13 @@ vowels:
       LP: {apex: -0.392533, middle: -0.316503, time: 0.52, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, middle: 0.5, time: 0.52, rule: "disgust.lower_lip"}
     "j":
-      ULH: {apex: 5.4836, middle: 3.036, time: 0.583, rule: "disgust.lips"}
-      LLH: {apex: 5.31743, middle: 2.944, time: 0.583, rule: "disgust.lips"}
-      JAW: {apex: 12.54, middle: 9.72416, time: 0.583, rule: "disgust.lips"}
-      LW: {apex: -1.72788, middle: -1.8666, time: 0.25}
-      UP: {apex: 0.165974, middle: 0.478099, time: 0.55}
-      LP: {apex: 0.702748, middle: 0.993497, time: 0.417, rule: "disgust.lower_lip"}
-      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+      ULH: {apex: 5.61615, middle: 5.478, time: 0.44, rule: "disgust.lips"}
+      LLH: {apex: 5.44597, middle: 5.312, time: 0.44, rule: "disgust.lips"}
+      JAW: {apex: 13.4564, middle: 12.9882, time: 0.44, rule: "disgust.lips"}
+      LW: {apex: 2.30041, middle: 2.4084, time: 0.32}
+      UP: {apex: -1.05099, middle: -0.984897, time: 0.48}
+      LP: {apex: -0.392533, middle: -0.316503, time: 0.52, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.52, rule: "disgust.lower_lip"}
     "k":
       ULH: {apex: 5.61615, middle: 5.478, time: 0.44, rule: "disgust.lips"}
       LLH: {apex: 5.44597, middle: 5.312, time: 0.44, rule: "disgust.lips"}
@@ -486,12 +486,12 @@ vowels:
       LP: {apex: -0.392533, middle: -0.316503, time: 0.371, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, middle: 0.5, time: 0.514, rule: "disgust.lower_lip"}
     "ç":
-      ULH: {apex: 6.33459, middle: 6.072, time: 0.429, rule: "disgust.lips"}
-      LLH: {apex: 6.14262, middle: 5.888, time: 0.429, rule: "disgust.lips"}
-      JAW: {apex: 15.3992, middle: 14.0122, time: 0.429, rule: "disgust.lips"}
-      LW: {apex: -1.28887, middle: -1.7766, time: 0.457}
-      UP: {apex: 0.14521, middle: 0.345103, time: 0.486}
-      LP: {apex: 0.403073, middle: 0.683499, time: 0.371, rule: "disgust.lower_lip"}
+      ULH: {apex: 5.79781, middle: 5.544, time: 0.429, rule: "disgust.lips"}
+      LLH: {apex: 5.62212, middle: 5.376, time: 0.429, rule: "disgust.lips"}
+      JAW: {apex: 13.6277, middle: 12.2202, time: 0.429, rule: "disgust.lips"}
+      LW: {apex: 1.92447, middle: 1.7334, time: 0.457}
+      UP: {apex: -1.05099, middle: -0.984897, time: 0.486}
+      LP: {apex: -0.392533, middle: -0.316503, time: 0.371, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, middle: 0.5, time: 0.514, rule: "disgust.lower_lip"}
     "ɡ":
       ULH: {apex: 5.61615, middle: 5.478, time: 0.44, rule: "disgust.lips"}
@@ -551,12 +551,12 @@ vowels:
       LP: {apex: 0.882055, middle: 0.8435, time: 0.8, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
     "j":
-      ULH: {apex: 6.39134, middle: 5.12836, time: 0.2, rule: "disgust.lips"}
-      LLH: {apex: 6.19764, middle: 4.97296, time: 0.2, rule: "disgust.lips"}
-      JAW: {apex: 14.0836, middle: 11.6086, time: 0.2, rule: "disgust.lips"}
-      LW: {apex: -3.11208, middle: -3.3066, time: 0.45}
-      UP: {apex: 1.18208, middle: 1.3251, time: 0.8}
-      LP: {apex: 1.1003, middle: 1.2735, time: 0.75, rule: "disgust.lower_lip"}
+      ULH: {apex: 7.06213, middle: 5.46975, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 6.8481, middle: 5.304, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 16.109, middle: 13.3722, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -1.19991, middle: -1.1385, time: 0.5}
+      UP: {apex: 0.60237, middle: 0.534101, time: 0.625}
+      LP: {apex: 0.882055, middle: 0.8435, time: 0.8, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
     "k":
       ULH: {apex: 7.06213, middle: 5.46975, time: 0.5, rule: "disgust.lips"}
@@ -655,13 +655,13 @@ vowels:
       LP: {apex: 0.816331, middle: 0.855997, time: 0.667, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, middle: 0.5, time: 0.515, rule: "disgust.lower_lip"}
     "ç":
-      ULH: {apex: 6.96251, middle: 5.60835, time: 0.588, rule: "disgust.lips"}
-      LLH: {apex: 6.7515, middle: 5.4384, time: 0.588, rule: "disgust.lips"}
-      JAW: {apex: 15.2659, middle: 12.8282, time: 0.588, rule: "disgust.lips"}
-      LW: {apex: -2.12001, middle: -2.4291, time: 0.294}
-      UP: {apex: 0.794333, middle: 1.1536, time: 0.235}
-      LP: {apex: 0.893874, middle: 1.1035, time: 0.441, rule: "disgust.lower_lip"}
-      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+      ULH: {apex: 6.41605, middle: 5.5605, time: 0.455, rule: "disgust.lips"}
+      LLH: {apex: 6.22164, middle: 5.392, time: 0.455, rule: "disgust.lips"}
+      JAW: {apex: 13.9632, middle: 12.2042, time: 0.455, rule: "disgust.lips"}
+      LW: {apex: -1.20315, middle: -1.0791, time: 0.727}
+      UP: {apex: 0.752394, middle: 0.884103, time: 0.606}
+      LP: {apex: 0.816331, middle: 0.855997, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.515, rule: "disgust.lower_lip"}
     "ɡ":
       ULH: {apex: 7.06213, middle: 5.46975, time: 0.5, rule: "disgust.lips"}
       LLH: {apex: 6.8481, middle: 5.304, time: 0.5, rule: "disgust.lips"}
@@ -720,12 +720,12 @@ vowels:
       LP: {apex: 1.44165, middle: 1.41915, time: 0.8, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
     "j":
-      ULH: {apex: 4.69401, middle: 3.894, time: 0.2, rule: "disgust.lips"}
-      LLH: {apex: 4.55177, middle: 3.776, time: 0.2, rule: "disgust.lips"}
-      JAW: {apex: 10.3349, middle: 8.12416, time: 0.2, rule: "disgust.lips"}
-      LW: {apex: -3.79615, middle: -3.9366, time: 0.45}
-      UP: {apex: 1.89529, middle: 2.00529, time: 0.8}
-      LP: {apex: 1.61785, middle: 1.68915, time: 0.75, rule: "disgust.lower_lip"}
+      ULH: {apex: 4.67011, middle: 2.6895, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.52858, middle: 2.608, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 10.971, middle: 7.67616, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -3.43887, middle: -3.5136, time: 0.5}
+      UP: {apex: 1.32073, middle: 1.21779, time: 0.625}
+      LP: {apex: 1.44165, middle: 1.41915, time: 0.8, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
     "k":
       ULH: {apex: 4.67011, middle: 2.6895, time: 0.5, rule: "disgust.lips"}
@@ -824,13 +824,13 @@ vowels:
       LP: {apex: 1.36834, middle: 1.39665, time: 0.667, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, middle: 0.5, time: 0.515, rule: "disgust.lower_lip"}
     "ç":
-      ULH: {apex: 4.49164, middle: 3.0657, time: 0.588, rule: "disgust.lips"}
-      LLH: {apex: 4.35553, middle: 2.9728, time: 0.588, rule: "disgust.lips"}
-      JAW: {apex: 10.2165, middle: 7.35616, time: 0.588, rule: "disgust.lips"}
-      LW: {apex: -2.93632, middle: -3.3066, time: 0.294}
-      UP: {apex: 1.14341, middle: 2.03679, time: 0.235}
-      LP: {apex: 1.17228, middle: 1.43715, time: 0.441, rule: "disgust.lower_lip"}
-      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+      ULH: {apex: 3.89697, middle: 3.63, time: 0.455, rule: "disgust.lips"}
+      LLH: {apex: 3.77888, middle: 3.52, time: 0.455, rule: "disgust.lips"}
+      JAW: {apex: 7.62052, middle: 7.13216, time: 0.455, rule: "disgust.lips"}
+      LW: {apex: -3.61887, middle: -3.4866, time: 0.727}
+      UP: {apex: 1.71678, middle: 1.78479, time: 0.606}
+      LP: {apex: 1.36834, middle: 1.39665, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.515, rule: "disgust.lower_lip"}
     "ɡ":
       ULH: {apex: 4.67011, middle: 2.6895, time: 0.5, rule: "disgust.lips"}
       LLH: {apex: 4.52858, middle: 2.608, time: 0.5, rule: "disgust.lips"}
@@ -889,12 +889,12 @@ vowels:
       LP: {apex: 0.823849, middle: 0.78915, time: 0.8, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
     "j":
-      ULH: {apex: 6.39134, middle: 5.12836, time: 0.2, rule: "disgust.lips"}
-      LLH: {apex: 6.19764, middle: 4.97296, time: 0.2, rule: "disgust.lips"}
-      JAW: {apex: 14.0836, middle: 11.6086, time: 0.2, rule: "disgust.lips"}
-      LW: {apex: -3.11208, middle: -3.3066, time: 0.45}
-      UP: {apex: 1.06387, middle: 1.19259, time: 0.8}
-      LP: {apex: 1.02027, middle: 1.17615, time: 0.75, rule: "disgust.lower_lip"}
+      ULH: {apex: 7.06213, middle: 5.46975, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 6.8481, middle: 5.304, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 16.109, middle: 13.3722, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -1.19991, middle: -1.1385, time: 0.5}
+      UP: {apex: 0.542133, middle: 0.480691, time: 0.625}
+      LP: {apex: 0.823849, middle: 0.78915, time: 0.8, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
     "k":
       ULH: {apex: 7.06213, middle: 5.46975, time: 0.5, rule: "disgust.lips"}
@@ -993,13 +993,13 @@ vowels:
       LP: {apex: 0.764698, middle: 0.800397, time: 0.667, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, middle: 0.5, time: 0.515, rule: "disgust.lower_lip"}
     "ç":
-      ULH: {apex: 6.96251, middle: 5.60835, time: 0.588, rule: "disgust.lips"}
-      LLH: {apex: 6.7515, middle: 5.4384, time: 0.588, rule: "disgust.lips"}
-      JAW: {apex: 15.2659, middle: 12.8282, time: 0.588, rule: "disgust.lips"}
-      LW: {apex: -2.12001, middle: -2.4291, time: 0.294}
-      UP: {apex: 0.7149, middle: 1.03824, time: 0.235}
-      LP: {apex: 0.834487, middle: 1.02315, time: 0.441, rule: "disgust.lower_lip"}
-      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+      ULH: {apex: 6.41605, middle: 5.5605, time: 0.455, rule: "disgust.lips"}
+      LLH: {apex: 6.22164, middle: 5.392, time: 0.455, rule: "disgust.lips"}
+      JAW: {apex: 13.9632, middle: 12.2042, time: 0.455, rule: "disgust.lips"}
+      LW: {apex: -1.20315, middle: -1.0791, time: 0.727}
+      UP: {apex: 0.677155, middle: 0.795693, time: 0.606}
+      LP: {apex: 0.764698, middle: 0.800397, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.515, rule: "disgust.lower_lip"}
     "ɡ":
       ULH: {apex: 7.06213, middle: 5.46975, time: 0.5, rule: "disgust.lips"}
       LLH: {apex: 6.8481, middle: 5.304, time: 0.5, rule: "disgust.lips"}
@@ -1058,12 +1058,12 @@ vowels:
       LP: {apex: 0.823849, middle: 0.78915, time: 0.8, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
     "j":
-      ULH: {apex: 6.39134, middle: 5.12836, time: 0.2, rule: "disgust.lips"}
-      LLH: {apex: 6.19764, middle: 4.97296, time: 0.2, rule: "disgust.lips"}
-      JAW: {apex: 14.0836, middle: 11.6086, time: 0.2, rule: "disgust.lips"}
-      LW: {apex: -3.11208, middle: -3.3066, time: 0.45}
-      UP: {apex: 1.06387, middle: 1.19259, time: 0.8}
-      LP: {apex: 1.02027, middle: 1.17615, time: 0.75, rule: "disgust.lower_lip"}
+      ULH: {apex: 7.06213, middle: 5.46975, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 6.8481, middle: 5.304, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 16.109, middle: 13.3722, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -1.19991, middle: -1.1385, time: 0.5}
+      UP: {apex: 0.542133, middle: 0.480691, time: 0.625}
+      LP: {apex: 0.823849, middle: 0.78915, time: 0.8, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
     "k":
       ULH: {apex: 7.06213, middle: 5.46975, time: 0.5, rule: "disgust.lips"}
@@ -1162,13 +1162,13 @@ vowels:
       LP: {apex: 0.764698, middle: 0.800397, time: 0.667, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, middle: 0.5, time: 0.515, rule: "disgust.lower_lip"}
     "ç":
-      ULH: {apex: 6.96251, middle: 5.60835, time: 0.588, rule: "disgust.lips"}
-      LLH: {apex: 6.7515, middle: 5.4384, time: 0.588, rule: "disgust.lips"}
-      JAW: {apex: 15.2659, middle: 12.8282, time: 0.588, rule: "disgust.lips"}
-      LW: {apex: -2.12001, middle: -2.4291, time: 0.294}
-      UP: {apex: 0.7149, middle: 1.03824, time: 0.235}
-      LP: {apex: 0.834487, middle: 1.02315, time: 0.441, rule: "disgust.lower_lip"}
-      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+      ULH: {apex: 6.41605, middle: 5.5605, time: 0.455, rule: "disgust.lips"}
+      LLH: {apex: 6.22164, middle: 5.392, time: 0.455, rule: "disgust.lips"}
+      JAW: {apex: 13.9632, middle: 12.2042, time: 0.455, rule: "disgust.lips"}
+      LW: {apex: -1.20315, middle: -1.0791, time: 0.727}
+      UP: {apex: 0.677155, middle: 0.795693, time: 0.606}
+      LP: {apex: 0.764698, middle: 0.800397, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.515, rule: "disgust.lower_lip"}
     "ɡ":
       ULH: {apex: 7.06213, middle: 5.46975, time: 0.5, rule: "disgust.lips"}
       LLH: {apex: 6.8481, middle: 5.304, time: 0.5, rule: "disgust.lips"}
@@ -1227,12 +1227,12 @@ vowels:
       LP: {apex: 0.195613, middle: 0.143499, time: 0.5, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
     "j":
-      ULH: {apex: 8.08867, middle: 6.36273, time: 0.6, rule: "disgust.lips"}
-      LLH: {apex: 7.84356, middle: 6.16992, time: 0.6, rule: "disgust.lips"}
-      JAW: {apex: 17.8323, middle: 15.0931, time: 0.6, rule: "disgust.lips"}
-      LW: {apex: -2.428, middle: -2.6766, time: 0.32}
-      UP: {apex: 0.258281, middle: 0.422103, time: 0.72}
-      LP: {apex: 0.436318, middle: 0.7035, time: 0.26, rule: "disgust.lower_lip"}
+      ULH: {apex: 9.45416, middle: 8.25, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 9.1677, middle: 7.99998, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 21.247, middle: 19.0682, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.03906, middle: 1.2366, time: 0.4}
+      UP: {apex: -0.262744, middle: -0.284897, time: 0.5}
+      LP: {apex: 0.195613, middle: 0.143499, time: 0.5, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
     "k":
       ULH: {apex: 9.45416, middle: 8.25, time: 0.5, rule: "disgust.lips"}
@@ -1331,13 +1331,13 @@ vowels:
       LP: {apex: 0.145613, middle: 0.193499, time: 0.8, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
     "ç":
-      ULH: {apex: 9.43336, middle: 8.151, time: 0.514, rule: "disgust.lips"}
-      LLH: {apex: 9.14748, middle: 7.90398, time: 0.514, rule: "disgust.lips"}
-      JAW: {apex: 20.3154, middle: 18.3002, time: 0.514, rule: "disgust.lips"}
-      LW: {apex: -1.3037, middle: -1.5516, time: 0.143}
-      UP: {apex: 0.318218, middle: 0.0441035, time: 0.514}
-      LP: {apex: 0.518548, middle: 0.643498, time: 0.514, rule: "disgust.lower_lip"}
-      CR: {apex: 0.7, middle: 0.5, time: 0.514, rule: "disgust.lower_lip"}
+      ULH: {apex: 8.93511, middle: 7.491, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 8.66436, middle: 7.26402, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 20.3059, middle: 17.2762, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.21257, middle: 1.3284, time: 0.3}
+      UP: {apex: -0.402744, middle: -0.214897, time: 0.8}
+      LP: {apex: 0.145613, middle: 0.193499, time: 0.8, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
     "ɡ":
       ULH: {apex: 9.45416, middle: 8.25, time: 0.5, rule: "disgust.lips"}
       LLH: {apex: 9.1677, middle: 7.99998, time: 0.5, rule: "disgust.lips"}
@@ -1396,12 +1396,12 @@ vowels:
       LP: {apex: 0.882055, middle: 0.8435, time: 0.8, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
     "j":
-      ULH: {apex: 6.39134, middle: 5.12836, time: 0.2, rule: "disgust.lips"}
-      LLH: {apex: 6.19764, middle: 4.97296, time: 0.2, rule: "disgust.lips"}
-      JAW: {apex: 14.0836, middle: 11.6086, time: 0.2, rule: "disgust.lips"}
-      LW: {apex: -3.11208, middle: -3.3066, time: 0.45}
-      UP: {apex: 1.18208, middle: 1.3251, time: 0.8}
-      LP: {apex: 1.1003, middle: 1.2735, time: 0.75, rule: "disgust.lower_lip"}
+      ULH: {apex: 7.06213, middle: 5.46975, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 6.8481, middle: 5.304, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 16.109, middle: 13.3722, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -1.19991, middle: -1.1385, time: 0.5}
+      UP: {apex: 0.60237, middle: 0.534101, time: 0.625}
+      LP: {apex: 0.882055, middle: 0.8435, time: 0.8, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
     "k":
       ULH: {apex: 7.06213, middle: 5.46975, time: 0.5, rule: "disgust.lips"}
@@ -1500,13 +1500,13 @@ vowels:
       LP: {apex: 0.816331, middle: 0.855997, time: 0.667, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, middle: 0.5, time: 0.515, rule: "disgust.lower_lip"}
     "ç":
-      ULH: {apex: 6.96251, middle: 5.60835, time: 0.588, rule: "disgust.lips"}
-      LLH: {apex: 6.7515, middle: 5.4384, time: 0.588, rule: "disgust.lips"}
-      JAW: {apex: 15.2659, middle: 12.8282, time: 0.588, rule: "disgust.lips"}
-      LW: {apex: -2.12001, middle: -2.4291, time: 0.294}
-      UP: {apex: 0.794333, middle: 1.1536, time: 0.235}
-      LP: {apex: 0.893874, middle: 1.1035, time: 0.441, rule: "disgust.lower_lip"}
-      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+      ULH: {apex: 6.41605, middle: 5.5605, time: 0.455, rule: "disgust.lips"}
+      LLH: {apex: 6.22164, middle: 5.392, time: 0.455, rule: "disgust.lips"}
+      JAW: {apex: 13.9632, middle: 12.2042, time: 0.455, rule: "disgust.lips"}
+      LW: {apex: -1.20315, middle: -1.0791, time: 0.727}
+      UP: {apex: 0.752394, middle: 0.884103, time: 0.606}
+      LP: {apex: 0.816331, middle: 0.855997, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.515, rule: "disgust.lower_lip"}
     "ɡ":
       ULH: {apex: 7.06213, middle: 5.46975, time: 0.5, rule: "disgust.lips"}
       LLH: {apex: 6.8481, middle: 5.304, time: 0.5, rule: "disgust.lips"}
@@ -1565,13 +1565,13 @@ vowels:
       LP: {apex: -0.09846, middle: -0.086502, time: 0.52, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, middle: 0.5, time: 0.52, rule: "disgust.lower_lip"}
     "j":
-      ULH: {apex: 6.78614, middle: 4.69937, time: 0.583, rule: "disgust.lips"}
-      LLH: {apex: 6.5805, middle: 4.55696, time: 0.583, rule: "disgust.lips"}
-      JAW: {apex: 15.1862, middle: 12.4086, time: 0.583, rule: "disgust.lips"}
-      LW: {apex: -2.07794, middle: -2.2716, time: 0.25}
-      UP: {apex: 0.212127, middle: 0.450101, time: 0.55}
-      LP: {apex: 0.569533, middle: 0.848498, time: 0.417, rule: "disgust.lower_lip"}
-      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+      ULH: {apex: 7.53515, middle: 6.864, time: 0.44, rule: "disgust.lips"}
+      LLH: {apex: 7.3068, middle: 6.65598, time: 0.44, rule: "disgust.lips"}
+      JAW: {apex: 17.3517, middle: 16.0282, time: 0.44, rule: "disgust.lips"}
+      LW: {apex: 1.66973, middle: 1.8225, time: 0.32}
+      UP: {apex: -0.656867, middle: -0.634897, time: 0.48}
+      LP: {apex: -0.09846, middle: -0.086502, time: 0.52, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.52, rule: "disgust.lower_lip"}
     "k":
       ULH: {apex: 7.53515, middle: 6.864, time: 0.44, rule: "disgust.lips"}
       LLH: {apex: 7.3068, middle: 6.65598, time: 0.44, rule: "disgust.lips"}
@@ -1669,12 +1669,12 @@ vowels:
       LP: {apex: -0.12346, middle: -0.061502, time: 0.371, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, middle: 0.5, time: 0.514, rule: "disgust.lower_lip"}
     "ç":
-      ULH: {apex: 7.88398, middle: 7.1115, time: 0.429, rule: "disgust.lips"}
-      LLH: {apex: 7.64508, middle: 6.89598, time: 0.429, rule: "disgust.lips"}
-      JAW: {apex: 17.8573, middle: 16.1562, time: 0.429, rule: "disgust.lips"}
-      LW: {apex: -1.29629, middle: -1.6641, time: 0.457}
-      UP: {apex: 0.231714, middle: 0.194603, time: 0.486}
-      LP: {apex: 0.460811, middle: 0.663499, time: 0.371, rule: "disgust.lower_lip"}
+      ULH: {apex: 7.36646, middle: 6.5175, time: 0.429, rule: "disgust.lips"}
+      LLH: {apex: 7.14324, middle: 6.31998, time: 0.429, rule: "disgust.lips"}
+      JAW: {apex: 16.9668, middle: 14.7482, time: 0.429, rule: "disgust.lips"}
+      LW: {apex: 1.56852, middle: 1.5309, time: 0.457}
+      UP: {apex: -0.726867, middle: -0.599897, time: 0.486}
+      LP: {apex: -0.12346, middle: -0.061502, time: 0.371, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, middle: 0.5, time: 0.514, rule: "disgust.lower_lip"}
     "ɡ":
       ULH: {apex: 7.53515, middle: 6.864, time: 0.44, rule: "disgust.lips"}
@@ -1734,13 +1734,13 @@ vowels:
       LP: {apex: -0.09846, middle: -0.086502, time: 0.52, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, middle: 0.5, time: 0.52, rule: "disgust.lower_lip"}
     "j":
-      ULH: {apex: 6.78614, middle: 4.69937, time: 0.583, rule: "disgust.lips"}
-      LLH: {apex: 6.5805, middle: 4.55696, time: 0.583, rule: "disgust.lips"}
-      JAW: {apex: 15.1862, middle: 12.4086, time: 0.583, rule: "disgust.lips"}
-      LW: {apex: -2.07794, middle: -2.2716, time: 0.25}
-      UP: {apex: 0.212127, middle: 0.450101, time: 0.55}
-      LP: {apex: 0.569533, middle: 0.848498, time: 0.417, rule: "disgust.lower_lip"}
-      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+      ULH: {apex: 7.53515, middle: 6.864, time: 0.44, rule: "disgust.lips"}
+      LLH: {apex: 7.3068, middle: 6.65598, time: 0.44, rule: "disgust.lips"}
+      JAW: {apex: 17.3517, middle: 16.0282, time: 0.44, rule: "disgust.lips"}
+      LW: {apex: 1.66973, middle: 1.8225, time: 0.32}
+      UP: {apex: -0.656867, middle: -0.634897, time: 0.48}
+      LP: {apex: -0.09846, middle: -0.086502, time: 0.52, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.52, rule: "disgust.lower_lip"}
     "k":
       ULH: {apex: 7.53515, middle: 6.864, time: 0.44, rule: "disgust.lips"}
       LLH: {apex: 7.3068, middle: 6.65598, time: 0.44, rule: "disgust.lips"}
@@ -1838,12 +1838,12 @@ vowels:
       LP: {apex: -0.12346, middle: -0.061502, time: 0.371, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, middle: 0.5, time: 0.514, rule: "disgust.lower_lip"}
     "ç":
-      ULH: {apex: 7.88398, middle: 7.1115, time: 0.429, rule: "disgust.lips"}
-      LLH: {apex: 7.64508, middle: 6.89598, time: 0.429, rule: "disgust.lips"}
-      JAW: {apex: 17.8573, middle: 16.1562, time: 0.429, rule: "disgust.lips"}
-      LW: {apex: -1.29629, middle: -1.6641, time: 0.457}
-      UP: {apex: 0.231714, middle: 0.194603, time: 0.486}
-      LP: {apex: 0.460811, middle: 0.663499, time: 0.371, rule: "disgust.lower_lip"}
+      ULH: {apex: 7.36646, middle: 6.5175, time: 0.429, rule: "disgust.lips"}
+      LLH: {apex: 7.14324, middle: 6.31998, time: 0.429, rule: "disgust.lips"}
+      JAW: {apex: 16.9668, middle: 14.7482, time: 0.429, rule: "disgust.lips"}
+      LW: {apex: 1.56852, middle: 1.5309, time: 0.457}
+      UP: {apex: -0.726867, middle: -0.599897, time: 0.486}
+      LP: {apex: -0.12346, middle: -0.061502, time: 0.371, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, middle: 0.5, time: 0.514, rule: "disgust.lower_lip"}
     "ɡ":
       ULH: {apex: 7.53515, middle: 6.864, time: 0.44, rule: "disgust.lips"}
@@ -1903,13 +1903,13 @@ vowels:
       LP: {apex: -0.09846, middle: -0.086502, time: 0.52, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, middle: 0.5, time: 0.52, rule: "disgust.lower_lip"}
     "j":
-      ULH: {apex: 6.78614, middle: 4.69937, time: 0.583, rule: "disgust.lips"}
-      LLH: {apex: 6.5805, middle: 4.55696, time: 0.583, rule: "disgust.lips"}
-      JAW: {apex: 15.1862, middle: 12.4086, time: 0.583, rule: "disgust.lips"}
-      LW: {apex: -2.07794, middle: -2.2716, time: 0.25}
-      UP: {apex: 0.212127, middle: 0.450101, time: 0.55}
-      LP: {apex: 0.569533, middle: 0.848498, time: 0.417, rule: "disgust.lower_lip"}
-      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+      ULH: {apex: 7.53515, middle: 6.864, time: 0.44, rule: "disgust.lips"}
+      LLH: {apex: 7.3068, middle: 6.65598, time: 0.44, rule: "disgust.lips"}
+      JAW: {apex: 17.3517, middle: 16.0282, time: 0.44, rule: "disgust.lips"}
+      LW: {apex: 1.66973, middle: 1.8225, time: 0.32}
+      UP: {apex: -0.656867, middle: -0.634897, time: 0.48}
+      LP: {apex: -0.09846, middle: -0.086502, time: 0.52, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.52, rule: "disgust.lower_lip"}
     "k":
       ULH: {apex: 7.53515, middle: 6.864, time: 0.44, rule: "disgust.lips"}
       LLH: {apex: 7.3068, middle: 6.65598, time: 0.44, rule: "disgust.lips"}
@@ -2007,12 +2007,12 @@ vowels:
       LP: {apex: -0.12346, middle: -0.061502, time: 0.371, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, middle: 0.5, time: 0.514, rule: "disgust.lower_lip"}
     "ç":
-      ULH: {apex: 7.88398, middle: 7.1115, time: 0.429, rule: "disgust.lips"}
-      LLH: {apex: 7.64508, middle: 6.89598, time: 0.429, rule: "disgust.lips"}
-      JAW: {apex: 17.8573, middle: 16.1562, time: 0.429, rule: "disgust.lips"}
-      LW: {apex: -1.29629, middle: -1.6641, time: 0.457}
-      UP: {apex: 0.231714, middle: 0.194603, time: 0.486}
-      LP: {apex: 0.460811, middle: 0.663499, time: 0.371, rule: "disgust.lower_lip"}
+      ULH: {apex: 7.36646, middle: 6.5175, time: 0.429, rule: "disgust.lips"}
+      LLH: {apex: 7.14324, middle: 6.31998, time: 0.429, rule: "disgust.lips"}
+      JAW: {apex: 16.9668, middle: 14.7482, time: 0.429, rule: "disgust.lips"}
+      LW: {apex: 1.56852, middle: 1.5309, time: 0.457}
+      UP: {apex: -0.726867, middle: -0.599897, time: 0.486}
+      LP: {apex: -0.12346, middle: -0.061502, time: 0.371, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, middle: 0.5, time: 0.514, rule: "disgust.lower_lip"}
     "ɡ":
       ULH: {apex: 7.53515, middle: 6.864, time: 0.44, rule: "disgust.lips"}
@@ -2072,13 +2072,13 @@ vowels:
       LP: {apex: -0.09846, middle: -0.086502, time: 0.52, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, middle: 0.5, time: 0.52, rule: "disgust.lower_lip"}
     "j":
-      ULH: {apex: 6.78614, middle: 4.69937, time: 0.583, rule: "disgust.lips"}
-      LLH: {apex: 6.5805, middle: 4.55696, time: 0.583, rule: "disgust.lips"}
-      JAW: {apex: 15.1862, middle: 12.4086, time: 0.583, rule: "disgust.lips"}
-      LW: {apex: -2.07794, middle: -2.2716, time: 0.25}
-      UP: {apex: 0.212127, middle: 0.450101, time: 0.55}
-      LP: {apex: 0.569533, middle: 0.848498, time: 0.417, rule: "disgust.lower_lip"}
-      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+      ULH: {apex: 7.53515, middle: 6.864, time: 0.44, rule: "disgust.lips"}
+      LLH: {apex: 7.3068, middle: 6.65598, time: 0.44, rule: "disgust.lips"}
+      JAW: {apex: 17.3517, middle: 16.0282, time: 0.44, rule: "disgust.lips"}
+      LW: {apex: 1.66973, middle: 1.8225, time: 0.32}
+      UP: {apex: -0.656867, middle: -0.634897, time: 0.48}
+      LP: {apex: -0.09846, middle: -0.086502, time: 0.52, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.52, rule: "disgust.lower_lip"}
     "k":
       ULH: {apex: 7.53515, middle: 6.864, time: 0.44, rule: "disgust.lips"}
       LLH: {apex: 7.3068, middle: 6.65598, time: 0.44, rule: "disgust.lips"}
@@ -2176,12 +2176,12 @@ vowels:
       LP: {apex: -0.12346, middle: -0.061502, time: 0.371, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, middle: 0.5, time: 0.514, rule: "disgust.lower_lip"}
     "ç":
-      ULH: {apex: 7.88398, middle: 7.1115, time: 0.429, rule: "disgust.lips"}
-      LLH: {apex: 7.64508, middle: 6.89598, time: 0.429, rule: "disgust.lips"}
-      JAW: {apex: 17.8573, middle: 16.1562, time: 0.429, rule: "disgust.lips"}
-      LW: {apex: -1.29629, middle: -1.6641, time: 0.457}
-      UP: {apex: 0.231714, middle: 0.194603, time: 0.486}
-      LP: {apex: 0.460811, middle: 0.663499, time: 0.371, rule: "disgust.lower_lip"}
+      ULH: {apex: 7.36646, middle: 6.5175, time: 0.429, rule: "disgust.lips"}
+      LLH: {apex: 7.14324, middle: 6.31998, time: 0.429, rule: "disgust.lips"}
+      JAW: {apex: 16.9668, middle: 14.7482, time: 0.429, rule: "disgust.lips"}
+      LW: {apex: 1.56852, middle: 1.5309, time: 0.457}
+      UP: {apex: -0.726867, middle: -0.599897, time: 0.486}
+      LP: {apex: -0.12346, middle: -0.061502, time: 0.371, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, middle: 0.5, time: 0.514, rule: "disgust.lower_lip"}
     "ɡ":
       ULH: {apex: 7.53515, middle: 6.864, time: 0.44, rule: "disgust.lips"}
@@ -2241,12 +2241,12 @@ vowels:
       LP: {apex: 0.882055, middle: 0.8435, time: 0.8, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
     "j":
-      ULH: {apex: 6.39134, middle: 5.12836, time: 0.2, rule: "disgust.lips"}
-      LLH: {apex: 6.19764, middle: 4.97296, time: 0.2, rule: "disgust.lips"}
-      JAW: {apex: 14.0836, middle: 11.6086, time: 0.2, rule: "disgust.lips"}
-      LW: {apex: -3.11208, middle: -3.3066, time: 0.45}
-      UP: {apex: 1.18208, middle: 1.3251, time: 0.8}
-      LP: {apex: 1.1003, middle: 1.2735, time: 0.75, rule: "disgust.lower_lip"}
+      ULH: {apex: 7.06213, middle: 5.46975, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 6.8481, middle: 5.304, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 16.109, middle: 13.3722, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: -1.19991, middle: -1.1385, time: 0.5}
+      UP: {apex: 0.60237, middle: 0.534101, time: 0.625}
+      LP: {apex: 0.882055, middle: 0.8435, time: 0.8, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
     "k":
       ULH: {apex: 7.06213, middle: 5.46975, time: 0.5, rule: "disgust.lips"}
@@ -2345,13 +2345,13 @@ vowels:
       LP: {apex: 0.816331, middle: 0.855997, time: 0.667, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, middle: 0.5, time: 0.515, rule: "disgust.lower_lip"}
     "ç":
-      ULH: {apex: 6.96251, middle: 5.60835, time: 0.588, rule: "disgust.lips"}
-      LLH: {apex: 6.7515, middle: 5.4384, time: 0.588, rule: "disgust.lips"}
-      JAW: {apex: 15.2659, middle: 12.8282, time: 0.588, rule: "disgust.lips"}
-      LW: {apex: -2.12001, middle: -2.4291, time: 0.294}
-      UP: {apex: 0.794333, middle: 1.1536, time: 0.235}
-      LP: {apex: 0.893874, middle: 1.1035, time: 0.441, rule: "disgust.lower_lip"}
-      CR: {apex: 0.7, middle: 0.5, time: 0.5, rule: "disgust.lower_lip"}
+      ULH: {apex: 6.41605, middle: 5.5605, time: 0.455, rule: "disgust.lips"}
+      LLH: {apex: 6.22164, middle: 5.392, time: 0.455, rule: "disgust.lips"}
+      JAW: {apex: 13.9632, middle: 12.2042, time: 0.455, rule: "disgust.lips"}
+      LW: {apex: -1.20315, middle: -1.0791, time: 0.727}
+      UP: {apex: 0.752394, middle: 0.884103, time: 0.606}
+      LP: {apex: 0.816331, middle: 0.855997, time: 0.667, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, middle: 0.5, time: 0.515, rule: "disgust.lower_lip"}
     "ɡ":
       ULH: {apex: 7.06213, middle: 5.46975, time: 0.5, rule: "disgust.lips"}
       LLH: {apex: 6.8481, middle: 5.304, time: 0.5, rule: "disgust.lips"}
@@ -2831,116 +2831,116 @@ consonants:
       CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
   "j":
     "a":
-      ULH: {apex: 2.59917, time: 0.5, rule: "disgust.lips"}
-      LLH: {apex: 2.5204, time: 0.5, rule: "disgust.lips"}
-      JAW: {apex: 5.77529, time: 0.5, rule: "disgust.lips"}
-      LW: {apex: -3.30515, time: 0.5}
-      UP: {apex: 0.704983, time: 0.111}
-      LP: {apex: 0.936318, time: 0.111, rule: "disgust.lower_lip"}
+      ULH: {apex: 4.20123, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.07392, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 10.8469, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.3188, time: 0.5}
+      UP: {apex: -0.406387, time: 0.375}
+      LP: {apex: 0.059594, time: 0.375, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
     "e":
-      ULH: {apex: 2.01418, time: 0.5, rule: "disgust.lips"}
-      LLH: {apex: 1.95314, time: 0.5, rule: "disgust.lips"}
-      JAW: {apex: 5.32737, time: 0.5, rule: "disgust.lips"}
-      LW: {apex: -3.0462, time: 0.643}
-      UP: {apex: 0.644041, time: 0.5}
-      LP: {apex: 0.894557, time: 0.5, rule: "disgust.lower_lip"}
+      ULH: {apex: 4.01755, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.89581, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.433, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.8906, time: 0.7}
+      UP: {apex: -0.87849, time: 0.7}
+      LP: {apex: -0.264156, time: 0.7, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
     "i":
-      ULH: {apex: 1.4292, time: 0.5, rule: "disgust.lips"}
-      LLH: {apex: 1.38589, time: 0.5, rule: "disgust.lips"}
-      JAW: {apex: 4.87945, time: 0.5, rule: "disgust.lips"}
-      LW: {apex: -2.78724, time: 0.643}
-      UP: {apex: 0.5831, time: 0.5}
-      LP: {apex: 0.852796, time: 0.5, rule: "disgust.lower_lip"}
+      ULH: {apex: 3.83386, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.71769, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.0193, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 2.4624, time: 0.7}
+      UP: {apex: -1.35059, time: 0.7}
+      LP: {apex: -0.587905, time: 0.7, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
     "o":
-      ULH: {apex: 2.0331, time: 0.533, rule: "disgust.lips"}
-      LLH: {apex: 1.97148, time: 0.533, rule: "disgust.lips"}
-      JAW: {apex: 5.28802, time: 0.533, rule: "disgust.lips"}
-      LW: {apex: -3.72057, time: 0.733}
-      UP: {apex: 1.48709, time: 0.667}
-      LP: {apex: 1.37853, time: 0.867, rule: "disgust.lower_lip"}
+      ULH: {apex: 3.50199, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 3.39588, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 8.54488, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -1.16092, time: 0.267}
+      UP: {apex: 0.394689, time: 0.8}
+      LP: {apex: 0.679409, time: 0.8, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
     "y":
-      ULH: {apex: 1.4292, time: 0.5, rule: "disgust.lips"}
-      LLH: {apex: 1.38589, time: 0.5, rule: "disgust.lips"}
-      JAW: {apex: 4.87945, time: 0.5, rule: "disgust.lips"}
-      LW: {apex: -2.78724, time: 0.643}
-      UP: {apex: 0.5831, time: 0.5}
-      LP: {apex: 0.852796, time: 0.5, rule: "disgust.lower_lip"}
+      ULH: {apex: 3.83386, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.71769, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.0193, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 2.4624, time: 0.7}
+      UP: {apex: -1.35059, time: 0.7}
+      LP: {apex: -0.587905, time: 0.7, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
     "ø":
-      ULH: {apex: 2.01418, time: 0.5, rule: "disgust.lips"}
-      LLH: {apex: 1.95314, time: 0.5, rule: "disgust.lips"}
-      JAW: {apex: 5.32737, time: 0.5, rule: "disgust.lips"}
-      LW: {apex: -3.0462, time: 0.643}
-      UP: {apex: 0.644041, time: 0.5}
-      LP: {apex: 0.894557, time: 0.5, rule: "disgust.lower_lip"}
+      ULH: {apex: 4.01755, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.89581, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.433, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.8906, time: 0.7}
+      UP: {apex: -0.87849, time: 0.7}
+      LP: {apex: -0.264156, time: 0.7, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
     "œ":
-      ULH: {apex: 2.59917, time: 0.5, rule: "disgust.lips"}
-      LLH: {apex: 2.5204, time: 0.5, rule: "disgust.lips"}
-      JAW: {apex: 5.77529, time: 0.5, rule: "disgust.lips"}
-      LW: {apex: -3.30515, time: 0.5}
-      UP: {apex: 0.704983, time: 0.111}
-      LP: {apex: 0.936318, time: 0.111, rule: "disgust.lower_lip"}
+      ULH: {apex: 4.20123, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.07392, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 10.8469, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.3188, time: 0.5}
+      UP: {apex: -0.406387, time: 0.375}
+      LP: {apex: 0.059594, time: 0.375, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
     "ɑ":
-      ULH: {apex: 2.59917, time: 0.5, rule: "disgust.lips"}
-      LLH: {apex: 2.5204, time: 0.5, rule: "disgust.lips"}
-      JAW: {apex: 5.77529, time: 0.5, rule: "disgust.lips"}
-      LW: {apex: -3.30515, time: 0.5}
-      UP: {apex: 0.704983, time: 0.111}
-      LP: {apex: 0.936318, time: 0.111, rule: "disgust.lower_lip"}
+      ULH: {apex: 4.20123, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.07392, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 10.8469, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.3188, time: 0.5}
+      UP: {apex: -0.406387, time: 0.375}
+      LP: {apex: 0.059594, time: 0.375, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
     "ɔ":
-      ULH: {apex: 2.0331, time: 0.533, rule: "disgust.lips"}
-      LLH: {apex: 1.97148, time: 0.533, rule: "disgust.lips"}
-      JAW: {apex: 5.28802, time: 0.533, rule: "disgust.lips"}
-      LW: {apex: -3.72057, time: 0.733}
-      UP: {apex: 1.48709, time: 0.667}
-      LP: {apex: 1.37853, time: 0.867, rule: "disgust.lower_lip"}
+      ULH: {apex: 3.50199, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 3.39588, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 8.54488, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -1.16092, time: 0.267}
+      UP: {apex: 0.394689, time: 0.8}
+      LP: {apex: 0.679409, time: 0.8, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
     "ə":
-      ULH: {apex: 2.01418, time: 0.5, rule: "disgust.lips"}
-      LLH: {apex: 1.95314, time: 0.5, rule: "disgust.lips"}
-      JAW: {apex: 5.32737, time: 0.5, rule: "disgust.lips"}
-      LW: {apex: -3.0462, time: 0.643}
-      UP: {apex: 0.644041, time: 0.5}
-      LP: {apex: 0.894557, time: 0.5, rule: "disgust.lower_lip"}
+      ULH: {apex: 4.01755, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.89581, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.433, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.8906, time: 0.7}
+      UP: {apex: -0.87849, time: 0.7}
+      LP: {apex: -0.264156, time: 0.7, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
     "ɛ":
-      ULH: {apex: 2.59917, time: 0.5, rule: "disgust.lips"}
-      LLH: {apex: 2.5204, time: 0.5, rule: "disgust.lips"}
-      JAW: {apex: 5.77529, time: 0.5, rule: "disgust.lips"}
-      LW: {apex: -3.30515, time: 0.5}
-      UP: {apex: 0.704983, time: 0.111}
-      LP: {apex: 0.936318, time: 0.111, rule: "disgust.lower_lip"}
+      ULH: {apex: 4.20123, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.07392, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 10.8469, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.3188, time: 0.5}
+      UP: {apex: -0.406387, time: 0.375}
+      LP: {apex: 0.059594, time: 0.375, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
     "ɜ":
-      ULH: {apex: 2.59917, time: 0.5, rule: "disgust.lips"}
-      LLH: {apex: 2.5204, time: 0.5, rule: "disgust.lips"}
-      JAW: {apex: 5.77529, time: 0.5, rule: "disgust.lips"}
-      LW: {apex: -3.30515, time: 0.5}
-      UP: {apex: 0.704983, time: 0.111}
-      LP: {apex: 0.936318, time: 0.111, rule: "disgust.lower_lip"}
+      ULH: {apex: 4.20123, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 4.07392, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 10.8469, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.3188, time: 0.5}
+      UP: {apex: -0.406387, time: 0.375}
+      LP: {apex: 0.059594, time: 0.375, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
     "ɪ":
-      ULH: {apex: 2.01418, time: 0.5, rule: "disgust.lips"}
-      LLH: {apex: 1.95314, time: 0.5, rule: "disgust.lips"}
-      JAW: {apex: 5.32737, time: 0.5, rule: "disgust.lips"}
-      LW: {apex: -3.0462, time: 0.643}
-      UP: {apex: 0.644041, time: 0.5}
-      LP: {apex: 0.894557, time: 0.5, rule: "disgust.lower_lip"}
+      ULH: {apex: 4.01755, time: 0.6, rule: "disgust.lips"}
+      LLH: {apex: 3.89581, time: 0.6, rule: "disgust.lips"}
+      JAW: {apex: 10.433, time: 0.6, rule: "disgust.lips"}
+      LW: {apex: 1.8906, time: 0.7}
+      UP: {apex: -0.87849, time: 0.7}
+      LP: {apex: -0.264156, time: 0.7, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
     "ʊ":
-      ULH: {apex: 2.0331, time: 0.533, rule: "disgust.lips"}
-      LLH: {apex: 1.97148, time: 0.533, rule: "disgust.lips"}
-      JAW: {apex: 5.28802, time: 0.533, rule: "disgust.lips"}
-      LW: {apex: -3.72057, time: 0.733}
-      UP: {apex: 1.48709, time: 0.667}
-      LP: {apex: 1.37853, time: 0.867, rule: "disgust.lower_lip"}
+      ULH: {apex: 3.50199, time: 0.533, rule: "disgust.lips"}
+      LLH: {apex: 3.39588, time: 0.533, rule: "disgust.lips"}
+      JAW: {apex: 8.54488, time: 0.533, rule: "disgust.lips"}
+      LW: {apex: -1.16092, time: 0.267}
+      UP: {apex: 0.394689, time: 0.8}
+      LP: {apex: 0.679409, time: 0.8, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, time: 0.533, rule: "disgust.lower_lip"}
   "k":
     "a":
@@ -4187,117 +4187,117 @@ consonants:
       CR: {apex: 0.7, time: 0.4, rule: "disgust.lower_lip"}
   "ç":
     "a":
-      ULH: {apex: 2.66252, time: 0.5, rule: "disgust.lips"}
-      LLH: {apex: 2.58184, time: 0.5, rule: "disgust.lips"}
-      JAW: {apex: 6.33822, time: 0.5, rule: "disgust.lips"}
-      LW: {apex: -2.06918, time: 0.5}
-      UP: {apex: 1.47758, time: 0.45}
-      LP: {apex: 1.25491, time: 0.45, rule: "disgust.lower_lip"}
+      ULH: {apex: 2.71145, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.62928, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 7.86724, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.35873, time: 0.417}
+      UP: {apex: -0.147387, time: 0.667}
+      LP: {apex: 0.249594, time: 0.667, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
     "e":
-      ULH: {apex: 2.64301, time: 0.5, rule: "disgust.lips"}
-      LLH: {apex: 2.56293, time: 0.5, rule: "disgust.lips"}
-      JAW: {apex: 6.65647, time: 0.5, rule: "disgust.lips"}
-      LW: {apex: -2.10761, time: 0.571}
-      UP: {apex: 1.26731, time: 0.571}
-      LP: {apex: 1.22807, time: 0.571, rule: "disgust.lower_lip"}
+      ULH: {apex: 2.35704, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.28562, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 7.07234, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.69559, time: 0.3}
+      UP: {apex: -0.437895, time: 0.5}
+      LP: {apex: 0.018084, time: 0.5, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
     "i":
-      ULH: {apex: 2.62351, time: 0.5, rule: "disgust.lips"}
-      LLH: {apex: 2.54402, time: 0.5, rule: "disgust.lips"}
-      JAW: {apex: 6.97471, time: 0.5, rule: "disgust.lips"}
-      LW: {apex: -2.14604, time: 0.571}
-      UP: {apex: 1.05704, time: 0.571}
-      LP: {apex: 1.20124, time: 0.571, rule: "disgust.lower_lip"}
+      ULH: {apex: 2.00263, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 1.94195, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 6.27743, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 2.03246, time: 0.3}
+      UP: {apex: -0.728403, time: 0.5}
+      LP: {apex: -0.213427, time: 0.5, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
     "o":
-      ULH: {apex: 2.742, time: 0.5, rule: "disgust.lips"}
-      LLH: {apex: 2.65891, time: 0.5, rule: "disgust.lips"}
-      JAW: {apex: 5.6277, time: 0.5, rule: "disgust.lips"}
-      LW: {apex: -2.82289, time: 0.5}
-      UP: {apex: 1.93368, time: 0.5}
-      LP: {apex: 1.5117, time: 0.5, rule: "disgust.lower_lip"}
-      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+      ULH: {apex: 2.87998, time: 0.35, rule: "disgust.lips"}
+      LLH: {apex: 2.79271, time: 0.35, rule: "disgust.lips"}
+      JAW: {apex: 6.9403, time: 0.35, rule: "disgust.lips"}
+      LW: {apex: -1.17443, time: 0.7}
+      UP: {apex: 0.966497, time: 0.55}
+      LP: {apex: 0.909046, time: 0.55, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.4, rule: "disgust.lower_lip"}
     "y":
-      ULH: {apex: 2.62351, time: 0.5, rule: "disgust.lips"}
-      LLH: {apex: 2.54402, time: 0.5, rule: "disgust.lips"}
-      JAW: {apex: 6.97471, time: 0.5, rule: "disgust.lips"}
-      LW: {apex: -2.14604, time: 0.571}
-      UP: {apex: 1.05704, time: 0.571}
-      LP: {apex: 1.20124, time: 0.571, rule: "disgust.lower_lip"}
+      ULH: {apex: 2.00263, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 1.94195, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 6.27743, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 2.03246, time: 0.3}
+      UP: {apex: -0.728403, time: 0.5}
+      LP: {apex: -0.213427, time: 0.5, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
     "ø":
-      ULH: {apex: 2.64301, time: 0.5, rule: "disgust.lips"}
-      LLH: {apex: 2.56293, time: 0.5, rule: "disgust.lips"}
-      JAW: {apex: 6.65647, time: 0.5, rule: "disgust.lips"}
-      LW: {apex: -2.10761, time: 0.571}
-      UP: {apex: 1.26731, time: 0.571}
-      LP: {apex: 1.22807, time: 0.571, rule: "disgust.lower_lip"}
+      ULH: {apex: 2.35704, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.28562, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 7.07234, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.69559, time: 0.3}
+      UP: {apex: -0.437895, time: 0.5}
+      LP: {apex: 0.018084, time: 0.5, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
     "œ":
-      ULH: {apex: 2.66252, time: 0.5, rule: "disgust.lips"}
-      LLH: {apex: 2.58184, time: 0.5, rule: "disgust.lips"}
-      JAW: {apex: 6.33822, time: 0.5, rule: "disgust.lips"}
-      LW: {apex: -2.06918, time: 0.5}
-      UP: {apex: 1.47758, time: 0.45}
-      LP: {apex: 1.25491, time: 0.45, rule: "disgust.lower_lip"}
+      ULH: {apex: 2.71145, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.62928, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 7.86724, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.35873, time: 0.417}
+      UP: {apex: -0.147387, time: 0.667}
+      LP: {apex: 0.249594, time: 0.667, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
     "ɑ":
-      ULH: {apex: 2.66252, time: 0.5, rule: "disgust.lips"}
-      LLH: {apex: 2.58184, time: 0.5, rule: "disgust.lips"}
-      JAW: {apex: 6.33822, time: 0.5, rule: "disgust.lips"}
-      LW: {apex: -2.06918, time: 0.5}
-      UP: {apex: 1.47758, time: 0.45}
-      LP: {apex: 1.25491, time: 0.45, rule: "disgust.lower_lip"}
+      ULH: {apex: 2.71145, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.62928, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 7.86724, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.35873, time: 0.417}
+      UP: {apex: -0.147387, time: 0.667}
+      LP: {apex: 0.249594, time: 0.667, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
     "ɔ":
-      ULH: {apex: 2.742, time: 0.5, rule: "disgust.lips"}
-      LLH: {apex: 2.65891, time: 0.5, rule: "disgust.lips"}
-      JAW: {apex: 5.6277, time: 0.5, rule: "disgust.lips"}
-      LW: {apex: -2.82289, time: 0.5}
-      UP: {apex: 1.93368, time: 0.5}
-      LP: {apex: 1.5117, time: 0.5, rule: "disgust.lower_lip"}
-      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+      ULH: {apex: 2.87998, time: 0.35, rule: "disgust.lips"}
+      LLH: {apex: 2.79271, time: 0.35, rule: "disgust.lips"}
+      JAW: {apex: 6.9403, time: 0.35, rule: "disgust.lips"}
+      LW: {apex: -1.17443, time: 0.7}
+      UP: {apex: 0.966497, time: 0.55}
+      LP: {apex: 0.909046, time: 0.55, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.4, rule: "disgust.lower_lip"}
     "ə":
-      ULH: {apex: 2.64301, time: 0.5, rule: "disgust.lips"}
-      LLH: {apex: 2.56293, time: 0.5, rule: "disgust.lips"}
-      JAW: {apex: 6.65647, time: 0.5, rule: "disgust.lips"}
-      LW: {apex: -2.10761, time: 0.571}
-      UP: {apex: 1.26731, time: 0.571}
-      LP: {apex: 1.22807, time: 0.571, rule: "disgust.lower_lip"}
+      ULH: {apex: 2.35704, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.28562, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 7.07234, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.69559, time: 0.3}
+      UP: {apex: -0.437895, time: 0.5}
+      LP: {apex: 0.018084, time: 0.5, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
     "ɛ":
-      ULH: {apex: 2.66252, time: 0.5, rule: "disgust.lips"}
-      LLH: {apex: 2.58184, time: 0.5, rule: "disgust.lips"}
-      JAW: {apex: 6.33822, time: 0.5, rule: "disgust.lips"}
-      LW: {apex: -2.06918, time: 0.5}
-      UP: {apex: 1.47758, time: 0.45}
-      LP: {apex: 1.25491, time: 0.45, rule: "disgust.lower_lip"}
+      ULH: {apex: 2.71145, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.62928, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 7.86724, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.35873, time: 0.417}
+      UP: {apex: -0.147387, time: 0.667}
+      LP: {apex: 0.249594, time: 0.667, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
     "ɜ":
-      ULH: {apex: 2.66252, time: 0.5, rule: "disgust.lips"}
-      LLH: {apex: 2.58184, time: 0.5, rule: "disgust.lips"}
-      JAW: {apex: 6.33822, time: 0.5, rule: "disgust.lips"}
-      LW: {apex: -2.06918, time: 0.5}
-      UP: {apex: 1.47758, time: 0.45}
-      LP: {apex: 1.25491, time: 0.45, rule: "disgust.lower_lip"}
+      ULH: {apex: 2.71145, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.62928, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 7.86724, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.35873, time: 0.417}
+      UP: {apex: -0.147387, time: 0.667}
+      LP: {apex: 0.249594, time: 0.667, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
     "ɪ":
-      ULH: {apex: 2.64301, time: 0.5, rule: "disgust.lips"}
-      LLH: {apex: 2.56293, time: 0.5, rule: "disgust.lips"}
-      JAW: {apex: 6.65647, time: 0.5, rule: "disgust.lips"}
-      LW: {apex: -2.10761, time: 0.571}
-      UP: {apex: 1.26731, time: 0.571}
-      LP: {apex: 1.22807, time: 0.571, rule: "disgust.lower_lip"}
+      ULH: {apex: 2.35704, time: 0.5, rule: "disgust.lips"}
+      LLH: {apex: 2.28562, time: 0.5, rule: "disgust.lips"}
+      JAW: {apex: 7.07234, time: 0.5, rule: "disgust.lips"}
+      LW: {apex: 1.69559, time: 0.3}
+      UP: {apex: -0.437895, time: 0.5}
+      LP: {apex: 0.018084, time: 0.5, rule: "disgust.lower_lip"}
       CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
     "ʊ":
-      ULH: {apex: 2.742, time: 0.5, rule: "disgust.lips"}
-      LLH: {apex: 2.65891, time: 0.5, rule: "disgust.lips"}
-      JAW: {apex: 5.6277, time: 0.5, rule: "disgust.lips"}
-      LW: {apex: -2.82289, time: 0.5}
-      UP: {apex: 1.93368, time: 0.5}
-      LP: {apex: 1.5117, time: 0.5, rule: "disgust.lower_lip"}
-      CR: {apex: 0.7, time: 0.5, rule: "disgust.lower_lip"}
+      ULH: {apex: 2.87998, time: 0.35, rule: "disgust.lips"}
+      LLH: {apex: 2.79271, time: 0.35, rule: "disgust.lips"}
+      JAW: {apex: 6.9403, time: 0.35, rule: "disgust.lips"}
+      LW: {apex: -1.17443, time: 0.7}
+      UP: {apex: 0.966497, time: 0.55}
+      LP: {apex: 0.909046, time: 0.55, rule: "disgust.lower_lip"}
+      CR: {apex: 0.7, time: 0.4, rule: "disgust.lower_lip"}
   "ɡ":
     "a":
       ULH: {apex: 4.20123, time: 0.5, rule: "disgust.lips"}

@@ -43,12 +43,12 @@ vowels:
       LP: {apex: -0.104387, middle: -0.156501, time: 0.5}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "j":
-      ULH: {apex: 7.35334, middle: 5.7843, time: 0.6}
-      LLH: {apex: 13.0726, middle: 10.2832, time: 0.6}
-      JAW: {apex: 22.2904, middle: 18.8664, time: 0.6}
-      LW: {apex: -2.428, middle: -2.6766, time: 0.32}
-      UP: {apex: 0.258281, middle: 0.422103, time: 0.72}
-      LP: {apex: 0.136318, middle: 0.4035, time: 0.26}
+      ULH: {apex: 8.59469, middle: 7.5, time: 0.5}
+      LLH: {apex: 15.2795, middle: 13.3333, time: 0.5}
+      JAW: {apex: 26.5588, middle: 23.8352, time: 0.5}
+      LW: {apex: 1.03906, middle: 1.2366, time: 0.4}
+      UP: {apex: -0.262744, middle: -0.284897, time: 0.5}
+      LP: {apex: -0.104387, middle: -0.156501, time: 0.5}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "k":
       ULH: {apex: 8.59469, middle: 7.5, time: 0.5}
@@ -147,13 +147,13 @@ vowels:
       LP: {apex: -0.154387, middle: -0.106501, time: 0.8}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "ç":
-      ULH: {apex: 8.57578, middle: 7.41, time: 0.514}
-      LLH: {apex: 15.2458, middle: 13.1733, time: 0.514}
-      JAW: {apex: 25.3943, middle: 22.8752, time: 0.514}
-      LW: {apex: -1.3037, middle: -1.5516, time: 0.143}
-      UP: {apex: 0.318218, middle: 0.0441035, time: 0.514}
-      LP: {apex: 0.218548, middle: 0.343498, time: 0.514}
-      CR: {apex: 1.0, middle: 0.8, time: 0.514}
+      ULH: {apex: 8.12283, middle: 6.81, time: 0.6}
+      LLH: {apex: 14.4406, middle: 12.1067, time: 0.6}
+      JAW: {apex: 25.3824, middle: 21.5952, time: 0.6}
+      LW: {apex: 1.21257, middle: 1.3284, time: 0.3}
+      UP: {apex: -0.402744, middle: -0.214897, time: 0.8}
+      LP: {apex: -0.154387, middle: -0.106501, time: 0.8}
+      CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "ɡ":
       ULH: {apex: 8.59469, middle: 7.5, time: 0.5}
       LLH: {apex: 15.2795, middle: 13.3333, time: 0.5}
@@ -212,13 +212,13 @@ vowels:
       LP: {apex: -0.39846, middle: -0.386502, time: 0.52}
       CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "j":
-      ULH: {apex: 6.16922, middle: 4.27215, time: 0.583}
-      LLH: {apex: 10.9675, middle: 7.59493, time: 0.583}
-      JAW: {apex: 18.9827, middle: 15.5108, time: 0.583}
-      LW: {apex: -2.07794, middle: -2.2716, time: 0.25}
-      UP: {apex: 0.212127, middle: 0.450101, time: 0.55}
-      LP: {apex: 0.269533, middle: 0.548498, time: 0.417}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 6.85014, middle: 6.24, time: 0.44}
+      LLH: {apex: 12.178, middle: 11.0933, time: 0.44}
+      JAW: {apex: 21.6896, middle: 20.0352, time: 0.44}
+      LW: {apex: 1.66973, middle: 1.8225, time: 0.32}
+      UP: {apex: -0.656867, middle: -0.634897, time: 0.48}
+      LP: {apex: -0.39846, middle: -0.386502, time: 0.52}
+      CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "k":
       ULH: {apex: 6.85014, middle: 6.24, time: 0.44}
       LLH: {apex: 12.178, middle: 11.0933, time: 0.44}
@@ -316,12 +316,12 @@ vowels:
       LP: {apex: -0.42346, middle: -0.361502, time: 0.371}
       CR: {apex: 1.0, middle: 0.8, time: 0.514}
     "ç":
-      ULH: {apex: 7.16725, middle: 6.465, time: 0.429}
-      LLH: {apex: 12.7418, middle: 11.4933, time: 0.429}
-      JAW: {apex: 22.3216, middle: 20.1952, time: 0.429}
-      LW: {apex: -1.29629, middle: -1.6641, time: 0.457}
-      UP: {apex: 0.231714, middle: 0.194603, time: 0.486}
-      LP: {apex: 0.160811, middle: 0.363499, time: 0.371}
+      ULH: {apex: 6.69678, middle: 5.925, time: 0.429}
+      LLH: {apex: 11.9054, middle: 10.5333, time: 0.429}
+      JAW: {apex: 21.2085, middle: 18.4352, time: 0.429}
+      LW: {apex: 1.56852, middle: 1.5309, time: 0.457}
+      UP: {apex: -0.726867, middle: -0.599897, time: 0.486}
+      LP: {apex: -0.42346, middle: -0.361502, time: 0.371}
       CR: {apex: 1.0, middle: 0.8, time: 0.514}
     "ɡ":
       ULH: {apex: 6.85014, middle: 6.24, time: 0.44}
@@ -381,13 +381,13 @@ vowels:
       LP: {apex: -0.692533, middle: -0.616503, time: 0.52}
       CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "j":
-      ULH: {apex: 4.98509, middle: 2.76, time: 0.583}
-      LLH: {apex: 8.86239, middle: 4.90667, time: 0.583}
-      JAW: {apex: 15.675, middle: 12.1552, time: 0.583}
-      LW: {apex: -1.72788, middle: -1.8666, time: 0.25}
-      UP: {apex: 0.165974, middle: 0.478099, time: 0.55}
-      LP: {apex: 0.402748, middle: 0.693497, time: 0.417}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 5.10559, middle: 4.98, time: 0.44}
+      LLH: {apex: 9.07661, middle: 8.85333, time: 0.44}
+      JAW: {apex: 16.8205, middle: 16.2352, time: 0.44}
+      LW: {apex: 2.30041, middle: 2.4084, time: 0.32}
+      UP: {apex: -1.05099, middle: -0.984897, time: 0.48}
+      LP: {apex: -0.692533, middle: -0.616503, time: 0.52}
+      CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "k":
       ULH: {apex: 5.10559, middle: 4.98, time: 0.44}
       LLH: {apex: 9.07661, middle: 8.85333, time: 0.44}
@@ -485,12 +485,12 @@ vowels:
       LP: {apex: -0.692533, middle: -0.616503, time: 0.371}
       CR: {apex: 1.0, middle: 0.8, time: 0.514}
     "ç":
-      ULH: {apex: 5.75872, middle: 5.52, time: 0.429}
-      LLH: {apex: 10.2377, middle: 9.81333, time: 0.429}
-      JAW: {apex: 19.249, middle: 17.5152, time: 0.429}
-      LW: {apex: -1.28887, middle: -1.7766, time: 0.457}
-      UP: {apex: 0.14521, middle: 0.345103, time: 0.486}
-      LP: {apex: 0.103073, middle: 0.383499, time: 0.371}
+      ULH: {apex: 5.27074, middle: 5.04, time: 0.429}
+      LLH: {apex: 9.3702, middle: 8.96, time: 0.429}
+      JAW: {apex: 17.0346, middle: 15.2752, time: 0.429}
+      LW: {apex: 1.92447, middle: 1.7334, time: 0.457}
+      UP: {apex: -1.05099, middle: -0.984897, time: 0.486}
+      LP: {apex: -0.692533, middle: -0.616503, time: 0.371}
       CR: {apex: 1.0, middle: 0.8, time: 0.514}
     "ɡ":
       ULH: {apex: 5.10559, middle: 4.98, time: 0.44}
@@ -550,12 +550,12 @@ vowels:
       LP: {apex: 0.582055, middle: 0.5435, time: 0.8}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "j":
-      ULH: {apex: 5.81031, middle: 4.66215, time: 0.2}
-      LLH: {apex: 10.3294, middle: 8.28827, time: 0.2}
-      JAW: {apex: 17.6045, middle: 14.5108, time: 0.2}
-      LW: {apex: -3.11208, middle: -3.3066, time: 0.45}
-      UP: {apex: 1.18208, middle: 1.3251, time: 0.8}
-      LP: {apex: 0.800296, middle: 0.973499, time: 0.75}
+      ULH: {apex: 6.42012, middle: 4.9725, time: 0.5}
+      LLH: {apex: 11.4135, middle: 8.84, time: 0.5}
+      JAW: {apex: 20.1363, middle: 16.7152, time: 0.5}
+      LW: {apex: -1.19991, middle: -1.1385, time: 0.5}
+      UP: {apex: 0.60237, middle: 0.534101, time: 0.625}
+      LP: {apex: 0.582055, middle: 0.5435, time: 0.8}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "k":
       ULH: {apex: 6.42012, middle: 4.9725, time: 0.5}
@@ -654,13 +654,13 @@ vowels:
       LP: {apex: 0.516331, middle: 0.555997, time: 0.667}
       CR: {apex: 1.0, middle: 0.8, time: 0.515}
     "ç":
-      ULH: {apex: 6.32955, middle: 5.0985, time: 0.588}
-      LLH: {apex: 11.2525, middle: 9.064, time: 0.588}
-      JAW: {apex: 19.0824, middle: 16.0352, time: 0.588}
-      LW: {apex: -2.12001, middle: -2.4291, time: 0.294}
-      UP: {apex: 0.794333, middle: 1.1536, time: 0.235}
-      LP: {apex: 0.593874, middle: 0.803497, time: 0.441}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 5.83277, middle: 5.055, time: 0.455}
+      LLH: {apex: 10.3694, middle: 8.98667, time: 0.455}
+      JAW: {apex: 17.454, middle: 15.2552, time: 0.455}
+      LW: {apex: -1.20315, middle: -1.0791, time: 0.727}
+      UP: {apex: 0.752394, middle: 0.884103, time: 0.606}
+      LP: {apex: 0.516331, middle: 0.555997, time: 0.667}
+      CR: {apex: 1.0, middle: 0.8, time: 0.515}
     "ɡ":
       ULH: {apex: 6.42012, middle: 4.9725, time: 0.5}
       LLH: {apex: 11.4135, middle: 8.84, time: 0.5}
@@ -719,12 +719,12 @@ vowels:
       LP: {apex: 1.14165, middle: 1.11915, time: 0.8}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "j":
-      ULH: {apex: 4.26728, middle: 3.54, time: 0.2}
-      LLH: {apex: 7.58628, middle: 6.29333, time: 0.2}
-      JAW: {apex: 12.9186, middle: 10.1552, time: 0.2}
-      LW: {apex: -3.79615, middle: -3.9366, time: 0.45}
-      UP: {apex: 1.89529, middle: 2.00529, time: 0.8}
-      LP: {apex: 1.31785, middle: 1.38915, time: 0.75}
+      ULH: {apex: 4.24555, middle: 2.445, time: 0.5}
+      LLH: {apex: 7.54764, middle: 4.34667, time: 0.5}
+      JAW: {apex: 13.7138, middle: 9.5952, time: 0.5}
+      LW: {apex: -3.43887, middle: -3.5136, time: 0.5}
+      UP: {apex: 1.32073, middle: 1.21779, time: 0.625}
+      LP: {apex: 1.14165, middle: 1.11915, time: 0.8}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "k":
       ULH: {apex: 4.24555, middle: 2.445, time: 0.5}
@@ -823,13 +823,13 @@ vowels:
       LP: {apex: 1.06834, middle: 1.09665, time: 0.667}
       CR: {apex: 1.0, middle: 0.8, time: 0.515}
     "ç":
-      ULH: {apex: 4.08331, middle: 2.787, time: 0.588}
-      LLH: {apex: 7.25921, middle: 4.95467, time: 0.588}
-      JAW: {apex: 12.7706, middle: 9.1952, time: 0.588}
-      LW: {apex: -2.93632, middle: -3.3066, time: 0.294}
-      UP: {apex: 1.14341, middle: 2.03679, time: 0.235}
-      LP: {apex: 0.87228, middle: 1.13715, time: 0.441}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 3.5427, middle: 3.3, time: 0.455}
+      LLH: {apex: 6.29814, middle: 5.86667, time: 0.455}
+      JAW: {apex: 9.52565, middle: 8.9152, time: 0.455}
+      LW: {apex: -3.61887, middle: -3.4866, time: 0.727}
+      UP: {apex: 1.71678, middle: 1.78479, time: 0.606}
+      LP: {apex: 1.06834, middle: 1.09665, time: 0.667}
+      CR: {apex: 1.0, middle: 0.8, time: 0.515}
     "ɡ":
       ULH: {apex: 4.24555, middle: 2.445, time: 0.5}
       LLH: {apex: 7.54764, middle: 4.34667, time: 0.5}
@@ -888,12 +888,12 @@ vowels:
       LP: {apex: 0.523849, middle: 0.48915, time: 0.8}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "j":
-      ULH: {apex: 5.81031, middle: 4.66215, time: 0.2}
-      LLH: {apex: 10.3294, middle: 8.28827, time: 0.2}
-      JAW: {apex: 17.6045, middle: 14.5108, time: 0.2}
-      LW: {apex: -3.11208, middle: -3.3066, time: 0.45}
-      UP: {apex: 1.06387, middle: 1.19259, time: 0.8}
-      LP: {apex: 0.720266, middle: 0.876149, time: 0.75}
+      ULH: {apex: 6.42012, middle: 4.9725, time: 0.5}
+      LLH: {apex: 11.4135, middle: 8.84, time: 0.5}
+      JAW: {apex: 20.1363, middle: 16.7152, time: 0.5}
+      LW: {apex: -1.19991, middle: -1.1385, time: 0.5}
+      UP: {apex: 0.542133, middle: 0.480691, time: 0.625}
+      LP: {apex: 0.523849, middle: 0.48915, time: 0.8}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "k":
       ULH: {apex: 6.42012, middle: 4.9725, time: 0.5}
@@ -992,13 +992,13 @@ vowels:
       LP: {apex: 0.464698, middle: 0.500397, time: 0.667}
       CR: {apex: 1.0, middle: 0.8, time: 0.515}
     "ç":
-      ULH: {apex: 6.32955, middle: 5.0985, time: 0.588}
-      LLH: {apex: 11.2525, middle: 9.064, time: 0.588}
-      JAW: {apex: 19.0824, middle: 16.0352, time: 0.588}
-      LW: {apex: -2.12001, middle: -2.4291, time: 0.294}
-      UP: {apex: 0.7149, middle: 1.03824, time: 0.235}
-      LP: {apex: 0.534487, middle: 0.723147, time: 0.441}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 5.83277, middle: 5.055, time: 0.455}
+      LLH: {apex: 10.3694, middle: 8.98667, time: 0.455}
+      JAW: {apex: 17.454, middle: 15.2552, time: 0.455}
+      LW: {apex: -1.20315, middle: -1.0791, time: 0.727}
+      UP: {apex: 0.677155, middle: 0.795693, time: 0.606}
+      LP: {apex: 0.464698, middle: 0.500397, time: 0.667}
+      CR: {apex: 1.0, middle: 0.8, time: 0.515}
     "ɡ":
       ULH: {apex: 6.42012, middle: 4.9725, time: 0.5}
       LLH: {apex: 11.4135, middle: 8.84, time: 0.5}
@@ -1057,12 +1057,12 @@ vowels:
       LP: {apex: 0.523849, middle: 0.48915, time: 0.8}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "j":
-      ULH: {apex: 5.81031, middle: 4.66215, time: 0.2}
-      LLH: {apex: 10.3294, middle: 8.28827, time: 0.2}
-      JAW: {apex: 17.6045, middle: 14.5108, time: 0.2}
-      LW: {apex: -3.11208, middle: -3.3066, time: 0.45}
-      UP: {apex: 1.06387, middle: 1.19259, time: 0.8}
-      LP: {apex: 0.720266, middle: 0.876149, time: 0.75}
+      ULH: {apex: 6.42012, middle: 4.9725, time: 0.5}
+      LLH: {apex: 11.4135, middle: 8.84, time: 0.5}
+      JAW: {apex: 20.1363, middle: 16.7152, time: 0.5}
+      LW: {apex: -1.19991, middle: -1.1385, time: 0.5}
+      UP: {apex: 0.542133, middle: 0.480691, time: 0.625}
+      LP: {apex: 0.523849, middle: 0.48915, time: 0.8}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "k":
       ULH: {apex: 6.42012, middle: 4.9725, time: 0.5}
@@ -1161,13 +1161,13 @@ vowels:
       LP: {apex: 0.464698, middle: 0.500397, time: 0.667}
       CR: {apex: 1.0, middle: 0.8, time: 0.515}
     "ç":
-      ULH: {apex: 6.32955, middle: 5.0985, time: 0.588}
-      LLH: {apex: 11.2525, middle: 9.064, time: 0.588}
-      JAW: {apex: 19.0824, middle: 16.0352, time: 0.588}
-      LW: {apex: -2.12001, middle: -2.4291, time: 0.294}
-      UP: {apex: 0.7149, middle: 1.03824, time: 0.235}
-      LP: {apex: 0.534487, middle: 0.723147, time: 0.441}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 5.83277, middle: 5.055, time: 0.455}
+      LLH: {apex: 10.3694, middle: 8.98667, time: 0.455}
+      JAW: {apex: 17.454, middle: 15.2552, time: 0.455}
+      LW: {apex: -1.20315, middle: -1.0791, time: 0.727}
+      UP: {apex: 0.677155, middle: 0.795693, time: 0.606}
+      LP: {apex: 0.464698, middle: 0.500397, time: 0.667}
+      CR: {apex: 1.0, middle: 0.8, time: 0.515}
     "ɡ":
       ULH: {apex: 6.42012, middle: 4.9725, time: 0.5}
       LLH: {apex: 11.4135, middle: 8.84, time: 0.5}
@@ -1226,12 +1226,12 @@ vowels:
       LP: {apex: -0.104387, middle: -0.156501, time: 0.5}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "j":
-      ULH: {apex: 7.35334, middle: 5.7843, time: 0.6}
-      LLH: {apex: 13.0726, middle: 10.2832, time: 0.6}
-      JAW: {apex: 22.2904, middle: 18.8664, time: 0.6}
-      LW: {apex: -2.428, middle: -2.6766, time: 0.32}
-      UP: {apex: 0.258281, middle: 0.422103, time: 0.72}
-      LP: {apex: 0.136318, middle: 0.4035, time: 0.26}
+      ULH: {apex: 8.59469, middle: 7.5, time: 0.5}
+      LLH: {apex: 15.2795, middle: 13.3333, time: 0.5}
+      JAW: {apex: 26.5588, middle: 23.8352, time: 0.5}
+      LW: {apex: 1.03906, middle: 1.2366, time: 0.4}
+      UP: {apex: -0.262744, middle: -0.284897, time: 0.5}
+      LP: {apex: -0.104387, middle: -0.156501, time: 0.5}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "k":
       ULH: {apex: 8.59469, middle: 7.5, time: 0.5}
@@ -1330,13 +1330,13 @@ vowels:
       LP: {apex: -0.154387, middle: -0.106501, time: 0.8}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "ç":
-      ULH: {apex: 8.57578, middle: 7.41, time: 0.514}
-      LLH: {apex: 15.2458, middle: 13.1733, time: 0.514}
-      JAW: {apex: 25.3943, middle: 22.8752, time: 0.514}
-      LW: {apex: -1.3037, middle: -1.5516, time: 0.143}
-      UP: {apex: 0.318218, middle: 0.0441035, time: 0.514}
-      LP: {apex: 0.218548, middle: 0.343498, time: 0.514}
-      CR: {apex: 1.0, middle: 0.8, time: 0.514}
+      ULH: {apex: 8.12283, middle: 6.81, time: 0.6}
+      LLH: {apex: 14.4406, middle: 12.1067, time: 0.6}
+      JAW: {apex: 25.3824, middle: 21.5952, time: 0.6}
+      LW: {apex: 1.21257, middle: 1.3284, time: 0.3}
+      UP: {apex: -0.402744, middle: -0.214897, time: 0.8}
+      LP: {apex: -0.154387, middle: -0.106501, time: 0.8}
+      CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "ɡ":
       ULH: {apex: 8.59469, middle: 7.5, time: 0.5}
       LLH: {apex: 15.2795, middle: 13.3333, time: 0.5}
@@ -1395,12 +1395,12 @@ vowels:
       LP: {apex: 0.582055, middle: 0.5435, time: 0.8}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "j":
-      ULH: {apex: 5.81031, middle: 4.66215, time: 0.2}
-      LLH: {apex: 10.3294, middle: 8.28827, time: 0.2}
-      JAW: {apex: 17.6045, middle: 14.5108, time: 0.2}
-      LW: {apex: -3.11208, middle: -3.3066, time: 0.45}
-      UP: {apex: 1.18208, middle: 1.3251, time: 0.8}
-      LP: {apex: 0.800296, middle: 0.973499, time: 0.75}
+      ULH: {apex: 6.42012, middle: 4.9725, time: 0.5}
+      LLH: {apex: 11.4135, middle: 8.84, time: 0.5}
+      JAW: {apex: 20.1363, middle: 16.7152, time: 0.5}
+      LW: {apex: -1.19991, middle: -1.1385, time: 0.5}
+      UP: {apex: 0.60237, middle: 0.534101, time: 0.625}
+      LP: {apex: 0.582055, middle: 0.5435, time: 0.8}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "k":
       ULH: {apex: 6.42012, middle: 4.9725, time: 0.5}
@@ -1499,13 +1499,13 @@ vowels:
       LP: {apex: 0.516331, middle: 0.555997, time: 0.667}
       CR: {apex: 1.0, middle: 0.8, time: 0.515}
     "ç":
-      ULH: {apex: 6.32955, middle: 5.0985, time: 0.588}
-      LLH: {apex: 11.2525, middle: 9.064, time: 0.588}
-      JAW: {apex: 19.0824, middle: 16.0352, time: 0.588}
-      LW: {apex: -2.12001, middle: -2.4291, time: 0.294}
-      UP: {apex: 0.794333, middle: 1.1536, time: 0.235}
-      LP: {apex: 0.593874, middle: 0.803497, time: 0.441}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 5.83277, middle: 5.055, time: 0.455}
+      LLH: {apex: 10.3694, middle: 8.98667, time: 0.455}
+      JAW: {apex: 17.454, middle: 15.2552, time: 0.455}
+      LW: {apex: -1.20315, middle: -1.0791, time: 0.727}
+      UP: {apex: 0.752394, middle: 0.884103, time: 0.606}
+      LP: {apex: 0.516331, middle: 0.555997, time: 0.667}
+      CR: {apex: 1.0, middle: 0.8, time: 0.515}
     "ɡ":
       ULH: {apex: 6.42012, middle: 4.9725, time: 0.5}
       LLH: {apex: 11.4135, middle: 8.84, time: 0.5}
@@ -1564,13 +1564,13 @@ vowels:
       LP: {apex: -0.39846, middle: -0.386502, time: 0.52}
       CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "j":
-      ULH: {apex: 6.16922, middle: 4.27215, time: 0.583}
-      LLH: {apex: 10.9675, middle: 7.59493, time: 0.583}
-      JAW: {apex: 18.9827, middle: 15.5108, time: 0.583}
-      LW: {apex: -2.07794, middle: -2.2716, time: 0.25}
-      UP: {apex: 0.212127, middle: 0.450101, time: 0.55}
-      LP: {apex: 0.269533, middle: 0.548498, time: 0.417}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 6.85014, middle: 6.24, time: 0.44}
+      LLH: {apex: 12.178, middle: 11.0933, time: 0.44}
+      JAW: {apex: 21.6896, middle: 20.0352, time: 0.44}
+      LW: {apex: 1.66973, middle: 1.8225, time: 0.32}
+      UP: {apex: -0.656867, middle: -0.634897, time: 0.48}
+      LP: {apex: -0.39846, middle: -0.386502, time: 0.52}
+      CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "k":
       ULH: {apex: 6.85014, middle: 6.24, time: 0.44}
       LLH: {apex: 12.178, middle: 11.0933, time: 0.44}
@@ -1668,12 +1668,12 @@ vowels:
       LP: {apex: -0.42346, middle: -0.361502, time: 0.371}
       CR: {apex: 1.0, middle: 0.8, time: 0.514}
     "ç":
-      ULH: {apex: 7.16725, middle: 6.465, time: 0.429}
-      LLH: {apex: 12.7418, middle: 11.4933, time: 0.429}
-      JAW: {apex: 22.3216, middle: 20.1952, time: 0.429}
-      LW: {apex: -1.29629, middle: -1.6641, time: 0.457}
-      UP: {apex: 0.231714, middle: 0.194603, time: 0.486}
-      LP: {apex: 0.160811, middle: 0.363499, time: 0.371}
+      ULH: {apex: 6.69678, middle: 5.925, time: 0.429}
+      LLH: {apex: 11.9054, middle: 10.5333, time: 0.429}
+      JAW: {apex: 21.2085, middle: 18.4352, time: 0.429}
+      LW: {apex: 1.56852, middle: 1.5309, time: 0.457}
+      UP: {apex: -0.726867, middle: -0.599897, time: 0.486}
+      LP: {apex: -0.42346, middle: -0.361502, time: 0.371}
       CR: {apex: 1.0, middle: 0.8, time: 0.514}
     "ɡ":
       ULH: {apex: 6.85014, middle: 6.24, time: 0.44}
@@ -1733,13 +1733,13 @@ vowels:
       LP: {apex: -0.39846, middle: -0.386502, time: 0.52}
       CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "j":
-      ULH: {apex: 6.16922, middle: 4.27215, time: 0.583}
-      LLH: {apex: 10.9675, middle: 7.59493, time: 0.583}
-      JAW: {apex: 18.9827, middle: 15.5108, time: 0.583}
-      LW: {apex: -2.07794, middle: -2.2716, time: 0.25}
-      UP: {apex: 0.212127, middle: 0.450101, time: 0.55}
-      LP: {apex: 0.269533, middle: 0.548498, time: 0.417}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 6.85014, middle: 6.24, time: 0.44}
+      LLH: {apex: 12.178, middle: 11.0933, time: 0.44}
+      JAW: {apex: 21.6896, middle: 20.0352, time: 0.44}
+      LW: {apex: 1.66973, middle: 1.8225, time: 0.32}
+      UP: {apex: -0.656867, middle: -0.634897, time: 0.48}
+      LP: {apex: -0.39846, middle: -0.386502, time: 0.52}
+      CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "k":
       ULH: {apex: 6.85014, middle: 6.24, time: 0.44}
       LLH: {apex: 12.178, middle: 11.0933, time: 0.44}
@@ -1837,12 +1837,12 @@ vowels:
       LP: {apex: -0.42346, middle: -0.361502, time: 0.371}
       CR: {apex: 1.0, middle: 0.8, time: 0.514}
     "ç":
-      ULH: {apex: 7.16725, middle: 6.465, time: 0.429}
-      LLH: {apex: 12.7418, middle: 11.4933, time: 0.429}
-      JAW: {apex: 22.3216, middle: 20.1952, time: 0.429}
-      LW: {apex: -1.29629, middle: -1.6641, time: 0.457}
-      UP: {apex: 0.231714, middle: 0.194603, time: 0.486}
-      LP: {apex: 0.160811, middle: 0.363499, time: 0.371}
+      ULH: {apex: 6.69678, middle: 5.925, time: 0.429}
+      LLH: {apex: 11.9054, middle: 10.5333, time: 0.429}
+      JAW: {apex: 21.2085, middle: 18.4352, time: 0.429}
+      LW: {apex: 1.56852, middle: 1.5309, time: 0.457}
+      UP: {apex: -0.726867, middle: -0.599897, time: 0.486}
+      LP: {apex: -0.42346, middle: -0.361502, time: 0.371}
       CR: {apex: 1.0, middle: 0.8, time: 0.514}
     "ɡ":
       ULH: {apex: 6.85014, middle: 6.24, time: 0.44}
@@ -1902,13 +1902,13 @@ vowels:
       LP: {apex: -0.39846, middle: -0.386502, time: 0.52}
       CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "j":
-      ULH: {apex: 6.16922, middle: 4.27215, time: 0.583}
-      LLH: {apex: 10.9675, middle: 7.59493, time: 0.583}
-      JAW: {apex: 18.9827, middle: 15.5108, time: 0.583}
-      LW: {apex: -2.07794, middle: -2.2716, time: 0.25}
-      UP: {apex: 0.212127, middle: 0.450101, time: 0.55}
-      LP: {apex: 0.269533, middle: 0.548498, time: 0.417}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 6.85014, middle: 6.24, time: 0.44}
+      LLH: {apex: 12.178, middle: 11.0933, time: 0.44}
+      JAW: {apex: 21.6896, middle: 20.0352, time: 0.44}
+      LW: {apex: 1.66973, middle: 1.8225, time: 0.32}
+      UP: {apex: -0.656867, middle: -0.634897, time: 0.48}
+      LP: {apex: -0.39846, middle: -0.386502, time: 0.52}
+      CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "k":
       ULH: {apex: 6.85014, middle: 6.24, time: 0.44}
       LLH: {apex: 12.178, middle: 11.0933, time: 0.44}
@@ -2006,12 +2006,12 @@ vowels:
       LP: {apex: -0.42346, middle: -0.361502, time: 0.371}
       CR: {apex: 1.0, middle: 0.8, time: 0.514}
     "ç":
-      ULH: {apex: 7.16725, middle: 6.465, time: 0.429}
-      LLH: {apex: 12.7418, middle: 11.4933, time: 0.429}
-      JAW: {apex: 22.3216, middle: 20.1952, time: 0.429}
-      LW: {apex: -1.29629, middle: -1.6641, time: 0.457}
-      UP: {apex: 0.231714, middle: 0.194603, time: 0.486}
-      LP: {apex: 0.160811, middle: 0.363499, time: 0.371}
+      ULH: {apex: 6.69678, middle: 5.925, time: 0.429}
+      LLH: {apex: 11.9054, middle: 10.5333, time: 0.429}
+      JAW: {apex: 21.2085, middle: 18.4352, time: 0.429}
+      LW: {apex: 1.56852, middle: 1.5309, time: 0.457}
+      UP: {apex: -0.726867, middle: -0.599897, time: 0.486}
+      LP: {apex: -0.42346, middle: -0.361502, time: 0.371}
       CR: {apex: 1.0, middle: 0.8, time: 0.514}
     "ɡ":
       ULH: {apex: 6.85014, middle: 6.24, time: 0.44}
@@ -2071,13 +2071,13 @@ vowels:
       LP: {apex: -0.39846, middle: -0.386502, time: 0.52}
       CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "j":
-      ULH: {apex: 6.16922, middle: 4.27215, time: 0.583}
-      LLH: {apex: 10.9675, middle: 7.59493, time: 0.583}
-      JAW: {apex: 18.9827, middle: 15.5108, time: 0.583}
-      LW: {apex: -2.07794, middle: -2.2716, time: 0.25}
-      UP: {apex: 0.212127, middle: 0.450101, time: 0.55}
-      LP: {apex: 0.269533, middle: 0.548498, time: 0.417}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 6.85014, middle: 6.24, time: 0.44}
+      LLH: {apex: 12.178, middle: 11.0933, time: 0.44}
+      JAW: {apex: 21.6896, middle: 20.0352, time: 0.44}
+      LW: {apex: 1.66973, middle: 1.8225, time: 0.32}
+      UP: {apex: -0.656867, middle: -0.634897, time: 0.48}
+      LP: {apex: -0.39846, middle: -0.386502, time: 0.52}
+      CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "k":
       ULH: {apex: 6.85014, middle: 6.24, time: 0.44}
       LLH: {apex: 12.178, middle: 11.0933, time: 0.44}
@@ -2175,12 +2175,12 @@ vowels:
       LP: {apex: -0.42346, middle: -0.361502, time: 0.371}
       CR: {apex: 1.0, middle: 0.8, time: 0.514}
     "ç":
-      ULH: {apex: 7.16725, middle: 6.465, time: 0.429}
-      LLH: {apex: 12.7418, middle: 11.4933, time: 0.429}
-      JAW: {apex: 22.3216, middle: 20.1952, time: 0.429}
-      LW: {apex: -1.29629, middle: -1.6641, time: 0.457}
-      UP: {apex: 0.231714, middle: 0.194603, time: 0.486}
-      LP: {apex: 0.160811, middle: 0.363499, time: 0.371}
+      ULH: {apex: 6.69678, middle: 5.925, time: 0.429}
+      LLH: {apex: 11.9054, middle: 10.5333, time: 0.429}
+      JAW: {apex: 21.2085, middle: 18.4352, time: 0.429}
+      LW: {apex: 1.56852, middle: 1.5309, time: 0.457}
+      UP: {apex: -0.726867, middle: -0.599897, time: 0.486}
+      LP: {apex: -0.42346, middle: -0.361502, time: 0.371}
       CR: {apex: 1.0, middle: 0.8, time: 0.514}
     "ɡ":
       ULH: {apex: 6.85014, middle: 6.24, time: 0.44}
@@ -2240,12 +2240,12 @@ vowels:
       LP: {apex: 0.582055, middle: 0.5435, time: 0.8}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "j":
-      ULH: {apex: 5.81031, middle: 4.66215, time: 0.2}
-      LLH: {apex: 10.3294, middle: 8.28827, time: 0.2}
-      JAW: {apex: 17.6045, middle: 14.5108, time: 0.2}
-      LW: {apex: -3.11208, middle: -3.3066, time: 0.45}
-      UP: {apex: 1.18208, middle: 1.3251, time: 0.8}
-      LP: {apex: 0.800296, middle: 0.973499, time: 0.75}
+      ULH: {apex: 6.42012, middle: 4.9725, time: 0.5}
+      LLH: {apex: 11.4135, middle: 8.84, time: 0.5}
+      JAW: {apex: 20.1363, middle: 16.7152, time: 0.5}
+      LW: {apex: -1.19991, middle: -1.1385, time: 0.5}
+      UP: {apex: 0.60237, middle: 0.534101, time: 0.625}
+      LP: {apex: 0.582055, middle: 0.5435, time: 0.8}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "k":
       ULH: {apex: 6.42012, middle: 4.9725, time: 0.5}
@@ -2344,13 +2344,13 @@ vowels:
       LP: {apex: 0.516331, middle: 0.555997, time: 0.667}
       CR: {apex: 1.0, middle: 0.8, time: 0.515}
     "ç":
-      ULH: {apex: 6.32955, middle: 5.0985, time: 0.588}
-      LLH: {apex: 11.2525, middle: 9.064, time: 0.588}
-      JAW: {apex: 19.0824, middle: 16.0352, time: 0.588}
-      LW: {apex: -2.12001, middle: -2.4291, time: 0.294}
-      UP: {apex: 0.794333, middle: 1.1536, time: 0.235}
-      LP: {apex: 0.593874, middle: 0.803497, time: 0.441}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 5.83277, middle: 5.055, time: 0.455}
+      LLH: {apex: 10.3694, middle: 8.98667, time: 0.455}
+      JAW: {apex: 17.454, middle: 15.2552, time: 0.455}
+      LW: {apex: -1.20315, middle: -1.0791, time: 0.727}
+      UP: {apex: 0.752394, middle: 0.884103, time: 0.606}
+      LP: {apex: 0.516331, middle: 0.555997, time: 0.667}
+      CR: {apex: 1.0, middle: 0.8, time: 0.515}
     "ɡ":
       ULH: {apex: 6.42012, middle: 4.9725, time: 0.5}
       LLH: {apex: 11.4135, middle: 8.84, time: 0.5}
@@ -2830,116 +2830,116 @@ consonants:
       CR: {apex: 1.0, time: 0.533}
   "j":
     "a":
-      ULH: {apex: 2.36288, time: 0.5}
-      LLH: {apex: 4.20067, time: 0.5}
-      JAW: {apex: 7.21911, time: 0.5}
-      LW: {apex: -3.30515, time: 0.5}
-      UP: {apex: 0.704983, time: 0.111}
-      LP: {apex: 0.636318, time: 0.111}
+      ULH: {apex: 3.8193, time: 0.5}
+      LLH: {apex: 6.78987, time: 0.5}
+      JAW: {apex: 13.5586, time: 0.5}
+      LW: {apex: 1.3188, time: 0.5}
+      UP: {apex: -0.406387, time: 0.375}
+      LP: {apex: -0.240406, time: 0.375}
       CR: {apex: 1.0, time: 0.5}
     "e":
-      ULH: {apex: 1.83107, time: 0.5}
-      LLH: {apex: 3.25524, time: 0.5}
-      JAW: {apex: 6.65921, time: 0.5}
-      LW: {apex: -3.0462, time: 0.643}
-      UP: {apex: 0.644041, time: 0.5}
-      LP: {apex: 0.594557, time: 0.5}
+      ULH: {apex: 3.65232, time: 0.6}
+      LLH: {apex: 6.49301, time: 0.6}
+      JAW: {apex: 13.0413, time: 0.6}
+      LW: {apex: 1.8906, time: 0.7}
+      UP: {apex: -0.87849, time: 0.7}
+      LP: {apex: -0.564156, time: 0.7}
       CR: {apex: 1.0, time: 0.5}
     "i":
-      ULH: {apex: 1.29927, time: 0.5}
-      LLH: {apex: 2.30982, time: 0.5}
-      JAW: {apex: 6.09931, time: 0.5}
-      LW: {apex: -2.78724, time: 0.643}
-      UP: {apex: 0.5831, time: 0.5}
-      LP: {apex: 0.552796, time: 0.5}
+      ULH: {apex: 3.48533, time: 0.6}
+      LLH: {apex: 6.19615, time: 0.6}
+      JAW: {apex: 12.5241, time: 0.6}
+      LW: {apex: 2.4624, time: 0.7}
+      UP: {apex: -1.35059, time: 0.7}
+      LP: {apex: -0.887905, time: 0.7}
       CR: {apex: 1.0, time: 0.5}
     "o":
-      ULH: {apex: 1.84827, time: 0.533}
-      LLH: {apex: 3.2858, time: 0.533}
-      JAW: {apex: 6.61002, time: 0.533}
-      LW: {apex: -3.72057, time: 0.733}
-      UP: {apex: 1.48709, time: 0.667}
-      LP: {apex: 1.07853, time: 0.867}
+      ULH: {apex: 3.18363, time: 0.533}
+      LLH: {apex: 5.6598, time: 0.533}
+      JAW: {apex: 10.6811, time: 0.533}
+      LW: {apex: -1.16092, time: 0.267}
+      UP: {apex: 0.394689, time: 0.8}
+      LP: {apex: 0.379409, time: 0.8}
       CR: {apex: 1.0, time: 0.533}
     "y":
-      ULH: {apex: 1.29927, time: 0.5}
-      LLH: {apex: 2.30982, time: 0.5}
-      JAW: {apex: 6.09931, time: 0.5}
-      LW: {apex: -2.78724, time: 0.643}
-      UP: {apex: 0.5831, time: 0.5}
-      LP: {apex: 0.552796, time: 0.5}
+      ULH: {apex: 3.48533, time: 0.6}
+      LLH: {apex: 6.19615, time: 0.6}
+      JAW: {apex: 12.5241, time: 0.6}
+      LW: {apex: 2.4624, time: 0.7}
+      UP: {apex: -1.35059, time: 0.7}
+      LP: {apex: -0.887905, time: 0.7}
       CR: {apex: 1.0, time: 0.5}
     "ø":
-      ULH: {apex: 1.83107, time: 0.5}
-      LLH: {apex: 3.25524, time: 0.5}
-      JAW: {apex: 6.65921, time: 0.5}
-      LW: {apex: -3.0462, time: 0.643}
-      UP: {apex: 0.644041, time: 0.5}
-      LP: {apex: 0.594557, time: 0.5}
+      ULH: {apex: 3.65232, time: 0.6}
+      LLH: {apex: 6.49301, time: 0.6}
+      JAW: {apex: 13.0413, time: 0.6}
+      LW: {apex: 1.8906, time: 0.7}
+      UP: {apex: -0.87849, time: 0.7}
+      LP: {apex: -0.564156, time: 0.7}
       CR: {apex: 1.0, time: 0.5}
     "œ":
-      ULH: {apex: 2.36288, time: 0.5}
-      LLH: {apex: 4.20067, time: 0.5}
-      JAW: {apex: 7.21911, time: 0.5}
-      LW: {apex: -3.30515, time: 0.5}
-      UP: {apex: 0.704983, time: 0.111}
-      LP: {apex: 0.636318, time: 0.111}
+      ULH: {apex: 3.8193, time: 0.5}
+      LLH: {apex: 6.78987, time: 0.5}
+      JAW: {apex: 13.5586, time: 0.5}
+      LW: {apex: 1.3188, time: 0.5}
+      UP: {apex: -0.406387, time: 0.375}
+      LP: {apex: -0.240406, time: 0.375}
       CR: {apex: 1.0, time: 0.5}
     "ɑ":
-      ULH: {apex: 2.36288, time: 0.5}
-      LLH: {apex: 4.20067, time: 0.5}
-      JAW: {apex: 7.21911, time: 0.5}
-      LW: {apex: -3.30515, time: 0.5}
-      UP: {apex: 0.704983, time: 0.111}
-      LP: {apex: 0.636318, time: 0.111}
+      ULH: {apex: 3.8193, time: 0.5}
+      LLH: {apex: 6.78987, time: 0.5}
+      JAW: {apex: 13.5586, time: 0.5}
+      LW: {apex: 1.3188, time: 0.5}
+      UP: {apex: -0.406387, time: 0.375}
+      LP: {apex: -0.240406, time: 0.375}
       CR: {apex: 1.0, time: 0.5}
     "ɔ":
-      ULH: {apex: 1.84827, time: 0.533}
-      LLH: {apex: 3.2858, time: 0.533}
-      JAW: {apex: 6.61002, time: 0.533}
-      LW: {apex: -3.72057, time: 0.733}
-      UP: {apex: 1.48709, time: 0.667}
-      LP: {apex: 1.07853, time: 0.867}
+      ULH: {apex: 3.18363, time: 0.533}
+      LLH: {apex: 5.6598, time: 0.533}
+      JAW: {apex: 10.6811, time: 0.533}
+      LW: {apex: -1.16092, time: 0.267}
+      UP: {apex: 0.394689, time: 0.8}
+      LP: {apex: 0.379409, time: 0.8}
       CR: {apex: 1.0, time: 0.533}
     "ə":
-      ULH: {apex: 1.83107, time: 0.5}
-      LLH: {apex: 3.25524, time: 0.5}
-      JAW: {apex: 6.65921, time: 0.5}
-      LW: {apex: -3.0462, time: 0.643}
-      UP: {apex: 0.644041, time: 0.5}
-      LP: {apex: 0.594557, time: 0.5}
+      ULH: {apex: 3.65232, time: 0.6}
+      LLH: {apex: 6.49301, time: 0.6}
+      JAW: {apex: 13.0413, time: 0.6}
+      LW: {apex: 1.8906, time: 0.7}
+      UP: {apex: -0.87849, time: 0.7}
+      LP: {apex: -0.564156, time: 0.7}
       CR: {apex: 1.0, time: 0.5}
     "ɛ":
-      ULH: {apex: 2.36288, time: 0.5}
-      LLH: {apex: 4.20067, time: 0.5}
-      JAW: {apex: 7.21911, time: 0.5}
-      LW: {apex: -3.30515, time: 0.5}
-      UP: {apex: 0.704983, time: 0.111}
-      LP: {apex: 0.636318, time: 0.111}
+      ULH: {apex: 3.8193, time: 0.5}
+      LLH: {apex: 6.78987, time: 0.5}
+      JAW: {apex: 13.5586, time: 0.5}
+      LW: {apex: 1.3188, time: 0.5}
+      UP: {apex: -0.406387, time: 0.375}
+      LP: {apex: -0.240406, time: 0.375}
       CR: {apex: 1.0, time: 0.5}
     "ɜ":
-      ULH: {apex: 2.36288, time: 0.5}
-      LLH: {apex: 4.20067, time: 0.5}
-      JAW: {apex: 7.21911, time: 0.5}
-      LW: {apex: -3.30515, time: 0.5}
-      UP: {apex: 0.704983, time: 0.111}
-      LP: {apex: 0.636318, time: 0.111}
+      ULH: {apex: 3.8193, time: 0.5}
+      LLH: {apex: 6.78987, time: 0.5}
+      JAW: {apex: 13.5586, time: 0.5}
+      LW: {apex: 1.3188, time: 0.5}
+      UP: {apex: -0.406387, time: 0.375}
+      LP: {apex: -0.240406, time: 0.375}
       CR: {apex: 1.0, time: 0.5}
     "ɪ":
-      ULH: {apex: 1.83107, time: 0.5}
-      LLH: {apex: 3.25524, time: 0.5}
-      JAW: {apex: 6.65921, time: 0.5}
-      LW: {apex: -3.0462, time: 0.643}
-      UP: {apex: 0.644041, time: 0.5}
-      LP: {apex: 0.594557, time: 0.5}
+      ULH: {apex: 3.65232, time: 0.6}
+      LLH: {apex: 6.49301, time: 0.6}
+      JAW: {apex: 13.0413, time: 0.6}
+      LW: {apex: 1.8906, time: 0.7}
+      UP: {apex: -0.87849, time: 0.7}
+      LP: {apex: -0.564156, time: 0.7}
       CR: {apex: 1.0, time: 0.5}
     "ʊ":
-      ULH: {apex: 1.84827, time: 0.533}
-      LLH: {apex: 3.2858, time: 0.533}
-      JAW: {apex: 6.61002, time: 0.533}
-      LW: {apex: -3.72057, time: 0.733}
-      UP: {apex: 1.48709, time: 0.667}
-      LP: {apex: 1.07853, time: 0.867}
+      ULH: {apex: 3.18363, time: 0.533}
+      LLH: {apex: 5.6598, time: 0.533}
+      JAW: {apex: 10.6811, time: 0.533}
+      LW: {apex: -1.16092, time: 0.267}
+      UP: {apex: 0.394689, time: 0.8}
+      LP: {apex: 0.379409, time: 0.8}
       CR: {apex: 1.0, time: 0.533}
   "k":
     "a":
@@ -4186,117 +4186,117 @@ consonants:
       CR: {apex: 1.0, time: 0.4}
   "ç":
     "a":
-      ULH: {apex: 2.42047, time: 0.5}
-      LLH: {apex: 4.30306, time: 0.5}
-      JAW: {apex: 7.92278, time: 0.5}
-      LW: {apex: -2.06918, time: 0.5}
-      UP: {apex: 1.47758, time: 0.45}
-      LP: {apex: 0.954907, time: 0.45}
+      ULH: {apex: 2.46495, time: 0.5}
+      LLH: {apex: 4.38214, time: 0.5}
+      JAW: {apex: 9.83405, time: 0.5}
+      LW: {apex: 1.35873, time: 0.417}
+      UP: {apex: -0.147387, time: 0.667}
+      LP: {apex: -0.050406, time: 0.667}
       CR: {apex: 1.0, time: 0.5}
     "e":
-      ULH: {apex: 2.40274, time: 0.5}
-      LLH: {apex: 4.27155, time: 0.5}
-      JAW: {apex: 8.32059, time: 0.5}
-      LW: {apex: -2.10761, time: 0.571}
-      UP: {apex: 1.26731, time: 0.571}
-      LP: {apex: 0.928074, time: 0.571}
+      ULH: {apex: 2.14276, time: 0.5}
+      LLH: {apex: 3.80936, time: 0.5}
+      JAW: {apex: 8.84042, time: 0.5}
+      LW: {apex: 1.69559, time: 0.3}
+      UP: {apex: -0.437895, time: 0.5}
+      LP: {apex: -0.281916, time: 0.5}
       CR: {apex: 1.0, time: 0.5}
     "i":
-      ULH: {apex: 2.38501, time: 0.5}
-      LLH: {apex: 4.24003, time: 0.5}
-      JAW: {apex: 8.71839, time: 0.5}
-      LW: {apex: -2.14604, time: 0.571}
-      UP: {apex: 1.05704, time: 0.571}
-      LP: {apex: 0.901241, time: 0.571}
+      ULH: {apex: 1.82057, time: 0.5}
+      LLH: {apex: 3.23658, time: 0.5}
+      JAW: {apex: 7.84679, time: 0.5}
+      LW: {apex: 2.03246, time: 0.3}
+      UP: {apex: -0.728403, time: 0.5}
+      LP: {apex: -0.513427, time: 0.5}
       CR: {apex: 1.0, time: 0.5}
     "o":
-      ULH: {apex: 2.49273, time: 0.5}
-      LLH: {apex: 4.43151, time: 0.5}
-      JAW: {apex: 7.03463, time: 0.5}
-      LW: {apex: -2.82289, time: 0.5}
-      UP: {apex: 1.93368, time: 0.5}
-      LP: {apex: 1.2117, time: 0.5}
-      CR: {apex: 1.0, time: 0.5}
+      ULH: {apex: 2.61816, time: 0.35}
+      LLH: {apex: 4.65452, time: 0.35}
+      JAW: {apex: 8.67538, time: 0.35}
+      LW: {apex: -1.17443, time: 0.7}
+      UP: {apex: 0.966497, time: 0.55}
+      LP: {apex: 0.609046, time: 0.55}
+      CR: {apex: 1.0, time: 0.4}
     "y":
-      ULH: {apex: 2.38501, time: 0.5}
-      LLH: {apex: 4.24003, time: 0.5}
-      JAW: {apex: 8.71839, time: 0.5}
-      LW: {apex: -2.14604, time: 0.571}
-      UP: {apex: 1.05704, time: 0.571}
-      LP: {apex: 0.901241, time: 0.571}
+      ULH: {apex: 1.82057, time: 0.5}
+      LLH: {apex: 3.23658, time: 0.5}
+      JAW: {apex: 7.84679, time: 0.5}
+      LW: {apex: 2.03246, time: 0.3}
+      UP: {apex: -0.728403, time: 0.5}
+      LP: {apex: -0.513427, time: 0.5}
       CR: {apex: 1.0, time: 0.5}
     "ø":
-      ULH: {apex: 2.40274, time: 0.5}
-      LLH: {apex: 4.27155, time: 0.5}
-      JAW: {apex: 8.32059, time: 0.5}
-      LW: {apex: -2.10761, time: 0.571}
-      UP: {apex: 1.26731, time: 0.571}
-      LP: {apex: 0.928074, time: 0.571}
+      ULH: {apex: 2.14276, time: 0.5}
+      LLH: {apex: 3.80936, time: 0.5}
+      JAW: {apex: 8.84042, time: 0.5}
+      LW: {apex: 1.69559, time: 0.3}
+      UP: {apex: -0.437895, time: 0.5}
+      LP: {apex: -0.281916, time: 0.5}
       CR: {apex: 1.0, time: 0.5}
     "œ":
-      ULH: {apex: 2.42047, time: 0.5}
-      LLH: {apex: 4.30306, time: 0.5}
-      JAW: {apex: 7.92278, time: 0.5}
-      LW: {apex: -2.06918, time: 0.5}
-      UP: {apex: 1.47758, time: 0.45}
-      LP: {apex: 0.954907, time: 0.45}
+      ULH: {apex: 2.46495, time: 0.5}
+      LLH: {apex: 4.38214, time: 0.5}
+      JAW: {apex: 9.83405, time: 0.5}
+      LW: {apex: 1.35873, time: 0.417}
+      UP: {apex: -0.147387, time: 0.667}
+      LP: {apex: -0.050406, time: 0.667}
       CR: {apex: 1.0, time: 0.5}
     "ɑ":
-      ULH: {apex: 2.42047, time: 0.5}
-      LLH: {apex: 4.30306, time: 0.5}
-      JAW: {apex: 7.92278, time: 0.5}
-      LW: {apex: -2.06918, time: 0.5}
-      UP: {apex: 1.47758, time: 0.45}
-      LP: {apex: 0.954907, time: 0.45}
+      ULH: {apex: 2.46495, time: 0.5}
+      LLH: {apex: 4.38214, time: 0.5}
+      JAW: {apex: 9.83405, time: 0.5}
+      LW: {apex: 1.35873, time: 0.417}
+      UP: {apex: -0.147387, time: 0.667}
+      LP: {apex: -0.050406, time: 0.667}
       CR: {apex: 1.0, time: 0.5}
     "ɔ":
-      ULH: {apex: 2.49273, time: 0.5}
-      LLH: {apex: 4.43151, time: 0.5}
-      JAW: {apex: 7.03463, time: 0.5}
-      LW: {apex: -2.82289, time: 0.5}
-      UP: {apex: 1.93368, time: 0.5}
-      LP: {apex: 1.2117, time: 0.5}
-      CR: {apex: 1.0, time: 0.5}
+      ULH: {apex: 2.61816, time: 0.35}
+      LLH: {apex: 4.65452, time: 0.35}
+      JAW: {apex: 8.67538, time: 0.35}
+      LW: {apex: -1.17443, time: 0.7}
+      UP: {apex: 0.966497, time: 0.55}
+      LP: {apex: 0.609046, time: 0.55}
+      CR: {apex: 1.0, time: 0.4}
     "ə":
-      ULH: {apex: 2.40274, time: 0.5}
-      LLH: {apex: 4.27155, time: 0.5}
-      JAW: {apex: 8.32059, time: 0.5}
-      LW: {apex: -2.10761, time: 0.571}
-      UP: {apex: 1.26731, time: 0.571}
-      LP: {apex: 0.928074, time: 0.571}
+      ULH: {apex: 2.14276, time: 0.5}
+      LLH: {apex: 3.80936, time: 0.5}
+      JAW: {apex: 8.84042, time: 0.5}
+      LW: {apex: 1.69559, time: 0.3}
+      UP: {apex: -0.437895, time: 0.5}
+      LP: {apex: -0.281916, time: 0.5}
       CR: {apex: 1.0, time: 0.5}
     "ɛ":
-      ULH: {apex: 2.42047, time: 0.5}
-      LLH: {apex: 4.30306, time: 0.5}
-      JAW: {apex: 7.92278, time: 0.5}
-      LW: {apex: -2.06918, time: 0.5}
-      UP: {apex: 1.47758, time: 0.45}
-      LP: {apex: 0.954907, time: 0.45}
+      ULH: {apex: 2.46495, time: 0.5}
+      LLH: {apex: 4.38214, time: 0.5}
+      JAW: {apex: 9.83405, time: 0.5}
+      LW: {apex: 1.35873, time: 0.417}
+      UP: {apex: -0.147387, time: 0.667}
+      LP: {apex: -0.050406, time: 0.667}
       CR: {apex: 1.0, time: 0.5}
     "ɜ":
-      ULH: {apex: 2.42047, time: 0.5}
-      LLH: {apex: 4.30306, time: 0.5}
-      JAW: {apex: 7.92278, time: 0.5}
-      LW: {apex: -2.06918, time: 0.5}
-      UP: {apex: 1.47758, time: 0.45}
-      LP: {apex: 0.954907, time: 0.45}
+      ULH: {apex: 2.46495, time: 0.5}
+      LLH: {apex: 4.38214, time: 0.5}
+      JAW: {apex: 9.83405, time: 0.5}
+      LW: {apex: 1.35873, time: 0.417}
+      UP: {apex: -0.147387, time: 0.667}
+      LP: {apex: -0.050406, time: 0.667}
       CR: {apex: 1.0, time: 0.5}
     "ɪ":
-      ULH: {apex: 2.40274, time: 0.5}
-      LLH: {apex: 4.27155, time: 0.5}
-      JAW: {apex: 8.32059, time: 0.5}
-      LW: {apex: -2.10761, time: 0.571}
-      UP: {apex: 1.26731, time: 0.571}
-      LP: {apex: 0.928074, time: 0.571}
+      ULH: {apex: 2.14276, time: 0.5}
+      LLH: {apex: 3.80936, time: 0.5}
+      JAW: {apex: 8.84042, time: 0.5}
+      LW: {apex: 1.69559, time: 0.3}
+      UP: {apex: -0.437895, time: 0.5}
+      LP: {apex: -0.281916, time: 0.5}
       CR: {apex: 1.0, time: 0.5}
     "ʊ":
-      ULH: {apex: 2.49273, time: 0.5}
-      LLH: {apex: 4.43151, time: 0.5}
-      JAW: {apex: 7.03463, time: 0.5}
-      LW: {apex: -2.82289, time: 0.5}
-      UP: {apex: 1.93368, time: 0.5}
-      LP: {apex: 1.2117, time: 0.5}
-      CR: {apex: 1.0, time: 0.5}
+      ULH: {apex: 2.61816, time: 0.35}
+      LLH: {apex: 4.65452, time: 0.35}
+      JAW: {apex: 8.67538, time: 0.35}
+      LW: {apex: -1.17443, time: 0.7}
+      UP: {apex: 0.966497, time: 0.55}
+      LP: {apex: 0.609046, time: 0.55}
+      CR: {apex: 1.0, time: 0.4}
   "ɡ":
     "a":
       ULH: {apex: 3.8193, time: 0.5}

@@ -44,12 +44,12 @@ vowels:
       LP: {apex: -0.0887289, middle: -0.133026, time: 0.5, rule: "sadness.amplitude"}
       CR: {apex: 0.5, middle: 0.3, time: 0.5, rule: "sadness.corners"}
     "j":
-      ULH: {apex: 6.25034, middle: 4.91665, time: 0.6, rule: "sadness.amplitude"}
-      LLH: {apex: 11.1117, middle: 8.74072, time: 0.6, rule: "sadness.amplitude"}
-      JAW: {apex: 18.9468, middle: 16.0364, time: 0.6, rule: "sadness.amplitude"}
-      LW: {apex: -2.628, middle: -2.8766, time: 0.32, rule: "sadness.corners"}
-      UP: {apex: 0.219539, middle: 0.358788, time: 0.72, rule: "sadness.amplitude"}
-      LP: {apex: 0.11587, middle: 0.342975, time: 0.26, rule: "sadness.amplitude"}
+      ULH: {apex: 7.30549, middle: 6.375, time: 0.5, rule: "sadness.amplitude"}
+      LLH: {apex: 12.9876, middle: 11.3333, time: 0.5, rule: "sadness.amplitude"}
+      JAW: {apex: 22.575, middle: 20.2599, time: 0.5, rule: "sadness.amplitude"}
+      LW: {apex: 0.83906, middle: 1.0366, time: 0.4, rule: "sadness.corners"}
+      UP: {apex: -0.223332, middle: -0.242162, time: 0.5, rule: "sadness.amplitude"}
+      LP: {apex: -0.0887289, middle: -0.133026, time: 0.5, rule: "sadness.amplitude"}
       CR: {apex: 0.5, middle: 0.3, time: 0.5, rule: "sadness.corners"}
     "k":
       ULH: {apex: 7.30549, middle: 6.375, time: 0.5, rule: "sadness.amplitude"}
@@ -148,13 +148,13 @@ vowels:
       LP: {apex: -0.131229, middle: -0.0905258, time: 0.8, rule: "sadness.amplitude"}
       CR: {apex: 0.5, middle: 0.3, time: 0.5, rule: "sadness.corners"}
     "ç":
-      ULH: {apex: 7.28941, middle: 6.2985, time: 0.514, rule: "sadness.amplitude"}
-      LLH: {apex: 12.9589, middle: 11.1973, time: 0.514, rule: "sadness.amplitude"}
-      JAW: {apex: 21.5852, middle: 19.4439, time: 0.514, rule: "sadness.amplitude"}
-      LW: {apex: -1.5037, middle: -1.7516, time: 0.143, rule: "sadness.corners"}
-      UP: {apex: 0.270485, middle: 0.037488, time: 0.514, rule: "sadness.amplitude"}
-      LP: {apex: 0.185766, middle: 0.291973, time: 0.514, rule: "sadness.amplitude"}
-      CR: {apex: 0.5, middle: 0.3, time: 0.514, rule: "sadness.corners"}
+      ULH: {apex: 6.90441, middle: 5.7885, time: 0.6, rule: "sadness.amplitude"}
+      LLH: {apex: 12.2745, middle: 10.2907, time: 0.6, rule: "sadness.amplitude"}
+      JAW: {apex: 21.575, middle: 18.3559, time: 0.6, rule: "sadness.amplitude"}
+      LW: {apex: 1.01257, middle: 1.1284, time: 0.3, rule: "sadness.corners"}
+      UP: {apex: -0.342332, middle: -0.182662, time: 0.8, rule: "sadness.amplitude"}
+      LP: {apex: -0.131229, middle: -0.0905258, time: 0.8, rule: "sadness.amplitude"}
+      CR: {apex: 0.5, middle: 0.3, time: 0.5, rule: "sadness.corners"}
     "ɡ":
       ULH: {apex: 7.30549, middle: 6.375, time: 0.5, rule: "sadness.amplitude"}
       LLH: {apex: 12.9876, middle: 11.3333, time: 0.5, rule: "sadness.amplitude"}
@@ -213,13 +213,13 @@ vowels:
       LP: {apex: -0.338691, middle: -0.328527, time: 0.52, rule: "sadness.amplitude"}
       CR: {apex: 0.5, middle: 0.3, time: 0.52, rule: "sadness.corners"}
     "j":
-      ULH: {apex: 5.24384, middle: 3.63133, time: 0.583, rule: "sadness.amplitude"}
-      LLH: {apex: 9.32237, middle: 6.45569, time: 0.583, rule: "sadness.amplitude"}
-      JAW: {apex: 16.1353, middle: 13.1842, time: 0.583, rule: "sadness.amplitude"}
-      LW: {apex: -2.27794, middle: -2.4716, time: 0.25, rule: "sadness.corners"}
-      UP: {apex: 0.180308, middle: 0.382586, time: 0.55, rule: "sadness.amplitude"}
-      LP: {apex: 0.229103, middle: 0.466223, time: 0.417, rule: "sadness.amplitude"}
-      CR: {apex: 0.5, middle: 0.3, time: 0.5, rule: "sadness.corners"}
+      ULH: {apex: 5.82262, middle: 5.304, time: 0.44, rule: "sadness.amplitude"}
+      LLH: {apex: 10.3513, middle: 9.4293, time: 0.44, rule: "sadness.amplitude"}
+      JAW: {apex: 18.4362, middle: 17.0299, time: 0.44, rule: "sadness.amplitude"}
+      LW: {apex: 1.46973, middle: 1.6225, time: 0.32, rule: "sadness.corners"}
+      UP: {apex: -0.558337, middle: -0.539662, time: 0.48, rule: "sadness.amplitude"}
+      LP: {apex: -0.338691, middle: -0.328527, time: 0.52, rule: "sadness.amplitude"}
+      CR: {apex: 0.5, middle: 0.3, time: 0.52, rule: "sadness.corners"}
     "k":
       ULH: {apex: 5.82262, middle: 5.304, time: 0.44, rule: "sadness.amplitude"}
       LLH: {apex: 10.3513, middle: 9.4293, time: 0.44, rule: "sadness.amplitude"}
@@ -317,12 +317,12 @@ vowels:
       LP: {apex: -0.359941, middle: -0.307277, time: 0.371, rule: "sadness.amplitude"}
       CR: {apex: 0.5, middle: 0.3, time: 0.514, rule: "sadness.corners"}
     "ç":
-      ULH: {apex: 6.09216, middle: 5.49525, time: 0.429, rule: "sadness.amplitude"}
-      LLH: {apex: 10.8305, middle: 9.7693, time: 0.429, rule: "sadness.amplitude"}
-      JAW: {apex: 18.9734, middle: 17.1659, time: 0.429, rule: "sadness.amplitude"}
-      LW: {apex: -1.49629, middle: -1.8641, time: 0.457, rule: "sadness.corners"}
-      UP: {apex: 0.196957, middle: 0.165413, time: 0.486, rule: "sadness.amplitude"}
-      LP: {apex: 0.136689, middle: 0.308974, time: 0.371, rule: "sadness.amplitude"}
+      ULH: {apex: 5.69226, middle: 5.03625, time: 0.429, rule: "sadness.amplitude"}
+      LLH: {apex: 10.1196, middle: 8.95331, time: 0.429, rule: "sadness.amplitude"}
+      JAW: {apex: 18.0272, middle: 15.6699, time: 0.429, rule: "sadness.amplitude"}
+      LW: {apex: 1.36852, middle: 1.3309, time: 0.457, rule: "sadness.corners"}
+      UP: {apex: -0.617837, middle: -0.509912, time: 0.486, rule: "sadness.amplitude"}
+      LP: {apex: -0.359941, middle: -0.307277, time: 0.371, rule: "sadness.amplitude"}
       CR: {apex: 0.5, middle: 0.3, time: 0.514, rule: "sadness.corners"}
     "ɡ":
       ULH: {apex: 5.82262, middle: 5.304, time: 0.44, rule: "sadness.amplitude"}
@@ -382,13 +382,13 @@ vowels:
       LP: {apex: -0.588653, middle: -0.524028, time: 0.52, rule: "sadness.amplitude"}
       CR: {apex: 0.5, middle: 0.3, time: 0.52, rule: "sadness.corners"}
     "j":
-      ULH: {apex: 4.23733, middle: 2.346, time: 0.583, rule: "sadness.amplitude"}
-      LLH: {apex: 7.53303, middle: 4.17067, time: 0.583, rule: "sadness.amplitude"}
-      JAW: {apex: 13.3238, middle: 10.3319, time: 0.583, rule: "sadness.amplitude"}
-      LW: {apex: -1.92788, middle: -2.0666, time: 0.25, rule: "sadness.corners"}
-      UP: {apex: 0.141078, middle: 0.406384, time: 0.55, rule: "sadness.amplitude"}
-      LP: {apex: 0.342336, middle: 0.589472, time: 0.417, rule: "sadness.amplitude"}
-      CR: {apex: 0.5, middle: 0.3, time: 0.5, rule: "sadness.corners"}
+      ULH: {apex: 4.33975, middle: 4.233, time: 0.44, rule: "sadness.amplitude"}
+      LLH: {apex: 7.71512, middle: 7.52533, time: 0.44, rule: "sadness.amplitude"}
+      JAW: {apex: 14.2974, middle: 13.7999, time: 0.44, rule: "sadness.amplitude"}
+      LW: {apex: 2.10041, middle: 2.2084, time: 0.32, rule: "sadness.corners"}
+      UP: {apex: -0.893342, middle: -0.837162, time: 0.48, rule: "sadness.amplitude"}
+      LP: {apex: -0.588653, middle: -0.524028, time: 0.52, rule: "sadness.amplitude"}
+      CR: {apex: 0.5, middle: 0.3, time: 0.52, rule: "sadness.corners"}
     "k":
       ULH: {apex: 4.33975, middle: 4.233, time: 0.44, rule: "sadness.amplitude"}
       LLH: {apex: 7.71512, middle: 7.52533, time: 0.44, rule: "sadness.amplitude"}
@@ -486,12 +486,12 @@ vowels:
       LP: {apex: -0.588653, middle: -0.524028, time: 0.371, rule: "sadness.amplitude"}
       CR: {apex: 0.5, middle: 0.3, time: 0.514, rule: "sadness.corners"}
     "ç":
-      ULH: {apex: 4.89491, middle: 4.692, time: 0.429, rule: "sadness.amplitude"}
-      LLH: {apex: 8.70205, middle: 8.34133, time: 0.429, rule: "sadness.amplitude"}
-      JAW: {apex: 16.3616, middle: 14.8879, time: 0.429, rule: "sadness.amplitude"}
-      LW: {apex: -1.48887, middle: -1.9766, time: 0.457, rule: "sadness.corners"}
-      UP: {apex: 0.123428, middle: 0.293338, time: 0.486, rule: "sadness.amplitude"}
-      LP: {apex: 0.087612, middle: 0.325974, time: 0.371, rule: "sadness.amplitude"}
+      ULH: {apex: 4.48013, middle: 4.284, time: 0.429, rule: "sadness.amplitude"}
+      LLH: {apex: 7.96467, middle: 7.616, time: 0.429, rule: "sadness.amplitude"}
+      JAW: {apex: 14.4794, middle: 12.9839, time: 0.429, rule: "sadness.amplitude"}
+      LW: {apex: 1.72447, middle: 1.5334, time: 0.457, rule: "sadness.corners"}
+      UP: {apex: -0.893342, middle: -0.837162, time: 0.486, rule: "sadness.amplitude"}
+      LP: {apex: -0.588653, middle: -0.524028, time: 0.371, rule: "sadness.amplitude"}
       CR: {apex: 0.5, middle: 0.3, time: 0.514, rule: "sadness.corners"}
     "ɡ":
       ULH: {apex: 4.33975, middle: 4.233, time: 0.44, rule: "sadness.amplitude"}
@@ -551,12 +551,12 @@ vowels:
       LP: {apex: 0.494747, middle: 0.461975, time: 0.8, rule: "sadness.amplitude"}
       CR: {apex: 0.5, middle: 0.3, time: 0.5, rule: "sadness.corners"}
     "j":
-      ULH: {apex: 4.93876, middle: 3.96283, time: 0.2, rule: "sadness.amplitude"}
-      LLH: {apex: 8.77999, middle: 7.04503, time: 0.2, rule: "sadness.amplitude"}
-      JAW: {apex: 14.9638, middle: 12.3342, time: 0.2, rule: "sadness.amplitude"}
-      LW: {apex: -3.31208, middle: -3.5066, time: 0.45, rule: "sadness.corners"}
-      UP: {apex: 1.00477, middle: 1.12633, time: 0.8, rule: "sadness.amplitude"}
-      LP: {apex: 0.680252, middle: 0.827474, time: 0.75, rule: "sadness.amplitude"}
+      ULH: {apex: 5.4571, middle: 4.22663, time: 0.5, rule: "sadness.amplitude"}
+      LLH: {apex: 9.70148, middle: 7.514, time: 0.5, rule: "sadness.amplitude"}
+      JAW: {apex: 17.1159, middle: 14.2079, time: 0.5, rule: "sadness.amplitude"}
+      LW: {apex: -1.39991, middle: -1.3385, time: 0.5, rule: "sadness.corners"}
+      UP: {apex: 0.512014, middle: 0.453986, time: 0.625, rule: "sadness.amplitude"}
+      LP: {apex: 0.494747, middle: 0.461975, time: 0.8, rule: "sadness.amplitude"}
       CR: {apex: 0.5, middle: 0.3, time: 0.5, rule: "sadness.corners"}
     "k":
       ULH: {apex: 5.4571, middle: 4.22663, time: 0.5, rule: "sadness.amplitude"}
@@ -655,13 +655,13 @@ vowels:
       LP: {apex: 0.438881, middle: 0.472597, time: 0.667, rule: "sadness.amplitude"}
       CR: {apex: 0.5, middle: 0.3, time: 0.515, rule: "sadness.corners"}
     "ç":
-      ULH: {apex: 5.38012, middle: 4.33372, time: 0.588, rule: "sadness.amplitude"}
-      LLH: {apex: 9.56462, middle: 7.7044, time: 0.588, rule: "sadness.amplitude"}
-      JAW: {apex: 16.22, middle: 13.6299, time: 0.588, rule: "sadness.amplitude"}
-      LW: {apex: -2.32001, middle: -2.6291, time: 0.294, rule: "sadness.corners"}
-      UP: {apex: 0.675183, middle: 0.98056, time: 0.235, rule: "sadness.amplitude"}
-      LP: {apex: 0.504793, middle: 0.682972, time: 0.441, rule: "sadness.amplitude"}
-      CR: {apex: 0.5, middle: 0.3, time: 0.5, rule: "sadness.corners"}
+      ULH: {apex: 4.95785, middle: 4.29675, time: 0.455, rule: "sadness.amplitude"}
+      LLH: {apex: 8.81399, middle: 7.63867, time: 0.455, rule: "sadness.amplitude"}
+      JAW: {apex: 14.8359, middle: 12.9669, time: 0.455, rule: "sadness.amplitude"}
+      LW: {apex: -1.40315, middle: -1.2791, time: 0.727, rule: "sadness.corners"}
+      UP: {apex: 0.639535, middle: 0.751488, time: 0.606, rule: "sadness.amplitude"}
+      LP: {apex: 0.438881, middle: 0.472597, time: 0.667, rule: "sadness.amplitude"}
+      CR: {apex: 0.5, middle: 0.3, time: 0.515, rule: "sadness.corners"}
     "ɡ":
       ULH: {apex: 5.4571, middle: 4.22663, time: 0.5, rule: "sadness.amplitude"}
       LLH: {apex: 9.70148, middle: 7.514, time: 0.5, rule: "sadness.amplitude"}
@@ -720,12 +720,12 @@ vowels:
       LP: {apex: 0.970403, middle: 0.951277, time: 0.8, rule: "sadness.amplitude"}
       CR: {apex: 0.5, middle: 0.3, time: 0.5, rule: "sadness.corners"}
     "j":
-      ULH: {apex: 3.62719, middle: 3.009, time: 0.2, rule: "sadness.amplitude"}
-      LLH: {apex: 6.44834, middle: 5.34933, time: 0.2, rule: "sadness.amplitude"}
-      JAW: {apex: 10.9808, middle: 8.63192, time: 0.2, rule: "sadness.amplitude"}
-      LW: {apex: -3.99615, middle: -4.1366, time: 0.45, rule: "sadness.corners"}
-      UP: {apex: 1.611, middle: 1.7045, time: 0.8, rule: "sadness.amplitude"}
-      LP: {apex: 1.12017, middle: 1.18078, time: 0.75, rule: "sadness.amplitude"}
+      ULH: {apex: 3.60872, middle: 2.07825, time: 0.5, rule: "sadness.amplitude"}
+      LLH: {apex: 6.41549, middle: 3.69467, time: 0.5, rule: "sadness.amplitude"}
+      JAW: {apex: 11.6567, middle: 8.15592, time: 0.5, rule: "sadness.amplitude"}
+      LW: {apex: -3.63887, middle: -3.7136, time: 0.5, rule: "sadness.corners"}
+      UP: {apex: 1.12262, middle: 1.03512, time: 0.625, rule: "sadness.amplitude"}
+      LP: {apex: 0.970403, middle: 0.951277, time: 0.8, rule: "sadness.amplitude"}
       CR: {apex: 0.5, middle: 0.3, time: 0.5, rule: "sadness.corners"}
     "k":
       ULH: {apex: 3.60872, middle: 2.07825, time: 0.5, rule: "sadness.amplitude"}
@@ -824,13 +824,13 @@ vowels:
       LP: {apex: 0.908089, middle: 0.932152, time: 0.667, rule: "sadness.amplitude"}
       CR: {apex: 0.5, middle: 0.3, time: 0.515, rule: "sadness.corners"}
     "ç":
-      ULH: {apex: 3.47081, middle: 2.36895, time: 0.588, rule: "sadness.amplitude"}
-      LLH: {apex: 6.17033, middle: 4.21147, time: 0.588, rule: "sadness.amplitude"}
-      JAW: {apex: 10.855, middle: 7.81592, time: 0.588, rule: "sadness.amplitude"}
-      LW: {apex: -3.13632, middle: -3.5066, time: 0.294, rule: "sadness.corners"}
-      UP: {apex: 0.971898, middle: 1.73127, time: 0.235, rule: "sadness.amplitude"}
-      LP: {apex: 0.741438, middle: 0.966578, time: 0.441, rule: "sadness.amplitude"}
-      CR: {apex: 0.5, middle: 0.3, time: 0.5, rule: "sadness.corners"}
+      ULH: {apex: 3.0113, middle: 2.805, time: 0.455, rule: "sadness.amplitude"}
+      LLH: {apex: 5.35342, middle: 4.98667, time: 0.455, rule: "sadness.amplitude"}
+      JAW: {apex: 8.0968, middle: 7.57792, time: 0.455, rule: "sadness.amplitude"}
+      LW: {apex: -3.81887, middle: -3.6866, time: 0.727, rule: "sadness.corners"}
+      UP: {apex: 1.45926, middle: 1.51707, time: 0.606, rule: "sadness.amplitude"}
+      LP: {apex: 0.908089, middle: 0.932152, time: 0.667, rule: "sadness.amplitude"}
+      CR: {apex: 0.5, middle: 0.3, time: 0.515, rule: "sadness.corners"}
     "ɡ":
       ULH: {apex: 3.60872, middle: 2.07825, time: 0.5, rule: "sadness.amplitude"}
       LLH: {apex: 6.41549, middle: 3.69467, time: 0.5, rule: "sadness.amplitude"}
@@ -889,12 +889,12 @@ vowels:
       LP: {apex: 0.445272, middle: 0.415777, time: 0.8, rule: "sadness.amplitude"}
       CR: {apex: 0.5, middle: 0.3, time: 0.5, rule: "sadness.corners"}
     "j":
-      ULH: {apex: 4.93876, middle: 3.96283, time: 0.2, rule: "sadness.amplitude"}
-      LLH: {apex: 8.77999, middle: 7.04503, time: 0.2, rule: "sadness.amplitude"}
-      JAW: {apex: 14.9638, middle: 12.3342, time: 0.2, rule: "sadness.amplitude"}
-      LW: {apex: -3.31208, middle: -3.5066, time: 0.45, rule: "sadness.corners"}
-      UP: {apex: 0.90429, middle: 1.0137, time: 0.8, rule: "sadness.amplitude"}
-      LP: {apex: 0.612226, middle: 0.744727, time: 0.75, rule: "sadness.amplitude"}
+      ULH: {apex: 5.4571, middle: 4.22663, time: 0.5, rule: "sadness.amplitude"}
+      LLH: {apex: 9.70148, middle: 7.514, time: 0.5, rule: "sadness.amplitude"}
+      JAW: {apex: 17.1159, middle: 14.2079, time: 0.5, rule: "sadness.amplitude"}
+      LW: {apex: -1.39991, middle: -1.3385, time: 0.5, rule: "sadness.corners"}
+      UP: {apex: 0.460813, middle: 0.408587, time: 0.625, rule: "sadness.amplitude"}
+      LP: {apex: 0.445272, middle: 0.415777, time: 0.8, rule: "sadness.amplitude"}
       CR: {apex: 0.5, middle: 0.3, time: 0.5, rule: "sadness.corners"}
     "k":
       ULH: {apex: 5.4571, middle: 4.22663, time: 0.5, rule: "sadness.amplitude"}
@@ -993,13 +993,13 @@ vowels:
       LP: {apex: 0.394993, middle: 0.425337, time: 0.667, rule: "sadness.amplitude"}
       CR: {apex: 0.5, middle: 0.3, time: 0.515, rule: "sadness.corners"}
     "ç":
-      ULH: {apex: 5.38012, middle: 4.33372, time: 0.588, rule: "sadness.amplitude"}
-      LLH: {apex: 9.56462, middle: 7.7044, time: 0.588, rule: "sadness.amplitude"}
-      JAW: {apex: 16.22, middle: 13.6299, time: 0.588, rule: "sadness.amplitude"}
-      LW: {apex: -2.32001, middle: -2.6291, time: 0.294, rule: "sadness.corners"}
-      UP: {apex: 0.607665, middle: 0.882504, time: 0.235, rule: "sadness.amplitude"}
-      LP: {apex: 0.454314, middle: 0.614675, time: 0.441, rule: "sadness.amplitude"}
-      CR: {apex: 0.5, middle: 0.3, time: 0.5, rule: "sadness.corners"}
+      ULH: {apex: 4.95785, middle: 4.29675, time: 0.455, rule: "sadness.amplitude"}
+      LLH: {apex: 8.81399, middle: 7.63867, time: 0.455, rule: "sadness.amplitude"}
+      JAW: {apex: 14.8359, middle: 12.9669, time: 0.455, rule: "sadness.amplitude"}
+      LW: {apex: -1.40315, middle: -1.2791, time: 0.727, rule: "sadness.corners"}
+      UP: {apex: 0.575582, middle: 0.676339, time: 0.606, rule: "sadness.amplitude"}
+      LP: {apex: 0.394993, middle: 0.425337, time: 0.667, rule: "sadness.amplitude"}
+      CR: {apex: 0.5, middle: 0.3, time: 0.515, rule: "sadness.corners"}
     "ɡ":
       ULH: {apex: 5.4571, middle: 4.22663, time: 0.5, rule: "sadness.amplitude"}
       LLH: {apex: 9.70148, middle: 7.514, time: 0.5, rule: "sadness.amplitude"}
@@ -1058,12 +1058,12 @@ vowels:
       LP: {apex: 0.445272, middle: 0.415777, time: 0.8, rule: "sadness.amplitude"}
       CR: {apex: 0.5, middle: 0.3, time: 0.5, rule: "sadness.corners"}
     "j":
-      ULH: {apex: 4.93876, middle: 3.96283, time: 0.2, rule: "sadness.amplitude"}
-      LLH: {apex: 8.77999, middle: 7.04503, time: 0.2, rule: "sadness.amplitude"}
-      JAW: {apex: 14.9638, middle: 12.3342, time: 0.2, rule: "sadness.amplitude"}
-      LW: {apex: -3.31208, middle: -3.5066, time: 0.45, rule: "sadness.corners"}
-      UP: {apex: 0.90429, middle: 1.0137, time: 0.8, rule: "sadness.amplitude"}
-      LP: {apex: 0.612226, middle: 0.744727, time: 0.75, rule: "sadness.amplitude"}
+      ULH: {apex: 5.4571, middle: 4.22663, time: 0.5, rule: "sadness.amplitude"}
+      LLH: {apex: 9.70148, middle: 7.514, time: 0.5, rule: "sadness.amplitude"}
+      JAW: {apex: 17.1159, middle: 14.2079, time: 0.5, rule: "sadness.amplitude"}
+      LW: {apex: -1.39991, middle: -1.3385, time: 0.5, rule: "sadness.corners"}
+      UP: {apex: 0.460813, middle: 0.408587, time: 0.625, rule: "sadness.amplitude"}
+      LP: {apex: 0.445272, middle: 0.415777, time: 0.8, rule: "sadness.amplitude"}
       CR: {apex: 0.5, middle: 0.3, time: 0.5, rule: "sadness.corners"}
     "k":
       ULH: {apex: 5.4571, middle: 4.22663, time: 0.5, rule: "sadness.amplitude"}
@@ -1162,13 +1162,13 @@ vowels:
       LP: {apex: 0.394993, middle: 0.425337, time: 0.667, rule: "sadness.amplitude"}
       CR: {apex: 0.5, middle: 0.3, time: 0.515, rule: "sadness.corners"}
     "ç":
-      ULH: {apex: 5.38012, middle: 4.33372, time: 0.588, rule: "sadness.amplitude"}
-      LLH: {apex: 9.56462, middle: 7.7044, time: 0.588, rule: "sadness.amplitude"}
-      JAW: {apex: 16.22, middle: 13.6299, time: 0.588, rule: "sadness.amplitude"}
-      LW: {apex: -2.32001, middle: -2.6291, time: 0.294, rule: "sadness.corners"}
-      UP: {apex: 0.607665, middle: 0.882504, time: 0.235, rule: "sadness.amplitude"}
-      LP: {apex: 0.454314, middle: 0.614675, time: 0.441, rule: "sadness.amplitude"}
-      CR: {apex: 0.5, middle: 0.3, time: 0.5, rule: "sadness.corners"}
+      ULH: {apex: 4.95785, middle: 4.29675, time: 0.455, rule: "sadness.amplitude"}
+      LLH: {apex: 8.81399, middle: 7.63867, time: 0.455, rule: "sadness.amplitude"}
+      JAW: {apex: 14.8359, middle: 12.9669, time: 0.455, rule: "sadness.amplitude"}
+      LW: {apex: -1.40315, middle: -1.2791, time: 0.727, rule: "sadness.corners"}
+      UP: {apex: 0.575582, middle: 0.676339, time: 0.606, rule: "sadness.amplitude"}
+      LP: {apex: 0.394993, middle: 0.425337, time: 0.667, rule: "sadness.amplitude"}
+      CR: {apex: 0.5, middle: 0.3, time: 0.515, rule: "sadness.corners"}
     "ɡ":
       ULH: {apex: 5.4571, middle: 4.22663, time: 0.5, rule: "sadness.amplitude"}
       LLH: {apex: 9.70148, middle: 7.514, time: 0.5, rule: "sadness.amplitude"}
@@ -1227,12 +1227,12 @@ vowels:
       LP: {apex: -0.0887289, middle: -0.133026, time: 0.5, rule: "sadness.amplitude"}
       CR: {apex: 0.5, middle: 0.3, time: 0.5, rule: "sadness.corners"}
     "j":
-      ULH: {apex: 6.25034, middle: 4.91665, time: 0.6, rule: "sadness.amplitude"}
-      LLH: {apex: 11.1117, middle: 8.74072, time: 0.6, rule: "sadness.amplitude"}
-      JAW: {apex: 18.9468, middle: 16.0364, time: 0.6, rule: "sadness.amplitude"}
-      LW: {apex: -2.628, middle: -2.8766, time: 0.32, rule: "sadness.corners"}
-      UP: {apex: 0.219539, middle: 0.358788, time: 0.72, rule: "sadness.amplitude"}
-      LP: {apex: 0.11587, middle: 0.342975, time: 0.26, rule: "sadness.amplitude"}
+      ULH: {apex: 7.30549, middle: 6.375, time: 0.5, rule: "sadness.amplitude"}
+      LLH: {apex: 12.9876, middle: 11.3333, time: 0.5, rule: "sadness.amplitude"}
+      JAW: {apex: 22.575, middle: 20.2599, time: 0.5, rule: "sadness.amplitude"}
+      LW: {apex: 0.83906, middle: 1.0366, time: 0.4, rule: "sadness.corners"}
+      UP: {apex: -0.223332, middle: -0.242162, time: 0.5, rule: "sadness.amplitude"}
+      LP: {apex: -0.0887289, middle: -0.133026, time: 0.5, rule: "sadness.amplitude"}
       CR: {apex: 0.5, middle: 0.3, time: 0.5, rule: "sadness.corners"}
     "k":
       ULH: {apex: 7.30549, middle: 6.375, time: 0.5, rule: "sadness.amplitude"}
@@ -1331,13 +1331,13 @@ vowels:
       LP: {apex: -0.131229, middle: -0.0905258, time: 0.8, rule: "sadness.amplitude"}
       CR: {apex: 0.5, middle: 0.3, time: 0.5, rule: "sadness.corners"}
     "ç":
-      ULH: {apex: 7.28941, middle: 6.2985, time: 0.514, rule: "sadness.amplitude"}
-      LLH: {apex: 12.9589, middle: 11.1973, time: 0.514, rule: "sadness.amplitude"}
-      JAW: {apex: 21.5852, middle: 19.4439, time: 0.514, rule: "sadness.amplitude"}
-      LW: {apex: -1.5037, middle: -1.7516, time: 0.143, rule: "sadness.corners"}
-      UP: {apex: 0.270485, middle: 0.037488, time: 0.514, rule: "sadness.amplitude"}
-      LP: {apex: 0.185766, middle: 0.291973, time: 0.514, rule: "sadness.amplitude"}
-      CR: {apex: 0.5, middle: 0.3, time: 0.514, rule: "sadness.corners"}
+      ULH: {apex: 6.90441, middle: 5.7885, time: 0.6, rule: "sadness.amplitude"}
+      LLH: {apex: 12.2745, middle: 10.2907, time: 0.6, rule: "sadness.amplitude"}
+      JAW: {apex: 21.575, middle: 18.3559, time: 0.6, rule: "sadness.amplitude"}
+      LW: {apex: 1.01257, middle: 1.1284, time: 0.3, rule: "sadness.corners"}
+      UP: {apex: -0.342332, middle: -0.182662, time: 0.8, rule: "sadness.amplitude"}
+      LP: {apex: -0.131229, middle: -0.0905258, time: 0.8, rule: "sadness.amplitude"}
+      CR: {apex: 0.5, middle: 0.3, time: 0.5, rule: "sadness.corners"}
     "ɡ":
       ULH: {apex: 7.30549, middle: 6.375, time: 0.5, rule: "sadness.amplitude"}
       LLH: {apex: 12.9876, middle: 11.3333, time: 0.5, rule: "sadness.amplitude"}
@@ -1396,12 +1396,12 @@ vowels:
       LP: {apex: 0.494747, middle: 0.461975, time: 0.8, rule: "sadness.amplitude"}
       CR: {apex: 0.5, middle: 0.3, time: 0.5, rule: "sadness.corners"}
     "j":
-      ULH: {apex: 4.93876, middle: 3.96283, time: 0.2, rule: "sadness.amplitude"}
-      LLH: {apex: 8.77999, middle: 7.04503, time: 0.2, rule: "sadness.amplitude"}
-      JAW: {apex: 14.9638, middle: 12.3342, time: 0.2, rule: "sadness.amplitude"}
-      LW: {apex: -3.31208, middle: -3.5066, time: 0.45, rule: "sadness.corners"}
-      UP: {apex: 1.00477, middle: 1.12633, time: 0.8, rule: "sadness.amplitude"}
-      LP: {apex: 0.680252, middle: 0.827474, time: 0.75, rule: "sadness.amplitude"}
+      ULH: {apex: 5.4571, middle: 4.22663, time: 0.5, rule: "sadness.amplitude"}
+      LLH: {apex: 9.70148, middle: 7.514, time: 0.5, rule: "sadness.amplitude"}
+      JAW: {apex: 17.1159, middle: 14.2079, time: 0.5, rule: "sadness.amplitude"}
+      LW: {apex: -1.39991, middle: -1.3385, time: 0.5, rule: "sadness.corners"}
+      UP: {apex: 0.512014, middle: 0.453986, time: 0.625, rule: "sadness.amplitude"}
+      LP: {apex: 0.494747, middle: 0.461975, time: 0.8, rule: "sadness.amplitude"}
       CR: {apex: 0.5, middle: 0.3, time: 0.5, rule: "sadness.corners"}
     "k":
       ULH: {apex: 5.4571, middle: 4.22663, time: 0.5, rule: "sadness.amplitude"}
@@ -1500,13 +1500,13 @@ vowels:
       LP: {apex: 0.438881, middle: 0.472597, time: 0.667, rule: "sadness.amplitude"}
       CR: {apex: 0.5, middle: 0.3, time: 0.515, rule: "sadness.corners"}
     "ç":
-      ULH: {apex: 5.38012, middle: 4.33372, time: 0.588, rule: "sadness.amplitude"}
-      LLH: {apex: 9.56462, middle: 7.7044, time: 0.588, rule: "sadness.amplitude"}
-      JAW: {apex: 16.22, middle: 13.6299, time: 0.588, rule: "sadness.amplitude"}
-      LW: {apex: -2.32001, middle: -2.6291, time: 0.294, rule: "sadness.corners"}
-      UP: {apex: 0.675183, middle: 0.98056, time: 0.235, rule: "sadness.amplitude"}
-      LP: {apex: 0.504793, middle: 0.682972, time: 0.441, rule: "sadness.amplitude"}
-      CR: {apex: 0.5, middle: 0.3, time: 0.5, rule: "sadness.corners"}
+      ULH: {apex: 4.95785, middle: 4.29675, time: 0.455, rule: "sadness.amplitude"}
+      LLH: {apex: 8.81399, middle: 7.63867, time: 0.455, rule: "sadness.amplitude"}
+      JAW: {apex: 14.8359, middle: 12.9669, time: 0.455, rule: "sadness.amplitude"}
+      LW: {apex: -1.40315, middle: -1.2791, time: 0.727, rule: "sadness.corners"}
+      UP: {apex: 0.639535, middle: 0.751488, time: 0.606, rule: "sadness.amplitude"}
+      LP: {apex: 0.438881, middle: 0.472597, time: 0.667, rule: "sadness.amplitude"}
+      CR: {apex: 0.5, middle: 0.3, time: 0.515, rule: "sadness.corners"}
     "ɡ":
       ULH: {apex: 5.4571, middle: 4.22663, time: 0.5, rule: "sadness.amplitude"}
       LLH: {apex: 9.70148, middle: 7.514, time: 0.5, rule: "sadness.amplitude"}
@@ -1565,13 +1565,13 @@ vowels:
       LP: {apex: -0.338691, middle: -0.328527, time: 0.52, rule: "sadness.amplitude"}
       CR: {apex: 0.5, middle: 0.3, time: 0.52, rule: "sadness.corners"}
     "j":
-      ULH: {apex: 5.24384, middle: 3.63133, time: 0.583, rule: "sadness.amplitude"}
-      LLH: {apex: 9.32237, middle: 6.45569, time: 0.583, rule: "sadness.amplitude"}
-      JAW: {apex: 16.1353, middle: 13.1842, time: 0.583, rule: "sadness.amplitude"}
-      LW: {apex: -2.27794, middle: -2.4716, time: 0.25, rule: "sadness.corners"}
-      UP: {apex: 0.180308, middle: 0.382586, time: 0.55, rule: "sadness.amplitude"}
-      LP: {apex: 0.229103, middle: 0.466223, time: 0.417, rule: "sadness.amplitude"}
-      CR: {apex: 0.5, middle: 0.3, time: 0.5, rule: "sadness.corners"}
+      ULH: {apex: 5.82262, middle: 5.304, time: 0.44, rule: "sadness.amplitude"}
+      LLH: {apex: 10.3513, middle: 9.4293, time: 0.44, rule: "sadness.amplitude"}
+      JAW: {apex: 18.4362, middle: 17.0299, time: 0.44, rule: "sadness.amplitude"}
+      LW: {apex: 1.46973, middle: 1.6225, time: 0.32, rule: "sadness.corners"}
+      UP: {apex: -0.558337, middle: -0.539662, time: 0.48, rule: "sadness.amplitude"}
+      LP: {apex: -0.338691, middle: -0.328527, time: 0.52, rule: "sadness.amplitude"}
+      CR: {apex: 0.5, middle: 0.3, time: 0.52, rule: "sadness.corners"}
     "k":
       ULH: {apex: 5.82262, middle: 5.304, time: 0.44, rule: "sadness.amplitude"}
       LLH: {apex: 10.3513, middle: 9.4293, time: 0.44, rule: "sadness.amplitude"}
@@ -1669,12 +1669,12 @@ vowels:
       LP: {apex: -0.359941, middle: -0.307277, time: 0.371, rule: "sadness.amplitude"}
       CR: {apex: 0.5, middle: 0.3, time: 0.514, rule: "sadness.corners"}
     "ç":
-      ULH: {apex: 6.09216, middle: 5.49525, time: 0.429, rule: "sadness.amplitude"}
-      LLH: {apex: 10.8305, middle: 9.7693, time: 0.429, rule: "sadness.amplitude"}
-      JAW: {apex: 18.9734, middle: 17.1659, time: 0.429, rule: "sadness.amplitude"}
-      LW: {apex: -1.49629, middle: -1.8641, time: 0.457, rule: "sadness.corners"}
-      UP: {apex: 0.196957, middle: 0.165413, time: 0.486, rule: "sadness.amplitude"}
-      LP: {apex: 0.136689, middle: 0.308974, time: 0.371, rule: "sadness.amplitude"}
+      ULH: {apex: 5.69226, middle: 5.03625, time: 0.429, rule: "sadness.amplitude"}
+      LLH: {apex: 10.1196, middle: 8.95331, time: 0.429, rule: "sadness.amplitude"}
+      JAW: {apex: 18.0272, middle: 15.6699, time: 0.429, rule: "sadness.amplitude"}
+      LW: {apex: 1.36852, middle: 1.3309, time: 0.457, rule: "sadness.corners"}
+      UP: {apex: -0.617837, middle: -0.509912, time: 0.486, rule: "sadness.amplitude"}
+      LP: {apex: -0.359941, middle: -0.307277, time: 0.371, rule: "sadness.amplitude"}
       CR: {apex: 0.5, middle: 0.3, time: 0.514, rule: "sadness.corners"}
     "ɡ":
       ULH: {apex: 5.82262, middle: 5.304, time: 0.44, rule: "sadness.amplitude"}
@@ -1734,13 +1734,13 @@ vowels:
       LP: {apex: -0.338691, middle: -0.328527, time: 0.52, rule: "sadness.amplitude"}
       CR: {apex: 0.5, middle: 0.3, time: 0.52, rule: "sadness.corners"}
     "j":
-      ULH: {apex: 5.24384, middle: 3.63133, time: 0.583, rule: "sadness.amplitude"}
-      LLH: {apex: 9.32237, middle: 6.45569, time: 0.583, rule: "sadness.amplitude"}
-      JAW: {apex: 16.1353, middle: 13.1842, time: 0.583, rule: "sadness.amplitude"}
-      LW: {apex: -2.27794, middle: -2.4716, time: 0.25, rule: "sadness.corners"}
-      UP: {apex: 0.180308, middle: 0.382586, time: 0.55, rule: "sadness.amplitude"}
-      LP: {apex: 0.229103, middle: 0.466223, time: 0.417, rule: "sadness.amplitude"}
-      CR: {apex: 0.5, middle: 0.3, time: 0.5, rule: "sadness.corners"}
+      ULH: {apex: 5.82262, middle: 5.304, time: 0.44, rule: "sadness.amplitude"}
+      LLH: {apex: 10.3513, middle: 9.4293, time: 0.44, rule: "sadness.amplitude"}
+      JAW: {apex: 18.4362, middle: 17.0299, time: 0.44, rule: "sadness.amplitude"}
+      LW: {apex: 1.46973, middle: 1.6225, time: 0.32, rule: "sadness.corners"}
+      UP: {apex: -0.558337, middle: -0.539662, time: 0.48, rule: "sadness.amplitude"}
+      LP: {apex: -0.338691, middle: -0.328527, time: 0.52, rule: "sadness.amplitude"}
+      CR: {apex: 0.5, middle: 0.3, time: 0.52, rule: "sadness.corners"}
     "k":
       ULH: {apex: 5.82262, middle: 5.304, time: 0.44, rule: "sadness.amplitude"}
       LLH: {apex: 10.3513, middle: 9.4293, time: 0.44, rule: "sadness.amplitude"}
@@ -1838,12 +1838,12 @@ vowels:
       LP: {apex: -0.359941, middle: -0.307277, time: 0.371, rule: "sadness.amplitude"}
       CR: {apex: 0.5, middle: 0.3, time: 0.514, rule: "sadness.corners"}
     "ç":
-      ULH: {apex: 6.09216, middle: 5.49525, time: 0.429, rule: "sadness.amplitude"}
-      LLH: {apex: 10.8305, middle: 9.7693, time: 0.429, rule: "sadness.amplitude"}
-      JAW: {apex: 18.9734, middle: 17.1659, time: 0.429, rule: "sadness.amplitude"}
-      LW: {apex: -1.49629, middle: -1.8641, time: 0.457, rule: "sadness.corners"}
-      UP: {apex: 0.196957, middle: 0.165413, time: 0.486, rule: "sadness.amplitude"}
-      LP: {apex: 0.136689, middle: 0.308974, time: 0.371, rule: "sadness.amplitude"}
+      ULH: {apex: 5.69226, middle: 5.03625, time: 0.429, rule: "sadness.amplitude"}
+      LLH: {apex: 10.1196, middle: 8.95331, time: 0.429, rule: "sadness.amplitude"}
+      JAW: {apex: 18.0272, middle: 15.6699, time: 0.429, rule: "sadness.amplitude"}
+      LW: {apex: 1.36852, middle: 1.3309, time: 0.457, rule: "sadness.corners"}
+      UP: {apex: -0.617837, middle: -0.509912, time: 0.486, rule: "sadness.amplitude"}
+      LP: {apex: -0.359941, middle: -0.307277, time: 0.371, rule: "sadness.amplitude"}
       CR: {apex: 0.5, middle: 0.3, time: 0.514, rule: "sadness.corners"}
     "ɡ":
       ULH: {apex: 5.82262, middle: 5.304, time: 0.44, rule: "sadness.amplitude"}
@@ -1903,13 +1903,13 @@ vowels:
       LP: {apex: -0.338691, middle: -0.328527, time: 0.52, rule: "sadness.amplitude"}
       CR: {apex: 0.5, middle: 0.3, time: 0.52, rule: "sadness.corners"}
     "j":
-      ULH: {apex: 5.24384, middle: 3.63133, time: 0.583, rule: "sadness.amplitude"}
-      LLH: {apex: 9.32237, middle: 6.45569, time: 0.583, rule: "sadness.amplitude"}
-      JAW: {apex: 16.1353, middle: 13.1842, time: 0.583, rule: "sadness.amplitude"}
-      LW: {apex: -2.27794, middle: -2.4716, time: 0.25, rule: "sadness.corners"}
-      UP: {apex: 0.180308, middle: 0.382586, time: 0.55, rule: "sadness.amplitude"}
-      LP: {apex: 0.229103, middle: 0.466223, time: 0.417, rule: "sadness.amplitude"}
-      CR: {apex: 0.5, middle: 0.3, time: 0.5, rule: "sadness.corners"}
+      ULH: {apex: 5.82262, middle: 5.304, time: 0.44, rule: "sadness.amplitude"}
+      LLH: {apex: 10.3513, middle: 9.4293, time: 0.44, rule: "sadness.amplitude"}
+      JAW: {apex: 18.4362, middle: 17.0299, time: 0.44, rule: "sadness.amplitude"}
+      LW: {apex: 1.46973, middle: 1.6225, time: 0.32, rule: "sadness.corners"}
+      UP: {apex: -0.558337, middle: -0.539662, time: 0.48, rule: "sadness.amplitude"}
+      LP: {apex: -0.338691, middle: -0.328527, time: 0.52, rule: "sadness.amplitude"}
+      CR: {apex: 0.5, middle: 0.3, time: 0.52, rule: "sadness.corners"}
     "k":
       ULH: {apex: 5.82262, middle: 5.304, time: 0.44, rule: "sadness.amplitude"}
       LLH: {apex: 10.3513, middle: 9.4293, time: 0.44, rule: "sadness.amplitude"}
@@ -2007,12 +2007,12 @@ vowels:
       LP: {apex: -0.359941, middle: -0.307277, time: 0.371, rule: "sadness.amplitude"}
       CR: {apex: 0.5, middle: 0.3, time: 0.514, rule: "sadness.corners"}
     "ç":
-      ULH: {apex: 6.09216, middle: 5.49525, time: 0.429, rule: "sadness.amplitude"}
-      LLH: {apex: 10.8305, middle: 9.7693, time: 0.429, rule: "sadness.amplitude"}
-      JAW: {apex: 18.9734, middle: 17.1659, time: 0.429, rule: "sadness.amplitude"}
-      LW: {apex: -1.49629, middle: -1.8641, time: 0.457, rule: "sadness.corners"}
-      UP: {apex: 0.196957, middle: 0.165413, time: 0.486, rule: "sadness.amplitude"}
-      LP: {apex: 0.136689, middle: 0.308974, time: 0.371, rule: "sadness.amplitude"}
+      ULH: {apex: 5.69226, middle: 5.03625, time: 0.429, rule: "sadness.amplitude"}
+      LLH: {apex: 10.1196, middle: 8.95331, time: 0.429, rule: "sadness.amplitude"}
+      JAW: {apex: 18.0272, middle: 15.6699, time: 0.429, rule: "sadness.amplitude"}
+      LW: {apex: 1.36852, middle: 1.3309, time: 0.457, rule: "sadness.corners"}
+      UP: {apex: -0.617837, middle: -0.509912, time: 0.486, rule: "sadness.amplitude"}
+      LP: {apex: -0.359941, middle: -0.307277, time: 0.371, rule: "sadness.amplitude"}
       CR: {apex: 0.5, middle: 0.3, time: 0.514, rule: "sadness.corners"}
     "ɡ":
       ULH: {apex: 5.82262, middle: 5.304, time: 0.44, rule: "sadness.amplitude"}
@@ -2072,13 +2072,13 @@ vowels:
       LP: {apex: -0.338691, middle: -0.328527, time: 0.52, rule: "sadness.amplitude"}
       CR: {apex: 0.5, middle: 0.3, time: 0.52, rule: "sadness.corners"}
     "j":
-      ULH: {apex: 5.24384, middle: 3.63133, time: 0.583, rule: "sadness.amplitude"}
-      LLH: {apex: 9.32237, middle: 6.45569, time: 0.583, rule: "sadness.amplitude"}
-      JAW: {apex: 16.1353, middle: 13.1842, time: 0.583, rule: "sadness.amplitude"}
-      LW: {apex: -2.27794, middle: -2.4716, time: 0.25, rule: "sadness.corners"}
-      UP: {apex: 0.180308, middle: 0.382586, time: 0.55, rule: "sadness.amplitude"}
-      LP: {apex: 0.229103, middle: 0.466223, time: 0.417, rule: "sadness.amplitude"}
-      CR: {apex: 0.5, middle: 0.3, time: 0.5, rule: "sadness.corners"}
+      ULH: {apex: 5.82262, middle: 5.304, time: 0.44, rule: "sadness.amplitude"}
+      LLH: {apex: 10.3513, middle: 9.4293, time: 0.44, rule: "sadness.amplitude"}
+      JAW: {apex: 18.4362, middle: 17.0299, time: 0.44, rule: "sadness.amplitude"}
+      LW: {apex: 1.46973, middle: 1.6225, time: 0.32, rule: "sadness.corners"}
+      UP: {apex: -0.558337, middle: -0.539662, time: 0.48, rule: "sadness.amplitude"}
+      LP: {apex: -0.338691, middle: -0.328527, time: 0.52, rule: "sadness.amplitude"}
+      CR: {apex: 0.5, middle: 0.3, time: 0.52, rule: "sadness.corners"}
     "k":
       ULH: {apex: 5.82262, middle: 5.304, time: 0.44, rule: "sadness.amplitude"}
       LLH: {apex: 10.3513, middle: 9.4293, time: 0.44, rule: "sadness.amplitude"}
@@ -2176,12 +2176,12 @@ vowels:
       LP: {apex: -0.359941, middle: -0.307277, time: 0.371, rule: "sadness.amplitude"}
       CR: {apex: 0.5, middle: 0.3, time: 0.514, rule: "sadness.corners"}
     "ç":
-      ULH: {apex: 6.09216, middle: 5.49525, time: 0.429, rule: "sadness.amplitude"}
-      LLH: {apex: 10.8305, middle: 9.7693, time: 0.429, rule: "sadness.amplitude"}
-      JAW: {apex: 18.9734, middle: 17.1659, time: 0.429, rule: "sadness.amplitude"}
-      LW: {apex: -1.49629, middle: -1.8641, time: 0.457, rule: "sadness.corners"}
-      UP: {apex: 0.196957, middle: 0.165413, time: 0.486, rule: "sadness.amplitude"}
-      LP: {apex: 0.136689, middle: 0.308974, time: 0.371, rule: "sadness.amplitude"}
+      ULH: {apex: 5.69226, middle: 5.03625, time: 0.429, rule: "sadness.amplitude"}
+      LLH: {apex: 10.1196, middle: 8.95331, time: 0.429, rule: "sadness.amplitude"}
+      JAW: {apex: 18.0272, middle: 15.6699, time: 0.429, rule: "sadness.amplitude"}
+      LW: {apex: 1.36852, middle: 1.3309, time: 0.457, rule: "sadness.corners"}
+      UP: {apex: -0.617837, middle: -0.509912, time: 0.486, rule: "sadness.amplitude"}
+      LP: {apex: -0.359941, middle: -0.307277, time: 0.371, rule: "sadness.amplitude"}
       CR: {apex: 0.5, middle: 0.3, time: 0.514, rule: "sadness.corners"}
     "ɡ":
       ULH: {apex: 5.82262, middle: 5.304, time: 0.44, rule: "sadness.amplitude"}
@@ -2241,12 +2241,12 @@ vowels:
       LP: {apex: 0.494747, middle: 0.461975, time: 0.8, rule: "sadness.amplitude"}
       CR: {apex: 0.5, middle: 0.3, time: 0.5, rule: "sadness.corners"}
     "j":
-      ULH: {apex: 4.93876, middle: 3.96283, time: 0.2, rule: "sadness.amplitude"}
-      LLH: {apex: 8.77999, middle: 7.04503, time: 0.2, rule: "sadness.amplitude"}
-      JAW: {apex: 14.9638, middle: 12.3342, time: 0.2, rule: "sadness.amplitude"}
-      LW: {apex: -3.31208, middle: -3.5066, time: 0.45, rule: "sadness.corners"}
-      UP: {apex: 1.00477, middle: 1.12633, time: 0.8, rule: "sadness.amplitude"}
-      LP: {apex: 0.680252, middle: 0.827474, time: 0.75, rule: "sadness.amplitude"}
+      ULH: {apex: 5.4571, middle: 4.22663, time: 0.5, rule: "sadness.amplitude"}
+      LLH: {apex: 9.70148, middle: 7.514, time: 0.5, rule: "sadness.amplitude"}
+      JAW: {apex: 17.1159, middle: 14.2079, time: 0.5, rule: "sadness.amplitude"}
+      LW: {apex: -1.39991, middle: -1.3385, time: 0.5, rule: "sadness.corners"}
+      UP: {apex: 0.512014, middle: 0.453986, time: 0.625, rule: "sadness.amplitude"}
+      LP: {apex: 0.494747, middle: 0.461975, time: 0.8, rule: "sadness.amplitude"}
       CR: {apex: 0.5, middle: 0.3, time: 0.5, rule: "sadness.corners"}
     "k":
       ULH: {apex: 5.4571, middle: 4.22663, time: 0.5, rule: "sadness.amplitude"}
@@ -2345,13 +2345,13 @@ vowels:
       LP: {apex: 0.438881, middle: 0.472597, time: 0.667, rule: "sadness.amplitude"}
       CR: {apex: 0.5, middle: 0.3, time: 0.515, rule: "sadness.corners"}
     "ç":
-      ULH: {apex: 5.38012, middle: 4.33372, time: 0.588, rule: "sadness.amplitude"}
-      LLH: {apex: 9.56462, middle: 7.7044, time: 0.588, rule: "sadness.amplitude"}
-      JAW: {apex: 16.22, middle: 13.6299, time: 0.588, rule: "sadness.amplitude"}
-      LW: {apex: -2.32001, middle: -2.6291, time: 0.294, rule: "sadness.corners"}
-      UP: {apex: 0.675183, middle: 0.98056, time: 0.235, rule: "sadness.amplitude"}
-      LP: {apex: 0.504793, middle: 0.682972, time: 0.441, rule: "sadness.amplitude"}
-      CR: {apex: 0.5, middle: 0.3, time: 0.5, rule: "sadness.corners"}
+      ULH: {apex: 4.95785, middle: 4.29675, time: 0.455, rule: "sadness.amplitude"}
+      LLH: {apex: 8.81399, middle: 7.63867, time: 0.455, rule: "sadness.amplitude"}
+      JAW: {apex: 14.8359, middle: 12.9669, time: 0.455, rule: "sadness.amplitude"}
+      LW: {apex: -1.40315, middle: -1.2791, time: 0.727, rule: "sadness.corners"}
+      UP: {apex: 0.639535, middle: 0.751488, time: 0.606, rule: "sadness.amplitude"}
+      LP: {apex: 0.438881, middle: 0.472597, time: 0.667, rule: "sadness.amplitude"}
+      CR: {apex: 0.5, middle: 0.3, time: 0.515, rule: "sadness.corners"}
     "ɡ":
       ULH: {apex: 5.4571, middle: 4.22663, time: 0.5, rule: "sadness.amplitude"}
       LLH: {apex: 9.70148, middle: 7.514, time: 0.5, rule: "sadness.amplitude"}
@@ -2831,116 +2831,116 @@ consonants:
       CR: {apex: 0.5, time: 0.533, rule: "sadness.corners"}
   "j":
     "a":
-      ULH: {apex: 2.00845, time: 0.5, rule: "sadness.amplitude"}
-      LLH: {apex: 3.57057, time: 0.5, rule: "sadness.amplitude"}
-      JAW: {apex: 6.13624, time: 0.5, rule: "sadness.amplitude"}
-      LW: {apex: -3.50515, time: 0.5, rule: "sadness.corners"}
-      UP: {apex: 0.599236, time: 0.111, rule: "sadness.amplitude"}
-      LP: {apex: 0.54087, time: 0.111, rule: "sadness.amplitude"}
+      ULH: {apex: 3.24641, time: 0.5, rule: "sadness.amplitude"}
+      LLH: {apex: 5.77139, time: 0.5, rule: "sadness.amplitude"}
+      JAW: {apex: 11.5248, time: 0.5, rule: "sadness.amplitude"}
+      LW: {apex: 1.1188, time: 0.5, rule: "sadness.corners"}
+      UP: {apex: -0.345429, time: 0.375, rule: "sadness.amplitude"}
+      LP: {apex: -0.204345, time: 0.375, rule: "sadness.amplitude"}
       CR: {apex: 0.5, time: 0.5, rule: "sadness.corners"}
     "e":
-      ULH: {apex: 1.55641, time: 0.5, rule: "sadness.amplitude"}
-      LLH: {apex: 2.76695, time: 0.5, rule: "sadness.amplitude"}
-      JAW: {apex: 5.66033, time: 0.5, rule: "sadness.amplitude"}
-      LW: {apex: -3.2462, time: 0.643, rule: "sadness.corners"}
-      UP: {apex: 0.547435, time: 0.5, rule: "sadness.amplitude"}
-      LP: {apex: 0.505373, time: 0.5, rule: "sadness.amplitude"}
+      ULH: {apex: 3.10447, time: 0.6, rule: "sadness.amplitude"}
+      LLH: {apex: 5.51906, time: 0.6, rule: "sadness.amplitude"}
+      JAW: {apex: 11.0851, time: 0.6, rule: "sadness.amplitude"}
+      LW: {apex: 1.6906, time: 0.7, rule: "sadness.corners"}
+      UP: {apex: -0.746717, time: 0.7, rule: "sadness.amplitude"}
+      LP: {apex: -0.479533, time: 0.7, rule: "sadness.amplitude"}
       CR: {apex: 0.5, time: 0.5, rule: "sadness.corners"}
     "i":
-      ULH: {apex: 1.10438, time: 0.5, rule: "sadness.amplitude"}
-      LLH: {apex: 1.96335, time: 0.5, rule: "sadness.amplitude"}
-      JAW: {apex: 5.18441, time: 0.5, rule: "sadness.amplitude"}
-      LW: {apex: -2.98724, time: 0.643, rule: "sadness.corners"}
-      UP: {apex: 0.495635, time: 0.5, rule: "sadness.amplitude"}
-      LP: {apex: 0.469877, time: 0.5, rule: "sadness.amplitude"}
+      ULH: {apex: 2.96253, time: 0.6, rule: "sadness.amplitude"}
+      LLH: {apex: 5.26673, time: 0.6, rule: "sadness.amplitude"}
+      JAW: {apex: 10.6455, time: 0.6, rule: "sadness.amplitude"}
+      LW: {apex: 2.2624, time: 0.7, rule: "sadness.corners"}
+      UP: {apex: -1.148, time: 0.7, rule: "sadness.amplitude"}
+      LP: {apex: -0.754719, time: 0.7, rule: "sadness.amplitude"}
       CR: {apex: 0.5, time: 0.5, rule: "sadness.corners"}
     "o":
-      ULH: {apex: 1.57103, time: 0.533, rule: "sadness.amplitude"}
-      LLH: {apex: 2.79293, time: 0.533, rule: "sadness.amplitude"}
-      JAW: {apex: 5.61852, time: 0.533, rule: "sadness.amplitude"}
-      LW: {apex: -3.92057, time: 0.733, rule: "sadness.corners"}
-      UP: {apex: 1.26403, time: 0.667, rule: "sadness.amplitude"}
-      LP: {apex: 0.91675, time: 0.867, rule: "sadness.amplitude"}
+      ULH: {apex: 2.70609, time: 0.533, rule: "sadness.amplitude"}
+      LLH: {apex: 4.81083, time: 0.533, rule: "sadness.amplitude"}
+      JAW: {apex: 9.07893, time: 0.533, rule: "sadness.amplitude"}
+      LW: {apex: -1.36092, time: 0.267, rule: "sadness.corners"}
+      UP: {apex: 0.335486, time: 0.8, rule: "sadness.amplitude"}
+      LP: {apex: 0.322498, time: 0.8, rule: "sadness.amplitude"}
       CR: {apex: 0.5, time: 0.533, rule: "sadness.corners"}
     "y":
-      ULH: {apex: 1.10438, time: 0.5, rule: "sadness.amplitude"}
-      LLH: {apex: 1.96335, time: 0.5, rule: "sadness.amplitude"}
-      JAW: {apex: 5.18441, time: 0.5, rule: "sadness.amplitude"}
-      LW: {apex: -2.98724, time: 0.643, rule: "sadness.corners"}
-      UP: {apex: 0.495635, time: 0.5, rule: "sadness.amplitude"}
-      LP: {apex: 0.469877, time: 0.5, rule: "sadness.amplitude"}
+      ULH: {apex: 2.96253, time: 0.6, rule: "sadness.amplitude"}
+      LLH: {apex: 5.26673, time: 0.6, rule: "sadness.amplitude"}
+      JAW: {apex: 10.6455, time: 0.6, rule: "sadness.amplitude"}
+      LW: {apex: 2.2624, time: 0.7, rule: "sadness.corners"}
+      UP: {apex: -1.148, time: 0.7, rule: "sadness.amplitude"}
+      LP: {apex: -0.754719, time: 0.7, rule: "sadness.amplitude"}
       CR: {apex: 0.5, time: 0.5, rule: "sadness.corners"}
     "ø":
-      ULH: {apex: 1.55641, time: 0.5, rule: "sadness.amplitude"}
-      LLH: {apex: 2.76695, time: 0.5, rule: "sadness.amplitude"}
-      JAW: {apex: 5.66033, time: 0.5, rule: "sadness.amplitude"}
-      LW: {apex: -3.2462, time: 0.643, rule: "sadness.corners"}
-      UP: {apex: 0.547435, time: 0.5, rule: "sadness.amplitude"}
-      LP: {apex: 0.505373, time: 0.5, rule: "sadness.amplitude"}
+      ULH: {apex: 3.10447, time: 0.6, rule: "sadness.amplitude"}
+      LLH: {apex: 5.51906, time: 0.6, rule: "sadness.amplitude"}
+      JAW: {apex: 11.0851, time: 0.6, rule: "sadness.amplitude"}
+      LW: {apex: 1.6906, time: 0.7, rule: "sadness.corners"}
+      UP: {apex: -0.746717, time: 0.7, rule: "sadness.amplitude"}
+      LP: {apex: -0.479533, time: 0.7, rule: "sadness.amplitude"}
       CR: {apex: 0.5, time: 0.5, rule: "sadness.corners"}
     "œ":
-      ULH: {apex: 2.00845, time: 0.5, rule: "sadness.amplitude"}
-      LLH: {apex: 3.57057, time: 0.5, rule: "sadness.amplitude"}
-      JAW: {apex: 6.13624, time: 0.5, rule: "sadness.amplitude"}
-      LW: {apex: -3.50515, time: 0.5, rule: "sadness.corners"}
-      UP: {apex: 0.599236, time: 0.111, rule: "sadness.amplitude"}
-      LP: {apex: 0.54087, time: 0.111, rule: "sadness.amplitude"}
+      ULH: {apex: 3.24641, time: 0.5, rule: "sadness.amplitude"}
+      LLH: {apex: 5.77139, time: 0.5, rule: "sadness.amplitude"}
+      JAW: {apex: 11.5248, time: 0.5, rule: "sadness.amplitude"}
+      LW: {apex: 1.1188, time: 0.5, rule: "sadness.corners"}
+      UP: {apex: -0.345429, time: 0.375, rule: "sadness.amplitude"}
+      LP: {apex: -0.204345, time: 0.375, rule: "sadness.amplitude"}
       CR: {apex: 0.5, time: 0.5, rule: "sadness.corners"}
     "ɑ":
-      ULH: {apex: 2.00845, time: 0.5, rule: "sadness.amplitude"}
-      LLH: {apex: 3.57057, time: 0.5, rule: "sadness.amplitude"}
-      JAW: {apex: 6.13624, time: 0.5, rule: "sadness.amplitude"}
-      LW: {apex: -3.50515, time: 0.5, rule: "sadness.corners"}
-      UP: {apex: 0.599236, time: 0.111, rule: "sadness.amplitude"}
-      LP: {apex: 0.54087, time: 0.111, rule: "sadness.amplitude"}
+      ULH: {apex: 3.24641, time: 0.5, rule: "sadness.amplitude"}
+      LLH: {apex: 5.77139, time: 0.5, rule: "sadness.amplitude"}
+      JAW: {apex: 11.5248, time: 0.5, rule: "sadness.amplitude"}
+      LW: {apex: 1.1188, time: 0.5, rule: "sadness.corners"}
+      UP: {apex: -0.345429, time: 0.375, rule: "sadness.amplitude"}
+      LP: {apex: -0.204345, time: 0.375, rule: "sadness.amplitude"}
       CR: {apex: 0.5, time: 0.5, rule: "sadness.corners"}
     "ɔ":
-      ULH: {apex: 1.57103, time: 0.533, rule: "sadness.amplitude"}
-      LLH: {apex: 2.79293, time: 0.533, rule: "sadness.amplitude"}
-      JAW: {apex: 5.61852, time: 0.533, rule: "sadness.amplitude"}
-      LW: {apex: -3.92057, time: 0.733, rule: "sadness.corners"}
-      UP: {apex: 1.26403, time: 0.667, rule: "sadness.amplitude"}
-      LP: {apex: 0.91675, time: 0.867, rule: "sadness.amplitude"}
+      ULH: {apex: 2.70609, time: 0.533, rule: "sadness.amplitude"}
+      LLH: {apex: 4.81083, time: 0.533, rule: "sadness.amplitude"}
+      JAW: {apex: 9.07893, time: 0.533, rule: "sadness.amplitude"}
+      LW: {apex: -1.36092, time: 0.267, rule: "sadness.corners"}
+      UP: {apex: 0.335486, time: 0.8, rule: "sadness.amplitude"}
+      LP: {apex: 0.322498, time: 0.8, rule: "sadness.amplitude"}
       CR: {apex: 0.5, time: 0.533, rule: "sadness.corners"}
     "ə":
-      ULH: {apex: 1.55641, time: 0.5, rule: "sadness.amplitude"}
-      LLH: {apex: 2.76695, time: 0.5, rule: "sadness.amplitude"}
-      JAW: {apex: 5.66033, time: 0.5, rule: "sadness.amplitude"}
-      LW: {apex: -3.2462, time: 0.643, rule: "sadness.corners"}
-      UP: {apex: 0.547435, time: 0.5, rule: "sadness.amplitude"}
-      LP: {apex: 0.505373, time: 0.5, rule: "sadness.amplitude"}
+      ULH: {apex: 3.10447, time: 0.6, rule: "sadness.amplitude"}
+      LLH: {apex: 5.51906, time: 0.6, rule: "sadness.amplitude"}
+      JAW: {apex: 11.0851, time: 0.6, rule: "sadness.amplitude"}
+      LW: {apex: 1.6906, time: 0.7, rule: "sadness.corners"}
+      UP: {apex: -0.746717, time: 0.7, rule: "sadness.amplitude"}
+      LP: {apex: -0.479533, time: 0.7, rule: "sadness.amplitude"}
       CR: {apex: 0.5, time: 0.5, rule: "sadness.corners"}
     "ɛ":
-      ULH: {apex: 2.00845, time: 0.5, rule: "sadness.amplitude"}
-      LLH: {apex: 3.57057, time: 0.5, rule: "sadness.amplitude"}
-      JAW: {apex: 6.13624, time: 0.5, rule: "sadness.amplitude"}
-      LW: {apex: -3.50515, time: 0.5, rule: "sadness.corners"}
-      UP: {apex: 0.599236, time: 0.111, rule: "sadness.amplitude"}
-      LP: {apex: 0.54087, time: 0.111, rule: "sadness.amplitude"}
+      ULH: {apex: 3.24641, time: 0.5, rule: "sadness.amplitude"}
+      LLH: {apex: 5.77139, time: 0.5, rule: "sadness.amplitude"}
+      JAW: {apex: 11.5248, time: 0.5, rule: "sadness.amplitude"}
+      LW: {apex: 1.1188, time: 0.5, rule: "sadness.corners"}
+      UP: {apex: -0.345429, time: 0.375, rule: "sadness.amplitude"}
+      LP: {apex: -0.204345, time: 0.375, rule: "sadness.amplitude"}
       CR: {apex: 0.5, time: 0.5, rule: "sadness.corners"}
     "ɜ":
-      ULH: {apex: 2.00845, time: 0.5, rule: "sadness.amplitude"}
-      LLH: {apex: 3.57057, time: 0.5, rule: "sadness.amplitude"}
-      JAW: {apex: 6.13624, time: 0.5, rule: "sadness.amplitude"}
-      LW: {apex: -3.50515, time: 0.5, rule: "sadness.corners"}
-      UP: {apex: 0.599236, time: 0.111, rule: "sadness.amplitude"}
-      LP: {apex: 0.54087, time: 0.111, rule: "sadness.amplitude"}
+      ULH: {apex: 3.24641, time: 0.5, rule: "sadness.amplitude"}
+      LLH: {apex: 5.77139, time: 0.5, rule: "sadness.amplitude"}
+      JAW: {apex: 11.5248, time: 0.5, rule: "sadness.amplitude"}
+      LW: {apex: 1.1188, time: 0.5, rule: "sadness.corners"}
+      UP: {apex: -0.345429, time: 0.375, rule: "sadness.amplitude"}
+      LP: {apex: -0.204345, time: 0.375, rule: "sadness.amplitude"}
       CR: {apex: 0.5, time: 0.5, rule: "sadness.corners"}
     "ɪ":
-      ULH: {apex: 1.55641, time: 0.5, rule: "sadness.amplitude"}
-      LLH: {apex: 2.76695, time: 0.5, rule: "sadness.amplitude"}
-      JAW: {apex: 5.66033, time: 0.5, rule: "sadness.amplitude"}
-      LW: {apex: -3.2462, time: 0.643, rule: "sadness.corners"}
-      UP: {apex: 0.547435, time: 0.5, rule: "sadness.amplitude"}
-      LP: {apex: 0.505373, time: 0.5, rule: "sadness.amplitude"}
+      ULH: {apex: 3.10447, time: 0.6, rule: "sadness.amplitude"}
+      LLH: {apex: 5.51906, time: 0.6, rule: "sadness.amplitude"}
+      JAW: {apex: 11.0851, time: 0.6, rule: "sadness.amplitude"}
+      LW: {apex: 1.6906, time: 0.7, rule: "sadness.corners"}
+      UP: {apex: -0.746717, time: 0.7, rule: "sadness.amplitude"}
+      LP: {apex: -0.479533, time: 0.7, rule: "sadness.amplitude"}
       CR: {apex: 0.5, time: 0.5, rule: "sadness.corners"}
     "ʊ":
-      ULH: {apex: 1.57103, time: 0.533, rule: "sadness.amplitude"}
-      LLH: {apex: 2.79293, time: 0.533, rule: "sadness.amplitude"}
-      JAW: {apex: 5.61852, time: 0.533, rule: "sadness.amplitude"}
-      LW: {apex: -3.92057, time: 0.733, rule: "sadness.corners"}
-      UP: {apex: 1.26403, time: 0.667, rule: "sadness.amplitude"}
-      LP: {apex: 0.91675, time: 0.867, rule: "sadness.amplitude"}
+      ULH: {apex: 2.70609, time: 0.533, rule: "sadness.amplitude"}
+      LLH: {apex: 4.81083, time: 0.533, rule: "sadness.amplitude"}
+      JAW: {apex: 9.07893, time: 0.533, rule: "sadness.amplitude"}
+      LW: {apex: -1.36092, time: 0.267, rule: "sadness.corners"}
+      UP: {apex: 0.335486, time: 0.8, rule: "sadness.amplitude"}
+      LP: {apex: 0.322498, time: 0.8, rule: "sadness.amplitude"}
       CR: {apex: 0.5, time: 0.533, rule: "sadness.corners"}
   "k":
     "a":
@@ -4187,117 +4187,117 @@ consonants:
       CR: {apex: 0.5, time: 0.4, rule: "sadness.corners"}
   "ç":
     "a":
-      ULH: {apex: 2.0574, time: 0.5, rule: "sadness.amplitude"}
-      LLH: {apex: 3.6576, time: 0.5, rule: "sadness.amplitude"}
-      JAW: {apex: 6.73436, time: 0.5, rule: "sadness.amplitude"}
-      LW: {apex: -2.26918, time: 0.5, rule: "sadness.corners"}
-      UP: {apex: 1.25594, time: 0.45, rule: "sadness.amplitude"}
-      LP: {apex: 0.811671, time: 0.45, rule: "sadness.amplitude"}
+      ULH: {apex: 2.09521, time: 0.5, rule: "sadness.amplitude"}
+      LLH: {apex: 3.72482, time: 0.5, rule: "sadness.amplitude"}
+      JAW: {apex: 8.35894, time: 0.5, rule: "sadness.amplitude"}
+      LW: {apex: 1.15873, time: 0.417, rule: "sadness.corners"}
+      UP: {apex: -0.125279, time: 0.667, rule: "sadness.amplitude"}
+      LP: {apex: -0.0428451, time: 0.667, rule: "sadness.amplitude"}
       CR: {apex: 0.5, time: 0.5, rule: "sadness.corners"}
     "e":
-      ULH: {apex: 2.04233, time: 0.5, rule: "sadness.amplitude"}
-      LLH: {apex: 3.63082, time: 0.5, rule: "sadness.amplitude"}
-      JAW: {apex: 7.0725, time: 0.5, rule: "sadness.amplitude"}
-      LW: {apex: -2.30761, time: 0.571, rule: "sadness.corners"}
-      UP: {apex: 1.07721, time: 0.571, rule: "sadness.amplitude"}
-      LP: {apex: 0.788863, time: 0.571, rule: "sadness.amplitude"}
+      ULH: {apex: 1.82135, time: 0.5, rule: "sadness.amplitude"}
+      LLH: {apex: 3.23796, time: 0.5, rule: "sadness.amplitude"}
+      JAW: {apex: 7.51436, time: 0.5, rule: "sadness.amplitude"}
+      LW: {apex: 1.49559, time: 0.3, rule: "sadness.corners"}
+      UP: {apex: -0.372211, time: 0.5, rule: "sadness.amplitude"}
+      LP: {apex: -0.239629, time: 0.5, rule: "sadness.amplitude"}
       CR: {apex: 0.5, time: 0.5, rule: "sadness.corners"}
     "i":
-      ULH: {apex: 2.02726, time: 0.5, rule: "sadness.amplitude"}
-      LLH: {apex: 3.60403, time: 0.5, rule: "sadness.amplitude"}
-      JAW: {apex: 7.41063, time: 0.5, rule: "sadness.amplitude"}
-      LW: {apex: -2.34604, time: 0.571, rule: "sadness.corners"}
-      UP: {apex: 0.898484, time: 0.571, rule: "sadness.amplitude"}
-      LP: {apex: 0.766055, time: 0.571, rule: "sadness.amplitude"}
+      ULH: {apex: 1.54748, time: 0.5, rule: "sadness.amplitude"}
+      LLH: {apex: 2.75109, time: 0.5, rule: "sadness.amplitude"}
+      JAW: {apex: 6.66977, time: 0.5, rule: "sadness.amplitude"}
+      LW: {apex: 1.83246, time: 0.3, rule: "sadness.corners"}
+      UP: {apex: -0.619143, time: 0.5, rule: "sadness.amplitude"}
+      LP: {apex: -0.436413, time: 0.5, rule: "sadness.amplitude"}
       CR: {apex: 0.5, time: 0.5, rule: "sadness.corners"}
     "o":
-      ULH: {apex: 2.11882, time: 0.5, rule: "sadness.amplitude"}
-      LLH: {apex: 3.76678, time: 0.5, rule: "sadness.amplitude"}
-      JAW: {apex: 5.97944, time: 0.5, rule: "sadness.amplitude"}
-      LW: {apex: -3.02289, time: 0.5, rule: "sadness.corners"}
-      UP: {apex: 1.64363, time: 0.5, rule: "sadness.amplitude"}
-      LP: {apex: 1.02994, time: 0.5, rule: "sadness.amplitude"}
-      CR: {apex: 0.5, time: 0.5, rule: "sadness.corners"}
+      ULH: {apex: 2.22544, time: 0.35, rule: "sadness.amplitude"}
+      LLH: {apex: 3.95634, time: 0.35, rule: "sadness.amplitude"}
+      JAW: {apex: 7.37407, time: 0.35, rule: "sadness.amplitude"}
+      LW: {apex: -1.37443, time: 0.7, rule: "sadness.corners"}
+      UP: {apex: 0.821522, time: 0.55, rule: "sadness.amplitude"}
+      LP: {apex: 0.517689, time: 0.55, rule: "sadness.amplitude"}
+      CR: {apex: 0.5, time: 0.4, rule: "sadness.corners"}
     "y":
-      ULH: {apex: 2.02726, time: 0.5, rule: "sadness.amplitude"}
-      LLH: {apex: 3.60403, time: 0.5, rule: "sadness.amplitude"}
-      JAW: {apex: 7.41063, time: 0.5, rule: "sadness.amplitude"}
-      LW: {apex: -2.34604, time: 0.571, rule: "sadness.corners"}
-      UP: {apex: 0.898484, time: 0.571, rule: "sadness.amplitude"}
-      LP: {apex: 0.766055, time: 0.571, rule: "sadness.amplitude"}
+      ULH: {apex: 1.54748, time: 0.5, rule: "sadness.amplitude"}
+      LLH: {apex: 2.75109, time: 0.5, rule: "sadness.amplitude"}
+      JAW: {apex: 6.66977, time: 0.5, rule: "sadness.amplitude"}
+      LW: {apex: 1.83246, time: 0.3, rule: "sadness.corners"}
+      UP: {apex: -0.619143, time: 0.5, rule: "sadness.amplitude"}
+      LP: {apex: -0.436413, time: 0.5, rule: "sadness.amplitude"}
       CR: {apex: 0.5, time: 0.5, rule: "sadness.corners"}
     "ø":
-      ULH: {apex: 2.04233, time: 0.5, rule: "sadness.amplitude"}
-      LLH: {apex: 3.63082, time: 0.5, rule: "sadness.amplitude"}
-      JAW: {apex: 7.0725, time: 0.5, rule: "sadness.amplitude"}
-      LW: {apex: -2.30761, time: 0.571, rule: "sadness.corners"}
-      UP: {apex: 1.07721, time: 0.571, rule: "sadness.amplitude"}
-      LP: {apex: 0.788863, time: 0.571, rule: "sadness.amplitude"}
+      ULH: {apex: 1.82135, time: 0.5, rule: "sadness.amplitude"}
+      LLH: {apex: 3.23796, time: 0.5, rule: "sadness.amplitude"}
+      JAW: {apex: 7.51436, time: 0.5, rule: "sadness.amplitude"}
+      LW: {apex: 1.49559, time: 0.3, rule: "sadness.corners"}
+      UP: {apex: -0.372211, time: 0.5, rule: "sadness.amplitude"}
+      LP: {apex: -0.239629, time: 0.5, rule: "sadness.amplitude"}
       CR: {apex: 0.5, time: 0.5, rule: "sadness.corners"}
     "œ":
-      ULH: {apex: 2.0574, time: 0.5, rule: "sadness.amplitude"}
-      LLH: {apex: 3.6576, time: 0.5, rule: "sadness.amplitude"}
-      JAW: {apex: 6.73436, time: 0.5, rule: "sadness.amplitude"}
-      LW: {apex: -2.26918, time: 0.5, rule: "sadness.corners"}
-      UP: {apex: 1.25594, time: 0.45, rule: "sadness.amplitude"}
-      LP: {apex: 0.811671, time: 0.45, rule: "sadness.amplitude"}
+      ULH: {apex: 2.09521, time: 0.5, rule: "sadness.amplitude"}
+      LLH: {apex: 3.72482, time: 0.5, rule: "sadness.amplitude"}
+      JAW: {apex: 8.35894, time: 0.5, rule: "sadness.amplitude"}
+      LW: {apex: 1.15873, time: 0.417, rule: "sadness.corners"}
+      UP: {apex: -0.125279, time: 0.667, rule: "sadness.amplitude"}
+      LP: {apex: -0.0428451, time: 0.667, rule: "sadness.amplitude"}
       CR: {apex: 0.5, time: 0.5, rule: "sadness.corners"}
     "ɑ":
-      ULH: {apex: 2.0574, time: 0.5, rule: "sadness.amplitude"}
-      LLH: {apex: 3.6576, time: 0.5, rule: "sadness.amplitude"}
-      JAW: {apex: 6.73436, time: 0.5, rule: "sadness.amplitude"}
-      LW: {apex: -2.26918, time: 0.5, rule: "sadness.corners"}
-      UP: {apex: 1.25594, time: 0.45, rule: "sadness.amplitude"}
-      LP: {apex: 0.811671, time: 0.45, rule: "sadness.amplitude"}
+      ULH: {apex: 2.09521, time: 0.5, rule: "sadness.amplitude"}
+      LLH: {apex: 3.72482, time: 0.5, rule: "sadness.amplitude"}
+      JAW: {apex: 8.35894, time: 0.5, rule: "sadness.amplitude"}
+      LW: {apex: 1.15873, time: 0.417, rule: "sadness.corners"}
+      UP: {apex: -0.125279, time: 0.667, rule: "sadness.amplitude"}
+      LP: {apex: -0.0428451, time: 0.667, rule: "sadness.amplitude"}
       CR: {apex: 0.5, time: 0.5, rule: "sadness.corners"}
     "ɔ":
-      ULH: {apex: 2.11882, time: 0.5, rule: "sadness.amplitude"}
-      LLH: {apex: 3.76678, time: 0.5, rule: "sadness.amplitude"}
-      JAW: {apex: 5.97944, time: 0.5, rule: "sadness.amplitude"}
-      LW: {apex: -3.02289, time: 0.5, rule: "sadness.corners"}
-      UP: {apex: 1.64363, time: 0.5, rule: "sadness.amplitude"}
-      LP: {apex: 1.02994, time: 0.5, rule: "sadness.amplitude"}
-      CR: {apex: 0.5, time: 0.5, rule: "sadness.corners"}
+      ULH: {apex: 2.22544, time: 0.35, rule: "sadness.amplitude"}
+      LLH: {apex: 3.95634, time: 0.35, rule: "sadness.amplitude"}
+      JAW: {apex: 7.37407, time: 0.35, rule: "sadness.amplitude"}
+      LW: {apex: -1.37443, time: 0.7, rule: "sadness.corners"}
+      UP: {apex: 0.821522, time: 0.55, rule: "sadness.amplitude"}
+      LP: {apex: 0.517689, time: 0.55, rule: "sadness.amplitude"}
+      CR: {apex: 0.5, time: 0.4, rule: "sadness.corners"}
     "ə":
-      ULH: {apex: 2.04233, time: 0.5, rule: "sadness.amplitude"}
-      LLH: {apex: 3.63082, time: 0.5, rule: "sadness.amplitude"}
-      JAW: {apex: 7.0725, time: 0.5, rule: "sadness.amplitude"}
-      LW: {apex: -2.30761, time: 0.571, rule: "sadness.corners"}
-      UP: {apex: 1.07721, time: 0.571, rule: "sadness.amplitude"}
-      LP: {apex: 0.788863, time: 0.571, rule: "sadness.amplitude"}
+      ULH: {apex: 1.82135, time: 0.5, rule: "sadness.amplitude"}
+      LLH: {apex: 3.23796, time: 0.5, rule: "sadness.amplitude"}
+      JAW: {apex: 7.51436, time: 0.5, rule: "sadness.amplitude"}
+      LW: {apex: 1.49559, time: 0.3, rule: "sadness.corners"}
+      UP: {apex: -0.372211, time: 0.5, rule: "sadness.amplitude"}
+      LP: {apex: -0.239629, time: 0.5, rule: "sadness.amplitude"}
       CR: {apex: 0.5, time: 0.5, rule: "sadness.corners"}
     "ɛ":
-      ULH: {apex: 2.0574, time: 0.5, rule: "sadness.amplitude"}
-      LLH: {apex: 3.6576, time: 0.5, rule: "sadness.amplitude"}
-      JAW: {apex: 6.73436, time: 0.5, rule: "sadness.amplitude"}
-      LW: {apex: -2.26918, time: 0.5, rule: "sadness.corners"}
-      UP: {apex: 1.25594, time: 0.45, rule: "sadness.amplitude"}
-      LP: {apex: 0.811671, time: 0.45, rule: "sadness.amplitude"}
+      ULH: {apex: 2.09521, time: 0.5, rule: "sadness.amplitude"}
+      LLH: {apex: 3.72482, time: 0.5, rule: "sadness.amplitude"}
+      JAW: {apex: 8.35894, time: 0.5, rule: "sadness.amplitude"}
+      LW: {apex: 1.15873, time: 0.417, rule: "sadness.corners"}
+      UP: {apex: -0.125279, time: 0.667, rule: "sadness.amplitude"}
+      LP: {apex: -0.0428451, time: 0.667, rule: "sadness.amplitude"}
       CR: {apex: 0.5, time: 0.5, rule: "sadness.corners"}
     "ɜ":
-      ULH: {apex: 2.0574, time: 0.5, rule: "sadness.amplitude"}
-      LLH: {apex: 3.6576, time: 0.5, rule: "sadness.amplitude"}
-      JAW: {apex: 6.73436, time: 0.5, rule: "sadness.amplitude"}
-      LW: {apex: -2.26918, time: 0.5, rule: "sadness.corners"}
-      UP: {apex: 1.25594, time: 0.45, rule: "sadness.amplitude"}
-      LP: {apex: 0.811671, time: 0.45, rule: "sadness.amplitude"}
+      ULH: {apex: 2.09521, time: 0.5, rule: "sadness.amplitude"}
+      LLH: {apex: 3.72482, time: 0.5, rule: "sadness.amplitude"}
+      JAW: {apex: 8.35894, time: 0.5, rule: "sadness.amplitude"}
+      LW: {apex: 1.15873, time: 0.417, rule: "sadness.corners"}
+      UP: {apex: -0.125279, time: 0.667, rule: "sadness.amplitude"}
+      LP: {apex: -0.0428451, time: 0.667, rule: "sadness.amplitude"}
       CR: {apex: 0.5, time: 0.5, rule: "sadness.corners"}
     "ɪ":
-      ULH: {apex: 2.04233, time: 0.5, rule: "sadness.amplitude"}
-      LLH: {apex: 3.63082, time: 0.5, rule: "sadness.amplitude"}
-      JAW: {apex: 7.0725, time: 0.5, rule: "sadness.amplitude"}
-      LW: {apex: -2.30761, time: 0.571, rule: "sadness.corners"}
-      UP: {apex: 1.07721, time: 0.571, rule: "sadness.amplitude"}
-      LP: {apex: 0.788863, time: 0.571, rule: "sadness.amplitude"}
+      ULH: {apex: 1.82135, time: 0.5, rule: "sadness.amplitude"}
+      LLH: {apex: 3.23796, time: 0.5, rule: "sadness.amplitude"}
+      JAW: {apex: 7.51436, time: 0.5, rule: "sadness.amplitude"}
+      LW: {apex: 1.49559, time: 0.3, rule: "sadness.corners"}
+      UP: {apex: -0.372211, time: 0.5, rule: "sadness.amplitude"}
+      LP: {apex: -0.239629, time: 0.5, rule: "sadness.amplitude"}
       CR: {apex: 0.5, time: 0.5, rule: "sadness.corners"}
     "ʊ":
-      ULH: {apex: 2.11882, time: 0.5, rule: "sadness.amplitude"}
-      LLH: {apex: 3.76678, time: 0.5, rule: "sadness.amplitude"}
-      JAW: {apex: 5.97944, time: 0.5, rule: "sadness.amplitude"}
-      LW: {apex: -3.02289, time: 0.5, rule: "sadness.corners"}
-      UP: {apex: 1.64363, time: 0.5, rule: "sadness.amplitude"}
-      LP: {apex: 1.02994, time: 0.5, rule: "sadness.amplitude"}
-      CR: {apex: 0.5, time: 0.5, rule: "sadness.corners"}
+      ULH: {apex: 2.22544, time: 0.35, rule: "sadness.amplitude"}
+      LLH: {apex: 3.95634, time: 0.35, rule: "sadness.amplitude"}
+      JAW: {apex: 7.37407, time: 0.35, rule: "sadness.amplitude"}
+      LW: {apex: -1.37443, time: 0.7, rule: "sadness.corners"}
+      UP: {apex: 0.821522, time: 0.55, rule: "sadness.amplitude"}
+      LP: {apex: 0.517689, time: 0.55, rule: "sadness.amplitude"}
+      CR: {apex: 0.5, time: 0.4, rule: "sadness.corners"}
   "ɡ":
     "a":
       ULH: {apex: 3.24641, time: 0.5, rule: "sadness.amplitude"}

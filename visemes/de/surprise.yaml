@@ -44,12 +44,12 @@ vowels:
       LP: {apex: -0.104387, middle: -0.156501, time: 0.5}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "j":
-      ULH: {apex: 8.82401, middle: 6.94116, time: 0.6, rule: "surprise.opening"}
-      LLH: {apex: 15.6871, middle: 12.3398, time: 0.6, rule: "surprise.opening"}
-      JAW: {apex: 26.7485, middle: 22.6397, time: 0.6, rule: "surprise.opening"}
-      LW: {apex: -2.728, middle: -2.9766, time: 0.32, rule: "surprise.width"}
-      UP: {apex: 0.258281, middle: 0.422103, time: 0.72}
-      LP: {apex: 0.136318, middle: 0.4035, time: 0.26}
+      ULH: {apex: 10.3136, middle: 9.0, time: 0.5, rule: "surprise.opening"}
+      LLH: {apex: 18.3354, middle: 16.0, time: 0.5, rule: "surprise.opening"}
+      JAW: {apex: 31.8706, middle: 28.6022, time: 0.5, rule: "surprise.opening"}
+      LW: {apex: 0.73906, middle: 0.9366, time: 0.4, rule: "surprise.width"}
+      UP: {apex: -0.262744, middle: -0.284897, time: 0.5}
+      LP: {apex: -0.104387, middle: -0.156501, time: 0.5}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "k":
       ULH: {apex: 10.3136, middle: 9.0, time: 0.5, rule: "surprise.opening"}
@@ -148,13 +148,13 @@ vowels:
       LP: {apex: -0.154387, middle: -0.106501, time: 0.8}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "ç":
-      ULH: {apex: 10.2909, middle: 8.892, time: 0.514, rule: "surprise.opening"}
-      LLH: {apex: 18.295, middle: 15.808, time: 0.514, rule: "surprise.opening"}
-      JAW: {apex: 30.4732, middle: 27.4502, time: 0.514, rule: "surprise.opening"}
-      LW: {apex: -1.6037, middle: -1.8516, time: 0.143, rule: "surprise.width"}
-      UP: {apex: 0.318218, middle: 0.0441035, time: 0.514}
-      LP: {apex: 0.218548, middle: 0.343498, time: 0.514}
-      CR: {apex: 1.0, middle: 0.8, time: 0.514}
+      ULH: {apex: 9.7474, middle: 8.172, time: 0.6, rule: "surprise.opening"}
+      LLH: {apex: 17.3287, middle: 14.528, time: 0.6, rule: "surprise.opening"}
+      JAW: {apex: 30.4589, middle: 25.9142, time: 0.6, rule: "surprise.opening"}
+      LW: {apex: 0.91257, middle: 1.0284, time: 0.3, rule: "surprise.width"}
+      UP: {apex: -0.402744, middle: -0.214897, time: 0.8}
+      LP: {apex: -0.154387, middle: -0.106501, time: 0.8}
+      CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "ɡ":
       ULH: {apex: 10.3136, middle: 9.0, time: 0.5, rule: "surprise.opening"}
       LLH: {apex: 18.3354, middle: 16.0, time: 0.5, rule: "surprise.opening"}
@@ -213,13 +213,13 @@ vowels:
       LP: {apex: -0.39846, middle: -0.386502, time: 0.52}
       CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "j":
-      ULH: {apex: 7.40306, middle: 5.12658, time: 0.583, rule: "surprise.opening"}
-      LLH: {apex: 13.161, middle: 9.11392, time: 0.583, rule: "surprise.opening"}
-      JAW: {apex: 22.7792, middle: 18.613, time: 0.583, rule: "surprise.opening"}
-      LW: {apex: -2.37794, middle: -2.5716, time: 0.25, rule: "surprise.width"}
-      UP: {apex: 0.212127, middle: 0.450101, time: 0.55}
-      LP: {apex: 0.269533, middle: 0.548498, time: 0.417}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 8.22017, middle: 7.488, time: 0.44, rule: "surprise.opening"}
+      LLH: {apex: 14.6136, middle: 13.312, time: 0.44, rule: "surprise.opening"}
+      JAW: {apex: 26.0275, middle: 24.0422, time: 0.44, rule: "surprise.opening"}
+      LW: {apex: 1.36973, middle: 1.5225, time: 0.32, rule: "surprise.width"}
+      UP: {apex: -0.656867, middle: -0.634897, time: 0.48}
+      LP: {apex: -0.39846, middle: -0.386502, time: 0.52}
+      CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "k":
       ULH: {apex: 8.22017, middle: 7.488, time: 0.44, rule: "surprise.opening"}
       LLH: {apex: 14.6136, middle: 13.312, time: 0.44, rule: "surprise.opening"}
@@ -317,12 +317,12 @@ vowels:
       LP: {apex: -0.42346, middle: -0.361502, time: 0.371}
       CR: {apex: 1.0, middle: 0.8, time: 0.514}
     "ç":
-      ULH: {apex: 8.6007, middle: 7.758, time: 0.429, rule: "surprise.opening"}
-      LLH: {apex: 15.2902, middle: 13.792, time: 0.429, rule: "surprise.opening"}
-      JAW: {apex: 26.7859, middle: 24.2342, time: 0.429, rule: "surprise.opening"}
-      LW: {apex: -1.59629, middle: -1.9641, time: 0.457, rule: "surprise.width"}
-      UP: {apex: 0.231714, middle: 0.194603, time: 0.486}
-      LP: {apex: 0.160811, middle: 0.363499, time: 0.371}
+      ULH: {apex: 8.03614, middle: 7.11, time: 0.429, rule: "surprise.opening"}
+      LLH: {apex: 14.2865, middle: 12.64, time: 0.429, rule: "surprise.opening"}
+      JAW: {apex: 25.4502, middle: 22.1222, time: 0.429, rule: "surprise.opening"}
+      LW: {apex: 1.26852, middle: 1.2309, time: 0.457, rule: "surprise.width"}
+      UP: {apex: -0.726867, middle: -0.599897, time: 0.486}
+      LP: {apex: -0.42346, middle: -0.361502, time: 0.371}
       CR: {apex: 1.0, middle: 0.8, time: 0.514}
     "ɡ":
       ULH: {apex: 8.22017, middle: 7.488, time: 0.44, rule: "surprise.opening"}
@@ -382,13 +382,13 @@ vowels:
       LP: {apex: -0.692533, middle: -0.616503, time: 0.52}
       CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "j":
-      ULH: {apex: 5.98211, middle: 3.312, time: 0.583, rule: "surprise.opening"}
-      LLH: {apex: 10.6349, middle: 5.888, time: 0.583, rule: "surprise.opening"}
-      JAW: {apex: 18.81, middle: 14.5862, time: 0.583, rule: "surprise.opening"}
-      LW: {apex: -2.02788, middle: -2.1666, time: 0.25, rule: "surprise.width"}
-      UP: {apex: 0.165974, middle: 0.478099, time: 0.55}
-      LP: {apex: 0.402748, middle: 0.693497, time: 0.417}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 6.12671, middle: 5.976, time: 0.44, rule: "surprise.opening"}
+      LLH: {apex: 10.8919, middle: 10.624, time: 0.44, rule: "surprise.opening"}
+      JAW: {apex: 20.1846, middle: 19.4822, time: 0.44, rule: "surprise.opening"}
+      LW: {apex: 2.00041, middle: 2.1084, time: 0.32, rule: "surprise.width"}
+      UP: {apex: -1.05099, middle: -0.984897, time: 0.48}
+      LP: {apex: -0.692533, middle: -0.616503, time: 0.52}
+      CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "k":
       ULH: {apex: 6.12671, middle: 5.976, time: 0.44, rule: "surprise.opening"}
       LLH: {apex: 10.8919, middle: 10.624, time: 0.44, rule: "surprise.opening"}
@@ -486,12 +486,12 @@ vowels:
       LP: {apex: -0.692533, middle: -0.616503, time: 0.371}
       CR: {apex: 1.0, middle: 0.8, time: 0.514}
     "ç":
-      ULH: {apex: 6.91046, middle: 6.624, time: 0.429, rule: "surprise.opening"}
-      LLH: {apex: 12.2852, middle: 11.776, time: 0.429, rule: "surprise.opening"}
-      JAW: {apex: 23.0988, middle: 21.0182, time: 0.429, rule: "surprise.opening"}
-      LW: {apex: -1.58887, middle: -2.0766, time: 0.457, rule: "surprise.width"}
-      UP: {apex: 0.14521, middle: 0.345103, time: 0.486}
-      LP: {apex: 0.103073, middle: 0.383499, time: 0.371}
+      ULH: {apex: 6.32489, middle: 6.048, time: 0.429, rule: "surprise.opening"}
+      LLH: {apex: 11.2442, middle: 10.752, time: 0.429, rule: "surprise.opening"}
+      JAW: {apex: 20.4415, middle: 18.3302, time: 0.429, rule: "surprise.opening"}
+      LW: {apex: 1.62447, middle: 1.4334, time: 0.457, rule: "surprise.width"}
+      UP: {apex: -1.05099, middle: -0.984897, time: 0.486}
+      LP: {apex: -0.692533, middle: -0.616503, time: 0.371}
       CR: {apex: 1.0, middle: 0.8, time: 0.514}
     "ɡ":
       ULH: {apex: 6.12671, middle: 5.976, time: 0.44, rule: "surprise.opening"}
@@ -551,12 +551,12 @@ vowels:
       LP: {apex: 0.582055, middle: 0.5435, time: 0.8}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "j":
-      ULH: {apex: 6.97237, middle: 5.59458, time: 0.2, rule: "surprise.opening"}
-      LLH: {apex: 12.3953, middle: 9.94592, time: 0.2, rule: "surprise.opening"}
-      JAW: {apex: 21.1254, middle: 17.413, time: 0.2, rule: "surprise.opening"}
-      LW: {apex: -3.41208, middle: -3.6066, time: 0.45, rule: "surprise.width"}
-      UP: {apex: 1.18208, middle: 1.3251, time: 0.8}
-      LP: {apex: 0.800296, middle: 0.973499, time: 0.75}
+      ULH: {apex: 7.70414, middle: 5.967, time: 0.5, rule: "surprise.opening"}
+      LLH: {apex: 13.6962, middle: 10.608, time: 0.5, rule: "surprise.opening"}
+      JAW: {apex: 24.1636, middle: 20.0582, time: 0.5, rule: "surprise.opening"}
+      LW: {apex: -1.49991, middle: -1.4385, time: 0.5, rule: "surprise.width"}
+      UP: {apex: 0.60237, middle: 0.534101, time: 0.625}
+      LP: {apex: 0.582055, middle: 0.5435, time: 0.8}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "k":
       ULH: {apex: 7.70414, middle: 5.967, time: 0.5, rule: "surprise.opening"}
@@ -655,13 +655,13 @@ vowels:
       LP: {apex: 0.516331, middle: 0.555997, time: 0.667}
       CR: {apex: 1.0, middle: 0.8, time: 0.515}
     "ç":
-      ULH: {apex: 7.59546, middle: 6.1182, time: 0.588, rule: "surprise.opening"}
-      LLH: {apex: 13.503, middle: 10.8768, time: 0.588, rule: "surprise.opening"}
-      JAW: {apex: 22.8989, middle: 19.2422, time: 0.588, rule: "surprise.opening"}
-      LW: {apex: -2.42001, middle: -2.7291, time: 0.294, rule: "surprise.width"}
-      UP: {apex: 0.794333, middle: 1.1536, time: 0.235}
-      LP: {apex: 0.593874, middle: 0.803497, time: 0.441}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 6.99932, middle: 6.066, time: 0.455, rule: "surprise.opening"}
+      LLH: {apex: 12.4433, middle: 10.784, time: 0.455, rule: "surprise.opening"}
+      JAW: {apex: 20.9448, middle: 18.3062, time: 0.455, rule: "surprise.opening"}
+      LW: {apex: -1.50315, middle: -1.3791, time: 0.727, rule: "surprise.width"}
+      UP: {apex: 0.752394, middle: 0.884103, time: 0.606}
+      LP: {apex: 0.516331, middle: 0.555997, time: 0.667}
+      CR: {apex: 1.0, middle: 0.8, time: 0.515}
     "ɡ":
       ULH: {apex: 7.70414, middle: 5.967, time: 0.5, rule: "surprise.opening"}
       LLH: {apex: 13.6962, middle: 10.608, time: 0.5, rule: "surprise.opening"}
@@ -720,12 +720,12 @@ vowels:
       LP: {apex: 1.14165, middle: 1.11915, time: 0.8}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "j":
-      ULH: {apex: 5.12074, middle: 4.248, time: 0.2, rule: "surprise.opening"}
-      LLH: {apex: 9.10354, middle: 7.552, time: 0.2, rule: "surprise.opening"}
-      JAW: {apex: 15.5023, middle: 12.1862, time: 0.2, rule: "surprise.opening"}
-      LW: {apex: -4.09615, middle: -4.2366, time: 0.45, rule: "surprise.width"}
-      UP: {apex: 1.89529, middle: 2.00529, time: 0.8}
-      LP: {apex: 1.31785, middle: 1.38915, time: 0.75}
+      ULH: {apex: 5.09466, middle: 2.934, time: 0.5, rule: "surprise.opening"}
+      LLH: {apex: 9.05717, middle: 5.216, time: 0.5, rule: "surprise.opening"}
+      JAW: {apex: 16.4566, middle: 11.5142, time: 0.5, rule: "surprise.opening"}
+      LW: {apex: -3.73887, middle: -3.8136, time: 0.5, rule: "surprise.width"}
+      UP: {apex: 1.32073, middle: 1.21779, time: 0.625}
+      LP: {apex: 1.14165, middle: 1.11915, time: 0.8}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "k":
       ULH: {apex: 5.09466, middle: 2.934, time: 0.5, rule: "surprise.opening"}
@@ -824,13 +824,13 @@ vowels:
       LP: {apex: 1.06834, middle: 1.09665, time: 0.667}
       CR: {apex: 1.0, middle: 0.8, time: 0.515}
     "ç":
-      ULH: {apex: 4.89997, middle: 3.3444, time: 0.588, rule: "surprise.opening"}
-      LLH: {apex: 8.71105, middle: 5.9456, time: 0.588, rule: "surprise.opening"}
-      JAW: {apex: 15.3247, middle: 11.0342, time: 0.588, rule: "surprise.opening"}
-      LW: {apex: -3.23632, middle: -3.6066, time: 0.294, rule: "surprise.width"}
-      UP: {apex: 1.14341, middle: 2.03679, time: 0.235}
-      LP: {apex: 0.87228, middle: 1.13715, time: 0.441}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 4.25124, middle: 3.96, time: 0.455, rule: "surprise.opening"}
+      LLH: {apex: 7.55777, middle: 7.04, time: 0.455, rule: "surprise.opening"}
+      JAW: {apex: 11.4308, middle: 10.6982, time: 0.455, rule: "surprise.opening"}
+      LW: {apex: -3.91887, middle: -3.7866, time: 0.727, rule: "surprise.width"}
+      UP: {apex: 1.71678, middle: 1.78479, time: 0.606}
+      LP: {apex: 1.06834, middle: 1.09665, time: 0.667}
+      CR: {apex: 1.0, middle: 0.8, time: 0.515}
     "ɡ":
       ULH: {apex: 5.09466, middle: 2.934, time: 0.5, rule: "surprise.opening"}
       LLH: {apex: 9.05717, middle: 5.216, time: 0.5, rule: "surprise.opening"}
@@ -889,12 +889,12 @@ vowels:
       LP: {apex: 0.523849, middle: 0.48915, time: 0.8}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "j":
-      ULH: {apex: 6.97237, middle: 5.59458, time: 0.2, rule: "surprise.opening"}
-      LLH: {apex: 12.3953, middle: 9.94592, time: 0.2, rule: "surprise.opening"}
-      JAW: {apex: 21.1254, middle: 17.413, time: 0.2, rule: "surprise.opening"}
-      LW: {apex: -3.41208, middle: -3.6066, time: 0.45, rule: "surprise.width"}
-      UP: {apex: 1.06387, middle: 1.19259, time: 0.8}
-      LP: {apex: 0.720266, middle: 0.876149, time: 0.75}
+      ULH: {apex: 7.70414, middle: 5.967, time: 0.5, rule: "surprise.opening"}
+      LLH: {apex: 13.6962, middle: 10.608, time: 0.5, rule: "surprise.opening"}
+      JAW: {apex: 24.1636, middle: 20.0582, time: 0.5, rule: "surprise.opening"}
+      LW: {apex: -1.49991, middle: -1.4385, time: 0.5, rule: "surprise.width"}
+      UP: {apex: 0.542133, middle: 0.480691, time: 0.625}
+      LP: {apex: 0.523849, middle: 0.48915, time: 0.8}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "k":
       ULH: {apex: 7.70414, middle: 5.967, time: 0.5, rule: "surprise.opening"}
@@ -993,13 +993,13 @@ vowels:
       LP: {apex: 0.464698, middle: 0.500397, time: 0.667}
       CR: {apex: 1.0, middle: 0.8, time: 0.515}
     "ç":
-      ULH: {apex: 7.59546, middle: 6.1182, time: 0.588, rule: "surprise.opening"}
-      LLH: {apex: 13.503, middle: 10.8768, time: 0.588, rule: "surprise.opening"}
-      JAW: {apex: 22.8989, middle: 19.2422, time: 0.588, rule: "surprise.opening"}
-      LW: {apex: -2.42001, middle: -2.7291, time: 0.294, rule: "surprise.width"}
-      UP: {apex: 0.7149, middle: 1.03824, time: 0.235}
-      LP: {apex: 0.534487, middle: 0.723147, time: 0.441}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 6.99932, middle: 6.066, time: 0.455, rule: "surprise.opening"}
+      LLH: {apex: 12.4433, middle: 10.784, time: 0.455, rule: "surprise.opening"}
+      JAW: {apex: 20.9448, middle: 18.3062, time: 0.455, rule: "surprise.opening"}
+      LW: {apex: -1.50315, middle: -1.3791, time: 0.727, rule: "surprise.width"}
+      UP: {apex: 0.677155, middle: 0.795693, time: 0.606}
+      LP: {apex: 0.464698, middle: 0.500397, time: 0.667}
+      CR: {apex: 1.0, middle: 0.8, time: 0.515}
     "ɡ":
       ULH: {apex: 7.70414, middle: 5.967, time: 0.5, rule: "surprise.opening"}
       LLH: {apex: 13.6962, middle: 10.608, time: 0.5, rule: "surprise.opening"}
@@ -1058,12 +1058,12 @@ vowels:
       LP: {apex: 0.523849, middle: 0.48915, time: 0.8}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "j":
-      ULH: {apex: 6.97237, middle: 5.59458, time: 0.2, rule: "surprise.opening"}
-      LLH: {apex: 12.3953, middle: 9.94592, time: 0.2, rule: "surprise.opening"}
-      JAW: {apex: 21.1254, middle: 17.413, time: 0.2, rule: "surprise.opening"}
-      LW: {apex: -3.41208, middle: -3.6066, time: 0.45, rule: "surprise.width"}
-      UP: {apex: 1.06387, middle: 1.19259, time: 0.8}
-      LP: {apex: 0.720266, middle: 0.876149, time: 0.75}
+      ULH: {apex: 7.70414, middle: 5.967, time: 0.5, rule: "surprise.opening"}
+      LLH: {apex: 13.6962, middle: 10.608, time: 0.5, rule: "surprise.opening"}
+      JAW: {apex: 24.1636, middle: 20.0582, time: 0.5, rule: "surprise.opening"}
+      LW: {apex: -1.49991, middle: -1.4385, time: 0.5, rule: "surprise.width"}
+      UP: {apex: 0.542133, middle: 0.480691, time: 0.625}
+      LP: {apex: 0.523849, middle: 0.48915, time: 0.8}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "k":
       ULH: {apex: 7.70414, middle: 5.967, time: 0.5, rule: "surprise.opening"}
@@ -1162,13 +1162,13 @@ vowels:
       LP: {apex: 0.464698, middle: 0.500397, time: 0.667}
       CR: {apex: 1.0, middle: 0.8, time: 0.515}
     "ç":
-      ULH: {apex: 7.59546, middle: 6.1182, time: 0.588, rule: "surprise.opening"}
-      LLH: {apex: 13.503, middle: 10.8768, time: 0.588, rule: "surprise.opening"}
-      JAW: {apex: 22.8989, middle: 19.2422, time: 0.588, rule: "surprise.opening"}
-      LW: {apex: -2.42001, middle: -2.7291, time: 0.294, rule: "surprise.width"}
-      UP: {apex: 0.7149, middle: 1.03824, time: 0.235}
-      LP: {apex: 0.534487, middle: 0.723147, time: 0.441}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 6.99932, middle: 6.066, time: 0.455, rule: "surprise.opening"}
+      LLH: {apex: 12.4433, middle: 10.784, time: 0.455, rule: "surprise.opening"}
+      JAW: {apex: 20.9448, middle: 18.3062, time: 0.455, rule: "surprise.opening"}
+      LW: {apex: -1.50315, middle: -1.3791, time: 0.727, rule: "surprise.width"}
+      UP: {apex: 0.677155, middle: 0.795693, time: 0.606}
+      LP: {apex: 0.464698, middle: 0.500397, time: 0.667}
+      CR: {apex: 1.0, middle: 0.8, time: 0.515}
     "ɡ":
       ULH: {apex: 7.70414, middle: 5.967, time: 0.5, rule: "surprise.opening"}
       LLH: {apex: 13.6962, middle: 10.608, time: 0.5, rule: "surprise.opening"}
@@ -1227,12 +1227,12 @@ vowels:
       LP: {apex: -0.104387, middle: -0.156501, time: 0.5}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "j":
-      ULH: {apex: 8.82401, middle: 6.94116, time: 0.6, rule: "surprise.opening"}
-      LLH: {apex: 15.6871, middle: 12.3398, time: 0.6, rule: "surprise.opening"}
-      JAW: {apex: 26.7485, middle: 22.6397, time: 0.6, rule: "surprise.opening"}
-      LW: {apex: -2.728, middle: -2.9766, time: 0.32, rule: "surprise.width"}
-      UP: {apex: 0.258281, middle: 0.422103, time: 0.72}
-      LP: {apex: 0.136318, middle: 0.4035, time: 0.26}
+      ULH: {apex: 10.3136, middle: 9.0, time: 0.5, rule: "surprise.opening"}
+      LLH: {apex: 18.3354, middle: 16.0, time: 0.5, rule: "surprise.opening"}
+      JAW: {apex: 31.8706, middle: 28.6022, time: 0.5, rule: "surprise.opening"}
+      LW: {apex: 0.73906, middle: 0.9366, time: 0.4, rule: "surprise.width"}
+      UP: {apex: -0.262744, middle: -0.284897, time: 0.5}
+      LP: {apex: -0.104387, middle: -0.156501, time: 0.5}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "k":
       ULH: {apex: 10.3136, middle: 9.0, time: 0.5, rule: "surprise.opening"}
@@ -1331,13 +1331,13 @@ vowels:
       LP: {apex: -0.154387, middle: -0.106501, time: 0.8}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "ç":
-      ULH: {apex: 10.2909, middle: 8.892, time: 0.514, rule: "surprise.opening"}
-      LLH: {apex: 18.295, middle: 15.808, time: 0.514, rule: "surprise.opening"}
-      JAW: {apex: 30.4732, middle: 27.4502, time: 0.514, rule: "surprise.opening"}
-      LW: {apex: -1.6037, middle: -1.8516, time: 0.143, rule: "surprise.width"}
-      UP: {apex: 0.318218, middle: 0.0441035, time: 0.514}
-      LP: {apex: 0.218548, middle: 0.343498, time: 0.514}
-      CR: {apex: 1.0, middle: 0.8, time: 0.514}
+      ULH: {apex: 9.7474, middle: 8.172, time: 0.6, rule: "surprise.opening"}
+      LLH: {apex: 17.3287, middle: 14.528, time: 0.6, rule: "surprise.opening"}
+      JAW: {apex: 30.4589, middle: 25.9142, time: 0.6, rule: "surprise.opening"}
+      LW: {apex: 0.91257, middle: 1.0284, time: 0.3, rule: "surprise.width"}
+      UP: {apex: -0.402744, middle: -0.214897, time: 0.8}
+      LP: {apex: -0.154387, middle: -0.106501, time: 0.8}
+      CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "ɡ":
       ULH: {apex: 10.3136, middle: 9.0, time: 0.5, rule: "surprise.opening"}
       LLH: {apex: 18.3354, middle: 16.0, time: 0.5, rule: "surprise.opening"}
@@ -1396,12 +1396,12 @@ vowels:
       LP: {apex: 0.582055, middle: 0.5435, time: 0.8}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "j":
-      ULH: {apex: 6.97237, middle: 5.59458, time: 0.2, rule: "surprise.opening"}
-      LLH: {apex: 12.3953, middle: 9.94592, time: 0.2, rule: "surprise.opening"}
-      JAW: {apex: 21.1254, middle: 17.413, time: 0.2, rule: "surprise.opening"}
-      LW: {apex: -3.41208, middle: -3.6066, time: 0.45, rule: "surprise.width"}
-      UP: {apex: 1.18208, middle: 1.3251, time: 0.8}
-      LP: {apex: 0.800296, middle: 0.973499, time: 0.75}
+      ULH: {apex: 7.70414, middle: 5.967, time: 0.5, rule: "surprise.opening"}
+      LLH: {apex: 13.6962, middle: 10.608, time: 0.5, rule: "surprise.opening"}
+      JAW: {apex: 24.1636, middle: 20.0582, time: 0.5, rule: "surprise.opening"}
+      LW: {apex: -1.49991, middle: -1.4385, time: 0.5, rule: "surprise.width"}
+      UP: {apex: 0.60237, middle: 0.534101, time: 0.625}
+      LP: {apex: 0.582055, middle: 0.5435, time: 0.8}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "k":
       ULH: {apex: 7.70414, middle: 5.967, time: 0.5, rule: "surprise.opening"}
@@ -1500,13 +1500,13 @@ vowels:
       LP: {apex: 0.516331, middle: 0.555997, time: 0.667}
       CR: {apex: 1.0, middle: 0.8, time: 0.515}
     "ç":
-      ULH: {apex: 7.59546, middle: 6.1182, time: 0.588, rule: "surprise.opening"}
-      LLH: {apex: 13.503, middle: 10.8768, time: 0.588, rule: "surprise.opening"}
-      JAW: {apex: 22.8989, middle: 19.2422, time: 0.588, rule: "surprise.opening"}
-      LW: {apex: -2.42001, middle: -2.7291, time: 0.294, rule: "surprise.width"}
-      UP: {apex: 0.794333, middle: 1.1536, time: 0.235}
-      LP: {apex: 0.593874, middle: 0.803497, time: 0.441}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 6.99932, middle: 6.066, time: 0.455, rule: "surprise.opening"}
+      LLH: {apex: 12.4433, middle: 10.784, time: 0.455, rule: "surprise.opening"}
+      JAW: {apex: 20.9448, middle: 18.3062, time: 0.455, rule: "surprise.opening"}
+      LW: {apex: -1.50315, middle: -1.3791, time: 0.727, rule: "surprise.width"}
+      UP: {apex: 0.752394, middle: 0.884103, time: 0.606}
+      LP: {apex: 0.516331, middle: 0.555997, time: 0.667}
+      CR: {apex: 1.0, middle: 0.8, time: 0.515}
     "ɡ":
       ULH: {apex: 7.70414, middle: 5.967, time: 0.5, rule: "surprise.opening"}
       LLH: {apex: 13.6962, middle: 10.608, time: 0.5, rule: "surprise.opening"}
@@ -1565,13 +1565,13 @@ vowels:
       LP: {apex: -0.39846, middle: -0.386502, time: 0.52}
       CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "j":
-      ULH: {apex: 7.40306, middle: 5.12658, time: 0.583, rule: "surprise.opening"}
-      LLH: {apex: 13.161, middle: 9.11392, time: 0.583, rule: "surprise.opening"}
-      JAW: {apex: 22.7792, middle: 18.613, time: 0.583, rule: "surprise.opening"}
-      LW: {apex: -2.37794, middle: -2.5716, time: 0.25, rule: "surprise.width"}
-      UP: {apex: 0.212127, middle: 0.450101, time: 0.55}
-      LP: {apex: 0.269533, middle: 0.548498, time: 0.417}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 8.22017, middle: 7.488, time: 0.44, rule: "surprise.opening"}
+      LLH: {apex: 14.6136, middle: 13.312, time: 0.44, rule: "surprise.opening"}
+      JAW: {apex: 26.0275, middle: 24.0422, time: 0.44, rule: "surprise.opening"}
+      LW: {apex: 1.36973, middle: 1.5225, time: 0.32, rule: "surprise.width"}
+      UP: {apex: -0.656867, middle: -0.634897, time: 0.48}
+      LP: {apex: -0.39846, middle: -0.386502, time: 0.52}
+      CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "k":
       ULH: {apex: 8.22017, middle: 7.488, time: 0.44, rule: "surprise.opening"}
       LLH: {apex: 14.6136, middle: 13.312, time: 0.44, rule: "surprise.opening"}
@@ -1669,12 +1669,12 @@ vowels:
       LP: {apex: -0.42346, middle: -0.361502, time: 0.371}
       CR: {apex: 1.0, middle: 0.8, time: 0.514}
     "ç":
-      ULH: {apex: 8.6007, middle: 7.758, time: 0.429, rule: "surprise.opening"}
-      LLH: {apex: 15.2902, middle: 13.792, time: 0.429, rule: "surprise.opening"}
-      JAW: {apex: 26.7859, middle: 24.2342, time: 0.429, rule: "surprise.opening"}
-      LW: {apex: -1.59629, middle: -1.9641, time: 0.457, rule: "surprise.width"}
-      UP: {apex: 0.231714, middle: 0.194603, time: 0.486}
-      LP: {apex: 0.160811, middle: 0.363499, time: 0.371}
+      ULH: {apex: 8.03614, middle: 7.11, time: 0.429, rule: "surprise.opening"}
+      LLH: {apex: 14.2865, middle: 12.64, time: 0.429, rule: "surprise.opening"}
+      JAW: {apex: 25.4502, middle: 22.1222, time: 0.429, rule: "surprise.opening"}
+      LW: {apex: 1.26852, middle: 1.2309, time: 0.457, rule: "surprise.width"}
+      UP: {apex: -0.726867, middle: -0.599897, time: 0.486}
+      LP: {apex: -0.42346, middle: -0.361502, time: 0.371}
       CR: {apex: 1.0, middle: 0.8, time: 0.514}
     "ɡ":
       ULH: {apex: 8.22017, middle: 7.488, time: 0.44, rule: "surprise.opening"}
@@ -1734,13 +1734,13 @@ vowels:
       LP: {apex: -0.39846, middle: -0.386502, time: 0.52}
       CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "j":
-      ULH: {apex: 7.40306, middle: 5.12658, time: 0.583, rule: "surprise.opening"}
-      LLH: {apex: 13.161, middle: 9.11392, time: 0.583, rule: "surprise.opening"}
-      JAW: {apex: 22.7792, middle: 18.613, time: 0.583, rule: "surprise.opening"}
-      LW: {apex: -2.37794, middle: -2.5716, time: 0.25, rule: "surprise.width"}
-      UP: {apex: 0.212127, middle: 0.450101, time: 0.55}
-      LP: {apex: 0.269533, middle: 0.548498, time: 0.417}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 8.22017, middle: 7.488, time: 0.44, rule: "surprise.opening"}
+      LLH: {apex: 14.6136, middle: 13.312, time: 0.44, rule: "surprise.opening"}
+      JAW: {apex: 26.0275, middle: 24.0422, time: 0.44, rule: "surprise.opening"}
+      LW: {apex: 1.36973, middle: 1.5225, time: 0.32, rule: "surprise.width"}
+      UP: {apex: -0.656867, middle: -0.634897, time: 0.48}
+      LP: {apex: -0.39846, middle: -0.386502, time: 0.52}
+      CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "k":
       ULH: {apex: 8.22017, middle: 7.488, time: 0.44, rule: "surprise.opening"}
       LLH: {apex: 14.6136, middle: 13.312, time: 0.44, rule: "surprise.opening"}
@@ -1838,12 +1838,12 @@ vowels:
       LP: {apex: -0.42346, middle: -0.361502, time: 0.371}
       CR: {apex: 1.0, middle: 0.8, time: 0.514}
     "ç":
-      ULH: {apex: 8.6007, middle: 7.758, time: 0.429, rule: "surprise.opening"}
-      LLH: {apex: 15.2902, middle: 13.792, time: 0.429, rule: "surprise.opening"}
-      JAW: {apex: 26.7859, middle: 24.2342, time: 0.429, rule: "surprise.opening"}
-      LW: {apex: -1.59629, middle: -1.9641, time: 0.457, rule: "surprise.width"}
-      UP: {apex: 0.231714, middle: 0.194603, time: 0.486}
-      LP: {apex: 0.160811, middle: 0.363499, time: 0.371}
+      ULH: {apex: 8.03614, middle: 7.11, time: 0.429, rule: "surprise.opening"}
+      LLH: {apex: 14.2865, middle: 12.64, time: 0.429, rule: "surprise.opening"}
+      JAW: {apex: 25.4502, middle: 22.1222, time: 0.429, rule: "surprise.opening"}
+      LW: {apex: 1.26852, middle: 1.2309, time: 0.457, rule: "surprise.width"}
+      UP: {apex: -0.726867, middle: -0.599897, time: 0.486}
+      LP: {apex: -0.42346, middle: -0.361502, time: 0.371}
       CR: {apex: 1.0, middle: 0.8, time: 0.514}
     "ɡ":
       ULH: {apex: 8.22017, middle: 7.488, time: 0.44, rule: "surprise.opening"}
@@ -1903,13 +1903,13 @@ vowels:
       LP: {apex: -0.39846, middle: -0.386502, time: 0.52}
       CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "j":
-      ULH: {apex: 7.40306, middle: 5.12658, time: 0.583, rule: "surprise.opening"}
-      LLH: {apex: 13.161, middle: 9.11392, time: 0.583, rule: "surprise.opening"}
-      JAW: {apex: 22.7792, middle: 18.613, time: 0.583, rule: "surprise.opening"}
-      LW: {apex: -2.37794, middle: -2.5716, time: 0.25, rule: "surprise.width"}
-      UP: {apex: 0.212127, middle: 0.450101, time: 0.55}
-      LP: {apex: 0.269533, middle: 0.548498, time: 0.417}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 8.22017, middle: 7.488, time: 0.44, rule: "surprise.opening"}
+      LLH: {apex: 14.6136, middle: 13.312, time: 0.44, rule: "surprise.opening"}
+      JAW: {apex: 26.0275, middle: 24.0422, time: 0.44, rule: "surprise.opening"}
+      LW: {apex: 1.36973, middle: 1.5225, time: 0.32, rule: "surprise.width"}
+      UP: {apex: -0.656867, middle: -0.634897, time: 0.48}
+      LP: {apex: -0.39846, middle: -0.386502, time: 0.52}
+      CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "k":
       ULH: {apex: 8.22017, middle: 7.488, time: 0.44, rule: "surprise.opening"}
       LLH: {apex: 14.6136, middle: 13.312, time: 0.44, rule: "surprise.opening"}
@@ -2007,12 +2007,12 @@ vowels:
       LP: {apex: -0.42346, middle: -0.361502, time: 0.371}
       CR: {apex: 1.0, middle: 0.8, time: 0.514}
     "ç":
-      ULH: {apex: 8.6007, middle: 7.758, time: 0.429, rule: "surprise.opening"}
-      LLH: {apex: 15.2902, middle: 13.792, time: 0.429, rule: "surprise.opening"}
-      JAW: {apex: 26.7859, middle: 24.2342, time: 0.429, rule: "surprise.opening"}
-      LW: {apex: -1.59629, middle: -1.9641, time: 0.457, rule: "surprise.width"}
-      UP: {apex: 0.231714, middle: 0.194603, time: 0.486}
-      LP: {apex: 0.160811, middle: 0.363499, time: 0.371}
+      ULH: {apex: 8.03614, middle: 7.11, time: 0.429, rule: "surprise.opening"}
+      LLH: {apex: 14.2865, middle: 12.64, time: 0.429, rule: "surprise.opening"}
+      JAW: {apex: 25.4502, middle: 22.1222, time: 0.429, rule: "surprise.opening"}
+      LW: {apex: 1.26852, middle: 1.2309, time: 0.457, rule: "surprise.width"}
+      UP: {apex: -0.726867, middle: -0.599897, time: 0.486}
+      LP: {apex: -0.42346, middle: -0.361502, time: 0.371}
       CR: {apex: 1.0, middle: 0.8, time: 0.514}
     "ɡ":
       ULH: {apex: 8.22017, middle: 7.488, time: 0.44, rule: "surprise.opening"}
@@ -2072,13 +2072,13 @@ vowels:
       LP: {apex: -0.39846, middle: -0.386502, time: 0.52}
       CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "j":
-      ULH: {apex: 7.40306, middle: 5.12658, time: 0.583, rule: "surprise.opening"}
-      LLH: {apex: 13.161, middle: 9.11392, time: 0.583, rule: "surprise.opening"}
-      JAW: {apex: 22.7792, middle: 18.613, time: 0.583, rule: "surprise.opening"}
-      LW: {apex: -2.37794, middle: -2.5716, time: 0.25, rule: "surprise.width"}
-      UP: {apex: 0.212127, middle: 0.450101, time: 0.55}
-      LP: {apex: 0.269533, middle: 0.548498, time: 0.417}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 8.22017, middle: 7.488, time: 0.44, rule: "surprise.opening"}
+      LLH: {apex: 14.6136, middle: 13.312, time: 0.44, rule: "surprise.opening"}
+      JAW: {apex: 26.0275, middle: 24.0422, time: 0.44, rule: "surprise.opening"}
+      LW: {apex: 1.36973, middle: 1.5225, time: 0.32, rule: "surprise.width"}
+      UP: {apex: -0.656867, middle: -0.634897, time: 0.48}
+      LP: {apex: -0.39846, middle: -0.386502, time: 0.52}
+      CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "k":
       ULH: {apex: 8.22017, middle: 7.488, time: 0.44, rule: "surprise.opening"}
       LLH: {apex: 14.6136, middle: 13.312, time: 0.44, rule: "surprise.opening"}
@@ -2176,12 +2176,12 @@ vowels:
       LP: {apex: -0.42346, middle: -0.361502, time: 0.371}
       CR: {apex: 1.0, middle: 0.8, time: 0.514}
     "ç":
-      ULH: {apex: 8.6007, middle: 7.758, time: 0.429, rule: "surprise.opening"}
-      LLH: {apex: 15.2902, middle: 13.792, time: 0.429, rule: "surprise.opening"}
-      JAW: {apex: 26.7859, middle: 24.2342, time: 0.429, rule: "surprise.opening"}
-      LW: {apex: -1.59629, middle: -1.9641, time: 0.457, rule: "surprise.width"}
-      UP: {apex: 0.231714, middle: 0.194603, time: 0.486}
-      LP: {apex: 0.160811, middle: 0.363499, time: 0.371}
+      ULH: {apex: 8.03614, middle: 7.11, time: 0.429, rule: "surprise.opening"}
+      LLH: {apex: 14.2865, middle: 12.64, time: 0.429, rule: "surprise.opening"}
+      JAW: {apex: 25.4502, middle: 22.1222, time: 0.429, rule: "surprise.opening"}
+      LW: {apex: 1.26852, middle: 1.2309, time: 0.457, rule: "surprise.width"}
+      UP: {apex: -0.726867, middle: -0.599897, time: 0.486}
+      LP: {apex: -0.42346, middle: -0.361502, time: 0.371}
       CR: {apex: 1.0, middle: 0.8, time: 0.514}
     "ɡ":
       ULH: {apex: 8.22017, middle: 7.488, time: 0.44, rule: "surprise.opening"}
@@ -2241,12 +2241,12 @@ vowels:
       LP: {apex: 0.582055, middle: 0.5435, time: 0.8}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "j":
-      ULH: {apex: 6.97237, middle: 5.59458, time: 0.2, rule: "surprise.opening"}
-      LLH: {apex: 12.3953, middle: 9.94592, time: 0.2, rule: "surprise.opening"}
-      JAW: {apex: 21.1254, middle: 17.413, time: 0.2, rule: "surprise.opening"}
-      LW: {apex: -3.41208, middle: -3.6066, time: 0.45, rule: "surprise.width"}
-      UP: {apex: 1.18208, middle: 1.3251, time: 0.8}
-      LP: {apex: 0.800296, middle: 0.973499, time: 0.75}
+      ULH: {apex: 7.70414, middle: 5.967, time: 0.5, rule: "surprise.opening"}
+      LLH: {apex: 13.6962, middle: 10.608, time: 0.5, rule: "surprise.opening"}
+      JAW: {apex: 24.1636, middle: 20.0582, time: 0.5, rule: "surprise.opening"}
+      LW: {apex: -1.49991, middle: -1.4385, time: 0.5, rule: "surprise.width"}
+      UP: {apex: 0.60237, middle: 0.534101, time: 0.625}
+      LP: {apex: 0.582055, middle: 0.5435, time: 0.8}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "k":
       ULH: {apex: 7.70414, middle: 5.967, time: 0.5, rule: "surprise.opening"}
@@ -2345,13 +2345,13 @@ vowels:
       LP: {apex: 0.516331, middle: 0.555997, time: 0.667}
       CR: {apex: 1.0, middle: 0.8, time: 0.515}
     "ç":
-      ULH: {apex: 7.59546, middle: 6.1182, time: 0.588, rule: "surprise.opening"}
-      LLH: {apex: 13.503, middle: 10.8768, time: 0.588, rule: "surprise.opening"}
-      JAW: {apex: 22.8989, middle: 19.2422, time: 0.588, rule: "surprise.opening"}
-      LW: {apex: -2.42001, middle: -2.7291, time: 0.294, rule: "surprise.width"}
-      UP: {apex: 0.794333, middle: 1.1536, time: 0.235}
-      LP: {apex: 0.593874, middle: 0.803497, time: 0.441}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 6.99932, middle: 6.066, time: 0.455, rule: "surprise.opening"}
+      LLH: {apex: 12.4433, middle: 10.784, time: 0.455, rule: "surprise.opening"}
+      JAW: {apex: 20.9448, middle: 18.3062, time: 0.455, rule: "surprise.opening"}
+      LW: {apex: -1.50315, middle: -1.3791, time: 0.727, rule: "surprise.width"}
+      UP: {apex: 0.752394, middle: 0.884103, time: 0.606}
+      LP: {apex: 0.516331, middle: 0.555997, time: 0.667}
+      CR: {apex: 1.0, middle: 0.8, time: 0.515}
     "ɡ":
       ULH: {apex: 7.70414, middle: 5.967, time: 0.5, rule: "surprise.opening"}
       LLH: {apex: 13.6962, middle: 10.608, time: 0.5, rule: "surprise.opening"}
@@ -2831,116 +2831,116 @@ consonants:
       CR: {apex: 1.0, time: 0.533}
   "j":
     "a":
-      ULH: {apex: 2.83546, time: 0.5, rule: "surprise.opening"}
-      LLH: {apex: 5.0408, time: 0.5, rule: "surprise.opening"}
-      JAW: {apex: 8.66293, time: 0.5, rule: "surprise.opening"}
-      LW: {apex: -3.60515, time: 0.5, rule: "surprise.width"}
-      UP: {apex: 0.704983, time: 0.111}
-      LP: {apex: 0.636318, time: 0.111}
+      ULH: {apex: 4.58316, time: 0.5, rule: "surprise.opening"}
+      LLH: {apex: 8.14784, time: 0.5, rule: "surprise.opening"}
+      JAW: {apex: 16.2703, time: 0.5, rule: "surprise.opening"}
+      LW: {apex: 1.0188, time: 0.5, rule: "surprise.width"}
+      UP: {apex: -0.406387, time: 0.375}
+      LP: {apex: -0.240406, time: 0.375}
       CR: {apex: 1.0, time: 0.5}
     "e":
-      ULH: {apex: 2.19728, time: 0.5, rule: "surprise.opening"}
-      LLH: {apex: 3.90629, time: 0.5, rule: "surprise.opening"}
-      JAW: {apex: 7.99105, time: 0.5, rule: "surprise.opening"}
-      LW: {apex: -3.3462, time: 0.643, rule: "surprise.width"}
-      UP: {apex: 0.644041, time: 0.5}
-      LP: {apex: 0.594557, time: 0.5}
+      ULH: {apex: 4.38278, time: 0.6, rule: "surprise.opening"}
+      LLH: {apex: 7.79161, time: 0.6, rule: "surprise.opening"}
+      JAW: {apex: 15.6496, time: 0.6, rule: "surprise.opening"}
+      LW: {apex: 1.5906, time: 0.7, rule: "surprise.width"}
+      UP: {apex: -0.87849, time: 0.7}
+      LP: {apex: -0.564156, time: 0.7}
       CR: {apex: 1.0, time: 0.5}
     "i":
-      ULH: {apex: 1.55912, time: 0.5, rule: "surprise.opening"}
-      LLH: {apex: 2.77178, time: 0.5, rule: "surprise.opening"}
-      JAW: {apex: 7.31917, time: 0.5, rule: "surprise.opening"}
-      LW: {apex: -3.08724, time: 0.643, rule: "surprise.width"}
-      UP: {apex: 0.5831, time: 0.5}
-      LP: {apex: 0.552796, time: 0.5}
+      ULH: {apex: 4.1824, time: 0.6, rule: "surprise.opening"}
+      LLH: {apex: 7.43538, time: 0.6, rule: "surprise.opening"}
+      JAW: {apex: 15.0289, time: 0.6, rule: "surprise.opening"}
+      LW: {apex: 2.1624, time: 0.7, rule: "surprise.width"}
+      UP: {apex: -1.35059, time: 0.7}
+      LP: {apex: -0.887905, time: 0.7}
       CR: {apex: 1.0, time: 0.5}
     "o":
-      ULH: {apex: 2.21792, time: 0.533, rule: "surprise.opening"}
-      LLH: {apex: 3.94296, time: 0.533, rule: "surprise.opening"}
-      JAW: {apex: 7.93202, time: 0.533, rule: "surprise.opening"}
-      LW: {apex: -4.02057, time: 0.733, rule: "surprise.width"}
-      UP: {apex: 1.48709, time: 0.667}
-      LP: {apex: 1.07853, time: 0.867}
+      ULH: {apex: 3.82036, time: 0.533, rule: "surprise.opening"}
+      LLH: {apex: 6.79176, time: 0.533, rule: "surprise.opening"}
+      JAW: {apex: 12.8173, time: 0.533, rule: "surprise.opening"}
+      LW: {apex: -1.46092, time: 0.267, rule: "surprise.width"}
+      UP: {apex: 0.394689, time: 0.8}
+      LP: {apex: 0.379409, time: 0.8}
       CR: {apex: 1.0, time: 0.533}
     "y":
-      ULH: {apex: 1.55912, time: 0.5, rule: "surprise.opening"}
-      LLH: {apex: 2.77178, time: 0.5, rule: "surprise.opening"}
-      JAW: {apex: 7.31917, time: 0.5, rule: "surprise.opening"}
-      LW: {apex: -3.08724, time: 0.643, rule: "surprise.width"}
-      UP: {apex: 0.5831, time: 0.5}
-      LP: {apex: 0.552796, time: 0.5}
+      ULH: {apex: 4.1824, time: 0.6, rule: "surprise.opening"}
+      LLH: {apex: 7.43538, time: 0.6, rule: "surprise.opening"}
+      JAW: {apex: 15.0289, time: 0.6, rule: "surprise.opening"}
+      LW: {apex: 2.1624, time: 0.7, rule: "surprise.width"}
+      UP: {apex: -1.35059, time: 0.7}
+      LP: {apex: -0.887905, time: 0.7}
       CR: {apex: 1.0, time: 0.5}
     "ø":
-      ULH: {apex: 2.19728, time: 0.5, rule: "surprise.opening"}
-      LLH: {apex: 3.90629, time: 0.5, rule: "surprise.opening"}
-      JAW: {apex: 7.99105, time: 0.5, rule: "surprise.opening"}
-      LW: {apex: -3.3462, time: 0.643, rule: "surprise.width"}
-      UP: {apex: 0.644041, time: 0.5}
-      LP: {apex: 0.594557, time: 0.5}
+      ULH: {apex: 4.38278, time: 0.6, rule: "surprise.opening"}
+      LLH: {apex: 7.79161, time: 0.6, rule: "surprise.opening"}
+      JAW: {apex: 15.6496, time: 0.6, rule: "surprise.opening"}
+      LW: {apex: 1.5906, time: 0.7, rule: "surprise.width"}
+      UP: {apex: -0.87849, time: 0.7}
+      LP: {apex: -0.564156, time: 0.7}
       CR: {apex: 1.0, time: 0.5}
     "œ":
-      ULH: {apex: 2.83546, time: 0.5, rule: "surprise.opening"}
-      LLH: {apex: 5.0408, time: 0.5, rule: "surprise.opening"}
-      JAW: {apex: 8.66293, time: 0.5, rule: "surprise.opening"}
-      LW: {apex: -3.60515, time: 0.5, rule: "surprise.width"}
-      UP: {apex: 0.704983, time: 0.111}
-      LP: {apex: 0.636318, time: 0.111}
+      ULH: {apex: 4.58316, time: 0.5, rule: "surprise.opening"}
+      LLH: {apex: 8.14784, time: 0.5, rule: "surprise.opening"}
+      JAW: {apex: 16.2703, time: 0.5, rule: "surprise.opening"}
+      LW: {apex: 1.0188, time: 0.5, rule: "surprise.width"}
+      UP: {apex: -0.406387, time: 0.375}
+      LP: {apex: -0.240406, time: 0.375}
       CR: {apex: 1.0, time: 0.5}
     "ɑ":
-      ULH: {apex: 2.83546, time: 0.5, rule: "surprise.opening"}
-      LLH: {apex: 5.0408, time: 0.5, rule: "surprise.opening"}
-      JAW: {apex: 8.66293, time: 0.5, rule: "surprise.opening"}
-      LW: {apex: -3.60515, time: 0.5, rule: "surprise.width"}
-      UP: {apex: 0.704983, time: 0.111}
-      LP: {apex: 0.636318, time: 0.111}
+      ULH: {apex: 4.58316, time: 0.5, rule: "surprise.opening"}
+      LLH: {apex: 8.14784, time: 0.5, rule: "surprise.opening"}
+      JAW: {apex: 16.2703, time: 0.5, rule: "surprise.opening"}
+      LW: {apex: 1.0188, time: 0.5, rule: "surprise.width"}
+      UP: {apex: -0.406387, time: 0.375}
+      LP: {apex: -0.240406, time: 0.375}
       CR: {apex: 1.0, time: 0.5}
     "ɔ":
-      ULH: {apex: 2.21792, time: 0.533, rule: "surprise.opening"}
-      LLH: {apex: 3.94296, time: 0.533, rule: "surprise.opening"}
-      JAW: {apex: 7.93202, time: 0.533, rule: "surprise.opening"}
-      LW: {apex: -4.02057, time: 0.733, rule: "surprise.width"}
-      UP: {apex: 1.48709, time: 0.667}
-      LP: {apex: 1.07853, time: 0.867}
+      ULH: {apex: 3.82036, time: 0.533, rule: "surprise.opening"}
+      LLH: {apex: 6.79176, time: 0.533, rule: "surprise.opening"}
+      JAW: {apex: 12.8173, time: 0.533, rule: "surprise.opening"}
+      LW: {apex: -1.46092, time: 0.267, rule: "surprise.width"}
+      UP: {apex: 0.394689, time: 0.8}
+      LP: {apex: 0.379409, time: 0.8}
       CR: {apex: 1.0, time: 0.533}
     "ə":
-      ULH: {apex: 2.19728, time: 0.5, rule: "surprise.opening"}
-      LLH: {apex: 3.90629, time: 0.5, rule: "surprise.opening"}
-      JAW: {apex: 7.99105, time: 0.5, rule: "surprise.opening"}
-      LW: {apex: -3.3462, time: 0.643, rule: "surprise.width"}
-      UP: {apex: 0.644041, time: 0.5}
-      LP: {apex: 0.594557, time: 0.5}
+      ULH: {apex: 4.38278, time: 0.6, rule: "surprise.opening"}
+      LLH: {apex: 7.79161, time: 0.6, rule: "surprise.opening"}
+      JAW: {apex: 15.6496, time: 0.6, rule: "surprise.opening"}
+      LW: {apex: 1.5906, time: 0.7, rule: "surprise.width"}
+      UP: {apex: -0.87849, time: 0.7}
+      LP: {apex: -0.564156, time: 0.7}
       CR: {apex: 1.0, time: 0.5}
     "ɛ":
-      ULH: {apex: 2.83546, time: 0.5, rule: "surprise.opening"}
-      LLH: {apex: 5.0408, time: 0.5, rule: "surprise.opening"}
-      JAW: {apex: 8.66293, time: 0.5, rule: "surprise.opening"}
-      LW: {apex: -3.60515, time: 0.5, rule: "surprise.width"}
-      UP: {apex: 0.704983, time: 0.111}
-      LP: {apex: 0.636318, time: 0.111}
+      ULH: {apex: 4.58316, time: 0.5, rule: "surprise.opening"}
+      LLH: {apex: 8.14784, time: 0.5, rule: "surprise.opening"}
+      JAW: {apex: 16.2703, time: 0.5, rule: "surprise.opening"}
+      LW: {apex: 1.0188, time: 0.5, rule: "surprise.width"}
+      UP: {apex: -0.406387, time: 0.375}
+      LP: {apex: -0.240406, time: 0.375}
       CR: {apex: 1.0, time: 0.5}
     "ɜ":
-      ULH: {apex: 2.83546, time: 0.5, rule: "surprise.opening"}
-      LLH: {apex: 5.0408, time: 0.5, rule: "surprise.opening"}
-      JAW: {apex: 8.66293, time: 0.5, rule: "surprise.opening"}
-      LW: {apex: -3.60515, time: 0.5, rule: "surprise.width"}
-      UP: {apex: 0.704983, time: 0.111}
-      LP: {apex: 0.636318, time: 0.111}
+      ULH: {apex: 4.58316, time: 0.5, rule: "surprise.opening"}
+      LLH: {apex: 8.14784, time: 0.5, rule: "surprise.opening"}
+      JAW: {apex: 16.2703, time: 0.5, rule: "surprise.opening"}
+      LW: {apex: 1.0188, time: 0.5, rule: "surprise.width"}
+      UP: {apex: -0.406387, time: 0.375}
+      LP: {apex: -0.240406, time: 0.375}
       CR: {apex: 1.0, time: 0.5}
     "ɪ":
-      ULH: {apex: 2.19728, time: 0.5, rule: "surprise.opening"}
-      LLH: {apex: 3.90629, time: 0.5, rule: "surprise.opening"}
-      JAW: {apex: 7.99105, time: 0.5, rule: "surprise.opening"}
-      LW: {apex: -3.3462, time: 0.643, rule: "surprise.width"}
-      UP: {apex: 0.644041, time: 0.5}
-      LP: {apex: 0.594557, time: 0.5}
+      ULH: {apex: 4.38278, time: 0.6, rule: "surprise.opening"}
+      LLH: {apex: 7.79161, time: 0.6, rule: "surprise.opening"}
+      JAW: {apex: 15.6496, time: 0.6, rule: "surprise.opening"}
+      LW: {apex: 1.5906, time: 0.7, rule: "surprise.width"}
+      UP: {apex: -0.87849, time: 0.7}
+      LP: {apex: -0.564156, time: 0.7}
       CR: {apex: 1.0, time: 0.5}
     "ʊ":
-      ULH: {apex: 2.21792, time: 0.533, rule: "surprise.opening"}
-      LLH: {apex: 3.94296, time: 0.533, rule: "surprise.opening"}
-      JAW: {apex: 7.93202, time: 0.533, rule: "surprise.opening"}
-      LW: {apex: -4.02057, time: 0.733, rule: "surprise.width"}
-      UP: {apex: 1.48709, time: 0.667}
-      LP: {apex: 1.07853, time: 0.867}
+      ULH: {apex: 3.82036, time: 0.533, rule: "surprise.opening"}
+      LLH: {apex: 6.79176, time: 0.533, rule: "surprise.opening"}
+      JAW: {apex: 12.8173, time: 0.533, rule: "surprise.opening"}
+      LW: {apex: -1.46092, time: 0.267, rule: "surprise.width"}
+      UP: {apex: 0.394689, time: 0.8}
+      LP: {apex: 0.379409, time: 0.8}
       CR: {apex: 1.0, time: 0.533}
   "k":
     "a":
@@ -4187,117 +4187,117 @@ consonants:
       CR: {apex: 1.0, time: 0.4}
   "ç":
     "a":
-      ULH: {apex: 2.90456, time: 0.5, rule: "surprise.opening"}
-      LLH: {apex: 5.16367, time: 0.5, rule: "surprise.opening"}
-      JAW: {apex: 9.50734, time: 0.5, rule: "surprise.opening"}
-      LW: {apex: -2.36918, time: 0.5, rule: "surprise.width"}
-      UP: {apex: 1.47758, time: 0.45}
-      LP: {apex: 0.954907, time: 0.45}
+      ULH: {apex: 2.95794, time: 0.5, rule: "surprise.opening"}
+      LLH: {apex: 5.25857, time: 0.5, rule: "surprise.opening"}
+      JAW: {apex: 11.8009, time: 0.5, rule: "surprise.opening"}
+      LW: {apex: 1.05873, time: 0.417, rule: "surprise.width"}
+      UP: {apex: -0.147387, time: 0.667}
+      LP: {apex: -0.050406, time: 0.667}
       CR: {apex: 1.0, time: 0.5}
     "e":
-      ULH: {apex: 2.88329, time: 0.5, rule: "surprise.opening"}
-      LLH: {apex: 5.12586, time: 0.5, rule: "surprise.opening"}
-      JAW: {apex: 9.98471, time: 0.5, rule: "surprise.opening"}
-      LW: {apex: -2.40761, time: 0.571, rule: "surprise.width"}
-      UP: {apex: 1.26731, time: 0.571}
-      LP: {apex: 0.928074, time: 0.571}
+      ULH: {apex: 2.57131, time: 0.5, rule: "surprise.opening"}
+      LLH: {apex: 4.57123, time: 0.5, rule: "surprise.opening"}
+      JAW: {apex: 10.6085, time: 0.5, rule: "surprise.opening"}
+      LW: {apex: 1.39559, time: 0.3, rule: "surprise.width"}
+      UP: {apex: -0.437895, time: 0.5}
+      LP: {apex: -0.281916, time: 0.5}
       CR: {apex: 1.0, time: 0.5}
     "i":
-      ULH: {apex: 2.86201, time: 0.5, rule: "surprise.opening"}
-      LLH: {apex: 5.08804, time: 0.5, rule: "surprise.opening"}
-      JAW: {apex: 10.4621, time: 0.5, rule: "surprise.opening"}
-      LW: {apex: -2.44604, time: 0.571, rule: "surprise.width"}
-      UP: {apex: 1.05704, time: 0.571}
-      LP: {apex: 0.901241, time: 0.571}
+      ULH: {apex: 2.18468, time: 0.5, rule: "surprise.opening"}
+      LLH: {apex: 3.8839, time: 0.5, rule: "surprise.opening"}
+      JAW: {apex: 9.41615, time: 0.5, rule: "surprise.opening"}
+      LW: {apex: 1.73246, time: 0.3, rule: "surprise.width"}
+      UP: {apex: -0.728403, time: 0.5}
+      LP: {apex: -0.513427, time: 0.5}
       CR: {apex: 1.0, time: 0.5}
     "o":
-      ULH: {apex: 2.99128, time: 0.5, rule: "surprise.opening"}
-      LLH: {apex: 5.31781, time: 0.5, rule: "surprise.opening"}
-      JAW: {apex: 8.44156, time: 0.5, rule: "surprise.opening"}
-      LW: {apex: -3.12289, time: 0.5, rule: "surprise.width"}
-      UP: {apex: 1.93368, time: 0.5}
-      LP: {apex: 1.2117, time: 0.5}
-      CR: {apex: 1.0, time: 0.5}
+      ULH: {apex: 3.14179, time: 0.35, rule: "surprise.opening"}
+      LLH: {apex: 5.58542, time: 0.35, rule: "surprise.opening"}
+      JAW: {apex: 10.4105, time: 0.35, rule: "surprise.opening"}
+      LW: {apex: -1.47443, time: 0.7, rule: "surprise.width"}
+      UP: {apex: 0.966497, time: 0.55}
+      LP: {apex: 0.609046, time: 0.55}
+      CR: {apex: 1.0, time: 0.4}
     "y":
-      ULH: {apex: 2.86201, time: 0.5, rule: "surprise.opening"}
-      LLH: {apex: 5.08804, time: 0.5, rule: "surprise.opening"}
-      JAW: {apex: 10.4621, time: 0.5, rule: "surprise.opening"}
-      LW: {apex: -2.44604, time: 0.571, rule: "surprise.width"}
-      UP: {apex: 1.05704, time: 0.571}
-      LP: {apex: 0.901241, time: 0.571}
+      ULH: {apex: 2.18468, time: 0.5, rule: "surprise.opening"}
+      LLH: {apex: 3.8839, time: 0.5, rule: "surprise.opening"}
+      JAW: {apex: 9.41615, time: 0.5, rule: "surprise.opening"}
+      LW: {apex: 1.73246, time: 0.3, rule: "surprise.width"}
+      UP: {apex: -0.728403, time: 0.5}
+      LP: {apex: -0.513427, time: 0.5}
       CR: {apex: 1.0, time: 0.5}
     "ø":
-      ULH: {apex: 2.88329, time: 0.5, rule: "surprise.opening"}
-      LLH: {apex: 5.12586, time: 0.5, rule: "surprise.opening"}
-      JAW: {apex: 9.98471, time: 0.5, rule: "surprise.opening"}
-      LW: {apex: -2.40761, time: 0.571, rule: "surprise.width"}
-      UP: {apex: 1.26731, time: 0.571}
-      LP: {apex: 0.928074, time: 0.571}
+      ULH: {apex: 2.57131, time: 0.5, rule: "surprise.opening"}
+      LLH: {apex: 4.57123, time: 0.5, rule: "surprise.opening"}
+      JAW: {apex: 10.6085, time: 0.5, rule: "surprise.opening"}
+      LW: {apex: 1.39559, time: 0.3, rule: "surprise.width"}
+      UP: {apex: -0.437895, time: 0.5}
+      LP: {apex: -0.281916, time: 0.5}
       CR: {apex: 1.0, time: 0.5}
     "œ":
-      ULH: {apex: 2.90456, time: 0.5, rule: "surprise.opening"}
-      LLH: {apex: 5.16367, time: 0.5, rule: "surprise.opening"}
-      JAW: {apex: 9.50734, time: 0.5, rule: "surprise.opening"}
-      LW: {apex: -2.36918, time: 0.5, rule: "surprise.width"}
-      UP: {apex: 1.47758, time: 0.45}
-      LP: {apex: 0.954907, time: 0.45}
+      ULH: {apex: 2.95794, time: 0.5, rule: "surprise.opening"}
+      LLH: {apex: 5.25857, time: 0.5, rule: "surprise.opening"}
+      JAW: {apex: 11.8009, time: 0.5, rule: "surprise.opening"}
+      LW: {apex: 1.05873, time: 0.417, rule: "surprise.width"}
+      UP: {apex: -0.147387, time: 0.667}
+      LP: {apex: -0.050406, time: 0.667}
       CR: {apex: 1.0, time: 0.5}
     "ɑ":
-      ULH: {apex: 2.90456, time: 0.5, rule: "surprise.opening"}
-      LLH: {apex: 5.16367, time: 0.5, rule: "surprise.opening"}
-      JAW: {apex: 9.50734, time: 0.5, rule: "surprise.opening"}
-      LW: {apex: -2.36918, time: 0.5, rule: "surprise.width"}
-      UP: {apex: 1.47758, time: 0.45}
-      LP: {apex: 0.954907, time: 0.45}
+      ULH: {apex: 2.95794, time: 0.5, rule: "surprise.opening"}
+      LLH: {apex: 5.25857, time: 0.5, rule: "surprise.opening"}
+      JAW: {apex: 11.8009, time: 0.5, rule: "surprise.opening"}
+      LW: {apex: 1.05873, time: 0.417, rule: "surprise.width"}
+      UP: {apex: -0.147387, time: 0.667}
+      LP: {apex: -0.050406, time: 0.667}
       CR: {apex: 1.0, time: 0.5}
     "ɔ":
-      ULH: {apex: 2.99128, time: 0.5, rule: "surprise.opening"}
-      LLH: {apex: 5.31781, time: 0.5, rule: "surprise.opening"}
-      JAW: {apex: 8.44156, time: 0.5, rule: "surprise.opening"}
-      LW: {apex: -3.12289, time: 0.5, rule: "surprise.width"}
-      UP: {apex: 1.93368, time: 0.5}
-      LP: {apex: 1.2117, time: 0.5}
-      CR: {apex: 1.0, time: 0.5}
+      ULH: {apex: 3.14179, time: 0.35, rule: "surprise.opening"}
+      LLH: {apex: 5.58542, time: 0.35, rule: "surprise.opening"}
+      JAW: {apex: 10.4105, time: 0.35, rule: "surprise.opening"}
+      LW: {apex: -1.47443, time: 0.7, rule: "surprise.width"}
+      UP: {apex: 0.966497, time: 0.55}
+      LP: {apex: 0.609046, time: 0.55}
+      CR: {apex: 1.0, time: 0.4}
     "ə":
-      ULH: {apex: 2.88329, time: 0.5, rule: "surprise.opening"}
-      LLH: {apex: 5.12586, time: 0.5, rule: "surprise.opening"}
-      JAW: {apex: 9.98471, time: 0.5, rule: "surprise.opening"}
-      LW: {apex: -2.40761, time: 0.571, rule: "surprise.width"}
-      UP: {apex: 1.26731, time: 0.571}
-      LP: {apex: 0.928074, time: 0.571}
+      ULH: {apex: 2.57131, time: 0.5, rule: "surprise.opening"}
+      LLH: {apex: 4.57123, time: 0.5, rule: "surprise.opening"}
+      JAW: {apex: 10.6085, time: 0.5, rule: "surprise.opening"}
+      LW: {apex: 1.39559, time: 0.3, rule: "surprise.width"}
+      UP: {apex: -0.437895, time: 0.5}
+      LP: {apex: -0.281916, time: 0.5}
       CR: {apex: 1.0, time: 0.5}
     "ɛ":
-      ULH: {apex: 2.90456, time: 0.5, rule: "surprise.opening"}
-      LLH: {apex: 5.16367, time: 0.5, rule: "surprise.opening"}
-      JAW: {apex: 9.50734, time: 0.5, rule: "surprise.opening"}
-      LW: {apex: -2.36918, time: 0.5, rule: "surprise.width"}
-      UP: {apex: 1.47758, time: 0.45}
-      LP: {apex: 0.954907, time: 0.45}
+      ULH: {apex: 2.95794, time: 0.5, rule: "surprise.opening"}
+      LLH: {apex: 5.25857, time: 0.5, rule: "surprise.opening"}
+      JAW: {apex: 11.8009, time: 0.5, rule: "surprise.opening"}
+      LW: {apex: 1.05873, time: 0.417, rule: "surprise.width"}
+      UP: {apex: -0.147387, time: 0.667}
+      LP: {apex: -0.050406, time: 0.667}
       CR: {apex: 1.0, time: 0.5}
     "ɜ":
-      ULH: {apex: 2.90456, time: 0.5, rule: "surprise.opening"}
-      LLH: {apex: 5.16367, time: 0.5, rule: "surprise.opening"}
-      JAW: {apex: 9.50734, time: 0.5, rule: "surprise.opening"}
-      LW: {apex: -2.36918, time: 0.5, rule: "surprise.width"}
-      UP: {apex: 1.47758, time: 0.45}
-      LP: {apex: 0.954907, time: 0.45}
+      ULH: {apex: 2.95794, time: 0.5, rule: "surprise.opening"}
+      LLH: {apex: 5.25857, time: 0.5, rule: "surprise.opening"}
+      JAW: {apex: 11.8009, time: 0.5, rule: "surprise.opening"}
+      LW: {apex: 1.05873, time: 0.417, rule: "surprise.width"}
+      UP: {apex: -0.147387, time: 0.667}
+      LP: {apex: -0.050406, time: 0.667}
       CR: {apex: 1.0, time: 0.5}
     "ɪ":
-      ULH: {apex: 2.88329, time: 0.5, rule: "surprise.opening"}
-      LLH: {apex: 5.12586, time: 0.5, rule: "surprise.opening"}
-      JAW: {apex: 9.98471, time: 0.5, rule: "surprise.opening"}
-      LW: {apex: -2.40761, time: 0.571, rule: "surprise.width"}
-      UP: {apex: 1.26731, time: 0.571}
-      LP: {apex: 0.928074, time: 0.571}
+      ULH: {apex: 2.57131, time: 0.5, rule: "surprise.opening"}
+      LLH: {apex: 4.57123, time: 0.5, rule: "surprise.opening"}
+      JAW: {apex: 10.6085, time: 0.5, rule: "surprise.opening"}
+      LW: {apex: 1.39559, time: 0.3, rule: "surprise.width"}
+      UP: {apex: -0.437895, time: 0.5}
+      LP: {apex: -0.281916, time: 0.5}
       CR: {apex: 1.0, time: 0.5}
     "ʊ":
-      ULH: {apex: 2.99128, time: 0.5, rule: "surprise.opening"}
-      LLH: {apex: 5.31781, time: 0.5, rule: "surprise.opening"}
-      JAW: {apex: 8.44156, time: 0.5, rule: "surprise.opening"}
-      LW: {apex: -3.12289, time: 0.5, rule: "surprise.width"}
-      UP: {apex: 1.93368, time: 0.5}
-      LP: {apex: 1.2117, time: 0.5}
-      CR: {apex: 1.0, time: 0.5}
+      ULH: {apex: 3.14179, time: 0.35, rule: "surprise.opening"}
+      LLH: {apex: 5.58542, time: 0.35, rule: "surprise.opening"}
+      JAW: {apex: 10.4105, time: 0.35, rule: "surprise.opening"}
+      LW: {apex: -1.47443, time: 0.7, rule: "surprise.width"}
+      UP: {apex: 0.966497, time: 0.55}
+      LP: {apex: 0.609046, time: 0.55}
+      CR: {apex: 1.0, time: 0.4}
   "ɡ":
     "a":
       ULH: {apex: 4.58316, time: 0.5, rule: "surprise.opening"}

@@ -36,12 +36,12 @@ vowels:
       LP: {apex: -1.11368, middle: -1.2965, time: 0.26}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "j":
-      ULH: {apex: 7.72101, middle: 6.07352, time: 0.6, rule: "fear.opening"}
-      LLH: {apex: 13.7262, middle: 10.7974, time: 0.6, rule: "fear.opening"}
-      JAW: {apex: 22.2904, middle: 18.8664, time: 0.6}
-      LW: {apex: -1.828, middle: -2.0766, time: 0.32, rule: "fear.width"}
-      UP: {apex: 0.258281, middle: 0.422103, time: 0.72}
-      LP: {apex: 0.136318, middle: 0.4035, time: 0.26}
+      ULH: {apex: 9.02442, middle: 7.875, time: 0.5, rule: "fear.opening"}
+      LLH: {apex: 16.0435, middle: 14.0, time: 0.5, rule: "fear.opening"}
+      JAW: {apex: 26.5588, middle: 23.8352, time: 0.5}
+      LW: {apex: 1.63906, middle: 1.8366, time: 0.4, rule: "fear.width"}
+      UP: {apex: -0.262744, middle: -0.284897, time: 0.5}
+      LP: {apex: -0.104387, middle: -0.156501, time: 0.5}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "k":
       ULH: {apex: 9.02442, middle: 7.875, time: 0.5, rule: "fear.opening"}
@@ -164,21 +164,21 @@ vowels:
       LP: {apex: -0.104387, middle: -0.156501, time: 0.5}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "ʎ":
-      ULH: {apex: 7.72101, middle: 6.07352, time: 0.6, rule: "fear.opening"}
-      LLH: {apex: 13.7262, middle: 10.7974, time: 0.6, rule: "fear.opening"}
-      JAW: {apex: 22.2904, middle: 18.8664, time: 0.6}
-      LW: {apex: -1.828, middle: -2.0766, time: 0.32, rule: "fear.width"}
-      UP: {apex: 0.258281, middle: 0.422103, time: 0.72}
-      LP: {apex: 0.136318, middle: 0.4035, time: 0.26}
+      ULH: {apex: 9.5445, middle: 8.7255, time: 0.5, rule: "fear.opening"}
+      LLH: {apex: 16.968, middle: 15.512, time: 0.5, rule: "fear.opening"}
+      JAW: {apex: 27.4352, middle: 19.9952, time: 0.5}
+      LW: {apex: 1.90257, middle: 2.0184, time: 0.435, rule: "fear.width"}
+      UP: {apex: -0.262744, middle: -0.284897, time: 0.457}
+      LP: {apex: -0.104387, middle: -0.156501, time: 0.457}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "ʝ":
-      ULH: {apex: 9.00457, middle: 7.7805, time: 0.514, rule: "fear.opening"}
-      LLH: {apex: 16.0081, middle: 13.832, time: 0.514, rule: "fear.opening"}
-      JAW: {apex: 25.3943, middle: 22.8752, time: 0.514}
-      LW: {apex: -0.7037, middle: -0.9516, time: 0.143, rule: "fear.width"}
-      UP: {apex: 0.318218, middle: 0.0441035, time: 0.514}
-      LP: {apex: 0.218548, middle: 0.343498, time: 0.514}
-      CR: {apex: 1.0, middle: 0.8, time: 0.514}
+      ULH: {apex: 8.52897, middle: 7.1505, time: 0.6, rule: "fear.opening"}
+      LLH: {apex: 15.1626, middle: 12.712, time: 0.6, rule: "fear.opening"}
+      JAW: {apex: 25.3824, middle: 21.5952, time: 0.6}
+      LW: {apex: 1.81257, middle: 1.9284, time: 0.3, rule: "fear.width"}
+      UP: {apex: -0.402744, middle: -0.214897, time: 0.8}
+      LP: {apex: -0.154387, middle: -0.106501, time: 0.8}
+      CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "β":
       ULH: {apex: 7.72101, middle: 6.07352, time: 0.6, rule: "fear.opening"}
       LLH: {apex: 13.7262, middle: 10.7974, time: 0.6, rule: "fear.opening"}
@@ -221,13 +221,13 @@ vowels:
       LP: {apex: -1.05547, middle: -1.2765, time: 0.417}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "j":
-      ULH: {apex: 6.47768, middle: 4.48576, time: 0.583, rule: "fear.opening"}
-      LLH: {apex: 11.5159, middle: 7.97468, time: 0.583, rule: "fear.opening"}
-      JAW: {apex: 18.9827, middle: 15.5108, time: 0.583}
-      LW: {apex: -1.47794, middle: -1.6716, time: 0.25, rule: "fear.width"}
-      UP: {apex: 0.212127, middle: 0.450101, time: 0.55}
-      LP: {apex: 0.269533, middle: 0.548498, time: 0.417}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 7.19265, middle: 6.552, time: 0.44, rule: "fear.opening"}
+      LLH: {apex: 12.7869, middle: 11.648, time: 0.44, rule: "fear.opening"}
+      JAW: {apex: 21.6896, middle: 20.0352, time: 0.44}
+      LW: {apex: 2.26973, middle: 2.4225, time: 0.32, rule: "fear.width"}
+      UP: {apex: -0.656867, middle: -0.634897, time: 0.48}
+      LP: {apex: -0.39846, middle: -0.386502, time: 0.52}
+      CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "k":
       ULH: {apex: 7.19265, middle: 6.552, time: 0.44, rule: "fear.opening"}
       LLH: {apex: 12.7869, middle: 11.648, time: 0.44, rule: "fear.opening"}
@@ -349,20 +349,20 @@ vowels:
       LP: {apex: -0.39846, middle: -0.386502, time: 0.52}
       CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "ʎ":
-      ULH: {apex: 6.47768, middle: 4.48576, time: 0.583, rule: "fear.opening"}
-      LLH: {apex: 11.5159, middle: 7.97468, time: 0.583, rule: "fear.opening"}
-      JAW: {apex: 18.9827, middle: 15.5108, time: 0.583}
-      LW: {apex: -1.47794, middle: -1.6716, time: 0.25, rule: "fear.width"}
-      UP: {apex: 0.212127, middle: 0.450101, time: 0.55}
-      LP: {apex: 0.269533, middle: 0.548498, time: 0.417}
+      ULH: {apex: 8.20656, middle: 7.19775, time: 0.42, rule: "fear.opening"}
+      LLH: {apex: 14.5894, middle: 12.796, time: 0.42, rule: "fear.opening"}
+      JAW: {apex: 23.794, middle: 18.4752, time: 0.42}
+      LW: {apex: 2.44649, middle: 2.5584, time: 0.36, rule: "fear.width"}
+      UP: {apex: -0.656867, middle: -0.634897, time: 0.4}
+      LP: {apex: -0.39846, middle: -0.386502, time: 0.4}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "ʝ":
-      ULH: {apex: 7.52561, middle: 6.78825, time: 0.429, rule: "fear.opening"}
-      LLH: {apex: 13.3789, middle: 12.068, time: 0.429, rule: "fear.opening"}
-      JAW: {apex: 22.3216, middle: 20.1952, time: 0.429}
-      LW: {apex: -0.69629, middle: -1.0641, time: 0.457, rule: "fear.width"}
-      UP: {apex: 0.231714, middle: 0.194603, time: 0.486}
-      LP: {apex: 0.160811, middle: 0.363499, time: 0.371}
+      ULH: {apex: 7.03162, middle: 6.22125, time: 0.429, rule: "fear.opening"}
+      LLH: {apex: 12.5007, middle: 11.06, time: 0.429, rule: "fear.opening"}
+      JAW: {apex: 21.2085, middle: 18.4352, time: 0.429}
+      LW: {apex: 1.71852, middle: 1.6809, time: 0.457, rule: "fear.width"}
+      UP: {apex: -0.726867, middle: -0.599897, time: 0.486}
+      LP: {apex: -0.42346, middle: -0.361502, time: 0.371}
       CR: {apex: 1.0, middle: 0.8, time: 0.514}
     "β":
       ULH: {apex: 6.47768, middle: 4.48576, time: 0.583, rule: "fear.opening"}
@@ -406,13 +406,13 @@ vowels:
       LP: {apex: -0.997252, middle: -1.2565, time: 0.417}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "j":
-      ULH: {apex: 5.23434, middle: 2.898, time: 0.583, rule: "fear.opening"}
-      LLH: {apex: 9.30551, middle: 5.152, time: 0.583, rule: "fear.opening"}
-      JAW: {apex: 15.675, middle: 12.1552, time: 0.583}
-      LW: {apex: -1.12788, middle: -1.2666, time: 0.25, rule: "fear.width"}
-      UP: {apex: 0.165974, middle: 0.478099, time: 0.55}
-      LP: {apex: 0.402748, middle: 0.693497, time: 0.417}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 5.36087, middle: 5.229, time: 0.44, rule: "fear.opening"}
+      LLH: {apex: 9.53044, middle: 9.296, time: 0.44, rule: "fear.opening"}
+      JAW: {apex: 16.8205, middle: 16.2352, time: 0.44}
+      LW: {apex: 2.90041, middle: 3.0084, time: 0.32, rule: "fear.width"}
+      UP: {apex: -1.05099, middle: -0.984897, time: 0.48}
+      LP: {apex: -0.692533, middle: -0.616503, time: 0.52}
+      CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "k":
       ULH: {apex: 5.36087, middle: 5.229, time: 0.44, rule: "fear.opening"}
       LLH: {apex: 9.53044, middle: 9.296, time: 0.44, rule: "fear.opening"}
@@ -534,20 +534,20 @@ vowels:
       LP: {apex: -0.692533, middle: -0.616503, time: 0.52}
       CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "ʎ":
-      ULH: {apex: 5.23434, middle: 2.898, time: 0.583, rule: "fear.opening"}
-      LLH: {apex: 9.30551, middle: 5.152, time: 0.583, rule: "fear.opening"}
-      JAW: {apex: 15.675, middle: 12.1552, time: 0.583}
-      LW: {apex: -1.12788, middle: -1.2666, time: 0.25, rule: "fear.width"}
-      UP: {apex: 0.165974, middle: 0.478099, time: 0.55}
-      LP: {apex: 0.402748, middle: 0.693497, time: 0.417}
+      ULH: {apex: 6.86862, middle: 5.67, time: 0.42, rule: "fear.opening"}
+      LLH: {apex: 12.2109, middle: 10.08, time: 0.42, rule: "fear.opening"}
+      JAW: {apex: 20.1527, middle: 16.9552, time: 0.42}
+      LW: {apex: 2.99041, middle: 3.0984, time: 0.36, rule: "fear.width"}
+      UP: {apex: -1.05099, middle: -0.984897, time: 0.4}
+      LP: {apex: -0.692533, middle: -0.616503, time: 0.4}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "ʝ":
-      ULH: {apex: 6.04666, middle: 5.796, time: 0.429, rule: "fear.opening"}
-      LLH: {apex: 10.7496, middle: 10.304, time: 0.429, rule: "fear.opening"}
-      JAW: {apex: 19.249, middle: 17.5152, time: 0.429}
-      LW: {apex: -0.68887, middle: -1.1766, time: 0.457, rule: "fear.width"}
-      UP: {apex: 0.14521, middle: 0.345103, time: 0.486}
-      LP: {apex: 0.103073, middle: 0.383499, time: 0.371}
+      ULH: {apex: 5.53428, middle: 5.292, time: 0.429, rule: "fear.opening"}
+      LLH: {apex: 9.83871, middle: 9.408, time: 0.429, rule: "fear.opening"}
+      JAW: {apex: 17.0346, middle: 15.2752, time: 0.429}
+      LW: {apex: 1.62447, middle: 1.4334, time: 0.457, rule: "fear.width"}
+      UP: {apex: -1.05099, middle: -0.984897, time: 0.486}
+      LP: {apex: -0.692533, middle: -0.616503, time: 0.371}
       CR: {apex: 1.0, middle: 0.8, time: 0.514}
     "β":
       ULH: {apex: 5.23434, middle: 2.898, time: 0.583, rule: "fear.opening"}
@@ -591,12 +591,12 @@ vowels:
       LP: {apex: -0.0747035, middle: -0.201502, time: 0.75}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "j":
-      ULH: {apex: 6.10083, middle: 4.89526, time: 0.2, rule: "fear.opening"}
-      LLH: {apex: 10.8459, middle: 8.70268, time: 0.2, rule: "fear.opening"}
-      JAW: {apex: 17.6045, middle: 14.5108, time: 0.2}
-      LW: {apex: -2.51208, middle: -2.7066, time: 0.45, rule: "fear.width"}
-      UP: {apex: 1.18208, middle: 1.3251, time: 0.8}
-      LP: {apex: 0.800296, middle: 0.973499, time: 0.75}
+      ULH: {apex: 6.74113, middle: 5.22113, time: 0.5, rule: "fear.opening"}
+      LLH: {apex: 11.9842, middle: 9.282, time: 0.5, rule: "fear.opening"}
+      JAW: {apex: 20.1363, middle: 16.7152, time: 0.5}
+      LW: {apex: -0.59991, middle: -0.5385, time: 0.5, rule: "fear.width"}
+      UP: {apex: 0.60237, middle: 0.534101, time: 0.625}
+      LP: {apex: 0.582055, middle: 0.5435, time: 0.8}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "k":
       ULH: {apex: 6.74113, middle: 5.22113, time: 0.5, rule: "fear.opening"}
@@ -719,21 +719,21 @@ vowels:
       LP: {apex: 0.582055, middle: 0.5435, time: 0.8}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "ʎ":
-      ULH: {apex: 6.10083, middle: 4.89526, time: 0.2, rule: "fear.opening"}
-      LLH: {apex: 10.8459, middle: 8.70268, time: 0.2, rule: "fear.opening"}
-      JAW: {apex: 17.6045, middle: 14.5108, time: 0.2}
-      LW: {apex: -2.51208, middle: -2.7066, time: 0.45, rule: "fear.width"}
-      UP: {apex: 1.18208, middle: 1.3251, time: 0.8}
-      LP: {apex: 0.800296, middle: 0.973499, time: 0.75}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 7.11373, middle: 6.50475, time: 0.371, rule: "fear.opening"}
+      LLH: {apex: 12.6466, middle: 11.564, time: 0.371, rule: "fear.opening"}
+      JAW: {apex: 20.6388, middle: 15.5952, time: 0.286}
+      LW: {apex: -0.53152, middle: -0.5241, time: 0.486, rule: "fear.width"}
+      UP: {apex: 0.632679, middle: 0.639102, time: 0.714}
+      LP: {apex: 0.457056, middle: 0.455997, time: 0.714}
+      CR: {apex: 1.0, middle: 0.8, time: 0.514}
     "ʝ":
-      ULH: {apex: 6.64603, middle: 5.35342, time: 0.588, rule: "fear.opening"}
-      LLH: {apex: 11.8151, middle: 9.5172, time: 0.588, rule: "fear.opening"}
-      JAW: {apex: 19.0824, middle: 16.0352, time: 0.588}
-      LW: {apex: -1.52001, middle: -1.8291, time: 0.294, rule: "fear.width"}
-      UP: {apex: 0.794333, middle: 1.1536, time: 0.235}
-      LP: {apex: 0.593874, middle: 0.803497, time: 0.441}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 6.12441, middle: 5.30775, time: 0.455, rule: "fear.opening"}
+      LLH: {apex: 10.8879, middle: 9.436, time: 0.455, rule: "fear.opening"}
+      JAW: {apex: 17.454, middle: 15.2552, time: 0.455}
+      LW: {apex: -0.60315, middle: -0.4791, time: 0.727, rule: "fear.width"}
+      UP: {apex: 0.752394, middle: 0.884103, time: 0.606}
+      LP: {apex: 0.516331, middle: 0.555997, time: 0.667}
+      CR: {apex: 1.0, middle: 0.8, time: 0.515}
     "β":
       ULH: {apex: 6.10083, middle: 4.89526, time: 0.45, rule: "fear.opening"}
       LLH: {apex: 10.8459, middle: 8.70268, time: 0.45, rule: "fear.opening"}
@@ -776,12 +776,12 @@ vowels:
       LP: {apex: 0.964275, middle: 0.893498, time: 0.75}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "j":
-      ULH: {apex: 4.48064, middle: 3.717, time: 0.2, rule: "fear.opening"}
-      LLH: {apex: 7.96559, middle: 6.608, time: 0.2, rule: "fear.opening"}
-      JAW: {apex: 12.9186, middle: 10.1552, time: 0.2}
-      LW: {apex: -3.19615, middle: -3.3366, time: 0.45, rule: "fear.width"}
-      UP: {apex: 2.10588, middle: 2.2281, time: 0.8}
-      LP: {apex: 1.46428, middle: 1.5435, time: 0.75}
+      ULH: {apex: 4.45783, middle: 2.56725, time: 0.5, rule: "fear.opening"}
+      LLH: {apex: 7.92502, middle: 4.564, time: 0.5, rule: "fear.opening"}
+      JAW: {apex: 13.7138, middle: 9.5952, time: 0.5}
+      LW: {apex: -2.83887, middle: -2.9136, time: 0.5, rule: "fear.width"}
+      UP: {apex: 1.46748, middle: 1.3531, time: 0.625}
+      LP: {apex: 1.2685, middle: 1.2435, time: 0.8}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "k":
       ULH: {apex: 4.45783, middle: 2.56725, time: 0.5, rule: "fear.opening"}
@@ -904,21 +904,21 @@ vowels:
       LP: {apex: 1.2685, middle: 1.2435, time: 0.8}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "ʎ":
-      ULH: {apex: 4.48064, middle: 3.717, time: 0.2, rule: "fear.opening"}
-      LLH: {apex: 7.96559, middle: 6.608, time: 0.2, rule: "fear.opening"}
-      JAW: {apex: 12.9186, middle: 10.1552, time: 0.2}
-      LW: {apex: -3.19615, middle: -3.3366, time: 0.45, rule: "fear.width"}
-      UP: {apex: 2.10588, middle: 2.2281, time: 0.8}
-      LP: {apex: 1.46428, middle: 1.5435, time: 0.75}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 4.68295, middle: 4.284, time: 0.371, rule: "fear.opening"}
+      LLH: {apex: 8.32524, middle: 7.616, time: 0.371, rule: "fear.opening"}
+      JAW: {apex: 13.8423, middle: 11.1952, time: 0.286}
+      LW: {apex: -2.96561, middle: -3.0666, time: 0.486, rule: "fear.width"}
+      UP: {apex: 1.5281, middle: 1.5631, time: 0.714}
+      LP: {apex: 1.0185, middle: 1.0685, time: 0.714}
+      CR: {apex: 1.0, middle: 0.8, time: 0.514}
     "ʝ":
-      ULH: {apex: 4.28748, middle: 2.92635, time: 0.588, rule: "fear.opening"}
-      LLH: {apex: 7.62217, middle: 5.2024, time: 0.588, rule: "fear.opening"}
-      JAW: {apex: 12.7706, middle: 9.1952, time: 0.588}
-      LW: {apex: -2.33632, middle: -2.7066, time: 0.294, rule: "fear.width"}
-      UP: {apex: 1.27045, middle: 2.2631, time: 0.235}
-      LP: {apex: 0.9692, middle: 1.2635, time: 0.441}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 3.71984, middle: 3.465, time: 0.455, rule: "fear.opening"}
+      LLH: {apex: 6.61305, middle: 6.16, time: 0.455, rule: "fear.opening"}
+      JAW: {apex: 9.52565, middle: 8.9152, time: 0.455}
+      LW: {apex: -3.01887, middle: -2.8866, time: 0.727, rule: "fear.width"}
+      UP: {apex: 1.90753, middle: 1.9831, time: 0.606}
+      LP: {apex: 1.18705, middle: 1.2185, time: 0.667}
+      CR: {apex: 1.0, middle: 0.8, time: 0.515}
     "β":
       ULH: {apex: 4.48064, middle: 3.717, time: 0.45, rule: "fear.opening"}
       LLH: {apex: 7.96559, middle: 6.608, time: 0.45, rule: "fear.opening"}
@@ -961,13 +961,13 @@ vowels:
       LP: {apex: -1.05547, middle: -1.2765, time: 0.417}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "j":
-      ULH: {apex: 6.47768, middle: 4.48576, time: 0.583, rule: "fear.opening"}
-      LLH: {apex: 11.5159, middle: 7.97468, time: 0.583, rule: "fear.opening"}
-      JAW: {apex: 18.9827, middle: 15.5108, time: 0.583}
-      LW: {apex: -1.47794, middle: -1.6716, time: 0.25, rule: "fear.width"}
-      UP: {apex: 0.212127, middle: 0.450101, time: 0.55}
-      LP: {apex: 0.269533, middle: 0.548498, time: 0.417}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 7.19265, middle: 6.552, time: 0.44, rule: "fear.opening"}
+      LLH: {apex: 12.7869, middle: 11.648, time: 0.44, rule: "fear.opening"}
+      JAW: {apex: 21.6896, middle: 20.0352, time: 0.44}
+      LW: {apex: 2.26973, middle: 2.4225, time: 0.32, rule: "fear.width"}
+      UP: {apex: -0.656867, middle: -0.634897, time: 0.48}
+      LP: {apex: -0.39846, middle: -0.386502, time: 0.52}
+      CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "k":
       ULH: {apex: 7.19265, middle: 6.552, time: 0.44, rule: "fear.opening"}
       LLH: {apex: 12.7869, middle: 11.648, time: 0.44, rule: "fear.opening"}
@@ -1089,20 +1089,20 @@ vowels:
       LP: {apex: -0.39846, middle: -0.386502, time: 0.52}
       CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "ʎ":
-      ULH: {apex: 6.47768, middle: 4.48576, time: 0.583, rule: "fear.opening"}
-      LLH: {apex: 11.5159, middle: 7.97468, time: 0.583, rule: "fear.opening"}
-      JAW: {apex: 18.9827, middle: 15.5108, time: 0.583}
-      LW: {apex: -1.47794, middle: -1.6716, time: 0.25, rule: "fear.width"}
-      UP: {apex: 0.212127, middle: 0.450101, time: 0.55}
-      LP: {apex: 0.269533, middle: 0.548498, time: 0.417}
+      ULH: {apex: 8.20656, middle: 7.19775, time: 0.42, rule: "fear.opening"}
+      LLH: {apex: 14.5894, middle: 12.796, time: 0.42, rule: "fear.opening"}
+      JAW: {apex: 23.794, middle: 18.4752, time: 0.42}
+      LW: {apex: 2.44649, middle: 2.5584, time: 0.36, rule: "fear.width"}
+      UP: {apex: -0.656867, middle: -0.634897, time: 0.4}
+      LP: {apex: -0.39846, middle: -0.386502, time: 0.4}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "ʝ":
-      ULH: {apex: 7.52561, middle: 6.78825, time: 0.429, rule: "fear.opening"}
-      LLH: {apex: 13.3789, middle: 12.068, time: 0.429, rule: "fear.opening"}
-      JAW: {apex: 22.3216, middle: 20.1952, time: 0.429}
-      LW: {apex: -0.69629, middle: -1.0641, time: 0.457, rule: "fear.width"}
-      UP: {apex: 0.231714, middle: 0.194603, time: 0.486}
-      LP: {apex: 0.160811, middle: 0.363499, time: 0.371}
+      ULH: {apex: 7.03162, middle: 6.22125, time: 0.429, rule: "fear.opening"}
+      LLH: {apex: 12.5007, middle: 11.06, time: 0.429, rule: "fear.opening"}
+      JAW: {apex: 21.2085, middle: 18.4352, time: 0.429}
+      LW: {apex: 1.71852, middle: 1.6809, time: 0.457, rule: "fear.width"}
+      UP: {apex: -0.726867, middle: -0.599897, time: 0.486}
+      LP: {apex: -0.42346, middle: -0.361502, time: 0.371}
       CR: {apex: 1.0, middle: 0.8, time: 0.514}
     "β":
       ULH: {apex: 6.47768, middle: 4.48576, time: 0.583, rule: "fear.opening"}
@@ -1146,13 +1146,13 @@ vowels:
       LP: {apex: -1.05547, middle: -1.2765, time: 0.417}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "j":
-      ULH: {apex: 6.47768, middle: 4.48576, time: 0.583, rule: "fear.opening"}
-      LLH: {apex: 11.5159, middle: 7.97468, time: 0.583, rule: "fear.opening"}
-      JAW: {apex: 18.9827, middle: 15.5108, time: 0.583}
-      LW: {apex: -1.47794, middle: -1.6716, time: 0.25, rule: "fear.width"}
-      UP: {apex: 0.212127, middle: 0.450101, time: 0.55}
-      LP: {apex: 0.269533, middle: 0.548498, time: 0.417}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 7.19265, middle: 6.552, time: 0.44, rule: "fear.opening"}
+      LLH: {apex: 12.7869, middle: 11.648, time: 0.44, rule: "fear.opening"}
+      JAW: {apex: 21.6896, middle: 20.0352, time: 0.44}
+      LW: {apex: 2.26973, middle: 2.4225, time: 0.32, rule: "fear.width"}
+      UP: {apex: -0.656867, middle: -0.634897, time: 0.48}
+      LP: {apex: -0.39846, middle: -0.386502, time: 0.52}
+      CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "k":
       ULH: {apex: 7.19265, middle: 6.552, time: 0.44, rule: "fear.opening"}
       LLH: {apex: 12.7869, middle: 11.648, time: 0.44, rule: "fear.opening"}
@@ -1274,20 +1274,20 @@ vowels:
       LP: {apex: -0.39846, middle: -0.386502, time: 0.52}
       CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "ʎ":
-      ULH: {apex: 6.47768, middle: 4.48576, time: 0.583, rule: "fear.opening"}
-      LLH: {apex: 11.5159, middle: 7.97468, time: 0.583, rule: "fear.opening"}
-      JAW: {apex: 18.9827, middle: 15.5108, time: 0.583}
-      LW: {apex: -1.47794, middle: -1.6716, time: 0.25, rule: "fear.width"}
-      UP: {apex: 0.212127, middle: 0.450101, time: 0.55}
-      LP: {apex: 0.269533, middle: 0.548498, time: 0.417}
+      ULH: {apex: 8.20656, middle: 7.19775, time: 0.42, rule: "fear.opening"}
+      LLH: {apex: 14.5894, middle: 12.796, time: 0.42, rule: "fear.opening"}
+      JAW: {apex: 23.794, middle: 18.4752, time: 0.42}
+      LW: {apex: 2.44649, middle: 2.5584, time: 0.36, rule: "fear.width"}
+      UP: {apex: -0.656867, middle: -0.634897, time: 0.4}
+      LP: {apex: -0.39846, middle: -0.386502, time: 0.4}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "ʝ":
-      ULH: {apex: 7.52561, middle: 6.78825, time: 0.429, rule: "fear.opening"}
-      LLH: {apex: 13.3789, middle: 12.068, time: 0.429, rule: "fear.opening"}
-      JAW: {apex: 22.3216, middle: 20.1952, time: 0.429}
-      LW: {apex: -0.69629, middle: -1.0641, time: 0.457, rule: "fear.width"}
-      UP: {apex: 0.231714, middle: 0.194603, time: 0.486}
-      LP: {apex: 0.160811, middle: 0.363499, time: 0.371}
+      ULH: {apex: 7.03162, middle: 6.22125, time: 0.429, rule: "fear.opening"}
+      LLH: {apex: 12.5007, middle: 11.06, time: 0.429, rule: "fear.opening"}
+      JAW: {apex: 21.2085, middle: 18.4352, time: 0.429}
+      LW: {apex: 1.71852, middle: 1.6809, time: 0.457, rule: "fear.width"}
+      UP: {apex: -0.726867, middle: -0.599897, time: 0.486}
+      LP: {apex: -0.42346, middle: -0.361502, time: 0.371}
       CR: {apex: 1.0, middle: 0.8, time: 0.514}
     "β":
       ULH: {apex: 6.47768, middle: 4.48576, time: 0.583, rule: "fear.opening"}
@@ -1479,60 +1479,60 @@ consonants:
       CR: {apex: 1.0, time: 0.5}
   "j":
     "a":
-      ULH: {apex: 2.48102, time: 0.5, rule: "fear.opening"}
-      LLH: {apex: 4.4107, time: 0.5, rule: "fear.opening"}
-      JAW: {apex: 7.21911, time: 0.5}
-      LW: {apex: -2.70515, time: 0.5, rule: "fear.width"}
-      UP: {apex: 0.704983, time: 0.111}
-      LP: {apex: 0.636318, time: 0.111}
+      ULH: {apex: 4.01027, time: 0.5, rule: "fear.opening"}
+      LLH: {apex: 7.12936, time: 0.5, rule: "fear.opening"}
+      JAW: {apex: 13.5586, time: 0.5}
+      LW: {apex: 1.9188, time: 0.5, rule: "fear.width"}
+      UP: {apex: -0.406387, time: 0.375}
+      LP: {apex: -0.240406, time: 0.375}
       CR: {apex: 1.0, time: 0.5}
     "e":
-      ULH: {apex: 1.92262, time: 0.5, rule: "fear.opening"}
-      LLH: {apex: 3.418, time: 0.5, rule: "fear.opening"}
-      JAW: {apex: 6.65921, time: 0.5}
-      LW: {apex: -2.4462, time: 0.643, rule: "fear.width"}
-      UP: {apex: 0.644041, time: 0.5}
-      LP: {apex: 0.594557, time: 0.5}
+      ULH: {apex: 3.83494, time: 0.6, rule: "fear.opening"}
+      LLH: {apex: 6.81766, time: 0.6, rule: "fear.opening"}
+      JAW: {apex: 13.0413, time: 0.6}
+      LW: {apex: 2.4906, time: 0.7, rule: "fear.width"}
+      UP: {apex: -0.87849, time: 0.7}
+      LP: {apex: -0.564156, time: 0.7}
       CR: {apex: 1.0, time: 0.5}
     "i":
-      ULH: {apex: 1.36423, time: 0.5, rule: "fear.opening"}
-      LLH: {apex: 2.42531, time: 0.5, rule: "fear.opening"}
-      JAW: {apex: 6.09931, time: 0.5}
-      LW: {apex: -2.18724, time: 0.643, rule: "fear.width"}
-      UP: {apex: 0.5831, time: 0.5}
-      LP: {apex: 0.552796, time: 0.5}
+      ULH: {apex: 3.6596, time: 0.6, rule: "fear.opening"}
+      LLH: {apex: 6.50596, time: 0.6, rule: "fear.opening"}
+      JAW: {apex: 12.5241, time: 0.6}
+      LW: {apex: 3.0624, time: 0.7, rule: "fear.width"}
+      UP: {apex: -1.35059, time: 0.7}
+      LP: {apex: -0.887905, time: 0.7}
       CR: {apex: 1.0, time: 0.5}
     "o":
-      ULH: {apex: 1.94068, time: 0.533, rule: "fear.opening"}
-      LLH: {apex: 3.45009, time: 0.533, rule: "fear.opening"}
-      JAW: {apex: 6.61002, time: 0.533}
-      LW: {apex: -3.12057, time: 0.733, rule: "fear.width"}
-      UP: {apex: 1.48709, time: 0.667}
-      LP: {apex: 1.07853, time: 0.867}
+      ULH: {apex: 3.34281, time: 0.533, rule: "fear.opening"}
+      LLH: {apex: 5.94279, time: 0.533, rule: "fear.opening"}
+      JAW: {apex: 10.6811, time: 0.533}
+      LW: {apex: -0.56092, time: 0.267, rule: "fear.width"}
+      UP: {apex: 0.394689, time: 0.8}
+      LP: {apex: 0.379409, time: 0.8}
       CR: {apex: 1.0, time: 0.533}
     "u":
-      ULH: {apex: 1.40033, time: 0.533, rule: "fear.opening"}
-      LLH: {apex: 2.48949, time: 0.533, rule: "fear.opening"}
-      JAW: {apex: 6.00093, time: 0.533}
-      LW: {apex: -3.53599, time: 0.733, rule: "fear.width"}
-      UP: {apex: 2.26921, time: 0.667}
-      LP: {apex: 1.52074, time: 0.867}
+      ULH: {apex: 2.67537, time: 0.533, rule: "fear.opening"}
+      LLH: {apex: 4.75621, time: 0.533, rule: "fear.opening"}
+      JAW: {apex: 7.80364, time: 0.533}
+      LW: {apex: -3.04063, time: 0.267, rule: "fear.width"}
+      UP: {apex: 1.19577, time: 0.8}
+      LP: {apex: 0.999225, time: 0.8}
       CR: {apex: 1.0, time: 0.533}
     "ɛ":
-      ULH: {apex: 2.48102, time: 0.5, rule: "fear.opening"}
-      LLH: {apex: 4.4107, time: 0.5, rule: "fear.opening"}
-      JAW: {apex: 7.21911, time: 0.5}
-      LW: {apex: -2.70515, time: 0.5, rule: "fear.width"}
-      UP: {apex: 0.704983, time: 0.111}
-      LP: {apex: 0.636318, time: 0.111}
+      ULH: {apex: 4.01027, time: 0.5, rule: "fear.opening"}
+      LLH: {apex: 7.12936, time: 0.5, rule: "fear.opening"}
+      JAW: {apex: 13.5586, time: 0.5}
+      LW: {apex: 1.9188, time: 0.5, rule: "fear.width"}
+      UP: {apex: -0.406387, time: 0.375}
+      LP: {apex: -0.240406, time: 0.375}
       CR: {apex: 1.0, time: 0.5}
     "ɪ":
-      ULH: {apex: 1.92262, time: 0.5, rule: "fear.opening"}
-      LLH: {apex: 3.418, time: 0.5, rule: "fear.opening"}
-      JAW: {apex: 6.65921, time: 0.5}
-      LW: {apex: -2.4462, time: 0.643, rule: "fear.width"}
-      UP: {apex: 0.644041, time: 0.5}
-      LP: {apex: 0.594557, time: 0.5}
+      ULH: {apex: 3.83494, time: 0.6, rule: "fear.opening"}
+      LLH: {apex: 6.81766, time: 0.6, rule: "fear.opening"}
+      JAW: {apex: 13.0413, time: 0.6}
+      LW: {apex: 2.4906, time: 0.7, rule: "fear.width"}
+      UP: {apex: -0.87849, time: 0.7}
+      LP: {apex: -0.564156, time: 0.7}
       CR: {apex: 1.0, time: 0.5}
   "k":
     "a":
@@ -2334,117 +2334,117 @@ consonants:
       CR: {apex: 1.0, time: 0.625}
   "ʎ":
     "a":
-      ULH: {apex: 2.48102, time: 0.5, rule: "fear.opening"}
-      LLH: {apex: 4.4107, time: 0.5, rule: "fear.opening"}
-      JAW: {apex: 7.21911, time: 0.5}
-      LW: {apex: -2.70515, time: 0.5, rule: "fear.width"}
-      UP: {apex: 0.704983, time: 0.111}
-      LP: {apex: 0.636318, time: 0.111}
+      ULH: {apex: 6.111, time: 0.5, rule: "fear.opening"}
+      LLH: {apex: 10.864, time: 0.5, rule: "fear.opening"}
+      JAW: {apex: 18.0752, time: 0.5}
+      LW: {apex: 2.0988, time: 0.3, rule: "fear.width"}
+      UP: {apex: -0.406387, time: 0.3}
+      LP: {apex: -0.240406, time: 0.3}
       CR: {apex: 1.0, time: 0.5}
     "e":
-      ULH: {apex: 1.92262, time: 0.5, rule: "fear.opening"}
-      LLH: {apex: 3.418, time: 0.5, rule: "fear.opening"}
-      JAW: {apex: 6.65921, time: 0.5}
-      LW: {apex: -2.4462, time: 0.643, rule: "fear.width"}
-      UP: {apex: 0.644041, time: 0.5}
-      LP: {apex: 0.594557, time: 0.5}
-      CR: {apex: 1.0, time: 0.5}
+      ULH: {apex: 5.47612, time: 0.533, rule: "fear.opening"}
+      LLH: {apex: 9.73532, time: 0.533, rule: "fear.opening"}
+      JAW: {apex: 16.7152, time: 0.533}
+      LW: {apex: 2.6256, time: 0.4, rule: "fear.width"}
+      UP: {apex: -0.87849, time: 0.667}
+      LP: {apex: -0.564156, time: 0.667}
+      CR: {apex: 1.0, time: 0.533}
     "i":
-      ULH: {apex: 1.36423, time: 0.5, rule: "fear.opening"}
-      LLH: {apex: 2.42531, time: 0.5, rule: "fear.opening"}
-      JAW: {apex: 6.09931, time: 0.5}
-      LW: {apex: -2.18724, time: 0.643, rule: "fear.width"}
-      UP: {apex: 0.5831, time: 0.5}
-      LP: {apex: 0.552796, time: 0.5}
-      CR: {apex: 1.0, time: 0.5}
+      ULH: {apex: 4.84124, time: 0.533, rule: "fear.opening"}
+      LLH: {apex: 8.60664, time: 0.533, rule: "fear.opening"}
+      JAW: {apex: 15.3552, time: 0.533}
+      LW: {apex: 3.1524, time: 0.4, rule: "fear.width"}
+      UP: {apex: -1.35059, time: 0.667}
+      LP: {apex: -0.887905, time: 0.667}
+      CR: {apex: 1.0, time: 0.533}
     "o":
-      ULH: {apex: 1.94068, time: 0.533, rule: "fear.opening"}
-      LLH: {apex: 3.45009, time: 0.533, rule: "fear.opening"}
-      JAW: {apex: 6.61002, time: 0.533}
-      LW: {apex: -3.12057, time: 0.733, rule: "fear.width"}
-      UP: {apex: 1.48709, time: 0.667}
-      LP: {apex: 1.07853, time: 0.867}
-      CR: {apex: 1.0, time: 0.533}
+      ULH: {apex: 5.03387, time: 0.556, rule: "fear.opening"}
+      LLH: {apex: 8.94911, time: 0.556, rule: "fear.opening"}
+      JAW: {apex: 15.1552, time: 0.556}
+      LW: {apex: -0.51592, time: 0.556, rule: "fear.width"}
+      UP: {apex: 0.604689, time: 0.833}
+      LP: {apex: 0.43441, time: 0.833}
+      CR: {apex: 1.0, time: 0.5}
     "u":
-      ULH: {apex: 1.40033, time: 0.533, rule: "fear.opening"}
-      LLH: {apex: 2.48949, time: 0.533, rule: "fear.opening"}
-      JAW: {apex: 6.00093, time: 0.533}
-      LW: {apex: -3.53599, time: 0.733, rule: "fear.width"}
-      UP: {apex: 2.26921, time: 0.667}
-      LP: {apex: 1.52074, time: 0.867}
-      CR: {apex: 1.0, time: 0.533}
+      ULH: {apex: 3.95675, time: 0.556, rule: "fear.opening"}
+      LLH: {apex: 7.03421, time: 0.556, rule: "fear.opening"}
+      JAW: {apex: 12.2352, time: 0.556}
+      LW: {apex: -3.13063, time: 0.556, rule: "fear.width"}
+      UP: {apex: 1.61577, time: 0.833}
+      LP: {apex: 1.10923, time: 0.833}
+      CR: {apex: 1.0, time: 0.5}
     "ɛ":
-      ULH: {apex: 2.48102, time: 0.5, rule: "fear.opening"}
-      LLH: {apex: 4.4107, time: 0.5, rule: "fear.opening"}
-      JAW: {apex: 7.21911, time: 0.5}
-      LW: {apex: -2.70515, time: 0.5, rule: "fear.width"}
-      UP: {apex: 0.704983, time: 0.111}
-      LP: {apex: 0.636318, time: 0.111}
+      ULH: {apex: 6.111, time: 0.5, rule: "fear.opening"}
+      LLH: {apex: 10.864, time: 0.5, rule: "fear.opening"}
+      JAW: {apex: 18.0752, time: 0.5}
+      LW: {apex: 2.0988, time: 0.3, rule: "fear.width"}
+      UP: {apex: -0.406387, time: 0.3}
+      LP: {apex: -0.240406, time: 0.3}
       CR: {apex: 1.0, time: 0.5}
     "ɪ":
-      ULH: {apex: 1.92262, time: 0.5, rule: "fear.opening"}
-      LLH: {apex: 3.418, time: 0.5, rule: "fear.opening"}
-      JAW: {apex: 6.65921, time: 0.5}
-      LW: {apex: -2.4462, time: 0.643, rule: "fear.width"}
-      UP: {apex: 0.644041, time: 0.5}
-      LP: {apex: 0.594557, time: 0.5}
-      CR: {apex: 1.0, time: 0.5}
+      ULH: {apex: 5.47612, time: 0.533, rule: "fear.opening"}
+      LLH: {apex: 9.73532, time: 0.533, rule: "fear.opening"}
+      JAW: {apex: 16.7152, time: 0.533}
+      LW: {apex: 2.6256, time: 0.4, rule: "fear.width"}
+      UP: {apex: -0.87849, time: 0.667}
+      LP: {apex: -0.564156, time: 0.667}
+      CR: {apex: 1.0, time: 0.533}
   "ʝ":
     "a":
-      ULH: {apex: 2.54149, time: 0.5, rule: "fear.opening"}
-      LLH: {apex: 4.51821, time: 0.5, rule: "fear.opening"}
-      JAW: {apex: 7.92278, time: 0.5}
-      LW: {apex: -1.46918, time: 0.5, rule: "fear.width"}
-      UP: {apex: 1.47758, time: 0.45}
-      LP: {apex: 0.954907, time: 0.45}
+      ULH: {apex: 2.5882, time: 0.5, rule: "fear.opening"}
+      LLH: {apex: 4.60125, time: 0.5, rule: "fear.opening"}
+      JAW: {apex: 9.83405, time: 0.5}
+      LW: {apex: 1.95873, time: 0.417, rule: "fear.width"}
+      UP: {apex: -0.147387, time: 0.667}
+      LP: {apex: -0.050406, time: 0.667}
       CR: {apex: 1.0, time: 0.5}
     "e":
-      ULH: {apex: 2.52288, time: 0.5, rule: "fear.opening"}
-      LLH: {apex: 4.48513, time: 0.5, rule: "fear.opening"}
-      JAW: {apex: 8.32059, time: 0.5}
-      LW: {apex: -1.50761, time: 0.571, rule: "fear.width"}
-      UP: {apex: 1.26731, time: 0.571}
-      LP: {apex: 0.928074, time: 0.571}
+      ULH: {apex: 2.2499, time: 0.5, rule: "fear.opening"}
+      LLH: {apex: 3.99983, time: 0.5, rule: "fear.opening"}
+      JAW: {apex: 8.84042, time: 0.5}
+      LW: {apex: 2.29559, time: 0.3, rule: "fear.width"}
+      UP: {apex: -0.437895, time: 0.5}
+      LP: {apex: -0.281916, time: 0.5}
       CR: {apex: 1.0, time: 0.5}
     "i":
-      ULH: {apex: 2.50426, time: 0.5, rule: "fear.opening"}
-      LLH: {apex: 4.45203, time: 0.5, rule: "fear.opening"}
-      JAW: {apex: 8.71839, time: 0.5}
-      LW: {apex: -1.54604, time: 0.571, rule: "fear.width"}
-      UP: {apex: 1.05704, time: 0.571}
-      LP: {apex: 0.901241, time: 0.571}
+      ULH: {apex: 1.9116, time: 0.5, rule: "fear.opening"}
+      LLH: {apex: 3.39841, time: 0.5, rule: "fear.opening"}
+      JAW: {apex: 7.84679, time: 0.5}
+      LW: {apex: 2.63246, time: 0.3, rule: "fear.width"}
+      UP: {apex: -0.728403, time: 0.5}
+      LP: {apex: -0.513427, time: 0.5}
       CR: {apex: 1.0, time: 0.5}
     "o":
-      ULH: {apex: 2.61737, time: 0.5, rule: "fear.opening"}
-      LLH: {apex: 4.65309, time: 0.5, rule: "fear.opening"}
-      JAW: {apex: 7.03463, time: 0.5}
-      LW: {apex: -2.22289, time: 0.5, rule: "fear.width"}
-      UP: {apex: 1.93368, time: 0.5}
-      LP: {apex: 1.2117, time: 0.5}
-      CR: {apex: 1.0, time: 0.5}
+      ULH: {apex: 2.74907, time: 0.35, rule: "fear.opening"}
+      LLH: {apex: 4.88725, time: 0.35, rule: "fear.opening"}
+      JAW: {apex: 8.67538, time: 0.35}
+      LW: {apex: -0.57443, time: 0.7, rule: "fear.width"}
+      UP: {apex: 0.966497, time: 0.55}
+      LP: {apex: 0.609046, time: 0.55}
+      CR: {apex: 1.0, time: 0.4}
     "u":
-      ULH: {apex: 2.69323, time: 0.5, rule: "fear.opening"}
-      LLH: {apex: 4.78796, time: 0.5, rule: "fear.opening"}
-      JAW: {apex: 6.14648, time: 0.5}
-      LW: {apex: -2.9766, time: 0.5, rule: "fear.width"}
-      UP: {apex: 2.38979, time: 0.5}
-      LP: {apex: 1.4685, time: 0.5}
-      CR: {apex: 1.0, time: 0.5}
+      ULH: {apex: 2.90994, time: 0.412, rule: "fear.opening"}
+      LLH: {apex: 5.17323, time: 0.412, rule: "fear.opening"}
+      JAW: {apex: 5.91672, time: 0.412}
+      LW: {apex: -3.10758, time: 0.824, rule: "fear.width"}
+      UP: {apex: 2.08038, time: 0.647}
+      LP: {apex: 1.2685, time: 0.647}
+      CR: {apex: 1.0, time: 0.471}
     "ɛ":
-      ULH: {apex: 2.54149, time: 0.5, rule: "fear.opening"}
-      LLH: {apex: 4.51821, time: 0.5, rule: "fear.opening"}
-      JAW: {apex: 7.92278, time: 0.5}
-      LW: {apex: -1.46918, time: 0.5, rule: "fear.width"}
-      UP: {apex: 1.47758, time: 0.45}
-      LP: {apex: 0.954907, time: 0.45}
+      ULH: {apex: 2.5882, time: 0.5, rule: "fear.opening"}
+      LLH: {apex: 4.60125, time: 0.5, rule: "fear.opening"}
+      JAW: {apex: 9.83405, time: 0.5}
+      LW: {apex: 1.95873, time: 0.417, rule: "fear.width"}
+      UP: {apex: -0.147387, time: 0.667}
+      LP: {apex: -0.050406, time: 0.667}
       CR: {apex: 1.0, time: 0.5}
     "ɪ":
-      ULH: {apex: 2.52288, time: 0.5, rule: "fear.opening"}
-      LLH: {apex: 4.48513, time: 0.5, rule: "fear.opening"}
-      JAW: {apex: 8.32059, time: 0.5}
-      LW: {apex: -1.50761, time: 0.571, rule: "fear.width"}
-      UP: {apex: 1.26731, time: 0.571}
-      LP: {apex: 0.928074, time: 0.571}
+      ULH: {apex: 2.2499, time: 0.5, rule: "fear.opening"}
+      LLH: {apex: 3.99983, time: 0.5, rule: "fear.opening"}
+      JAW: {apex: 8.84042, time: 0.5}
+      LW: {apex: 2.29559, time: 0.3, rule: "fear.width"}
+      UP: {apex: -0.437895, time: 0.5}
+      LP: {apex: -0.281916, time: 0.5}
       CR: {apex: 1.0, time: 0.5}
   "β":
     "a":

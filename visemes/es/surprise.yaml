@@ -36,12 +36,12 @@ vowels:
       LP: {apex: -1.11368, middle: -1.2965, time: 0.26}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "j":
-      ULH: {apex: 8.82401, middle: 6.94116, time: 0.6, rule: "surprise.opening"}
-      LLH: {apex: 15.6871, middle: 12.3398, time: 0.6, rule: "surprise.opening"}
-      JAW: {apex: 26.7485, middle: 22.6397, time: 0.6, rule: "surprise.opening"}
-      LW: {apex: -2.728, middle: -2.9766, time: 0.32, rule: "surprise.width"}
-      UP: {apex: 0.258281, middle: 0.422103, time: 0.72}
-      LP: {apex: 0.136318, middle: 0.4035, time: 0.26}
+      ULH: {apex: 10.3136, middle: 9.0, time: 0.5, rule: "surprise.opening"}
+      LLH: {apex: 18.3354, middle: 16.0, time: 0.5, rule: "surprise.opening"}
+      JAW: {apex: 31.8706, middle: 28.6022, time: 0.5, rule: "surprise.opening"}
+      LW: {apex: 0.73906, middle: 0.9366, time: 0.4, rule: "surprise.width"}
+      UP: {apex: -0.262744, middle: -0.284897, time: 0.5}
+      LP: {apex: -0.104387, middle: -0.156501, time: 0.5}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "k":
       ULH: {apex: 10.3136, middle: 9.0, time: 0.5, rule: "surprise.opening"}
@@ -164,21 +164,21 @@ vowels:
       LP: {apex: -0.104387, middle: -0.156501, time: 0.5}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "ʎ":
-      ULH: {apex: 8.82401, middle: 6.94116, time: 0.6, rule: "surprise.opening"}
-      LLH: {apex: 15.6871, middle: 12.3398, time: 0.6, rule: "surprise.opening"}
-      JAW: {apex: 26.7485, middle: 22.6397, time: 0.6, rule: "surprise.opening"}
-      LW: {apex: -2.728, middle: -2.9766, time: 0.32, rule: "surprise.width"}
-      UP: {apex: 0.258281, middle: 0.422103, time: 0.72}
-      LP: {apex: 0.136318, middle: 0.4035, time: 0.26}
+      ULH: {apex: 10.908, middle: 9.972, time: 0.5, rule: "surprise.opening"}
+      LLH: {apex: 19.392, middle: 17.728, time: 0.5, rule: "surprise.opening"}
+      JAW: {apex: 32.9222, middle: 23.9942, time: 0.5, rule: "surprise.opening"}
+      LW: {apex: 1.00257, middle: 1.1184, time: 0.435, rule: "surprise.width"}
+      UP: {apex: -0.262744, middle: -0.284897, time: 0.457}
+      LP: {apex: -0.104387, middle: -0.156501, time: 0.457}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "ʝ":
-      ULH: {apex: 10.2909, middle: 8.892, time: 0.514, rule: "surprise.opening"}
-      LLH: {apex: 18.295, middle: 15.808, time: 0.514, rule: "surprise.opening"}
-      JAW: {apex: 30.4732, middle: 27.4502, time: 0.514, rule: "surprise.opening"}
-      LW: {apex: -1.6037, middle: -1.8516, time: 0.143, rule: "surprise.width"}
-      UP: {apex: 0.318218, middle: 0.0441035, time: 0.514}
-      LP: {apex: 0.218548, middle: 0.343498, time: 0.514}
-      CR: {apex: 1.0, middle: 0.8, time: 0.514}
+      ULH: {apex: 9.7474, middle: 8.172, time: 0.6, rule: "surprise.opening"}
+      LLH: {apex: 17.3287, middle: 14.528, time: 0.6, rule: "surprise.opening"}
+      JAW: {apex: 30.4589, middle: 25.9142, time: 0.6, rule: "surprise.opening"}
+      LW: {apex: 0.91257, middle: 1.0284, time: 0.3, rule: "surprise.width"}
+      UP: {apex: -0.402744, middle: -0.214897, time: 0.8}
+      LP: {apex: -0.154387, middle: -0.106501, time: 0.8}
+      CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "β":
       ULH: {apex: 8.82401, middle: 6.94116, time: 0.6, rule: "surprise.opening"}
       LLH: {apex: 15.6871, middle: 12.3398, time: 0.6, rule: "surprise.opening"}
@@ -221,13 +221,13 @@ vowels:
       LP: {apex: -1.05547, middle: -1.2765, time: 0.417}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "j":
-      ULH: {apex: 7.40306, middle: 5.12658, time: 0.583, rule: "surprise.opening"}
-      LLH: {apex: 13.161, middle: 9.11392, time: 0.583, rule: "surprise.opening"}
-      JAW: {apex: 22.7792, middle: 18.613, time: 0.583, rule: "surprise.opening"}
-      LW: {apex: -2.37794, middle: -2.5716, time: 0.25, rule: "surprise.width"}
-      UP: {apex: 0.212127, middle: 0.450101, time: 0.55}
-      LP: {apex: 0.269533, middle: 0.548498, time: 0.417}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 8.22017, middle: 7.488, time: 0.44, rule: "surprise.opening"}
+      LLH: {apex: 14.6136, middle: 13.312, time: 0.44, rule: "surprise.opening"}
+      JAW: {apex: 26.0275, middle: 24.0422, time: 0.44, rule: "surprise.opening"}
+      LW: {apex: 1.36973, middle: 1.5225, time: 0.32, rule: "surprise.width"}
+      UP: {apex: -0.656867, middle: -0.634897, time: 0.48}
+      LP: {apex: -0.39846, middle: -0.386502, time: 0.52}
+      CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "k":
       ULH: {apex: 8.22017, middle: 7.488, time: 0.44, rule: "surprise.opening"}
       LLH: {apex: 14.6136, middle: 13.312, time: 0.44, rule: "surprise.opening"}
@@ -349,20 +349,20 @@ vowels:
       LP: {apex: -0.39846, middle: -0.386502, time: 0.52}
       CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "ʎ":
-      ULH: {apex: 7.40306, middle: 5.12658, time: 0.583, rule: "surprise.opening"}
-      LLH: {apex: 13.161, middle: 9.11392, time: 0.583, rule: "surprise.opening"}
-      JAW: {apex: 22.7792, middle: 18.613, time: 0.583, rule: "surprise.opening"}
-      LW: {apex: -2.37794, middle: -2.5716, time: 0.25, rule: "surprise.width"}
-      UP: {apex: 0.212127, middle: 0.450101, time: 0.55}
-      LP: {apex: 0.269533, middle: 0.548498, time: 0.417}
+      ULH: {apex: 9.37892, middle: 8.226, time: 0.42, rule: "surprise.opening"}
+      LLH: {apex: 16.6736, middle: 14.624, time: 0.42, rule: "surprise.opening"}
+      JAW: {apex: 28.5528, middle: 22.1702, time: 0.42, rule: "surprise.opening"}
+      LW: {apex: 1.54649, middle: 1.6584, time: 0.36, rule: "surprise.width"}
+      UP: {apex: -0.656867, middle: -0.634897, time: 0.4}
+      LP: {apex: -0.39846, middle: -0.386502, time: 0.4}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "ʝ":
-      ULH: {apex: 8.6007, middle: 7.758, time: 0.429, rule: "surprise.opening"}
-      LLH: {apex: 15.2902, middle: 13.792, time: 0.429, rule: "surprise.opening"}
-      JAW: {apex: 26.7859, middle: 24.2342, time: 0.429, rule: "surprise.opening"}
-      LW: {apex: -1.59629, middle: -1.9641, time: 0.457, rule: "surprise.width"}
-      UP: {apex: 0.231714, middle: 0.194603, time: 0.486}
-      LP: {apex: 0.160811, middle: 0.363499, time: 0.371}
+      ULH: {apex: 8.03614, middle: 7.11, time: 0.429, rule: "surprise.opening"}
+      LLH: {apex: 14.2865, middle: 12.64, time: 0.429, rule: "surprise.opening"}
+      JAW: {apex: 25.4502, middle: 22.1222, time: 0.429, rule: "surprise.opening"}
+      LW: {apex: 0.81852, middle: 0.7809, time: 0.457, rule: "surprise.width"}
+      UP: {apex: -0.726867, middle: -0.599897, time: 0.486}
+      LP: {apex: -0.42346, middle: -0.361502, time: 0.371}
       CR: {apex: 1.0, middle: 0.8, time: 0.514}
     "β":
       ULH: {apex: 7.40306, middle: 5.12658, time: 0.583, rule: "surprise.opening"}
@@ -406,13 +406,13 @@ vowels:
       LP: {apex: -0.997252, middle: -1.2565, time: 0.417}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "j":
-      ULH: {apex: 5.98211, middle: 3.312, time: 0.583, rule: "surprise.opening"}
-      LLH: {apex: 10.6349, middle: 5.888, time: 0.583, rule: "surprise.opening"}
-      JAW: {apex: 18.81, middle: 14.5862, time: 0.583, rule: "surprise.opening"}
-      LW: {apex: -2.02788, middle: -2.1666, time: 0.25, rule: "surprise.width"}
-      UP: {apex: 0.165974, middle: 0.478099, time: 0.55}
-      LP: {apex: 0.402748, middle: 0.693497, time: 0.417}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 6.12671, middle: 5.976, time: 0.44, rule: "surprise.opening"}
+      LLH: {apex: 10.8919, middle: 10.624, time: 0.44, rule: "surprise.opening"}
+      JAW: {apex: 20.1846, middle: 19.4822, time: 0.44, rule: "surprise.opening"}
+      LW: {apex: 2.00041, middle: 2.1084, time: 0.32, rule: "surprise.width"}
+      UP: {apex: -1.05099, middle: -0.984897, time: 0.48}
+      LP: {apex: -0.692533, middle: -0.616503, time: 0.52}
+      CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "k":
       ULH: {apex: 6.12671, middle: 5.976, time: 0.44, rule: "surprise.opening"}
       LLH: {apex: 10.8919, middle: 10.624, time: 0.44, rule: "surprise.opening"}
@@ -534,20 +534,20 @@ vowels:
       LP: {apex: -0.692533, middle: -0.616503, time: 0.52}
       CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "ʎ":
-      ULH: {apex: 5.98211, middle: 3.312, time: 0.583, rule: "surprise.opening"}
-      LLH: {apex: 10.6349, middle: 5.888, time: 0.583, rule: "surprise.opening"}
-      JAW: {apex: 18.81, middle: 14.5862, time: 0.583, rule: "surprise.opening"}
-      LW: {apex: -2.02788, middle: -2.1666, time: 0.25, rule: "surprise.width"}
-      UP: {apex: 0.165974, middle: 0.478099, time: 0.55}
-      LP: {apex: 0.402748, middle: 0.693497, time: 0.417}
+      ULH: {apex: 7.84985, middle: 6.48, time: 0.42, rule: "surprise.opening"}
+      LLH: {apex: 13.9553, middle: 11.52, time: 0.42, rule: "surprise.opening"}
+      JAW: {apex: 24.1832, middle: 20.3462, time: 0.42, rule: "surprise.opening"}
+      LW: {apex: 2.09041, middle: 2.1984, time: 0.36, rule: "surprise.width"}
+      UP: {apex: -1.05099, middle: -0.984897, time: 0.4}
+      LP: {apex: -0.692533, middle: -0.616503, time: 0.4}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "ʝ":
-      ULH: {apex: 6.91046, middle: 6.624, time: 0.429, rule: "surprise.opening"}
-      LLH: {apex: 12.2852, middle: 11.776, time: 0.429, rule: "surprise.opening"}
-      JAW: {apex: 23.0988, middle: 21.0182, time: 0.429, rule: "surprise.opening"}
-      LW: {apex: -1.58887, middle: -2.0766, time: 0.457, rule: "surprise.width"}
-      UP: {apex: 0.14521, middle: 0.345103, time: 0.486}
-      LP: {apex: 0.103073, middle: 0.383499, time: 0.371}
+      ULH: {apex: 6.32489, middle: 6.048, time: 0.429, rule: "surprise.opening"}
+      LLH: {apex: 11.2442, middle: 10.752, time: 0.429, rule: "surprise.opening"}
+      JAW: {apex: 20.4415, middle: 18.3302, time: 0.429, rule: "surprise.opening"}
+      LW: {apex: 0.72447, middle: 0.5334, time: 0.457, rule: "surprise.width"}
+      UP: {apex: -1.05099, middle: -0.984897, time: 0.486}
+      LP: {apex: -0.692533, middle: -0.616503, time: 0.371}
       CR: {apex: 1.0, middle: 0.8, time: 0.514}
     "β":
       ULH: {apex: 5.98211, middle: 3.312, time: 0.583, rule: "surprise.opening"}
@@ -591,12 +591,12 @@ vowels:
       LP: {apex: -0.0747035, middle: -0.201502, time: 0.75}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "j":
-      ULH: {apex: 6.97237, middle: 5.59458, time: 0.2, rule: "surprise.opening"}
-      LLH: {apex: 12.3953, middle: 9.94592, time: 0.2, rule: "surprise.opening"}
-      JAW: {apex: 21.1254, middle: 17.413, time: 0.2, rule: "surprise.opening"}
-      LW: {apex: -3.41208, middle: -3.6066, time: 0.45, rule: "surprise.width"}
-      UP: {apex: 1.18208, middle: 1.3251, time: 0.8}
-      LP: {apex: 0.800296, middle: 0.973499, time: 0.75}
+      ULH: {apex: 7.70414, middle: 5.967, time: 0.5, rule: "surprise.opening"}
+      LLH: {apex: 13.6962, middle: 10.608, time: 0.5, rule: "surprise.opening"}
+      JAW: {apex: 24.1636, middle: 20.0582, time: 0.5, rule: "surprise.opening"}
+      LW: {apex: -1.49991, middle: -1.4385, time: 0.5, rule: "surprise.width"}
+      UP: {apex: 0.60237, middle: 0.534101, time: 0.625}
+      LP: {apex: 0.582055, middle: 0.5435, time: 0.8}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "k":
       ULH: {apex: 7.70414, middle: 5.967, time: 0.5, rule: "surprise.opening"}
@@ -719,21 +719,21 @@ vowels:
       LP: {apex: 0.582055, middle: 0.5435, time: 0.8}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "ʎ":
-      ULH: {apex: 6.97237, middle: 5.59458, time: 0.2, rule: "surprise.opening"}
-      LLH: {apex: 12.3953, middle: 9.94592, time: 0.2, rule: "surprise.opening"}
-      JAW: {apex: 21.1254, middle: 17.413, time: 0.2, rule: "surprise.opening"}
-      LW: {apex: -3.41208, middle: -3.6066, time: 0.45, rule: "surprise.width"}
-      UP: {apex: 1.18208, middle: 1.3251, time: 0.8}
-      LP: {apex: 0.800296, middle: 0.973499, time: 0.75}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 8.12998, middle: 7.434, time: 0.371, rule: "surprise.opening"}
+      LLH: {apex: 14.4533, middle: 13.216, time: 0.371, rule: "surprise.opening"}
+      JAW: {apex: 24.7666, middle: 18.7142, time: 0.286, rule: "surprise.opening"}
+      LW: {apex: -1.43152, middle: -1.4241, time: 0.486, rule: "surprise.width"}
+      UP: {apex: 0.632679, middle: 0.639102, time: 0.714}
+      LP: {apex: 0.457056, middle: 0.455997, time: 0.714}
+      CR: {apex: 1.0, middle: 0.8, time: 0.514}
     "ʝ":
-      ULH: {apex: 7.59546, middle: 6.1182, time: 0.588, rule: "surprise.opening"}
-      LLH: {apex: 13.503, middle: 10.8768, time: 0.588, rule: "surprise.opening"}
-      JAW: {apex: 22.8989, middle: 19.2422, time: 0.588, rule: "surprise.opening"}
-      LW: {apex: -2.42001, middle: -2.7291, time: 0.294, rule: "surprise.width"}
-      UP: {apex: 0.794333, middle: 1.1536, time: 0.235}
-      LP: {apex: 0.593874, middle: 0.803497, time: 0.441}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 6.99932, middle: 6.066, time: 0.455, rule: "surprise.opening"}
+      LLH: {apex: 12.4433, middle: 10.784, time: 0.455, rule: "surprise.opening"}
+      JAW: {apex: 20.9448, middle: 18.3062, time: 0.455, rule: "surprise.opening"}
+      LW: {apex: -1.50315, middle: -1.3791, time: 0.727, rule: "surprise.width"}
+      UP: {apex: 0.752394, middle: 0.884103, time: 0.606}
+      LP: {apex: 0.516331, middle: 0.555997, time: 0.667}
+      CR: {apex: 1.0, middle: 0.8, time: 0.515}
     "β":
       ULH: {apex: 6.97237, middle: 5.59458, time: 0.45, rule: "surprise.opening"}
       LLH: {apex: 12.3953, middle: 9.94592, time: 0.45, rule: "surprise.opening"}
@@ -776,12 +776,12 @@ vowels:
       LP: {apex: 0.964275, middle: 0.893498, time: 0.75}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "j":
-      ULH: {apex: 5.12074, middle: 4.248, time: 0.2, rule: "surprise.opening"}
-      LLH: {apex: 9.10354, middle: 7.552, time: 0.2, rule: "surprise.opening"}
-      JAW: {apex: 15.5023, middle: 12.1862, time: 0.2, rule: "surprise.opening"}
-      LW: {apex: -4.09615, middle: -4.2366, time: 0.45, rule: "surprise.width"}
-      UP: {apex: 2.10588, middle: 2.2281, time: 0.8}
-      LP: {apex: 1.46428, middle: 1.5435, time: 0.75}
+      ULH: {apex: 5.09466, middle: 2.934, time: 0.5, rule: "surprise.opening"}
+      LLH: {apex: 9.05717, middle: 5.216, time: 0.5, rule: "surprise.opening"}
+      JAW: {apex: 16.4566, middle: 11.5142, time: 0.5, rule: "surprise.opening"}
+      LW: {apex: -3.73887, middle: -3.8136, time: 0.5, rule: "surprise.width"}
+      UP: {apex: 1.46748, middle: 1.3531, time: 0.625}
+      LP: {apex: 1.2685, middle: 1.2435, time: 0.8}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "k":
       ULH: {apex: 5.09466, middle: 2.934, time: 0.5, rule: "surprise.opening"}
@@ -904,21 +904,21 @@ vowels:
       LP: {apex: 1.2685, middle: 1.2435, time: 0.8}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "ʎ":
-      ULH: {apex: 5.12074, middle: 4.248, time: 0.2, rule: "surprise.opening"}
-      LLH: {apex: 9.10354, middle: 7.552, time: 0.2, rule: "surprise.opening"}
-      JAW: {apex: 15.5023, middle: 12.1862, time: 0.2, rule: "surprise.opening"}
-      LW: {apex: -4.09615, middle: -4.2366, time: 0.45, rule: "surprise.width"}
-      UP: {apex: 2.10588, middle: 2.2281, time: 0.8}
-      LP: {apex: 1.46428, middle: 1.5435, time: 0.75}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 5.35194, middle: 4.896, time: 0.371, rule: "surprise.opening"}
+      LLH: {apex: 9.51456, middle: 8.704, time: 0.371, rule: "surprise.opening"}
+      JAW: {apex: 16.6108, middle: 13.4342, time: 0.286, rule: "surprise.opening"}
+      LW: {apex: -3.86561, middle: -3.9666, time: 0.486, rule: "surprise.width"}
+      UP: {apex: 1.5281, middle: 1.5631, time: 0.714}
+      LP: {apex: 1.0185, middle: 1.0685, time: 0.714}
+      CR: {apex: 1.0, middle: 0.8, time: 0.514}
     "ʝ":
-      ULH: {apex: 4.89997, middle: 3.3444, time: 0.588, rule: "surprise.opening"}
-      LLH: {apex: 8.71105, middle: 5.9456, time: 0.588, rule: "surprise.opening"}
-      JAW: {apex: 15.3247, middle: 11.0342, time: 0.588, rule: "surprise.opening"}
-      LW: {apex: -3.23632, middle: -3.6066, time: 0.294, rule: "surprise.width"}
-      UP: {apex: 1.27045, middle: 2.2631, time: 0.235}
-      LP: {apex: 0.9692, middle: 1.2635, time: 0.441}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 4.25124, middle: 3.96, time: 0.455, rule: "surprise.opening"}
+      LLH: {apex: 7.55777, middle: 7.04, time: 0.455, rule: "surprise.opening"}
+      JAW: {apex: 11.4308, middle: 10.6982, time: 0.455, rule: "surprise.opening"}
+      LW: {apex: -3.91887, middle: -3.7866, time: 0.727, rule: "surprise.width"}
+      UP: {apex: 1.90753, middle: 1.9831, time: 0.606}
+      LP: {apex: 1.18705, middle: 1.2185, time: 0.667}
+      CR: {apex: 1.0, middle: 0.8, time: 0.515}
     "β":
       ULH: {apex: 5.12074, middle: 4.248, time: 0.45, rule: "surprise.opening"}
       LLH: {apex: 9.10354, middle: 7.552, time: 0.45, rule: "surprise.opening"}
@@ -961,13 +961,13 @@ vowels:
       LP: {apex: -1.05547, middle: -1.2765, time: 0.417}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "j":
-      ULH: {apex: 7.40306, middle: 5.12658, time: 0.583, rule: "surprise.opening"}
-      LLH: {apex: 13.161, middle: 9.11392, time: 0.583, rule: "surprise.opening"}
-      JAW: {apex: 22.7792, middle: 18.613, time: 0.583, rule: "surprise.opening"}
-      LW: {apex: -2.37794, middle: -2.5716, time: 0.25, rule: "surprise.width"}
-      UP: {apex: 0.212127, middle: 0.450101, time: 0.55}
-      LP: {apex: 0.269533, middle: 0.548498, time: 0.417}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 8.22017, middle: 7.488, time: 0.44, rule: "surprise.opening"}
+      LLH: {apex: 14.6136, middle: 13.312, time: 0.44, rule: "surprise.opening"}
+      JAW: {apex: 26.0275, middle: 24.0422, time: 0.44, rule: "surprise.opening"}
+      LW: {apex: 1.36973, middle: 1.5225, time: 0.32, rule: "surprise.width"}
+      UP: {apex: -0.656867, middle: -0.634897, time: 0.48}
+      LP: {apex: -0.39846, middle: -0.386502, time: 0.52}
+      CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "k":
       ULH: {apex: 8.22017, middle: 7.488, time: 0.44, rule: "surprise.opening"}
       LLH: {apex: 14.6136, middle: 13.312, time: 0.44, rule: "surprise.opening"}
@@ -1089,20 +1089,20 @@ vowels:
       LP: {apex: -0.39846, middle: -0.386502, time: 0.52}
       CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "ʎ":
-      ULH: {apex: 7.40306, middle: 5.12658, time: 0.583, rule: "surprise.opening"}
-      LLH: {apex: 13.161, middle: 9.11392, time: 0.583, rule: "surprise.opening"}
-      JAW: {apex: 22.7792, middle: 18.613, time: 0.583, rule: "surprise.opening"}
-      LW: {apex: -2.37794, middle: -2.5716, time: 0.25, rule: "surprise.width"}
-      UP: {apex: 0.212127, middle: 0.450101, time: 0.55}
-      LP: {apex: 0.269533, middle: 0.548498, time: 0.417}
+      ULH: {apex: 9.37892, middle: 8.226, time: 0.42, rule: "surprise.opening"}
+      LLH: {apex: 16.6736, middle: 14.624, time: 0.42, rule: "surprise.opening"}
+      JAW: {apex: 28.5528, middle: 22.1702, time: 0.42, rule: "surprise.opening"}
+      LW: {apex: 1.54649, middle: 1.6584, time: 0.36, rule: "surprise.width"}
+      UP: {apex: -0.656867, middle: -0.634897, time: 0.4}
+      LP: {apex: -0.39846, middle: -0.386502, time: 0.4}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "ʝ":
-      ULH: {apex: 8.6007, middle: 7.758, time: 0.429, rule: "surprise.opening"}
-      LLH: {apex: 15.2902, middle: 13.792, time: 0.429, rule: "surprise.opening"}
-      JAW: {apex: 26.7859, middle: 24.2342, time: 0.429, rule: "surprise.opening"}
-      LW: {apex: -1.59629, middle: -1.9641, time: 0.457, rule: "surprise.width"}
-      UP: {apex: 0.231714, middle: 0.194603, time: 0.486}
-      LP: {apex: 0.160811, middle: 0.363499, time: 0.371}
+      ULH: {apex: 8.03614, middle: 7.11, time: 0.429, rule: "surprise.opening"}
+      LLH: {apex: 14.2865, middle: 12.64, time: 0.429, rule: "surprise.opening"}
+      JAW: {apex: 25.4502, middle: 22.1222, time: 0.429, rule: "surprise.opening"}
+      LW: {apex: 0.81852, middle: 0.7809, time: 0.457, rule: "surprise.width"}
+      UP: {apex: -0.726867, middle: -0.599897, time: 0.486}
+      LP: {apex: -0.42346, middle: -0.361502, time: 0.371}
       CR: {apex: 1.0, middle: 0.8, time: 0.514}
     "β":
       ULH: {apex: 7.40306, middle: 5.12658, time: 0.583, rule: "surprise.opening"}
@@ -1146,13 +1146,13 @@ vowels:
       LP: {apex: -1.05547, middle: -1.2765, time: 0.417}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "j":
-      ULH: {apex: 7.40306, middle: 5.12658, time: 0.583, rule: "surprise.opening"}
-      LLH: {apex: 13.161, middle: 9.11392, time: 0.583, rule: "surprise.opening"}
-      JAW: {apex: 22.7792, middle: 18.613, time: 0.583, rule: "surprise.opening"}
-      LW: {apex: -2.37794, middle: -2.5716, time: 0.25, rule: "surprise.width"}
-      UP: {apex: 0.212127, middle: 0.450101, time: 0.55}
-      LP: {apex: 0.269533, middle: 0.548498, time: 0.417}
-      CR: {apex: 1.0, middle: 0.8, time: 0.5}
+      ULH: {apex: 8.22017, middle: 7.488, time: 0.44, rule: "surprise.opening"}
+      LLH: {apex: 14.6136, middle: 13.312, time: 0.44, rule: "surprise.opening"}
+      JAW: {apex: 26.0275, middle: 24.0422, time: 0.44, rule: "surprise.opening"}
+      LW: {apex: 1.36973, middle: 1.5225, time: 0.32, rule: "surprise.width"}
+      UP: {apex: -0.656867, middle: -0.634897, time: 0.48}
+      LP: {apex: -0.39846, middle: -0.386502, time: 0.52}
+      CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "k":
       ULH: {apex: 8.22017, middle: 7.488, time: 0.44, rule: "surprise.opening"}
       LLH: {apex: 14.6136, middle: 13.312, time: 0.44, rule: "surprise.opening"}
@@ -1274,20 +1274,20 @@ vowels:
       LP: {apex: -0.39846, middle: -0.386502, time: 0.52}
       CR: {apex: 1.0, middle: 0.8, time: 0.52}
     "ʎ":
-      ULH: {apex: 7.40306, middle: 5.12658, time: 0.583, rule: "surprise.opening"}
-      LLH: {apex: 13.161, middle: 9.11392, time: 0.583, rule: "surprise.opening"}
-      JAW: {apex: 22.7792, middle: 18.613, time: 0.583, rule: "surprise.opening"}
-      LW: {apex: -2.37794, middle: -2.5716, time: 0.25, rule: "surprise.width"}
-      UP: {apex: 0.212127, middle: 0.450101, time: 0.55}
-      LP: {apex: 0.269533, middle: 0.548498, time: 0.417}
+      ULH: {apex: 9.37892, middle: 8.226, time: 0.42, rule: "surprise.opening"}
+      LLH: {apex: 16.6736, middle: 14.624, time: 0.42, rule: "surprise.opening"}
+      JAW: {apex: 28.5528, middle: 22.1702, time: 0.42, rule: "surprise.opening"}
+      LW: {apex: 1.54649, middle: 1.6584, time: 0.36, rule: "surprise.width"}
+      UP: {apex: -0.656867, middle: -0.634897, time: 0.4}
+      LP: {apex: -0.39846, middle: -0.386502, time: 0.4}
       CR: {apex: 1.0, middle: 0.8, time: 0.5}
     "ʝ":
-      ULH: {apex: 8.6007, middle: 7.758, time: 0.429, rule: "surprise.opening"}
-      LLH: {apex: 15.2902, middle: 13.792, time: 0.429, rule: "surprise.opening"}
-      JAW: {apex: 26.7859, middle: 24.2342, time: 0.429, rule: "surprise.opening"}
-      LW: {apex: -1.59629, middle: -1.9641, time: 0.457, rule: "surprise.width"}
-      UP: {apex: 0.231714, middle: 0.194603, time: 0.486}
-      LP: {apex: 0.160811, middle: 0.363499, time: 0.371}
+      ULH: {apex: 8.03614, middle: 7.11, time: 0.429, rule: "surprise.opening"}
+      LLH: {apex: 14.2865, middle: 12.64, time: 0.429, rule: "surprise.opening"}
+      JAW: {apex: 25.4502, middle: 22.1222, time: 0.429, rule: "surprise.opening"}
+      LW: {apex: 0.81852, middle: 0.7809, time: 0.457, rule: "surprise.width"}
+      UP: {apex: -0.726867, middle: -0.599897, time: 0.486}
+      LP: {apex: -0.42346, middle: -0.361502, time: 0.371}
       CR: {apex: 1.0, middle: 0.8, time: 0.514}
     "β":
       ULH: {apex: 7.40306, middle: 5.12658, time: 0.583, rule: "surprise.opening"}
@@ -1479,60 +1479,60 @@ consonants:
       CR: {apex: 1.0, time: 0.5}
   "j":
     "a":
-      ULH: {apex: 2.83546, time: 0.5, rule: "surprise.opening"}
-      LLH: {apex: 5.0408, time: 0.5, rule: "surprise.opening"}
-      JAW: {apex: 8.66293, time: 0.5, rule: "surprise.opening"}
-      LW: {apex: -3.60515, time: 0.5, rule: "surprise.width"}
-      UP: {apex: 0.704983, time: 0.111}
-      LP: {apex: 0.636318, time: 0.111}
+      ULH: {apex: 4.58316, time: 0.5, rule: "surprise.opening"}
+      LLH: {apex: 8.14784, time: 0.5, rule: "surprise.opening"}
+      JAW: {apex: 16.2703, time: 0.5, rule: "surprise.opening"}
+      LW: {apex: 1.0188, time: 0.5, rule: "surprise.width"}
+      UP: {apex: -0.406387, time: 0.375}
+      LP: {apex: -0.240406, time: 0.375}
       CR: {apex: 1.0, time: 0.5}
     "e":
-      ULH: {apex: 2.19728, time: 0.5, rule: "surprise.opening"}
-      LLH: {apex: 3.90629, time: 0.5, rule: "surprise.opening"}
-      JAW: {apex: 7.99105, time: 0.5, rule: "surprise.opening"}
-      LW: {apex: -3.3462, time: 0.643, rule: "surprise.width"}
-      UP: {apex: 0.644041, time: 0.5}
-      LP: {apex: 0.594557, time: 0.5}
+      ULH: {apex: 4.38278, time: 0.6, rule: "surprise.opening"}
+      LLH: {apex: 7.79161, time: 0.6, rule: "surprise.opening"}
+      JAW: {apex: 15.6496, time: 0.6, rule: "surprise.opening"}
+      LW: {apex: 1.5906, time: 0.7, rule: "surprise.width"}
+      UP: {apex: -0.87849, time: 0.7}
+      LP: {apex: -0.564156, time: 0.7}
       CR: {apex: 1.0, time: 0.5}
     "i":
-      ULH: {apex: 1.55912, time: 0.5, rule: "surprise.opening"}
-      LLH: {apex: 2.77178, time: 0.5, rule: "surprise.opening"}
-      JAW: {apex: 7.31917, time: 0.5, rule: "surprise.opening"}
-      LW: {apex: -3.08724, time: 0.643, rule: "surprise.width"}
-      UP: {apex: 0.5831, time: 0.5}
-      LP: {apex: 0.552796, time: 0.5}
+      ULH: {apex: 4.1824, time: 0.6, rule: "surprise.opening"}
+      LLH: {apex: 7.43538, time: 0.6, rule: "surprise.opening"}
+      JAW: {apex: 15.0289, time: 0.6, rule: "surprise.opening"}
+      LW: {apex: 2.1624, time: 0.7, rule: "surprise.width"}
+      UP: {apex: -1.35059, time: 0.7}
+      LP: {apex: -0.887905, time: 0.7}
       CR: {apex: 1.0, time: 0.5}
     "o":
-      ULH: {apex: 2.21792, time: 0.533, rule: "surprise.opening"}
-      LLH: {apex: 3.94296, time: 0.533, rule: "surprise.opening"}
-      JAW: {apex: 7.93202, time: 0.533, rule: "surprise.opening"}
-      LW: {apex: -4.02057, time: 0.733, rule: "surprise.width"}
-      UP: {apex: 1.48709, time: 0.667}
-      LP: {apex: 1.07853, time: 0.867}
+      ULH: {apex: 3.82036, time: 0.533, rule: "surprise.opening"}
+      LLH: {apex: 6.79176, time: 0.533, rule: "surprise.opening"}
+      JAW: {apex: 12.8173, time: 0.533, rule: "surprise.opening"}
+      LW: {apex: -1.46092, time: 0.267, rule: "surprise.width"}
+      UP: {apex: 0.394689, time: 0.8}
+      LP: {apex: 0.379409, time: 0.8}
       CR: {apex: 1.0, time: 0.533}
     "u":
-      ULH: {apex: 1.60038, time: 0.533, rule: "surprise.opening"}
-      LLH: {apex: 2.84513, time: 0.533, rule: "surprise.opening"}
-      JAW: {apex: 7.20112, time: 0.533, rule: "surprise.opening"}
-      LW: {apex: -4.43599, time: 0.733, rule: "surprise.width"}
-      UP: {apex: 2.26921, time: 0.667}
-      LP: {apex: 1.52074, time: 0.867}
+      ULH: {apex: 3.05756, time: 0.533, rule: "surprise.opening"}
+      LLH: {apex: 5.43566, time: 0.533, rule: "surprise.opening"}
+      JAW: {apex: 9.36437, time: 0.533, rule: "surprise.opening"}
+      LW: {apex: -3.94063, time: 0.267, rule: "surprise.width"}
+      UP: {apex: 1.19577, time: 0.8}
+      LP: {apex: 0.999225, time: 0.8}
       CR: {apex: 1.0, time: 0.533}
     "ɛ":
-      ULH: {apex: 2.83546, time: 0.5, rule: "surprise.opening"}
-      LLH: {apex: 5.0408, time: 0.5, rule: "surprise.opening"}
-      JAW: {apex: 8.66293, time: 0.5, rule: "surprise.opening"}
-      LW: {apex: -3.60515, time: 0.5, rule: "surprise.width"}
-      UP: {apex: 0.704983, time: 0.111}
-      LP: {apex: 0.636318, time: 0.111}
+      ULH: {apex: 4.58316, time: 0.5, rule: "surprise.opening"}
+      LLH: {apex: 8.14784, time: 0.5, rule: "surprise.opening"}
+      JAW: {apex: 16.2703, time: 0.5, rule: "surprise.opening"}
+      LW: {apex: 1.0188, time: 0.5, rule: "surprise.width"}
+      UP: {apex: -0.406387, time: 0.375}
+      LP: {apex: -0.240406, time: 0.375}
       CR: {apex: 1.0, time: 0.5}
     "ɪ":
-      ULH: {apex: 2.19728, time: 0.5, rule: "surprise.opening"}
-      LLH: {apex: 3.90629, time: 0.5, rule: "surprise.opening"}
-      JAW: {apex: 7.99105, time: 0.5, rule: "surprise.opening"}
-      LW: {apex: -3.3462, time: 0.643, rule: "surprise.width"}
-      UP: {apex: 0.644041, time: 0.5}
-      LP: {apex: 0.594557, time: 0.5}
+      ULH: {apex: 4.38278, time: 0.6, rule: "surprise.opening"}
+      LLH: {apex: 7.79161, time: 0.6, rule: "surprise.opening"}
+      JAW: {apex: 15.6496, time: 0.6, rule: "surprise.opening"}
+      LW: {apex: 1.5906, time: 0.7, rule: "surprise.width"}
+      UP: {apex: -0.87849, time: 0.7}
+      LP: {apex: -0.564156, time: 0.7}
       CR: {apex: 1.0, time: 0.5}
   "k":
     "a":
@@ -2334,117 +2334,117 @@ consonants:
       CR: {apex: 1.0, time: 0.625}
   "ʎ":
     "a":
-      ULH: {apex: 2.83546, time: 0.5, rule: "surprise.opening"}
-      LLH: {apex: 5.0408, time: 0.5, rule: "surprise.opening"}
-      JAW: {apex: 8.66293, time: 0.5, rule: "surprise.opening"}
-      LW: {apex: -3.60515, time: 0.5, rule: "surprise.width"}
-      UP: {apex: 0.704983, time: 0.111}
-      LP: {apex: 0.636318, time: 0.111}
+      ULH: {apex: 6.984, time: 0.5, rule: "surprise.opening"}
+      LLH: {apex: 12.416, time: 0.5, rule: "surprise.opening"}
+      JAW: {apex: 21.6902, time: 0.5, rule: "surprise.opening"}
+      LW: {apex: 1.1988, time: 0.3, rule: "surprise.width"}
+      UP: {apex: -0.406387, time: 0.3}
+      LP: {apex: -0.240406, time: 0.3}
       CR: {apex: 1.0, time: 0.5}
     "e":
-      ULH: {apex: 2.19728, time: 0.5, rule: "surprise.opening"}
-      LLH: {apex: 3.90629, time: 0.5, rule: "surprise.opening"}
-      JAW: {apex: 7.99105, time: 0.5, rule: "surprise.opening"}
-      LW: {apex: -3.3462, time: 0.643, rule: "surprise.width"}
-      UP: {apex: 0.644041, time: 0.5}
-      LP: {apex: 0.594557, time: 0.5}
-      CR: {apex: 1.0, time: 0.5}
+      ULH: {apex: 6.25842, time: 0.533, rule: "surprise.opening"}
+      LLH: {apex: 11.1261, time: 0.533, rule: "surprise.opening"}
+      JAW: {apex: 20.0582, time: 0.533, rule: "surprise.opening"}
+      LW: {apex: 1.7256, time: 0.4, rule: "surprise.width"}
+      UP: {apex: -0.87849, time: 0.667}
+      LP: {apex: -0.564156, time: 0.667}
+      CR: {apex: 1.0, time: 0.533}
     "i":
-      ULH: {apex: 1.55912, time: 0.5, rule: "surprise.opening"}
-      LLH: {apex: 2.77178, time: 0.5, rule: "surprise.opening"}
-      JAW: {apex: 7.31917, time: 0.5, rule: "surprise.opening"}
-      LW: {apex: -3.08724, time: 0.643, rule: "surprise.width"}
-      UP: {apex: 0.5831, time: 0.5}
-      LP: {apex: 0.552796, time: 0.5}
-      CR: {apex: 1.0, time: 0.5}
+      ULH: {apex: 5.53284, time: 0.533, rule: "surprise.opening"}
+      LLH: {apex: 9.83616, time: 0.533, rule: "surprise.opening"}
+      JAW: {apex: 18.4262, time: 0.533, rule: "surprise.opening"}
+      LW: {apex: 2.2524, time: 0.4, rule: "surprise.width"}
+      UP: {apex: -1.35059, time: 0.667}
+      LP: {apex: -0.887905, time: 0.667}
+      CR: {apex: 1.0, time: 0.533}
     "o":
-      ULH: {apex: 2.21792, time: 0.533, rule: "surprise.opening"}
-      LLH: {apex: 3.94296, time: 0.533, rule: "surprise.opening"}
-      JAW: {apex: 7.93202, time: 0.533, rule: "surprise.opening"}
-      LW: {apex: -4.02057, time: 0.733, rule: "surprise.width"}
-      UP: {apex: 1.48709, time: 0.667}
-      LP: {apex: 1.07853, time: 0.867}
-      CR: {apex: 1.0, time: 0.533}
+      ULH: {apex: 5.75299, time: 0.556, rule: "surprise.opening"}
+      LLH: {apex: 10.2276, time: 0.556, rule: "surprise.opening"}
+      JAW: {apex: 18.1862, time: 0.556, rule: "surprise.opening"}
+      LW: {apex: -1.41592, time: 0.556, rule: "surprise.width"}
+      UP: {apex: 0.604689, time: 0.833}
+      LP: {apex: 0.43441, time: 0.833}
+      CR: {apex: 1.0, time: 0.5}
     "u":
-      ULH: {apex: 1.60038, time: 0.533, rule: "surprise.opening"}
-      LLH: {apex: 2.84513, time: 0.533, rule: "surprise.opening"}
-      JAW: {apex: 7.20112, time: 0.533, rule: "surprise.opening"}
-      LW: {apex: -4.43599, time: 0.733, rule: "surprise.width"}
-      UP: {apex: 2.26921, time: 0.667}
-      LP: {apex: 1.52074, time: 0.867}
-      CR: {apex: 1.0, time: 0.533}
+      ULH: {apex: 4.522, time: 0.556, rule: "surprise.opening"}
+      LLH: {apex: 8.0391, time: 0.556, rule: "surprise.opening"}
+      JAW: {apex: 14.6822, time: 0.556, rule: "surprise.opening"}
+      LW: {apex: -4.03063, time: 0.556, rule: "surprise.width"}
+      UP: {apex: 1.61577, time: 0.833}
+      LP: {apex: 1.10923, time: 0.833}
+      CR: {apex: 1.0, time: 0.5}
     "ɛ":
-      ULH: {apex: 2.83546, time: 0.5, rule: "surprise.opening"}
-      LLH: {apex: 5.0408, time: 0.5, rule: "surprise.opening"}
-      JAW: {apex: 8.66293, time: 0.5, rule: "surprise.opening"}
-      LW: {apex: -3.60515, time: 0.5, rule: "surprise.width"}
-      UP: {apex: 0.704983, time: 0.111}
-      LP: {apex: 0.636318, time: 0.111}
+      ULH: {apex: 6.984, time: 0.5, rule: "surprise.opening"}
+      LLH: {apex: 12.416, time: 0.5, rule: "surprise.opening"}
+      JAW: {apex: 21.6902, time: 0.5, rule: "surprise.opening"}
+      LW: {apex: 1.1988, time: 0.3, rule: "surprise.width"}
+      UP: {apex: -0.406387, time: 0.3}
+      LP: {apex: -0.240406, time: 0.3}
       CR: {apex: 1.0, time: 0.5}
     "ɪ":
-      ULH: {apex: 2.19728, time: 0.5, rule: "surprise.opening"}
-      LLH: {apex: 3.90629, time: 0.5, rule: "surprise.opening"}
-      JAW: {apex: 7.99105, time: 0.5, rule: "surprise.opening"}
-      LW: {apex: -3.3462, time: 0.643, rule: "surprise.width"}
-      UP: {apex: 0.644041, time: 0.5}
-      LP: {apex: 0.594557, time: 0.5}
-      CR: {apex: 1.0, time: 0.5}
+      ULH: {apex: 6.25842, time: 0.533, rule: "surprise.opening"}
+      LLH: {apex: 11.1261, time: 0.533, rule: "surprise.opening"}
+      JAW: {apex: 20.0582, time: 0.533, rule: "surprise.opening"}
+      LW: {apex: 1.7256, time: 0.4, rule: "surprise.width"}
+      UP: {apex: -0.87849, time: 0.667}
+      LP: {apex: -0.564156, time: 0.667}
+      CR: {apex: 1.0, time: 0.533}
   "ʝ":
     "a":
-      ULH: {apex: 2.90456, time: 0.5, rule: "surprise.opening"}
-      LLH: {apex: 5.16367, time: 0.5, rule: "surprise.opening"}
-      JAW: {apex: 9.50734, time: 0.5, rule: "surprise.opening"}
-      LW: {apex: -2.36918, time: 0.5, rule: "surprise.width"}
-      UP: {apex: 1.47758, time: 0.45}
-      LP: {apex: 0.954907, time: 0.45}
+      ULH: {apex: 2.95794, time: 0.5, rule: "surprise.opening"}
+      LLH: {apex: 5.25857, time: 0.5, rule: "surprise.opening"}
+      JAW: {apex: 11.8009, time: 0.5, rule: "surprise.opening"}
+      LW: {apex: 1.05873, time: 0.417, rule: "surprise.width"}
+      UP: {apex: -0.147387, time: 0.667}
+      LP: {apex: -0.050406, time: 0.667}
       CR: {apex: 1.0, time: 0.5}
     "e":
-      ULH: {apex: 2.88329, time: 0.5, rule: "surprise.opening"}
-      LLH: {apex: 5.12586, time: 0.5, rule: "surprise.opening"}
-      JAW: {apex: 9.98471, time: 0.5, rule: "surprise.opening"}
-      LW: {apex: -2.40761, time: 0.571, rule: "surprise.width"}
-      UP: {apex: 1.26731, time: 0.571}
-      LP: {apex: 0.928074, time: 0.571}
+      ULH: {apex: 2.57131, time: 0.5, rule: "surprise.opening"}
+      LLH: {apex: 4.57123, time: 0.5, rule: "surprise.opening"}
+      JAW: {apex: 10.6085, time: 0.5, rule: "surprise.opening"}
+      LW: {apex: 1.39559, time: 0.3, rule: "surprise.width"}
+      UP: {apex: -0.437895, time: 0.5}
+      LP: {apex: -0.281916, time: 0.5}
       CR: {apex: 1.0, time: 0.5}
     "i":
-      ULH: {apex: 2.86201, time: 0.5, rule: "surprise.opening"}
-      LLH: {apex: 5.08804, time: 0.5, rule: "surprise.opening"}
-      JAW: {apex: 10.4621, time: 0.5, rule: "surprise.opening"}
-      LW: {apex: -2.44604, time: 0.571, rule: "surprise.width"}
-      UP: {apex: 1.05704, time: 0.571}
-      LP: {apex: 0.901241, time: 0.571}
+      ULH: {apex: 2.18468, time: 0.5, rule: "surprise.opening"}
+      LLH: {apex: 3.8839, time: 0.5, rule: "surprise.opening"}
+      JAW: {apex: 9.41615, time: 0.5, rule: "surprise.opening"}
+      LW: {apex: 1.73246, time: 0.3, rule: "surprise.width"}
+      UP: {apex: -0.728403, time: 0.5}
+      LP: {apex: -0.513427, time: 0.5}
       CR: {apex: 1.0, time: 0.5}
     "o":
-      ULH: {apex: 2.99128, time: 0.5, rule: "surprise.opening"}
-      LLH: {apex: 5.31781, time: 0.5, rule: "surprise.opening"}
-      JAW: {apex: 8.44156, time: 0.5, rule: "surprise.opening"}
-      LW: {apex: -3.12289, time: 0.5, rule: "surprise.width"}
-      UP: {apex: 1.93368, time: 0.5}
-      LP: {apex: 1.2117, time: 0.5}
-      CR: {apex: 1.0, time: 0.5}
+      ULH: {apex: 3.14179, time: 0.35, rule: "surprise.opening"}
+      LLH: {apex: 5.58542, time: 0.35, rule: "surprise.opening"}
+      JAW: {apex: 10.4105, time: 0.35, rule: "surprise.opening"}
+      LW: {apex: -1.47443, time: 0.7, rule: "surprise.width"}
+      UP: {apex: 0.966497, time: 0.55}
+      LP: {apex: 0.609046, time: 0.55}
+      CR: {apex: 1.0, time: 0.4}
     "u":
-      ULH: {apex: 3.07798, time: 0.5, rule: "surprise.opening"}
-      LLH: {apex: 5.47195, time: 0.5, rule: "surprise.opening"}
-      JAW: {apex: 7.37578, time: 0.5, rule: "surprise.opening"}
-      LW: {apex: -3.8766, time: 0.5, rule: "surprise.width"}
-      UP: {apex: 2.38979, time: 0.5}
-      LP: {apex: 1.4685, time: 0.5}
-      CR: {apex: 1.0, time: 0.5}
+      ULH: {apex: 3.32564, time: 0.412, rule: "surprise.opening"}
+      LLH: {apex: 5.91227, time: 0.412, rule: "surprise.opening"}
+      JAW: {apex: 7.10006, time: 0.412, rule: "surprise.opening"}
+      LW: {apex: -4.00758, time: 0.824, rule: "surprise.width"}
+      UP: {apex: 2.08038, time: 0.647}
+      LP: {apex: 1.2685, time: 0.647}
+      CR: {apex: 1.0, time: 0.471}
     "ɛ":
-      ULH: {apex: 2.90456, time: 0.5, rule: "surprise.opening"}
-      LLH: {apex: 5.16367, time: 0.5, rule: "surprise.opening"}
-      JAW: {apex: 9.50734, time: 0.5, rule: "surprise.opening"}
-      LW: {apex: -2.36918, time: 0.5, rule: "surprise.width"}
-      UP: {apex: 1.47758, time: 0.45}
-      LP: {apex: 0.954907, time: 0.45}
+      ULH: {apex: 2.95794, time: 0.5, rule: "surprise.opening"}
+      LLH: {apex: 5.25857, time: 0.5, rule: "surprise.opening"}
+      JAW: {apex: 11.8009, time: 0.5, rule: "surprise.opening"}
+      LW: {apex: 1.05873, time: 0.417, rule: "surprise.width"}
+      UP: {apex: -0.147387, time: 0.667}
+      LP: {apex: -0.050406, time: 0.667}
       CR: {apex: 1.0, time: 0.5}
     "ɪ":
-      ULH: {apex: 2.88329, time: 0.5, rule: "surprise.opening"}
-      LLH: {apex: 5.12586, time: 0.5, rule: "surprise.opening"}
-      JAW: {apex: 9.98471, time: 0.5, rule: "surprise.opening"}
-      LW: {apex: -2.40761, time: 0.571, rule: "surprise.width"}
-      UP: {apex: 1.26731, time: 0.571}
-      LP: {apex: 0.928074, time: 0.571}
+      ULH: {apex: 2.57131, time: 0.5, rule: "surprise.opening"}
+      LLH: {apex: 4.57123, time: 0.5, rule: "surprise.opening"}
+      JAW: {apex: 10.6085, time: 0.5, rule: "surprise.opening"}
+      LW: {apex: 1.39559, time: 0.3, rule: "surprise.width"}
+      UP: {apex: -0.437895, time: 0.5}
+      LP: {apex: -0.281916, time: 0.5}
       CR: {apex: 1.0, time: 0.5}
   "β":
     "a":

@@ -221,12 +221,19 @@ def _language_files(root, source, lang, voice, name, vowels, cons, composite, ta
             vlines.append(f'  "{v}": {{source: "{s}", note: "nearest features: height {f["height"]}, backness '
                           f'{f["backness"]}, {"rounded" if f["rounded"] else "unrounded"}"}}')
         ctx[v] = nearest(f, vctx, _vowel_distance)          # as a context: a vowel the consonants were measured in
+    rounded = set(measured["rounded_consonants"])
+    spread_c = {s: f for s, f in src_c.items() if s not in rounded} or src_c
+    spread_ctx = {s: f for s, f in cctx.items() if s not in rounded} or cctx
     for c in cons:
         f = C[c]
-        s = nearest(f, src_c, _consonant_distance)
+        free = f["place"] in ROUNDING_PLACES
+        s = nearest(f, src_c if free else spread_c, _consonant_distance)
+        why = "" if free or s == nearest(f, src_c, _consonant_distance) else \
+            f"; not {nearest(f, src_c, _consonant_distance)}, whose lips are rounded in the data (an unrounded consonant)"
         clines.append(f'  "{c}": {{source: "{s}", note: "nearest features: {f["place"]} {f["manner"]}, '
-                      f'{"voiced" if f["voiced"] else "voiceless"}"}}')
-        ctx[c] = nearest(f, cctx, _consonant_distance)      # as a context: a consonant the vowels were measured in
+                      f'{"voiced" if f["voiced"] else "voiceless"}{why}"}}')
+        # as a context: a consonant the vowels were measured in (rounded ones only for a rounding place)
+        ctx[c] = nearest(f, cctx if free else spread_ctx, _consonant_distance)
     ctx["pause"] = "pause"
     vmap = "\n".join([
         "# yaml-language-server: $schema=../../schemas/viseme-map.schema.json",
@@ -384,6 +391,24 @@ def _measured(root: Path, src) -> dict:
     from moue.kb.load.kbase import neutral_table
     from moue.kb.load.yamlload import load_file
     t = load_file(root / neutral_table(root, src), "neutral").data
+    def rounded(contexts: dict) -> bool:
+        """Lips rounded in the data: protruded (mean UP apex above ROUND_UP mm) or narrowed (mean LW apex
+        below -ROUND_LW mm) over the phoneme's measured contexts."""
+        up = [e["UP"]["apex"] for e in contexts.values() if isinstance(e, dict) and "UP" in e]
+        lw = [e["LW"]["apex"] for e in contexts.values() if isinstance(e, dict) and "LW" in e]
+        return bool(up and lw) and (sum(up) / len(up) > ROUND_UP or sum(lw) / len(lw) < -ROUND_LW)
     return {"vowels": list(t["vowels"]), "consonants": list(t["consonants"]),
             "vowel_contexts": sorted({c for e in t["consonants"].values() for c in e}),
-            "consonant_contexts": sorted({c for e in t["vowels"].values() for c in e} - {"pause"})}
+            "consonant_contexts": sorted({c for e in t["vowels"].values() for c in e} - {"pause"}),
+            "rounded_consonants": sorted(c for c, e in t["consonants"].items() if rounded(e))}
+
+
+# A consonant's lips are rounded in the measured data when its mean protrusion passes 1 mm or its width
+# falls by 1 mm (Italian: S, tS, w at 1.1-1.8 mm UP and -2.5 to -3.4 mm LW; every other consonant within
+# -0.3..0.4 mm UP, -0.1..0.3 mm LW): derived here from visemes/it/neutral.yaml, these bounds proposed.
+ROUND_UP, ROUND_LW = 1.0, 1.0
+# Places whose lip rounding is the language's own (postalveolars are rounded in Italian, not in every
+# language) or the consonant's definition (labial-velar and labial-palatal glides): there the nearest
+# features decide alone; every other consonant (a palatal glide /j/, issue 33) takes its lips only from
+# a measured consonant whose lips are not rounded.
+ROUNDING_PLACES = {"labial-velar", "labial-palatal", "postalveolar", "retroflex", "alveolopalatal"}
