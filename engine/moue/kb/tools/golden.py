@@ -13,6 +13,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
+
 from moue.errors import MoueError, Problem
 
 
@@ -58,12 +60,15 @@ def run_cases(kb) -> tuple[int, int, list[str]]:
             if expected.startswith("closed at "):
                 want = set(expected[len("closed at "):].split())
                 utt = speak(lk, what, shown)
-                st = run_lips(kb, utt)
+                # the continuous lip curves (sampled every 2 ms), not the 25-fps frames: espeak-ng's 30 ms
+                # closures fall between two frames (issue 33: "a lip opening of nan mm")
+                st = run_lips(kb, utt, fps=500.0)
                 opening = st.curves[:, 0] + st.curves[:, 1]
                 for p in utt.phones:
                     if p.base in want:
                         inside = (st.frames >= p.start) & (st.frames < p.end)
-                        got = float(opening[inside].min()) if inside.any() else float("nan")
+                        got = float(opening[inside].min()) if inside.any() else \
+                            float(np.interp(0.5 * (p.start + p.end), st.frames, opening))
                         if not got <= 0:
                             bad.append(f"{shown}:{k}: {what}: expected /{p.base}/ at {p.start:.3f} s closed, got "
                                        f"a lip opening of {got:.2f} mm")
