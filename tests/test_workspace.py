@@ -127,3 +127,14 @@ def test_the_shipped_kb_passes_its_own_cases():
     from conftest import run_subprocess
     r = run_subprocess("test")
     assert r.code == 0 and r.out == "" and r.err.startswith("moue test: 361 of 361 case(s) pass in ")
+
+
+def test_init_gives_the_readme_examples(tmp_path):
+    """Issue 34 item 8: a workspace holds the README's examples, so its commands work from a wheel."""
+    from conftest import run_subprocess
+    r = run_subprocess("init", tmp_path / "ws")
+    assert r.code == 0 and "examples/" in r.err
+    assert sorted(p.name for p in (tmp_path / "ws" / "examples").iterdir()) == \
+        ["aba.tsv", "anger.apml", "hello.apml", "mamma.tsv"]
+    r = run_subprocess("animate", "examples/anger.apml", "-o", "a.fap", cwd=tmp_path / "ws")
+    assert r.code == 0 and (tmp_path / "ws" / "a.fap").is_file()

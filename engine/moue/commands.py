@@ -112,7 +112,7 @@ def cmd_init(args) -> int:
     from moue.kb.load.workspace import init
     langs = [x.strip() for x in args.lang.split(",") if x.strip()] if args.lang else None
     written = init(args.dir, langs, args.force)
-    print(f"moue init: {args.dir}: a workspace of {len(written)} files. Next: cd {args.dir} && moue validate; "
+    print(f"moue init: {args.dir}: a workspace of {len(written)} files (the KB, its schemas, examples/). Next: cd {args.dir} && moue validate; "
           "edit the YAML there (moue finds the workspace from its moue.yaml)", file=sys.stderr)
     return 0
 

@@ -122,6 +122,15 @@ def _shipped() -> tuple[Optional[Path], str, None]:
     return None, "the knowledge base shipped with moue (read-only: `moue init DIR` makes an editable copy)", None
 
 
+def shipped_examples() -> Optional[Path]:
+    """The example documents: moue/_examples in a wheel, the repository's examples/ in a checkout."""
+    pkg = Path(__file__).resolve().parents[2]
+    for d in (pkg / "_examples", pkg.parent.parent / "examples"):
+        if d.is_dir():
+            return d
+    return None
+
+
 def init(target: Path, langs: Optional[list[str]], force: bool = False) -> list[Path]:
     """Copy the shipped KB (or the chosen languages of it) into ``target`` with a manifest, editor
     settings and the schemas; all files together, or none."""
@@ -146,6 +155,11 @@ def init(target: Path, langs: Optional[list[str]], force: bool = False) -> list[
         for f in sorted(folder.rglob("*")):
             if f.is_file() and "__pycache__" not in f.parts:
                 plan[target / f.relative_to(src)] = f.read_bytes()
+    examples = shipped_examples()        # the README's examples/anger.apml, aba.tsv, ...: its commands work here
+    if examples is not None:
+        for f in sorted(examples.glob("*")):
+            if f.is_file():
+                plan[target / "examples" / f.name] = f.read_bytes()
     plan[target / MANIFEST] = (
         "# moue workspace: the knowledge base moue commands use in this folder and below (docs/workspace.md).\n"
         "# Edit the YAML here; `moue validate` checks it, `moue test` runs its golden cases.\n"
