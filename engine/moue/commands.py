@@ -16,6 +16,12 @@ def dispatch(args) -> int:
     if fn is None:
         print(f"moue: unknown command '{name}'; see moue --help", file=sys.stderr)
         return 2
+    if args.command in ("kb", "init", "schemas"):
+        # these commands exist to rewrite KB files they read (a table from its source, a cues block):
+        # the read registry guards the outputs of the animation commands, not theirs
+        from moue.io.atomic import kb_update
+        with kb_update():
+            return fn(args)
     return fn(args)
 
 

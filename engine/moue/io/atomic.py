@@ -24,6 +24,7 @@ import re
 import stat
 import sys
 import tempfile
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Iterable, Optional, Union
@@ -139,7 +140,22 @@ class _Target:
     made_dirs: list = field(default_factory=list)
 
 
+_UPDATING = [False]
+
+
+@contextmanager
+def kb_update():
+    """Within: a KB tool's run, whose outputs may be the KB files it read (moue kb ..., init, schemas)."""
+    _UPDATING[0] = True
+    try:
+        yield
+    finally:
+        _UPDATING[0] = False
+
+
 def _refuse_read(shown: str, st: os.stat_result) -> None:
+    if _UPDATING[0]:
+        return
     name = _READ.get((st.st_dev, st.st_ino))
     if name is not None:
         raise _fail(shown, f"is also a file this run read ({name}); write to another file")
