@@ -138,3 +138,11 @@ def test_init_gives_the_readme_examples(tmp_path):
         ["aba.tsv", "anger.apml", "hello.apml", "mamma.tsv"]
     r = run_subprocess("animate", "examples/anger.apml", "-o", "a.fap", cwd=tmp_path / "ws")
     assert r.code == 0 and (tmp_path / "ws" / "a.fap").is_file()
+
+
+def test_init_keeps_italian_the_default_language(tmp_path):
+    """`moue init DIR` (every language) made Czech, the first by name, the workspace's default: the
+    paper's Italian examples were then read with Czech rules."""
+    from conftest import run_subprocess
+    assert run_subprocess("init", tmp_path / "ws").code == 0
+    assert "default_language: it\n" in (tmp_path / "ws" / "moue.yaml").read_text()
