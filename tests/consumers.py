@@ -119,10 +119,9 @@ try {
     let start = null;                    // the animation clock at moue's first value (the audio starts then)
     return await new Promise((done) => {
       const step = () => {
-        if (start === null) {
+        if (start === null) {         // moue's track enters the queue when the audio starts, on its clock
           const item = head.animQueue.find((x) => x.template && x.template.name === "moue");
-          if (item && item.ts[0] > 1e6) start = null;
-          else if (item) start = item.ts[0];
+          if (item) start = item.ts[0];
         }
         if (start !== null) {
           M.samples.push([head.animClock - start, ...names.map((n) => mesh.morphTargetInfluences[mesh.morphTargetDictionary[n]])]);
