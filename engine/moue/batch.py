@@ -186,6 +186,13 @@ def _check(item: dict, spec: str, base: Optional[Path]) -> None:
                                 "text, no '/', not starting with '.', at most 200 bytes)"))
 
 
+def files_read(item: dict) -> list[tuple[str, str]]:
+    """(field, path) of every file an item reads: its input or timing, and its style when that is a
+    .yaml file rather than a style of the KB."""
+    return [(k, item[k]) for k in ("input", "timing", "style")
+            if k in item and (k != "style" or Path(item[k]).suffix.lower() in (".yaml", ".yml"))]
+
+
 def check_outputs(items: list[dict], out_dir: Path, manifest: Optional[str] = None) -> None:
     """Before any work: no two items (or formats) write one file, and no output is a file the batch reads
     (an item's input, timing or style, the manifest) or the report (issue 29, DL2 and DL4). Located at
@@ -197,9 +204,8 @@ def check_outputs(items: list[dict], out_dir: Path, manifest: Optional[str] = No
     if manifest is not None and Path(manifest).is_file():
         read[real(manifest)] = "the manifest"
     for item in items:
-        for k in ("input", "timing", "style"):
-            if k in item and (k != "style" or Path(item[k]).suffix.lower() in (".yaml", ".yml")):
-                read.setdefault(real(item[k]), f"the {k} of item '{item['id']}'")
+        for k, path in files_read(item):
+            read.setdefault(real(path), f"the {k} of item '{item['id']}'")
     if report in read:
         raise MoueError(Problem(str(out_dir / "report.jsonl"), 1, 1, "IN001", f"the report would overwrite "
                                 f"{read[report]}; choose another -o"), exit_code=2)
@@ -241,11 +247,10 @@ def _key(item: dict, kbh: str) -> str:
     opts = {k: v for k, v in item.items() if not k.startswith("_")}
     h.update(json.dumps(opts, sort_keys=True).encode() + kbh.encode() + __version__.encode())
     from moue.limits import read_bounded
-    for k in ("input", "timing", "style"):
+    for k, path in files_read(item):
         # every file the item reads, by the same bounded reader the run uses (a device is never read
         # forever); a style file's bytes too, so an edited style reruns its items (issue 29, RES3, UN12)
-        if k in item and (k != "style" or Path(item[k]).suffix.lower() in (".yaml", ".yml")):
-            h.update(k.encode() + b"\0" + read_bounded(item[k], item[k]))
+        h.update(k.encode() + b"\0" + read_bounded(path, path))
     return h.hexdigest()
 
 

@@ -12,6 +12,7 @@ from pathlib import Path
 
 from moue import __version__
 from moue.errors import MoueError
+from moue.limits import SPEECH
 
 EPILOG = ("Many documents at once: `moue batch MANIFEST -o DIR`. Docs: `moue docs` lists the installed documents "
           "(apml, avatars, batch, errors, new-language, rules, workspace); `moue docs TOPIC` prints one.")
@@ -94,7 +95,7 @@ def _behaviour_args(p: argparse.ArgumentParser) -> None:
 
 
 def _timing_args(p: argparse.ArgumentParser, wav_help: str = "with --speech festival or espeak: write the audio here") -> None:
-    p.add_argument("--speech", choices=("builtin", "festival", "espeak"), default="builtin",
+    p.add_argument("--speech", choices=SPEECH, default="builtin",
                    help="timing source for text (default: builtin; festival runs the real synthesiser)")
     p.add_argument("--timing", type=path_arg, default=None, metavar="FILE",
                    help="timed phonemes from a file: TSV, Praat .TextGrid, MBROLA .pho, HTK or xlabel .lab")

@@ -334,10 +334,8 @@ def utterance_from_args(kb, args, text: str | None, path: str, wav: Path | None 
 
 def check_duration(utt, path: str) -> None:
     """The longest utterance moue animates (MOUE_MAX_DURATION), checked before any frame is allocated."""
-    from moue.limits import MAX_SECONDS
-    if utt.duration > MAX_SECONDS:
-        raise MoueError(Problem(path, 1, 1, "IN004", f"the speech lasts {utt.duration:,.0f} s, beyond the longest "
-                                f"utterance moue animates ({MAX_SECONDS:g} s; MOUE_MAX_DURATION)"))
+    from moue.limits import check_size
+    check_size(utt.duration, None, path, "speech")
 
 
 def _warn_if_foreign(kb, args, text: str | None, path: str) -> None:
@@ -768,7 +766,7 @@ def cmd_batch(args) -> int:
                       progress=not args.quiet and sys.stderr.isatty())
     except BaseException as exc:             # stopped by a signal: the report of what finished, then exit
         partial = getattr(exc, "partial", None)
-        if partial is not None and not isinstance(exc, (MoueError, Exception)):
+        if partial is not None and not isinstance(exc, Exception):
             report = write_report(partial, args.out)
             print(f"moue batch: stopped after {len(partial)} of {len(items)} item(s); report {report}",
                   file=sys.stderr)

@@ -7,15 +7,26 @@ import os
 import stat
 
 
-def _limit(name: str, default: float) -> float:
-    """The variable's value; a bad one (not a finite number above 0) gives the default here, and the
-    commands refuse it at their start (check_environment), so it is never silently ignored."""
+LIMIT_VARIABLES: list[str] = []          # every MOUE_MAX_* variable, as _limit declares it
+
+
+def _valid(text: str):
+    """A limit variable's value: a finite number above 0, else None."""
     import math
     try:
-        value = float(os.environ.get(name, default))
+        value = float(text)
     except ValueError:
-        return default
-    return value if math.isfinite(value) and value > 0 else default
+        return None
+    return value if math.isfinite(value) and value > 0 else None
+
+
+def _limit(name: str, default: float) -> float:
+    """The variable's value; a bad one gives the default here, and the commands refuse it at their start
+    (check_environment), so it is never silently ignored."""
+    LIMIT_VARIABLES.append(name)
+    text = os.environ.get(name)
+    value = _valid(text) if text is not None else None
+    return default if value is None else value
 
 
 MAX_SECONDS = _limit("MOUE_MAX_DURATION", 24 * 3600.0)          # an utterance lasts at most this (s)
@@ -70,21 +81,24 @@ MAX_FPS = 1000.0                                                  # frames per s
 MAX_FRAMES = int(_limit("MOUE_MAX_FRAMES", 24 * 3600 * 25))      # frames of one animation (24 h at 25 fps)
 
 
-def check_size(seconds: float, fps: float, shown: str) -> None:
-    """The final length of an animation (after the document's pauses and the audio's padding), in seconds
-    and in frames, before any frame is allocated (issue 29, RES1 and RES2)."""
+def check_size(seconds: float, fps: float | None, shown: str, what: str = "animation") -> None:
+    """The length of an animation (the speech, or the final one after the document's pauses and the
+    audio's padding), in seconds and, with ``fps``, in frames, before any frame is allocated (issue 29,
+    RES1 and RES2)."""
     from moue.errors import MoueError, Problem
     if not seconds <= MAX_SECONDS:
-        raise MoueError(Problem(shown, 1, 1, "IN004", f"the animation lasts {seconds:,.0f} s, beyond the longest "
+        raise MoueError(Problem(shown, 1, 1, "IN004", f"the {what} lasts {seconds:,.0f} s, beyond the longest "
                                 f"utterance moue animates ({MAX_SECONDS:g} s; MOUE_MAX_DURATION)"))
+    if fps is None:
+        return
     frames = int(seconds * fps) + 1
     if frames > MAX_FRAMES:
         raise MoueError(Problem(shown, 1, 1, "IN004", f"{seconds:,.0f} s at {fps:g} fps are {frames:,} frames, more "
                                 f"than the {MAX_FRAMES:,} of one animation (MOUE_MAX_FRAMES); lower the frame rate"))
 
 
-CHOICES = {"speech": ("builtin", "festival", "espeak"), "tension": ("strong", "normal", "light"),
-           "articulation": ("hyper", "medium", "hypo")}
+SPEECH = ("builtin", "festival", "espeak")     # the timing sources (the CLI's --speech choices)
+# (tension and articulation degrees are the KB's own: rules/qualifiers.yaml, checked where they are used)
 
 
 def _number(value) -> bool:
@@ -117,10 +131,8 @@ def check_options(job) -> None:
     v = getattr(job, "seed", 0)
     if not isinstance(v, int) or isinstance(v, bool) or v < 0:
         raise bad("seed", "a seed: a whole number >= 0")
-    for name, choices in CHOICES.items():
-        v = getattr(job, name, None)
-        if v is not None and v not in choices:
-            raise bad(name, f"one of {', '.join(choices)}")
+    if getattr(job, "speech", None) not in (None, *SPEECH):
+        raise bad("speech", f"one of {', '.join(SPEECH)}")
     for name in ("lang", "emotion", "lip_emotion", "style"):
         v = getattr(job, name, None)
         if v is not None and not isinstance(v, str):
@@ -129,23 +141,11 @@ def check_options(job) -> None:
 
 # -- the limit variables themselves: a bad value is a usage error, never ignored (issue 29, CR9) ----------
 
-LIMIT_VARIABLES = ("MOUE_MAX_DURATION", "MOUE_MAX_INPUT_MB", "MOUE_MAX_AUDIO_MB", "MOUE_MAX_YAML_MB", "MOUE_MAX_PHONES",
-                   "MOUE_MAX_TEXT_CHARS", "MOUE_MAX_GIF_FRAMES", "MOUE_MAX_FRAMES")
-
-
 def check_environment() -> None:
     """Every MOUE_MAX_* variable set is a finite number above 0; else a located error naming it."""
-    import math
-
     from moue.errors import MoueError, Problem
     for name in LIMIT_VARIABLES:
         text = os.environ.get(name)
-        if text is None:
-            continue
-        try:
-            value = float(text)
-        except ValueError:
-            value = math.nan
-        if not math.isfinite(value) or value <= 0:
+        if text is not None and _valid(text) is None:
             raise MoueError(Problem(f"${name}", 1, 1, "IN010", f"a limit is a number above 0, got {text!r} "
                                     f"(unset it for the default)"), exit_code=2)

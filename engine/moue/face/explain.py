@@ -8,6 +8,7 @@ import numpy as np
 from moue import faps
 from moue.errors import MoueError, Problem, did_you_mean
 from moue.face.compose import priority_curve, speaking_curve
+from moue.face.expressions import region_rank
 
 FACE = "expressions/face.yaml"
 
@@ -40,9 +41,7 @@ def explain_fap(kb, res, at: float, ref: str) -> str:
     active = []
     for inst in res.instances:
         if fap.number in inst.values:
-            env = inst.envelope()
-            i = f - inst.start
-            w = float(env[i]) if 0 <= i < len(env) else 0.0
+            w = _weight_at(inst, f)
             if w > 0:
                 active.append((inst, w, w * inst.values[fap.number]))
     if active:
@@ -66,7 +65,7 @@ def explain_fap(kb, res, at: float, ref: str) -> str:
     region = next((name for name, reg in kb.face.regions.items()
                    if any(faps.resolve(r) is fap for r in reg.faps)), None)
     if region is not None and active:
-        out.append(_region_line(kb, region, res.instances, f, active))
+        out.append(_region_line(kb, region, res.instances, f))
     policy = kb.face.mouth.get(fap.name, kb.face.default)
     loc = ("mouth", fap.name) if fap.name in kb.face.mouth else ("default",)
     rule = {"speech": "lips + (1 - s) x expression", "lips": "lips + (1 - w) x expression", "add": "lips + expression",
@@ -82,21 +81,24 @@ def explain_fap(kb, res, at: float, ref: str) -> str:
     return "\n".join(out)
 
 
-def _region_line(kb, region: str, instances, f: int, active) -> str:
+def _weight_at(inst, f: int) -> float:
+    """An expression's envelope at frame f (0 outside it)."""
+    env = inst.envelope()
+    i = f - inst.start
+    return float(env[i]) if 0 <= i < len(env) else 0.0
+
+
+def _region_line(kb, region: str, instances, f: int) -> str:
     """Which function decided a region's FAP at frame f: the ranks present, each with what the stronger
     ones left free (render_face's rule)."""
     reg = kb.face.regions[region]
     nums = {faps.resolve(r).number for r in reg.faps}
     ranks: dict[int, list] = {}
     for inst in instances:
-        if not nums & set(inst.values):
-            continue
-        env = inst.envelope()
-        i = f - inst.start
-        w = float(env[i]) if 0 <= i < len(env) else 0.0
-        if w > 0:
-            rank = reg.order.index(inst.role) if inst.role in reg.order else len(reg.order)
-            ranks.setdefault(rank, []).append((inst, w))
+        if nums & set(inst.values):
+            w = _weight_at(inst, f)
+            if w > 0:
+                ranks.setdefault(region_rank(reg, inst), []).append((inst, w))
     stronger, parts = 0.0, []
     for rank in sorted(ranks):
         group = ranks[rank]

@@ -360,6 +360,12 @@ def render(instances: list[Instance], n_frames: int, policy: str) -> FapTable:
     return FapTable(nums, out)
 
 
+def region_rank(region, inst: Instance) -> int:
+    """An expression's rank in a face region (0 the strongest): its function's place in the region's
+    `order`; unlisted functions rank last, together."""
+    return region.order.index(inst.role) if inst.role in region.order else len(region.order)
+
+
 def render_face(face, instances: list[Instance], n_frames: int) -> FapTable:
     """The expression FAPs with face regions (expressions/face.yaml `regions`, issue 30): outside the
     regions, expressions combine by `overlap` (render); inside a region, the expressions of each
@@ -392,9 +398,7 @@ def render_face(face, instances: list[Instance], n_frames: int) -> FapTable:
             if region is None:
                 plain.append(part)
                 continue
-            order = face.regions[region].order
-            rank = order.index(inst.role) if inst.role in order else len(order)
-            ranked.setdefault(region, {}).setdefault(rank, []).append(part)
+            ranked.setdefault(region, {}).setdefault(region_rank(face.regions[region], inst), []).append(part)
     base = render(plain, n_frames, face.overlap)
     rows = {n: base.rows[k] for k, n in enumerate(base.used)}
     for region, by_rank in ranked.items():

@@ -53,11 +53,13 @@ def timeline_csv(result) -> str:
     return head + "\n" + "".join(f"{f},{t},{r}\n" for f, (t, r) in enumerate(zip(times, rows)))
 
 
-def _json_timeline(doc, np):
+def _json_timeline(doc):
     """(fps, values, phones, words) of a parsed JSON timeline, every field checked: FAP numbers 1-68 and
     distinct, a value row per frame of numbers within the .fap reader's +-1e6, times that are numbers
     (issue 29, CR3, RES10). A wrong field is a ValueError naming it."""
     import math
+
+    import numpy as np
     if not isinstance(doc, dict) or doc.get("format") != "moue-timeline":
         raise ValueError("not a moue timeline (format: moue-timeline)")
 
@@ -111,7 +113,7 @@ def read_timeline(path, text: str):
             raise MoueError(Problem(shown, getattr(exc, "lineno", 1), getattr(exc, "colno", 1), "IN002",
                                     f"not JSON: {getattr(exc, 'msg', exc)}")) from None
         try:
-            fps, values, tiers["phones"], tiers["words"] = _json_timeline(doc, np)
+            fps, values, tiers["phones"], tiers["words"] = _json_timeline(doc)
         except (ValueError, KeyError, TypeError, AttributeError, IndexError) as exc:
             raise MoueError(Problem(shown, 1, 1, "IN002", f"not a moue JSON timeline: {exc}")) from None
     else:

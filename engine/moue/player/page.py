@@ -39,20 +39,16 @@ def _chunk_arrays(values: np.ndarray, palette: list) -> list[np.ndarray]:
     (frames, per-frame elements) int16; new lip colours are added to ``palette``."""
     geo = geometry(values)
     arrays = [_q(a, Q) for a in geo.shapes.values()] + [_q(c, Q) for c in geo.circles.values()]
-    # lip colours per frame (the video's function, once per distinct protrusion): palette + index
-    found, back = np.unique(geo.protrusion, return_inverse=True)
-    codes = []
-    for p in found.tolist():
-        pair = (lip_colour(LIP_FILL[0], p), lip_colour(LIP_FILL[1], p))
-        codes.append(pair)
-    first = {}
-    for k in back.tolist():                    # the palette in order of first appearance, as before
-        if k not in first:
-            pair = codes[k]
-            if pair not in palette:
-                palette.append(pair)
-            first[k] = palette.index(pair)
-    arrays.append(np.array([first[k] for k in range(len(found))], dtype=np.int64)[back] if len(found) else back)
+    # lip colours per frame (the video's function, once per distinct protrusion): palette + index, the
+    # palette growing in the order the colours first appear
+    found, first_at, back = np.unique(geo.protrusion, return_index=True, return_inverse=True)
+    index = np.empty(len(found), np.int64)
+    for k in np.argsort(first_at).tolist():
+        pair = (lip_colour(LIP_FILL[0], float(found[k])), lip_colour(LIP_FILL[1], float(found[k])))
+        if pair not in palette:
+            palette.append(pair)
+        index[k] = palette.index(pair)
+    arrays.append(index[back])
     m = len(values)
     return [a.reshape(m, -1).astype("<i2") for a in arrays]
 
