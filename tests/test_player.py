@@ -230,7 +230,7 @@ def test_render_mp4_is_frame_exact(tmp_path):
     from moue.player.video import probe
     out = tmp_path / "a.mp4"
     code, _, err = moue("render", EXAMPLES / "anger.apml", "-o", out, "--width", "240")
-    assert code == 0 and err == f"moue render: {out}: 62 frames at 25 fps (2.44 s), silent\n"
+    assert code == 0 and err == f"moue render: {out}: 62 frames at 25 fps (2.44 s), silent (--speech espeak or --speech festival gives it a voice)\n"
     info = probe(out)
     assert (info["frames"], info["fps"], info["audio"]) == (62, 25.0, None)
 

@@ -21,7 +21,10 @@ def test_success_says_what_was_written(tmp_path):
     out = tmp_path / "a.fap"
     assert moue("animate", EXAMPLES / "anger.apml", "-o", out, "--style", "none") == (
         0, "", f"moue animate: {out}: fap, 62 frames at 25 fps (2.44 s), 39 FAPs; timing builtin, language it, "
-        "emotion the document's affects\n")
+        "emotion the document's affects (anger, joy)\n")
+    assert moue("animate", EXAMPLES / "aba.tsv", "-o", out, "--style", "none") == (
+        0, "", f"moue animate: {out}: fap, 24 frames at 25 fps (0.92 s), 23 FAPs; timing --timing "
+        f"{EXAMPLES / 'aba.tsv'}, language it, emotion neutral\n")      # a timing file as INPUT, no affect
     assert moue("animate", EXAMPLES / "anger.apml", "-o", out, "-q") == (0, "", "")
     code, _, err = moue("schemas", "--check", "--kb", ROOT)
     assert (code, err) == (0, f"moue schemas: {ROOT}/schemas: every schema is up to date\n")
@@ -69,7 +72,8 @@ def test_preview_view_render_read_moues_own_timelines(tmp_path):
         assert moue("preview", t, "-o", tmp_path / f"p{ext}.png") == (
             0, "", f"moue preview: {tmp_path / f'p{ext}.png'}: 62 of 62 frames\n")
         page = tmp_path / f"v{ext}.html"
-        assert moue("view", t, "-o", page)[2] == f"moue view: {page}: 62 frames at 25 fps (2.44 s), silent\n"
+        assert moue("view", t, "-o", page)[2] == (f"moue view: {page}: 62 frames at 25 fps (2.44 s), silent "
+                                                  "(--wav FILE gives it its audio)\n")
     assert moue("preview", EXAMPLES / "anger.apml", "-o", tmp_path / "x.png") == (
         2, "", f"{EXAMPLES / 'anger.apml'}:1:1: IN010 moue preview reads a .fap file or moue's .json / .csv "
         "timeline; for an APML document or a text use moue view or moue render\n")

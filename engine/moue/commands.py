@@ -457,6 +457,9 @@ def animation_job(args, want_audio: bool = False):
     if args.input is not None and args.text is not None:
         raise MoueError(Problem(f"moue {args.command}", 1, 1, "IN010", "give either INPUT or --text, not both"),
                         exit_code=2)
+    from moue.speech.timing import TIMED
+    if args.input is not None and args.timing is None and args.input.suffix.lower() in TIMED:
+        args.input, args.timing = None, args.input           # `moue view rec.TextGrid`: a recording's phonemes
     if args.input is not None:
         if args.timing is not None:
             raise MoueError(Problem(f"moue {args.command}", 1, 1, "IN010", "--timing gives lips only: leave out "
@@ -581,7 +584,7 @@ def cmd_animate(args) -> int:
             outputs.put(wav_key, audio)
     n = result.table.n_frames
     emotion = (f"{args.emotion} (face and lips)" if args.emotion else f"{args.lip_emotion} (lips)" if args.lip_emotion
-               else "the document's affects" if result.instances else "neutral")
+               else _affects(result.instances))
     _summary(args, f"{args.out}: {fmt}, {n} frames at {args.fps:g} fps ({(n - 1) / args.fps:.2f} s), "
              f"{len(result.used)} FAPs; timing {'--timing ' + str(args.timing) if args.timing else args.speech}, "
              f"language {args.lang}, emotion {emotion}" + (f"; audio {args.wav}" if wav_key else ""))
@@ -652,15 +655,38 @@ def cmd_view(args) -> int:
     with outputs:
         outputs.put(key, render_page(data, blob, show.wav))
     _summary(args, f"{args.out}: {show.n_frames} frames at {show.fps:g} fps ({show.duration:.2f} s)"
-             + (", with audio" if show.wav else ", silent"))
+             + (", with audio" if show.wav else _silent(args)))
     return 0
 
 
+def _affects(instances) -> str:
+    """The emotions of a document's affect tags, in order of appearance, for the summary line."""
+    seen = list(dict.fromkeys(i.emotion for i in instances if i.emotion and i.rule is None))
+    return ("the document's affects (" + ", ".join(seen) + ")") if seen else "neutral"
+
+
+def _silent(args, suffix: str = "") -> str:
+    """How a page or video without sound is summed up: with the option that gives it a voice (issue 34)."""
+    from moue.player.show import TIMELINES
+    from moue.speech.timing import TIMED
+    if suffix == ".gif":
+        return ", silent (a GIF has no sound: render .mp4 or .webm for it)"
+    if args.input is not None and args.input.suffix.lower() in TIMELINES:
+        return ", silent (--wav FILE gives it its audio)"
+    if args.timing is not None or (args.input is not None and args.input.suffix.lower() in TIMED):
+        return ", silent (--wav FILE gives it the recording's audio)"
+    return ", silent (--speech espeak or --speech festival gives it a voice)"
+
+
 def cmd_render(args) -> int:
+    from moue.extras import need
     from moue.io.atomic import Outputs
     from moue.limits import MAX_GIF_FRAMES
-    from moue.player.video import CODECS, MAX_WIDTH, Progress, gif_blocks, write_video
     suffix = args.out.suffix.lower()
+    need("PIL", "moue render")
+    if suffix != ".gif":
+        need("imageio_ffmpeg", "moue render")
+    from moue.player.video import CODECS, MAX_WIDTH, Progress, gif_blocks, write_video
     if suffix not in (*CODECS, ".gif"):
         raise MoueError(Problem(str(args.out), 1, 1, "IN010", f"cannot tell the format from '{args.out.suffix}'; "
                                 "use .mp4, .webm or .gif"), exit_code=2)
@@ -687,7 +713,7 @@ def cmd_render(args) -> int:
                 wav_path.write_bytes(show.wav)
             outputs.put_file(key, lambda p: write_video(show, p, args.width, wav_path, progress, suffix, str(args.out)))
     _summary(args, f"{args.out}: {show.n_frames} frames at {show.fps:g} fps ({show.duration:.2f} s)"
-             + (", with audio" if show.wav is not None and suffix != ".gif" else ", silent"))
+             + (", with audio" if show.wav is not None and suffix != ".gif" else _silent(args, suffix)))
     return 0
 
 
@@ -712,6 +738,8 @@ def cmd_plot(args) -> int:
     if args.param != "opening" and args.param not in PARAMS:
         raise MoueError(Problem("--param", 1, 1, "IN010", f"unknown parameter '{args.param}'; use opening or one "
                                 f"of {', '.join(PARAMS)}"), exit_code=2)
+    from moue.extras import need
+    need("matplotlib", "moue plot")
     kb = load(args)
     utt = read_timing(kb, args.timing, args.lang, args.tier, args.alphabet)
     runs = []
@@ -734,6 +762,9 @@ def cmd_preview(args) -> int:
         raise MoueError(Problem(str(args.fap), 1, 1, "IN010", "moue preview reads a .fap file or moue's .json / "
                                 ".csv timeline; for an APML document or a text use moue view or moue render"),
                         exit_code=2)
+    if args.out.suffix.lower() != ".svg":
+        from moue.extras import need
+        need("PIL", "moue preview")
     stream = from_file(args.fap)
     if args.every is not None and args.every < 1:
         raise MoueError(Problem("--every", 1, 1, "IN010", "--every needs a whole number >= 1"), exit_code=2)

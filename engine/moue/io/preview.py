@@ -13,12 +13,12 @@ from moue.player.geometry import INSET, LAYERS, VIEW, geometry, lip_colour
 
 
 def preview(values: np.ndarray, fps: float, out: Path, every: int = 1, columns: int = 8) -> bytes:
-    from moue.player.raster import Painter
     frames = list(range(0, len(values), max(1, every)))
     geo = geometry(values)
     suffix = Path(out).suffix.lower()
     if suffix == ".svg":
-        return _svg(geo, frames, fps, columns)
+        return _svg(geo, frames, fps, columns)               # no Pillow needed
+    from moue.player.raster import Painter
     buf = io.BytesIO()
     if suffix == ".gif":
         painter = Painter(200)

@@ -93,7 +93,11 @@ def espeak_utterance(lk, text: str, path: str = "<text>", wav: Optional[Path] = 
     from moue.kb.model.external import require
     require("espeak_voice", spec.voice, lk.manifest_path, "espeak.voice")
     wpm = round(WPM * rate / lk.manifest.speech_rate.normal) if rate else None
-    res = run_worker(spec.voice, text, wav, wpm, path, spec.packages)
+    # every whitespace character as a space, one for one (the events' character positions still index
+    # ``text``): espeak-ng 1.52 makes a blank line a paragraph pause, and the layout of a document is not
+    # speech (its <pause>s are inserted by moue.apml.timing)
+    spoken = "".join(" " if ch.isspace() else ch for ch in text)
+    res = run_worker(spec.voice, spoken, wav, wpm, path, spec.packages)
     return from_events(lk, text, res, path, spec.alphabet)
 
 
@@ -115,7 +119,8 @@ def from_events(lk, text: str, res: dict, path: str, alphabet: str = "ipa") -> U
 
     def mapped(name: str) -> list[tuple[str, bool]]:
         """(base, stressed by the symbol itself) of each phone an espeak-ng name stands for."""
-        for t in (name, name.replace(LONG, "")):
+        bare = name.lstrip(STRESS + SECONDARY)        # espeak-ng 1.52 marks stress on some events (ˌʊ)
+        for t in dict.fromkeys((name, name.replace(LONG, ""), bare, bare.replace(LONG, ""))):
             value = amap.get(t, t if t in sym.spoken else None)
             if value is None:
                 continue

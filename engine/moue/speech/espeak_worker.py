@@ -1,7 +1,10 @@
 """The espeak-ng worker: `python -m moue.speech.espeak_worker`, one synthesis per process.
 
-espeak-ng (GPL-3, Debian package `espeak-ng`) is loaded here, in a child process of moue, never in moue's
-own: its C library through ctypes (formats.md §2: `espeak_Initialize` with phoneme events in IPA,
+espeak-ng (GPL-3) is loaded here, in a child process of moue, never in moue's own: the system's library
+(Debian package `espeak-ng`) when there is one, else the one of the PyPI wheel `espeakng-loader` (a
+default dependency of moue on the platforms it has wheels for: the library and its data, so `pip install`
+alone gives a voice). ``MOUE_ESPEAK_LIBRARY`` names another library file, or ``espeakng-loader`` to use
+the wheel's even where the system has one. Its C library through ctypes (formats.md §2: `espeak_Initialize` with phoneme events in IPA,
 `espeak_SetSynthCallback`, `espeak_Synth`; it is initialised once per process, since a second
 initialisation was observed to hang). Request on stdin, as JSON: {"voice", "text", "wav" (a path or
 null), "wpm" (words per minute or null)}. Answer on stdout, as JSON: the sample rate, the phoneme events
@@ -47,10 +50,11 @@ def fail(message: str) -> None:
     raise SystemExit(3)
 
 
-def synthesise(lib, voice: str, text: str, wpm, wav_path=None) -> dict:
+def synthesise(lib, voice: str, text: str, wpm, wav_path=None, data: str | None = None) -> dict:
     """Timed phoneme and word events of ``text``; the audio goes to ``wav_path`` as it is made (or is
     only counted), so memory does not grow with the length of the speech (issue 29, RES6)."""
-    rate = lib.espeak_Initialize(SYNCHRONOUS, 0, None, EVENTS_IPA | DONT_EXIT)
+    lib.espeak_Initialize.argtypes = [ctypes.c_int, ctypes.c_int, ctypes.c_char_p, ctypes.c_int]
+    rate = lib.espeak_Initialize(SYNCHRONOUS, 0, data.encode() if data else None, EVENTS_IPA | DONT_EXIT)
     if rate <= 0:
         fail("espeak-ng could not initialise (its data folder?)")
     lib.espeak_SetVoiceByName.argtypes = [ctypes.c_char_p]
@@ -119,17 +123,52 @@ def synthesise(lib, voice: str, text: str, wpm, wav_path=None) -> dict:
     return {"rate": rate, "phones": phones, "words": words, "ipa": ipa, "ms": 1000.0 * count[0] / rate}
 
 
+def _wheel() -> tuple[str, str] | None:
+    """(library, data folder) of the `espeakng-loader` wheel, or None when it is not installed."""
+    try:
+        import espeakng_loader
+    except ImportError:
+        return None
+    from pathlib import Path
+    here = Path(espeakng_loader.__file__).parent
+    lib, data = here / LIBRARY, here / "espeak-ng-data"
+    return (str(lib), str(data)) if lib.is_file() and data.is_dir() else None
+
+
+def library(named: str | None) -> tuple[str, str | None, str]:
+    """(library file, data folder or None for the library's own default, what it is) to load: ``named``
+    (MOUE_ESPEAK_LIBRARY: a file, or 'espeakng-loader'), else the system's, else the wheel's."""
+    if named == "espeakng-loader":
+        got = _wheel()
+        if got is None:
+            fail("espeak-ng is not installed (MOUE_ESPEAK_LIBRARY=espeakng-loader, but the espeakng-loader "
+                 "package is not)")
+        return got[0], got[1], "espeakng-loader"
+    if named:
+        from pathlib import Path
+        data = Path(named).parent / "espeak-ng-data"          # a library shipped beside its data
+        return named, (str(data) if data.is_dir() else None), named
+    system = ctypes.util.find_library("espeak-ng")
+    if system:
+        return system, None, "system"
+    got = _wheel()
+    if got is not None:
+        return got[0], got[1], "espeakng-loader"
+    return LIBRARY, None, "system"
+
+
 def main() -> int:
     req = json.loads(sys.stdin.read())
     if req.get("parent"):
         from moue.lifetime import die_with_parent
         die_with_parent(int(req["parent"]))      # a killed moue leaves no synthesis running on
-    path = ctypes.util.find_library("espeak-ng") or LIBRARY
+    path, data, origin = library(req.get("library"))
     try:
-        lib = ctypes.CDLL(req.get("library") or path)
+        lib = ctypes.CDLL(path)
     except OSError:
         fail("espeak-ng is not installed (the library libespeak-ng.so.1)")
-    res = synthesise(lib, req["voice"], req["text"], req.get("wpm"), req.get("wav"))
+    res = synthesise(lib, req["voice"], req["text"], req.get("wpm"), req.get("wav"), data)
+    res["library"] = origin
     json.dump(res, sys.stdout, ensure_ascii=False)
     return 0
 

@@ -143,6 +143,10 @@ def read_tsv(path: Path, lk, alphabet: Optional[str] = None) -> Utterance:
     return build(intervals, lk, str(path), lambda i: f"interval {i + 1}", alphabet)
 
 
+# the suffixes of a recording's timed phonemes, as read_timing tells them apart (the rest is read as TSV)
+TIMED = (".textgrid", ".pho", ".lab", ".segs", ".mlf", ".tsv")
+
+
 def read_timing(kb, path: Path, lang: str, tier: Optional[str] = None, alphabet: Optional[str] = None) -> Utterance:
     """Read timed phonemes from a file; the format follows the extension (.TextGrid, .pho, .lab, else TSV)."""
     lk = kb.language(lang)
