@@ -140,3 +140,21 @@ def test_an_internal_error_is_one_line_and_exit_70(monkeypatch, capsys):
     assert main(["phonemes", "ciao"]) == 70
     assert capsys.readouterr().err == ("moue: internal error: RuntimeError: boom (a bug in moue; please report it "
                                        "with the command line; MOUE_DEBUG=1 shows the traceback)\n")
+
+
+def test_without_o_the_output_takes_the_inputs_name(tmp_path):
+    """Issue 34 item 5: no -o is not a usage error: the input's name with the format's ending, in the
+    current folder, named by the summary line; --text and stdin have no name and say how to give one."""
+    assert moue("animate", EXAMPLES / "anger.apml", "--style", "none", cwd=tmp_path) == (
+        0, "", "moue animate: anger.fap: fap, 62 frames at 25 fps (2.44 s), 39 FAPs; timing builtin, language it, "
+        "emotion the document's affects (anger, joy)\n")
+    assert (tmp_path / "anger.fap").read_text().splitlines()[1].split() == ["2.1", "anger", "25", "62"]
+    code, _, err = moue("animate", EXAMPLES / "anger.apml", "--format", "livelink", "-q", cwd=tmp_path)
+    assert (code, err) == (0, "") and (tmp_path / "anger.livelink.csv").read_text().startswith("Timecode,")
+    code, _, err = moue("view", EXAMPLES / "aba.tsv", cwd=tmp_path)
+    assert (code, err) == (0, "moue view: aba.html: 24 frames at 25 fps (0.92 s), silent (--wav FILE gives it the "
+                              "recording's audio)\n")
+    assert moue("animate", "--text", "ciao", cwd=tmp_path) == (
+        2, "", "moue animate: IN010 -o is needed: with --text there is no input name to take the output's from "
+        "(-o FILE, or -o - for stdout)\n")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["aba.html", "anger.fap", "anger.livelink.csv"]

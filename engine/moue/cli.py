@@ -229,8 +229,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("input", nargs="?", type=path_arg, default=None,
                    help="an APML document (or a plain-text file ending in .txt); - reads stdin")
     p.add_argument("--text", default=None, help="animate this plain text instead of a document")
-    p.add_argument("-o", "--out", type=path_arg, required=True, help="output file (- for stdout); its extension picks "
-                   "the format")
+    p.add_argument("-o", "--out", type=path_arg, default=None, help="output file (- for stdout); its extension picks "
+                   "the format (default: the input's name with the format's ending, in the current folder)")
     p.add_argument("--format", default=None, metavar="FORMAT",
                    help="fap, json, csv (the FAP timeline), or an avatar format: livelink, arkit, talkinghead, "
                         "oculus, rhubarb, moho, polly (docs/avatars.md); default: from the extension")
@@ -252,15 +252,15 @@ def build_parser() -> argparse.ArgumentParser:
 
     for name, what, out_help in (
             ("view", "an HTML player (face, audio, tiers, curves): one self-contained page that opens from disk",
-             "output .html"),
+             "output .html (default: the input's name with .html, in the current folder)"),
             ("render", "a video of the face (MP4 or WebM with the audio, or GIF), frame-exact at the FAP rate",
-             "output .mp4, .webm or .gif")):
+             "output .mp4, .webm or .gif (default: the input's name with .mp4, in the current folder)")):
         p = sub.add_parser(name, help=what, description=what)
         p.add_argument("input", nargs="?", type=path_arg, default=None,
                        help="an APML document, a plain-text file (.txt), any .fap file (moue's or Greta's), or "
                             "moue's JSON / CSV timeline")
         p.add_argument("--text", default=None, help="show this plain text instead of a document")
-        p.add_argument("-o", "--out", type=path_arg, required=True, help=out_help)
+        p.add_argument("-o", "--out", type=path_arg, default=None, help=out_help)
         _timing_args(p, wav_help="the audio of a .fap or timing input (a WAV); with --speech festival or "
                      "espeak the audio is the synthesiser's")
         _lip_args(p)

@@ -565,10 +565,30 @@ def output_data(args, result, fmt: str, name: str, sound: str = "", out=None):
                   out if out is not None else Path(name + ".json"), args.dat_fps)
 
 
+def default_out(args, ending: str) -> None:
+    """Without -o, the output is the input's name with ``ending`` in the current folder (issue 34: not a
+    usage error); the summary line names it. --text and stdin have no name to take."""
+    if args.out is not None:
+        return
+    source = args.input if args.input is not None else args.timing
+    if source is None or str(source) == "-":
+        raise MoueError(Problem(f"moue {args.command}", 1, 1, "IN010", f"-o is needed: with "
+                                f"{'--text' if source is None else 'stdin'} there is no input name to take the "
+                                f"output's from (-o FILE{', or -o - for stdout' if args.command == 'animate' else ''})"),
+                        exit_code=2)
+    name = source.name
+    for suffix in (".TextGrid", source.suffix):
+        if suffix and name.lower().endswith(suffix.lower()):
+            name = name[:-len(suffix)]
+            break
+    args.out = Path(name + ending)
+
+
 def cmd_animate(args) -> int:
     from moue.io.atomic import Outputs
 
-    from moue.targets.export import pick_format
+    from moue.targets.export import EXTENSION, pick_format
+    default_out(args, EXTENSION.get(args.format or "fap", ".fap"))
     fmt = pick_format(args.format, args.out)
     _wav_output_needs_festival(args)
     outputs = Outputs(inputs=[args.input, args.timing])     # checked before any work is done
@@ -644,6 +664,7 @@ def cmd_view(args) -> int:
     from moue.io.atomic import Outputs
     from moue.player.page import page_data, render_page
     from moue import faps
+    default_out(args, ".html")
     if args.out.suffix.lower() not in (".html", ".htm"):
         raise MoueError(Problem(str(args.out), 1, 1, "IN010", "the page is written as .html"), exit_code=2)
     outputs = Outputs(inputs=[args.input, args.timing, args.wav])
@@ -682,6 +703,7 @@ def cmd_render(args) -> int:
     from moue.extras import need
     from moue.io.atomic import Outputs
     from moue.limits import MAX_GIF_FRAMES
+    default_out(args, ".mp4")
     suffix = args.out.suffix.lower()
     need("PIL", "moue render")
     if suffix != ".gif":

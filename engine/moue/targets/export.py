@@ -17,6 +17,12 @@ TIMELINE = {"fap": (".fap",), "json": (".json",), "csv": (".csv",)}
 ALL_FORMATS = (*TIMELINE, *FORMATS)
 
 
+# format -> the file name ending of an output named by moue (a batch item, or a command run without -o):
+# one for each format, so that several formats of one input never share a file
+EXTENSION = {"fap": ".fap", "json": ".json", "csv": ".csv", "livelink": ".livelink.csv", "arkit": ".arkit.json",
+             "talkinghead": ".talkinghead.json", "oculus": ".oculus.json", "rhubarb": ".rhubarb.json",
+             "moho": ".dat", "polly": ".marks"}
+
 CONVERT_EXTENSION = {".csv": "livelink", ".tsv": "rhubarb", ".xml": "rhubarb", ".dat": "moho", ".jsonl": "polly",
                      ".marks": "polly"}
 
