@@ -4,12 +4,13 @@ and the tutorial's commands."""
 from __future__ import annotations
 
 import ast
+import json
 import re
 import shlex
 import wave
 
+import numpy as np
 import pytest
-
 
 from conftest import EXAMPLES, ROOT, run_subprocess
 from moue.kb.load import load_kb
@@ -318,3 +319,35 @@ def test_a_palatal_glide_is_spread_not_rounded(kb, lang):
         up = np.mean([e.UP.apex for e in table.consonants[c].values()])
         lw = np.mean([e.LW.apex for e in table.consonants[c].values()])
         assert up < 1.0 and lw > -1.0, (lang, c, up, lw)
+
+
+def test_kb_new_says_what_it_wrote_and_its_next_command_works(run, tmp_path):
+    """Issue 34 item 7 / issue 33 items 7, 12: a summary instead of 67 paths (--list prints them), a first
+    command that runs as printed, the steps in the order that works, and the agent styles copied (a new
+    language's agent blinks and moves its head)."""
+    kb = tmp_path / "kb"
+    r = run("kb", "new", "xx", "--from", "it", "-o", kb)
+    assert r.code == 0 and r.out == ""
+    assert r.err == (
+        f"moue kb new: wrote 67 files in {kb} (rules: 4, expressions: 4, expressions/targets: 2, schemas: 22, "
+        f"expressions/styles: 2, rules/it: 11, visemes/it: 7, rules/xx: 8, visemes/xx: 7); it animates at once, "
+        f"with the lips of 'it':\n"
+        f"  moue animate --kb {kb} --lang xx --text \"mamma\" -o out.fap\n"
+        f"next steps (moue docs new-language):\n"
+        f"  1. edit {kb}/rules/xx/language.yaml (phonemes, classes) and {kb}/rules/xx/speech.yaml (letters)\n"
+        f"  2. edit {kb}/rules/xx/visemes-from-it.yaml, then: moue kb map-visemes --kb {kb} --lang xx && "
+        f"moue kb derive-emotions --kb {kb} --lang xx\n"
+        f"  3. moue validate {kb} && moue test {kb}\n")
+    command = r.err.splitlines()[1].split()
+    assert command[:2] == ["moue", "animate"]
+    out = tmp_path / "out.fap"
+    assert run(*[c.strip('"') for c in command[1:-1]], out).code == 0
+    values = np.array([list(map(float, line.split())) for line in out.read_text().splitlines()[3::2]])
+    assert values.shape[0] > 10
+    blink = run("animate", "--kb", kb, "--lang", "xx", "--text", "mamma mamma mamma mamma mamma mamma mamma mamma",
+                "-o", tmp_path / "b.json", "--seed", "1")
+    assert blink.code == 0
+    data = json.loads((tmp_path / "b.json").read_text())
+    assert "close_t_l_eyelid" in data["names"]                    # the default style's blinks
+    listed = run("kb", "new", "yy", "--from", "it", "-o", tmp_path / "kb2", "--list")
+    assert len(listed.out.splitlines()) == 67 and listed.out.splitlines()[0].startswith(str(tmp_path / "kb2"))

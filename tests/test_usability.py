@@ -158,3 +158,17 @@ def test_without_o_the_output_takes_the_inputs_name(tmp_path):
         2, "", "moue animate: IN010 -o is needed: with --text there is no input name to take the output's from "
         "(-o FILE, or -o - for stdout)\n")
     assert sorted(p.name for p in tmp_path.iterdir()) == ["aba.html", "anger.fap", "anger.livelink.csv"]
+
+
+def test_help_and_docs_import_no_models():
+    """Issue 34 item 7: printing help or a document imports neither pydantic nor the KB models, and reads the
+    KB's emotions once (five subcommands list them)."""
+    code = ("import sys; from moue.cli import main\n"
+            "try:\n    main(sys.argv[1:])\nexcept SystemExit:\n    pass\n"
+            "print('pydantic' in sys.modules, any(m.startswith('moue.kb.model') for m in sys.modules), "
+            "file=sys.stderr)")
+    for args in (["--help"], ["animate", "--help"], ["docs"], ["docs", "apml"]):
+        p = subprocess.run([sys.executable, "-c", code, *args], capture_output=True, text=True, timeout=60)
+        assert p.stderr.split()[-2:] == ["False", "False"], (args, p.stderr)
+    p = subprocess.run([sys.executable, "-m", "moue", "animate", "--help"], capture_output=True, text=True, timeout=60)
+    assert "(this KB: neutral, joy, " in " ".join(p.stdout.split())

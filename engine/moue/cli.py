@@ -50,18 +50,29 @@ def _kb_arg(p: argparse.ArgumentParser) -> None:
                         "else the one shipped with moue)")
 
 
+_NAMES: list = []
+
+
 def _kb_names() -> tuple[str, str]:
-    """(languages, emotions) of the KB the commands would use, for --help only (a glance at its files)."""
+    """(languages, emotions) of the KB the commands would use, for --help only (a glance at its files),
+    read once per process (five subcommands show them) with libyaml where PyYAML has it."""
     import sys as _sys
     if not any(a in ("-h", "--help") for a in (Parser.argv or _sys.argv[1:])):
         return "", ""
+    if not _NAMES:
+        _NAMES.append(_read_kb_names())
+    return _NAMES[0]
+
+
+def _read_kb_names() -> tuple[str, str]:
     try:
         import yaml
         from moue.kb.load.kbase import default_kb_dir
         from moue.kb.load.workspace import discover
         root = discover(None)[0] or default_kb_dir()
         langs = ", ".join(sorted(p.parent.name for p in (root / "rules").glob("*/language.yaml")))
-        emotions = ", ".join(yaml.safe_load((root / "rules" / "emotions.yaml").read_text())["emotions"])
+        loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+        emotions = ", ".join(yaml.load((root / "rules" / "emotions.yaml").read_text(), Loader=loader)["emotions"])
         return f" (this KB: {langs})", f" (this KB: {emotions})"
     except Exception:                  # help must print, whatever the KB holds
         return "", ""
@@ -184,6 +195,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--name", default=None, help="the language's name")
     p.add_argument("-o", "--out", type=path_arg, required=True, help="the KB folder to write into")
     p.add_argument("--force", action="store_true", help="replace files of the new KB that exist already")
+    p.add_argument("--list", action="store_true", help="print the path of every file written (stdout)")
     p.add_argument("--espeak", action="store_true", help="build the language from espeak-ng (inventory, classes, "
                    "hierarchy and viseme map by phonetic features; timing with --speech espeak)")
     p.add_argument("--voice", default=None, help="with --espeak: the espeak-ng voice (default: the language id)")

@@ -84,7 +84,7 @@ def docs_dir() -> Path:
 
 def cmd_docs(args) -> int:
     from moue.errors import did_you_mean
-    from moue.kb.load import default_kb_dir
+    from moue.kb.load.kbase import default_kb_dir           # (not moue.kb.load's: that imports the models)
     topics = {p.stem: p for p in sorted(docs_dir().glob("*.md"))}
     rules = default_kb_dir() / "rules" / "README.md"
     if rules.is_file():
@@ -166,26 +166,57 @@ def cmd_kb_map_visemes(args) -> int:
     return 0
 
 
+def _written(paths, out: Path, listed: bool) -> str:
+    """The files `kb new` wrote: each path on stdout with --list; a count by folder for the summary."""
+    paths = [Path(p) for p in paths]
+    if listed:
+        for path in paths:
+            print(path)
+    folders: dict[str, int] = {}
+    for path in paths:
+        try:
+            rel = path.relative_to(out)
+        except ValueError:
+            rel = path
+        key = "/".join(rel.parts[:2]) if len(rel.parts) > 2 else (rel.parts[0] if len(rel.parts) > 1 else ".")
+        folders[key] = folders.get(key, 0) + 1
+    return f"wrote {len(paths)} files in {out} (" + ", ".join(f"{k}: {n}" for k, n in folders.items()) + ")"
+
+
+def _sample_text(out: Path, lang: str) -> str:
+    """A word the new language's built-in model can read, for the next-step command: the first of a few
+    common ones whose letters are all in its speech.yaml alphabet."""
+    import re
+    try:
+        text = (out / "rules" / lang / "speech.yaml").read_text(encoding="utf-8")
+        alphabet = set(re.search(r'^alphabet:\s*"([^"]*)"', text, re.M).group(1))
+    except (OSError, AttributeError):
+        return "mamma"
+    return next((w for w in ("mamma", "mama", "papa", "ama", "nana") if set(w) <= alphabet), "mamma")
+
+
 def cmd_kb_new(args) -> int:
     if args.espeak:
         from moue.kb.load.kbase import default_kb_dir
         from moue.kb.tools.espeak_new import build
         root = Path(args.kb) if args.kb is not None else default_kb_dir()
-        for path in build(root, args.lang, args.voice or args.lang, args.source, args.sample, args.name, args.out,
-                          args.force):
-            print(path)
-        print(f"moue kb new: {args.out}/rules/{args.lang} validates and animates: moue animate --kb {args.out} --lang "
-              f"{args.lang} --speech espeak --text \"...\" -o out.fap; refine its files (docs/new-language.md)",
-              file=sys.stderr)
+        summary = _written(build(root, args.lang, args.voice or args.lang, args.source, args.sample, args.name,
+                                 args.out, args.force), args.out, args.list)
+        print(f"moue kb new: {summary}; rules/{args.lang} validates and animates:\n"
+              f"  moue animate --kb {args.out} --lang {args.lang} --speech espeak --text \"...\" -o out.fap\n"
+              f"then refine its files (moue docs new-language)", file=sys.stderr)
         return 0
     from moue.kb.tools.scaffold import scaffold
-    for path in scaffold(args.kb, args.source, args.lang, args.name, args.out, args.force):
-        print(path)
+    summary = _written(scaffold(args.kb, args.source, args.lang, args.name, args.out, args.force), args.out,
+                       args.list)
     o, lang = args.out, args.lang
-    print(f"moue kb new: next steps (docs/new-language.md): edit {o}/rules/{lang}/language.yaml (phonemes, "
-          f"classes); moue validate {o}; edit {o}/rules/{lang}/visemes-from-{args.source}.yaml, then moue kb "
-          f"map-visemes --kb {o} --lang {lang} && moue kb derive-emotions --kb {o} --lang {lang}; "
-          f"moue animate --kb {o} --lang {lang} --text \"...\" -o out.fap", file=sys.stderr)
+    print(f"moue kb new: {summary}; it animates at once, with the lips of '{args.source}':\n"
+          f"  moue animate --kb {o} --lang {lang} --text \"{_sample_text(o, lang)}\" -o out.fap\n"
+          f"next steps (moue docs new-language):\n"
+          f"  1. edit {o}/rules/{lang}/language.yaml (phonemes, classes) and {o}/rules/{lang}/speech.yaml (letters)\n"
+          f"  2. edit {o}/rules/{lang}/visemes-from-{args.source}.yaml, then: moue kb map-visemes --kb {o} --lang "
+          f"{lang} && moue kb derive-emotions --kb {o} --lang {lang}\n"
+          f"  3. moue validate {o} && moue test {o}", file=sys.stderr)
     return 0
 
 

@@ -77,10 +77,13 @@ def _plan(root: Path, source: str, lang: str, name: Optional[str], out: Path) ->
     if not (out / "rules" / "pipeline.yaml").is_file():
         for rel in list(TOP_FILES):
             plan[out / rel] = (root / rel).read_bytes()
-        if (root / "schemas").is_dir():
-            for f in sorted((root / "schemas").rglob("*")):
-                if f.is_file():
-                    plan[out / "schemas" / f.relative_to(root / "schemas")] = f.read_bytes()
+        # the schemas, and the agent styles (blinks, gaze, head: without them a new language's agent never
+        # blinked, and --style default did nothing; issue 33 item 12)
+        for shared in ("schemas", "expressions/styles"):
+            if (root / shared).is_dir():
+                for f in sorted((root / shared).rglob("*")):
+                    if f.is_file() and "__pycache__" not in f.parts:
+                        plan[out / shared / f.relative_to(root / shared)] = f.read_bytes()
     src_dir = root / "rules" / source
     dst_dir = out / "rules" / lang
     # the source language comes along (unless the KB has it), so `moue kb map-visemes --lang LANG` can read
