@@ -42,8 +42,12 @@ def plot_runs(utt, runs: list[tuple[str, object]], param: str, out: Path, title:
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(figsize=(8, 4), dpi=100)
-    for (label, st), (color, style) in zip(runs, styles([label for label, _ in runs])):
-        ax.plot(st.frames, series(st, param), style, color=color, linewidth=2, label=label)
+    # each later curve thinner and on top, so curves that coincide (joy and anger on /'aba/ outside the
+    # bilabial) still show every one: the earlier as a wider band around the later (issue 34 item 7)
+    widths = np.linspace(3.2, 1.8, len(runs)) if len(runs) > 1 else [2.0]
+    for k, ((label, st), (color, style)) in enumerate(zip(runs, styles([label for label, _ in runs]))):
+        ax.plot(st.frames, series(st, param), style, color=color, linewidth=widths[k], label=label, zorder=2 + k,
+                alpha=0.9)
     top = ax.get_ylim()[1]
     for p in utt.phones:
         ax.axvline(p.start, color="0.75", linewidth=0.8)
