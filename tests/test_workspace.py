@@ -58,14 +58,15 @@ def test_init_edit_and_see_the_effect(venv, tmp_path):
     assert code == 0 and err.startswith("moue init: ws: a workspace of ")
     ws = tmp_path / "ws"
     assert (ws / "moue.yaml").read_text().endswith("format: 1\nlanguages: [it]\ndefault_language: it\n")
-    code, out, _ = run(venv, "phonemes", "parlarne", "--why", cwd=ws)
-    assert out == "parlarne\tp a r l a1 r n e\trules (letter by letter)\n"
+    code, out, _ = run(venv, "phonemes", "ricordatevelo", "--why", cwd=ws)      # README: a word read wrongly
+    assert out == "ricordatevelo\tr i k o r d a t e v E1 l o\trules it.g2p.c it.q.e_open_before\n"
     speech = ws / "rules/it/speech.yaml"
-    speech.write_text(speech.read_text().replace("\nspellings:\n", "\nspellings:\n  mine: [parlàrne]\n", 1))
-    line = speech.read_text().splitlines().index("  mine: [parlàrne]") + 1
+    speech.write_text(speech.read_text().replace("\nspellings:\n", "\nspellings:\n  mine: [ricordàtevelo]\n", 1))
+    line = speech.read_text().splitlines().index("  mine: [ricordàtevelo]") + 1
     sub = ws / "rules"                                         # found from a subfolder too
-    code, out, _ = run(venv, "phonemes", "parlarne", "--why", cwd=sub)
-    assert out == f"parlarne\tp a r l a1 r n e\tspelling 'parlàrne' (mine) (rules/it/speech.yaml:{line})\n"
+    code, out, _ = run(venv, "phonemes", "ricordatevelo", "--why", cwd=sub)
+    assert out == (f"ricordatevelo\tr i k o r d a1 t e v e l o\tspelling 'ricordàtevelo' (mine) "
+                   f"(rules/it/speech.yaml:{line})\n")
     code, _, err = run(venv, "validate", cwd=sub)
     assert code == 0 and err.endswith(f"in the workspace {ws} (moue.yaml)\n")
     # the commands that write KB files write into the workspace ...
