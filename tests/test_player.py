@@ -298,3 +298,48 @@ def test_view_warns_when_the_audio_length_differs(tmp_path):
     code, _, err = moue("view", EXAMPLES / "anger.apml", "--wav", wav, "-o", out)
     assert code == 0 and err.splitlines()[0] == (f"{wav}:1:1: warning: the audio lasts 1.000 s, the animation "
                                                  "2.440 s (62 frames at 25 fps)")
+
+
+def test_render_can_leave_out_the_caption_and_the_lip_profile(tmp_path):
+    """Issue 34 item 6: --no-caption and --no-profile; the face alone fills the width."""
+    from PIL import Image
+    sizes, corners = {}, {}
+    for name, extra in (("both", []), ("bare", ["--no-caption", "--no-profile"])):
+        out = tmp_path / f"{name}.gif"
+        code, _, err = moue("render", EXAMPLES / "anger.apml", "-o", out, "--width", "300", *extra)
+        assert code == 0, err
+        im = Image.open(out)
+        im.seek(30)
+        rgb = np.asarray(im.convert("RGB")).astype(int)
+        sizes[name] = rgb.shape[:2]
+        corners[name] = int((np.abs(rgb[:14, :60] - rgb[0, 0]).sum(axis=2) > 60).sum())   # caption ink
+    assert sizes["both"][1] == sizes["bare"][1] == 300
+    assert sizes["bare"][0] > 1.2 * sizes["both"][0]               # no inset: the face is drawn larger
+    assert corners["both"] > 20 and corners["bare"] == 0
+
+
+def test_page_fits_a_laptop_screen_and_keeps_behaviours_apart(browser, tmp_path):
+    """Issue 34 item 6: at 1366x768 the face and every tier are on the first screen (side by side), at 800 px
+    wide the tiers start on it (a smaller face above them); the style's blinks and nods are on a tier of
+    their own, so the tags' expressions all show."""
+    page = _page(tmp_path, "lay", EXAMPLES / "anger.apml")
+    rect = ("(() => { const r = (id) => document.getElementById(id).getBoundingClientRect(); "
+            "const f = r('face'), t = r('tiers'); return [__moue.layout, f.top, f.bottom, f.right, t.left, t.top, "
+            "t.bottom, t.right]; })()")
+    for (w, h), want in (((1366, 768), "side"), ((800, 900), "stacked"), ((1200, 1300), "stacked")):
+        browser.call("Emulation.setDeviceMetricsOverride", session=True, width=w, height=h, deviceScaleFactor=1,
+                     mobile=False)
+        browser.open(page.as_uri() + f"#t=1.1&{w}")
+        layout, ftop, fbottom, fright, tleft, ttop, tbottom, tright = browser.evaluate(rect)
+        assert layout == want, (w, h, layout)
+        assert tright <= w and fbottom <= h + 1, (w, h, fbottom)
+        if want == "side":
+            assert tleft >= fright and tbottom <= h, (w, h, tbottom)      # all the tiers on the first screen
+        else:
+            assert ttop >= fbottom and ttop < h - 150, (w, h, ttop)       # the tiers start on it
+    browser.call("Emulation.setDeviceMetricsOverride", session=True, width=1200, height=1300, deviceScaleFactor=1,
+                 mobile=False)
+    tiers = browser.evaluate("[D.tiers.expressions.map((e) => e[0]), D.tiers.behaviour.map((b) => b[0])]")
+    assert tiers[0] == ["anger", "eyebrows_raise", "joy", "emphasis"]     # the tags' expressions only
+    assert tiers[1] and set(tiers[1]) <= {"blink", "head_nod", "look_away", "look_at", "head_idle"}, tiers[1]
+    assert browser.console_errors() == []

@@ -280,6 +280,10 @@ def build_parser() -> argparse.ArgumentParser:
         p.add_argument("-q", "--quiet", action="store_true", help="no summary line, no progress bar")
         if name == "render":
             p.add_argument("--width", type=int, default=480, help="video width in pixels (default: 480)")
+            p.add_argument("--no-caption", dest="caption", action="store_false",
+                           help="leave out the time and word drawn in the corner")
+            p.add_argument("--no-profile", dest="profile", action="store_false",
+                           help="leave out the side view of the lips (the face alone, narrower)")
 
     p = sub.add_parser("curves", help="the 7 labial curves of timed phonemes, per frame")
     p.add_argument("timing", type=path_arg, help="timed phonemes (TSV: SYMBOL<TAB>START<TAB>END, .TextGrid, .pho, .lab)")

@@ -758,13 +758,14 @@ def cmd_render(args) -> int:
     progress = Progress(show.n_frames, args.quiet)
     with outputs, temp_dir("render") as tmp:
         if suffix == ".gif":
-            outputs.put(key, gif_blocks(show, args.width, progress))
+            outputs.put(key, gif_blocks(show, args.width, progress, args.caption, args.profile))
         else:
             wav_path = None
             if show.wav is not None:
                 wav_path = Path(tmp) / "audio.wav"
                 wav_path.write_bytes(show.wav)
-            outputs.put_file(key, lambda p: write_video(show, p, args.width, wav_path, progress, suffix, str(args.out)))
+            outputs.put_file(key, lambda p: write_video(show, p, args.width, wav_path, progress, suffix, str(args.out),
+                                                        args.caption, args.profile))
     _summary(args, f"{args.out}: {show.n_frames} frames at {show.fps:g} fps ({show.duration:.2f} s)"
              + (", with audio" if show.wav is not None and suffix != ".gif" else _silent(args, suffix)))
     return 0

@@ -20,9 +20,10 @@ def _rgb(hex_colour: str) -> tuple[int, int, int]:
 class Painter:
     """Maps mm to pixels for an image ``width`` pixels wide (the face plus the profile inset)."""
 
-    def __init__(self, width: int):
+    def __init__(self, width: int, profile: bool = True):
         x0, y0, x1, y1 = VIEW
-        self.scale = width / (x1 - x0 + INSET)           # px per mm
+        self.profile = profile                           # the side view of the lips, right of the face
+        self.scale = width / (x1 - x0 + (INSET if profile else 0))      # px per mm
         self.width = int(width) // 2 * 2                 # even sizes: video encoders need them
         self.height = int(round((y1 - y0) * self.scale)) // 2 * 2
 
@@ -82,7 +83,8 @@ class Painter:
                     draw.line(pts + pts[:1], fill=_rgb(stroke), width=lw, joint="curve")
             else:
                 draw.line(pts, fill=_rgb(stroke), width=lw, joint="curve")
-        self._profile(draw, geo, f, lw)
+        if self.profile:
+            self._profile(draw, geo, f, lw)
         img = img.reduce(SS)
         if caption:
             ImageDraw.Draw(img).text((6, 4), caption, fill=(40, 40, 48))

@@ -1,5 +1,6 @@
 """What `moue view` and `moue render` show: the FAP frames of an animation (or of any .fap file), its
-tiers (words, phonemes, APML tags, expressions), its lip curves and its audio."""
+tiers (words, phonemes, APML tags, the tags' expressions, the style's behaviours), its lip curves and its
+audio."""
 
 from __future__ import annotations
 
@@ -51,8 +52,12 @@ def from_result(result, doc=None, wav: Optional[bytes] = None, title: str = "") 
         for tag, a, b in zip(doc.tags, t0.tolist(), t1.tolist()):
             attrs = " ".join(f"{k}={v}" for k, v in tag.attrs.items())
             tiers["tags"].append([f"{tag.name} {attrs}".strip(), r4(a), r4(b), min(tag.depth, 3)])
+    tiers["behaviour"] = []
     for i in result.instances:
         a = i.start / fps
+        if i.rule is not None:          # a style's blink, gaze shift or nod: its own tier (issue 34 item 6)
+            tiers["behaviour"].append([i.meaning, r4(a), r4(i.end / fps)])
+            continue
         tiers["expressions"].append([i.meaning, r4(a), r4(a + i.onset / fps), r4(a + (i.onset + i.apex) / fps),
                                      r4(i.end / fps), round(i.intensity, 3)])
     curves = {}

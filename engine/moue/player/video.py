@@ -41,12 +41,13 @@ class Progress:
             sys.stderr.write("\n")
 
 
-def frames(show, width: int):
-    """The RGB images of every frame."""
+def frames(show, width: int, caption: bool = True, profile: bool = True):
+    """The RGB images of every frame: the face, with the time and word in the corner (``caption``) and the
+    side view of the lips on the right (``profile``)."""
     geo = geometry(show.values)
-    painter = Painter(width)
+    painter = Painter(width, profile)
     for f in range(show.n_frames):
-        yield painter.frame(geo, f, show.caption(f))
+        yield painter.frame(geo, f, show.caption(f) if caption else "")
 
 
 MAX_WIDTH = 1920        # pixels of a rendered frame (a 4096-wide GIF took 2 GB for 62 frames)
@@ -58,14 +59,14 @@ def gif_delay(fps: float) -> int:
     return max(2, int(round(100 / fps)))
 
 
-def gif_blocks(show, width: int, progress: Callable[[int], None]):
+def gif_blocks(show, width: int, progress: Callable[[int], None], caption: bool = True, profile: bool = True):
     """An animated GIF as a stream of bytes, one frame at a time (memory flat however long: issue 29,
     RES5): each frame is quantised alone (128 colours, its own local colour table) by Pillow, and its
     image block is taken from Pillow's one-frame GIF (GIF89a: Graphics Control Extension with the delay,
     Image Descriptor with the local table flag, LZW data)."""
     import struct
     delay = gif_delay(show.fps)
-    for k, img in enumerate(frames(show, width), 1):
+    for k, img in enumerate(frames(show, width, caption, profile), 1):
         buf = io.BytesIO()
         img.convert("P", palette=1, colors=128).save(buf, format="GIF")     # ADAPTIVE palette
         one = buf.getvalue()
@@ -90,13 +91,13 @@ def gif_blocks(show, width: int, progress: Callable[[int], None]):
 
 
 def write_video(show, path: Path, width: int, wav_path: Optional[Path], progress: Callable[[int], None],
-                suffix: str, shown: Optional[str] = None) -> None:
+                suffix: str, shown: Optional[str] = None, caption: bool = True, profile: bool = True) -> None:
     """Encode to ``path`` (a staged temporary file: moue.io.atomic commits it); ``shown``: the output's
     name as the user gave it (messages never name the staged file)."""
     shown = shown or str(path)
     import imageio_ffmpeg
     vcodec, acodec, extra = CODECS[suffix]
-    painter = Painter(width)
+    painter = Painter(width, profile)
     size = (painter.width, painter.height)
     out = [*extra, "-f", suffix[1:]]            # the staged file's name ends in .tmp: say the container
     writer = imageio_ffmpeg.write_frames(str(path), size, fps=show.fps, codec=vcodec, macro_block_size=2,
@@ -109,7 +110,7 @@ def write_video(show, path: Path, width: int, wav_path: Optional[Path], progress
                                          audio_codec=acodec if wav_path is not None else None)
     try:
         writer.send(None)
-        for k, img in enumerate(frames(show, width), 1):
+        for k, img in enumerate(frames(show, width, caption, profile), 1):
             writer.send(img.tobytes())
             progress(k)
         writer.close()
