@@ -59,6 +59,12 @@ contours:
 speaking:
   crossfade: 0.12
   source: "proposed: 3 frames at 25 fps, about two phones at normal rate (Italian 14.1 phones/s: 71 ms a phone), so an expression's mouth returns within a short pause and not inside a word"
+  # The outer upper lip follows the inner one by the lip model's gains (lips: above, and the correlation
+  # rules), and while speaking Greta's lips also carry a base tension: the outer upper contour sits lower,
+  # the lip thinner (issue 30 item 3). The three outer upper-lip points, on the speaking curve above.
+  tension:
+    faps: {lower_t_midlip_o: 48.5, lower_t_lip_lm_o: 48.5, lower_t_lip_rm_o: 48.5}
+    source: "derived: the intercept of the linear fit F51 = 0.89 x F4 + 48.5 FAPU of Greta's lip output within speech (docs/sources.md, 'Greta's outer-lip tension'); the slope is left to the lip model's gains and correlation rules; the bow points (FAPs 55, 56) take the mid point's value (assumed: no fit of their own)"
 mouth:
   open_jaw: speech
   lower_t_midlip: speech

@@ -82,9 +82,11 @@ def test_the_lip_model_alone_moves_the_mouth_while_speaking(kb):
     c = kb.face.contours                     # the declared contour rule may hold an outer point back
     held = {faps.resolve(p.outer).number: (faps.resolve(p.inner).number, (p.thickness - c.min_lip) / (c.mns_mm / 1024))
             for p in c.pairs}
+    tension = {faps.resolve(k).number: v for k, v in kb.face.speaking.tension.faps.items()}
+    assert set(tension) == {51, 55, 56}                        # the outer upper lip's base tension
     for n in MOUTH:
         if n in res.table.used:
-            want = lips.row(n)[speaking]
+            want = lips.row(n)[speaking] + tension.get(n, 0.0)
             if n in held:
                 inner, allowance = held[n]
                 want = np.minimum(want, lips.row(inner)[speaking] + allowance)
@@ -277,3 +279,23 @@ def test_the_whole_face_at_three_rates(kb, tmp_path, rate, emotion):
         for n in BROWS:
             if affect.values.get(n):
                 assert (np.sign(res.table.row(n)[apex]) == np.sign(affect.values[n])).all(), (n, style)
+
+
+def test_the_outer_upper_lip_carries_a_base_tension_while_speaking(kb):
+    """Issue 30 item 3: while speaking, the outer upper lip sits the declared 48.5 FAPU below where the
+    lip model's gains put it (Greta's fit F51 = 0.89 F4 + 48.5: docs/sources.md), fading in and out with
+    the speaking curve; at rest both contours are where the lip model leaves them."""
+    res = run(kb, EXAMPLES / "anger.apml", style="none")
+    s = speaking_curve(res.lips, kb.face)
+    f51 = res.table.row(51) - res.lips.fap_table.row(51)
+    inner = res.table.row(4)
+    c = kb.face.contours
+    pair = next(p for p in c.pairs if p.outer == "lower_t_midlip_o")
+    free = res.lips.fap_table.row(51) + 48.5 * s <= inner + (pair.thickness - c.min_lip) / (c.mns_mm / 1024)
+    speaking = (s >= 1.0) & free
+    assert speaking.sum() > 40
+    assert np.allclose(f51[speaking], 48.5, atol=1e-3)
+    assert np.allclose(f51[s == 0.0], 0.0) and (s == 0.0).sum() > 5
+    fading = (s > 0) & (s < 1) & free
+    assert fading.any() and np.allclose(f51[fading], 48.5 * s[fading], atol=1e-3)
+    assert np.abs(np.diff(f51)).max() <= 48.5 / (kb.face.speaking.crossfade * 25) + 1e-3     # no jump

@@ -49,10 +49,13 @@ controls:
   mouthRight:
     - {id: arkit.mouth_right_r, from: stretch_r_cornerlip, gain: 0.0025}
     - {id: arkit.mouth_right_l, from: stretch_l_cornerlip, gain: -0.0025}
-  mouthUpperUpLeft:                 # lower_t_* + = down: the upper lip up is its negative
-    - {id: arkit.upper_up_l, from: lower_t_lip_lm_o, gain: -0.0067}
+  # lower_t_* + = down: the upper lip up is its negative. From the inner contour: the outer one also
+  # carries the lips' base tension while speaking (expressions/face.yaml speaking.tension), a thinner
+  # lip, not a lowered one; the rig's upper-lip shape moves the lip as a whole
+  mouthUpperUpLeft:
+    - {id: arkit.upper_up_l, from: lower_t_lip_lm, gain: -0.0067}
   mouthUpperUpRight:
-    - {id: arkit.upper_up_r, from: lower_t_lip_rm_o, gain: -0.0067}
+    - {id: arkit.upper_up_r, from: lower_t_lip_rm, gain: -0.0067}
   mouthLowerDownLeft:               # raise_b_* + = up: the lower lip down is its negative
     - {id: arkit.lower_down_l, from: raise_b_lip_lm_o, gain: -0.0033}
   mouthLowerDownRight:

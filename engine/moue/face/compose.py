@@ -6,7 +6,8 @@ is 1 while speaking and fades over `speaking.crossfade` beyond speech (speaking_
 w is the speech priority of the moment (Greta's viseme-blend rule: bilabials and labiodentals 1,
 other phones 0.5, pauses 0; interpolated between segment centres, and 1 on every frame inside a
 `closure_classes` segment), so a closure is never lost under a smile; `add` = lips + expression;
-`max` = the larger magnitude; `expression` = the expression alone.
+`max` = the larger magnitude; `expression` = the expression alone. Then the idle head motion, the lips'
+base tension while speaking (`speaking.tension`) and the contour rule (`contours`).
 """
 
 from __future__ import annotations
@@ -93,8 +94,10 @@ def compose(kb, st, expr: FapTable, extra: FapTable | None = None) -> FapTable:
     rests = {}
     if "lips" in by_policy:
         rests["lips"] = 1.0 - priority_curve(st, face)
+    tension = face.speaking.tension if face.speaking is not None else None
+    speaking = speaking_curve(st, face) if "speech" in by_policy or tension is not None else None
     if "speech" in by_policy:
-        rests["speech"] = 1.0 - speaking_curve(st, face)
+        rests["speech"] = 1.0 - speaking
     for policy, ks in by_policy.items():           # the FAPs of one policy together
         def block(sel, ks=ks):
             picked = ks[sel]
@@ -105,9 +108,21 @@ def compose(kb, st, expr: FapTable, extra: FapTable | None = None) -> FapTable:
     if extra is not None:
         for k, num in enumerate(extra.used):
             out[index[num]] += extra.rows[k]
+    if tension is not None:
+        add_tension(out, index, tension, speaking)
     if face.contours is not None:
         keep_contours(out, index, face.contours)
     return FapTable(used, out)
+
+
+def add_tension(out: np.ndarray, index: dict, tension, speaking: np.ndarray) -> None:
+    """The lips' base tension while speaking (expressions/face.yaml `speaking.tension`): each FAP's FAPU
+    times the speaking curve, added in place to the FAPs the lip model drives (the outer lips follow the
+    inner ones by the lip model's gains, plus this offset while speaking: issue 30 item 3)."""
+    for name, value in tension.faps.items():
+        n = faps.resolve(name).number
+        if n in index:
+            out[index[n]] += value * speaking
 
 
 def keep_contours(out: np.ndarray, index: dict, contours) -> None:

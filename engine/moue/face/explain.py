@@ -78,6 +78,15 @@ def explain_fap(kb, res, at: float, ref: str) -> str:
     else:
         why = ""
     out.append(f"  composition: policy '{policy}' = {rule} @ {kb.origin(FACE, loc)}" + (f"; {why}" if why else ""))
+    tension = kb.face.speaking.tension if kb.face.speaking is not None else None
+    named = next((k for k in (tension.faps if tension is not None else {}) if faps.resolve(k) is fap), None)
+    if named is not None:
+        s = float(speaking_curve(st, kb.face)[f])
+        out.append(f"  base tension while speaking: {tension.faps[named]:+g} x s {s:.2f} = "
+                   f"{tension.faps[named] * s:+.1f} {unit} @ {kb.origin(FACE, ('speaking', 'tension', 'faps', named))}")
+    if kb.face.contours is not None and any(faps.resolve(p.outer) is fap for p in kb.face.contours.pairs):
+        out.append(f"  then the contour rule: the outer point kept outside the inner one @ "
+                   f"{kb.origin(FACE, ('contours',))}")
     return "\n".join(out)
 
 

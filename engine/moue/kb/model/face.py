@@ -121,6 +121,16 @@ class LipFap(Strict):
 Policy = Literal["speech", "lips", "expression", "add", "max"]
 
 
+class Tension(Strict):
+    """A base tension of the lips while speaking (issue 30 item 3): FAPU added to FAPs on every speech
+    frame, faded in and out with the `speech` policy's crossfade."""
+
+    faps: dict[str, float]
+    """FAP name -> FAPU added while speaking (positive lowers a lower_t_* point)."""
+    source: str
+    """Where the numbers come from."""
+
+
 class Speaking(Strict):
     """When the lip model owns the mouth (the `speech` policy): inside every stretch of speech, and for
     `crossfade` seconds beyond its edges, where an expression's mouth fades back in."""
@@ -129,6 +139,8 @@ class Speaking(Strict):
     """Seconds over which the expression's mouth returns after speech (and fades out before it)."""
     source: str
     """Where the number comes from."""
+    tension: Optional[Tension] = None
+    """The outer lips' base tension while speaking, on the same speaking curve."""
 
 
 class Priority(Strict):
