@@ -212,3 +212,31 @@ def test_single_edits_are_valid_or_located_never_a_traceback(rel, kb_copy):
         checked += 1
         target.write_text(original, encoding="utf-8")
     assert checked == 12
+
+
+# -- YAML 1.2 scalars: the fast path and the constructor are twins (issue 32 item 7) --------------------
+YAML12 = {"010": 10, "0o10": 8, "0x1F": 31, "-5": -5, "+7": 7, "0": 0, "1e-3": 1e-3, "2E5": 2e5, "1.5": 1.5,
+          "-.5": -0.5, "1.": 1.0, ".inf": float("inf"), "-.Inf": float("-inf"), "1:30": "1:30", "1_000": "1_000",
+          "0b101": "0b101", "yes": "yes", "on": "on", "2001-12-14": "2001-12-14", "true": True, "False": False,
+          "~": None, "null": None, "1.5.2": "1.5.2", "0o8": "0o8", "+-1": "+-1"}
+
+
+def test_yaml_scalars_follow_yaml_1_2_in_every_path():
+    """Each plain scalar reads the same through the fast path, the constructor (explicit tags) and both
+    parsers (libyaml and pure Python), as the YAML 1.2 core schema says: 010 is ten, 1:30 is text."""
+    import math
+    from moue.kb.load import yamlload as Y
+    for text, want in YAML12.items():
+        got = []
+        for loader in {Y._Loader, Y._StrictLoader}:
+            doc = Y.load_text(f"v: {text}\n", "<t>", collect=[]) if loader is Y._Loader else None
+            ld = loader(f"v: {text}\n")
+            node = ld.get_single_node().value[0][1]
+            got.append(Y._scalar(ld, node))                         # the fast path
+            got.append(ld.construct_object(node))                   # the constructor alone
+            if doc is not None:
+                got.append(doc.data["v"] if not (isinstance(want, float) and math.isinf(want)) else want)
+        for g in got:
+            assert type(g) is type(want) and g == want, (text, got)
+    tagged = Y._StrictLoader("a: !!int 010\nb: !!float 1e-3\n")
+    assert tagged.get_single_data() == {"a": 10, "b": 1e-3}

@@ -141,3 +141,21 @@ def test_memo_checks_the_owners_are_the_same_objects(n_owners):
     store[slot] = (tuple(object() for _ in kept), value)                  # the ids now name other objects
     assert memo(store, owners, "k", lambda: 3) == 3
     assert memo(store, owners, "other key", lambda: 4) == 4
+
+
+def test_load_kb_after_an_edit_returns_the_new_kb(kb_copy, cache):
+    """Issue 32 item 4: the process's KB is keyed by its files, not its path: moue.load_kb after an edit
+    (or an added style) gives the edited KB, and an unchanged KB is the same object."""
+    import moue
+    first = moue.load_kb(kb_copy, lang="it")
+    assert moue.load_kb(kb_copy, lang="it") is first
+    manifest = kb_copy / "rules/it/language.yaml"
+    text = manifest.read_text()
+    assert "  normal: 14.1\n" in text
+    manifest.write_text(text.replace("  normal: 14.1\n", "  normal: 13.0\n"))
+    edited = moue.load_kb(kb_copy, lang="it")
+    assert edited is not first and edited.language("it").manifest.speech_rate.normal == 13.0
+    styles = kb_copy / "expressions/styles"
+    (styles / "calm.yaml").write_bytes((styles / "default.yaml").read_bytes())
+    added = moue.load_kb(kb_copy, lang="it")
+    assert added is not edited and "expressions/styles/calm.yaml" in added.docs

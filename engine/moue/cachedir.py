@@ -7,7 +7,7 @@ import hashlib
 import os
 from pathlib import Path
 
-CACHE_VERSION = b"moue-yaml-4"   # bump when the YAML loader changes what it returns
+CACHE_VERSION = b"moue-yaml-5"   # bump when the YAML loader changes what it returns
 
 
 def cache_root() -> Path | None:

@@ -222,16 +222,34 @@ def runtime_kb(root: Path, only: Optional[str]) -> KB:
     return kb
 
 
-_CACHE: dict[tuple, KB] = {}
+_CACHE: dict[tuple, tuple[KB, tuple]] = {}
+
+
+def _signature(root: Path, only: Optional[str], rels) -> tuple:
+    """What the files of a loaded KB look like on disk now (size, modification time, inode of each, and
+    the language and style files found by listing): any edit, addition or removal changes it."""
+    out = [tuple(_manifests(root, only))]
+    for rel in rels:
+        try:
+            st = os.stat(root / rel)
+            out.append((rel, st.st_size, st.st_mtime_ns, st.st_ino))
+        except OSError:
+            out.append((rel, None))
+    return tuple(out)
 
 
 def cached_kb(root: Path | None = None, lang: Optional[str] = None) -> KB:
-    """The validated KB (of one language when given), memoised for the lifetime of the process."""
+    """The validated KB (of one language when given), memoised in the process by its files: a file
+    edited since (issue 32 item 4: `moue.load_kb(path)` after an edit returned the old KB), added or
+    removed loads it again, through the snapshot, which compares every file's bytes."""
     path = (Path(root) if root is not None else default_kb_dir()).resolve()
     key = (path, lang)
-    if key not in _CACHE:
-        if lang is not None and not (path / "rules" / lang / "language.yaml").is_file():
-            from moue.kb.load import load_kb
-            load_kb(path, lints=False).language(lang)     # the full KB names the available languages
-        _CACHE[key] = runtime_kb(path, lang)
-    return _CACHE[key]
+    hit = _CACHE.get(key)
+    if hit is not None and _signature(path, lang, hit[0].docs.keys()) == hit[1]:
+        return hit[0]
+    if lang is not None and not (path / "rules" / lang / "language.yaml").is_file():
+        from moue.kb.load import load_kb
+        load_kb(path, lints=False).language(lang)     # the full KB names the available languages
+    kb = runtime_kb(path, lang)
+    _CACHE[key] = (kb, _signature(path, lang, kb.docs.keys()))
+    return kb

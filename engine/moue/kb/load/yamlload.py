@@ -27,19 +27,62 @@ class _StrictResolver(yaml.resolver.BaseResolver):
     pass
 
 
-# Copy SafeLoader's implicit resolvers without bool (YAML 1.1 yes/no/on/off) and timestamp.
+# The YAML 1.2 core schema for plain scalars (yaml.org/spec/1.2.2, 10.3.2), not PyYAML's YAML 1.1: no
+# yes/no/on/off booleans, no timestamps, no sexagesimal numbers (1:30 is text, not 90), no 1.1 octal
+# (010 is ten, 0o10 eight), no underscores in numbers; 1e-3 is a float (1.1 wanted 1.0e-3: issue 29, UN7).
+# Null and merge keys as SafeLoader has them. The fast path (_scalar) and the constructor read the same
+# texts alike (issue 32 item 7; tests/test_kb.py checks them as twins, and libyaml against pure Python).
 _StrictResolver.yaml_implicit_resolvers = {}
 for _first, _resolvers in yaml.resolver.Resolver.yaml_implicit_resolvers.items():
     kept = [(tag, rx) for tag, rx in _resolvers
-            if tag not in ("tag:yaml.org,2002:bool", "tag:yaml.org,2002:timestamp")]
+            if tag not in ("tag:yaml.org,2002:bool", "tag:yaml.org,2002:timestamp", "tag:yaml.org,2002:int",
+                           "tag:yaml.org,2002:float")]
     if kept:
         _StrictResolver.yaml_implicit_resolvers[_first] = kept
 _StrictResolver.add_implicit_resolver(
     "tag:yaml.org,2002:bool", re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$"), list("tTfF"))
-# YAML 1.2's floats without a dot: 1e-3 and 2E5 are numbers, as a linguist writes them (YAML 1.1's
-# pattern wants 1.0e-3 and read 1e-3 as text: issue 29, UN7)
-_StrictResolver.add_implicit_resolver(
-    "tag:yaml.org,2002:float", re.compile(r"^[-+]?[0-9][0-9_]*[eE][-+]?[0-9]+$"), list("-+0123456789"))
+_INT12 = re.compile(r"^(?:[-+]?[0-9]+|0o[0-7]+|0x[0-9a-fA-F]+)$")
+_FLOAT12 = re.compile(r"^(?:[-+]?(?:\.[0-9]+|[0-9]+(?:\.[0-9]*)?)(?:[eE][-+]?[0-9]+)?|[-+]?\.(?:inf|Inf|INF)|"
+                      r"\.(?:nan|NaN|NAN))$")
+_StrictResolver.add_implicit_resolver("tag:yaml.org,2002:int", _INT12, list("-+0123456789"))
+_StrictResolver.add_implicit_resolver("tag:yaml.org,2002:float", _FLOAT12, list("-+0123456789."))
+
+
+def yaml12_int(text: str) -> int:
+    """A YAML 1.2 core int: decimal (leading zeros allowed: 010 is ten), 0o octal, 0x hexadecimal."""
+    if text.startswith("0o"):
+        return int(text[2:], 8)
+    if text.startswith("0x"):
+        return int(text[2:], 16)
+    if not _INT12.match(text):
+        raise ValueError(f"not a YAML 1.2 integer: {text!r}")
+    return int(text, 10)
+
+
+def yaml12_float(text: str) -> float:
+    """A YAML 1.2 core float: decimal with an optional exponent, .inf, -.inf, .nan."""
+    if not _FLOAT12.match(text):
+        raise ValueError(f"not a YAML 1.2 float: {text!r}")
+    low = text.lower()
+    if low.endswith(".inf"):
+        return float("-inf") if low.startswith("-") else float("inf")
+    if low == ".nan":
+        return float("nan")
+    return float(text)
+
+
+class _Yaml12Constructor(yaml.constructor.SafeConstructor):
+    """SafeConstructor with YAML 1.2 ints and floats (an explicit !!int or !!float tag too)."""
+
+    def construct_yaml_int(self, node):
+        return yaml12_int(self.construct_scalar(node))
+
+    def construct_yaml_float(self, node):
+        return yaml12_float(self.construct_scalar(node))
+
+
+_Yaml12Constructor.add_constructor("tag:yaml.org,2002:int", _Yaml12Constructor.construct_yaml_int)
+_Yaml12Constructor.add_constructor("tag:yaml.org,2002:float", _Yaml12Constructor.construct_yaml_float)
 
 
 _RESOLVED: dict[str, str] = {}
@@ -62,23 +105,23 @@ _StrictResolver.resolve = _cached_resolve
 
 
 class _StrictLoader(yaml.reader.Reader, yaml.scanner.Scanner, yaml.parser.Parser,
-                    yaml.composer.Composer, yaml.constructor.SafeConstructor, _StrictResolver):
+                    yaml.composer.Composer, _Yaml12Constructor, _StrictResolver):
     def __init__(self, stream):
         yaml.reader.Reader.__init__(self, stream)
         yaml.scanner.Scanner.__init__(self)
         yaml.parser.Parser.__init__(self)
         yaml.composer.Composer.__init__(self)
-        yaml.constructor.SafeConstructor.__init__(self)
+        _Yaml12Constructor.__init__(self)
         _StrictResolver.__init__(self)
 
 
 try:  # libyaml's C parser is ~15x faster; the strict resolver and constructor are the same
     from yaml._yaml import CParser as _CParser
 
-    class _CStrictLoader(_CParser, yaml.constructor.SafeConstructor, _StrictResolver):
+    class _CStrictLoader(_CParser, _Yaml12Constructor, _StrictResolver):
         def __init__(self, stream):
             _CParser.__init__(self, stream)
-            yaml.constructor.SafeConstructor.__init__(self)
+            _Yaml12Constructor.__init__(self)
             _StrictResolver.__init__(self)
 
     _Loader = _CStrictLoader
@@ -142,8 +185,8 @@ def _scalar(loader, n):
         return value
     try:
         if tag == _FLOAT:
-            return float(value)
-        if tag == _INT:
+            return float(value)                  # (what yaml12_float gives for the resolver's texts)
+        if tag == _INT and value.isdigit():
             return int(value)
     except ValueError:
         pass
@@ -152,7 +195,7 @@ def _scalar(loader, n):
     if tag == _NULL:
         return None
     try:
-        return loader.construct_object(n)    # 0x1F, 1_000, .inf and other spellings of the plain types
+        return loader.construct_object(n)    # 0x1F, 0o17, .inf, -5 and the other spellings of the plain types
     except (yaml.YAMLError, ValueError) as exc:
         raise ValueError(f"cannot read the value {n.value!r}: {exc}") from None
 
