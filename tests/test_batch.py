@@ -189,3 +189,27 @@ def test_style_and_seed_per_item(tmp_path):
     m.write_text(json.dumps({"id": "c", "text": "ciao", "seed": 1.5}) + "\n")
     r = run_subprocess("batch", m, "-o", tmp_path / "o2")
     assert r.code == 1 and r.err == f"{m}:1:1: IN010 seed: not a whole number: 1.5\n"
+
+
+def test_a_finished_batch_reruns_without_starting_a_worker(tmp_path, monkeypatch):
+    """Issue 32 item 8: the items already done are found before any worker starts: a rerun of a finished
+    batch starts no pool (the backends are made to fail if they are reached) and reports them skipped."""
+    from moue import batch
+    from moue.kb.load.kbase import default_kb_dir
+    m = tmp_path / "m.csv"
+    m.write_text("id,text,format\na,la mamma,fap\nb,il papà,json\n")
+    items = batch.read_manifest(str(m))
+    out = tmp_path / "o"
+    first = batch.run(items, out, default_kb_dir(), jobs=2, progress=False)
+    assert [r["status"] for r in first] == ["ok", "ok"]
+
+    def no_worker(*a, **k):
+        raise AssertionError("a worker was started for items already done")
+    monkeypatch.setattr(batch, "_run_pool", no_worker)
+    monkeypatch.setattr(batch, "_init_worker", no_worker)
+    again = batch.run(batch.read_manifest(str(m)), out, default_kb_dir(), jobs=2, progress=False)
+    assert [(r["id"], r["status"]) for r in again] == [("a", "skipped"), ("b", "skipped")]
+    (out / "b.json").unlink()                                      # one output lost: that item alone reruns
+    monkeypatch.undo()
+    third = batch.run(batch.read_manifest(str(m)), out, default_kb_dir(), jobs=2, progress=False)
+    assert [(r["id"], r["status"]) for r in third] == [("a", "skipped"), ("b", "ok")]

@@ -261,12 +261,8 @@ def run_item(item: dict, out_dir: str, kb_root: str, kbh: str) -> dict:
     state = out_dir / STATE / f"{item['id']}.json"
     try:
         key = _key(item, kbh)
-        if state.is_file() and all(p.is_file() for p in outs.values()):
-            try:
-                if json.loads(state.read_text()).get("key") == key:
-                    return {**report, "status": "skipped", "seconds": round(time.perf_counter() - t0, 4)}
-            except (OSError, ValueError):
-                pass                      # a damaged state file: redo the item
+        if _is_done(outs, state, key):
+            return {**report, "status": "skipped", "seconds": round(time.perf_counter() - t0, 4)}
         _animate_item(item, outs, Path(kb_root), key, state)
         status, error = "ok", None
     except MoueError as exc:
@@ -277,6 +273,33 @@ def run_item(item: dict, out_dir: str, kb_root: str, kbh: str) -> dict:
     if error:
         out["error"] = error
     return out
+
+
+def _is_done(outs: dict, state: Path, key: str) -> bool:
+    """Whether an item's outputs exist and its state file records the same key (inputs, options, KB)."""
+    if not (state.is_file() and all(p.is_file() for p in outs.values())):
+        return False
+    try:
+        return json.loads(state.read_text()).get("key") == key
+    except (OSError, ValueError):
+        return False                      # a damaged state file: redo the item
+
+
+def skipped_before_start(items: list[dict], out_dir: Path, kbh: str) -> dict[int, dict]:
+    """The items already done, found in this process before any worker starts (issue 32 item 8: a rerun
+    of a finished batch started the pool, 4 s for two skipped items). An item whose check fails (an
+    unreadable input) is left to its worker, which reports it."""
+    done = {}
+    for i, item in enumerate(items):
+        t0 = time.perf_counter()
+        outs = outputs_of(item, out_dir)
+        try:
+            if _is_done(outs, out_dir / STATE / f"{item['id']}.json", _key(item, kbh)):
+                done[i] = {"id": item["id"], "line": item["_line"], "outputs": [str(p) for p in outs.values()],
+                           "status": "skipped", "seconds": round(time.perf_counter() - t0, 4)}
+        except (MoueError, OSError):
+            pass
+    return done
 
 
 def _located(p: Problem, item: dict) -> str:
@@ -335,17 +358,27 @@ def run(items: list[dict], out_dir: Path, kb_root: Path, jobs: int, backend: str
         bar.update(1)
         bar.set_postfix_str(f"{sum(x['status'] == 'failed' for x in results.values())} failed", refresh=False)
 
+    for i, r in skipped_before_start(items, out_dir, kbh).items():
+        done(i, r)
+    left = [i for i in range(len(items)) if i not in results]
+    todo = [items[i] for i in left]
+
+    def done_left(k, r):
+        done(left[k], r)
+
     # never more workers than cores or items (-j 1000 on 40 items started 42 processes: RES7)
-    jobs = max(1, min(jobs, os.cpu_count() or 1, len(items)))
+    jobs = max(1, min(jobs, os.cpu_count() or 1, len(todo)))
     try:
-        if backend == "ray":
-            _run_ray(items, out_dir, kb_root, kbh, ray_address, done)
+        if not todo:
+            pass                                  # all done already: no worker, no Ray
+        elif backend == "ray":
+            _run_ray(todo, out_dir, kb_root, kbh, ray_address, done_left)
         elif jobs <= 1:
             _init_worker(str(kb_root))
-            for i, item in enumerate(items):
-                done(i, run_item(item, str(out_dir), str(kb_root), kbh))
+            for k, item in enumerate(todo):
+                done_left(k, run_item(item, str(out_dir), str(kb_root), kbh))
         else:
-            _run_pool(items, out_dir, kb_root, kbh, jobs, done)
+            _run_pool(todo, out_dir, kb_root, kbh, jobs, done_left)
     except BaseException as exc:
         # SIGTERM, SIGHUP or ^C: the workers are stopped (not waited for), and what finished is kept:
         # the caller writes its report (issue 29, RES8)
