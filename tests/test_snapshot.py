@@ -159,3 +159,32 @@ def test_load_kb_after_an_edit_returns_the_new_kb(kb_copy, cache):
     (styles / "calm.yaml").write_bytes((styles / "default.yaml").read_bytes())
     added = moue.load_kb(kb_copy, lang="it")
     assert added is not edited and "expressions/styles/calm.yaml" in added.docs
+
+
+def test_the_cache_is_bounded_and_can_be_cleared(tmp_path, monkeypatch):
+    """Issue 32 item 9: MOUE_CACHE_MB bounds the caches (the least recently used entries go first, what a
+    run reads is marked used), `moue cache` says where and how big, `moue cache clear` empties moue's
+    folders and nothing else."""
+    import os
+    import time
+    from moue import cachedir
+    root = tmp_path / "cache"
+    env = {**os.environ, "MOUE_CACHE_DIR": str(root), "MOUE_CACHE_MB": "1000"}
+    env.pop("MOUE_KB", None)
+    p = subprocess.run([sys.executable, "-m", "moue", "animate", "--text", "ciao", "-o", str(tmp_path / "a.fap"),
+                        "-q"], env=env, capture_output=True, text=True, timeout=300)
+    assert p.returncode == 0, p.stderr
+    found = cachedir.entries(root)
+    total = sum(e[1] for e in found)
+    assert len(found) > 10 and {e[2].parent.name for e in found} == {"yaml", "kb"}
+    (root / "mine.txt").write_text("not moue's")
+    _, size, old = sorted(found, key=lambda e: e[1])[-1]           # the largest entry, made the oldest
+    os.utime(old, (time.time() - 3600, time.time() - 3600))
+    assert cachedir.prune(root, limit=total - 1, force=True) == (1, size) and not old.exists()
+    p = subprocess.run([sys.executable, "-m", "moue", "cache"], env=env, capture_output=True, text=True, timeout=60)
+    assert p.returncode == 0 and p.stdout.startswith(f"{root}\n  {len(found) - 1} entries, ")
+    assert "of at most 1000 MB (MOUE_CACHE_MB" in p.stdout
+    p = subprocess.run([sys.executable, "-m", "moue", "cache", "clear"], env=env, capture_output=True, text=True,
+                       timeout=60)
+    assert p.returncode == 0 and p.stderr.startswith(f"moue cache: {root}: removed {len(found) - 1} entries (")
+    assert cachedir.entries(root) == [] and (root / "mine.txt").read_text() == "not moue's"

@@ -1,5 +1,7 @@
-"""Where moue keeps its caches (MOUE_CACHE_DIR, default ~/.cache/moue; "" turns caching off), and the
-content hash of a KB file (shared by the YAML parse cache and the KB snapshot)."""
+"""Where moue keeps its caches (MOUE_CACHE_DIR, default ~/.cache/moue; "" turns caching off), their size
+bound (MOUE_CACHE_MB, default 256: the least recently used entries go first), and the content hash of a
+KB file (shared by the YAML parse cache and the KB snapshot). `moue cache` shows them, `moue cache clear`
+empties them."""
 
 from __future__ import annotations
 
@@ -15,6 +17,68 @@ def cache_root() -> Path | None:
     if env == "":
         return None
     return Path(env) if env else Path.home() / ".cache" / "moue"
+
+
+FOLDERS = ("yaml", "kb")        # moue's own entries under the cache root: nothing else is touched
+DEFAULT_MB = 256
+
+
+def budget() -> int:
+    """The cache's bound in bytes (MOUE_CACHE_MB; a bad value is the default, never an error: a cache)."""
+    try:
+        mb = float(os.environ.get("MOUE_CACHE_MB", DEFAULT_MB))
+    except ValueError:
+        mb = DEFAULT_MB
+    return int(max(mb, 0) * 1e6)
+
+
+def entries(root: Path) -> list[tuple[float, int, Path]]:
+    """(last use, size, path) of every entry of moue's caches, most recently used first."""
+    out = []
+    for sub in FOLDERS:
+        try:
+            with os.scandir(root / sub) as it:
+                for e in it:
+                    if e.name.startswith(".") or not e.is_file(follow_symlinks=False):
+                        continue
+                    st = e.stat(follow_symlinks=False)
+                    out.append((st.st_mtime, st.st_size, Path(e.path)))
+        except OSError:
+            continue
+    out.sort(key=lambda x: -x[0])
+    return out
+
+
+_PRUNED: set = set()
+
+
+def prune(root: Path | None = None, limit: int | None = None, force: bool = False) -> tuple[int, int]:
+    """Remove the least recently used entries beyond ``limit`` bytes (default: budget()); once per
+    process unless ``force`` (it runs when an entry is written). Returns (entries removed, bytes freed)."""
+    root = root if root is not None else cache_root()
+    if root is None or (root in _PRUNED and not force):
+        return 0, 0
+    _PRUNED.add(root)
+    limit = budget() if limit is None else limit
+    kept = removed = freed = 0
+    for _, size, path in entries(root):
+        if kept + size <= limit:
+            kept += size
+            continue
+        try:
+            path.unlink()
+            removed, freed = removed + 1, freed + size
+        except OSError:
+            pass
+    return removed, freed
+
+
+def touch(path: Path) -> None:
+    """Mark an entry as used now (least-recently-used eviction reads the modification time)."""
+    try:
+        os.utime(path)
+    except OSError:
+        pass
 
 
 def digest(raw: bytes) -> str:

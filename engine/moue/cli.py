@@ -157,6 +157,9 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("docs", help="the installed documents: `moue docs` lists them, `moue docs TOPIC` prints one")
     p.add_argument("topic", nargs="?", default=None)
 
+    p = sub.add_parser("cache", help="moue's caches: where they are and their size; `moue cache clear` empties them")
+    p.add_argument("action", nargs="?", choices=["info", "clear"], default="info")
+
     p = sub.add_parser("test", help="run a knowledge base's golden cases (rules/<lang>/tests/*.tsv)")
     p.add_argument("kb_dir", nargs="?", type=path_arg, default=None, metavar="KB_DIR",
                    help="the KB folder (default: the one the commands use)")

@@ -102,6 +102,27 @@ def cmd_docs(args) -> int:
     return 0
 
 
+def cmd_cache(args) -> int:
+    """`moue cache`: where the caches are, how big, their bound; `moue cache clear` removes every entry
+    (moue's own files only, never anything else in the folder)."""
+    from moue import cachedir
+    root = cachedir.cache_root()
+    if root is None:
+        print("moue cache: off (MOUE_CACHE_DIR is empty)", file=sys.stderr)
+        return 0
+    found = cachedir.entries(root)
+    size = sum(e[1] for e in found)
+    if args.action == "clear":
+        removed, freed = cachedir.prune(root, limit=0, force=True)
+        print(f"moue cache: {root}: removed {removed} entries ({freed / 1e6:.1f} MB)", file=sys.stderr)
+        return 0
+    per = {sub: sum(e[1] for e in found if e[2].parent.name == sub) for sub in cachedir.FOLDERS}
+    print(f"{root}\n  {len(found)} entries, {size / 1e6:.1f} MB of at most {cachedir.budget() / 1e6:g} MB "
+          f"(MOUE_CACHE_MB; the least recently used go first)\n"
+          f"  yaml/: parsed KB files, {per['yaml'] / 1e6:.1f} MB; kb/: validated KB snapshots, {per['kb'] / 1e6:.1f} MB")
+    return 0
+
+
 def cmd_test(args) -> int:
     from moue.kb.tools.golden import run_cases
     from moue.kb.load import load_kb

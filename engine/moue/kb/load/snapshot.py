@@ -170,6 +170,8 @@ def _write(slot: Path, root: Path, only: Optional[str], kb: KB) -> None:
             fh.write(seal(blob))
         os.replace(tmp, slot)
         _prune(slot.parent)
+        from moue.cachedir import prune
+        prune()                          # the whole cache within MOUE_CACHE_MB
     except (OSError, ValueError):
         pass                     # a read-only home, or a value marshal cannot hold: no snapshot
 

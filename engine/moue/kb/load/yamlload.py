@@ -335,7 +335,7 @@ def load_text(text: str, path: str, collect: list | None = None) -> Document:
 # Parse cache: a file's plain data and positions depend only on its bytes, so they are cached by content
 # hash (marshal: plain data only, nothing executable), in memory and in MOUE_CACHE_DIR (default
 # ~/.cache/moue; set it to "" to disable). Validation always runs on the cached data.
-from moue.cachedir import CACHE_VERSION, cache_root, digest, seal, unseal  # noqa: E402,F401
+from moue.cachedir import CACHE_VERSION, cache_root, digest, prune, seal, touch, unseal  # noqa: E402,F401
 _MEMORY: dict[str, tuple[bytes, bytes]] = {}
 
 
@@ -357,6 +357,7 @@ def _cached(key: str):
         data_blob, pos_blob = marshal.loads(blob)
     except (OSError, ValueError, EOFError, TypeError):
         return None
+    touch(d / key)                         # recently used: the cache's bound evicts the others first
     _MEMORY[key] = (data_blob, pos_blob)
     return data_blob, pos_blob
 
@@ -373,6 +374,7 @@ def _store(key: str, doc: Document) -> None:
         with os.fdopen(fd, "wb") as fh:
             fh.write(seal(marshal.dumps(entry)))
         os.replace(tmp, d / key)
+        prune()                            # within MOUE_CACHE_MB (once per process)
     except OSError:
         pass  # a read-only home: no disk cache
 
