@@ -137,7 +137,7 @@ def test_u2_non_finite_numbers_in_the_kb_are_refused(kb_copy):
 def test_c4_c10_outputs_that_are_folders(tmp_path):
     shutil.copy(EXAMPLES / "anger.apml", tmp_path / "anger.apml")
     code, _, err = moue("schemas", "--dir", tmp_path / "anger.apml")
-    assert (code, err) == (2, f"{tmp_path / 'anger.apml'}:1:1: IN001 cannot write the schemas: exists and is not "
+    assert (code, err) == (2, f"{tmp_path / 'anger.apml'}: IN001 cannot write the schemas: exists and is not "
                               "a folder\n")
 
 
@@ -246,6 +246,6 @@ def test_a_gif_preview_of_20000_frames_is_refused_with_the_way_out(tmp_path):
     tsv.write_text("a\t0\t800\n")
     assert moue("animate", "--timing", tsv, "-o", tmp_path / "long.fap", "-q")[0] == 0
     code, _, err = moue("preview", tmp_path / "long.fap", "-o", tmp_path / "p.gif")
-    assert (code, err) == (2, f"{tmp_path / 'long.fap'}:1:1: IN010 a GIF of 20,001 frames is more than the 3,000 of a "
+    assert (code, err) == (2, f"{tmp_path / 'long.fap'}: IN010 a GIF of 20,001 frames is more than the 3,000 of a "
                               "preview (MOUE_MAX_GIF_FRAMES): give --every 7 or more, or `moue render` for a video\n")
     assert moue("preview", tmp_path / "long.fap", "-o", tmp_path / "p.gif", "--every", "400", "-q")[0] == 0

@@ -472,7 +472,7 @@ def test_un6_a_bad_wav_says_what_is_wrong(tmp_path, body, why):
     wav = tmp_path / "b.wav"
     wav.write_bytes(body)
     code, _, err = moue("view", EXAMPLES / "anger.apml", "--wav", wav, "-o", tmp_path / "a.html")
-    assert (code, err) == (1, f"{wav}:1:1: IN001 not a WAV file: {why}\n")
+    assert (code, err) == (1, f"{wav}: IN001 not a WAV file: {why}\n")
 
 
 TIMELINE_ATTACKS = {
@@ -603,7 +603,7 @@ def test_dl3_every_file_a_run_read_is_an_input(kb_copy, tmp_path, what):
         fmt = "rhubarb" if what == "kb-lexicon" else "fap"         # a format that writes the file's extension
         p = subprocess.run([sys.executable, "-m", "moue", "animate", *map(str, args), "-o", str(shown), "--format",
                             fmt], stdin=fh, capture_output=True, text=True, cwd=kb_copy, timeout=120)
-    assert p.returncode == 2 and p.stderr.startswith(f"{shown}:1:1: IN001 is also a file this run read ({name}")
+    assert p.returncode == 2 and p.stderr.startswith(f"{shown}: IN001 is also a file this run read ({name}")
     assert target.read_bytes() == before
 
 
@@ -740,7 +740,7 @@ def test_res5_a_gif_is_streamed_and_capped(tmp_path):
     assert (code, err) == (2, "--width: IN010 the width must be 16 to 1920 pixels, got 4096\n")
     code, _, err = moue("render", EXAMPLES / "anger.apml", "-o", tmp_path / "b.gif",
                         env={**os.environ, "MOUE_MAX_GIF_FRAMES": "10"})
-    assert (code, err) == (2, f"{tmp_path / 'b.gif'}:1:1: IN010 a GIF of 62 frames is more than the 10 of a GIF "
+    assert (code, err) == (2, f"{tmp_path / 'b.gif'}: IN010 a GIF of 62 frames is more than the 10 of a GIF "
                               "(MOUE_MAX_GIF_FRAMES): render .mp4 or .webm\n")
 
 
@@ -887,8 +887,8 @@ def test_cr7_an_action_name_with_a_newline_is_quoted(tmp_path):
 def test_un2_a_full_stdout_after_the_files_says_they_were_written(tmp_path):
     with open("/dev/full", "w") as full:
         p = subprocess.run([sys.executable, "-m", "moue", "kb", "new", "fi", "--from", "it", "-o",
-                            str(tmp_path / "kb")], stdout=full, stderr=subprocess.PIPE, text=True, timeout=120)
-    assert p.returncode == 2 and p.stderr.startswith("<stdout>:1:1: IN001 cannot write: No space left on device (")
+                            str(tmp_path / "kb"), "--list"], stdout=full, stderr=subprocess.PIPE, text=True, timeout=120)
+    assert p.returncode == 2 and p.stderr.startswith("<stdout>: IN001 cannot write: No space left on device (")
     assert "file(s) were written" in p.stderr and (tmp_path / "kb" / "rules" / "fi" / "language.yaml").is_file()
 
 
@@ -968,7 +968,7 @@ def test_dl3_the_api_keeps_its_own_reads_and_no_one_elses(tmp_path):
     before = style.read_bytes()
     with pytest.raises(MoueError) as exc:
         anim.write(style, fmt="fap")
-    assert exc.value.problems[0].render().startswith(f"{style}:1:1: IN001 is also a file this run read (the style")
+    assert exc.value.problems[0].render().startswith(f"{style}: IN001 is also a file this run read (the style")
     assert style.read_bytes() == before
     from moue.io.atomic import write_output
     write_output(style, "changed by another run\n")            # a later run may write it

@@ -205,7 +205,7 @@ def test_bad_timing_input_is_located_and_writes_nothing(name, run, tmp_path, mon
 
 def test_unreadable_file(run, tmp_path):
     r = run("curves", tmp_path / "nope.tsv")
-    assert r.code == 1 and r.err.strip() == f"{tmp_path}/nope.tsv:1:1: IN001 file not found"
+    assert r.code == 1 and r.err.strip() == f"{tmp_path}/nope.tsv: IN001 file not found"
 
 
 def test_unknown_emotion_and_qualifier(run):

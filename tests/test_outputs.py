@@ -60,7 +60,7 @@ def test_a_character_device_is_written_through_not_replaced(tmp_path):
     full = tmp_path / "full"
     os.mknod(full, 0o666 | stat.S_IFCHR, os.makedev(1, 7))          # /dev/full
     code, _, err = moue("animate", ANGER, "-o", full, "--format", "fap")
-    assert (code, err) == (2, f"{full}:1:1: IN001 cannot write: No space left on device\n")
+    assert (code, err) == (2, f"{full}: IN001 cannot write: No space left on device\n")
     assert stat.S_ISCHR(full.lstat().st_mode) and full.lstat().st_rdev == os.makedev(1, 7)
 
 
@@ -92,7 +92,7 @@ def test_a_socket_is_refused_and_left(tmp_path):
     sock.bind(str(path))
     try:
         code, _, err = moue("animate", ANGER, "-o", path)
-        assert (code, err) == (2, f"{path}:1:1: IN001 cannot write: exists and is not a regular file "
+        assert (code, err) == (2, f"{path}: IN001 cannot write: exists and is not a regular file "
                                   "(left as it is)\n")
         assert stat.S_ISSOCK(path.lstat().st_mode)
     finally:
@@ -105,12 +105,12 @@ def test_a_folder_as_output_is_a_located_error(tmp_path):           # C4
         out = tmp_path / "d.png" if args[0] == "plot" else tmp_path / "d"
         out.mkdir(exist_ok=True)
         code, _, err = moue(*args, "-o", out)
-        assert (code, err) == (2, f"{out}:1:1: IN001 cannot write: is a folder; give a file name\n"), args
+        assert (code, err) == (2, f"{out}: IN001 cannot write: is a folder; give a file name\n"), args
 
 
 def test_a_missing_folder_is_named(tmp_path):
     code, _, err = moue("animate", ANGER, "-o", tmp_path / "nodir" / "x.fap")
-    assert (code, err) == (2, f"{tmp_path / 'nodir' / 'x.fap'}:1:1: IN001 cannot write: the folder "
+    assert (code, err) == (2, f"{tmp_path / 'nodir' / 'x.fap'}: IN001 cannot write: the folder "
                               f"'{tmp_path / 'nodir'}' does not exist\n")
 
 
@@ -120,14 +120,14 @@ def test_stdout_to_a_full_disk_is_a_located_error():              # C5
                      ("curves", ROOT / "examples/aba.tsv"), ("validate",)):
             p = subprocess.run([sys.executable, "-m", "moue", *map(str, args)], stdout=full,
                                stderr=subprocess.PIPE, text=True, timeout=120)
-            assert (p.returncode, p.stderr) == (2, "<stdout>:1:1: IN001 cannot write: No space left on device\n"), args
+            assert (p.returncode, p.stderr) == (2, "<stdout>: IN001 cannot write: No space left on device\n"), args
 
 
 def test_a_file_size_limit_leaves_the_old_file(tmp_path, reference):
     out = tmp_path / "n.fap"
     out.write_bytes(b"precious")
     code, _, err = moue("animate", ANGER, "-o", out, fsize=4096)
-    assert (code, err) == (2, f"{out}:1:1: IN001 cannot write: File too large\n")
+    assert (code, err) == (2, f"{out}: IN001 cannot write: File too large\n")
     assert out.read_bytes() == b"precious" and tmp_files(tmp_path) == []
 
 
@@ -137,7 +137,7 @@ def test_a_bad_second_output_fails_before_the_first_is_touched(tmp_path):
     fap = tmp_path / "e.fap"
     fap.write_bytes(b"precious")
     code, _, err = moue("animate", ANGER, "--speech", "festival", "-o", fap, "--wav", tmp_path / "nodir/x.wav")
-    assert (code, err) == (2, f"{tmp_path / 'nodir/x.wav'}:1:1: IN001 cannot write: the folder "
+    assert (code, err) == (2, f"{tmp_path / 'nodir/x.wav'}: IN001 cannot write: the folder "
                               f"'{tmp_path / 'nodir'}' does not exist\n")
     assert fap.read_bytes() == b"precious"
     wav = tmp_path / "e.wav"
@@ -152,7 +152,7 @@ def test_a_write_failing_on_the_audio_leaves_the_timeline(tmp_path):
     fap.write_bytes(b"precious")
     os.mknod(wav, 0o666 | stat.S_IFCHR, os.makedev(1, 7))           # /dev/full: fails when written
     code, _, err = moue("animate", ANGER, "--speech", "festival", "-o", fap, "--wav", wav)
-    assert (code, err) == (2, f"{wav}:1:1: IN001 cannot write: No space left on device\n")
+    assert (code, err) == (2, f"{wav}: IN001 cannot write: No space left on device\n")
     assert fap.read_bytes() == b"precious" and tmp_files(tmp_path) == []
 
 
@@ -163,7 +163,7 @@ def test_an_output_that_is_an_input_is_refused(tmp_path):
     shutil.copy(ANGER, doc)
     before = doc.read_bytes()
     code, _, err = moue("animate", doc, "-o", doc, "--format", "fap")
-    assert (code, err) == (2, f"{doc}:1:1: IN001 is also an input of this run ({doc}); write to another file\n")
+    assert (code, err) == (2, f"{doc}: IN001 is also an input of this run ({doc}); write to another file\n")
     hard = tmp_path / "hard.fap"
     os.link(doc, hard)                                   # the same file under another name
     code, _, err = moue("animate", doc, "-o", hard)
@@ -171,7 +171,7 @@ def test_an_output_that_is_an_input_is_refused(tmp_path):
     tsv = tmp_path / "s.tsv"
     shutil.copy(ROOT / "examples/aba.tsv", tsv)
     code, _, err = moue("curves", tsv, "-o", tsv)
-    assert (code, err) == (2, f"{tsv}:1:1: IN001 is also an input of this run ({tsv}); write to another file\n")
+    assert (code, err) == (2, f"{tsv}: IN001 is also an input of this run ({tsv}); write to another file\n")
     assert doc.read_bytes() == before and tsv.read_bytes() == (ROOT / "examples/aba.tsv").read_bytes()
 
 
@@ -179,7 +179,7 @@ def test_two_outputs_on_one_file_are_refused(tmp_path):
     fap = tmp_path / "s.fap"
     fap.write_bytes(b"precious")
     code, _, err = moue("animate", ANGER, "--speech", "festival", "-o", fap, "--wav", fap)
-    assert (code, err) == (2, f"{fap}:1:1: IN001 is also the output {fap}; give each output its own file\n")
+    assert (code, err) == (2, f"{fap}: IN001 is also the output {fap}; give each output its own file\n")
     assert fap.read_bytes() == b"precious"
 
 
@@ -253,7 +253,7 @@ def test_schemas_dir_that_is_a_file_is_a_located_error(tmp_path):        # C10
     f = tmp_path / "x.apml"
     f.write_text("x")
     code, _, err = moue("schemas", "--dir", f)
-    assert (code, err) == (2, f"{f}:1:1: IN001 cannot write the schemas: exists and is not a folder\n")
+    assert (code, err) == (2, f"{f}: IN001 cannot write the schemas: exists and is not a folder\n")
 
 
 # -- D7: a damaged cache entry is a miss, never a changed animation ------------------------------------

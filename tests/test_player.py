@@ -276,13 +276,13 @@ def test_view_bad_inputs_are_located_and_write_nothing(tmp_path):
     notwav = tmp_path / "n.wav"
     notwav.write_text("hello")
     code, _, err = moue("view", EXAMPLES / "anger.apml", "--wav", notwav, "-o", out)
-    assert code == 1 and err.startswith(f"{notwav}:1:1: IN001 not a WAV file: no RIFF WAVE header") and err.count("\n") == 1
+    assert code == 1 and err.startswith(f"{notwav}: IN001 not a WAV file: no RIFF WAVE header") and err.count("\n") == 1
     assert not out.exists()
     code, _, err = moue("render", EXAMPLES / "anger.apml", "-o", tmp_path / "nodir" / "x.mp4")
-    assert (code, err) == (2, f"{tmp_path / 'nodir' / 'x.mp4'}:1:1: IN001 cannot write: the folder "
+    assert (code, err) == (2, f"{tmp_path / 'nodir' / 'x.mp4'}: IN001 cannot write: the folder "
                               f"'{tmp_path / 'nodir'}' does not exist\n")
     assert moue("render", EXAMPLES / "anger.apml", "-o", tmp_path / "x.avi")[2] == (
-        f"{tmp_path / 'x.avi'}:1:1: IN010 cannot tell the format from '.avi'; use .mp4, .webm or .gif\n")
+        f"{tmp_path / 'x.avi'}: IN010 cannot tell the format from '.avi'; use .mp4, .webm or .gif\n")
     assert list(tmp_path.iterdir()) == [bad, notwav] or sorted(tmp_path.iterdir()) == sorted([bad, notwav])
 
 

@@ -119,7 +119,7 @@ def test_a_text_in_another_language_is_flagged():
 def test_exit_codes_agree_with_the_documentation(tmp_path):
     doc = (ROOT / "docs" / "errors.md").read_text()
     assert "an input file that is missing or unreadable included" in doc
-    assert moue("curves", tmp_path / "nope.tsv") == (1, "", f"{tmp_path / 'nope.tsv'}:1:1: IN001 file not found\n")
+    assert moue("curves", tmp_path / "nope.tsv") == (1, "", f"{tmp_path / 'nope.tsv'}: IN001 file not found\n")
     assert moue("curves", EXAMPLES / "aba.tsv", "--fps", "0")[0] == 2                     # usage
     assert moue("animate", EXAMPLES / "anger.apml", "-o", tmp_path / "no" / "x.fap")[0] == 2   # output
     code, _, err = moue("explain", EXAMPLES / "anger.apml", "--at", "1", "--fap", "smile")

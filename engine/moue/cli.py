@@ -383,7 +383,7 @@ def _stdout_done(finished: bool = False) -> int:
         files = written() if finished else []
         done = (f" ({len(files)} file(s) were written, {files[0]}{' ...' if len(files) > 1 else ''}; only the "
                 "text on stdout was lost)") if files else ""
-        print(f"<stdout>:1:1: IN001 cannot write: {exc.strerror or exc}{done}", file=sys.stderr)
+        print(f"<stdout>: IN001 cannot write: {exc.strerror or exc}{done}", file=sys.stderr)
         try:                      # nothing left for the interpreter to flush (and fail on) at exit
             os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         except (OSError, ValueError):
@@ -456,9 +456,9 @@ def main(argv: list[str] | None = None) -> int:
         # full); never "cannot write" alone when the files were written (UN2)
         stdout_ok = not getattr(sys.stdout, "failed", False)
         if where:
-            what = f"{where}:1:1: IN001 {exc.strerror or exc}"
+            what = f"{where}: IN001 {exc.strerror or exc}"
         elif not stdout_ok:
-            what = f"<stdout>:1:1: IN001 cannot write: {exc.strerror or exc}" + (
+            what = f"<stdout>: IN001 cannot write: {exc.strerror or exc}" + (
                 f" ({len(files)} file(s) were written, {files[0]}{' ...' if len(files) > 1 else ''}; only the text "
                 "on stdout was lost)" if files else "")
         else:

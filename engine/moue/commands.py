@@ -6,7 +6,7 @@ import json
 import sys
 from pathlib import Path
 
-from moue.errors import MoueError, Problem
+from moue.errors import NOWHERE, MoueError, Problem
 from moue.lifetime import temp_dir
 
 
@@ -718,7 +718,7 @@ def cmd_view(args) -> int:
     from moue import faps
     default_out(args, ".html")
     if args.out.suffix.lower() not in (".html", ".htm"):
-        raise MoueError(Problem(str(args.out), 1, 1, "IN010", "the page is written as .html"), exit_code=2)
+        raise MoueError(Problem(str(args.out), NOWHERE, 0, "IN010", "the page is written as .html"), exit_code=2)
     outputs = Outputs(inputs=[args.input, args.timing, args.wav])
     key = outputs.add(args.out)
     show = _show(args)
@@ -762,7 +762,7 @@ def cmd_render(args) -> int:
         need("imageio_ffmpeg", "moue render")
     from moue.player.video import CODECS, MAX_WIDTH, Progress, gif_blocks, write_video
     if suffix not in (*CODECS, ".gif"):
-        raise MoueError(Problem(str(args.out), 1, 1, "IN010", f"cannot tell the format from '{args.out.suffix}'; "
+        raise MoueError(Problem(str(args.out), NOWHERE, 0, "IN010", f"cannot tell the format from '{args.out.suffix}'; "
                                 "use .mp4, .webm or .gif"), exit_code=2)
     if not 16 <= args.width <= MAX_WIDTH:
         raise MoueError(Problem("--width", 1, 1, "IN010", f"the width must be 16 to {MAX_WIDTH} pixels, got "
@@ -773,7 +773,7 @@ def cmd_render(args) -> int:
     if show.n_frames == 0:
         raise MoueError(Problem(str(args.input or "moue render"), 1, 1, "IN001", "the animation has no frames"))
     if suffix == ".gif" and show.n_frames > MAX_GIF_FRAMES:      # a GIF has the preview's cap (RES5)
-        raise MoueError(Problem(str(args.out), 1, 1, "IN010", f"a GIF of {show.n_frames:,} frames is more than the "
+        raise MoueError(Problem(str(args.out), NOWHERE, 0, "IN010", f"a GIF of {show.n_frames:,} frames is more than the "
                                 f"{MAX_GIF_FRAMES:,} of a GIF (MOUE_MAX_GIF_FRAMES): render .mp4 or .webm"),
                         exit_code=2)
     progress = Progress(show.n_frames, args.quiet)
@@ -809,7 +809,7 @@ def cmd_plot(args) -> int:
     from moue.lips.run import run_lips
     from moue.speech.timing import read_timing
     if args.out.suffix.lower() not in (".png", ".svg"):
-        raise MoueError(Problem(str(args.out), 1, 1, "IN010", "the plot is written as .png or .svg"), exit_code=2)
+        raise MoueError(Problem(str(args.out), NOWHERE, 0, "IN010", "the plot is written as .png or .svg"), exit_code=2)
     if args.param != "opening" and args.param not in PARAMS:
         raise MoueError(Problem("--param", 1, 1, "IN010", f"unknown parameter '{args.param}'; use opening or one "
                                 f"of {', '.join(PARAMS)}"), exit_code=2)
@@ -831,7 +831,7 @@ def cmd_preview(args) -> int:
     from moue.io.preview import preview
     from moue.player.show import TIMELINES, from_file
     if args.out.suffix.lower() not in (".png", ".svg", ".gif"):
-        raise MoueError(Problem(str(args.out), 1, 1, "IN010", "the preview is written as .png, .svg or .gif"),
+        raise MoueError(Problem(str(args.out), NOWHERE, 0, "IN010", "the preview is written as .png, .svg or .gif"),
                         exit_code=2)
     if args.fap.suffix.lower() not in TIMELINES:
         raise MoueError(Problem(str(args.fap), 1, 1, "IN010", "moue preview reads a .fap file or moue's .json / "

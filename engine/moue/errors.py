@@ -64,9 +64,14 @@ def printable(text: str) -> str:
                    else ch.encode("unicode_escape").decode("ascii") for ch in text)
 
 
+NOWHERE = 0          # the line of a problem without a position
+
+
 @dataclass(frozen=True, order=True)
 class Problem:
-    """One located problem. Ordering = file, line, column (the order they are printed in)."""
+    """One located problem. Ordering = file, line, column (the order they are printed in). Line 0 (NOWHERE)
+    is a problem of a file as a whole, or of a file named on the command line (an output), which has no
+    position: it prints as `path: CODE message`, never as a made-up 1:1 (issue 32 item 5)."""
 
     path: str
     line: int
@@ -83,12 +88,14 @@ class Problem:
         # and a file name with a newline or a tab in it is shown escaped (issue 29, UN9)
         message = re.sub(r"\s*[\r\n]+\s*", " / ", self.message.strip())
         path = printable(self.path)
-        if path.startswith(("--", "moue")) and (self.line, self.col) == (1, 1):
+        if self.line == NOWHERE or (path.startswith(("--", "moue")) and (self.line, self.col) == (1, 1)):
             return f"{path}: {self.code} {message}"           # a command-line argument, not a file position
         return f"{path}:{self.line}:{self.col}: {self.code} {message}"
 
     def as_dict(self) -> dict:
-        return {"path": self.path, "line": self.line, "col": self.col, "code": self.code,
+        nowhere = self.line == NOWHERE
+        return {"path": self.path, "line": None if nowhere else self.line, "col": None if nowhere else self.col,
+                "code": self.code,
                 "severity": self.severity, "message": self.message}
 
 

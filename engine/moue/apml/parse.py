@@ -18,7 +18,7 @@ from typing import Optional
 from lxml import etree
 
 from moue.apml.vocabulary import EMPTY_TAGS, EXPRESSIVITY, TAGS
-from moue.errors import MoueError, Problem, did_you_mean
+from moue.errors import NOWHERE, MoueError, Problem, did_you_mean
 
 MAX_BYTES = 8 * 1024 * 1024        # 8 MB of APML is about 20 hours of speech
 PERCENT = re.compile(r"^\s*(\d+(?:\.\d+)?)\s*%\s*$")
@@ -144,9 +144,9 @@ def parse_apml(path: Path | str, data: Optional[bytes] = None) -> ApmlDoc:
                                             f"APML documents up to {MAX_BYTES // 2**20} MB"))
                 data = fh.read(MAX_BYTES + 1)         # never more than the cap, whatever the file grows to
         except FileNotFoundError:
-            raise MoueError(Problem(shown, 1, 1, "IN001", "file not found")) from None
+            raise MoueError(Problem(shown, NOWHERE, 0, "IN001", "file not found")) from None
         except OSError as exc:
-            raise MoueError(Problem(shown, 1, 1, "IN001", f"cannot read file: {exc.strerror}")) from None
+            raise MoueError(Problem(shown, NOWHERE, 0, "IN001", f"cannot read file: {exc.strerror}")) from None
     if len(data) > MAX_BYTES:
         raise MoueError(Problem(shown, 1, 1, "IN006", f"document is larger than {MAX_BYTES // 2**20} MB"))
     parser = etree.XMLParser(resolve_entities=False, no_network=True, load_dtd=False, dtd_validation=False,

@@ -38,7 +38,9 @@ _LIVE: set[str] = set()          # staged files of this process (removed on abor
 
 
 def _fail(path: str, message: str) -> MoueError:
-    return MoueError(Problem(path, 1, 1, "IN001", message), exit_code=2)
+    """A refused output: the file the user named, without a position (it is not read)."""
+    from moue.errors import NOWHERE
+    return MoueError(Problem(path, NOWHERE, 0, "IN001", message), exit_code=2)
 
 
 def _blocks(data: Data):

@@ -10,7 +10,7 @@ from typing import Optional
 
 import numpy as np
 
-from moue.errors import MoueError, Problem
+from moue.errors import NOWHERE, MoueError, Problem
 
 
 @dataclass
@@ -103,7 +103,7 @@ def read_wav(path: Path) -> tuple[bytes, float]:
     try:
         raw = read_bounded(path, str(path), limit=MAX_AUDIO_BYTES, variable="MOUE_MAX_AUDIO_MB", what="audio")
     except OSError as exc:
-        raise MoueError(Problem(str(path), 1, 1, "IN001", f"cannot read file: {exc.strerror}"), exit_code=2) from None
+        raise MoueError(Problem(str(path), NOWHERE, 0, "IN001", f"cannot read file: {exc.strerror}"), exit_code=2) from None
     return raw, wav_duration(raw, str(path))
 
 
@@ -118,7 +118,7 @@ def wav_duration(raw: bytes, shown: str) -> float:
     import struct
 
     def bad(why: str) -> MoueError:
-        return MoueError(Problem(shown, 1, 1, "IN001", f"not a WAV file: {why}"))
+        return MoueError(Problem(shown, NOWHERE, 0, "IN001", f"not a WAV file: {why}"))
     if not raw:
         raise bad("the file is empty")
     if len(raw) < 12 or raw[:4] != b"RIFF" or raw[8:12] != b"WAVE":

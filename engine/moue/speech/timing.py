@@ -12,7 +12,7 @@ from typing import Optional
 
 import numpy as np
 
-from moue.errors import MoueError, Problem, did_you_mean
+from moue.errors import NOWHERE, MoueError, Problem, did_you_mean
 from moue.limits import MAX_PHONES, MAX_SECONDS, check_lines, read_bounded, too_many
 from moue.kb.model.symbols import LangSymbols
 from moue.speech.columns import EPS, tsv_columns, utterance_of
@@ -23,11 +23,11 @@ def read_text(path: Path) -> str:
     try:
         data = read_bounded(path, str(path))
     except FileNotFoundError:
-        raise MoueError(Problem(str(path), 1, 1, "IN001", "file not found")) from None
+        raise MoueError(Problem(str(path), NOWHERE, 0, "IN001", "file not found")) from None
     except IsADirectoryError:
         raise MoueError(Problem(str(path), 1, 1, "IN001", "is a folder, not a file")) from None
     except OSError as exc:
-        raise MoueError(Problem(str(path), 1, 1, "IN001", f"cannot read file: {exc.strerror}")) from None
+        raise MoueError(Problem(str(path), NOWHERE, 0, "IN001", f"cannot read file: {exc.strerror}")) from None
     for enc in ("utf-8", "utf-16") if data[:2] in (b"\xff\xfe", b"\xfe\xff") else ("utf-8", "latin-1"):
         try:
             return data.decode(enc).lstrip("\ufeff")

@@ -15,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
-from moue.errors import MoueError, Problem
+from moue.errors import NOWHERE, MoueError, Problem
 
 
 def cases(kb) -> list[tuple[str, Path, str]]:
@@ -46,7 +46,7 @@ def run_cases(kb) -> tuple[int, int, list[str]]:
         try:
             text = path.read_text(encoding="utf-8")
         except (OSError, UnicodeDecodeError) as exc:
-            raise MoueError(Problem(shown, 1, 1, "IN001", f"cannot read file: {exc}")) from None
+            raise MoueError(Problem(shown, NOWHERE, 0, "IN001", f"cannot read file: {exc}")) from None
         for k, line in enumerate(text.splitlines(), 1):
             if not line.strip() or line.startswith("#"):
                 continue

@@ -13,7 +13,7 @@ from pathlib import Path
 
 from lxml import etree
 
-from moue.errors import MoueError, Problem, did_you_mean
+from moue.errors import NOWHERE, MoueError, Problem, did_you_mean
 from moue.kb.model.symbols import PAUSE, LangSymbols
 from moue.kb.tools.tablewriter import render_table, write_tables
 
@@ -23,7 +23,7 @@ def _safe_parse(path: Path):
     try:
         return etree.parse(str(path), parser)
     except OSError as exc:
-        raise MoueError(Problem(str(path), 1, 1, "IN001", f"cannot read file: {exc}"), exit_code=2) from None
+        raise MoueError(Problem(str(path), NOWHERE, 0, "IN001", f"cannot read file: {exc}"), exit_code=2) from None
     except etree.XMLSyntaxError as exc:
         line, col = exc.position
         raise MoueError(Problem(str(path), line, col, "IN006", f"malformed XML: {exc.msg}")) from None
