@@ -138,3 +138,23 @@ def test_kb_new_espeak_replaces_another_kbs_cues_of_the_same_id(tmp_path, run):
     cues = (tmp_path / "kb" / "expressions" / "targets" / "cues.yaml").read_text()
     assert cues.count("\n  ja:") == 1
     assert run("validate", tmp_path / "kb").code == 0
+
+
+def test_kb_new_names_the_new_languages_espeak_voice(tmp_path, run):
+    """Issue 33 item 6: `kb new LANG --from it` no longer keeps Italian's voice: LANG's own when espeak-ng
+    has one, else none, and --speech espeak says the language names no voice."""
+    from moue.speech.espeak import espeak_voices, voice_for
+    voices = espeak_voices()
+    assert voices and "it" in voices and voice_for("fr", voices) == "fr-fr" and voice_for("xx", voices) is None
+    for lang in ("fi", "xx"):
+        assert run("kb", "new", lang, "--from", "it", "-o", tmp_path / lang).code == 0
+    fi = (tmp_path / "fi/rules/fi/language.yaml").read_text()
+    assert "\nespeak:" in fi and "\n  voice: fi\n  alphabet: ipa\n" in fi and "voice: it" not in fi
+    r = run("animate", "--kb", tmp_path / "fi", "--lang", "fi", "--text", "mamma", "--speech", "espeak", "-o",
+            tmp_path / "fi.fap")
+    assert r.code == 0
+    xx = (tmp_path / "xx/rules/xx/language.yaml").read_text()
+    assert "\nespeak:" not in xx and "# espeak:                       # --speech espeak: espeak-ng has no voice for 'xx'" in xx
+    r = run("animate", "--kb", tmp_path / "xx", "--lang", "xx", "--text", "mamma", "--speech", "espeak", "-o",
+            tmp_path / "xx.fap")
+    assert r.code == 2 and "IN009 language 'xx' names no espeak-ng voice" in r.err

@@ -84,6 +84,31 @@ def run_worker(voice: str, text: str, wav: Optional[Path], wpm: Optional[int], p
     return json.loads(p.stdout)
 
 
+def espeak_voices() -> list[str] | None:
+    """The languages espeak-ng has voices for (the library the worker would load), or None when there is
+    no espeak-ng at all."""
+    req = {"list_voices": True, "library": os.environ.get("MOUE_ESPEAK_LIBRARY"), "parent": os.getpid()}
+    try:
+        p = subprocess.run([sys.executable, "-m", "moue.speech.espeak_worker"], input=json.dumps(req),
+                           capture_output=True, text=True, timeout=60)
+    except subprocess.TimeoutExpired:
+        return None
+    if p.returncode != 0:
+        return None
+    return json.loads(p.stdout)["voices"]
+
+
+def voice_for(lang: str, voices: list[str]) -> str | None:
+    """The espeak-ng voice of a language id: the id itself when a voice has it as its language, else its
+    home variety (fr: fr-fr), else the first variety (pt: pt-br), else None."""
+    low = lang.lower()
+    if low in voices:
+        return lang
+    if f"{low}-{low}" in voices:
+        return f"{low}-{low}"                     # the language's home variety (fr-fr, not fr-be)
+    return next((v for v in voices if v.startswith(low + "-")), None)
+
+
 def espeak_utterance(lk, text: str, path: str = "<text>", wav: Optional[Path] = None,
                      rate: Optional[float] = None) -> Utterance:
     spec = lk.manifest.espeak

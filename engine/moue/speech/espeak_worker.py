@@ -157,6 +157,26 @@ def library(named: str | None) -> tuple[str, str | None, str]:
     return LIBRARY, None, "system"
 
 
+def voices(lib, data: str | None) -> list[str]:
+    """The languages of every voice the library has (espeak_ListVoices: each voice's first language,
+    e.g. 'it', 'en-us', 'pt-br'), lower case, sorted."""
+    lib.espeak_Initialize.argtypes = [ctypes.c_int, ctypes.c_int, ctypes.c_char_p, ctypes.c_int]
+    if lib.espeak_Initialize(SYNCHRONOUS, 0, data.encode() if data else None, DONT_EXIT) <= 0:
+        fail("espeak-ng could not initialise (its data folder?)")
+
+    class Voice(ctypes.Structure):
+        _fields_ = [("name", ctypes.c_char_p), ("languages", ctypes.c_void_p), ("identifier", ctypes.c_char_p)]
+    lib.espeak_ListVoices.restype = ctypes.POINTER(ctypes.POINTER(Voice))
+    lib.espeak_ListVoices.argtypes = [ctypes.c_void_p]
+    table, out, k = lib.espeak_ListVoices(None), set(), 0
+    while table[k]:
+        raw = table[k].contents.languages          # a priority byte, then the language, NUL-terminated
+        if raw:
+            out.add(ctypes.string_at(raw + 1).decode("ascii", "replace").lower())
+        k += 1
+    return sorted(out)
+
+
 def main() -> int:
     req = json.loads(sys.stdin.read())
     if req.get("parent"):
@@ -167,6 +187,9 @@ def main() -> int:
         lib = ctypes.CDLL(path)
     except OSError:
         fail("espeak-ng is not installed (the library libespeak-ng.so.1)")
+    if req.get("list_voices"):
+        json.dump({"voices": voices(lib, data), "library": origin}, sys.stdout)
+        return 0
     res = synthesise(lib, req["voice"], req["text"], req.get("wpm"), req.get("wav"), data)
     res["library"] = origin
     json.dump(res, sys.stdout, ensure_ascii=False)

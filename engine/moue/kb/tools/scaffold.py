@@ -106,6 +106,7 @@ def _plan(root: Path, source: str, lang: str, name: Optional[str], out: Path) ->
     manifest = re.sub(r"(?m)^files:\n", f"files:\n  viseme_map: {map_name}             # moue kb map-visemes --lang "
                       f"{lang}\n", manifest, count=1)
     manifest = _festival_template(manifest, source)
+    manifest = _espeak_block(manifest, lang)
     files = src.manifest.files
     plan[dst_dir / "language.yaml"] = _with_header(manifest, _header("language", lang, source))
     plan[dst_dir / map_name] = _identity_map(root, source, lang, files.visemes["neutral"])
@@ -155,6 +156,27 @@ def _festival_template(manifest: str, source: str) -> str:
                 "#   stress: phone                 # phone: stress marks on Festival's phones; syllable: on its syllables\n"
                 "#                                 # (R:SylStructure.parent.stress), turned into the stress mark\n")
     return re.sub(r"(?m)^festival:\n(?:  .*\n)*", template, manifest, count=1)
+
+
+def _espeak_block(manifest: str, lang: str) -> str:
+    """The source's espeak: block names the source's voice (issue 33 item 6: --speech espeak then spoke the
+    new language with the Italian voice): the new language's voice when espeak-ng has one, else a
+    commented template (and `--speech espeak` says the language names no voice)."""
+    import re as _re
+    block = _re.search(r"(?m)^espeak:.*\n(?:  .*\n)*", manifest)
+    if block is None:
+        return manifest
+    from moue.speech.espeak import espeak_voices, voice_for
+    voices = espeak_voices()
+    voice = voice_for(lang, voices) if voices else None
+    if voice is not None:
+        new = (f"espeak:                         # --speech espeak: espeak-ng's voice '{voice}'; its IPA through "
+               f"symbols.yaml's ipa\n  voice: {voice}\n  alphabet: ipa\n")
+    else:
+        why = "espeak-ng is not installed here" if voices is None else f"espeak-ng has no voice for '{lang}'"
+        new = (f"# espeak:                       # --speech espeak: {why} (espeak-ng --voices lists them)\n"
+               f"#   voice: NAME\n#   alphabet: ipa\n")
+    return manifest[:block.start()] + new + manifest[block.end():]
 
 
 def _identity_map(root: Path, source: str, lang: str, neutral_rel: str) -> str:
