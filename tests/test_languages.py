@@ -351,3 +351,25 @@ def test_kb_new_says_what_it_wrote_and_its_next_command_works(run, tmp_path):
     assert "close_t_l_eyelid" in data["names"]                    # the default style's blinks
     listed = run("kb", "new", "yy", "--from", "it", "-o", tmp_path / "kb2", "--list")
     assert len(listed.out.splitlines()) == 67 and listed.out.splitlines()[0].startswith(str(tmp_path / "kb2"))
+
+
+def test_golden_files_are_validated_and_a_bad_line_does_not_stop_the_rest(run, tmp_path):
+    """Issue 33 item 13: validate reads the golden case files (a line with spaces for its TAB, an unknown
+    phone, each located); moue test reports those lines and still runs the others; --lang picks one
+    language; every path is shown as the KB folder given plus the file, as validate shows them."""
+    kb = tmp_path / "kb"
+    assert run("kb", "new", "xx", "--from", "it", "-o", kb).code == 0
+    tests = kb / "rules/xx/tests"
+    tests.mkdir()
+    (tests / "words.tsv").write_text("mamma\tm a1 m m a\npapa    p a1 p a\nmela\tm e1 l q\nmamma mia\tclosed at m\n")
+    r = run("validate", kb)
+    assert r.code == 1
+    assert [line for line in r.out.splitlines() if " W10" not in line] == [
+        f"{kb}/rules/xx/tests/words.tsv:2:1: IN002 expected TEXT<TAB>PHONES or TEXT<TAB>closed at SYMBOLS, got 1 "
+        "field(s) (spaces where a TAB should be?)",
+        f"{kb}/rules/xx/tests/words.tsv:3:13: KB020 'q' is not a phone of language 'xx'"]
+    r = run("test", kb, "--lang", "xx")
+    assert r.code == 1 and r.err.endswith(f"moue test: 2 of 4 case(s) pass in {kb}\n")
+    assert [line.split(": ")[0].rsplit(":", 2)[0] for line in r.out.splitlines()] == [
+        f"{kb}/rules/xx/tests/words.tsv"] * 2
+    assert run("test", kb, "--lang", "it").code == 0

@@ -163,6 +163,7 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("test", help="run a knowledge base's golden cases (rules/<lang>/tests/*.tsv)")
     p.add_argument("kb_dir", nargs="?", type=path_arg, default=None, metavar="KB_DIR",
                    help="the KB folder (default: the one the commands use)")
+    p.add_argument("--lang", dest="test_lang", default=None, help="only this language's cases")
 
     p = sub.add_parser("validate", help="check a knowledge base: syntax, schemas, references, lints")
     p.add_argument("kb_dir", nargs="?", type=path_arg, default=None, metavar="KB_DIR",

@@ -59,7 +59,9 @@ def cmd_validate(args) -> int:
     from moue.kb.load import load_kb
     try:
         kb = load_kb(args.kb_dir)
-        problems, code = kb.warnings, 0
+        from moue.kb.tools.golden import check_cases
+        cases = check_cases(kb)                  # the golden case files too (issue 33 item 13)
+        problems, code = sorted(kb.warnings + cases), 1 if any(p.severity == "error" for p in cases) else 0
     except MoueError as exc:
         if exc.exit_code == 2:
             raise
@@ -127,7 +129,9 @@ def cmd_test(args) -> int:
     from moue.kb.tools.golden import run_cases
     from moue.kb.load import load_kb
     kb = load_kb(args.kb_dir, lints=False)
-    n, failed, bad = run_cases(kb)
+    if args.test_lang is not None:
+        kb.language(args.test_lang)              # an unknown language: the located KB030 with the list
+    n, failed, bad = run_cases(kb, args.test_lang)
     for line in bad:
         print(str(Path(args.kb_dir) / line) if args.kb_dir is not None else line)
     print(f"moue test: {n - failed} of {n} case(s) pass in {getattr(args, 'kb_how', args.kb_dir)}",

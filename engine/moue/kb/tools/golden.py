@@ -18,14 +18,58 @@ import numpy as np
 from moue.errors import NOWHERE, MoueError, Problem
 
 
-def cases(kb) -> list[tuple[str, Path, str]]:
-    """(language, file, display path) of every case file."""
+def cases(kb, only: str | None = None) -> list[tuple[str, Path, str]]:
+    """(language, file, display path) of every case file (of one language when ``only``)."""
     out = []
     for lang in sorted(kb.languages):
+        if only is not None and lang != only:
+            continue
         folder = kb.root / "rules" / lang / "tests"
         for f in sorted(folder.glob("*.tsv")) if folder.is_dir() else []:
             out.append((lang, f, f"rules/{lang}/tests/{f.name}"))
     return out
+
+
+def case_lines(lk, path: Path, shown: str) -> tuple[list[tuple[int, str, str]], list[Problem]]:
+    """The cases of one file, (line, text, expected), and a located problem for each line that is not
+    one (a malformed line, a phone or a closing symbol the language does not have): `moue validate`
+    reports them, `moue test` reports them and runs the rest (issue 33 item 13)."""
+    from moue.kb.model.symbols import LangSymbols
+    try:
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as exc:
+        return [], [Problem(shown, NOWHERE, 0, "IN001", f"cannot read file: {exc}")]
+    sym = LangSymbols.of(lk.manifest)
+    out, problems = [], []
+    for k, line in enumerate(text.splitlines(), 1):
+        if not line.strip() or line.startswith("#"):
+            continue
+        fields = line.split("\t")
+        if len(fields) != 2 or not fields[0].strip() or not fields[1].strip():
+            hint = " (spaces where a TAB should be?)" if len(fields) == 1 and "  " in line.strip() else ""
+            problems.append(Problem(shown, k, 1, "IN002", f"expected TEXT<TAB>PHONES or TEXT<TAB>closed at SYMBOLS, "
+                                    f"got {len(fields)} field(s){hint}"))
+            continue
+        what, expected = fields[0].strip(), fields[1].strip()
+        closed = expected.startswith("closed at ")
+        symbols = expected[len("closed at "):].split() if closed else expected.split()
+        # 'closed at' names phonemes (p b m), a word's phones are phone-set symbols (stress marks included)
+        unknown = [x for x in symbols if (x not in lk.manifest.phonemes if closed else sym.parse(x) is None)]
+        if unknown:
+            col = len(line.split("\t")[0]) + 2 + fields[1].index(unknown[0])
+            problems.append(Problem(shown, k, col, "KB020", f"'{unknown[0]}' is not a "
+                                    f"{'phoneme' if closed else 'phone'} of language '{lk.id}'"))
+            continue
+        out.append((k, what, expected))
+    return out, problems
+
+
+def check_cases(kb) -> list[Problem]:
+    """The problems of every golden case file (for `moue validate`)."""
+    problems: list[Problem] = []
+    for lang, path, shown in cases(kb):
+        problems += case_lines(kb.language(lang), path, shown)[1]
+    return problems
 
 
 def speak(lk, text: str, shown: str):
@@ -36,25 +80,19 @@ def speak(lk, text: str, shown: str):
     return text_to_utterance(lk, text, shown)
 
 
-def run_cases(kb) -> tuple[int, int, list[str]]:
-    """(cases, failed cases, the mismatch lines)."""
+def run_cases(kb, only: str | None = None) -> tuple[int, int, list[str]]:
+    """(cases, failed cases, the mismatch lines). A malformed line is a failed case with its located
+    message; the other cases still run."""
     from moue.lips.run import run_lips
     from moue.speech.builtin import g2p_for
     n, failed, bad = 0, 0, []
-    for lang, path, shown in cases(kb):
+    for lang, path, shown in cases(kb, only):
         lk = kb.language(lang)
-        try:
-            text = path.read_text(encoding="utf-8")
-        except (OSError, UnicodeDecodeError) as exc:
-            raise MoueError(Problem(shown, NOWHERE, 0, "IN001", f"cannot read file: {exc}")) from None
-        for k, line in enumerate(text.splitlines(), 1):
-            if not line.strip() or line.startswith("#"):
-                continue
-            fields = line.split("\t")
-            if len(fields) != 2 or not fields[0].strip() or not fields[1].strip():
-                raise MoueError(Problem(shown, k, 1, "IN002", "expected TEXT<TAB>PHONES or TEXT<TAB>closed at "
-                                        f"SYMBOLS, got {len(fields)} field(s)"))
-            what, expected = fields[0].strip(), fields[1].strip()
+        lines, problems = case_lines(lk, path, shown)
+        n += len(problems)
+        failed += len(problems)
+        bad += [p.render() for p in problems]
+        for k, what, expected in lines:
             n += 1
             before = len(bad)
             if expected.startswith("closed at "):
