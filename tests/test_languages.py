@@ -373,3 +373,20 @@ def test_golden_files_are_validated_and_a_bad_line_does_not_stop_the_rest(run, t
     assert [line.split(": ")[0].rsplit(":", 2)[0] for line in r.out.splitlines()] == [
         f"{kb}/rules/xx/tests/words.tsv"] * 2
     assert run("test", kb, "--lang", "it").code == 0
+
+
+def test_word_joiners_keep_a_word_whole(run, tmp_path):
+    """Issue 33 item 9: an apostrophe between letters splits a word unless speech.yaml lists it in
+    word_joiners (Finnish vaa'an is one word; Italian l'amico stays l + amico)."""
+    kb = tmp_path / "kb"
+    assert run("kb", "new", "fi", "--from", "it", "-o", kb).code == 0
+    speech = kb / "rules/fi/speech.yaml"
+    assert '\nword_joiners: ""\n' in speech.read_text()
+    split = run("phonemes", "--kb", kb, "--lang", "fi", "vaa'an", "--format", "json")
+    speech.write_text(speech.read_text().replace('\nword_joiners: ""\n', "\nword_joiners: \"'\"\n"))
+    whole = run("phonemes", "--kb", kb, "--lang", "fi", "vaa'an", "--format", "json")
+    assert split.code == whole.code == 0
+    assert [w["text"] for w in json.loads(split.out)["words"]] == ["vaa", "an"]
+    assert [w["text"] for w in json.loads(whole.out)["words"]] == ["vaa'an"]
+    italian = run("phonemes", "l'amico", "--format", "json")
+    assert [w["text"] for w in json.loads(italian.out)["words"]] == ["l", "amico"]

@@ -28,11 +28,25 @@ def g2p_for(lk) -> G2P:
     return memo(_G2P, (lk.speech, lk.manifest), str(lk.lexicon_file), lambda: G2P(lk))
 
 
+_TOKENS: dict[str, re.Pattern] = {"": TOKEN}
+
+
+def token_pattern(joiners: str) -> re.Pattern:
+    """TOKEN, with a word going on across any of ``joiners`` between two letters (speech.yaml
+    word_joiners: vaa'an is one word in Finnish, two in Italian)."""
+    if joiners not in _TOKENS:
+        j = "".join(re.escape(c) for c in joiners)
+        _TOKENS[joiners] = re.compile(rf"[^\W\d_]+(?:[{j}][^\W\d_]+)*|\d+|[^\w\s]", re.UNICODE)
+    return _TOKENS[joiners]
+
+
 def tokens(text: str, g2p: G2P, path: str):
     """(kind, value, start, end): kind word | pause | skip; digits are an error (write them out)."""
     norm = g2p.normalise(text, path)
     pauses = g2p.sp.durations.pauses
-    for m in TOKEN.finditer(norm):
+    joiners = g2p.sp.word_joiners
+    silent = [j for j in joiners if not any(j in r.in_ for r in g2p.sp.rules)] if joiners else []
+    for m in token_pattern(joiners).finditer(norm):
         tok, a, b = m.group(), m.start(), m.end()
         if tok.isdigit():
             line = text.count("\n", 0, a) + 1
@@ -40,6 +54,8 @@ def tokens(text: str, g2p: G2P, path: str):
             raise MoueError(Problem(path, line, col, "IN005", f"digits '{tok}' are not read by the built-in "
                                     "model; write the number in words"))
         if tok[0].isalpha():
+            for j in silent:
+                tok = tok.replace(j, "")          # a joiner no rule reads keeps the word whole, silently
             yield "word", tok, a, b
         elif tok in pauses:
             yield "pause", tok, a, b

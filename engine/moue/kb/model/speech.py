@@ -166,6 +166,10 @@ class Speech(Provenanced):
     """Every letter the rules understand (lower case); other letters are transliterated or rejected."""
     transliterate: dict[str, str] = {}
     """Letters rewritten before the rules when that is safe (e.g. ä -> a)."""
+    word_joiners: str = ""
+    """Characters that keep a word whole when they stand between two letters, and reach the rules as
+    letters of it (Finnish vaa'an, Catalan col·lega: "'·"); any other such character splits words
+    (Italian l'amico: l + amico). Default: none."""
     letter_classes: dict[str, list[str]]
     """Named letter classes for rule contexts (e.g. V: vowels, FRONT: e i)."""
     glides: dict[str, str] = {}
