@@ -390,3 +390,29 @@ def test_word_joiners_keep_a_word_whole(run, tmp_path):
     assert [w["text"] for w in json.loads(whole.out)["words"]] == ["vaa'an"]
     italian = run("phonemes", "l'amico", "--format", "json")
     assert [w["text"] for w in json.loads(italian.out)["words"]] == ["l", "amico"]
+
+
+def test_a_golden_closure_fails_when_the_class_targets_are_wrong(run, tmp_path):
+    """Issue 33 item 5: giving /m/ the lips of /n/ passed validate and test (the interpolation pass keeps
+    one closed frame of every bilabial whatever its targets); now the closure case checks the phoneme's
+    own targets in every table and fails, naming the entry."""
+    import re as _re
+    kb = tmp_path / "kb"
+    assert run("kb", "new", "xx", "--from", "it", "-o", kb).code == 0
+    tests = kb / "rules/xx/tests"
+    tests.mkdir()
+    (tests / "lips.tsv").write_text("mamma\tclosed at m\n")
+    assert run("test", kb, "--lang", "xx").code == 0
+    table = kb / "visemes/xx/neutral.yaml"
+    text = table.read_text()
+
+    def block(sym):
+        return _re.search(rf'(?m)^  "{sym}":\n(?:    .*\n)+', text).group(0)
+    table.write_text(text.replace(block("m"), block("n").replace('  "n":', '  "m":', 1)))
+    assert run("validate", kb).code == 0                        # a valid table: only the test can tell
+    r = run("test", kb, "--lang", "xx")
+    assert r.code == 1
+    first = r.out.splitlines()[0]
+    assert first.startswith(f"{kb}/rules/xx/tests/lips.tsv:1: mamma: expected /m/ closed, but its neutral targets "
+                            "open the lips: ULH + LLH = "), first
+    assert first.endswith("(visemes/xx/neutral.yaml)")

@@ -80,6 +80,29 @@ def speak(lk, text: str, shown: str):
     return text_to_utterance(lk, text, shown)
 
 
+def open_targets(lk, phonemes: set[str], where: str) -> list[str]:
+    """A closure's own targets must close the lips (ULH + LLH apex <= 0 in every context of every viseme
+    table of the language): the interpolation pass keeps one closed frame of every `closures` segment
+    whatever its targets (rules/pipeline.yaml), so the curves alone pass a /m/ given the lips of /n/
+    (issue 33 item 5). One line per phoneme, naming the first open entry."""
+    from moue.kb.check.lang import fallbacks_of, resolve
+    from moue.kb.model.symbols import LangSymbols
+    sym = LangSymbols.of(lk.manifest)
+    out = []
+    for ph in sorted(phonemes):
+        for emo, table in lk.visemes.items():
+            got = resolve(table, "consonant", ph, sym, fallbacks_of(lk, table))
+            entry = table.consonants.get(got) if got is not None else None
+            opened = [(ctx, t.ULH.apex + t.LLH.apex) for ctx, t in (entry or {}).items() if t.ULH.apex + t.LLH.apex > 0]
+            if opened:
+                ctx, v = max(opened, key=lambda x: x[1])
+                via = f" (the entry of '{got}')" if got != ph else ""
+                out.append(f"{where}: expected /{ph}/ closed, but its {emo} targets{via} open the lips: ULH + LLH = "
+                           f"{v:.2f} mm in context '{ctx}' ({lk.viseme_paths[emo]})")
+                break
+    return out
+
+
 def run_cases(kb, only: str | None = None) -> tuple[int, int, list[str]]:
     """(cases, failed cases, the mismatch lines). A malformed line is a failed case with its located
     message; the other cases still run."""
@@ -97,6 +120,7 @@ def run_cases(kb, only: str | None = None) -> tuple[int, int, list[str]]:
             before = len(bad)
             if expected.startswith("closed at "):
                 want = set(expected[len("closed at "):].split())
+                bad += open_targets(lk, want, f"{shown}:{k}: {what}")
                 utt = speak(lk, what, shown)
                 # the continuous lip curves (sampled every 2 ms), not the 25-fps frames: espeak-ng's 30 ms
                 # closures fall between two frames (issue 33: "a lip opening of nan mm")
