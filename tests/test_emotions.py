@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import filecmp
 
 import numpy as np
 import pytest
@@ -49,11 +48,28 @@ def test_paper_section_9_claims(kb, word, emotion):
     assert opening(emo).min() < 0 and opening(emo).min() == pytest.approx(opening(neutral).min(), abs=0.3)
 
 
-def test_derived_tables_are_reproducible(kb_copy, run):
-    out = kb_copy / "derived"
-    assert run("kb", "derive-emotions", "--kb", kb_copy, "-o", out).code == 0
-    for emo in ("joy", "surprise", "fear", "anger", "disgust", "sadness"):
-        assert filecmp.cmp(out / f"{emo}.yaml", ROOT / "visemes" / "it" / f"{emo}.yaml", shallow=False), emo
+def test_derived_tables_are_computed_and_written_alike(kb_copy, run):
+    """Issue 32 item 1: the tables computed when the KB loads are the ones `--write` writes (parsed back,
+    value for value, rounding included), for every language and emotion; writing twice gives the same
+    bytes; without --write nothing is written and each table is said to be computed."""
+    from moue.kb.load.derived import derived_document
+    from moue.kb.load.yamlload import load_file
+    r = run("kb", "derive-emotions", "--kb", kb_copy, "--lang", "en")
+    assert r.code == 0 and r.out.splitlines()[0] == "visemes/en/joy.yaml: computed when the KB loads, by " \
+        "rules/derive-emotions.yaml" and not (kb_copy / "visemes/en/joy.yaml").exists()
+    for lang in ("it", "en", "cs", "de", "es", "ja"):
+        out = kb_copy / "derived" / lang
+        assert run("kb", "derive-emotions", "--kb", kb_copy, "--lang", lang, "-o", out, "--write").code == 0
+        first = {p.name: p.read_bytes() for p in out.iterdir()}
+        assert run("kb", "derive-emotions", "--kb", kb_copy, "--lang", lang, "-o", out, "--write").code == 0
+        assert {p.name: p.read_bytes() for p in out.iterdir()} == first
+        for emo in ("joy", "surprise", "fear", "anger", "disgust", "sadness"):
+            written = load_file(out / f"{emo}.yaml", "t").data
+            assert written == derived_document(kb_copy, lang, emo).data, (lang, emo)
+        if lang != "it":
+            m = kb_copy / "mapped" / lang
+            assert run("kb", "map-visemes", "--kb", kb_copy, "--lang", lang, "-o", m, "--write").code == 0
+            assert load_file(m / "neutral.yaml", "t").data == derived_document(kb_copy, lang, "neutral").data
 
 
 def test_derived_values_follow_their_rules(kb):
@@ -67,13 +83,32 @@ def test_derived_values_follow_their_rules(kb):
     assert j.consonants["b"]["a"].ULH.apex == n.consonants["b"]["a"].ULH.apex < 0
 
 
-def test_a_measured_table_is_used_unchanged(kb_copy, run):
+def test_a_table_on_disk_takes_the_place_of_the_computed_one(kb_copy, run):
+    """A measured or hand-edited table overrides the derivation (written by --write, then edited); deleting
+    it brings the derivation back; an edit of the neutral table reaches every derived table."""
+    from moue.kb.load import load_kb
+    assert run("kb", "derive-emotions", "--kb", kb_copy, "--emotion", "joy", "--write").code == 0
     path = kb_copy / "visemes" / "it" / "joy.yaml"
     text = path.read_text().replace("kind: derived", "kind: measured", 1)
+    assert "ULH: {apex: 5.7338," in text
     path.write_text(text.replace("ULH: {apex: 5.7338,", "ULH: {apex: 5.9,", 1))
-    assert run("validate", kb_copy).code == 0
-    from moue.kb.load import load_kb
+    r = run("validate", kb_copy)
+    assert r.code == 0 and "viseme tables on disk: visemes/it/joy.yaml (measured), visemes/it/neutral.yaml " \
+        "(measured); computed when the KB loads: 5 mapped by viseme maps, 35 derived" in r.err
     assert load_kb(kb_copy).language("it").visemes["joy"].vowels["E1"]["S"].ULH.apex == 5.9
+    path.unlink()
+    derived = load_kb(kb_copy).language("it").visemes["joy"].vowels["E1"]["S"].ULH.apex
+    assert derived == pytest.approx(5.7338)
+    neutral = kb_copy / "visemes/it/neutral.yaml"
+    n = neutral.read_text()
+    line = next(x for x in n.splitlines() if x.startswith('  "E1":'))
+    start = n.index(line)
+    at = n.index("ULH: {apex: ", n.index('    "S":', start)) + len("ULH: {apex: ")
+    end = n.index(",", at)
+    neutral.write_text(n[:at] + str(float(n[at:end]) + 1.0) + n[end:])
+    kb = load_kb(kb_copy)
+    assert kb.language("it").visemes["joy"].vowels["E1"]["S"].ULH.apex != pytest.approx(derived)
+    assert kb.language("en").visemes["neutral"] is not None
 
 
 # -- qualifiers (paper §7.1) ----------------------------------------------------------------------------

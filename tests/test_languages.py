@@ -89,9 +89,9 @@ def test_scaffold_is_valid_as_written(run, tmp_path):
     assert 'id: "fr"' in manifest and "name: French" in manifest and "SCAFFOLD of 'fr'" in manifest
     assert "id: fr.corr.bilabial_closure" in (tmp_path / "kb/rules/fr/correlation.yaml").read_text()
     r = run("kb", "new", "fr", "--from", "it", "-o", tmp_path / "kb")
-    assert r.code == 2 and r.err == (f"{tmp_path / 'kb'}:1:1: IN001 15 file(s) of the new KB exist already "
+    assert r.code == 2 and r.err == (f"{tmp_path / 'kb'}:1:1: IN001 8 file(s) of the new KB exist already "
                                      "(rules/fr/language.yaml, rules/fr/visemes-from-it.yaml, "
-                                     "rules/fr/coarticulation.yaml and 12 more); nothing written: choose another "
+                                     "rules/fr/coarticulation.yaml and 5 more); nothing written: choose another "
                                      "folder or language id, or --force to replace them\n")
 
 
@@ -329,14 +329,13 @@ def test_kb_new_says_what_it_wrote_and_its_next_command_works(run, tmp_path):
     r = run("kb", "new", "xx", "--from", "it", "-o", kb)
     assert r.code == 0 and r.out == ""
     assert r.err == (
-        f"moue kb new: wrote 67 files in {kb} (rules: 4, expressions: 4, expressions/targets: 2, schemas: 22, "
-        f"expressions/styles: 2, rules/it: 11, visemes/it: 7, rules/xx: 8, visemes/xx: 7); it animates at once, "
+        f"moue kb new: wrote 54 files in {kb} (rules: 4, expressions: 4, expressions/targets: 2, schemas: 22, "
+        f"expressions/styles: 2, rules/it: 11, visemes/it: 1, rules/xx: 8); it animates at once, "
         f"with the lips of 'it':\n"
         f"  moue animate --kb {kb} --lang xx --text \"mamma\" -o out.fap\n"
         f"next steps (moue docs new-language):\n"
         f"  1. edit {kb}/rules/xx/language.yaml (phonemes, classes) and {kb}/rules/xx/speech.yaml (letters)\n"
-        f"  2. edit {kb}/rules/xx/visemes-from-it.yaml, then: moue kb map-visemes --kb {kb} --lang xx && "
-        f"moue kb derive-emotions --kb {kb} --lang xx\n"
+        f"  2. edit {kb}/rules/xx/visemes-from-it.yaml: its viseme tables follow from it when the KB loads\n"
         f"  3. moue validate {kb} && moue test {kb}\n")
     command = r.err.splitlines()[1].split()
     assert command[:2] == ["moue", "animate"]
@@ -350,7 +349,7 @@ def test_kb_new_says_what_it_wrote_and_its_next_command_works(run, tmp_path):
     data = json.loads((tmp_path / "b.json").read_text())
     assert "close_t_l_eyelid" in data["names"]                    # the default style's blinks
     listed = run("kb", "new", "yy", "--from", "it", "-o", tmp_path / "kb2", "--list")
-    assert len(listed.out.splitlines()) == 67 and listed.out.splitlines()[0].startswith(str(tmp_path / "kb2"))
+    assert len(listed.out.splitlines()) == 54 and listed.out.splitlines()[0].startswith(str(tmp_path / "kb2"))
 
 
 def test_golden_files_are_validated_and_a_bad_line_does_not_stop_the_rest(run, tmp_path):
@@ -403,6 +402,7 @@ def test_a_golden_closure_fails_when_the_class_targets_are_wrong(run, tmp_path):
     tests.mkdir()
     (tests / "lips.tsv").write_text("mamma\tclosed at m\n")
     assert run("test", kb, "--lang", "xx").code == 0
+    assert run("kb", "map-visemes", "--kb", kb, "--lang", "xx", "--write").code == 0      # to edit by hand
     table = kb / "visemes/xx/neutral.yaml"
     text = table.read_text()
 

@@ -188,15 +188,15 @@ def test_two_outputs_on_one_file_are_refused(tmp_path):
 def test_kb_new_does_not_replace_a_users_files_without_force(tmp_path):
     kb = tmp_path / "KB"
     assert moue("kb", "new", "fr", "-o", kb)[0] == 0
-    mine = kb / "visemes/fr/neutral.yaml"
+    mine = kb / "rules/fr/speech.yaml"
     mine.write_text(mine.read_text() + "# my edit\n")
     edited = mine.read_bytes()
-    shutil.rmtree(kb / "rules/fr")
+    (kb / "rules/fr/language.yaml").unlink()
     code, _, err = moue("kb", "new", "fr", "-o", kb)
-    assert (code, err) == (2, f"{kb}:1:1: IN001 7 file(s) of the new KB exist already (visemes/fr/neutral.yaml, "
-                              "visemes/fr/joy.yaml, visemes/fr/surprise.yaml and 4 more); nothing written: "
-                              "choose another folder or language id, or --force to replace them\n")
-    assert mine.read_bytes() == edited and not (kb / "rules/fr").exists()
+    assert (code, err) == (2, f"{kb}:1:1: IN001 7 file(s) of the new KB exist already (rules/fr/visemes-from-it.yaml, "
+                              "rules/fr/coarticulation.yaml, rules/fr/consonant-groups.yaml and 4 more); nothing "
+                              "written: choose another folder or language id, or --force to replace them\n")
+    assert mine.read_bytes() == edited and not (kb / "rules/fr/language.yaml").exists()
     assert moue("kb", "new", "fr", "-o", kb, "--force")[0] == 0
     assert mine.read_bytes() != edited and (kb / "rules/fr/language.yaml").is_file()
 
@@ -235,17 +235,18 @@ def test_derive_emotions_unknown_emotion_is_an_error(kb_copy):             # U6
 
 
 def test_derive_emotions_commits_every_table_or_none(kb_copy):
+    assert moue("kb", "derive-emotions", "--kb", kb_copy, "--write")[0] == 0       # the tables, to edit
     rules = kb_copy / "rules/derive-emotions.yaml"
     rules.write_text(rules.read_text().replace("scale: 0.8", "scale: 0.7", 1))    # the tables change
     tables = {p.name: p.read_bytes() for p in (kb_copy / "visemes/it").glob("*.yaml")}
     sizes = sorted(len(b) for n, b in tables.items() if n != "neutral.yaml")
     assert len(tables["joy.yaml"]) < sizes[-1]          # joy (written first) fits, the largest does not
     limit = (sizes[-2] + sizes[-1]) // 2
-    code, _, err = moue("kb", "derive-emotions", "--kb", kb_copy, fsize=limit)
+    code, _, err = moue("kb", "derive-emotions", "--kb", kb_copy, "--write", fsize=limit)
     assert code == 2 and err.endswith("IN001 cannot write: File too large\n") and err.count("\n") == 1
     assert {p.name: p.read_bytes() for p in (kb_copy / "visemes/it").glob("*.yaml")} == tables
     assert tmp_files(kb_copy / "visemes/it") == []
-    assert moue("kb", "derive-emotions", "--kb", kb_copy)[0] == 0
+    assert moue("kb", "derive-emotions", "--kb", kb_copy, "--write")[0] == 0
     assert (kb_copy / "visemes/it/joy.yaml").read_bytes() != tables["joy.yaml"]
 
 

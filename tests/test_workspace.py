@@ -70,12 +70,12 @@ def test_init_edit_and_see_the_effect(venv, tmp_path):
     code, _, err = run(venv, "validate", cwd=sub)
     assert code == 0 and err.endswith(f"in the workspace {ws} (moue.yaml)\n")
     # the commands that write KB files write into the workspace ...
-    assert run(venv, "kb", "derive-emotions", "--emotion", "joy", cwd=ws)[0] == 0
+    assert run(venv, "kb", "derive-emotions", "--emotion", "joy", "--write", cwd=ws)[0] == 0
     assert run(venv, "schemas", cwd=ws)[0] == 0
     if GRETA.is_file():
         assert run(venv, "kb", "import-greta", GRETA, "-o", "visemes/it", cwd=ws)[0] == 0
     # ... and never into the installed package
-    code, _, err = run(venv, "kb", "derive-emotions", "--emotion", "joy", cwd=tmp_path)
+    code, _, err = run(venv, "kb", "derive-emotions", "--emotion", "joy", "--write", cwd=tmp_path)
     assert code == 2 and err.endswith("IN001 is inside the knowledge base installed with moue, which is read-only: "
                                       "make an editable copy with `moue init DIR` and run the command there\n")
     assert run(venv, "schemas", cwd=tmp_path)[0] == 2
@@ -119,8 +119,10 @@ def test_moue_test_passes_and_fails_as_it_should(kb_copy):
     out = r.out.splitlines()
     assert r.code == 1 and out[-1] == (f"{kb_copy}/rules/it/tests/words.tsv:{k + 1}: amore: expected "
                                        "'a m o1 r e e' got 'a m o1 r e'")
-    assert out[:-1] and all(line.startswith(f"{kb_copy}/rules/it/tests/lips.tsv:{n}: la nonna: expected /n/ at ")
-                            and " s closed, got a lip opening of " in line for line in out[:-1])
+    where = f"{kb_copy}/rules/it/tests/lips.tsv:{n}: la nonna: expected /n/ "
+    assert out[0].startswith(where + "closed, but its neutral targets open the lips: ULH + LLH = ")   # its targets
+    assert out[1:-1] and all(line.startswith(where + "at ") and " s closed, got a lip opening of " in line
+                             for line in out[1:-1])                                                 # and its frames
     assert r.err == f"moue test: 360 of 362 case(s) pass in {kb_copy}\n"
 
 

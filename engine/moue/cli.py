@@ -184,14 +184,19 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--lang", default=None, help="language id (default: the workspace's default_language, else it)")
     p.add_argument("--emotion", default="neutral")
     _kb_arg(p)
-    p = kbs.add_parser("derive-emotions", help="derive the emotional viseme tables from neutral (rules/derive-emotions.yaml)")
+    p = kbs.add_parser("derive-emotions", help="the emotional viseme tables derived from neutral (rules/derive-emotions.yaml) "
+                       "when the KB loads: which, and with --write a file to edit by hand")
     p.add_argument("--lang", default=None, help="language id (default: the workspace's default_language, else it)")
     p.add_argument("-o", "--out", type=path_arg, default=None, help="output folder (default: the folder of the neutral table)")
     p.add_argument("--emotion", action="append", default=None, help="only this emotion (repeatable)")
+    p.add_argument("--write", action="store_true", help="write the tables (a table on disk takes the derivation's "
+                   "place until it is deleted)")
     _kb_arg(p)
-    p = kbs.add_parser("map-visemes", help="build a language's neutral table from another's (files.viseme_map)")
+    p = kbs.add_parser("map-visemes", help="a language's neutral table built from another's (files.viseme_map) when "
+                       "the KB loads: with --write a file to edit by hand")
     p.add_argument("--lang", required=True)
     p.add_argument("-o", "--out", type=path_arg, default=None, help="output folder (default: the neutral table's)")
+    p.add_argument("--write", action="store_true", help="write the table (it then takes the mapping's place)")
     _kb_arg(p)
     p = kbs.add_parser("new", help="scaffold a new language from an existing one")
     p.add_argument("lang", help="the new language id")

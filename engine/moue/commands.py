@@ -73,6 +73,8 @@ def cmd_validate(args) -> int:
         for p in problems:
             print(p.render())
         errors = sum(p.severity == "error" for p in problems)
+        if code == 0:
+            print(_tables_line(kb), file=sys.stderr)
         print(f"moue validate: {errors} error(s), {len(problems) - errors} warning(s) in "
               f"{getattr(args, 'kb_how', args.kb_dir)}", file=sys.stderr)
     return code
@@ -174,20 +176,60 @@ def cmd_kb_import_greta(args) -> int:
 
 
 def cmd_kb_derive_emotions(args) -> int:
-    from moue.kb.tools.derive import derive
+    from moue.kb.tools.derive import derive, derived_sections
     from moue.kb.load import default_kb_dir, load_manifest_only, neutral_table
     root = args.kb or default_kb_dir()
     out = args.out
     if out is None:
         out = (root / neutral_table(root, load_manifest_only(root, args.lang))).parent
+    if not args.write:
+        return _tables_said(root, args.lang, list(derived_sections(root, args.lang, args.emotion)),
+                            "rules/derive-emotions.yaml", "derive-emotions")
     for path in derive(root, args.lang, out, args.emotion):
-        print(f"{path}: written")
+        print(f"{path}: written (it takes the derivation's place; delete it to derive again)")
     return 0
 
 
 def cmd_kb_map_visemes(args) -> int:
-    from moue.kb.tools.mapvisemes import map_visemes
-    print(f"{map_visemes(args.kb, args.lang, args.out)}: written")
+    from moue.kb.tools.mapvisemes import map_visemes, mapped_sections
+    root = args.kb
+    if not args.write:
+        from moue.kb.load import default_kb_dir
+        root = root or default_kb_dir()
+        mapped_sections(root, args.lang)                     # the map is checked: its errors show here
+        return _tables_said(root, args.lang, ["neutral"], "its viseme map", "map-visemes")
+    print(f"{map_visemes(root, args.lang, args.out)}: written (it takes the mapping's place; delete it to map again)")
+    return 0
+
+
+def _tables_line(kb) -> str:
+    """Which viseme tables a KB holds on disk (with their provenance kind) and which it computes."""
+    disk, mapped, derived = [], 0, 0
+    for rel, doc in sorted(kb.docs.items()):
+        if not rel.startswith("visemes/") and "/visemes/" not in rel:
+            continue
+        how = getattr(doc, "derived", "")
+        if how.startswith("mapped"):
+            mapped += 1
+        elif how:
+            derived += 1
+        else:
+            kind = (doc.data.get("provenance") or {}).get("kind", "?") if isinstance(doc.data, dict) else "?"
+            disk.append(f"{rel} ({kind})")
+    return (f"moue validate: viseme tables on disk: {', '.join(disk) or 'none'}; computed when the KB loads: "
+            f"{mapped} mapped by viseme maps, {derived} derived by rules/derive-emotions.yaml")
+
+
+def _tables_said(root: Path, lang: str, emotions: list[str], how: str, command: str) -> int:
+    """What `kb derive-emotions` / `kb map-visemes` say without --write: each table, computed when the KB
+    loads or on disk in its place (issue 32 item 1: the tables are not files to regenerate)."""
+    from moue.kb.load.derived import table_rel
+    for emo in emotions:
+        rel = table_rel(root, lang, emo)
+        state = ("on disk: it takes the place of the computed one (delete it to compute it again)"
+                 if (root / rel).is_file() else f"computed when the KB loads, by {how}")
+        print(f"{rel}: {state}")
+    print(f"moue kb {command}: --write writes {'them' if len(emotions) > 1 else 'it'} to edit by hand", file=sys.stderr)
     return 0
 
 
@@ -239,8 +281,8 @@ def cmd_kb_new(args) -> int:
           f"  moue animate --kb {o} --lang {lang} --text \"{_sample_text(o, lang)}\" -o out.fap\n"
           f"next steps (moue docs new-language):\n"
           f"  1. edit {o}/rules/{lang}/language.yaml (phonemes, classes) and {o}/rules/{lang}/speech.yaml (letters)\n"
-          f"  2. edit {o}/rules/{lang}/visemes-from-{args.source}.yaml, then: moue kb map-visemes --kb {o} --lang "
-          f"{lang} && moue kb derive-emotions --kb {o} --lang {lang}\n"
+          f"  2. edit {o}/rules/{lang}/visemes-from-{args.source}.yaml: its viseme tables follow from it when the "
+          f"KB loads\n"
           f"  3. moue validate {o} && moue test {o}", file=sys.stderr)
     return 0
 
@@ -852,7 +894,7 @@ def cmd_preview(args) -> int:
     from moue.limits import MAX_GIF_FRAMES
     if args.out.suffix.lower() == ".gif" and shown > MAX_GIF_FRAMES:
         need = -(-len(stream.values) // MAX_GIF_FRAMES)
-        raise MoueError(Problem(str(args.fap), 1, 1, "IN010", f"a GIF of {shown:,} frames is more than the "
+        raise MoueError(Problem(str(args.fap), NOWHERE, 0, "IN010", f"a GIF of {shown:,} frames is more than the "
                                 f"{MAX_GIF_FRAMES:,} of a preview (MOUE_MAX_GIF_FRAMES): give --every {need} or more, "
                                 "or `moue render` for a video"), exit_code=2)
     write_output(args.out, preview(stream.values, stream.fps, args.out, every), inputs=[args.fap])

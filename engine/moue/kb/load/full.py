@@ -62,11 +62,12 @@ def load_kb(root: Path | None = None, *, lints: bool = True, only: Optional[str]
     from moue.kb.check.xref import cross_reference, lint
 
     root = Path(root) if root is not None else default_kb_dir()
-    docs, kinds, problems = _stage_parse(root, only)
+    pending: dict[str, tuple[str, str]] = {}
+    docs, kinds, problems = _stage_parse(root, only, pending)
     if problems:
         raise MoueError(problems)
     models: dict[str, Any] = {}
-    for rel, doc in docs.items():
+    for rel, doc in list(docs.items()) + _computed(root, docs, kinds, pending):
         memo = (kinds[rel], doc.digest)
         if doc.digest and memo in _VALID:            # same bytes, same schema: the same model
             models[rel] = _VALID[memo]
@@ -86,6 +87,32 @@ def load_kb(root: Path | None = None, *, lints: bool = True, only: Optional[str]
     if lints:
         kb.warnings = lint(kb)
     return kb
+
+
+def _computed(root: Path, docs: dict, kinds: dict, pending: dict) -> list:
+    """The viseme tables computed when the KB loads (moue.kb.load.derived), once the files they come from
+    parsed: (rel, Document) of each. While a manifest or a viseme map has schema problems nothing is
+    computed (the validation reports those files, and stops the load)."""
+    if not pending:
+        return []
+    from moue.kb.load.derived import derived_document
+    from moue.kb.load.schema_errors import validate_doc
+    for rel in sorted(r for r, k in kinds.items() if k in ("language", "viseme-map") and r in docs):
+        if validate_doc(docs[rel], KINDS[kinds[rel]])[1]:
+            return []            # an input with schema problems: the validation below reports it as itself
+    out = []
+    for rel, (lang, emotion) in sorted(pending.items()):
+        try:
+            doc = derived_document(root, lang, emotion)
+        except MoueError as exc:
+            raise MoueError([Problem(p.path, p.line, p.col, p.code, f"{p.message} (computing {rel})")
+                             for p in exc.problems]) from None
+        except (KeyError, TypeError, ValueError, AttributeError) as exc:
+            raise MoueError(Problem(rel, 1, 1, "KB003", f"cannot be computed from its sources ({type(exc).__name__}: "
+                                    f"{exc}): check its viseme map with moue kb map-visemes")) from None
+        docs[rel] = doc
+        out.append((rel, doc))
+    return out
 
 
 def load_manifest_only(root: Path | None, lang: str) -> LanguageKB:

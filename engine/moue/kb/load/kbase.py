@@ -117,8 +117,11 @@ class KB:
         return self.languages[lang]
 
     def origin(self, path: str, loc: tuple) -> str:
-        """'file:line' of a value, for traces."""
-        line, _ = self.docs[path].pos.value(loc)
+        """'file:line' of a value, for traces; a table computed when the KB loads says how."""
+        doc = self.docs[path]
+        if getattr(doc, "derived", ""):
+            return f"{path} ({doc.derived})"
+        line, _ = doc.pos.value(loc)
         return f"{path}:{line}"
 
 
@@ -148,8 +151,11 @@ def _rel(path: Path, root: Path) -> str:
         return str(path)
 
 
-def _stage_parse(root: Path, only: Optional[str] = None) -> tuple[dict[str, Document], dict[str, str], list[Problem]]:
-    """Stage 1: parse every file. Returns docs, kinds and problems."""
+def _stage_parse(root: Path, only: Optional[str] = None, pending: Optional[dict] = None
+                 ) -> tuple[dict[str, Document], dict[str, str], list[Problem]]:
+    """Stage 1: parse every file. Returns docs, kinds and problems; ``pending`` receives the viseme tables
+    to compute (rel -> (language, emotion)), which have a kind but no document yet."""
+    pending = {} if pending is None else pending
     from moue.kb.load.yamlload import load_file
     docs: dict[str, Document] = {}
     kinds: dict[str, str] = {}
@@ -206,14 +212,31 @@ def _stage_parse(root: Path, only: Optional[str] = None) -> tuple[dict[str, Docu
                 if kind is None:                    # checked with the cross-references
                     continue
                 trel = _rel(target, root)
+                if not target.is_file() and kind == "visemes" and not os.path.lexists(target) and \
+                        _derivable(root, manifest.parent.name, loc[1]):
+                    # not on disk: computed from its sources (moue.kb.load.derived) once they are valid
+                    # (full.load_kb, after the schemas), so a broken source is reported once, as itself
+                    pending[trel] = (manifest.parent.name, loc[1])
+                    kinds[trel] = kind
+                    continue
                 if not target.is_file():
                     line, col = doc.pos.value(("files",) + loc)
                     problems.append(Problem(rel, line, col, "KB003", f"file '{value_path}' named by "
-                                            f"files.{'.'.join(loc)} not found"))
+                                            f"files.{'.'.join(loc)} not found" + (
+                                                ", and no viseme map or derivation rule computes it"
+                                                if kind == "visemes" else "")))
                     continue
                 if trel not in docs:
                     parse(trel, kind)
     return docs, kinds, problems
+
+
+def _derivable(root: Path, lang: str, emotion: str) -> bool:
+    from moue.kb.load.derived import how
+    try:
+        return how(root, lang, emotion) is not None
+    except MoueError:
+        return True                  # a manifest with problems: reported as its file's, and nothing computed
 
 
 def _languages(root: Path, docs, models, kinds) -> dict[str, LanguageKB]:

@@ -23,9 +23,10 @@ from typing import Any, Optional
 
 from moue import __version__
 from moue.cachedir import cache_root, digest, seal, unseal
+from moue.errors import MoueError
 from moue.kb.load.kbase import KB, OnFirstUse, _languages, default_kb_dir
 
-SNAPSHOT_VERSION = "moue-kb-4"       # bump when the snapshot's layout or Record trees change meaning
+SNAPSHOT_VERSION = "moue-kb-5"       # bump when the snapshot's layout or Record trees change meaning
 _MODEL, _TUPLE = "\0m", "\0t"       # node tags: (_MODEL, class index, values), (_TUPLE, items)
 
 
@@ -108,7 +109,7 @@ def _manifests(root: Path, only: Optional[str]) -> list[str]:
 #: The code whose meaning a snapshot depends on: an edited model (a development install keeps its
 #: version number) must not be served an old snapshot.
 _CODE = ("model/base.py", "model/lang.py", "model/lips.py", "model/face.py", "model/speech.py",
-         "model/behaviour.py", "model/targets.py", "load/kbase.py",
+         "model/behaviour.py", "model/targets.py", "load/kbase.py", "load/derived.py",
          "load/full.py", "load/snapshot.py")
 _CODE_HASH: list[str] = []
 
@@ -146,21 +147,38 @@ def _from_snapshot(root: Path, only: Optional[str], snap: dict) -> Optional[KB]:
         if digest(raw) != dig:
             return None
         kinds[rel] = kind
+    derived = {}
+    from moue.kb.load.derived import derived_digest, derived_document
+    for rel, lang, emotion, dig, srcs in snap.get("derived", []):
+        if os.path.lexists(root / rel):
+            return None                          # a table written since: it takes the derivation's place
+        try:
+            if derived_digest(root, lang, emotion, list(srcs)) != dig:
+                return None                      # a source of the derivation changed
+        except (OSError, MoueError):
+            return None
+        kinds[rel] = "visemes"
+        derived[rel] = (lang, emotion)
     frozen, classes = snap["models"], snap["classes"]
     models = OnFirstUse(frozen, lambda rel: thaw(frozen[rel], classes))
-    docs = OnFirstUse(kinds, lambda rel: _load_file(root / rel, rel))
+    docs = OnFirstUse(kinds, lambda rel: derived_document(root, *derived[rel]) if rel in derived
+                      else _load_file(root / rel, rel))
     kb = KB(root, docs, models, _languages(root, docs, models, kinds))
     kb.partial = only is not None
     return kb
 
 
 def _write(slot: Path, root: Path, only: Optional[str], kb: KB) -> None:
+    from moue.kb.load.derived import sources
     if any(not d.digest for d in kb.docs.values()):
         return
     freeze = _Freezer()
     try:
         snap = {"manifests": _manifests(root, only),
-                "files": [(rel, _kind(kb, rel), d.digest) for rel, d in kb.docs.items()],
+                "files": [(rel, _kind(kb, rel), d.digest) for rel, d in kb.docs.items() if not d.derived],
+                "derived": [(rel, d.data["language"], d.data["emotion"], d.digest,
+                             sources(root, d.data["language"], d.data["emotion"])) for rel, d in kb.docs.items()
+                            if d.derived],
                 "models": {rel: freeze(m) for rel, m in kb.models.items()}}
         snap["classes"] = freeze.classes
         blob = marshal.dumps(snap)

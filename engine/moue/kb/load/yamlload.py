@@ -167,6 +167,7 @@ class Document:
     pos: Positions
     text: str
     digest: str = ""      # content hash (the parse cache key)
+    derived: str = ""     # for a table computed when the KB loads: how (moue.kb.load.derived)
 
 
 def _mark(node) -> tuple[int, int]:

@@ -29,20 +29,35 @@ def _matches(when, symbol: str, sym: LangSymbols, classes: dict) -> bool:
 
 
 def derive(root: Path, lang: str, out_dir: Path, only: list[str] | None = None) -> list[Path]:
+    """Write the derived emotional tables of ``lang`` into ``out_dir`` (moue kb derive-emotions --write):
+    a table on disk takes the place of the one derived when the KB loads."""
     from moue.kb.load import default_kb_dir
     root = Path(root) if root is not None else default_kb_dir()
+    tables: dict[Path, str] = {}
+    for emotion, (header, prov, sections, fallbacks) in derived_sections(root, lang, only).items():
+        tables[Path(out_dir) / f"{emotion}.yaml"] = render_table(header, lang, emotion, sections, fallbacks)
+    return write_tables(tables)
+
+
+def derived_sections(root: Path, lang: str, only: list[str] | None = None, neutral: VisemeTable | None = None,
+                     derivation: Derivation | None = None) -> dict:
+    """emotion -> (header lines, provenance, sections, fallbacks) of each table rules/derive-emotions.yaml
+    derives from the language's neutral table (``neutral``: that table, when the caller has it)."""
     lk = load_manifest_only(root, lang)
     sym = LangSymbols.of(lk.manifest)
     neutral_path = neutral_table(root, lk)
-    neutral: VisemeTable = _load(root, neutral_path, VisemeTable)
-    derivation: Derivation = _load(root, "rules/derive-emotions.yaml", Derivation)
+    if neutral is None:
+        from moue.kb.load.derived import table_model
+        neutral = table_model(root, lang, "neutral")
+    if derivation is None:
+        derivation = _load(root, "rules/derive-emotions.yaml", Derivation)
     unknown = [e for e in (only or []) if e not in derivation.emotions]
     if unknown:
         from moue.errors import Problem, did_you_mean
         raise MoueError(Problem("--emotion", 1, 1, "IN010", f"rules/derive-emotions.yaml derives no emotion "
                                 f"'{unknown[0]}' (it derives {', '.join(derivation.emotions)})"
                                 f"{did_you_mean(unknown[0], derivation.emotions)}"), exit_code=2)
-    tables: dict[Path, str] = {}
+    out: dict = {}
     for emotion, spec in derivation.emotions.items():
         if only and emotion not in only:
             continue
@@ -52,7 +67,7 @@ def derive(root: Path, lang: str, out_dir: Path, only: list[str] | None = None) 
                 rules = [r for r in spec.rules if _matches(r.when, s, sym, lk.manifest.classes)]
                 entry = sections[section].setdefault(s, {})
                 for ctx, targets in contexts.items():
-                    out = {}
+                    res = {}
                     for p in ORDER:
                         t = getattr(targets, p)
                         values = {"apex": t.apex}
@@ -73,22 +88,24 @@ def derive(root: Path, lang: str, out_dir: Path, only: list[str] | None = None) 
                             ids.append(r.id)
                         values["time"] = t.time
                         if ids:
-                            values["rule"] = "\"" + ",".join(ids) + "\""
-                        out[p] = values
-                    entry[ctx] = out
+                            values["rule"] = ",".join(ids)
+                        res[p] = values
+                    entry[ctx] = res
+        prov = {"kind": "derived",
+                "source": f"{neutral_path} ({_origin(neutral)}) transformed by rules/derive-emotions.yaml",
+                "rule": f"moue kb derive-emotions --lang {lang}: rules " + ", ".join(r.id for r in spec.rules),
+                "notes": "Directions from published findings (phonetics.md §1.2); magnitudes proposed. Greta data: "
+                         "LGPL-3.0 / GPL-3.0, keep the attribution."}
         header = [
             f"# Viseme targets ({emotion}), DERIVED from {Path(neutral_path).name} by `moue kb derive-emotions`",
             "# with the rules of rules/derive-emotions.yaml (each value names the rules that changed it).",
-            "# Do not edit by hand: edit the rules and re-run. A measured table can replace this file.",
+            "# moue derives this table when the KB loads; this file, written by --write, takes its place",
+            "# (delete it to derive again).",
             "provenance:",
-            "  kind: derived",
-            f"  source: \"{neutral_path} ({_origin(neutral)}) transformed by rules/derive-emotions.yaml\"",
-            f"  rule: \"moue kb derive-emotions --lang {lang}: rules " + ", ".join(r.id for r in spec.rules) + "\"",
-            "  notes: \"Directions from published findings (phonetics.md §1.2); magnitudes proposed. Greta data: "
-            "LGPL-3.0 / GPL-3.0, keep the attribution.\"",
+            *(f"  {k}: \"{v}\"" if k != "kind" else f"  {k}: {v}" for k, v in prov.items()),
         ]
-        tables[Path(out_dir) / f"{emotion}.yaml"] = render_table(header, lang, emotion, sections, neutral.fallbacks)
-    return write_tables(tables)
+        out[emotion] = (header, prov, sections, neutral.fallbacks)
+    return out
 
 
 def _origin(table) -> str:

@@ -168,11 +168,8 @@ def build(root: Path, lang: str, voice: str, source: str, sample: Optional[Path]
         files = _language_files(root, source, lang, voice, name, vowels, cons, composite, table, src, src_ipa)
         for rel, body in files.items():
             (d / rel).write_text(body, encoding="utf-8")
-        from moue.kb.tools.derive import derive
-        from moue.kb.tools.mapvisemes import map_visemes
-        (work / "visemes" / lang).mkdir(parents=True, exist_ok=True)
-        map_visemes(work, lang)
-        derive(work, lang, work / "visemes" / lang)
+        # its viseme tables are computed when the KB loads (the neutral one by the map written above, the
+        # emotional ones by rules/derive-emotions.yaml): none is written (issue 32 item 1)
         final: dict[Path, bytes] = {}
         cues_rel = Path("expressions/targets/cues.yaml")
         base = out / cues_rel if (out / cues_rel).is_file() else work / cues_rel
@@ -388,9 +385,8 @@ def _cues_entry(lang: str, vowels: list[str], cons: list[str], table: dict) -> s
 
 
 def _measured(root: Path, src) -> dict:
-    from moue.kb.load.kbase import neutral_table
-    from moue.kb.load.yamlload import load_file
-    t = load_file(root / neutral_table(root, src), "neutral").data
+    from moue.kb.load.derived import table_data_of
+    t = table_data_of(root, src.id, "neutral")
     def rounded(contexts: dict) -> bool:
         """Lips rounded in the data: protruded (mean UP apex above ROUND_UP mm) or narrowed (mean LW apex
         below -ROUND_LW mm) over the phoneme's measured contexts."""

@@ -15,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
-from moue.errors import NOWHERE, MoueError, Problem
+from moue.errors import NOWHERE, Problem
 
 
 def cases(kb, only: str | None = None) -> list[tuple[str, Path, str]]:

@@ -25,7 +25,19 @@ def _adjust(values: dict, spec) -> dict:
 
 
 def map_visemes(root: Path | None, lang: str, out_dir: Path | None = None) -> Path:
+    """Write the mapped neutral table of ``lang`` (moue kb map-visemes --write): a table on disk takes
+    the place of the one mapped when the KB loads."""
     root = Path(root) if root is not None else default_kb_dir()
+    lk = load_manifest_only(root, lang)
+    header, _, sections = mapped_sections(root, lang)
+    out = Path(out_dir or (root / neutral_table(root, lk)).parent) / "neutral.yaml"
+    write_tables({out: render_table(header, lang, "neutral", sections)})
+    return out
+
+
+def mapped_sections(root: Path, lang: str) -> tuple[list[str], dict, dict]:
+    """(header lines, provenance, sections) of the neutral table of ``lang`` built by its viseme map
+    from the source language's neutral table."""
     lk = load_manifest_only(root, lang)
     rel = lk.manifest.files.viseme_map
     if rel is None:
@@ -34,7 +46,8 @@ def map_visemes(root: Path | None, lang: str, out_dir: Path | None = None) -> Pa
     vm: VisemeMap = _load(root, map_rel, VisemeMap)
     src_lk = load_manifest_only(root, vm.source_language)
     src_rel = neutral_table(root, src_lk)
-    src: VisemeTable = _load(root, src_rel, VisemeTable)
+    from moue.kb.load.derived import table_model
+    src: VisemeTable = table_model(root, vm.source_language, "neutral")
     src_sym = LangSymbols.of(src_lk.manifest)
     fb = fallbacks_of(src_lk, src)
     sym = LangSymbols.of(lk.manifest)
@@ -61,16 +74,17 @@ def map_visemes(root: Path | None, lang: str, out_dir: Path | None = None) -> Pa
         for ctx, sctx in vowel_ctx.items():
             t = src.consonants[key][resolve_context(src.consonants[key], sctx, fb)]
             entry[ctx] = _adjust({p: {"apex": getattr(t, p).apex, "time": getattr(t, p).time} for p in ORDER}, spec)
-    out_dir = out_dir or (root / neutral_table(root, lk)).parent
+    prov = {"kind": "derived", "source": f"{src_rel} ({_origin(src)})",
+            "rule": f"phoneme-to-phoneme mapping and adjustments of {map_rel}",
+            "notes": "Greta data: LGPL-3.0 / GPL-3.0, keep the attribution."}
     header = [
         f"# Viseme targets (neutral) of '{lang}', BUILT from the {src.provenance.kind} {vm.source_language} table by",
-        f"# `moue kb map-visemes --lang {lang}` with the mapping of {map_rel}. Do not edit by hand.",
+        f"# the mapping of {map_rel}: moue builds it when the KB loads; this file, written by",
+        f"# `moue kb map-visemes --lang {lang} --write`, takes its place (delete it to map again).",
         "provenance:",
         "  kind: derived",
-        f"  source: \"{src_rel} ({_origin(src)})\"",
-        f"  rule: \"phoneme-to-phoneme mapping and adjustments of {map_rel}\"",
-        "  notes: \"Greta data: LGPL-3.0 / GPL-3.0, keep the attribution.\"",
+        f"  source: \"{prov['source']}\"",
+        f"  rule: \"{prov['rule']}\"",
+        f"  notes: \"{prov['notes']}\"",
     ]
-    out = Path(out_dir) / "neutral.yaml"
-    write_tables({out: render_table(header, lang, "neutral", sections)})
-    return out
+    return header, prov, sections

@@ -12,7 +12,7 @@ import re
 from pathlib import Path
 from typing import Optional
 
-from moue.errors import MoueError, Problem
+from moue.errors import NOWHERE, MoueError, Problem
 from moue.io.atomic import refuse_existing, write_all
 from moue.kb.load import TOP_FILES, default_kb_dir, load_manifest_only
 from moue.kb.tools.speech_skeleton import speech_skeleton
@@ -64,7 +64,7 @@ def scaffold(root: Optional[Path], source: str, lang: str, name: Optional[str], 
                                 "'pt-BR')"), exit_code=2)
     out = Path(out)
     if out.exists() and not out.is_dir():
-        raise MoueError(Problem(str(out), 1, 1, "IN001", "cannot write: exists and is not a folder"), exit_code=2)
+        raise MoueError(Problem(str(out), NOWHERE, 0, "IN001", "cannot write: exists and is not a folder"), exit_code=2)
     plan = _plan(root, source, lang, name, out)
     if not force:
         refuse_existing(out, plan, "of the new KB ", "choose another folder or language id")
@@ -122,14 +122,9 @@ def _plan(root: Path, source: str, lang: str, name: Optional[str], out: Path) ->
         text = (src_dir / rel).read_text(encoding="utf-8")
         text = rule_prefix.sub(f"id: {lang}.", text)
         plan[dst_dir / rel] = _with_header(text, _header(kind, lang, source))
-    vis = out / "visemes" / lang
-    for emo, rel in files.visemes.items():
-        text = (src_dir / rel).read_text(encoding="utf-8")
-        text = re.sub(r'(?m)^language: .*$', f'language: "{lang}"', text, count=1)
-        text = re.sub(r"(?m)^  kind: (measured|published)$", "  kind: derived", text, count=1)
-        text = re.sub(r'(?m)^  rule: (.*)$', f'  rule: "copied from {source} by moue kb new as a starting point"', text,
-                      count=1)
-        plan[vis / f"{emo}.yaml"] = _with_header(text, _header("visemes", lang, source))
+    # no viseme table is written: the manifest names them, and the KB computes them when it loads (the
+    # neutral one by the identity viseme map above, the emotional ones by rules/derive-emotions.yaml);
+    # `moue kb map-visemes --write` / `derive-emotions --write` write one to edit by hand (issue 32 item 1)
     return plan
 
 
@@ -182,8 +177,8 @@ def _espeak_block(manifest: str, lang: str) -> str:
 def _identity_map(root: Path, source: str, lang: str, neutral_rel: str) -> str:
     """A viseme map that takes every entry of the source's measured table unchanged: the starting point
     of a new language's own mapping (edit `source:`, `scale:`, `add:` per phoneme, then map-visemes)."""
-    from moue.kb.load.yamlload import load_file
-    table = load_file(root / "rules" / source / neutral_rel).data
+    from moue.kb.load.derived import table_data_of
+    table = table_data_of(root, source, "neutral")           # on disk, or mapped when the KB loads
     contexts = sorted({c for section in ("vowels", "consonants") for entry in table[section].values() for c in entry})
     lines = ["# yaml-language-server: $schema=../../schemas/viseme-map.schema.json",
              f"# SCAFFOLD of '{lang}' (moue kb new {lang} --from {source}): how the neutral table of '{lang}' is built",

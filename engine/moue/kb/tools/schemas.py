@@ -14,7 +14,7 @@ import textwrap
 from pathlib import Path
 
 from moue import __version__
-from moue.errors import MoueError, Problem
+from moue.errors import NOWHERE, MoueError, Problem
 from moue.io.atomic import write_all
 
 SCHEMA_VERSION = "1"
@@ -103,7 +103,7 @@ def rendered() -> dict[str, str]:
 def write_schemas(out: Path) -> list[Path]:
     """Write every schema into ``out`` (created if missing): all of them or none."""
     if out.exists() and not out.is_dir():
-        raise MoueError(Problem(str(out), 1, 1, "IN001", "cannot write the schemas: exists and is not a folder"),
+        raise MoueError(Problem(str(out), NOWHERE, 0, "IN001", "cannot write the schemas: exists and is not a folder"),
                         exit_code=2)
     return write_all({out / name: text for name, text in rendered().items()})
 

@@ -14,6 +14,23 @@ def fmt(x: float) -> str:
     return s if any(c in s for c in ".en") else s + ".0"
 
 
+def _quoted(x: str) -> str:
+    return x if x.startswith('"') else '"' + x + '"'
+
+
+def table_data(provenance: dict, language: str, emotion: str, sections: dict, fallbacks: dict | None = None) -> dict:
+    """The plain data a parse of ``render_table``'s text gives (numbers rounded as it writes them), without
+    writing or parsing any YAML: a table derived when the KB loads (moue.kb.load.derived)."""
+    out: dict = {"provenance": dict(provenance), "language": language, "emotion": emotion}
+    if fallbacks:
+        out["fallbacks"] = dict(fallbacks)
+    for section in ("vowels", "consonants"):
+        out[section] = {s: {ctx: {p: {k: (float(fmt(x)) if not isinstance(x, str) else x.strip('"'))
+                                      for k, x in sections[section][s][ctx][p].items()} for p in ORDER}
+                            for ctx in sorted(sections[section][s])} for s in sorted(sections[section])}
+    return out
+
+
 def render_table(header: list[str], language: str, emotion: str, sections: dict,
                  fallbacks: dict | None = None) -> str:
     """The YAML text of a viseme table. sections: {'vowels'|'consonants': {symbol: {context: {param: {apex, [middle], time, [rule]}}}}}."""
@@ -29,7 +46,7 @@ def render_table(header: list[str], language: str, emotion: str, sections: dict,
                 lines.append(f"    \"{ctx}\":")
                 for p in ORDER:
                     v = sections[section][s][ctx][p]
-                    inner = ", ".join(f"{k}: {fmt(x) if not isinstance(x, str) else x}" for k, x in v.items())
+                    inner = ", ".join(f"{k}: {fmt(x) if not isinstance(x, str) else _quoted(x)}" for k, x in v.items())
                     lines.append(f"      {p}: {{{inner}}}")
     return "\n".join(lines) + "\n"
 
