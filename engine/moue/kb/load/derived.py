@@ -118,6 +118,13 @@ def derived_document(root: Path, lang: str, emotion: str):
     key = (str(root), lang, emotion, dig)
     if key in _DONE:
         return _DONE[key]
+    rel = table_rel(root, lang, emotion)
+    cached = _disk_get(dig)
+    if cached is not None:                  # computed by an earlier process from the same sources
+        data, said = cached
+        doc = Document(rel, data, Positions(rel), "", digest=dig, derived=said)
+        _DONE[key] = doc
+        return doc
     if kind == "mapped":
         from moue.kb.tools.mapvisemes import mapped_sections
         _, prov, sections = mapped_sections(root, lang)
@@ -128,10 +135,50 @@ def derived_document(root: Path, lang: str, emotion: str):
         _, prov, sections, fallbacks = derived_sections(root, lang, [emotion])[emotion]
         data = table_data(prov, lang, emotion, sections, fallbacks)
         said = f"derived by rules/derive-emotions.yaml from {table_rel(root, lang, 'neutral')}"
-    rel = table_rel(root, lang, emotion)
     doc = Document(rel, data, Positions(rel), "", digest=dig, derived=said)
     _DONE[key] = doc
+    _disk_put(dig, data, said)
     return doc
+
+
+def _disk_get(dig: str):
+    """(data, how) of a computed table from the cache folder (MOUE_CACHE_DIR/yaml, keyed by the digest of
+    its sources and code; sealed: a damaged entry is computed again), or None."""
+    import marshal
+    from moue.cachedir import cache_root, touch, unseal
+    base = cache_root()
+    if base is None:
+        return None
+    path = base / "yaml" / f"derived-{dig}"
+    try:
+        blob = unseal(path.read_bytes())
+        got = marshal.loads(blob) if blob is not None else None
+    except (OSError, ValueError, EOFError, TypeError):
+        return None
+    if not (isinstance(got, tuple) and len(got) == 2 and isinstance(got[0], dict)):
+        return None
+    touch(path)
+    return got
+
+
+def _disk_put(dig: str, data: dict, said: str) -> None:
+    import marshal
+    import os
+    import tempfile
+    from moue.cachedir import cache_root, prune, seal
+    base = cache_root()
+    if base is None:
+        return
+    d = base / "yaml"
+    try:
+        d.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=d, prefix=".tmp-")
+        with os.fdopen(fd, "wb") as fh:
+            fh.write(seal(marshal.dumps((data, said))))
+        os.replace(tmp, d / f"derived-{dig}")
+        prune()
+    except (OSError, ValueError):
+        pass                                  # a read-only home: computed again next time
 
 
 def table_data_of(root: Path, lang: str, emotion: str) -> dict:
@@ -147,8 +194,19 @@ def table_data_of(root: Path, lang: str, emotion: str) -> dict:
     return doc.data
 
 
+_MODELS: dict[tuple, object] = {}
+
+
 def table_model(root: Path, lang: str, emotion: str):
-    """A language's viseme table as a validated model: the file when it is on disk, else derived."""
+    """A language's viseme table as a validated model: the file when it is on disk, else derived
+    (memoised by the digest of its sources: the six derivations of a language share its neutral one)."""
+    key = (str(root), lang, emotion, derived_digest(root, lang, emotion))
+    if key not in _MODELS:
+        _MODELS[key] = _table_model(root, lang, emotion)
+    return _MODELS[key]
+
+
+def _table_model(root: Path, lang: str, emotion: str):
     from moue.kb.load.schema_errors import validate_doc
     from moue.kb.load.yamlload import load_file
     from moue.kb.model.lips import VisemeTable

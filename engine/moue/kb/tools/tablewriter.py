@@ -25,7 +25,7 @@ def table_data(provenance: dict, language: str, emotion: str, sections: dict, fa
     if fallbacks:
         out["fallbacks"] = dict(fallbacks)
     for section in ("vowels", "consonants"):
-        out[section] = {s: {ctx: {p: {k: (float(fmt(x)) if not isinstance(x, str) else x.strip('"'))
+        out[section] = {s: {ctx: {p: {k: (float(f"{x:.6g}") if not isinstance(x, str) else x.strip('"'))
                                       for k, x in sections[section][s][ctx][p].items()} for p in ORDER}
                             for ctx in sorted(sections[section][s])} for s in sorted(sections[section])}
     return out
