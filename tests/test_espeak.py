@@ -158,3 +158,16 @@ def test_kb_new_names_the_new_languages_espeak_voice(tmp_path, run):
     r = run("animate", "--kb", tmp_path / "xx", "--lang", "xx", "--text", "mamma", "--speech", "espeak", "-o",
             tmp_path / "xx.fap")
     assert r.code == 2 and "IN009 language 'xx' names no espeak-ng voice" in r.err
+
+
+def test_consonants_anticipate_the_rounding_of_front_rounded_vowels(kb):
+    """Issue 33 item 2: before /y/ and /ø/ a consonant takes the context of the back rounded vowel of the
+    same height (its lips anticipate the rounding), not the spread /i/ and /e/: in the German KB made by
+    kb new --espeak, /s/ before /y/ is protruded and narrowed (UP -0.73 -> +2.08 mm, LW +2.03 -> -3.71)."""
+    de = kb.language("de")
+    assert de.viseme_map.contexts["y"] == "u" and de.viseme_map.contexts["ø"] == "o"
+    table = de.visemes["neutral"]
+    for c in ("s", "t", "m"):
+        before_y, before_i = table.consonants[c]["y"], table.consonants[c]["i"]
+        assert before_y.UP.apex > 1.0 > before_i.UP.apex and before_y.LW.apex < 0 < before_i.LW.apex, c
+    assert table.consonants["s"]["y"].UP.apex == pytest.approx(2.08038)

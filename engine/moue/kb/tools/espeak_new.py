@@ -217,7 +217,10 @@ def _language_files(root, source, lang, voice, name, vowels, cons, composite, ta
             s = nearest(f, stressed, _vowel_distance)
             vlines.append(f'  "{v}": {{source: "{s}", note: "nearest features: height {f["height"]}, backness '
                           f'{f["backness"]}, {"rounded" if f["rounded"] else "unrounded"}"}}')
-        ctx[v] = nearest(f, vctx, _vowel_distance)          # as a context: a vowel the consonants were measured in
+        # as a context: a vowel the consonants were measured in; a front rounded vowel is the back rounded one
+        # of its height here too, so the consonant before it anticipates its rounding (issue 33 item 2: the
+        # /s/ of "syö" had the spread lips of /s/ before /i/)
+        ctx[v] = nearest({**f, "backness": 2} if f["rounded"] and f["backness"] == 0 else f, vctx, _vowel_distance)
     rounded = set(measured["rounded_consonants"])
     spread_c = {s: f for s, f in src_c.items() if s not in rounded} or src_c
     spread_ctx = {s: f for s, f in cctx.items() if s not in rounded} or cctx
