@@ -171,3 +171,21 @@ def test_consonants_anticipate_the_rounding_of_front_rounded_vowels(kb):
         before_y, before_i = table.consonants[c]["y"], table.consonants[c]["i"]
         assert before_y.UP.apex > 1.0 > before_i.UP.apex and before_y.LW.apex < 0 < before_i.LW.apex, c
     assert table.consonants["s"]["y"].UP.apex == pytest.approx(2.08038)
+
+
+def test_a_sound_the_inventory_lacks_is_a_located_warning(tmp_path):
+    """Issue 33 item 3: a phoneme espeak-ng speaks that the language's symbol map reads as another one (the
+    German KB's sample had no /ŋ/: 'junger' was animated with /ɡ/, silently) is a warning at its word;
+    decompositions (a diphthong into its vowels, a long vowel into its short one) are not; -q is quiet."""
+    out = tmp_path / "d.fap"
+    p = run_subprocess("animate", "--lang", "de", "--speech", "espeak", "--text", "Ein junger Mann", "-o", out)
+    assert p.code == 0
+    lines = p.err.splitlines()
+    assert lines[0].startswith("<text>:1:5: W110 espeak-ng's phoneme 'ŋ' (at ") and lines[0].endswith(
+        "s) is not in the 'de' inventory: read as 'ɡ' by the 'ipa' alphabet of rules/de/symbols.yaml (add the "
+        "phoneme, or keep the mapping if it is meant)")
+    assert len(lines) == 2 and lines[1].startswith("moue animate: ")       # 'aɪ' (ein) is no swap
+    assert run_subprocess("animate", "--lang", "de", "--speech", "espeak", "--text", "Ein junger Mann", "-o", out,
+                          "-q").err == ""
+    it = run_subprocess("animate", "--speech", "espeak", "--text", "la mamma mostra il quadro", "-o", out)
+    assert it.code == 0 and "W110" not in it.err

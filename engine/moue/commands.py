@@ -422,6 +422,9 @@ def utterance_from_args(kb, args, text: str | None, path: str, wav: Path | None 
         from moue.speech.espeak import espeak_utterance
         utt = espeak_utterance(lk, text, path, wav, rate)
         check_duration(utt, path)
+        if not getattr(args, "quiet", False):
+            for w in getattr(utt, "warnings", []):          # a sound the language's inventory lacks (W110)
+                print(w.render(), file=sys.stderr)
         return utt
     from moue.speech.builtin import text_to_utterance
     utt = text_to_utterance(lk, text, path)

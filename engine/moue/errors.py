@@ -41,6 +41,7 @@ CATALOGUE: dict[str, tuple[str, str]] = {
     "W105": ("warning", "phoneme has no viseme of its own in an emotion table; neutral is used"),
     "W106": ("warning", "language has no mouth-cue classes in expressions/targets/cues.yaml; its cues come from the lip shapes"),
     "W107": ("warning", "APML communicative function with no mapping in expressions/apml.yaml (no meaning, event or declared no_signal)"),
+    "W110": ("warning", "espeak-ng spoke a sound the language's inventory lacks; its symbol map reads it as another phoneme"),
     "IN001": ("error", "input file unreadable or empty, or an output that cannot be written"),
     "IN002": ("error", "malformed line or value in a timing file"),
     "IN003": ("error", "unknown phoneme symbol in the input"),

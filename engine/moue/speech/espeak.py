@@ -142,11 +142,15 @@ def from_events(lk, text: str, res: dict, path: str, alphabet: str = "ipa") -> U
     words = res["words"]
     problems: list[Problem] = []
 
-    def mapped(name: str) -> list[tuple[str, bool]]:
-        """(base, stressed by the symbol itself) of each phone an espeak-ng name stands for."""
+    swaps: dict[str, tuple] = {}                   # espeak-ng name -> (the phones it is read as, time, position)
+
+    def mapped(name: str, t: float | None = None, pos: int = 0) -> list[tuple[str, bool]]:
+        """(base, stressed by the symbol itself) of each phone an espeak-ng name stands for; a name the
+        symbol map reads as other phones than its own segments (a sound the inventory lacks: ŋ as ɡ) is
+        noted in ``swaps`` (issue 33 item 3: a swapped sound used to pass unseen)."""
         bare = name.lstrip(STRESS + SECONDARY)        # espeak-ng 1.52 marks stress on some events (ˌʊ)
-        for t in dict.fromkeys((name, name.replace(LONG, ""), bare, bare.replace(LONG, ""))):
-            value = amap.get(t, t if t in sym.spoken else None)
+        for t_ in dict.fromkeys((name, name.replace(LONG, ""), bare, bare.replace(LONG, ""))):
+            value = amap.get(t_, t_ if t_ in sym.spoken else None)
             if value is None:
                 continue
             out = []
@@ -156,6 +160,8 @@ def from_events(lk, text: str, res: dict, path: str, alphabet: str = "ipa") -> U
                     break
                 out.append(got)
             else:
+                if t is not None and t_ in amap and [b for b, _ in out] != segments(t_, sym) and name not in swaps:
+                    swaps[name] = ([b for b, _ in out], t, pos)
                 return out
         return [(b, False) for b in segments(name, sym)]     # diacritics off, split into phone-set symbols
 
@@ -197,7 +203,7 @@ def from_events(lk, text: str, res: dict, path: str, alphabet: str = "ipa") -> U
             phones[-1] = phones[-1]._replace(end=t1)     # a modifier alone (ʲ): part of the phone before it
             continue
         flags = stress[k] if k is not None and k < len(stress) else []
-        got = mapped(name)
+        got = mapped(name, t, pos)
         if not got:
             problems.append(Problem(path, 1, 1, "IN003", f"espeak-ng phoneme '{name}' at {t:.3f} s has no symbol of "
                                     f"language '{lk.id}' (add it to the '{alphabet}' alphabet of its symbols.yaml)"
@@ -231,5 +237,15 @@ def from_events(lk, text: str, res: dict, path: str, alphabet: str = "ipa") -> U
             index[k] = len(out_words)
             out_words.append(Word(text[pos - 1:pos - 1 + length], pos - 1, pos - 1 + length, first[k], last[k]))
     phones = [p._replace(word=index.get(p.word, -1)) if p.word >= 0 else p for p in phones]
-    return Utterance(lk.id, phones, out_words, text, source=path)
+    utt = Utterance(lk.id, phones, out_words, text, source=path)
+    utt.warnings = []
+    for name, (bases, t, pos) in swaps.items():
+        a = max(0, pos - 1)
+        line = text.count("\n", 0, a) + 1
+        col = a - (text.rfind("\n", 0, a) + 1) + 1
+        utt.warnings.append(Problem(path, line, col, "W110", f"espeak-ng's phoneme '{name}' (at {t:.3f} s) is not "
+                                    f"in the '{lk.id}' inventory: read as '{' '.join(bases)}' by the '{alphabet}' "
+                                    f"alphabet of {lk.files.get('symbols', 'its symbols.yaml')} (add the phoneme, or "
+                                    "keep the mapping if it is meant)"))
+    return utt
 
