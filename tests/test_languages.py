@@ -284,7 +284,8 @@ def test_fallback_patterns_give_long_vowels_their_short_ones(run, tmp_path):
     assert r.code == 1 and len(errors) == 5, r.out
     assert errors[0].endswith("KB027 'a:' has no vowel targets in visemes/zz/neutral.yaml and 6 other table(s) and "
                               "no fallback; 30 consonant(s) miss it as a context: add '\"a:\": <a measured vowel>' "
-                              "under viseme_fallbacks")
+                              "under viseme_fallbacks, or give it an entry in rules/zz/visemes-from-cs.yaml (the "
+                              "tables follow from the map when the KB loads)")
     manifest = kb_dir / "rules/zz/language.yaml"
     manifest.write_text(manifest.read_text() + 'viseme_fallbacks:\n  "*:": "*"        # a long vowel: its short one\n')
     r = run("validate", kb_dir)

@@ -63,7 +63,9 @@ def check_language(ck, lang: str) -> None:
         ck.add(lk.manifest_path, ("viseme_fallbacks",) if "viseme_fallbacks" in ck.raw(lk.manifest_path, ())
                else ("files", "visemes"), "KB027",
                f"'{s}' has no {kind} targets in {shown} and no fallback; {contexts} {other}(s) miss it as a "
-               f"context: add '{_yaml_key(s)}: <a measured {kind}>' under viseme_fallbacks")
+               f"context: add '{_yaml_key(s)}: <a measured {kind}>' under viseme_fallbacks"
+               + (f", or give it an entry in {lk.files['viseme_map']} (the tables follow from the map when the KB "
+                  "loads)" if lk.viseme_map else ""))
     known = set(sym.spoken) | {PAUSE}
     for k, v in m.viseme_fallbacks.items():
         if "*" in k or "*" in v:
