@@ -25,9 +25,9 @@ class G2PRule(Strict):
     """The phones produced (phone-set symbols without stress mark), separated by spaces or as a list;
     [] = silent."""
     before: list[str] = []
-    """Left context."""
+    """The context that precedes the letters `in` (left), in spelling order: [V] = after a vowel letter."""
     after: list[str] = []
-    """Right context."""
+    """The context that follows the letters `in` (right), in spelling order: [FRONT] = before e or i."""
     stressed: bool = False
     """The vowel produced carries the word's stress (written accents)."""
     hiatus: bool = False
