@@ -73,6 +73,41 @@ def prune(root: Path | None = None, limit: int | None = None, force: bool = Fals
     return removed, freed
 
 
+def read_entry(folder: str, name: str) -> bytes | None:
+    """The bytes of cache entry ``folder/name`` (marked used), or None: no cache, no entry, or a damaged
+    one (the caller rebuilds it)."""
+    root = cache_root()
+    if root is None:
+        return None
+    path = root / folder / name
+    try:
+        blob = unseal(path.read_bytes())
+    except OSError:
+        return None
+    if blob is not None:
+        touch(path)                        # recently used: the cache's bound evicts the others first
+    return blob
+
+
+def write_entry(folder: str, name: str, blob: bytes) -> None:
+    """Store ``blob`` sealed as cache entry ``folder/name``, atomically, then keep the cache within its
+    bound; a read-only home leaves no entry and no error."""
+    import tempfile
+    root = cache_root()
+    if root is None:
+        return
+    d = root / folder
+    try:
+        d.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=d, prefix=".tmp-")
+        with os.fdopen(fd, "wb") as fh:
+            fh.write(seal(blob))
+        os.replace(tmp, d / name)
+        prune()
+    except OSError:
+        pass
+
+
 def touch(path: Path) -> None:
     """Mark an entry as used now (least-recently-used eviction reads the modification time)."""
     try:

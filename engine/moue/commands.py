@@ -205,10 +205,9 @@ def cmd_kb_map_visemes(args) -> int:
 def _tables_line(kb) -> str:
     """Which viseme tables a KB holds on disk (with their provenance kind) and which it computes."""
     disk, mapped, derived = [], 0, 0
-    for rel, doc in sorted(kb.docs.items()):
-        if not rel.startswith("visemes/") and "/visemes/" not in rel:
-            continue
-        how = getattr(doc, "derived", "")
+    for rel in sorted({rel for lk in kb.languages.values() for rel in lk.viseme_paths.values()}):
+        doc = kb.docs[rel]
+        how = doc.derived
         if how.startswith("mapped"):
             mapped += 1
         elif how:
@@ -253,11 +252,10 @@ def _written(paths, out: Path, listed: bool) -> str:
 def _sample_text(out: Path, lang: str) -> str:
     """A word the new language's built-in model can read, for the next-step command: the first of a few
     common ones whose letters are all in its speech.yaml alphabet."""
-    import re
+    from moue.kb.load.yamlload import load_file
     try:
-        text = (out / "rules" / lang / "speech.yaml").read_text(encoding="utf-8")
-        alphabet = set(re.search(r'^alphabet:\s*"([^"]*)"', text, re.M).group(1))
-    except (OSError, AttributeError):
+        alphabet = set(load_file(out / "rules" / lang / "speech.yaml", "speech.yaml").data["alphabet"])
+    except (OSError, MoueError, KeyError, TypeError):
         return "mamma"
     return next((w for w in ("mamma", "mama", "papa", "ama", "nana") if set(w) <= alphabet), "mamma")
 
@@ -677,12 +675,7 @@ def default_out(args, ending: str) -> None:
                                 f"{'--text' if source is None else 'stdin'} there is no input name to take the "
                                 f"output's from (-o FILE{', or -o - for stdout' if args.command == 'animate' else ''})"),
                         exit_code=2)
-    name = source.name
-    for suffix in (".TextGrid", source.suffix):
-        if suffix and name.lower().endswith(suffix.lower()):
-            name = name[:-len(suffix)]
-            break
-    args.out = Path(name + ending)
+    args.out = Path(source.stem + ending)
 
 
 def cmd_animate(args) -> int:
@@ -790,12 +783,11 @@ def _affects(instances) -> str:
 def _silent(args, suffix: str = "") -> str:
     """How a page or video without sound is summed up: with the option that gives it a voice (issue 34)."""
     from moue.player.show import TIMELINES
-    from moue.speech.timing import TIMED
     if suffix == ".gif":
         return ", silent (a GIF has no sound: render .mp4 or .webm for it)"
     if args.input is not None and args.input.suffix.lower() in TIMELINES:
         return ", silent (--wav FILE gives it its audio)"
-    if args.timing is not None or (args.input is not None and args.input.suffix.lower() in TIMED):
+    if args.timing is not None:                  # (a timing file given as INPUT is --timing by now)
         return ", silent (--wav FILE gives it the recording's audio)"
     return ", silent (--speech espeak or --speech festival gives it a voice)"
 

@@ -55,6 +55,11 @@ CATALOGUE: dict[str, tuple[str, str]] = {
 }
 
 
+def line_col(text: str, offset: int) -> tuple[int, int]:
+    """The 1-based line and column of character ``offset`` of ``text``."""
+    return text.count("\n", 0, offset) + 1, offset - (text.rfind("\n", 0, offset) + 1) + 1
+
+
 def printable(text: str) -> str:
     """``text`` with its control and separator characters escaped (\\n, \\t, \\x1b, \\u2028): a file name
     printed in a message or a summary line stays on its line and cannot move the terminal's cursor."""

@@ -18,7 +18,7 @@ from typing import Optional
 from lxml import etree
 
 from moue.apml.vocabulary import EMPTY_TAGS, EXPRESSIVITY, TAGS
-from moue.errors import NOWHERE, MoueError, Problem, did_you_mean
+from moue.errors import NOWHERE, MoueError, Problem, did_you_mean, line_col
 
 MAX_BYTES = 8 * 1024 * 1024        # 8 MB of APML is about 20 hours of speech
 PERCENT = re.compile(r"^\s*(\d+(?:\.\d+)?)\s*%\s*$")
@@ -64,8 +64,7 @@ class ApmlDoc:
             return None
         src = "\n".join(self.lines)
         at = offsets[i]
-        file_line = src.count("\n", 0, at) + 1
-        return file_line, at - (src.rfind("\n", 0, at) + 1) + 1
+        return line_col(src, at)
 
     def relocate(self, exc: MoueError) -> MoueError:
         """The problems of the extracted text (speech: IN005) moved to their positions in the file."""

@@ -8,7 +8,7 @@ end, as Festival inserts them.
 from __future__ import annotations
 
 import re
-from moue.errors import MoueError, Problem
+from moue.errors import MoueError, Problem, line_col
 from moue.kb.model.match import matches
 from moue.kb.model.symbols import LangSymbols
 from moue.memo import memo
@@ -49,9 +49,7 @@ def tokens(text: str, g2p: G2P, path: str):
     for m in token_pattern(joiners).finditer(norm):
         tok, a, b = m.group(), m.start(), m.end()
         if tok.isdigit():
-            line = text.count("\n", 0, a) + 1
-            col = a - (text.rfind("\n", 0, a) + 1) + 1
-            raise MoueError(Problem(path, line, col, "IN005", f"digits '{tok}' are not read by the built-in "
+            raise MoueError(Problem(path, *line_col(text, a), "IN005", f"digits '{tok}' are not read by the built-in "
                                     "model; write the number in words"))
         if tok[0].isalpha():
             for j in silent:
@@ -80,8 +78,7 @@ def text_to_utterance(lk, text: str, path: str = "<text>", stretch: float = 1.0)
         try:
             phones = g2p.word(tok)
         except ValueError as exc:
-            line = text.count("\n", 0, a) + 1
-            raise MoueError(Problem(path, line, a - (text.rfind("\n", 0, a) + 1) + 1, "IN005", str(exc))) from None
+            raise MoueError(Problem(path, *line_col(text, a), "IN005", str(exc))) from None
         first = len(seq)
         for ph in phones:
             seq.append((ph, len(words)))

@@ -50,13 +50,20 @@ def fail(message: str) -> None:
     raise SystemExit(3)
 
 
+def initialise(lib, data: str | None, options: int) -> int:
+    """espeak_Initialize, synchronous, with ``data`` as the data folder (None: the library's own); its
+    sample rate, or exit 3 when it cannot start."""
+    lib.espeak_Initialize.argtypes = [ctypes.c_int, ctypes.c_int, ctypes.c_char_p, ctypes.c_int]
+    rate = lib.espeak_Initialize(SYNCHRONOUS, 0, data.encode() if data else None, options)
+    if rate <= 0:
+        fail("espeak-ng could not initialise (its data folder?)")
+    return rate
+
+
 def synthesise(lib, voice: str, text: str, wpm, wav_path=None, data: str | None = None) -> dict:
     """Timed phoneme and word events of ``text``; the audio goes to ``wav_path`` as it is made (or is
     only counted), so memory does not grow with the length of the speech (issue 29, RES6)."""
-    lib.espeak_Initialize.argtypes = [ctypes.c_int, ctypes.c_int, ctypes.c_char_p, ctypes.c_int]
-    rate = lib.espeak_Initialize(SYNCHRONOUS, 0, data.encode() if data else None, EVENTS_IPA | DONT_EXIT)
-    if rate <= 0:
-        fail("espeak-ng could not initialise (its data folder?)")
+    rate = initialise(lib, data, EVENTS_IPA | DONT_EXIT)
     lib.espeak_SetVoiceByName.argtypes = [ctypes.c_char_p]
     if lib.espeak_SetVoiceByName(voice.encode()) != 0:
         spec = _Voice(None, voice.encode(), None, 0, 0, 0, 0, 0, None)     # by language (en-gb, fr-fr)
@@ -160,9 +167,7 @@ def library(named: str | None) -> tuple[str, str | None, str]:
 def voices(lib, data: str | None) -> list[str]:
     """The languages of every voice the library has (espeak_ListVoices: each voice's first language,
     e.g. 'it', 'en-us', 'pt-br'), lower case, sorted."""
-    lib.espeak_Initialize.argtypes = [ctypes.c_int, ctypes.c_int, ctypes.c_char_p, ctypes.c_int]
-    if lib.espeak_Initialize(SYNCHRONOUS, 0, data.encode() if data else None, DONT_EXIT) <= 0:
-        fail("espeak-ng could not initialise (its data folder?)")
+    initialise(lib, data, DONT_EXIT)
 
     class Voice(ctypes.Structure):
         _fields_ = [("name", ctypes.c_char_p), ("languages", ctypes.c_void_p), ("identifier", ctypes.c_char_p)]

@@ -12,7 +12,7 @@ from __future__ import annotations
 import unicodedata
 from dataclasses import dataclass
 
-from moue.errors import MoueError, Problem
+from moue.errors import MoueError, Problem, line_col
 from moue.kb.model.names import accent_letters, rule_phones
 from moue.kb.model.symbols import LangSymbols
 
@@ -75,9 +75,7 @@ class LetterRules:
             elif low in self.sp.transliterate:
                 out.append(self.sp.transliterate[low])
             else:
-                line = text.count("\n", 0, i) + 1
-                col = i - (text.rfind("\n", 0, i) + 1) + 1
-                raise MoueError(Problem(path, line, col, "IN005", f"character '{ch}' (U+{ord(ch):04X}) is "
+                raise MoueError(Problem(path, *line_col(text, i), "IN005", f"character '{ch}' (U+{ord(ch):04X}) is "
                                         f"outside the '{self.lk.id}' alphabet and has no safe transliteration"))
         return "".join(out)
 

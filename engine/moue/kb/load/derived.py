@@ -145,40 +145,19 @@ def _disk_get(dig: str):
     """(data, how) of a computed table from the cache folder (MOUE_CACHE_DIR/yaml, keyed by the digest of
     its sources and code; sealed: a damaged entry is computed again), or None."""
     import marshal
-    from moue.cachedir import cache_root, touch, unseal
-    base = cache_root()
-    if base is None:
-        return None
-    path = base / "yaml" / f"derived-{dig}"
+    from moue.cachedir import read_entry
+    blob = read_entry("yaml", f"derived-{dig}")
     try:
-        blob = unseal(path.read_bytes())
         got = marshal.loads(blob) if blob is not None else None
-    except (OSError, ValueError, EOFError, TypeError):
+    except (ValueError, EOFError, TypeError):
         return None
-    if not (isinstance(got, tuple) and len(got) == 2 and isinstance(got[0], dict)):
-        return None
-    touch(path)
-    return got
+    return got if isinstance(got, tuple) and len(got) == 2 and isinstance(got[0], dict) else None
 
 
 def _disk_put(dig: str, data: dict, said: str) -> None:
     import marshal
-    import os
-    import tempfile
-    from moue.cachedir import cache_root, prune, seal
-    base = cache_root()
-    if base is None:
-        return
-    d = base / "yaml"
-    try:
-        d.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=d, prefix=".tmp-")
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(seal(marshal.dumps((data, said))))
-        os.replace(tmp, d / f"derived-{dig}")
-        prune()
-    except (OSError, ValueError):
-        pass                                  # a read-only home: computed again next time
+    from moue.cachedir import write_entry
+    write_entry("yaml", f"derived-{dig}", marshal.dumps((data, said)))
 
 
 def table_data_of(root: Path, lang: str, emotion: str) -> dict:

@@ -98,8 +98,12 @@ def _computed(root: Path, docs: dict, kinds: dict, pending: dict) -> list:
     from moue.kb.load.derived import derived_document
     from moue.kb.load.schema_errors import validate_doc
     for rel in sorted(r for r, k in kinds.items() if k in ("language", "viseme-map") and r in docs):
-        if validate_doc(docs[rel], KINDS[kinds[rel]])[1]:
+        doc = docs[rel]
+        model, errs = validate_doc(doc, KINDS[kinds[rel]])
+        if errs:
             return []            # an input with schema problems: the validation below reports it as itself
+        if doc.digest:
+            _VALID[(kinds[rel], doc.digest)] = model     # validated once: the loop below reuses it
     out = []
     for rel, (lang, emotion) in sorted(pending.items()):
         try:

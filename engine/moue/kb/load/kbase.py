@@ -119,7 +119,7 @@ class KB:
     def origin(self, path: str, loc: tuple) -> str:
         """'file:line' of a value, for traces; a table computed when the KB loads says how."""
         doc = self.docs[path]
-        if getattr(doc, "derived", ""):
+        if doc.derived:
             return f"{path} ({doc.derived})"
         line, _ = doc.pos.value(loc)
         return f"{path}:{line}"

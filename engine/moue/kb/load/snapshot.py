@@ -17,12 +17,11 @@ import hashlib
 import marshal
 import os
 import stat
-import tempfile
 from pathlib import Path
 from typing import Any, Optional
 
 from moue import __version__
-from moue.cachedir import cache_root, digest, seal, unseal
+from moue.cachedir import cache_root, digest, unseal, write_entry
 from moue.errors import MoueError
 from moue.kb.load.kbase import KB, OnFirstUse, _languages, default_kb_dir
 
@@ -182,14 +181,8 @@ def _write(slot: Path, root: Path, only: Optional[str], kb: KB) -> None:
                 "models": {rel: freeze(m) for rel, m in kb.models.items()}}
         snap["classes"] = freeze.classes
         blob = marshal.dumps(snap)
-        slot.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=slot.parent, prefix=".tmp-")
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(seal(blob))
-        os.replace(tmp, slot)
+        write_entry("kb", slot.name, blob)   # sealed, atomic, the whole cache within MOUE_CACHE_MB
         _prune(slot.parent)
-        from moue.cachedir import prune
-        prune()                          # the whole cache within MOUE_CACHE_MB
     except (OSError, ValueError):
         pass                     # a read-only home, or a value marshal cannot hold: no snapshot
 

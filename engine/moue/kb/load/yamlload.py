@@ -11,16 +11,14 @@ from __future__ import annotations
 
 import marshal
 import math
-import os
 import re
-import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import yaml
 
-from moue.errors import MoueError, Problem
+from moue.errors import MoueError, Problem, line_col
 
 
 class _StrictResolver(yaml.resolver.BaseResolver):
@@ -227,9 +225,7 @@ def _check_nesting(text: str, path: str) -> None:
     block = _DEEP_BLOCK.search(text)
     if deep or block:
         at = int(np.argmax(depth > MAX_DEPTH)) if deep else block.start()
-        line = text.count("\n", 0, at) + 1
-        col = at - (text.rfind("\n", 0, at) + 1) + 1
-        raise MoueError(Problem(path, line, col, "KB001", f"the values nest more than {MAX_DEPTH} levels deep"))
+        raise MoueError(Problem(path, *line_col(text, at), "KB001", f"the values nest more than {MAX_DEPTH} levels deep"))
 
 
 def load_text(text: str, path: str, collect: list | None = None) -> Document:
@@ -336,29 +332,20 @@ def load_text(text: str, path: str, collect: list | None = None) -> Document:
 # Parse cache: a file's plain data and positions depend only on its bytes, so they are cached by content
 # hash (marshal: plain data only, nothing executable), in memory and in MOUE_CACHE_DIR (default
 # ~/.cache/moue; set it to "" to disable). Validation always runs on the cached data.
-from moue.cachedir import CACHE_VERSION, cache_root, digest, prune, seal, touch, unseal  # noqa: E402,F401
+from moue.cachedir import CACHE_VERSION, digest, read_entry, write_entry  # noqa: E402,F401
 _MEMORY: dict[str, tuple[bytes, bytes]] = {}
-
-
-def _cache_dir() -> Path | None:
-    root = cache_root()
-    return None if root is None else root / "yaml"
 
 
 def _cached(key: str):
     if key in _MEMORY:
         return _MEMORY[key]
-    d = _cache_dir()
-    if d is None:
-        return None
+    blob = read_entry("yaml", key)
+    if blob is None:
+        return None                        # none, or a damaged entry: parsed again and stored anew
     try:
-        blob = unseal((d / key).read_bytes())
-        if blob is None:
-            return None                    # a damaged entry: parsed again and stored anew
         data_blob, pos_blob = marshal.loads(blob)
-    except (OSError, ValueError, EOFError, TypeError):
+    except (ValueError, EOFError, TypeError):
         return None
-    touch(d / key)                         # recently used: the cache's bound evicts the others first
     _MEMORY[key] = (data_blob, pos_blob)
     return data_blob, pos_blob
 
@@ -366,18 +353,7 @@ def _cached(key: str):
 def _store(key: str, doc: Document) -> None:
     entry = (marshal.dumps(doc.data), marshal.dumps((doc.pos.values, doc.pos.keys)))
     _MEMORY[key] = entry
-    d = _cache_dir()
-    if d is None:
-        return
-    try:
-        d.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=d, prefix=".tmp-")
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(seal(marshal.dumps(entry)))
-        os.replace(tmp, d / key)
-        prune()                            # within MOUE_CACHE_MB (once per process)
-    except OSError:
-        pass  # a read-only home: no disk cache
+    write_entry("yaml", key, marshal.dumps(entry))
 
 
 def load_file(path: Path, display: str | None = None, collect: list | None = None) -> Document:

@@ -56,7 +56,7 @@ def case_lines(lk, path: Path, shown: str) -> tuple[list[tuple[int, str, str]], 
         # 'closed at' names phonemes (p b m), a word's phones are phone-set symbols (stress marks included)
         unknown = [x for x in symbols if (x not in lk.manifest.phonemes if closed else sym.parse(x) is None)]
         if unknown:
-            col = len(line.split("\t")[0]) + 2 + fields[1].index(unknown[0])
+            col = len(fields[0]) + 2 + fields[1].index(unknown[0])
             problems.append(Problem(shown, k, col, "KB020", f"'{unknown[0]}' is not a "
                                     f"{'phoneme' if closed else 'phone'} of language '{lk.id}'"))
             continue
