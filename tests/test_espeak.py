@@ -176,7 +176,8 @@ def test_consonants_anticipate_the_rounding_of_front_rounded_vowels(kb):
 def test_a_sound_the_inventory_lacks_is_a_located_warning(tmp_path):
     """Issue 33 item 3: a phoneme espeak-ng speaks that the language's symbol map reads as another one (the
     German KB's sample had no /ŋ/: 'junger' was animated with /ɡ/, silently) is a warning at its word;
-    decompositions (a diphthong into its vowels, a long vowel into its short one) are not; -q is quiet."""
+    decompositions (a diphthong into its vowels, a long vowel into its short one), a phone set's own name for
+    the sound (tʃ as Italian tS) and a vowel brought to the nearest one are not; -q is quiet."""
     out = tmp_path / "d.fap"
     p = run_subprocess("animate", "--lang", "de", "--speech", "espeak", "--text", "Ein junger Mann", "-o", out)
     assert p.code == 0
@@ -187,5 +188,6 @@ def test_a_sound_the_inventory_lacks_is_a_located_warning(tmp_path):
     assert len(lines) == 2 and lines[1].startswith("moue animate: ")       # 'aɪ' (ein) is no swap
     assert run_subprocess("animate", "--lang", "de", "--speech", "espeak", "--text", "Ein junger Mann", "-o", out,
                           "-q").err == ""
-    it = run_subprocess("animate", "--speech", "espeak", "--text", "la mamma mostra il quadro", "-o", out)
-    assert it.code == 0 and "W110" not in it.err
+    for lang, text in (("it", "ciao bella, la mamma mostra il quadro"), ("cs", "maminka má malou kočku")):
+        p = run_subprocess("animate", "--lang", lang, "--speech", "espeak", "--text", text, "-o", out)
+        assert p.code == 0 and "W110" not in p.err, p.err     # tʃ as Italian tS, a vowel's quality: no swap

@@ -23,7 +23,7 @@ import sys
 from pathlib import Path
 from typing import Optional
 
-from moue.errors import MoueError, Problem, did_you_mean
+from moue.errors import MoueError, Problem, did_you_mean, line_col
 from moue.kb.model.symbols import LangSymbols
 from moue.utterance import Phone, Utterance, Word
 
@@ -54,11 +54,16 @@ def is_modifier(name: str, also: frozenset | set = frozenset()) -> bool:
     return all(ch in also or unicodedata.combining(ch) or unicodedata.category(ch) == "Lm" for ch in name)
 
 
+def _bare(name: str) -> str:
+    """An IPA name without its diacritics, modifiers (length, stress) and tone digits."""
+    return "".join(ch for ch in unicodedata.normalize("NFD", name)
+                   if not unicodedata.combining(ch) and unicodedata.category(ch) not in ("Lm", "Sk", "Nd"))
+
+
 def segments(name: str, sym) -> list[str]:
     """An IPA name without its diacritics, modifiers and tone digits (Unicode combining marks, modifier
     letters), split into the phone set's base symbols, longest first; [] when some part is unknown."""
-    bare = "".join(ch for ch in unicodedata.normalize("NFD", name)
-                   if not unicodedata.combining(ch) and unicodedata.category(ch) not in ("Lm", "Sk", "Nd"))
+    bare = _bare(name)
 
     def base(piece: str):
         got = sym.parse(piece)
@@ -66,15 +71,20 @@ def segments(name: str, sym) -> list[str]:
     return split_longest(bare, base)
 
 
+def _worker(req: dict, timeout: float) -> subprocess.CompletedProcess:
+    """One request to the espeak-ng worker process (the library MOUE_ESPEAK_LIBRARY names, and this
+    process as its parent: it dies with moue)."""
+    req = {**req, "library": os.environ.get("MOUE_ESPEAK_LIBRARY"), "parent": os.getpid()}
+    return subprocess.run([sys.executable, "-m", "moue.speech.espeak_worker"], input=json.dumps(req),
+                          capture_output=True, text=True, timeout=timeout)
+
+
 def run_worker(voice: str, text: str, wav: Optional[Path], wpm: Optional[int], path: str,
                packages: list[str]) -> dict:
     from moue.kb.model.external import require
     require("espeak_voice", voice, path, "espeak-ng voice")       # every caller's voice, whatever its origin
-    req = {"voice": voice, "text": text, "wav": str(wav) if wav else None, "wpm": wpm,
-           "library": os.environ.get("MOUE_ESPEAK_LIBRARY"), "parent": os.getpid()}
     try:
-        p = subprocess.run([sys.executable, "-m", "moue.speech.espeak_worker"], input=json.dumps(req),
-                           capture_output=True, text=True, timeout=600)
+        p = _worker({"voice": voice, "text": text, "wav": str(wav) if wav else None, "wpm": wpm}, 600)
     except subprocess.TimeoutExpired:
         raise MoueError(Problem(path, 1, 1, "IN009", "espeak-ng did not finish within 600 s")) from None
     if p.returncode != 0:
@@ -87,10 +97,8 @@ def run_worker(voice: str, text: str, wav: Optional[Path], wpm: Optional[int], p
 def espeak_voices() -> list[str] | None:
     """The languages espeak-ng has voices for (the library the worker would load), or None when there is
     no espeak-ng at all."""
-    req = {"list_voices": True, "library": os.environ.get("MOUE_ESPEAK_LIBRARY"), "parent": os.getpid()}
     try:
-        p = subprocess.run([sys.executable, "-m", "moue.speech.espeak_worker"], input=json.dumps(req),
-                           capture_output=True, text=True, timeout=60)
+        p = _worker({"list_voices": True}, 60)
     except subprocess.TimeoutExpired:
         return None
     if p.returncode != 0:
@@ -146,8 +154,9 @@ def from_events(lk, text: str, res: dict, path: str, alphabet: str = "ipa") -> U
 
     def mapped(name: str, t: float | None = None, pos: int = 0) -> list[tuple[str, bool]]:
         """(base, stressed by the symbol itself) of each phone an espeak-ng name stands for; a name the
-        symbol map reads as other phones than its own segments (a sound the inventory lacks: ŋ as ɡ) is
-        noted in ``swaps`` (issue 33 item 3: a swapped sound used to pass unseen)."""
+        symbol map reads as consonants whose IPA (the manifest's `ipa`) is another sound (one the inventory
+        lacks: ŋ as ɡ; not tʃ as Italian tS; vowel qualities a map brings to the nearest vowel, ɪ as i,
+        are the map's choice) is noted in ``swaps`` (issue 33 item 3: a swapped sound used to pass unseen)."""
         bare = name.lstrip(STRESS + SECONDARY)        # espeak-ng 1.52 marks stress on some events (ˌʊ)
         for t_ in dict.fromkeys((name, name.replace(LONG, ""), bare, bare.replace(LONG, ""))):
             value = amap.get(t_, t_ if t_ in sym.spoken else None)
@@ -160,8 +169,11 @@ def from_events(lk, text: str, res: dict, path: str, alphabet: str = "ipa") -> U
                     break
                 out.append(got)
             else:
-                if t is not None and t_ in amap and [b for b, _ in out] != segments(t_, sym) and name not in swaps:
-                    swaps[name] = ([b for b, _ in out], t, pos)
+                bases = [b for b, _ in out]
+                if t is not None and t_ in amap and name not in swaps and \
+                        any(sym.type_of(b) == "consonant" for b in bases) and _bare(t_) != _bare(
+                        "".join(lk.manifest.phonemes[b].ipa or b for b in bases)):
+                    swaps[name] = (bases, t, pos)
                 return out
         return [(b, False) for b in segments(name, sym)]     # diacritics off, split into phone-set symbols
 
@@ -240,10 +252,7 @@ def from_events(lk, text: str, res: dict, path: str, alphabet: str = "ipa") -> U
     utt = Utterance(lk.id, phones, out_words, text, source=path)
     utt.warnings = []
     for name, (bases, t, pos) in swaps.items():
-        a = max(0, pos - 1)
-        line = text.count("\n", 0, a) + 1
-        col = a - (text.rfind("\n", 0, a) + 1) + 1
-        utt.warnings.append(Problem(path, line, col, "W110", f"espeak-ng's phoneme '{name}' (at {t:.3f} s) is not "
+        utt.warnings.append(Problem(path, *line_col(text, max(0, pos - 1)), "W110", f"espeak-ng's phoneme '{name}' (at {t:.3f} s) is not "
                                     f"in the '{lk.id}' inventory: read as '{' '.join(bases)}' by the '{alphabet}' "
                                     f"alphabet of {lk.files.get('symbols', 'its symbols.yaml')} (add the phoneme, or "
                                     "keep the mapping if it is meant)"))
