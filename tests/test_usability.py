@@ -99,6 +99,38 @@ def test_help_lists_the_kbs_languages_and_emotions_and_stdin_works(tmp_path):
     assert p.returncode == 0 and b"31 frames" in p.stderr
 
 
+def test_explain_prepares_the_input_as_animate_does(tmp_path):
+    """Issue 32 item 3: `moue explain --fap` runs the application layer animate runs: the document's
+    xml:lang, --speech, the tag pre-check, the x-rate check (it used to read English by the Italian rules)."""
+    code, _, err = moue("explain", EXAMPLES / "hello.apml", "--fap", "open_jaw", "--at", "0.5")
+    assert (code, err) == moue("animate", EXAMPLES / "hello.apml", "-o", tmp_path / "h.fap")[::2] == (
+        1, "rules/en/language.yaml:1:1: KB003 language 'en' has no built-in speech model (files.speech); use "
+        "--speech espeak or --speech festival or --timing FILE\n")
+    code, out, err = moue("explain", EXAMPLES / "hello.apml", "--fap", "open_jaw", "--at", "0.5", "--speech", "espeak")
+    assert code == 0 and out.startswith("frame 12 at 0.4800 s: FAP 3 open_jaw = "), (out, err)
+    doc = tmp_path / "x.apml"
+    doc.write_text('<apml><rheme affect="wonder">ciao</rheme></apml>')
+    assert moue("explain", doc, "--fap", "3", "--at", "0")[::2] == moue("animate", doc, "-o", tmp_path / "x.fap")[::2]
+    assert moue("explain", doc, "--fap", "3", "--at", "0")[0] == 1
+
+
+def test_no_module_below_the_application_layer_imports_the_cli():
+    """Issue 32 item 3: the layers go cli -> commands -> app -> the engine; the API and batch use app."""
+    import ast
+    pkg = ROOT / "engine" / "moue"
+    bad = []
+    for path in sorted(pkg.rglob("*.py")):
+        if path.name in ("cli.py", "commands.py", "__main__.py"):
+            continue
+        for node in ast.walk(ast.parse(path.read_text())):
+            names = [node.module or ""] if isinstance(node, ast.ImportFrom) else \
+                [a.name for a in node.names] if isinstance(node, ast.Import) else []
+            names += [f"{node.module}.{a.name}" for a in node.names] if isinstance(node, ast.ImportFrom) else []
+            if any(n in ("moue.commands", "moue.cli") for n in names):
+                bad.append(f"{path.relative_to(pkg)}:{node.lineno}")
+    assert bad == []
+
+
 def test_a_wikipron_list_is_not_stamped_as_gruut(tmp_path):
     src = tmp_path / "it_broad.tsv"
     src.write_text("casa\tˈk a z a\n")                  # space-separated IPA, as WikiPron writes it

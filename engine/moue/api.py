@@ -8,7 +8,7 @@
 
 The options are the CLI's, by the same names (lang, speech, emotion, lip_emotion, intensity, tension,
 articulation, rate, fps, tier, alphabet, dat_fps, style, seed). The CLI and `moue batch` run this same code:
-moue.commands.animation_job does the work for all three.
+the application layer moue.app does the work for all three.
 """
 
 from __future__ import annotations
@@ -17,37 +17,12 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Optional, Union
 
+from moue.app import Job, make_job
 from moue.errors import MoueError, Problem
 
 PathLike = Union[str, Path]
-
-
-@dataclass
-class Job:
-    """One animation, with the options of `moue animate` (attribute names as the CLI's)."""
-
-    input: Optional[Path] = None
-    text: Optional[str] = None
-    timing: Optional[Path] = None
-    lang: Optional[str] = None
-    speech: str = "builtin"
-    emotion: Optional[str] = None
-    lip_emotion: Optional[str] = None
-    intensity: Optional[float] = None
-    tension: Optional[str] = None
-    articulation: Optional[str] = None
-    rate: Optional[float] = None
-    fps: float = 25.0
-    tier: Optional[str] = None
-    alphabet: Optional[str] = None
-    dat_fps: float = 24.0
-    style: Optional[str] = None              # expressions/styles/NAME, a style .yaml, or "none"
-    seed: int = 0
-    kb: Optional[Path] = None
-    audio: bool = False                      # with speech="festival": keep Festival's WAV
-    command: str = "animate"
-    quiet: bool = True
-    lang_given: bool = field(default=False, repr=False)
+job = make_job                       # a Job from keyword options (the CLI's names), KB and language resolved
+__all__ = ["Animation", "Job", "animate", "job", "load_kb"]
 
 
 @dataclass
@@ -62,7 +37,7 @@ class Animation:
 
     def data(self, fmt: str = "fap", name: str = "moue", sound: str = "") -> bytes | str:
         """The text (or bytes) of an output format: fap, json, csv, or an avatar format (docs/avatars.md)."""
-        from moue.commands import output_data
+        from moue.app import output_data
         from moue.targets.export import pick_format
         fmt = pick_format(fmt, None)                 # an unknown format: the CLI's message
         out = output_data(self.job, self.result, fmt, name, sound)
@@ -107,40 +82,14 @@ def load_kb(path: Optional[PathLike] = None, lang: Optional[str] = None):
     return cached_kb(root, lang)              # (root None: the shipped KB)
 
 
-def job(input: Optional[PathLike] = None, **options) -> Job:
-    """A Job from keyword options (the CLI's names), with the KB and default language resolved."""
-    from moue.kb.load.workspace import discover
-    kb = options.get("kb")
-    if kb is not None and not isinstance(kb, (str, Path)):    # a loaded KB (load_kb): its folder
-        if not isinstance(getattr(kb, "root", None), Path):
-            raise MoueError(Problem("--kb", 1, 1, "IN010", f"kb is a folder or a KB from moue.load_kb(), got {kb!r}"),
-                            exit_code=2)
-        options["kb"] = kb.root
-    unknown = sorted(set(options) - set(Job.__dataclass_fields__))
-    if unknown:
-        from moue.errors import did_you_mean
-        raise MoueError(Problem(f"--{unknown[0]}", 1, 1, "IN010", f"moue.animate has no option '{unknown[0]}'"
-                                + did_you_mean(unknown[0], list(Job.__dataclass_fields__))), exit_code=2)
-    j = Job(input=Path(input) if input is not None else None, **options)
-    for name in ("timing", "kb"):
-        if getattr(j, name) is not None:
-            setattr(j, name, Path(getattr(j, name)))
-    root, _, manifest = discover(j.kb, "kb")
-    j.kb = root
-    j.lang_given = j.lang is not None
-    if j.lang is None:
-        j.lang = (manifest or {}).get("default_language", "it")
-    return j
-
-
 def animate(input: Optional[PathLike] = None, **options) -> Animation:
     """Animate an APML document, a .txt file, ``text=`` or ``timing=`` (see the module docstring)."""
-    from moue.commands import animation_job
+    from moue import app
     from moue.io.atomic import begin_run, take_reads
     begin_run()
     try:
-        j = job(input, **options)
-        result, _, audio = animation_job(j, want_audio=j.audio)
+        j = make_job(input, **options)
+        result, _, audio = app.animate(j, want_audio=j.audio)
     finally:
         reads = take_reads()          # this call's inputs: its own write() checks them, nothing else does
     return Animation(j, result, audio, reads)

@@ -311,17 +311,16 @@ def _located(p: Problem, item: dict) -> str:
 
 
 def _animate_item(item: dict, outs: dict[str, Path], kb_root: Path, key: str, state: Path) -> None:
-    from moue.api import job
-    from moue.commands import animation_job, output_data
+    from moue.app import animate, make_job, output_data
     from moue.io.atomic import Outputs, begin_run
     begin_run()                                  # what this item reads, not what the worker read before
     options = {k: item[k] for k in ("lang", "speech", "emotion", "lip_emotion", "intensity", "tension",
                                     "articulation", "rate", "fps", "style", "seed") if k in item}
-    j = job(item.get("input"), text=item.get("text"), timing=item.get("timing"), kb=kb_root,
+    j = make_job(item.get("input"), text=item.get("text"), timing=item.get("timing"), kb=kb_root,
             audio=bool(item.get("wav")), **options)
     if item.get("wav") and j.speech not in ("festival", "espeak"):
         raise MoueError(Problem(item.get("input") or "<item>", 1, 1, "IN010", "wav: needs speech festival or espeak"))
-    result, _, audio = animation_job(j, want_audio=j.audio)
+    result, _, audio = animate(j, want_audio=j.audio)
     plan = Outputs(inputs=[j.input, j.timing])
     keys = {f: plan.add(p) for f, p in outs.items()}
     skey = plan.add(state)

@@ -335,6 +335,8 @@ def build_parser() -> argparse.ArgumentParser:
                    "and the expressions; the input may then be an APML document (built-in timing)")
     p.add_argument("--control", default=None, help="explain an ARKit blendshape (e.g. mouthSmileLeft): its "
                    "mapping terms (expressions/targets/arkit.yaml) and the frame's mouth cue")
+    p.add_argument("--speech", choices=SPEECH, default="builtin",
+                   help="timing source of an APML document (default: builtin), as in moue animate")
     _lip_args(p)
     _behaviour_args(p)
     return ap

@@ -6,6 +6,8 @@ import json
 import sys
 from pathlib import Path
 
+from moue.app import SPEAKERS, job_from_args, lip_emotion, load, output_data, usage
+from moue.app import relative_to_kb as _prefix
 from moue.errors import NOWHERE, MoueError, Problem
 from moue.lifetime import temp_dir
 
@@ -23,36 +25,6 @@ def dispatch(args) -> int:
         with kb_update():
             return fn(args)
     return fn(args)
-
-
-def _prefix(problems, kb_arg):
-    """Show KB problems relative to the folder the user named (clickable paths)."""
-    if kb_arg is None:
-        return problems
-    out = []
-    for p in problems:
-        argument = p.path.startswith(("--", "moue", "<", "$"))        # not a file of the KB
-        path = p.path if argument or Path(p.path).is_absolute() else str(Path(kb_arg) / p.path)
-        out.append(Problem(path, p.line, p.col, p.code, p.message))
-    return out
-
-
-def load(args):
-    """The KB of a command that reads it (animate, view, render, curves, ...): its files are inputs of
-    the run, which no output may replace (the KB tools, which write KB files, do not load it here)."""
-    from moue.io.atomic import note_read
-    from moue.kb.load.snapshot import cached_kb
-    try:
-        kb = cached_kb(getattr(args, "kb", None), getattr(args, "lang", None))
-    except MoueError as exc:
-        exc.problems = _prefix(exc.problems, getattr(args, "kb", None))
-        raise
-    for rel in kb.docs:
-        note_read(kb.root / rel, f"{rel} of the knowledge base in use")
-    for lk in kb.languages.values():
-        if lk.lexicon_file is not None:
-            note_read(lk.lexicon_file, f"{lk.lexicon_path} of the knowledge base in use")
-    return kb
 
 
 def cmd_validate(args) -> int:
@@ -334,14 +306,6 @@ def _run_lips(args, trace=False):
     return kb, utt, st
 
 
-def lip_emotion(args):
-    """The lips' whole-utterance emotion: --emotion or --lip-emotion (not both)."""
-    if getattr(args, "lip_emotion", None) is not None and args.emotion is not None:
-        raise MoueError(Problem("--lip-emotion", 1, 1, "IN010", "give --emotion (face and lips) or --lip-emotion "
-                                "(lips alone), not both"), exit_code=2)
-    return args.emotion if args.emotion is not None else getattr(args, "lip_emotion", None)
-
-
 def cmd_curves(args) -> int:
     from moue.io.curves import write_curves
     _, _, st = _run_lips(args)
@@ -359,29 +323,23 @@ def _check_at(args, frames: int) -> None:
 
 
 def cmd_explain(args) -> int:
+    """`moue explain`: a timing file's lips (the lip passes alone), or with --fap / --control any input
+    animate takes, prepared by the same application layer (its language, speech, tag checks)."""
+    from moue import app
     from moue.lips.explain import explain
-    if args.fap is None and args.control is None and args.timing.suffix.lower() not in (".apml", ".xml"):
+    apml = args.timing.suffix.lower() in (".apml", ".xml")
+    if args.fap is None and args.control is None and not apml:
         kb, utt, st = _run_lips(args, trace=True)
         _check_at(args, len(st.frames))
         print(explain(kb, utt, st, args.at, args.param))
         return 0
-    from moue.pipeline import animate
     from moue.face.explain import explain_fap
-    kb = load(args)
-    doc = None
-    if args.timing.suffix.lower() in (".apml", ".xml"):
-        from moue.apml.parse import parse_apml
-        from moue.apml.timing import apply_doc_pauses
-        from moue.speech.builtin import text_to_utterance
-        doc = parse_apml(args.timing)
-        utt, _ = apply_doc_pauses(text_to_utterance(kb.language(args.lang), doc.text, str(args.timing)), doc,
-                                  kb.language(args.lang))
-    else:
-        from moue.speech.timing import read_timing
-        utt = read_timing(kb, args.timing, args.lang, args.tier, args.alphabet)
-    res = animate(kb, utt, doc, fps=args.fps, emotion=lip_emotion(args), tension=args.tension,
-                  articulation=args.articulation, rate=args.rate, source=str(args.timing), trace=True,
-                  intensity=args.intensity, face=args.emotion is not None, style=args.style, seed=args.seed)
+    job = job_from_args(args)
+    if apml:
+        job.input, job.timing = args.timing, None
+    prepared = app.prepare(job)
+    kb, utt = prepared.kb, prepared.utt
+    res = app.animate_prepared(prepared, trace=True)
     _check_at(args, res.table.n_frames)
     parts = []
     if args.fap is not None:
@@ -395,76 +353,11 @@ def cmd_explain(args) -> int:
     return 0
 
 
-def utterance_from_args(kb, args, text: str | None, path: str, wav: Path | None = None):
-    """The Utterance of a command: --timing FILE, or text through the chosen speech backend.
-
-    ``wav``: where Festival writes the audio (None: no audio)."""
-    from moue.speech.timing import read_timing
-    lk = kb.language(args.lang)
-    if args.timing is not None:
-        return read_timing(kb, args.timing, args.lang, args.tier, args.alphabet)
-    if text is None:
-        what = ("give a text, --file FILE or --timing FILE" if args.command == "phonemes" else
-                "give INPUT (an APML document or a .txt file), --text TEXT or --timing FILE")
-        raise MoueError(Problem(f"moue {args.command}", 1, 1, "IN010", what), exit_code=2)
-    from moue.limits import MAX_TEXT_CHARS, too_many
-    if len(text) > MAX_TEXT_CHARS:                # refused before any synthesis (about 24 h of speech)
-        raise too_many(len(text), MAX_TEXT_CHARS, path, "characters of text", "MOUE_MAX_TEXT_CHARS")
-    rate = getattr(args, "rate", None)          # paper §8.1: the rate changes the timing, then the lips
-    if args.speech == "festival":
-        from moue.speech.festival import festival_utterance
-        utt = festival_utterance(lk, text, path, wav, rate)
-        check_duration(utt, path)
-        return utt
-    if args.speech == "espeak":                   # loaded only here, and only in a child process
-        from moue.speech.espeak import espeak_utterance
-        utt = espeak_utterance(lk, text, path, wav, rate)
-        check_duration(utt, path)
-        if not getattr(args, "quiet", False):
-            for w in getattr(utt, "warnings", []):          # a sound the language's inventory lacks (W110)
-                print(w.render(), file=sys.stderr)
-        return utt
-    from moue.speech.builtin import text_to_utterance
-    utt = text_to_utterance(lk, text, path)
-    utt = utt.at_rate(rate) if rate else utt
-    check_duration(utt, path)
-    return utt
-
-
-def check_duration(utt, path: str) -> None:
-    """The longest utterance moue animates (MOUE_MAX_DURATION), checked before any frame is allocated."""
-    from moue.limits import check_size
-    check_size(utt.duration, None, path, "speech")
-
-
-def _warn_if_foreign(kb, args, text: str | None, path: str) -> None:
-    """A warning when none of a text's words is in the language's lexicon (all read by letter rules):
-    most likely the text is in another language than --lang."""
-    if text is None or args.timing is not None or getattr(args, "speech", "builtin") != "builtin" or \
-            getattr(args, "quiet", False):
-        return
-    lk = kb.language(args.lang)
-    if lk.speech is None or lk.lexicon_file is None:
-        return
-    from moue.speech.builtin import g2p_for, tokens
-    g2p = g2p_for(lk)
-    words = list(dict.fromkeys(w.lower() for kind, w, _, _ in tokens(text, g2p, path) if kind == "word"))[:300]
-    lex = g2p.file_lexicon
-    known = sum(1 for w in words if w in g2p.lexicon or w in g2p.spelled or (lex is not None and
-                                                                             lex.line_of(w) is not None))
-    if len(words) >= 2 and known == 0:
-        print(f"{path}: warning: none of its {len(words)} words is in the '{args.lang}' lexicon (all read by letter "
-              f"rules): is the language right? (--lang, or xml:lang on <apml>)", file=sys.stderr)
-
-
 def _wav_output_needs_festival(args) -> None:
     """--wav as an output (animate, phonemes) is the synthesiser's audio: the built-in model has none."""
     if args.wav is not None and args.speech not in SPEAKERS and args.timing is None:
         raise MoueError(Problem("--wav", 1, 1, "IN010", "--wav needs --speech festival or espeak (the built-in "
                                 "model gives timing only, no audio)"), exit_code=2)
-
-
-SPEAKERS = ("festival", "espeak")          # the speech sources that make audio
 
 
 def why_words(kb, args, text: str | None, path: str) -> str:
@@ -505,8 +398,10 @@ def cmd_phonemes(args) -> int:
     wav_key = outputs.add(args.wav) if args.wav is not None else None
     with temp_dir("run") as tmp:
         wav_tmp = Path(tmp) / "speech.wav" if wav_key is not None else None
-        utt = utterance_from_args(kb, args, text, path, wav_tmp)
-        _warn_if_foreign(kb, args, text, path)
+        from moue.app import utterance, warn_if_foreign
+        job = job_from_args(args)
+        utt = utterance(kb, job, text, path, wav_tmp)
+        warn_if_foreign(kb, job, text, path)
         audio = wav_tmp.read_bytes() if wav_tmp is not None else None
     if args.format == "tsv":
         data = utt.tsv()
@@ -525,143 +420,6 @@ def cmd_phonemes(args) -> int:
         if wav_key is not None:
             outputs.put(wav_key, audio)
     return 0
-
-
-def document_language(args, doc) -> None:
-    """An APML document's xml:lang (or lang) picks the language, unless --lang was given."""
-    if doc.lang is None or getattr(args, "lang_given", True):
-        return
-    from moue.errors import did_you_mean
-    from moue.kb.load import default_kb_dir
-    root = Path(args.kb) if getattr(args, "kb", None) is not None else default_kb_dir()
-    for cand in (doc.lang, doc.lang.split("-")[0].lower()):
-        if (root / "rules" / cand / "language.yaml").is_file():
-            args.lang = cand
-            return
-    have = sorted(p.parent.name for p in (root / "rules").glob("*/language.yaml"))
-    raise MoueError(Problem(doc.path, 2, 1, "KB030", f"the document's language '{doc.lang}' (xml:lang) is not in "
-                            f"the knowledge base ({', '.join(have)}); give --lang" + did_you_mean(doc.lang, have)))
-
-
-def animation_job(args, want_audio: bool = False):
-    """The animation of an animate-like command: (Result, ApmlDoc or None, WAV bytes or None).
-
-    Inputs: an APML document, a .txt file, --text, or --timing; speech from --speech. The audio is
-    Festival's, with the document's <pause>s inserted, when ``want_audio`` (and --speech festival)."""
-    from moue.limits import check_options
-    check_options(args)                 # one check of the options, for the CLI, `moue batch` and the API
-    from moue.pipeline import animate
-    from moue.speech.timing import read_text
-    doc, text, path = None, args.text, "<text>"
-    if args.input is not None and args.text is not None:
-        raise MoueError(Problem(f"moue {args.command}", 1, 1, "IN010", "give either INPUT or --text, not both"),
-                        exit_code=2)
-    from moue.speech.timing import TIMED
-    if args.input is not None and args.timing is None and args.input.suffix.lower() in TIMED:
-        args.input, args.timing = None, args.input           # `moue view rec.TextGrid`: a recording's phonemes
-    if args.input is not None:
-        if args.timing is not None:
-            raise MoueError(Problem(f"moue {args.command}", 1, 1, "IN010", "--timing gives lips only: leave out "
-                                    "INPUT"), exit_code=2)
-        path = str(args.input)
-        data = None
-        if path == "-":                               # stdin: an APML document, or plain text
-            from moue.limits import MAX_INPUT_BYTES
-            from moue.io.atomic import note_read
-            note_read(0, "the document read on stdin")
-            data, path = sys.stdin.buffer.read(MAX_INPUT_BYTES + 1), "<stdin>"
-            if not data.lstrip().startswith(b"<"):
-                text = data.decode("utf-8", "replace")
-        if args.input.suffix.lower() == ".txt":
-            text = read_text(args.input)
-        elif text is None:
-            from moue.apml.parse import parse_apml
-            doc = parse_apml(path, data)
-            text = doc.text
-            document_language(args, doc)
-    kb = load(args)
-    if doc is not None:                 # every tag's meaning and emotion exists: fail before synthesis
-        from moue.face.expressions import meanings_of
-        for tag in doc.tags:
-            meanings_of(kb, tag, doc.path, doc)
-    _warn_intensity(kb, args, doc)
-    with temp_dir("run") as tmp:
-        # a synthesiser's audio is always made (into the run's temporary folder), saved or not: the
-        # animation covers the whole audio either way, so a .fap and a WAV made in separate runs match
-        # (issue 34: with --wav one frame more, and frames 33-49 differed)
-        wav_tmp = Path(tmp) / "speech.wav" if args.speech in SPEAKERS else None
-        try:
-            utt = utterance_from_args(kb, args, text, path, wav_tmp)
-        except MoueError as exc:
-            raise (doc.relocate(exc) if doc is not None else exc) from None
-        _warn_if_foreign(kb, args, text, path)
-        added = []
-        if doc is not None:
-            from moue.apml.timing import apply_doc_pauses
-            _check_rates(doc, args)
-            utt, added = apply_doc_pauses(utt, doc, kb.language(args.lang))      # x-rate, then pauses
-        audio = None
-        if wav_tmp is not None:
-            from moue.apml.timing import silence_into_wav, wav_seconds
-            audio = wav_tmp.read_bytes()
-            if added:
-                audio = silence_into_wav(audio, added)
-            utt = utt.padded(wav_seconds(audio))        # the animation covers the whole audio
-            if not want_audio:
-                audio = None
-    from moue.limits import check_size
-    check_size(utt.duration, args.fps, path)        # the final length: pauses and audio padding included
-    # --rate retimed the built-in or Festival speech: the lips measure the rate it has (Festival's only
-    # approaches the one asked); a timing file keeps its times and the lips take the rate given
-    result = animate(kb, utt, doc, fps=args.fps, emotion=lip_emotion(args), tension=args.tension,
-                     articulation=args.articulation, rate=args.rate if args.timing is not None else None,
-                     source=path, intensity=args.intensity, face=args.emotion is not None,
-                     style=getattr(args, "style", None), seed=getattr(args, "seed", 0))
-    return result, doc, audio
-
-
-def _warn_intensity(kb, args, doc) -> None:
-    """A located warning for an intensity above the largest the lips follow (rules/emotions.yaml
-    intensity_max): the lips show that one, the face the full intensity."""
-    top = kb.emotions.intensity_max
-    if top is None or getattr(args, "quiet", False):
-        return
-    where = []
-    if getattr(args, "intensity", None) is not None and args.intensity > top.value:
-        where.append(("--intensity", args.intensity))
-    for tag in (doc.tags if doc is not None else []):
-        x = tag.expressivity.get("intensity")
-        if x is not None and x > top.value:
-            where.append((f"{doc.path}:{tag.line}:{doc.col(tag.line, 'intensity=')}", x))
-    for place, x in where:
-        print(f"{place}: warning: intensity {x:g} is above the {top.value:g} the lips follow (rules/emotions.yaml "
-              f"intensity_max): the lips show {top.value:g}, the face the full {x:g}", file=sys.stderr)
-
-
-def _check_rates(doc, args) -> None:
-    """x-rate retimes the built-in speech only: Festival speaks one rate per text (--rate)."""
-    tag = next((t for t in doc.tags if "rate" in t.expressivity), None)
-    if tag is not None and args.speech in SPEAKERS:
-        raise MoueError(Problem(doc.path, tag.line, doc.col(tag.line, "x-rate="), "IN007",
-                                f"<{tag.name} x-rate=\"{tag.attrs['x-rate']}\">: a rate inside the text needs the "
-                                f"built-in timing; {'Festival' if args.speech == 'festival' else 'espeak-ng'} speaks one rate per text: give --rate"))
-
-
-def output_data(args, result, fmt: str, name: str, sound: str = "", out=None):
-    """The bytes (or text, or blocks of bytes) of one output format of an animation: what `moue animate`,
-    the Python API and `moue batch` write."""
-    if fmt == "fap":
-        from moue.io.fapfile import fap_blocks
-        return fap_blocks(result.table, args.fps, name)
-    if fmt == "json":
-        from moue.io.timeline import timeline_json
-        return timeline_json(result)
-    if fmt == "csv":
-        from moue.io.timeline import timeline_csv
-        return timeline_csv(result)
-    from moue.targets.export import avatar, render
-    return render(avatar(load(args), None, args.fps, result.utt, sound, table=result.table), fmt,
-                  out if out is not None else Path(name + ".json"), args.dat_fps)
 
 
 def default_out(args, ending: str) -> None:
@@ -688,9 +446,11 @@ def cmd_animate(args) -> int:
     outputs = Outputs(inputs=[args.input, args.timing])     # checked before any work is done
     out_key = outputs.add(args.out)
     wav_key = outputs.add(args.wav) if args.wav is not None else None
-    result, _, audio = animation_job(args, want_audio=wav_key is not None)
+    from moue import app
+    job = job_from_args(args)
+    result, _, audio = app.animate(job, want_audio=wav_key is not None)
     name = args.out.stem if str(args.out) != "-" else "moue"
-    data = output_data(args, result, fmt, name, args.wav.name if args.wav is not None else "",
+    data = output_data(job, result, fmt, name, args.wav.name if args.wav is not None else "",
                        None if str(args.out) == "-" else args.out)
     with outputs:                       # everything is computed: only now are the outputs written, all or none
         outputs.put(out_key, data)
@@ -700,8 +460,8 @@ def cmd_animate(args) -> int:
     emotion = (f"{args.emotion} (face and lips)" if args.emotion else f"{args.lip_emotion} (lips)" if args.lip_emotion
                else _affects(result.instances))
     _summary(args, f"{args.out}: {fmt}, {n} frames at {args.fps:g} fps ({(n - 1) / args.fps:.2f} s), "
-             f"{len(result.used)} FAPs; timing {'--timing ' + str(args.timing) if args.timing else args.speech}, "
-             f"language {args.lang}, emotion {emotion}" + (f"; audio {args.wav}" if wav_key else ""))
+             f"{len(result.used)} FAPs; timing {'--timing ' + str(job.timing) if job.timing else args.speech}, "
+             f"language {job.lang}, emotion {emotion}" + (f"; audio {args.wav}" if wav_key else ""))
     return 0
 
 
@@ -745,7 +505,10 @@ def _show(args):
     if args.input is not None and args.input.suffix.lower() in TIMELINES:
         show = from_file(args.input, audio)
     else:
-        result, doc, festival_audio = animation_job(args, want_audio=True)      # (--wav here is an input, read above)
+        from moue import app
+        job = job_from_args(args)
+        result, doc, festival_audio = app.animate(job, want_audio=True)      # (--wav here is an input, read above)
+        args.timing = job.timing                 # (a timing file given as INPUT: the summary's _silent says so)
         show = from_result(result, doc, festival_audio or audio)
     if args.wav is not None:
         warning = check_audio_length(show, str(args.wav), seconds)
