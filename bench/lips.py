@@ -4,7 +4,7 @@
 
 Prints wall time, x real time, and peak memory (tracemalloc for Python + numpy allocations, and the
 process's max RSS). The utterance is a generated sequence of CV/CVC syllables with Festival-Italian
-mean durations (phonetics.md §4.2) and a pause every ~12 syllables.
+mean durations (docs/sources.md#festival-italian-durations) and a pause every ~12 syllables.
 """
 
 from __future__ import annotations

@@ -19,7 +19,7 @@ n allophones and the hidden stressed i and the rules learnt sci between vowels),
 (350 words written after all of that and measured once untouched: 92.9 % / 97.4 %; then the importer
 learnt that E and O are only stressed and the rules that the diphthong ie is open: 94.0 % / 97.4 %).
 On 2026-12-13 (third session) the importer also read the stress of an entry without a stress mark from
-its one open e/o (the same phonetics.md §3.3 fact; found reading the skipped entries, not a word list):
+its one open e/o (the same docs/sources.md#italian-stress fact; found reading the skipped entries, not a word list):
 held-out 96.1 %, fresh 94.6 %, third 94.0 % identical strings.
 
     python bench/speech_agreement.py --frequent 1:300   (needs `pip install wordfreq==3.1.1`)

@@ -4,7 +4,7 @@
 provenance:
   kind: published
   source: "Greta aulibrary.xml (isir/greta bin/BehaviorRealizer/BehaviorLexicon/, commit 48345c53)"
-  rule: "FAP numbers written as MPEG-4 names (formats.md §4); region = the face region of most of the action's FAPs"
+  rule: "FAP numbers written as MPEG-4 names (docs/sources.md#mpeg4-fba); region = the face region of most of the action's FAPs"
   notes: "Greta project, LGPL-3.0 / GPL-3.0; keep this attribution."
 actions:
   AU1:

@@ -6,7 +6,7 @@
 # every function of the accepted dialects left out of all three (W107).
 provenance:
   kind: published
-  source: "APML (De Carolis, Pelachaud, Poggi & Steedman 2004; formats.md §6.1-6.2: Festival's and the Italian IFD dialects; Greta's open affect names); meanings named as in Greta facelibrary.xml; per-function sources on each entry's comment"
+  source: "APML (De Carolis, Pelachaud, Poggi & Steedman 2004; docs/sources.md#apml: Festival's and the Italian IFD dialects; Greta's open affect names); meanings named as in Greta facelibrary.xml; per-function sources on each entry's comment"
   notes: "Mappings marked 'proposed' choose a Greta library expression where no stored source gives the signal of that function; they are defaults to be checked by a linguist."
 meanings:
   - {tag: theme, attribute: affect}            # affect="anger": the value names the meaning

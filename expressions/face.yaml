@@ -2,8 +2,8 @@
 # The 7 labial parameters -> MPEG-4 FAPs, and how the lip model and facial expressions compose.
 provenance:
   kind: published
-  source: "Greta LipModel.java / Viseme.java lipToFap (phonetics.md §1.3, §2.4): gains ULO x8, LLO x38, JAW x11, LW x15, ULP x70, LLP x70, CR x1; G4's group gets 0.5 of the LLO displacement; speech-over-emotion priority bilabial/labiodental 1000, other phones 500, pause 0 (of 1000)"
-  rule: "signs follow the MPEG-4 directions (formats.md §4): ULH (upper lip up) drives the 'lower_t_*' FAPs negatively, LLH (lower lip down) the 'raise_b_*' FAPs negatively"
+  source: "Greta LipModel.java / Viseme.java lipToFap (docs/sources.md#labial-parameters, docs/sources.md#greta-correlation): gains ULO x8, LLO x38, JAW x11, LW x15, ULP x70, LLP x70, CR x1; G4's group gets 0.5 of the LLO displacement; speech-over-emotion priority bilabial/labiodental 1000, other phones 500, pause 0 (of 1000)"
+  rule: "signs follow the MPEG-4 directions (docs/sources.md#mpeg4-fba): ULH (upper lip up) drives the 'lower_t_*' FAPs negatively, LLH (lower lip down) the 'raise_b_*' FAPs negatively"
 lips:
   - {param: ULH, faps: [lower_t_midlip, lower_t_lip_lm, lower_t_lip_rm, lower_t_midlip_o, lower_t_lip_lm_o, lower_t_lip_rm_o], gain: -8}
   - {param: LLH, faps: [raise_b_midlip, raise_b_lip_lm, raise_b_lip_rm], gain: -38}

@@ -2,11 +2,11 @@
 # The expression library (paper §5): meaning -> facial expression (action units with FACS weights, or
 # direct FAPs), with onset/offset defaults (§3) and display thresholds (§4). Action lists copied from
 # Greta's facelibrary.xml (isir/greta, LGPL-3.0/GPL-3.0); timing defaults are proposed values within
-# the published ranges of phonetics.md §6.2 (no per-emotion millisecond values are published).
+# the published ranges of docs/sources.md#expression-timing (no per-emotion millisecond values are published).
 provenance:
   kind: published
-  source: "Greta facelibrary.xml (isir/greta bin/BehaviorRealizer/BehaviorLexicon/, commit 48345c53): actions and intensities; timing and thresholds: phonetics.md §6"
-  notes: "onset/offset/thresholds are proposed defaults [phonetics.md §6.2: 'Millisecond onset/offset values per emotion: not found']"
+  source: "Greta facelibrary.xml (isir/greta bin/BehaviorRealizer/BehaviorLexicon/, commit 48345c53): actions and intensities; timing and thresholds: docs/sources.md#partial-displays"
+  notes: "onset/offset/thresholds are proposed defaults [docs/sources.md#expression-timing: no millisecond values per emotion are published]"
 default_onset: 0.2
 default_offset: 0.3
 expressions:
@@ -16,21 +16,21 @@ expressions:
     offset: 0.75
     thresholds: {AU6: 0.5}
     emotion: joy
-    source: "Greta facelibrary.xml 'joy'; onset: paper §3 'expressions of joy appear very rapidly; this is characterized by a short onset time', so one step above the library's fastest (surprise 0.15 s: Pelachaud, Badler & Steedman 1996, phonetics.md §6.2) and below anger's and fear's (derived by that ordering; phonetics.md §6.2's proposed 300-500 ms is not followed, the paper says short); offset 500-1000 ms (phonetics.md §6.2: happiness's offset longer than its onset); a slight smile shows in the lower face only (§6.1)"
+    source: "Greta facelibrary.xml 'joy'; onset: paper §3 'expressions of joy appear very rapidly; this is characterized by a short onset time', so one step above the library's fastest (surprise 0.15 s: Pelachaud, Badler & Steedman 1996, docs/sources.md#expression-timing) and below anger's and fear's (derived by that ordering; docs/sources.md#expression-timing's proposed 300-500 ms is not followed, the paper says short); offset 500-1000 ms (docs/sources.md#expression-timing: happiness's offset longer than its onset); a slight smile shows in the lower face only (docs/sources.md#partial-displays)"
   sadness:
     actions: {AU1: 1, AU4: 1, AU15: 1}
     onset: 0.75
     offset: 1.5
     thresholds: {AU15: 0.5}
     emotion: sadness
-    source: "Greta facelibrary.xml 'sadness'; slow onset, long offset (paper §3; phonetics.md §6.2); low-intensity sadness shows in the brows alone (§6.1)"
+    source: "Greta facelibrary.xml 'sadness'; slow onset, long offset (paper §3; docs/sources.md#expression-timing); low-intensity sadness shows in the brows alone (docs/sources.md#partial-displays)"
   anger:
     actions: {AU4: 0.8, AU5: 0.3, AU7: 0.3, AU23: 1}
     onset: 0.4
     offset: 0.5
     thresholds: {AU23: 0.5}
     emotion: anger
-    source: "Greta facelibrary.xml 'anger'; onset 300-500 ms (phonetics.md §6.2); pressed lips alone are ambiguous (§6.1)"
+    source: "Greta facelibrary.xml 'anger'; onset 300-500 ms (docs/sources.md#expression-timing); pressed lips alone are ambiguous (docs/sources.md#partial-displays)"
   fear:
     actions: {AU1: 1, AU2: 1, AU4: 1, AU5: 1, AU20: 0.3, AU26: 1}
     onset: 0.25
@@ -44,14 +44,14 @@ expressions:
     offset: 0.5
     thresholds: {AU26: 0.5}
     emotion: surprise
-    source: "Greta facelibrary.xml 'surprise'; onset 100-200 ms, offset 500 ms (phonetics.md §6.2); brows+eyes only = questioning (§6.1)"
+    source: "Greta facelibrary.xml 'surprise'; onset 100-200 ms, offset 500 ms (docs/sources.md#expression-timing); brows+eyes only = questioning (docs/sources.md#partial-displays)"
   disgust:
     actions: {AU6: 0.6, AU15: 1, AU16: 1}
     onset: 0.35
     offset: 0.5
     thresholds: {AU6: 0.5}
     emotion: disgust
-    source: "Greta facelibrary.xml 'disgust'; onset 300-400 ms; disgust can appear in the mouth alone (phonetics.md §6.1-6.2)"
+    source: "Greta facelibrary.xml 'disgust'; onset 300-400 ms; disgust can appear in the mouth alone (docs/sources.md#expression-timing)"
     comment: "AU9 dropped: aulibrary.xml declares no FAPs for it"
   relief:
     actions: {AU43: 0.25, AU25: 0.3, AU26: 0.25, AU12: 0.4}
@@ -130,7 +130,7 @@ expressions:
     source: "Greta facelibrary.xml 'Hstar'; Greta expression Hstar (pitch accent); short onset/offset proposed"
   question:
     actions: {AU1: 0.4, AU2: 0.4}
-    source: "proposed: raised brows mark a question (Ekman & Friesen: brows+eyes = 'questioning', phonetics.md §6.1); no Greta entry"
+    source: "proposed: raised brows mark a question (Ekman & Friesen: brows+eyes = 'questioning', docs/sources.md#partial-displays); no Greta entry"
   # -- signals of the remaining APML functions (expressions/apml.yaml) ------------------------------
   raise_brows:
     actions: {AU1: 1, AU2: 1}

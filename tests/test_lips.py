@@ -45,7 +45,7 @@ def test_logistic_runs_from_0_to_1_and_is_concave():
 
 def test_logistic_constants_are_the_papers_form():
     b, t = 4.5, np.linspace(0, 1, 11)
-    c = (1 + math.exp(-b)) / (math.exp(-b) - 1)   # Greta CalculationCoarticulation.java, phonetics.md §2.1
+    c = (1 + math.exp(-b)) / (math.exp(-b) - 1)   # Greta CalculationCoarticulation.java, docs/sources.md#greta-logistic
     a = -2 * c
     assert np.allclose(rising(t, b), a / (1 + np.exp(-b * t)) + c)
     c2 = (math.exp(b) + 1) / (math.exp(b) - 1)    # carry-over form

@@ -18,7 +18,7 @@ from pathlib import Path
 from typing import Optional, Union
 
 from moue.app import Job, make_job
-from moue.errors import MoueError, Problem
+from moue.errors import NOWHERE, MoueError, Problem
 
 PathLike = Union[str, Path]
 job = make_job                       # a Job from keyword options (the CLI's names), KB and language resolved
@@ -51,7 +51,7 @@ class Animation:
         fmt = pick_format(fmt, path)
         if wav is not None and not self.audio:
             # never an empty WAV in place of an existing one (issue 29, DL5)
-            raise MoueError(Problem(str(wav), 1, 1, "IN010", "this animation has no audio to write: animate it "
+            raise MoueError(Problem(str(wav), NOWHERE, 0, "IN010", "this animation has no audio to write: animate it "
                                     "with speech='festival' or 'espeak' and audio=True; nothing written"),
                             exit_code=2)
         from moue.io.atomic import begin_run, give_reads

@@ -24,7 +24,7 @@ import time
 from pathlib import Path
 from typing import Optional
 
-from moue.errors import MoueError, Problem, did_you_mean
+from moue.errors import NOWHERE, MoueError, Problem, did_you_mean
 
 #: manifest columns -> type; "format" is a list (comma-separated in CSV)
 FIELDS = {"id": str, "input": str, "text": str, "timing": str, "lang": str, "speech": str, "emotion": str,
@@ -44,17 +44,17 @@ def read_manifest(spec: str) -> list[dict]:
         files = sorted(p for p in (path.iterdir() if path.is_dir() else map(Path, glob.glob(spec)))
                        if p.is_file() and p.suffix.lower() in INPUT_SUFFIXES + TIMING_SUFFIXES)
         if not files:
-            raise MoueError(Problem(spec, 1, 1, "IN001", "no input files (.apml .xml .txt .TextGrid .pho .lab .tsv)"))
+            raise MoueError(Problem(spec, NOWHERE, 0, "IN001", "no input files (.apml .xml .txt .TextGrid .pho .lab .tsv)"))
         items = [{"input" if p.suffix.lower() in INPUT_SUFFIXES else "timing": str(p.resolve()), "_line": 1}
                  for p in files]
         base = None
     elif not path.is_file():
-        raise MoueError(Problem(spec, 1, 1, "IN001", "no such manifest file or folder"))
+        raise MoueError(Problem(spec, NOWHERE, 0, "IN001", "no such manifest file or folder"))
     else:
         suffix = path.suffix.lower()
         if suffix in INPUT_SUFFIXES + TIMING_SUFFIXES:
             # `moue batch one.apml`: a document, not a list of them (its XML is no CSV header: UN15)
-            raise MoueError(Problem(spec, 1, 1, "IN010", f"a manifest is a .csv or .jsonl list of items (or a "
+            raise MoueError(Problem(spec, NOWHERE, 0, "IN010", f"a manifest is a .csv or .jsonl list of items (or a "
                                     f"folder, or a glob); for one {suffix} document use moue animate"), exit_code=2)
         from moue.limits import read_bounded
         raw = read_bounded(path, spec)
@@ -74,7 +74,7 @@ def read_manifest(spec: str) -> list[dict]:
         _check(item, spec, base)
         item["_where"] = spec
         if item["id"] in seen:
-            raise MoueError(Problem(spec, item["_line"], 1, "IN010", f"the id '{item['id']}' is also item "
+            raise MoueError(Problem(spec, item["_line"], 1, "IN002", f"the id '{item['id']}' is also item "
                                     f"{seen[item['id']]}'s (ids name the outputs)"))
         seen[item["id"]] = item["_line"]
     return items
@@ -112,14 +112,14 @@ def _csv(text: str, spec: str) -> list[dict]:
     except csv.Error as exc:                       # a cell over the csv module's limit, a NUL, ...
         raise MoueError(Problem(spec, reader.line_num, 1, "IN002", f"not a CSV row: {exc}")) from None
     if not rows:
-        raise MoueError(Problem(spec, 1, 1, "IN001", "an empty manifest"))
+        raise MoueError(Problem(spec, NOWHERE, 0, "IN001", "an empty manifest"))
     head = [h.strip() for h in rows[0][1]]
     for i, h in enumerate(head):
         if h not in FIELDS:
-            raise MoueError(Problem(spec, 1, 1, "IN010", f"unknown column '{h}'" + did_you_mean(h, FIELDS)
+            raise MoueError(Problem(spec, 1, 1, "IN002", f"unknown column '{h}'" + did_you_mean(h, FIELDS)
                                     + f"; the columns are {', '.join(FIELDS)}"))
         if h in head[:i]:
-            raise MoueError(Problem(spec, 1, 1, "IN010", f"the column '{h}' appears twice"))
+            raise MoueError(Problem(spec, 1, 1, "IN002", f"the column '{h}' appears twice"))
     out = []
     for n, row in rows[1:]:                       # n: the row's own line in the file (UN3)
         if not any(c.strip() for c in row):
@@ -140,7 +140,7 @@ def _check(item: dict, spec: str, base: Optional[Path]) -> None:
         if k.startswith("_"):
             continue
         if k not in FIELDS:
-            raise MoueError(Problem(spec, line, 1, "IN010", f"unknown field '{k}'" + did_you_mean(k, FIELDS)))
+            raise MoueError(Problem(spec, line, 1, "IN002", f"unknown field '{k}'" + did_you_mean(k, FIELDS)))
         want = FIELDS[k]
         try:
             if want is float:
@@ -162,10 +162,10 @@ def _check(item: dict, spec: str, base: Optional[Path]) -> None:
         except (TypeError, ValueError, OverflowError):
             kind = {float: "number", int: "whole number", bool: "boolean", list: "text or a list of texts",
                     str: "text"}[want]
-            raise MoueError(Problem(spec, line, 1, "IN010", f"{k}: not a {kind}: {json.dumps(v)[:40]}")) from None
+            raise MoueError(Problem(spec, line, 1, "IN002", f"{k}: not a {kind}: {json.dumps(v)[:40]}")) from None
     sources = [k for k in ("input", "text", "timing") if k in item]
     if len(sources) != 1:
-        raise MoueError(Problem(spec, line, 1, "IN010", "each item has one of input, text or timing"))
+        raise MoueError(Problem(spec, line, 1, "IN002", "each item has one of input, text or timing"))
     for k in ("input", "timing"):
         if k in item and base is not None and not Path(item[k]).is_absolute():
             item[k] = str((base / item[k]).resolve())
@@ -174,13 +174,13 @@ def _check(item: dict, spec: str, base: Optional[Path]) -> None:
             raise MoueError(Problem(spec, line, 1, "IN001", f"{k}: the file '{item[k]}' {why}"))
     for f in item.get("format", []):
         if f not in EXTENSION:
-            raise MoueError(Problem(spec, line, 1, "IN010", f"unknown format '{f}'" + did_you_mean(f, EXTENSION)))
+            raise MoueError(Problem(spec, line, 1, "IN002", f"unknown format '{f}'" + did_you_mean(f, EXTENSION)))
     if "id" not in item:
         item["id"] = Path(item.get("input") or item.get("timing")).stem if "text" not in item else f"item{line}"
     ident = item["id"]
     if (not ident or "/" in ident or ident.startswith(".") or not ident.isprintable()
             or len(ident.encode("utf-8")) > 200):
-        raise MoueError(Problem(spec, line, 1, "IN010", f"the id {ident[:60]!r} cannot name a file (printable "
+        raise MoueError(Problem(spec, line, 1, "IN002", f"the id {ident[:60]!r} cannot name a file (printable "
                                 "text, no '/', not starting with '.', at most 200 bytes)"))
 
 
@@ -205,7 +205,7 @@ def check_outputs(items: list[dict], out_dir: Path, manifest: Optional[str] = No
         for k, path in files_read(item):
             read.setdefault(real(path), f"the {k} of item '{item['id']}'")
     if report in read:
-        raise MoueError(Problem(str(out_dir / "report.jsonl"), 1, 1, "IN001", f"the report would overwrite "
+        raise MoueError(Problem(str(out_dir / "report.jsonl"), NOWHERE, 0, "IN001", f"the report would overwrite "
                                 f"{read[report]}; choose another -o"), exit_code=2)
     written: dict[str, str] = {report: "the report"}
     for item in items:
@@ -319,7 +319,7 @@ def _animate_item(item: dict, outs: dict[str, Path], kb_root: Path, key: str, st
     j = make_job(item.get("input"), text=item.get("text"), timing=item.get("timing"), kb=kb_root,
             audio=bool(item.get("wav")), **options)
     if item.get("wav") and j.speech not in ("festival", "espeak"):
-        raise MoueError(Problem(item.get("input") or "<item>", 1, 1, "IN010", "wav: needs speech festival or espeak"))
+        raise MoueError(Problem("--wav", NOWHERE, 0, "IN010", "needs speech festival or espeak"), exit_code=2)
     result, _, audio = animate(j, want_audio=j.audio)
     plan = Outputs(inputs=[j.input, j.timing])
     keys = {f: plan.add(p) for f, p in outs.items()}
@@ -412,7 +412,7 @@ def _run_ray(items, out_dir: Path, kb_root: Path, kbh: str, address: Optional[st
     try:
         import ray  # noqa: F401
     except ImportError:
-        raise MoueError(Problem("--backend", 1, 1, "IN009", "the Ray backend needs Ray: pip install 'moue[ray]'"),
+        raise MoueError(Problem("--backend", NOWHERE, 0, "IN009", "the Ray backend needs Ray: pip install 'moue[ray]'"),
                         exit_code=2) from None
     address = address or os.environ.get("RAY_ADDRESS") or None
     if address is None:
@@ -454,7 +454,7 @@ def _run_ray_local(items, out_dir: Path, kb_root: Path, kbh: str, done) -> None:
     if failure is not None:
         raise failure
     if proc.exitcode != 0:
-        raise MoueError(Problem("--backend", 1, 1, "IN009", f"the local Ray instance stopped (exit {proc.exitcode})"))
+        raise MoueError(Problem("--backend", NOWHERE, 0, "IN009", f"the local Ray instance stopped (exit {proc.exitcode})"))
 
 
 def _ray_child(items, out_dir: str, kb_root: str, kbh: str, send, parent: int) -> None:
@@ -472,7 +472,7 @@ def _ray_child(items, out_dir: str, kb_root: str, kbh: str, send, parent: int) -
     except MoueError as exc:
         send.send(("error", exc.problems, exc.exit_code))
     except BaseException as exc:                  # reported, never a traceback in the parent's terminal
-        send.send(("error", [Problem("--backend", 1, 1, "IN009", f"the local Ray instance failed: "
+        send.send(("error", [Problem("--backend", NOWHERE, 0, "IN009", f"the local Ray instance failed: "
                                      f"{type(exc).__name__}: {exc}")], 1))
         code = 1
     finally:

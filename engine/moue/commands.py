@@ -6,7 +6,7 @@ import json
 import sys
 from pathlib import Path
 
-from moue.app import SPEAKERS, job_from_args, lip_emotion, load, output_data, usage
+from moue.app import SPEAKERS, job_from_args, lip_emotion, load, output_data
 from moue.app import relative_to_kb as _prefix
 from moue.errors import NOWHERE, MoueError, Problem
 from moue.lifetime import temp_dir
@@ -52,15 +52,9 @@ def cmd_validate(args) -> int:
     return code
 
 
-def docs_dir() -> Path:
-    """moue/_docs in a wheel, the repository's docs/ in a checkout."""
-    pkg = Path(__file__).resolve().parent
-    return pkg / "_docs" if (pkg / "_docs").is_dir() else pkg.parent.parent / "docs"
-
-
 def cmd_docs(args) -> int:
     from moue.errors import did_you_mean
-    from moue.kb.load.kbase import default_kb_dir           # (not moue.kb.load's: that imports the models)
+    from moue.kb.load.kbase import default_kb_dir, docs_dir  # (not moue.kb.load's: that imports the models)
     topics = {p.stem: p for p in sorted(docs_dir().glob("*.md"))}
     rules = default_kb_dir() / "rules" / "README.md"
     if rules.is_file():
@@ -72,7 +66,7 @@ def cmd_docs(args) -> int:
             print(f"{name:14s} {first}")
         return 0
     if args.topic not in topics:
-        raise MoueError(Problem("moue docs", 1, 1, "IN010", f"no document '{args.topic}'; the documents are "
+        raise MoueError(Problem("moue docs", NOWHERE, 0, "IN010", f"no document '{args.topic}'; the documents are "
                                 f"{', '.join(sorted(topics))}" + did_you_mean(args.topic, topics)), exit_code=2)
     sys.stdout.write(topics[args.topic].read_text(encoding="utf-8"))
     return 0
@@ -264,11 +258,11 @@ def cmd_kb_import_lexicon(args) -> int:
     kb = load_kb(args.kb, lints=False, only=args.lang, lexicons=False)
     lk = kb.language(args.lang)
     if lk.lexicon_import is None:
-        raise MoueError(Problem(lk.manifest_path, 1, 1, "KB003", f"language '{args.lang}' names no "
+        raise MoueError(Problem(lk.manifest_path, NOWHERE, 0, "KB003", f"language '{args.lang}' names no "
                                 "files.lexicon_import"))
     out = args.out or lk.lexicon_file
     if out is None:
-        raise MoueError(Problem(lk.manifest_path, 1, 1, "KB003", "no files.lexicon and no -o"))
+        raise MoueError(Problem(lk.manifest_path, NOWHERE, 0, "KB003", "no files.lexicon and no -o"))
     p = lk.lexicon_import.provenance
     header = [f"Pronunciation lexicon of '{args.lang}' in its phone set: word<TAB>phones.",
               f"Source: {p.source}" if args.source.suffix == ".db" else
@@ -318,7 +312,7 @@ def _check_at(args, frames: int) -> None:
     import math
     end = (frames - 1) / args.fps if frames else 0.0
     if not math.isfinite(args.at) or not 0 <= args.at <= end + 0.5 / args.fps:
-        raise MoueError(Problem("--at", 1, 1, "IN010", f"{args.at:g} s is not a time of the animation (0 to "
+        raise MoueError(Problem("--at", NOWHERE, 0, "IN010", f"{args.at:g} s is not a time of the animation (0 to "
                                 f"{end:.2f} s)"), exit_code=2)
 
 
@@ -356,7 +350,7 @@ def cmd_explain(args) -> int:
 def _wav_output_needs_festival(args) -> None:
     """--wav as an output (animate, phonemes) is the synthesiser's audio: the built-in model has none."""
     if args.wav is not None and args.speech not in SPEAKERS and args.timing is None:
-        raise MoueError(Problem("--wav", 1, 1, "IN010", "--wav needs --speech festival or espeak (the built-in "
+        raise MoueError(Problem("--wav", NOWHERE, 0, "IN010", "--wav needs --speech festival or espeak (the built-in "
                                 "model gives timing only, no audio)"), exit_code=2)
 
 
@@ -364,7 +358,7 @@ def why_words(kb, args, text: str | None, path: str) -> str:
     """`moue phonemes --why`: WORD<TAB>PHONES<TAB>HOW[ (FILE:LINE)] for each distinct word."""
     from moue.speech.builtin import g2p_for, tokens
     if args.timing is not None or args.speech in SPEAKERS or text is None:
-        raise MoueError(Problem("--why", 1, 1, "IN010", "--why explains the built-in model: give a text or "
+        raise MoueError(Problem("--why", NOWHERE, 0, "IN010", "--why explains the built-in model: give a text or "
                                 f"--file FILE, without --timing or --speech {args.speech if args.speech in SPEAKERS else 'festival'}"), exit_code=2)
     lk = kb.language(args.lang)
     g2p = g2p_for(lk)
@@ -429,7 +423,7 @@ def default_out(args, ending: str) -> None:
         return
     source = args.input if args.input is not None else args.timing
     if source is None or str(source) == "-":
-        raise MoueError(Problem(f"moue {args.command}", 1, 1, "IN010", f"-o is needed: with "
+        raise MoueError(Problem(f"moue {args.command}", NOWHERE, 0, "IN010", f"-o is needed: with "
                                 f"{'--text' if source is None else 'stdin'} there is no input name to take the "
                                 f"output's from (-o FILE{', or -o - for stdout' if args.command == 'animate' else ''})"),
                         exit_code=2)
@@ -474,7 +468,7 @@ def cmd_convert(args) -> int:
     from moue.targets.export import CONVERT_EXTENSION, FORMATS, avatar, pick_format, render
     fmt = pick_format(args.format, args.out, CONVERT_EXTENSION)
     if fmt not in FORMATS:
-        raise MoueError(Problem("--format", 1, 1, "IN010", f"moue convert writes the avatar formats "
+        raise MoueError(Problem("--format", NOWHERE, 0, "IN010", f"moue convert writes the avatar formats "
                                 f"({', '.join(FORMATS)}); use moue animate for {fmt}"), exit_code=2)
     outputs = Outputs(inputs=[args.input])
     key = outputs.add(args.out)
@@ -498,7 +492,7 @@ def _show(args):
     audio = None
     if args.wav is not None:
         if args.speech in SPEAKERS:
-            raise MoueError(Problem("--wav", 1, 1, "IN010", f"with --speech {args.speech} the audio is the "
+            raise MoueError(Problem("--wav", NOWHERE, 0, "IN010", f"with --speech {args.speech} the audio is the "
                                     "synthesiser's: leave out --wav (--wav gives the audio of a .fap or a timing "
                                     "file)"), exit_code=2)
         audio, seconds = read_wav(args.wav)
@@ -569,13 +563,13 @@ def cmd_render(args) -> int:
         raise MoueError(Problem(str(args.out), NOWHERE, 0, "IN010", f"cannot tell the format from '{args.out.suffix}'; "
                                 "use .mp4, .webm or .gif"), exit_code=2)
     if not 16 <= args.width <= MAX_WIDTH:
-        raise MoueError(Problem("--width", 1, 1, "IN010", f"the width must be 16 to {MAX_WIDTH} pixels, got "
+        raise MoueError(Problem("--width", NOWHERE, 0, "IN010", f"the width must be 16 to {MAX_WIDTH} pixels, got "
                                 f"{args.width}"), exit_code=2)
     outputs = Outputs(inputs=[args.input, args.timing, args.wav])
     key = outputs.add(args.out)
     show = _show(args)
     if show.n_frames == 0:
-        raise MoueError(Problem(str(args.input or "moue render"), 1, 1, "IN001", "the animation has no frames"))
+        raise MoueError(Problem(str(args.input or "moue render"), NOWHERE, 0, "IN001", "the animation has no frames"))
     if suffix == ".gif" and show.n_frames > MAX_GIF_FRAMES:      # a GIF has the preview's cap (RES5)
         raise MoueError(Problem(str(args.out), NOWHERE, 0, "IN010", f"a GIF of {show.n_frames:,} frames is more than the "
                                 f"{MAX_GIF_FRAMES:,} of a GIF (MOUE_MAX_GIF_FRAMES): render .mp4 or .webm"),
@@ -615,7 +609,7 @@ def cmd_plot(args) -> int:
     if args.out.suffix.lower() not in (".png", ".svg"):
         raise MoueError(Problem(str(args.out), NOWHERE, 0, "IN010", "the plot is written as .png or .svg"), exit_code=2)
     if args.param != "opening" and args.param not in PARAMS:
-        raise MoueError(Problem("--param", 1, 1, "IN010", f"unknown parameter '{args.param}'; use opening or one "
+        raise MoueError(Problem("--param", NOWHERE, 0, "IN010", f"unknown parameter '{args.param}'; use opening or one "
                                 f"of {', '.join(PARAMS)}"), exit_code=2)
     from moue.extras import need
     need("matplotlib", "moue plot")
@@ -638,7 +632,7 @@ def cmd_preview(args) -> int:
         raise MoueError(Problem(str(args.out), NOWHERE, 0, "IN010", "the preview is written as .png, .svg or .gif"),
                         exit_code=2)
     if args.fap.suffix.lower() not in TIMELINES:
-        raise MoueError(Problem(str(args.fap), 1, 1, "IN010", "moue preview reads a .fap file or moue's .json / "
+        raise MoueError(Problem(str(args.fap), NOWHERE, 0, "IN010", "moue preview reads a .fap file or moue's .json / "
                                 ".csv timeline; for an APML document or a text use moue view or moue render"),
                         exit_code=2)
     if args.out.suffix.lower() != ".svg":
@@ -646,7 +640,7 @@ def cmd_preview(args) -> int:
         need("PIL", "moue preview")
     stream = from_file(args.fap)
     if args.every is not None and args.every < 1:
-        raise MoueError(Problem("--every", 1, 1, "IN010", "--every needs a whole number >= 1"), exit_code=2)
+        raise MoueError(Problem("--every", NOWHERE, 0, "IN010", "--every needs a whole number >= 1"), exit_code=2)
     every = args.every or (1 if args.out.suffix.lower() == ".gif" else max(1, len(stream.values) // 32))
     shown = len(range(0, len(stream.values), every))
     from moue.limits import MAX_GIF_FRAMES
@@ -666,7 +660,7 @@ def cmd_batch(args) -> int:
 
     from moue.batch import read_manifest, run, write_report
     if args.jobs < 1:
-        raise MoueError(Problem("--jobs", 1, 1, "IN010", f"at least 1 worker, not {args.jobs}"), exit_code=2)
+        raise MoueError(Problem("--jobs", NOWHERE, 0, "IN010", f"at least 1 worker, not {args.jobs}"), exit_code=2)
     items = read_manifest(args.manifest)
     t0 = time.perf_counter()
     from moue.kb.load.kbase import default_kb_dir

@@ -41,9 +41,10 @@ CATALOGUE: dict[str, tuple[str, str]] = {
     "W105": ("warning", "phoneme has no viseme of its own in an emotion table; neutral is used"),
     "W106": ("warning", "language has no mouth-cue classes in expressions/targets/cues.yaml; its cues come from the lip shapes"),
     "W107": ("warning", "APML communicative function with no mapping in expressions/apml.yaml (no meaning, event or declared no_signal)"),
+    "W108": ("warning", "a source: / rule: / notes: text cites a document, section or KB file that does not exist"),
     "W110": ("warning", "espeak-ng spoke a sound the language's inventory lacks; its symbol map reads it as another phoneme"),
     "IN001": ("error", "input file unreadable or empty, or an output that cannot be written"),
-    "IN002": ("error", "malformed line or value in a timing file"),
+    "IN002": ("error", "malformed line or value in an input file (a timing file, a timeline, a batch manifest)"),
     "IN003": ("error", "unknown phoneme symbol in the input"),
     "IN004": ("error", "overlapping, negative or empty time interval"),
     "IN005": ("error", "text cannot be converted to phonemes (character outside the alphabet)"),
@@ -51,7 +52,8 @@ CATALOGUE: dict[str, tuple[str, str]] = {
     "IN007": ("error", "bad attribute value in an APML tag"),
     "IN008": ("error", "requested tier missing from a TextGrid"),
     "IN009": ("error", "an external program failed or is missing (Festival, espeak-ng, ffmpeg): exit 1"),
-    "IN010": ("error", "bad command-line value (unknown emotion, qualifier, format, ...)"),
+    "IN010": ("error", "bad command-line value or API option (unknown emotion, qualifier, format, output name, ...): exit 2"),
+    "IN011": ("error", "the animation leaves a face's range (a FAP beyond its limit, or not a number): the document's intensities or a KB value"),
 }
 
 

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import importlib
 
-from moue.errors import MoueError, Problem
+from moue.errors import NOWHERE, MoueError, Problem
 
 #: module -> (the extra that installs it, the PyPI package)
 EXTRA = {"PIL": ("video", "Pillow"), "imageio_ffmpeg": ("video", "imageio-ffmpeg"),
@@ -24,5 +24,5 @@ def need(module: str, command: str):
         return importlib.import_module(module)
     except ImportError:
         extra, package = EXTRA[module]
-        raise MoueError(Problem(command, 1, 1, "IN009", f"needs {package}, which is not installed: "
+        raise MoueError(Problem(command, NOWHERE, 0, "IN009", f"needs {package}, which is not installed: "
                                 f"pip install 'moue[{extra}]'")) from None

@@ -1,6 +1,6 @@
 """The MPEG-4 FAP table (ISO/IEC 14496-2 FBA): number, name, unit, direction, feature point.
 
-Source: ../shared/reference/formats.md §4 (Visage FBA overview cross-checked with the visage SDK header,
+Source: docs/sources.md#mpeg4-fba (Visage FBA overview cross-checked with the visage SDK header,
 a Cal3D Mpeg4FAPDesc table and Xface FapFile.cpp). This is the one vocabulary of FAP names in moue (style
 lesson L2): the KB schemas take their FAP enum from here. Values are signed FAPU counts.
 """

@@ -6,6 +6,7 @@ from __future__ import annotations
 import os
 import stat
 
+from moue.errors import NOWHERE
 
 LIMIT_VARIABLES: list[str] = []          # every MOUE_MAX_* variable, as _limit declares it
 
@@ -41,7 +42,7 @@ MAX_GIF_FRAMES = int(_limit("MOUE_MAX_GIF_FRAMES", 3000))        # frames of a G
 def too_many(count: int, limit: int, shown: str, what: str, variable: str, code: str = "IN001"):
     """A located error: `count` things of an input exceed a named limit (checked before the work)."""
     from moue.errors import MoueError, Problem
-    return MoueError(Problem(shown, 1, 1, code, f"{count:,} {what}: more than the {limit:,} moue animates in one "
+    return MoueError(Problem(shown, NOWHERE, 0, code, f"{count:,} {what}: more than the {limit:,} moue animates in one "
                              f"utterance ({variable})"))
 
 
@@ -71,7 +72,7 @@ def read_bounded(path, shown: str, code: str = "IN001", limit: int | None = None
         else:
             data = fh.read(limit + 1)
     if len(data) > limit:
-        raise MoueError(Problem(shown, 1, 1, code, f"larger than {limit / 1e6:g} MB, the {what} limit ({variable})"))
+        raise MoueError(Problem(shown, NOWHERE, 0, code, f"larger than {limit / 1e6:g} MB, the {what} limit ({variable})"))
     return data
 
 
@@ -87,13 +88,13 @@ def check_size(seconds: float, fps: float | None, shown: str, what: str = "anima
     RES1 and RES2)."""
     from moue.errors import MoueError, Problem
     if not seconds <= MAX_SECONDS:
-        raise MoueError(Problem(shown, 1, 1, "IN004", f"the {what} lasts {seconds:,.0f} s, beyond the longest "
+        raise MoueError(Problem(shown, NOWHERE, 0, "IN004", f"the {what} lasts {seconds:,.0f} s, beyond the longest "
                                 f"utterance moue animates ({MAX_SECONDS:g} s; MOUE_MAX_DURATION)"))
     if fps is None:
         return
     frames = int(seconds * fps) + 1
     if frames > MAX_FRAMES:
-        raise MoueError(Problem(shown, 1, 1, "IN004", f"{seconds:,.0f} s at {fps:g} fps are {frames:,} frames, more "
+        raise MoueError(Problem(shown, NOWHERE, 0, "IN004", f"{seconds:,.0f} s at {fps:g} fps are {frames:,} frames, more "
                                 f"than the {MAX_FRAMES:,} of one animation (MOUE_MAX_FRAMES); lower the frame rate"))
 
 
@@ -114,7 +115,7 @@ def check_options(job) -> None:
     from moue.errors import MoueError, Problem
 
     def bad(name: str, text: str):
-        return MoueError(Problem(f"--{name.replace('_', '-')}", 1, 1, "IN010", f"{text}, got {getattr(job, name)!r}"),
+        return MoueError(Problem(f"--{name.replace('_', '-')}", NOWHERE, 0, "IN010", f"{text}, got {getattr(job, name)!r}"),
                          exit_code=2)
     for name, top in (("fps", MAX_FPS), ("dat_fps", MAX_FPS)):
         v = getattr(job, name, None)
@@ -147,5 +148,5 @@ def check_environment() -> None:
     for name in LIMIT_VARIABLES:
         text = os.environ.get(name)
         if text is not None and _valid(text) is None:
-            raise MoueError(Problem(f"${name}", 1, 1, "IN010", f"a limit is a number above 0, got {text!r} "
+            raise MoueError(Problem(f"${name}", NOWHERE, 0, "IN010", f"a limit is a number above 0, got {text!r} "
                                     f"(unset it for the default)"), exit_code=2)

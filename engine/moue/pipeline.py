@@ -11,6 +11,7 @@ from typing import Optional
 
 import numpy as np
 
+from moue.errors import NOWHERE
 from moue.face.compose import compose
 from moue.face.expressions import Instance, instantiate, render_face, tag_spans
 from moue.faptable import FapTable
@@ -78,7 +79,7 @@ def emotion_instance(kb, name: str, intensity: float, utt: Utterance, fps: float
     meaning = next((m for m, ex in lib.expressions.items() if ex.emotion == emotion and m == emotion),
                    next((m for m, ex in lib.expressions.items() if ex.emotion == emotion), None))
     if meaning is None:
-        raise MoueError(Problem("--emotion", 1, 1, "IN010", f"the expression library has no expression of "
+        raise MoueError(Problem("--emotion", NOWHERE, 0, "IN010", f"the expression library has no expression of "
                                 f"'{emotion}' for the face" + did_you_mean(emotion, lib.expressions)
                                 + "; --lip-emotion gives the lips alone"), exit_code=2)
     ex = lib.expressions[meaning]
@@ -141,10 +142,10 @@ def check_range(table: FapTable, fps: float, source: str) -> None:
     fap = faps.BY_NUMBER[table.used[c]]
     unit = "AU" if fap.unit == "AU" else "FAPU"
     if not np.isfinite(rows[c, f]):      # no input makes this: a KB value (a style, a rule) that divides by 0
-        raise MoueError(Problem(source or "moue animate", 1, 1, "IN010", f"FAP {fap.number} {fap.name} is not a "
+        raise MoueError(Problem(source or "moue animate", NOWHERE, 0, "IN011", f"FAP {fap.number} {fap.name} is not a "
                                 f"number at frame {f} ({f / fps:.2f} s): a KB value made it undefined; `moue "
                                 f"explain ... --at {f / fps:.2f} --fap {fap.name}` names the rule or style line"))
-    raise MoueError(Problem(source or "moue animate", 1, 1, "IN010", f"FAP {fap.number} {fap.name} reaches "
+    raise MoueError(Problem(source or "moue animate", NOWHERE, 0, "IN011", f"FAP {fap.number} {fap.name} reaches "
                             f"{rows[c, f]:.0f} {unit} at frame {f} ({f / fps:.2f} s), beyond the "
                             f"+-{faps.limit_of(fap.number)} {unit} of a face: check the intensity attributes and "
                             "the gains of expressions/face.yaml"))

@@ -124,7 +124,7 @@ class Utterance:
 
     def padded(self, seconds: float) -> "Utterance":
         """The utterance lasting at least `seconds` (the final pause grows, or one is added), so that the
-        animation covers its audio: Festival's WAV runs 20-26 ms past the last segment (formats.md §1.6)."""
+        animation covers its audio: Festival's WAV runs 20-26 ms past the last segment (docs/sources.md#festival)."""
         if not self.phones or seconds <= self.duration + 1e-9:
             return self
         phones = list(self.phones)

@@ -6,7 +6,7 @@
 # Retune a gain here, then `moue validate`; `moue explain DOC --at T --control NAME` shows the terms.
 provenance:
   kind: proposed
-  source: "correspondences: formats.md §7 (ARKit / FAP table); directions: MPEG-4 FAP directions (formats.md §4)"
+  source: "correspondences: docs/sources.md#avatar-formats (ARKit / FAP table); directions: MPEG-4 FAP directions (docs/sources.md#mpeg4-fba)"
   rule: "gains put 1.0 near the extreme of the measured Italian targets (Greta LipData.xml through face.yaml): JAW 25 mm, opening compression 4 mm, protrusion 2 mm, corner FAPs 150 FAPU; eyelid 512 IRISD units = a closed eye (geometry of moue.player); eye and head angles 0.3 rad"
   notes: "Proposed normalisations, to be calibrated on a rig; the directions follow the standard."
 controls:

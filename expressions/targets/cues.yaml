@@ -1,13 +1,13 @@
 # yaml-language-server: $schema=../../schemas/targets-cues.schema.json
 # Visemes and mouth cues (docs/avatars.md). Per language, which phonemes show which Oculus viseme (the
-# MPEG-4 viseme set, formats.md §4 FAP 1); the other targets' names follow from the viseme; Rhubarb's
+# MPEG-4 viseme set, docs/sources.md#mpeg4-fba FAP 1); the other targets' names follow from the viseme; Rhubarb's
 # open vowel shapes are chosen by the lip opening the lip model computed (ULH + LLH at the phone's
 # widest frame). A new language adds its entry under `languages` (without one, its cues come from the
 # lip shapes, `from_shapes`).
 provenance:
   kind: published
-  source: "viseme classes: MPEG-4 FAP 1 / Oculus visemes (formats.md §4, §7); Rhubarb shapes and their Preston Blair names, Polly viseme letters, TalkingHead strings: formats.md §7"
-  rule: "phoneme -> viseme by place and manner of articulation (phonetics.md, the manifests' IPA); opening thresholds proposed: 9 mm wide open (Rhubarb D), 4 mm open (C), below: slightly open (B)"
+  source: "viseme classes: MPEG-4 FAP 1 / Oculus visemes (docs/sources.md#mpeg4-fba, docs/sources.md#avatar-formats); Rhubarb shapes and their Preston Blair names, Polly viseme letters, TalkingHead strings: docs/sources.md#avatar-formats"
+  rule: "phoneme -> viseme by place and manner of articulation (docs/sources.md, the manifests' IPA); opening thresholds proposed: 9 mm wide open (Rhubarb D), 4 mm open (C), below: slightly open (B)"
 pause: sil                          # the viseme of pauses and gaps
 min_hold: 0.08                      # s: 2 frames at 25 fps (Rhubarb #147; HeadAudio #3 found ~0.12 s natural)
 # Kept however short: closures and the lip-under-teeth must be seen, and so must every vowel (issue 31:

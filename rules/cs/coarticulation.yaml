@@ -4,7 +4,7 @@
 # function whose slope is the degree of influence of the dominant vowel on that parameter.
 provenance:
   kind: derived
-  source: "paper §8 (hierarchy u > o > i > e > a; vowels act on the parameters that characterise them); slopes from Greta LipModel.java (phonetics.md §2.1); which vowel characterises which parameter from the dominance orders of Greta CalculationCoarticulation.java (phonetics.md §2.2)"
+  source: "paper §8 (hierarchy u > o > i > e > a; vowels act on the parameters that characterise them); slopes from Greta LipModel.java (docs/sources.md#greta-logistic); which vowel characterises which parameter from the dominance orders of Greta CalculationCoarticulation.java (docs/sources.md#greta-coarticulation-rules)"
   rule: "a long vowel ranks with its short one (same quality; the paper's order is by vowel quality); both_characterise indexed by distance in the hierarchy: same level linear, adjacent mild, further strong"
 hierarchy:
   - [u, "u:"]
@@ -17,7 +17,7 @@ slopes:
   mild: 3.5
   weak: 2.5
 characterises:
-  u: [LW, UP, LP, CR]     # rounding and protrusion (phonetics.md §2.2: rounding u,o > a,e,i)
+  u: [LW, UP, LP, CR]     # rounding and protrusion (docs/sources.md#greta-coarticulation-rules: rounding u,o > a,e,i)
   "u:": [LW, UP, LP, CR]
   o: [LW, UP, LP, CR]
   "o:": [LW, UP, LP, CR]

@@ -4,12 +4,12 @@
 # s~ = š), "#" is silence and "_" the short glottal stroke Festival puts between some vowels. Stress
 # is fixed on the first syllable and weak, and Czech keeps its vowel qualities in unstressed
 # syllables; length, not stress, tells vowels apart, so phones carry no stress mark. No measured
-# Czech lip targets are available here (phonetics.md §8): the viseme tables are built from the
+# Czech lip targets are available here (docs/sources.md#gaps): the viseme tables are built from the
 # measured Italian ones by visemes-from-it.yaml.
 provenance:
   kind: published
   source: "festival-czech 0.3 czech.scm (Brailcom, GPL-2+): the defPhoneSet czech inventory and its features (vc, vlng, cvox, partner); IPA values and examples: standard Czech phonology (Palková, Fonetika a fonologie češtiny, 1994)"
-  rule: "classes: bilabial and labiodental by place; protruded = the postalveolar affricates and fricatives, as for Italian tS dZ S Z (phonetics.md §1.6: inherently protruded)"
+  rule: "classes: bilabial and labiodental by place; protruded = the postalveolar affricates and fricatives, as for Italian tS dZ S Z (docs/sources.md#greta-lipdata: inherently protruded)"
 id: "cs"
 name: Czech
 version: "0.1.0"
@@ -62,7 +62,7 @@ phonemes:
 classes:
   bilabial: [p, b, m]                      # closure: ULH + LLH <= 0 (paper §8 lip compression)
   labiodental: [f, v]                      # lower lip under the upper teeth
-  protruded: ["c~", "dz~", "s~", "z~"]     # postalveolars: inherently rounded/protruded (phonetics.md §1.6)
+  protruded: ["c~", "dz~", "s~", "z~"]     # postalveolars: inherently rounded/protruded (docs/sources.md#greta-lipdata)
 files:
   viseme_map: visemes-from-it.yaml             # moue kb map-visemes --lang cs
   coarticulation: coarticulation.yaml

@@ -1,15 +1,15 @@
 # yaml-language-server: $schema=../../schemas/viseme-map.schema.json
-# Czech: no measured Czech lip targets are available (phonetics.md §8), so the table is built from the
+# Czech: no measured Czech lip targets are available (docs/sources.md#gaps), so the table is built from the
 # measured Italian one. Czech vowels keep their quality in unstressed syllables and differ by length:
 # a long vowel takes the Italian stressed vowel (longer and fully articulated: LO about 1.6 times the
-# unstressed one, phonetics.md §1.5), a short one the Italian unstressed vowel of the same quality
+# unstressed one, docs/sources.md#greta-lipdata), a short one the Italian unstressed vowel of the same quality
 # (similar durations: Czech short 77-99 ms, Italian unstressed 60-67 ms, stressed 65-102 ms;
-# speech.yaml, phonetics.md §4.2). Consonants take the Italian consonant of the same place and manner;
+# speech.yaml, docs/sources.md#festival-italian-durations). Consonants take the Italian consonant of the same place and manner;
 # the palatal, velar and glottal ones take the lingual class whose lips come from the vowel
-# (phonetics.md §1.6: n=r=k=g, lingual consonants take LW and protrusion from the vowel).
+# (docs/sources.md#greta-lipdata: n=r=k=g, lingual consonants take LW and protrusion from the vowel).
 provenance:
   kind: derived
-  source: "the measured Italian table (Greta LipData.xml, visemes/it/neutral.yaml); phonetics.md §1.5, §1.6, §4.2"
+  source: "the measured Italian table (Greta LipData.xml, visemes/it/neutral.yaml); docs/sources.md#greta-lipdata, docs/sources.md#greta-lipdata, docs/sources.md#festival-italian-durations"
   rule: "Czech long vowel = Italian stressed vowel of the same quality, short = Italian unstressed; consonants by place and manner; contexts likewise"
 source_language: "it"
 vowels:

@@ -2,11 +2,11 @@
 # English, as Festival's English voice speaks it (voice_kal_diphone, phone set `radio`: ARPAbet-like,
 # lower case, `pau` = silence). Phones carry no stress: it comes from the syllable (Festival's
 # `R:SylStructure.parent.stress`). No measured English lip targets exist in a form we can use
-# (phonetics.md §8 gap 5), so the viseme tables are built from the measured Italian ones by the mapping
-# of visemes-from-it.yaml (Greta's own path for non-Italian voices, phonetics.md §7.2).
+# (docs/sources.md#gaps gap 5), so the viseme tables are built from the measured Italian ones by the mapping
+# of visemes-from-it.yaml (Greta's own path for non-Italian voices, docs/sources.md#greta-new-language).
 provenance:
   kind: published
-  source: "Festival radio_phones.scm (phone set, features vc/vrnd/cplace); classes after Fisher 1968 and the MPEG-4 visemes (phonetics.md §7.1)"
+  source: "Festival radio_phones.scm (phone set, features vc/vrnd/cplace); classes after Fisher 1968 and the MPEG-4 visemes (docs/sources.md#viseme-classes)"
 id: "en"
 name: English
 version: "0.1.0"
@@ -66,7 +66,7 @@ phonemes:
 classes:
   bilabial: [p, b, m, em]            # MPEG-4 viseme 1 (PP), Fisher's /p b m/
   labiodental: [f, v]                # viseme 2 (FF)
-  protruded: [sh, zh, ch, jh, w, r]  # /ʃ ʒ tʃ dʒ/ protruded (viseme 6), /w/, and /ɹ/'s own rounding (phonetics.md §7.3)
+  protruded: [sh, zh, ch, jh, w, r]  # /ʃ ʒ tʃ dʒ/ protruded (viseme 6), /w/, and /ɹ/'s own rounding (docs/sources.md#english-lips)
 files:
   coarticulation: coarticulation.yaml
   consonant_groups: consonant-groups.yaml

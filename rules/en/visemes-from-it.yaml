@@ -1,12 +1,12 @@
 # yaml-language-server: $schema=../../schemas/viseme-map.schema.json
 # The English neutral viseme table, built from the measured Italian one (`moue kb map-visemes --lang en`).
-# Mapping: Greta's MaryTTSConstants English -> Italian lip targets (phonetics.md §7.2); adjustments:
-# the suggested English targets of phonetics.md §7.3 [proposed defaults there], and for /ɹ/ and /j/ the
+# Mapping: Greta's MaryTTSConstants English -> Italian lip targets (docs/sources.md#greta-new-language); adjustments:
+# the suggested English targets of docs/sources.md#english-lips [proposed defaults there], and for /ɹ/ and /j/ the
 # corrections of Greta's known weaknesses that §7.2 names. Diphthongs are two targets: the second
 # vowel's apex is the offset-side value.
 provenance:
   kind: derived
-  source: "phonetics.md §7.2 (Greta MaryTTSConstants.java mapping) and §7.3 (suggested English targets)"
+  source: "docs/sources.md#greta-new-language (Greta MaryTTSConstants.java mapping) and docs/sources.md#english-lips (suggested English targets)"
   rule: "table value = Italian source value x scale + add; contexts mapped as listed"
 source_language: "it"
 vowels:
@@ -46,7 +46,7 @@ consonants:
   n: {source: n}
   l: {source: l}
   r: {source: r, add: {LW: -1.0, UP: 0.8, LP: 0.5},
-      note: "English /ɹ/ has its own lip rounding and protrusion (phonetics.md §7.3; §7.2 names its loss as a weakness of the Greta mapping)"}
+      note: "English /ɹ/ has its own lip rounding and protrusion (docs/sources.md#english-lips; §7.2 names its loss as a weakness of the Greta mapping)"}
   w: {source: w}
   y: {source: d, add: {LW: 0.5}, note: "/j/ is spread, not rounded (§7.2: Greta's j -> y wrongly adds rounding); lingual, so the d class"}
 contexts:

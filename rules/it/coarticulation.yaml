@@ -4,8 +4,8 @@
 # function whose slope is the degree of influence of the dominant vowel on that parameter.
 provenance:
   kind: derived
-  source: "paper §8 (hierarchy u > o > i > e > a; vowels act on the parameters that characterise them); slopes from Greta LipModel.java (phonetics.md §2.1); which vowel characterises which parameter from the dominance orders of Greta CalculationCoarticulation.java (phonetics.md §2.2)"
-  rule: "E and O rank with e and o (LipData does not distinguish them, phonetics.md §1.5); both_characterise indexed by distance in the hierarchy: same level linear, adjacent mild, further strong"
+  source: "paper §8 (hierarchy u > o > i > e > a; vowels act on the parameters that characterise them); slopes from Greta LipModel.java (docs/sources.md#greta-logistic); which vowel characterises which parameter from the dominance orders of Greta CalculationCoarticulation.java (docs/sources.md#greta-coarticulation-rules)"
+  rule: "E and O rank with e and o (LipData does not distinguish them, docs/sources.md#greta-lipdata); both_characterise indexed by distance in the hierarchy: same level linear, adjacent mild, further strong"
 hierarchy:
   - [u]
   - [o, O]
@@ -17,7 +17,7 @@ slopes:
   mild: 3.5
   weak: 2.5
 characterises:
-  u: [LW, UP, LP, CR]     # rounding and protrusion (phonetics.md §2.2: rounding u,o > a,e,i)
+  u: [LW, UP, LP, CR]     # rounding and protrusion (docs/sources.md#greta-coarticulation-rules: rounding u,o > a,e,i)
   o: [LW, UP, LP, CR]
   O: [LW, UP, LP, CR]
   i: [LW]                 # spreading (width: e,i,o,u > a)

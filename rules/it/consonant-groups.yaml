@@ -6,34 +6,34 @@
 # C2's context, blended by the logistic function of the group's degree (like eq. 1).
 provenance:
   kind: derived
-  source: "paper §8 (bilabials act on ULH, LLH); the other groups and degrees from Greta CalculationCoarticulation.java vowel rules (phonetics.md §2.2)"
+  source: "paper §8 (bilabials act on ULH, LLH); the other groups and degrees from Greta CalculationCoarticulation.java vowel rules (docs/sources.md#greta-coarticulation-rules)"
 groups:
   - id: it.cg.bilabial
     consonants: {class: bilabial}
     parameters: [ULH, LLH, JAW]
     degree: mild
-    source: "paper §8; phonetics.md §2.2 (ULO/LLO/JAW mild next to a bilabial)"
-  # Greta's vowel rules (phonetics.md §2.2) give labiodentals two degrees: opening mild, protrusion and
+    source: "paper §8; docs/sources.md#greta-coarticulation-rules (ULO/LLO/JAW mild next to a bilabial)"
+  # Greta's vowel rules (docs/sources.md#greta-coarticulation-rules) give labiodentals two degrees: opening mild, protrusion and
   # corners strong; one group per degree (issue 18: the single mild group followed only the first)
   - id: it.cg.labiodental
     consonants: {class: labiodental}
     parameters: [ULH, LLH, JAW]
     degree: mild
     comment: "f v: the lower lip is drawn in under the teeth (LP about -2.3 mm)"
-    source: "phonetics.md §2.2 (Greta CalculationCoarticulation.java: ULO/LLO/JAW mild next to a labiodental)"
+    source: "docs/sources.md#greta-coarticulation-rules (Greta CalculationCoarticulation.java: ULO/LLO/JAW mild next to a labiodental)"
   - id: it.cg.labiodental_lips
     consonants: {class: labiodental}
     parameters: [UP, LP, CR]
     degree: strong
-    source: "phonetics.md §2.2 (Greta CalculationCoarticulation.java: ULP/LLP and CR strong next to a labiodental)"
+    source: "docs/sources.md#greta-coarticulation-rules (Greta CalculationCoarticulation.java: ULP/LLP and CR strong next to a labiodental)"
   # and the protruded consonants: opening mild, width, protrusion and corners strong
   - id: it.cg.protruded
     consonants: {class: protruded}
     parameters: [ULH, LLH, JAW]
     degree: mild
-    source: "phonetics.md §2.2 (Greta CalculationCoarticulation.java: ULO/LLO/JAW mild next to tS SS q w)"
+    source: "docs/sources.md#greta-coarticulation-rules (Greta CalculationCoarticulation.java: ULO/LLO/JAW mild next to tS SS q w)"
   - id: it.cg.protruded_lips
     consonants: {class: protruded}
     parameters: [LW, UP, LP, CR]
     degree: strong
-    source: "phonetics.md §2.2 (Greta CalculationCoarticulation.java: LW, ULP/LLP and CR strong next to tS SS q w)"
+    source: "docs/sources.md#greta-coarticulation-rules (Greta CalculationCoarticulation.java: LW, ULP/LLP and CR strong next to tS SS q w)"

@@ -4,30 +4,30 @@
 # closing occurs the FAPs on the external boundary of the lips must be further lowered down."
 provenance:
   kind: published
-  source: "Greta lipToFap gains (Viseme.java, LipModel.java; phonetics.md §2.4), ported by FAP number"
+  source: "Greta lipToFap gains (Viseme.java, LipModel.java; docs/sources.md#greta-correlation), ported by FAP number"
 rules:
   - id: it.corr.bilabial_closure
     when: {class: bilabial}
     max: {ULH: 0.0, LLH: 0.0}
-    comment: "A bilabial always closes: coarticulation may never open it (hard constraint, formats.md §11)."
-    source: "paper §8; formats.md §11"
+    comment: "A bilabial always closes: coarticulation may never open it (hard constraint, docs/sources.md#sampling-constraints)."
+    source: "paper §8; docs/sources.md#sampling-constraints"
   - id: it.corr.bilabial_compression
     when: {class: bilabial}
     fap_gain: {51: 3.0, 55: 3.0, 56: 3.0}
     comment: "Lip compression: the outer upper-lip FAPs are lowered further (Greta G2 x3)."
-    source: "paper §8; phonetics.md §2.4"
+    source: "paper §8; docs/sources.md#greta-correlation"
   - id: it.corr.spreading_thins_lips
     when: {not: {class: bilabial}, params: {LW: {gt: 0.0}}}
     fap_gain: {4: 0.9, 8: 0.9, 9: 0.9, 51: 0.7, 55: 0.7, 56: 0.7, 5: 0.9, 10: 0.9, 11: 0.9, 52: 0.6, 57: 0.6, 58: 0.6}
     comment: "Lip stretching: when the width increases the lips get thinner."
-    source: "paper §7.1, §8; phonetics.md §2.4 (G1-G4 x0.9/0.7/0.9/0.6)"
+    source: "paper §7.1, §8; docs/sources.md#greta-correlation (G1-G4 x0.9/0.7/0.9/0.6)"
   - id: it.corr.rounding_thickens_lips
     when: {not: {class: bilabial}, params: {LW: {lt: 0.0}}}
     fap_gain: {51: 1.1, 55: 1.1, 56: 1.1, 52: 1.1, 57: 1.1, 58: 1.1}
     comment: "Rounded lips thicken (outer contours x1.1)."
-    source: "phonetics.md §2.4"
+    source: "docs/sources.md#greta-correlation"
   - id: it.corr.bilabial_spill_over
     when: [{not: {class: bilabial}, prev: {class: bilabial}}, {not: {class: bilabial}, next: {class: bilabial}}]
     fap_gain: {51: 0.8, 55: 0.8, 56: 0.8, 52: 0.8, 57: 0.8, 58: 0.8}
     comment: "Pressure spill-over next to a bilabial."
-    source: "phonetics.md §2.4"
+    source: "docs/sources.md#greta-correlation"

@@ -4,7 +4,7 @@
 # "1" (a1), geminates are two identical segments, "#" is silence.
 provenance:
   kind: published
-  source: "Festival festlex-ifd italian_phoneset.scm (IFD-CNR Padova), ../shared/reference/formats.md §1.5; classes from phonetics.md §1.6, §2.2, §3.1"
+  source: "Festival festlex-ifd italian_phoneset.scm (IFD-CNR Padova), docs/sources.md#festival; classes from docs/sources.md#greta-lipdata, docs/sources.md#greta-coarticulation-rules, docs/sources.md#italian-sampa"
 id: "it"
 name: Italian
 version: "0.1.0"
@@ -51,7 +51,7 @@ phonemes:
 classes:
   bilabial: [p, b, m]                      # closure: ULH + LLH <= 0 (paper §8 lip compression)
   labiodental: [f, v, nf]                  # lower lip under the upper teeth
-  protruded: [tS, dZ, S, Z, w]             # inherently rounded/protruded (phonetics.md §1.6)
+  protruded: [tS, dZ, S, Z, w]             # inherently rounded/protruded (docs/sources.md#greta-lipdata)
 files:
   coarticulation: coarticulation.yaml
   consonant_groups: consonant-groups.yaml
@@ -76,8 +76,8 @@ speech_rate:
   normal: 14.1
   source: "derived: python bench/normal_rate.py: Festival lp_diphone on 63 Italian sentences (the paper's §5 example, aba, mamma, 60 sentences of held-out words), 2557 phones in 181.2 s of speech, pauses left out as the lip model measures an utterance's rate = 14.11 phones/s (the earlier 12.3 counted the pauses: Festival's normal speech read as 1.15x fast)"
 # Festival phones that the Greta data has no entry for, and the measured phoneme whose targets stand
-# in for them (derived here; phonetics.md §1.6 shows LipData stores consonants by viseme class:
-# n=r=k=g, d=s=z, f=v). Greta's own English mapping uses dZ->tS and N->g (phonetics.md §7.2).
+# in for them (derived here; docs/sources.md#greta-lipdata shows LipData stores consonants by viseme class:
+# n=r=k=g, d=s=z, f=v). Greta's own English mapping uses dZ->tS and N->g (docs/sources.md#greta-new-language).
 viseme_fallbacks:
   ts: t          # same place of articulation, stop onset
   dz: d
@@ -87,7 +87,7 @@ viseme_fallbacks:
   L: l
   ng: g          # velar nasal: the n=k=g class
   nf: f          # labiodental nasal: lower lip under the teeth, as f
-  j: d           # lingual glide: LW and protrusion from the vowel (phonetics.md §1.6)
+  j: d           # lingual glide: LW and protrusion from the vowel (docs/sources.md#greta-lipdata)
   E: e           # LipData has E1 but no unstressed E (E occurs only stressed)
   O: o
 espeak:                         # --speech espeak: espeak-ng (GPL-3, Debian espeak-ng), its IPA through symbols.yaml's ipa

@@ -19,10 +19,10 @@ primary_stress: "ˈ"
 ignore: ["ˌ", "ː", "͡"]      # secondary stress, length, tie bar (t͡ʃ is read as tʃ)
 secondary_stress: "ˌ"
 # IFD/Festival SAMPA writes a geminate as two identical segments, and the consonants that are long
-# between vowels (gn, gli, sc, z) as two segments there (phonetics.md §3.1, §3.2). Wiktionary's IPA
+# between vowels (gn, gli, sc, z) as two segments there (docs/sources.md#italian-sampa, docs/sources.md#italian-g2p). Wiktionary's IPA
 # writes a geminate affricate as stop + affricate and the inherently long ones as one segment.
 rewrites:
-  - {id: geminate-tS, phones: [t, tS], becomes: [tS, tS], source: "phonetics.md §3.1: geminates are doubled symbols"}
+  - {id: geminate-tS, phones: [t, tS], becomes: [tS, tS], source: "docs/sources.md#italian-sampa: geminates are doubled symbols"}
   - {id: geminate-dZ, phones: [d, dZ], becomes: [dZ, dZ]}
   - {id: geminate-ts, phones: [t, ts], becomes: [ts, ts]}
   - {id: geminate-dz, phones: [d, dz], becomes: [dz, dz]}
@@ -48,24 +48,24 @@ rewrites:
   - {id: initial-vio, phones: [v, j], before: ["#"], after: [o, O], becomes: [v, i],
      source: "initial vio- is a hiatus (speech.yaml it.g2p.vio_hiatus; Festival 12 of 14 gruut entries written v j o)"}
   - {id: initial-S, phones: [S, S], before: ["#"], becomes: [S],
-     source: "phonetics.md §3.2: sc is long between vowels only; gruut writes 42 initial sc as ʃ ʃ (scelta, scena)"}
+     source: "docs/sources.md#italian-g2p: sc is long between vowels only; gruut writes 42 initial sc as ʃ ʃ (scelta, scena)"}
   - {id: long-ts, phones: [ts], before: [vowel], after: [vowel, j, w], becomes: [ts, ts],
-     source: "phonetics.md §3.2: z always long between vowels"}
+     source: "docs/sources.md#italian-g2p: z always long between vowels"}
   - {id: long-dz, phones: [dz], before: [vowel], after: [vowel, j, w], becomes: [dz, dz]}
   - {id: long-S, phones: [S], before: [vowel], after: [vowel, j, w], becomes: [S, S],
-     source: "phonetics.md §3.2: sc before e, i = S S between vowels"}
+     source: "docs/sources.md#italian-g2p: sc before e, i = S S between vowels"}
   - {id: long-J, phones: [J], before: [vowel], after: [vowel, j, w], becomes: [J, J],
-     source: "phonetics.md §3.2: gn long between vowels"}
+     source: "docs/sources.md#italian-g2p: gn long between vowels"}
   - {id: long-L, phones: [L], before: [vowel], after: [vowel, j, w], becomes: [L, L],
-     source: "phonetics.md §3.2: gli = L L between vowels"}
-# phonetics.md §3.3: E and O occur only in stressed syllables; an open vowel the source writes in an
+     source: "docs/sources.md#italian-g2p: gli = L L between vowels"}
+# docs/sources.md#italian-stress: E and O occur only in stressed syllables; an open vowel the source writes in an
 # unstressed syllable (compounds: bEnvenuto) is the close one in this phone set, and in an entry the
 # source left without a stress mark (nor a secondary one, nor a written accent) the one open vowel,
 # if there is exactly one, is the stressed one (prova: p r ɔ v a -> p r O1 v a; stomaco).
 unstressed: {E: e, O: o}
-# phonetics.md §3.3: a written accent marks final stress; an unwritten one is a source error.
+# docs/sources.md#italian-stress: a written accent marks final stress; an unwritten one is a source error.
 final_stress_needs: "àèéìíòóùú"
-# What spelling does not show (phonetics.md §3.2-3.3): the lexicon may choose inside these groups.
+# What spelling does not show (docs/sources.md#italian-g2p): the lexicon may choose inside these groups.
 lexical:
   - [e, E]
   - [o, O]
@@ -73,12 +73,12 @@ lexical:
   - [ts, dz]
   - [i, j]
   - [u, w]
-# Allophones the rules place from the context (phonetics.md §3.2: n before k g = ng, before f v = nf);
+# Allophones the rules place from the context (docs/sources.md#italian-g2p: n before k g = ng, before f v = nf);
 # the source's choice is ignored.
 allophones:
   - [n, ng, nf]
 # The suffixes -zione, -sione (nouns of action, Latin -tio, -sio) are always said -zióne, -sióne: the i a
-# glide, the o close and stressed (standard Italian; phonetics.md §3.2 azione a ts ts j o1 n e). gruut
+# glide, the o close and stressed (standard Italian; docs/sources.md#italian-g2p azione a ts ts j o1 n e). gruut
 # has some of them otherwise (lezione l e ts ts i1 o n e, costruzione k o s t r u1 ts ts j o n e):
 # source errors, left to the rules.
 # So is the infinitive -are (gruut has 7 of its 3,093 -are entries otherwise: lanciare l a n tS i1 a r e,
@@ -89,7 +89,7 @@ allophones:
 regular_endings: {zione: j o1 n e, zioni: j o1 n i, sione: j o1 n e, sioni: j o1 n i, are: a1 r e,
                   ante: a1 n t e, anti: a1 n t i, ando: a1 n d o,
                   ativo: a t i1 v o, ativa: a t i1 v a, ativi: a t i1 v i, ative: a t i1 v e}
-# The adjective suffix -óso has a voiceless s in the standard (famóso [s], DOP; phonetics.md §3.2: the
+# The adjective suffix -óso has a voiceless s in the standard (famóso [s], DOP; docs/sources.md#italian-g2p: the
 # voiced one between vowels is the northern norm); gruut writes it either way. Festival says s in 47
 # of 60 -oso/-osa/-osi/-ose words of a random lexicon.tsv sample outside the measured lists. Only after
 # a close stressed o: rosa, prosa (O1 z a) are other words.
@@ -109,5 +109,5 @@ ending_rewrites:
 # in 201 of its 203 entries, close in giacenza and valenza.
   - {id: enza, ending: enza, phones: e1 n ts a, becomes: E1 n ts a, source: "standard Italian -ènza; gruut 201 of 203"}
   - {id: enze, ending: enze, phones: e1 n ts e, becomes: E1 n ts e}
-# phonetics.md §3.2: ci/gi + a o u, i not stressed -> silent; a stressed i is heard (farmacia, energia).
+# docs/sources.md#italian-g2p: ci/gi + a o u, i not stressed -> silent; a stressed i is heard (farmacia, energia).
 hidden_stressed: [i]

@@ -5,7 +5,7 @@
 # Italian SAMPA (a1 = stressed a, # = pause), so it is interchangeable with `--speech festival`.
 provenance:
   kind: published
-  source: "G2P: standard orthography and Festival festlex-ifd italian_lts.scm (GRAF.IT rules 19.90-21.73), as tabled in phonetics.md §3.2-3.3; durations: festlex-ifd ifd_diph_ds_dur.scm means (the model of voice_lp_diphone), phonetics.md §4.2; pauses as observed from Festival (formats.md §1.5)"
+  source: "G2P: standard orthography and Festival festlex-ifd italian_lts.scm (GRAF.IT rules 19.90-21.73), as tabled in docs/sources.md#italian-g2p; durations: festlex-ifd ifd_diph_ds_dur.scm means (the model of voice_lp_diphone), docs/sources.md#festival-italian-durations; pauses as observed from Festival (docs/sources.md#festival)"
   rule: "E/O tendencies and the lexicon read off Festival's Italian output on tests/data/it_words.txt (bench/speech_agreement.py --lexicon); antepenultimate stress comes from the lexicon"
   notes: "spellings, suffixes, prefixes, inflection alternations and the verb-ending stress and quality rules are standard Italian pronunciation and morphology (DOP's marking, Serianni's Grammatica italiana), written here by hand from that standard and not checked against DOP itself (not reachable from here); where a rule also cites Festival counts, they were measured on random lexicon.tsv words outside the measured lists (bench/speech_agreement.py)"
 alphabet: "abcdefghijklmnopqrstuvwxyzàèéìíîòóùú'"
@@ -25,9 +25,9 @@ letter_classes:
   O_CLOSE: [o, ó]
   E_CLOSE: [e, é]
 # An unaccented i/u becomes a glide when a vowel follows it (left to right, before stress is counted):
-# piano p j a1 n o, uomo w O1 m o (phonetics.md §3.2; italian_lts 21.70-21.73). Not when the two are
+# piano p j a1 n o, uomo w O1 m o (docs/sources.md#italian-g2p; italian_lts 21.70-21.73). Not when the two are
 # the word's only vowels and end it: due d u1 e, cui k u1 i, mio, via (a final stressed vowel is written
-# with its accent, phonetics.md §3.3: più, già, può are the monosyllables with a diphthong).
+# with its accent, docs/sources.md#italian-stress: più, già, può are the monosyllables with a diphthong).
 glides: {i: j, u: w}
 final_hiatus: true
 rules:
@@ -43,8 +43,8 @@ rules:
   - {id: it.g2p.u_acc, in: "ù", out: u, stressed: true}
   - {id: it.g2p.u_acute, in: "ú", out: u, stressed: true}
   # sc, c, g before front vowels; ci/gi + back vowel (the i is silent)
-  - {id: it.g2p.sch, in: sch, out: s k, after: [FRONT], source: "phonetics.md §3.2 (schema)"}
-  - {id: it.g2p.sci_v_vv, in: sci, out: S S, before: [V], after: [V], source: "phonetics.md §3.2: sc before e, i = S S between vowels"}
+  - {id: it.g2p.sch, in: sch, out: s k, after: [FRONT], source: "docs/sources.md#italian-g2p (schema)"}
+  - {id: it.g2p.sci_v_vv, in: sci, out: S S, before: [V], after: [V], source: "docs/sources.md#italian-g2p: sc before e, i = S S between vowels"}
   - {id: it.g2p.sci_v, in: sci, out: S, after: [V], source: "italian_lts 20.40"}
   - {id: it.g2p.sc_front_vv, in: sc, out: S S, before: [V], after: [FRONT], source: "pesce p e1 S S e (Festival)"}
   - {id: it.g2p.sc_front, in: sc, out: S, after: [FRONT], source: "italian_lts 20.45"}
@@ -63,7 +63,7 @@ rules:
   - {id: it.g2p.gn_vv, in: gn, out: J J, before: [V], source: "legna l e1 J J a (Festival)"}
   - {id: it.g2p.gn, in: gn, out: J, source: "italian_lts 20.27"}
   - {id: it.g2p.gli_v_vv, in: gli, out: L L, before: [V], after: [V], source: "figlio f i1 L L o (Festival)"}
-  - {id: it.g2p.gl_i_vv, in: gl, out: L L, before: [V], after: [i], source: "phonetics.md §3.2: gli = L L between vowels (figli, degli)"}
+  - {id: it.g2p.gl_i_vv, in: gl, out: L L, before: [V], after: [i], source: "docs/sources.md#italian-g2p: gli = L L between vowels (figli, degli)"}
   - {id: it.g2p.gli_v, in: gli, out: L, after: [V]}
   - {id: it.g2p.gli, in: gl, out: L, after: [i], source: "italian_lts 20.15-20.23 (gli)"}
   - {id: it.g2p.gi_v, in: gi, out: dZ, after: [V]}
@@ -86,14 +86,14 @@ rules:
   - {id: it.g2p.z_init, in: z, out: dz, before: ["#"], after: [V]}
   - {id: it.g2p.z, in: z, out: ts}
   # s voicing before voiced consonants
-  - {id: it.g2p.s_voiced, in: s, out: z, after: [VOICED], source: "phonetics.md §3.2 (sbaglio, smalto)"}
+  - {id: it.g2p.s_voiced, in: s, out: z, after: [VOICED], source: "docs/sources.md#italian-g2p (sbaglio, smalto)"}
   - {id: it.g2p.s_oso, in: s, out: s, before: [O_CLOSE], after: [A_E_I_O, "#"],
      source: "the suffix -óso keeps a voiceless s (famoso, nervoso: standard Italian, DOP; see lexicon-import.yaml ending_rewrites)"}
   - {id: it.g2p.s_ese, in: s, out: s, before: [E_CLOSE], after: [A_E_I_O, "#"],
      source: "the suffix -ése and the participles in -éso keep a voiceless s (genovése, scéso, stéso: standard Italian, DOP; see lexicon-import.yaml ending_rewrites)"}
   - {id: it.g2p.s_prefix_ri, in: s, out: s, before: ["#", r, i], after: [V],
-     source: "the s after the prefix ri- stays voiceless (risultato, risulta, risalire: phonetics.md §3.2)"}
-  - {id: it.g2p.s_vv, in: s, out: z, before: [V], after: [V], source: "V s V -> z, the northern norm that Festival's lexicon mostly follows (phonetics.md §3.2; esame, isola, rosa)"}
+     source: "the s after the prefix ri- stays voiceless (risultato, risulta, risalire: docs/sources.md#italian-g2p)"}
+  - {id: it.g2p.s_vv, in: s, out: z, before: [V], after: [V], source: "V s V -> z, the northern norm that Festival's lexicon mostly follows (docs/sources.md#italian-g2p; esame, isola, rosa)"}
   - {id: it.g2p.s, in: s, out: s}
   # n before velars and labiodentals
   - {id: it.g2p.n_velar_c, in: n, out: ng, after: [c, BACK], source: "italian_lts 20.92-21.00 (banca)"}
@@ -359,7 +359,7 @@ stress:
     - {id: it.q.e_palatal, vowel: e, becomes: e, before: [tS, dZ, J, L],
        source: "e before a long palatal or affricate stays close (legge, legno, freccia, degli: Festival)"}
     - {id: it.q.je, vowel: e, becomes: E, after: [j],
-       source: "the diphthong ie from Latin short e is open /jE/ (piede, ieri, miele, pensiero, -iere, -iera: standard Italian, phonetics.md §3.3 lexical quality; Festival agrees)"}
+       source: "the diphthong ie from Latin short e is open /jE/ (piede, ieri, miele, pensiero, -iere, -iera: standard Italian, docs/sources.md#italian-stress lexical quality; Festival agrees)"}
     # a final syllable closed by consonants (loans and names, stressed by it.s.consonant_final) has an
     # open vowel, except before a single final r (twitter, leader; signor, color): Festival's letter-to-sound
     # rules, measured on all the words of the ranks of it.s.consonant_final, listed or not: e open in 98
@@ -418,7 +418,7 @@ stress:
     - {id: it.q.o_final_closed, vowel: o, becomes: O, last_syllable: true, closed_syllable: true,
        source: "a final syllable closed by consonants has an open o (simon, sport, blog; Festival: 120 of 126 such words)"}
 # Nouns, adjectives and verbs inflect by the final vowel without moving the stress or changing the
-# stem's vowels: a word in no lexicon reads like its listed other form (phonetics.md §3.3: stress and
+# stem's vowels: a word in no lexicon reads like its listed other form (docs/sources.md#italian-stress: stress and
 # e/o quality are lexical). The other number of the same gender is tried first (volte from volta,
 # mesi from mese), then the other gender (stessa from stesso), which may be another word (posto, posta).
 # The present of a verb in -ere stressed on its stem keeps the infinitive's stem vowel (scéndere
@@ -451,7 +451,7 @@ suffixes:
 # a suffix (parlano), truncated (aver), prefixed (stanotte); then the rules read it alone.
 derivations: [inflection, suffixes, apocope, prefixes]
 # Prefixes keep the word after them as it is, its stress, e/E, o/O and s (ri-préso, sta-nòtte,
-# contro-lèggere: standard Italian word formation, Serianni XV; phonetics.md §3.2: the s after a
+# contro-lèggere: standard Italian word formation, Serianni XV; docs/sources.md#italian-g2p: the s after a
 # prefix stays voiceless, risultato).
 prefixes: [ri, re, pre, pro, dis, con, com, sotto, sopra, contro, stra, tra, super, anti, auto, inter, sta]
 prefix_alike: [[s, z], [ts, dz]]
@@ -673,7 +673,7 @@ spellings:
           turchìa, dàvide, màntova, tàranto, ùdine, rìmini, bèrgamo, àncona, ìmola, càlabria, perùgia,
           sàssari, òtranto, pavìa, cèsare, mònica, raffaèle, maròcco, giròlamo, apòllo, viènna, róma, valèria]
 durations:
-  source: "inherent = mean phone durations of festlex-ifd ifd_diph_ds_dur.scm (phonetics.md §4.2); MIN = 0.45 INH (Klatt, phonetics.md §4.1); pauses as Festival inserts them (formats.md §1.5, observed: 0.3 s initial and after a comma, 0.4 s at a full stop and at the end)"
+  source: "inherent = mean phone durations of festlex-ifd ifd_diph_ds_dur.scm (docs/sources.md#festival-italian-durations); MIN = 0.45 INH (Klatt, docs/sources.md#durations); pauses as Festival inserts them (docs/sources.md#festival, observed: 0.3 s initial and after a comma, 0.4 s at a full stop and at the end)"
   inherent: {a: 64, a1: 102, e: 63, e1: 65, E: 63, E1: 83, i: 60, i1: 69, o: 67, o1: 81, O: 67, O1: 101,
              u: 61, u1: 87, j: 53, w: 39, p: 78, t: 80, k: 87, b: 66, d: 69, g: 66, f: 88, s: 81, S: 80,
              v: 55, z: 74, Z: 74, ts: 74, tS: 101, dz: 74, dZ: 92, m: 54, n: 53, J: 46, nf: 48, ng: 72,
@@ -681,7 +681,7 @@ durations:
   minimum_ratio: 0.45
   factors:
     - {id: it.dur.phrase_final_vowel, when: {type: vowel, phrase_final: true}, factor: 1.2,
-       source: "clause-final lengthening (Klatt 140%, phonetics.md §4.1), reduced because the means already include final tokens"}
+       source: "clause-final lengthening (Klatt 140%, docs/sources.md#durations), reduced because the means already include final tokens"}
   pauses: {",": 300, ";": 300, ":": 300, ".": 400, "!": 400, "?": 400}
   initial_pause: 300
   final_pause: 400

@@ -2,7 +2,7 @@
 # Other alphabets -> Festival Italian SAMPA, for timing files from aligners and other tools.
 provenance:
   kind: published
-  source: "phonetics.md §3.1 (Italian SAMPA, IFD convention and standard SAMPA) and §1.4 (Greta LipData names)"
+  source: "docs/sources.md#italian-sampa (Italian SAMPA, IFD convention and standard SAMPA) and docs/sources.md#greta-lipdata (Greta LipData names)"
 alphabets:
   greta:
     description: "Symbols of Greta's LipData.xml / lip model (Phoneme.java)"

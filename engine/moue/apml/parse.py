@@ -1,6 +1,6 @@
 """Safe APML parsing (lxml) and the document's plain text with each tag's character span.
 
-Safety (formats.md §10): the file size is capped before parsing; the parser never resolves entities,
+Safety (docs/sources.md#safe-xml): the file size is capped before parsing; the parser never resolves entities,
 never loads a DTD (the document's DOCTYPE is ignored, so Festival-style documents are accepted) and
 never touches the network; libxml2's limits (no huge_tree) stop deep nesting; any entity declaration
 or entity reference is refused. Validation is moue's own vocabulary (apml/vocabulary.py), located.
@@ -139,7 +139,7 @@ def parse_apml(path: Path | str, data: Optional[bytes] = None) -> ApmlDoc:
             with open(path, "rb") as fh:
                 size = os.fstat(fh.fileno()).st_size
                 if size > MAX_BYTES:
-                    raise MoueError(Problem(shown, 1, 1, "IN006", f"document is {size / 2**20:.0f} MB; moue reads "
+                    raise MoueError(Problem(shown, NOWHERE, 0, "IN006", f"document is {size / 2**20:.0f} MB; moue reads "
                                             f"APML documents up to {MAX_BYTES // 2**20} MB"))
                 data = fh.read(MAX_BYTES + 1)         # never more than the cap, whatever the file grows to
         except FileNotFoundError:
@@ -147,7 +147,7 @@ def parse_apml(path: Path | str, data: Optional[bytes] = None) -> ApmlDoc:
         except OSError as exc:
             raise MoueError(Problem(shown, NOWHERE, 0, "IN001", f"cannot read file: {exc.strerror}")) from None
     if len(data) > MAX_BYTES:
-        raise MoueError(Problem(shown, 1, 1, "IN006", f"document is larger than {MAX_BYTES // 2**20} MB"))
+        raise MoueError(Problem(shown, NOWHERE, 0, "IN006", f"document is larger than {MAX_BYTES // 2**20} MB"))
     parser = etree.XMLParser(resolve_entities=False, no_network=True, load_dtd=False, dtd_validation=False,
                              huge_tree=False, remove_comments=True, remove_pis=True)
     try:

@@ -34,7 +34,7 @@ TAGS: dict[str, dict] = {
     "belief-relation": {"type": _BELIEF, **EXPRESSIVITY},
     "boundary": {"type": ("L", "H", "LL", "HH", "LH", "HL")},
     "pause": {"sec": None},
-    # the Italian IFD dialect's own elements (formats.md §6.2)
+    # the Italian IFD dialect's own elements (docs/sources.md#apml)
     "turn-allocation": {"type": ("taketurn", "giveturn"), **EXPRESSIVITY},
     "topic-comment": {**EXPRESSIVITY},
     "adjectival": {"type": ("small", "subtle", "tiny", "difficult", "big", "long", "large", "great"), **EXPRESSIVITY},

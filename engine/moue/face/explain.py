@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from moue import faps
-from moue.errors import MoueError, Problem, did_you_mean
+from moue.errors import NOWHERE, MoueError, Problem, did_you_mean
 from moue.face.compose import priority_curve, speaking_curve
 from moue.face.expressions import region_rank
 
@@ -21,7 +21,7 @@ def explain_fap(kb, res, at: float, ref: str) -> str:
             parts = [p for p in str(ref).lower().split("_") if len(p) > 2]
             near = [n for n in faps.NAMES if any(p in n for p in parts)][:6]
             hint = f"; FAPs are numbers 3-68 or MPEG-4 names such as {', '.join(near or faps.NAMES[2:8])}"
-        raise MoueError(Problem("--fap", 1, 1, "IN010", f"unknown FAP '{ref}'" + hint))
+        raise MoueError(Problem("--fap", NOWHERE, 0, "IN010", f"unknown FAP '{ref}'" + hint))
     st = res.lips
     f = int(np.clip(round(at * res.fps), 0, res.table.n_frames - 1))
     value = float(res.table.row(fap.number)[f])

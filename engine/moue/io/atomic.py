@@ -29,7 +29,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Iterable, Optional, Union
 
-from moue.errors import MoueError, Problem
+from moue.errors import NOWHERE, MoueError, Problem
 
 Data = Union[str, bytes, Iterable[Union[str, bytes]]]
 STDOUT = "-"
@@ -399,6 +399,6 @@ def refuse_existing(root: Path, paths: Iterable[Path], what: str, advice: str) -
     if existing:
         shown = ", ".join(str(p.relative_to(root)) for p in existing[:3])
         more = f" and {len(existing) - 3} more" if len(existing) > 3 else ""
-        raise MoueError(Problem(str(root), 1, 1, "IN001", f"{len(existing)} file(s) {what}exist already "
+        raise MoueError(Problem(str(root), NOWHERE, 0, "IN001", f"{len(existing)} file(s) {what}exist already "
                                 f"({shown}{more}); nothing written: {advice}, or --force to replace them"),
                         exit_code=2)

@@ -1,4 +1,4 @@
-"""The MPEG-4 FAP text format (Xface FAPFile, formats.md §5): writer and reader.
+"""The MPEG-4 FAP text format (Xface FAPFile, docs/sources.md#fap-file): writer and reader.
 
     2.1 NAME FPS NFRAMES
     <68 mask ints: 1 = FAP present; entry i is FAP i+1>
@@ -17,7 +17,7 @@ from typing import Iterator, Optional
 
 import numpy as np
 
-from moue.errors import MoueError, Problem
+from moue.errors import NOWHERE, MoueError, Problem
 from moue.faptable import FapTable
 from moue.io.fastfmt import int_row_blocks
 
@@ -61,7 +61,7 @@ def read_fap(text: str, path: str = "<fap>") -> FapStream:
         return fast
     lines = [(n, l.split()) for n, l in enumerate(text.splitlines(), 1) if l.strip() and not l.lstrip().startswith("#")]
     if not lines:
-        raise MoueError(Problem(path, 1, 1, "IN001", "empty FAP file"))
+        raise MoueError(Problem(path, NOWHERE, 0, "IN001", "empty FAP file"))
     n0, head = lines[0]
     try:
         name, fps, nframes = head[1], float(head[2]), int(head[3])

@@ -6,6 +6,7 @@ from __future__ import annotations
 import json
 
 from moue import faps
+from moue.errors import NOWHERE
 from moue.io.fastfmt import int_rows
 
 
@@ -108,14 +109,14 @@ def read_timeline(path, text: str):
         try:
             doc = json.loads(text)
         except RecursionError:
-            raise MoueError(Problem(shown, 1, 1, "IN002", "not a moue JSON timeline: nested too deep")) from None
+            raise MoueError(Problem(shown, NOWHERE, 0, "IN002", "not a moue JSON timeline: nested too deep")) from None
         except ValueError as exc:
             raise MoueError(Problem(shown, getattr(exc, "lineno", 1), getattr(exc, "colno", 1), "IN002",
                                     f"not JSON: {getattr(exc, 'msg', exc)}")) from None
         try:
             fps, values, tiers["phones"], tiers["words"] = _json_timeline(doc)
         except (ValueError, KeyError, TypeError, AttributeError, IndexError) as exc:
-            raise MoueError(Problem(shown, 1, 1, "IN002", f"not a moue JSON timeline: {exc}")) from None
+            raise MoueError(Problem(shown, NOWHERE, 0, "IN002", f"not a moue JSON timeline: {exc}")) from None
     else:
         lines = text.splitlines()
         head = lines[0].split(",") if lines else []
@@ -126,7 +127,7 @@ def read_timeline(path, text: str):
         for k, name in enumerate(head[2:], 3):
             fap = faps.resolve(name)
             if fap is None:
-                raise MoueError(Problem(shown, 1, 1, "IN002", f"column {k}: unknown FAP '{name}'"))
+                raise MoueError(Problem(shown, NOWHERE, 0, "IN002", f"column {k}: unknown FAP '{name}'"))
             nums.append(fap.number)
         body = [(n, line) for n, line in enumerate(lines[1:], 2) if line and not line.startswith("-,")]
         values = np.zeros((len(body), 68))
@@ -140,5 +141,5 @@ def read_timeline(path, text: str):
                 raise MoueError(Problem(shown, n, 1, "IN002", f"expected {len(head)} numbers")) from None
         fps = 1.0 / (times[1] - times[0]) if len(times) > 1 and times[1] > times[0] else 25.0
     if not (np.isfinite(fps) and 0 < fps <= 10_000) or not np.isfinite(values).all():
-        raise MoueError(Problem(shown, 1, 1, "IN002", "the frame rate and the values must be finite numbers"))
+        raise MoueError(Problem(shown, NOWHERE, 0, "IN002", "the frame rate and the values must be finite numbers"))
     return fps, values, tiers

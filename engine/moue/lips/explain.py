@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from moue.errors import MoueError, Problem, did_you_mean
+from moue.errors import NOWHERE, MoueError, Problem, did_you_mean
 from moue.kb.model.names import PARAMS
 from moue.lips.state import APEX, OFFSET, ONSET
 
@@ -112,7 +112,7 @@ def _keypoint_chain(kb, st, s: int, slot: int, pi: int) -> list[str]:
 
 def explain(kb, utt, st, at: float, param: str | None) -> str:
     if param is not None and param not in PARAMS:
-        raise MoueError(Problem("--param", 1, 1, "IN010", f"unknown lip parameter '{param}'"
+        raise MoueError(Problem("--param", NOWHERE, 0, "IN010", f"unknown lip parameter '{param}'"
                                 + did_you_mean(param, PARAMS) + f"; available: {', '.join(PARAMS)}"))
     f = int(np.clip(round(at * st.fps), 0, len(st.frames) - 1))
     t = st.frames[f]

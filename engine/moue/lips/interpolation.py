@@ -1,11 +1,11 @@
 """Pass `interpolation` (paper §8): Hermite interpolation through the key points, sampled at the fps.
 
 Tangents `monotone` (Fritsch-Carlson, as PCHIP: no overshoot, so every value stays between its
-neighbouring key points) or `zero` (Greta's TCB spline with tension 1, phonetics.md §2.3). The curves
+neighbouring key points) or `zero` (Greta's TCB spline with tension 1, docs/sources.md#greta-keypoints). The curves
 start and end at the rest position (paper §9: "the generated curves always start at the neutral
 position"). Frames: n = ceil(duration * fps) + 1, frame i at i / fps.
 
-Sampling must never lose a constraint (formats.md §11): for every segment of a `closures` class that
+Sampling must never lose a constraint (docs/sources.md#sampling-constraints): for every segment of a `closures` class that
 contains at least one frame, if no frame shows closed lips (ULH + LLH <= 0), the frame nearest the
 segment's key point takes the key point's closed values. This is exact in the curve (the key point
 is closed), so it only undoes the sampling error.

@@ -1,4 +1,4 @@
-"""The pass table and the interpreter loop (style lessons L5-L7).
+"""The pass table and the interpreter loop (pass order is data: rules/pipeline.yaml).
 
 The set of passes is code, in this one explicit table; their order is data (rules/pipeline.yaml).
 Each method declares what it reads and writes; before any data runs, the pipeline is checked: every

@@ -6,7 +6,7 @@ from typing import Optional, Sequence
 
 import numpy as np
 
-from moue.errors import MoueError, Problem, did_you_mean
+from moue.errors import NOWHERE, MoueError, Problem, did_you_mean
 from moue.kb.model.names import PARAMS
 from moue.lips.compiled import compiled
 from moue.memo import memo
@@ -26,7 +26,7 @@ def emotion_weights(kb, name: str, where: str = "--emotion") -> dict[str, np.nda
 def _weights(kb, name: str, where: str) -> dict[str, np.ndarray]:
     emos = kb.emotions.emotions
     if name not in emos:
-        raise MoueError(Problem(where, 1, 1, "IN010", f"unknown emotion '{name}'"
+        raise MoueError(Problem(where, NOWHERE, 0, "IN010", f"unknown emotion '{name}'"
                                 + did_you_mean(name, emos) + f"; available: {', '.join(emos)}"))
     m = emos[name].matrix
     rows = {r: np.array([getattr(m[r], p) for p in PARAMS], float) for r in kb.emotions.recorded}
@@ -39,7 +39,7 @@ def qualifier_index(kb, kind: str, value: Optional[str], where: str) -> Optional
     if value is None:
         return None
     if value not in table:
-        raise MoueError(Problem(where, 1, 1, "IN010", f"unknown {kind} degree '{value}'"
+        raise MoueError(Problem(where, NOWHERE, 0, "IN010", f"unknown {kind} degree '{value}'"
                                 + did_you_mean(value, table) + f"; available: {', '.join(table)}"))
     return list(table).index(value)
 

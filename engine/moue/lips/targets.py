@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from moue.errors import MoueError, Problem
+from moue.errors import NOWHERE, MoueError, Problem
 from moue.lips.compiled import CONSONANT_CODE, NP, PAUSE_CODE, VOWEL_CODE
 from moue.lips.state import LipState, next_index, prev_index
 
@@ -35,7 +35,7 @@ def lookup_v1(st: LipState, params: dict) -> LipState:
     for emo in st.emotion_weights:
         table = lang.table(emo)
         if table is None:
-            raise MoueError(Problem(lang.lk.manifest_path, 1, 1, "KB025",
+            raise MoueError(Problem(lang.lk.manifest_path, NOWHERE, 0, "KB025",
                                     f"language '{lang.id}' has no viseme table for the recorded emotion '{emo}'; "
                                     f"add files.visemes.{emo} (or run `moue kb derive-emotions`)"))
         st.tables[emo] = table

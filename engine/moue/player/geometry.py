@@ -1,14 +1,14 @@
 """FAP frames -> the 2-D shapes of a face: the one geometry behind `moue view`, `moue render` and
 `moue preview` (so the page, the video and the contact sheet always agree).
 
-The face is an MPEG-4 neutral face (ISO/IEC 14496-2 FBA; formats.md §4): mouth closed with the lips
+The face is an MPEG-4 neutral face (ISO/IEC 14496-2 FBA; docs/sources.md#mpeg4-fba): mouth closed with the lips
 touching, eyelids tangent to the iris, gaze and head straight. Its feature points (FDP groups 2 jaw/inner
 lips, 3 eyes, 4 brows, 5 cheeks, 8 outer lips, 9 nose, 10 ears, 11 head outline) sit at the proportions
 of an average adult face, rounded (proposed, from published averages: interpupillary distance 63-64 mm,
 Dodgson 2004; horizontal iris diameter 11.7 mm, Rüfer et al. 2005; mouth width, nose and lower-face
 heights from Farkas 1994). The FAPUs follow from them: each is the neutral distance / 1024.
 
-Every FAP moves its feature point in its MPEG-4 direction by value x FAPU (formats.md §4). Coordinates
+Every FAP moves its feature point in its MPEG-4 direction by value x FAPU (docs/sources.md#mpeg4-fba). Coordinates
 are millimetres, x towards the viewer's right (the face's own left), y up, z towards the viewer. moue's
 lip FAPs (Greta's lipToFap, expressions/face.yaml) carry each lip point's own displacement, the jaw's
 share included, so FAP 3 moves the chin and the lower teeth, not the lips again.
@@ -101,7 +101,7 @@ def _lips(fr: Frames, shapes: dict) -> None:
     xir = np.minimum(-INNER_CORNER - fr(7), -3.0)
     xol = np.maximum(OUTER_CORNER + fr(53), xil + 0.8)
     xor = np.minimum(-OUTER_CORNER - fr(54), xir - 0.8)
-    # a corner's height: inner and outer together (Xface adjustFAPs pairs 12->59, 13->60, formats.md §4)
+    # a corner's height: inner and outer together (Xface adjustFAPs pairs 12->59, 13->60, docs/sources.md#mpeg4-fba)
     ycl = MOUTH_Y + np.where(fr.v[:, 58] != 0, (fr(12) + fr(59)) / 2, fr(12))
     ycr = MOUTH_Y + np.where(fr.v[:, 59] != 0, (fr(13) + fr(60)) / 2, fr(13))
 

@@ -90,9 +90,9 @@ def _check_stream(shown: str, fps: float, n_frames: int) -> None:
     player can play, at least one frame, and the bounds of an animation (issue 29, CR2, CR4, UN5)."""
     from moue.limits import MAX_FPS, check_size
     if not (np.isfinite(fps) and 1 <= fps <= MAX_FPS):
-        raise MoueError(Problem(shown, 1, 1, "IN002", f"the frame rate must be from 1 to {MAX_FPS:g} fps, got {fps:g}"))
+        raise MoueError(Problem(shown, NOWHERE, 0, "IN002", f"the frame rate must be from 1 to {MAX_FPS:g} fps, got {fps:g}"))
     if n_frames == 0:
-        raise MoueError(Problem(shown, 1, 1, "IN002", "the stream has no frames: nothing to show or convert"))
+        raise MoueError(Problem(shown, NOWHERE, 0, "IN002", "the stream has no frames: nothing to show or convert"))
     check_size((n_frames - 1) / fps, fps, shown)
 
 

@@ -11,7 +11,7 @@ import time
 from pathlib import Path
 from typing import Callable, Optional
 
-from moue.errors import MoueError, Problem
+from moue.errors import NOWHERE, MoueError, Problem
 from moue.player.geometry import geometry
 from moue.player.raster import Painter
 
@@ -115,7 +115,7 @@ def write_video(show, path: Path, width: int, wav_path: Optional[Path], progress
             progress(k)
         writer.close()
     except (OSError, RuntimeError) as exc:
-        raise MoueError(Problem(shown, 1, 1, "IN009", "ffmpeg failed: "
+        raise MoueError(Problem(shown, NOWHERE, 0, "IN009", "ffmpeg failed: "
                                 + str(exc).replace(str(path), shown).splitlines()[0]),
                         exit_code=2) from None
     # imageio-ffmpeg's close() does not report an ffmpeg that could not finish its file (a full disk, a
@@ -126,7 +126,7 @@ def write_video(show, path: Path, width: int, wav_path: Optional[Path], progress
         frames_read = None
     if frames_read != show.n_frames:
         got = "an undecodable file" if frames_read is None else f"{frames_read} of {show.n_frames} frames"
-        raise MoueError(Problem(shown, 1, 1, "IN009", f"ffmpeg did not finish the video ({got}; a full disk "
+        raise MoueError(Problem(shown, NOWHERE, 0, "IN009", f"ffmpeg did not finish the video ({got}; a full disk "
                                 "or a file size limit?); nothing written"), exit_code=2)
 
 

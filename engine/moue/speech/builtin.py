@@ -1,6 +1,6 @@
 """The embedded default timing source: text -> words -> phones (g2p.py) -> durations (Klatt-style).
 
-Durations follow DUR = (INH - MIN) * PRCNT + MIN (Klatt 1976; phonetics.md §4.1) with inherent
+Durations follow DUR = (INH - MIN) * PRCNT + MIN (Klatt 1976; docs/sources.md#durations) with inherent
 durations and factors from rules/<lang>/speech.yaml; pauses at the start, at punctuation and at the
 end, as Festival inserts them.
 """
@@ -8,7 +8,7 @@ end, as Festival inserts them.
 from __future__ import annotations
 
 import re
-from moue.errors import MoueError, Problem, line_col
+from moue.errors import NOWHERE, MoueError, Problem, line_col
 from moue.kb.model.match import matches
 from moue.kb.model.symbols import LangSymbols
 from moue.memo import memo
@@ -23,7 +23,7 @@ def g2p_for(lk) -> G2P:
     if lk.speech is None:
         ways = [w for w, on in (("--speech espeak", lk.manifest.espeak is not None),
                                 ("--speech festival", lk.manifest.festival is not None), ("--timing FILE", True)) if on]
-        raise MoueError(Problem(lk.manifest_path, 1, 1, "KB003", f"language '{lk.id}' has no built-in speech "
+        raise MoueError(Problem(lk.manifest_path, NOWHERE, 0, "KB003", f"language '{lk.id}' has no built-in speech "
                                 f"model (files.speech); use {' or '.join(ways)}"))
     return memo(_G2P, (lk.speech, lk.manifest), str(lk.lexicon_file), lambda: G2P(lk))
 
@@ -86,7 +86,7 @@ def text_to_utterance(lk, text: str, path: str = "<text>", stretch: float = 1.0)
         if len(seq) > first:
             words.append(Word(text[a:b], a, b, first, len(seq) - 1))
     if not words:
-        raise MoueError(Problem(path, 1, 1, "IN001", "no words to speak in the text"))
+        raise MoueError(Problem(path, NOWHERE, 0, "IN001", "no words to speak in the text"))
     if seq[-1][1] == -1:
         pause_len[-1] = max(pause_len[-1], dur.final_pause)
     else:

@@ -1,7 +1,7 @@
 """Timed phonemes (and the WAV) from espeak-ng: `--speech espeak`.
 
 espeak-ng speaks about a hundred languages; its library reports each phoneme's start in the audio
-(ms) and each word's character span (formats.md §2). It is GPL-3, so moue loads it only in a child
+(ms) and each word's character span (docs/sources.md#espeak-ng). It is GPL-3, so moue loads it only in a child
 process (moue/speech/espeak_worker.py), only when `--speech espeak` asks for it: moue itself never
 links or imports it. The language's manifest names the voice (`espeak: {voice: it}`) and the
 alphabet of its symbols.yaml that maps espeak-ng's IPA phoneme names to the phone set (default `ipa`).
@@ -23,7 +23,7 @@ import sys
 from pathlib import Path
 from typing import Optional
 
-from moue.errors import MoueError, Problem, did_you_mean, line_col
+from moue.errors import NOWHERE, MoueError, Problem, did_you_mean, line_col
 from moue.kb.model.symbols import LangSymbols
 from moue.utterance import Phone, Utterance, Word
 
@@ -86,11 +86,11 @@ def run_worker(voice: str, text: str, wav: Optional[Path], wpm: Optional[int], p
     try:
         p = _worker({"voice": voice, "text": text, "wav": str(wav) if wav else None, "wpm": wpm}, 600)
     except subprocess.TimeoutExpired:
-        raise MoueError(Problem(path, 1, 1, "IN009", "espeak-ng did not finish within 600 s")) from None
+        raise MoueError(Problem(path, NOWHERE, 0, "IN009", "espeak-ng did not finish within 600 s")) from None
     if p.returncode != 0:
         why = (p.stderr.strip().splitlines() or ["failed"])[-1]
         hint = f"; install it: apt-get install {' '.join(packages)}" if "not installed" in why else ""
-        raise MoueError(Problem(path, 1, 1, "IN009", f"espeak-ng: {why}{hint}"))      # exit 1, as Festival's (UN1)
+        raise MoueError(Problem(path, NOWHERE, 0, "IN009", f"espeak-ng: {why}{hint}"))      # exit 1, as Festival's (UN1)
     return json.loads(p.stdout)
 
 
@@ -121,7 +121,7 @@ def espeak_utterance(lk, text: str, path: str = "<text>", wav: Optional[Path] = 
                      rate: Optional[float] = None) -> Utterance:
     spec = lk.manifest.espeak
     if spec is None:
-        raise MoueError(Problem(lk.manifest_path, 1, 1, "IN009", f"language '{lk.id}' names no espeak-ng voice "
+        raise MoueError(Problem(lk.manifest_path, NOWHERE, 0, "IN009", f"language '{lk.id}' names no espeak-ng voice "
                                 "(add `espeak: {voice: ...}` to its manifest)"), exit_code=2)
     from moue.kb.model.external import require
     require("espeak_voice", spec.voice, lk.manifest_path, "espeak.voice")
@@ -137,7 +137,7 @@ def espeak_utterance(lk, text: str, path: str = "<text>", wav: Optional[Path] = 
 def _mapper(lk, alphabet: str):
     amap = lk.symbols.alphabets.get(alphabet) if lk.symbols else None
     if amap is None:
-        raise MoueError(Problem(lk.manifest_path, 1, 1, "KB030", f"espeak.alphabet '{alphabet}' is not an alphabet "
+        raise MoueError(Problem(lk.manifest_path, NOWHERE, 0, "KB030", f"espeak.alphabet '{alphabet}' is not an alphabet "
                                 f"of the language's symbols.yaml"), exit_code=2)
     return amap.map
 
@@ -217,7 +217,7 @@ def from_events(lk, text: str, res: dict, path: str, alphabet: str = "ipa") -> U
         flags = stress[k] if k is not None and k < len(stress) else []
         got = mapped(name, t, pos)
         if not got:
-            problems.append(Problem(path, 1, 1, "IN003", f"espeak-ng phoneme '{name}' at {t:.3f} s has no symbol of "
+            problems.append(Problem(path, NOWHERE, 0, "IN003", f"espeak-ng phoneme '{name}' at {t:.3f} s has no symbol of "
                                     f"language '{lk.id}' (add it to the '{alphabet}' alphabet of its symbols.yaml)"
                                     + did_you_mean(name, list(amap))))
             continue
@@ -233,7 +233,7 @@ def from_events(lk, text: str, res: dict, path: str, alphabet: str = "ipa") -> U
     if problems:
         raise MoueError(problems[:20])
     if not phones:
-        raise MoueError(Problem(path, 1, 1, "IN001", "espeak-ng gave no phonemes for the text"))
+        raise MoueError(Problem(path, NOWHERE, 0, "IN001", "espeak-ng gave no phonemes for the text"))
     if phones[0].start > 0:
         phones.insert(0, Phone(sym.pause, "pause", False, 0.0, phones[0].start, -1, 0))
     first: dict[int, int] = {}

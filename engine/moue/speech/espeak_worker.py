@@ -4,7 +4,7 @@ espeak-ng (GPL-3) is loaded here, in a child process of moue, never in moue's ow
 (Debian package `espeak-ng`) when there is one, else the one of the PyPI wheel `espeakng-loader` (a
 default dependency of moue on the platforms it has wheels for: the library and its data, so `pip install`
 alone gives a voice). ``MOUE_ESPEAK_LIBRARY`` names another library file, or ``espeakng-loader`` to use
-the wheel's even where the system has one. Its C library through ctypes (formats.md §2: `espeak_Initialize` with phoneme events in IPA,
+the wheel's even where the system has one. Its C library through ctypes (docs/sources.md#espeak-ng: `espeak_Initialize` with phoneme events in IPA,
 `espeak_SetSynthCallback`, `espeak_Synth`; it is initialised once per process, since a second
 initialisation was observed to hang). Request on stdin, as JSON: {"voice", "text", "wav" (a path or
 null), "wpm" (words per minute or null)}. Answer on stdout, as JSON: the sample rate, the phoneme events

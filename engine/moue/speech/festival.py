@@ -1,6 +1,6 @@
 """The Festival backend: run the real `festival` binary in batch mode and read back its segments.
 
-Recipe (formats.md §1.2): a generated Scheme file run with `festival -b` (exit 255 on the first
+Recipe (docs/sources.md#festival): a generated Scheme file run with `festival -b` (exit 255 on the first
 Scheme error; `--pipe` and `--script` return 0 even after a SIOD ERROR, so they are not used), writing
 a TSV through fopen/format, and the WAV from the same run. Italian voices need Latin-1 text (§1.4).
 """
@@ -12,7 +12,7 @@ import subprocess
 from pathlib import Path
 from typing import Optional
 
-from moue.errors import MoueError, Problem
+from moue.errors import NOWHERE, MoueError, Problem
 from moue.kb.model.symbols import LangSymbols
 from moue.speech.builtin import TOKEN
 from moue.utterance import Phone, Utterance, Word
@@ -22,7 +22,7 @@ TIMEOUT = 120
 
 def _missing(lk, what: str) -> MoueError:
     pkgs = " ".join(lk.manifest.festival.packages) if lk.manifest.festival else "festival"
-    return MoueError(Problem("--speech festival", 1, 1, "IN009", f"{what}; install the Debian packages: "
+    return MoueError(Problem("--speech festival", NOWHERE, 0, "IN009", f"{what}; install the Debian packages: "
                              f"apt-get install {pkgs}"))
 
 
@@ -36,7 +36,7 @@ def festival_utterance(lk, text: str, path: str = "<text>", wav: Optional[Path] 
     that rate, by Festival's Duration_Stretch = the language's normal rate / rate (paper §8.1)."""
     fest = lk.manifest.festival
     if fest is None:
-        raise MoueError(Problem(lk.manifest_path, 1, 1, "IN009", f"language '{lk.id}' declares no Festival voice"))
+        raise MoueError(Problem(lk.manifest_path, NOWHERE, 0, "IN009", f"language '{lk.id}' declares no Festival voice"))
     # the voice is called by name in Scheme and the encoding writes the job: both must be the plain
     # names the schema allows (moue.kb.model.external), whatever path the manifest took to get here
     from moue.kb.model.external import require
@@ -77,13 +77,13 @@ def festival_utterance(lk, text: str, path: str = "<text>", wav: Optional[Path] 
         try:
             proc = subprocess.run([exe, "-b", str(script)], capture_output=True, timeout=TIMEOUT, cwd=tmp)
         except subprocess.TimeoutExpired:
-            raise MoueError(Problem("--speech festival", 1, 1, "IN009", f"Festival did not finish in {TIMEOUT} s")) from None
+            raise MoueError(Problem("--speech festival", NOWHERE, 0, "IN009", f"Festival did not finish in {TIMEOUT} s")) from None
         err = proc.stderr.decode("latin-1", "replace")
         if f"unbound variable : {fest.voice}" in err:
             raise _missing(lk, f"Festival has no voice {fest.voice}")
         if proc.returncode != 0 or "SIOD ERROR" in err or not segs.is_file():
             summary = next((line for line in err.splitlines() if "ERROR" in line or "rror" in line), err.strip()[:200])
-            raise MoueError(Problem("--speech festival", 1, 1, "IN009", f"Festival failed (exit {proc.returncode}): "
+            raise MoueError(Problem("--speech festival", NOWHERE, 0, "IN009", f"Festival failed (exit {proc.returncode}): "
                                     f"{summary or 'no output'}"))
         utt = _read(lk, segs.read_text(encoding=fest.encoding), words.read_text(encoding=fest.encoding),
                     text, path)

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from moue.errors import MoueError, Problem, did_you_mean
+from moue.errors import NOWHERE, MoueError, Problem, did_you_mean
 from moue.kb.model.symbols import PAUSE, LangSymbols
 
 
@@ -32,7 +32,7 @@ class Lexicon:
         try:
             self._text = "\n" + path.read_text(encoding="utf-8")
         except (OSError, UnicodeDecodeError) as exc:
-            raise MoueError(Problem(display, 1, 1, "KB003", f"cannot read the lexicon: {exc}")) from None
+            raise MoueError(Problem(display, NOWHERE, 0, "KB003", f"cannot read the lexicon: {exc}")) from None
         self._entries: dict[str, tuple[int, str]] | None = None
         self._scans = 0
         self.problems: list[Problem] = []                      # format problems (once indexed)

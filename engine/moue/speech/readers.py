@@ -10,7 +10,7 @@ from typing import Optional
 
 import numpy as np
 
-from moue.errors import MoueError, Problem, did_you_mean
+from moue.errors import NOWHERE, MoueError, Problem, did_you_mean
 from moue.limits import check_lines
 from moue.speech.timing import build, read_text
 
@@ -45,23 +45,23 @@ def read_textgrid(path: Path, lk, tier: Optional[str] = None, alphabet: Optional
         why = str(exc).splitlines()[0] if str(exc).strip() else type(exc).__name__
         if isinstance(exc, (IndexError, KeyError)):
             why = "it ends before its tiers do (truncated?)"
-        raise MoueError(Problem(str(path), 1, 1, "IN002", f"not a readable TextGrid: {why}")) from None
+        raise MoueError(Problem(str(path), NOWHERE, 0, "IN002", f"not a readable TextGrid: {why}")) from None
     names = list(tg.tierNames)
     if tier is None:
         tier = next((n for n in names if n.lower() in DEFAULT_TIERS), None)
         if tier is None:
-            raise MoueError(Problem(str(path), 1, 1, "IN008", f"no tier named {'/'.join(DEFAULT_TIERS[:3])}; "
+            raise MoueError(Problem(str(path), NOWHERE, 0, "IN008", f"no tier named {'/'.join(DEFAULT_TIERS[:3])}; "
                                     f"tiers: {', '.join(names)}; choose one with --tier"))
     elif tier not in names:
-        raise MoueError(Problem(str(path), 1, 1, "IN008", f"no tier '{tier}'; tiers: {', '.join(names)}"
+        raise MoueError(Problem(str(path), NOWHERE, 0, "IN008", f"no tier '{tier}'; tiers: {', '.join(names)}"
                                 + did_you_mean(tier, names)))
     t = tg.getTier(tier)
     if not hasattr(t, "entries") or t.entryType.__name__ != "Interval":
-        raise MoueError(Problem(str(path), 1, 1, "IN008", f"tier '{tier}' is a point tier, not an interval tier"))
+        raise MoueError(Problem(str(path), NOWHERE, 0, "IN008", f"tier '{tier}' is a point tier, not an interval tier"))
     entries = list(t.entries)
     # Praat's interval tiers tile xmin..xmax: a tier that stops short was cut off (a truncated file)
     if entries and float(entries[-1].end) < float(t.maxTimestamp) - 1e-6:
-        raise MoueError(Problem(str(path), 1, 1, "IN002", f"tier '{tier}' stops at {float(entries[-1].end):g} s but "
+        raise MoueError(Problem(str(path), NOWHERE, 0, "IN002", f"tier '{tier}' stops at {float(entries[-1].end):g} s but "
                                 f"runs to {float(t.maxTimestamp):g} s: the file is truncated"))
     intervals = [(e.label.strip(), float(e.start), float(e.end), 1, 1) for e in entries if e.label.strip()]
     return build(intervals, lk, str(path), lambda i: f"tier '{tier}', interval {i + 1}", alphabet)

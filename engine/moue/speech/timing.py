@@ -25,7 +25,7 @@ def read_text(path: Path) -> str:
     except FileNotFoundError:
         raise MoueError(Problem(str(path), NOWHERE, 0, "IN001", "file not found")) from None
     except IsADirectoryError:
-        raise MoueError(Problem(str(path), 1, 1, "IN001", "is a folder, not a file")) from None
+        raise MoueError(Problem(str(path), NOWHERE, 0, "IN001", "is a folder, not a file")) from None
     except OSError as exc:
         raise MoueError(Problem(str(path), NOWHERE, 0, "IN001", f"cannot read file: {exc.strerror}")) from None
     for enc in ("utf-8", "utf-16") if data[:2] in (b"\xff\xfe", b"\xfe\xff") else ("utf-8", "latin-1"):
@@ -43,7 +43,7 @@ def symbol_mapper(lk, alphabet: Optional[str]):
     amap = lk.symbols.alphabets.get(alphabet) if lk.symbols else None
     if amap is None:
         options = list(lk.symbols.alphabets) if lk.symbols else []
-        raise MoueError(Problem("--alphabet", 1, 1, "IN010", f"language '{lk.id}' has no alphabet '{alphabet}'"
+        raise MoueError(Problem("--alphabet", NOWHERE, 0, "IN010", f"language '{lk.id}' has no alphabet '{alphabet}'"
                                 + did_you_mean(alphabet, options)))
     return lambda s: (lambda v: v if isinstance(v, list) else [v])(amap.map.get(s, s))
 
@@ -54,7 +54,7 @@ def build(intervals, lk, path: str, where, alphabet: Optional[str] = None) -> Ut
     ``where(i)`` names interval i in messages (e.g. "tier 'phones', interval 3")."""
     mapper = symbol_mapper(lk, alphabet)
     if not intervals:
-        raise MoueError(Problem(path, 1, 1, "IN001", "no phonemes in the input"))
+        raise MoueError(Problem(path, NOWHERE, 0, "IN001", "no phonemes in the input"))
     if len(intervals) > MAX_PHONES:
         raise too_many(len(intervals), MAX_PHONES, path, "intervals", "MOUE_MAX_PHONES")
     symbols, starts, ends, lines, _ = zip(*intervals)

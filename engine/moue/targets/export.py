@@ -5,8 +5,7 @@ from __future__ import annotations
 from typing import Optional
 
 import numpy as np
-
-from moue.errors import MoueError, Problem, did_you_mean
+from moue.errors import NOWHERE, MoueError, Problem, did_you_mean
 from moue.targets import compute as C
 from moue.targets.writers import FORMATS, RHUBARB, Avatar, moho
 
@@ -32,19 +31,19 @@ def pick_format(fmt: Optional[str], out, by_extension: dict = BY_EXTENSION) -> s
     suffix = "" if out is None or str(out) == "-" else out.suffix.lower()
     if fmt is not None:
         if fmt not in ALL_FORMATS:
-            raise MoueError(Problem("--format", 1, 1, "IN010", f"unknown format '{fmt}'; the formats are "
+            raise MoueError(Problem("--format", NOWHERE, 0, "IN010", f"unknown format '{fmt}'; the formats are "
                                     f"{', '.join(ALL_FORMATS)}" + did_you_mean(fmt, ALL_FORMATS)), exit_code=2)
         allowed = TIMELINE.get(fmt) or FORMATS[fmt][0]
         known = set(BY_EXTENSION) | {e for f in FORMATS.values() for e in f[0]}
         if suffix in known and suffix not in allowed:
-            raise MoueError(Problem(str(out), 1, 1, "IN010", f"the extension '{suffix}' contradicts --format {fmt} "
+            raise MoueError(Problem(str(out), NOWHERE, 0, "IN010", f"the extension '{suffix}' contradicts --format {fmt} "
                                     f"(which writes {', '.join(allowed)})"), exit_code=2)
         return fmt
     if out is not None and str(out) == "-" and "fap" in ALL_FORMATS and by_extension is BY_EXTENSION:
         return "fap"                          # stdout without --format: the MPEG-4 FAP stream (issue 34)
     found = by_extension.get(suffix)
     if found is None:
-        raise MoueError(Problem(str(out), 1, 1, "IN010", f"cannot tell the format from '{suffix}'; use one of "
+        raise MoueError(Problem(str(out), NOWHERE, 0, "IN010", f"cannot tell the format from '{suffix}'; use one of "
                                 f"{', '.join(sorted(by_extension))} or --format ({', '.join(ALL_FORMATS)})"),
                         exit_code=2)
     return found
@@ -104,7 +103,7 @@ def explain_control(kb, table, fps: float, at: float, name: str, utt=None) -> st
     from moue.targets.names import ARKIT
     ark = "expressions/targets/arkit.yaml"
     if name not in ARKIT:
-        raise MoueError(Problem("--control", 1, 1, "IN010", f"unknown ARKit blendshape '{name}'"
+        raise MoueError(Problem("--control", NOWHERE, 0, "IN010", f"unknown ARKit blendshape '{name}'"
                                 + did_you_mean(name, ARKIT)), exit_code=2)
     values = dense_ints(table)
     src = C.Sources(kb, values)

@@ -1,10 +1,10 @@
-"""The control vocabularies of the avatar formats (formats.md §7): ARKit's 52 blendshapes in Live Link
+"""The control vocabularies of the avatar formats (docs/sources.md#avatar-formats): ARKit's 52 blendshapes in Live Link
 Face's column order, the 15 Oculus/Meta visemes, Rhubarb's mouth shapes, Preston Blair's names (Moho),
 Amazon Polly's viseme letters and TalkingHead's viseme strings. No pydantic: the writers import it."""
 
 from __future__ import annotations
 
-# Live Link Face CSV order (Epic's app; formats.md §7); ARKit's own names are the lower-camel-case form.
+# Live Link Face CSV order (Epic's app; docs/sources.md#avatar-formats); ARKit's own names are the lower-camel-case form.
 LIVELINK = ("EyeBlinkLeft EyeLookDownLeft EyeLookInLeft EyeLookOutLeft EyeLookUpLeft EyeSquintLeft EyeWideLeft "
             "EyeBlinkRight EyeLookDownRight EyeLookInRight EyeLookOutRight EyeLookUpRight EyeSquintRight EyeWideRight "
             "JawForward JawRight JawLeft JawOpen MouthClose MouthFunnel MouthPucker MouthRight MouthLeft "

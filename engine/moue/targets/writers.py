@@ -1,4 +1,4 @@
-"""Writers of the avatar formats (formats.md §7, docs/avatars.md). Each takes an `Avatar` (what
+"""Writers of the avatar formats (docs/sources.md#avatar-formats, docs/avatars.md). Each takes an `Avatar` (what
 moue.targets.compute found for an animation) and returns the file's text."""
 
 from __future__ import annotations
@@ -9,6 +9,7 @@ from xml.sax.saxutils import escape
 
 import numpy as np
 
+from moue.errors import NOWHERE
 from moue.targets.names import ARKIT, LIVELINK, LIVELINK_ROTATIONS, OCULUS
 from moue.targets.names import RHUBARB as SHAPES
 
@@ -245,7 +246,7 @@ def read_livelink(text: str, path: str, fps: float):
     head = lines[0].split(",")
     missing = [n for n in LIVELINK if n not in head]
     if missing:
-        raise MoueError(Problem(path, 1, 1, "IN002", f"the header has no column {missing[0]}"
+        raise MoueError(Problem(path, NOWHERE, 0, "IN002", f"the header has no column {missing[0]}"
                                 + (f" (and {len(missing) - 1} more)" if len(missing) > 1 else "")))
     cols = [head.index(n) for n in LIVELINK]
     rcols = [head.index(n) if n in head else None for n in LIVELINK_ROTATIONS]
@@ -264,5 +265,5 @@ def read_livelink(text: str, path: str, fps: float):
         weights.append(row)
         rots.append(rot)
     if not weights:
-        raise MoueError(Problem(path, 1, 1, "IN001", "no frames"))
+        raise MoueError(Problem(path, NOWHERE, 0, "IN001", "no frames"))
     return np.clip(np.array(weights), 0, 1), np.array(rots)

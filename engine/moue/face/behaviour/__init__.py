@@ -14,7 +14,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable, Optional
 
-from moue.errors import MoueError, Problem, did_you_mean
+from moue.errors import NOWHERE, MoueError, Problem, did_you_mean
 from moue.faptable import FapTable
 
 NONE = "none"          # --style none: no behaviours (the face moves only with the tags)
@@ -48,7 +48,7 @@ def resolve_style(kb, ref: Optional[str]):
         fields = {f.alias or n for n, f in KINDS["style"].model_fields.items()}
         if not isinstance(doc.data, dict) or not fields & set(doc.data):
             # not a style at all (a symlink to any file): say so without quoting any of it (issue 29, SEC7)
-            raise MoueError(Problem(str(path), 1, 1, "KB012", "not an agent style: a style is a mapping with "
+            raise MoueError(Problem(str(path), NOWHERE, 0, "KB012", "not an agent style: a style is a mapping with "
                                     f"the keys {', '.join(sorted(fields))} (docs/apml.md, Behaviours)"), exit_code=2)
         model, errs = validate_doc(doc, KINDS["style"])
         if errs:
@@ -58,7 +58,7 @@ def resolve_style(kb, ref: Optional[str]):
     if ref not in kb.styles and ref == DEFAULT:
         return None                                     # a KB without styles: no behaviours
     have = ", ".join(sorted(kb.styles) + [NONE])
-    raise MoueError(Problem("--style", 1, 1, "IN010", f"unknown style '{ref}' (this KB has {have}; or give a "
+    raise MoueError(Problem("--style", NOWHERE, 0, "IN010", f"unknown style '{ref}' (this KB has {have}; or give a "
                             "style .yaml file)" + did_you_mean(ref, list(kb.styles) + [NONE])), exit_code=2)
 
 

@@ -105,5 +105,7 @@ def lint(kb) -> list[Problem]:
     lint_targets(ck)
     from moue.kb.check.styles import lint_functions
     lint_functions(ck)
+    from moue.kb.check.sources import lint_sources
+    lint_sources(ck)                     # W108: every cited document and file exists
     return sorted(ck.problems)
 

@@ -19,7 +19,7 @@ import hashlib
 from pathlib import Path
 from typing import Optional
 
-from moue.errors import MoueError, Problem
+from moue.errors import NOWHERE, MoueError, Problem
 
 _CODE = ("derive.py", "mapvisemes.py", "tablewriter.py")
 _CODE_HASH: list[str] = []
@@ -42,7 +42,7 @@ def _manifest_data(root: Path, lang: str) -> dict:
     from moue.kb.load.yamlload import load_file
     rel = f"rules/{lang}/language.yaml"
     if not (root / rel).is_file():
-        raise MoueError(Problem(rel, 1, 1, "KB030", f"unknown language '{lang}': {rel} not found"))
+        raise MoueError(Problem(rel, NOWHERE, 0, "KB030", f"unknown language '{lang}': {rel} not found"))
     data = load_file(root / rel, rel).data
     return data if isinstance(data, dict) else {}
 
@@ -80,7 +80,7 @@ def sources(root: Path, lang: str, emotion: str, seen: frozenset = frozenset()) 
     if rel is not None and (root / rel).is_file():
         return [rel]
     if (lang, emotion) in seen:
-        raise MoueError(Problem(f"rules/{lang}/language.yaml", 1, 1, "KB029", f"the {emotion} viseme table of "
+        raise MoueError(Problem(f"rules/{lang}/language.yaml", NOWHERE, 0, "KB029", f"the {emotion} viseme table of "
                                 f"'{lang}' is derived from itself (a viseme map's source_language loop?)"))
     seen = seen | {(lang, emotion)}
     manifest = f"rules/{lang}/language.yaml"
@@ -168,7 +168,7 @@ def table_data_of(root: Path, lang: str, emotion: str) -> dict:
         return load_file(root / rel, rel).data
     doc = derived_document(root, lang, emotion) if rel is not None else None
     if doc is None:
-        raise MoueError(Problem(rel or f"rules/{lang}/language.yaml", 1, 1, "KB003", f"no {emotion} viseme table of "
+        raise MoueError(Problem(rel or f"rules/{lang}/language.yaml", NOWHERE, 0, "KB003", f"no {emotion} viseme table of "
                                 f"'{lang}' on disk, and no viseme map or derivation rule computes it"))
     return doc.data
 
@@ -191,14 +191,14 @@ def _table_model(root: Path, lang: str, emotion: str):
     from moue.kb.model.lips import VisemeTable
     rel = table_rel(root, lang, emotion)
     if rel is None:
-        raise MoueError(Problem(f"rules/{lang}/language.yaml", 1, 1, "KB003", f"language '{lang}' names no "
+        raise MoueError(Problem(f"rules/{lang}/language.yaml", NOWHERE, 0, "KB003", f"language '{lang}' names no "
                                 f"{emotion} viseme table"))
     if (root / rel).is_file():
         doc = load_file(root / rel, rel)
     else:
         doc = derived_document(root, lang, emotion)
         if doc is None:
-            raise MoueError(Problem(rel, 1, 1, "KB003", "file not found, and no viseme map or derivation rule "
+            raise MoueError(Problem(rel, NOWHERE, 0, "KB003", "file not found, and no viseme map or derivation rule "
                                     "computes it"))
     model, errs = validate_doc(doc, VisemeTable)
     if errs:

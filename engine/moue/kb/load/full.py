@@ -13,7 +13,7 @@ from typing import Any, Optional
 
 from pydantic import BaseModel
 
-from moue.errors import MoueError, Problem
+from moue.errors import NOWHERE, MoueError, Problem
 from moue.kb.model import behaviour as B
 from moue.kb.model import face as F
 from moue.kb.model import lang as L
@@ -112,7 +112,7 @@ def _computed(root: Path, docs: dict, kinds: dict, pending: dict) -> list:
             raise MoueError([Problem(p.path, p.line, p.col, p.code, f"{p.message} (computing {rel})")
                              for p in exc.problems]) from None
         except (KeyError, TypeError, ValueError, AttributeError) as exc:
-            raise MoueError(Problem(rel, 1, 1, "KB003", f"cannot be computed from its sources ({type(exc).__name__}: "
+            raise MoueError(Problem(rel, NOWHERE, 0, "KB003", f"cannot be computed from its sources ({type(exc).__name__}: "
                                     f"{exc}): check its viseme map with moue kb map-visemes")) from None
         docs[rel] = doc
         out.append((rel, doc))
@@ -125,7 +125,7 @@ def load_manifest_only(root: Path | None, lang: str) -> LanguageKB:
     root = Path(root) if root is not None else default_kb_dir()
     rel = f"rules/{lang}/language.yaml"
     if not (root / rel).is_file():
-        raise MoueError(Problem(rel, 1, 1, "KB030", f"unknown language '{lang}': {rel} not found"))
+        raise MoueError(Problem(rel, NOWHERE, 0, "KB030", f"unknown language '{lang}': {rel} not found"))
     doc = load_file(root / rel, rel)
     manifest, errs = validate_doc(doc, L.Language)
     if errs:

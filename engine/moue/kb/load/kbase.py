@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Optional
 
-from moue.errors import MoueError, Problem
+from moue.errors import NOWHERE, MoueError, Problem
 
 if TYPE_CHECKING:
     from moue.kb.load.yamlload import Document
@@ -54,6 +54,12 @@ def default_kb_dir() -> Path:
     if (shipped / "rules").is_dir():
         return shipped
     return pkg.parent.parent
+
+
+def docs_dir() -> Path:
+    """The project's documents: moue/_docs in a wheel, the repository's docs/ in a checkout."""
+    pkg = Path(__file__).resolve().parents[2]
+    return pkg / "_docs" if (pkg / "_docs").is_dir() else pkg.parent.parent / "docs"
 
 
 @dataclass
@@ -112,7 +118,7 @@ class KB:
     def language(self, lang: str) -> LanguageKB:
         from moue.errors import did_you_mean
         if lang not in self.languages:
-            raise MoueError(Problem("--lang", 1, 1, "KB030", f"unknown language '{lang}'; available: "
+            raise MoueError(Problem("--lang", NOWHERE, 0, "KB030", f"unknown language '{lang}'; available: "
                                     f"{', '.join(sorted(self.languages))}" + did_you_mean(lang, self.languages)))
         return self.languages[lang]
 
@@ -162,7 +168,7 @@ def _stage_parse(root: Path, only: Optional[str] = None, pending: Optional[dict]
     problems: list[Problem] = []
     missing = [d for d in ("rules", "expressions", "visemes") if not (root / d).is_dir()]
     if missing:
-        raise MoueError(Problem(str(root), 1, 1, "KB003", "not a knowledge base folder: missing "
+        raise MoueError(Problem(str(root), NOWHERE, 0, "KB003", "not a knowledge base folder: missing "
                                 + ", ".join(f"{m}/" for m in missing)), exit_code=2)
 
     import os
@@ -172,7 +178,7 @@ def _stage_parse(root: Path, only: Optional[str] = None, pending: Optional[dict]
         real = os.path.realpath(root / rel)
         if os.path.exists(real) and not real.startswith(inside):
             # a KB file is read only from inside the KB folder: a symlink out of it could show any file
-            problems.append(Problem(rel, 1, 1, "KB003", "resolves outside the knowledge base folder (a symlink?); "
+            problems.append(Problem(rel, NOWHERE, 0, "KB003", "resolves outside the knowledge base folder (a symlink?); "
                                     "moue reads KB files only from inside it"))
             return None
         try:

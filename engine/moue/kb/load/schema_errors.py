@@ -3,7 +3,7 @@
 A pydantic ``loc`` is a path through the data, interleaved with labels of union members
 ('list[str]', 'When', ...). We walk the loc against the raw YAML data to drop those labels, keep only
 the errors of the union branch that matches the type the user wrote, and look the path up in the
-document's position tree (style lesson L9).
+document's position tree (the YAML loader's line and column of every node).
 """
 
 from __future__ import annotations

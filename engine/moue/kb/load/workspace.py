@@ -13,7 +13,7 @@ import os
 from pathlib import Path
 from typing import Optional
 
-from moue.errors import MoueError, Problem, did_you_mean
+from moue.errors import NOWHERE, MoueError, Problem, did_you_mean
 
 MANIFEST = "moue.yaml"
 FORMAT = 1
@@ -74,7 +74,7 @@ def read_manifest(path: Path) -> dict:
     doc = load_file(path, str(path))
     data = doc.data if isinstance(doc.data, dict) else None
     if data is None:
-        raise MoueError(Problem(str(path), 1, 1, "KB012", "a workspace manifest is a mapping: format, languages, "
+        raise MoueError(Problem(str(path), NOWHERE, 0, "KB012", "a workspace manifest is a mapping: format, languages, "
                                 "default_language"))
     for key in data:
         if key not in ("format", "languages", "default_language"):
@@ -98,14 +98,14 @@ def discover(explicit: Optional[Path], option: str = "--kb") -> tuple[Optional[P
         return _shipped()
     if explicit is not None:
         if not Path(explicit).exists():
-            raise MoueError(Problem(option, 1, 1, "IN001", f"the folder '{explicit}' does not exist"), exit_code=2)
+            raise MoueError(Problem(option, NOWHERE, 0, "IN001", f"the folder '{explicit}' does not exist"), exit_code=2)
         manifest = Path(explicit) / MANIFEST
         how = f"--kb {explicit}" if option == "--kb" else str(explicit)
         return Path(explicit), how, read_manifest(manifest) if manifest.is_file() else None
     env = os.environ.get("MOUE_KB")
     if env:
         if not Path(env).is_dir():
-            raise MoueError(Problem("$MOUE_KB", 1, 1, "IN001", f"the folder '{env}' does not exist"), exit_code=2)
+            raise MoueError(Problem("$MOUE_KB", NOWHERE, 0, "IN001", f"the folder '{env}' does not exist"), exit_code=2)
         manifest = Path(env) / MANIFEST
         return Path(env), f"$MOUE_KB ({env})", read_manifest(manifest) if manifest.is_file() else None
     import sys
@@ -142,7 +142,7 @@ def init(target: Path, langs: Optional[list[str]], force: bool = False) -> list[
     chosen = langs or available
     for lang in chosen:
         if lang not in available:
-            raise MoueError(Problem("--lang", 1, 1, "KB030", f"unknown language '{lang}'; the shipped languages are "
+            raise MoueError(Problem("--lang", NOWHERE, 0, "KB030", f"unknown language '{lang}'; the shipped languages are "
                                     f"{', '.join(available)}" + did_you_mean(lang, available)), exit_code=2)
     # the shipped default language stays the default of a copy that has it (not the first by name, which
     # read Italian documents with Czech rules)

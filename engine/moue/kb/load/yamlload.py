@@ -18,7 +18,7 @@ from typing import Any
 
 import yaml
 
-from moue.errors import MoueError, Problem, line_col
+from moue.errors import NOWHERE, MoueError, Problem, line_col
 
 
 class _StrictResolver(yaml.resolver.BaseResolver):
@@ -246,7 +246,7 @@ def load_text(text: str, path: str, collect: list | None = None) -> Document:
             msg = f"{exc.context}: {msg}"
         raise MoueError(Problem(path, line, col, "KB001", f"YAML syntax error: {msg}")) from None
     except yaml.YAMLError as exc:  # reader errors (bad characters)
-        raise MoueError(Problem(path, 1, 1, "KB001", f"YAML syntax error: {exc}")) from None
+        raise MoueError(Problem(path, NOWHERE, 0, "KB001", f"YAML syntax error: {exc}")) from None
     finally:
         loader.dispose()
     problems: list[Problem] = []
@@ -364,9 +364,9 @@ def load_file(path: Path, display: str | None = None, collect: list | None = Non
         raw = read_bounded(path, shown, "KB003", MAX_YAML_BYTES, "MOUE_MAX_YAML_MB", "KB file")
         text = raw.decode("utf-8")
     except FileNotFoundError:
-        raise MoueError(Problem(shown, 1, 1, "KB003", "file not found")) from None
+        raise MoueError(Problem(shown, NOWHERE, 0, "KB003", "file not found")) from None
     except (OSError, UnicodeDecodeError) as exc:
-        raise MoueError(Problem(shown, 1, 1, "KB003", f"cannot read file: {exc}")) from None
+        raise MoueError(Problem(shown, NOWHERE, 0, "KB003", f"cannot read file: {exc}")) from None
     key = digest(raw)
     hit = _cached(key)
     if hit is not None:

@@ -1,6 +1,6 @@
 """Shared pieces of the KB models: the strict base class, lip parameters, provenance, matches.
 
-Models are pure data (style lesson L12): no I/O, no compilation. ``extra="forbid"`` makes a
+Models are pure data: no I/O, no compilation. ``extra="forbid"`` makes a
 misspelt key an error; ``strict=True`` makes a string where a number belongs an error (no silent
 coercion of "1.5"). Attribute docstrings become the JSON Schema descriptions (editor hover text).
 """

@@ -17,6 +17,8 @@ from typing import Annotated
 
 from pydantic import AfterValidator, Field
 
+from moue.errors import NOWHERE
+
 # name -> (pattern, what it is, an example): the whole of what may reach another program
 PATTERNS: dict[str, tuple[re.Pattern, str, str]] = {
     # Festival's voices are Scheme functions named voice_<name> (festival/lib/voices.scm)
@@ -65,7 +67,7 @@ def require(kind: str, value: str, path: str, key: str) -> str:
         return check_encoding(value) if kind == "encoding" else check(kind, value)
     except UnsafeValue as exc:
         shown = repr(value) if len(repr(value)) <= 40 else repr(value)[:37] + "..."
-        raise MoueError(Problem(path, 1, 1, "KB012", f"{key}: {exc}, got {shown}"), exit_code=2) from None
+        raise MoueError(Problem(path, NOWHERE, 0, "KB012", f"{key}: {exc}, got {shown}"), exit_code=2) from None
 
 
 def _typed(kind: str):

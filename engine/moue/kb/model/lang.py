@@ -67,7 +67,7 @@ class Festival(Strict):
     voice: FestivalVoice
     """The Scheme voice function, e.g. voice_lp_diphone (a plain Scheme name: it is called in Festival)."""
     encoding: TextEncoding = "utf-8"
-    """Text encoding Festival expects for this voice (Italian: latin-1, see formats.md §1.4)."""
+    """Text encoding Festival expects for this voice (Italian: latin-1, see docs/sources.md#festival)."""
     packages: list[DebianPackage]
     """Debian packages providing Festival and the voice (named in the error when they are missing)."""
     stress: Optional[Literal["phone", "syllable"]] = None

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from moue.errors import MoueError
+from moue.errors import NOWHERE, MoueError
 from moue.kb.load import load_manifest_only, neutral_table
 from moue.kb.model.match import matches
 from moue.kb.model.lips import Derivation, VisemeTable
@@ -54,7 +54,7 @@ def derived_sections(root: Path, lang: str, only: list[str] | None = None, neutr
     unknown = [e for e in (only or []) if e not in derivation.emotions]
     if unknown:
         from moue.errors import Problem, did_you_mean
-        raise MoueError(Problem("--emotion", 1, 1, "IN010", f"rules/derive-emotions.yaml derives no emotion "
+        raise MoueError(Problem("--emotion", NOWHERE, 0, "IN010", f"rules/derive-emotions.yaml derives no emotion "
                                 f"'{unknown[0]}' (it derives {', '.join(derivation.emotions)})"
                                 f"{did_you_mean(unknown[0], derivation.emotions)}"), exit_code=2)
     out: dict = {}
@@ -94,7 +94,7 @@ def derived_sections(root: Path, lang: str, only: list[str] | None = None, neutr
         prov = {"kind": "derived",
                 "source": f"{neutral_path} ({_origin(neutral)}) transformed by rules/derive-emotions.yaml",
                 "rule": f"moue kb derive-emotions --lang {lang}: rules " + ", ".join(r.id for r in spec.rules),
-                "notes": "Directions from published findings (phonetics.md §1.2); magnitudes proposed. Greta data: "
+                "notes": "Directions from published findings (docs/sources.md#padova-emotions); magnitudes proposed. Greta data: "
                          "LGPL-3.0 / GPL-3.0, keep the attribution."}
         header = [
             f"# Viseme targets ({emotion}), DERIVED from {Path(neutral_path).name} by `moue kb derive-emotions`",

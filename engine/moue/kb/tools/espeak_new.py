@@ -23,7 +23,7 @@ import unicodedata
 from pathlib import Path
 from typing import Optional
 
-from moue.errors import MoueError, Problem
+from moue.errors import NOWHERE, MoueError, Problem
 
 HEIGHTS_CLOSE = (0, 1)
 FRONTING = 0.9             # protrusion of a front rounded vowel against its back rounded source (proposed)
@@ -75,7 +75,7 @@ def _sample(root: Path, lang: str, sample: Optional[Path]) -> str:
             numbers = numbers or data.get("numbers")
     if numbers:
         return numbers                      # the voice's own number words (rules/espeak-samples.yaml)
-    raise MoueError(Problem("--sample", 1, 1, "IN010", f"no sample text of '{lang}' in rules/espeak-samples.yaml: "
+    raise MoueError(Problem("--sample", NOWHERE, 0, "IN010", f"no sample text of '{lang}' in rules/espeak-samples.yaml: "
                             "give --sample FILE (a few sentences in the language)"), exit_code=2)
 
 
@@ -119,7 +119,7 @@ def build(root: Path, lang: str, voice: str, source: str, sample: Optional[Path]
     from moue.kb.tools.scaffold import _plan
     from moue.speech.espeak import is_modifier, run_worker
     if lang == source:
-        raise MoueError(Problem("--from", 1, 1, "IN010", f"'{lang}' is the source language: give another id, or "
+        raise MoueError(Problem("--from", NOWHERE, 0, "IN010", f"'{lang}' is the source language: give another id, or "
                                 "--from another language"), exit_code=2)
     table = _features(root)
     text = _sample(root, lang, sample)
@@ -142,12 +142,12 @@ def build(root: Path, lang: str, voice: str, source: str, sample: Optional[Path]
         if segs != [n]:
             composite[n] = segs
     if unknown:
-        raise MoueError(Problem("rules/ipa-features.yaml", 1, 1, "KB020", f"espeak-ng's '{voice}' speaks "
+        raise MoueError(Problem("rules/ipa-features.yaml", NOWHERE, 0, "KB020", f"espeak-ng's '{voice}' speaks "
                                 f"{', '.join(repr(u) for u in unknown)}, which the IPA feature table does not have: "
                                 "add the segments (or their diacritics to `strip`)"))
     vowels = sorted(s for s in inventory if s in table["vowels"])
     if not vowels or not [s for s in inventory if s in table["consonants"]]:
-        raise MoueError(Problem(str(sample or "rules/espeak-samples.yaml"), 1, 1, "IN010", f"espeak-ng's '{voice}' "
+        raise MoueError(Problem(str(sample or "rules/espeak-samples.yaml"), NOWHERE, 0, "IN010", f"espeak-ng's '{voice}' "
                                 f"spoke {len(inventory)} segment(s) of its sample, too few for a phone inventory: give "
                                 "--sample FILE (a few sentences in the language)"), exit_code=2)
     if unnamed and vowels:                  # given the language's vowel nearest to schwa (declared in symbols.yaml)

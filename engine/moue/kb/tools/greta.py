@@ -45,7 +45,7 @@ def import_greta(xml_path: Path, lang_kb, out_dir: Path, emotion: str = "neutral
     """Write ``out_dir/<emotion>.yaml``; return its path and the dropped symbols."""
     from moue.kb.model.names import RECORDED_EMOTIONS
     if emotion not in RECORDED_EMOTIONS:                 # a file name inside out_dir, never a path
-        raise MoueError(Problem("--emotion", 1, 1, "IN010", f"unknown emotion {emotion!r}; a viseme table is "
+        raise MoueError(Problem("--emotion", NOWHERE, 0, "IN010", f"unknown emotion {emotion!r}; a viseme table is "
                                 f"one of {', '.join(RECORDED_EMOTIONS)}" + did_you_mean(emotion, RECORDED_EMOTIONS)),
                         exit_code=2)
     tree = _safe_parse(xml_path)
@@ -119,7 +119,7 @@ def import_greta(xml_path: Path, lang_kb, out_dir: Path, emotion: str = "neutral
             del section[k]
     kept = sum(len(v) for v in sections.values())
     if kept == 0:       # nothing importable: the table on disk stays as it is
-        raise MoueError(Problem(str(xml_path), 1, 1, "IN002", f"no viseme of the '{lang_kb.id}' inventory found "
+        raise MoueError(Problem(str(xml_path), NOWHERE, 0, "IN002", f"no viseme of the '{lang_kb.id}' inventory found "
                                 "(expected Greta's LipData.xml: <vowel>/<consonant> elements with <target>s); "
                                 "nothing written"))
     out = Path(out_dir) / f"{emotion}.yaml"

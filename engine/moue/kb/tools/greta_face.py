@@ -8,7 +8,7 @@ from collections import Counter
 from pathlib import Path
 
 from moue import faps
-from moue.errors import MoueError, Problem
+from moue.errors import NOWHERE, MoueError, Problem
 from moue.io.atomic import write_output
 from moue.kb.tools.greta import _safe_parse
 
@@ -40,7 +40,7 @@ def import_actions(xml_path: Path, out: Path) -> Path:
              "provenance:",
              "  kind: published",
              "  source: \"Greta aulibrary.xml (isir/greta bin/BehaviorRealizer/BehaviorLexicon/, commit 48345c53)\"",
-             "  rule: \"FAP numbers written as MPEG-4 names (formats.md §4); region = the face region of most of "
+             "  rule: \"FAP numbers written as MPEG-4 names (docs/sources.md#mpeg4-fba); region = the face region of most of "
              "the action's FAPs\"",
              "  notes: \"Greta project, LGPL-3.0 / GPL-3.0; keep this attribution.\"",
              "actions:"]
@@ -76,7 +76,7 @@ def import_actions(xml_path: Path, out: Path) -> Path:
         lines.append(f"    region: {region_of(list(values))}")
         lines.append(f"    faps: {{{inner}}}")
     if not lines[-1].startswith("    faps:"):       # nothing importable: the file on disk stays as it is
-        raise MoueError(Problem(str(xml_path), 1, 1, "IN002", "no action unit found (expected Greta's aulibrary.xml: "
+        raise MoueError(Problem(str(xml_path), NOWHERE, 0, "IN002", "no action unit found (expected Greta's aulibrary.xml: "
                                 "<actiondeclaration> elements with <fap num= value=>); nothing written"))
     write_output(out, "\n".join(lines) + "\n", inputs=[xml_path])
     return out

@@ -27,7 +27,7 @@ from collections import Counter
 from pathlib import Path
 from typing import Iterator
 
-from moue.errors import MoueError, Problem
+from moue.errors import NOWHERE, MoueError, Problem
 from moue.io.atomic import write_output
 from moue.kb.model.symbols import LangSymbols
 
@@ -35,7 +35,7 @@ from moue.kb.model.symbols import LangSymbols
 def read_source(path: Path) -> Iterator[tuple[str, str]]:
     """(word, IPA) pairs, the first pronunciation of each word."""
     if not path.is_file():
-        raise MoueError(Problem(str(path), 1, 1, "IN001", "lexicon source not found"), exit_code=2)
+        raise MoueError(Problem(str(path), NOWHERE, 0, "IN001", "lexicon source not found"), exit_code=2)
     seen: set[str] = set()
     if path.suffix == ".db":
         try:
@@ -44,7 +44,7 @@ def read_source(path: Path) -> Iterator[tuple[str, str]]:
             con = sqlite3.connect(f"file:{quote(str(path.resolve()))}?mode=ro", uri=True)
             rows = con.execute("SELECT word, phonemes FROM word_phonemes ORDER BY word, pron_order").fetchall()
         except sqlite3.Error as exc:
-            raise MoueError(Problem(str(path), 1, 1, "IN001", f"not a gruut lexicon.db: {exc}")) from None
+            raise MoueError(Problem(str(path), NOWHERE, 0, "IN001", f"not a gruut lexicon.db: {exc}")) from None
     else:
         rows = []
         from moue.limits import read_bounded
@@ -75,7 +75,7 @@ class Converter:
         self.table: dict[str, str] = {p.ipa: s for s, p in lk.manifest.phonemes.items() if p.ipa}
         alphabet = lk.symbols.alphabets.get(self.spec.alphabet) if lk.symbols else None
         if alphabet is None and self.spec.alphabet != "ipa":
-            raise MoueError(Problem(lk.files["lexicon_import"], 1, 1, "KB030",
+            raise MoueError(Problem(lk.files["lexicon_import"], NOWHERE, 0, "KB030",
                                     f"alphabet '{self.spec.alphabet}' is not in symbols.yaml"))
         for k, v in (alphabet.map.items() if alphabet else ()):
             if isinstance(v, str) and self.sym.parse(v) is not None and not self.sym.parse(v)[1]:
@@ -216,7 +216,7 @@ def import_lexicon(source: Path, lk, g2p, out: Path, header: list[str]) -> Count
     head.append(f"# {stats['kept']} entries kept of {sum(stats.values())}; skipped (the rules decide): "
                 + ", ".join(f"{r} {n}" for r, n in sorted(stats.items()) if r != "kept"))
     if not lines:                   # nothing importable: the lexicon on disk stays as it is
-        raise MoueError(Problem(str(source), 1, 1, "IN002", "no entry could be imported (" + ", ".join(
+        raise MoueError(Problem(str(source), NOWHERE, 0, "IN002", "no entry could be imported (" + ", ".join(
             f"{r}: {n}" for r, n in sorted(stats.items())) + "); nothing written"))
     write_output(out, "\n".join(head + lines) + "\n", inputs=[source])
     return stats

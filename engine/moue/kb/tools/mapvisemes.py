@@ -1,12 +1,12 @@
 """``moue kb map-visemes``: build a language's neutral viseme table from another language's measured
 one, by the declared phoneme-to-phoneme mapping of rules/<lang>/<viseme_map file> (the path Greta uses
-for non-Italian voices, phonetics.md §7.2, with the adjustments of §7.3)."""
+for non-Italian voices, docs/sources.md#greta-new-language, with the adjustments of §7.3)."""
 
 from __future__ import annotations
 
 from pathlib import Path
 
-from moue.errors import MoueError, Problem
+from moue.errors import NOWHERE, MoueError, Problem
 from moue.kb.tools.derive import _load, _origin
 from moue.kb.load import default_kb_dir, load_manifest_only, neutral_table
 from moue.kb.model.lang import VisemeMap
@@ -41,7 +41,7 @@ def mapped_sections(root: Path, lang: str) -> tuple[list[str], dict, dict]:
     lk = load_manifest_only(root, lang)
     rel = lk.manifest.files.viseme_map
     if rel is None:
-        raise MoueError(Problem(lk.manifest_path, 1, 1, "KB003", f"language '{lang}' declares no files.viseme_map"))
+        raise MoueError(Problem(lk.manifest_path, NOWHERE, 0, "KB003", f"language '{lang}' declares no files.viseme_map"))
     map_rel = (Path("rules") / lang / rel).as_posix()
     vm: VisemeMap = _load(root, map_rel, VisemeMap)
     src_lk = load_manifest_only(root, vm.source_language)

@@ -60,7 +60,7 @@ def scaffold(root: Optional[Path], source: str, lang: str, name: Optional[str], 
     all of them or none. Existing files are replaced only with ``force``."""
     root = Path(root) if root is not None else default_kb_dir()
     if not re.fullmatch(r"[a-z]{2,3}(-[A-Za-z0-9]{2,8})*", lang):
-        raise MoueError(Problem("moue kb new", 1, 1, "IN010", f"'{lang}' is not a language id (BCP-47, e.g. 'fr', "
+        raise MoueError(Problem("moue kb new", NOWHERE, 0, "IN010", f"'{lang}' is not a language id (BCP-47, e.g. 'fr', "
                                 "'pt-BR')"), exit_code=2)
     out = Path(out)
     if out.exists() and not out.is_dir():
