@@ -9,12 +9,14 @@ import sys
 from pathlib import Path
 
 import pytest
-from hypothesis import settings
+from hypothesis import Phase, settings
 
 # Property tests run a short version by default; `MOUE_SOAK=1 python -m pytest -k "properties or fuzz"`
 # runs the long soak (see README).
-settings.register_profile("default", max_examples=60, deadline=None)
-settings.register_profile("soak", max_examples=5000, deadline=None)
+# (no explain phase: writing a failing example's patch once took hypothesis past 24 GB, killing the run)
+_PHASES = [Phase.explicit, Phase.reuse, Phase.generate, Phase.target, Phase.shrink]
+settings.register_profile("default", max_examples=60, deadline=None, phases=_PHASES)
+settings.register_profile("soak", max_examples=5000, deadline=None, phases=_PHASES)
 settings.load_profile("soak" if os.environ.get("MOUE_SOAK") else "default")
 
 from moue.cli import main

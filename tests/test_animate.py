@@ -329,7 +329,7 @@ def test_huge_document_is_refused_before_reading(run, tmp_path):
     t0 = time.perf_counter()
     r = run("animate", path, "-o", tmp_path / "o.fap")
     assert time.perf_counter() - t0 < 1.0
-    assert r.code == 1 and r.err.strip() == f"{path}:1:1: IN006 document is 100 MB; moue reads APML documents up to 8 MB"
+    assert r.code == 1 and r.err.strip() == f"{path}: IN006 document is 100 MB; moue reads APML documents up to 8 MB"
 
 
 def test_hostile_errors_are_refusals(tmp_path):
@@ -407,7 +407,7 @@ def test_out_of_range_faps_are_an_error_not_an_animation(kb_copy, run, tmp_path)
     face.write_text(face.read_text().replace("faps: [open_jaw], gain: 11}", "faps: [open_jaw], gain: 1100}"))
     out = tmp_path / "x.fap"
     r = run("animate", "--kb", kb_copy, "--text", "la mamma", "-o", out)
-    assert r.code == 1 and "IN010 FAP 3 open_jaw reaches" in r.err and "beyond the +-4096 FAPU" in r.err
+    assert r.code == 1 and "IN011 FAP 3 open_jaw reaches" in r.err and "beyond the +-4096 FAPU" in r.err
     assert not out.exists()
 
 

@@ -42,7 +42,7 @@ def test_s2_sqlite_path_is_not_a_uri(tmp_path):
                         cwd=tmp_path)
     assert sorted(p.name for p in (tmp_path / "lex").iterdir()) == ["evil#x.db"]      # no 'lex/evil' created
     # the database itself was read: its one row was looked at (and its IPA judged), nothing else opened
-    assert (code, err) == (1, "lex/evil#x.db:1:1: IN002 no entry could be imported (symbols outside the alphabet "
+    assert (code, err) == (1, "lex/evil#x.db: IN002 no entry could be imported (symbols outside the alphabet "
                               "map: 1); nothing written\n")
 
 
@@ -52,7 +52,7 @@ def test_s3_a_kb_file_linking_outside_is_refused_and_not_quoted(kb_copy, tmp_pat
     (kb_copy / "rules/qualifiers.yaml").unlink()
     (kb_copy / "rules/qualifiers.yaml").symlink_to(secret)
     code, out, _ = moue("validate", kb_copy)
-    assert code == 1 and out == (f"{kb_copy}/rules/qualifiers.yaml:1:1: KB003 resolves outside the knowledge base "
+    assert code == 1 and out == (f"{kb_copy}/rules/qualifiers.yaml: KB003 resolves outside the knowledge base "
                                  "folder (a symlink?); moue reads KB files only from inside it\n")
     assert secret.read_text() == "root:x:0:0:secret line that must not be printed\n"
 
@@ -90,7 +90,7 @@ def test_h1_c1_c3_u1_numbers_are_finite_and_bounded(tmp_path, name, body, messag
 
 def test_h2_endless_input_is_capped(tmp_path):
     code, _, err = moue("curves", "/dev/zero", timeout=60)
-    assert (code, err) == (1, "/dev/zero:1:1: IN001 larger than 200 MB, the input limit (MOUE_MAX_INPUT_MB)\n")
+    assert (code, err) == (1, "/dev/zero: IN001 larger than 200 MB, the input limit (MOUE_MAX_INPUT_MB)\n")
 
 
 @pytest.mark.parametrize("at", ["nan", "inf", "1e308", "99", "-1"])
@@ -174,7 +174,7 @@ def test_u5_u8_empty_garbage_and_truncated_textgrids(tmp_path):
     cut = tmp_path / "cut.TextGrid"
     cut.write_text(ok.read_text()[:400])
     code, _, err = moue("curves", cut)
-    assert code == 1 and err.startswith(f"{cut}:1:1: IN002 not a readable TextGrid: ") and err.count("\n") == 1
+    assert code == 1 and err.startswith(f"{cut}: IN002 not a readable TextGrid: ") and err.count("\n") == 1
 
 
 def test_u5_a_truncated_short_textgrid_is_an_error(tmp_path):
@@ -184,7 +184,7 @@ def test_u5_a_truncated_short_textgrid_is_an_error(tmp_path):
     assert moue("phonemes", "--timing", short)[1].splitlines()[0] == "l\t0.0000\t0.1000"
     cut = tmp_path / "cut.TextGrid"
     cut.write_text("\n".join(short.read_text().splitlines()[:15]) + "\n")
-    assert moue("phonemes", "--timing", cut) == (1, "", f"{cut}:1:1: IN002 tier 'phones' stops at 0.1 s but runs to "
+    assert moue("phonemes", "--timing", cut) == (1, "", f"{cut}: IN002 tier 'phones' stops at 0.1 s but runs to "
                                                 "0.4 s: the file is truncated\n")
 
 
@@ -210,7 +210,7 @@ def test_a_timing_file_of_more_phones_than_an_utterance_holds_is_refused_before_
         for k in range(0, 1_600_000, 1000):
             fh.write("".join(f"a\t{(k + i) / 100:.2f}\t{(k + i + 1) / 100:.2f}\n" for i in range(1000)))
     code, _, err = moue("animate", "--timing", big, "-o", tmp_path / "x.fap")
-    assert (code, err) == (1, f"{big}:1:1: IN001 1,600,000 lines of phones: more than the 1,500,000 moue animates in "
+    assert (code, err) == (1, f"{big}: IN001 1,600,000 lines of phones: more than the 1,500,000 moue animates in "
                               "one utterance (MOUE_MAX_PHONES)\n")
     assert not (tmp_path / "x.fap").exists()
 
@@ -218,7 +218,7 @@ def test_a_timing_file_of_more_phones_than_an_utterance_holds_is_refused_before_
 def test_a_kb_yaml_file_above_its_limit_is_refused(kb_copy):
     (kb_copy / "expressions" / "library.yaml").open("a").write("# " + "x" * 10_000_100 + "\n")
     code, out, _ = moue("validate", kb_copy)
-    assert code == 1 and out.splitlines() == [f"{kb_copy}/expressions/library.yaml:1:1: KB003 larger than 10 MB, the "
+    assert code == 1 and out.splitlines() == [f"{kb_copy}/expressions/library.yaml: KB003 larger than 10 MB, the "
                                               "KB file limit (MOUE_MAX_YAML_MB)"]
 
 
@@ -227,7 +227,7 @@ def test_a_text_longer_than_an_utterance_is_refused_before_synthesis(tmp_path):
     text = tmp_path / "long.txt"
     text.write_text("la mamma mostra il quadro. " * 80_000)
     code, _, err = moue("animate", text, "-o", tmp_path / "x.fap")
-    assert (code, err) == (1, f"{text}:1:1: IN001 2,160,000 characters of text: more than the 2,000,000 moue animates "
+    assert (code, err) == (1, f"{text}: IN001 2,160,000 characters of text: more than the 2,000,000 moue animates "
                               "in one utterance (MOUE_MAX_TEXT_CHARS)\n")
 
 
@@ -236,7 +236,7 @@ def test_built_in_speech_longer_than_the_longest_utterance_is_refused(tmp_path):
     p = subprocess.run([sys.executable, "-m", "moue", "animate", "--text", "la mamma mostra il quadro", "-o",
                         str(tmp_path / "x.fap")], capture_output=True, text=True, timeout=120,
                        env={**os.environ, "MOUE_MAX_DURATION": "1"})
-    assert (p.returncode, p.stderr) == (1, "<text>:1:1: IN004 the speech lasts 2 s, beyond the longest utterance moue "
+    assert (p.returncode, p.stderr) == (1, "<text>: IN004 the speech lasts 2 s, beyond the longest utterance moue "
                                            "animates (1 s; MOUE_MAX_DURATION)\n")
 
 

@@ -197,7 +197,7 @@ def test_sec2_a_value_that_skipped_validation_is_checked_before_the_call(kb):
                           "manifest_path": lk.manifest_path, "id": "it"})()
     with pytest.raises(MoueError) as exc:
         festival_utterance(bad, "ciao")
-    assert exc.value.problems[0].render().startswith("rules/it/language.yaml:1:1: KB012 festival.voice: a Festival voice")
+    assert exc.value.problems[0].render().startswith("rules/it/language.yaml: KB012 festival.voice: a Festival voice")
 
 
 # -- SEC4: a KB names files only inside itself -----------------------------------------------------------
@@ -264,7 +264,7 @@ def test_sec7_a_file_that_is_not_a_style_is_not_quoted(tmp_path, body):
     link.symlink_to(secret)
     code, out, err = moue("animate", EXAMPLES / "anger.apml", "--style", link, "-o", tmp_path / "x.fap")
     assert code == 2 and out == ""
-    assert err == (f"{link}:1:1: KB012 not an agent style: a style is a mapping with the keys blink, description, "
+    assert err == (f"{link}: KB012 not an agent style: a style is a mapping with the keys blink, description, "
                    "gaze, head, provenance, sources (docs/apml.md, Behaviours)\n")
 
 
@@ -381,7 +381,7 @@ def test_res1_pauses_count_in_the_bound_and_cost_one_pass(tmp_path):
     import time
     t0 = time.perf_counter()
     code, _, err = moue("animate", doc, "-o", tmp_path / "p.fap")
-    assert (code, err) == (1, f"{doc}:1:1: IN004 the animation lasts 90,405 s, beyond the longest utterance moue "
+    assert (code, err) == (1, f"{doc}: IN004 the animation lasts 90,405 s, beyond the longest utterance moue "
                               "animates (86400 s; MOUE_MAX_DURATION)\n")
     assert time.perf_counter() - t0 < 20 and not (tmp_path / "p.fap").exists()
 
@@ -415,7 +415,7 @@ def test_res2_frames_are_bounded_in_one_place(tmp_path):
                                        ("MOUE_MAX_FRAMES", "-1"), ("MOUE_MAX_AUDIO_MB", "0")])
 def test_cr9_a_bad_limit_variable_is_a_usage_error(tmp_path, var, value):
     code, _, err = moue("animate", "--text", "ciao", "-o", tmp_path / "x.fap", env={**os.environ, var: value})
-    assert (code, err) == (2, f"${var}:1:1: IN010 a limit is a number above 0, got {value!r} (unset it for the "
+    assert (code, err) == (2, f"${var}: IN010 a limit is a number above 0, got {value!r} (unset it for the "
                               "default)\n")
 
 
@@ -424,7 +424,7 @@ def test_cr9_a_bad_limit_variable_is_a_usage_error(tmp_path, var, value):
 def test_res3_a_device_as_wav_is_refused_within_the_bound(tmp_path):
     code, _, err = moue("view", EXAMPLES / "anger.apml", "--wav", "/dev/zero", "-o", tmp_path / "x.html",
                         env={**os.environ, "MOUE_MAX_AUDIO_MB": "5"})
-    assert (code, err) == (1, "/dev/zero:1:1: IN001 larger than 5 MB, the audio limit (MOUE_MAX_AUDIO_MB)\n")
+    assert (code, err) == (1, "/dev/zero: IN001 larger than 5 MB, the audio limit (MOUE_MAX_AUDIO_MB)\n")
     assert not (tmp_path / "x.html").exists()
 
 
@@ -497,14 +497,14 @@ def test_cr3_res10_json_timelines_are_checked_field_by_field(tmp_path, case):
     bad.write_text(json.dumps({**doc, **change}))
     for cmd, out in (("preview", "p.png"), ("view", "p.html"), ("render", "p.gif"), ("convert", "p.arkit.json")):
         code, _, err = moue(cmd, bad, "-o", tmp_path / out, *(["--format", "arkit"] if cmd == "convert" else []))
-        assert (code, err) == (1, f"{bad}:1:1: IN002 not a moue JSON timeline: {why}\n"), cmd
+        assert (code, err) == (1, f"{bad}: IN002 not a moue JSON timeline: {why}\n"), cmd
         assert not (tmp_path / out).exists()
 
 
 def test_cr3_a_deep_json_is_an_error_not_a_crash(tmp_path):
     deep = tmp_path / "d.json"
     deep.write_text("[" * 100000 + "]" * 100000)
-    assert moue("preview", deep, "-o", tmp_path / "d.png") == (1, "", f"{deep}:1:1: IN002 not a moue JSON "
+    assert moue("preview", deep, "-o", tmp_path / "d.png") == (1, "", f"{deep}: IN002 not a moue JSON "
                                                                       "timeline: nested too deep\n")
     m = tmp_path / "m.jsonl"
     m.write_text("[" * 100000 + "]" * 100000 + "\n")
@@ -518,7 +518,7 @@ def test_cr2_un5_a_stream_of_no_frames_is_refused_by_every_reader(tmp_path, body
     readers = (("preview", "p.png"), ("view", "p.html"), ("render", "p.gif"), ("convert", "p.arkit.json"))
     for cmd, out in readers[:3] if name.endswith(".csv") else readers:    # (convert reads a .csv as Live Link)
         code, _, err = moue(cmd, src, "-o", tmp_path / out, *(["--format", "arkit"] if cmd == "convert" else []))
-        assert (code, err) == (1, f"{src}:1:1: IN002 the stream has no frames: nothing to show or convert\n"), cmd
+        assert (code, err) == (1, f"{src}: IN002 the stream has no frames: nothing to show or convert\n"), cmd
         assert not (tmp_path / out).exists()
 
 
@@ -531,7 +531,7 @@ def test_cr4_an_unplayable_frame_rate_is_refused(tmp_path, fps):
     lines[1] = f"{head[0]} {head[1]} {fps} {head[3]}\n"
     fap.write_text("".join(lines))
     code, _, err = moue("render", fap, "-o", tmp_path / "a.gif")
-    assert code == 1 and err.startswith(f"{fap}:1:1: IN002 the frame rate must be from 1 to 1000 fps, got ")
+    assert code == 1 and err.startswith(f"{fap}: IN002 the frame rate must be from 1 to 1000 fps, got ")
     assert ".moue" not in err and not (tmp_path / "a.gif").exists()
 
 
@@ -542,7 +542,7 @@ def test_dl1_a_video_cut_short_replaces_nothing(tmp_path):
     out.write_bytes(b"the video of yesterday")
     p = subprocess.run(f"ulimit -f 40; exec {sys.executable} -m moue render {EXAMPLES / 'anger.apml'} -o {out}",
                        shell=True, capture_output=True, text=True, timeout=300)
-    assert p.returncode == 2 and p.stderr.startswith(f"{out}:1:1: IN009 ffmpeg did not finish the video (")
+    assert p.returncode == 2 and p.stderr.startswith(f"{out}: IN009 ffmpeg did not finish the video (")
     assert out.read_bytes() == b"the video of yesterday"
     assert [x.name for x in tmp_path.iterdir()] == ["v.mp4"]
 
@@ -572,7 +572,7 @@ def test_dl2_dl4_batch_outputs_are_checked_before_any_work(tmp_path):
     rep.mkdir()
     (rep / "report.jsonl").write_text(json.dumps({"id": "a", "text": "ciao"}) + "\n")
     code, _, err = moue("batch", rep / "report.jsonl", "-o", rep)
-    assert (code, err) == (2, f"{rep / 'report.jsonl'}:1:1: IN001 the report would overwrite the manifest; choose "
+    assert (code, err) == (2, f"{rep / 'report.jsonl'}: IN001 the report would overwrite the manifest; choose "
                               "another -o\n")
 
 
@@ -615,7 +615,7 @@ def test_dl5_the_api_writes_no_empty_wav(tmp_path):
     anim = moue.animate(text="ciao")
     with pytest.raises(MoueError) as exc:
         anim.write(tmp_path / "a.fap", wav=wav)
-    assert exc.value.problems[0].render() == (f"{wav}:1:1: IN010 this animation has no audio to write: animate it "
+    assert exc.value.problems[0].render() == (f"{wav}: IN010 this animation has no audio to write: animate it "
                                               "with speech='festival' or 'espeak' and audio=True; nothing written")
     assert wav.read_bytes() == b"RIFF precious" and not (tmp_path / "a.fap").exists()
 
@@ -767,12 +767,12 @@ def test_cr1_un9_any_file_name_writes_a_readable_fap_and_one_line_messages(run, 
     ("id,text\na,caf\xe9\n".encode("latin-1"), "m.csv:2:1: IN002 the manifest is not UTF-8 (save it as UTF-8; "
                                                 "Latin-1 and other encodings are not read)"),
     ("id,text\na,ciao\n".encode("utf-16"), "m.csv:1:1: IN002 the manifest is UTF-16 (save it as UTF-8)"),
-    (b"id,text,text\na,ciao,x\n", "m.csv:1:1: IN010 the column 'text' appears twice"),
+    (b"id,text,text\na,ciao,x\n", "m.csv:1:1: IN002 the column 'text' appears twice"),
     (b'id,text\na,"ciao\nbello"\nb,x,y\n', "m.csv:4:1: IN002 3 cells, the header has 2"),
     (b"id,text\na," + b"x" * 140000 + b"\n", "m.csv:2:1: IN002 not a CSV row: field larger than field limit (131072)"),
     (b"id,input\na,nowhere.apml\n", "m.csv:2:1: IN001 input: the file '{d}/nowhere.apml' does not exist"),
     (b"id,input\na,.\n", "m.csv:2:1: IN001 input: the file '{d}' is a folder"),
-    (b"id,text\n" + "\u00e9".encode() * 150 + b",ciao\n", "m.csv:2:1: IN010 the id '" + "\u00e9" * 60),
+    (b"id,text\n" + "\u00e9".encode() * 150 + b",ciao\n", "m.csv:2:1: IN002 the id '" + "\u00e9" * 60),
 ], ids=["bom", "latin-1", "utf-16", "dup-column", "multiline", "big-cell", "missing", "folder", "long-id"])
 def test_cr5_un3_un4_manifests(tmp_path, body, message):
     m = tmp_path / "m.csv"
@@ -785,9 +785,9 @@ def test_cr5_un3_un4_manifests(tmp_path, body, message):
 
 
 @pytest.mark.parametrize("item,message", [
-    ({"id": "a", "text": None}, "m.jsonl:1:1: IN010 text: not a text: null"),
-    ({"id": "a", "text": ["ciao"]}, 'm.jsonl:1:1: IN010 text: not a text: ["ciao"]'),
-    ({"id": "a\u0000b", "text": "ciao"}, "m.jsonl:1:1: IN010 the id 'a\\x00b' cannot name a file"),
+    ({"id": "a", "text": None}, "m.jsonl:1:1: IN002 text: not a text: null"),
+    ({"id": "a", "text": ["ciao"]}, 'm.jsonl:1:1: IN002 text: not a text: ["ciao"]'),
+    ({"id": "a\u0000b", "text": "ciao"}, "m.jsonl:1:1: IN002 the id 'a\\x00b' cannot name a file"),
     ({"id": "a", "text": "ciao", "intensity": float("nan")}, "m.jsonl:1:1: IN010 intensity: an intensity"),
     ({"id": "a", "text": "ciao", "fps": float("nan")}, "m.jsonl:1:1: IN010 fps: frames per second"),
 ])
@@ -801,7 +801,7 @@ def test_un11_cr6_manifest_values_are_typed(tmp_path, item, message):
 
 def test_un15_one_document_or_an_empty_out_is_not_a_batch(tmp_path):
     code, _, err = moue("batch", EXAMPLES / "anger.apml", "-o", tmp_path / "o")
-    assert (code, err) == (2, f"{EXAMPLES / 'anger.apml'}:1:1: IN010 a manifest is a .csv or .jsonl list of items "
+    assert (code, err) == (2, f"{EXAMPLES / 'anger.apml'}: IN010 a manifest is a .csv or .jsonl list of items "
                               "(or a folder, or a glob); for one .apml document use moue animate\n")
     code, _, err = moue("batch", EXAMPLES / "anger.apml", "-o", "")
     assert code == 2 and err.endswith("error: argument -o/--out: an empty name; give a file or folder\n")

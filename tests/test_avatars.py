@@ -191,7 +191,7 @@ def test_bad_formats_and_extensions(tmp_path):
         "talkinghead, oculus, rhubarb, moho, polly; did you mean 'rhubarb'?\n")
     dat = tmp_path / "x.dat"
     assert moue("animate", EXAMPLES / "anger.apml", "-o", dat, "--format", "rhubarb") == (
-        2, "", f"{dat}:1:1: IN010 the extension '.dat' contradicts --format rhubarb (which writes .json, .tsv, "
+        2, "", f"{dat}: IN010 the extension '.dat' contradicts --format rhubarb (which writes .json, .tsv, "
         ".xml)\n")
     assert not out.exists() and not dat.exists()
 

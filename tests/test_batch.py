@@ -146,14 +146,14 @@ def test_bad_manifests_are_located_errors(tmp_path):
     m = tmp_path / "m.csv"
     m.write_text("id,inptu\nx,a.apml\n")
     r = run_subprocess("batch", m, "-o", tmp_path / "o")
-    assert r.code == 1 and r.err == (f"{m}:1:1: IN010 unknown column 'inptu'; did you mean 'input'?; the columns "
+    assert r.code == 1 and r.err == (f"{m}:1:1: IN002 unknown column 'inptu'; did you mean 'input'?; the columns "
                                      "are id, input, text, timing, lang, speech, emotion, lip_emotion, intensity, "
                                      "tension, articulation, rate, fps, format, wav, style, seed\n")
     m.write_text('{"id": "x", "text": "ciao"}\n{"id": "x", "text": "ciao"}\n')
     m2 = tmp_path / "m.jsonl"
     m.rename(m2)
     r = run_subprocess("batch", m2, "-o", tmp_path / "o")
-    assert r.code == 1 and r.err == f"{m2}:2:1: IN010 the id 'x' is also item 1's (ids name the outputs)\n"
+    assert r.code == 1 and r.err == f"{m2}:2:1: IN002 the id 'x' is also item 1's (ids name the outputs)\n"
     assert not (tmp_path / "o").exists()
 
 
@@ -188,7 +188,7 @@ def test_style_and_seed_per_item(tmp_path):
     assert a != b
     m.write_text(json.dumps({"id": "c", "text": "ciao", "seed": 1.5}) + "\n")
     r = run_subprocess("batch", m, "-o", tmp_path / "o2")
-    assert r.code == 1 and r.err == f"{m}:1:1: IN010 seed: not a whole number: 1.5\n"
+    assert r.code == 1 and r.err == f"{m}:1:1: IN002 seed: not a whole number: 1.5\n"
 
 
 def test_a_finished_batch_reruns_without_starting_a_worker(tmp_path, monkeypatch):

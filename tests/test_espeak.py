@@ -82,7 +82,7 @@ def test_espeak_is_never_loaded_into_moue_and_missing_is_one_line(tmp_path):
     env = {**os.environ, "MOUE_ESPEAK_LIBRARY": "/nonexistent/libespeak-ng.so.1"}
     p = subprocess.run([sys.executable, "-m", "moue", "animate", "--text", "ciao", "--speech", "espeak", "-o",
                         str(tmp_path / "b.fap")], capture_output=True, text=True, timeout=120, env=env)
-    assert (p.returncode, p.stderr) == (1, "<text>:1:1: IN009 espeak-ng: espeak-ng is not installed (the library "
+    assert (p.returncode, p.stderr) == (1, "<text>: IN009 espeak-ng: espeak-ng is not installed (the library "
                                            "libespeak-ng.so.1); install it: apt-get install espeak-ng\n")
     assert not (tmp_path / "b.fap").exists()
 

@@ -7,7 +7,7 @@ from hypothesis import given
 from hypothesis import strategies as hs
 
 from moue.apml.parse import parse_apml
-from moue.errors import MoueError
+from moue.errors import NOWHERE, MoueError
 from moue.kb.load.yamlload import load_text
 from moue.speech.timing import read_tsv
 
@@ -17,9 +17,12 @@ PIECES = ["<apml>", "</apml>", "<theme affect=\"joy\">", "</theme>", "<rheme del
 
 
 def _located(exc: MoueError) -> None:
+    """Every problem names its line and column, or (a fault of the file as a whole: empty, no phonemes,
+    too large) none: never a made-up 1:1."""
     assert exc.problems
     for p in exc.problems:
-        assert p.line >= 1 and p.col >= 1 and p.code[:2] in ("IN", "KB")
+        assert p.code[:2] in ("IN", "KB")
+        assert (p.line >= 1 and p.col >= 1) or (p.line == NOWHERE and p.code in ("IN001", "IN004", "IN006")), p
 
 
 @given(hs.lists(hs.sampled_from(PIECES), max_size=30))

@@ -89,7 +89,7 @@ def test_scaffold_is_valid_as_written(run, tmp_path):
     assert 'id: "fr"' in manifest and "name: French" in manifest and "SCAFFOLD of 'fr'" in manifest
     assert "id: fr.corr.bilabial_closure" in (tmp_path / "kb/rules/fr/correlation.yaml").read_text()
     r = run("kb", "new", "fr", "--from", "it", "-o", tmp_path / "kb")
-    assert r.code == 2 and r.err == (f"{tmp_path / 'kb'}:1:1: IN001 8 file(s) of the new KB exist already "
+    assert r.code == 2 and r.err == (f"{tmp_path / 'kb'}: IN001 8 file(s) of the new KB exist already "
                                      "(rules/fr/language.yaml, rules/fr/visemes-from-it.yaml, "
                                      "rules/fr/coarticulation.yaml and 5 more); nothing written: choose another "
                                      "folder or language id, or --force to replace them\n")

@@ -187,7 +187,7 @@ BAD = {
     "overlap.tsv": ("a\t0\t0.3\nm\t0.2\t0.4\n", "overlap.tsv:2:1: IN004 interval 2: starts at 0.2 s, before the "
                     "previous interval ends (0.3 s)"),
     "negative.tsv": ("a\t-0.1\t0.3\n", "negative.tsv:1:1: IN004 interval 1: negative time (-0.1, 0.3)"),
-    "empty.tsv": ("\n\n", "empty.tsv:1:1: IN001 no phonemes in the input"),
+    "empty.tsv": ("\n\n", "empty.tsv: IN001 no phonemes in the input"),
     "fields.tsv": ("a 0 0.3\n", "fields.tsv:1:1: IN002 expected SYMBOL<TAB>START<TAB>END, got 1 field(s): 'a 0 0.3'"),
     "number.tsv": ("a\tzero\t0.3\n", "number.tsv:1:3: IN002 start and end must be numbers (seconds), got 'zero' and '0.3'"),
 }

@@ -193,7 +193,7 @@ def test_kb_new_does_not_replace_a_users_files_without_force(tmp_path):
     edited = mine.read_bytes()
     (kb / "rules/fr/language.yaml").unlink()
     code, _, err = moue("kb", "new", "fr", "-o", kb)
-    assert (code, err) == (2, f"{kb}:1:1: IN001 7 file(s) of the new KB exist already (rules/fr/visemes-from-it.yaml, "
+    assert (code, err) == (2, f"{kb}: IN001 7 file(s) of the new KB exist already (rules/fr/visemes-from-it.yaml, "
                               "rules/fr/coarticulation.yaml, rules/fr/consonant-groups.yaml and 4 more); nothing "
                               "written: choose another folder or language id, or --force to replace them\n")
     assert mine.read_bytes() == edited and not (kb / "rules/fr/language.yaml").exists()
@@ -212,7 +212,7 @@ def test_import_greta_of_a_file_without_visemes_writes_nothing(kb_copy):
     table = kb_copy / "visemes/it/neutral.yaml"
     before = table.read_bytes()
     code, _, err = moue("kb", "import-greta", ANGER, "-o", kb_copy / "visemes/it", "--kb", kb_copy)
-    assert (code, err) == (1, f"{ANGER}:1:1: IN002 no viseme of the 'it' inventory found (expected Greta's "
+    assert (code, err) == (1, f"{ANGER}: IN002 no viseme of the 'it' inventory found (expected Greta's "
                               "LipData.xml: <vowel>/<consonant> elements with <target>s); nothing written\n")
     assert table.read_bytes() == before
 
@@ -223,7 +223,7 @@ def test_import_greta_actions_of_lipdata_writes_nothing(tmp_path):          # U6
     lipdata.write_text('<lipdata>\n<vowel name="a">\n<consonant name="b">\n<target name="ULO" apex="1" '
                        'middle="1" apextime="0.5"/>\n</consonant>\n</vowel>\n</lipdata>\n')
     code, _, err = moue("kb", "import-greta-actions", lipdata, "-o", out)
-    assert (code, err) == (1, f"{lipdata}:1:1: IN002 no action unit found (expected Greta's aulibrary.xml: "
+    assert (code, err) == (1, f"{lipdata}: IN002 no action unit found (expected Greta's aulibrary.xml: "
                               "<actiondeclaration> elements with <fap num= value=>); nothing written\n")
     assert not out.exists()
 

@@ -186,8 +186,8 @@ def test_durations_follow_the_klatt_formula(it):
 
 
 @pytest.mark.parametrize("text,expected", [
-    ("", "<text>:1:1: IN001 no words to speak in the text"),
-    ("  ... !", "<text>:1:1: IN001 no words to speak in the text"),
+    ("", "<text>: IN001 no words to speak in the text"),
+    ("  ... !", "<text>: IN001 no words to speak in the text"),
     ("ciao 42 gatti", "<text>:1:6: IN005 digits '42' are not read by the built-in model; write the number in words"),
     ("ciao\nmondo ж", "<text>:2:7: IN005 character 'ж' (U+0436) is outside the 'it' alphabet and has no safe transliteration"),
 ])
@@ -311,7 +311,7 @@ def test_textgrid_tier_errors(kb, tmp_path):
     tg.save(str(path), format="long_textgrid", includeBlankSpaces=True)
     with pytest.raises(MoueError) as exc:
         read_timing(kb, path, "it")
-    assert exc.value.problems[0].render() == (f"{path}:1:1: IN008 no tier named phones/phonemes/phone; tiers: "
+    assert exc.value.problems[0].render() == (f"{path}: IN008 no tier named phones/phonemes/phone; tiers: "
                                               "segs; choose one with --tier")
     with pytest.raises(MoueError) as exc:
         read_timing(kb, path, "it", tier="seg")

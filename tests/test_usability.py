@@ -32,7 +32,7 @@ def test_success_says_what_was_written(tmp_path):
 
 def test_the_documents_language_is_honoured(tmp_path):
     code, _, err = moue("animate", EXAMPLES / "hello.apml", "-o", tmp_path / "h.fap")
-    assert (code, err) == (1, "rules/en/language.yaml:1:1: KB003 language 'en' has no built-in speech model "
+    assert (code, err) == (1, "rules/en/language.yaml: KB003 language 'en' has no built-in speech model "
                               "(files.speech); use --speech espeak or --speech festival or --timing FILE\n")
     doc = tmp_path / "fi.apml"
     doc.write_text('<apml xml:lang="fi"><rheme>hyvää päivää</rheme></apml>')
@@ -75,7 +75,7 @@ def test_preview_view_render_read_moues_own_timelines(tmp_path):
         assert moue("view", t, "-o", page)[2] == (f"moue view: {page}: 62 frames at 25 fps (2.44 s), silent "
                                                   "(--wav FILE gives it its audio)\n")
     assert moue("preview", EXAMPLES / "anger.apml", "-o", tmp_path / "x.png") == (
-        2, "", f"{EXAMPLES / 'anger.apml'}:1:1: IN010 moue preview reads a .fap file or moue's .json / .csv "
+        2, "", f"{EXAMPLES / 'anger.apml'}: IN010 moue preview reads a .fap file or moue's .json / .csv "
         "timeline; for an APML document or a text use moue view or moue render\n")
 
 
@@ -104,7 +104,7 @@ def test_explain_prepares_the_input_as_animate_does(tmp_path):
     xml:lang, --speech, the tag pre-check, the x-rate check (it used to read English by the Italian rules)."""
     code, _, err = moue("explain", EXAMPLES / "hello.apml", "--fap", "open_jaw", "--at", "0.5")
     assert (code, err) == moue("animate", EXAMPLES / "hello.apml", "-o", tmp_path / "h.fap")[::2] == (
-        1, "rules/en/language.yaml:1:1: KB003 language 'en' has no built-in speech model (files.speech); use "
+        1, "rules/en/language.yaml: KB003 language 'en' has no built-in speech model (files.speech); use "
         "--speech espeak or --speech festival or --timing FILE\n")
     code, out, err = moue("explain", EXAMPLES / "hello.apml", "--fap", "open_jaw", "--at", "0.5", "--speech", "espeak")
     assert code == 0 and out.startswith("frame 12 at 0.4800 s: FAP 3 open_jaw = "), (out, err)
