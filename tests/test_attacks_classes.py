@@ -192,8 +192,8 @@ def test_sec2_a_value_that_skipped_validation_is_checked_before_the_call(kb):
     from moue.errors import MoueError
     from moue.speech.festival import festival_utterance
     lk = kb.language("it")
-    fest = lk.manifest.festival.model_construct(**{**dict(lk.manifest.festival), "voice": "x) (system \"id\")"})
-    bad = type("LK", (), {"manifest": lk.manifest.model_construct(**{**dict(lk.manifest), "festival": fest}),
+    fest = lk.manifest.festival.replace(voice="x) (system \"id\")")      # (Records skip validation)
+    bad = type("LK", (), {"manifest": lk.manifest.replace(festival=fest),
                           "manifest_path": lk.manifest_path, "id": "it"})()
     with pytest.raises(MoueError) as exc:
         festival_utterance(bad, "ciao")

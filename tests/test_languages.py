@@ -203,7 +203,7 @@ def test_festival_stress_on_syllables_becomes_the_stress_mark(kb):
     segs = "#\t0\t0.1\t0\np\t0.1\t0.2\t1\na\t0.2\t0.3\t1\nn\t0.3\t0.4\t0\ne\t0.4\t0.5\t0\n#\t0.5\t0.6\t0\n"
     words = "pane\t0.1\t0.5\n"
     assert [p.symbol for p in _read(lk, segs, words, "pane", "<t>").phones] == ["#", "p", "a", "n", "e", "#"]
-    syll = lk.manifest.model_copy(update={"festival": lk.manifest.festival.model_copy(update={"stress": "syllable"})})
+    syll = lk.manifest.replace(festival=lk.manifest.festival.replace(stress="syllable"))
     lk2 = type(lk).__new__(type(lk))
     lk2.__dict__.update(lk.__dict__, manifest=syll)
     assert [p.symbol for p in _read(lk2, segs, words, "pane", "<t>").phones] == ["#", "p", "a1", "n", "e", "#"]
@@ -216,7 +216,7 @@ def test_italian_festival_syllable_stress_agrees_with_its_phone_marks(kb):
     lk = kb.language("it")
     text = "la mamma mostra il quadro nuovo alla bambina"
     by_phone = [p.symbol for p in festival_utterance(lk, text).phones]
-    syll = lk.manifest.model_copy(update={"festival": lk.manifest.festival.model_copy(update={"stress": "syllable"})})
+    syll = lk.manifest.replace(festival=lk.manifest.festival.replace(stress="syllable"))
     lk2 = type(lk).__new__(type(lk))
     lk2.__dict__.update(lk.__dict__, manifest=syll)
     assert [p.symbol for p in festival_utterance(lk2, text).phones] == by_phone

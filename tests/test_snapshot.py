@@ -46,13 +46,38 @@ def test_snapshot_holds_the_validated_values(kb_copy, cache):
     assert isinstance(again.pipeline, snapshot.Record)
     full = load_kb(kb_copy, lints=False, only="it", lexicons=False)
     for rel in full.models:
-        same(full.models[rel], again.models[rel], rel)
+        same(full.models.validated[rel], again.models[rel], rel)      # the pydantic model and the Record
+        assert full.models[rel] == again.models[rel], rel               # one runtime form, however loaded
     assert first.languages.keys() == again.languages.keys()
     lk = again.language("it")
     assert lk.viseme_paths == full.language("it").viseme_paths and set(lk.visemes) == set(full.language("it").visemes)
     assert again.origin("rules/pipeline.yaml", ("passes", 0)) == full.origin("rules/pipeline.yaml", ("passes", 0))
     with pytest.raises(AttributeError, match="read only"):
         again.pipeline.passes = []
+
+
+def test_every_caller_reads_one_runtime_form(kb_copy, cache):
+    """Issue 32 item 2: validation, the API, the snapshot and the style files give Records, never pydantic
+    models, so an attribute that works in one works in all (a property on a model used to pass the tests,
+    which read models, and fail in `moue animate`, which read Records)."""
+    import moue
+    from moue.face.behaviour import resolve_style
+    validated = load_kb(kb_copy)
+    api = moue.load_kb(kb_copy, "it")
+    snap = snapshot.runtime_kb(kb_copy, "it")
+    for kb in (validated, api, snap):
+        lk = kb.language("it")
+        for model in (kb.pipeline, kb.library, kb.emotions, lk.manifest, lk.speech, lk.visemes["joy"],
+                      lk.speech.rules[0], kb.library.expressions["joy"]):
+            assert type(model) is snapshot.Record, model
+    assert validated.library == api.library == snap.library
+    style = kb_copy / "expressions" / "styles" / "default.yaml"
+    _, model, _ = resolve_style(validated, str(style))
+    assert type(model) is snapshot.Record
+    with pytest.raises(AttributeError, match="read only"):
+        validated.library.expressions = {}
+    changed = validated.pipeline.replace(comment="x")
+    assert changed.comment == "x" and validated.pipeline.comment != "x"
 
 
 def test_a_changed_file_is_validated_again_and_its_error_reported(kb_copy, cache, run, tmp_path):
@@ -95,7 +120,8 @@ def test_a_damaged_snapshot_is_ignored(kb_copy, cache):
 def test_no_cache_folder_no_snapshot(kb_copy, monkeypatch, tmp_path):
     monkeypatch.setenv("MOUE_CACHE_DIR", "")
     kb = snapshot.runtime_kb(kb_copy, "it")
-    assert not isinstance(kb.pipeline, snapshot.Record)
+    assert isinstance(kb.models, snapshot.Compiled) and isinstance(kb.pipeline, snapshot.Record)   # validated
+    assert isinstance(snapshot.runtime_kb(kb_copy, "it").models, snapshot.Compiled)   # and again: nothing kept
 
 
 def test_animate_from_a_snapshot_imports_no_pydantic_and_writes_the_same_bytes(kb_copy, cache, tmp_path):
@@ -124,8 +150,8 @@ def test_edited_models_do_not_get_an_old_snapshot(kb_copy, cache, monkeypatch):
     """A development install keeps its version number: the models' source is part of the key."""
     snapshot.runtime_kb(kb_copy, "it")
     monkeypatch.setattr(snapshot, "_CODE_HASH", ["edited"])
-    assert not isinstance(snapshot.runtime_kb(kb_copy, "it").pipeline, snapshot.Record)   # validated again
-    assert isinstance(snapshot.runtime_kb(kb_copy, "it").pipeline, snapshot.Record)
+    assert isinstance(snapshot.runtime_kb(kb_copy, "it").models, snapshot.Compiled)       # validated again
+    assert not isinstance(snapshot.runtime_kb(kb_copy, "it").models, snapshot.Compiled)   # from the snapshot
 
 
 @pytest.mark.parametrize("n_owners", [1, 2])

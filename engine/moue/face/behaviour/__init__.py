@@ -54,7 +54,8 @@ def resolve_style(kb, ref: Optional[str]):
         if errs:
             raise MoueError(errs)
         _check_external(kb, model, doc, str(path))
-        return str(path), model, lambda loc: _origin(doc, str(path), loc)
+        from moue.kb.load.snapshot import runtime_model
+        return str(path), runtime_model(model), lambda loc: _origin(doc, str(path), loc)
     if ref not in kb.styles and ref == DEFAULT:
         return None                                     # a KB without styles: no behaviours
     have = ", ".join(sorted(kb.styles) + [NONE])

@@ -86,7 +86,8 @@ def load_kb(root: Path | None = None, *, lints: bool = True, only: Optional[str]
         raise MoueError(problems)
     if lints:
         kb.warnings = lint(kb)
-    return kb
+    from moue.kb.load.snapshot import compile_kb
+    return compile_kb(kb, kinds)           # the one runtime form: every caller reads Records (item 2)
 
 
 def _computed(root: Path, docs: dict, kinds: dict, pending: dict) -> list:

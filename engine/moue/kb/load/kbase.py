@@ -91,6 +91,7 @@ class KB:
     languages: dict[str, LanguageKB]
     warnings: list[Problem] = field(default_factory=list)
     partial: bool = False          # only some languages were loaded
+    kinds: dict[str, str] = field(default_factory=dict)        # rel -> its kind (the KINDS of moue.kb.load)
 
     @property
     def pipeline(self) -> V.Pipeline: return self.models["rules/pipeline.yaml"]

@@ -1,14 +1,14 @@
-"""The knowledge base as the runtime uses it: validated once, then kept as plain data on disk.
+"""The knowledge base as the runtime uses it: one frozen form, whoever loaded it (issue 32 item 2).
 
-Validating every file with pydantic costs more than everything else a short `moue animate` does
-(importing pydantic, creating ~70 model classes, validating ~1 MB of YAML). The models are pure data
-(no methods the engine calls), so after a KB has passed every stage its models are written, as plain
-data with their class names, to the cache folder (MOUE_CACHE_DIR, default ~/.cache/moue; "" turns it
-off), under a key made of moue's version and the models' source code, checked against the content
-hash of every file the load read. A later run that reads the same bytes rebuilds the same values as
-`Record`s (attribute access, read only, compared by value like the models) without importing
-pydantic. Any change to any file, or to the models, means a full validation again. marshal holds
-plain data only (never pickle).
+Validation (moue.kb.load.full) checks every file with its pydantic model; then the models are compiled
+into `Record`s: attribute access, read only, compared by value, no pydantic. Every command, the Python
+API, `moue validate`'s golden cases and the tests read these Records, so a value or an attribute works
+the same on the first run and on every later one. The compiled form is plain data with class names, so
+it is also what the snapshot holds: written, after a KB has passed every stage, to the cache folder
+(MOUE_CACHE_DIR, default ~/.cache/moue; "" turns it off) under a key made of moue's version and the
+models' source code, and checked against the content hash of every file the load read. A later run that
+reads the same bytes rebuilds the same Records without importing pydantic or yaml. Any change to any
+file, or to the models, means a full validation again. marshal holds plain data only (never pickle).
 """
 
 from __future__ import annotations
@@ -18,6 +18,7 @@ import marshal
 import os
 import stat
 from pathlib import Path
+from collections.abc import Mapping
 from typing import Any, Optional
 
 from moue import __version__
@@ -30,7 +31,7 @@ _MODEL, _TUPLE = "\0m", "\0t"       # node tags: (_MODEL, class index, values), 
 
 
 class Record:
-    """A validated model's values, read only (what the engine reads of a model, without pydantic)."""
+    """A validated model's values, read only: the runtime form of every KB model."""
 
     __slots__ = ("_name", "__dict__")
 
@@ -50,44 +51,112 @@ class Record:
         inner = ", ".join(f"{k}={v!r}" for k, v in self.__dict__.items())
         return f"{self._name}({inner})"
 
+    def replace(self, **changes) -> "Record":
+        """A copy with some fields changed (the Record itself never changes)."""
+        unknown = set(changes) - set(self.__dict__)
+        if unknown:
+            raise AttributeError(f"{self._name} has no field {sorted(unknown)[0]!r}")
+        return Record(self._name, {**self.__dict__, **changes})
+
+
+_PLAIN = (str, int, float, bool, type(None))
+
 
 class _Freezer:
     """Validated models -> plain data marshal can hold; each class's field names are stored once."""
 
     def __init__(self):
+        from pydantic import BaseModel
+        self._base = BaseModel
         self.classes: list[tuple[str, tuple[str, ...]]] = []
         self._index: dict[type, int] = {}
 
     def __call__(self, value) -> Any:
-        from pydantic import BaseModel
-        if isinstance(value, BaseModel):
-            cls = type(value)
-            k = self._index.get(cls)
-            if k is None:
-                k = self._index[cls] = len(self.classes)
-                self.classes.append((cls.__name__, tuple(cls.model_fields)))
-            return (_MODEL, k, tuple(self(getattr(value, f)) for f in self.classes[k][1]))
-        if isinstance(value, dict):
+        t = type(value)
+        if t in _PLAIN:
+            return value
+        if t is dict:
             return {key: self(v) for key, v in value.items()}
-        if isinstance(value, list):
+        if t is list:
             return [self(v) for v in value]
-        if isinstance(value, tuple):
+        if t is tuple:
             return (_TUPLE, [self(v) for v in value])
-        return value
+        k = self._index.get(t)
+        if k is None:
+            if not isinstance(value, self._base):
+                return value
+            k = self._index[t] = len(self.classes)
+            self.classes.append((t.__name__, tuple(t.model_fields)))
+        d = value.__dict__                     # a pydantic model keeps its field values here
+        return (_MODEL, k, tuple([self(d[f]) for f in self.classes[k][1]]))
 
 
 def thaw(value, classes) -> Any:
-    if isinstance(value, tuple):
+    t = type(value)
+    if t is tuple:
         if value[0] == _MODEL:
             name, fields = classes[value[1]]
             return Record(name, {f: thaw(v, classes) for f, v in zip(fields, value[2])})
         if value[0] == _TUPLE:
             return tuple(thaw(v, classes) for v in value[1])
-    if isinstance(value, dict):
+    if t is dict:
         return {k: thaw(v, classes) for k, v in value.items()}
-    if isinstance(value, list):
+    if t is list:
         return [thaw(v, classes) for v in value]
     return value
+
+
+_COMPILED: dict[tuple[str, str], Record] = {}      # (kind, content digest) -> its Record, in this process
+
+
+class Compiled(Mapping):
+    """The runtime models of a validated KB: each model compiled into Records on first use (the same
+    bytes of the same kind give the same Record objects, so what is derived from one is kept)."""
+
+    def __init__(self, validated: dict, keys: dict):
+        self.validated, self._keys = validated, keys          # rel -> pydantic model, rel -> (kind, digest)
+        self.freezer: Optional[_Freezer] = None
+        self._frozen: dict[str, Any] = {}
+        self._made: dict[str, Any] = {}
+
+    def frozen(self, rel: str):
+        if rel not in self._frozen:
+            if self.freezer is None:
+                self.freezer = _Freezer()
+            self._frozen[rel] = self.freezer(self.validated[rel])
+        return self._frozen[rel]
+
+    def __getitem__(self, rel: str):
+        made = self._made.get(rel)
+        if made is None:
+            key = self._keys.get(rel)
+            made = _COMPILED.get(key) if key is not None and key[1] else None
+            if made is None:
+                made = thaw(self.frozen(rel), self.freezer.classes)
+                if key is not None and key[1] and len(_COMPILED) < 10_000:
+                    _COMPILED[key] = made
+            self._made[rel] = made
+        return made
+
+    def __iter__(self):
+        return iter(self.validated)
+
+    def __len__(self) -> int:
+        return len(self.validated)
+
+
+def compile_kb(kb: KB, kinds: dict) -> KB:
+    """The runtime KB of a validated one: the same documents, its models as Records (`Compiled`)."""
+    models = Compiled(kb.models, {rel: (kinds[rel], kb.docs[rel].digest) for rel in kb.models})
+    out = KB(kb.root, kb.docs, models, _languages(kb.root, kb.docs, models, kinds), kb.warnings, kb.partial)
+    out.kinds = kinds
+    return out
+
+
+def runtime_model(model) -> Any:
+    """One validated model (a style file named on the command line) in the runtime form."""
+    freeze = _Freezer()
+    return thaw(freeze(model), freeze.classes)
 
 
 def _load_file(path: Path, rel: str):
@@ -164,6 +233,7 @@ def _from_snapshot(root: Path, only: Optional[str], snap: dict) -> Optional[KB]:
                       else _load_file(root / rel, rel))
     kb = KB(root, docs, models, _languages(root, docs, models, kinds))
     kb.partial = only is not None
+    kb.kinds = kinds
     return kb
 
 
@@ -171,15 +241,17 @@ def _write(slot: Path, root: Path, only: Optional[str], kb: KB) -> None:
     from moue.kb.load.derived import sources
     if any(not d.digest for d in kb.docs.values()):
         return
-    freeze = _Freezer()
+    models = kb.models
+    if not isinstance(models, Compiled):
+        return                   # (a KB read from a snapshot is not written again)
     try:
         snap = {"manifests": _manifests(root, only),
-                "files": [(rel, _kind(kb, rel), d.digest) for rel, d in kb.docs.items() if not d.derived],
+                "files": [(rel, kb.kinds[rel], d.digest) for rel, d in kb.docs.items() if not d.derived],
                 "derived": [(rel, d.data["language"], d.data["emotion"], d.digest,
                              sources(root, d.data["language"], d.data["emotion"])) for rel, d in kb.docs.items()
                             if d.derived],
-                "models": {rel: freeze(m) for rel, m in kb.models.items()}}
-        snap["classes"] = freeze.classes
+                "models": {rel: models.frozen(rel) for rel in models}}
+        snap["classes"] = models.freezer.classes if models.freezer is not None else []
         blob = marshal.dumps(snap)
         write_entry("kb", slot.name, blob)   # sealed, atomic, the whole cache within MOUE_CACHE_MB
         _prune(slot.parent)
@@ -198,12 +270,6 @@ def _prune(folder: Path) -> None:
             old.unlink()
         except OSError:
             pass
-
-
-def _kind(kb: KB, rel: str) -> str:
-    from moue.kb.load import KINDS
-    model = kb.models[rel]
-    return next(k for k, cls in KINDS.items() if type(model) is cls)
 
 
 def runtime_kb(root: Path, only: Optional[str]) -> KB:
