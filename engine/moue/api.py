@@ -38,7 +38,7 @@ class Animation:
     def data(self, fmt: str = "fap", name: str = "moue", sound: str = "") -> bytes | str:
         """The text (or bytes) of an output format: fap, json, csv, or an avatar format (docs/avatars.md)."""
         from moue.app import output_data
-        from moue.targets.export import pick_format
+        from moue.targets.formats import pick_format
         fmt = pick_format(fmt, None)                 # an unknown format: the CLI's message
         out = output_data(self.job, self.result, fmt, name, sound)
         return out if isinstance(out, (bytes, str)) else b"".join(out)
@@ -46,7 +46,7 @@ class Animation:
     def write(self, path: PathLike, fmt: Optional[str] = None, wav: Optional[PathLike] = None) -> None:
         """Write the output (format from ``fmt`` or the extension), and the audio to ``wav``: all or none."""
         from moue.io.atomic import Outputs
-        from moue.targets.export import pick_format
+        from moue.targets.formats import pick_format
         path = Path(path)
         fmt = pick_format(fmt, path)
         if wav is not None and not self.audio:

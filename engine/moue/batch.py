@@ -32,7 +32,7 @@ FIELDS = {"id": str, "input": str, "text": str, "timing": str, "lang": str, "spe
           "fps": float, "format": list, "wav": bool, "style": str, "seed": int}
 INPUT_SUFFIXES = (".apml", ".xml", ".txt")
 from moue.speech.timing import TIMED as TIMING_SUFFIXES  # noqa: E402  (one list of timing suffixes)
-from moue.targets.export import EXTENSION  # noqa: E402  (format -> file name ending)
+from moue.targets.formats import EXTENSION  # noqa: E402  (format -> file name ending)
 STATE = ".moue-batch"
 
 

@@ -433,7 +433,7 @@ def default_out(args, ending: str) -> None:
 def cmd_animate(args) -> int:
     from moue.io.atomic import Outputs
 
-    from moue.targets.export import EXTENSION, pick_format
+    from moue.targets.formats import EXTENSION, pick_format
     default_out(args, EXTENSION.get(args.format or "fap", ".fap"))
     fmt = pick_format(args.format, args.out)
     _wav_output_needs_festival(args)

@@ -2,51 +2,15 @@
 
 from __future__ import annotations
 
-from typing import Optional
-
 import numpy as np
+
 from moue.errors import NOWHERE, MoueError, Problem, did_you_mean
 from moue.targets import compute as C
+# the format names and file endings live in moue.targets.formats (`moue animate -o x.fap` does not
+# import the avatar writers); re-exported here
+from moue.targets.formats import (ALL_FORMATS, BY_EXTENSION, CONVERT_EXTENSION, EXTENSION,  # noqa: F401
+                                  TIMELINE, pick_format)
 from moue.targets.writers import FORMATS, RHUBARB, Avatar, moho
-
-# output extension -> format, where the extension says it alone
-BY_EXTENSION = {".fap": "fap", ".json": "json", ".csv": "csv", ".tsv": "rhubarb", ".xml": "rhubarb",
-                ".dat": "moho", ".jsonl": "polly", ".marks": "polly"}
-TIMELINE = {"fap": (".fap",), "json": (".json",), "csv": (".csv",)}
-ALL_FORMATS = (*TIMELINE, *FORMATS)
-
-
-# format -> the file name ending of an output named by moue (a batch item, or a command run without -o):
-# one for each format, so that several formats of one input never share a file
-EXTENSION = {"fap": ".fap", "json": ".json", "csv": ".csv", "livelink": ".livelink.csv", "arkit": ".arkit.json",
-             "talkinghead": ".talkinghead.json", "oculus": ".oculus.json", "rhubarb": ".rhubarb.json",
-             "moho": ".dat", "polly": ".marks"}
-
-CONVERT_EXTENSION = {".csv": "livelink", ".tsv": "rhubarb", ".xml": "rhubarb", ".dat": "moho", ".jsonl": "polly",
-                     ".marks": "polly"}
-
-
-def pick_format(fmt: Optional[str], out, by_extension: dict = BY_EXTENSION) -> str:
-    """The format of an output: --format (checked against the extension), else the extension's."""
-    suffix = "" if out is None or str(out) == "-" else out.suffix.lower()
-    if fmt is not None:
-        if fmt not in ALL_FORMATS:
-            raise MoueError(Problem("--format", NOWHERE, 0, "IN010", f"unknown format '{fmt}'; the formats are "
-                                    f"{', '.join(ALL_FORMATS)}" + did_you_mean(fmt, ALL_FORMATS)), exit_code=2)
-        allowed = TIMELINE.get(fmt) or FORMATS[fmt][0]
-        known = set(BY_EXTENSION) | {e for f in FORMATS.values() for e in f[0]}
-        if suffix in known and suffix not in allowed:
-            raise MoueError(Problem(str(out), NOWHERE, 0, "IN010", f"the extension '{suffix}' contradicts --format {fmt} "
-                                    f"(which writes {', '.join(allowed)})"), exit_code=2)
-        return fmt
-    if out is not None and str(out) == "-" and "fap" in ALL_FORMATS and by_extension is BY_EXTENSION:
-        return "fap"                          # stdout without --format: the MPEG-4 FAP stream (issue 34)
-    found = by_extension.get(suffix)
-    if found is None:
-        raise MoueError(Problem(str(out), NOWHERE, 0, "IN010", f"cannot tell the format from '{suffix}'; use one of "
-                                f"{', '.join(sorted(by_extension))} or --format ({', '.join(ALL_FORMATS)})"),
-                        exit_code=2)
-    return found
 
 
 def dense_ints(table) -> np.ndarray:

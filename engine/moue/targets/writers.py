@@ -5,13 +5,18 @@ from __future__ import annotations
 
 import json
 from dataclasses import dataclass, field
-from xml.sax.saxutils import escape
 
 import numpy as np
 
 from moue.errors import NOWHERE
+from moue.targets.formats import FORMAT_EXTENSIONS
 from moue.targets.names import ARKIT, LIVELINK, LIVELINK_ROTATIONS, OCULUS
 from moue.targets.names import RHUBARB as SHAPES
+
+
+def escape(text: str) -> str:
+    """XML character data: & < > escaped (xml.sax.saxutils.escape, without its urllib import: 60 ms)."""
+    return text.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;")
 
 
 @dataclass
@@ -223,15 +228,9 @@ def polly(a: Avatar) -> str:
 
 
 # format -> (the extensions it may be written with, the writer)
-FORMATS = {
-    "livelink": ((".csv",), livelink),
-    "arkit": ((".json",), arkit_json),
-    "talkinghead": ((".json",), talkinghead),
-    "oculus": ((".json",), oculus),
-    "rhubarb": ((".json", ".tsv", ".xml"), None),
-    "moho": ((".dat",), moho),
-    "polly": ((".json", ".jsonl", ".marks"), polly),
-}
+FORMATS = {name: (FORMAT_EXTENSIONS[name], fn) for name, fn in (
+    ("livelink", livelink), ("arkit", arkit_json), ("talkinghead", talkinghead), ("oculus", oculus),
+    ("rhubarb", None), ("moho", moho), ("polly", polly))}
 RHUBARB = {".json": rhubarb_json, ".tsv": rhubarb_tsv, ".xml": rhubarb_xml}
 
 
