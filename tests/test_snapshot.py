@@ -214,3 +214,26 @@ def test_the_cache_is_bounded_and_can_be_cleared(tmp_path, monkeypatch):
                        timeout=60)
     assert p.returncode == 0 and p.stderr.startswith(f"moue cache: {root}: removed {len(found) - 1} entries (")
     assert cachedir.entries(root) == [] and (root / "mine.txt").read_text() == "not moue's"
+
+
+def test_validate_of_an_unchanged_kb_prints_its_remembered_verdict(kb_copy, cache, run, monkeypatch):
+    """A warm `moue validate` (issue 32: 3 s) reads the verdict of the same files and code; any edit, or
+    a file added, is validated again, and an invalid KB is never remembered."""
+    from moue import commands
+    first = run("validate", kb_copy)
+    assert first.code == 0 and "W104" in first.out
+    calls = []
+    real = commands._validate
+    monkeypatch.setattr(commands, "_validate", lambda d: calls.append(d) or real(d))
+    again = run("validate", kb_copy)
+    assert (again.code, again.out, again.err) == (first.code, first.out, first.err) and calls == []
+    classes = kb_copy / "rules" / "it" / "language.yaml"
+    text = classes.read_text(encoding="utf-8")
+    classes.write_text(text.replace("classes:\n", "classes:\n  UNUSED_CLASS: [a]\n", 1), encoding="utf-8")
+    edited = run("validate", kb_copy)
+    assert len(calls) == 1 and "W101 class 'UNUSED_CLASS' is never used" in edited.out
+    (kb_copy / "rules" / "it" / "tests" / "extra.tsv").write_text("ciao\tnot a phone\n", encoding="utf-8")
+    for _ in range(2):
+        broken = run("validate", kb_copy)
+        assert broken.code == 1 and "extra.tsv" in broken.out
+    assert len(calls) == 3                              # the invalid KB was validated both times

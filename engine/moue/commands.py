@@ -28,16 +28,16 @@ def dispatch(args) -> int:
 
 
 def cmd_validate(args) -> int:
-    from moue.kb.load import load_kb
-    try:
-        kb = load_kb(args.kb_dir)
-        from moue.kb.tools.golden import check_cases
-        cases = check_cases(kb)                  # the golden case files too (issue 33 item 13)
-        problems, code = sorted(kb.warnings + cases), 1 if any(p.severity == "error" for p in cases) else 0
-    except MoueError as exc:
-        if exc.exit_code == 2:
-            raise
-        problems, code = exc.problems, 1
+    from moue.kb.load.kbase import default_kb_dir
+    from moue.kb.load.verdict import remember, remembered
+    root = Path(args.kb_dir) if args.kb_dir is not None else default_kb_dir()
+    hit = remembered(root)                       # an unchanged KB validated before: its verdict
+    if hit is not None:
+        (problems, tables), code = hit, 0
+    else:
+        problems, code, tables = _validate(args.kb_dir)
+        if code == 0:
+            remember(root, problems, tables)
     problems = _prefix(problems, args.kb_dir)
     if args.format == "json":
         print(json.dumps([p.as_dict() for p in problems], indent=2, ensure_ascii=False))
@@ -46,10 +46,25 @@ def cmd_validate(args) -> int:
             print(p.render())
         errors = sum(p.severity == "error" for p in problems)
         if code == 0:
-            print(_tables_line(kb), file=sys.stderr)
+            print(tables, file=sys.stderr)
         print(f"moue validate: {errors} error(s), {len(problems) - errors} warning(s) in "
               f"{getattr(args, 'kb_how', args.kb_dir)}", file=sys.stderr)
     return code
+
+
+def _validate(kb_dir):
+    """(problems, exit code, tables line) of a full validation: every stage, the lints, the golden cases."""
+    from moue.kb.load import load_kb
+    try:
+        kb = load_kb(kb_dir)
+        from moue.kb.tools.golden import check_cases
+        cases = check_cases(kb)                  # the golden case files too (issue 33 item 13)
+        problems, code = sorted(kb.warnings + cases), 1 if any(p.severity == "error" for p in cases) else 0
+    except MoueError as exc:
+        if exc.exit_code == 2:
+            raise
+        return exc.problems, 1, ""
+    return problems, code, _tables_line(kb) if code == 0 else ""
 
 
 def cmd_docs(args) -> int:
@@ -89,7 +104,7 @@ def cmd_cache(args) -> int:
     per = {sub: sum(e[1] for e in found if e[2].parent.name == sub) for sub in cachedir.FOLDERS}
     print(f"{root}\n  {len(found)} entries, {size / 1e6:.1f} MB of at most {cachedir.budget() / 1e6:g} MB "
           f"(MOUE_CACHE_MB; the least recently used go first)\n"
-          f"  yaml/: parsed KB files, {per['yaml'] / 1e6:.1f} MB; kb/: validated KB snapshots, {per['kb'] / 1e6:.1f} MB")
+          f"  yaml/: parsed KB files, {per['yaml'] / 1e6:.1f} MB; kb/: validated KB snapshots and validate verdicts, {per['kb'] / 1e6:.1f} MB")
     return 0
 
 
