@@ -200,3 +200,30 @@ def test_the_rules_alone_read_most_of_the_lexicon_as_listed(kb):
     assert kind("a1 b a k o".split(), "a b a1 k o".split()) == "stress"
     assert kind("d e1 l e g a".split(), "d E1 l e g a".split()) == "e/o"
     assert kind("k a z a1".split(), "k a1 s a".split()) == "stress+quality or glide"
+
+
+def test_dictionaries_in_the_common_formats_are_read_by_name(tmp_path, run):
+    """Issue 33 item 15: an MFA/Kaldi dictionary (spaces, probability columns), CMUdict (stress digits,
+    ;;; comments, alternates) and WikiPron TSV are read by --format or by their lines."""
+    from moue.kb.tools.lexicon_import import read_source, source_format
+    mfa = tmp_path / "it.dict"
+    mfa.write_text("casa\t0.99\t0.1\t1.0\t1.0\tk ˈa z a\ncane  ˈk a n e\n", encoding="utf-8")
+    out = tmp_path / "lex.tsv"
+    r = run("kb", "import-lexicon", mfa, "--lang", "it", "-o", out)
+    assert r.code == 0 and out.read_text().splitlines()[1] == ("# Source: it.dict (Montreal Forced Aligner / Kaldi "
+                                                               "dictionary); check its licence")
+    assert [x for x in out.read_text().splitlines() if not x.startswith("#")] == ["cane\tk a1 n e", "casa\tk a1 z a"]
+    cmu = tmp_path / "cmudict.dict"
+    cmu.write_text(";;; a comment\nHELLO  HH AH0 L OW1\nHELLO(1)  HH EH0 L OW1\nREAD  R EH1 D\n", encoding="utf-8")
+    assert source_format(cmu, None, cmu.read_text()) == "cmudict"
+    assert list(read_source(cmu)) == [("hello", "hh ah l ˈow"), ("read", "r ˈeh d")]
+    wiki = tmp_path / "w.tsv"
+    wiki.write_text("casa\tˈk a z a\n", encoding="utf-8")
+    assert source_format(wiki, None, wiki.read_text()) == "tsv" and list(read_source(wiki)) == [("casa", "ˈk a z a")]
+    bad = tmp_path / "bad.dict"
+    bad.write_text("casa k a z a\nparola\n", encoding="utf-8")
+    r = run("kb", "import-lexicon", bad, "--lang", "it", "-o", tmp_path / "x.tsv", "--format", "mfa")
+    assert (r.code, r.err) == (1, f"{bad}:2:1: IN002 expected a word and its phones (--format mfa)\n")
+    assert not (tmp_path / "x.tsv").exists()
+    r = run("kb", "import-lexicon", mfa, "--lang", "it", "-o", tmp_path / "y.tsv", "--format", "tsv")
+    assert r.code == 1 and f"{mfa}:2:1: IN002 expected 'word<TAB>IPA' (--format tsv" in r.err

@@ -212,7 +212,10 @@ def build_parser() -> argparse.ArgumentParser:
                    "make the inventory (default: rules/espeak-samples.yaml)")
     _kb_arg(p)
     p = kbs.add_parser("import-lexicon", help="convert an IPA pronunciation dictionary into files.lexicon (files.lexicon_import)")
-    p.add_argument("source", type=path_arg, help="gruut lexicon.db or a WikiPron-style TSV (word<TAB>IPA)")
+    p.add_argument("source", type=path_arg, help="a pronunciation dictionary: gruut lexicon.db, WikiPron TSV "
+                   "(word<TAB>IPA), MFA/Kaldi (word phones) or CMUdict")
+    p.add_argument("--format", default=None, choices=("gruut", "tsv", "mfa", "cmudict"),
+                   help="the dictionary's format (default: from the suffix and the lines)")
     p.add_argument("--lang", default=None, help="language id (default: the workspace's default_language, else it)")
     p.add_argument("-o", "--out", type=path_arg, default=None, help="output file (default: the manifest's files.lexicon)")
     _kb_arg(p)

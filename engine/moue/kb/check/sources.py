@@ -60,9 +60,15 @@ def lint_sources(ck) -> None:
     kb, docs = ck.kb, docs_dir()
     known = set(kb.docs)
     for rel in sorted(kb.docs):
-        data = kb.docs[rel].data
+        doc = kb.docs[rel]
+        if doc.derived:
+            continue                     # a computed table: its provenance is written by the derivation
+        data = doc.data
         if not isinstance(data, (dict, list)):
             continue
+        if kb.kinds.get(rel) == "visemes" or "/visemes/" in f"/{rel}":
+            # a table cites its sources in its provenance; the thousands of targets cite nothing
+            data = {"provenance": data.get("provenance")} if isinstance(data, dict) else []
         stack = [((), data)]
         while stack:
             loc, node = stack.pop()

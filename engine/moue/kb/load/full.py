@@ -80,7 +80,7 @@ def load_kb(root: Path | None = None, *, lints: bool = True, only: Optional[str]
     if problems:
         raise MoueError(problems)
     kb = KB(root, docs, models, _languages(root, docs, models, kinds))
-    kb.partial = only is not None
+    kb.partial, kb.kinds = only is not None, kinds
     problems = cross_reference(kb, lexicons)
     if problems:
         raise MoueError(problems)

@@ -1,7 +1,8 @@
 """`moue kb import-lexicon`: an external pronunciation dictionary -> the language's files.lexicon.
 
-Sources: gruut's ``lexicon.db`` (SQLite, table word_phonemes; the first pronunciation of each word)
-or a WikiPron-style TSV (``word<TAB>space-separated IPA``). The conversion is data, in the language's
+Sources (FORMATS, the first pronunciation of each word): gruut's ``lexicon.db`` (SQLite, table
+word_phonemes), a WikiPron TSV (``word<TAB>space-separated IPA``), a Montreal Forced Aligner or Kaldi
+dictionary (word, optional probabilities, phones) or CMUdict (ARPAbet with stress digits). The conversion is data, in the language's
 files.lexicon_import: the alphabet map, the stress mark, characters to ignore, ordered phone
 rewrites into the phone set's conventions, and two checks that keep source errors out:
 
@@ -32,12 +33,91 @@ from moue.io.atomic import write_output
 from moue.kb.model.symbols import LangSymbols
 
 
-def read_source(path: Path) -> Iterator[tuple[str, str]]:
-    """(word, IPA) pairs, the first pronunciation of each word."""
+#: the dictionary formats `moue kb import-lexicon --format` reads (issue 33 item 15)
+FORMATS = {
+    "gruut": "gruut's lexicon.db (SQLite, table word_phonemes)",
+    "tsv": "WikiPron TSV: word<TAB>space-separated IPA",
+    "mfa": "Montreal Forced Aligner / Kaldi dictionary: word, optional probability columns, phones, "
+           "separated by spaces or tabs",
+    "cmudict": "CMUdict: WORD  PH1 PH2 ... with stress digits (AH1), ;;; comments, WORD(2) alternates",
+}
+
+
+def source_format(path: Path, fmt: str | None, text: str | None) -> str:
+    """The format of a dictionary: --format, else the file's suffix (.db), else its lines (a tab after
+    the word: tsv; ;;; comments or ARPAbet stress digits: cmudict; else mfa)."""
+    if fmt is not None:
+        return fmt
+    if path.suffix == ".db":
+        return "gruut"
+    lines = [line for line in (text or "").splitlines()[:200] if line.strip()]
+    if any(line.startswith(";;;") for line in lines):
+        return "cmudict"
+    entries = [line for line in lines if not line.startswith("#")]
+    if entries and all("\t" in line for line in entries):
+        first = entries[0].split("\t")
+        if len(first) == 2:
+            return "tsv"
+    import re
+    if entries and all(re.fullmatch(r"\S+(\s+[A-Z]+[0-2]?)+\s*", line) for line in entries[:50]):
+        return "cmudict"
+    return "mfa"
+
+
+def _is_number(tok: str) -> bool:
+    try:
+        float(tok)
+        return True
+    except ValueError:
+        return False
+
+
+def _rows(text: str, fmt: str, shown: str, primary: str) -> list[tuple[str, str]]:
+    """(word, space-separated phones) of a text dictionary; stress is written as the language's primary
+    stress mark before the stressed phone (CMUdict's digit 1 becomes that mark; 0 and 2 are unstressed)."""
+    import re
+    rows = []
+    for n, line in enumerate(text.splitlines(), 1):
+        if not line.strip() or line.startswith("#") or (fmt == "cmudict" and line.startswith(";;;")):
+            continue
+        if fmt == "tsv":
+            word, tab, ipa = line.partition("\t")
+            if not tab:
+                raise MoueError(Problem(shown, n, 1, "IN002", "expected 'word<TAB>IPA' (--format tsv; a "
+                                        "dictionary separated by spaces is --format mfa)"))
+            rows.append((word, ipa))
+            continue
+        fields = line.split()
+        if len(fields) < 2:
+            raise MoueError(Problem(shown, n, 1, "IN002", f"expected a word and its phones (--format {fmt})"))
+        word, phones = fields[0], fields[1:]
+        if fmt == "mfa":
+            while phones and _is_number(phones[0]):       # pronunciation and silence probabilities
+                phones = phones[1:]
+        else:                                             # cmudict
+            if re.search(r"\(\d+\)$", word):
+                continue                                  # an alternate pronunciation: the first one is kept
+            word = word.lower()
+            out = []
+            for ph in phones:
+                m = re.fullmatch(r"([A-Za-z]+)([0-2]?)", ph)
+                if m is None:
+                    raise MoueError(Problem(shown, n, line.index(ph) + 1, "IN002", f"'{ph}' is not an ARPAbet "
+                                            "phone (letters and an optional stress digit 0-2)"))
+                out.append((primary if m.group(2) == "1" else "") + m.group(1).lower())
+            phones = out
+        if not phones:
+            raise MoueError(Problem(shown, n, 1, "IN002", f"the word '{word}' has no phones (--format {fmt})"))
+        rows.append((word, " ".join(phones)))
+    return rows
+
+
+def read_source(path: Path, fmt: str | None = None, primary: str = "ˈ") -> Iterator[tuple[str, str]]:
+    """(word, phones) pairs, the first pronunciation of each word, of a dictionary in any of FORMATS."""
     if not path.is_file():
         raise MoueError(Problem(str(path), NOWHERE, 0, "IN001", "lexicon source not found"), exit_code=2)
     seen: set[str] = set()
-    if path.suffix == ".db":
+    if source_format(path, fmt, None) == "gruut":
         try:
             # by path, read-only: the path is quoted into the URI ('#' or '?' in a file name stay part of it)
             from urllib.parse import quote
@@ -46,7 +126,6 @@ def read_source(path: Path) -> Iterator[tuple[str, str]]:
         except sqlite3.Error as exc:
             raise MoueError(Problem(str(path), NOWHERE, 0, "IN001", f"not a gruut lexicon.db: {exc}")) from None
     else:
-        rows = []
         from moue.limits import read_bounded
         raw = read_bounded(path, str(path))
         try:
@@ -55,12 +134,7 @@ def read_source(path: Path) -> Iterator[tuple[str, str]]:
             line = raw[:exc.start].count(b"\n") + 1
             raise MoueError(Problem(str(path), line, 1, "IN001", f"not UTF-8 text (byte 0x{raw[exc.start]:02x}); "
                                     "save the lexicon as UTF-8")) from None
-        for n, line in enumerate(text.splitlines(), 1):
-            if line and not line.startswith("#"):
-                word, tab, ipa = line.partition("\t")
-                if not tab:
-                    raise MoueError(Problem(str(path), n, 1, "IN002", "expected 'word<TAB>IPA'"))
-                rows.append((word, ipa))
+        rows = _rows(text, source_format(path, fmt, text), str(path), primary)
     for word, ipa in rows:
         if word not in seen:
             seen.add(word)
@@ -202,11 +276,11 @@ class Converter:
         return out
 
 
-def import_lexicon(source: Path, lk, g2p, out: Path, header: list[str]) -> Counter:
+def import_lexicon(source: Path, lk, g2p, out: Path, header: list[str], fmt: str | None = None) -> Counter:
     conv = Converter(lk, g2p)
     stats: Counter = Counter()
     lines = []
-    for word, ipa in read_source(source):
+    for word, ipa in read_source(source, fmt, conv.spec.primary_stress):
         text, reason = conv.entry(word, ipa)
         stats[reason or "kept"] += 1
         if text is not None:
