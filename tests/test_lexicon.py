@@ -158,7 +158,8 @@ def test_import_lexicon_bad_source(tmp_path, run):
     out = tmp_path / "lex.tsv"
     r = run("kb", "import-lexicon", bad, "--lang", "it", "-o", out)
     assert r.code == 1 and not out.exists()
-    assert r.err.strip() == f"{bad}:1:1: IN002 expected 'word<TAB>IPA'"
+    assert r.err.strip() == (f"{bad}:1:1: IN002 expected 'word<TAB>IPA' (--format tsv; a dictionary separated "
+                             "by spaces is --format mfa)")
 
 
 @pytest.mark.skipif(not os.environ.get("MOUE_GRUUT_LEXICON"),

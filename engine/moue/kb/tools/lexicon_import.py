@@ -44,12 +44,14 @@ FORMATS = {
 
 
 def source_format(path: Path, fmt: str | None, text: str | None) -> str:
-    """The format of a dictionary: --format, else the file's suffix (.db), else its lines (a tab after
-    the word: tsv; ;;; comments or ARPAbet stress digits: cmudict; else mfa)."""
+    """The format of a dictionary: --format, else the file's suffix (.db, .tsv), else its lines (one tab
+    between word and phones: tsv; ;;; comments or ARPAbet stress digits: cmudict; else mfa)."""
     if fmt is not None:
         return fmt
     if path.suffix == ".db":
         return "gruut"
+    if path.suffix.lower() == ".tsv":
+        return "tsv"                                   # the name says tab-separated (WikiPron's lists)
     lines = [line for line in (text or "").splitlines()[:200] if line.strip()]
     if any(line.startswith(";;;") for line in lines):
         return "cmudict"
