@@ -140,9 +140,11 @@ def test_all_stage_one_problems_reported_together(kb_copy, run):
         apply_fixture(kb_copy, yaml.safe_load((ROOT / "tests/invalid" / f"{name}.yaml").read_text()))
     r = run("validate", kb_copy)
     lines = r.out.replace(f"{kb_copy}/", "").splitlines()
-    # stage 1 (syntax, duplicates) stops before stage 2: the unknown key is not reported yet
-    assert [line.split(": ")[1].split()[0] for line in lines] == ["KB001", "KB002"]   # sorted by file
-    assert lines[0].startswith("rules/it/consonant-groups.yaml:14:") and lines[1].startswith("rules/it/language.yaml:28:3:")
+    # a file that does not parse leaves the others' schemas to check (issue 33 item 8): the unknown key of
+    # correlation.yaml is reported in the same run as the syntax error and the duplicate key
+    assert [line.split(": ")[1].split()[0] for line in lines] == ["KB001", "KB010", "KB002"]   # sorted by file
+    assert lines[0].startswith("rules/it/consonant-groups.yaml:14:") and lines[2].startswith("rules/it/language.yaml:28:3:")
+    assert lines[1] == "rules/it/correlation.yaml:17:5: KB010 unknown key 'coment' in rules.1; did you mean 'comment'?"
 
 
 def test_json_format_lists_the_same_problems(kb_copy, run):
@@ -240,3 +242,23 @@ def test_yaml_scalars_follow_yaml_1_2_in_every_path():
             assert type(g) is type(want) and g == want, (text, got)
     tagged = Y._StrictLoader("a: !!int 010\nb: !!float 1e-3\n")
     assert tagged.get_single_data() == {"a": 10, "b": 1e-3}
+
+
+def test_independent_errors_are_reported_in_one_run(kb_copy, run):
+    """Issue 33 item 8: a YAML syntax error, a schema error and a lexicon typo in three files are one
+    validate's three problems (the lexicon's used to appear only once the others were fixed)."""
+    qual = kb_copy / "rules" / "qualifiers.yaml"
+    qual.write_text(qual.read_text(encoding="utf-8").replace("default_tension:", "default_tensio:", 1), encoding="utf-8")
+    lex = kb_copy / "rules" / "it" / "lexicon.tsv"
+    lines = lex.read_text(encoding="utf-8").split("\n")
+    k = next(i for i, line in enumerate(lines) if line and not line.startswith("#"))
+    word = lines[k].split("\t")[0]
+    lines[k] = f"{word}\tk a1 QQ a"
+    lex.write_text("\n".join(lines), encoding="utf-8")
+    apml = kb_copy / "expressions" / "apml.yaml"
+    text = apml.read_text(encoding="utf-8")
+    apml.write_text(text + "\n  bad: [unclosed\n", encoding="utf-8")
+    r = run("validate", kb_copy)
+    codes = [line.split(": ")[1].split()[0] for line in r.out.splitlines()]
+    assert r.code == 1 and codes == ["KB001", "KB020", "KB010"], r.out
+    assert f"{lex}:{k + 1}:" in r.out and f"'{word}': unknown phone 'QQ'" in r.out

@@ -64,10 +64,11 @@ def load_kb(root: Path | None = None, *, lints: bool = True, only: Optional[str]
     root = Path(root) if root is not None else default_kb_dir()
     pending: dict[str, tuple[str, str]] = {}
     docs, kinds, problems = _stage_parse(root, only, pending)
-    if problems:
-        raise MoueError(problems)
+    # every independent problem in one run (issue 33 item 8): a file that does not parse leaves the
+    # others' schemas to check, and schema errors leave the lexicons of the languages they do not touch
+    computed = _computed(root, docs, kinds, pending) if not problems else []
     models: dict[str, Any] = {}
-    for rel, doc in list(docs.items()) + _computed(root, docs, kinds, pending):
+    for rel, doc in list(docs.items()) + computed:
         memo = (kinds[rel], doc.digest)
         if doc.digest and memo in _VALID:            # same bytes, same schema: the same model
             models[rel] = _VALID[memo]
@@ -78,7 +79,9 @@ def load_kb(root: Path | None = None, *, lints: bool = True, only: Optional[str]
         if model is not None and doc.digest:
             _VALID[memo] = model
     if problems:
-        raise MoueError(problems)
+        if lexicons:
+            problems += _independent_lexicons(root, docs, models, kinds)
+        raise MoueError(sorted(set(problems)))
     kb = KB(root, docs, models, _languages(root, docs, models, kinds))
     kb.partial, kb.kinds = only is not None, kinds
     problems = cross_reference(kb, lexicons)
@@ -88,6 +91,30 @@ def load_kb(root: Path | None = None, *, lints: bool = True, only: Optional[str]
         kb.warnings = lint(kb)
     from moue.kb.load.snapshot import compile_kb
     return compile_kb(kb, kinds)           # the one runtime form: every caller reads Records (item 2)
+
+
+class _Known(dict):
+    """The models that validated; a file that did not (or did not parse) is None."""
+
+    def __missing__(self, key):
+        return None
+
+
+def _independent_lexicons(root: Path, docs: dict, models: dict, kinds: dict) -> list:
+    """The lexicon problems of every language whose manifest, speech model and lexicon_import validated,
+    when other files did not: they do not depend on those files, so they are reported in the same run."""
+    from moue.kb.check.speech import check_lexicon
+    from moue.kb.check.xref import Checker
+    from moue.kb.model.symbols import LangSymbols
+    known = _Known((rel, models.get(rel)) for rel in kinds)
+    manifests = {rel: m for rel, m in known.items() if kinds[rel] == "language" and m is not None}
+    kb = KB(root, docs, known, _languages(root, docs, known, {rel: kinds[rel] for rel in manifests}))
+    ck = Checker(kb)
+    for lang, lk in kb.languages.items():
+        needed = [lk.files[role] for role in ("speech", "lexicon_import", "symbols") if role in lk.files]
+        if all(known.get(rel) is not None for rel in needed):
+            check_lexicon(ck, lang, lk, LangSymbols.of(lk.manifest))
+    return ck.problems
 
 
 def _computed(root: Path, docs: dict, kinds: dict, pending: dict) -> list:
