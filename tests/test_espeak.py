@@ -125,6 +125,17 @@ def test_kb_new_espeak_for_ten_languages_validates_and_animates(tmp_path, run):
         assert lk.manifest.provenance.kind == "derived"
 
 
+def test_the_inventory_has_every_sound_of_the_scripts_letters(tmp_path):
+    """Issue 33 item 3: the phone set comes from the sample and every letter of it between two vowels:
+    Polish "ogrodu" was ɔ ɡ l ɔ t u (no r, d, z in the sample sentences), silently."""
+    from moue.kb.load.kbase import default_kb_dir
+    from moue.kb.tools.espeak_new import broad_sample, build
+    assert broad_sample("Mama ma kota.") == "Mama ma kota.\naka, ama, aoa, ata."
+    kb_dir = tmp_path / "kb"
+    build(default_kb_dir(), "pl", "pl", "it", None, None, kb_dir)
+    assert [p for p in _phones(kb_dir, "pl", "ogrodu") if p != "pause"] == ["ɔ", "ɡ", "r", "ɔ", "d", "u"]
+
+
 def _phones(kb_dir, lang, text):
     return [p.base for p in api.animate(text=text, lang=lang, speech="espeak", kb=kb_dir, style="none").result.utt.phones]
 

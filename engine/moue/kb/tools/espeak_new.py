@@ -2,7 +2,8 @@
 
 Every value is derived by a stated rule (provenance `derived`), from espeak-ng and rules/ipa-features.yaml:
 - the phone inventory: the segments espeak-ng speaks in the language's sample text (rules/espeak-samples.yaml,
-  or --sample FILE; else the voice's number words), each phoneme name reduced to IPA segments of the feature table (diacritics and
+  or --sample FILE; else the voice's number words) and in each of its letters between two of its most
+  frequent letter (broad_sample), each phoneme name reduced to IPA segments of the feature table (diacritics and
   length stripped: the table's `strip`; a diphthong or a cluster is split into its segments);
 - the classes by features: bilabial = bilabial plosives, nasals and trills (the closures), labiodental,
   protruded = postalveolar fricatives and affricates and the labialised approximants (w, ɥ), as Italian's;
@@ -79,6 +80,19 @@ def _sample(root: Path, lang: str, sample: Optional[Path]) -> str:
                             "give --sample FILE (a few sentences in the language)"), exit_code=2)
 
 
+def broad_sample(text: str) -> str:
+    """The sample, then every letter it uses between two of its most frequent letter ("ara, ada, aza"):
+    a sentence or two leaves sounds out (Polish: no r, d or z, so "ogrodu" was spoken with l and t,
+    issue 33 item 3), while every letter of the script in a plain context makes the voice speak the
+    sound its rules give that letter."""
+    from collections import Counter
+    letters = [c for c in text.lower() if c.isalpha()]
+    if not letters:
+        return text
+    carrier = Counter(letters).most_common(1)[0][0]
+    return text + "\n" + ", ".join(f"{carrier}{x}{carrier}" for x in sorted(set(letters)) if x != carrier) + "."
+
+
 def _vowel_distance(a: dict, b: dict) -> float:
     return abs(a["height"] - b["height"]) + 2 * abs(a["backness"] - b["backness"]) + 4 * (a["rounded"] != b["rounded"])
 
@@ -122,7 +136,7 @@ def build(root: Path, lang: str, voice: str, source: str, sample: Optional[Path]
         raise MoueError(Problem("--from", NOWHERE, 0, "IN010", f"'{lang}' is the source language: give another id, or "
                                 "--from another language"), exit_code=2)
     table = _features(root)
-    text = _sample(root, lang, sample)
+    text = broad_sample(_sample(root, lang, sample))
     res = run_worker(voice, text, None, None, f"espeak-ng voice '{voice}'", ["espeak-ng"])
     names = sorted({n for n, _, _ in res["phones"] if n} | {t.lstrip("ˈˌ") for w in res.get("ipa", []) for t in w})
     composite: dict[str, list[str]] = {}
@@ -263,7 +277,7 @@ def _language_files(root, source, lang, voice, name, vowels, cons, composite, ta
 # (`moue animate --lang {lang} --speech espeak --text "..."`). Refine it: docs/new-language.md.
 provenance:
   kind: derived
-  source: "espeak-ng voice '{voice}' (the segments it speaks in the sample text) and rules/ipa-features.yaml (IPA chart 2020)"
+  source: "espeak-ng voice '{voice}' (the segments it speaks in the sample text and in every letter of it between two of its most frequent letter) and rules/ipa-features.yaml (IPA chart 2020)"
   rule: "moue kb new {lang} --espeak: inventory and classes by features; see the header of each file"
 id: "{lang}"
 name: {name or lang}
