@@ -237,3 +237,16 @@ def test_validate_of_an_unchanged_kb_prints_its_remembered_verdict(kb_copy, cach
         broken = run("validate", kb_copy)
         assert broken.code == 1 and "extra.tsv" in broken.out
     assert len(calls) == 3                              # the invalid KB was validated both times
+
+
+def test_computed_tables_are_built_as_their_validation_would_give_them(kb):
+    """The 41 computed viseme tables skip pydantic (snapshot.table_record): each Record equals the
+    runtime form of the same data validated by the VisemeTable model, field for field."""
+    from moue.kb.load.schema_errors import validate_doc
+    from moue.kb.model.lips import VisemeTable
+    computed = [rel for rel, doc in kb.docs.items() if doc.derived]
+    assert len(computed) == 41
+    for rel in computed:
+        model, errs = validate_doc(kb.docs[rel], VisemeTable)
+        assert errs == [] and kb.models[rel] == snapshot.runtime_model(model), rel
+        same(model, kb.models[rel], rel)

@@ -68,7 +68,15 @@ def load_kb(root: Path | None = None, *, lints: bool = True, only: Optional[str]
     # others' schemas to check, and schema errors leave the lexicons of the languages they do not touch
     computed = _computed(root, docs, kinds, pending) if not problems else []
     models: dict[str, Any] = {}
-    for rel, doc in list(docs.items()) + computed:
+    from moue.kb.load.snapshot import table_record
+    for rel, doc in computed:              # made by moue from validated tables: built, not re-validated
+        try:
+            models[rel] = table_record(doc.data)
+        except (KeyError, TypeError, AttributeError) as exc:
+            problems.append(Problem(rel, NOWHERE, 0, "KB003", f"computed with a shape its schema does not have ({exc})"))
+    for rel, doc in docs.items():
+        if rel in models:
+            continue
         memo = (kinds[rel], doc.digest)
         if doc.digest and memo in _VALID:            # same bytes, same schema: the same model
             models[rel] = _VALID[memo]

@@ -63,13 +63,14 @@ _PLAIN = (str, int, float, bool, type(None))
 
 
 class _Freezer:
-    """Validated models -> plain data marshal can hold; each class's field names are stored once."""
+    """Validated models (or Records) -> plain data marshal can hold; each class's field names are stored once."""
 
     def __init__(self):
         from pydantic import BaseModel
         self._base = BaseModel
         self.classes: list[tuple[str, tuple[str, ...]]] = []
         self._index: dict[type, int] = {}
+        self._records: dict[tuple, int] = {}
 
     def __call__(self, value) -> Any:
         t = type(value)
@@ -81,6 +82,14 @@ class _Freezer:
             return [self(v) for v in value]
         if t is tuple:
             return (_TUPLE, [self(v) for v in value])
+        if t is Record:
+            d = value.__dict__
+            shape = (value._name, tuple(d))
+            k = self._records.get(shape)
+            if k is None:
+                k = self._records[shape] = len(self.classes)
+                self.classes.append(shape)
+            return (_MODEL, k, tuple([self(v) for v in d.values()]))
         k = self._index.get(t)
         if k is None:
             if not isinstance(value, self._base):
@@ -128,6 +137,8 @@ class Compiled(Mapping):
 
     def __getitem__(self, rel: str):
         made = self._made.get(rel)
+        if made is None and type(self.validated[rel]) is Record:      # a computed table (table_record)
+            made = self._made[rel] = self.validated[rel]
         if made is None:
             key = self._keys.get(rel)
             made = _COMPILED.get(key) if key is not None and key[1] else None
@@ -151,6 +162,68 @@ def compile_kb(kb: KB, kinds: dict) -> KB:
     out = KB(kb.root, kb.docs, models, _languages(kb.root, kb.docs, models, kinds), kb.warnings, kb.partial)
     out.kinds = kinds
     return out
+
+
+def _maker(cls, nested: dict):
+    """data -> Record of model ``cls``, for data whose shape the code that made it guarantees: the field
+    names, aliases and defaults are the model's; ``nested``: field -> maker of its value. (Unknown keys
+    are not looked for: tests/test_snapshot.py checks every computed table against its validation.)"""
+    fields = cls.model_fields
+    if any(f.alias for f in fields.values()) or any(not f.is_required() and type(f.default) not in _PLAIN
+                                                    for n, f in fields.items() if n not in nested):
+        plain = None                          # (aliases or mutable defaults: the general path below)
+    else:
+        plain = [(n, f.is_required(), f.default) for n, f in fields.items()]
+    spec = [(name, f.alias or name, f.is_required(), None if f.is_required() else f.default, nested.get(name))
+            for name, f in fields.items()]
+    cname = cls.__name__
+    new, setattr_ = object.__new__, object.__setattr__
+    if plain is not None and not nested:
+        required = [n for n, req, _ in plain if req]
+        optional = [(n, d) for n, req, d in plain if not req]
+
+        def make_plain(data: dict) -> Record:
+            r = new(Record)
+            setattr_(r, "_name", cname)
+            values = {n: data[n] for n in required}
+            for n, default in optional:
+                values[n] = data.get(n, default)
+            r.__dict__.update(values)
+            return r
+        return make_plain
+
+    def make(data: dict) -> Record:
+        out = {}
+        for name, key, required, default, sub in spec:
+            if key in data:
+                v = data[key]
+                out[name] = sub(v) if sub is not None else v
+            elif required:
+                raise KeyError(f"{cname}: no {key}")
+            else:
+                out[name] = dict(default) if type(default) is dict else default
+        return Record(cname, out)
+    return make
+
+
+_TABLE: list = []
+
+
+def table_record(data: dict) -> Record:
+    """A computed viseme table's runtime form, built from its data without a pydantic validation (41
+    tables: 1.3 s of a first `moue validate`). The data comes from validated tables through moue's own
+    derivation or mapping (moue.kb.load.derived), so its shape is the model's; tests/test_snapshot.py
+    checks that the Record equals the validated model's for every computed table of the shipped KB."""
+    if not _TABLE:
+        from moue.kb.model import base as B, lips as V
+        vowel, consonant = _maker(V.VowelTarget, {}), _maker(V.ConsonantTarget, {})
+        vt = _maker(V.VowelTargets, {p: vowel for p in V.VowelTargets.model_fields})
+        ct = _maker(V.ConsonantTargets, {p: consonant for p in V.ConsonantTargets.model_fields})
+        _TABLE.append(_maker(V.VisemeTable, {
+            "provenance": _maker(B.Provenance, {}),
+            "vowels": lambda d: {s: {c: vt(x) for c, x in ctx.items()} for s, ctx in d.items()},
+            "consonants": lambda d: {s: {c: ct(x) for c, x in ctx.items()} for s, ctx in d.items()}}))
+    return _TABLE[0](data)
 
 
 def runtime_model(model) -> Any:
