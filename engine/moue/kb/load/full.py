@@ -88,7 +88,7 @@ def load_kb(root: Path | None = None, *, lints: bool = True, only: Optional[str]
             _VALID[memo] = model
     if problems:
         if lexicons:
-            problems += _independent_lexicons(root, docs, models, kinds)
+            problems += _independent_lexicons(root, docs, models, kinds, {p.path for p in problems})
         raise MoueError(sorted(set(problems)))
     kb = KB(root, docs, models, _languages(root, docs, models, kinds))
     kb.partial, kb.kinds = only is not None, kinds
@@ -108,20 +108,27 @@ class _Known(dict):
         return None
 
 
-def _independent_lexicons(root: Path, docs: dict, models: dict, kinds: dict) -> list:
-    """The lexicon problems of every language whose manifest, speech model and lexicon_import validated,
-    when other files did not: they do not depend on those files, so they are reported in the same run."""
+def _independent_lexicons(root: Path, docs: dict, models: dict, kinds: dict, faulty: set) -> list:
+    """The lexicon problems of every language whose manifest, speech model and lexicon_import have no
+    problem (``faulty``: the files that have one), when other files do: they do not depend on those
+    files, so they are reported in the same run. A lexicon outside the KB folder is never read."""
     from moue.kb.check.speech import check_lexicon
     from moue.kb.check.xref import Checker
+    from moue.kb.load.kbase import kb_file
     from moue.kb.model.symbols import LangSymbols
     known = _Known((rel, models.get(rel)) for rel in kinds)
     manifests = {rel: m for rel, m in known.items() if kinds[rel] == "language" and m is not None}
     kb = KB(root, docs, known, _languages(root, docs, known, {rel: kinds[rel] for rel in manifests}))
     ck = Checker(kb)
     for lang, lk in kb.languages.items():
-        needed = [lk.files[role] for role in ("speech", "lexicon_import", "symbols") if role in lk.files]
-        if all(known.get(rel) is not None for rel in needed):
-            check_lexicon(ck, lang, lk, LangSymbols.of(lk.manifest))
+        needed = [lk.manifest_path] + [lk.files[role] for role in ("speech", "lexicon_import", "symbols")
+                                       if role in lk.files]
+        if any(rel in faulty or known.get(rel) is None for rel in needed):
+            continue
+        if lk.lexicon_file is not None and kb_file(root, (root / lk.manifest_path).parent,
+                                                   lk.manifest.files.lexicon) is None:
+            continue                                      # (outside the KB: the parse stage said so)
+        check_lexicon(ck, lang, lk, LangSymbols.of(lk.manifest))
     return ck.problems
 
 
