@@ -414,6 +414,7 @@ def _resolve_kb(args) -> None:
     root, how, manifest = discover(getattr(args, attr), f"moue {args.command}" if attr == "kb_dir" else "--kb")
     setattr(args, attr, root)
     args.kb_how = how
+    args.default_language = (manifest or {}).get("default_language", "it")
     if hasattr(args, "lang"):
         args.lang_given = args.lang is not None          # a document's xml:lang applies only when not given
         if args.lang is None:

@@ -495,18 +495,31 @@ def cmd_convert(args) -> int:
                                 f"({', '.join(FORMATS)}); use moue animate for {fmt}"), exit_code=2)
     outputs = Outputs(inputs=[args.input])
     key = outputs.add(args.out)
+    kb = _kb_of_one_language(args)
     if args.input.suffix.lower() == ".csv":               # a Live Link Face CSV: the FAP-free path
         from moue.speech.timing import read_text
         from moue.targets.export import avatar_from_weights
         from moue.targets.writers import read_livelink
         weights, rotations = read_livelink(read_text(args.input), str(args.input), args.fps)
-        a = avatar_from_weights(load(args), weights, rotations, args.fps)
+        a = avatar_from_weights(kb, weights, rotations, args.fps)
     else:
         show = from_file(args.input)
-        a = avatar(load(args), np.rint(show.values), show.fps)
+        a = avatar(kb, np.rint(show.values), show.fps)
     with outputs:
         outputs.put(key, render(a, fmt, args.out, args.dat_fps))
     return 0
+
+
+def _kb_of_one_language(args):
+    """The KB of a command that reads no phonemes (convert): its default language only, not every
+    language's files and tables (a first convert validated all six: 4.9 s)."""
+    from types import SimpleNamespace
+    root = Path(args.kb) if args.kb is not None else None
+    from moue.kb.load.kbase import default_kb_dir
+    lang = getattr(args, "default_language", "it")
+    if not ((root or default_kb_dir()) / "rules" / lang / "language.yaml").is_file():
+        lang = None
+    return load(SimpleNamespace(kb=args.kb, lang=lang))
 
 
 def _show(args):
