@@ -1,7 +1,8 @@
 """W108: every source a KB file cites can be followed (issue 32 item 6).
 
 A `source:`, `rule:` or `notes:` text may cite the paper, a standard or a dataset by its reference,
-a project document (`docs/sources.md#greta-correlation`: the file must exist and hold that section),
+a project document (`docs/sources.md#greta-correlation`: the file must exist, among moue's documents
+or in the KB folder's own docs/, and hold that section),
 or a file of the KB (`rules/derive-emotions.yaml`, `visemes/it/neutral.yaml`: it must exist, on disk
 or computed). A `.md` document named without its folder is not one a user can open,
 so it is flagged too (a bare `notes.md`).
@@ -42,6 +43,8 @@ def problems_of(text: str, kb_root: Path, known: set, docs: Path) -> list[str]:
         name, anchor = m.group(1), m.group(2)
         if name.startswith("docs/"):
             doc = docs / name[len("docs/"):]
+            if not doc.is_file() and (kb_root / name).is_file():
+                doc = kb_root / name                     # a workspace's own document
             if not doc.is_file():
                 out.append(f"cites {name}, which is not a document of the project (moue docs lists them)")
             elif anchor is not None and anchor not in anchors(doc):
