@@ -5,7 +5,7 @@ Every front end runs this same code (issue 32 item 3): the CLI parses its argume
 row is one; `animate`, `view`, `render`, `explain` and the workers of `batch` then call `prepare` /
 `animate`. Nothing here imports the CLI: the layers go cli -> commands -> app -> pipeline.
 
-The steps follow the paper's system (§2): the APML front end reads the document and its tags, the speech
+The steps follow the paper's system (§1): the APML front end reads the document and its tags, the speech
 source times the phonemes, the document's <pause>s and x-rate retime them, then moue.pipeline builds the
 face (§3-5) and the lips (§6-8) and composes them.
 """
