@@ -667,7 +667,10 @@ def test_res8_sigterm_stops_a_batch_with_a_report(tmp_path):
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     state = tmp_path / "o" / ".moue-batch"
     deadline = time.time() + 120
-    while time.time() < deadline and not (state.is_dir() and len(list(state.glob("*.json"))) >= 2):
+    # a worker writes an item's state file just before the parent counts the item: with two workers up
+    # to two finished items may not be counted yet when the signal comes (CI once saw 1 of 2), so wait
+    # for four to have at least two in the report
+    while time.time() < deadline and not (state.is_dir() and len(list(state.glob("*.json"))) >= 4):
         time.sleep(0.1)
     proc.send_signal(signal.SIGTERM)
     _, err = proc.communicate(timeout=60)
