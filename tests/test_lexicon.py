@@ -228,3 +228,27 @@ def test_dictionaries_in_the_common_formats_are_read_by_name(tmp_path, run):
     assert not (tmp_path / "x.tsv").exists()
     r = run("kb", "import-lexicon", mfa, "--lang", "it", "-o", tmp_path / "y.tsv", "--format", "tsv")
     assert r.code == 1 and f"{mfa}:2:1: IN002 expected 'word<TAB>IPA' (--format tsv" in r.err
+
+
+def test_the_lexicon_check_is_kept_by_content(kb_copy, run, tmp_path, monkeypatch):
+    """A validate after an edit elsewhere reads the lexicon's check from the cache folder; an edit of the
+    lexicon itself is checked again and its typo located."""
+    from moue.kb.check import speech
+    from moue.speech.lexicon import Lexicon
+    monkeypatch.setenv("MOUE_CACHE_DIR", str(tmp_path / "cache"))
+    assert run("validate", kb_copy).code == 0
+    speech._LEXICON_CHECKS.clear()
+    calls = []
+    real = Lexicon.check
+    monkeypatch.setattr(Lexicon, "check", lambda self, *a: calls.append(self.display) or real(self, *a))
+    qual = kb_copy / "rules" / "qualifiers.yaml"
+    qual.write_text(qual.read_text(encoding="utf-8") + "\n# an edit elsewhere\n", encoding="utf-8")
+    assert run("validate", kb_copy).code == 0 and calls == []
+    lex = kb_copy / "rules" / "it" / "lexicon.tsv"
+    lines = lex.read_text(encoding="utf-8").split("\n")
+    k = next(i for i, line in enumerate(lines) if line and not line.startswith("#"))
+    lines[k] = lines[k].split("\t")[0] + "\tk a1 QQ a"
+    lex.write_text("\n".join(lines), encoding="utf-8")
+    speech._LEXICON_CHECKS.clear()
+    r = run("validate", kb_copy)
+    assert r.code == 1 and calls == ["rules/it/lexicon.tsv"] and f"{lex}:{k + 1}:" in r.out and "'QQ'" in r.out

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 from moue.errors import did_you_mean
 from moue.kb.model.names import accent_letters, rule_phones
 from moue.kb.model.symbols import LangSymbols
@@ -165,10 +167,37 @@ def _check_spellings(ck, path: str, sp, letters: set[str]) -> None:
 _LEXICON_CHECKS: dict[tuple, list] = {}      # (path, size, mtime) -> problems
 
 
-def check_lexicon(ck, lang: str, lk, sym: LangSymbols) -> None:
-    """files.lexicon (every entry; memoised per file state) and files.lexicon_import."""
+def _checked(lk, sym: LangSymbols, alphabet: frozenset) -> list:
+    """The problems of every entry of a lexicon, from the cache folder when the same bytes were checked
+    against the same phone set and alphabet by the same code (27,000 Italian entries: 0.5 s of every
+    validate after a KB edit that leaves them alone)."""
+    import hashlib
+    import marshal
+
+    from moue.cachedir import read_entry, write_entry
     from moue.errors import Problem
     from moue.speech.lexicon import Lexicon
+    here = Path(__file__).resolve()
+    h = hashlib.sha256(b"lexicon-check-1\0")
+    for code in (here, here.parents[2] / "speech" / "lexicon.py", here.parents[1] / "model" / "symbols.py"):
+        h.update(code.read_bytes())
+    h.update(repr((lk.lexicon_path, lk.manifest.phone_set, lk.manifest.phonemes, sorted(alphabet))).encode())
+    h.update(lk.lexicon_file.read_bytes())
+    name = f"lexcheck-{h.hexdigest()}"
+    blob = read_entry("yaml", name)
+    if blob is not None:
+        try:
+            return [Problem(*p) for p in marshal.loads(blob)]
+        except (ValueError, EOFError, TypeError):
+            pass                                   # a damaged entry: check again
+    problems = Lexicon(lk.lexicon_path, lk.lexicon_file).check(sym, alphabet)
+    write_entry("yaml", name, marshal.dumps([(p.path, p.line, p.col, p.code, p.message) for p in problems]))
+    return problems
+
+
+def check_lexicon(ck, lang: str, lk, sym: LangSymbols) -> None:
+    """files.lexicon (every entry; memoised per file state, and on disk by content) and files.lexicon_import."""
+    from moue.errors import Problem
 
     if lk.lexicon_file is not None:
         try:
@@ -178,10 +207,10 @@ def check_lexicon(ck, lang: str, lk, sym: LangSymbols) -> None:
             ck.problems.append(Problem(lk.manifest_path, line, col, "KB003",
                                        f"file '{lk.manifest.files.lexicon}' named by files.lexicon not found"))
         else:
-            key = (str(lk.lexicon_file), st.st_size, st.st_mtime_ns)
+            key = (str(lk.lexicon_file), st.st_size, st.st_mtime_ns, lk.lexicon_path)
             if key not in _LEXICON_CHECKS:
                 alphabet = frozenset(lk.speech.alphabet) if lk.speech else frozenset()
-                _LEXICON_CHECKS[key] = Lexicon(lk.lexicon_path, lk.lexicon_file).check(sym, alphabet)
+                _LEXICON_CHECKS[key] = _checked(lk, sym, alphabet)
             ck.problems.extend(_LEXICON_CHECKS[key])
     spec = lk.lexicon_import
     if spec is not None:
