@@ -216,11 +216,11 @@ def test_dictionaries_in_the_common_formats_are_read_by_name(tmp_path, run):
     assert [x for x in out.read_text().splitlines() if not x.startswith("#")] == ["cane\tk a1 n e", "casa\tk a1 z a"]
     cmu = tmp_path / "cmudict.dict"
     cmu.write_text(";;; a comment\nHELLO  HH AH0 L OW1\nHELLO(1)  HH EH0 L OW1\nREAD  R EH1 D\n", encoding="utf-8")
-    assert source_format(cmu, None, cmu.read_text()) == "cmudict"
+    assert source_format(cmu) == "cmudict"
     assert list(read_source(cmu)) == [("hello", "hh ah l ˈow"), ("read", "r ˈeh d")]
     wiki = tmp_path / "w.tsv"
     wiki.write_text("casa\tˈk a z a\n", encoding="utf-8")
-    assert source_format(wiki, None, wiki.read_text()) == "tsv" and list(read_source(wiki)) == [("casa", "ˈk a z a")]
+    assert source_format(wiki) == "tsv" and list(read_source(wiki)) == [("casa", "ˈk a z a")]
     bad = tmp_path / "bad.dict"
     bad.write_text("casa k a z a\nparola\n", encoding="utf-8")
     r = run("kb", "import-lexicon", bad, "--lang", "it", "-o", tmp_path / "x.tsv", "--format", "mfa")

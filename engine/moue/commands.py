@@ -278,25 +278,20 @@ def cmd_kb_import_lexicon(args) -> int:
     out = args.out or lk.lexicon_file
     if out is None:
         raise MoueError(Problem(lk.manifest_path, NOWHERE, 0, "KB003", "no files.lexicon and no -o"))
+    from moue.kb.tools.lexicon_import import FORMATS, source_format
+    fmt = source_format(args.source, args.format)      # told once, from the file's first lines
+    kind = "a word<TAB>IPA list, e.g. WikiPron" if fmt == "tsv" else FORMATS[fmt].split(":")[0]
     p = lk.lexicon_import.provenance
     header = [f"Pronunciation lexicon of '{args.lang}' in its phone set: word<TAB>phones.",
               f"Source: {p.source}" if args.source.suffix == ".db" else
-              f"Source: {args.source.name} ({_dictionary_kind(args)}); check its licence",
+              f"Source: {args.source.name} ({kind}); check its licence",
               f"Licence: {p.notes}" if args.source.suffix == ".db" else "Licence: that of the source list",
               f"Written by: moue kb import-lexicon {args.source.name} --lang {args.lang} "
               f"(rules in {lk.files['lexicon_import']})"]
-    stats = import_lexicon(args.source, lk, g2p_for(lk), out, header, args.format)
+    stats = import_lexicon(args.source, lk, g2p_for(lk), out, header, fmt)
     skipped = ", ".join(f"{r}: {n}" for r, n in sorted(stats.items()) if r != "kept")
     print(f"{out}: written ({stats['kept']} entries; skipped {skipped or 'none'})")
     return 0
-
-
-def _dictionary_kind(args) -> str:
-    from moue.kb.tools.lexicon_import import FORMATS, source_format
-    from moue.limits import read_bounded
-    text = read_bounded(args.source, str(args.source)).decode("utf-8", "replace")
-    fmt = source_format(args.source, args.format, text)
-    return {"tsv": "a word<TAB>IPA list, e.g. WikiPron"}.get(fmt, FORMATS[fmt].split(":")[0])
 
 
 def cmd_kb_import_greta_actions(args) -> int:

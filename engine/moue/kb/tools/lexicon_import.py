@@ -43,16 +43,27 @@ FORMATS = {
 }
 
 
-def source_format(path: Path, fmt: str | None, text: str | None) -> str:
-    """The format of a dictionary: --format, else the file's suffix (.db, .tsv), else its lines (one tab
-    between word and phones: tsv; ;;; comments or ARPAbet stress digits: cmudict; else mfa)."""
+HEAD_BYTES = 65536          # what the format is told from: the first lines of the file
+
+
+def source_format(path: Path, fmt: str | None = None) -> str:
+    """The format of a dictionary: --format, else the file's suffix (.db, .tsv), else its first lines (one
+    tab between word and phones: tsv; ;;; comments or ARPAbet stress digits: cmudict; else mfa)."""
+    if not path.is_file():
+        raise MoueError(Problem(str(path), NOWHERE, 0, "IN001", "lexicon source not found"), exit_code=2)
     if fmt is not None:
         return fmt
     if path.suffix == ".db":
         return "gruut"
     if path.suffix.lower() == ".tsv":
         return "tsv"                                   # the name says tab-separated (WikiPron's lists)
-    lines = [line for line in (text or "").splitlines()[:200] if line.strip()]
+    with open(path, "rb") as f:
+        head = f.read(HEAD_BYTES)
+    text = head.decode("utf-8", "replace")
+    cut = text.splitlines()
+    if len(head) == HEAD_BYTES:
+        cut = cut[:-1]                                 # (the last line may be cut short)
+    lines = [line for line in cut[:200] if line.strip()]
     if any(line.startswith(";;;") for line in lines):
         return "cmudict"
     entries = [line for line in lines if not line.startswith("#")]
@@ -115,11 +126,11 @@ def _rows(text: str, fmt: str, shown: str, primary: str) -> list[tuple[str, str]
 
 
 def read_source(path: Path, fmt: str | None = None, primary: str = "ˈ") -> Iterator[tuple[str, str]]:
-    """(word, phones) pairs, the first pronunciation of each word, of a dictionary in any of FORMATS."""
-    if not path.is_file():
-        raise MoueError(Problem(str(path), NOWHERE, 0, "IN001", "lexicon source not found"), exit_code=2)
+    """(word, phones) pairs, the first pronunciation of each word, of a dictionary in any of FORMATS
+    (``fmt``: its format, else told by source_format)."""
+    fmt = source_format(path, fmt)
     seen: set[str] = set()
-    if source_format(path, fmt, None) == "gruut":
+    if fmt == "gruut":
         try:
             # by path, read-only: the path is quoted into the URI ('#' or '?' in a file name stay part of it)
             from urllib.parse import quote
@@ -136,7 +147,7 @@ def read_source(path: Path, fmt: str | None = None, primary: str = "ˈ") -> Iter
             line = raw[:exc.start].count(b"\n") + 1
             raise MoueError(Problem(str(path), line, 1, "IN001", f"not UTF-8 text (byte 0x{raw[exc.start]:02x}); "
                                     "save the lexicon as UTF-8")) from None
-        rows = _rows(text, source_format(path, fmt, text), str(path), primary)
+        rows = _rows(text, fmt, str(path), primary)
     for word, ipa in rows:
         if word not in seen:
             seen.add(word)
