@@ -17,7 +17,7 @@ from dataclasses import dataclass, field, fields
 from pathlib import Path
 from typing import Optional, Union
 
-from moue.errors import MoueError, Problem
+from moue.errors import MoueError, Problem, usage
 from moue.lifetime import temp_dir
 
 PathLike = Union[str, Path]
@@ -91,12 +91,6 @@ def make_job(input: Optional[PathLike] = None, **options) -> Job:
         j.lang = (manifest or {}).get("default_language", "it")
     check_options(j)
     return j
-
-
-def usage(where: str, message: str, code: str = "IN010") -> MoueError:
-    """A usage error of an option or argument (exit code 2): it has no position in any file."""
-    from moue.errors import NOWHERE
-    return MoueError(Problem(where, NOWHERE, 0, code, message), exit_code=2)
 
 
 # -- the knowledge base -----------------------------------------------------------------------------------

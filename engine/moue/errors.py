@@ -118,6 +118,12 @@ class MoueError(Exception):
         super().__init__("\n".join(p.render() for p in self.problems))
 
 
+def usage(where: str, message: str, code: str = "IN010") -> MoueError:
+    """A usage error (exit code 2) of a command-line value or API option ``where`` ("--fps", "moue
+    animate"): it has no position in any file."""
+    return MoueError(Problem(where, NOWHERE, 0, code, message), exit_code=2)
+
+
 def did_you_mean(name: str, options: Iterable[str]) -> str:
     """`` did you mean 'X'?`` when a close option exists, else an empty string."""
     close = difflib.get_close_matches(str(name), [str(o) for o in options], n=1, cutoff=0.6)

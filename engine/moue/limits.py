@@ -112,11 +112,10 @@ def check_options(job) -> None:
     value of the right type and in range, or a located error naming the option (issue 29, CR6, CR10)."""
     import math
 
-    from moue.errors import MoueError, Problem
+    from moue.errors import usage
 
     def bad(name: str, text: str):
-        return MoueError(Problem(f"--{name.replace('_', '-')}", NOWHERE, 0, "IN010", f"{text}, got {getattr(job, name)!r}"),
-                         exit_code=2)
+        return usage(f"--{name.replace('_', '-')}", f"{text}, got {getattr(job, name)!r}")
     for name, top in (("fps", MAX_FPS), ("dat_fps", MAX_FPS)):
         v = getattr(job, name, None)
         if v is None and name == "dat_fps":
