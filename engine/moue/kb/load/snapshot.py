@@ -164,44 +164,28 @@ def compile_kb(kb: KB, kinds: dict) -> KB:
     return out
 
 
+_MISSING = object()
+
+
 def _maker(cls, nested: dict):
     """data -> Record of model ``cls``, for data whose shape the code that made it guarantees: the field
     names, aliases and defaults are the model's; ``nested``: field -> maker of its value. (Unknown keys
     are not looked for: tests/test_snapshot.py checks every computed table against its validation.)"""
-    fields = cls.model_fields
-    if any(f.alias for f in fields.values()) or any(not f.is_required() and type(f.default) not in _PLAIN
-                                                    for n, f in fields.items() if n not in nested):
-        plain = None                          # (aliases or mutable defaults: the general path below)
-    else:
-        plain = [(n, f.is_required(), f.default) for n, f in fields.items()]
     spec = [(name, f.alias or name, f.is_required(), None if f.is_required() else f.default, nested.get(name))
-            for name, f in fields.items()]
+            for name, f in cls.model_fields.items()]
     cname = cls.__name__
-    new, setattr_ = object.__new__, object.__setattr__
-    if plain is not None and not nested:
-        required = [n for n, req, _ in plain if req]
-        optional = [(n, d) for n, req, d in plain if not req]
-
-        def make_plain(data: dict) -> Record:
-            r = new(Record)
-            setattr_(r, "_name", cname)
-            values = {n: data[n] for n in required}
-            for n, default in optional:
-                values[n] = data.get(n, default)
-            r.__dict__.update(values)
-            return r
-        return make_plain
 
     def make(data: dict) -> Record:
         out = {}
         for name, key, required, default, sub in spec:
-            if key in data:
-                v = data[key]
-                out[name] = sub(v) if sub is not None else v
-            elif required:
-                raise KeyError(f"{cname}: no {key}")
-            else:
-                out[name] = dict(default) if type(default) is dict else default
+            v = data.get(key, _MISSING)
+            if v is _MISSING:
+                if required:
+                    raise KeyError(f"{cname}: no {key}")
+                v = dict(default) if type(default) is dict else default
+            elif sub is not None:
+                v = sub(v)
+            out[name] = v
         return Record(cname, out)
     return make
 
