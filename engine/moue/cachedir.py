@@ -116,6 +116,23 @@ def touch(path: Path) -> None:
         pass
 
 
+_CODE_DIGESTS: dict[tuple, str] = {}
+
+
+def code_digest(files) -> str:
+    """The digest of moue source files (each one's name in the package and its bytes), made once per
+    process: part of the key of every cache entry that depends on what that code does (a development
+    install keeps its version number)."""
+    key = tuple(Path(f) for f in files)
+    if key not in _CODE_DIGESTS:
+        pkg = Path(__file__).resolve().parent
+        h = hashlib.sha256()
+        for path in key:
+            h.update(path.resolve().relative_to(pkg).as_posix().encode() + b"\0" + path.read_bytes() + b"\0")
+        _CODE_DIGESTS[key] = h.hexdigest()
+    return _CODE_DIGESTS[key]
+
+
 def digest(raw: bytes) -> str:
     """Content hash of a KB file's bytes."""
     return hashlib.sha256(CACHE_VERSION + raw).hexdigest()

@@ -174,13 +174,12 @@ def _checked(lk, sym: LangSymbols, alphabet: frozenset) -> list:
     import hashlib
     import marshal
 
-    from moue.cachedir import read_entry, write_entry
+    from moue.cachedir import code_digest, read_entry, write_entry
     from moue.errors import Problem
     from moue.speech.lexicon import Lexicon
     here = Path(__file__).resolve()
-    h = hashlib.sha256(b"lexicon-check-1\0")
-    for code in (here, here.parents[2] / "speech" / "lexicon.py", here.parents[1] / "model" / "symbols.py"):
-        h.update(code.read_bytes())
+    h = hashlib.sha256(b"lexicon-check-1\0" + code_digest(
+        (here, here.parents[2] / "speech" / "lexicon.py", here.parents[1] / "model" / "symbols.py")).encode())
     h.update(repr((lk.lexicon_path, lk.manifest.phone_set, lk.manifest.phonemes, sorted(alphabet))).encode())
     h.update(lk.lexicon_file.read_bytes())
     name = f"lexcheck-{h.hexdigest()}"

@@ -22,18 +22,13 @@ from typing import Optional
 from moue.errors import NOWHERE, MoueError, Problem
 
 _CODE = ("derive.py", "mapvisemes.py", "tablewriter.py")
-_CODE_HASH: list[str] = []
 _DONE: dict[tuple, object] = {}          # (root, lang, emotion, digest) -> Document, for the process
 
 
 def _code_hash() -> str:
-    if not _CODE_HASH:
-        h = hashlib.sha256()
-        here = Path(__file__).resolve().parent.parent / "tools"
-        for name in _CODE:
-            h.update((here / name).read_bytes())
-        _CODE_HASH.append(h.hexdigest())
-    return _CODE_HASH[0]
+    from moue.cachedir import code_digest
+    here = Path(__file__).resolve().parent.parent / "tools"
+    return code_digest(here / name for name in _CODE)
 
 
 def _manifest_data(root: Path, lang: str) -> dict:

@@ -22,7 +22,7 @@ from collections.abc import Mapping
 from typing import Any, Optional
 
 from moue import __version__
-from moue.cachedir import cache_root, digest, unseal, write_entry
+from moue.cachedir import cache_root, code_digest, digest, unseal, write_entry
 from moue.errors import MoueError
 from moue.kb.load.kbase import KB, OnFirstUse, _languages, default_kb_dir
 
@@ -236,17 +236,14 @@ def _manifests(root: Path, only: Optional[str]) -> list[str]:
 _CODE = ("model/base.py", "model/lang.py", "model/lips.py", "model/face.py", "model/speech.py",
          "model/behaviour.py", "model/targets.py", "load/kbase.py", "load/derived.py",
          "load/full.py", "load/snapshot.py")
-_CODE_HASH: list[str] = []
+_CODE_HASH: list[str] = []               # (set by a test to stand for edited code)
 
 
 def _code_hash() -> str:
-    if not _CODE_HASH:
-        h = hashlib.sha256()
-        here = Path(__file__).parents[1]           # moue/kb
-        for name in _CODE:
-            h.update((here / name).read_bytes())
-        _CODE_HASH.append(h.hexdigest())
-    return _CODE_HASH[0]
+    if _CODE_HASH:
+        return _CODE_HASH[0]
+    here = Path(__file__).resolve().parents[1]           # moue/kb
+    return code_digest(here / name for name in _CODE)
 
 
 def _slot(root: Path, only: Optional[str]) -> Optional[Path]:

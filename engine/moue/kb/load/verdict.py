@@ -21,24 +21,16 @@ from pathlib import Path
 from typing import Optional
 
 from moue import __version__
-from moue.cachedir import read_entry, write_entry
+from moue.cachedir import code_digest, read_entry, write_entry
 from moue.errors import Problem
 
 VERSION = "moue-verdict-1"
 FOLDERS = ("rules", "expressions", "visemes")
-_CODE: list[str] = []
 
 
 def _code_digest() -> str:
-    if not _CODE:
-        h = hashlib.sha256()
-        pkg = Path(__file__).resolve().parents[2]            # moue/
-        for path in sorted(pkg.rglob("*.py")):
-            if "__pycache__" in path.parts:
-                continue
-            h.update(path.relative_to(pkg).as_posix().encode() + b"\0" + path.read_bytes() + b"\0")
-        _CODE.append(h.hexdigest())
-    return _CODE[0]
+    pkg = Path(__file__).resolve().parents[2]            # moue/: every module of the package
+    return code_digest(p for p in sorted(pkg.rglob("*.py")) if "__pycache__" not in p.parts)
 
 
 def _tree_digest(root: Path) -> Optional[str]:
