@@ -29,8 +29,9 @@ def talkinghead_site(tmp_path_factory):
                     "installs both")
     site = tmp_path_factory.mktemp("th")
     (site / "node_modules").symlink_to(th / "node_modules")
-    from moue.targets.names import ARKIT, OCULUS
-    consumers.avatar_glb(site / "avatar.glb", list(ARKIT) + [f"viseme_{v}" for v in OCULUS])
+    p = subprocess.run([sys.executable, "-m", "moue", "avatar", "--skeleton", "-o", str(site / "avatar.glb"), "-q"],
+                       capture_output=True, text=True, timeout=120)
+    assert p.returncode == 0, p.stderr
     (site / "page.html").write_text(consumers.PAGE)
     class Quiet(http.server.SimpleHTTPRequestHandler):
         def log_message(self, *args):
@@ -70,8 +71,11 @@ def test_talkinghead_plays_moue_on_time_with_the_mouth_moving_as_moue_says(talki
     data = json.loads(out.read_text())
     _open(b, url)
     names = ["jawOpen", "browDownLeft", "viseme_aa", "viseme_PP"]
+    b.evaluate("new Promise((done) => setTimeout(done, 1500))", timeout=30)     # the first frames drawn
     n = b.evaluate(f"window.__th.play({json.dumps(names)})", timeout=120)
     samples = np.array(b.evaluate("window.__th.samples"), dtype=float)
+    gaps = np.diff(np.unique(samples[:, 0]))              # the animation clock at each drawn frame
+    print(f"TalkingHead with moue's head: frame interval median {np.median(gaps):.1f} ms, max {gaps.max():.1f} ms")
     assert n > 60 and samples.shape[1] == 1 + len(names)
     t = samples[:, 0]
     fps_ms = 40.0
@@ -93,7 +97,7 @@ def test_talkinghead_plays_moue_on_time_with_the_mouth_moving_as_moue_says(talki
     # the jaw open at every open vowel's middle as moue's track has it, closed at the bilabials
     for word_start, jaw in zip(moue_t, data["anim"]["vs"]["jawOpen"]):
         k = int(np.argmin(np.abs(t - word_start)))
-        if inside[k] and jaw > 0.3:
+        if inside[k] and jaw > 0.3 and abs(t[k] - word_start) <= 20:       # a frame drawn at that moment
             assert samples[k, 1] > 0.5 * jaw, (word_start, jaw, samples[k, 1])
 
 

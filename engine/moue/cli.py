@@ -321,6 +321,14 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--rate", type=positive, default=None)
     _kb_arg(p)
 
+    p = sub.add_parser("avatar", help="a free 3-D head (glTF binary, CC0) with the ARKit 52 and Oculus viseme "
+                       "morph targets of this KB's mappings")
+    p.add_argument("-o", "--out", type=path_arg, required=True, help="output .glb")
+    p.add_argument("--skeleton", action="store_true", help="the head on a standing body's skeleton nodes "
+                   "(Mixamo / Ready Player Me bone names), for full-body players such as TalkingHead")
+    p.add_argument("-q", "--quiet", action="store_true", help="no summary line on stderr")
+    _kb_arg(p)
+
     p = sub.add_parser("preview", help="a schematic face drawn from a .fap stream: contact sheet or animated GIF")
     p.add_argument("fap", type=path_arg, help="a .fap file (moue's or Greta's), or moue's JSON / CSV timeline")
     p.add_argument("-o", "--out", type=path_arg, required=True, help="output .png/.svg (contact sheet) or .gif")

@@ -685,6 +685,21 @@ def cmd_preview(args) -> int:
     return 0
 
 
+def cmd_avatar(args) -> int:
+    """moue's 3-D head as a GLB (docs/avatars.md "The 3-D head")."""
+    from moue import __version__
+    from moue.avatar import LICENCE, build
+    from moue.io.atomic import write_output
+    if args.out.suffix.lower() != ".glb":
+        raise MoueError(Problem(str(args.out), NOWHERE, 0, "IN010", "the avatar is written as a glTF binary: name "
+                                "the output .glb"), exit_code=2)
+    kb = _kb_of_one_language(args)
+    data = build(kb, __version__, skeleton=args.skeleton)
+    write_output(args.out, data)
+    _summary(args, f"{args.out}: {len(data) / 1e6:.2f} MB, a head with 52 ARKit and 15 viseme morph targets (licence {LICENCE})")
+    return 0
+
+
 def cmd_batch(args) -> int:
     """`moue batch`: every item of a manifest, in parallel (moue.batch)."""
     import time

@@ -56,10 +56,16 @@ controls:
     - {id: arkit.upper_up_l, from: lower_t_lip_lm, gain: -0.0067}
   mouthUpperUpRight:
     - {id: arkit.upper_up_r, from: lower_t_lip_rm, gain: -0.0067}
-  mouthLowerDownLeft:               # raise_b_* + = up: the lower lip down is its negative
-    - {id: arkit.lower_down_l, from: raise_b_lip_lm_o, gain: -0.0033}
+  # raise_b_* + = up: the lower lip down is its negative. ARKit's jawOpen takes the lower lip with the jaw,
+  # so mouthLowerDown is the inner lower lip beyond the jaw's share of it (0.9 of open_jaw, the lower
+  # incisors' share in moue's face; issue 35: reading the lip alone opened a rig's mouth twice, once by
+  # jawOpen and once more by mouthLowerDown)
+  mouthLowerDownLeft:
+    - {id: arkit.lower_down_l, from: raise_b_lip_lm, gain: -0.0033}
+    - {id: arkit.lower_down_l_jaw, from: open_jaw, gain: -0.00297}
   mouthLowerDownRight:
-    - {id: arkit.lower_down_r, from: raise_b_lip_rm_o, gain: -0.0033}
+    - {id: arkit.lower_down_r, from: raise_b_lip_rm, gain: -0.0033}
+    - {id: arkit.lower_down_r_jaw, from: open_jaw, gain: -0.00297}
   mouthRollLower:                   # the lower lip drawn back and in (/f/ /v/: the lip under the teeth)
     - {id: arkit.roll_lower, from: LP, gain: -0.5}
   mouthRollUpper:

@@ -63,8 +63,9 @@ def _turn(pos: np.ndarray, yaw: float, pitch: float) -> np.ndarray:
 LOOKS = {"eyeLookOut": (1, 0), "eyeLookIn": (-1, 0), "eyeLookUp": (0, -1), "eyeLookDown": (0, 1)}
 
 
-def build(kb, version: str = "") -> bytes:
-    """The GLB of moue's head, with the ARKit and Oculus viseme morph targets of this KB's mappings."""
+def build(kb, version: str = "", skeleton: bool = False) -> bytes:
+    """The GLB of moue's head, with the ARKit and Oculus viseme morph targets of this KB's mappings; with
+    ``skeleton``, on the nodes of a standing body's skeleton (moue.avatar.rig)."""
     poses = {**arkit_poses(kb), **viseme_poses(kb)}
     names = list(TARGETS)
     values = np.stack([poses[n] for n in names])
@@ -93,6 +94,7 @@ def build(kb, version: str = "") -> bytes:
     head_mesh = b.mesh("Head", prims, names)
     eye_pos, eye_tris, eye_col = _eye_mesh()
     eyes = []
+    # the eye nodes are named as skeletons name the eye bones (LeftEye, RightEye): players turn them
     for side, label in ((0, "Left"), (1, "Right")):
         ts = []
         for n in names:
@@ -104,14 +106,39 @@ def build(kb, version: str = "") -> bytes:
             # out = towards the eye's own side: the face's left (+x) for the left eye
             yaw = EYE_TURN * yaw_s * (1 if side == 0 else -1)
             ts.append((_turn(eye_pos, yaw, EYE_TURN * pitch_s) - eye_pos) * MM)
-        mesh = b.mesh(f"Eye{label}", [gltf.Primitive(eye_pos * MM, eye_tris, eye_m, eye_col, ts)], names)
-        eyes.append(b.node({"name": f"Eye{label}", "mesh": mesh,
+        mesh = b.mesh(f"{label}EyeMesh", [gltf.Primitive(eye_pos * MM, eye_tris, eye_m, eye_col, ts)], names)
+        eyes.append(b.node({"name": f"{label}Eye", "mesh": mesh,
                             "translation": [float(x) for x in (head.EYE_C[side] - pivot) * MM]}))
-    head_node = b.node({"name": "Head", "mesh": head_mesh, "children": eyes,
-                        "translation": [float(x) for x in pivot * MM]})
-    root = b.node({"name": "moue_head", "children": [head_node]})
+    head_fields = {"name": "Head", "mesh": head_mesh, "children": eyes}
+    if skeleton:
+        root = _skeleton_nodes(b, head_fields)
+    else:
+        b.node({**head_fields, "translation": [float(x) for x in pivot * MM]})
+        root = b.node({"name": "moue_head", "children": [len(b.doc["nodes"]) - 1]})
     asset = {"version": "2.0", "generator": f"moue {version}".strip(),
              "copyright": f"moue's generated head: {LICENCE} (https://creativecommons.org/publicdomain/zero/1.0/)",
              "extras": {"license": LICENCE, "units": "metres; origin at the neck pivot of FAPs 48-50",
                         "targets": "ARKit 52 blendshapes and the 15 Oculus visemes (viseme_*), by moue's FAP mappings"}}
     return b.glb(asset, [root])
+
+
+def _skeleton_nodes(b, head_fields: dict) -> int:
+    """The skeleton's nodes under `Armature` (its root, returned), `Head` carrying the head mesh and eyes."""
+    from moue.avatar.rig import skeleton
+    bones = skeleton()
+    children: dict[str, list[str]] = {}
+    for bone, parent, _ in bones:
+        children.setdefault(parent, []).append(bone)
+    placed = {bone: t for bone, _, t in bones}
+    ids: dict[str, int] = {}
+
+    def add(name: str) -> int:
+        kids = [add(c) for c in children.get(name, [])]
+        node = dict(head_fields) if name == "Head" else {"name": name}
+        if name in placed:
+            node["translation"] = [float(x) for x in placed[name]]
+        if kids:
+            node["children"] = node.get("children", []) + kids
+        ids[name] = b.node(node)
+        return ids[name]
+    return add("Armature")

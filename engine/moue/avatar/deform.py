@@ -167,7 +167,7 @@ def pose(values) -> Pose:
         front = h.eyeball_front(out[:, ids, 0], out[:, ids, 1], e) + h.LID
         out[:, ids, 2] = np.maximum(out[:, ids, 2], front)
     jaw_mm = np.maximum(fr(3), 0)
-    return Pose(out, *_inside(jaw_mm, thrust, fr(17), fr(16)))
+    return Pose(out, *_inside(jaw_mm, thrust, fr(45), fr(46)))
 
 
 def _jaw_weight(p: np.ndarray) -> np.ndarray:
@@ -237,7 +237,8 @@ def inside_parts() -> dict:
     return parts
 
 
-def _inside(jaw_mm, thrust, up, lp):
+def _inside(jaw_mm, thrust, tongue_thrust, tongue_raise):
+    """Teeth, tongue and cavity: the lower ones ride the jaw; the tongue also moves by FAPs 45 and 46."""
     parts = inside_parts()
     F = len(jaw_mm)
     out = []
@@ -251,5 +252,9 @@ def _inside(jaw_mm, thrust, up, lp):
             p[:, :, 1] -= share * jaw_mm[:, None]
             if share:
                 p[:, :, 2] += thrust[:, None]
+            if name == "tongue":
+                tip = np.clip((pos[:, 2] - pos[:, 2].min()) / np.ptp(pos[:, 2]), 0, 1)   # the front moves most
+                p[:, :, 2] += tongue_thrust[:, None] * tip[None, :]
+                p[:, :, 1] += tongue_raise[:, None] * tip[None, :]
         out.append(p)
     return out

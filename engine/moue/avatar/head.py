@@ -176,10 +176,15 @@ def lip_point(contours, which: str, k: np.ndarray, f: np.ndarray):
 def _lid_y(u, which: str) -> np.ndarray:
     """The neutral lid margin's height at fraction u from the inner corner (the 2-D face's lid contour,
     sampled as moue.avatar.deform samples it)."""
+    line = _neutral_lid(which)
+    return np.interp(u, np.linspace(0, 1, len(line)), line)
+
+
+@lru_cache(maxsize=2)
+def _neutral_lid(which: str) -> np.ndarray:
     shape = g.geometry(np.zeros(68)).shapes["left eye"][0]
     n = len(shape) // 2
-    line = shape[:n] if which == "up" else shape[n:][::-1]
-    return np.interp(u, np.linspace(0, 1, n), line[:, 1])
+    return (shape[:n] if which == "up" else shape[n:][::-1])[:, 1].copy()
 
 
 def front_cos(x, y):

@@ -40,12 +40,55 @@ def _set(v: np.ndarray, kb, source: str, value: float, by_param) -> None:
         v[faps.BY_NAME[source].number - 1] += value
 
 
-# Blendshapes whose pose is not the inverse of their first term (the ARKit meaning needs the lips too)
-# or that moue's mapping leaves at 0 (their pose is stated here, in FAPs): name -> [(source, value)].
+JAW_SHARE = 0.9      # of the jaw's drop the lower lip and teeth ride (moue.player.geometry: the lower incisors)
+_LOWER = ("raise_b_midlip", "raise_b_lip_lm", "raise_b_lip_rm", "raise_b_midlip_o", "raise_b_lip_lm_o", "raise_b_lip_rm_o")
+_JAW = 11.0 * 25.0   # open_jaw at jawOpen 1: JAW 25 mm (arkit.yaml gain 0.04) x face.yaml's gain 11
+
+# Blendshapes whose pose is not the even inverse of their terms, stated in FAPs (FAPU): name -> [(FAP, value)].
+# ARKit's meanings (docs/avatars.md "The 3-D head"): jawOpen takes the lower lip with the jaw (its share);
+# mouthClose brings the lower lip back up onto the upper one against an open jaw; mouthLowerDown and
+# mouthUpperUp move one side of a lip (the middle point half, so left + right move it whole), and the
+# lower lip beyond the jaw's share (arkit.yaml reads it so); the corners' controls move the inner and outer
+# corner together, as the lip model's LW and CR do. Poses for the controls moue's mapping leaves at 0
+# (dimples, shrugUpper, tongueOut) make the head usable by other ARKit sources.
 POSES: dict[str, list[tuple[str, float]]] = {
-    "mouthDimpleLeft": [("stretch_l_cornerlip_o", 120.0), ("stretch_l_cornerlip", 120.0), ("raise_l_cornerlip_o", 40.0)],
-    "mouthDimpleRight": [("stretch_r_cornerlip_o", 120.0), ("stretch_r_cornerlip", 120.0), ("raise_r_cornerlip_o", 40.0)],
-    "mouthShrugUpper": [("lower_t_midlip_o", -80.0), ("lower_t_lip_lm_o", -80.0), ("lower_t_lip_rm_o", -80.0)],
+    "jawOpen": [("open_jaw", _JAW)] + [(f, -JAW_SHARE * _JAW) for f in _LOWER],
+    "mouthClose": [(f, JAW_SHARE * _JAW) for f in _LOWER],
+    "mouthLowerDownLeft": [("raise_b_lip_lm", -303.0), ("raise_b_midlip", -151.5)],
+    "mouthLowerDownRight": [("raise_b_lip_rm", -303.0), ("raise_b_midlip", -151.5)],
+    "mouthUpperUpLeft": [("lower_t_lip_lm", -149.0), ("lower_t_lip_lm_o", -149.0), ("lower_t_midlip", -74.5),
+                         ("lower_t_midlip_o", -74.5)],
+    "mouthUpperUpRight": [("lower_t_lip_rm", -149.0), ("lower_t_lip_rm_o", -149.0), ("lower_t_midlip", -74.5),
+                          ("lower_t_midlip_o", -74.5)],
+    "mouthStretchLeft": [("stretch_l_cornerlip_o", 100.0), ("stretch_l_cornerlip", 100.0)],
+    "mouthStretchRight": [("stretch_r_cornerlip_o", 100.0), ("stretch_r_cornerlip", 100.0)],
+    "mouthSmileLeft": [("raise_l_cornerlip_o", 149.0), ("raise_l_cornerlip", 149.0)],
+    "mouthSmileRight": [("raise_r_cornerlip_o", 149.0), ("raise_r_cornerlip", 149.0)],
+    "mouthFrownLeft": [("raise_l_cornerlip_o", -149.0), ("raise_l_cornerlip", -149.0)],
+    "mouthFrownRight": [("raise_r_cornerlip_o", -149.0), ("raise_r_cornerlip", -149.0)],
+    # opening -4 mm (arkit.yaml: press 1 at 4 mm of compression) on one side: ULH = LLH = -2 mm there
+    "mouthPressLeft": [("lower_t_lip_lm", 16.0), ("lower_t_lip_lm_o", 16.0), ("lower_t_midlip", 8.0),
+                       ("lower_t_midlip_o", 8.0), ("raise_b_lip_lm", 76.0), ("raise_b_midlip", 38.0),
+                       ("raise_b_lip_lm_o", 38.0), ("raise_b_midlip_o", 19.0)],
+    "mouthPressRight": [("lower_t_lip_rm", 16.0), ("lower_t_lip_rm_o", 16.0), ("lower_t_midlip", 8.0),
+                        ("lower_t_midlip_o", 8.0), ("raise_b_lip_rm", 76.0), ("raise_b_midlip", 38.0),
+                        ("raise_b_lip_rm_o", 38.0), ("raise_b_midlip_o", 19.0)],
+    # protruded (half of pucker's) and open 3 mm (the gate of arkit.funnel), the corners in
+    "mouthFunnel": [("push_t_lip", 87.5), ("push_b_lip", 87.5)]
+                   + [(f, -12.0) for f in ("lower_t_midlip", "lower_t_lip_lm", "lower_t_lip_rm", "lower_t_midlip_o",
+                                           "lower_t_lip_lm_o", "lower_t_lip_rm_o")]
+                   + [(f, -57.0) for f in ("raise_b_midlip", "raise_b_lip_lm", "raise_b_lip_rm")]
+                   + [(f, -28.5) for f in ("raise_b_midlip_o", "raise_b_lip_lm_o", "raise_b_lip_rm_o")]
+                   + [(f, -30.0) for f in ("stretch_l_cornerlip", "stretch_r_cornerlip", "stretch_l_cornerlip_o",
+                                           "stretch_r_cornerlip_o")],
+    "mouthDimpleLeft": [("stretch_l_cornerlip_o", 60.0), ("stretch_l_cornerlip", 60.0), ("raise_l_cornerlip_o", 30.0),
+                        ("raise_l_cornerlip", 30.0)],
+    "mouthDimpleRight": [("stretch_r_cornerlip_o", 60.0), ("stretch_r_cornerlip", 60.0), ("raise_r_cornerlip_o", 30.0),
+                         ("raise_r_cornerlip", 30.0)],
+    "mouthShrugUpper": [("lower_t_midlip_o", -80.0), ("lower_t_lip_lm_o", -80.0), ("lower_t_lip_rm_o", -80.0),
+                        ("lower_t_midlip", -40.0), ("lower_t_lip_lm", -40.0), ("lower_t_lip_rm", -40.0)],
+    # the tongue forward over the lower teeth, the jaw a little open (MPEG-4 FAP 45 thrust_tongue_tip, MW)
+    "tongueOut": [("thrust_tongue_tip", 380.0), ("open_jaw", 110.0)] + [(f, -JAW_SHARE * 110.0) for f in _LOWER],
 }
 
 
@@ -56,13 +99,13 @@ def arkit_poses(kb) -> dict[str, np.ndarray]:
     for name in ARKIT:
         v = np.zeros(68)
         if name in POSES:
-            for source, value in POSES[name]:
-                _set(v, kb, source, value, by_param)
+            for fap, value in POSES[name]:
+                v[faps.BY_NAME[fap].number - 1] += value
         else:
+            # each of the control's terms carries an even share of the 1 (gates aside)
             terms = kb.arkit.controls.get(name) or []
-            if terms:
-                t = terms[0]
-                _set(v, kb, t.source, t.offset + 1.0 / t.gain, by_param)
+            for t in terms:
+                _set(v, kb, t.source, t.offset + 1.0 / (len(terms) * t.gain), by_param)
         out[name] = v
     return out
 
