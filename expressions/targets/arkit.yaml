@@ -7,7 +7,7 @@
 provenance:
   kind: proposed
   source: "correspondences: docs/sources.md#avatar-formats (ARKit / FAP table); directions: MPEG-4 FAP directions (docs/sources.md#mpeg4-fba)"
-  rule: "gains put 1.0 near the extreme of the measured Italian targets (Greta LipData.xml through face.yaml): JAW 25 mm, opening compression 4 mm, protrusion 2 mm, corner FAPs 150 FAPU; eyelid 512 IRISD units = a closed eye (geometry of moue.player); eye and head angles 0.3 rad"
+  rule: "gains put 1.0 near the extreme of the measured Italian targets (Greta LipData.xml through face.yaml): JAW 25 mm, opening compression 4 mm, protrusion 2 mm, corner FAPs 150 FAPU; an upper eyelid 1024 IRISD units down = on the lower lid, a closed eye (moue.player geometry: the neutral lid opening is one iris diameter; issue 35: at 512 the eye was half closed); eye and head angles 0.3 rad"
   notes: "Proposed normalisations, to be calibrated on a rig; the directions follow the standard."
 controls:
   jawOpen:
@@ -74,9 +74,9 @@ controls:
     - {id: arkit.shrug_lower, from: depress_chin, gain: 0.005}
   mouthShrugUpper: []
   eyeBlinkLeft:
-    - {id: arkit.blink_l, from: close_t_l_eyelid, gain: 0.00195}
+    - {id: arkit.blink_l, from: close_t_l_eyelid, gain: 0.000977}
   eyeBlinkRight:
-    - {id: arkit.blink_r, from: close_t_r_eyelid, gain: 0.00195}
+    - {id: arkit.blink_r, from: close_t_r_eyelid, gain: 0.000977}
   eyeSquintLeft:                    # the lower lid raised
     - {id: arkit.squint_l, from: close_b_l_eyelid, gain: 0.0033}
   eyeSquintRight:

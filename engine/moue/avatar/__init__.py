@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from moue.avatar import deform, gltf, head
-from moue.avatar.targets import TARGETS, arkit_poses, viseme_poses
+from moue.avatar.targets import TARGETS, morph_poses
 from moue.player import geometry as g
 
 MM = 0.001                          # the mesh is built in millimetres; glTF's unit is the metre
@@ -66,11 +66,11 @@ LOOKS = {"eyeLookOut": (1, 0), "eyeLookIn": (-1, 0), "eyeLookUp": (0, -1), "eyeL
 def build(kb, version: str = "", skeleton: bool = False) -> bytes:
     """The GLB of moue's head, with the ARKit and Oculus viseme morph targets of this KB's mappings; with
     ``skeleton``, on the nodes of a standing body's skeleton (moue.avatar.rig)."""
-    poses = {**arkit_poses(kb), **viseme_poses(kb)}
     names = list(TARGETS)
-    values = np.stack([poses[n] for n in names])
+    on, off = morph_poses(kb)
     neutral = deform.pose(np.zeros(68))
-    posed = deform.pose(values)
+    posed = deform.pose(on)
+    base = deform.pose(off)
     pivot = np.array(g.PIVOT)
     b = gltf.Builder()
     skin_m = b.material("skin", (1.0, 1.0, 1.0), 0.55)
@@ -82,9 +82,9 @@ def build(kb, version: str = "", skeleton: bool = False) -> bytes:
     parts = deform.inside_parts()
 
     def moves(part: str, tris, material, colours=None):
-        base = getattr(neutral, part)[0]
-        d = [(getattr(posed, part)[i] - base) * MM for i in range(len(names))]
-        return gltf.Primitive((base - pivot) * MM, tris, material, colours, d)
+        rest = getattr(neutral, part)[0]
+        d = getattr(posed, part) - getattr(base, part)
+        return gltf.Primitive((rest - pivot) * MM, tris, material, colours, [d[i] * MM for i in range(len(names))])
 
     prims = [moves("skin", sk.tris, skin_m, sk.colour),
              moves("teeth_upper", parts["teeth_upper"][1], teeth_m),

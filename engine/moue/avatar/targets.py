@@ -92,6 +92,19 @@ POSES: dict[str, list[tuple[str, float]]] = {
 }
 
 
+# A target whose meaning is relative to another's pose (ARKit's mouthClose closes the lips of an open
+# jaw): its displacement is the face at both poses minus the face at the other's alone.
+RELATIVE_TO = {"mouthClose": "jawOpen"}
+
+
+def morph_poses(kb) -> tuple[np.ndarray, np.ndarray]:
+    """(on, off): (67, 68) FAP poses in TARGETS order; a target's displacement is face(on) - face(off)."""
+    poses = {**arkit_poses(kb), **viseme_poses(kb)}
+    on = np.stack([poses[n] + (poses[RELATIVE_TO[n]] if n in RELATIVE_TO else 0) for n in TARGETS])
+    off = np.stack([poses[RELATIVE_TO[n]] if n in RELATIVE_TO else np.zeros(68) for n in TARGETS])
+    return on, off
+
+
 def arkit_poses(kb) -> dict[str, np.ndarray]:
     """ARKit blendshape -> its FAP pose (68,)."""
     by_param = _param_faps(kb)
