@@ -5,6 +5,7 @@ and the head inside real consumers: Khronos' glTF validator (npm), three.js in h
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import http.server
 import json
@@ -70,8 +71,8 @@ def posed(kb):
     """Neutral skin and the skin of neutral + each target's displacement (mm), as the GLB stores them."""
     on, off = morph_poses(kb)
     neutral, a, b = deform.pose(np.zeros(68)), deform.pose(on), deform.pose(off)
-    moved = deform.Pose(*[getattr(neutral, f)[0] + getattr(a, f) - getattr(b, f)
-                          for f in ("skin", "teeth_upper", "teeth_lower", "tongue", "mouth")])
+    moved = deform.Pose(*[getattr(neutral, f.name)[0] + getattr(a, f.name) - getattr(b, f.name)
+                          for f in dataclasses.fields(deform.Pose)])
     return neutral, moved, {n: i for i, n in enumerate(TARGETS)}
 
 
@@ -270,7 +271,7 @@ def test_three_js_loads_the_head_and_shows_the_mouth_and_eyes_its_targets_say(th
     assert b.evaluate("window.__moue.error") is None
     assert b.evaluate("window.__moue.names") == list(TARGETS)
     meshes = b.evaluate("window.__moue.meshes")
-    assert all(n == 67 for _, n in meshes) and len(meshes) == 7       # 5 head primitives, 2 eyes
+    assert all(n == 67 for _, n in meshes) and len(meshes) == 9       # 7 head primitives, 2 eyes
     mm = 0.001
     # boxes (world metres, half-size in pixels at 1.5 px/mm): between the teeth at /a/, and the sclera on the
     # outer side of each iris

@@ -290,6 +290,10 @@ def build_parser() -> argparse.ArgumentParser:
         _lip_args(p)
         _behaviour_args(p)
         p.add_argument("-q", "--quiet", action="store_true", help="no summary line, no progress bar")
+        if name == "view":
+            p.add_argument("--3d", dest="three_d", action="store_true",
+                           help="moue's 3-D head (three.js, in the page), driven by the ARKit mapping of the FAPs; "
+                                "a switch on the page shows the 2-D face")
         if name == "render":
             p.add_argument("--width", type=int, default=480, help="video width in pixels (default: 480)")
             p.add_argument("--no-caption", dest="caption", action="store_false",

@@ -555,8 +555,12 @@ def cmd_view(args) -> int:
     names = {faps.BY_NUMBER[n].name: show.values[:, n - 1] for n in show.used if n > 2}
     data, blob = page_data(show.values, show.fps, title=show.title, tiers=show.tiers, faps=names,
                            curves=show.curves)
+    three_d = None
+    if args.three_d:
+        from moue.player.page3d import scene_data
+        three_d = scene_data(_kb_of_one_language(args), show.values, show.fps)
     with outputs:
-        outputs.put(key, render_page(data, blob, show.wav))
+        outputs.put(key, render_page(data, blob, show.wav, three_d))
     _summary(args, f"{args.out}: {show.n_frames} frames at {show.fps:g} fps ({show.duration:.2f} s)"
              + (", with audio" if show.wav else _silent(args)))
     return 0

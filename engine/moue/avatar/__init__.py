@@ -78,6 +78,7 @@ def build(kb, version: str = "", skeleton: bool = False) -> bytes:
     tongue_m = b.material("tongue", (0.70, 0.30, 0.33), 0.5)
     mouth_m = b.material("mouth", (0.16, 0.04, 0.05), 0.9, double=True)
     eye_m = b.material("eye", (1.0, 1.0, 1.0), 0.15)
+    socket_m = b.material("socket", (0.78, 0.52, 0.50), 0.6, double=True)
     sk = head.skin()
     parts = deform.inside_parts()
 
@@ -90,7 +91,9 @@ def build(kb, version: str = "", skeleton: bool = False) -> bytes:
              moves("teeth_upper", parts["teeth_upper"][1], teeth_m),
              moves("teeth_lower", parts["teeth_lower"][1], teeth_m),
              moves("tongue", parts["tongue"][1], tongue_m),
-             moves("mouth", parts["mouth"][1], mouth_m)]
+             moves("mouth", parts["mouth"][1], mouth_m),
+             moves("socket_left", parts["socket_left"][1], socket_m),
+             moves("socket_right", parts["socket_right"][1], socket_m)]
     head_mesh = b.mesh("Head", prims, names)
     eye_pos, eye_tris, eye_col = _eye_mesh()
     eyes = []

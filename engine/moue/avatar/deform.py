@@ -100,6 +100,8 @@ class Pose:
     teeth_lower: np.ndarray
     tongue: np.ndarray
     mouth: np.ndarray
+    socket_left: np.ndarray
+    socket_right: np.ndarray
 
 
 def pose(values) -> Pose:
@@ -234,6 +236,25 @@ def inside_parts() -> dict:
             a, b = i * nu + j, i * nu + j + 1
             tris += [(a, a + nu, b), (b, a + nu, b + nu)]
     parts["mouth"] = (pos, np.array(tris))
+    # the eye sockets: a pink shell behind each eyeball, wider than it, seen at the corners of the eye
+    # opening (31 mm wide over a 24 mm eyeball, as in a real eye)
+    nu, nv = 14, 9
+    for e, name in ((0, "socket_left"), (1, "socket_right")):
+        c = h.EYE_C[e]
+        pos = []
+        for i in range(nv):
+            t = -np.pi / 2 + np.pi * i / (nv - 1)
+            for j in range(nu):
+                a = np.pi * j / (nu - 1)
+                pos.append((c[0] + 17.5 * np.cos(t) * np.cos(a), c[1] + 1.0 + 8.5 * np.sin(t),
+                            c[2] + 6.0 - 9.0 * np.cos(t) * np.sin(a)))
+        pos = np.array(pos)
+        tris = []
+        for i in range(nv - 1):
+            for j in range(nu - 1):
+                a, b = i * nu + j, i * nu + j + 1
+                tris += [(a, a + nu, b), (b, a + nu, b + nu)]
+        parts[name] = (pos, np.array(tris))
     return parts
 
 
@@ -242,7 +263,8 @@ def _inside(jaw_mm, thrust, tongue_thrust, tongue_raise):
     parts = inside_parts()
     F = len(jaw_mm)
     out = []
-    for name, share in (("teeth_upper", 0.0), ("teeth_lower", 0.9), ("tongue", 0.8), ("mouth", None)):
+    for name, share in (("teeth_upper", 0.0), ("teeth_lower", 0.9), ("tongue", 0.8), ("mouth", None),
+                        ("socket_left", 0.0), ("socket_right", 0.0)):
         pos = parts[name][0]
         p = np.broadcast_to(pos, (F,) + pos.shape).copy()
         if share is None:           # the cavity: its floor goes down with the jaw

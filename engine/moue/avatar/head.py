@@ -404,7 +404,7 @@ def _colours(sk: Skin, contours) -> np.ndarray:
     for s in (1, -1):
         xs = s * x
         line = np.interp(xs, bx, by)
-        k = np.clip(1 - (np.abs(y - line) - 1.6) / 2.0, 0, 1) * np.clip((xs - bx[0] + 3) / 4, 0, 1) \
+        k = np.clip(1 - (np.abs(y - line) - 2.2) / 3.0, 0, 1) ** 1.5 * np.clip((xs - bx[0] + 3) / 4, 0, 1) \
             * np.clip((bx[-1] + 3 - xs) / 6, 0, 1) * front
         col += (BROW - col) * k[:, None]
     # hair: the top and back of the head, a soft edge over a few millimetres

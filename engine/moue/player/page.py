@@ -153,10 +153,27 @@ def fill(template: str, values: dict[str, str]) -> str:
     return "".join(page(template, values, {}))
 
 
-def render_page(data: dict, blob, wav: bytes | None):
+THREE_D = "<!-- moue 3-D -->"      # where the 3-D face's scripts and data go in player.html
+
+
+def render_page(data: dict, blob, wav: bytes | None, three_d=None):
     """The page as a stream of text blocks: the data as an escaped JSON block, the frames (``blob``, base64
-    pieces) and the audio (base64, in pieces) streamed into their elements."""
+    pieces) and the audio (base64, in pieces) streamed into their elements. ``three_d``: the 3-D face's
+    (data, GLB base64, frames base64) from moue.player.page3d, with three.js and its viewer as inline
+    scripts (hashed into the CSP like the page's own)."""
     tpl = resources.files("moue.player").joinpath("player.html").read_text(encoding="utf-8")
+    streams = {}
+    if three_d is None:
+        tpl = tpl.replace(THREE_D, "")
+    else:
+        from moue.player.three import bundle
+        data3d, glb, frames = three_d
+        viewer = resources.files("moue.player").joinpath("player3d.js").read_text(encoding="utf-8")
+        tpl = tpl.replace(THREE_D, '<script id="glb" type="application/octet-stream">@@GLB@@</script>\n'
+                          '<script id="frames3d" type="application/octet-stream">@@FRAMES@@</script>\n'
+                          '<script id="data3d" type="application/json">@@DATATHREE@@</script>\n'
+                          f"<script>{bundle()}</script>\n<script>{viewer}</script>")
+        streams = {"GLB": iter([glb]), "FRAMES": frames, "DATATHREE": iter([json_block(data3d)])}
 
     def audio():
         if wav is None:
@@ -169,4 +186,4 @@ def render_page(data: dict, blob, wav: bytes | None):
     def data_block():
         yield json_block(data)               # when reached: after the blob, whose frames fill the palette
     return page(tpl, {"TITLE": html.escape(str(data["title"]), quote=True)},
-                {"AUDIO": audio(), "BLOB": blob, "DATA": data_block()})
+                {"AUDIO": audio(), "BLOB": blob, "DATA": data_block(), **streams})
