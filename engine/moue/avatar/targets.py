@@ -9,10 +9,10 @@ from __future__ import annotations
 import numpy as np
 
 from moue import faps
-from moue.targets.names import ARKIT, OCULUS
+from moue.targets.names import ARKIT, OCULUS, RPM_VISEMES, VISEME_STAND_IN
 
 # the Oculus visemes as Ready Player Me and TalkingHead name their morph targets (docs/sources.md#avatar-formats)
-VISEME_TARGETS = {v: "viseme_" + {"ih": "I", "oh": "O", "ou": "U"}.get(v, v) for v in OCULUS}
+VISEME_TARGETS = dict(zip(OCULUS, RPM_VISEMES))
 TARGETS = tuple(ARKIT) + tuple(VISEME_TARGETS.values())
 
 
@@ -126,8 +126,7 @@ def arkit_poses(kb) -> dict[str, np.ndarray]:
 def viseme_poses(kb, lang: str = "it") -> dict[str, np.ndarray]:
     """Oculus viseme -> the FAP pose of the mean lip targets of its phonemes in ``lang`` (each vowel's
     apex over its consonant contexts, each consonant's over its vowel contexts; neutral emotion).
-    A viseme without phonemes in ``lang`` (Italian has no TH) takes the targets of the nearest one
-    that has: TH the lips of FF's neighbour DD (tongue between the teeth, lips as for /t/)."""
+    A viseme without phonemes in ``lang`` takes the targets of its stand-in (names.VISEME_STAND_IN)."""
     from moue.lips.compiled import CONSONANT_CODE, VOWEL_CODE, CompiledLanguage
     cl = CompiledLanguage(kb, lang)
     table = cl.table("neutral")
@@ -146,12 +145,14 @@ def viseme_poses(kb, lang: str = "it") -> dict[str, np.ndarray]:
                 rows.append(np.nanmean(table.consonant[i, :, :, 0], axis=0))
         if rows:
             means[vis] = np.mean(rows, axis=0)
-    means.setdefault("TH", means.get("DD"))
+    for vis, other in VISEME_STAND_IN.items():
+        if vis not in means and other in means:
+            means[vis] = means[other]
     out = {}
     for vis in OCULUS:
         v = np.zeros(68)
         m = means.get(vis)
-        if vis != "sil" and m is not None:
+        if vis != kb.cues.pause and m is not None:              # the pause's viseme is the rest
             fap_values = weights.T @ np.nan_to_num(m)
             for num, x in zip(used, fap_values):
                 v[num - 1] = x

@@ -23,3 +23,8 @@ RHUBARB = tuple("A B C D E F G H X".split())
 PRESTON_BLAIR = tuple("MBP etc E AI O U FV L rest WQ".split())
 POLLY = tuple("p t S T f k i r s u @ a e E o O sil".split())
 TALKINGHEAD = tuple("aa E I O U PP SS TH CH FF kk nn RR DD sil".split())
+# Ready Player Me's and TalkingHead's morph-target names of the 15 Oculus visemes, in OCULUS order (moue avatar).
+RPM_VISEMES = tuple("viseme_" + v for v in "sil PP FF TH DD kk CH SS nn RR aa E I O U".split())
+# A viseme a language has no phoneme of shows the lips of another (moue avatar): the dental fricatives of
+# TH, which Italian lacks, with the lips of the alveolar stops of DD (tongue between the teeth, lips as /t/).
+VISEME_STAND_IN = dict(pair.split(">") for pair in "TH>DD".split())
