@@ -83,6 +83,10 @@ events:
   # Condon & Ogston 1971: blinks synchronised with the speech's units).
   - {tag: boundary, event: boundary, at: start}
   - {tag: pause, event: boundary, at: start}
+  # The boundary tone moves the head with the pitch: down at a low tone, up at a high one (the APML DTD's
+  # boundary types; docs/sources.md#greta-gaze). The final tone is the second letter of LL, HL, LH, HH.
+  - {tag: boundary, attribute: type, values: {L: boundary-low, LL: boundary-low, HL: boundary-low, H: boundary-high,
+                                              HH: boundary-high, LH: boundary-high}, at: start}
 no_signal:
   - {tag: belief-relation, attribute: type, values: [cause-effect, solutionhood, suggestion, modifier, justification],
      why: "no facial signal of these relations in Greta's library or the APML papers stored here; their tags still time the text"}

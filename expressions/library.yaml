@@ -18,12 +18,12 @@ expressions:
     emotion: joy
     source: "Greta facelibrary.xml 'joy'; onset: paper §3 'expressions of joy appear very rapidly; this is characterized by a short onset time', so one step above the library's fastest (surprise 0.15 s: Pelachaud, Badler & Steedman 1996, docs/sources.md#expression-timing) and below anger's and fear's (derived by that ordering; docs/sources.md#expression-timing's proposed 300-500 ms is not followed, the paper says short); offset 500-1000 ms (docs/sources.md#expression-timing: happiness's offset longer than its onset); a slight smile shows in the lower face only (docs/sources.md#partial-displays)"
   sadness:
-    actions: {AU1: 1, AU4: 1, AU15: 1}
+    actions: {AU1: 1, AU4: 1, AU15: 1, AU54: 0.2, AU64: 0.35}
     onset: 0.75
     offset: 1.5
-    thresholds: {AU15: 0.5}
+    thresholds: {AU15: 0.5, AU54: 0.5, AU64: 0.5}
     emotion: sadness
-    source: "Greta facelibrary.xml 'sadness'; slow onset, long offset (paper §3; docs/sources.md#expression-timing); low-intensity sadness shows in the brows alone (docs/sources.md#partial-displays)"
+    source: "Greta facelibrary.xml 'sadness' (AU1, AU4, AU15); slow onset, long offset (paper §3; docs/sources.md#expression-timing); low-intensity sadness shows in the brows alone (docs/sources.md#partial-displays); the head and the gaze lowered (AU54 0.2 = 4 degrees, AU64 0.35 = 8 degrees: docs/sources.md#greta-gaze)"
   anger:
     actions: {AU4: 0.8, AU5: 0.3, AU7: 0.3, AU23: 1}
     onset: 0.4
@@ -183,6 +183,15 @@ expressions:
   look_down_right:
     actions: {AU64: 1, AU62: 1}
     source: "Greta facelibrary.xml gaze 'look_down_right'"
+  head_up:
+    actions: {AU53: 1}
+    source: "Greta aulibrary.xml AU53 (head up, 0.25 rad at 1); a style's head movement amount scales it"
+  head_turn_left:
+    actions: {AU51: 1}
+    source: "Greta aulibrary.xml AU51 (head turned to the face's left, 0.6 rad at 1)"
+  head_turn_right:
+    actions: {AU52: 1}
+    source: "Greta aulibrary.xml AU52 (head turned to the face's right, 0.6 rad at 1)"
   head_nod:
     actions: {AU54: 1}
     onset: 0.12

@@ -128,7 +128,7 @@ def test_head_nods_inside_the_emphasis_window(tmp_path, kb):
     nods = [i for i in res.behaviour.instances if i.tag == "head.nod.accent"]
     emph = [s for s in res.instances if s.tag == "emphasis"]
     assert len(nods) == len(emph) == 3
-    pitch = res.table.row(48) - res.behaviour.idle.row(48)
+    pitch = res.table.row(48) - res.behaviour.added().row(48)
     amount = style(kb).head.nod.amount * 36000
     for nod, e in zip(nods, emph):
         window = slice(e.start, e.end + 1)
@@ -152,7 +152,8 @@ def test_gaze_turns_away_when_taking_the_turn_and_back_when_giving_it(tmp_path, 
         # away from the take for at least its hold (no later event turns it back sooner)
         assert take.end >= take.start + frames_of(g.on["turn-take"].for_, 25)
         away = eyes[take.start + take.onset + 1:take.end - take.offset]
-        assert len(away) >= 10 and away.min() > 0.5 * g.amount * 40000
+        least = g.amount if isinstance(g.amount, (int, float)) else g.amount.min       # a range: each look draws
+        assert len(away) >= 10 and away.min() > 0.5 * least * 40000
         give_end = round(res.utt.duration * 25) - 1
         give_from = give_end - round(g.on["turn-give"].for_ * 25)
         assert eyes[give_from + 2:give_end].max() == 0          # at the listener, after a shift back
@@ -216,3 +217,100 @@ def test_explain_names_the_behaviour_and_its_rule(run, thirty):
     assert rule in line and rule == "expressions/styles/default.yaml:13"           # blink.rate
     r = run("explain", path, "--at", "5", "--fap", "head_yaw")
     assert "idle head motion (style default)" in r.out and "expressions/styles/default.yaml:" in r.out
+
+
+# -- eye-head coordination, boundary tones, accents, sadness (issue 35) -------------------------------------
+
+AU_DEG = 1e-5 * 180 / np.pi
+
+
+def test_wide_looks_turn_the_head_after_the_eyes_and_the_gaze_stays_on_target(kb, thirty):
+    """Greta's coordination (docs/sources.md#greta-gaze) as the default style declares it: a look wider
+    than gaze.head.beyond turns the head by the part beyond, `lag` after the eyes, at about `speed`; the eyes
+    come back in the head by as much, so eye + head = the look's angle; narrower looks leave the head alone."""
+    from moue.face.behaviour.gaze import coordination, turn_degrees
+    from moue.face.behaviour.head import idle
+    st = style(kb)
+    g = st.gaze
+    _, res = thirty
+    fps, n = 25.0, res.table.n_frames
+    looks = [i for i in res.behaviour.instances if i.tag.startswith("gaze.") and i.values]
+    wide = [i for i in looks if turn_degrees(i.values) > g.head.beyond + 1 and i.apex > 10]
+    narrow = [i for i in looks if turn_degrees(i.values) < g.head.beyond - 1]
+    assert wide and narrow
+    # what the face gets added: the idle motion plus the head's part of the wide looks, nothing else
+    joins = [(i, turn_degrees(i.values)) for i in looks if turn_degrees(i.values) > g.head.beyond]
+    coord, idle_t = coordination(st, joins, n, fps), idle(st, n, fps, 0, res.utt.duration)
+    both = res.behaviour.added()
+    assert res.behaviour.gaze_head.used == coord.used and np.array_equal(res.behaviour.gaze_head.rows, coord.rows)
+    for num in both.used:
+        want = (coord.row(num) if num in coord.used else 0) + (idle_t.row(num) if num in idle_t.used else 0)
+        assert np.allclose(both.row(num), want)
+    assert coordination(st, [(i, turn_degrees(i.values)) for i in narrow], n, fps) is None
+    for look in wide:
+        angle = turn_degrees(look.values)
+        one = coordination(st, [(look, angle)], n, fps)
+        mid = look.start + look.onset + look.apex // 2
+        yaw_eye = look.values.get(23, 0.0) * AU_DEG
+        pitch_eye = look.values.get(25, 0.0) * AU_DEG
+        share = (angle - g.head.beyond) / angle
+        head_yaw, head_pitch = one.row(49)[mid] * AU_DEG, one.row(48)[mid] * AU_DEG
+        assert np.hypot(head_yaw, head_pitch) == pytest.approx(angle - g.head.beyond, abs=1e-6)
+        assert head_yaw == pytest.approx(yaw_eye * share, abs=1e-6)      # in the look's direction
+        assert head_pitch == pytest.approx(pitch_eye * share, abs=1e-6)
+        assert one.row(23)[mid] * AU_DEG + yaw_eye + head_yaw == pytest.approx(yaw_eye, abs=1e-6)   # gaze on target
+        # the head starts `lag` after the eyes and turns at the declared speed (to the frame)
+        row = np.hypot(one.row(49), one.row(48))
+        moving = np.flatnonzero(row[look.start:mid] > 1e-9)
+        assert moving[0] == round(g.head.lag * fps) + 1                  # its envelope's first frame is 0
+        full = np.flatnonzero(row[look.start:mid] >= row[mid] - 1e-9)[0]
+        assert (full - moving[0] + 1) / fps == pytest.approx((angle - g.head.beyond) / g.head.speed, abs=1 / fps)
+    # the eyes' shift takes angle / eye_speed (at least `shift`)
+    for look in looks:
+        want = max(g.shift, turn_degrees(look.values) / g.eye_speed)
+        assert look.onset == max(1, frames_of(want, fps))
+
+
+def test_boundary_tones_move_the_head_down_at_low_and_up_at_high(tmp_path, kb):
+    mv = style(kb).head.moves
+    body = ('<performative type="inform"><theme>la mamma mostra il quadro<boundary type="LL"/></theme> '
+            '<rheme>e il nonno arriva<boundary type="HH"/></rheme></performative>\n')
+    seen = {"tone_low": 0, "tone_high": 0}
+    for seed in range(6):
+        res = api.animate(document(tmp_path, 1, body=body), seed=seed).result
+        pitch = res.table.row(48)
+        for inst in res.behaviour.instances:
+            for name in seen:
+                if inst.tag.startswith(f"head.{name}."):
+                    seen[name] += 1
+                    apex = inst.start + inst.onset + inst.apex // 2
+                    want = -1 if name == "tone_high" else 1                # head_pitch + = down
+                    assert np.sign(inst.values[48]) == want
+                    assert abs(inst.values[48]) * AU_DEG == pytest.approx(
+                        mv[name].amount * (25.09 if want < 0 else 36.0) * 1e3 * AU_DEG, rel=1e-6)
+                    assert np.sign(pitch[apex]) == want or abs(pitch[apex]) < abs(inst.values[48])
+    assert seen["tone_low"] >= 3 and seen["tone_high"] >= 3                # each chance is 0.8
+
+
+def test_accents_sometimes_turn_the_head_aside_as_well_as_nod(kb, thirty):
+    _, res = thirty
+    aside = [i for i in res.behaviour.instances if i.tag.startswith("head.aside.")]
+    nods = [i for i in res.behaviour.instances if i.tag.startswith("head.nod.")]
+    assert aside and nods
+    sides = {np.sign(i.values[49]) for i in aside}
+    assert sides <= {-1.0, 1.0} and all(48 not in i.values for i in aside)
+    accents = 12                                                       # one emphasis a sentence
+    assert len(aside) <= accents
+
+
+def test_sadness_lowers_the_head_and_the_gaze(tmp_path, kb):
+    body = '<performative type="inform"><rheme affect="sadness">la mamma mostra il quadro alla nonna</rheme></performative>\n'
+    res = api.animate(document(tmp_path, 1, body=body), style="none").result
+    d = res.table.dense()
+    sad = next(i for i in res.instances if i.meaning == "sadness")
+    apex = sad.start + sad.onset + sad.apex // 2
+    assert d[apex, 47] * AU_DEG > 3.0                                   # head pitched down (+ = down), degrees
+    assert d[apex, 24] * AU_DEG > 5.0 and d[apex, 25] * AU_DEG > 5.0    # both eyes down
+    neutral = api.animate(document(tmp_path, 1, body=body.replace(' affect="sadness"', ""), name="n.apml"),
+                          style="none").result.table.dense()
+    assert np.abs(neutral[:, 47]).max() == 0 and np.abs(neutral[:, 24]).max() == 0

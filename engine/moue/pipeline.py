@@ -115,7 +115,7 @@ def animate(kb, utt: Utterance, doc=None, *, fps: float = 25.0, emotion: Optiona
     if acts is not None:
         instances = instances + acts.instances
     expr = render_face(kb.face, instances, n)
-    table = compose(kb, st, expr, extra=acts.idle if acts is not None else None)
+    table = compose(kb, st, expr, extra=acts.added() if acts is not None else None)
     del expr
     if not trace:                       # composed: the gain curves are in the lip FAPs (explain traces)
         st.gains = None                 # (the curves and lip FAPs stay, for the player and inspection)

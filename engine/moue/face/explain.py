@@ -62,6 +62,10 @@ def explain_fap(kb, res, at: float, ref: str) -> str:
     if acts is not None and acts.idle is not None and fap.number in acts.idle.used:
         v = float(acts.idle.row(fap.number)[f])
         out.append(f"  idle head motion (style {acts.style}): {v:+.1f} {unit}, added @ {acts.origin(('head', 'idle'))}")
+    if acts is not None and acts.gaze_head is not None and fap.number in acts.gaze_head.used:
+        v = float(acts.gaze_head.row(fap.number)[f])
+        what = "the head's part of a wide look" if fap.number in (48, 49) else "the eyes' return as the head turns"
+        out.append(f"  gaze.head, {what} (style {acts.style}): {v:+.1f} {unit}, added @ {acts.origin(('gaze', 'head'))}")
     region = next((name for name, reg in kb.face.regions.items()
                    if any(faps.resolve(r) is fap for r in reg.faps)), None)
     if region is not None and active:

@@ -5,7 +5,8 @@ expressivity differs by modality; its gaze has a mutual-gaze length and an avers
 The pass: events (the document's turn allocation, theme/rheme, accents, boundaries; the speech's
 pauses) -> blinks, looks away, nods as expression instances (they compose with the tags' expressions
 by the face's overlap policy, and `moue explain` names each with its style rule) + the idle head
-motion, a small continuous table added to the face. Randomness comes from `--seed` alone.
+motion and the head's part of wide gaze shifts (eye-head coordination), small continuous tables added
+to the face. Randomness comes from `--seed` alone.
 """
 
 from __future__ import annotations
@@ -27,6 +28,11 @@ class Behaviour:
     instances: list                 # blinks, looks, nods; each Instance.rule is its key path in the style
     idle: Optional[FapTable]        # the idle head motion (added to the face)
     origin: Callable                # key path -> "file:line" (reads the style's YAML positions when asked)
+    gaze_head: Optional[FapTable] = None    # the head's part of wide looks and the eyes' return (added too)
+
+    def added(self) -> Optional[FapTable]:
+        """What the behaviours add to the face: the idle motion and the gaze's head part."""
+        return added(self.idle, self.gaze_head)
 
 
 def resolve_style(kb, ref: Optional[str]):
@@ -87,11 +93,22 @@ def behave(kb, style_ref, seed: int, utt, spans, instances, fps: float, n_frames
     name, style, origin = resolved
     from moue.face.behaviour.blinks import blinks
     from moue.face.behaviour.events import all_events
-    from moue.face.behaviour.gaze import looks
-    from moue.face.behaviour.head import idle, nods
+    from moue.face.behaviour.gaze import coordination, looks
+    from moue.face.behaviour.head import idle, moves, nods
     events = all_events(kb, spans, utt)
     out = blinks(kb, style, utt, events, instances, fps, n_frames, seed)
-    out += looks(kb, style, utt, events, fps, seed)
+    joins: list = []
+    out += looks(kb, style, utt, events, fps, seed, joins)
     out += nods(kb, style, events, fps, seed)
-    table = idle(style, n_frames, fps, seed, utt.duration)
-    return Behaviour(name, out, table, origin)
+    out += moves(kb, style, events, fps, seed)
+    return Behaviour(name, out, idle(style, n_frames, fps, seed, utt.duration), origin,
+                     coordination(style, joins, n_frames, fps))
+
+
+def added(a: Optional[FapTable], b: Optional[FapTable]) -> Optional[FapTable]:
+    """The sum of two tables of the same frames (either may be None)."""
+    if a is None or b is None:
+        return a if b is None else b
+    import numpy as np
+    nums = sorted(set(a.used) | set(b.used))
+    return FapTable(nums, np.array([a.row(n) + b.row(n) for n in nums]))

@@ -11,6 +11,7 @@ import numpy as np
 
 from moue.face.behaviour.draws import Draws
 from moue.face.expressions import Instance, frames_of, shared_values
+from moue.faptable import FapTable
 
 
 def gaze_plan(g, events, duration: float, seed: int, spoken: float) -> list[tuple[float, float, str, object]]:
@@ -68,7 +69,9 @@ def gaze_plan(g, events, duration: float, seed: int, spoken: float) -> list[tupl
     return [(a, min(b, duration), st, e) for a, b, st, e in plan if a < duration]
 
 
-def looks(kb, style, utt, events, fps: float, seed: int) -> list[Instance]:
+def looks(kb, style, utt, events, fps: float, seed: int, joins: list | None = None) -> list[Instance]:
+    """The looks away of the gaze plan, as instances of the style's directions; with ``joins`` (a list), the
+    looks wide enough for the head to join are appended to it as (look, degrees) for `coordination`."""
     g = style.gaze
     if g is None or utt.duration <= 0:
         return []
@@ -76,18 +79,68 @@ def looks(kb, style, utt, events, fps: float, seed: int) -> list[Instance]:
     spoken = float(utt.ends[said[-1]]) if len(said) else 0.0
     plan = gaze_plan(g, events, utt.duration, seed, spoken)
     pick = Draws(seed + 1_000_003, "gaze")           # directions: their own stream, so the plan stays put
-    shift = max(1, frames_of(g.shift, fps))
     out = []
     for t0, t1, state, ev in plan:
         if state != "away":
             continue
         meaning = pick.pick(g.directions)
+        amount = g.amount if isinstance(g.amount, (int, float)) else pick.uniform(g.amount.min, g.amount.max)
+        values = shared_values(kb, kb.library.expressions[meaning], amount)   # one dict per direction and amount
+        angle = turn_degrees(values)
+        seconds = max(g.shift, angle / g.eye_speed) if g.eye_speed else g.shift
+        shift = max(1, frames_of(seconds, fps))
         start, total = frames_of(t0, fps), frames_of(t1, fps) - frames_of(t0, fps)
         if total < 2 * shift:
             continue                                  # too short to turn the eyes and back
-        values = shared_values(kb, kb.library.expressions[meaning], g.amount)   # one dict per direction
         rule = ("gaze", "on", ev.name) if ev is not None else ("gaze", "aversion_ratio")
-        out.append(Instance(meaning, f"gaze.{ev.name}" if ev is not None else "gaze.aversion",
-                            ev.line if ev is not None else 0, start, shift, total - 2 * shift, shift, g.amount,
-                            values, None, -2, rule=rule))
+        tag, line = (f"gaze.{ev.name}" if ev is not None else "gaze.aversion"), (ev.line if ev is not None else 0)
+        look = Instance(meaning, tag, line, start, shift, total - 2 * shift, shift, amount, values, None, -2, rule=rule)
+        out.append(look)
+        if g.head is not None and angle > g.head.beyond and joins is not None:
+            joins.append((look, angle))
     return out
+
+
+EYEBALLS = (23, 24, 25, 26)          # yaw_l, yaw_r, pitch_l, pitch_r (AU)
+AU_DEG = 1e-5 * 180.0 / np.pi
+
+
+def turn_degrees(values: dict[int, float]) -> float:
+    """The widest eyeball turn of a look's FAP values, in degrees (yaw and pitch together)."""
+    yaw = max(abs(values.get(23, 0.0)), abs(values.get(24, 0.0)))
+    pitch = max(abs(values.get(25, 0.0)), abs(values.get(26, 0.0)))
+    return float(np.hypot(yaw, pitch)) * AU_DEG
+
+
+def coordination(style, joins: list, n_frames: int, fps: float) -> FapTable | None:
+    """Eye-head coordination (style gaze.head) for the looks wider than `beyond` degrees: the head turns the
+    part beyond (yaw and pitch in the look's direction: head_yaw and the eyeballs' yaw share a sign, and so
+    do the pitches), starting `lag` after the eyes at `speed`, and goes back when the eyes go back (`lag`
+    later); the eyes turn back in the head as much as it turns, so the gaze stays where the look put it
+    (eye in head = gaze - head). Added to the face, like the idle motion: the looks' own instances keep
+    the gaze, and the face's overlap policy never takes the larger of a look and its correction."""
+    h = style.gaze.head if style.gaze is not None else None
+    if h is None or not joins or n_frames == 0:
+        return None
+    rows: dict[int, np.ndarray] = {}
+    lag = frames_of(h.lag, fps)
+    for look, angle in joins:
+        if angle <= h.beyond:
+            continue                               # the eyes alone cover it
+        share = (angle - h.beyond) / angle
+        onset = max(1, frames_of((angle - h.beyond) / h.speed, fps))
+        apex = look.onset + look.apex - onset
+        if apex < 0:
+            continue                               # the look is over before the head would arrive
+        env = Instance(look.meaning, "gaze.head", look.line, look.start + lag, onset, apex, onset, 1.0).envelope()
+        a = look.start + lag
+        env = env[: max(0, n_frames - a)]
+        v = look.values
+        for n, x in ((48, v.get(25, 0.0) * share), (49, v.get(23, 0.0) * share),
+                     *((e, -v.get(e, 0.0) * share) for e in EYEBALLS)):
+            if x:
+                rows.setdefault(n, np.zeros(n_frames))[a:a + len(env)] += x * env
+    if not rows:
+        return None
+    nums = sorted(rows)
+    return FapTable(nums, np.array([rows[n] for n in nums]))

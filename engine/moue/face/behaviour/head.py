@@ -1,5 +1,6 @@
 """Head movement (expressions/styles/*.yaml `head`): nods on events (the pitch accent of an emphasis),
-each an instance of the library's nod expression with its apex at the event; and a small idle motion
+each an instance of the library's nod expression with its apex at the event; other movements on events
+(`moves`: the head down at a low boundary tone, up at a high one, turned aside on an accent); and a small idle motion
 while speaking: per axis (head pitch, yaw, roll), a sum of slow sinusoids of random period and phase
 whose peaks stay within the style's amplitude, faded in and out at the ends of the utterance."""
 
@@ -33,6 +34,32 @@ def nods(kb, style, events, fps: float, seed: int) -> list[Instance]:
         out.append(Instance(n.expression, f"head.nod.{e.name}", e.line, start, on, apex, off, n.amount, values,
                             None, -2, rule=("head", "nod", "on", e.name)))
         last_end = start + on + apex + off
+    return out
+
+
+def moves(kb, style, events, fps: float, seed: int) -> list[Instance]:
+    """The style's head movements on events (`head.moves`): for each, at each event it names (with its
+    chance), an instance of one of its expressions (drawn by weight), the apex at the event's time; a
+    movement does not start while its previous one is still moving."""
+    h = style.head
+    if h is None or not h.moves:
+        return []
+    out = []
+    for name, mv in h.moves.items():
+        rng = Draws(seed + 101 + sum(map(ord, name)), "head")
+        on, apex, off = max(1, frames_of(mv.onset, fps)), frames_of(mv.apex, fps), max(1, frames_of(mv.offset, fps))
+        last_end = -1
+        for e in events:
+            if e.name not in mv.on or not rng.chance(mv.on[e.name]):
+                continue
+            meaning = rng.pick(mv.expressions)
+            start = max(0, frames_of(e.t, fps) - on)
+            if start <= last_end:
+                continue
+            values = shared_values(kb, kb.library.expressions[meaning], mv.amount)
+            out.append(Instance(meaning, f"head.{name}.{e.name}", e.line, start, on, apex, off, mv.amount, values,
+                                None, -2, rule=("head", "moves", name, "on", e.name)))
+            last_end = start + on + apex + off
     return out
 
 

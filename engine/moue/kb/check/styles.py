@@ -65,6 +65,11 @@ def check_style(kb, st, rel: str, doc) -> list:
     if st.head is not None and st.head.nod is not None:
         meaning(("head", "nod", "expression"), st.head.nod.expression, {48})
         events(("head", "nod", "on"), st.head.nod.on)
+    if st.head is not None:
+        for name, mv in st.head.moves.items():
+            for m in mv.expressions:
+                meaning(("head", "moves", name, "expressions", m), m, {48, 49, 50})
+            events(("head", "moves", name, "on"), mv.on)
     if st.head is not None and st.head.idle is not None and st.head.idle.period.min > st.head.idle.period.max:
         add(("head", "idle", "period", "min"), "period: min is above max")
     return problems

@@ -8,7 +8,7 @@ same text differently (`--style`). Every behaviour is a set of expression instan
 
 from __future__ import annotations
 
-from typing import Literal, Optional
+from typing import Literal, Optional, Union
 
 from pydantic import Field, model_validator
 
@@ -89,12 +89,38 @@ class Gaze(Strict):
     """Shortest look at or away (s)."""
     directions: dict[str, float]
     """library meaning (a gaze expression, look_*) -> weight of that direction among looks away."""
-    amount: float = Field(gt=0, le=1.5)
-    """Intensity of a look away (the look_* expressions are full eyeball turns at 1)."""
+    amount: Union[float, Range]
+    """Intensity of a look away (the look_* expressions are full eyeball turns at 1): one number, or a
+    range each look draws from (wider looks turn the head too: `head`)."""
     shift: float = Field(gt=0)
-    """Duration of a gaze shift (s): the onset and offset of a look away."""
+    """Duration of a gaze shift (s): the onset and offset of a look away (its shortest, with `eye_speed`)."""
+    eye_speed: Optional[float] = Field(default=None, gt=0)
+    """Mean angular speed of the eyes in a gaze shift (degrees/s): a shift of A degrees takes A / eye_speed
+    seconds (never less than `shift`)."""
+    head: Optional["GazeHead"] = None
+    """Eye-head coordination: the head takes the part of a wide look beyond `beyond` degrees."""
     on: dict[str, GazeEvent] = {}
     """event -> what the gaze does at it (turn-take: look away; turn-give: look at the listener)."""
+
+    @model_validator(mode="after")
+    def _amount(self):
+        a = self.amount
+        top = a if isinstance(a, (int, float)) else a.max
+        if not 0 < top <= 1.5 or (not isinstance(a, (int, float)) and a.min <= 0):
+            raise ValueError("amount must be above 0 and at most 1.5 (a range: both ends)")
+        return self
+
+
+class GazeHead(Strict):
+    """The head joins a gaze shift wider than `beyond`: it turns by the part beyond, starting `lag` after the
+    eyes, at `speed`; the eyes turn back in the head as it comes, so the gaze stays on its target."""
+
+    beyond: float = Field(ge=0)
+    """Degrees of gaze the eyes alone cover."""
+    speed: float = Field(gt=0)
+    """Mean angular speed of the head (degrees/s)."""
+    lag: float = Field(ge=0)
+    """The head starts this long after the eyes (s)."""
 
 
 class Nod(Strict):
@@ -122,8 +148,24 @@ class Idle(Strict):
     """Seconds over which the motion fades in at the start and out at the end."""
 
 
+class Move(Strict):
+    """A head movement on events: an instance of one of `expressions` (drawn by weight: a turn to the left
+    or the right), its apex at the event's time."""
+
+    expressions: dict[str, float]
+    """library meaning -> weight of that movement."""
+    amount: float = Field(gt=0, le=1.5)
+    onset: float = Field(gt=0)
+    apex: float = Field(ge=0)
+    offset: float = Field(gt=0)
+    on: dict[str, float] = {}
+    """event -> probability of this movement at it."""
+
+
 class Head(Strict):
     nod: Optional[Nod] = None
+    moves: dict[str, Move] = {}
+    """name -> a head movement on events (a boundary tone's head down or up, an accent's turn aside)."""
     idle: Optional[Idle] = None
 
 
@@ -136,3 +178,6 @@ class Style(Provenanced):
     head: Optional[Head] = None
     sources: dict[str, str] = {}
     """behaviour or parameter -> where its numbers come from."""
+
+
+Gaze.model_rebuild()
