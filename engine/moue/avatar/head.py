@@ -408,8 +408,9 @@ def _colours(sk: Skin, contours) -> np.ndarray:
             * np.clip((bx[-1] + 3 - xs) / 6, 0, 1) * front
         col += (BROW - col) * k[:, None]
     # hair: the top and back of the head, a soft edge over a few millimetres
-    edge = 58 + 24 * np.clip(z / 60, -1, 1)                   # the hairline rises towards the forehead
-    k = np.clip((y - edge) / 10, 0, 1)
-    k = np.maximum(k, np.clip((CENTRE_Z - 25 - z) / 15, 0, 1) * np.clip((y + 55) / 15, 0, 1))
+    edge = 56 + 24 * np.clip(z / 60, -1, 1)                   # the hairline rises towards the forehead
+    k = np.clip((y - edge) / 18, 0, 1)
+    k = np.maximum(k, np.clip((CENTRE_Z - 20 - z) / 30, 0, 1) * np.clip((y + 55) / 25, 0, 1))
+    k = k * k * (3 - 2 * k)                                   # a soft edge: the grid's steps do not show
     col += (HAIR - col) * k[:, None]
     return col
