@@ -847,10 +847,11 @@ def test_un8_a_style_period_of_zero_is_refused_where_it_is(tmp_path):
     style.write_text((ROOT / "expressions/styles/default.yaml").read_text()
                      .replace("period: {min: 2.0, max: 6.0}", "period: {min: 0, max: 0}"))
     code, _, err = moue("animate", EXAMPLES / "anger.apml", "--style", style, "-o", tmp_path / "a.fap")
-    assert code == 1 and err.startswith(f"{style}:39:19: KB012 head.idle.period.min: Input should be greater than 0")
+    line = next(k for k, text in enumerate(style.read_text().splitlines(), 1) if "period: {min: 0, max: 0}" in text)
+    assert code == 1 and err.startswith(f"{style}:{line}:19: KB012 head.idle.period.min: Input should be greater than 0")
     style.write_text(style.read_text().replace("period: {min: 0, max: 0}", "period: {min: 6, max: 2}"))
     code, _, err = moue("animate", EXAMPLES / "anger.apml", "--style", style, "-o", tmp_path / "a.fap")
-    assert (code, err) == (1, f"{style}:39:13: KB012 head.idle.period: min 6 is above max 2\n")
+    assert (code, err) == (1, f"{style}:{line}:13: KB012 head.idle.period: min 6 is above max 2\n")
 
 
 @pytest.mark.parametrize("xml,message", [

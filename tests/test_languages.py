@@ -417,3 +417,102 @@ def test_a_golden_closure_fails_when_the_class_targets_are_wrong(run, tmp_path):
     assert first.startswith(f"{kb}/rules/xx/tests/lips.tsv:1: mamma: expected /m/ closed, but its neutral targets "
                             "open the lips: ULH + LLH = "), first
     assert first.endswith("(visemes/xx/neutral.yaml)")
+
+
+# -- dialects (issue 33 item 14) ------------------------------------------------------------------------
+
+DIALECT = """provenance: {kind: proposed, source: "a test dialect"}
+id: "it-ve"
+extends: it
+name: Italian (Veneto)
+files:
+  speech: speech.yaml
+"""
+DIALECT_SPEECH = """rules:
+  - {id: it.g2p.e_acute, in: "é", out: E, stressed: true}
+  - {id: it.g2p.x, in: x, out: s}
+  - {id: ve.g2p.s_final, in: s, out: z, after: ["#"], insert_before: it.g2p.s}
+remove: [it.g2p.i_acute]
+"""
+
+
+def _dialect(kb_dir, speech: str = DIALECT_SPEECH, manifest: str = DIALECT):
+    d = kb_dir / "rules" / "it-ve"
+    d.mkdir(exist_ok=True)
+    (d / "language.yaml").write_text(manifest)
+    (d / "speech.yaml").write_text(speech)
+    return d
+
+
+def _phones(run, kb_dir, text, lang="it-ve"):
+    r = run("phonemes", text, "--kb", kb_dir, "--lang", lang)
+    assert r.code == 0, r.err
+    return [line.split("\t")[0] for line in r.out.splitlines()]
+
+
+def test_a_dialect_states_only_what_differs_and_takes_the_rest_from_its_language(run, kb_copy, tmp_path):
+    _dialect(kb_copy)
+    r = run("validate", kb_copy)
+    assert r.code == 0, r.err
+    assert "error" not in r.err.split("moue validate:")[0]
+    kb = load_kb(kb_copy)
+    ve, it = kb.language("it-ve"), kb.language("it")
+    assert ve.manifest.extends == "it" and ve.manifest.name == "Italian (Veneto)"
+    assert ve.manifest.phonemes == it.manifest.phonemes and ve.manifest.classes == it.manifest.classes
+    assert ve.viseme_paths == it.viseme_paths                       # the language's tables, shared
+    assert ve.lexicon_path == it.lexicon_path and ve.files["coarticulation"] == it.files["coarticulation"]
+    ids = [rule.id for rule in ve.speech.rules]
+    parent = [rule.id for rule in it.speech.rules]
+    assert "it.g2p.i_acute" in parent and "it.g2p.i_acute" not in ids                 # removed
+    assert ids.index("ve.g2p.s_final") == ids.index("it.g2p.s") - 1                  # inserted where asked
+    x, px = ids.index("it.g2p.x"), parent.index("it.g2p.x")
+    assert ids[x - 1:x + 2] == parent[px - 1:px + 2]                                 # replaced in place
+    assert next(r for r in ve.speech.rules if r.id == "it.g2p.x").out == "s"
+    assert ve.speech.stress == it.speech.stress and ve.speech.durations == it.speech.durations
+    # what a person gets: the dialect's rules where it has its own, Italian's elsewhere
+    assert _phones(run, kb_copy, "xe sé bes") == ["#", "s", "e1", "s", "E1", "b", "E1", "z", "#"]
+    assert _phones(run, kb_copy, "xe sé bes", "it") == ["#", "k", "s", "e1", "s", "e1", "b", "E1", "s", "#"]
+    frames = {}
+    for lang in ("it-ve", "it"):                     # no dialect rule in these words: Italian's lips, exactly
+        out = tmp_path / f"{lang}.fap"
+        assert run("animate", "--kb", kb_copy, "--lang", lang, "--text", "la mamma", "-o", out).code == 0
+        frames[lang] = [line for line in out.read_text().splitlines() if not line.startswith("#")]
+    assert len(frames["it"]) > 40 and frames["it-ve"][1:] == frames["it"][1:]       # (the header names the language)
+    # a later fix to Italian reaches the dialect (a rule the dialect does not touch)
+    speech = kb_copy / "rules" / "it" / "speech.yaml"
+    text = speech.read_text()
+    assert "  - {id: it.g2p.k, in: k, out: k}\n" in text
+    speech.write_text(text.replace("  - {id: it.g2p.k, in: k, out: k}\n", "  - {id: it.g2p.k, in: k, out: g}\n"))
+    assert _phones(run, kb_copy, "kaki")[1] == "g"
+
+
+def test_a_dialect_s_errors_are_located_in_the_file_that_wrote_them_once(run, kb_copy):
+    _dialect(kb_copy, DIALECT_SPEECH.replace("out: z,", "out: Q,"))
+    r = run("validate", kb_copy)
+    assert r.code == 1
+    assert f"{kb_copy}/rules/it-ve/speech.yaml:4:38: KB020 rule 've.g2p.s_final': unknown phoneme 'Q'" in r.out
+    # an error in what the dialect inherits: in Italian's file, at Italian's line, said once
+    speech = kb_copy / "rules" / "it" / "speech.yaml"
+    lines = speech.read_text().splitlines()
+    k = next(i for i, line in enumerate(lines) if line.startswith("  - {id: it.g2p.k,"))
+    lines[k] = "  - {id: it.g2p.k, in: k, out: QQ}"
+    speech.write_text("\n".join(lines) + "\n")
+    _dialect(kb_copy)
+    r = run("validate", kb_copy)
+    assert r.code == 1
+    want = f"{kb_copy}/rules/it/speech.yaml:{k + 1}:32: KB020 rule 'it.g2p.k': unknown phoneme 'QQ'"
+    assert r.out.count(want) == 1 and "rules/it-ve/" not in r.out
+
+
+def test_a_dialect_s_extends_and_remove_are_checked(run, kb_copy):
+    _dialect(kb_copy, DIALECT_SPEECH.replace("remove: [it.g2p.i_acute]", "remove: [it.g2p.i_acute, it.g2p.nope]"))
+    r = run("validate", kb_copy)
+    assert r.code == 1
+    assert f"{kb_copy}/rules/it-ve/speech.yaml:5:26: KB033 remove: no rule 'it.g2p.nope' in rules/it/speech.yaml " \
+           "to remove" in r.out
+    _dialect(kb_copy, manifest=DIALECT.replace("extends: it", "extends: itt"))
+    r = run("validate", kb_copy)
+    assert r.code == 1
+    assert f"{kb_copy}/rules/it-ve/language.yaml:3:10: KB033 extends: no language 'itt' in this knowledge base" in r.out
+    _dialect(kb_copy, manifest=DIALECT.replace('id: "it-ve"\n', ""))
+    assert "KB011 missing required key 'id': a dialect names itself" in run("validate", kb_copy).out

@@ -34,6 +34,7 @@ CATALOGUE: dict[str, tuple[str, str]] = {
     "KB030": ("error", "unknown language"),
     "KB031": ("error", "malformed pronunciation-lexicon entry (fields, letters, stress)"),
     "KB032": ("error", "unknown avatar control, viseme, mouth cue or mapping source (expressions/targets/)"),
+    "KB033": ("error", "dialect: `extends` names no language of the KB (or a loop), or `remove` names no rule of the language"),
     "W101": ("warning", "phoneme class defined but never used"),
     "W102": ("warning", "duplicate rule id"),
     "W103": ("warning", "rule shadowed by an earlier rule with the same conditions"),

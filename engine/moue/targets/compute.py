@@ -169,6 +169,9 @@ def phone_cues(kb, utt, src: Sources, fps: float) -> CueTrack:
     at the phone's widest frame. Without a table for the language: the cues of the lip shapes."""
     cues_kb = kb.cues
     table = cues_kb.languages.get(utt.lang)
+    if table is None and kb is not None:                 # a dialect's cues are its language's (issue 33)
+        from moue.kb.check.lang import ancestors
+        table = next((cues_kb.languages[a] for a in ancestors(kb, utt.lang) if a in cues_kb.languages), None)
     if table is None:
         return shape_cues(kb, arkit_weights(kb, src), fps)
     if not utt.n:

@@ -201,7 +201,7 @@ def resolve_context(entry: dict, ctx: str, fallbacks: dict, seen=None):
 
 def _visemes(ck, lang, path, emo, table, sym: LangSymbols, fallbacks: dict) -> list[str]:
     """Checks one table; returns the symbols it cannot cover (reported once by the caller)."""
-    if table.language != lang:
+    if table.language != lang and table.language not in ancestors(ck.kb, lang):
         ck.add(path, ("language",), "KB030", f"table is for language '{table.language}', named by '{lang}'")
     if table.emotion != emo:
         ck.add(path, ("emotion",), "KB025", f"table says emotion '{table.emotion}' but the manifest "
@@ -299,3 +299,14 @@ def lint_language(ck, lang: str) -> None:
     if by_manifest and mfb:
         ck.add(lk.manifest_path, ("viseme_fallbacks",), "W104", f"{len(by_manifest)} symbols have no viseme targets "
                f"of their own and use these fallbacks: {', '.join(by_manifest)}", key=True)
+
+
+def ancestors(kb, lang: str) -> list[str]:
+    """The languages a dialect extends, nearest first (a dialect shares its language's viseme tables)."""
+    out, seen = [], {lang}
+    lk = kb.languages.get(lang)
+    while lk is not None and getattr(lk.manifest, "extends", None) and lk.manifest.extends not in seen:
+        out.append(lk.manifest.extends)
+        seen.add(lk.manifest.extends)
+        lk = kb.languages.get(lk.manifest.extends)
+    return out

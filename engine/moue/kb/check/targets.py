@@ -3,6 +3,8 @@ is a known name (KB032, with did-you-mean); every phoneme a language lists is in
 
 from __future__ import annotations
 
+from moue.kb.check.lang import ancestors
+
 from moue import faps
 from moue.errors import did_you_mean
 from moue.targets.names import ARKIT, OCULUS, POLLY, PRESTON_BLAIR, RHUBARB, TALKINGHEAD
@@ -100,6 +102,6 @@ def lint_targets(ck) -> None:
     if cues is None:
         return
     for lang, lk in ck.kb.languages.items():
-        if lang not in cues.languages:
+        if lang not in cues.languages and not any(a in cues.languages for a in ancestors(ck.kb, lang)):
             ck.add(lk.manifest_path, ("id",), "W106", f"language '{lang}' has no mouth-cue classes in {CUES} "
                    "(languages:); its visemes and mouth cues come from the lip shapes")

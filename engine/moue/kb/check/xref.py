@@ -25,7 +25,7 @@ class Checker:
     def add(self, path: str, loc: tuple, code: str, msg: str, key: bool = False) -> None:
         pos = self.kb.docs[path].pos
         line, col = pos.key(loc) if key else pos.value(loc)
-        self.problems.append(Problem(path, line, col, code, msg))
+        self.problems.append(Problem(pos.origin(loc), line, col, code, msg))
 
     def raw(self, path: str, loc: tuple) -> Any:
         cur = self.kb.docs[path].data

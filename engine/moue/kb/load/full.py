@@ -92,11 +92,13 @@ def load_kb(root: Path | None = None, *, lints: bool = True, only: Optional[str]
         raise MoueError(sorted(set(problems)))
     kb = KB(root, docs, models, _languages(root, docs, models, kinds))
     kb.partial, kb.kinds = only is not None, kinds
-    problems = cross_reference(kb, lexicons)
+    # a dialect's inherited values are checked again with it, and located in its language's file: the
+    # same problem twice (issue 33 item 14) is said once
+    problems = list(dict.fromkeys(cross_reference(kb, lexicons)))
     if problems:
         raise MoueError(problems)
     if lints:
-        kb.warnings = lint(kb)
+        kb.warnings = list(dict.fromkeys(lint(kb)))
     from moue.kb.load.snapshot import compile_kb
     return compile_kb(kb, kinds)           # the one runtime form: every caller reads Records (item 2)
 

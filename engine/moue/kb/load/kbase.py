@@ -129,7 +129,7 @@ class KB:
         if doc.derived:
             return f"{path} ({doc.derived})"
         line, _ = doc.pos.value(loc)
-        return f"{path}:{line}"
+        return f"{doc.pos.origin(loc)}:{line}"
 
 
 def kb_file(root: Path, base: Path, value: str) -> Optional[Path]:
@@ -195,13 +195,30 @@ def _stage_parse(root: Path, only: Optional[str] = None, pending: Optional[dict]
         parse(rel, kind)
     for path in style_files(root):
         parse(_rel(path, root), "style")
-    for manifest in sorted((root / "rules").glob("*/language.yaml")):
-        if only is not None and manifest.parent.name != only:
-            continue
+    manifests = sorted((root / "rules").glob("*/language.yaml"))
+    if only is not None:
+        wanted = set(_lineage(root, only))
+        manifests = [m for m in manifests if m.parent.name in wanted]
+    raw: dict[str, Document] = {}
+    for manifest in manifests:
         rel = _rel(manifest, root)
         doc = parse(rel, "language")
+        if doc is not None:
+            raw[manifest.parent.name] = doc
+    from moue.kb.load.layers import over_language
+    for name in _parents_first(raw) + sorted(raw):
+        over_language(name, raw, docs, problems)
+    dialects = _parents_first(raw)
+    order = [m for m in manifests if m.parent.name not in dialects] + \
+        [root / "rules" / name / "language.yaml" for name in dialects]
+    for manifest in order:
+        rel = _rel(manifest, root)
+        doc = docs.get(rel)
         if doc is None or not isinstance(doc.data, dict) or not isinstance(doc.data.get("files"), dict):
             continue
+        mine = raw[manifest.parent.name]
+        parent = docs.get(f"rules/{mine.data.get('extends')}/language.yaml") if isinstance(mine.data, dict) \
+            and isinstance(mine.data.get("extends"), str) else None
         files = doc.data["files"]
         for role, value in files.items():
             targets = []
@@ -219,6 +236,8 @@ def _stage_parse(root: Path, only: Optional[str] = None, pending: Optional[dict]
                 if kind is None:                    # checked with the cross-references
                     continue
                 trel = _rel(target, root)
+                if trel in pending:
+                    continue                        # the language's computed table, shared by its dialect
                 if not target.is_file() and kind == "visemes" and not os.path.lexists(target) and \
                         _derivable(root, manifest.parent.name, loc[1]):
                     # not on disk: computed from its sources (moue.kb.load.derived) once they are valid
@@ -234,8 +253,54 @@ def _stage_parse(root: Path, only: Optional[str] = None, pending: Optional[dict]
                                                 if kind == "visemes" else "")))
                     continue
                 if trel not in docs:
-                    parse(trel, kind)
+                    own = parse(trel, kind)
+                    if own is not None and parent is not None and kind != "visemes":
+                        over_role(root, parent, role, own, docs, problems)
     return docs, kinds, problems
+
+
+def _lineage(root: Path, lang: str) -> list[str]:
+    """A language and the languages it extends (read from their manifests), for a one-language load."""
+    from moue.kb.load.yamlload import load_file
+    out = []
+    while lang and lang not in out:
+        out.append(lang)
+        path = root / "rules" / lang / "language.yaml"
+        try:
+            data = load_file(path, _rel(path, root)).data if path.is_file() else None
+        except MoueError:
+            break
+        lang = data.get("extends") if isinstance(data, dict) and isinstance(data.get("extends"), str) else None
+    return out
+
+
+def _parents_first(raw: dict) -> list[str]:
+    """The dialects among the parsed manifests, each after the language it extends."""
+    out: list[str] = []
+
+    def visit(name: str, path: tuple) -> None:
+        if name in out or name in path or name not in raw:
+            return
+        data = raw[name].data
+        parent = data.get("extends") if isinstance(data, dict) else None
+        if isinstance(parent, str):
+            visit(parent, path + (name,))
+            out.append(name)
+    for name in sorted(raw):
+        visit(name, ())
+    return out
+
+
+def over_role(root: Path, parent_manifest, role: str, own, docs: dict, problems: list) -> None:
+    """A dialect's file for a role its language also has: registered as the dialect's over the language's."""
+    from moue.kb.load.layers import overlay
+    files = parent_manifest.data.get("files") if isinstance(parent_manifest.data, dict) else None
+    value = files.get(role) if isinstance(files, dict) else None
+    if not isinstance(value, str):
+        return
+    base = docs.get(_rel((root / parent_manifest.path).parent / value, root))
+    if base is not None and base.path != own.path:
+        docs[own.path] = overlay(base, own, problems)
 
 
 def _derivable(root: Path, lang: str, emotion: str) -> bool:

@@ -144,14 +144,14 @@ def validate_doc(doc: Document, model: type[BaseModel], prefix: tuple = ()):
             text = err["msg"].removeprefix("Value error, ")      # a validator's own sentence, as written
             msg = f"{_dotted(prefix + path)}: {text}{shown}"
             code = "KB012"
-        problems.setdefault((path, code), Problem(doc.path, line, col, code, msg))
+        problems.setdefault((path, code), Problem(doc.pos.origin(path), line, col, code, msg))
     covered = {p for p, _ in problems}
     for path, labels in unmatched.items():
         if path in covered:
             continue
         line, col = doc.pos.value(path)
         kinds = " or ".join(sorted(set(labels)))
-        problems[(path, "KB012")] = Problem(doc.path, line, col, "KB012",
+        problems[(path, "KB012")] = Problem(doc.pos.origin(path), line, col, "KB012",
                                             f"{_dotted(prefix + path)}: expected {kinds}")
     return None, sorted(problems.values())
 

@@ -155,6 +155,24 @@ class Positions:
         loc = tuple(loc)
         return self.keys.get(loc) or self.value(loc)
 
+    def origin(self, loc: tuple) -> str:
+        """The file the value at ``loc`` was written in (a layered document's values come from two)."""
+        return self.path
+
+
+@dataclass
+class Layered(Positions):
+    """Positions of a document made of two (a dialect's file over its language's, moue.kb.load.layers):
+    every path keeps the line and column of the file it came from, and that file's name."""
+
+    origins: dict[tuple, str] = field(default_factory=dict)
+
+    def origin(self, loc: tuple) -> str:
+        loc = tuple(loc)
+        while loc and loc not in self.origins:
+            loc = loc[:-1]
+        return self.origins.get(loc, self.path)
+
 
 @dataclass
 class Document:

@@ -102,6 +102,9 @@ class Language(Provenanced):
 
     id: str
     """Language id (BCP-47, quoted: 'it', 'en')."""
+    extends: Optional[str] = None
+    """A dialect: the id of the language it extends. Its manifest and files state only what differs
+    (docs/new-language.md#8-dialects); the rest, viseme tables and lexicon included, is the language's."""
     name: str
     """Human name."""
     version: str
