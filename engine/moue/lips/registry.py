@@ -118,6 +118,9 @@ class _SubPositions:
     def key(self, loc):
         return self.pos.key(self.prefix + tuple(loc))
 
+    def origin(self, loc):
+        return self.pos.origin(self.prefix + tuple(loc))
+
 
 _PLAN: dict = {}
 
