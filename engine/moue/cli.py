@@ -57,8 +57,9 @@ def _kb_names() -> tuple[str, str]:
     """(languages, emotions) of the KB the commands would use, for --help only (a glance at its files),
     read once per process (five subcommands show them) with libyaml where PyYAML has it."""
     import sys as _sys
-    if not any(a in ("-h", "--help") for a in (Parser.argv or _sys.argv[1:])):
-        return "", ""
+    argv = Parser.argv or _sys.argv[1:]
+    if not any(a in ("-h", "--help") for a in argv) or argv[0].startswith("-"):
+        return "", ""          # `moue --help` lists the commands: no KB file is read (issue 32, warm --help)
     if not _NAMES:
         _NAMES.append(_read_kb_names())
     return _NAMES[0]

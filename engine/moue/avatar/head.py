@@ -216,8 +216,6 @@ def skin() -> Skin:
         is_free.append(free)
         return len(pts) - 1
 
-    # the rows above the mouth squeeze into the space between the nose and the upper lip's outer contour
-    # (and below it, between the lower lip and the chin), so no row crosses a lip
     def _outside(x):
         return np.clip(np.abs(x) - OUTER, 0, None)
 
@@ -226,8 +224,8 @@ def skin() -> Skin:
         t = 0.6 + 0.22 * _outside(x)
         return g.MOUTH_Y + (f * t if which == "ul" else -f * t)
 
-    def squeeze(y0, x, lo_y, hi_y, lo_ref, hi_ref):
-        """Map a row's y0 in [lo_ref, hi_ref] at the middle to [lo_y(x), hi_y(x)]."""
+    def squeeze(y0, lo_y, hi_y, lo_ref, hi_ref):
+        """Map a row's y0 in [lo_ref, hi_ref] (at the middle) to [lo_y, hi_y] (at its column)."""
         a = (y0 - lo_ref) / (hi_ref - lo_ref)
         return lo_y + a * (hi_y - lo_y)
 
@@ -264,10 +262,8 @@ def skin() -> Skin:
                 elif abs(x_l) <= OUTER + 1e-6 and cphi > 0:          # the outer corner columns
                     x = float(np.sign(x_l) * OUTER)
                     y = g.MOUTH_Y + (0.5 * f if tag == "ul" else -0.5 * f)
-                else:
+                else:                                # beyond the corners, and round the back
                     y = band(x_l, tag, f) if cphi > 0 else g.MOUTH_Y + (1 if tag == "ul" else -1) * 4 * f
-                    x = None
-                if x is None:
                     x = half_width(y) * np.sin(phi)
                 z = float(surface_z(x, y, cphi))
                 s = 1 if tag == "ul" else -1
@@ -284,22 +280,18 @@ def skin() -> Skin:
                 continue
             if y0 is None:
                 continue
+            # the rows above the mouth squeeze into the space between the nose and the upper lip's outer
+            # contour (and below it, between the lower lip and the chin), so no row crosses a lip
             y = y0
-            a = half_width(y)
-            x = a * np.sin(phi)
-            if cphi > 0 and -88.5 < y0 < -40:
-                # between the nose and the upper lip, and the lower lip and the chin: follow the lips
-                if y0 > -60:
-                    hi = y0
-                    lo_y = np.interp(x, ox, ou, left=None, right=None) if abs(x) <= OUTER else band(x, "ul", 1.0)
-                    # rows between -40 and top_ref squeeze down onto the outer upper lip
-                    y = squeeze(y0, x, lo_y + 2.0, -40.0, top_ref, -40.0) if y0 < -40 else hi
-                else:
-                    hi_y = np.interp(x, ox, ol) if abs(x) <= OUTER else band(x, "ll", 1.0)
-                    y = squeeze(y0, x, -112.0, hi_y - 2.0, -112.0, bottom_ref)
-            elif cphi > 0 and -112 < y0 < -88.5:
-                hi_y = np.interp(x, ox, ol) if abs(x) <= OUTER else band(x, "ll", 1.0)
-                y = squeeze(y0, x, -112.0, hi_y - 2.0, -112.0, bottom_ref)
+            x = half_width(y) * np.sin(phi)
+            if cphi > 0 and -60 < y0 < -40:
+                # between the nose and the upper lip: the rows come down to 2 mm above its outer contour
+                lip_y = np.interp(x, ox, ou) if abs(x) <= OUTER else band(x, "ul", 1.0)
+                y = squeeze(y0, lip_y + 2.0, -40.0, top_ref, -40.0)
+            elif cphi > 0 and -112 < y0 <= -60:
+                # between the lower lip and the chin: up to 2 mm below its outer contour
+                lip_y = np.interp(x, ox, ol) if abs(x) <= OUTER else band(x, "ll", 1.0)
+                y = squeeze(y0, -112.0, lip_y - 2.0, -112.0, bottom_ref)
             if cphi > 0 and tag != "eye":
                 y = eye_shift(x, y)
             if tag == "eye" and cphi > 0:
