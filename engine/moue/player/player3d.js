@@ -42,11 +42,37 @@
     if (a.normalized) out = Float32Array.from(out, (x) => x / 255);
     return { array: out, size: c };
   }
+  function sparse(d) {
+    const idx = [];
+    for (let v = 0; v < d.length / 3; v++) if (d[3 * v] || d[3 * v + 1] || d[3 * v + 2]) idx.push(v);
+    const val = new Float32Array(idx.length * 3);
+    idx.forEach((v, i) => { val[3 * i] = d[3 * v]; val[3 * i + 1] = d[3 * v + 1]; val[3 * i + 2] = d[3 * v + 2]; });
+    return { idx: Uint32Array.from(idx), val };
+  }
+  function blend(m) {
+    const attr = m.geometry.attributes.position, out = attr.array, infl = m.morphTargetInfluences;
+    out.set(m.userData.base);
+    let moved = false;
+    for (let k = 0; k < infl.length; k++) {
+      const w = infl[k];
+      if (!w) continue;
+      const { idx, val } = m.userData.deltas[k];
+      for (let i = 0; i < idx.length; i++) {
+        const o = 3 * idx[i];
+        out[o] += w * val[3 * i]; out[o + 1] += w * val[3 * i + 1]; out[o + 2] += w * val[3 * i + 2];
+      }
+      moved = moved || idx.length > 0;
+    }
+    attr.needsUpdate = true;
+    if (m.userData.smooth && (moved || m.userData.moved)) m.geometry.computeVertexNormals();
+    m.userData.moved = moved;
+  }
   function build(g) {
     const mats = g.json.materials.map((m) => {
       const p = m.pbrMetallicRoughness, col = p.baseColorFactor;
-      return new THREE.MeshStandardMaterial({ color: new THREE.Color(col[0], col[1], col[2]),
-        roughness: p.roughnessFactor, metalness: p.metallicFactor,
+      // Lambert shading: a software WebGL (SwiftShader) draws it fast enough for 25 fps; the GLB's PBR
+      // factors are for the other players
+      return new THREE.MeshLambertMaterial({ color: new THREE.Color(col[0], col[1], col[2]),
         side: m.doubleSided ? THREE.DoubleSide : THREE.FrontSide });
     });
     const nodes = g.json.nodes.map((n) => {
@@ -68,11 +94,14 @@
             mat = mat.clone(); mat.vertexColors = true;
           }
           geo.setIndex(new THREE.BufferAttribute(accessor(g, p.indices).array, 1));
-          geo.morphAttributes.position = p.targets.map((t) => new THREE.BufferAttribute(accessor(g, t.POSITION).array, 3));
-          geo.morphTargetsRelative = true;
+          // the targets are blended here, on the CPU, a few sparse ones a frame: a software WebGL
+          // (SwiftShader) then draws a plain mesh (morph targets in its vertex shader cost 20 ms a frame)
           const obj = new THREE.Mesh(geo, mat);
           obj.morphTargetDictionary = Object.fromEntries(names.map((x, k) => [x, k]));
           obj.morphTargetInfluences = new Array(names.length).fill(0);
+          obj.userData.base = pos.array.slice();
+          obj.userData.deltas = p.targets.map((t) => sparse(accessor(g, t.POSITION).array));
+          obj.userData.smooth = p.attributes.COLOR_0 !== undefined;      // the skin: its normals follow it
           obj.frustumCulled = false;
           o.add(obj);
           meshes.push(obj);
@@ -93,7 +122,13 @@
   const fill = new THREE.DirectionalLight(0xffffff, 0.6); fill.position.set(-0.6, 0.1, 0.6); scene.add(fill);
   const canvas = document.createElement("canvas");
   canvas.id = "face3d";
-  const renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
+  const renderer = new THREE.WebGLRenderer({ canvas, antialias: false, preserveDrawingBuffer: true });
+  // a software WebGL (SwiftShader: no GPU, as in headless Chromium) draws at 0.6 of the page's pixels,
+  // scaled up by the browser, to keep 25 frames a second
+  const SOFTWARE = (() => {
+    const gl = renderer.getContext(), info = gl.getExtension("WEBGL_debug_renderer_info");
+    return /swiftshader|llvmpipe|software/i.test(info ? gl.getParameter(info.UNMASKED_RENDERER_WEBGL) : "");
+  })();
   const camera = new THREE.PerspectiveCamera(22, 1, 0.05, 5);      // the head and a little neck, 0.78 m away
   const VIEWS = { front: 0, "three-quarter": 35, side: 80 };
   let nodes = null, W = null, R = null, angle = 0;
@@ -112,8 +147,9 @@
       W = all.subarray(0, F * N); R = all.subarray(F * N, F * N + F * 9);
       V.targets = meshes.map((m) => Object.keys(m.morphTargetDictionary).length);
       aim();
+      renderer.compile(scene, camera);          // the shaders now, not in the first played frame
     })(),
-    canvas,
+    canvas, software: SOFTWARE,
     project(x, y, z) {        // a point of the head's frame (metres, the head turned as drawn) -> canvas pixels
       const v = new THREE.Vector3(x, y, z);
       nodes.Head.updateWorldMatrix(true, false);
@@ -122,7 +158,7 @@
     },
     setView(name) { angle = VIEWS[name] ?? 0; V.view = name; aim(); },
     resize(w, h, dpr) {
-      renderer.setPixelRatio(dpr); renderer.setSize(w, h, true);
+      renderer.setPixelRatio(dpr * (SOFTWARE ? 0.6 : 1)); renderer.setSize(w, h, true);
       camera.aspect = w / h; camera.updateProjectionMatrix();
     },
     draw(f) {
@@ -131,6 +167,7 @@
       for (const m of meshes) {
         const infl = m.morphTargetInfluences, dict = m.morphTargetDictionary;
         for (let k = 0; k < N; k++) infl[dict[D3.names[k]]] = W[f * N + k] / D3.weight_scale;
+        blend(m);
       }
       const r = (k) => R[f * 9 + k] / D3.angle_scale;
       // MPEG-4 signs (moue.targets.compute.rotations): yaw + = to the face's left (about +y), pitch + = down
