@@ -490,7 +490,7 @@ def cmd_convert(args) -> int:
                                 f"({', '.join(FORMATS)}); use moue animate for {fmt}"), exit_code=2)
     outputs = Outputs(inputs=[args.input])
     key = outputs.add(args.out)
-    kb = _kb_of_one_language(args)
+    kb = _kb_without_languages(args)
     if args.input.suffix.lower() == ".csv":               # a Live Link Face CSV: the FAP-free path
         from moue.speech.timing import read_text
         from moue.targets.export import avatar_from_weights
@@ -503,6 +503,14 @@ def cmd_convert(args) -> int:
     with outputs:
         outputs.put(key, render(a, fmt, args.out, args.dat_fps))
     return 0
+
+
+def _kb_without_languages(args):
+    """The KB of convert, which reads no phonemes: the face and the avatar mappings (expressions/), no
+    language's files or viseme tables (a first convert: 2.0 s with Italian's, 1.1 s without; issue 32)."""
+    from types import SimpleNamespace
+    from moue.kb.load.snapshot import NO_LANGUAGE
+    return load(SimpleNamespace(kb=args.kb, lang=NO_LANGUAGE))
 
 
 def _kb_of_one_language(args):

@@ -221,11 +221,18 @@ def _load_file(path: Path, rel: str):
     return load_file(path, rel)
 
 
+#: ``only`` for a KB without languages: what a command needs that reads no phonemes (convert: the face and
+#: the avatar mappings, no language's files or tables)
+NO_LANGUAGE = ""
+
+
 def _manifests(root: Path, only: Optional[str]) -> list[str]:
     """The files found by listing folders (language manifests, styles): one added or removed means a
     new load."""
     from moue.kb.load.kbase import style_files
     styles = [p.relative_to(root).as_posix() for p in style_files(root)]
+    if only == NO_LANGUAGE:
+        return styles
     if only is not None:
         return [f"rules/{only}/language.yaml"] + styles
     return sorted(p.relative_to(root).as_posix() for p in (root / "rules").glob("*/language.yaml")) + styles
@@ -380,7 +387,7 @@ def cached_kb(root: Path | None = None, lang: Optional[str] = None) -> KB:
     hit = _CACHE.get(key)
     if hit is not None and _signature(path, lang, hit[0].docs.keys()) == hit[1]:
         return hit[0]
-    if lang is not None and not (path / "rules" / lang / "language.yaml").is_file():
+    if lang not in (None, NO_LANGUAGE) and not (path / "rules" / lang / "language.yaml").is_file():
         from moue.kb.load import load_kb
         load_kb(path, lints=False).language(lang)     # the full KB names the available languages
     kb = runtime_kb(path, lang)
