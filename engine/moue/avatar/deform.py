@@ -188,6 +188,17 @@ def _arc(n: int, half: float, r: float, front: float):
     return r * np.sin(a), front - r * (1 - np.cos(a))
 
 
+def _grid(nu: int, nv: int, flip: bool = False) -> np.ndarray:
+    """The triangles of a grid of nv rows of nu vertices (row-major), two a cell; ``flip`` winds them the
+    other way (the face seen from the other side)."""
+    tris = []
+    for i in range(nv - 1):
+        for j in range(nu - 1):
+            a, b = i * nu + j, i * nu + j + 1
+            tris += [(a, b, a + nu), (b, b + nu, a + nu)] if flip else [(a, a + nu, b), (b, a + nu, b + nu)]
+    return np.array(tris)
+
+
 @lru_cache(maxsize=1)
 def inside_parts() -> dict:
     """Neutral vertices and triangles of the teeth, tongue and the mouth's cavity."""
@@ -198,12 +209,7 @@ def inside_parts() -> dict:
                               ("teeth_lower", g.MOUTH_Y - 2.2, g.MOUTH_Y - 12)):
         rows = [top, (top + bottom) / 2, bottom]
         pos = np.array([(xi, yr, zi) for yr in rows for xi, zi in zip(x, z)])
-        tris = []
-        for r in range(2):
-            for c in range(n - 1):
-                a, b = r * n + c, r * n + c + 1
-                tris += [(a, a + n, b), (b, a + n, b + n)]
-        parts[name] = (pos, np.array(tris))
+        parts[name] = (pos, _grid(n, len(rows)))
     # tongue: a flattened half-ellipsoid on the floor of the mouth
     nu, nv = 12, 7
     pos = []
@@ -213,13 +219,7 @@ def inside_parts() -> dict:
             a = np.pi * j / (nu - 1)
             pos.append((15 * np.cos(t) * np.cos(a), g.MOUTH_Y - 9 + 4.5 * np.sin(t),
                         TEETH_FRONT - 20 + 18 * np.cos(t) * np.sin(a)))
-    pos = np.array(pos)
-    tris = []
-    for i in range(nv - 1):
-        for j in range(nu - 1):
-            a, b = i * nu + j, i * nu + j + 1
-            tris += [(a, b, a + nu), (b, b + nu, a + nu)]
-    parts["tongue"] = (pos, np.array(tris))
+    parts["tongue"] = (np.array(pos), _grid(nu, nv, flip=True))
     # the cavity: a dark bowl behind the lips, seen through them (drawn from both sides)
     nu, nv = 16, 9
     pos = []
@@ -229,13 +229,7 @@ def inside_parts() -> dict:
             a = np.pi * j / (nu - 1)
             pos.append((22 * np.cos(t) * np.cos(a), g.MOUTH_Y - 1 + 12 * np.sin(t),
                         TEETH_FRONT - 1 - 28 * np.cos(t) * np.sin(a)))
-    pos = np.array(pos)
-    tris = []
-    for i in range(nv - 1):
-        for j in range(nu - 1):
-            a, b = i * nu + j, i * nu + j + 1
-            tris += [(a, a + nu, b), (b, a + nu, b + nu)]
-    parts["mouth"] = (pos, np.array(tris))
+    parts["mouth"] = (np.array(pos), _grid(nu, nv))
     # the eye sockets: a pink shell behind each eyeball, wider than it, seen at the corners of the eye
     # opening (31 mm wide over a 24 mm eyeball, as in a real eye)
     nu, nv = 14, 9
@@ -248,13 +242,7 @@ def inside_parts() -> dict:
                 a = np.pi * j / (nu - 1)
                 pos.append((c[0] + 17.5 * np.cos(t) * np.cos(a), c[1] + 1.0 + 8.5 * np.sin(t),
                             c[2] + 6.0 - 9.0 * np.cos(t) * np.sin(a)))
-        pos = np.array(pos)
-        tris = []
-        for i in range(nv - 1):
-            for j in range(nu - 1):
-                a, b = i * nu + j, i * nu + j + 1
-                tris += [(a, a + nu, b), (b, a + nu, b + nu)]
-        parts[name] = (pos, np.array(tris))
+        parts[name] = (np.array(pos), _grid(nu, nv))
     return parts
 
 
