@@ -513,3 +513,22 @@ def test_head_rotations_are_checked_in_angle_units(tmp_path):
     anim = api.animate(src, style="none")
     roll = anim.result.table.row(50)
     assert roll.min() == pytest.approx(-0.6 * 60000) and abs(roll).max() < 157_080
+
+
+def test_render_keeps_a_track_to_its_own_frames():
+    """An hour's gaze shifts each have values of their own (one group each): a track over the whole
+    timeline for each (0.6 GB for an hour, found by bench/pipeline.py) must not come back. 400 short
+    instances of distinct values on 20,000 frames: whole-timeline tracks would need 64 MB."""
+    import tracemalloc
+
+    from moue.face.expressions import Instance, render
+    insts = [Instance("look", "gaze", 1, 50 * k, 3, 10, 3, 1.0, {23: float(k + 1), 25: -float(k)}, None, 0)
+             for k in range(400)]
+    tracemalloc.start()
+    table = render(insts, 20_000, "max")
+    peak = tracemalloc.get_traced_memory()[1]
+    tracemalloc.stop()
+    assert peak < 8_000_000                       # the output's two rows are 0.3 MB
+    assert table.used == [23, 25]
+    row = table.rows[0]
+    assert row[50 * 7 + 4] == 8.0 and row[50 * 7 + 20] == 0.0      # look 7 at its apex, then gone

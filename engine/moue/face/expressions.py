@@ -277,9 +277,27 @@ def _combine(cur: np.ndarray, e: np.ndarray, policy: str, rest) -> None:
         cur[...] = e
 
 
-def _tracks(live: list[Instance], which: np.ndarray, n_groups: int, n_frames: int, add: bool) -> np.ndarray:
-    """(groups, frames): every instance's envelope (the numbers of Instance.envelope), combined into
-    its group's track by max (or sum), all instances at once."""
+def _spans(live: list[Instance], which: np.ndarray, n_groups: int, n_frames: int) -> tuple[np.ndarray, np.ndarray]:
+    """(first frame, end frame) of each group's envelopes: a group's track covers only its own frames.
+    (A track of every group over the whole timeline cost an hour's render 0.6 GB: each gaze shift of
+    its own amount is a group of its own.)"""
+    start = np.array([i.start for i in live])
+    end = np.minimum(np.array([i.start + len_envelope(i) for i in live]), n_frames)
+    lo = np.full(n_groups, n_frames)
+    hi = np.zeros(n_groups, dtype=lo.dtype)
+    np.minimum.at(lo, which, start)
+    np.maximum.at(hi, which, end)
+    return lo, hi
+
+
+def len_envelope(inst: Instance) -> int:
+    """The number of frames of Instance.envelope."""
+    return (inst.onset + 1 if inst.onset else 0) + inst.apex + inst.offset
+
+
+def _tracks(live: list[Instance], which: np.ndarray, lo: np.ndarray, hi: np.ndarray, add: bool) -> list[np.ndarray]:
+    """Each group's track over its frames lo .. hi: every instance's envelope (the numbers of
+    Instance.envelope), combined into its group's track by max (or sum), all instances at once."""
     start = np.array([i.start for i in live])
     on = np.array([i.onset for i in live])
     apex = np.array([i.apex for i in live])
@@ -288,16 +306,19 @@ def _tracks(live: list[Instance], which: np.ndarray, n_groups: int, n_frames: in
     length = k + apex + off
     of = np.arange(len(live)).repeat(length)             # instance of each envelope frame
     pos = np.arange(len(of)) - (length.cumsum() - length).repeat(length)
-    frame = start[of] + pos
     value = np.ones(len(of))
     kk, aa = k[of], k[of] + apex[of]
     rise, fall = pos < kk, pos >= aa
     value[rise] = pos[rise] / on[of][rise]
     value[fall] = 1.0 - (pos[fall] - aa[fall] + 1) / off[of][fall]
-    keep = frame < n_frames
-    tracks = np.zeros(n_groups * n_frames)
-    (np.add if add else np.maximum).at(tracks, which[of][keep] * n_frames + frame[keep], value[keep])
-    return tracks.reshape(n_groups, n_frames)
+    size = hi - lo
+    base = size.cumsum() - size                          # each group's place in one buffer
+    g = which[of]
+    frame = start[of] + pos
+    keep = frame < hi[g]
+    flat = np.zeros(int(size.sum()))
+    (np.add if add else np.maximum).at(flat, (base[g] + frame - lo[g])[keep], value[keep])
+    return [flat[b:b + n] for b, n in zip(base.tolist(), size.tolist())]
 
 
 def render(instances: list[Instance], n_frames: int, policy: str) -> FapTable:
@@ -306,57 +327,61 @@ def render(instances: list[Instance], n_frames: int, policy: str) -> FapTable:
     Instances that share their FAP values (same meaning and intensity) scale one envelope track: for
     `max` and `add` the envelopes of such instances combine on the track (they are >= 0, so the max,
     or the sum, of the blocks is the values times the max, or the sum, of the envelopes), then the
-    tracks combine FAP by FAP in order of first appearance."""
+    tracks combine FAP by FAP in order of first appearance. A track covers its group's frames only:
+    elsewhere its values times 0 would change no row."""
     live = [i for i in instances
             if i.values and i.start < n_frames and i.onset + i.apex + i.offset > 0]
-    groups: dict[int, tuple[dict, object]] = {}          # id(values) -> (values, envelope track)
+    groups: dict[int, tuple[dict, int, np.ndarray]] = {}     # id(values) -> (values, first frame, track)
     if policy == "last":
         for inst in sorted(live, key=lambda i: (i.depth, i.start)):
-            groups[len(groups)] = (inst.values, (inst.start, inst.envelope()[: n_frames - inst.start]))
+            groups[len(groups)] = (inst.values, inst.start, inst.envelope()[: n_frames - inst.start])
     elif live:
+        index: dict[int, tuple[dict, int]] = {}
         which = []
         for inst in live:
-            g = groups.get(id(inst.values))
+            g = index.get(id(inst.values))
             if g is None or g[0] is not inst.values:
-                groups[id(inst.values)] = (inst.values, len(groups))
-            which.append(groups[id(inst.values)][1])
+                index[id(inst.values)] = (inst.values, len(index))
+            which.append(index[id(inst.values)][1])
+        which = np.array(which)
+        lo, hi = _spans(live, which, len(index), n_frames)
         if len(live) <= FEW:                          # a few instances: one by one costs less
-            tracks = np.zeros((len(groups), n_frames))
-            for inst, g in zip(live, which):
+            tracks = [np.zeros(h - l) for l, h in zip(lo.tolist(), hi.tolist())]
+            for inst, g in zip(live, which.tolist()):
                 env = inst.envelope()[: n_frames - inst.start]
-                seg = tracks[g, inst.start:inst.start + len(env)]
+                seg = tracks[g][inst.start - lo[g]:inst.start - lo[g] + len(env)]
                 if policy == "add":
                     seg += env
                 else:
                     np.maximum(seg, env, out=seg)
         else:
-            tracks = _tracks(live, np.array(which), len(groups), n_frames, policy == "add")
-        groups = {key: (values, tracks[k]) for key, (values, k) in groups.items()}
-    nums = sorted({n for values, _ in groups.values() for n in values})
-    index = {n: k for k, n in enumerate(nums)}
+            tracks = _tracks(live, which, lo, hi, policy == "add")
+        groups = {key: (values, int(lo[k]), tracks[k]) for key, (values, k) in index.items()}
+    nums = sorted({n for values, _, _ in groups.values() for n in values})
+    index_of = {n: k for k, n in enumerate(nums)}
     out = np.zeros((len(nums), n_frames))
-    for values, track in groups.values():
-        rows = [index[n] for n in values]
+    for values, a, track in groups.values():
+        rows = [index_of[n] for n in values]
         vals = np.array(list(values.values()))[:, None]
         if policy == "last":
-            a, env = track
-            seg = out[np.array(rows), a:a + len(env)]
-            out[np.array(rows), a:a + len(env)] = np.where(env > 0, vals * env, seg)
+            seg = out[np.array(rows), a:a + len(track)]
+            out[np.array(rows), a:a + len(track)] = np.where(track > 0, vals * track, seg)
             continue
+        span = out[:, a:a + len(track)]                  # a view: combined in place
         # on a long timeline an envelope is mostly 0 (an expression lasts its tag): where it is 0 the
         # values times it are +-0, which neither `max` nor `add` lets change a row, so only the frames
         # where it is > 0 are combined, row by row, when they are fewer than half
-        long = len(rows) * n_frames > BLOCK and policy in ("max", "add")
+        long = len(rows) * len(track) > BLOCK and policy in ("max", "add")
         frames_on = track.nonzero()[0] if long else None
-        if frames_on is not None and 2 * len(frames_on) < n_frames:
+        if frames_on is not None and 2 * len(frames_on) < len(track):
             e = vals * track[frames_on]
             for j, r in enumerate(rows):
-                row = out[r]
+                row = span[r]
                 cur = row[frames_on]
                 _combine(cur, e[j], policy, None)
                 row[frames_on] = cur
         else:
-            combine_rows(out, rows, lambda sel: vals[sel] * track, policy)
+            combine_rows(span, rows, lambda sel: vals[sel] * track, policy)
     return FapTable(nums, out)
 
 
