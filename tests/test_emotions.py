@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+import math
 
 import numpy as np
 import pytest
+from hypothesis import given, strategies as hs
 
 from conftest import EXAMPLES, ROOT
 from moue.kb.model.base import PARAMS
@@ -333,3 +335,24 @@ def parse_apml_text(tmp_path, xml: str):
     path = tmp_path / "p.apml"
     path.write_text(xml, encoding="utf-8")
     return parse_apml(path)
+
+
+@given(hs.lists(hs.floats(allow_nan=False, allow_infinity=False) | hs.floats(-50, 50)
+                | hs.integers(-10**7, 10**7).map(lambda i: i / 2**int(abs(i) % 24)), max_size=60))
+def test_bulk_rounding_reads_back_what_the_written_table_says(values):
+    """The derived tables round in bulk (numpy) to the numbers a parse of `moue kb derive-emotions
+    --write`'s text gives: value for value, sign for sign, the same as Python's float(fmt(x))."""
+    from moue.kb.tools.tablewriter import fmt, rounded
+    want = [float(fmt(x)) for x in values]
+    got = rounded(np.array(values, dtype=float)).tolist()
+    assert [(w, math.copysign(1, w)) for w in want] == [(g, math.copysign(1, g)) for g in got]
+
+
+def test_bulk_rounding_at_halfway_points_and_edges():
+    from moue.kb.tools.tablewriter import fmt, rounded
+    values = [0.0, -0.0, 1.234565, 1.2345650000001, 999999.5, 9999995.0, 0.15, 2.5e-5, 1e-20, 1e20, -3.0000005,
+              123456.5, 0.1 + 0.2, 1.2 * 0.85]
+    got = rounded(np.array(values + [float("nan"), float("inf")]))
+    assert got[:-2].tolist() == [float(fmt(x)) for x in values]
+    assert math.isnan(got[-2]) and got[-1] == float("inf")
+    assert math.copysign(1, got[1]) == -1.0

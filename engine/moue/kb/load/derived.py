@@ -127,8 +127,9 @@ def derived_document(root: Path, lang: str, emotion: str):
         said = f"mapped by rules/{lang}/{_files(root, lang)['viseme_map']}"
     else:
         from moue.kb.tools.derive import derived_sections
-        _, prov, sections, fallbacks = derived_sections(root, lang, [emotion])[emotion]
-        data = table_data(prov, lang, emotion, sections, fallbacks)
+        _, prov, sections, fallbacks = derived_sections(root, lang, [emotion], rounded=True)[emotion]
+        data = {"provenance": dict(prov), "language": lang, "emotion": emotion,       # table_data's form
+                **({"fallbacks": dict(fallbacks)} if fallbacks else {}), **sections}
         said = f"derived by rules/derive-emotions.yaml from {table_rel(root, lang, 'neutral')}"
     doc = Document(rel, data, Positions(rel), "", digest=dig, derived=said)
     _DONE[key] = doc

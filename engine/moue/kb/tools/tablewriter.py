@@ -14,6 +14,31 @@ def fmt(x: float) -> str:
     return s if any(c in s for c in ".en") else s + ".0"
 
 
+def rounded(x):
+    """``float(fmt(v))`` of every value of the array ``x``, exactly, in bulk (the numbers a parse of a
+    written table reads back): each value's six significant digits by numpy, and by Python where a
+    value lies within 1e-6 of a rounding halfway point or outside 1e-15 .. 1e15 (0, NaN and inf
+    stay as they are)."""
+    import numpy as np
+    x = np.asarray(x, dtype=float)
+    out = x.copy()
+    a = np.abs(x)
+    ok = np.isfinite(x) & (a >= 1e-15) & (a < 1e15)
+    k = np.full(x.shape, 0, dtype=np.int64)
+    k[ok] = 5 - np.floor(np.log10(a[ok])).astype(np.int64)        # digits after the point
+    scale = 10.0 ** np.abs(k)                                     # exact up to 1e22
+    a = np.where(ok, a, 1.0)                                      # (the others are Python's)
+    r = np.where(k >= 0, a * scale, a / scale)                    # the six digits before the point
+    q = np.floor(r + 0.5)
+    doubt = ~ok | (np.abs(r - np.floor(r) - 0.5) < 1e-6) | (q >= 1e6) | (q < 1e5)
+    doubt &= (x != 0) & ~np.isnan(x) & ~np.isinf(x)           # 0, -0, NaN and inf read back as themselves
+    v = np.copysign(np.where(k >= 0, q / scale, q * scale), x)    # one correctly rounded operation
+    out[ok] = v[ok]
+    for i in np.flatnonzero(doubt).tolist():
+        out.flat[i] = float(fmt(float(x.flat[i])))
+    return out
+
+
 def _quoted(x: str) -> str:
     return x if x.startswith('"') else '"' + x + '"'
 
