@@ -139,6 +139,33 @@ def test_animate_from_a_snapshot_imports_no_pydantic_and_writes_the_same_bytes(k
     assert outs[0][1] == outs[1][1]
 
 
+def test_a_compiled_table_is_read_back_and_follows_every_edit(kb_copy, cache):
+    """The compiled lip table (numpy arrays) is kept in the cache folder under the KB's fingerprint: a
+    later process reads it, not the viseme table; an edit of any KB file compiles it again."""
+    import numpy as np
+    from moue.lips import compiled as C
+    kb = snapshot.runtime_kb(kb_copy, "it")
+    fresh = C.CompiledLanguage(kb, "it").table("neutral")
+    assert kb.fingerprint and len(list((cache / "lips").iterdir())) == 1
+    kb2 = snapshot.runtime_kb(kb_copy, "it")                   # as a later run: from the snapshot
+    assert kb2.fingerprint == kb.fingerprint and type(kb2.models) is not snapshot.Compiled
+    read = C.CompiledLanguage(kb2, "it").table("neutral")
+    assert "visemes/it/neutral.yaml" not in kb2.models._made           # the table itself was not read
+    assert np.array_equal(read.vowel, fresh.vowel, equal_nan=True)
+    assert np.array_equal(read.consonant, fresh.consonant, equal_nan=True)
+    assert read.vowel_keys == fresh.vowel_keys and read.consonant_keys == fresh.consonant_keys
+    assert read.vowel.flags.writeable and read.path == fresh.path == "visemes/it/neutral.yaml"
+    table = kb_copy / "visemes/it/neutral.yaml"
+    text = table.read_text(encoding="utf-8")
+    assert text.count("ULH: {apex: ") > 10
+    table.write_text(text.replace("ULH: {apex: ", "ULH: {apex: 1", 1), encoding="utf-8")
+    kb3 = snapshot.runtime_kb(kb_copy, "it")
+    assert kb3.fingerprint != kb.fingerprint
+    edited = C.CompiledLanguage(kb3, "it").table("neutral")
+    assert not np.array_equal(edited.vowel, fresh.vowel, equal_nan=True)
+    assert len(list((cache / "lips").iterdir())) == 2
+
+
 def test_the_snapshot_folder_stays_small(kb_copy, cache, monkeypatch):
     monkeypatch.setattr(snapshot, "KEEP", 2)
     for only in ("it", "en", None):
@@ -202,7 +229,7 @@ def test_the_cache_is_bounded_and_can_be_cleared(tmp_path, monkeypatch):
     assert p.returncode == 0, p.stderr
     found = cachedir.entries(root)
     total = sum(e[1] for e in found)
-    assert len(found) > 10 and {e[2].parent.name for e in found} == {"yaml", "kb"}
+    assert len(found) > 10 and {e[2].parent.name for e in found} == {"yaml", "kb", "lips"}
     (root / "mine.txt").write_text("not moue's")
     _, size, old = sorted(found, key=lambda e: e[1])[-1]           # the largest entry, made the oldest
     os.utime(old, (time.time() - 3600, time.time() - 3600))

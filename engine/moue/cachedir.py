@@ -19,7 +19,7 @@ def cache_root() -> Path | None:
     return Path(env) if env else Path.home() / ".cache" / "moue"
 
 
-FOLDERS = ("yaml", "kb")        # moue's own entries under the cache root: nothing else is touched
+FOLDERS = ("yaml", "kb", "lips")        # moue's own entries under the cache root: nothing else is touched
 DEFAULT_MB = 256
 
 

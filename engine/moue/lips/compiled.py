@@ -82,13 +82,33 @@ class CompiledLanguage:
         return group_slopes(self)
 
     def table(self, emotion: str) -> Table:
-        """The compiled viseme table of a recorded emotion (compiled once, on first use)."""
+        """The compiled viseme table of a recorded emotion (compiled once, on first use, and kept in the
+        cache folder under the KB's fingerprint: a later run reads its arrays, not the table)."""
         if emotion not in self._tables:
-            vt = self.lk.visemes.get(emotion)
-            if vt is None:
+            if emotion not in self.lk.viseme_paths:
                 return None
-            self._tables[emotion] = self._compile(emotion, vt)
+            key = self._cache_key(emotion)
+            t = _read_table(key) if key else None
+            if t is None:
+                t = self._compile(emotion, self.lk.visemes[emotion])
+                if key:
+                    _write_table(key, t)
+            self._tables[emotion] = t
         return self._tables[emotion]
+
+    def _cache_key(self, emotion: str) -> str:
+        """What a compiled table depends on: every file of the KB (its fingerprint), the language, the
+        emotion and the code that compiles it; "" (no cache) for a KB without a fingerprint."""
+        fp = getattr(self.kb, "fingerprint", "")
+        if not fp:
+            return ""
+        import hashlib
+        from pathlib import Path
+        from moue.cachedir import code_digest
+        here = Path(__file__).resolve().parents[1]
+        code = code_digest([here / "lips" / "compiled.py", here / "kb" / "check" / "lang.py",
+                            here / "kb" / "model" / "symbols.py"])
+        return hashlib.sha256(f"{_TABLE_FORMAT}\0{fp}\0{self.id}\0{emotion}\0{code}".encode()).hexdigest()
 
     def _compile(self, emotion, vt) -> Table:
         nb = len(self.bases)
@@ -136,6 +156,32 @@ class CompiledLanguage:
         table = memo(self._masks, (match,), None, lambda: np.array(
             [[matches(match, b, bool(s), self.sym, classes) for s in (0, 1)] for b in self.bases]))
         return table[base_idx, stressed if stressed.dtype == np.intp else stressed.astype(np.intp)]
+
+
+_TABLE_FORMAT = "moue-lips-1"      # bump when Table's fields change
+
+
+def _read_table(key: str):
+    """A compiled Table from the cache folder (sealed: a damaged entry is compiled again), or None."""
+    import marshal
+    from moue.cachedir import read_entry
+    blob = read_entry("lips", key)
+    try:
+        got = marshal.loads(blob) if blob is not None else None
+        emotion, path, vshape, vbytes, cshape, cbytes, vkeys, ckeys = got
+        vowel = np.frombuffer(vbytes, dtype=np.float64).reshape(vshape).copy()
+        cons = np.frombuffer(cbytes, dtype=np.float64).reshape(cshape).copy()
+        return Table(emotion, path, vowel, cons, dict(vkeys), dict(ckeys))
+    except (ValueError, EOFError, TypeError):
+        return None
+
+
+def _write_table(key: str, t: Table) -> None:
+    import marshal
+    from moue.cachedir import write_entry
+    write_entry("lips", key, marshal.dumps((t.emotion, t.path, t.vowel.shape, t.vowel.tobytes(), t.consonant.shape,
+                                            t.consonant.tobytes(), list(t.vowel_keys.items()),
+                                            list(t.consonant_keys.items()))))
 
 
 _CACHE: dict = {}

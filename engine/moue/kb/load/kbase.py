@@ -92,6 +92,9 @@ class KB:
     warnings: list[Problem] = field(default_factory=list)
     partial: bool = False          # only some languages were loaded
     kinds: dict[str, str] = field(default_factory=dict)        # rel -> its kind (the KINDS of moue.kb.load)
+    #: the digest of every file (and computed table) this KB was loaded from, "" when one has none:
+    #: what a cache of something computed from the whole KB is keyed by (moue.lips.compiled)
+    fingerprint: str = ""
 
     @property
     def pipeline(self) -> V.Pipeline: return self.models["rules/pipeline.yaml"]

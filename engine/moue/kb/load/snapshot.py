@@ -26,7 +26,7 @@ from moue.cachedir import cache_root, code_digest, digest, unseal, write_entry
 from moue.errors import MoueError
 from moue.kb.load.kbase import KB, OnFirstUse, _languages, default_kb_dir
 
-SNAPSHOT_VERSION = "moue-kb-5"       # bump when the snapshot's layout or Record trees change meaning
+SNAPSHOT_VERSION = "moue-kb-6"       # bump when the snapshot's layout or Record trees change meaning
 _MODEL, _TUPLE = "\0m", "\0t"       # node tags: (_MODEL, class index, values), (_TUPLE, items)
 
 
@@ -161,7 +161,14 @@ def compile_kb(kb: KB, kinds: dict) -> KB:
     models = Compiled(kb.models, {rel: (kinds[rel], kb.docs[rel].digest) for rel in kb.models})
     out = KB(kb.root, kb.docs, models, _languages(kb.root, kb.docs, models, kinds), kb.warnings, kb.partial)
     out.kinds = kinds
+    digests = [(rel, d.digest) for rel, d in kb.docs.items()]
+    out.fingerprint = fingerprint(digests) if all(d for _, d in digests) else ""
     return out
+
+
+def fingerprint(digests) -> str:
+    """One digest of (rel, digest) pairs, in any order."""
+    return hashlib.sha256("\n".join(sorted(f"{rel}\0{d}" for rel, d in digests)).encode()).hexdigest()
 
 
 _MISSING = object()
@@ -289,12 +296,14 @@ def _from_snapshot(root: Path, only: Optional[str], snap: dict) -> Optional[KB]:
         kinds[rel] = "visemes"
         derived[rel] = (lang, emotion)
     frozen, classes = snap["models"], snap["classes"]
-    models = OnFirstUse(frozen, lambda rel: thaw(frozen[rel], classes))
+    models = OnFirstUse(frozen, lambda rel: thaw(marshal.loads(frozen[rel]), classes))     # read when used
     docs = OnFirstUse(kinds, lambda rel: derived_document(root, *derived[rel]) if rel in derived
                       else _load_file(root / rel, rel))
     kb = KB(root, docs, models, _languages(root, docs, models, kinds))
     kb.partial = only is not None
     kb.kinds = kinds
+    kb.fingerprint = fingerprint([(rel, dig) for rel, _, dig in snap["files"]]
+                                 + [(rel, dig) for rel, _, _, dig, _ in snap.get("derived", [])])
     return kb
 
 
@@ -311,7 +320,7 @@ def _write(slot: Path, root: Path, only: Optional[str], kb: KB) -> None:
                 "derived": [(rel, d.data["language"], d.data["emotion"], d.digest,
                              sources(root, d.data["language"], d.data["emotion"])) for rel, d in kb.docs.items()
                             if d.derived],
-                "models": {rel: models.frozen(rel) for rel in models}}
+                "models": {rel: marshal.dumps(models.frozen(rel)) for rel in models}}     # each decoded when used
         snap["classes"] = models.freezer.classes if models.freezer is not None else []
         blob = marshal.dumps(snap)
         write_entry("kb", slot.name, blob)   # sealed, atomic, the whole cache within MOUE_CACHE_MB
