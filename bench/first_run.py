@@ -53,6 +53,11 @@ def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--runs", type=int, default=5)
     runs = ap.parse_args().runs
+    # an installed wheel has its modules compiled (pip writes the .pyc); a checkout run with
+    # PYTHONDONTWRITEBYTECODE would compile every edited module in every process measured
+    import compileall
+    import moue
+    compileall.compile_dir(str(Path(moue.__file__).parent), quiet=1)
     with tempfile.TemporaryDirectory() as tmp:
         cache = Path(tmp) / "cache"
         fap = Path(tmp) / "anger.fap"
