@@ -173,8 +173,9 @@ _MODELS: dict[tuple, object] = {}
 
 
 def table_model(root: Path, lang: str, emotion: str):
-    """A language's viseme table as a validated model: the file when it is on disk, else derived
-    (memoised by the digest of its sources: the six derivations of a language share its neutral one)."""
+    """A language's viseme table as a validated model (its runtime Record when computed): the file when
+    it is on disk, else derived (memoised by the digest of its sources: the six derivations of a
+    language share its neutral one)."""
     key = (str(root), lang, emotion, derived_digest(root, lang, emotion))
     if key not in _MODELS:
         _MODELS[key] = _table_model(root, lang, emotion)
@@ -196,6 +197,8 @@ def _table_model(root: Path, lang: str, emotion: str):
         if doc is None:
             raise MoueError(Problem(rel, NOWHERE, 0, "KB003", "file not found, and no viseme map or derivation rule "
                                     "computes it"))
+        from moue.kb.load.snapshot import table_record
+        return table_record(doc.data)          # computed by moue from validated tables: built, as the load does
     model, errs = validate_doc(doc, VisemeTable)
     if errs:
         raise MoueError(errs)

@@ -59,6 +59,12 @@ def load_kb(root: Path | None = None, *, lints: bool = True, only: Optional[str]
     ``only``: load just this language (and the language-independent files), for commands that need
     one language; `moue validate` loads everything. ``lexicons``: check every entry of the lexicon
     files (the built-in model checks the entries it uses anyway)."""
+    from moue.gcpause import paused
+    with paused():                         # objects made, none freed: no collection to run (moue.gcpause)
+        return _load_kb(root, lints, only, lexicons)
+
+
+def _load_kb(root: Path | None, lints: bool, only: Optional[str], lexicons: bool) -> KB:
     from moue.kb.check.xref import cross_reference, lint
 
     root = Path(root) if root is not None else default_kb_dir()

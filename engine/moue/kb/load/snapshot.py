@@ -344,6 +344,12 @@ def _prune(folder: Path) -> None:
 
 def runtime_kb(root: Path, only: Optional[str]) -> KB:
     """The KB of `root` (one language when `only`), from its snapshot when the files are unchanged."""
+    from moue.gcpause import paused
+    with paused():                         # (moue.gcpause)
+        return _runtime_kb(root, only)
+
+
+def _runtime_kb(root: Path, only: Optional[str]) -> KB:
     slot = _slot(root, only)
     if slot is not None:
         try:
