@@ -144,6 +144,7 @@ def hermite_channels(channels: list[tuple[np.ndarray, np.ndarray]], tf: np.ndarr
     done once per set of times. Short utterances with equal-length channels use `_end_to_end` instead."""
     out = np.empty((len(channels), len(tf)))
     found: dict[int, _Knots] = {}
+    shared = set(shares or ()) - {None}          # the channels whose knot work a later one reuses: kept
     for c, (x, y) in enumerate(channels):
         if len(x) < 2:
             out[c] = hermite(x, y, tf, kind)
@@ -152,7 +153,8 @@ def hermite_channels(channels: list[tuple[np.ndarray, np.ndarray]], tf: np.ndarr
         knots = found.get(s) if s is not None else None
         if knots is None:
             knots = _Knots(x, tf, fps)
-        found[c] = knots
+        if c in shared:
+            found[c] = knots                     # (the others' go with the loop: an hour's are 4 MB each)
         out[c] = knots.curve(y, kind)
     return out
 
