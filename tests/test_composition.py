@@ -299,3 +299,14 @@ def test_the_outer_upper_lip_carries_a_base_tension_while_speaking(kb):
     fading = (s > 0) & (s < 1) & free
     assert fading.any() and np.allclose(f51[fading], 48.5 * s[fading], atol=1e-3)
     assert np.abs(np.diff(f51)).max() <= 48.5 / (kb.face.speaking.crossfade * 25) + 1e-3     # no jump
+
+
+def test_a_caller_that_only_writes_lets_the_lip_faps_go_and_gets_the_same_face(kb):
+    """`moue animate` and batch items hand the lip FAPs to the composition, which lets them go once
+    placed (keep_lips=False); the Python API keeps them for inspection. Same composed face, bit for bit;
+    the curves stay for the player either way."""
+    kept = run(kb, EXAMPLES / "anger.apml")
+    lean = run(kb, EXAMPLES / "anger.apml", keep_lips=False)
+    assert kept.lips.fap_table is not None and lean.lips.fap_table is None
+    assert kept.table.used == lean.table.used and np.array_equal(kept.table.rows, lean.table.rows)
+    assert np.array_equal(kept.lips.curves, lean.lips.curves) and lean.lips.gains is None

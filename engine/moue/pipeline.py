@@ -90,11 +90,13 @@ def emotion_instance(kb, name: str, intensity: float, utt: Utterance, fps: float
 def animate(kb, utt: Utterance, doc=None, *, fps: float = 25.0, emotion: Optional[str] = None,
             tension: Optional[str] = None, articulation: Optional[str] = None, rate: Optional[float] = None,
             source: str = "", trace: bool = False, intensity: Optional[float] = None,
-            face: bool = False, style: Optional[str] = None, seed: int = 0) -> Result:
+            face: bool = False, style: Optional[str] = None, seed: int = 0, keep_lips: bool = True) -> Result:
     """``emotion``: the lips' emotion over the whole utterance, at ``intensity`` (default 1); with
     ``face``, its expression on the face too (the CLI's --emotion; --lip-emotion leaves the face).
     ``style``: the agent style's blinks, gaze and head (a name of expressions/styles/, a .yaml file, or
-    "none"; default: "default"), drawn with ``seed``."""
+    "none"; default: "default"), drawn with ``seed``. ``keep_lips``: the Result's lip state keeps its
+    lip FAPs (``lips.fap_table``, for inspection); a caller that only writes outputs lets them go once
+    they are composed (an hour's are 8 MB; the curves stay, for the player)."""
     from moue.lips.emotion_course import course
     default = emotion or "neutral"
     spans = tag_spans(kb, doc, utt) if doc is not None else None
@@ -115,10 +117,13 @@ def animate(kb, utt: Utterance, doc=None, *, fps: float = 25.0, emotion: Optiona
     if acts is not None:
         instances = instances + acts.instances
     expr = render_face(kb.face, instances, n)
-    table = compose(kb, st, expr, extra=acts.added() if acts is not None else None)
+    lips = None
+    if not trace:                       # the gain curves are in the lip FAPs (explain traces them)
+        st.gains = None
+        if not keep_lips:               # the lip FAPs go once placed in the composed table
+            lips, st.fap_table = [st.fap_table], None
+    table = compose(kb, st, expr, extra=acts.extras() if acts is not None else None, lips=lips)
     del expr
-    if not trace:                       # composed: the gain curves are in the lip FAPs (explain traces)
-        st.gains = None                 # (the curves and lip FAPs stay, for the player and inspection)
     check_range(table, fps, source)
     return Result(utt, fps, table, instances, source, st, behaviour=acts)
 

@@ -79,15 +79,20 @@ def speaking_curve(st, face) -> np.ndarray:
     return np.clip(1.0 - dist / fade, 0.0, 1.0)
 
 
-def compose(kb, st, expr: FapTable, extra: FapTable | None = None) -> FapTable:
+def compose(kb, st, expr: FapTable, extra=None, lips: list | None = None) -> FapTable:
     """The FAP timeline: lips and expressions by the declared policies, then `extra` (the idle head
-    motion of the agent style) added."""
+    motion of the agent style and the gaze's head part: a FapTable, or a list of them, summed FAP by
+    FAP as moue.face.behaviour.added sums two) added. ``lips``: [the lip FAP table] when the caller
+    hands it over instead of st.fap_table: it is let go as soon as it is placed (an hour's is 8 MB)."""
     face = kb.face
-    lips = st.fap_table
-    used = sorted(set(lips.used) | set(expr.used) | set(extra.used if extra is not None else ()))
+    extras = [t for t in (extra if isinstance(extra, (list, tuple)) else [extra]) if t is not None]
+    table = lips.pop() if lips else st.fap_table
+    lips_used = table.used
+    used = sorted(set(lips_used) | set(expr.used) | {n for t in extras for n in t.used})
     index = {n: k for k, n in enumerate(used)}
     out = np.zeros((len(used), len(st.frames)))
-    out[[index[n] for n in lips.used]] = lips.rows
+    out[[index[n] for n in lips_used]] = table.rows
+    del table
     by_policy: dict[str, list[int]] = {}
     for k, num in enumerate(expr.used):
         by_policy.setdefault(face.mouth.get(faps.BY_NUMBER[num].name, face.default), []).append(k)
@@ -105,9 +110,11 @@ def compose(kb, st, expr: FapTable, extra: FapTable | None = None) -> FapTable:
         # `speech` and `lips` both add (1 - w) x expression to the lips, with their own w
         combine_rows(out, [index[expr.used[k]] for k in ks], block, "lips" if policy == "speech" else policy,
                      rests.get(policy))
-    if extra is not None:
-        for k, num in enumerate(extra.used):
-            out[index[num]] += extra.rows[k]
+    for num in sorted({n for t in extras for n in t.used}):
+        row = extras[0].row(num)
+        for t in extras[1:]:
+            row = row + t.row(num)                 # (behaviour.added's sum, one FAP at a time)
+        out[index[num]] += row
     if tension is not None:
         add_tension(out, index, tension, speaking)
     if face.contours is not None:

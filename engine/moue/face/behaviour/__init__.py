@@ -34,6 +34,10 @@ class Behaviour:
         """What the behaviours add to the face: the idle motion and the gaze's head part."""
         return added(self.idle, self.gaze_head)
 
+    def extras(self) -> list:
+        """The tables `added` sums, for compose to add FAP by FAP (no summed table of an hour)."""
+        return [t for t in (self.idle, self.gaze_head) if t is not None]
+
 
 def resolve_style(kb, ref: Optional[str]):
     """(name, model, origin) of --style: a style of the KB by name, or a YAML file; None for `none`."""
