@@ -124,23 +124,29 @@ def logistic_v1(st: LipState, params: dict) -> LipState:
     c = st.is_consonant.nonzero()[0]
     if not len(c):
         return st
-    lang = st.lang
-    i1, i2 = st.left[c], st.right[c]
-    b1 = np.where(i1 >= 0, st.base[np.maximum(i1, 0)], 0)
-    b2 = np.where(i2 >= 0, st.base[np.maximum(i2, 0)], 0)
-    t1 = _edge_time(st, i1, st.start[c])
-    t2 = _edge_time(st, i2, st.end[c])
-    tc = st.kp_t[c, APEX]
-    t = (tc - t1) / np.maximum(t2 - t1, 1e-9)
     slopes, firsts, norms = _pair_tables(st)
-    slope, first = slopes[b1, b2], firsts[b1, b2]                       # (nc, NP)
-    k = coefficient(t, slope, first, norms[b1, b2])
-    apex = st.targets[c, :, :, 0]                                        # (nc, 2 sides, NP)
-    st.kp_v[c, APEX] = k * apex[:, 0] + (1.0 - k) * apex[:, 1]
-    if st.trace is not None:
+    traced = {name: np.empty((len(c), NP), dtype) for name, dtype in
+              (("t", float), ("k", float), ("slope", float), ("first", bool))} if st.trace is not None else None
+    for a in range(0, len(c), BLOCK):                 # blocks of consonants: the temporaries stay in cache
+        cb = c[a:a + BLOCK]
+        i1, i2 = st.left[cb], st.right[cb]
+        b1 = np.where(i1 >= 0, st.base[np.maximum(i1, 0)], 0)
+        b2 = np.where(i2 >= 0, st.base[np.maximum(i2, 0)], 0)
+        t1 = _edge_time(st, i1, st.start[cb])
+        t2 = _edge_time(st, i2, st.end[cb])
+        tc = st.kp_t[cb, APEX]
+        t = (tc - t1) / np.maximum(t2 - t1, 1e-9)
+        slope, first = slopes[b1, b2], firsts[b1, b2]                   # (block, NP)
+        k = coefficient(t, slope, first, norms[b1, b2])
+        apex = st.targets[cb, :, :, 0]                                   # (block, 2 sides, NP)
+        st.kp_v[cb, APEX] = k * apex[:, 0] + (1.0 - k) * apex[:, 1]
+        if traced is not None:
+            for name, x in (("t", t), ("k", k), ("slope", slope), ("first", first)):
+                traced[name][a:a + len(cb)] = x
+    if traced is not None:
         path = st.lang.lk.files["coarticulation"]
         st.trace.event("consonant_coarticulation", "logistic", st.lang.kb.origin(path, ("characterises",)), c, "all",
-                       {"t": t, "k": k, "slope": slope, "first": first, "V1": i1, "V2": i2})
+                       {**traced, "V1": st.left[c], "V2": st.right[c]})
     st.record("consonant_coarticulation")
     return st
 
@@ -192,9 +198,6 @@ def consonant_groups_v1(st: LipState, params: dict) -> LipState:
     tr = _edge_time(st, ir, st.end[v])
     slopes, firsts, norms = _group_pairs(st)
     slope, first, norm = slopes[bl, br], firsts[bl, br], norms[bl, br]      # (nv, NP)
-    # repeated over the three slots: the block arithmetic then runs on whole contiguous blocks (numpy's
-    # loops over a broadcast middle axis step 7 values at a time, three times slower)
-    slope3, first3, norm3 = (np.repeat(x[:, None], 3, axis=1) for x in (slope, first, norm))
     # the three key point slots, ONSET APEX OFFSET (= 0 1 2), each blend their own target value
     cols = [1, 0, 3]                                      # middle, apex, offset-side value
     k = np.empty((len(v), 3, NP)) if st.trace is not None else None
@@ -203,7 +206,11 @@ def consonant_groups_v1(st: LipState, params: dict) -> LipState:
         vb = v[a:b]
         tg = st.targets[vb]
         t = (st.kp_t[vb] - tl[a:b, None]) / np.maximum(tr[a:b] - tl[a:b], 1e-9)[:, None]   # (block, 3, NP)
-        kk = coefficient(t, slope3[a:b], first3[a:b], norm3[a:b])   # the three slots at once
+        # the pair values repeated over the three slots: the block arithmetic then runs on whole
+        # contiguous blocks (numpy's loops over a broadcast middle axis step 7 values at a time, three
+        # times slower); a block at a time (an hour's repeated whole were 9 MB)
+        slope3, first3, norm3 = (np.repeat(x[a:b, None], 3, axis=1) for x in (slope, first, norm))
+        kk = coefficient(t, slope3, first3, norm3)        # the three slots at once
         c1 = tg[:, 0][..., cols].transpose(0, 2, 1)        # (block, 3, NP): context-1 value of each slot
         c2 = tg[:, 1][..., cols].transpose(0, 2, 1)
         st.kp_v[vb] = kk * c1 + (1.0 - kk) * c2
