@@ -204,3 +204,26 @@ def test_help_and_docs_import_no_models():
         assert p.stderr.split()[-2:] == ["False", "False"], (args, p.stderr)
     p = subprocess.run([sys.executable, "-m", "moue", "animate", "--help"], capture_output=True, text=True, timeout=60)
     assert "(this KB: neutral, joy, " in " ".join(p.stdout.split())
+
+
+def test_no_import_cycle_and_the_layers_used_downward():
+    """Issue 32's layering (bench/imports.py, docs/architecture.md): no two modules import each other when
+    imported, and a layer uses a higher one only where docs/architecture.md says why."""
+    import sys
+    sys.path.insert(0, str(ROOT / "bench"))
+    import imports as I
+    at_import, later = I.graphs()
+    assert I.cycles(at_import) == []
+    up = {(m, t) for m in at_import for t in at_import[m] | later[m]
+          if I.layer_of(t) < I.layer_of(m) and t != I.ROOT}
+    assert up == {
+        ("moue.kb.tools.schemas", "moue.io.timeline_model"),      # the JSON timeline's schema
+        ("moue.kb.check.speech", "moue.speech.g2p"),              # validate runs the speech rules on the
+        ("moue.kb.check.speech", "moue.speech.letters"),          # lexicon and the golden words
+        ("moue.kb.check.speech", "moue.speech.lexicon"),
+        ("moue.kb.check.styles", "moue.apml.vocabulary"),         # the APML tags a style may name
+        ("moue.kb.check.top", "moue.apml.vocabulary"),
+        ("moue.kb.check.targets", "moue.targets.names"),          # the ARKit and viseme names
+        ("moue.kb.check.top", "moue.lips.registry"),              # the pass names a pipeline may list
+        ("moue.io.atomic", "moue.kb.load.workspace"),             # never write inside the installed KB
+    }, up
