@@ -104,11 +104,13 @@ class CompiledLanguage:
             return ""
         import hashlib
         from pathlib import Path
+        from moue import __version__
         from moue.cachedir import code_digest
         here = Path(__file__).resolve().parents[1]
         code = code_digest([here / "lips" / "compiled.py", here / "kb" / "check" / "lang.py",
-                            here / "kb" / "model" / "symbols.py"])
-        return hashlib.sha256(f"{_TABLE_FORMAT}\0{fp}\0{self.id}\0{emotion}\0{code}".encode()).hexdigest()
+                            here / "kb" / "model" / "symbols.py"])         # _compile, resolve, fallbacks_of
+        key = f"{_TABLE_FORMAT}\0{__version__}\0{fp}\0{self.id}\0{emotion}\0{code}"
+        return hashlib.sha256(key.encode()).hexdigest()
 
     def _compile(self, emotion, vt) -> Table:
         nb = len(self.bases)
