@@ -517,8 +517,8 @@ def test_head_rotations_are_checked_in_angle_units(tmp_path):
 
 def test_render_keeps_a_track_to_its_own_frames():
     """An hour's gaze shifts each have values of their own (one group each): a track over the whole
-    timeline for each (0.6 GB for an hour, found by bench/pipeline.py) must not come back. 400 short
-    instances of distinct values on 20,000 frames: whole-timeline tracks would need 64 MB."""
+    timeline for each (527 groups, 386 MB for an hour, found by bench/pipeline.py) must not come back.
+    400 short instances of distinct values on 20,000 frames: whole-timeline tracks would need 64 MB."""
     import tracemalloc
 
     from moue.face.expressions import Instance, render

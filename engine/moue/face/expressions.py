@@ -279,7 +279,7 @@ def _combine(cur: np.ndarray, e: np.ndarray, policy: str, rest) -> None:
 
 def _spans(live: list[Instance], which: np.ndarray, n_groups: int, n_frames: int) -> tuple[np.ndarray, np.ndarray]:
     """(first frame, end frame) of each group's envelopes: a group's track covers only its own frames.
-    (A track of every group over the whole timeline cost an hour's render 0.6 GB: each gaze shift of
+    (A track of every group over the whole timeline cost an hour's render 386 MB: each gaze shift of
     its own amount is a group of its own.)"""
     start = np.array([i.start for i in live])
     end = np.minimum(np.array([i.start + len_envelope(i) for i in live]), n_frames)
