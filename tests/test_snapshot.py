@@ -277,3 +277,28 @@ def test_computed_tables_are_built_as_their_validation_would_give_them(kb):
         model, errs = validate_doc(kb.docs[rel], VisemeTable)
         assert errs == [] and kb.models[rel] == snapshot.runtime_model(model), rel
         same(model, kb.models[rel], rel)
+
+
+def test_the_collector_is_paused_during_a_load_and_back_after_it_even_when_it_fails(kb_copy, cache, monkeypatch):
+    """moue.gcpause: no automatic collection while a KB is built, and the collector is on again after
+    the load, whether it succeeded or raised its problems."""
+    import gc
+
+    from moue.kb.load import full
+    from moue.errors import MoueError
+    seen = []
+    real = full._stage_parse
+
+    def watched(*a, **k):
+        seen.append(gc.isenabled())
+        return real(*a, **k)
+    monkeypatch.setattr(full, "_stage_parse", watched)
+    assert gc.isenabled()
+    load_kb(kb_copy, only="it")
+    assert seen == [False] and gc.isenabled()
+    qual = kb_copy / "rules/qualifiers.yaml"
+    qual.write_text(qual.read_text(encoding="utf-8").replace("default_tension:", "default_tensio:", 1),
+                    encoding="utf-8")
+    with pytest.raises(MoueError):
+        load_kb(kb_copy, only="it")
+    assert seen == [False, False] and gc.isenabled()
