@@ -7,7 +7,8 @@ shim in front of it), the median of --runs runs, with its peak memory (max RSS):
 - first run: an empty cache folder every run (MOUE_CACHE_DIR), so the KB is parsed, validated and its
   viseme tables computed: `moue validate`, `moue animate --text ciao`, `moue convert x.fap --format livelink`;
 - warm: the cache filled by the run before: `moue --help`, `moue animate --text ciao`, `moue validate`.
-Also the floor under all of them: the interpreter alone and `import numpy`.
+Also the floor under all of them: the interpreter alone and `import numpy`; and the same without
+`site` (python -S): no .pth file runs at start, as on a machine without this sandbox's hooks.
 """
 
 from __future__ import annotations
@@ -37,9 +38,19 @@ def run(args: list[str], env: dict, cwd: str) -> tuple[float, float]:
     return seconds, usage.ru_maxrss / 1024
 
 
+def _no_site_path() -> str:
+    """PYTHONPATH for `python -S`: this interpreter's site-packages and the folder moue is imported from."""
+    import sysconfig
+    import moue
+    return os.pathsep.join([str(Path(moue.__file__).resolve().parents[1]), sysconfig.get_paths()["purelib"],
+                            sysconfig.get_paths()["platlib"]])
+
+
 def median(args: list[str], runs: int, cache: Path, fresh: bool, cwd: str) -> tuple[float, float]:
     times, mems = [], []
     env = {**os.environ, "MOUE_CACHE_DIR": str(cache)}
+    if args[0] == "-S":
+        env["PYTHONPATH"] = _no_site_path()
     for _ in range(runs):
         if fresh:
             shutil.rmtree(cache, ignore_errors=True)
@@ -76,12 +87,21 @@ def main() -> None:
             ("warm moue animate --text ciao", ["-m", "moue", "animate", "--text", "ciao", "-o", out + ".fap"], False,
              (0.25, None)),
             ("warm moue validate", ["-m", "moue", "validate"], False, (1.0, None)),
+            # without `site` (python -S, the packages on PYTHONPATH): no .pth file runs, as on a machine
+            # whose site-packages has none of this sandbox's (its certifi hook costs every start 50 ms)
+            ("no site: interpreter alone", ["-S", "-c", "pass"], False, None),
+            ("no site: import numpy", ["-S", "-c", "import numpy"], False, None),
+            ("no site: warm moue animate --text ciao", ["-S", "-m", "moue", "animate", "--text", "ciao", "-o",
+                                                        out + ".fap"], False, (0.25, None)),
         ]
         print(f"| command (median of {runs}, this interpreter) | seconds | peak MB | target |")
         print("|---|---|---|---|")
         for name, args, fresh, target in rows:
             if not fresh:
-                run(args, {**os.environ, "MOUE_CACHE_DIR": str(cache)}, tmp)      # fill the cache first
+                env = {**os.environ, "MOUE_CACHE_DIR": str(cache)}
+                if args[0] == "-S":
+                    env["PYTHONPATH"] = _no_site_path()
+                run(args, env, tmp)      # fill the cache first
             s, m = median(args, runs, cache, fresh, tmp)
             want = "" if target is None else f"<= {target[0]:g} s" + (f", <= {target[1]} MB" if target[1] else "")
             print(f"| {name} | {s:.2f} | {m:.0f} | {want} |")
