@@ -237,6 +237,7 @@ def test_the_cache_is_bounded_and_can_be_cleared(tmp_path, monkeypatch):
     p = subprocess.run([sys.executable, "-m", "moue", "cache"], env=env, capture_output=True, text=True, timeout=60)
     assert p.returncode == 0 and p.stdout.startswith(f"{root}\n  {len(found) - 1} entries, ")
     assert "of at most 1000 MB (MOUE_CACHE_MB" in p.stdout
+    assert "; lips/: compiled viseme tables, " in p.stdout and p.stdout.rstrip().endswith(" MB")
     p = subprocess.run([sys.executable, "-m", "moue", "cache", "clear"], env=env, capture_output=True, text=True,
                        timeout=60)
     assert p.returncode == 0 and p.stderr.startswith(f"moue cache: {root}: removed {len(found) - 1} entries (")

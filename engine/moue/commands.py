@@ -104,7 +104,8 @@ def cmd_cache(args) -> int:
     per = {sub: sum(e[1] for e in found if e[2].parent.name == sub) for sub in cachedir.FOLDERS}
     print(f"{root}\n  {len(found)} entries, {size / 1e6:.1f} MB of at most {cachedir.budget() / 1e6:g} MB "
           f"(MOUE_CACHE_MB; the least recently used go first)\n"
-          f"  yaml/: parsed KB files, {per['yaml'] / 1e6:.1f} MB; kb/: validated KB snapshots and validate verdicts, {per['kb'] / 1e6:.1f} MB")
+          f"  yaml/: parsed KB files, {per['yaml'] / 1e6:.1f} MB; kb/: validated KB snapshots and validate verdicts, "
+          f"{per['kb'] / 1e6:.1f} MB; lips/: compiled viseme tables, {per['lips'] / 1e6:.1f} MB")
     return 0
 
 

@@ -160,30 +160,33 @@ class CompiledLanguage:
         return table[base_idx, stressed if stressed.dtype == np.intp else stressed.astype(np.intp)]
 
 
-_TABLE_FORMAT = "moue-lips-1"      # bump when Table's fields change
+_TABLE_FORMAT = "moue-lips-2"      # bump when Table's fields or their encoding change
 
 
 def _read_table(key: str):
     """A compiled Table from the cache folder (sealed: a damaged entry is compiled again), or None."""
     import marshal
+    import zlib
     from moue.cachedir import read_entry
     blob = read_entry("lips", key)
     try:
-        got = marshal.loads(blob) if blob is not None else None
+        got = marshal.loads(zlib.decompress(blob)) if blob is not None else None
         emotion, path, vshape, vbytes, cshape, cbytes, vkeys, ckeys = got
         vowel = np.frombuffer(vbytes, dtype=np.float64).reshape(vshape).copy()
         cons = np.frombuffer(cbytes, dtype=np.float64).reshape(cshape).copy()
         return Table(emotion, path, vowel, cons, dict(vkeys), dict(ckeys))
-    except (ValueError, EOFError, TypeError):
+    except (ValueError, EOFError, TypeError, zlib.error):
         return None
 
 
 def _write_table(key: str, t: Table) -> None:
+    """Compressed: the arrays are mostly NaN (a vowel's entries in vowel contexts), 0.66 MB -> 22 KB."""
     import marshal
+    import zlib
     from moue.cachedir import write_entry
-    write_entry("lips", key, marshal.dumps((t.emotion, t.path, t.vowel.shape, t.vowel.tobytes(), t.consonant.shape,
-                                            t.consonant.tobytes(), list(t.vowel_keys.items()),
-                                            list(t.consonant_keys.items()))))
+    data = marshal.dumps((t.emotion, t.path, t.vowel.shape, t.vowel.tobytes(), t.consonant.shape, t.consonant.tobytes(),
+                          list(t.vowel_keys.items()), list(t.consonant_keys.items())))
+    write_entry("lips", key, zlib.compress(data, 1))
 
 
 _CACHE: dict = {}
