@@ -98,7 +98,7 @@ def stages(kb, path: Path) -> None:
         n = len(st.frames)
         acts = timed("blinks, gaze, head", behave, kb, None, 0, utt, [], [], 25.0, n)
         expr = timed("render expressions", render, acts.instances, n, kb.face.overlap)
-        table = timed("compose", compose, kb, st, expr, extra=acts.added())
+        table = timed("compose", compose, kb, st, expr, extras=acts.extras())
         timed("range check", check_range, table, 25.0, "")
         timed(".fap text", lambda: sum(len(b) for b in fap_blocks(table, 25.0, "long")))
     for name, t in best.items():

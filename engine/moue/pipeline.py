@@ -122,7 +122,7 @@ def animate(kb, utt: Utterance, doc=None, *, fps: float = 25.0, emotion: Optiona
         st.gains = None
         if not keep_lips:               # the lip FAPs go once placed in the composed table
             lips, st.fap_table = [st.fap_table], None
-    table = compose(kb, st, expr, extra=acts.extras() if acts is not None else None, lips=lips)
+    table = compose(kb, st, expr, extras=acts.extras() if acts is not None else None, lips=lips)
     del expr
     check_range(table, fps, source)
     return Result(utt, fps, table, instances, source, st, behaviour=acts)

@@ -79,13 +79,13 @@ def speaking_curve(st, face) -> np.ndarray:
     return np.clip(1.0 - dist / fade, 0.0, 1.0)
 
 
-def compose(kb, st, expr: FapTable, extra=None, lips: list | None = None) -> FapTable:
-    """The FAP timeline: lips and expressions by the declared policies, then `extra` (the idle head
-    motion of the agent style and the gaze's head part: a FapTable, or a list of them, summed FAP by
-    FAP as moue.face.behaviour.added sums two) added. ``lips``: [the lip FAP table] when the caller
-    hands it over instead of st.fap_table: it is let go as soon as it is placed (an hour's is 8 MB)."""
+def compose(kb, st, expr: FapTable, extras: list | None = None, lips: list | None = None) -> FapTable:
+    """The FAP timeline: lips and expressions by the declared policies, then ``extras`` (the agent
+    style's tables, Behaviour.extras: the idle head motion and the gaze's head part, summed FAP by FAP
+    as Behaviour.added sums them) added. ``lips``: [the lip FAP table] when the caller hands it over
+    instead of st.fap_table: it is let go as soon as it is placed (an hour's is 8 MB)."""
     face = kb.face
-    extras = [t for t in (extra if isinstance(extra, (list, tuple)) else [extra]) if t is not None]
+    extras = extras or []
     table = lips.pop() if lips else st.fap_table
     lips_used = table.used
     used = sorted(set(lips_used) | set(expr.used) | {n for t in extras for n in t.used})

@@ -54,11 +54,16 @@ class Instance:
     def end(self) -> int:
         return self.start + self.onset + self.apex + self.offset
 
+    @property
+    def n_envelope(self) -> int:
+        """The number of frames of `envelope`: the rise's onset + 1 (0, 1/on, ..., 1), the apex, the fall."""
+        return (self.onset + 1 if self.onset else 0) + self.apex + self.offset
+
     def envelope(self) -> np.ndarray:
         """Weights of the frames start .. end (inclusive of the last offset frame, which is 0)."""
         on, apex, off = self.onset, self.apex, self.offset
         k = on + 1 if on else 0
-        env = np.empty(k + apex + off)
+        env = np.empty(self.n_envelope)
         if on:
             env[:k] = _ramp(on)
         env[k:k + apex] = 1.0
@@ -282,17 +287,12 @@ def _spans(live: list[Instance], which: np.ndarray, n_groups: int, n_frames: int
     (A track of every group over the whole timeline cost an hour's render 386 MB: each gaze shift of
     its own amount is a group of its own.)"""
     start = np.array([i.start for i in live])
-    end = np.minimum(np.array([i.start + len_envelope(i) for i in live]), n_frames)
+    end = np.minimum(np.array([i.start + i.n_envelope for i in live]), n_frames)
     lo = np.full(n_groups, n_frames)
     hi = np.zeros(n_groups, dtype=lo.dtype)
     np.minimum.at(lo, which, start)
     np.maximum.at(hi, which, end)
     return lo, hi
-
-
-def len_envelope(inst: Instance) -> int:
-    """The number of frames of Instance.envelope."""
-    return (inst.onset + 1 if inst.onset else 0) + inst.apex + inst.offset
 
 
 def _tracks(live: list[Instance], which: np.ndarray, lo: np.ndarray, hi: np.ndarray, add: bool) -> list[np.ndarray]:

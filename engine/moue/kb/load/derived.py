@@ -128,8 +128,7 @@ def derived_document(root: Path, lang: str, emotion: str):
     else:
         from moue.kb.tools.derive import derived_sections
         _, prov, sections, fallbacks = derived_sections(root, lang, [emotion], rounded=True)[emotion]
-        data = {"provenance": dict(prov), "language": lang, "emotion": emotion,       # table_data's form
-                **({"fallbacks": dict(fallbacks)} if fallbacks else {}), **sections}
+        data = table_data(prov, lang, emotion, sections, fallbacks, rounded=True)
         said = f"derived by rules/derive-emotions.yaml from {table_rel(root, lang, 'neutral')}"
     doc = Document(rel, data, Positions(rel), "", digest=dig, derived=said)
     _DONE[key] = doc

@@ -43,13 +43,18 @@ def _quoted(x: str) -> str:
     return x if x.startswith('"') else '"' + x + '"'
 
 
-def table_data(provenance: dict, language: str, emotion: str, sections: dict, fallbacks: dict | None = None) -> dict:
+def table_data(provenance: dict, language: str, emotion: str, sections: dict, fallbacks: dict | None = None,
+               rounded: bool = False) -> dict:
     """The plain data a parse of ``render_table``'s text gives (numbers rounded as it writes them), without
-    writing or parsing any YAML: a table derived when the KB loads (moue.kb.load.derived)."""
+    writing or parsing any YAML: a table derived when the KB loads (moue.kb.load.derived). ``rounded``:
+    the sections are in that form already, sorted and rounded (moue.kb.tools.derive, in bulk)."""
     out: dict = {"provenance": dict(provenance), "language": language, "emotion": emotion}
     if fallbacks:
         out["fallbacks"] = dict(fallbacks)
     for section in ("vowels", "consonants"):
+        if rounded:
+            out[section] = sections[section]
+            continue
         out[section] = {s: {ctx: {p: {k: (float(f"{x:.6g}") if not isinstance(x, str) else x.strip('"'))
                                       for k, x in sections[section][s][ctx][p].items()} for p in ORDER}
                             for ctx in sorted(sections[section][s])} for s in sorted(sections[section])}
