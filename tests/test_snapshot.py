@@ -155,6 +155,10 @@ def test_a_compiled_table_is_read_back_and_follows_every_edit(kb_copy, cache):
     assert np.array_equal(read.consonant, fresh.consonant, equal_nan=True)
     assert read.vowel_keys == fresh.vowel_keys and read.consonant_keys == fresh.consonant_keys
     assert read.vowel.flags.writeable and read.path == fresh.path == "visemes/it/neutral.yaml"
+    (entry,) = list((cache / "lips").iterdir())
+    entry.write_bytes(entry.read_bytes()[:-9] + b"damaged!!")          # a damaged entry: compiled again
+    again = C.CompiledLanguage(kb2, "it").table("neutral")
+    assert np.array_equal(again.vowel, fresh.vowel, equal_nan=True) and again.vowel_keys == fresh.vowel_keys
     table = kb_copy / "visemes/it/neutral.yaml"
     text = table.read_text(encoding="utf-8")
     assert text.count("ULH: {apex: ") > 10

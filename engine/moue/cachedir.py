@@ -108,6 +108,29 @@ def write_entry(folder: str, name: str, blob: bytes) -> None:
         pass
 
 
+def read_value(folder: str, name: str, compressed: bool = False):
+    """The plain value (marshal: never code) kept as entry ``folder/name``, or None: no cache, no entry,
+    or one that does not decode (the caller computes it again). ``compressed``: stored by write_value
+    with compression."""
+    import marshal
+    import zlib
+    blob = read_entry(folder, name)
+    if blob is None:
+        return None
+    try:
+        return marshal.loads(zlib.decompress(blob) if compressed else blob)
+    except (ValueError, EOFError, TypeError, zlib.error):
+        return None
+
+
+def write_value(folder: str, name: str, value, compressed: bool = False) -> None:
+    """Keep a plain value (marshal) as entry ``folder/name`` (write_entry); ``compressed``: zlib, level 1."""
+    import marshal
+    import zlib
+    blob = marshal.dumps(value)
+    write_entry(folder, name, zlib.compress(blob, 1) if compressed else blob)
+
+
 def touch(path: Path) -> None:
     """Mark an entry as used now (least-recently-used eviction reads the modification time)."""
     try:

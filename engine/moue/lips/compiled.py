@@ -164,29 +164,23 @@ _TABLE_FORMAT = "moue-lips-2"      # bump when Table's fields or their encoding 
 
 
 def _read_table(key: str):
-    """A compiled Table from the cache folder (sealed: a damaged entry is compiled again), or None."""
-    import marshal
-    import zlib
-    from moue.cachedir import read_entry
-    blob = read_entry("lips", key)
+    """A compiled Table from the cache folder (a damaged entry is compiled again), or None."""
+    from moue.cachedir import read_value
     try:
-        got = marshal.loads(zlib.decompress(blob)) if blob is not None else None
-        emotion, path, vshape, vbytes, cshape, cbytes, vkeys, ckeys = got
+        emotion, path, vshape, vbytes, cshape, cbytes, vkeys, ckeys = read_value("lips", key, compressed=True)
         vowel = np.frombuffer(vbytes, dtype=np.float64).reshape(vshape).copy()
         cons = np.frombuffer(cbytes, dtype=np.float64).reshape(cshape).copy()
         return Table(emotion, path, vowel, cons, dict(vkeys), dict(ckeys))
-    except (ValueError, EOFError, TypeError, zlib.error):
+    except (ValueError, TypeError):                  # none (None does not unpack), or not a Table's shape
         return None
 
 
 def _write_table(key: str, t: Table) -> None:
     """Compressed: the arrays are mostly NaN (a vowel's entries in vowel contexts), 0.66 MB -> 22 KB."""
-    import marshal
-    import zlib
-    from moue.cachedir import write_entry
-    data = marshal.dumps((t.emotion, t.path, t.vowel.shape, t.vowel.tobytes(), t.consonant.shape, t.consonant.tobytes(),
-                          list(t.vowel_keys.items()), list(t.consonant_keys.items())))
-    write_entry("lips", key, zlib.compress(data, 1))
+    from moue.cachedir import write_value
+    write_value("lips", key, (t.emotion, t.path, t.vowel.shape, t.vowel.tobytes(), t.consonant.shape,
+                              t.consonant.tobytes(), list(t.vowel_keys.items()), list(t.consonant_keys.items())),
+                compressed=True)
 
 
 _CACHE: dict = {}

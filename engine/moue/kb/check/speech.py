@@ -172,9 +172,8 @@ def _checked(lk, sym: LangSymbols, alphabet: frozenset) -> list:
     against the same phone set and alphabet by the same code (27,000 Italian entries: 0.5 s of every
     validate after a KB edit that leaves them alone)."""
     import hashlib
-    import marshal
 
-    from moue.cachedir import code_digest, read_entry, write_entry
+    from moue.cachedir import code_digest, read_value, write_value
     from moue.errors import Problem
     from moue.speech.lexicon import Lexicon
     here = Path(__file__).resolve()
@@ -183,14 +182,14 @@ def _checked(lk, sym: LangSymbols, alphabet: frozenset) -> list:
     h.update(repr((lk.lexicon_path, lk.manifest.phone_set, lk.manifest.phonemes, sorted(alphabet))).encode())
     h.update(lk.lexicon_file.read_bytes())
     name = f"lexcheck-{h.hexdigest()}"
-    blob = read_entry("yaml", name)
-    if blob is not None:
+    got = read_value("yaml", name)
+    if got is not None:
         try:
-            return [Problem(*p) for p in marshal.loads(blob)]
-        except (ValueError, EOFError, TypeError):
+            return [Problem(*p) for p in got]
+        except TypeError:
             pass                                   # a damaged entry: check again
     problems = Lexicon(lk.lexicon_path, lk.lexicon_file).check(sym, alphabet)
-    write_entry("yaml", name, marshal.dumps([(p.path, p.line, p.col, p.code, p.message) for p in problems]))
+    write_value("yaml", name, [(p.path, p.line, p.col, p.code, p.message) for p in problems])
     return problems
 
 

@@ -139,20 +139,14 @@ def derived_document(root: Path, lang: str, emotion: str):
 def _disk_get(dig: str):
     """(data, how) of a computed table from the cache folder (MOUE_CACHE_DIR/yaml, keyed by the digest of
     its sources and code; sealed: a damaged entry is computed again), or None."""
-    import marshal
-    from moue.cachedir import read_entry
-    blob = read_entry("yaml", f"derived-{dig}")
-    try:
-        got = marshal.loads(blob) if blob is not None else None
-    except (ValueError, EOFError, TypeError):
-        return None
+    from moue.cachedir import read_value
+    got = read_value("yaml", f"derived-{dig}")
     return got if isinstance(got, tuple) and len(got) == 2 and isinstance(got[0], dict) else None
 
 
 def _disk_put(dig: str, data: dict, said: str) -> None:
-    import marshal
-    from moue.cachedir import write_entry
-    write_entry("yaml", f"derived-{dig}", marshal.dumps((data, said)))
+    from moue.cachedir import write_value
+    write_value("yaml", f"derived-{dig}", (data, said))
 
 
 def table_data_of(root: Path, lang: str, emotion: str) -> dict:

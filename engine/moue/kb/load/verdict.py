@@ -14,14 +14,13 @@ regular file is never remembered (the validation has things to say about those).
 from __future__ import annotations
 
 import hashlib
-import marshal
 import os
 import stat
 from pathlib import Path
 from typing import Optional
 
 from moue import __version__
-from moue.cachedir import code_digest, read_entry, write_entry
+from moue.cachedir import code_digest, read_value, write_value
 from moue.errors import Problem
 
 VERSION = "moue-verdict-1"
@@ -72,14 +71,12 @@ def remembered(root: Path) -> Optional[tuple[list[Problem], str]]:
         name = _name(root)
     except OSError:
         return None
-    blob = read_entry("kb", name) if name is not None else None
-    if blob is None:
-        return None
+    got = read_value("kb", name) if name is not None else None
     try:
-        problems, tables = marshal.loads(blob)
+        problems, tables = got
         return [Problem(*p) for p in problems], tables
-    except (ValueError, EOFError, TypeError):
-        return None                                 # a damaged entry: validate again
+    except (ValueError, TypeError):
+        return None                                 # none, or a damaged entry: validate again
 
 
 def remember(root: Path, problems: list[Problem], tables: str) -> None:
@@ -91,5 +88,4 @@ def remember(root: Path, problems: list[Problem], tables: str) -> None:
     except OSError:
         return
     if name is not None:
-        blob = marshal.dumps(([(p.path, p.line, p.col, p.code, p.message) for p in problems], tables))
-        write_entry("kb", name, blob)
+        write_value("kb", name, ([(p.path, p.line, p.col, p.code, p.message) for p in problems], tables))

@@ -350,20 +350,17 @@ def load_text(text: str, path: str, collect: list | None = None) -> Document:
 # Parse cache: a file's plain data and positions depend only on its bytes, so they are cached by content
 # hash (marshal: plain data only, nothing executable), in memory and in MOUE_CACHE_DIR (default
 # ~/.cache/moue; set it to "" to disable). Validation always runs on the cached data.
-from moue.cachedir import CACHE_VERSION, digest, read_entry, write_entry  # noqa: E402,F401
+from moue.cachedir import CACHE_VERSION, digest, read_value, write_value  # noqa: E402,F401
 _MEMORY: dict[str, tuple[bytes, bytes]] = {}
 
 
 def _cached(key: str):
     if key in _MEMORY:
         return _MEMORY[key]
-    blob = read_entry("yaml", key)
-    if blob is None:
-        return None                        # none, or a damaged entry: parsed again and stored anew
     try:
-        data_blob, pos_blob = marshal.loads(blob)
-    except (ValueError, EOFError, TypeError):
-        return None
+        data_blob, pos_blob = read_value("yaml", key)
+    except (ValueError, TypeError):
+        return None                        # none, or a damaged entry: parsed again and stored anew
     _MEMORY[key] = (data_blob, pos_blob)
     return data_blob, pos_blob
 
@@ -371,7 +368,7 @@ def _cached(key: str):
 def _store(key: str, doc: Document) -> None:
     entry = (marshal.dumps(doc.data), marshal.dumps((doc.pos.values, doc.pos.keys)))
     _MEMORY[key] = entry
-    write_entry("yaml", key, marshal.dumps(entry))
+    write_value("yaml", key, entry)
 
 
 def load_file(path: Path, display: str | None = None, collect: list | None = None) -> Document:
