@@ -307,6 +307,60 @@ def test_hermite_channels_sharing_knot_times_equal_channel_by_channel(seed):
             assert np.array_equal(rows[r], hermite(x, y, tf, kind))
 
 
+def test_interpolation_long_path_one_curve_at_a_time_is_hermite_of_each_curve(kb, monkeypatch):
+    """An hour's curves are interpolated one curve's knots at a time (past moue.lips.interpolation
+    SHORT): each parameter's curve is bit for bit `hermite` of its key points with the rest points,
+    and each gain curve `hermite` of its gains on the ULH times (closures left out: they move frames)."""
+    from moue.lips import interpolation
+    from moue.lips.interpolation import frame_times, hermite
+    from moue.lips.registry import plan
+    from moue.lips.run import build_state
+    spec = [("#", 0.2), ("p", 0.06), ("a1", 0.12), ("m", 0.07), ("u", 0.1), ("b", 0.05), ("i", 0.09),
+            ("l", 0.06), ("o1", 0.15), ("f", 0.08), ("E", 0.1), ("#", 0.3), ("m", 0.05), ("a", 0.2)]
+    monkeypatch.setattr(interpolation, "SHORT", 0)
+    st = build_state(kb, utt_of(kb, spec))
+    for m, params in plan(kb.pipeline):
+        if m.run is interpolation.hermite_v1:
+            break
+        st = m.run(st, params)
+    ok = st.kp_ok.ravel()
+    kp_t, kp_v, g = st.kp_t.reshape(-1, 7)[ok], st.kp_v.reshape(-1, 7)[ok], st.kp_g.reshape(-1, st.kp_g.shape[2])[ok]
+    st = interpolation.hermite_v1(st, {**params, "closures": []})
+    tf = frame_times(st.duration, st.fps)
+    assert np.array_equal(st.frames, tf) and st.gains.shape[1] > 0
+    rest = lambda v, end: np.concatenate([[0.0], v, [end]])
+    for p in range(7):
+        ref = hermite(rest(kp_t[:, p], st.duration), rest(kp_v[:, p], 0.0), tf, params["tangents"])
+        assert np.array_equal(st.curves[:, p], ref), p
+    for c in range(g.shape[1]):
+        ref = hermite(rest(kp_t[:, P["ULH"]], st.duration), rest(g[:, c] - 1.0, 0.0), tf, params["tangents"])
+        assert np.array_equal(st.gains[:, c], 1.0 + ref), c
+
+
+def test_table_rows_read_as_the_gathered_targets_and_cannot_be_written():
+    """TableRows (the targets while they are a table's rows) reads as rows[keys] in every index form
+    the passes use, and refuses a write (a pass that changes targets takes writable_targets)."""
+    from types import SimpleNamespace
+
+    from moue.lips.state import TableRows, writable_targets
+    rng = np.random.default_rng(7)
+    rows = rng.normal(size=(30, 7, 4))
+    keys = rng.integers(0, 30, size=(50, 2))
+    t, full = TableRows(rows, keys), rows[keys]
+    segs = np.array([3, 0, 49, 3])
+    for index in [(slice(None), 0, slice(None), 2), (segs, slice(None), slice(None), 0), (segs,), 5,
+                  (5, 1, 3, 0), (slice(10, 20),), (segs, 1), (slice(None), slice(None), 2, 3)]:
+        assert np.array_equal(t[index], full[index]), index
+    assert t.shape == full.shape and len(t) == 50 and np.array_equal(np.asarray(t), full)
+    with pytest.raises(TypeError):
+        t[0, 0, 0, 0] = 1.0
+    st = SimpleNamespace(targets=t)
+    out = writable_targets(st)
+    assert isinstance(out, np.ndarray) and out is st.targets and np.array_equal(out, full)
+    out[0] = 0.0
+    assert np.array_equal(rows[keys[0]], full[0])            # the table's rows are not written
+
+
 @given(hs.lists(hs.sampled_from(SYMBOLS), min_size=1, max_size=25),
        hs.sampled_from(["neutral", "joy", "anger", "sadness", "surprise", "fear", "disgust"]))
 def test_targets_rows_equal_the_tables_read_segment_by_segment(kb, symbols, emotion):

@@ -45,7 +45,7 @@ def matrix_v1(st: LipState, params: dict) -> LipState:
                  else _blend(st.tables, {e: w[0] for e, w in weights.items()}))
         st.targets = st.lookup(table)
     else:
-        out = np.empty_like(st.targets)
+        out = np.empty(st.targets.shape)
         # outside the emotion changes a segment has its named emotion's weights: one lookup in that
         # emotion's blended table; in the ramps every recorded table that weighs in is looked up and
         # mixed. Requests for the same table are served by one lookup.

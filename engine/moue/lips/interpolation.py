@@ -21,6 +21,7 @@ from moue.kb.model.names import PARAMS
 from moue.lips.state import APEX, LipState
 
 ULH, LLH = PARAMS.index("ULH"), PARAMS.index("LLH")
+SHORT = 200_000         # curves x frames up to this: every curve in one pass (_end_to_end)
 
 
 def frame_times(duration: float, fps: float) -> np.ndarray:
@@ -135,14 +136,15 @@ def interval_of(x: np.ndarray, tf: np.ndarray, fps: float | None = None) -> np.n
     return i
 
 
-def hermite_channels(channels: list[tuple[np.ndarray, np.ndarray]], tf: np.ndarray, kind: str,
-                     fps: float | None = None, shares: list | None = None) -> np.ndarray:
+def hermite_channels(channels, tf: np.ndarray, kind: str, fps: float | None = None,
+                     shares: list | None = None, count: int | None = None) -> np.ndarray:
     """(channels, frames): each channel's (times, values) interpolated at tf, channel by channel
     (contiguous rows). ``shares[c]``: an earlier channel on the same knot times, whose knot work is
     reused (the interval of each frame, the widths and their weights, the frame's offset into its
     interval): the arithmetic of `hermite`, bit for bit (tested), with what depends on the times alone
-    done once per set of times. Short utterances with equal-length channels use `_end_to_end` instead."""
-    out = np.empty((len(channels), len(tf)))
+    done once per set of times. Short utterances with equal-length channels use `_end_to_end` instead.
+    ``channels``: a list, or an iterable of ``count`` channels (made one at a time by the caller)."""
+    out = np.empty((len(channels) if count is None else count, len(tf)))
     found: dict[int, _Knots] = {}
     shared = set(shares or ()) - {None}          # the channels whose knot work a later one reuses: kept
     for c, (x, y) in enumerate(channels):
@@ -208,6 +210,29 @@ def _end_to_end(x: np.ndarray, y: np.ndarray, tf: np.ndarray, kind: str) -> np.n
     return out
 
 
+def _knots_of(st: LipState, ok: np.ndarray, c: int, firsts: list[int]) -> tuple[np.ndarray, np.ndarray]:
+    """The key points of curve c (a parameter, or after them the gain channel firsts[c - NP], minus 1,
+    on the ULH times), as (times, values) of the used slots."""
+    p = c if c < len(PARAMS) else ULH
+    t = st.kp_t.reshape(-1, len(PARAMS))[ok, p]
+    if c < len(PARAMS):
+        return t, st.kp_v.reshape(-1, len(PARAMS))[ok, c]
+    g = st.gains_at([firsts[c - len(PARAMS)]])[ok, 0]
+    g -= 1.0
+    return t, g
+
+
+def _channels(st: LipState, ok: np.ndarray, firsts: list[int]):
+    """Each curve's knots with the rest points (_points), one curve at a time."""
+    for c in range(len(PARAMS) + len(firsts)):
+        t, v = _knots_of(st, ok, c, firsts)
+        x = np.empty(len(t) + 2)
+        y = np.empty(len(t) + 2)
+        x[1:-1], y[1:-1] = t, v
+        points = _with_rest(x[None], y[None], st.duration)
+        yield (points[0][0], points[1][0]) if isinstance(points, tuple) else points[0]
+
+
 def hermite_v1(st: LipState, params: dict) -> LipState:
     kind = params.get("tangents", "monotone")
     tf = frame_times(st.duration, st.fps)
@@ -225,25 +250,22 @@ def hermite_v1(st: LipState, params: dict) -> LipState:
                 same = len(firsts)
                 firsts.append(g)
             column_of.append(len(PARAMS) + same)
-    # the knots of every curve, rest points included, written once into (curves, knots + 2) arrays:
-    # one row per parameter, then the gain curves, which run through the ULH key point times
-    K = int(ok.sum())
-    x = np.empty((len(PARAMS) + len(firsts), K + 2))
-    y = np.empty(x.shape)
-    x[:len(PARAMS), 1:-1] = st.kp_t.reshape(-1, len(PARAMS))[ok].T
-    y[:len(PARAMS), 1:-1] = st.kp_v.reshape(-1, len(PARAMS))[ok].T
-    if firsts:
-        x[len(PARAMS):, 1:-1] = x[ULH, 1:-1]
-        gains = y[len(PARAMS):, 1:-1]
-        gains[...] = st.gains_at(firsts)[ok].T
-        gains -= 1.0
-    points = _with_rest(x, y, st.duration)
-    if isinstance(points, tuple) and points[0].shape[0] * len(tf) <= 200_000:
-        rows = _end_to_end(points[0], points[1], tf, kind)     # short: all rows in one pass
+    shares = [None] * len(PARAMS) + [ULH] * len(firsts)        # gain curves search like ULH's
+    if (len(PARAMS) + len(firsts)) * len(tf) <= SHORT:
+        # short: the knots of every curve written once into (curves, knots + 2) arrays (one row per
+        # parameter, then the gain curves, which run through the ULH key point times), one pass for all
+        x, y = np.empty((2, len(PARAMS) + len(firsts), int(ok.sum()) + 2))
+        for c in range(len(x)):
+            x[c, 1:-1], y[c, 1:-1] = _knots_of(st, ok, c, firsts)
+        points = _with_rest(x, y, st.duration)
+        if isinstance(points, tuple):
+            rows = _end_to_end(points[0], points[1], tf, kind)
+        else:
+            rows = hermite_channels(points, tf, kind, st.fps, shares)
     else:
-        channels = list(zip(*points)) if isinstance(points, tuple) else points
-        shares = [None] * len(PARAMS) + [ULH] * len(firsts)    # gain curves search like ULH's
-        rows = hermite_channels(channels, tf, kind, st.fps, shares)    # (channels, frames)
+        # long: one curve's knots at a time (an hour's knots of every curve are 15 MB); the same
+        # arithmetic (tested bit for bit)
+        rows = hermite_channels(_channels(st, ok, firsts), tf, kind, st.fps, shares, len(shares))
     st.frames = tf
     st.curves = rows[:len(PARAMS)].T                            # (frames, NP) view of contiguous rows
     st.gains = (1.0 + rows[column_of]).T if G else np.ones((len(tf), 0))

@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from moue.kb.model.names import PARAMS
-from moue.lips.state import LipState
+from moue.lips.state import LipState, writable_targets
 
 ULH, LLH, LW = PARAMS.index("ULH"), PARAMS.index("LLH"), PARAMS.index("LW")
 NP = len(PARAMS)
@@ -33,9 +33,10 @@ def tension_articulation_v1(st: LipState, params: dict) -> LipState:
     # views with the factors repeated to match make each operation one long loop
     amp_all = None if (amp == 1).all() else np.repeat(amp, 2 * NP)
     comp2, stretch2 = np.repeat(comp, 2), np.repeat(stretch, 2)
+    targets = writable_targets(st)
     for a in range(0, st.n, BLOCK):
         b = min(a + BLOCK, st.n)
-        block = st.targets[a:b]
+        block = targets[a:b]
         flat = block.reshape(-1, 4)                      # columns: apex, middle, time, offset-side value
         sides = block.reshape(-1, NP, 4)
         ca, sa = comp2[2 * a:2 * b], stretch2[2 * a:2 * b]

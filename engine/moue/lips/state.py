@@ -30,6 +30,46 @@ class Trace:
                             "params": params, "detail": detail})
 
 
+class TableRows:
+    """The targets (n, 2 sides, NP, 4) while they are rows of a viseme table, as the table's rows
+    (R, NP, 4) and each segment's two row numbers (n, 2), not gathered (an hour's would be 21.5 MB).
+    Indexed as the gathered array: ``x[segs, side, p, k]`` takes ``rows[:, p, k]`` first, then its rows
+    of ``keys[segs, side]``, so a read makes only what it returns (the same values, bit for bit). It
+    cannot be written: a pass that changes targets takes `array()` (qualifiers, emotion mixes)."""
+
+    def __init__(self, rows: np.ndarray, keys: np.ndarray):
+        self.rows, self.keys = rows, keys
+        self.shape = keys.shape + rows.shape[1:]
+        self.dtype = rows.dtype
+
+    def __len__(self) -> int:
+        return len(self.keys)
+
+    def __getitem__(self, index):
+        index = index if isinstance(index, tuple) else (index,)
+        if any(i is Ellipsis for i in index):
+            raise TypeError("TableRows takes [segments, side, parameter, column], without '...'")
+        table = self.rows[(slice(None),) + index[2:]] if len(index) > 2 else self.rows
+        return table[self.keys[index[:2]]]
+
+    def array(self) -> np.ndarray:
+        """The gathered (n, 2, NP, 4) array (a new one)."""
+        return self.rows[self.keys]
+
+    copy = array
+
+    def __array__(self, dtype=None, copy=None):
+        out = self.array()
+        return out if dtype is None else out.astype(dtype)
+
+
+def writable_targets(st: "LipState") -> np.ndarray:
+    """st.targets as an array a pass may change in place (gathered once if they are TableRows)."""
+    if isinstance(st.targets, TableRows):
+        st.targets = st.targets.array()
+    return st.targets
+
+
 @dataclass
 class LipState:
     lang: CompiledLanguage
@@ -55,7 +95,8 @@ class LipState:
     # produced by passes
     left: Optional[np.ndarray] = None      # (n,) context segment index (-1 none)
     right: Optional[np.ndarray] = None
-    targets: Optional[np.ndarray] = None   # (n, 2 sides, NP, 4: apex, middle, time, offset-side value)
+    targets: Optional[Any] = None          # (n, 2 sides, NP, 4: apex, middle, time, offset-side value):
+                                           # an array, or TableRows while they are a table's rows
     kp_t: Optional[np.ndarray] = None      # (n, 3, NP) key point times
     kp_v: Optional[np.ndarray] = None      # (n, 3, NP) key point values
     kp_ok: Optional[np.ndarray] = None     # (n, 3) slot used

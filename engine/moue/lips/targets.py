@@ -12,7 +12,7 @@ import numpy as np
 
 from moue.errors import NOWHERE, MoueError, Problem
 from moue.lips.compiled import CONSONANT_CODE, NP, PAUSE_CODE, VOWEL_CODE
-from moue.lips.state import LipState, next_index, prev_index
+from moue.lips.state import LipState, TableRows, next_index, prev_index
 
 
 def contexts(st: LipState) -> tuple[np.ndarray, np.ndarray]:
@@ -43,7 +43,7 @@ def lookup_v1(st: LipState, params: dict) -> LipState:
     keys = _keys(st, ctx_l, ctx_r)
 
     def lookup(table, idx=None):
-        """Targets (a new array) from a table, of the segments ``idx`` (default all)."""
+        """Targets from a table: of the segments ``idx``, a new array; of all (default), TableRows."""
         return _targets(st, table, keys, weakest, idx)
 
     st.targets = lookup(st.tables[first])              # without emotion_blend: neutral
@@ -93,10 +93,10 @@ def _keys(st, ctx_l, ctx_r) -> np.ndarray:
     return keys
 
 
-def _targets(st, table, keys, weakest, idx=None) -> np.ndarray:
-    """The rows of the segments (``idx``, default all): vowels in the context of each side;
-    consonants in the flanking vowels' contexts, a missing (pause) context taking the other side's,
-    and both missing the weakest vowel's; pauses the pause row."""
+def _targets(st, table, keys, weakest, idx=None):
+    """The rows of the segments (``idx``: an array of them; default all, as TableRows): vowels in the
+    context of each side; consonants in the flanking vowels' contexts, a missing (pause) context taking
+    the other side's, and both missing the weakest vowel's; pauses the pause row."""
     rows, miss, nv = rows_of(table)
     k = keys if idx is None else keys[idx]
     c = (k[:, 0] >= nv) & (k[:, 0] < len(rows) - 1)
@@ -113,4 +113,4 @@ def _targets(st, table, keys, weakest, idx=None) -> np.ndarray:
                 segs = ci[both] if idx is None else idx[ci[both]]
                 k1[both] = k2[both] = nv + st.base[segs] * len(st.lang.bases) + weakest
             k[ci, 0], k[ci, 1] = k1, k2
-    return rows[k]
+    return TableRows(rows, k) if idx is None else rows[k]
