@@ -70,7 +70,7 @@ def best(kb, path: Path, out: Path) -> float:
 def stages(kb, path: Path) -> None:
     """The stages of `moue animate` on the hour, each timed alone (best of RUNS), as pipeline.animate runs them."""
     from moue.face.behaviour import behave
-    from moue.face.compose import compose
+    from moue.face.compose import compose_written
     from moue.face.expressions import render
     from moue.heap import keep_freed_memory
     from moue.io.fapfile import fap_blocks
@@ -95,11 +95,12 @@ def stages(kb, path: Path) -> None:
             st = timed(f"pass {m.run.__name__}", m.run, st, params)
             for name in _drops(kb.pipeline)[k]:
                 setattr(st, name, None)
+        st.gains = st.curves = None                          # as an outputs-only run lets them go
         n = len(st.frames)
         acts = timed("blinks, gaze, head", behave, kb, None, 0, utt, [], [], 25.0, n)
         expr = timed("render expressions", render, acts.instances, n, kb.face.overlap)
-        table = timed("compose", compose, kb, st, expr, extras=acts.extras())
-        timed("range check", check_range, table, 25.0, "")
+        table = timed("compose, range check, rounding", compose_written, kb, st, expr, acts.extras(),
+                      [st.fap_table], lambda block, a: check_range(block, 25.0, "", a))
         timed(".fap text", lambda: sum(len(b) for b in fap_blocks(table, 25.0, "long")))
     for name, t in best.items():
         print(f"{t * 1000:8.1f} ms  {name}")

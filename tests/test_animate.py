@@ -393,6 +393,11 @@ def test_fast_integer_formatting_across_blocks(monkeypatch, chunk):
     assert len(blocks) == 1 + -(-23 // chunk)                     # the prefix, then one per block
     assert fastfmt.int_rows(values, ",") == "".join(",".join(map(str, row)) + "\n" for row in rounded).encode()
     assert fastfmt.int_rows(values[:, :0], prefix=mask) == (mask + b"\n") * 23     # prefix, empty line
+    # a list of row blocks (a WrittenTable's), cut anywhere, one empty, reads as the whole table
+    parts = [values[:4], values[4:4], values[4:15], values[15:]]
+    assert b"".join(fastfmt.int_row_blocks(parts, " ", mask, index=True)) == b"".join(blocks)
+    assert fastfmt.int_rows([values[:1], values[1:]], ",") == fastfmt.int_rows(values, ",")
+    assert fastfmt.int_rows([np.zeros((0, 5)), np.zeros((0, 5))]) == b""
 
 
 def test_fast_integer_formatting_refuses_what_it_cannot_write():

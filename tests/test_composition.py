@@ -303,10 +303,53 @@ def test_the_outer_upper_lip_carries_a_base_tension_while_speaking(kb):
 
 def test_a_caller_that_only_writes_lets_the_lip_faps_go_and_gets_the_same_face(kb):
     """`moue animate` and batch items hand the lip FAPs to the composition, which lets them go once
-    placed (keep_lips=False); the Python API keeps them for inspection. Same composed face, bit for bit;
-    the curves stay for the player either way."""
+    placed, and the curves once the lip FAPs are made (outputs_only); the Python API keeps both for
+    inspection and the player. Same composed face, bit for bit."""
     kept = run(kb, EXAMPLES / "anger.apml")
-    lean = run(kb, EXAMPLES / "anger.apml", keep_lips=False)
+    lean = run(kb, EXAMPLES / "anger.apml", outputs_only=True)
     assert kept.lips.fap_table is not None and lean.lips.fap_table is None
-    assert kept.table.used == lean.table.used and np.array_equal(kept.table.rows, lean.table.rows)
-    assert np.array_equal(kept.lips.curves, lean.lips.curves) and lean.lips.gains is None
+    assert kept.table.used == lean.table.used and np.array_equal(kept.table.ints(), lean.table.ints())
+    assert kept.lips.curves.shape == (kept.table.n_frames, 7) and lean.lips.curves is None
+    assert kept.lips.gains is None and lean.lips.gains is None      # (they are in the lip FAPs)
+
+
+def test_outputs_are_composed_in_blocks_of_frames_as_the_whole_table_rounded(kb, monkeypatch):
+    """`moue animate` composes the timeline BLOCK frames at a time and keeps it as written
+    (WrittenTable): with blocks of 7 frames (a boundary inside every expression, blink and closure of
+    the sentence), the integers are the whole composition's rounded, and the .fap and JSON texts are
+    byte for byte the same."""
+    from moue.face import compose as C
+    from moue.faptable import WrittenTable
+    from moue.io.fapfile import write_fap
+    from moue.io.timeline import timeline_csv, timeline_json
+    kept = run(kb, EXAMPLES / "anger.apml")
+    monkeypatch.setattr(C, "BLOCK", 7)
+    lean = run(kb, EXAMPLES / "anger.apml", outputs_only=True)
+    n = kept.table.n_frames
+    assert isinstance(lean.table, WrittenTable) and n > 50
+    assert [len(b) for b in lean.table.blocks] == [7] * (n // 7) + ([n % 7] if n % 7 else [])
+    assert lean.table.used == kept.table.used and lean.table.n_frames == n
+    assert lean.table.ints().dtype == np.int32 and np.array_equal(lean.table.ints(), kept.table.ints())
+    assert np.array_equal(lean.table.rows, np.rint(kept.table.rows))
+    assert write_fap(lean.table, 25.0, "a") == write_fap(kept.table, 25.0, "a")
+    assert timeline_json(lean) == timeline_json(kept) and timeline_csv(lean) == timeline_csv(kept)
+
+
+def test_the_range_check_in_blocks_names_the_frame_the_whole_check_names(kb_copy, monkeypatch):
+    """Each block is checked before it is rounded; the first bad block names the first bad frame, as
+    the check of the whole table does (the same message), and no table comes back."""
+    import moue
+    from moue.errors import MoueError
+    from moue.face import compose as C
+    face = kb_copy / "expressions/face.yaml"
+    face.write_text(face.read_text().replace("faps: [open_jaw], gain: 11}", "faps: [open_jaw], gain: 400}"))
+    kb = moue.load_kb(kb_copy)
+    messages = []
+    for block, lean in ((8192, False), (5, True), (8192, True)):
+        monkeypatch.setattr(C, "BLOCK", block)
+        with pytest.raises(MoueError) as err:
+            run(kb, EXAMPLES / "anger.apml", outputs_only=lean)
+        messages.append(str(err.value))
+    assert "IN011 FAP 3 open_jaw reaches" in messages[0] and "at frame " in messages[0]
+    assert messages[0].split("at frame ")[1].split()[0] != "0"
+    assert messages == [messages[0]] * 3

@@ -320,9 +320,9 @@ def check_rates(doc, job) -> None:
 
 
 # -- animate ----------------------------------------------------------------------------------------------
-def animate_prepared(p: Prepared, trace: bool = False, keep_lips: bool = True):
-    """The face and the lips of a prepared job (moue.pipeline), as a Result (``keep_lips``: see
-    moue.pipeline.animate; the API keeps them, a command that only writes outputs does not)."""
+def animate_prepared(p: Prepared, trace: bool = False, outputs_only: bool = False):
+    """The face and the lips of a prepared job (moue.pipeline), as a Result (``outputs_only``: see
+    moue.pipeline.animate; a command that only writes outputs, not the API)."""
     from moue.pipeline import animate as run
     job = p.job
     # --rate retimed the built-in or synthesised speech: the lips measure the rate it has (Festival's only
@@ -330,13 +330,13 @@ def animate_prepared(p: Prepared, trace: bool = False, keep_lips: bool = True):
     return run(p.kb, p.utt, p.doc, fps=job.fps, emotion=lip_emotion(job), tension=job.tension,
                articulation=job.articulation, rate=job.rate if job.timing is not None else None,
                source=p.path, intensity=job.intensity, face=job.emotion is not None, style=job.style,
-               seed=job.seed, trace=trace, keep_lips=keep_lips)
+               seed=job.seed, trace=trace, outputs_only=outputs_only)
 
 
-def animate(job: Job, want_audio: bool = False, trace: bool = False, keep_lips: bool = True):
+def animate(job: Job, want_audio: bool = False, trace: bool = False, outputs_only: bool = False):
     """The animation of a job: (Result, ApmlDoc or None, WAV bytes or None)."""
     p = prepare(job, want_audio)
-    return animate_prepared(p, trace, keep_lips), p.doc, p.audio
+    return animate_prepared(p, trace, outputs_only), p.doc, p.audio
 
 
 def output_data(job, result, fmt: str, name: str, sound: str = "", out=None):

@@ -320,7 +320,7 @@ def _animate_item(item: dict, outs: dict[str, Path], kb_root: Path, key: str, st
             audio=bool(item.get("wav")), **options)
     if item.get("wav") and j.speech not in ("festival", "espeak"):
         raise MoueError(Problem("--wav", NOWHERE, 0, "IN010", "needs speech festival or espeak"), exit_code=2)
-    result, _, audio = animate(j, want_audio=j.audio, keep_lips=False)        # outputs only
+    result, _, audio = animate(j, want_audio=j.audio, outputs_only=True)
     plan = Outputs(inputs=[j.input, j.timing])
     keys = {f: plan.add(p) for f, p in outs.items()}
     skey = plan.add(state)

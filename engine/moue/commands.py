@@ -461,7 +461,7 @@ def cmd_animate(args) -> int:
     wav_key = outputs.add(args.wav) if args.wav is not None else None
     from moue import app
     job = job_from_args(args)
-    result, _, audio = app.animate(job, want_audio=wav_key is not None, keep_lips=False)    # outputs only
+    result, _, audio = app.animate(job, want_audio=wav_key is not None, outputs_only=True)
     name = args.out.stem if str(args.out) != "-" else "moue"
     data = output_data(job, result, fmt, name, args.wav.name if args.wav is not None else "",
                        None if str(args.out) == "-" else args.out)

@@ -44,3 +44,30 @@ class FapTable:
     def from_dense(cls, values: np.ndarray, used: list[int]) -> "FapTable":
         used = sorted(used)
         return cls(used, np.ascontiguousarray(np.asarray(values)[:, np.array(used, int) - 1].T, dtype=np.float64))
+
+
+class WrittenTable:
+    """A composed timeline as written: the integer values (rounded half to even, as FapTable.ints),
+    kept in blocks of frames (frames, used) int32, so an hour is 12 small arrays, not one of 12 MB
+    (moue.face.compose.compose_written; what `moue animate` and batch items write). Read as a
+    FapTable of those values: ``rows`` and ``row`` give them as floats."""
+
+    def __init__(self, used: list[int], blocks: list[np.ndarray], n_frames: int):
+        self.used, self.blocks, self.n_frames = used, blocks, n_frames
+
+    def ints(self) -> np.ndarray:
+        """(frames, len(used)) int32, as FapTable.ints."""
+        if not self.blocks:
+            return np.zeros((self.n_frames, len(self.used)), np.int32)
+        return np.concatenate(self.blocks) if len(self.blocks) > 1 else self.blocks[0]
+
+    @property
+    def rows(self) -> np.ndarray:
+        """(len(used), frames) the written values as floats (FAP-major, as FapTable.rows)."""
+        return np.ascontiguousarray(self.ints().T, dtype=np.float64)
+
+    def row(self, num: int) -> np.ndarray:
+        return self.rows[self.used.index(num)] if num in self.used else np.zeros(self.n_frames)
+
+    def dense(self) -> np.ndarray:
+        return FapTable(self.used, self.rows).dense()

@@ -12,7 +12,7 @@ from typing import Optional
 import numpy as np
 
 from moue.errors import NOWHERE
-from moue.face.compose import compose
+from moue.face.compose import compose, compose_written
 from moue.face.expressions import Instance, instantiate, render_face, tag_spans
 from moue.faptable import FapTable
 from moue.lips.run import run_lips
@@ -23,7 +23,7 @@ from moue.utterance import Utterance
 class Result:
     utt: Utterance
     fps: float
-    table: FapTable
+    table: FapTable              # or, with outputs_only, a WrittenTable (the values as written)
     instances: list[Instance] = field(default_factory=list)
     source: str = ""
     lips: object = None
@@ -90,13 +90,17 @@ def emotion_instance(kb, name: str, intensity: float, utt: Utterance, fps: float
 def animate(kb, utt: Utterance, doc=None, *, fps: float = 25.0, emotion: Optional[str] = None,
             tension: Optional[str] = None, articulation: Optional[str] = None, rate: Optional[float] = None,
             source: str = "", trace: bool = False, intensity: Optional[float] = None,
-            face: bool = False, style: Optional[str] = None, seed: int = 0, keep_lips: bool = True) -> Result:
+            face: bool = False, style: Optional[str] = None, seed: int = 0, outputs_only: bool = False) -> Result:
     """``emotion``: the lips' emotion over the whole utterance, at ``intensity`` (default 1); with
     ``face``, its expression on the face too (the CLI's --emotion; --lip-emotion leaves the face).
     ``style``: the agent style's blinks, gaze and head (a name of expressions/styles/, a .yaml file, or
-    "none"; default: "default"), drawn with ``seed``. ``keep_lips``: the Result's lip state keeps its
-    lip FAPs (``lips.fap_table``, for inspection); a caller that only writes outputs lets them go once
-    they are composed (an hour's are 8 MB; the curves stay, for the player)."""
+    "none"; default: "default"), drawn with ``seed``. The Result keeps the composed FAPs as floats
+    (``table``, a FapTable) and its lip state the curves and lip FAPs (``lips.curves``,
+    ``lips.fap_table``: for inspection, plots and the player). ``outputs_only``: for a caller that only
+    writes outputs (`moue animate`, batch items), which all read the values as written: the table is
+    a WrittenTable (the integers, composed in blocks of frames), the curves go once the lip FAPs are
+    made and the lip FAPs once they are composed (an hour's float table is 25 MB, its curves 7, its
+    lip FAPs 8)."""
     from moue.lips.emotion_course import course
     default = emotion or "neutral"
     spans = tag_spans(kb, doc, utt) if doc is not None else None
@@ -109,6 +113,10 @@ def animate(kb, utt: Utterance, doc=None, *, fps: float = 25.0, emotion: Optiona
     st = run_lips(kb, utt, course=mix, tension=tension, articulation=articulation,
                   fps=fps, rate=rate, tensions=tensions, articulations=articulations, trace=trace,
                   lean=not trace, rates=rates)
+    if not trace:                       # the gain curves are in the lip FAPs (explain traces them)
+        st.gains = None
+        if outputs_only:                # and so are the curves: only the lip FAPs are composed
+            st.curves = None
     if face and emotion is not None and emotion != "neutral":
         instances.insert(0, emotion_instance(kb, emotion, intensity if intensity is not None else 1.0, utt, fps))
     from moue.face.behaviour import behave
@@ -117,21 +125,22 @@ def animate(kb, utt: Utterance, doc=None, *, fps: float = 25.0, emotion: Optiona
     if acts is not None:
         instances = instances + acts.instances
     expr = render_face(kb.face, instances, n)
-    lips = None
-    if not trace:                       # the gain curves are in the lip FAPs (explain traces them)
-        st.gains = None
-        if not keep_lips:               # the lip FAPs go once placed in the composed table
-            lips, st.fap_table = [st.fap_table], None
-    table = compose(kb, st, expr, extras=acts.extras() if acts is not None else None, lips=lips)
+    extras = acts.extras() if acts is not None else None
+    if outputs_only and not trace:      # the lip FAPs go once composed; each block checked, then rounded
+        lips, st.fap_table = [st.fap_table], None
+        table = compose_written(kb, st, expr, extras, lips, lambda block, a: check_range(block, fps, source, a))
+    else:
+        table = compose(kb, st, expr, extras=extras)
+        check_range(table, fps, source)
     del expr
-    check_range(table, fps, source)
     return Result(utt, fps, table, instances, source, st, behaviour=acts)
 
 
-def check_range(table: FapTable, fps: float, source: str) -> None:
+def check_range(table: FapTable, fps: float, source: str, first: int = 0) -> None:
     """Every FAP value must be finite and within its limit (faps.limit_of: +-FAP_LIMIT FAPU, +-ANGLE_LIMIT
     AU for the rotations): a larger one is a wrong animation (a gain or an intensity far too high),
-    never written silently."""
+    never written silently. ``first``: the frame number of the table's first frame (a block of frames:
+    checked in order, the first block with a bad value names the first bad frame)."""
     from moue import faps
     from moue.errors import MoueError, Problem
     rows = table.rows
@@ -144,13 +153,15 @@ def check_range(table: FapTable, fps: float, source: str) -> None:
     bad = ~np.isfinite(rows) | (np.abs(rows) > limits[:, None])
     f = int(np.flatnonzero(bad.any(axis=0))[0])                    # the first frame, then the first FAP
     c = int(np.flatnonzero(bad[:, f])[0])
+    value = rows[c, f]
+    f += first
     fap = faps.BY_NUMBER[table.used[c]]
     unit = "AU" if fap.unit == "AU" else "FAPU"
-    if not np.isfinite(rows[c, f]):      # no input makes this: a KB value (a style, a rule) that divides by 0
+    if not np.isfinite(value):           # no input makes this: a KB value (a style, a rule) that divides by 0
         raise MoueError(Problem(source or "moue animate", NOWHERE, 0, "IN011", f"FAP {fap.number} {fap.name} is not a "
                                 f"number at frame {f} ({f / fps:.2f} s): a KB value made it undefined; `moue "
                                 f"explain ... --at {f / fps:.2f} --fap {fap.name}` names the rule or style line"))
     raise MoueError(Problem(source or "moue animate", NOWHERE, 0, "IN011", f"FAP {fap.number} {fap.name} reaches "
-                            f"{rows[c, f]:.0f} {unit} at frame {f} ({f / fps:.2f} s), beyond the "
+                            f"{value:.0f} {unit} at frame {f} ({f / fps:.2f} s), beyond the "
                             f"+-{faps.limit_of(fap.number)} {unit} of a face: check the intensity attributes and "
                             "the gains of expressions/face.yaml"))

@@ -16,10 +16,12 @@ import numpy as np
 
 from moue import faps
 from moue.face.expressions import combine_rows
-from moue.faptable import FapTable
+from moue.faptable import FapTable, WrittenTable
 from moue.lips.interpolation import frames_within
 from moue.memo import memo
 
+
+BLOCK = 8192            # frames composed at a time by compose_written (an hour's are 12 blocks)
 
 _PRIORITY: dict = {}
 
@@ -84,42 +86,79 @@ def compose(kb, st, expr: FapTable, extras: list | None = None, lips: list | Non
     style's tables, Behaviour.extras: the idle head motion and the gaze's head part, summed FAP by FAP
     as Behaviour.added sums them) added. ``lips``: [the lip FAP table] when the caller hands it over
     instead of st.fap_table: it is let go as soon as it is placed (an hour's is 8 MB)."""
-    face = kb.face
-    extras = extras or []
-    table = lips.pop() if lips else st.fap_table
-    lips_used = table.used
-    used = sorted(set(lips_used) | set(expr.used) | {n for t in extras for n in t.used})
-    index = {n: k for k, n in enumerate(used)}
-    out = np.zeros((len(used), len(st.frames)))
-    out[[index[n] for n in lips_used]] = table.rows
-    del table
-    by_policy: dict[str, list[int]] = {}
-    for k, num in enumerate(expr.used):
-        by_policy.setdefault(face.mouth.get(faps.BY_NUMBER[num].name, face.default), []).append(k)
-    rests = {}
-    if "lips" in by_policy:
-        rests["lips"] = 1.0 - priority_curve(st, face)
-    tension = face.speaking.tension if face.speaking is not None else None
-    speaking = speaking_curve(st, face) if "speech" in by_policy or tension is not None else None
-    if "speech" in by_policy:
-        rests["speech"] = 1.0 - speaking
-    for policy, ks in by_policy.items():           # the FAPs of one policy together
-        def block(sel, ks=ks):
-            picked = ks[sel]
-            return expr.rows[picked[0]:picked[0] + 1] if len(picked) == 1 else expr.rows[picked]
-        # `speech` and `lips` both add (1 - w) x expression to the lips, with their own w
-        combine_rows(out, [index[expr.used[k]] for k in ks], block, "lips" if policy == "speech" else policy,
-                     rests.get(policy))
-    for num in sorted({n for t in extras for n in t.used}):
-        row = extras[0].row(num)
-        for t in extras[1:]:
-            row = row + t.row(num)                 # (behaviour.added's sum, one FAP at a time)
-        out[index[num]] += row
-    if tension is not None:
-        add_tension(out, index, tension, speaking)
-    if face.contours is not None:
-        keep_contours(out, index, face.contours)
-    return FapTable(used, out)
+    parts = _Parts(kb, st, expr, extras, lips)
+    out = np.zeros((len(parts.used), len(st.frames)))
+    parts.fill(out, 0)
+    return FapTable(parts.used, out)
+
+
+def compose_written(kb, st, expr: FapTable, extras: list | None, lips: list | None, check) -> WrittenTable:
+    """compose's timeline as written (integers, rounded half to even), made BLOCK frames at a time:
+    ``check(FapTable of the block, its first frame)`` sees each block's values before they are
+    rounded (pipeline.check_range). Every operation of the composition is frame by frame, so each
+    block's values are compose's, bit for bit (tested); an hour's whole float table (25 MB) and its
+    temporaries are never made."""
+    parts = _Parts(kb, st, expr, extras, lips)
+    n = len(st.frames)
+    blocks = []
+    for a in range(0, n, BLOCK):
+        out = np.zeros((len(parts.used), min(a + BLOCK, n) - a))
+        parts.fill(out, a)
+        check(FapTable(parts.used, out), a)
+        blocks.append(np.rint(out.T).astype(np.int32))
+    return WrittenTable(parts.used, blocks, n)
+
+
+class _Parts:
+    """What the composition combines, over the whole timeline; `fill` composes frames a.. of it."""
+
+    def __init__(self, kb, st, expr: FapTable, extras: list | None, lips: list | None):
+        face = kb.face
+        self.extras = extras or []
+        self.lips = lips.pop() if lips else st.fap_table
+        self.expr = expr
+        self.used = sorted(set(self.lips.used) | set(expr.used) | {n for t in self.extras for n in t.used})
+        self.index = {n: k for k, n in enumerate(self.used)}
+        by_policy: dict[str, list[int]] = {}
+        for k, num in enumerate(expr.used):
+            by_policy.setdefault(face.mouth.get(faps.BY_NUMBER[num].name, face.default), []).append(k)
+        self.by_policy = by_policy
+        self.rests = {}
+        if "lips" in by_policy:
+            self.rests["lips"] = 1.0 - priority_curve(st, face)
+        self.tension = face.speaking.tension if face.speaking is not None else None
+        self.speaking = speaking_curve(st, face) if "speech" in by_policy or self.tension is not None else None
+        if "speech" in by_policy:
+            self.rests["speech"] = 1.0 - self.speaking
+        self.contours = face.contours
+
+    def fill(self, out: np.ndarray, a: int) -> None:
+        """Compose frames a .. a + out.shape[1] into ``out`` (zeros). Composing the whole timeline at
+        once lets the lip table go once it is placed."""
+        b = a + out.shape[1]
+        whole = a == 0 and b == self.lips.n_frames
+        index, expr = self.index, self.expr
+        out[[index[n] for n in self.lips.used]] = self.lips.rows[:, a:b]
+        if whole:
+            self.lips = None
+        for policy, ks in self.by_policy.items():           # the FAPs of one policy together
+            def block(sel, ks=ks):
+                picked = ks[sel]
+                return expr.rows[picked[0]:picked[0] + 1, a:b] if len(picked) == 1 else expr.rows[picked, a:b]
+            # `speech` and `lips` both add (1 - w) x expression to the lips, with their own w
+            rest = self.rests.get(policy)
+            combine_rows(out, [index[expr.used[k]] for k in ks], block, "lips" if policy == "speech" else policy,
+                         None if rest is None else rest[a:b])
+        extras = self.extras
+        for num in sorted({n for t in extras for n in t.used}):
+            row = extras[0].row(num)[a:b]
+            for t in extras[1:]:
+                row = row + t.row(num)[a:b]                 # (behaviour.added's sum, one FAP at a time)
+            out[index[num]] += row
+        if self.tension is not None:
+            add_tension(out, index, self.tension, self.speaking[a:b])
+        if self.contours is not None:
+            keep_contours(out, index, self.contours)
 
 
 def add_tension(out: np.ndarray, index: dict, tension, speaking: np.ndarray) -> None:

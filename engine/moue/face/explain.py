@@ -33,7 +33,7 @@ def explain_fap(kb, res, at: float, ref: str) -> str:
     where = next((kb.origin(FACE, ("lips", i)) for i, lf in enumerate(kb.face.lips)
                   if any(faps.resolve(r) is fap for r in lf.faps)), None)
     if drivers:
-        gain = (f"; gain curve x{st.gains[f, st.gain_faps.index(fap.number)]:.3f} from the correlation rules"
+        gain = (f"; gain curve x{st.gain(st.gain_faps.index(fap.number))[f]:.3f} from the correlation rules"
                 if fap.number in st.gain_faps else "")
         out.append(f"  lips: {lips:.1f} FAPU = {' + '.join(drivers)} (mm -> FAPU) @ {where}{gain}")
     else:

@@ -18,7 +18,7 @@ from typing import Iterator, Optional
 import numpy as np
 
 from moue.errors import NOWHERE, MoueError, Problem
-from moue.faptable import FapTable
+from moue.faptable import FapTable, WrittenTable
 from moue.io.fastfmt import int_row_blocks
 
 
@@ -52,7 +52,8 @@ def fap_blocks(table: FapTable, fps: float, name: str = "moue") -> Iterator[byte
     head = (f"# moue FAP stream: {n} frames at {fps_text} fps, FAPs {','.join(map(str, used))}\n"
             f"2.1 {header_name(name)} {fps_text} {n}\n")
     yield head.encode("ascii")
-    yield from int_row_blocks(table.rows.T, " ", (mask_line + "\n").encode(), index=True)
+    values = table.blocks if isinstance(table, WrittenTable) else table.rows.T     # (frames, FAPs)
+    yield from int_row_blocks(values, " ", (mask_line + "\n").encode(), index=True)
 
 
 def read_fap(text: str, path: str = "<fap>") -> FapStream:

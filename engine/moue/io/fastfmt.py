@@ -76,23 +76,27 @@ def int_rows(values: np.ndarray, sep: str = " ", prefix: bytes = b"", index: boo
     return b"".join(int_row_blocks(values, sep, prefix, index))
 
 
-def int_row_blocks(values: np.ndarray, sep: str = " ", prefix: bytes = b"", index: bool = False) -> Iterator[bytes]:
+def int_row_blocks(values, sep: str = " ", prefix: bytes = b"", index: bool = False) -> Iterator[bytes]:
     """int_rows, CHUNK rows at a time (a writer streams them: the whole text never sits in memory).
 
     Float values are rounded half to even (np.rint). ``index``: each row starts with its number.
     Values must lie within -999,999..9,999,999 (frame numbers of 111 hours at 25 fps; FAP values are
-    bounded far below). Any 2-D layout works (a transposed view of a FAP-major table is fine)."""
-    v = np.asarray(values)
-    if v.ndim != 2:
+    bounded far below). Any 2-D layout works (a transposed view of a FAP-major table is fine), and so
+    does a list of 2-D blocks of rows of one width, read one after the other (a WrittenTable's)."""
+    parts = [np.asarray(v) for v in values] if isinstance(values, list) else [np.asarray(values)]
+    if any(v.ndim != 2 for v in parts):
         raise ValueError("a 2-D table")
-    n, m = v.shape
+    n = sum(len(v) for v in parts)
+    m = parts[0].shape[1] if parts else 0
     width = m + int(index)
     if n == 0:
         return
     if width == 0:
         yield (prefix + b"\n") * n
         return
-    lo, hi = (int(np.rint(v.min())), int(np.rint(v.max()))) if v.size else (0, 0)
+    full = [v for v in parts if v.size]
+    lo = min((int(np.rint(v.min())) for v in full), default=0)
+    hi = max((int(np.rint(v.max())) for v in full), default=0)
     if index:
         lo, hi = min(lo, 0), max(hi, n - 1)
     if lo < LO or hi > HI:
@@ -107,33 +111,35 @@ def int_row_blocks(values: np.ndarray, sep: str = " ", prefix: bytes = b"", inde
     after = b"\n" + prefix
     if prefix:
         yield prefix
-    for i in range(0, n, CHUNK):
-        rows = v[i:i + CHUNK]
-        k = len(rows)
-        # intp positions (numpy gathers with intp indices several times faster than with int32)
-        idx = np.empty((k, width), np.intp)
-        if index:
-            idx[:, 0] = np.arange(i, i + k)
-        dst = idx[:, int(index):]
-        if rows.dtype.kind == "f":
-            np.rint(rows, out=dst, casting="unsafe")         # rounded half to even, then exact ints
-        else:
-            dst[...] = rows
-        if use_table:
-            idx -= lo                                        # table positions: value - lo
-            block = cells[idx]
-            block[:, -1] = last[idx[:, -1]]
-        else:
-            block = _encode(idx, ord(sep))
-            block[:, -1] = _encode(idx[:, -1], ord("\n"))
-        text = block.tobytes().translate(None, b"\0")               # drop the padding (C loop)
-        if not prefix:
-            yield text
-        elif i + CHUNK < n:
-            yield text.replace(b"\n", after)
-        else:
-            yield text[:-1].replace(b"\n", after) + b"\n"
-
+    first = 0                                                # the row number of the part's first row
+    for v in parts:
+        for i in range(0, len(v), CHUNK):
+            rows = v[i:i + CHUNK]
+            k = len(rows)
+            # intp positions (numpy gathers with intp indices several times faster than with int32)
+            idx = np.empty((k, width), np.intp)
+            if index:
+                idx[:, 0] = np.arange(first + i, first + i + k)
+            dst = idx[:, int(index):]
+            if rows.dtype.kind == "f":
+                np.rint(rows, out=dst, casting="unsafe")         # rounded half to even, then exact ints
+            else:
+                dst[...] = rows
+            if use_table:
+                idx -= lo                                        # table positions: value - lo
+                block = cells[idx]
+                block[:, -1] = last[idx[:, -1]]
+            else:
+                block = _encode(idx, ord(sep))
+                block[:, -1] = _encode(idx[:, -1], ord("\n"))
+            text = block.tobytes().translate(None, b"\0")               # drop the padding (C loop)
+            if not prefix:
+                yield text
+            elif first + i + k < n:
+                yield text.replace(b"\n", after)
+            else:
+                yield text[:-1].replace(b"\n", after) + b"\n"
+        first += len(v)
 
 
 def float_rows(values, decimals, sep: str = ",", row_start=b"", row_end: bytes = b"\n", fmt=None) -> bytes:

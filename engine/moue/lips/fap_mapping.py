@@ -31,7 +31,7 @@ def linear_v1(st: LipState, params: dict) -> LipState:
     rows = (weights.T @ st.curves.T).astype(np.float32)          # (FAPs, frames) FAPU, contiguous rows
     for g, num in enumerate(st.gain_faps):
         if num in used:
-            rows[used.index(num)] *= st.gains[:, g]
+            rows[used.index(num)] *= st.gain(g)
     st.fap_table = FapTable(used, rows)
     st.lip_faps = used
     return st

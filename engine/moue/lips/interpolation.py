@@ -210,25 +210,25 @@ def _end_to_end(x: np.ndarray, y: np.ndarray, tf: np.ndarray, kind: str) -> np.n
     return out
 
 
-def _knots_of(st: LipState, ok: np.ndarray, c: int, firsts: list[int]) -> tuple[np.ndarray, np.ndarray]:
-    """The key points of curve c (a parameter, or after them the gain channel firsts[c - NP], minus 1,
-    on the ULH times), as (times, values) of the used slots."""
-    p = c if c < len(PARAMS) else ULH
-    t = st.kp_t.reshape(-1, len(PARAMS))[ok, p]
-    if c < len(PARAMS):
-        return t, st.kp_v.reshape(-1, len(PARAMS))[ok, c]
-    g = st.gains_at([firsts[c - len(PARAMS)]])[ok, 0]
-    g -= 1.0
-    return t, g
+def _fill_knots(st: LipState, used: np.ndarray, c: int, firsts: list[int], x: np.ndarray, y: np.ndarray) -> None:
+    """Write the key points of curve c into x (times) and y (values): a parameter's, or after them
+    gain channel firsts[c - NP]'s minus 1, on the ULH times; of the slots in use (``used``: their
+    flat indices), gathered straight into x and y."""
+    NP = len(PARAMS)
+    at = used * NP + (c if c < NP else ULH)
+    np.take(st.kp_t.reshape(-1), at, out=x)
+    if c < NP:
+        np.take(st.kp_v.reshape(-1), at, out=y)
+    else:
+        y[...] = st.gains_at([firsts[c - NP]])[used, 0]
+        y -= 1.0
 
 
-def _channels(st: LipState, ok: np.ndarray, firsts: list[int]):
+def _channels(st: LipState, used: np.ndarray, firsts: list[int]):
     """Each curve's knots with the rest points (_points), one curve at a time."""
     for c in range(len(PARAMS) + len(firsts)):
-        t, v = _knots_of(st, ok, c, firsts)
-        x = np.empty(len(t) + 2)
-        y = np.empty(len(t) + 2)
-        x[1:-1], y[1:-1] = t, v
+        x, y = np.empty(len(used) + 2), np.empty(len(used) + 2)
+        _fill_knots(st, used, c, firsts, x[1:-1], y[1:-1])
         points = _with_rest(x[None], y[None], st.duration)
         yield (points[0][0], points[1][0]) if isinstance(points, tuple) else points[0]
 
@@ -249,14 +249,15 @@ def hermite_v1(st: LipState, params: dict) -> LipState:
             if same is None:
                 same = len(firsts)
                 firsts.append(g)
-            column_of.append(len(PARAMS) + same)
+            column_of.append(same)
     shares = [None] * len(PARAMS) + [ULH] * len(firsts)        # gain curves search like ULH's
+    used = np.flatnonzero(ok)                                   # the key point slots in use
     if (len(PARAMS) + len(firsts)) * len(tf) <= SHORT:
         # short: the knots of every curve written once into (curves, knots + 2) arrays (one row per
         # parameter, then the gain curves, which run through the ULH key point times), one pass for all
-        x, y = np.empty((2, len(PARAMS) + len(firsts), int(ok.sum()) + 2))
+        x, y = np.empty((2, len(PARAMS) + len(firsts), len(used) + 2))
         for c in range(len(x)):
-            x[c, 1:-1], y[c, 1:-1] = _knots_of(st, ok, c, firsts)
+            _fill_knots(st, used, c, firsts, x[c, 1:-1], y[c, 1:-1])
         points = _with_rest(x, y, st.duration)
         if isinstance(points, tuple):
             rows = _end_to_end(points[0], points[1], tf, kind)
@@ -265,10 +266,12 @@ def hermite_v1(st: LipState, params: dict) -> LipState:
     else:
         # long: one curve's knots at a time (an hour's knots of every curve are 15 MB); the same
         # arithmetic (tested bit for bit)
-        rows = hermite_channels(_channels(st, ok, firsts), tf, kind, st.fps, shares, len(shares))
+        rows = hermite_channels(_channels(st, used, firsts), tf, kind, st.fps, shares, len(shares))
     st.frames = tf
     st.curves = rows[:len(PARAMS)].T                            # (frames, NP) view of contiguous rows
-    st.gains = (1.0 + rows[column_of]).T if G else np.ones((len(tf), 0))
+    st.gain_curves = rows[len(PARAMS):]                         # (distinct gain curves, frames), in place:
+    st.gain_curves += 1.0                                       # 1 + the interpolated gain - 1
+    st.gain_column = column_of
     fixed = keep_closures(st, params.get("closures", []))
     if st.trace is not None:
         st.trace.event("interpolation", f"hermite ({kind})", "rules/pipeline.yaml", np.arange(st.n), "all",

@@ -106,7 +106,8 @@ class LipState:
     gain_same: Optional[list] = None       # per gain channel, the first channel equal to it (None: unknown)
     frames: Optional[np.ndarray] = None    # (F,) frame times
     curves: Optional[np.ndarray] = None    # (F, NP)
-    gains: Optional[np.ndarray] = None     # (F, G)
+    gain_curves: Optional[np.ndarray] = None   # (distinct gain curves, F): each once (see gains)
+    gain_column: list = field(default_factory=list)   # per gain FAP, its row of gain_curves
     fap_table: Optional[Any] = None        # FapTable of the lip FAPs (FAP-major rows, float32 FAPU)
     tables: dict = field(default_factory=dict)               # recorded emotion -> compiled Table
     lookup: Optional[object] = None        # table -> targets, in this utterance's contexts (targets pass)
@@ -138,6 +139,21 @@ class LipState:
             return table[:, channels][of]
         g = self.kp_g
         return g.reshape(-1, g.shape[2])[:, channels]
+
+    @property
+    def gains(self) -> Optional[np.ndarray]:
+        """(F, G) the gain curve of each gain FAP (for inspection: FAPs that always get the same gain
+        share one row of gain_curves, read by `gain`)."""
+        return None if self.gain_curves is None else self.gain_curves[self.gain_column].T
+
+    @gains.setter
+    def gains(self, value: Optional[np.ndarray]) -> None:
+        self.gain_curves = None if value is None else np.ascontiguousarray(np.asarray(value).T)
+        self.gain_column = [] if value is None else list(range(self.gain_curves.shape[0]))
+
+    def gain(self, g: int) -> np.ndarray:
+        """(F,) the gain curve of gain FAP g (st.gain_faps[g]): a row of gain_curves, not a copy."""
+        return self.gain_curves[self.gain_column[g]]
 
     @property
     def faps(self) -> Optional[np.ndarray]:
