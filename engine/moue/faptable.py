@@ -40,6 +40,10 @@ class FapTable:
         """(frames, len(used)) int32: the values as written (rounded half to even)."""
         return np.rint(self.rows.T).astype(np.int32)
 
+    def by_frame(self) -> np.ndarray:
+        """(frames, len(used)) the values, a transposed view (what the .fap writer reads)."""
+        return self.rows.T
+
     @classmethod
     def from_dense(cls, values: np.ndarray, used: list[int]) -> "FapTable":
         used = sorted(used)
@@ -60,6 +64,10 @@ class WrittenTable:
         if not self.blocks:
             return np.zeros((self.n_frames, len(self.used)), np.int32)
         return np.concatenate(self.blocks) if len(self.blocks) > 1 else self.blocks[0]
+
+    def by_frame(self) -> list[np.ndarray]:
+        """The blocks of (frames, len(used)) integers, in order (what the .fap writer reads)."""
+        return self.blocks
 
     @property
     def rows(self) -> np.ndarray:

@@ -18,7 +18,7 @@ from typing import Iterator, Optional
 import numpy as np
 
 from moue.errors import NOWHERE, MoueError, Problem
-from moue.faptable import FapTable, WrittenTable
+from moue.faptable import FapTable
 from moue.io.fastfmt import int_row_blocks
 
 
@@ -42,8 +42,8 @@ def header_name(name: str) -> str:
     return re.sub(r"[^\x21-\x7e]", "_", name) or "moue"
 
 
-def fap_blocks(table: FapTable, fps: float, name: str = "moue") -> Iterator[bytes]:
-    """The .fap text in blocks of frames (for streaming to a file)."""
+def fap_blocks(table, fps: float, name: str = "moue") -> Iterator[bytes]:
+    """The .fap text in blocks of frames (for streaming to a file), of a FapTable or a WrittenTable."""
     used = table.used
     present = set(used)
     mask_line = " ".join("1" if k in present else "0" for k in range(1, 69))
@@ -52,8 +52,7 @@ def fap_blocks(table: FapTable, fps: float, name: str = "moue") -> Iterator[byte
     head = (f"# moue FAP stream: {n} frames at {fps_text} fps, FAPs {','.join(map(str, used))}\n"
             f"2.1 {header_name(name)} {fps_text} {n}\n")
     yield head.encode("ascii")
-    values = table.blocks if isinstance(table, WrittenTable) else table.rows.T     # (frames, FAPs)
-    yield from int_row_blocks(values, " ", (mask_line + "\n").encode(), index=True)
+    yield from int_row_blocks(table.by_frame(), " ", (mask_line + "\n").encode(), index=True)
 
 
 def read_fap(text: str, path: str = "<fap>") -> FapStream:
