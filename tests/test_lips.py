@@ -272,8 +272,11 @@ def test_hermite_rows_end_to_end_equals_channel_by_channel(seed):
     rng = np.random.default_rng(seed)
     tf = np.arange(rng.integers(2, 60)) / 25
     k, c = int(rng.integers(0, 10)), int(rng.integers(1, 6))
-    x = np.sort(np.concatenate([np.zeros((c, 1)), rng.uniform(0.001, tf[-1] - 0.001, (c, k)),
-                                np.full((c, 1), tf[-1])], axis=1), axis=1)
+    inner = rng.uniform(0.001, tf[-1] - 0.001, (c, k))
+    on_frames = rng.random((c, k)) < 0.4       # knots on frame times and one ulp either side of them too
+    near = rng.choice(tf[1:-1] if len(tf) > 2 else tf, on_frames.sum())
+    inner[on_frames] = np.nextafter(near, near + rng.choice([-1.0, 0.0, 1.0], len(near)))
+    x = np.sort(np.concatenate([np.zeros((c, 1)), inner, np.full((c, 1), tf[-1])], axis=1), axis=1)
     y = rng.normal(size=x.shape)
     if not ((x[:, 1:] - x[:, :-1]) > 1e-9).all():
         return

@@ -188,7 +188,8 @@ class _Knots:
 def _end_to_end(x: np.ndarray, y: np.ndarray, tf: np.ndarray, kind: str) -> np.ndarray:
     """Channels of equal length, as (C, K) rows, laid end to end on one time axis (channel c shifted
     by c x span): one search and one set of array operations for all (short utterances, where the
-    per-call cost dominates). The arithmetic is the channel-by-channel one (tested bit for bit)."""
+    per-call cost dominates). The intervals and the arithmetic are the channel-by-channel ones (tested
+    bit for bit, with knots on frame times)."""
     C, K = x.shape
     F = len(tf)
     xs, ys = x.ravel(), y.ravel()
@@ -204,6 +205,11 @@ def _end_to_end(x: np.ndarray, y: np.ndarray, tf: np.ndarray, kind: str) -> np.n
     np.minimum(i, first + (K - 2), out=i)
     t = np.empty((C, F))
     t[:] = tf
+    # the shifted times are rounded: a knot on a frame's time can fall on either side of it there, so
+    # each interval is corrected by one against the channel's own knots (x_i <= t < x_i+1, clipped to
+    # the channel's intervals), as searchsorted on the channel alone finds it
+    i -= (i > first) & (xs[i] > t)
+    i += (i < first + (K - 2)) & (xs[i + 1] <= t)
     out = _sample(xs, ys, d, t.ravel(), i.ravel()).reshape(C, F)
     past = t >= x[:, -1:]
     out[past] = np.broadcast_to(y[:, -1:], (C, F))[past]
