@@ -313,7 +313,8 @@ def test_hermite_channels_sharing_knot_times_equal_channel_by_channel(seed):
 def test_interpolation_long_path_one_curve_at_a_time_is_hermite_of_each_curve(kb, monkeypatch):
     """An hour's curves are interpolated one curve's knots at a time (past moue.lips.interpolation
     SHORT): each parameter's curve is bit for bit `hermite` of its key points with the rest points,
-    and each gain curve `hermite` of its gains on the ULH times (closures left out: they move frames)."""
+    and each gain curve `hermite` of its gains on the ULH times (closures left out: they move frames);
+    the short path (every curve at once, laid end to end) gives the same curves."""
     from moue.lips import interpolation
     from moue.lips.interpolation import frame_times, hermite
     from moue.lips.registry import plan
@@ -338,6 +339,15 @@ def test_interpolation_long_path_one_curve_at_a_time_is_hermite_of_each_curve(kb
     for c in range(g.shape[1]):
         ref = hermite(rest(kp_t[:, P["ULH"]], st.duration), rest(g[:, c] - 1.0, 0.0), tf, params["tangents"])
         assert np.array_equal(st.gains[:, c], 1.0 + ref), c
+    long_curves, long_gains = st.curves, st.gains
+    monkeypatch.setattr(interpolation, "SHORT", 10**9)            # and the short path: the same curves
+    st = build_state(kb, utt_of(kb, spec))
+    for m, params in plan(kb.pipeline):
+        if m.run is interpolation.hermite_v1:
+            break
+        st = m.run(st, params)
+    st = interpolation.hermite_v1(st, {**params, "closures": []})
+    assert np.array_equal(st.curves, long_curves) and np.array_equal(st.gains, long_gains)
 
 
 def test_table_rows_read_as_the_gathered_targets_and_cannot_be_written():
