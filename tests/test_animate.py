@@ -372,8 +372,32 @@ def test_fast_integer_formatting_equals_plain_python(values):
                   elements=hs.integers(-999_999, 9_999_999)))
 def test_the_json_values_are_json_dumps_of_the_rows(values):
     """The timeline's values are written by the integer writer, as json.dumps writes the lists."""
-    from moue.io.timeline import _values_text
+    from moue.io.timeline import _values_blocks, _values_text
     assert _values_text(values) == json.dumps(values.tolist(), separators=(",", ":"))
+    cut = len(values) // 2                     # and as the row blocks of a WrittenTable, one may be empty
+    parts = [values[:cut], values[cut:cut], values[cut:]]
+    assert "".join(_values_blocks(parts)) == json.dumps(values.tolist(), separators=(",", ":"))
+
+
+def test_the_csv_timeline_in_blocks_is_a_row_per_frame(monkeypatch):
+    """The CSV is written CHUNK rows at a time: frame, time (4 decimals), the values as written; the
+    frame numbers and times run on across blocks."""
+    from types import SimpleNamespace
+
+    from moue.faptable import FapTable, WrittenTable
+    from moue.io import fastfmt
+    from moue.io.timeline import timeline_csv, timeline_csv_blocks
+    monkeypatch.setattr(fastfmt, "CHUNK", 4)
+    rng = np.random.default_rng(3)
+    rows = rng.integers(-500, 500, (2, 11)) + rng.choice([0.0, 0.5, -0.5], (2, 11))
+    table = FapTable([3, 48], rows)
+    want = ("frame,time,open_jaw,head_pitch\n-,s,MNS,AU\n"
+            + "".join(f"{f},{f / 25.0:.4f},{round(a)},{round(b)}\n" for f, (a, b) in enumerate(rows.T.tolist())))
+    result = SimpleNamespace(table=table, used=table.used, fps=25.0)
+    assert timeline_csv(result) == want and len(list(timeline_csv_blocks(result))) == 1 + 3
+    ints = np.rint(rows.T).astype(np.int32)
+    written = WrittenTable(table.used, [ints[:5], ints[5:]], 11)
+    assert timeline_csv(SimpleNamespace(table=written, used=written.used, fps=25.0)) == want
 
 
 @pytest.mark.parametrize("chunk", [1, 3, 7, 50])

@@ -168,6 +168,11 @@ def test_the_python_api_is_the_cli(tmp_path):
     b = moue.animate(text="la mamma mostra il quadro", emotion="joy", intensity=0.5)
     assert b.table.n_frames > 20 and json.loads(b.data("json"))["fps"] == 25
     assert b.data("rhubarb").startswith("{")
+    for fmt, kind in (("json", str), ("csv", str), ("fap", bytes)):       # the formats' own types, whole
+        assert isinstance(b.data(fmt), kind), fmt
+    a.write(tmp_path / "api.json")
+    assert run_subprocess("animate", EXAMPLES / "anger.apml", "-o", tmp_path / "cli.json").code == 0
+    assert (tmp_path / "api.json").read_bytes() == (tmp_path / "cli.json").read_bytes()
     with pytest.raises(moue.errors.MoueError) as exc:
         moue.animate(text="ciao", emotion="rage")
     assert "unknown emotion 'rage'" in exc.value.problems[0].render()

@@ -41,7 +41,10 @@ class Animation:
         from moue.targets.formats import pick_format
         fmt = pick_format(fmt, None)                 # an unknown format: the CLI's message
         out = output_data(self.job, self.result, fmt, name, sound)
-        return out if isinstance(out, (bytes, str)) else b"".join(out)
+        if isinstance(out, (bytes, str)):
+            return out
+        blocks = list(out)                           # blocks of bytes (.fap) or of text (JSON, CSV)
+        return "".join(blocks) if blocks and isinstance(blocks[0], str) else b"".join(blocks)
 
     def write(self, path: PathLike, fmt: Optional[str] = None, wav: Optional[PathLike] = None) -> None:
         """Write the output (format from ``fmt`` or the extension), and the audio to ``wav``: all or none."""

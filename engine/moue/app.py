@@ -346,11 +346,11 @@ def output_data(job, result, fmt: str, name: str, sound: str = "", out=None):
         from moue.io.fapfile import fap_blocks
         return fap_blocks(result.table, job.fps, name)
     if fmt == "json":
-        from moue.io.timeline import timeline_json
-        return timeline_json(result)
+        from moue.io.timeline import timeline_json_blocks
+        return timeline_json_blocks(result)
     if fmt == "csv":
-        from moue.io.timeline import timeline_csv
-        return timeline_csv(result)
+        from moue.io.timeline import timeline_csv_blocks
+        return timeline_csv_blocks(result)
     from moue.targets.export import avatar, render
     return render(avatar(load(job), None, job.fps, result.utt, sound, table=result.table), fmt,
                   out if out is not None else Path(name + ".json"), job.dat_fps)

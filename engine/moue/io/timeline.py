@@ -4,10 +4,11 @@ timeline_model.py) and the CSV."""
 from __future__ import annotations
 
 import json
+from typing import Iterator
 
 from moue import faps
 from moue.errors import NOWHERE
-from moue.io.fastfmt import int_rows
+from moue.io.fastfmt import int_row_blocks
 
 
 UNITS = ("FAP values are signed integers in FAPU: MNS, MW, ENS, ES, IRISD = 1/1024 of the neutral face's "
@@ -20,18 +21,35 @@ VALUES = "__moue_values__"        # stands for the values in the document until 
 def _values_text(ints) -> str:
     """json.dumps of the (frames, FAPs) integer rows, compact, by the vectorised integer writer (an
     hour is 3 million values: as Python lists and json.dumps, 1.3 s)."""
-    if len(ints) == 0:
-        return "[]"
-    rows = int_rows(ints, ",").decode("ascii")
-    return "[[" + rows[:-1].replace("\n", "],[") + "]]"
+    return "".join(_values_blocks(ints))
+
+
+def _values_blocks(values):
+    """_values_text in blocks of rows (``values``: an array of rows, or a list of row blocks: a
+    WrittenTable's), so an hour's text is never made whole: each block's rows `v,v\n` become
+    `v,v],[`, and the last row closes the list."""
+    blocks = int_row_blocks(values, ",")
+    text = next(blocks, None)
+    if text is None:
+        yield "[]"
+        return
+    yield "[["
+    for following in blocks:
+        yield text.decode("ascii").replace("\n", "],[")
+        text = following
+    yield text[:-1].decode("ascii").replace("\n", "],[") + "]]"
 
 
 def timeline_json(result) -> str:
-    ints = result.table.ints()
+    return "".join(timeline_json_blocks(result))
+
+
+def timeline_json_blocks(result) -> Iterator[str]:
+    """The JSON timeline in blocks of text (what `moue animate -o x.json` streams to its file)."""
     utt = result.utt
     units = {"fapu": UNITS, **{faps.BY_NUMBER[n].name: faps.BY_NUMBER[n].unit for n in result.used}}
     doc = {"format": "moue-timeline", "version": 1, "language": result.utt.lang, "fps": result.fps,
-           "frames": len(ints), "duration": round(result.utt.duration, 4), "faps": result.used,
+           "frames": result.table.n_frames, "duration": round(result.utt.duration, 4), "faps": result.used,
            "names": [faps.BY_NUMBER[n].name for n in result.used], "units": units, "values": VALUES,
            "words": [{"text": w.text, "start": round(utt.phones[w.first_phone].start, 4),
                       "end": round(utt.phones[w.last_phone].end, 4), "chars": [w.char_start, w.char_end]}
@@ -41,17 +59,26 @@ def timeline_json(result) -> str:
            "expressions": [i.as_dict(result.fps) for i in result.instances], "source": result.source}
     text = json.dumps(doc, separators=(",", ":"), ensure_ascii=False)
     # the first occurrence is the values' (every key before them holds KB names and numbers only)
-    return text.replace(f'"values":"{VALUES}"', '"values":' + _values_text(ints), 1) + "\n"
+    head, tail = text.split(f'"values":"{VALUES}"', 1)
+    yield head + '"values":'
+    yield from _values_blocks(result.table.by_frame())
+    yield tail + "\n"
 
 
 def timeline_csv(result) -> str:
-    """frame,time,FAP names...; a second header row gives each column's unit (s, then the FAPU)."""
-    ints = result.table.ints()
-    head = ("frame,time," + ",".join(faps.BY_NUMBER[n].name for n in result.used) + "\n"
-            + "-,s," + ",".join(faps.BY_NUMBER[n].unit for n in result.used))
-    times = [f"{f / result.fps:.4f}" for f in range(len(ints))]
-    rows = int_rows(ints, ",").decode("ascii").splitlines()
-    return head + "\n" + "".join(f"{f},{t},{r}\n" for f, (t, r) in enumerate(zip(times, rows)))
+    return "".join(timeline_csv_blocks(result))
+
+
+def timeline_csv_blocks(result) -> Iterator[str]:
+    """frame,time,FAP names...; a second header row gives each column's unit (s, then the FAPU); then a
+    row per frame, in blocks of rows."""
+    yield ("frame,time," + ",".join(faps.BY_NUMBER[n].name for n in result.used) + "\n"
+           + "-,s," + ",".join(faps.BY_NUMBER[n].unit for n in result.used) + "\n")
+    f, fps = 0, result.fps
+    for block in int_row_blocks(result.table.by_frame(), ","):
+        rows = block.decode("ascii").splitlines()
+        yield "".join(f"{k},{k / fps:.4f},{r}\n" for k, r in enumerate(rows, f))
+        f += len(rows)
 
 
 def _json_timeline(doc):
