@@ -10,7 +10,7 @@ from types import SimpleNamespace
 
 import numpy as np
 
-from moue.lips.state import LipState
+from moue.lips.state import LipState, TableRows
 from moue.memo import memo
 
 
@@ -45,10 +45,11 @@ def matrix_v1(st: LipState, params: dict) -> LipState:
                  else _blend(st.tables, {e: w[0] for e, w in weights.items()}))
         st.targets = st.lookup(table)
     else:
-        out = np.empty(st.targets.shape)
-        # outside the emotion changes a segment has its named emotion's weights: one lookup in that
+        # outside the emotion changes a segment has its named emotion's weights: its rows of that
         # emotion's blended table; in the ramps every recorded table that weighs in is looked up and
-        # mixed. Requests for the same table are served by one lookup.
+        # mixed, each ramp segment getting rows of its own. Requests for the same table are served by
+        # one lookup. The targets stay rows (TableRows: the tables' and the ramps' rows, an hour's
+        # gathered targets being 21.5 MB).
         wanted: dict[int, list] = {}                 # id(table) -> [table, [(segments, weights or None)]]
         rest = np.arange(st.n)
         if st.steady is not None:
@@ -58,7 +59,6 @@ def matrix_v1(st: LipState, params: dict) -> LipState:
                     t = _named(st, name)
                     wanted.setdefault(id(t), [t, []])[1].append((idx, None))
             rest = (~st.steady).nonzero()[0]
-        mixes = []
         for order, (emo, table) in enumerate(st.tables.items()):      # the ramps
             if not len(rest):
                 break
@@ -66,22 +66,32 @@ def matrix_v1(st: LipState, params: dict) -> LipState:
             sub = w.any(axis=1).nonzero()[0]
             if len(sub):
                 wanted.setdefault(id(table), [table, []])[1].append((rest[sub], (order, w[sub])))
-        if len(rest):
-            out[rest] = 0.0
+        keys = np.empty((st.n, 2), np.intp)
+        blocks, start = [], 0                        # the rows of the TableRows, and the next block's first
+        mixes = []
         for table, parts in wanted.values():
             segs = np.concatenate([p[0] for p in parts]) if len(parts) > 1 else parts[0][0]
-            got = st.lookup(table, segs)
+            rows, got = st.lookup(table, segs, keyed=True)
             at = 0
             for idx, w in parts:
                 part = got[at:at + len(idx)]
                 at += len(idx)
                 if w is None:
-                    out[idx] = part
+                    keys[idx] = part + start
                 else:
-                    mixes.append((w[0], idx, w[1], part))
-        for _, idx, w, part in sorted(mixes, key=lambda m: m[0]):     # summed in the order of st.tables
-            out[idx] += w[:, None, :, None] * part
-        st.targets = out
+                    mixes.append((w[0], idx, w[1], rows[part]))
+            if any(w is None for _, w in parts):
+                blocks.append(rows)
+                start += len(rows)
+        if len(rest):
+            at = np.empty(st.n, np.intp)             # each ramp segment's place among the ramps
+            at[rest] = np.arange(len(rest))
+            mixed = np.zeros((len(rest), 2) + st.targets.shape[2:])
+            for _, idx, w, part in sorted(mixes, key=lambda m: m[0]):     # summed in the order of st.tables
+                mixed[at[idx]] += w[:, None, :, None] * part
+            keys[rest] = start + np.arange(2 * len(rest)).reshape(-1, 2)
+            blocks.append(mixed.reshape((-1,) + mixed.shape[2:]))
+        st.targets = TableRows(np.concatenate(blocks) if len(blocks) > 1 else blocks[0], keys)
     if st.trace is None:
         st.lookup = None          # the kept per-table targets are not needed by later passes
     if st.trace is not None:

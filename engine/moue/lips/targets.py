@@ -42,9 +42,13 @@ def lookup_v1(st: LipState, params: dict) -> LipState:
     first = "neutral" if "neutral" in st.tables else next(iter(st.tables))
     keys = _keys(st, ctx_l, ctx_r)
 
-    def lookup(table, idx=None):
-        """Targets from a table: of the segments ``idx``, a new array; of all (default), TableRows."""
-        return _targets(st, table, keys, weakest, idx)
+    def lookup(table, idx=None, keyed=False):
+        """Targets from a table: of the segments ``idx``, a new array; of all (default), TableRows;
+        ``keyed``: (the table's rows, the segments' row numbers in them) instead."""
+        rows, k = _rows_and_keys(st, table, keys, weakest, idx)
+        if keyed:
+            return rows, k
+        return TableRows(rows, k) if idx is None else rows[k]
 
     st.targets = lookup(st.tables[first])              # without emotion_blend: neutral
     st.lookup = lookup
@@ -93,10 +97,11 @@ def _keys(st, ctx_l, ctx_r) -> np.ndarray:
     return keys
 
 
-def _targets(st, table, keys, weakest, idx=None):
-    """The rows of the segments (``idx``: an array of them; default all, as TableRows): vowels in the
-    context of each side; consonants in the flanking vowels' contexts, a missing (pause) context taking
-    the other side's, and both missing the weakest vowel's; pauses the pause row."""
+def _rows_and_keys(st, table, keys, weakest, idx=None) -> tuple[np.ndarray, np.ndarray]:
+    """A table's rows and the row of each side of the segments (``idx``: an array of them; default
+    all): vowels in the context of each side; consonants in the flanking vowels' contexts, a missing
+    (pause) context taking the other side's, and both missing the weakest vowel's; pauses the pause
+    row."""
     rows, miss, nv = rows_of(table)
     k = keys if idx is None else keys[idx]
     c = (k[:, 0] >= nv) & (k[:, 0] < len(rows) - 1)
@@ -113,4 +118,4 @@ def _targets(st, table, keys, weakest, idx=None):
                 segs = ci[both] if idx is None else idx[ci[both]]
                 k1[both] = k2[both] = nv + st.base[segs] * len(st.lang.bases) + weakest
             k[ci, 0], k[ci, 1] = k1, k2
-    return TableRows(rows, k) if idx is None else rows[k]
+    return rows, k
