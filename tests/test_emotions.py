@@ -181,6 +181,34 @@ def test_emotion_change_is_a_ramp_not_a_jump(kb, tmp_path):
         assert step <= max(np.abs(np.diff(neutral.curves[:, i])).max(), np.abs(np.diff(joyful.curves[:, i])).max()) + 1e-9
 
 
+def test_the_targets_across_an_emotion_change_are_the_recorded_tables_mixed(kb, tmp_path):
+    """Paper §7 across a change: each segment's targets are the sum over the recorded emotions of its
+    per-parameter weights times that emotion's table read in its context (in the order of the tables),
+    in the ramps (rows of their own) and outside them (rows of the emotion's blended table) alike;
+    they stay rows (TableRows), bit for bit that sum."""
+    from moue.face.expressions import instantiate
+    from moue.lips.emotion_blend import matrix_v1
+    from moue.lips.emotion_course import course
+    from moue.lips.run import build_state
+    from moue.lips.state import TableRows
+    from moue.lips.targets import lookup_v1
+    text = ('<apml><theme>la mamma mostra il quadro</theme><rheme affect="joy">ama papà molto</rheme>'
+            '<theme affect="sadness">poi va via</theme></apml>')
+    doc, utt, _ = run_doc(kb, tmp_path, text)
+    mix = course(kb, utt, instantiate(kb, doc, utt, 25.0), "neutral", None, 25.0)
+    st = build_state(kb, utt, course=mix)
+    lookup_v1(st, {})
+    per_table = {e: np.asarray(st.lookup(t)) for e, t in st.tables.items()}
+    matrix_v1(st, {})
+    assert isinstance(st.targets, TableRows) and st.steady is not None
+    assert st.steady.any() and not st.steady.all() and len(st.emotion_names) >= 3
+    want = np.zeros(st.targets.shape)
+    for e, t in per_table.items():
+        if e in st.emotion_weights:
+            want = want + st.emotion_weights[e][:, None, :, None] * t
+    assert np.array_equal(np.asarray(st.targets), want)
+
+
 # -- command line ---------------------------------------------------------------------------------------
 def test_curves_with_a_named_blend(run):
     neutral = run("curves", EXAMPLES / "aba.tsv").out
