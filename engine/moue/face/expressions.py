@@ -440,7 +440,9 @@ def render_face(face, instances: list[Instance], n_frames: int) -> FapTable:
             left = np.divide(np.maximum(env - stronger, 0.0), env, out=np.zeros(n_frames), where=env > 0)
             t = render(group, n_frames, face.overlap)
             for k, n in enumerate(t.used):
-                row = rows.setdefault(n, np.zeros(n_frames))
+                row = rows.get(n)
+                if row is None:
+                    row = rows[n] = np.zeros(n_frames)
                 row += left * t.rows[k]
             np.maximum(stronger, env, out=stronger)
     used = sorted(rows)

@@ -139,7 +139,10 @@ def coordination(style, joins: list, n_frames: int, fps: float) -> FapTable | No
         for n, x in ((48, v.get(25, 0.0) * share), (49, v.get(23, 0.0) * share),
                      *((e, -v.get(e, 0.0) * share) for e in EYEBALLS)):
             if x:
-                rows.setdefault(n, np.zeros(n_frames))[a:a + len(env)] += x * env
+                row = rows.get(n)
+                if row is None:                    # (a whole timeline of zeros, made once per FAP)
+                    row = rows[n] = np.zeros(n_frames)
+                row[a:a + len(env)] += x * env
     if not rows:
         return None
     nums = sorted(rows)
