@@ -321,14 +321,15 @@ def _tracks(live: list[Instance], which: np.ndarray, lo: np.ndarray, hi: np.ndar
     return [flat[b:b + n] for b, n in zip(base.tolist(), size.tolist())]
 
 
-def render(instances: list[Instance], n_frames: int, policy: str) -> FapTable:
+def render(instances: list[Instance], n_frames: int, policy: str, extra=()) -> FapTable:
     """The expression FAPs (FAP-major rows); overlapping expressions combine by `policy` (max | add | last).
 
     Instances that share their FAP values (same meaning and intensity) scale one envelope track: for
     `max` and `add` the envelopes of such instances combine on the track (they are >= 0, so the max,
     or the sum, of the blocks is the values times the max, or the sum, of the envelopes), then the
     tracks combine FAP by FAP in order of first appearance. A track covers its group's frames only:
-    elsewhere its values times 0 would change no row."""
+    elsewhere its values times 0 would change no row. ``extra``: FAPs to give a row of zeros too (the
+    face regions' rows, added in place by render_face)."""
     live = [i for i in instances
             if i.values and i.start < n_frames and i.onset + i.apex + i.offset > 0]
     groups: dict[int, tuple[dict, int, np.ndarray]] = {}     # id(values) -> (values, first frame, track)
@@ -357,7 +358,7 @@ def render(instances: list[Instance], n_frames: int, policy: str) -> FapTable:
         else:
             tracks = _tracks(live, which, lo, hi, policy == "add")
         groups = {key: (values, int(lo[k]), tracks[k]) for key, (values, k) in index.items()}
-    nums = sorted({n for values, _, _ in groups.values() for n in values})
+    nums = sorted({n for values, _, _ in groups.values() for n in values} | set(extra))
     index_of = {n: k for k, n in enumerate(nums)}
     out = np.zeros((len(nums), n_frames))
     for values, a, track in groups.values():
@@ -424,8 +425,7 @@ def render_face(face, instances: list[Instance], n_frames: int) -> FapTable:
                 plain.append(part)
                 continue
             ranked.setdefault(region, {}).setdefault(region_rank(face.regions[region], inst), []).append(part)
-    base = render(plain, n_frames, face.overlap)
-    rows = {n: base.rows[k] for k, n in enumerate(base.used)}
+    parts = []                                   # (the share it shows, its table) of each region's ranks
     for region, by_rank in ranked.items():
         stronger = np.zeros(n_frames)            # the largest envelope of the stronger ranks
         for rank in sorted(by_rank):
@@ -438,12 +438,13 @@ def render_face(face, instances: list[Instance], n_frames: int) -> FapTable:
             # a rank shows by as much as its envelope exceeds the stronger ones': its values times
             # max(0, env - stronger) (render applied env: scaled by that over env)
             left = np.divide(np.maximum(env - stronger, 0.0), env, out=np.zeros(n_frames), where=env > 0)
-            t = render(group, n_frames, face.overlap)
-            for k, n in enumerate(t.used):
-                row = rows.get(n)
-                if row is None:
-                    row = rows[n] = np.zeros(n_frames)
-                row += left * t.rows[k]
+            parts.append((left, render(group, n_frames, face.overlap)))
             np.maximum(stronger, env, out=stronger)
-    used = sorted(rows)
-    return FapTable(used, np.array([rows[n] for n in used]) if used else np.zeros((0, n_frames)))
+    # the regions' FAPs get their rows in the table of the rest (a FAP is in one region or in none), and
+    # the ranks are added there in place: no second table of the whole face (an hour's is 25 MB)
+    base = render(plain, n_frames, face.overlap, extra={n for _, t in parts for n in t.used})
+    row_of = {n: k for k, n in enumerate(base.used)}
+    for left, t in parts:
+        for k, n in enumerate(t.used):
+            base.rows[row_of[n]] += left * t.rows[k]
+    return base
