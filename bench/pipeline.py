@@ -10,7 +10,8 @@ What is timed is `moue animate --timing long.tsv -o long.fap` run in this proces
 from its snapshot, read the file, build the utterance, the face's behaviours, the lips, compose, write the
 .fap atomically). t(1 h) - t(1 min) cancels start-up, the KB and the first calls' caches.
 Prints both times, the difference as x real time, the traced peak (tracemalloc) of the 1-hour run, and the
-peak RSS of a fresh process that runs it (`moue animate` itself). `--stages`: the 1-hour run stage by stage
+peak RSS of a fresh process that runs it (`moue animate` itself), and the same of the hour as an APML
+document (half of it in a joyful theme, the built-in speech). `--stages`: the 1-hour run stage by stage
 (best of 5 each); `--profile`: cProfile of one 1-hour run.
 """
 
@@ -152,6 +153,19 @@ def main() -> None:
             rss.append(int(run.stdout.split()[-1]) / 1024)
         print(f"`moue animate` peak RSS: {rss[1]:.0f} MB for 1 h, {rss[0]:.0f} MB for 1 min "
               f"(difference {rss[1] - rss[0]:.0f} MB)")
+        # the same hour as an APML document read by the built-in speech, half of it in an affect (the
+        # emotion's transitions, the face regions, the text's utterance): one run, its wall time and RSS
+        text = heldout_text(61)
+        half = text.rfind(". ", 0, len(text) // 2) + 1
+        apml = tmp / "long.apml"
+        apml.write_text(f'<?xml version="1.0"?>\n<apml xml:lang="it"><performative type="inform"><theme '
+                        f'affect="joy">{text[:half]}</theme><rheme>{text[half:]}</rheme></performative></apml>\n',
+                        encoding="utf-8")
+        cmd[cmd.index("--timing"):cmd.index("--timing") + 2] = [str(apml)]
+        t0 = time.perf_counter()
+        run = subprocess.run(cmd, check=True, capture_output=True, text=True, cwd=tmp)
+        print(f"an hour of APML with an affect (built-in speech): {time.perf_counter() - t0:.2f} s whole "
+              f"process, peak RSS {int(run.stdout.split()[-1]) / 1024:.0f} MB")
 
 
 if __name__ == "__main__":
