@@ -44,6 +44,10 @@ class FapTable:
         """(frames, len(used)) the values, a transposed view (what the .fap writer reads)."""
         return self.rows.T
 
+    def written_rows(self) -> np.ndarray:
+        """(len(used), frames) float64 of the values as written (rounded half to even): a new array."""
+        return np.rint(self.rows)
+
     @classmethod
     def from_dense(cls, values: np.ndarray, used: list[int]) -> "FapTable":
         used = sorted(used)
@@ -73,6 +77,10 @@ class WrittenTable:
     def rows(self) -> np.ndarray:
         """(len(used), frames) the written values as floats (FAP-major, as FapTable.rows)."""
         return np.ascontiguousarray(self.ints().T, dtype=np.float64)
+
+    def written_rows(self) -> np.ndarray:
+        """FapTable.written_rows: the rows, which are the values as written already (a new array)."""
+        return self.rows
 
     def row(self, num: int) -> np.ndarray:
         return self.rows[self.used.index(num)] if num in self.used else np.zeros(self.n_frames)

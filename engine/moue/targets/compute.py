@@ -24,7 +24,7 @@ class Sources:
         """``values``: (F, 68), column i = FAP i + 1 (a .fap file's frames); or ``table``: a FapTable,
         whose FAP-major rows are read as written (rounded), without a dense (68, F) copy."""
         if table is not None:
-            self.rows = np.rint(table.rows)                     # (used, F)
+            self.rows = table.written_rows()                     # (used, F), a new array
             self._row = {num: k for k, num in enumerate(table.used)}
         else:
             # kept FAP-major (a row per FAP: contiguous, fast to compute on), without a copy when
@@ -323,5 +323,10 @@ def viseme_weights(cues: CueTrack, n_frames: int, fps: float) -> np.ndarray:
     w[np.arange(n_frames), cues.viseme[idx]] = 1.0
     if n_frames > 2:
         pad = np.vstack([w[:1], w, w[-1:]])
-        w = 0.25 * pad[:-2] + 0.5 * pad[1:-1] + 0.25 * pad[2:]
+        # 0.25 x before + 0.5 x this + 0.25 x after, in that order, in two buffers (an hour's is 11 MB)
+        np.multiply(pad[:-2], 0.25, out=w)
+        part = np.multiply(pad[1:-1], 0.5)
+        w += part
+        np.multiply(pad[2:], 0.25, out=part)
+        w += part
     return w

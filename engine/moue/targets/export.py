@@ -18,7 +18,7 @@ def dense_ints(table) -> np.ndarray:
     which Sources reads without a copy."""
     out = np.zeros((68, table.n_frames))
     if table.used:
-        out[np.array(table.used) - 1] = np.rint(table.rows)
+        out[np.array(table.used) - 1] = table.written_rows()
     return out.T
 
 
