@@ -21,8 +21,9 @@ class Sources:
     face.yaml drives with them, divided by its gain), opening and protrusion (mm)."""
 
     def __init__(self, kb, values: Optional[np.ndarray] = None, table=None):
-        """``values``: (F, 68), column i = FAP i + 1 (a .fap file's frames); or ``table``: a FapTable,
-        whose FAP-major rows are read as written (rounded), without a dense (68, F) copy."""
+        """``values``: (F, 68), column i = FAP i + 1 (a .fap file's frames); or ``table``: a FapTable
+        or a WrittenTable, whose FAP-major rows are read as written (rounded), without a dense (68, F)
+        copy."""
         if table is not None:
             self.rows = table.written_rows()                     # (used, F), a new array
             self._row = {num: k for k, num in enumerate(table.used)}
