@@ -315,9 +315,9 @@ def test_a_caller_that_only_writes_lets_the_lip_faps_go_and_gets_the_same_face(k
 
 def test_outputs_are_composed_in_blocks_of_frames_as_the_whole_table_rounded(kb, monkeypatch):
     """`moue animate` composes the timeline BLOCK frames at a time and keeps it as written
-    (WrittenTable): with blocks of 7 frames (a boundary inside every expression, blink and closure of
-    the sentence), the integers are the whole composition's rounded, and the .fap and JSON texts are
-    byte for byte the same."""
+    (WrittenTable): with blocks of 7 frames (boundaries every 7 frames, inside the sentence's
+    expressions, blinks and closures), the integers are the whole composition's rounded, and the .fap,
+    JSON and CSV texts are byte for byte the same."""
     from moue.face import compose as C
     from moue.faptable import WrittenTable
     from moue.io.fapfile import write_fap
