@@ -372,8 +372,8 @@ def test_fast_integer_formatting_equals_plain_python(values):
                   elements=hs.integers(-999_999, 9_999_999)))
 def test_the_json_values_are_json_dumps_of_the_rows(values):
     """The timeline's values are written by the integer writer, as json.dumps writes the lists."""
-    from moue.io.timeline import _values_blocks, _values_text
-    assert _values_text(values) == json.dumps(values.tolist(), separators=(",", ":"))
+    from moue.io.timeline import _values_blocks
+    assert "".join(_values_blocks(values)) == json.dumps(values.tolist(), separators=(",", ":"))
     cut = len(values) // 2                     # and as the row blocks of a WrittenTable, one may be empty
     parts = [values[:cut], values[cut:cut], values[cut:]]
     assert "".join(_values_blocks(parts)) == json.dumps(values.tolist(), separators=(",", ":"))

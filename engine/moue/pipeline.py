@@ -114,7 +114,7 @@ def animate(kb, utt: Utterance, doc=None, *, fps: float = 25.0, emotion: Optiona
                   fps=fps, rate=rate, tensions=tensions, articulations=articulations, trace=trace,
                   lean=not trace, rates=rates)
     if not trace:                       # the gain curves are in the lip FAPs (explain traces them)
-        st.gains = None
+        st.gain_curves = None
         if outputs_only:                # and so are the curves: only the lip FAPs are composed
             st.curves = None
     if face and emotion is not None and emotion != "neutral":

@@ -18,16 +18,11 @@ UNITS = ("FAP values are signed integers in FAPU: MNS, MW, ENS, ES, IRISD = 1/10
 VALUES = "__moue_values__"        # stands for the values in the document until their text goes in
 
 
-def _values_text(ints) -> str:
-    """json.dumps of the (frames, FAPs) integer rows, compact, by the vectorised integer writer (an
-    hour is 3 million values: as Python lists and json.dumps, 1.3 s)."""
-    return "".join(_values_blocks(ints))
-
-
 def _values_blocks(values):
-    """_values_text in blocks of rows (``values``: an array of rows, or a list of row blocks: a
-    WrittenTable's), so an hour's text is never made whole: each block's rows `v,v\n` become
-    `v,v],[`, and the last row closes the list."""
+    """json.dumps of the (frames, FAPs) integer rows, compact, by the vectorised integer writer (an
+    hour is 3 million values: as Python lists and json.dumps, 1.3 s), in blocks of rows (``values``:
+    an array of rows, or a list of row blocks: a WrittenTable's), so an hour's text is never made
+    whole: each block's rows `v,v\n` become `v,v],[`, and the last row closes the list."""
     blocks = int_row_blocks(values, ",")
     text = next(blocks, None)
     if text is None:

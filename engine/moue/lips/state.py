@@ -146,11 +146,6 @@ class LipState:
         share one row of gain_curves, read by `gain`)."""
         return None if self.gain_curves is None else self.gain_curves[self.gain_column].T
 
-    @gains.setter
-    def gains(self, value: Optional[np.ndarray]) -> None:
-        self.gain_curves = None if value is None else np.ascontiguousarray(np.asarray(value).T)
-        self.gain_column = [] if value is None else list(range(self.gain_curves.shape[0]))
-
     def gain(self, g: int) -> np.ndarray:
         """(F,) the gain curve of gain FAP g (st.gain_faps[g]): a row of gain_curves, not a copy."""
         return self.gain_curves[self.gain_column[g]]
