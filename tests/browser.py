@@ -84,6 +84,16 @@ class Browser:
             raise RuntimeError(r["exceptionDetails"])
         return r["result"].get("value")
 
+    def resize(self, width: int, height: int) -> None:
+        """The window's size, then a frame of the open page's rendering: its resize handlers have run
+        once this returns (a frame's resize steps come before its animation-frame callbacks). A page
+        opened again at another #fragment is the same document: without this wait, it could be read
+        before it laid itself out for the new size."""
+        self.call("Emulation.setDeviceMetricsOverride", session=True, width=width, height=height,
+                  deviceScaleFactor=1, mobile=False)
+        self.evaluate(f"new Promise((ok) => {{ const go = () => (innerWidth === {width} && innerHeight === "
+                      f"{height}) ? requestAnimationFrame(() => ok(true)) : setTimeout(go, 20); go(); }})")
+
     def open(self, url: str, timeout: float = 60) -> None:
         self.call("Page.navigate", session=True, url=url)
         deadline = time.time() + timeout

@@ -327,9 +327,8 @@ def test_page_fits_a_laptop_screen_and_keeps_behaviours_apart(browser, tmp_path)
             "const f = r('face'), t = r('tiers'); return [__moue.layout, f.top, f.bottom, f.right, t.left, t.top, "
             "t.bottom, t.right]; })()")
     for (w, h), want in (((1366, 768), "side"), ((800, 900), "stacked"), ((1200, 1300), "stacked")):
-        browser.call("Emulation.setDeviceMetricsOverride", session=True, width=w, height=h, deviceScaleFactor=1,
-                     mobile=False)
         browser.open(page.as_uri() + f"#t=1.1&{w}")
+        browser.resize(w, h)
         layout, ftop, fbottom, fright, tleft, ttop, tbottom, tright = browser.evaluate(rect)
         assert layout == want, (w, h, layout)
         assert tright <= w and fbottom <= h + 1, (w, h, fbottom)
@@ -337,8 +336,7 @@ def test_page_fits_a_laptop_screen_and_keeps_behaviours_apart(browser, tmp_path)
             assert tleft >= fright and tbottom <= h, (w, h, tbottom)      # all the tiers on the first screen
         else:
             assert ttop >= fbottom and ttop < h - 150, (w, h, ttop)       # the tiers start on it
-    browser.call("Emulation.setDeviceMetricsOverride", session=True, width=1200, height=1300, deviceScaleFactor=1,
-                 mobile=False)
+    browser.resize(1200, 1300)
     tiers = browser.evaluate("[D.tiers.expressions.map((e) => e[0]), D.tiers.behaviour.map((b) => b[0])]")
     assert tiers[0] == ["anger", "eyebrows_raise", "joy", "emphasis"]     # the tags' expressions only
     assert tiers[1] and set(tiers[1]) <= {"blink", "head_nod", "look_away", "look_at", "head_idle"}, tiers[1]
